@@ -1,0 +1,71 @@
+## bendrig: one non-recursive Makefile.
+ACLOCAL_AMFLAGS = -I m4
+
+AM_CPPFLAGS = -I$(top_srcdir)/src -DPKGDATADIR='"$(pkgdatadir)"'
+AM_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra $(SAN_CFLAGS) \
+	$(YAML_CFLAGS) $(CAIRO_CFLAGS) $(PANGO_CFLAGS) $(GSL_CFLAGS)
+AM_LDFLAGS = $(SAN_CFLAGS)
+BENDRIG_LIBS = libbendrig.a $(YAML_LIBS) $(PANGO_LIBS) $(CAIRO_LIBS) $(GSL_LIBS) -lm
+
+## The core library: everything but main.c.  Each block below belongs to one
+## module group; edit only your own block.
+noinst_LIBRARIES = libbendrig.a
+libbendrig_a_SOURCES = \
+	src/diag.c src/diag.h \
+	src/out.c src/out.h \
+	src/cmd.c src/cmd.h
+
+# -- foundation: units, csv, survey, trajectory (issue 2)
+libbendrig_a_SOURCES += \
+	src/cmd-survey.c src/cmd-flatten.c
+# -- end foundation
+
+# -- design, catalog, drag (issue 3)
+libbendrig_a_SOURCES += \
+	src/cmd-catalog.c src/cmd-drag.c
+# -- end design
+
+# -- sizing and checks (issue 4)
+libbendrig_a_SOURCES += \
+	src/cmd-size.c src/cmd-check.c
+# -- end sizing
+
+# -- dynamic chain and fit (issues 5, 8)
+libbendrig_a_SOURCES += \
+	src/cmd-simulate.c src/cmd-fit.c src/cmd-bench.c
+# -- end chain
+
+# -- rendering and the main job (issue 6)
+libbendrig_a_SOURCES += \
+	src/cmd-layout.c src/cmd-report.c src/cmd-design.c
+# -- end rendering
+
+bin_PROGRAMS = bendrig
+bendrig_SOURCES = src/main.c
+bendrig_LDADD = $(BENDRIG_LIBS)
+
+## Unit tests: one program per module, one TAP-style line per check.
+UNIT_TESTS = tests/unit/test-out
+# -- unit tests: add yours on its own line in your block
+# -- foundation tests
+# -- design tests
+# -- sizing tests
+# -- chain tests
+# -- rendering tests
+check_PROGRAMS = $(UNIT_TESTS)
+tests_unit_test_out_SOURCES = tests/unit/test-out.c tests/unit/testlib.h
+tests_unit_test_out_LDADD = $(BENDRIG_LIBS)
+
+## `make check` runs tests/run-tests: every unit test program, then every CLI
+## case under tests/cli, and ends with "N passed, N failed".
+check-local: $(UNIT_TESTS) bendrig
+	@BENDRIG="$(abs_top_builddir)/bendrig" srcdir="$(abs_top_srcdir)" \
+	  builddir="$(abs_top_builddir)" \
+	  $(SHELL) $(top_srcdir)/tests/run-tests $(UNIT_TESTS)
+
+EXTRA_DIST = bootstrap README.md .clang-format .ci/run tests/run-tests \
+	tests/cli tests/data designs templates
+dist_man_MANS = man/bendrig.1
+
+designsdir = $(pkgdatadir)/designs
+catalogsdir = $(pkgdatadir)/catalogs

@@ -1,0 +1,175 @@
+/* The command table and the option parsing every command shares. */
+#include "cmd.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+extern const struct cmd_entry cmd_survey_entry, cmd_flatten_entry, cmd_catalog_entry,
+    cmd_drag_entry, cmd_size_entry, cmd_check_entry, cmd_simulate_entry, cmd_fit_entry,
+    cmd_layout_entry, cmd_report_entry, cmd_design_entry, cmd_bench_entry;
+
+const struct cmd_entry *const cmd_table[] = {
+    &cmd_design_entry, &cmd_survey_entry, &cmd_flatten_entry, &cmd_catalog_entry,
+    &cmd_drag_entry,   &cmd_size_entry,   &cmd_check_entry,   &cmd_simulate_entry,
+    &cmd_fit_entry,    &cmd_layout_entry, &cmd_report_entry,  &cmd_bench_entry,
+    NULL,
+};
+
+const struct cmd_entry *cmd_find(const char *name)
+{
+    int i;
+
+    for (i = 0; cmd_table[i] != NULL; i++)
+        if (strcmp(cmd_table[i]->name, name) == 0)
+            return cmd_table[i];
+    return NULL;
+}
+
+/* Levenshtein distance between a and b, both short. */
+static int edit_distance(const char *a, const char *b)
+{
+    int la = (int)strlen(a), lb = (int)strlen(b), i, j;
+    int row[64], prev, tmp;
+
+    if (la > 63 || lb > 63)
+        return 99;
+    for (j = 0; j <= lb; j++)
+        row[j] = j;
+    for (i = 1; i <= la; i++) {
+        prev = row[0];
+        row[0] = i;
+        for (j = 1; j <= lb; j++) {
+            int best = prev + (a[i - 1] != b[j - 1]);
+            if (row[j] + 1 < best)
+                best = row[j] + 1;
+            if (row[j - 1] + 1 < best)
+                best = row[j - 1] + 1;
+            tmp = row[j];
+            row[j] = best;
+            prev = tmp;
+        }
+    }
+    return row[lb];
+}
+
+const char *cmd_nearest(const char *name)
+{
+    const char *best = NULL;
+    int i, bestd = 3;
+
+    for (i = 0; cmd_table[i] != NULL; i++) {
+        int d = edit_distance(name, cmd_table[i]->name);
+        if (strncmp(name, cmd_table[i]->name, strlen(name)) == 0 && strlen(name) >= 2)
+            d = 1;
+        if (d < bestd) {
+            bestd = d;
+            best = cmd_table[i]->name;
+        }
+    }
+    return best;
+}
+
+void cmd_help(const struct cmd_entry *e, FILE *fp)
+{
+    fprintf(fp, "usage: bendrig %s %s\n\n%s\n", e->name, e->usage, e->summary);
+    if (e->help != NULL && e->help[0] != '\0')
+        fprintf(fp, "\n%s", e->help);
+    fputs("\ncommon options:\n"
+          "  --format table|csv|json  how to print results (default table)\n"
+          "  --units si|field         units of printed tables (default si)\n"
+          "  -o FILE                  write results to FILE (atomically)\n"
+          "  -h, --help               show this help\n",
+          fp);
+}
+
+int cmd_usage_error(const struct cmd_entry *e, const char *fmt, ...)
+{
+    va_list ap;
+
+    fputs("bendrig: ", stderr);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fprintf(stderr, "\nusage: bendrig %s %s\n", e->name, e->usage);
+    return EXIT_USAGE;
+}
+
+int cmd_fail(const struct diag *d)
+{
+    diag_print(d, stderr);
+    return d->status ? d->status : EXIT_BAD_INPUT;
+}
+
+enum { OPT_FORMAT = 1, OPT_UNITS };
+
+int cmd_parse(const struct cmd_entry *e, int argc, char **argv, const struct option *extra,
+              cmd_opt_fn fn, void *ctx, struct cmd_opts *opts, int *status)
+{
+    static const struct option common[] = {
+        {"format", required_argument, NULL, OPT_FORMAT},
+        {"units", required_argument, NULL, OPT_UNITS},
+        {"output", required_argument, NULL, 'o'},
+        {"help", no_argument, NULL, 'h'},
+    };
+    struct option all[64];
+    int n = 0, c, npos;
+    size_t i;
+
+    memset(opts, 0, sizeof *opts);
+    for (i = 0; i < sizeof common / sizeof common[0]; i++)
+        all[n++] = common[i];
+    for (i = 0; extra != NULL && extra[i].name != NULL && n < 63; i++)
+        all[n++] = extra[i];
+    memset(&all[n], 0, sizeof all[n]);
+
+    optind = 1;
+    opterr = 0;
+    *status = EXIT_OK;
+    while ((c = getopt_long(argc, argv, "+o:h", all, NULL)) != -1) {
+        switch (c) {
+        case 'h':
+            cmd_help(e, stdout);
+            return -1;
+        case 'o':
+            opts->output = optarg;
+            break;
+        case OPT_FORMAT:
+            if (out_format_parse(optarg, &opts->format) != 0) {
+                *status = cmd_usage_error(e, "--format must be table, csv or json, got '%s'",
+                                          optarg);
+                return -1;
+            }
+            break;
+        case OPT_UNITS:
+            if (out_units_parse(optarg, &opts->units) != 0) {
+                *status = cmd_usage_error(e, "--units must be si or field, got '%s'", optarg);
+                return -1;
+            }
+            break;
+        case '?':
+        case ':':
+            if (optopt != 0 && optopt < CMD_OPT_BASE && optopt != '?')
+                *status = cmd_usage_error(e, "option -%c %s", optopt,
+                                          c == ':' ? "needs an argument" : "is unknown");
+            else
+                *status = cmd_usage_error(e, "option '%s' is unknown or needs an argument",
+                                          argv[optind - 1]);
+            return -1;
+        default:
+            if (fn == NULL || fn(c, optarg, ctx) != 0) {
+                *status = EXIT_USAGE;
+                return -1;
+            }
+        }
+    }
+    npos = argc - optind;
+    if (npos < e->min_args || (e->max_args >= 0 && npos > e->max_args)) {
+        *status = cmd_usage_error(e, "%s: expected %s%d argument%s, got %d", e->name,
+                                  e->max_args < 0 ? "at least " : "", e->min_args,
+                                  e->min_args == 1 ? "" : "s", npos);
+        return -1;
+    }
+    return optind;
+}

@@ -1,0 +1,59 @@
+/* The command table and the option parsing every command shares. */
+#ifndef BENDRIG_CMD_H
+#define BENDRIG_CMD_H
+
+#include <getopt.h>
+
+#include "diag.h"
+#include "out.h"
+
+/* Options common to every command that prints results. */
+struct cmd_opts {
+    enum out_format format; /* --format table|csv|json */
+    enum unit_system units; /* --units si|field */
+    const char *output;     /* -o FILE, NULL = stdout */
+};
+
+/* Called for each command-specific option; return 0, or -1 after printing why. */
+typedef int (*cmd_opt_fn)(int key, const char *arg, void *ctx);
+
+struct cmd_entry {
+    const char *name;
+    const char *summary; /* one line for `bendrig --help` */
+    const char *usage;   /* arguments after the command name */
+    const char *help;    /* option lines for `bendrig help NAME` */
+    int min_args, max_args;
+    int (*run)(int argc, char **argv); /* argv[0] is the command name */
+};
+
+/* NULL-terminated table of every command, in help order. */
+extern const struct cmd_entry *const cmd_table[];
+
+/* Look up a command by exact name; NULL if none. */
+const struct cmd_entry *cmd_find(const char *name);
+/* The command name closest to name (edit distance), or NULL if none is close. */
+const char *cmd_nearest(const char *name);
+/* Print "usage: bendrig NAME USAGE" and the help text. */
+void cmd_help(const struct cmd_entry *e, FILE *fp);
+
+/*
+ * Parse argv for command e: the common options (--format, --units, -o,
+ * --help) plus extra (a {0}-terminated getopt_long table whose keys are
+ * passed to fn).  Checks the positional count against e's table entry.
+ * Returns the index of the first positional argument, or -1 with the
+ * returned status in *status (EXIT_USAGE, or EXIT_OK after --help).
+ */
+int cmd_parse(const struct cmd_entry *e, int argc, char **argv, const struct option *extra,
+              cmd_opt_fn fn, void *ctx, struct cmd_opts *opts, int *status);
+
+/* Print a usage error for e ("bendrig: MSG" then the usage line); returns EXIT_USAGE. */
+int cmd_usage_error(const struct cmd_entry *e, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+/* Print d and return its status (EXIT_BAD_INPUT when unset). */
+int cmd_fail(const struct diag *d);
+
+/* Option keys for command-specific long options start here. */
+#define CMD_OPT_BASE 256
+
+#endif

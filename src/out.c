@@ -1,0 +1,403 @@
+/* Result writers: atomic output files, aligned tables, CSV and JSON. */
+#include "out.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+int out_open(struct out *o, const char *path, struct diag *d)
+{
+    int fd;
+
+    memset(o, 0, sizeof *o);
+    if (path == NULL || strcmp(path, "-") == 0) {
+        o->fp = stdout;
+        return 0;
+    }
+    if (snprintf(o->path, sizeof o->path, "%s", path) >= (int)sizeof o->path ||
+        snprintf(o->tmp, sizeof o->tmp, "%s.tmpXXXXXX", path) >= (int)sizeof o->tmp)
+        return diag_set(d, EXIT_SYSTEM, path, 0, 0, "output path is too long");
+    fd = mkstemp(o->tmp);
+    if (fd < 0) {
+        int e = errno;
+        o->tmp[0] = '\0';
+        return diag_set(d, EXIT_SYSTEM, path, 0, 0, "cannot write: %s", strerror(e));
+    }
+    o->fp = fdopen(fd, "w");
+    if (o->fp == NULL) {
+        int e = errno;
+        close(fd);
+        out_abort(o);
+        return diag_set(d, EXIT_SYSTEM, path, 0, 0, "cannot write: %s", strerror(e));
+    }
+    return 0;
+}
+
+int out_commit(struct out *o, struct diag *d)
+{
+    int bad;
+
+    if (o->fp == NULL)
+        return 0;
+    if (o->fp == stdout) {
+        o->fp = NULL;
+        if (fflush(stdout) != 0 || ferror(stdout))
+            return diag_set(d, EXIT_SYSTEM, "stdout", 0, 0, "write error: %s", strerror(errno));
+        return 0;
+    }
+    bad = fflush(o->fp) != 0 || ferror(o->fp);
+    bad |= fclose(o->fp) != 0;
+    o->fp = NULL;
+    if (bad) {
+        int e = errno;
+        out_abort(o);
+        return diag_set(d, EXIT_SYSTEM, o->path, 0, 0, "write error: %s", strerror(e));
+    }
+    if (rename(o->tmp, o->path) != 0) {
+        int e = errno;
+        out_abort(o);
+        return diag_set(d, EXIT_SYSTEM, o->path, 0, 0, "cannot write: %s", strerror(e));
+    }
+    o->tmp[0] = '\0';
+    return 0;
+}
+
+void out_abort(struct out *o)
+{
+    if (o->fp != NULL && o->fp != stdout)
+        fclose(o->fp);
+    o->fp = NULL;
+    if (o->tmp[0] != '\0')
+        unlink(o->tmp);
+    o->tmp[0] = '\0';
+}
+
+/* ---- JSON ---- */
+
+void json_init(struct json *j, FILE *fp)
+{
+    memset(j, 0, sizeof *j);
+    j->fp = fp;
+}
+
+/* Write the separator owed before a value or key at the current depth. */
+static void json_sep(struct json *j)
+{
+    if (j->after_key) {
+        j->after_key = 0;
+        return;
+    }
+    if (j->count[j->depth]++ > 0)
+        fputc(',', j->fp);
+}
+
+static void json_open(struct json *j, int c)
+{
+    json_sep(j);
+    fputc(c, j->fp);
+    if (j->depth < 63)
+        j->depth++;
+    j->count[j->depth] = 0;
+}
+
+static void json_close(struct json *j, int c)
+{
+    fputc(c, j->fp);
+    if (j->depth > 0)
+        j->depth--;
+    if (j->depth == 0)
+        fputc('\n', j->fp);
+}
+
+void json_obj_begin(struct json *j)
+{
+    json_open(j, '{');
+}
+
+void json_obj_end(struct json *j)
+{
+    json_close(j, '}');
+}
+
+void json_arr_begin(struct json *j)
+{
+    json_open(j, '[');
+}
+
+void json_arr_end(struct json *j)
+{
+    json_close(j, ']');
+}
+
+static void json_raw_str(FILE *fp, const char *s)
+{
+    fputc('"', fp);
+    for (; *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\')
+            fprintf(fp, "\\%c", c);
+        else if (c == '\n')
+            fputs("\\n", fp);
+        else if (c == '\t')
+            fputs("\\t", fp);
+        else if (c < 0x20)
+            fprintf(fp, "\\u%04x", c);
+        else
+            fputc(c, fp);
+    }
+    fputc('"', fp);
+}
+
+void json_key(struct json *j, const char *key)
+{
+    json_sep(j);
+    json_raw_str(j->fp, key);
+    fputc(':', j->fp);
+    j->after_key = 1;
+}
+
+void json_num(struct json *j, double v)
+{
+    json_sep(j);
+    if (!isfinite(v))
+        fputs("null", j->fp);
+    else if (v == 0)
+        fputs("0", j->fp);
+    else
+        fprintf(j->fp, "%.10g", v);
+}
+
+void json_int(struct json *j, long v)
+{
+    json_sep(j);
+    fprintf(j->fp, "%ld", v);
+}
+
+void json_str(struct json *j, const char *s)
+{
+    json_sep(j);
+    json_raw_str(j->fp, s ? s : "");
+}
+
+void json_bool(struct json *j, int v)
+{
+    json_sep(j);
+    fputs(v ? "true" : "false", j->fp);
+}
+
+void json_null(struct json *j)
+{
+    json_sep(j);
+    fputs("null", j->fp);
+}
+
+void json_kv_num(struct json *j, const char *key, double v)
+{
+    json_key(j, key);
+    json_num(j, v);
+}
+
+void json_kv_str(struct json *j, const char *key, const char *s)
+{
+    json_key(j, key);
+    json_str(j, s);
+}
+
+void json_kv_int(struct json *j, const char *key, long v)
+{
+    json_key(j, key);
+    json_int(j, v);
+}
+
+void json_kv_bool(struct json *j, const char *key, int v)
+{
+    json_key(j, key);
+    json_bool(j, v);
+}
+
+/* ---- tables ---- */
+
+struct table_col {
+    char name[64];
+    char unit[32];
+    int prec;
+};
+
+struct table {
+    int ncol;
+    struct table_col *cols;
+    char **cells; /* row-major */
+    size_t ncell, cap;
+};
+
+struct table *table_alloc(int ncol)
+{
+    struct table *t = calloc(1, sizeof *t);
+
+    if (t == NULL)
+        return NULL;
+    t->ncol = ncol;
+    t->cols = calloc((size_t)ncol, sizeof *t->cols);
+    if (t->cols == NULL) {
+        free(t);
+        return NULL;
+    }
+    return t;
+}
+
+void table_free(struct table *t)
+{
+    size_t i;
+
+    if (t == NULL)
+        return;
+    for (i = 0; i < t->ncell; i++)
+        free(t->cells[i]);
+    free(t->cells);
+    free(t->cols);
+    free(t);
+}
+
+void table_column(struct table *t, int i, const char *name, const char *unit, int prec)
+{
+    if (i < 0 || i >= t->ncol)
+        return;
+    snprintf(t->cols[i].name, sizeof t->cols[i].name, "%s", name ? name : "");
+    snprintf(t->cols[i].unit, sizeof t->cols[i].unit, "%s", unit ? unit : "");
+    t->cols[i].prec = prec;
+}
+
+int table_str(struct table *t, const char *s)
+{
+    char *c;
+
+    if (t->ncell == t->cap) {
+        size_t cap = t->cap ? 2 * t->cap : 64;
+        char **p = realloc(t->cells, cap * sizeof *p);
+        if (p == NULL)
+            return -1;
+        t->cells = p;
+        t->cap = cap;
+    }
+    c = strdup(s ? s : "");
+    if (c == NULL)
+        return -1;
+    t->cells[t->ncell++] = c;
+    return 0;
+}
+
+int table_num(struct table *t, double v)
+{
+    char buf[64];
+    int prec = t->cols[t->ncell % (size_t)t->ncol].prec;
+
+    if (!isfinite(v))
+        snprintf(buf, sizeof buf, "%s", "");
+    else
+        snprintf(buf, sizeof buf, "%.*f", prec, v);
+    if (strcmp(buf, "-0") == 0 || (buf[0] == '-' && strspn(buf + 1, "0.") == strlen(buf + 1)))
+        memmove(buf, buf + 1, strlen(buf));
+    return table_str(t, buf);
+}
+
+/* Header text of column i: "name [unit]" or "name". */
+static void col_head(const struct table_col *c, char *buf, size_t n)
+{
+    if (c->unit[0] != '\0')
+        snprintf(buf, n, "%s [%s]", c->name, c->unit);
+    else
+        snprintf(buf, n, "%s", c->name);
+}
+
+/* Write s as one CSV field, quoting when needed. */
+static void csv_field(FILE *fp, const char *s)
+{
+    if (strpbrk(s, ",\"\n") == NULL) {
+        fputs(s, fp);
+        return;
+    }
+    fputc('"', fp);
+    for (; *s; s++) {
+        if (*s == '"')
+            fputc('"', fp);
+        fputc(*s, fp);
+    }
+    fputc('"', fp);
+}
+
+int table_print(const struct table *t, FILE *fp, enum out_format f)
+{
+    char head[128];
+    size_t r, nrow = t->ncell / (size_t)t->ncol;
+    int i;
+
+    if (f == OUT_CSV) {
+        for (i = 0; i < t->ncol; i++) {
+            col_head(&t->cols[i], head, sizeof head);
+            if (i)
+                fputc(',', fp);
+            csv_field(fp, head);
+        }
+        fputc('\n', fp);
+        for (r = 0; r < nrow; r++) {
+            for (i = 0; i < t->ncol; i++) {
+                if (i)
+                    fputc(',', fp);
+                csv_field(fp, t->cells[r * (size_t)t->ncol + (size_t)i]);
+            }
+            fputc('\n', fp);
+        }
+    } else {
+        int *w = calloc((size_t)t->ncol, sizeof *w);
+        if (w == NULL)
+            return -1;
+        for (i = 0; i < t->ncol; i++) {
+            col_head(&t->cols[i], head, sizeof head);
+            w[i] = (int)strlen(head);
+            for (r = 0; r < nrow; r++) {
+                int l = (int)strlen(t->cells[r * (size_t)t->ncol + (size_t)i]);
+                if (l > w[i])
+                    w[i] = l;
+            }
+        }
+        for (i = 0; i < t->ncol; i++) {
+            col_head(&t->cols[i], head, sizeof head);
+            fprintf(fp, "%s%*s", i ? "  " : "", w[i], head);
+        }
+        fputc('\n', fp);
+        for (r = 0; r < nrow; r++) {
+            for (i = 0; i < t->ncol; i++)
+                fprintf(fp, "%s%*s", i ? "  " : "", w[i],
+                        t->cells[r * (size_t)t->ncol + (size_t)i]);
+            fputc('\n', fp);
+        }
+        free(w);
+    }
+    return ferror(fp) ? -1 : 0;
+}
+
+int out_format_parse(const char *s, enum out_format *f)
+{
+    if (strcmp(s, "table") == 0)
+        *f = OUT_TABLE;
+    else if (strcmp(s, "csv") == 0)
+        *f = OUT_CSV;
+    else if (strcmp(s, "json") == 0)
+        *f = OUT_JSON;
+    else
+        return -1;
+    return 0;
+}
+
+int out_units_parse(const char *s, enum unit_system *u)
+{
+    if (strcmp(s, "si") == 0)
+        *u = UNITS_SI;
+    else if (strcmp(s, "field") == 0)
+        *u = UNITS_FIELD;
+    else
+        return -1;
+    return 0;
+}

@@ -1,0 +1,74 @@
+/* Result writers: atomic output files, aligned tables, CSV and JSON. */
+#ifndef BENDRIG_OUT_H
+#define BENDRIG_OUT_H
+
+#include <stdio.h>
+
+#include "diag.h"
+
+enum out_format { OUT_TABLE, OUT_CSV, OUT_JSON };
+enum unit_system { UNITS_SI, UNITS_FIELD };
+
+/*
+ * An output destination.  With a path, text goes to a temporary file beside
+ * it that out_commit() renames into place; out_abort() removes it, so a
+ * failed run never leaves or replaces a file.  Without a path, stdout.
+ */
+struct out {
+    FILE *fp;
+    char path[4096];
+    char tmp[4096];
+};
+
+/* Open path (NULL or "-" = stdout).  Returns 0, or -1 with d set (EXIT_SYSTEM). */
+int out_open(struct out *o, const char *path, struct diag *d);
+/* Flush, check for write errors, and rename into place.  Returns 0 or -1 with d set. */
+int out_commit(struct out *o, struct diag *d);
+/* Discard everything written; safe to call after out_commit or twice. */
+void out_abort(struct out *o);
+
+/* A tiny streaming JSON writer: keys stable, numbers in SI, NaN/inf as null. */
+struct json {
+    FILE *fp;
+    int depth;
+    int count[64]; /* items written at each depth */
+    int after_key;
+};
+void json_init(struct json *j, FILE *fp);
+void json_obj_begin(struct json *j);
+void json_obj_end(struct json *j);
+void json_arr_begin(struct json *j);
+void json_arr_end(struct json *j);
+void json_key(struct json *j, const char *key);
+void json_num(struct json *j, double v);
+void json_int(struct json *j, long v);
+void json_str(struct json *j, const char *s);
+void json_bool(struct json *j, int v);
+void json_null(struct json *j);
+/* Shorthands for "key": value. */
+void json_kv_num(struct json *j, const char *key, double v);
+void json_kv_str(struct json *j, const char *key, const char *s);
+void json_kv_int(struct json *j, const char *key, long v);
+void json_kv_bool(struct json *j, const char *key, int v);
+
+/*
+ * A table built row by row, printed aligned (OUT_TABLE) or as CSV with a
+ * header row (OUT_CSV).  Column headers are "name [unit]".  Cells are copied.
+ */
+struct table;
+/* New table with ncol columns; returns NULL when out of memory.  Caller frees. */
+struct table *table_alloc(int ncol);
+void table_free(struct table *t);
+/* Set column i's name, unit (may be NULL or "") and digits after the point. */
+void table_column(struct table *t, int i, const char *name, const char *unit, int prec);
+/* Append a cell to the current row; a row ends when ncol cells are added. */
+int table_num(struct table *t, double v);
+int table_str(struct table *t, const char *s);
+/* Print the table; returns 0 or -1 on write error. */
+int table_print(const struct table *t, FILE *fp, enum out_format f);
+
+/* Parse "table", "csv" or "json"; returns 0 or -1. */
+int out_format_parse(const char *s, enum out_format *f);
+int out_units_parse(const char *s, enum unit_system *u);
+
+#endif

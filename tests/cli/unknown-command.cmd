@@ -1,0 +1,1 @@
+survy x.csv
