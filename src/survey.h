@@ -1,0 +1,83 @@
+/*
+ * Directional surveys: stations (measured depth, inclination, azimuth) read
+ * from delimited text, validated, with an optional tie-in from the file's
+ * TVD/North/East columns.
+ *
+ * Columns are found by name, case-insensitively: measured depth (md,
+ * depth md, measured depth, md_m, Depth MD [m], MD (ft)), inclination (inc,
+ * incl, incli, inclination), azimuth (azi, az, azim, azimuth); optional TVD
+ * (tvd, depth tvd, true vertical depth), North (north, n/s, ns, n),
+ * East (east, e/w, ew, e).  Units come from the header ([m], (ft), _ft,
+ * deg, rad) or survey_opts.md_unit; default m and deg.  Other columns are
+ * ignored.
+ */
+#ifndef BENDRIG_SURVEY_H
+#define BENDRIG_SURVEY_H
+
+#include <stddef.h>
+
+#include "diag.h"
+
+/* Most errors survey_read() collects in a survey_errlist. */
+#define SURVEY_MAX_ERRORS 32
+
+/* Every row-level error of one read, in file order (see survey_opts). */
+struct survey_errlist {
+    size_t n;       /* errors stored in e[] */
+    size_t dropped; /* further errors not stored */
+    struct diag e[SURVEY_MAX_ERRORS];
+};
+
+struct survey_opts {
+    /* Unit of MD (and TVD/N/E) when the header names none, e.g. "ft"; NULL = m.
+       A header unit that disagrees is an error. */
+    const char *md_unit;
+    /* NULL: stop at the first error.  Otherwise every row-level error (blank
+       or non-numeric cells, out-of-range angles, MD not increasing) is
+       appended here and reading goes on; d still gets the first one. */
+    struct survey_errlist *errors;
+};
+
+/*
+ * A survey in SI: md in m (strictly increasing), inc in rad (0..pi), azi in
+ * rad (0..2pi).  Owned by the survey; free with survey_free().
+ */
+struct survey {
+    char file[512];  /* source file name ("" when generated) */
+    size_t n;        /* stations, >= 2 */
+    double *md, *inc, *azi;
+    int *line;       /* source line of each station (0 when generated) */
+    /* Tie-in: position of station 0 from the file's first row.  has_tie 0
+       means none was given: the survey is tied on vertically at MD 0
+       (TVD = N = E = 0, inclination 0 at MD 0). */
+    int has_tie;
+    double tie_tvd, tie_north, tie_east; /* m; N/E are 0 when not in the file */
+    int tie_has_north, tie_has_east;     /* 1 when taken from the file */
+    /* The file's TVD/North/East columns as printed (m; NaN where blank), or
+       NULL when the file has no such column.  Used only for comparison and
+       by the chord flattening. */
+    double *tvd_file, *north_file, *east_file;
+    char md_unit[16]; /* unit the MD column was given in ("m", "ft", ...) */
+    int md_col;       /* 1-based field columns of MD, inc, azi (0 when generated) */
+};
+
+/* Read a survey file.  Returns NULL with d set (EXIT_BAD_INPUT or EXIT_SYSTEM). */
+struct survey *survey_read(const char *path, const struct survey_opts *opt, struct diag *d);
+
+/* As survey_read(), from len bytes of buf; name is used in messages. */
+struct survey *survey_parse(const char *buf, size_t len, const char *name,
+                            const struct survey_opts *opt, struct diag *d);
+
+/*
+ * A survey from arrays in SI (md m, inc and azi rad), copied and validated
+ * like a file (inc 0..pi, azi 0..2pi inclusive, md strictly increasing).
+ * No tie-in: tied on vertically at MD 0 unless the caller sets has_tie and
+ * tie_* afterwards.  Returns NULL with d set.
+ */
+struct survey *survey_from_arrays(size_t n, const double *md, const double *inc,
+                                  const double *azi, struct diag *d);
+
+/* Free a survey; survey_free(NULL) is a no-op. */
+void survey_free(struct survey *s);
+
+#endif
