@@ -1,0 +1,92 @@
+/*
+ * The pipe catalog: drillpipe, heavy-weight pipe, collars, casing and
+ * tubing, with the properties the models need, read from a YAML file such
+ * as templates/catalogs/drillpipe.yaml:
+ *
+ *     pipes:
+ *       2-3/8 DP 4.85: { kind: drillpipe, od: 2.375 in, id: 1.995 in,
+ *                        nominal_weight: 4.85 ppf, grade: E-75, ... }
+ *
+ * The mapping key is the pipe's id, used by designs ("2-3/8 DP 4.85").
+ * All values are SI.  See man/bendrig-design.5 for every key.
+ */
+#ifndef BENDRIG_CATALOG_H
+#define BENDRIG_CATALOG_H
+
+#include <stddef.h>
+
+#include "diag.h"
+
+/* Longest pipe id, with its NUL. */
+#define CATALOG_ID_MAX 64
+/* Most entries in one catalog. */
+#define CATALOG_MAX_PIPES 4096
+/* The shipped catalog a design gets without a `catalog:` key. */
+#define CATALOG_DEFAULT "drillpipe"
+
+enum pipe_kind { PIPE_DRILLPIPE, PIPE_HEAVY_WEIGHT, PIPE_COLLAR, PIPE_CASING, PIPE_TUBING };
+
+/* One catalog entry.  Optional values that are not given are NAN. */
+struct pipe {
+    char name[CATALOG_ID_MAX]; /* the catalog id, e.g. "2-3/8 DP 4.85" */
+    enum pipe_kind kind;
+    double od;             /* m, outside diameter of the body */
+    double id;             /* m, inside diameter of the body */
+    double nominal_weight; /* kg/m, nominal weight (e.g. 4.85 ppf = 7.2176 kg/m) */
+    double mass;           /* kg/m, linear mass used for weight (default: nominal_weight) */
+    double area;           /* m^2, cross-section pi/4 (od^2 - id^2) unless given */
+    double inertia;        /* m^4, second moment pi/64 (od^4 - id^4) unless given */
+    double youngs_modulus; /* Pa, NAN = the design's field.youngs_modulus */
+    double yield_strength; /* Pa, minimum yield strength, NAN when not given */
+    double tool_joint_od;  /* m, NAN when not given */
+    char grade[16];        /* e.g. "S-135", "" when not given */
+};
+
+/* A loaded catalog (owns its entries). */
+struct catalog {
+    char path[4096]; /* the file it was read from */
+    int n;
+    struct pipe *pipes;
+};
+
+/*
+ * Read the catalog file at path.  Returns a new catalog (caller frees with
+ * catalog_free), or NULL with d set (located errors, EXIT_BAD_INPUT).
+ */
+struct catalog *catalog_load(const char *path, struct diag *d);
+
+/* As catalog_load(), from len bytes of buf; name is used in messages. */
+struct catalog *catalog_load_buffer(const char *name, const char *buf, size_t len,
+                                    struct diag *d);
+
+/* Free a catalog; NULL is a no-op. */
+void catalog_free(struct catalog *c);
+
+/*
+ * Resolve a design's `catalog:` value to a file.  A value containing '/' or
+ * ending in .yaml/.yml is a path, relative to the directory of relative_to
+ * (a file path, may be NULL = cwd).  A bare name N is looked up as
+ * N.yaml in $BENDRIG_DATADIR/catalogs, then the source tree's
+ * templates/catalogs (for running from a build directory), then
+ * PKGDATADIR/catalogs.  Writes the path to buf; returns 0, or -1 with d set
+ * (listing where it looked).
+ */
+int catalog_resolve(const char *name, const char *relative_to, char *buf, size_t size,
+                    struct diag *d);
+
+/* The entry with exactly this id, or NULL. */
+const struct pipe *catalog_find(const struct catalog *c, const char *id);
+
+/*
+ * Write up to max ids closest to id (edit distance, ignoring case and
+ * spaces; closest first) as "'A', 'B' or 'C'" into buf.  Returns how many.
+ */
+int catalog_suggest(const struct catalog *c, const char *id, int max, char *buf, size_t size);
+
+/* "drillpipe", "heavy-weight", "collar", "casing", "tubing". */
+const char *pipe_kind_name(enum pipe_kind k);
+
+/* Fill area and inertia from od and id where they are NAN. */
+void pipe_derive(struct pipe *p);
+
+#endif

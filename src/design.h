@@ -1,0 +1,145 @@
+/*
+ * A design: one lab bent-pipe experiment derived from a field well, read
+ * from a YAML file (designs/c47-buildup.yaml is the worked example,
+ * man/bendrig-design.5 documents every key and default).  The loader
+ * validates everything with located errors, reads the survey and the pipe
+ * catalog, and resolves every pipe id, so the models get plain SI numbers.
+ */
+#ifndef BENDRIG_DESIGN_H
+#define BENDRIG_DESIGN_H
+
+#include <stddef.h>
+
+#include "catalog.h"
+#include "diag.h"
+
+struct survey;
+struct traj;
+struct sim_config;
+struct meas_config;
+
+/* Density of steel used for the buoyancy factor Bf = 1 - rho_mud / rho_steel (kg/m^3). */
+#define DESIGN_RHO_STEEL 7850.0
+/* Defaults of optional keys (documented in man/bendrig-design.5). */
+#define DESIGN_DEFAULT_FRICTION 0.25
+#define DESIGN_DEFAULT_BUOYANCY 1.0        /* no mud: Bf = 1 */
+#define DESIGN_DEFAULT_YOUNGS 206.8e9      /* Pa, steel */
+#define DESIGN_DEFAULT_GRAVITY 9.81        /* m/s^2 */
+#define DESIGN_DEFAULT_LAB_LENGTH 10.0     /* m, lab.bent_pipe_length */
+#define DESIGN_DEFAULT_SHEAVE_EFF 1.0      /* lossless pulley */
+/* Most entries in a list (string sections, candidates, below, chain pipes). */
+#define DESIGN_MAX_LIST 256
+/* Longest path kept for a design's files. */
+#define DESIGN_PATH_MAX 4096
+
+/* One straight section of the well below the studied section, top down. */
+struct design_below {
+    double length;      /* m, > 0 */
+    double inclination; /* rad */
+    double azimuth;     /* rad, NAN = the azimuth at the section's bottom */
+    int line;           /* source line (for messages) */
+};
+
+/* One piece of the field string, listed bottom first. */
+struct design_string_part {
+    struct pipe pipe; /* copied from the catalog */
+    double length;    /* m; INFINITY for the top piece that reaches the surface */
+    int stiff;        /* 1: add the bending side force of thesis eq. (22) (default: collars) */
+};
+
+/* How the counterweight hangs from the bottom wireline. */
+enum design_rigging {
+    RIGGING_DIRECT,         /* hanging straight from the chain: advantage 1 */
+    RIGGING_FIXED_PULLEY,   /* over one fixed pulley (the thesis): advantage 1 */
+    RIGGING_MOVABLE_PULLEY, /* one movable pulley: advantage 2 */
+    RIGGING_TACKLE,         /* block and tackle with `parts` supporting lines */
+};
+
+struct design_counterweight {
+    enum design_rigging rigging;
+    int parts;                /* supporting lines for RIGGING_TACKLE (else 1 or 2) */
+    double sheave_efficiency; /* per sheave, (0, 1]; default 1 */
+    double max_mass;          /* kg, NAN when not limited */
+    double gravity;           /* m/s^2 used to turn the lower force into a mass */
+};
+
+struct design {
+    char path[DESIGN_PATH_MAX]; /* the design file */
+    char *name;                 /* `name:`, "" when absent (owned) */
+
+    /* survey: the field survey, its trajectory, and the file */
+    char survey_path[DESIGN_PATH_MAX]; /* resolved relative to the design file */
+    char survey_md_unit[16];           /* survey.md_unit, "" = from the header / m */
+    struct survey *survey;             /* owned */
+    struct traj *traj;                 /* owned, minimum curvature of survey */
+
+    /* section: the bend to reproduce, inside the survey */
+    double section_from, section_to; /* m MD */
+
+    /* below: straight sections under the section, top down.  When the key is
+       absent and the survey goes deeper than section_to, below_from_survey is
+       1 and nbelow is 0: the models take the survey stations below. */
+    int nbelow;
+    struct design_below *below; /* owned */
+    int below_from_survey;
+
+    /* field */
+    int nstring;
+    struct design_string_part *string; /* owned, bottom first, >= 1 part */
+    int ncandidates;
+    struct pipe *candidates; /* owned; default: the (first) string pipe */
+    double friction_cased, friction_open; /* equal when one number was given */
+    double casing_shoe;                   /* m MD: cased above, open below; INFINITY = all cased */
+    double buoyancy_factor;               /* given, or 1 - mud_density / DESIGN_RHO_STEEL */
+    double mud_density;                   /* kg/m^3, NAN when Bf was given directly */
+    double youngs_modulus;                /* Pa, for pipes without their own */
+    double gravity;                       /* m/s^2 */
+    double trip_distance, trip_velocity;  /* m, m/s; NAN when absent */
+    double contact_factor;                /* Cs of thesis eq. (10), default 1; eq. (11) = 4/pi */
+
+    /* lab */
+    double lab_length;                  /* m, bent pipe length */
+    double lab_casing_od, lab_casing_id; /* m, NAN when absent */
+    int nchain_pipes;
+    struct pipe *chain_pipes; /* owned; default: the candidates */
+    struct design_counterweight counterweight;
+    double spring_min, spring_max; /* N/m, available spring range; NAN when absent */
+    int blocks;                    /* number of rigid blocks, 0 = choose automatically */
+    double wireline_rating;        /* N, NAN when absent */
+    double pipe_rating;            /* N, lab chain pipe load rating, NAN when absent */
+
+    /* catalog: the file used and the catalog itself */
+    char catalog_path[DESIGN_PATH_MAX];
+    struct catalog *catalog; /* owned */
+
+    /* simulation / measurements blocks, NULL when absent (see simcfg.h) */
+    struct sim_config *sim;
+    struct meas_config *meas;
+};
+
+/*
+ * Read and validate the design at path, its survey and its catalog.
+ * Returns a new design (caller frees with design_free), or NULL with d set
+ * (EXIT_BAD_INPUT for every problem with the files, located at the key).
+ */
+struct design *design_load(const char *path, struct diag *d);
+
+/*
+ * As design_load() from len bytes of buf; name is the file name used in
+ * messages and as the base of relative paths.  For tests and fuzzing.
+ */
+struct design *design_parse(const char *name, const char *buf, size_t len, struct diag *d);
+
+/* Free a design; NULL is a no-op. */
+void design_free(struct design *des);
+
+/* Friction factor at measured depth md (cased above the shoe, open below). */
+double design_friction_at(const struct design *des, double md);
+
+/* The string part at distance s (m) above the bit (the top part beyond its end). */
+const struct design_string_part *design_string_at(const struct design *des, double s);
+
+/* Name of a rigging ("direct", "fixed-pulley", "movable-pulley", "tackle"). */
+const char *design_rigging_name(enum design_rigging r);
+
+#endif

@@ -1,0 +1,168 @@
+/*
+ * A loaded YAML document with located errors, and a table-driven walker
+ * for its mappings.  Every reader of a YAML file (design, catalog, the
+ * simulation block) uses it, so all of them report errors the same way:
+ *
+ *     bendrig: design.yaml:12:7: error: friction must be between 0 and 1, got '1.4'
+ *        12 |   friction: 1.4
+ *           |             ^
+ *
+ * The whole document is loaded with yaml_parser_load().  Aliases are
+ * references to the anchored node, so a document can expand to far more
+ * nodes than its text holds; yamldoc_load_*() computes the expanded size
+ * (and rejects recursive aliases) before anything walks it, so an alias bomb
+ * is rejected at load time in linear time.  Nesting is bounded by
+ * YAMLDOC_MAX_DEPTH.  Messages use the node's start_mark (+1 for line and
+ * column).  Scalar text belongs to the document: copy it (yamldoc_strdup,
+ * yamldoc_string) before yamldoc_free().
+ */
+#ifndef BENDRIG_YAMLDOC_H
+#define BENDRIG_YAMLDOC_H
+
+#include <stddef.h>
+#include <yaml.h>
+
+#include "diag.h"
+#include "units.h"
+
+/* Deepest nesting of mappings and sequences accepted. */
+#define YAMLDOC_MAX_DEPTH 64
+/* Most nodes a document may expand to, counting each alias use in full. */
+#define YAMLDOC_MAX_EXPANDED 100000L
+/* Longest input accepted, in bytes (a design is a few kilobytes). */
+#define YAMLDOC_MAX_BYTES (16L * 1024 * 1024)
+
+/* A loaded document plus the source text, for quoting lines in errors. */
+struct yamldoc {
+    yaml_document_t doc;
+    int loaded;       /* doc is valid and must be deleted */
+    char file[512];   /* name used in messages */
+    char *text;       /* copy of the source, NUL-terminated */
+    size_t len;       /* bytes in text */
+    int depth;        /* current nesting while walking */
+};
+
+/*
+ * Load the file at path.  Returns 0, or -1 with d set (EXIT_BAD_INPUT for
+ * syntax errors with libyaml's problem and mark, a missing or empty
+ * document, too deep nesting or alias expansion; EXIT_BAD_INPUT also when the
+ * file cannot be read).  The caller calls yamldoc_free() in either case.
+ */
+int yamldoc_load_file(struct yamldoc *y, const char *path, struct diag *d);
+
+/* As yamldoc_load_file(), from len bytes of buf; name is used in messages. */
+int yamldoc_load_buffer(struct yamldoc *y, const char *name, const char *buf, size_t len,
+                        struct diag *d);
+
+/* Release the document and the text; safe on a zeroed or failed yamldoc. */
+void yamldoc_free(struct yamldoc *y);
+
+/* The root node (never NULL after a successful load). */
+yaml_node_t *yamldoc_root(struct yamldoc *y);
+
+/*
+ * Record an error located at node: "FILE:LINE:COL: error: MSG" plus the
+ * source line with a caret.  Status EXIT_BAD_INPUT.  Returns -1.
+ */
+int yamldoc_error(struct yamldoc *y, const yaml_node_t *node, struct diag *d, const char *fmt,
+                  ...) __attribute__((format(printf, 4, 5)));
+
+/* "mapping", "sequence" or "scalar". */
+const char *yamldoc_type_name(yaml_node_type_t t);
+
+/* Check node's type; on mismatch an error "KEY must be a TYPE, got a TYPE" (what may be NULL). */
+int yamldoc_expect(struct yamldoc *y, const yaml_node_t *node, yaml_node_type_t type,
+                   const char *what, struct diag *d);
+
+/* ---- Table-driven walking of a mapping ---- */
+
+/* Called with the value node of a key; ctx is the walker's ctx.  Return 0 or -1 with d set. */
+typedef int (*yamldoc_handler)(struct yamldoc *y, yaml_node_t *value, void *ctx, struct diag *d);
+
+/* Flags of a key. */
+#define YAMLDOC_REQUIRED 1u
+
+/*
+ * One accepted key of a mapping.  type is the node type the value must have,
+ * or YAML_NO_NODE to accept any (the handler checks, e.g. "a number or a
+ * mapping").  Tables are `static const` and end with {NULL}.
+ */
+struct yamldoc_key {
+    const char *key;
+    yaml_node_type_t type;
+    yamldoc_handler handler;
+    unsigned flags;
+};
+
+/*
+ * Walk map (must be a mapping; what names it in messages, e.g. "field"):
+ * for each key in document order, find it in table and call its handler.
+ * Errors: a non-scalar key, a duplicate key, an unknown key (the message
+ * names the nearest valid key: "unknown key 'fricton' in field (did you mean
+ * 'friction'?)"), a value of the wrong type, a missing required key (located
+ * at the mapping).  Bounded by YAMLDOC_MAX_DEPTH.
+ */
+int yamldoc_walk_map(struct yamldoc *y, yaml_node_t *map, const char *what,
+                     const struct yamldoc_key *table, void *ctx, struct diag *d);
+
+/* Called for item i (0-based) of a sequence. */
+typedef int (*yamldoc_item_fn)(struct yamldoc *y, yaml_node_t *item, int i, void *ctx,
+                               struct diag *d);
+
+/*
+ * Walk a sequence: call fn for each item, in order; returns 0 or the first
+ * -1.  The number of items is yamldoc_seq_len().  Bounded by YAMLDOC_MAX_DEPTH.
+ */
+int yamldoc_walk_seq(struct yamldoc *y, yaml_node_t *seq, const char *what, yamldoc_item_fn fn,
+                     void *ctx, struct diag *d);
+
+/* Number of items of a sequence node (0 for other nodes). */
+int yamldoc_seq_len(const yaml_node_t *seq);
+/* Item i of a sequence, or NULL. */
+yaml_node_t *yamldoc_seq_item(struct yamldoc *y, const yaml_node_t *seq, int i);
+/* The value of key in a mapping, or NULL (no error). */
+yaml_node_t *yamldoc_map_get(struct yamldoc *y, const yaml_node_t *map, const char *key);
+/* The key node whose value is value in map, or NULL (for "at the key" messages). */
+yaml_node_t *yamldoc_map_key_of(struct yamldoc *y, const yaml_node_t *map,
+                                const yaml_node_t *value);
+
+/* ---- Scalars (each checks the node is a scalar; what names it in messages) ---- */
+
+/* The scalar's text (owned by the document), or NULL for non-scalars. */
+const char *yamldoc_text(const yaml_node_t *node);
+/* Copy the text into buf (size bytes); too long is an error. */
+int yamldoc_string(struct yamldoc *y, const yaml_node_t *node, const char *what, char *buf,
+                   size_t size, struct diag *d);
+/* A malloc'ed copy of the text in *out (caller frees). */
+int yamldoc_strdup(struct yamldoc *y, const yaml_node_t *node, const char *what, char **out,
+                   struct diag *d);
+/* An integer in [min, max]. */
+int yamldoc_int(struct yamldoc *y, const yaml_node_t *node, const char *what, long min, long max,
+                long *out, struct diag *d);
+/* true/false/yes/no/on/off (YAML 1.1 spellings, any case). */
+int yamldoc_bool(struct yamldoc *y, const yaml_node_t *node, const char *what, int *out,
+                 struct diag *d);
+/*
+ * A quantity of the given kind via units_parse() ("740.5 m", "0.25",
+ * "1.2 sg"), in SI, in *out.  Unknown units list the accepted ones; the
+ * caret points into the value.
+ */
+int yamldoc_quantity(struct yamldoc *y, const yaml_node_t *node, const char *what,
+                     enum unit_kind kind, double *out, struct diag *d);
+/*
+ * As yamldoc_quantity(), then check lo <= value <= hi (either bound may be
+ * -HUGE_VAL / HUGE_VAL); out of range: "WHAT must be between LO and HI, got
+ * 'TEXT'" (or "... must be positive" style messages when one bound is open:
+ * see open_lo, which makes the lower bound exclusive).
+ */
+int yamldoc_quantity_range(struct yamldoc *y, const yaml_node_t *node, const char *what,
+                           enum unit_kind kind, double lo, double hi, int open_lo, double *out,
+                           struct diag *d);
+/* Choose one of names (NULL-terminated); *out is its index; others name the nearest. */
+int yamldoc_enum(struct yamldoc *y, const yaml_node_t *node, const char *what,
+                 const char *const *names, int *out, struct diag *d);
+
+/* Levenshtein distance of two short strings (at most 255 bytes each; longer: large). */
+int yamldoc_edit_distance(const char *a, const char *b);
+
+#endif
