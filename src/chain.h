@@ -1,0 +1,245 @@
+/*
+ * The dynamic mass-spring chain: the thesis's "modified 2D dynamic model"
+ * (chapter 5.2.2, eqs. 65-72), which predicts the hookload (HKL) the rig's
+ * load cell reads while the winch pulls a chain of rigid blocks through the
+ * bend.
+ *
+ * Blocks are numbered deepest first, k = 0 .. n-1 (the thesis's 1 .. n).
+ * Spring k joins block k to block k+1; the last spring joins the top block to
+ * the travelling block, whose upward travel is bpos(t) (the thesis's BPOS,
+ * positive when pulling out).  The deepest block hangs free (bit off bottom).
+ * Positions are measured depths of each block's lower end, increasing
+ * downward; the state is the displacement u_k = x_k - x_k(0) (m, positive
+ * downward, so pulling out makes it negative) and its rate v_k (m/s).
+ *
+ *   F_k   = F0_k + K_k (u_k - u_{k+1}),  F_{n-1} = F0_{n-1} + K_{n-1} (u_{n-1} + b(t))
+ *                                                               (eqs. 65-67)
+ *   N_k   = Bf m_k g sin th_k - (F_k + F_{k-1}) sin(dth_k / 2)    (eq. 55/56)
+ *   m_k a_k = Bf m_k g cos th_k + friction_k(N_k, v_k, t)
+ *             - (F_k - F_{k-1}) cos(dth_k / 2) - D_k v_k             (eqs. 68-72)
+ *
+ * with F_{-1} = 0, b(t) = bpos(t) - bpos(t_start) and F0 the static spring
+ * forces (eqs. 59-64 with the correct denominators), so the chain starts at
+ * rest.  The HKL is the top spring force F_{n-1}.
+ *
+ * Use: fill a struct chain (chain_alloc, then the blocks and settings),
+ * allocate a workspace and a result once (chain_ws_alloc, chain_result_alloc)
+ * and call chain_run(); change friction, damping or the block position and
+ * call chain_run() again with the same workspace and result (the fit does).
+ * Nothing here prints or touches files.
+ */
+#ifndef BENDRIG_CHAIN_H
+#define BENDRIG_CHAIN_H
+
+#include <stddef.h>
+
+#include "diag.h"
+
+/* Most blocks in one chain (a 30 km string of 9 m joints is 3300). */
+#define CHAIN_MAX_BLOCKS 200000
+/* Most output samples of one run. */
+#define CHAIN_MAX_OUTPUT 10000000L
+
+/* Defaults (documented in man/bendrig-design.5). */
+#define CHAIN_DEFAULT_REL_TOL 1e-8       /* relative error per step */
+#define CHAIN_DEFAULT_ABS_TOL 1e-10      /* m and m/s, absolute error per step */
+#define CHAIN_DEFAULT_OUTPUT 0.1         /* s, output interval (the thesis's dt) */
+#define CHAIN_DEFAULT_K_TANH 10000.0     /* s/m, sign(v) ~ tanh(k v) (listing's 10000) */
+#define CHAIN_DEFAULT_K_SAT 10000.0      /* s/m, saturation slope of eq. (6) */
+#define CHAIN_DEFAULT_STRIBECK_CV 100.0  /* s/m, decay of the break-away excess, eq. (7) */
+#define CHAIN_DEFAULT_STOCH_FREQ 10.0    /* Hz, sample rate of the eq. (9) term */
+
+/* How friction depends on the normal force and the velocity (thesis 4.1). */
+enum chain_law {
+    CHAIN_LAW_RESISTING,       /* +mu|N| always opposing pull-out (the listing's active branch) */
+    CHAIN_LAW_COULOMB,         /* -mu|N| tanh(k v): eq. (2) with sign() smoothed as in 4.1.1 */
+    CHAIN_LAW_STRIBECK,        /* eq. (7), sign() smoothed as tanh(k v) */
+    CHAIN_LAW_VISCOUS,         /* -k_v v: eq. (5) */
+    CHAIN_LAW_COULOMB_VISCOUS, /* -mu|N| clamp(k_sat v, -1, 1): eq. (6) */
+    CHAIN_LAW_COUNT
+};
+
+/* Friction law and its parameters; mu may be overridden per block. */
+struct chain_friction {
+    enum chain_law law;
+    double mu;       /* Coulomb (dynamic) friction factor */
+    double mu_break; /* stribeck: break-away factor, F_break = mu_break |N| (eq. 7) */
+    double cv;       /* stribeck: s/m, decay of the break-away excess (eq. 7 c_v) */
+    double viscous;  /* N*s/m: k_v of eq. (5), f of eq. (7) */
+    double k_tanh;   /* s/m, coulomb and stribeck: sign(v) ~ tanh(k_tanh v) */
+    double k_sat;    /* s/m, coulomb-viscous saturation slope (eq. 6) */
+    /* Optional stochastic term of eq. (9): amplitude * |N_k| * xi_k(t), in the
+       direction of the smooth friction, xi_k a unit Gaussian sequence sampled
+       at frequency and linearly interpolated, from a seeded GSL generator. */
+    double stoch_amplitude; /* friction-factor standard deviation; 0 = off */
+    double stoch_frequency; /* Hz */
+    unsigned long seed;
+};
+
+/* One rigid block and the spring above it. */
+struct chain_block {
+    double mass;    /* kg */
+    double incl;    /* rad, mean inclination theta_k */
+    double dincl;   /* rad, inclination change over the block (lower end minus upper end) */
+    double spring;  /* N/m, spring k: to block k+1, or the travelling block for the top one */
+    double damping; /* N*s/m, D_k on the block's velocity */
+    double mu;      /* friction factor of this block; NAN = chain friction.mu */
+};
+
+/* Where the travelling block is. */
+enum chain_bpos_kind {
+    CHAIN_BPOS_PROFILE, /* generated: the thesis's simulated_BPOS */
+    CHAIN_BPOS_SAMPLED, /* measured (t, pos) samples, interpolated */
+};
+
+/* Still until t0, constant acceleration to t1, constant velocity to end (Appendix C). */
+struct chain_profile {
+    double still_until;      /* s, t0 */
+    double accelerate_until; /* s, t1 */
+    double acceleration;     /* m/s^2, a (upward) */
+    double v0;               /* m/s, velocity at t0 (the listing's v0, 0) */
+    double end;              /* s, t2 */
+};
+
+struct chain_bpos {
+    enum chain_bpos_kind kind;
+    struct chain_profile profile;
+    size_t n;          /* sampled: number of samples (>= 2) */
+    double *t, *pos;   /* sampled: s ascending, m upward travel; owned (chain_set_samples) */
+};
+
+/*
+ * How the block moves between output times.  Continuous: bpos(t) itself.
+ * Stepwise reproduces the Appendix C program: bpos is held at its value at
+ * the start of each output interval, and the HKL printed at the interval's
+ * end uses the next value (the listing restarts ode45 every dt).
+ */
+enum chain_motion { CHAIN_MOTION_CONTINUOUS, CHAIN_MOTION_STEPWISE };
+
+/* Which static forces the springs start from. */
+enum chain_init {
+    CHAIN_INIT_STATIC,      /* eqs. (59)-(64), correct: the chain starts at rest */
+    CHAIN_INIT_PRINTED_BUG, /* Appendix C's static_drag_force: denominators use incl_dlt(1) */
+};
+
+/* GSL odeiv2 stepper (see chain_stepper_name; the default is justified in chain.c). */
+enum chain_stepper {
+    CHAIN_STEPPER_RKF45,
+    CHAIN_STEPPER_RKCK,
+    CHAIN_STEPPER_RK8PD,
+    CHAIN_STEPPER_RK4,
+    CHAIN_STEPPER_MSADAMS,
+    CHAIN_STEPPER_COUNT
+};
+
+/* A chain and the run to make with it.  All SI. */
+struct chain {
+    size_t n;                  /* blocks */
+    struct chain_block *block; /* n blocks, deepest first; owned */
+    struct chain_friction friction;
+    double buoyancy; /* Bf */
+    double gravity;  /* m/s^2 */
+    struct chain_bpos bpos;
+    enum chain_motion motion;
+    enum chain_init init;
+    double t_end;           /* s; NAN = the profile's end or the last sample */
+    double output_interval; /* s, > 0 */
+    const double *out_times; /* optional ascending output times (not owned); NULL = uniform */
+    size_t n_out_times;
+    double rel_tol, abs_tol; /* per-step error tolerances (displacement m, velocity m/s) */
+    double h_init;           /* s, first trial step; 0 = automatic */
+    enum chain_stepper stepper;
+    int store_blocks; /* keep every block's u and v at each output time */
+};
+
+/*
+ * Per-output results of one run.  time, bpos (upward travel, m), hkl (top
+ * spring force, N) and bottom (spring 0 force, N) have n_out entries; u and v
+ * (block displacement, m, positive downward, and velocity, m/s) have n_out *
+ * n_blocks entries, sample-major (u[i * n_blocks + k]), when the chain asked
+ * for store_blocks, else NULL.
+ */
+struct chain_result {
+    size_t n_out, n_blocks, cap;
+    double *time, *bpos, *hkl, *bottom;
+    double *u, *v;
+    double *f_static; /* n_blocks: spring forces at the start (N) */
+    double *travel;   /* n_blocks: upward travel of each block at the end (m) */
+    double hkl_static, hkl_peak, t_peak, hkl_end;
+    double bpos_travel; /* m, block travel over the run */
+    unsigned long steps, evals, rejected; /* integrator statistics */
+};
+
+struct chain_ws;
+
+/* A chain with n zeroed blocks (mu NAN) and every default set; NULL when out of memory. */
+struct chain *chain_alloc(size_t n);
+/* Free a chain and what it owns; NULL is a no-op. */
+void chain_free(struct chain *c);
+/* A deep copy of c (the copy owns its blocks and samples); NULL when out of memory. */
+struct chain *chain_copy(const struct chain *c);
+/* Copy n measured (t, pos) samples into c and make it CHAIN_BPOS_SAMPLED; 0 or -1 (memory). */
+int chain_set_samples(struct chain *c, const double *t, const double *pos, size_t n);
+
+/* Check every parameter; returns 0 or -1 with d set (EXIT_BAD_INPUT, no location). */
+int chain_validate(const struct chain *c, struct diag *d);
+
+/* First and last time of the run (s). */
+double chain_t_start(const struct chain *c);
+double chain_t_end(const struct chain *c);
+/* Upward travel of the block at time t from the profile formula (Appendix C simulated_BPOS). */
+double chain_profile_bpos(const struct chain_profile *p, double t);
+
+/*
+ * Static spring forces F[0..n-1] (N) of the chain at rest while pulling out:
+ * thesis eqs. (59)/(63) bottom up, the larger branch (eq. 60/64 for the
+ * deepest block), or the listing's buggy variant when init says so.
+ */
+void chain_static_forces(const struct chain *c, enum chain_init init, double *F);
+
+/* Name of a friction law ("resisting", ...), or of a stepper ("rkf45", ...). */
+const char *chain_law_name(enum chain_law law);
+const char *chain_stepper_name(enum chain_stepper s);
+/* Parse a law / stepper name; returns 0 or -1. */
+int chain_law_parse(const char *s, enum chain_law *law);
+int chain_stepper_parse(const char *s, enum chain_stepper *s_out);
+
+/* A workspace for chains of n blocks; NULL when out of memory.  Caller frees. */
+struct chain_ws *chain_ws_alloc(size_t n);
+void chain_ws_free(struct chain_ws *w);
+/*
+ * Called by chain_run about every 1 % of the simulated time with the fraction
+ * done; a nonzero return stops the run (chain_run then fails, EXIT_SYSTEM).
+ */
+void chain_ws_progress(struct chain_ws *w, int (*fn)(double frac, void *ctx), void *ctx);
+
+/* A result sized for a run of c; NULL when out of memory.  Caller frees. */
+struct chain_result *chain_result_alloc(const struct chain *c);
+void chain_result_free(struct chain_result *r);
+
+/*
+ * Prepare w for c (static forces, coefficients, stochastic samples); needed
+ * before chain_accel (chain_run does it itself).  Returns 0 or -1 with d set.
+ */
+int chain_prepare(const struct chain *c, struct chain_ws *w, struct diag *d);
+/* Accelerations a[0..n-1] (m/s^2) at time t for displacements u and velocities v. */
+void chain_accel(struct chain_ws *w, double t, const double *u, const double *v, double *a);
+/* Spring forces F[0..n-1] (N) for displacements u at block travel b (m, relative). */
+void chain_spring_forces(const struct chain_ws *w, const double *u, double b, double *F);
+/*
+ * The quantity the frictionless, undamped model conserves with a fixed top:
+ * sum m_k v_k^2 / (2 cos(dth_k/2)) + sum F_k^2 / (2 K_k) - sum Bf m_k g
+ * cos(th_k) u_k / cos(dth_k/2) (J); the mechanical energy when every dth_k
+ * is 0 (see chain.c).
+ */
+double chain_energy(const struct chain_ws *w, const double *u, const double *v, double b);
+
+/*
+ * Simulate c from its static state over its time span into r (allocated by
+ * chain_result_alloc for a chain with the same n, span and output times).
+ * Returns 0, or -1 with d set (EXIT_BAD_INPUT for invalid parameters,
+ * EXIT_SYSTEM when the integrator fails or the progress callback stops it).
+ */
+int chain_run(const struct chain *c, struct chain_ws *w, struct chain_result *r, struct diag *d);
+
+#endif
