@@ -27,6 +27,7 @@ libbendrig_a_SOURCES += \
 
 # -- sizing and checks (issue 4)
 libbendrig_a_SOURCES += \
+	src/scale.c src/scale.h \
 	src/cmd-size.c src/cmd-check.c
 # -- end sizing
 
@@ -50,6 +51,9 @@ UNIT_TESTS = tests/unit/test-out
 # -- foundation tests
 # -- design tests
 # -- sizing tests
+UNIT_TESTS += tests/unit/test-scale
+tests_unit_test_scale_SOURCES = tests/unit/test-scale.c tests/unit/testlib.h
+tests_unit_test_scale_LDADD = $(BENDRIG_LIBS)
 # -- chain tests
 # -- rendering tests
 check_PROGRAMS = $(UNIT_TESTS)

@@ -1,0 +1,333 @@
+/* Length-only downscaling and lab rig sizing (thesis ch. 3.2, Appendix D). */
+#include "scale.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+double scale_factor(double section_length, double lab_length)
+{
+    /* thesis ch. 3.2 step 3: factor = field section MD / lab pipe length */
+    return section_length / lab_length;
+}
+
+double scale_counterweight(double force, double g, double ma, double eta, int sheaves)
+{
+    /* F = ma m g / eta^n while the chain lifts the weight (pull-out) */
+    return force * pow(eta, sheaves) / (ma * g);
+}
+
+double scale_stiffness(double youngs_modulus, double area, double length)
+{
+    /* Hooke: K = E A / L (thesis ch. 3.2 step 5) */
+    return youngs_modulus * area / length;
+}
+
+double scale_equivalent_length(double length, double w_i, double w_j)
+{
+    /* equal weight: length_j w_j = length w_i (thesis ch. 3.2 step 4) */
+    return length * w_i / w_j;
+}
+
+double scale_max_block_length(double r, double c)
+{
+    if (c <= 0)
+        return 0;
+    if (isinf(r))
+        return INFINITY;
+    if (c >= r)
+        return 2 * r;
+    /* chord of a circle of radius r whose sagitta is c */
+    return 2 * sqrt(r * r - (r - c) * (r - c));
+}
+
+double scale_tube_area(double od, double id)
+{
+    return SCALE_PI / 4 * (od * od - id * id);
+}
+
+double scale_tube_inertia(double od, double id)
+{
+    return SCALE_PI / 64 * (pow(od, 4) - pow(id, 4));
+}
+
+double scale_min_radius(size_t n, const double *md, const double *inc, double *at)
+{
+    double best = INFINITY;
+    size_t i;
+
+    if (at != NULL)
+        *at = NAN;
+    for (i = 1; i < n; i++) {
+        double dinc = fabs(inc[i] - inc[i - 1]);
+        double r = dinc > 0 ? (md[i] - md[i - 1]) / dinc : INFINITY;
+        if (r < best) {
+            best = r;
+            if (at != NULL)
+                *at = (md[i] + md[i - 1]) / 2;
+        }
+    }
+    return best;
+}
+
+double scale_profile_inc(size_t n, const double *md, const double *inc, double at)
+{
+    size_t i;
+
+    if (n == 0)
+        return 0;
+    if (at <= md[0])
+        return inc[0];
+    for (i = 1; i < n; i++)
+        if (at <= md[i]) {
+            double t = (at - md[i - 1]) / (md[i] - md[i - 1]);
+            return inc[i - 1] + t * (inc[i] - inc[i - 1]);
+        }
+    return inc[n - 1];
+}
+
+double scale_profile_mean(size_t n, const double *md, const double *inc, double a, double b)
+{
+    double sum = 0, x0 = a, y0;
+    size_t i;
+
+    if (n == 0)
+        return 0;
+    if (!(b > a))
+        return scale_profile_inc(n, md, inc, a);
+    /* trapezoids are exact for an inclination linear between stations */
+    y0 = scale_profile_inc(n, md, inc, a);
+    for (i = 0; i < n && x0 < b; i++) {
+        double x1, y1;
+        if (md[i] <= x0)
+            continue;
+        x1 = md[i] < b ? md[i] : b;
+        y1 = scale_profile_inc(n, md, inc, x1);
+        sum += (x1 - x0) * (y0 + y1) / 2;
+        x0 = x1;
+        y0 = y1;
+    }
+    if (x0 < b) /* beyond the last station: clamped, constant */
+        sum += (b - x0) * y0;
+    return sum / (b - a);
+}
+
+/* Value or default when v is not positive. */
+static double or_default(double v, double def)
+{
+    return v > 0 ? v : def;
+}
+
+/* Lay out the chain of chain pipe p for a lab weight and lab stiffness (rules a, b, c). */
+static void layout_chain(const struct scale_input *in, const struct scale_result *r,
+                         const struct scale_pipe *field, const struct scale_pipe *p,
+                         double lab_weight, double k_lab, struct scale_chain *c)
+{
+    double allowance =
+        in->wireline_allowance >= 0 ? in->wireline_allowance : SCALE_DEFAULT_WIRELINE_ALLOWANCE;
+    double area = field->area;
+    int i, n;
+
+    memset(c, 0, sizeof *c);
+    /* rule (a): the blocks weigh the lab chain weight */
+    c->total_block_length = lab_weight / p->mass;
+    c->clearance = in->casing_id - p->od;
+    c->radius = r->lab_radius;
+    c->max_block_length = scale_max_block_length(c->radius, c->clearance);
+    c->fits = c->clearance > 0;
+    /* rule (c): the fewest blocks each short enough to pass the tightest bend */
+    if (in->blocks > 0) {
+        n = in->blocks;
+    } else {
+        c->blocks_auto = 1;
+        if (!c->fits || c->max_block_length <= 0)
+            n = 1;
+        else if (isinf(c->max_block_length))
+            n = 1;
+        else {
+            double q = c->total_block_length / c->max_block_length;
+            n = q > SCALE_MAX_BLOCKS ? SCALE_MAX_BLOCKS + 1 : (int)ceil(q - 1e-12);
+            if (n < 1)
+                n = 1;
+        }
+    }
+    c->blocks = n;
+    c->block_length = c->total_block_length / n;
+    c->block_mass = p->mass * c->block_length;
+    c->springs = n - 1;
+    c->spring_length = or_default(in->spring_length, SCALE_DEFAULT_SPRING_LENGTH);
+    /* lumped-mass chain: each spring stands for one block pitch L/n of the
+       pipe, so it is n times stiffer than the whole section (K_lab) */
+    c->spring_stiffness = n > 1 ? n * k_lab : NAN;
+    c->chain_length = c->total_block_length + c->springs * c->spring_length;
+    c->passes_bend = c->fits && c->block_length <= c->max_block_length;
+    /* rule (b): chain length + trip fits in the bent pipe; the slack is
+       shared, so both ends keep slack/2 over the whole trip */
+    c->slack = r->lab_length - c->chain_length - r->trip_distance;
+    c->inside_after_trip = c->slack >= 0;
+    c->start_top = c->inside_after_trip ? r->trip_distance + c->slack / 2 : r->trip_distance;
+    c->wire_upper_inside = c->start_top;
+    c->wire_lower_inside = r->lab_length - c->start_top - c->chain_length;
+    if (c->wire_lower_inside < 0)
+        c->wire_lower_inside = 0;
+    c->wire_upper_length = c->wire_upper_inside + r->trip_distance + allowance;
+    c->wire_lower_length = c->wire_lower_inside + r->trip_distance + allowance;
+    /* the wirelines stand for the string above and below the section
+       (thesis ch. 3.2 "Wirelines ... representing the remaining part") */
+    c->wire_upper_stiffness =
+        in->length_above > 0
+            ? scale_stiffness(in->youngs_modulus, area, in->length_above) / r->factor
+            : NAN;
+    c->wire_lower_stiffness =
+        in->length_below > 0
+            ? scale_stiffness(in->youngs_modulus, area, in->length_below) / r->factor
+            : NAN;
+    c->buy_length = c->total_block_length + n * SCALE_DEFAULT_CUT_ALLOWANCE;
+
+    c->nblock = n < SCALE_MAX_BLOCKS ? n : SCALE_MAX_BLOCKS;
+    for (i = 0; i < c->nblock; i++) {
+        struct scale_block *b = &c->block[i];
+        double i0, i1;
+        /* block 0 is the deepest, as the chain model numbers them */
+        b->bottom = c->start_top + c->chain_length - i * (c->block_length + c->spring_length);
+        b->top = b->bottom - c->block_length;
+        b->length = c->block_length;
+        b->mass = c->block_mass;
+        i0 = scale_profile_inc(r->profile_n, r->profile_md, r->profile_inc, b->top);
+        i1 = scale_profile_inc(r->profile_n, r->profile_md, r->profile_inc, b->bottom);
+        b->inclination = scale_profile_mean(r->profile_n, r->profile_md, r->profile_inc, b->top,
+                                            b->bottom);
+        b->inclination_change = i1 - i0;
+    }
+}
+
+struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
+{
+    struct scale_result *r;
+    size_t i, j;
+
+    if (!(in->section_length > 0) || !(in->lab_length > 0)) {
+        diag_set(d, EXIT_BAD_INPUT, "", 0, 0,
+                 "section length and lab bent-pipe length must be positive, got '%g' and '%g'",
+                 in->section_length, in->lab_length);
+        return NULL;
+    }
+    if (in->ncand > SCALE_MAX_PIPES || in->nchain > SCALE_MAX_PIPES) {
+        diag_set(d, EXIT_BAD_INPUT, "", 0, 0, "at most %d candidate and chain pipes, got '%zu'",
+                 SCALE_MAX_PIPES, in->ncand > in->nchain ? in->ncand : in->nchain);
+        return NULL;
+    }
+    if (!(in->cw_gravity > 0) || !(in->mech_advantage > 0) || !(in->sheave_efficiency > 0) ||
+        in->sheave_efficiency > 1 || in->sheaves < 0) {
+        diag_set(d, EXIT_BAD_INPUT, "", 0, 0,
+                 "counterweight rigging needs gravity > 0, mechanical advantage > 0 and "
+                 "sheave efficiency in (0, 1], got '%g', '%g', '%g'",
+                 in->cw_gravity, in->mech_advantage, in->sheave_efficiency);
+        return NULL;
+    }
+    for (i = 0; i < in->ncand; i++)
+        if (!(in->cand[i].mass > 0)) {
+            diag_set(d, EXIT_BAD_INPUT, "", 0, 0, "pipe '%s' has no linear mass",
+                     in->cand[i].name);
+            return NULL;
+        }
+    for (j = 0; j < in->nchain; j++)
+        if (!(in->chain[j].mass > 0)) {
+            diag_set(d, EXIT_BAD_INPUT, "", 0, 0, "pipe '%s' has no linear mass",
+                     in->chain[j].name);
+            return NULL;
+        }
+
+    r = calloc(1, sizeof *r);
+    if (r == NULL)
+        goto nomem;
+    r->cand = calloc(in->ncand ? in->ncand : 1, sizeof *r->cand);
+    if (r->cand == NULL)
+        goto nomem;
+    r->factor = scale_factor(in->section_length, in->lab_length);
+    r->lab_length = in->lab_length;
+    r->section_length = in->section_length;
+    /* thesis ch. 3.2 steps 9 and 10: trip distance and velocity / factor */
+    r->field_trip_distance = in->trip_distance;
+    r->field_trip_velocity = in->trip_velocity;
+    r->trip_distance = in->trip_distance / r->factor;
+    r->trip_velocity = in->trip_velocity / r->factor;
+    r->casing_od = in->casing_od;
+    r->casing_id = in->casing_id;
+    r->mech_advantage = in->mech_advantage;
+    r->sheave_efficiency = in->sheave_efficiency;
+    r->sheaves = in->sheaves;
+    r->cw_gravity = in->cw_gravity;
+    r->min_clearance = or_default(in->min_clearance, SCALE_DEFAULT_MIN_CLEARANCE);
+
+    if (in->profile_n >= 2) {
+        r->profile_n = in->profile_n;
+        r->profile_md = malloc(in->profile_n * sizeof *r->profile_md);
+        r->profile_inc = malloc(in->profile_n * sizeof *r->profile_inc);
+        if (r->profile_md == NULL || r->profile_inc == NULL)
+            goto nomem;
+        memcpy(r->profile_md, in->profile_md, in->profile_n * sizeof *r->profile_md);
+        memcpy(r->profile_inc, in->profile_inc, in->profile_n * sizeof *r->profile_inc);
+        r->lab_radius = scale_min_radius(r->profile_n, r->profile_md, r->profile_inc,
+                                         &r->radius_md);
+    } else {
+        r->lab_radius = INFINITY;
+        r->radius_md = NAN;
+    }
+
+    r->ncand = in->ncand;
+    r->nchain = in->nchain;
+    for (j = 0; j < in->nchain; j++) {
+        r->chain_pipe[j] = in->chain[j];
+        if (!(r->chain_pipe[j].area > 0))
+            r->chain_pipe[j].area = scale_tube_area(in->chain[j].od, in->chain[j].id);
+        if (!(r->chain_pipe[j].inertia > 0))
+            r->chain_pipe[j].inertia = scale_tube_inertia(in->chain[j].od, in->chain[j].id);
+    }
+    for (i = 0; i < in->ncand; i++) {
+        struct scale_candidate *c = &r->cand[i];
+        double f = r->factor;
+
+        c->pipe = in->cand[i];
+        if (!(c->pipe.area > 0))
+            c->pipe.area = scale_tube_area(c->pipe.od, c->pipe.id);
+        if (!(c->pipe.inertia > 0))
+            c->pipe.inertia = scale_tube_inertia(c->pipe.od, c->pipe.id);
+        c->field.f = in->forces[i];
+        /* Appendix D: weight of pipe in the bend = kg/m * section MD */
+        c->field.weight = c->pipe.mass * in->section_length;
+        c->field.stiffness = scale_stiffness(in->youngs_modulus, c->pipe.area, in->section_length);
+        /* thesis ch. 3.2 steps 5, 6, 8: everything / factor */
+        c->lab.f.lower = c->field.f.lower / f;
+        c->lab.f.upper = c->field.f.upper / f;
+        c->lab.f.normal = c->field.f.normal / f;
+        c->lab.counterweight = scale_counterweight(c->lab.f.lower, in->cw_gravity,
+                                                   in->mech_advantage, in->sheave_efficiency,
+                                                   in->sheaves);
+        c->lab.stiffness = c->field.stiffness / f;
+        c->lab.weight = c->field.weight / f;
+        for (j = 0; j < in->nchain; j++) {
+            /* Appendix D matrix: lab length * w_i / w_j */
+            c->lab.chain_lengths[j] =
+                scale_equivalent_length(in->lab_length, c->pipe.mass, r->chain_pipe[j].mass);
+            layout_chain(in, r, &c->pipe, &r->chain_pipe[j], c->lab.weight, c->lab.stiffness,
+                         &c->chain[j]);
+        }
+    }
+    return r;
+
+nomem:
+    scale_result_free(r);
+    diag_set(d, EXIT_SYSTEM, "", 0, 0, "out of memory");
+    return NULL;
+}
+
+void scale_result_free(struct scale_result *r)
+{
+    if (r == NULL)
+        return;
+    free(r->profile_md);
+    free(r->profile_inc);
+    free(r->cand);
+    free(r);
+}

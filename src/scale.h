@@ -1,0 +1,239 @@
+/*
+ * Length-only downscaling of a field bend to a lab bent-pipe rig, and the
+ * sizing of that rig (thesis chapter 3.2 and the Appendix D spreadsheet).
+ *
+ * The lab keeps the shape of the bend (inclination against MD) and shrinks
+ * every LENGTH by the factor f = field section MD / lab bent-pipe length;
+ * diameters stay (thesis ch. 3.2 step 3).  So forces, weights, stiffnesses
+ * and trip distance and velocity all divide by f, and the time scale and
+ * the chain's natural frequency are kept (see check.h for the derived
+ * similarity table).
+ *
+ * Two layers:
+ *  - plain-number kernels (scale_factor, scale_counterweight, ...) and
+ *    scale_compute(), which takes a struct scale_input of SI numbers and
+ *    fills a struct scale_result;
+ *  - scale_from_design() (in scale-design glue at the bottom of this
+ *    header), which fills the input from a loaded design and a drag model.
+ *
+ * All result structs are plain data (SI units, documented per field) so the
+ * report and layout renderers can draw them directly.
+ */
+#ifndef BENDRIG_SCALE_H
+#define BENDRIG_SCALE_H
+
+#include <stddef.h>
+
+#include "diag.h"
+
+/* pi (M_PI is not in strict C11). */
+#define SCALE_PI 3.14159265358979323846
+
+/* Longest pipe name kept in scale structs, with its NUL. */
+#define SCALE_NAME_MAX 64
+/* Most candidate or chain pipes scale_compute() accepts. */
+#define SCALE_MAX_PIPES 32
+/* Most rigid blocks in one chain layout. */
+#define SCALE_MAX_BLOCKS 256
+/* Most stations of the lab profile kept in a result. */
+#define SCALE_MAX_PROFILE 4096
+
+/* Default length of one inter-block spring (thesis Table 6: 0.48 m). */
+#define SCALE_DEFAULT_SPRING_LENGTH 0.48
+/* Default minimum radial clearance between chain block and lab casing [m]. */
+#define SCALE_DEFAULT_MIN_CLEARANCE 0.003
+/* Wireline allowance per end beyond the bent pipe (to pulley, winch or weight) [m]. */
+#define SCALE_DEFAULT_WIRELINE_ALLOWANCE 3.0
+/* Saw kerf and facing allowance per cut when buying chain pipe [m]. */
+#define SCALE_DEFAULT_CUT_ALLOWANCE 0.005
+
+/* One pipe as the sizing needs it (SI).  area/inertia 0 = derive from od/id. */
+struct scale_pipe {
+    char name[SCALE_NAME_MAX]; /* catalog id, e.g. "2-3/8 DP 4.85" */
+    double od, id;             /* outer and inner diameter [m] */
+    double mass;               /* linear mass [kg/m] (ppf * 1.488164) */
+    double area;               /* steel cross-section [m^2] */
+    double inertia;            /* second moment of area [m^4] */
+    double yield_strength;     /* [Pa]; 0 = not rated */
+};
+
+/* The static forces of one field candidate over the section, from a drag model. */
+struct scale_forces {
+    double lower;  /* tension at the section's lower (deep) end [N] */
+    double upper;  /* tension at the section's upper end [N] */
+    double normal; /* total normal force in the section [N], negative = high side */
+};
+
+/* Everything scale_compute() needs, in SI; the glue fills it from a design. */
+struct scale_input {
+    double section_length; /* field section MD length [m] (668.0 for C-47) */
+    double lab_length;     /* lab bent-pipe length [m] */
+    double trip_distance;  /* field trip distance [m] */
+    double trip_velocity;  /* field trip velocity [m/s] */
+    double youngs_modulus; /* E of the field string [Pa] */
+    double length_above;   /* field string above the section [m] (upper wireline target) */
+    double length_below;   /* field string below the section [m] (lower wireline target) */
+
+    /* Counterweight rigging: chain tension = mech_advantage * m * g / eta^n
+       during pull-out (the chain lifts the weight, sheave friction adds). */
+    double cw_gravity;        /* gravity used for the counterweight mass [m/s^2] */
+    double mech_advantage;    /* 1 for a fixed pulley */
+    double sheave_efficiency; /* per sheave, 0 < eta <= 1 (1 = ideal) */
+    int sheaves;              /* sheaves between chain and weight */
+
+    /* Lab bent pipe. */
+    double casing_od, casing_id; /* [m] */
+    double min_clearance;        /* least radial gap block-casing [m] (0 = default) */
+    double spring_length;        /* length of one inter-block spring [m] (0 = default) */
+    int blocks;                  /* number of rigid blocks; 0 = smallest passing rule (c) */
+    double wireline_allowance;   /* per end, outside the bent pipe [m] (<0 = default) */
+
+    /* Lab profile of the bend: lab MD from 0 (top) to lab_length, inclination
+       [rad], n >= 2 stations (inclination linear in MD between stations, as
+       minimum curvature gives in 2D).  NULL/0 = straight, inclination 0. */
+    size_t profile_n;
+    const double *profile_md;
+    const double *profile_inc;
+
+    /* Candidate field pipes, their drag forces, and the chain pipes. */
+    size_t ncand;
+    const struct scale_pipe *cand;
+    const struct scale_forces *forces; /* one per candidate */
+    size_t nchain;
+    const struct scale_pipe *chain;
+};
+
+/* One rigid block of a chain layout, at the start of the trip. */
+struct scale_block {
+    double top, bottom;       /* lab MD of its ends at the start [m] */
+    double length;            /* [m] */
+    double mass;              /* [kg] */
+    double inclination;       /* mean inclination over it [rad] */
+    double inclination_change; /* inclination change over it [rad] (signed, + = build) */
+};
+
+/*
+ * How one chain pipe makes the lab chain for one field candidate:
+ * rule (a) weight, (b) inside the bent pipe after the trip, (c) each rigid
+ * block passes the bend.
+ */
+struct scale_chain {
+    double total_block_length; /* blocks' total length = lab weight / mass per m [m], rule (a) */
+    double clearance;          /* c = casing ID - block OD [m] */
+    double radius;             /* tightest lab radius of curvature used in (c) [m] */
+    double max_block_length;   /* 2 sqrt(R^2 - (R - c)^2) [m], inf when straight */
+    int blocks;                /* number of rigid blocks */
+    int blocks_auto;           /* 1 when chosen as the smallest passing (c) */
+    double block_length;       /* each [m] */
+    double block_mass;         /* each [kg] */
+    int springs;               /* blocks - 1 */
+    double spring_length;      /* each [m] */
+    double spring_stiffness;   /* each [N/m]: blocks * K_lab (one block pitch of pipe) */
+    double chain_length;       /* blocks and springs end to end [m] */
+    double slack;              /* lab length - chain length - lab trip [m], rule (b) needs >= 0 */
+    double start_top;          /* lab MD of the chain top at the start [m] */
+    double wire_upper_inside;  /* upper wireline inside the bent pipe at the start [m] */
+    double wire_lower_inside;  /* lower wireline inside the bent pipe at the start [m] */
+    double wire_upper_length;  /* to buy: inside + lab trip + allowance [m] */
+    double wire_lower_length;  /* to buy: inside + lab trip + allowance [m] */
+    double wire_upper_stiffness; /* target: E A / length_above / f [N/m] */
+    double wire_lower_stiffness; /* target: E A / length_below / f [N/m] */
+    double buy_length;         /* chain pipe to buy incl. cut allowance [m] */
+    int fits;                  /* clearance > 0 */
+    int passes_bend;           /* block_length <= max_block_length, rule (c) */
+    int inside_after_trip;     /* slack >= 0, rule (b) */
+    int nblock;                /* entries in block[] (= blocks, capped at SCALE_MAX_BLOCKS) */
+    struct scale_block block[SCALE_MAX_BLOCKS];
+};
+
+/* Field and lab numbers of one field candidate pipe (one Appendix D block). */
+struct scale_candidate {
+    struct scale_pipe pipe;
+    struct {
+        struct scale_forces f; /* lower, upper, normal [N] */
+        double weight;         /* pipe mass in the section [kg] */
+        double stiffness;      /* K = E A / L over the section [N/m] */
+    } field;
+    struct {
+        struct scale_forces f; /* field / factor [N] */
+        double counterweight;  /* [kg] */
+        double stiffness;      /* K_lab = K / factor [N/m] */
+        double weight;         /* lab chain mass = field weight / factor [kg] */
+        double chain_lengths[SCALE_MAX_PIPES]; /* length of chain pipe j weighing as much [m] */
+    } lab;
+    struct scale_chain chain[SCALE_MAX_PIPES]; /* layout with each chain pipe j */
+};
+
+/* The whole sizing.  Allocate with scale_compute(); free with scale_result_free(). */
+struct scale_result {
+    double factor;        /* field section MD / lab bent-pipe length */
+    double lab_length;    /* [m] */
+    double section_length; /* [m] */
+    double trip_distance; /* lab [m] */
+    double trip_velocity; /* lab [m/s] */
+    double field_trip_distance, field_trip_velocity;
+    double lab_radius;    /* tightest lab radius of curvature [m] (inf = straight) */
+    double radius_md;     /* lab MD at the middle of the tightest interval [m] */
+    double casing_od, casing_id;
+    double min_clearance; /* least radial gap block-casing the checks ask for [m] */
+    double mech_advantage, sheave_efficiency, cw_gravity;
+    int sheaves;
+    size_t profile_n;     /* lab profile: md [m], inclination [rad] */
+    double *profile_md, *profile_inc;
+    size_t ncand, nchain;
+    struct scale_pipe chain_pipe[SCALE_MAX_PIPES];
+    struct scale_candidate *cand; /* ncand entries */
+};
+
+/* Downscaling factor: field section MD length / lab bent-pipe length (thesis ch. 3.2 step 3). */
+double scale_factor(double section_length, double lab_length);
+
+/*
+ * Counterweight mass giving chain tension force while being lifted
+ * (pull-out) through rigging of mechanical advantage ma with sheaves
+ * sheaves of efficiency eta each: F = ma m g / eta^n, so
+ * m = F eta^n / (ma g) (thesis ch. 3.2 step 8 with ma = 1, eta = 1).
+ */
+double scale_counterweight(double force, double g, double ma, double eta, int sheaves);
+
+/* Axial stiffness K = E A / L of a pipe of length L (thesis ch. 3.2 step 5, Appendix D). */
+double scale_stiffness(double youngs_modulus, double area, double length);
+
+/* Length of pipe of mass w_j weighing as much as length of pipe w_i: length * w_i / w_j. */
+double scale_equivalent_length(double length, double w_i, double w_j);
+
+/*
+ * Longest straight block that passes a bend of radius r with radial
+ * clearance c: the chord with sagitta c, 2 sqrt(r^2 - (r - c)^2); inf when
+ * r is inf, 0 when c <= 0, 2 r when c >= r.
+ */
+double scale_max_block_length(double r, double c);
+
+/* Cross-section area and second moment of area of a tube, from od and id. */
+double scale_tube_area(double od, double id);
+double scale_tube_inertia(double od, double id);
+
+/*
+ * Tightest radius of curvature of a 2D profile (md, inc), n >= 2: the
+ * smallest dmd / |dinc| over the intervals; *at gets the middle MD of that
+ * interval (may be NULL).  inf when the profile is straight.
+ */
+double scale_min_radius(size_t n, const double *md, const double *inc, double *at);
+
+/* Inclination at md on a 2D profile (linear in MD between stations, clamped). */
+double scale_profile_inc(size_t n, const double *md, const double *inc, double at);
+
+/* Mean inclination over lab MD a..b of a 2D profile (exact for piecewise-linear inclination). */
+double scale_profile_mean(size_t n, const double *md, const double *inc, double a, double b);
+
+/*
+ * Size the rig.  Returns a new result (caller frees with scale_result_free)
+ * or NULL with d set (EXIT_BAD_INPUT for inconsistent input, EXIT_SYSTEM
+ * when out of memory).
+ */
+struct scale_result *scale_compute(const struct scale_input *in, struct diag *d);
+
+/* Free a result; NULL is a no-op. */
+void scale_result_free(struct scale_result *r);
+
+#endif

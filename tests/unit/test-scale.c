@@ -1,0 +1,348 @@
+/* Unit tests for scale.c: every Appendix D number, the chain layout rules, errors. */
+#include "scale.h"
+
+#include <stdlib.h>
+
+#include "testlib.h"
+
+#define IN 0.0254
+#define PPF 1.488164 /* lb/ft -> kg/m, exact enough (NOTES.md "Which mass per metre") */
+
+/* Thesis Table 4 / Appendix D "DP data": OD, ID [in], ppf.  The 4 in entry
+   carries the API ID 3.476 in (issue 4: the thesis's 3.478 is a typo; its
+   own 1984 mm2 area matches 3.476). */
+static const double dp[5][3] = {
+    {2.375, 1.995, 4.85}, {2.875, 2.441, 6.85}, {3.5, 2.992, 9.50},
+    {4.0, 3.476, 11.85},  {4.5, 3.958, 13.75},
+};
+static const char *const names[5] = {"2-3/8 DP 4.85", "2-7/8 DP 6.85", "3-1/2 DP 9.50",
+                                     "4 DP 11.85", "4-1/2 DP 13.75"};
+
+/* Appendix D "Original elastic force" (chord method; drag module reproduces
+   them, issue 3): upper and lower [N], normal [N]. */
+static const double f_upper[5] = {132340, 186780, 259182, 323153, 375026};
+static const double f_lower[5] = {92568, 130646, 181289, 226035, 262318};
+static const double f_normal[5] = {-90265, -127396, -176780, -220412, -255793};
+
+/* Appendix D printed lab numbers. */
+static const double lab_upper[5] = {1981, 2796, 3880, 4838, 5614};
+static const double lab_lower[5] = {1386, 1956, 2714, 3384, 3927};
+static const double lab_normal[5] = {-1351, -1907, -2646, -3300, -3829};
+static const double cw[5] = {141, 200, 277, 345, 401};
+static const double k_field[5] = {277310, 385006, 550338, 653423, 764742};
+static const double k_lab[5] = {4151, 5764, 8239, 9782, 11448};
+static const double w_field[5] = {4821, 6809, 9443, 11779, 13667};
+static const double w_lab[5] = {72.17, 101.93, 141.36, 176.33, 204.60};
+/* Appendix D equivalent-length rows ("2-3/8" 2-7/8" 3-1/2" 4" 4-1/2""). */
+static const double eq[5][5] = {
+    {10.0, 7.1, 5.1, 4.1, 3.5},    {14.1, 10.0, 7.2, 5.8, 5.0},  {19.6, 13.9, 10.0, 8.0, 6.9},
+    {24.4, 17.3, 12.5, 10.0, 8.6}, {28.4, 20.1, 14.5, 11.6, 10.0},
+};
+
+/* The C-47 survey build-up (designs/c47-buildup-survey.csv), MD and inclination. */
+static const double c47_md[] = {740.5,  777.0,  804.5,  832.2,  859.9,  886.5,  914.4,
+                                941.5,  969.5,  996.7,  1024.7, 1052.2, 1079.8, 1106.2,
+                                1133.7, 1161.4, 1189.0, 1215.4, 1243.8, 1271.3, 1298.5,
+                                1326.1, 1353.6, 1381.2, 1408.5};
+static const double c47_inc[] = {12.9, 15.7, 18.4, 20.8, 22.9, 25.1, 26.9, 29.4, 31.6,
+                                 34.7, 36.5, 35.1, 35.2, 35.8, 37.9, 39.7, 42.0, 45.3,
+                                 47.3, 49.7, 52.1, 54.9, 57.9, 58.7, 60.9};
+#define C47_N (sizeof c47_md / sizeof c47_md[0])
+
+static struct scale_pipe pipes[5];
+static struct scale_forces forces[5];
+static double lab_md[C47_N], lab_inc[C47_N];
+
+/* The C-47 design of designs/c47-buildup.yaml as plain numbers. */
+static void c47_input(struct scale_input *in)
+{
+    size_t i;
+
+    memset(in, 0, sizeof *in);
+    for (i = 0; i < 5; i++) {
+        snprintf(pipes[i].name, sizeof pipes[i].name, "%s", names[i]);
+        pipes[i].od = dp[i][0] * IN;
+        pipes[i].id = dp[i][1] * IN;
+        pipes[i].mass = dp[i][2] * PPF;
+        forces[i].lower = f_lower[i];
+        forces[i].upper = f_upper[i];
+        forces[i].normal = f_normal[i];
+    }
+    for (i = 0; i < C47_N; i++) {
+        lab_md[i] = (c47_md[i] - 740.5) / 66.8; /* NOTES.md: Lab MD = (MD - 740.5)/66.8 */
+        lab_inc[i] = c47_inc[i] * SCALE_PI / 180;
+    }
+    in->section_length = 1408.5 - 740.5;
+    in->lab_length = 10;
+    in->trip_distance = 30;
+    in->trip_velocity = 0.1;
+    in->youngs_modulus = 220000e6;
+    in->length_above = 740.5;
+    in->length_below = 1829.5 + 1099.6;
+    in->cw_gravity = 9.8;
+    in->mech_advantage = 1;
+    in->sheave_efficiency = 1;
+    in->sheaves = 1;
+    in->casing_od = 5 * IN;
+    in->casing_id = 4.78 * IN;
+    in->wireline_allowance = -1;
+    in->profile_n = C47_N;
+    in->profile_md = lab_md;
+    in->profile_inc = lab_inc;
+    in->ncand = 5;
+    in->cand = pipes;
+    in->forces = forces;
+    in->nchain = 5;
+    in->chain = pipes;
+}
+
+/* Appendix D, all five "using X DP in experiment" blocks. */
+static void test_appendix_d(void)
+{
+    struct scale_input in;
+    struct scale_result *r;
+    struct diag d;
+    char what[128];
+    int i, j;
+
+    c47_input(&in);
+    r = scale_compute(&in, &d);
+    if (!test_ok(r != NULL, "scale_compute C-47"))
+        return;
+    /* Appendix D: downscale factor 66.8; trip 30 m / 66.8 = 0.4491 m,
+       0.1 m/s / 66.8 = 0.0015 m/s (NOTES.md "Downscaling") */
+    test_rel(r->factor, 66.8, 1e-12, "factor 668 m / 10 m");
+    test_str(r->cand[3].pipe.name, "4 DP 11.85", "candidate names kept in order");
+    test_abs(r->trip_distance, 0.4491, 5e-5, "lab trip distance 0.4491 m");
+    test_abs(r->trip_velocity, 0.0015, 5e-5, "lab trip velocity 0.0015 m/s");
+    test_rel(r->trip_velocity, 0.1 / 66.8, 1e-12, "lab trip velocity = 0.1/66.8");
+    for (i = 0; i < 5; i++) {
+        const struct scale_candidate *c = &r->cand[i];
+        /* Appendix D lab forces: field / 66.8, printed to 1 N */
+        snprintf(what, sizeof what, "%s lab upper %g N", names[i], lab_upper[i]);
+        test_abs(c->lab.f.upper, lab_upper[i], 0.5, what);
+        snprintf(what, sizeof what, "%s lab lower %g N", names[i], lab_lower[i]);
+        test_abs(c->lab.f.lower, lab_lower[i], 0.5, what);
+        snprintf(what, sizeof what, "%s lab normal %g N", names[i], lab_normal[i]);
+        test_abs(c->lab.f.normal, lab_normal[i], 0.5, what);
+        /* Appendix D counterweight with one fixed pulley, g = 9.8 (NOTES.md) */
+        snprintf(what, sizeof what, "%s counterweight %g kg", names[i], cw[i]);
+        test_abs(c->lab.counterweight, cw[i], 0.5, what);
+        /* Appendix D K = E A / L within 0.1 % (NOTES.md: printed values use
+           Table 4's rounded area and L = 667.99 m) */
+        snprintf(what, sizeof what, "%s K_field %g N/m", names[i], k_field[i]);
+        test_rel(c->field.stiffness, k_field[i], 1e-3, what);
+        snprintf(what, sizeof what, "%s K_lab %g N/m", names[i], k_lab[i]);
+        test_rel(c->lab.stiffness, k_lab[i], 1e-3, what);
+        /* Appendix D weights: kg/m * 668 and / 66.8, at 2e-4 (NOTES.md: the
+           spreadsheet's 1.488 differs from the exact factor by 1e-4) */
+        snprintf(what, sizeof what, "%s section weight %g kg", names[i], w_field[i]);
+        test_rel(c->field.weight, w_field[i], 2e-4, what);
+        snprintf(what, sizeof what, "%s lab weight %g kg", names[i], w_lab[i]);
+        test_rel(c->lab.weight, w_lab[i], 2e-4, what);
+        for (j = 0; j < 5; j++) {
+            /* Appendix D equivalent-length matrix, printed to 0.1 m */
+            snprintf(what, sizeof what, "equivalent length of %s for %s = %.1f m", names[j],
+                     names[i], eq[i][j]);
+            test_abs(c->lab.chain_lengths[j], eq[i][j], 0.05, what);
+            /* derived: 10 m * w_i / w_j */
+            snprintf(what, sizeof what, "equivalent length %d,%d = 10 w_i / w_j", i, j);
+            test_rel(c->lab.chain_lengths[j], 10 * dp[i][2] / dp[j][2], 1e-12, what);
+        }
+    }
+    /* NOTES.md: K for 2-3/8 with Table 4's 842 mm2 and L = 668 is 277305;
+       with A from OD/ID (841.4 mm2) it is 6.8e-4 below the print */
+    test_rel(r->cand[0].field.stiffness, 220e9 * 842e-6 / 668 * (841.44 / 842), 2e-4,
+             "K_field 2-3/8 from the OD/ID area");
+    scale_result_free(r);
+
+    /* issue 4: with the thesis's typo ID 3.478 in the 4 in K misses 0.1 % */
+    pipes[3].id = 3.478 * IN;
+    in.cand = pipes;
+    r = scale_compute(&in, &d);
+    test_ok(r != NULL && fabs(r->cand[3].field.stiffness / 653423 - 1) > 1e-3,
+            "ID 3.478 in (thesis typo) does not reproduce K 653423 N/m");
+    scale_result_free(r);
+    pipes[3].id = 3.476 * IN;
+
+    /* NOTES.md: g = 9.81 gives 199 and 400 kg for 2-7/8 and 4-1/2 */
+    in.cw_gravity = 9.81;
+    r = scale_compute(&in, &d);
+    test_ok(r != NULL && lround(r->cand[1].lab.counterweight) == 199 &&
+                lround(r->cand[4].lab.counterweight) == 400,
+            "counterweight at g 9.81: 199 and 400 kg (NOTES.md)");
+    scale_result_free(r);
+}
+
+/* The plain kernels, on closed-form cases. */
+static void test_kernels(void)
+{
+    double md[3] = {0, 1, 3}, inc[3] = {0, 0.5, 0.5}, at;
+
+    /* fixed pulley, ideal: m = F / g */
+    test_rel(scale_counterweight(980, 9.8, 1, 1, 1), 100, 1e-12, "counterweight F/g");
+    /* two-part rigging halves the mass; 0.9 sheaves x2 need 0.81 of it */
+    test_rel(scale_counterweight(980, 9.8, 2, 1, 2), 50, 1e-12, "counterweight MA 2");
+    test_rel(scale_counterweight(980, 9.8, 2, 0.9, 2), 50 * 0.81, 1e-12,
+             "counterweight with sheave efficiency 0.9^2");
+    /* chord of sagitta c in radius r: r 5, c 1 -> 2 sqrt(25 - 16) = 6 */
+    test_rel(scale_max_block_length(5, 1), 6, 1e-12, "block chord r 5 c 1 = 6");
+    test_ok(isinf(scale_max_block_length(INFINITY, 0.01)), "straight pipe: any block passes");
+    test_abs(scale_max_block_length(5, 0), 0, 0, "no clearance: no block passes");
+    test_abs(scale_max_block_length(5, -0.1), 0, 0, "negative clearance: no block passes");
+    test_rel(scale_max_block_length(1, 2), 2, 1e-12, "clearance beyond radius: diameter");
+    /* tube 2 in x 1 in: A = pi/4 (4 - 1) in^2, I = pi/64 (16 - 1) in^4 */
+    test_rel(scale_tube_area(2, 1), SCALE_PI * 3 / 4, 1e-12, "tube area");
+    test_rel(scale_tube_inertia(2, 1), SCALE_PI * 15 / 64, 1e-12, "tube second moment");
+    test_rel(scale_stiffness(2e11, 1e-3, 100), 2e6, 1e-12, "K = E A / L");
+    test_rel(scale_equivalent_length(10, 7, 14), 5, 1e-12, "equal-weight length");
+    /* profile: 0.5 rad over 1 m (R = 2 m) then straight */
+    test_rel(scale_min_radius(3, md, inc, &at), 2, 1e-12, "tightest radius 1 m / 0.5 rad");
+    test_rel(at, 0.5, 1e-12, "tightest radius at mid-interval");
+    test_ok(isinf(scale_min_radius(2, md + 1, inc + 1, NULL)), "straight profile: inf radius");
+    test_rel(scale_profile_inc(3, md, inc, 0.5), 0.25, 1e-12, "inclination linear in MD");
+    test_rel(scale_profile_inc(3, md, inc, 9), 0.5, 1e-12, "inclination clamped below");
+    /* mean over 0..2: (0.25 * 1 + 0.5 * 1) / 2 */
+    test_rel(scale_profile_mean(3, md, inc, 0, 2), 0.375, 1e-12, "mean inclination 0..2");
+    test_rel(scale_profile_mean(3, md, inc, 2, 4), 0.5, 1e-12, "mean beyond the last station");
+}
+
+/* Chain layout on C-47: rules (a), (b), (c). */
+static void test_chain(void)
+{
+    struct scale_input in;
+    struct scale_result *r;
+    struct diag d;
+    const struct scale_chain *c;
+    double rmin, lmax, sum = 0;
+    int k;
+
+    c47_input(&in);
+    r = scale_compute(&in, &d);
+    if (!test_ok(r != NULL, "scale_compute C-47 for the chain"))
+        return;
+    /* tightest interval of the survey: 1189.0 -> 1215.4 m, 42.0 -> 45.3 deg:
+       R = 26.4 m / 3.3 deg = 458.4 m in the field, / 66.8 in the lab */
+    rmin = 26.4 / (3.3 * SCALE_PI / 180) / 66.8;
+    test_rel(r->lab_radius, rmin, 1e-3, "tightest lab radius 6.86 m");
+    test_rel(r->radius_md, ((1189.0 + 1215.4) / 2 - 740.5) / 66.8, 1e-9,
+             "tightest radius at MD 1202.2 m");
+
+    /* 2-3/8 field string with 2-3/8 chain: 10 m of blocks cannot stay in a
+       10 m pipe over a 0.449 m trip (thesis ch. 3.2 step 4) */
+    c = &r->cand[0].chain[0];
+    test_rel(c->total_block_length, 10, 1e-12, "rule (a): 10 m of 2-3/8 blocks");
+    test_ok(!c->inside_after_trip && c->slack < 0, "rule (b) fails for a 10 m chain");
+
+    /* 2-3/8 field string with 2-7/8 chain: 7.08 m of blocks (thesis: 7.1 m) */
+    c = &r->cand[0].chain[1];
+    lmax = 2 * sqrt(2 * rmin * (4.78 - 2.875) * IN - pow((4.78 - 2.875) * IN, 2));
+    test_rel(c->clearance, (4.78 - 2.875) * IN, 1e-12, "clearance casing ID - block OD");
+    test_rel(c->max_block_length, lmax, 1e-3, "rule (c): longest block 2 sqrt(2Rc - c^2)");
+    test_ok(c->blocks == (int)ceil(c->total_block_length / lmax), "fewest blocks passing (c)");
+    test_ok(c->block_length <= c->max_block_length && c->passes_bend, "each block passes");
+    test_ok(c->blocks > 1 &&
+                (c->total_block_length / (c->blocks - 1)) > c->max_block_length,
+            "one block fewer would not pass");
+    /* the thesis's 2.36 m blocks (Table 6) do not pass this tightest bend */
+    test_ok(2.36 > c->max_block_length, "thesis 2.36 m block is longer than the chord");
+    test_rel(c->block_mass * c->blocks, r->cand[0].lab.weight, 1e-12,
+             "rule (a): blocks weigh the lab weight");
+    test_rel(c->chain_length, c->total_block_length + (c->blocks - 1) * 0.48, 1e-12,
+             "chain = blocks + 0.48 m springs");
+    test_ok(c->inside_after_trip, "rule (b) holds for 2-7/8");
+    test_rel(c->slack, 10 - c->chain_length - 30 / 66.8, 1e-12, "slack");
+    test_rel(c->start_top - r->trip_distance, c->slack / 2, 1e-12,
+             "after the trip the top keeps half the slack");
+    test_rel(10 - c->start_top - c->chain_length, c->slack / 2, 1e-12,
+             "before the trip the bottom keeps half the slack");
+    /* lumped chain: n springs of n K_lab in series with n - 1 of them
+       spanning (n-1)/n of the pipe: 1/k_total = (n-1)/(n K_lab) */
+    test_rel(c->spring_stiffness, c->blocks * r->cand[0].lab.stiffness, 1e-12,
+             "spring = blocks * K_lab");
+    /* wirelines: E A / L_above / f, E A / L_below / f */
+    test_rel(c->wire_upper_stiffness,
+             220e9 * scale_tube_area(2.375 * IN, 1.995 * IN) / 740.5 / 66.8, 1e-12,
+             "upper wireline stiffness target");
+    test_rel(c->wire_lower_stiffness,
+             220e9 * scale_tube_area(2.375 * IN, 1.995 * IN) / 2929.1 / 66.8, 1e-12,
+             "lower wireline stiffness target");
+    test_rel(c->wire_upper_length, c->start_top + r->trip_distance + 3.0, 1e-12,
+             "upper wireline length with 3 m allowance");
+    /* blocks deepest first, pitch block + spring, inside the pipe */
+    test_rel(c->block[0].bottom, c->start_top + c->chain_length, 1e-12, "block 0 is deepest");
+    test_rel(c->block[c->nblock - 1].top, c->start_top, 1e-9, "last block at the chain top");
+    for (k = 0; k < c->nblock; k++)
+        sum += c->block[k].inclination_change;
+    test_ok(c->block[0].inclination > c->block[c->nblock - 1].inclination,
+            "deep blocks are more inclined");
+    test_ok(sum > 0 && sum < 48 * SCALE_PI / 180, "blocks' inclination changes add up to a build");
+    scale_result_free(r);
+
+    /* a design that sets 3 blocks for 2-7/8 (the thesis's 2.36 m) fails (c) */
+    in.blocks = 3;
+    r = scale_compute(&in, &d);
+    c = &r->cand[0].chain[1];
+    test_rel(c->block_length, 7.0806 / 3, 2e-4, "3 blocks of 2.36 m (thesis Table 6)");
+    test_ok(c->blocks_auto == 0 && !c->passes_bend, "3 rigid 2.36 m blocks fail rule (c)");
+    scale_result_free(r);
+
+    /* a chain pipe wider than the casing does not fit */
+    in.blocks = 0;
+    in.casing_id = 2.0 * IN;
+    r = scale_compute(&in, &d);
+    c = &r->cand[0].chain[1];
+    test_ok(!c->fits && !c->passes_bend && c->max_block_length == 0,
+            "2-7/8 in a 2 in casing neither fits nor passes");
+    scale_result_free(r);
+
+    /* a straight lab pipe: one block */
+    c47_input(&in);
+    in.profile_n = 0;
+    r = scale_compute(&in, &d);
+    test_ok(isinf(r->lab_radius) && r->cand[0].chain[1].blocks == 1 &&
+                isnan(r->cand[0].chain[1].spring_stiffness),
+            "straight pipe: one block, no spring");
+    scale_result_free(r);
+}
+
+/* Bad input is refused with a message. */
+static void test_errors(void)
+{
+    struct scale_input in;
+    struct scale_pipe bad[5];
+    struct diag d;
+
+    c47_input(&in);
+    in.lab_length = 0;
+    diag_clear(&d);
+    test_ok(scale_compute(&in, &d) == NULL && d.status == EXIT_BAD_INPUT &&
+                strstr(d.msg, "must be positive") != NULL,
+            "zero lab length refused");
+    c47_input(&in);
+    in.sheave_efficiency = 1.2;
+    test_ok(scale_compute(&in, &d) == NULL && strstr(d.msg, "sheave efficiency") != NULL,
+            "sheave efficiency above 1 refused");
+    c47_input(&in);
+    in.mech_advantage = 0;
+    test_ok(scale_compute(&in, &d) == NULL, "zero mechanical advantage refused");
+    c47_input(&in);
+    memcpy(bad, pipes, sizeof bad);
+    bad[2].mass = 0;
+    in.chain = bad;
+    test_ok(scale_compute(&in, &d) == NULL && strstr(d.msg, "3-1/2 DP 9.50") != NULL,
+            "chain pipe without mass refused, named");
+    c47_input(&in);
+    in.ncand = SCALE_MAX_PIPES + 1;
+    test_ok(scale_compute(&in, &d) == NULL, "too many candidates refused");
+    scale_result_free(NULL); /* must not crash */
+}
+
+int main(void)
+{
+    test_appendix_d();
+    test_kernels();
+    test_chain();
+    test_errors();
+    return test_done();
+}
