@@ -38,6 +38,8 @@ libbendrig_a_SOURCES += \
 
 # -- rendering and the main job (issue 6)
 libbendrig_a_SOURCES += \
+	src/plot.c src/plot.h src/plot-cairo.c \
+	src/page.c src/page.h \
 	src/cmd-layout.c src/cmd-report.c src/cmd-design.c
 # -- end rendering
 
@@ -56,6 +58,11 @@ tests_unit_test_scale_SOURCES = tests/unit/test-scale.c tests/unit/testlib.h
 tests_unit_test_scale_LDADD = $(BENDRIG_LIBS)
 # -- chain tests
 # -- rendering tests
+UNIT_TESTS += tests/unit/test-plot tests/unit/test-page
+tests_unit_test_plot_SOURCES = tests/unit/test-plot.c tests/unit/testlib.h
+tests_unit_test_plot_LDADD = $(BENDRIG_LIBS)
+tests_unit_test_page_SOURCES = tests/unit/test-page.c tests/unit/testlib.h
+tests_unit_test_page_LDADD = $(BENDRIG_LIBS)
 check_PROGRAMS = $(UNIT_TESTS)
 tests_unit_test_out_SOURCES = tests/unit/test-out.c tests/unit/testlib.h
 tests_unit_test_out_LDADD = $(BENDRIG_LIBS)

@@ -1,0 +1,612 @@
+/* The pager: pages, headings with PDF outline, text, tables and plots drawn with cairo/pango. */
+#include "page.h"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Heading sizes by level (pt), space above a heading, paragraph gap (pt). */
+static const double heading_pt[3] = {14.0, 11.0, 9.5};
+#define PAGE_HEAD_ABOVE 8.0
+#define PAGE_PARA_GAP 4.0
+/* Footer size (pt) and its distance below the text area. */
+#define PAGE_FOOT_PT 7.0
+/* Table: default size, smallest size when shrinking to fit, cell padding (pt). */
+#define PAGE_TABLE_PT 7.5
+#define PAGE_TABLE_MIN_PT 5.0
+#define PAGE_CELL_PAD 3.0
+/* A table narrower than this fraction of the text width keeps its natural width. */
+#define PAGE_TABLE_STRETCH 0.6
+/* Gap between plots set side by side (pt). */
+#define PAGE_PLOT_GAP 12.0
+/* PNG output resolution: device pixels per point. */
+#define PAGE_PNG_SCALE (150.0 / 72.0)
+
+struct page_table {
+    int ncol;
+    size_t ncell, cap;
+    char **cell;
+    char **head;
+    int *align;
+    double pt;
+};
+
+time_t page_date(void)
+{
+    const char *s = getenv("SOURCE_DATE_EPOCH");
+    char *end;
+    long long v;
+
+    if (s != NULL && *s != '\0') {
+        errno = 0;
+        v = strtoll(s, &end, 10);
+        if (errno == 0 && *end == '\0' && v >= 0)
+            return (time_t)v;
+    }
+    return time(NULL);
+}
+
+/* cairo's stream writer: append to the output file, remember failures. */
+static cairo_status_t write_fn(void *closure, const unsigned char *data, unsigned int len)
+{
+    struct page_doc *doc = closure;
+
+    if (fwrite(data, 1, len, doc->out.fp) != len) {
+        doc->write_error = 1;
+        return CAIRO_STATUS_WRITE_ERROR;
+    }
+    return CAIRO_STATUS_SUCCESS;
+}
+
+/* Does path end in ext (case-insensitive)? */
+static int has_ext(const char *path, const char *ext)
+{
+    size_t n = strlen(path), e = strlen(ext), i;
+
+    if (n < e)
+        return 0;
+    for (i = 0; i < e; i++) {
+        char a = path[n - e + i], b = ext[i];
+        if (a >= 'A' && a <= 'Z')
+            a = (char)(a - 'A' + 'a');
+        if (a != b)
+            return 0;
+    }
+    return 1;
+}
+
+/* Set the layout's font to PAGE_FONT at size pt (absolute: 1 pt = 1 user unit). */
+static void set_font(PangoLayout *l, double pt, int bold, int mono)
+{
+    PangoFontDescription *fd = pango_font_description_from_string(mono ? "DejaVu Sans Mono"
+                                                                        : PAGE_FONT);
+    pango_font_description_set_absolute_size(fd, pt * PANGO_SCALE);
+    if (bold)
+        pango_font_description_set_weight(fd, PANGO_WEIGHT_BOLD);
+    pango_layout_set_font_description(l, fd);
+    pango_font_description_free(fd);
+}
+
+/* Write the PDF Info dictionary entries. */
+static void set_metadata(cairo_surface_t *s, const struct page_meta *m)
+{
+    char date[32];
+    struct tm tm;
+    time_t t = m && m->date ? m->date : page_date();
+
+    gmtime_r(&t, &tm);
+    strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, date);
+    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_MOD_DATE, date);
+    if (m == NULL)
+        return;
+    if (m->title)
+        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE, m->title);
+    if (m->author)
+        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_AUTHOR, m->author);
+    if (m->subject)
+        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_SUBJECT, m->subject);
+    if (m->keywords)
+        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_KEYWORDS, m->keywords);
+    if (m->creator)
+        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, m->creator);
+}
+
+int page_open(struct page_doc *doc, const char *path, double w, double h,
+              const struct page_meta *m, struct diag *d)
+{
+    cairo_status_t st;
+
+    memset(doc, 0, sizeof *doc);
+    doc->format = has_ext(path, ".svg") ? PAGE_SVG : has_ext(path, ".png") ? PAGE_PNG : PAGE_PDF;
+    doc->w = w;
+    doc->h = h;
+    doc->ml = doc->mr = doc->mt = doc->mb = PAGE_MARGIN;
+    doc->page = 1;
+    doc->numbers = doc->format == PAGE_PDF;
+    doc->outline[0] = doc->outline[1] = doc->outline[2] = CAIRO_PDF_OUTLINE_ROOT;
+    if (out_open(&doc->out, path, d) < 0)
+        return -1;
+    if (doc->format == PAGE_SVG)
+        doc->surf = cairo_svg_surface_create_for_stream(write_fn, doc, w, h);
+    else if (doc->format == PAGE_PNG)
+        doc->surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil(w * PAGE_PNG_SCALE),
+                                               (int)ceil(h * PAGE_PNG_SCALE));
+    else
+        doc->surf = cairo_pdf_surface_create_for_stream(write_fn, doc, w, h);
+    st = cairo_surface_status(doc->surf);
+    if (st != CAIRO_STATUS_SUCCESS) {
+        cairo_surface_destroy(doc->surf);
+        doc->surf = NULL;
+        out_abort(&doc->out);
+        return diag_set(d, EXIT_SYSTEM, path, 0, 0, "cannot create the drawing: %s",
+                        cairo_status_to_string(st));
+    }
+    if (doc->format == PAGE_PDF)
+        set_metadata(doc->surf, m);
+    doc->cr = cairo_create(doc->surf);
+    if (doc->format == PAGE_PNG) {
+        cairo_scale(doc->cr, PAGE_PNG_SCALE, PAGE_PNG_SCALE);
+        cairo_set_source_rgb(doc->cr, 1, 1, 1);
+        cairo_paint(doc->cr);
+    }
+    doc->layout = pango_cairo_create_layout(doc->cr);
+    doc->y = doc->mt;
+    if (m && m->title)
+        snprintf(doc->footer, sizeof doc->footer, "%s", m->title);
+    return 0;
+}
+
+/* Draw the footer of the current page. */
+static void draw_footer(struct page_doc *doc)
+{
+    char buf[32];
+    double y = doc->h - doc->mb + PAGE_FOOT_PT * 2;
+
+    if (!doc->numbers)
+        return;
+    cairo_save(doc->cr);
+    cairo_set_source_rgb(doc->cr, 0.4, 0.4, 0.4);
+    cairo_set_line_width(doc->cr, 0.4);
+    cairo_move_to(doc->cr, doc->ml, y - 3);
+    cairo_line_to(doc->cr, doc->w - doc->mr, y - 3);
+    cairo_stroke(doc->cr);
+    snprintf(buf, sizeof buf, "page %d", doc->page);
+    page_markup_at(doc, buf, PAGE_FOOT_PT, doc->ml, y, page_width(doc), 2);
+    if (doc->footer[0]) {
+        char *esc = g_markup_escape_text(doc->footer, -1);
+        page_markup_at(doc, esc, PAGE_FOOT_PT, doc->ml, y, page_width(doc) * 0.8, 0);
+        g_free(esc);
+    }
+    cairo_restore(doc->cr);
+}
+
+void page_abort(struct page_doc *doc)
+{
+    if (doc->layout)
+        g_object_unref(doc->layout);
+    if (doc->cr)
+        cairo_destroy(doc->cr);
+    if (doc->surf) {
+        cairo_surface_finish(doc->surf);
+        cairo_surface_destroy(doc->surf);
+    }
+    doc->layout = NULL;
+    doc->cr = NULL;
+    doc->surf = NULL;
+    out_abort(&doc->out);
+}
+
+int page_close(struct page_doc *doc, struct diag *d)
+{
+    cairo_status_t st;
+    char path[sizeof doc->out.path];
+
+    snprintf(path, sizeof path, "%s", doc->out.path[0] ? doc->out.path : "stdout");
+    draw_footer(doc);
+    st = cairo_status(doc->cr);
+    if (st == CAIRO_STATUS_SUCCESS && doc->format == PAGE_PNG)
+        st = cairo_surface_write_to_png_stream(doc->surf, write_fn, doc);
+    g_object_unref(doc->layout);
+    doc->layout = NULL;
+    cairo_destroy(doc->cr);
+    doc->cr = NULL;
+    cairo_surface_finish(doc->surf);
+    if (st == CAIRO_STATUS_SUCCESS)
+        st = cairo_surface_status(doc->surf);
+    cairo_surface_destroy(doc->surf);
+    doc->surf = NULL;
+    if (st != CAIRO_STATUS_SUCCESS || doc->write_error) {
+        out_abort(&doc->out);
+        if (doc->write_error)
+            return diag_set(d, EXIT_SYSTEM, path, 0, 0, "write error");
+        return diag_set(d, EXIT_SYSTEM, path, 0, 0, "cannot draw: %s",
+                        cairo_status_to_string(st));
+    }
+    return out_commit(&doc->out, d);
+}
+
+double page_width(const struct page_doc *doc)
+{
+    return doc->w - doc->ml - doc->mr;
+}
+
+double page_left(const struct page_doc *doc)
+{
+    return doc->h - doc->mb - doc->y;
+}
+
+void page_break(struct page_doc *doc)
+{
+    draw_footer(doc);
+    cairo_show_page(doc->cr);
+    doc->page++;
+    doc->y = doc->mt;
+}
+
+void page_need(struct page_doc *doc, double h)
+{
+    if (page_left(doc) < h && doc->y > doc->mt)
+        page_break(doc);
+}
+
+void page_skip(struct page_doc *doc, double h)
+{
+    doc->y = fmin(doc->y + h, doc->h - doc->mb);
+}
+
+/* Lay out markup at size pt, width w (0 = unwrapped), alignment align. */
+static void set_markup(struct page_doc *doc, const char *markup, double pt, double w, int align,
+                       int bold)
+{
+    static const PangoAlignment al[3] = {PANGO_ALIGN_LEFT, PANGO_ALIGN_CENTER, PANGO_ALIGN_RIGHT};
+
+    set_font(doc->layout, pt, bold, 0);
+    pango_layout_set_width(doc->layout, w > 0 ? (int)(w * PANGO_SCALE) : -1);
+    pango_layout_set_wrap(doc->layout, PANGO_WRAP_WORD_CHAR);
+    pango_layout_set_alignment(doc->layout, al[align < 0 || align > 2 ? 0 : align]);
+    pango_layout_set_markup(doc->layout, markup, -1);
+}
+
+double page_markup_height(struct page_doc *doc, const char *markup, double pt, double w)
+{
+    PangoRectangle log;
+
+    set_markup(doc, markup, pt, w, 0, 0);
+    pango_layout_get_extents(doc->layout, NULL, &log);
+    return (double)log.height / PANGO_SCALE;
+}
+
+double page_markup_at(struct page_doc *doc, const char *markup, double pt, double x, double y,
+                      double w, int align)
+{
+    PangoRectangle log;
+
+    set_markup(doc, markup, pt, w, align, 0);
+    pango_layout_get_extents(doc->layout, NULL, &log);
+    cairo_move_to(doc->cr, x, y);
+    pango_cairo_update_layout(doc->cr, doc->layout);
+    pango_cairo_show_layout(doc->cr, doc->layout);
+    return (double)log.height / PANGO_SCALE;
+}
+
+int page_heading(struct page_doc *doc, int level, const char *text, double keep)
+{
+    char *esc, link[96];
+    double h;
+    int id, parent;
+
+    if (level < 1)
+        level = 1;
+    if (level > 3)
+        level = 3;
+    esc = g_markup_escape_text(text, -1);
+    set_markup(doc, esc, heading_pt[level - 1], page_width(doc), 0, 1);
+    {
+        PangoRectangle log;
+        pango_layout_get_extents(doc->layout, NULL, &log);
+        h = (double)log.height / PANGO_SCALE;
+    }
+    if (doc->y > doc->mt)
+        page_skip(doc, PAGE_HEAD_ABOVE);
+    page_need(doc, h + keep);
+    set_markup(doc, esc, heading_pt[level - 1], page_width(doc), 0, 1);
+    cairo_set_source_rgb(doc->cr, 0, 0, 0);
+    cairo_move_to(doc->cr, doc->ml, doc->y);
+    pango_cairo_update_layout(doc->cr, doc->layout);
+    pango_cairo_show_layout(doc->cr, doc->layout);
+    g_free(esc);
+    id = 0;
+    if (doc->format == PAGE_PDF) {
+        parent = level == 1 ? CAIRO_PDF_OUTLINE_ROOT : doc->outline[level - 2];
+        snprintf(link, sizeof link, "page=%d pos=[%.1f %.1f]", doc->page, doc->ml, doc->y);
+        id = cairo_pdf_surface_add_outline(doc->surf, parent, text, link,
+                                           level == 1 ? CAIRO_PDF_OUTLINE_FLAG_OPEN : 0);
+        doc->outline[level - 1] = id;
+        if (level < 3)
+            doc->outline[level] = id;
+        if (level < 2)
+            doc->outline[level + 1] = id;
+    }
+    doc->y += h + PAGE_PARA_GAP;
+    return id;
+}
+
+void page_markup(struct page_doc *doc, const char *markup, double pt)
+{
+    double h = page_markup_height(doc, markup, pt, page_width(doc));
+
+    page_need(doc, h);
+    cairo_set_source_rgb(doc->cr, 0, 0, 0);
+    page_markup_at(doc, markup, pt, doc->ml, doc->y, page_width(doc), 0);
+    doc->y += h + PAGE_PARA_GAP;
+}
+
+void page_text(struct page_doc *doc, const char *text, double pt)
+{
+    char *esc = g_markup_escape_text(text, -1);
+
+    page_markup(doc, esc, pt);
+    g_free(esc);
+}
+
+int page_plot(struct page_doc *doc, struct plot *p, double h)
+{
+    return page_plots(doc, p, 1, h);
+}
+
+int page_plots(struct page_doc *doc, struct plot *p, int n, double h)
+{
+    double w = (page_width(doc) - (n - 1) * PAGE_PLOT_GAP) / n;
+    int i, rc = 0;
+
+    page_need(doc, h);
+    for (i = 0; i < n; i++)
+        rc |= plot_draw(doc->cr, &p[i], doc->ml + i * (w + PAGE_PLOT_GAP), doc->y, w, h);
+    doc->y += h + PAGE_PARA_GAP * 2;
+    return rc;
+}
+
+cairo_t *page_box(struct page_doc *doc, double h, double *x, double *y)
+{
+    page_need(doc, h);
+    *x = doc->ml;
+    *y = doc->y;
+    doc->y += h + PAGE_PARA_GAP;
+    return doc->cr;
+}
+
+/* ---- tables ---- */
+
+struct page_table *page_table_alloc(int ncol)
+{
+    struct page_table *t = calloc(1, sizeof *t);
+
+    if (t == NULL)
+        return NULL;
+    t->ncol = ncol;
+    t->pt = PAGE_TABLE_PT;
+    t->head = calloc((size_t)ncol, sizeof *t->head);
+    t->align = calloc((size_t)ncol, sizeof *t->align);
+    if (t->head == NULL || t->align == NULL) {
+        page_table_free(t);
+        return NULL;
+    }
+    return t;
+}
+
+void page_table_free(struct page_table *t)
+{
+    size_t i;
+
+    if (t == NULL)
+        return;
+    for (i = 0; i < t->ncell; i++)
+        free(t->cell[i]);
+    free(t->cell);
+    if (t->head)
+        for (i = 0; i < (size_t)t->ncol; i++)
+            free(t->head[i]);
+    free(t->head);
+    free(t->align);
+    free(t);
+}
+
+void page_table_head(struct page_table *t, int i, const char *head, int align)
+{
+    if (i < 0 || i >= t->ncol)
+        return;
+    free(t->head[i]);
+    t->head[i] = strdup(head ? head : "");
+    t->align[i] = align;
+}
+
+int page_table_add(struct page_table *t, const char *s)
+{
+    char *c;
+
+    if (t->ncell == t->cap) {
+        size_t nc = t->cap ? t->cap * 2 : 64;
+        char **q = realloc(t->cell, nc * sizeof *q);
+        if (q == NULL)
+            return -1;
+        t->cell = q;
+        t->cap = nc;
+    }
+    c = strdup(s ? s : "");
+    if (c == NULL)
+        return -1;
+    t->cell[t->ncell++] = c;
+    return 0;
+}
+
+int page_table_addf(struct page_table *t, const char *fmt, ...)
+{
+    char buf[256];
+    va_list ap;
+
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    return page_table_add(t, buf);
+}
+
+void page_table_size(struct page_table *t, double pt)
+{
+    t->pt = pt;
+}
+
+int page_table_rows(const struct page_table *t)
+{
+    return (int)(t->ncell / (size_t)t->ncol);
+}
+
+int page_table_split(const double *rowh, int nrow, double headh, double first, double full,
+                     int *brk, int *skip)
+{
+    int np = 0, r = 0;
+    double avail;
+
+    *skip = nrow > 0 && first < headh + rowh[0];
+    avail = *skip ? full : first;
+    while (r < nrow) {
+        double used = headh;
+        brk[np++] = r;
+        /* Every page takes at least one row, so an oversized row cannot loop. */
+        used += rowh[r++];
+        while (r < nrow && used + rowh[r] <= avail)
+            used += rowh[r++];
+        avail = full;
+    }
+    brk[np] = nrow;
+    return np;
+}
+
+/* Logical size of plain text s in font size pt (bold when head). */
+static void cell_size(struct page_doc *doc, const char *s, double pt, int bold, double *w,
+                      double *h)
+{
+    PangoRectangle log;
+
+    set_font(doc->layout, pt, bold, 0);
+    pango_layout_set_width(doc->layout, -1);
+    pango_layout_set_alignment(doc->layout, PANGO_ALIGN_LEFT);
+    pango_layout_set_text(doc->layout, s, -1);
+    pango_layout_get_extents(doc->layout, NULL, &log);
+    *w = (double)log.width / PANGO_SCALE;
+    *h = (double)log.height / PANGO_SCALE;
+}
+
+/* Draw one row of cells (header when bold) at y; returns nothing. */
+static void draw_row(struct page_doc *doc, struct page_table *t, char **cells, const double *colw,
+                     double x, double y, double pt, int bold)
+{
+    int i;
+
+    for (i = 0; i < t->ncol; i++) {
+        double w, h, cx;
+        cell_size(doc, cells[i] ? cells[i] : "", pt, bold, &w, &h);
+        if (t->align[i] == 2)
+            cx = x + colw[i] - PAGE_CELL_PAD - w;
+        else if (t->align[i] == 1)
+            cx = x + (colw[i] - w) / 2;
+        else
+            cx = x + PAGE_CELL_PAD;
+        pango_layout_set_alignment(doc->layout,
+                                   t->align[i] == 2   ? PANGO_ALIGN_RIGHT
+                                   : t->align[i] == 1 ? PANGO_ALIGN_CENTER
+                                                      : PANGO_ALIGN_LEFT);
+        cairo_move_to(doc->cr, cx, y + PAGE_CELL_PAD / 2);
+        pango_cairo_update_layout(doc->cr, doc->layout);
+        pango_cairo_show_layout(doc->cr, doc->layout);
+        x += colw[i];
+    }
+}
+
+int page_table_draw(struct page_doc *doc, struct page_table *t)
+{
+    int nrow = page_table_rows(t), np, skip, p, r, i, rc = -1;
+    double *colw = calloc((size_t)t->ncol, sizeof *colw);
+    double *rowh = calloc((size_t)nrow + 1, sizeof *rowh);
+    int *brk = calloc((size_t)nrow + 2, sizeof *brk);
+    double total = 0, headh = 0, pt = t->pt, width = page_width(doc), w, h, scale = 1;
+
+    if (colw == NULL || rowh == NULL || brk == NULL)
+        goto done;
+    /* Natural column widths; shrink the type when the table is too wide. */
+    for (;;) {
+        total = 0;
+        headh = 0;
+        for (i = 0; i < t->ncol; i++) {
+            cell_size(doc, t->head[i] ? t->head[i] : "", pt, 1, &w, &h);
+            colw[i] = w + 2 * PAGE_CELL_PAD;
+            headh = fmax(headh, h + PAGE_CELL_PAD);
+        }
+        for (r = 0; r < nrow; r++) {
+            rowh[r] = 0;
+            for (i = 0; i < t->ncol; i++) {
+                cell_size(doc, t->cell[(size_t)r * t->ncol + i], pt, 0, &w, &h);
+                colw[i] = fmax(colw[i], w + 2 * PAGE_CELL_PAD);
+                rowh[r] = fmax(rowh[r], h + PAGE_CELL_PAD);
+            }
+        }
+        for (i = 0; i < t->ncol; i++)
+            total += colw[i];
+        if (total <= width || pt <= PAGE_TABLE_MIN_PT)
+            break;
+        pt = fmax(PAGE_TABLE_MIN_PT, pt * width / total * 0.98);
+    }
+    if (total > PAGE_TABLE_STRETCH * width && total < width)
+        scale = width / total;
+    for (i = 0; i < t->ncol; i++)
+        colw[i] *= scale;
+    total *= scale;
+
+    np = page_table_split(rowh, nrow, headh, page_left(doc), doc->h - doc->mt - doc->mb, brk,
+                          &skip);
+    if (skip || nrow == 0)
+        page_need(doc, headh + (nrow ? rowh[0] : 0));
+    for (p = 0; p < np || (np == 0 && p == 0); p++) {
+        double y;
+        if (p > 0)
+            page_break(doc);
+        y = doc->y;
+        /* Header with a rule under it. */
+        cairo_set_source_rgb(doc->cr, 0.90, 0.92, 0.95);
+        cairo_rectangle(doc->cr, doc->ml, y, total, headh);
+        cairo_fill(doc->cr);
+        cairo_set_source_rgb(doc->cr, 0, 0, 0);
+        draw_row(doc, t, t->head, colw, doc->ml, y, pt, 1);
+        y += headh;
+        cairo_set_line_width(doc->cr, 0.6);
+        cairo_move_to(doc->cr, doc->ml, y);
+        cairo_line_to(doc->cr, doc->ml + total, y);
+        cairo_stroke(doc->cr);
+        for (r = np ? brk[p] : 0; np && r < brk[p + 1]; r++) {
+            if (r % 2) {
+                cairo_set_source_rgb(doc->cr, 0.96, 0.96, 0.96);
+                cairo_rectangle(doc->cr, doc->ml, y, total, rowh[r]);
+                cairo_fill(doc->cr);
+            }
+            cairo_set_source_rgb(doc->cr, 0, 0, 0);
+            draw_row(doc, t, &t->cell[(size_t)r * t->ncol], colw, doc->ml, y, pt, 0);
+            y += rowh[r];
+        }
+        cairo_set_line_width(doc->cr, 0.6);
+        cairo_move_to(doc->cr, doc->ml, y);
+        cairo_line_to(doc->cr, doc->ml + total, y);
+        cairo_stroke(doc->cr);
+        doc->y = y + PAGE_PARA_GAP * 2;
+    }
+    rc = np > 0 ? np : 1;
+done:
+    free(colw);
+    free(rowh);
+    free(brk);
+    return rc;
+}

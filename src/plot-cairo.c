@@ -1,0 +1,474 @@
+/* Drawing a plot model with cairo and pango: frame, gridlines, ticks, series, legend, notes. */
+#include <cairo.h>
+#include <math.h>
+#include <pango/pangocairo.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "plot.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+/* Type sizes (pt) and the font family every chart uses. */
+#define PLOT_FONT "DejaVu Sans"
+#define PLOT_TITLE_PT 8.5
+#define PLOT_LABEL_PT 7.5
+#define PLOT_TICK_PT 6.5
+#define PLOT_NOTE_PT 6.5
+/* Geometry (pt): tick length, padding between text and frame, marker radius. */
+#define PLOT_TICK_LEN 3.0
+#define PLOT_PAD 3.0
+#define PLOT_MARKER_R 1.8
+#define PLOT_LINE_W 1.0
+#define PLOT_LEGEND_SWATCH 14.0
+/* Pixels per tick wanted along each axis, to choose how many ticks. */
+#define PLOT_XTICK_SPACING 60.0
+#define PLOT_YTICK_SPACING 36.0
+
+/* Okabe-Ito colour-blind-safe palette, plus black. */
+static const double palette[][3] = {
+    {0.000, 0.447, 0.698}, {0.835, 0.369, 0.000}, {0.000, 0.620, 0.451},
+    {0.800, 0.475, 0.655}, {0.902, 0.624, 0.000}, {0.337, 0.706, 0.914},
+    {0.941, 0.894, 0.259}, {0.000, 0.000, 0.000},
+};
+#define PLOT_NCOLORS ((int)(sizeof palette / sizeof palette[0]))
+
+/* Where the data lands on the page. */
+struct frame {
+    double x0, y0, x1, y1; /* plot area, pt */
+    double xmin, xmax, ymin, ymax;
+    int xrev, yrev;
+};
+
+/* Data x to page x. */
+static double fx(const struct frame *f, double v)
+{
+    double t = (v - f->xmin) / (f->xmax - f->xmin);
+    return f->xrev ? f->x1 - t * (f->x1 - f->x0) : f->x0 + t * (f->x1 - f->x0);
+}
+
+/* Data y to page y (page y grows downward). */
+static double fy(const struct frame *f, double v)
+{
+    double t = (v - f->ymin) / (f->ymax - f->ymin);
+    return f->yrev ? f->y0 + t * (f->y1 - f->y0) : f->y1 - t * (f->y1 - f->y0);
+}
+
+/* Set the layout's font to PLOT_FONT at size pt (absolute, so 1 pt = 1 user unit). */
+static void set_font(PangoLayout *l, double pt, int bold)
+{
+    PangoFontDescription *fd = pango_font_description_from_string(PLOT_FONT);
+
+    pango_font_description_set_absolute_size(fd, pt * PANGO_SCALE);
+    if (bold)
+        pango_font_description_set_weight(fd, PANGO_WEIGHT_BOLD);
+    pango_layout_set_font_description(l, fd);
+    pango_font_description_free(fd);
+}
+
+/* Logical size of text s in the layout's font. */
+static void text_size(PangoLayout *l, const char *s, double *w, double *h)
+{
+    PangoRectangle ink, log;
+
+    pango_layout_set_text(l, s, -1);
+    pango_layout_get_extents(l, &ink, &log);
+    *w = (double)log.width / PANGO_SCALE;
+    *h = (double)log.height / PANGO_SCALE;
+}
+
+/* Draw text s with its box's point (ax, ay) (fractions of w, h) at (x, y). */
+static void text_at(cairo_t *cr, PangoLayout *l, const char *s, double x, double y, double ax,
+                    double ay)
+{
+    double w, h;
+
+    text_size(l, s, &w, &h);
+    cairo_move_to(cr, x - ax * w, y - ay * h);
+    pango_cairo_update_layout(cr, l);
+    pango_cairo_show_layout(cr, l);
+}
+
+/* "label [unit]" or just "label". */
+static void axis_title(const struct plot_axis *a, char *buf, size_t n)
+{
+    if (a->unit[0])
+        snprintf(buf, n, "%s [%s]", a->label, a->unit);
+    else
+        snprintf(buf, n, "%s", a->label);
+}
+
+/* Tick value i printed with the tick's decimals, never "-0". */
+static void tick_text(const struct plot_ticks *t, int i, char *buf, size_t n)
+{
+    double v = t->first + i * t->step;
+
+    if (fabs(v) < t->step * 1e-6)
+        v = 0;
+    snprintf(buf, n, "%.*f", t->decimals, v);
+}
+
+/* Widest tick label of t. */
+static double ticks_width(PangoLayout *l, const struct plot_ticks *t)
+{
+    double wmax = 0, w, h;
+    char buf[48];
+    int i;
+
+    for (i = 0; i < t->n; i++) {
+        tick_text(t, i, buf, sizeof buf);
+        text_size(l, buf, &w, &h);
+        wmax = fmax(wmax, w);
+    }
+    return wmax;
+}
+
+/* Widen the axis with more metres per point so both axes share one scale. */
+static void equalize(struct plot *p, double w, double h)
+{
+    double sx = (p->x.max - p->x.min) / w, sy = (p->y.max - p->y.min) / h;
+
+    if (sx > sy) {
+        double c = (p->y.max + p->y.min) / 2, half = sx * h / 2;
+        p->y.min = c - half;
+        p->y.max = c + half;
+    } else {
+        double c = (p->x.max + p->x.min) / 2, half = sy * w / 2;
+        p->x.min = c - half;
+        p->x.max = c + half;
+    }
+    p->x.fixed = p->y.fixed = 1;
+}
+
+/* Record every series segment (in page units) with the placer. */
+static void placer_series(struct plot_placer *pl, const struct plot *p, const struct frame *f)
+{
+    int i, k;
+
+    for (i = 0; i < p->nseries; i++) {
+        const struct plot_series *s = &p->s[i];
+        for (k = 0; k < s->n; k++) {
+            double x = fx(f, s->x[k]), y = fy(f, s->y[k]);
+            if (!isfinite(x) || !isfinite(y))
+                continue;
+            if (s->style == PLOT_MARKERS || k == 0 || !isfinite(s->x[k - 1]) ||
+                !isfinite(s->y[k - 1]))
+                plot_placer_seg(pl, x - PLOT_MARKER_R, y, x + PLOT_MARKER_R, y);
+            else
+                plot_placer_seg(pl, fx(f, s->x[k - 1]), fy(f, s->y[k - 1]), x, y);
+        }
+    }
+}
+
+/* Set colour, width and dash of series s (index i). */
+static void series_pen(cairo_t *cr, const struct plot_series *s, int i)
+{
+    static const double dashed[] = {4.0, 2.5}, dotted[] = {1.0, 2.0};
+    int c = s->color >= 0 ? s->color : i;
+
+    c %= PLOT_NCOLORS;
+    cairo_set_source_rgb(cr, palette[c][0], palette[c][1], palette[c][2]);
+    cairo_set_line_width(cr, s->width > 0 ? s->width : PLOT_LINE_W);
+    if (s->dash == PLOT_DASHED)
+        cairo_set_dash(cr, dashed, 2, 0);
+    else if (s->dash == PLOT_DOTTED)
+        cairo_set_dash(cr, dotted, 2, 0);
+    else
+        cairo_set_dash(cr, NULL, 0, 0);
+}
+
+/* Draw one series inside the (already clipped) frame. */
+static void draw_series(cairo_t *cr, const struct plot_series *s, int i, const struct frame *f)
+{
+    int k, pen = 0;
+
+    series_pen(cr, s, i);
+    if (s->style != PLOT_MARKERS) {
+        for (k = 0; k < s->n; k++) {
+            if (!isfinite(s->x[k]) || !isfinite(s->y[k])) {
+                pen = 0;
+                continue;
+            }
+            if (pen)
+                cairo_line_to(cr, fx(f, s->x[k]), fy(f, s->y[k]));
+            else
+                cairo_move_to(cr, fx(f, s->x[k]), fy(f, s->y[k]));
+            pen = 1;
+        }
+        cairo_stroke(cr);
+    }
+    if (s->style != PLOT_LINE) {
+        cairo_set_dash(cr, NULL, 0, 0);
+        for (k = 0; k < s->n; k++) {
+            if (!isfinite(s->x[k]) || !isfinite(s->y[k]))
+                continue;
+            cairo_new_sub_path(cr);
+            cairo_arc(cr, fx(f, s->x[k]), fy(f, s->y[k]), PLOT_MARKER_R, 0, 2 * M_PI);
+        }
+        cairo_fill(cr);
+    }
+}
+
+/* Size of the legend box for the named series. */
+static void legend_size(PangoLayout *l, const struct plot *p, double *w, double *h, double *rowh)
+{
+    int i;
+    double tw, th;
+
+    *w = 0;
+    *h = PLOT_PAD;
+    *rowh = 0;
+    for (i = 0; i < p->nseries; i++) {
+        if (!p->s[i].name[0])
+            continue;
+        text_size(l, p->s[i].name, &tw, &th);
+        *w = fmax(*w, tw);
+        *rowh = fmax(*rowh, th);
+    }
+    for (i = 0; i < p->nseries; i++)
+        if (p->s[i].name[0])
+            *h += *rowh;
+    *w += PLOT_LEGEND_SWATCH + 3 * PLOT_PAD;
+    *h += PLOT_PAD;
+}
+
+/* Draw the legend with its top-left corner at (x, y). */
+static void draw_legend(cairo_t *cr, PangoLayout *l, const struct plot *p, double x, double y,
+                        double w, double h, double rowh)
+{
+    int i;
+    double yy = y + PLOT_PAD;
+
+    cairo_set_dash(cr, NULL, 0, 0);
+    cairo_rectangle(cr, x, y, w, h);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
+    cairo_set_line_width(cr, 0.5);
+    cairo_stroke(cr);
+    for (i = 0; i < p->nseries; i++) {
+        const struct plot_series *s = &p->s[i];
+        double sy = yy + rowh / 2;
+        if (!s->name[0])
+            continue;
+        series_pen(cr, s, i);
+        if (s->style != PLOT_MARKERS) {
+            cairo_move_to(cr, x + PLOT_PAD, sy);
+            cairo_line_to(cr, x + PLOT_PAD + PLOT_LEGEND_SWATCH, sy);
+            cairo_stroke(cr);
+        }
+        if (s->style != PLOT_LINE) {
+            cairo_arc(cr, x + PLOT_PAD + PLOT_LEGEND_SWATCH / 2, sy, PLOT_MARKER_R, 0, 2 * M_PI);
+            cairo_fill(cr);
+        }
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        text_at(cr, l, s->name, x + 2 * PLOT_PAD + PLOT_LEGEND_SWATCH, sy, 0, 0.5);
+        yy += rowh;
+    }
+}
+
+int plot_draw(cairo_t *cr, struct plot *p, double x, double y, double w, double h)
+{
+    PangoLayout *l = pango_cairo_create_layout(cr);
+    struct plot_ticks xt, yt;
+    struct frame f;
+    struct plot_placer pl;
+    struct plot_rect area;
+    double tw, th, ytw, xlab_h, ylab_w, title_h = 0, lw = 0, lh = 0, rowh = 0, top;
+    char buf[160];
+    int i, nlegend = 0, xtarget, ytarget, legend_row = 0, best = -1, besth = 0;
+    double lx = 0, ly = 0;
+
+    cairo_save(cr);
+    xtarget = (int)fmax(3, w / PLOT_XTICK_SPACING);
+    ytarget = (int)fmax(3, h / PLOT_YTICK_SPACING);
+    plot_autorange(p, xtarget, ytarget, &xt, &yt);
+
+    /* Text metrics that decide the margins. */
+    set_font(l, PLOT_TITLE_PT, 1);
+    if (p->title[0]) {
+        text_size(l, p->title, &tw, &th);
+        title_h = th + PLOT_PAD;
+    }
+    set_font(l, PLOT_LABEL_PT, 0);
+    axis_title(&p->x, buf, sizeof buf);
+    text_size(l, buf, &tw, &xlab_h);
+    axis_title(&p->y, buf, sizeof buf);
+    text_size(l, buf, &tw, &ylab_w); /* rotated: its height is the width used */
+    set_font(l, PLOT_TICK_PT, 0);
+    text_size(l, "0", &tw, &th);
+    ytw = ticks_width(l, &yt);
+    for (i = 0; i < p->nseries; i++)
+        nlegend += p->s[i].name[0] != 0;
+    if (p->legend && nlegend > 0)
+        legend_size(l, p, &lw, &lh, &rowh);
+
+    top = y + title_h + th / 2;
+    for (;;) {
+        f.x0 = x + ylab_w + PLOT_PAD + ytw + PLOT_PAD + PLOT_TICK_LEN;
+        f.x1 = x + w - PLOT_PAD - ticks_width(l, &xt) / 2;
+        f.y0 = top + (legend_row ? lh + PLOT_PAD : 0);
+        f.y1 = y + h - xlab_h - PLOT_PAD - th - PLOT_TICK_LEN;
+        if (p->equal_aspect) {
+            double lo, hi;
+            equalize(p, f.x1 - f.x0, f.y1 - f.y0);
+            lo = p->x.min, hi = p->x.max;
+            plot_ticks(&lo, &hi, xtarget, 0, &xt);
+            lo = p->y.min, hi = p->y.max;
+            plot_ticks(&lo, &hi, ytarget, 0, &yt);
+            p->x.fixed = p->y.fixed = 0; /* a redraw starts from the data again */
+        }
+        f.xmin = p->x.min, f.xmax = p->x.max, f.ymin = p->y.min, f.ymax = p->y.max;
+        f.xrev = p->x.reverse, f.yrev = p->y.reverse;
+        area.x0 = f.x0, area.y0 = f.y0, area.x1 = f.x1, area.y1 = f.y1;
+
+        plot_placer_init(&pl, area);
+        placer_series(&pl, p, &f);
+        for (i = 0; i < p->nrefs; i++)
+            plot_placer_seg(&pl, f.x0, fy(&f, p->ref[i].y), f.x1, fy(&f, p->ref[i].y));
+        if (lw == 0 || legend_row)
+            break;
+        /* The legend goes into the free corner, else into a row above the plot. */
+        {
+            double cx[4] = {f.x1 - PLOT_PAD - lw, f.x0 + PLOT_PAD, f.x1 - PLOT_PAD - lw,
+                            f.x0 + PLOT_PAD};
+            double cy[4] = {f.y0 + PLOT_PAD, f.y0 + PLOT_PAD, f.y1 - PLOT_PAD - lh,
+                            f.y1 - PLOT_PAD - lh};
+            for (i = 0; i < 4; i++) {
+                struct plot_rect r = {cx[i], cy[i], cx[i] + lw, cy[i] + lh};
+                int hh = plot_placer_hits(&pl, r);
+                if (best < 0 || hh < besth)
+                    best = i, besth = hh;
+            }
+            if (besth == 0) {
+                lx = cx[best], ly = cy[best];
+                break;
+            }
+        }
+        plot_placer_free(&pl);
+        legend_row = 1;
+    }
+    if (legend_row)
+        lx = f.x1 - lw, ly = top;
+
+    /* Gridlines and frame. */
+    cairo_set_line_width(cr, 0.4);
+    cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
+    for (i = 0; i < xt.n; i++) {
+        double v = fx(&f, xt.first + i * xt.step);
+        cairo_move_to(cr, v, f.y0);
+        cairo_line_to(cr, v, f.y1);
+    }
+    for (i = 0; i < yt.n; i++) {
+        double v = fy(&f, yt.first + i * yt.step);
+        cairo_move_to(cr, f.x0, v);
+        cairo_line_to(cr, f.x1, v);
+    }
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 0.7);
+    cairo_rectangle(cr, f.x0, f.y0, f.x1 - f.x0, f.y1 - f.y0);
+    cairo_stroke(cr);
+
+    /* Ticks and tick labels. */
+    set_font(l, PLOT_TICK_PT, 0);
+    for (i = 0; i < xt.n; i++) {
+        double v = fx(&f, xt.first + i * xt.step);
+        cairo_move_to(cr, v, f.y1);
+        cairo_line_to(cr, v, f.y1 + PLOT_TICK_LEN);
+        cairo_stroke(cr);
+        tick_text(&xt, i, buf, sizeof buf);
+        text_at(cr, l, buf, v, f.y1 + PLOT_TICK_LEN + 1, 0.5, 0);
+    }
+    for (i = 0; i < yt.n; i++) {
+        double v = fy(&f, yt.first + i * yt.step);
+        cairo_move_to(cr, f.x0 - PLOT_TICK_LEN, v);
+        cairo_line_to(cr, f.x0, v);
+        cairo_stroke(cr);
+        tick_text(&yt, i, buf, sizeof buf);
+        text_at(cr, l, buf, f.x0 - PLOT_TICK_LEN - 1, v, 1, 0.5);
+    }
+
+    /* Axis titles and plot title. */
+    set_font(l, PLOT_LABEL_PT, 0);
+    axis_title(&p->x, buf, sizeof buf);
+    text_at(cr, l, buf, (f.x0 + f.x1) / 2, y + h, 0.5, 1);
+    axis_title(&p->y, buf, sizeof buf);
+    cairo_save(cr);
+    cairo_translate(cr, x, (f.y0 + f.y1) / 2);
+    cairo_rotate(cr, -M_PI / 2);
+    text_at(cr, l, buf, 0, 0, 0.5, 0);
+    cairo_restore(cr);
+    if (p->title[0]) {
+        set_font(l, PLOT_TITLE_PT, 1);
+        text_at(cr, l, p->title, f.x0, y, 0, 0);
+    }
+
+    /* Reference lines, then the series, clipped to the frame. */
+    cairo_save(cr);
+    cairo_rectangle(cr, f.x0, f.y0, f.x1 - f.x0, f.y1 - f.y0);
+    cairo_clip(cr);
+    for (i = 0; i < p->nrefs; i++) {
+        static const double dash[] = {2.0, 2.0};
+        cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+        cairo_set_line_width(cr, 0.6);
+        cairo_set_dash(cr, dash, 2, 0);
+        cairo_move_to(cr, f.x0, fy(&f, p->ref[i].y));
+        cairo_line_to(cr, f.x1, fy(&f, p->ref[i].y));
+        cairo_stroke(cr);
+    }
+    for (i = 0; i < p->nseries; i++)
+        draw_series(cr, &p->s[i], i, &f);
+    cairo_restore(cr);
+
+    /* Legend, then notes and reference labels where the placer finds room. */
+    if (lw > 0) {
+        struct plot_rect r = {lx, ly, lx + lw, ly + lh};
+        set_font(l, PLOT_TICK_PT + 0.5, 0);
+        draw_legend(cr, l, p, lx, ly, lw, lh, rowh);
+        plot_placer_box(&pl, r);
+    }
+    set_font(l, PLOT_NOTE_PT, 0);
+    for (i = 0; i < p->nrefs; i++) {
+        struct plot_rect r;
+        if (!p->ref[i].text[0])
+            continue;
+        text_size(l, p->ref[i].text, &tw, &th);
+        plot_placer_place(&pl, f.x1 - tw / 2 - 2 * PLOT_PAD, fy(&f, p->ref[i].y), tw, th, &r);
+        cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+        cairo_move_to(cr, r.x0, r.y0);
+        pango_layout_set_text(l, p->ref[i].text, -1);
+        pango_cairo_update_layout(cr, l);
+        pango_cairo_show_layout(cr, l);
+    }
+    for (i = 0; i < p->nnotes; i++) {
+        struct plot_rect r;
+        double ax = fx(&f, p->note[i].x), ay = fy(&f, p->note[i].y), nx, ny;
+        text_size(l, p->note[i].text, &tw, &th);
+        plot_placer_place(&pl, ax, ay, tw, th, &r);
+        /* A leader from the anchor to the nearest point of the label box. */
+        nx = fmin(fmax(ax, r.x0), r.x1);
+        ny = fmin(fmax(ay, r.y0), r.y1);
+        cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
+        cairo_set_line_width(cr, 0.4);
+        cairo_set_dash(cr, NULL, 0, 0);
+        if (hypot(nx - ax, ny - ay) > 2 * PLOT_PAD) {
+            cairo_move_to(cr, ax, ay);
+            cairo_line_to(cr, nx, ny);
+            cairo_stroke(cr);
+        }
+        cairo_arc(cr, ax, ay, 1.0, 0, 2 * M_PI);
+        cairo_fill(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        cairo_move_to(cr, r.x0, r.y0);
+        pango_layout_set_text(l, p->note[i].text, -1);
+        pango_cairo_update_layout(cr, l);
+        pango_cairo_show_layout(cr, l);
+    }
+    plot_placer_free(&pl);
+    g_object_unref(l);
+    cairo_restore(cr);
+    return cairo_status(cr) == CAIRO_STATUS_SUCCESS ? 0 : -1;
+}

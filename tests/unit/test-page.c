@@ -1,0 +1,221 @@
+/* Unit tests for the pager: table pagination, PDF pages, outline, metadata, reproducibility. */
+#include <dirent.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "page.h"
+#include "testlib.h"
+
+/* Read a whole file into a malloc'd buffer; *len receives its size. */
+static char *slurp(const char *path, long *len)
+{
+    FILE *fp = fopen(path, "rb");
+    char *buf;
+
+    *len = -1;
+    if (fp == NULL)
+        return NULL;
+    fseek(fp, 0, SEEK_END);
+    *len = ftell(fp);
+    rewind(fp);
+    buf = malloc((size_t)*len + 1);
+    if (buf && fread(buf, 1, (size_t)*len, fp) != (size_t)*len) {
+        free(buf);
+        buf = NULL;
+    }
+    if (buf)
+        buf[*len] = '\0';
+    fclose(fp);
+    return buf;
+}
+
+/* Does the buffer hold the byte string s? */
+static int contains(const char *buf, long len, const char *s)
+{
+    size_t n = strlen(s);
+    long i;
+
+    for (i = 0; i + (long)n <= len; i++)
+        if (memcmp(buf + i, s, n) == 0)
+            return 1;
+    return 0;
+}
+
+/* Number of occurrences of s in buf. */
+static int count(const char *buf, long len, const char *s)
+{
+    size_t n = strlen(s);
+    long i;
+    int c = 0;
+
+    for (i = 0; i + (long)n <= len; i++)
+        if (memcmp(buf + i, s, n) == 0)
+            c++;
+    return c;
+}
+
+/* Entries in directory dir, without . and .. */
+static int dir_entries(const char *dir)
+{
+    DIR *d = opendir(dir);
+    struct dirent *e;
+    int n = 0;
+
+    if (d == NULL)
+        return -1;
+    while ((e = readdir(d)) != NULL)
+        n += strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0;
+    closedir(d);
+    return n;
+}
+
+/* Write a three-section document with a 150-row table to path; returns the table's pages. */
+static int render(const char *path, struct diag *d, int *pages)
+{
+    struct page_doc doc;
+    struct page_meta m = {"Test report", "bendrig", "pager test", "test", "bendrig test", 0};
+    struct page_table *t;
+    struct plot p;
+    double x[3] = {0, 1, 2}, y[3] = {0, 1, 4};
+    int i, np;
+
+    if (page_open(&doc, path, PAGE_A4_W, PAGE_A4_H, &m, d) < 0)
+        return -1;
+    page_heading(&doc, 1, "1. Summary", 40);
+    page_text(&doc, "Plain text with <angle brackets> & an ampersand, escaped.", PAGE_BODY_PT);
+    page_heading(&doc, 2, "1.1 Detail", 40);
+    plot_init(&p, "Square", "x", "m", "y", "m^2");
+    plot_add(&p, "y = x^2", x, y, 3, PLOT_LINE_MARKERS, PLOT_SOLID);
+    page_plot(&doc, &p, 200);
+    page_heading(&doc, 1, "2. Table", 40);
+    t = page_table_alloc(3);
+    page_table_head(t, 0, "row", 2);
+    page_table_head(t, 1, "value\n[N]", 2);
+    page_table_head(t, 2, "note", 0);
+    for (i = 0; i < 150; i++) {
+        page_table_addf(t, "%d", i + 1);
+        page_table_addf(t, "%.1f", i * 12.5);
+        page_table_add(t, i % 7 ? "" : "every seventh row");
+    }
+    np = page_table_draw(&doc, t);
+    page_table_free(t);
+    *pages = doc.page;
+    if (page_close(&doc, d) < 0)
+        return -1;
+    return np;
+}
+
+int main(void)
+{
+    char dir[] = "/tmp/bendrig-test-pageXXXXXX", a[256], b[256], bad[256];
+    double rowh[100], big[3] = {10, 1000, 10};
+    int brk[102], skip, np, i, pages = 0, pages2 = 0;
+    struct diag d;
+    struct page_doc doc;
+    char *fa, *fb;
+    long la, lb;
+
+    if (mkdtemp(dir) == NULL)
+        return 1;
+
+    /* Pagination, closed form: 100 rows of 10 pt, header 12 pt.  First page has
+       200 pt: floor((200-12)/10) = 18 rows; full pages 700 pt: floor(688/10) = 68;
+       18 + 68 = 86, the last 14 rows on page 3. */
+    for (i = 0; i < 100; i++)
+        rowh[i] = 10;
+    np = page_table_split(rowh, 100, 12, 200, 700, brk, &skip);
+    test_ok(np == 3, "100 rows split into 3 pages");
+    test_ok(!skip, "the table starts on the current page");
+    test_ok(brk[0] == 0 && brk[1] == 18 && brk[2] == 86 && brk[3] == 100,
+            "page breaks after rows 18 and 86");
+    /* Only 15 pt left: not even header + one row (22 pt) fits, so the table
+       starts on a new page: 68 + 32 rows = 2 pages. */
+    np = page_table_split(rowh, 100, 12, 15, 700, brk, &skip);
+    test_ok(skip && np == 2 && brk[1] == 68, "no room: the table moves to the next page");
+    /* An exact fit: header 12 + 68 rows = 692 <= 700, so 68 rows fit a 692 pt page. */
+    np = page_table_split(rowh, 68, 12, 692, 692, brk, &skip);
+    test_ok(np == 1, "an exactly fitting table takes one page");
+    /* A row taller than a page still gets a page of its own (no endless loop). */
+    np = page_table_split(big, 3, 12, 700, 700, brk, &skip);
+    test_ok(np == 3 && brk[1] == 1 && brk[2] == 2, "an oversized row takes a page alone");
+    test_ok(page_table_split(rowh, 0, 12, 700, 700, brk, &skip) == 0, "an empty table has no rows");
+
+    /* A PDF written twice with SOURCE_DATE_EPOCH is byte-identical, and carries
+       its date: 1700000000 s = 2023-11-14T22:13:20Z (date -u -d @1700000000). */
+    setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
+    test_ok(page_date() == 1700000000, "page_date reads SOURCE_DATE_EPOCH");
+    snprintf(a, sizeof a, "%s/a.pdf", dir);
+    snprintf(b, sizeof b, "%s/b.pdf", dir);
+    np = render(a, &d, &pages);
+    test_ok(np >= 3, "the 150-row table spans at least 3 pages");
+    test_ok(render(b, &d, &pages2) == np && pages2 == pages, "second render has the same pages");
+    fa = slurp(a, &la);
+    fb = slurp(b, &lb);
+    test_ok(fa && fb && la > 1000, "both PDFs written");
+    test_ok(fa && fb && la == lb && memcmp(fa, fb, (size_t)la) == 0,
+            "same input and SOURCE_DATE_EPOCH give byte-identical PDFs");
+    test_ok(fa && contains(fa, la, "20231114221320Z)"), "creation date from SOURCE_DATE_EPOCH");
+    test_ok(fa && contains(fa, la, "/Title (Test report)"), "title in the document metadata");
+    test_ok(fa && contains(fa, la, "/Outlines"), "the PDF has an outline");
+    test_ok(fa && count(fa, la, "/Type /Page\n") + count(fa, la, "/Type /Page ") == pages,
+            "page objects match the pager's page count");
+    /* Headings: 3 outline entries, 2 of them top level (counted via their titles). */
+    test_ok(fa && contains(fa, la, "(1.1 Detail)") && contains(fa, la, "(2. Table)"),
+            "outline entries carry the heading texts");
+    free(fa);
+    free(fb);
+    test_ok(dir_entries(dir) == 2, "no temporary files left beside the PDFs");
+
+    /* A different date changes the file (the date is really used). */
+    setenv("SOURCE_DATE_EPOCH", "1700000001", 1);
+    render(b, &d, &pages2);
+    fa = slurp(a, &la);
+    fb = slurp(b, &lb);
+    test_ok(fa && fb && !(la == lb && memcmp(fa, fb, (size_t)la) == 0),
+            "another SOURCE_DATE_EPOCH gives another PDF");
+    free(fa);
+    free(fb);
+    setenv("SOURCE_DATE_EPOCH", "not-a-number", 1);
+    test_ok(page_date() > 1700000001, "an invalid SOURCE_DATE_EPOCH falls back to now");
+    unsetenv("SOURCE_DATE_EPOCH");
+
+    /* PNG and SVG by extension. */
+    snprintf(a, sizeof a, "%s/c.png", dir);
+    test_ok(page_open(&doc, a, 200, 100, NULL, &d) == 0, "open a PNG");
+    /* Text width = page width - 2 margins = 200 - 2 * 50 = 100 pt. */
+    test_abs(page_width(&doc), 100, 1e-12, "text width is the page less both margins");
+    test_rel(page_left(&doc), 0, 1e-12, "a 100 pt page with 50 pt margins has no free height");
+    page_text(&doc, "png", PAGE_BODY_PT);
+    test_ok(page_close(&doc, &d) == 0, "close the PNG");
+    fa = slurp(a, &la);
+    test_ok(fa && la > 8 && memcmp(fa, "\x89PNG", 4) == 0, "PNG signature");
+    free(fa);
+    snprintf(a, sizeof a, "%s/c.svg", dir);
+    test_ok(page_open(&doc, a, 200, 100, NULL, &d) == 0, "open an SVG");
+    test_ok(page_close(&doc, &d) == 0, "close the SVG");
+    fa = slurp(a, &la);
+    test_ok(fa && contains(fa, la, "<svg"), "SVG written");
+    free(fa);
+
+    /* Error path: an unwritable directory fails with EXIT_SYSTEM and writes nothing. */
+    snprintf(bad, sizeof bad, "%s/missing/x.pdf", dir);
+    test_ok(page_open(&doc, bad, PAGE_A4_W, PAGE_A4_H, NULL, &d) == -1,
+            "page_open in a missing directory fails");
+    test_ok(d.status == EXIT_SYSTEM, "failure is a system error");
+    test_ok(strstr(d.msg, "cannot write") != NULL, "message says it cannot write");
+    test_str(d.file, bad, "the message names the file");
+    /* An aborted document leaves nothing. */
+    snprintf(a, sizeof a, "%s/aborted.pdf", dir);
+    test_ok(page_open(&doc, a, PAGE_A4_W, PAGE_A4_H, NULL, &d) == 0, "open for abort");
+    page_text(&doc, "draft", PAGE_BODY_PT);
+    page_abort(&doc);
+    test_ok(access(a, F_OK) != 0, "page_abort leaves no file");
+
+    if (getenv("KEEP")) return test_done();
+    snprintf(a, sizeof a, "rm -rf '%s'", dir);
+    if (system(a) != 0)
+        return 1;
+    return test_done();
+}
