@@ -17,6 +17,10 @@ libbendrig_a_SOURCES = \
 
 # -- foundation: units, csv, survey, trajectory (issue 2)
 libbendrig_a_SOURCES += \
+	src/units.c src/units.h \
+	src/csvread.c src/csvread.h \
+	src/survey.c src/survey.h \
+	src/trajectory.c src/trajectory.h \
 	src/cmd-survey.c src/cmd-flatten.c
 # -- end foundation
 
@@ -51,6 +55,9 @@ bendrig_LDADD = $(BENDRIG_LIBS)
 UNIT_TESTS = tests/unit/test-out
 # -- unit tests: add yours on its own line in your block
 # -- foundation tests
+UNIT_TESTS += tests/unit/test-units
+tests_unit_test_units_SOURCES = tests/unit/test-units.c tests/unit/testlib.h
+tests_unit_test_units_LDADD = $(BENDRIG_LIBS)
 # -- design tests
 # -- sizing tests
 UNIT_TESTS += tests/unit/test-scale

@@ -1,25 +1,235 @@
-/* bendrig survey: not implemented yet (placeholder until its issue lands). */
+/*
+ * bendrig survey: read a directional survey and print its minimum-curvature
+ * trajectory, station by station: MD, inclination, azimuth, TVD, North,
+ * East, dogleg, DLS, build and turn rates, and vertical section.  Says where
+ * the tie-in came from (the file's TVD/N/E columns, or vertical at MD 0).
+ */
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "cmd.h"
+#include "survey.h"
+#include "trajectory.h"
+#include "units.h"
+
+#define RAD2DEG (180.0 / 3.14159265358979323846)
 
 extern const struct cmd_entry cmd_survey_entry;
+
+enum { OPT_MD_UNIT = CMD_OPT_BASE, OPT_VS_AZIMUTH };
+
+struct survey_args {
+    const char *md_unit;
+    double vs_azimuth; /* rad, NaN = default */
+};
+
+/* Handle the command's own options. */
+static int on_opt(int key, const char *arg, void *ctx)
+{
+    struct survey_args *a = ctx;
+    char err[512];
+    double f;
+
+    switch (key) {
+    case OPT_MD_UNIT:
+        if (units_factor(UNIT_LENGTH, arg, &f) != 0) {
+            cmd_usage_error(&cmd_survey_entry, "--md-unit: unknown length unit '%s' (accepted: %s)",
+                            arg, units_accepted(UNIT_LENGTH));
+            return -1;
+        }
+        a->md_unit = arg;
+        return 0;
+    case OPT_VS_AZIMUTH:
+        if (units_parse(arg, UNIT_ANGLE, &a->vs_azimuth, err, sizeof err, NULL) != 0) {
+            cmd_usage_error(&cmd_survey_entry, "--vs-azimuth: %s", err);
+            return -1;
+        }
+        return 0;
+    }
+    return -1;
+}
+
+/* Read the survey, printing every error found; returns NULL with *status set. */
+static struct survey *load(const char *path, const char *md_unit, int *status)
+{
+    struct survey_errlist *errs = calloc(1, sizeof *errs);
+    struct survey_opts so = {md_unit, errs};
+    struct diag d;
+    struct survey *s;
+    size_t i;
+
+    diag_clear(&d);
+    s = survey_read(path, &so, &d);
+    if (s == NULL) {
+        if (errs != NULL && errs->n > 0) {
+            for (i = 0; i < errs->n; i++)
+                diag_print(&errs->e[i], stderr);
+            if (errs->dropped > 0)
+                fprintf(stderr, "bendrig: %s: %zu more errors not shown\n", path, errs->dropped);
+        } else {
+            diag_print(&d, stderr);
+        }
+        *status = d.status ? d.status : EXIT_BAD_INPUT;
+    }
+    free(errs);
+    return s;
+}
+
+/* One line saying where the trajectory starts. */
+static void describe_tie(FILE *fp, const struct traj *t, const struct survey *s,
+                         enum unit_system u)
+{
+    const char *lu = units_name(UNIT_LENGTH, u);
+
+    if (t->tie_from_file)
+        fprintf(fp,
+                "# tie-in: first station MD %.2f %s at TVD %.2f %s, North %.2f %s, East %.2f %s "
+                "(from the file%s)\n",
+                units_display(t->tie_md, UNIT_LENGTH, u), lu,
+                units_display(t->tie_tvd, UNIT_LENGTH, u), lu,
+                units_display(t->tie_north, UNIT_LENGTH, u), lu,
+                units_display(t->tie_east, UNIT_LENGTH, u), lu,
+                s->tie_has_north && s->tie_has_east ? ""
+                : s->tie_has_north                   ? "; no East, taken as 0"
+                : s->tie_has_east                    ? "; no North, taken as 0"
+                                                     : "; no North/East, taken as 0");
+    else
+        fprintf(fp,
+                "# tie-in: none in the file; tied on vertically at MD 0 (TVD = North = East = "
+                "0, inclination 0)\n");
+}
+
 static int run(int argc, char **argv)
 {
+    struct survey_args a = {NULL, NAN};
     struct cmd_opts o;
-    int status;
+    struct diag d;
+    struct out out;
+    struct survey *s;
+    struct traj *t;
+    int status, first;
+    size_t i;
+    const struct option extra[] = {
+        {"md-unit", required_argument, NULL, OPT_MD_UNIT},
+        {"vs-azimuth", required_argument, NULL, OPT_VS_AZIMUTH},
+        {NULL, 0, NULL, 0},
+    };
 
-    if (cmd_parse(&cmd_survey_entry, argc, argv, NULL, NULL, NULL, &o, &status) < 0)
+    first = cmd_parse(&cmd_survey_entry, argc, argv, extra, on_opt, &a, &o, &status);
+    if (first < 0)
         return status;
-    fputs("bendrig: survey: not implemented yet\n", stderr);
-    return EXIT_SYSTEM;
+    s = load(argv[first], a.md_unit, &status);
+    if (s == NULL)
+        return status;
+    diag_clear(&d);
+    t = traj_compute(s, a.vs_azimuth, &d);
+    if (t == NULL) {
+        survey_free(s);
+        return cmd_fail(&d);
+    }
+    if (out_open(&out, o.output, &d) != 0) {
+        traj_free(t);
+        survey_free(s);
+        return cmd_fail(&d);
+    }
+    if (o.format == OUT_JSON) {
+        struct json j;
+        const double per30 = 30.0 * RAD2DEG; /* rad/m -> deg/30 m */
+        json_init(&j, out.fp);
+        json_obj_begin(&j);
+        json_key(&j, "stations");
+        json_arr_begin(&j);
+        for (i = 0; i < t->n; i++) {
+            json_obj_begin(&j);
+            json_kv_num(&j, "md", t->md[i]);
+            json_kv_num(&j, "inc", t->inc[i] * RAD2DEG);
+            json_kv_num(&j, "azi", t->azi[i] * RAD2DEG);
+            json_kv_num(&j, "tvd", t->tvd[i]);
+            json_kv_num(&j, "north", t->north[i]);
+            json_kv_num(&j, "east", t->east[i]);
+            json_kv_num(&j, "dls", t->dls[i] * per30);
+            json_kv_num(&j, "vsec", t->vsec[i]);
+            json_kv_num(&j, "dogleg", t->dogleg[i] * RAD2DEG);
+            json_kv_num(&j, "build", t->build[i] * per30);
+            json_kv_num(&j, "turn", t->turn[i] * per30);
+            json_kv_int(&j, "line", s->line[i]);
+            json_obj_end(&j);
+        }
+        json_arr_end(&j);
+        json_key(&j, "tie_in");
+        json_obj_begin(&j);
+        json_kv_str(&j, "source", t->tie_from_file ? "file" : "vertical");
+        json_kv_num(&j, "md", t->tie_md);
+        json_kv_num(&j, "tvd", t->tie_tvd);
+        json_kv_num(&j, "north", t->tie_north);
+        json_kv_num(&j, "east", t->tie_east);
+        json_obj_end(&j);
+        json_kv_num(&j, "vs_azimuth", t->vs_azimuth * RAD2DEG);
+        json_kv_str(&j, "md_unit", s->md_unit);
+        json_kv_str(&j, "file", s->file);
+        json_kv_str(&j, "dls_unit", "deg/30m");
+        json_obj_end(&j);
+    } else {
+        enum unit_system u = o.units;
+        const char *lu = units_name(UNIT_LENGTH, u), *cu = units_name(UNIT_CURVATURE, u);
+        struct table *tb = table_alloc(11);
+        if (tb == NULL) {
+            out_abort(&out);
+            traj_free(t);
+            survey_free(s);
+            diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+            return cmd_fail(&d);
+        }
+        table_column(tb, 0, "MD", lu, 2);
+        table_column(tb, 1, "Inc", "deg", 2);
+        table_column(tb, 2, "Azi", "deg", 2);
+        table_column(tb, 3, "TVD", lu, 2);
+        table_column(tb, 4, "North", lu, 2);
+        table_column(tb, 5, "East", lu, 2);
+        table_column(tb, 6, "Dogleg", "deg", 2);
+        table_column(tb, 7, "DLS", cu, 2);
+        table_column(tb, 8, "Build", cu, 2);
+        table_column(tb, 9, "Turn", cu, 2);
+        table_column(tb, 10, "VSec", lu, 2);
+        for (i = 0; i < t->n; i++) {
+            table_num(tb, units_display(t->md[i], UNIT_LENGTH, u));
+            table_num(tb, t->inc[i] * RAD2DEG);
+            table_num(tb, t->azi[i] * RAD2DEG);
+            table_num(tb, units_display(t->tvd[i], UNIT_LENGTH, u));
+            table_num(tb, units_display(t->north[i], UNIT_LENGTH, u));
+            table_num(tb, units_display(t->east[i], UNIT_LENGTH, u));
+            table_num(tb, t->dogleg[i] * RAD2DEG);
+            table_num(tb, units_display(t->dls[i], UNIT_CURVATURE, u));
+            table_num(tb, units_display(t->build[i], UNIT_CURVATURE, u));
+            table_num(tb, units_display(t->turn[i], UNIT_CURVATURE, u));
+            table_num(tb, units_display(t->vsec[i], UNIT_LENGTH, u));
+        }
+        fprintf(out.fp, "# %s: %zu stations, MD %.2f to %.2f %s\n", s->file, t->n,
+                units_display(t->md[0], UNIT_LENGTH, u),
+                units_display(t->md[t->n - 1], UNIT_LENGTH, u), lu);
+        describe_tie(out.fp, t, s, u);
+        fprintf(out.fp, "# vertical section azimuth: %.2f deg%s\n", t->vs_azimuth * RAD2DEG,
+                isfinite(a.vs_azimuth) ? "" : " (tie-in to last station)");
+        table_print(tb, out.fp, o.format);
+        table_free(tb);
+    }
+    traj_free(t);
+    survey_free(s);
+    if (out_commit(&out, &d) != 0)
+        return cmd_fail(&d);
+    return EXIT_OK;
 }
 
 const struct cmd_entry cmd_survey_entry = {
     .name = "survey",
-    .summary = "(not implemented yet)",
-    .usage = "ARGS",
-    .min_args = 0,
-    .max_args = -1,
+    .summary = "print the minimum-curvature trajectory of a survey",
+    .usage = "[--md-unit UNIT] [--vs-azimuth ANGLE] SURVEY",
+    .help = "options:\n"
+            "  --md-unit UNIT        unit of MD/TVD/N/E when the header names none (m, ft, ...)\n"
+            "  --vs-azimuth ANGLE    vertical-section azimuth (default: tie-in to last station;\n"
+            "                        bare number = degrees, e.g. 131.2 or '2.29 rad')\n",
+    .min_args = 1,
+    .max_args = 1,
     .run = run,
 };

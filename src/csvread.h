@@ -38,6 +38,10 @@ struct csv {
     struct csv_row header;
     size_t nrows;       /* data rows (header and comments excluded) */
     struct csv_row *rows;
+    /* private: storage of the cell strings and positions */
+    char *priv_split;
+    char **priv_cells;
+    int *priv_carets;
 };
 
 /*
@@ -63,9 +67,9 @@ void csv_header_split(const char *head, char *name, size_t namelen, char *unit, 
 
 /*
  * Find the header column whose name (after csv_header_split) equals one of
- * names (a NULL-terminated list of lowercase names).  Returns the 0-based
- * column and copies its unit (may be NULL), -1 when none matches, or -2 when
- * two columns match (*dup then holds the second column).
+ * names (a NULL-terminated list of lowercase names).  Returns the first
+ * matching 0-based column and copies its unit (unit may be NULL), or -1 when
+ * none matches.  *dup (may be NULL) gets a second matching column, or -1.
  */
 int csv_find(const struct csv *c, const char *const *names, char *unit, size_t unitlen, int *dup);
 
