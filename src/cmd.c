@@ -127,7 +127,7 @@ int cmd_parse(const struct cmd_entry *e, int argc, char **argv, const struct opt
     optind = 1;
     opterr = 0;
     *status = EXIT_OK;
-    while ((c = getopt_long(argc, argv, "+o:h", all, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "o:h", all, NULL)) != -1) {
         switch (c) {
         case 'h':
             cmd_help(e, stdout);
