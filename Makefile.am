@@ -31,7 +31,7 @@ libbendrig_a_SOURCES += \
 
 # -- sizing and checks (issue 4)
 libbendrig_a_SOURCES += \
-	src/scale.c src/scale.h \
+	src/scale.c src/scale.h src/scale-design.c src/check.c src/check.h \
 	src/cmd-size.c src/cmd-check.c
 # -- end sizing
 
@@ -61,7 +61,7 @@ tests_unit_test_units_LDADD = $(BENDRIG_LIBS)
 # -- design tests
 # -- sizing tests
 UNIT_TESTS += tests/unit/test-scale
-tests_unit_test_scale_SOURCES = tests/unit/test-scale.c tests/unit/testlib.h
+tests_unit_test_scale_SOURCES = tests/unit/test-scale.c tests/unit/testlib.h tests/unit/scale-c47.h
 tests_unit_test_scale_LDADD = $(BENDRIG_LIBS)
 # -- chain tests
 # -- rendering tests

@@ -126,6 +126,7 @@ static void layout_chain(const struct scale_input *in, const struct scale_result
     double allowance =
         in->wireline_allowance >= 0 ? in->wireline_allowance : SCALE_DEFAULT_WIRELINE_ALLOWANCE;
     double area = field->area;
+    double e = field->youngs_modulus > 0 ? field->youngs_modulus : in->youngs_modulus;
     int i, n;
 
     memset(c, 0, sizeof *c);
@@ -176,11 +177,11 @@ static void layout_chain(const struct scale_input *in, const struct scale_result
        (thesis ch. 3.2 "Wirelines ... representing the remaining part") */
     c->wire_upper_stiffness =
         in->length_above > 0
-            ? scale_stiffness(in->youngs_modulus, area, in->length_above) / r->factor
+            ? scale_stiffness(e, area, in->length_above) / r->factor
             : NAN;
     c->wire_lower_stiffness =
         in->length_below > 0
-            ? scale_stiffness(in->youngs_modulus, area, in->length_below) / r->factor
+            ? scale_stiffness(e, area, in->length_below) / r->factor
             : NAN;
     c->buy_length = c->total_block_length + n * SCALE_DEFAULT_CUT_ALLOWANCE;
 
@@ -258,6 +259,11 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
     r->sheave_efficiency = in->sheave_efficiency;
     r->sheaves = in->sheaves;
     r->cw_gravity = in->cw_gravity;
+    r->azimuth_change = r->inclination_change = r->friction = NAN;
+    r->buoyancy_factor = r->field_gravity = r->field_radius = NAN;
+    r->youngs_modulus = in->youngs_modulus;
+    r->max_mass = r->spring_min = r->spring_max = NAN;
+    r->wireline_rating = r->pipe_rating = NAN;
     r->min_clearance = or_default(in->min_clearance, SCALE_DEFAULT_MIN_CLEARANCE);
 
     if (in->profile_n >= 2) {
@@ -286,7 +292,7 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
     }
     for (i = 0; i < in->ncand; i++) {
         struct scale_candidate *c = &r->cand[i];
-        double f = r->factor;
+        double f = r->factor, e;
 
         c->pipe = in->cand[i];
         if (!(c->pipe.area > 0))
@@ -296,7 +302,8 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
         c->field.f = in->forces[i];
         /* Appendix D: weight of pipe in the bend = kg/m * section MD */
         c->field.weight = c->pipe.mass * in->section_length;
-        c->field.stiffness = scale_stiffness(in->youngs_modulus, c->pipe.area, in->section_length);
+        e = c->pipe.youngs_modulus > 0 ? c->pipe.youngs_modulus : in->youngs_modulus;
+        c->field.stiffness = scale_stiffness(e, c->pipe.area, in->section_length);
         /* thesis ch. 3.2 steps 5, 6, 8: everything / factor */
         c->lab.f.lower = c->field.f.lower / f;
         c->lab.f.upper = c->field.f.upper / f;
@@ -328,6 +335,8 @@ void scale_result_free(struct scale_result *r)
         return;
     free(r->profile_md);
     free(r->profile_inc);
+    free(r->profile_tvd);
+    free(r->profile_horiz);
     free(r->cand);
     free(r);
 }

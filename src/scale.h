@@ -13,7 +13,7 @@
  *  - plain-number kernels (scale_factor, scale_counterweight, ...) and
  *    scale_compute(), which takes a struct scale_input of SI numbers and
  *    fills a struct scale_result;
- *  - scale_from_design() (in scale-design glue at the bottom of this
+ *  - scale_design() (src/scale-design.c, declared at the bottom of this
  *    header), which fills the input from a loaded design and a drag model.
  *
  * All result structs are plain data (SI units, documented per field) so the
@@ -25,6 +25,7 @@
 #include <stddef.h>
 
 #include "diag.h"
+#include "drag.h"
 
 /* pi (M_PI is not in strict C11). */
 #define SCALE_PI 3.14159265358979323846
@@ -55,6 +56,7 @@ struct scale_pipe {
     double area;               /* steel cross-section [m^2] */
     double inertia;            /* second moment of area [m^4] */
     double yield_strength;     /* [Pa]; 0 = not rated */
+    double youngs_modulus;     /* [Pa]; 0 = the input's youngs_modulus */
 };
 
 /* The static forces of one field candidate over the section, from a drag model. */
@@ -180,6 +182,20 @@ struct scale_result {
     int sheaves;
     size_t profile_n;     /* lab profile: md [m], inclination [rad] */
     double *profile_md, *profile_inc;
+    double *profile_tvd, *profile_horiz; /* lab TVD and horizontal from the section top
+                                            [m]; NULL unless filled by scale_design() */
+    /* Field context the checks and the similarity table use (scale_design()
+       fills them; scale_compute() sets them NAN). */
+    double azimuth_change; /* range of azimuth across the section [rad] */
+    double inclination_change; /* last - first inclination of the section [rad] */
+    double friction;       /* field friction factor at the section middle */
+    double buoyancy_factor; /* field Bf */
+    double field_gravity;  /* field g [m/s^2] */
+    double youngs_modulus; /* E [Pa] */
+    double field_radius;   /* tightest field radius of the 2D profile [m] */
+    double max_mass;       /* lab.counterweight.max_mass [kg], NAN = no limit */
+    double spring_min, spring_max; /* available springs [N/m], NAN = not set */
+    double wireline_rating, pipe_rating; /* [N], NAN = not rated */
     size_t ncand, nchain;
     struct scale_pipe chain_pipe[SCALE_MAX_PIPES];
     struct scale_candidate *cand; /* ncand entries */
@@ -235,5 +251,20 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
 
 /* Free a result; NULL is a no-op. */
 void scale_result_free(struct scale_result *r);
+
+struct design;
+
+/*
+ * The glue: size the rig of a loaded design.  Flattens the section
+ * (trajectory profile_flatten, unroll), runs drag model m pulling out for
+ * every field candidate over the design's well (drag_path_design,
+ * drag_run, drag_summarize), fills a struct scale_input and calls
+ * scale_compute().  The string above the section is taken as reaching
+ * the surface (length_above = section top MD); below it, the design's
+ * `below` sections or the survey under the section.  Returns a new result
+ * (free with scale_result_free) or NULL with d set.
+ */
+struct scale_result *scale_design(const struct design *des, enum drag_model model,
+                                  struct diag *d);
 
 #endif

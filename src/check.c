@@ -1,0 +1,393 @@
+/* Checks, similarity table and bill of materials of a sized rig (issue 4). */
+#include "check.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+const char *check_status_name(enum check_status s)
+{
+    switch (s) {
+    case CHECK_PASS:
+        return "PASS";
+    case CHECK_WARN:
+        return "WARN";
+    default:
+        return "FAIL";
+    }
+}
+
+/* Append a check to pair p with a printf-style detail. */
+static void add_item(struct check_pair *p, const char *id, enum check_status s, double value,
+                     double limit, const char *unit, const char *fmt, ...)
+    __attribute__((format(printf, 7, 8)));
+static void add_item(struct check_pair *p, const char *id, enum check_status s, double value,
+                     double limit, const char *unit, const char *fmt, ...)
+{
+    struct check_item *it;
+    va_list ap;
+
+    if (p->nitem >= CHECK_MAX_ITEMS)
+        return;
+    it = &p->item[p->nitem++];
+    it->id = id;
+    it->status = s;
+    it->value = value;
+    it->limit = limit;
+    it->unit = unit;
+    va_start(ap, fmt);
+    vsnprintf(it->detail, sizeof it->detail, fmt, ap);
+    va_end(ap);
+    if (s == CHECK_FAIL)
+        p->fails++;
+    else if (s == CHECK_WARN)
+        p->warns++;
+    if (s > p->status)
+        p->status = s;
+}
+
+/* Rule (c) fit: the chain pipe passes into the casing with clearance. */
+static void check_fit(const struct scale_result *r, const struct scale_chain *ch,
+                      const struct scale_pipe *y, struct check_pair *p)
+{
+    if (!isfinite(r->casing_id))
+        add_item(p, "fit", CHECK_FAIL, NAN, NAN, "m", "no lab casing given (lab.casing)");
+    else if (!(ch->clearance > 0))
+        add_item(p, "fit", CHECK_FAIL, ch->clearance, r->min_clearance, "m",
+                 "block OD %.4f m does not fit casing ID %.4f m", y->od, r->casing_id);
+    else if (ch->clearance < r->min_clearance)
+        add_item(p, "fit", CHECK_WARN, ch->clearance, r->min_clearance, "m",
+                 "clearance %.4f m below %.4f m (casing ID %.4f m, block OD %.4f m)",
+                 ch->clearance, r->min_clearance, r->casing_id, y->od);
+    else
+        add_item(p, "fit", CHECK_PASS, ch->clearance, r->min_clearance, "m",
+                 "clearance %.4f m >= %.4f m (casing ID %.4f m, block OD %.4f m)",
+                 ch->clearance, r->min_clearance, r->casing_id, y->od);
+}
+
+/* Rule (c): each rigid block passes the tightest bend. */
+static void check_bend(const struct scale_result *r, const struct scale_chain *ch,
+                       struct check_pair *p)
+{
+    enum check_status s = ch->passes_bend ? CHECK_PASS : CHECK_FAIL;
+
+    if (!ch->fits)
+        add_item(p, "bend", CHECK_FAIL, ch->block_length, 0, "m",
+                 "no block passes: the chain pipe does not fit the casing");
+    else
+        add_item(p, "bend", s, ch->block_length, ch->max_block_length, "m",
+                 "%d block%s of %.3f m %s chord %.3f m at R %.3f m (lab MD %.3f m)",
+                 ch->blocks, ch->blocks == 1 ? "" : "s", ch->block_length,
+                 s == CHECK_PASS ? "<=" : ">", ch->max_block_length, r->lab_radius,
+                 r->radius_md);
+}
+
+/* Rule (b): the chain is still inside the bent pipe after the trip. */
+static void check_inside(const struct scale_result *r, const struct scale_chain *ch,
+                         struct check_pair *p)
+{
+    if (!isfinite(r->trip_distance))
+        add_item(p, "inside", CHECK_FAIL, ch->chain_length, r->lab_length, "m",
+                 "no trip distance given (field.trip)");
+    else
+        add_item(p, "inside", ch->inside_after_trip ? CHECK_PASS : CHECK_FAIL,
+                 ch->chain_length + r->trip_distance, r->lab_length, "m",
+                 "chain %.3f m + trip %.4f m %s bent pipe %.3f m", ch->chain_length,
+                 r->trip_distance, ch->inside_after_trip ? "<=" : ">", r->lab_length);
+}
+
+/* The string rides the high side of the bend (total normal force negative). */
+static void check_high_side(const struct scale_candidate *c, struct check_pair *p)
+{
+    int high = c->lab.f.normal < 0;
+
+    add_item(p, "high-side", high ? CHECK_PASS : CHECK_FAIL, c->lab.f.normal, 0, "N",
+             "lab normal force %.0f N: the string rides the %s side", c->lab.f.normal,
+             high ? "high" : "low");
+}
+
+/* The counterweight is within the design's limit. */
+static void check_counterweight(const struct scale_result *r, const struct scale_candidate *c,
+                                struct check_pair *p)
+{
+    if (!isfinite(r->max_mass))
+        add_item(p, "counterweight", CHECK_PASS, c->lab.counterweight, NAN, "kg",
+                 "%.1f kg (no limit set)", c->lab.counterweight);
+    else
+        add_item(p, "counterweight",
+                 c->lab.counterweight <= r->max_mass ? CHECK_PASS : CHECK_FAIL,
+                 c->lab.counterweight, r->max_mass, "kg", "%.1f kg %s max %.1f kg",
+                 c->lab.counterweight, c->lab.counterweight <= r->max_mass ? "<=" : ">",
+                 r->max_mass);
+}
+
+/* The required spring stiffness is in the available range. */
+static void check_springs(const struct scale_result *r, const struct scale_chain *ch,
+                          struct check_pair *p)
+{
+    double k = ch->spring_stiffness;
+
+    if (ch->springs == 0)
+        add_item(p, "springs", CHECK_PASS, NAN, NAN, "N/m", "one block, no springs");
+    else if (!isfinite(r->spring_min) && !isfinite(r->spring_max))
+        add_item(p, "springs", CHECK_PASS, k, NAN, "N/m", "%d x %.0f N/m (no range set)",
+                 ch->springs, k);
+    else if ((isfinite(r->spring_min) && k < r->spring_min) ||
+             (isfinite(r->spring_max) && k > r->spring_max))
+        add_item(p, "springs", CHECK_FAIL, k, k < r->spring_min ? r->spring_min : r->spring_max,
+                 "N/m", "%.0f N/m outside the available %.0f..%.0f N/m", k, r->spring_min,
+                 r->spring_max);
+    else
+        add_item(p, "springs", CHECK_PASS, k, r->spring_max, "N/m",
+                 "%d x %.0f N/m within %.0f..%.0f N/m", ch->springs, k, r->spring_min,
+                 r->spring_max);
+}
+
+/* The lab forces stay within the wireline's and the chain pipe's ratings. */
+static void check_rating(const struct scale_result *r, const struct scale_candidate *c,
+                         const struct scale_pipe *y, struct check_pair *p)
+{
+    double f = fmax(c->lab.f.upper, c->lab.f.lower);
+    double pipe = isfinite(r->pipe_rating) ? r->pipe_rating
+                  : y->yield_strength > 0  ? y->yield_strength * y->area
+                                           : NAN;
+    double wire = r->wireline_rating;
+    double rating = fmin(isfinite(pipe) ? pipe : INFINITY, isfinite(wire) ? wire : INFINITY);
+    const char *what = isfinite(wire) && (!isfinite(pipe) || wire <= pipe) ? "wireline" : "pipe";
+
+    if (isinf(rating))
+        add_item(p, "rating", CHECK_PASS, f, NAN, "N", "largest lab force %.0f N (no rating set)",
+                 f);
+    else if (f > rating)
+        add_item(p, "rating", CHECK_FAIL, f, rating, "N", "largest lab force %.0f N > %s %.0f N",
+                 f, what, rating);
+    else if (f > rating / CHECK_RATING_MARGIN)
+        add_item(p, "rating", CHECK_WARN, f, rating, "N",
+                 "largest lab force %.0f N within a factor %.1f of the %s rating %.0f N", f,
+                 CHECK_RATING_MARGIN, what, rating);
+    else
+        add_item(p, "rating", CHECK_PASS, f, rating, "N",
+                 "largest lab force %.0f N <= %s %.0f N / %.1f", f, what, rating,
+                 CHECK_RATING_MARGIN);
+}
+
+/* The section is close enough to 2D for a planar bent pipe. */
+static void check_planar(const struct scale_result *r, struct check_pair *p)
+{
+    double deg = 180 / SCALE_PI;
+
+    if (!isfinite(r->azimuth_change))
+        add_item(p, "planar", CHECK_PASS, NAN, CHECK_MAX_AZIMUTH_CHANGE, "rad",
+                 "azimuth not known (plain 2D input)");
+    else
+        add_item(p, "planar",
+                 r->azimuth_change <= CHECK_MAX_AZIMUTH_CHANGE ? CHECK_PASS : CHECK_WARN,
+                 r->azimuth_change, CHECK_MAX_AZIMUTH_CHANGE, "rad",
+                 "azimuth changes %.1f deg across the section (%s %.0f deg)",
+                 r->azimuth_change * deg,
+                 r->azimuth_change <= CHECK_MAX_AZIMUTH_CHANGE ? "<=" : ">",
+                 CHECK_MAX_AZIMUTH_CHANGE * deg);
+}
+
+/* Append one similarity row, deciding kept from the ratio. */
+static void add_sim(struct check_pair *p, const char *q, const char *unit, double field,
+                    double lab, const char *kept_why, const char *distorted_why)
+{
+    struct check_sim *s;
+
+    if (p->nsim >= CHECK_MAX_SIM)
+        return;
+    s = &p->sim[p->nsim++];
+    s->quantity = q;
+    s->unit = unit;
+    s->field = field;
+    s->lab = lab;
+    s->ratio = lab / field;
+    s->kept = fabs(s->ratio - 1) <= CHECK_SIMILAR_TOL;
+    s->why = s->kept ? kept_why : distorted_why;
+}
+
+/* The similarity table of pair p, derived from the field and lab numbers. */
+static void similarity(const struct scale_result *r, const struct scale_candidate *c,
+                       const struct scale_chain *ch, const struct scale_pipe *y,
+                       struct check_pair *p)
+{
+    double g = r->field_gravity, gl = r->cw_gravity, bf = r->buoyancy_factor;
+    double m_chain = ch->block_mass * ch->blocks;
+    double lab_inc = r->profile_n >= 2 ? r->profile_inc[r->profile_n - 1] - r->profile_inc[0]
+                                       : NAN;
+    double e = c->pipe.youngs_modulus > 0 ? c->pipe.youngs_modulus : r->youngs_modulus;
+    double ey = y->youngs_modulus > 0 ? y->youngs_modulus : r->youngs_modulus;
+
+    add_sim(p, "inclination change over the section", "rad", r->inclination_change, lab_inc,
+            "the bent pipe keeps the inclination profile", "the lab profile differs");
+    add_sim(p, "section length / tightest radius", "", r->section_length / r->field_radius,
+            r->lab_length / r->lab_radius, "lengths and radii shrink alike",
+            "the bend is not scaled alike");
+    /* the lab rig runs in the same contact pair unless measured otherwise */
+    add_sim(p, "friction factor", "", r->friction, r->friction,
+            "same friction factor assumed in the lab", "friction differs");
+    add_sim(p, "lower / upper tension", "", c->field.f.lower / c->field.f.upper,
+            c->lab.f.lower / c->lab.f.upper, "all forces divide by the factor",
+            "forces are not scaled alike");
+    /* field weight is buoyed (Bf m g); the lab chain hangs dry (m g) */
+    add_sim(p, "upper tension / section weight in its fluid", "",
+            c->field.f.upper / (bf * c->field.weight * g), c->lab.f.upper / (m_chain * gl),
+            "forces and weights divide by the factor",
+            "the lab chain is dry: its weight is not buoyed (Bf) as in mud");
+    add_sim(p, "natural frequency sqrt(K/m)", "rad/s", sqrt(c->field.stiffness / c->field.weight),
+            sqrt(c->lab.stiffness / m_chain), "K and m both divide by the factor",
+            "the chain mass or springs are off");
+    add_sim(p, "time scale: trip distance / velocity", "s",
+            r->field_trip_distance / r->field_trip_velocity, r->trip_distance / r->trip_velocity,
+            "distance and velocity both divide by the factor", "trip is not scaled alike");
+    /* stretch T/K is the same absolute length in field and lab */
+    add_sim(p, "elastic stretch / trip distance", "",
+            c->field.f.upper / c->field.stiffness / r->field_trip_distance,
+            c->lab.f.upper / c->lab.stiffness / r->trip_distance, "stretch scales like length",
+            "stretch T/K is unscaled while the trip shrinks: factor larger");
+    add_sim(p, "diameter / length", "", c->pipe.od / r->section_length, y->od / r->lab_length,
+            "diameters shrink with lengths", "only lengths shrink (thesis ch. 3.2 step 3)");
+    /* stiff-string side force over tension-curvature force: E I / (T R^2) */
+    add_sim(p, "bending stiffness E I / (T R^2)", "",
+            e * c->pipe.inertia / (c->field.f.upper * r->field_radius * r->field_radius),
+            ey * y->inertia / (c->lab.f.upper * r->lab_radius * r->lab_radius),
+            "bending scales like tension",
+            "full-size section in a short bend: rigid blocks and springs instead");
+}
+
+/* Append one bill-of-materials line. */
+static void add_bom(struct check_result *c, const char *part, double q, const char *unit,
+                    const char *fmt, ...) __attribute__((format(printf, 5, 6)));
+static void add_bom(struct check_result *c, const char *part, double q, const char *unit,
+                    const char *fmt, ...)
+{
+    struct check_bom_item *b;
+    va_list ap;
+
+    if (c->nbom >= CHECK_MAX_BOM)
+        return;
+    b = &c->bom[c->nbom++];
+    b->part = part;
+    b->quantity = q;
+    b->unit = unit;
+    va_start(ap, fmt);
+    vsnprintf(b->spec, sizeof b->spec, fmt, ap);
+    va_end(ap);
+}
+
+/* The bill of materials of pair p: thesis ch. 3.3 setup list, sized. */
+static void bill(const struct scale_result *r, const struct check_pair *p, struct check_result *c)
+{
+    const struct scale_candidate *cd = &r->cand[p->cand];
+    const struct scale_chain *ch = &cd->chain[p->chain];
+    const struct scale_pipe *y = &r->chain_pipe[p->chain];
+    double deg = 180 / SCALE_PI;
+    double inc0 = r->profile_n ? r->profile_inc[0] : 0;
+    double inc1 = r->profile_n ? r->profile_inc[r->profile_n - 1] : 0;
+
+    add_bom(c, "bent pipe (casing)", r->lab_length, "m",
+            "OD %.4f m, ID %.4f m, bent %.1f to %.1f deg, tightest radius %.3f m", r->casing_od,
+            r->casing_id, inc0 * deg, inc1 * deg, r->lab_radius);
+    add_bom(c, "transition pipe", 1, "pcs", "casing as above, bent %.1f to 90.0 deg",
+            inc1 * deg);
+    add_bom(c, "horizontal pipe (optional)", 1, "pcs", "casing as above, for later tests");
+    add_bom(c, "chain pipe", ch->buy_length, "m", "%s (OD %.4f m), incl. %.0f mm per cut",
+            y->name, y->od, SCALE_DEFAULT_CUT_ALLOWANCE * 1000);
+    add_bom(c, "rigid blocks (cut list)", ch->blocks, "pcs", "%.3f m each, %.2f kg each",
+            ch->block_length, ch->block_mass);
+    if (ch->springs > 0)
+        add_bom(c, "springs", ch->springs, "pcs", "%.0f N/m, %.3f m long", ch->spring_stiffness,
+                ch->spring_length);
+    add_bom(c, "upper wireline", ch->wire_upper_length, "m",
+            "to the winch; target stiffness %.0f N/m, load %.0f N", ch->wire_upper_stiffness,
+            cd->lab.f.upper);
+    add_bom(c, "lower wireline", ch->wire_lower_length, "m",
+            "to the counterweight; target stiffness %.0f N/m, load %.0f N",
+            ch->wire_lower_stiffness, cd->lab.f.lower);
+    add_bom(c, "counterweight (mass block)", cd->lab.counterweight, "kg",
+            "mechanical advantage %.0f, %d sheave%s at efficiency %.2f", r->mech_advantage,
+            r->sheaves, r->sheaves == 1 ? "" : "s", r->sheave_efficiency);
+    add_bom(c, "pulley on the bent-pipe scaffold", 1, "pcs", "guides the upper wireline, %.0f N",
+            cd->lab.f.upper);
+    if (r->sheaves > 0)
+        add_bom(c, "counterweight sheaves", r->sheaves, "pcs", "on the mass-block scaffold");
+    add_bom(c, "surface pulley", 1, "pcs", "leads the upper wireline to the winch");
+    add_bom(c, "load cells", 2, "pcs", "winch side >= %.0f N, counterweight side >= %.0f N",
+            cd->lab.f.upper, cd->lab.f.lower);
+    add_bom(c, "velocity gauges", 2, "pcs", "winch and mass block, %.5f m/s nominal",
+            r->trip_velocity);
+    add_bom(c, "winch and motor", 1, "pcs", "speed-controlled, %.5f m/s over %.4f m, pull >= %.0f N",
+            r->trip_velocity, r->trip_distance, cd->lab.f.upper);
+    add_bom(c, "scaffolds", 2, "pcs", "one for the bent pipe, one for the mass block");
+}
+
+/* Whether pair a ranks before pair b (fewest warnings, lightest, fewest blocks, widest gap). */
+static int better(const struct scale_result *r, const struct check_pair *a,
+                  const struct check_pair *b)
+{
+    const struct scale_chain *ca = &r->cand[a->cand].chain[a->chain];
+    const struct scale_chain *cb = &r->cand[b->cand].chain[b->chain];
+    double ma = r->cand[a->cand].lab.counterweight, mb = r->cand[b->cand].lab.counterweight;
+
+    if (a->warns != b->warns)
+        return a->warns < b->warns;
+    if (ma != mb)
+        return ma < mb;
+    if (ca->blocks != cb->blocks)
+        return ca->blocks < cb->blocks;
+    return ca->clearance > cb->clearance;
+}
+
+struct check_result *check_run(const struct scale_result *r, struct diag *d)
+{
+    struct check_result *c = calloc(1, sizeof *c);
+    size_t i, j, k;
+
+    if (c == NULL || (c->pair = calloc(r->ncand * r->nchain + 1, sizeof *c->pair)) == NULL) {
+        free(c);
+        diag_set(d, EXIT_SYSTEM, "", 0, 0, "out of memory");
+        return NULL;
+    }
+    c->npair = r->ncand * r->nchain;
+    c->best = -1;
+    for (i = 0; i < r->ncand; i++)
+        for (j = 0; j < r->nchain; j++) {
+            struct check_pair *p = &c->pair[i * r->nchain + j];
+            const struct scale_candidate *cd = &r->cand[i];
+            const struct scale_chain *ch = &cd->chain[j];
+            const struct scale_pipe *y = &r->chain_pipe[j];
+
+            p->cand = i;
+            p->chain = j;
+            check_fit(r, ch, y, p);
+            check_bend(r, ch, p);
+            check_inside(r, ch, p);
+            check_high_side(cd, p);
+            check_counterweight(r, cd, p);
+            check_springs(r, ch, p);
+            check_rating(r, cd, y, p);
+            check_planar(r, p);
+            similarity(r, cd, ch, y, p);
+        }
+    for (k = 0; k < c->npair; k++) {
+        if (c->pair[k].fails > 0)
+            continue;
+        c->npass++;
+        if (c->best < 0 || better(r, &c->pair[k], &c->pair[c->best]))
+            c->best = (long)k;
+    }
+    if (c->best >= 0)
+        bill(r, &c->pair[c->best], c);
+    return c;
+}
+
+void check_result_free(struct check_result *c)
+{
+    if (c == NULL)
+        return;
+    free(c->pair);
+    free(c);
+}

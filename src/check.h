@@ -1,0 +1,97 @@
+/*
+ * "Can I order this?": PASS/WARN/FAIL checks for every (field pipe, chain
+ * pipe) pair of a sizing, the similarity table of the length-only
+ * downscaling (derived from the sized numbers, not written down), and the
+ * bill of materials of the best passing pair (thesis ch. 3.3 setup list).
+ *
+ * Pure: works on a struct scale_result (scale.h) and fills plain structs
+ * (SI units) that the command layer prints and the report draws.
+ */
+#ifndef BENDRIG_CHECK_H
+#define BENDRIG_CHECK_H
+
+#include <stddef.h>
+
+#include "diag.h"
+#include "scale.h"
+
+/* A similarity ratio within this of 1 counts as kept by the downscaling. */
+#define CHECK_SIMILAR_TOL 0.01
+/* A lab force above rating / this margin warns (below the rating itself). */
+#define CHECK_RATING_MARGIN 1.5
+/* The section counts as 2D when its azimuth range is at most this [rad] (10 deg). */
+#define CHECK_MAX_AZIMUTH_CHANGE (10.0 * SCALE_PI / 180.0)
+/* Most checks per pair, similarity rows, bill-of-materials lines. */
+#define CHECK_MAX_ITEMS 12
+#define CHECK_MAX_SIM 12
+#define CHECK_MAX_BOM 24
+/* Longest detail text of a check or specification text of a part. */
+#define CHECK_TEXT_MAX 200
+
+enum check_status { CHECK_PASS, CHECK_WARN, CHECK_FAIL };
+
+/* One verdict with the numbers behind it. */
+struct check_item {
+    const char *id;   /* stable key: fit, bend, inside, high-side, counterweight,
+                         springs, rating, planar (static string) */
+    enum check_status status;
+    double value;     /* the quantity checked (SI; NAN when not applicable) */
+    double limit;     /* the limit it is held against (SI; NAN when none) */
+    const char *unit; /* SI unit of value and limit ("m", "kg", "N/m", "N", "rad", "") */
+    char detail[CHECK_TEXT_MAX]; /* one line, e.g. "5 blocks of 1.416 m <= chord 1.627 m" */
+};
+
+/* One similarity row: a quantity in the field and in the lab. */
+struct check_sim {
+    const char *quantity; /* e.g. "natural frequency sqrt(K/m)" (static) */
+    const char *unit;     /* SI unit of field and lab values ("" = dimensionless) */
+    double field, lab;
+    double ratio;         /* lab / field */
+    int kept;             /* |ratio - 1| <= CHECK_SIMILAR_TOL */
+    const char *why;      /* what makes it kept or distorted (static) */
+};
+
+/* The checks of one (field candidate, chain pipe) pair. */
+struct check_pair {
+    size_t cand, chain;   /* indices into the scale_result's cand[] and chain_pipe[] */
+    int nitem;
+    struct check_item item[CHECK_MAX_ITEMS];
+    int fails, warns;
+    enum check_status status; /* worst of the items */
+    int nsim;
+    struct check_sim sim[CHECK_MAX_SIM];
+};
+
+/* One line of the bill of materials. */
+struct check_bom_item {
+    const char *part;     /* e.g. "bent pipe (casing)" (static) */
+    double quantity;      /* count or length or mass */
+    const char *unit;     /* "pcs", "m", "kg" */
+    char spec[CHECK_TEXT_MAX];
+};
+
+/* All checks of a sizing.  Allocate with check_run(); free with check_result_free(). */
+struct check_result {
+    size_t npair;              /* ncand * nchain, candidate-major */
+    struct check_pair *pair;
+    int npass;                 /* pairs without a FAIL */
+    long best;                 /* index of the best passing pair, -1 when none */
+    int nbom;                  /* bill of materials of the best pair (0 when none) */
+    struct check_bom_item bom[CHECK_MAX_BOM];
+};
+
+/* "PASS", "WARN" or "FAIL". */
+const char *check_status_name(enum check_status s);
+
+/*
+ * Check every pair of r, derive the similarity table of each, rank the
+ * passing pairs (fewest warnings, then smallest counterweight, then fewest
+ * blocks, then largest clearance) and list the materials of the best.
+ * Returns a new result (caller frees) or NULL with d set (EXIT_SYSTEM).
+ */
+struct check_result *check_run(const struct scale_result *r, struct diag *d);
+
+/* Free a result; NULL is a no-op. */
+void check_result_free(struct check_result *c);
+
+#endif

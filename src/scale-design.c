@@ -1,0 +1,200 @@
+/* Glue of the scale module: fill a struct scale_input from a loaded design and a drag model. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "catalog.h"
+#include "design.h"
+#include "scale.h"
+#include "survey.h"
+#include "trajectory.h"
+
+/* Copy a catalog pipe into the sizing's plain pipe. */
+static void pipe_to_scale(const struct pipe *p, struct scale_pipe *s)
+{
+    memset(s, 0, sizeof *s);
+    snprintf(s->name, sizeof s->name, "%s", p->name);
+    s->od = p->od;
+    s->id = p->id;
+    s->mass = p->mass;
+    s->area = isfinite(p->area) ? p->area : 0;
+    s->inertia = isfinite(p->inertia) ? p->inertia : 0;
+    s->yield_strength = isfinite(p->yield_strength) ? p->yield_strength : 0;
+    s->youngs_modulus = isfinite(p->youngs_modulus) ? p->youngs_modulus : 0;
+}
+
+/* Static forces of pipe over the design's well and section with model m, pulling out. */
+static int field_forces(const struct design *des, const struct pipe *pipe, enum drag_model m,
+                        struct scale_forces *f, struct diag *d)
+{
+    struct drag_path *path = drag_path_design(des, pipe, m, 0, d);
+    struct drag_station *st;
+    struct drag_summary sum;
+
+    if (path == NULL)
+        return -1;
+    st = calloc(path->n, sizeof *st);
+    if (st == NULL) {
+        drag_path_free(path);
+        return diag_set(d, EXIT_SYSTEM, "", 0, 0, "out of memory");
+    }
+    if (drag_run(m, DRAG_OUT, path, st, d) != 0) {
+        free(st);
+        drag_path_free(path);
+        return -1;
+    }
+    drag_summarize(path, st, des->section_from, des->section_to, &sum);
+    f->lower = sum.lower;
+    f->upper = sum.upper;
+    f->normal = sum.normal;
+    free(st);
+    drag_path_free(path);
+    return 0;
+}
+
+/* Mechanical advantage and sheave count of a counterweight rigging. */
+static void rigging_numbers(const struct design_counterweight *cw, double *ma, int *sheaves)
+{
+    switch (cw->rigging) {
+    case RIGGING_DIRECT:
+        *ma = 1;
+        *sheaves = 0;
+        break;
+    case RIGGING_MOVABLE_PULLEY:
+        *ma = 2;
+        *sheaves = 1;
+        break;
+    case RIGGING_TACKLE:
+        /* a tackle of n supporting lines runs over n sheaves */
+        *ma = cw->parts > 0 ? cw->parts : 1;
+        *sheaves = cw->parts > 0 ? cw->parts : 1;
+        break;
+    case RIGGING_FIXED_PULLEY:
+    default:
+        *ma = 1;
+        *sheaves = 1;
+        break;
+    }
+}
+
+struct scale_result *scale_design(const struct design *des, enum drag_model model,
+                                  struct diag *d)
+{
+    struct scale_input in;
+    struct scale_pipe *cand = NULL, *chain = NULL;
+    struct scale_forces *forces = NULL;
+    struct scale_result *r = NULL;
+    struct profile *pr = NULL;
+    double *lmd = NULL, *linc = NULL;
+    size_t i, n;
+    int k;
+
+    memset(&in, 0, sizeof in);
+    pr = profile_flatten(des->traj, des->survey, des->section_from, des->section_to,
+                         FLATTEN_UNROLL, d);
+    if (pr == NULL)
+        return NULL;
+    n = pr->n;
+    in.section_length = des->section_to - des->section_from;
+    in.lab_length = des->lab_length;
+    if (!(in.section_length > 0) || !(in.lab_length > 0)) {
+        diag_set(d, EXIT_BAD_INPUT, des->path, 0, 0,
+                 "section length and lab bent-pipe length must be positive, got '%g' and '%g'",
+                 in.section_length, in.lab_length);
+        goto fail;
+    }
+    profile_scale(pr, scale_factor(in.section_length, in.lab_length));
+    lmd = malloc(n * sizeof *lmd);
+    linc = malloc(n * sizeof *linc);
+    cand = calloc(des->ncandidates ? des->ncandidates : 1, sizeof *cand);
+    forces = calloc(des->ncandidates ? des->ncandidates : 1, sizeof *forces);
+    chain = calloc(des->nchain_pipes ? des->nchain_pipes : 1, sizeof *chain);
+    if (lmd == NULL || linc == NULL || cand == NULL || forces == NULL || chain == NULL) {
+        diag_set(d, EXIT_SYSTEM, "", 0, 0, "out of memory");
+        goto fail;
+    }
+    for (i = 0; i < n; i++) {
+        lmd[i] = pr->lab_md[i];
+        linc[i] = pr->inc[i];
+    }
+    in.trip_distance = des->trip_distance;
+    in.trip_velocity = des->trip_velocity;
+    in.youngs_modulus = des->youngs_modulus;
+    in.length_above = des->section_from;
+    if (des->nbelow > 0)
+        for (k = 0; k < des->nbelow; k++)
+            in.length_below += des->below[k].length;
+    else if (des->survey != NULL && des->survey->n > 0)
+        in.length_below = des->survey->md[des->survey->n - 1] - des->section_to;
+    in.cw_gravity = des->counterweight.gravity;
+    rigging_numbers(&des->counterweight, &in.mech_advantage, &in.sheaves);
+    in.sheave_efficiency = des->counterweight.sheave_efficiency;
+    in.casing_od = des->lab_casing_od;
+    in.casing_id = des->lab_casing_id;
+    in.blocks = des->blocks;
+    in.wireline_allowance = -1;
+    in.profile_n = n;
+    in.profile_md = lmd;
+    in.profile_inc = linc;
+    in.ncand = (size_t)des->ncandidates;
+    in.nchain = (size_t)des->nchain_pipes;
+    if (in.ncand > SCALE_MAX_PIPES || in.nchain > SCALE_MAX_PIPES) {
+        diag_set(d, EXIT_BAD_INPUT, des->path, 0, 0,
+                 "at most %d candidate and chain pipes, got '%zu'", SCALE_MAX_PIPES,
+                 in.ncand > in.nchain ? in.ncand : in.nchain);
+        goto fail;
+    }
+    for (i = 0; i < in.ncand; i++) {
+        pipe_to_scale(&des->candidates[i], &cand[i]);
+        if (field_forces(des, &des->candidates[i], model, &forces[i], d) != 0)
+            goto fail;
+    }
+    for (i = 0; i < in.nchain; i++)
+        pipe_to_scale(&des->chain_pipes[i], &chain[i]);
+    in.cand = cand;
+    in.forces = forces;
+    in.chain = chain;
+
+    r = scale_compute(&in, d);
+    if (r == NULL)
+        goto fail;
+    r->profile_tvd = malloc(n * sizeof *r->profile_tvd);
+    r->profile_horiz = malloc(n * sizeof *r->profile_horiz);
+    if (r->profile_tvd == NULL || r->profile_horiz == NULL) {
+        diag_set(d, EXIT_SYSTEM, "", 0, 0, "out of memory");
+        goto fail;
+    }
+    for (i = 0; i < n; i++) {
+        r->profile_tvd[i] = pr->lab_tvd[i];
+        r->profile_horiz[i] = pr->lab_horiz[i];
+    }
+    r->azimuth_change = pr->azimuth_change;
+    r->inclination_change = pr->inc[n - 1] - pr->inc[0];
+    r->friction = design_friction_at(des, (des->section_from + des->section_to) / 2);
+    r->buoyancy_factor = des->buoyancy_factor;
+    r->field_gravity = des->gravity;
+    r->field_radius = r->lab_radius * r->factor;
+    r->max_mass = des->counterweight.max_mass;
+    r->spring_min = des->spring_min;
+    r->spring_max = des->spring_max;
+    r->wireline_rating = des->wireline_rating;
+    r->pipe_rating = des->pipe_rating;
+    free(lmd);
+    free(linc);
+    free(cand);
+    free(forces);
+    free(chain);
+    profile_free(pr);
+    return r;
+
+fail:
+    scale_result_free(r);
+    free(lmd);
+    free(linc);
+    free(cand);
+    free(forces);
+    free(chain);
+    profile_free(pr);
+    return NULL;
+}
