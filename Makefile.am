@@ -63,6 +63,9 @@ tests_unit_test_units_LDADD = $(BENDRIG_LIBS)
 UNIT_TESTS += tests/unit/test-scale
 tests_unit_test_scale_SOURCES = tests/unit/test-scale.c tests/unit/testlib.h tests/unit/scale-c47.h
 tests_unit_test_scale_LDADD = $(BENDRIG_LIBS)
+UNIT_TESTS += tests/unit/test-check
+tests_unit_test_check_SOURCES = tests/unit/test-check.c tests/unit/testlib.h tests/unit/scale-c47.h
+tests_unit_test_check_LDADD = $(BENDRIG_LIBS)
 # -- chain tests
 # -- rendering tests
 UNIT_TESTS += tests/unit/test-plot tests/unit/test-page
