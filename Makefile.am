@@ -37,6 +37,7 @@ libbendrig_a_SOURCES += \
 
 # -- dynamic chain and fit (issues 5, 8)
 libbendrig_a_SOURCES += \
+	src/chain.c src/chain.h \
 	src/cmd-simulate.c src/cmd-fit.c src/cmd-bench.c
 # -- end chain
 
@@ -67,6 +68,9 @@ UNIT_TESTS += tests/unit/test-check
 tests_unit_test_check_SOURCES = tests/unit/test-check.c tests/unit/testlib.h tests/unit/scale-c47.h
 tests_unit_test_check_LDADD = $(BENDRIG_LIBS)
 # -- chain tests
+UNIT_TESTS += tests/unit/test-chain
+tests_unit_test_chain_SOURCES = tests/unit/test-chain.c tests/unit/testlib.h
+tests_unit_test_chain_LDADD = $(BENDRIG_LIBS)
 # -- rendering tests
 UNIT_TESTS += tests/unit/test-plot tests/unit/test-page
 tests_unit_test_plot_SOURCES = tests/unit/test-plot.c tests/unit/testlib.h

@@ -1,0 +1,949 @@
+/*
+ * The dynamic mass-spring chain (thesis chapter 5.2.2, eqs. 65-72): static
+ * initial state, friction laws, block-position profiles, the right-hand
+ * side and the driver (GSL odeiv2).
+ *
+ * Choice of stepper.  The chain is mildly stiff: the top wireline (277310
+ * N/m) on a 20.38 kg block oscillates at about 117 rad/s while the block
+ * moves over tens of seconds, and a field string of 9.1 m joints has axial
+ * modes up to 2c/L ~ 1200 rad/s.  GSL's implicit steppers (rk2imp, rk4imp,
+ * bsimp, msbdf) factor a dense 2n x 2n Jacobian, O(n^3) time and O(n^2)
+ * memory per factorisation, which rules out 1000- and 5000-block strings.
+ * An explicit Runge-Kutta step costs O(n) (the right-hand side is a
+ * tridiagonal sweep), and its stability limit h < ~3/omega_max depends on
+ * the joint length and the pipe, not on n, so a run costs O(n) overall.
+ * Where the chain oscillates (the stepwise block motion excites the top
+ * block at 117 rad/s, and the thesis figures show it) the step is limited
+ * by accuracy anyway, so an implicit method would buy nothing there.
+ * rkf45 (6 evaluations, 5th-order solution) measured fastest for the
+ * tolerances we need (tests/bench/chain-bench.sh, `bendrig bench`), so it
+ * is the default; rkck, rk8pd, rk4 and msadams can be chosen for comparison.
+ */
+#include "chain.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_interp.h>
+#include <gsl/gsl_odeiv2.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+
+/* Output times closer than this fraction of the interval to the end coincide with it. */
+#define CHAIN_TIME_EPS 1e-9
+/* Most integrator steps in one run before giving up. */
+#define CHAIN_MAX_STEPS 200000000UL
+/* First trial step as a fraction of the shortest oscillation period 1/omega_max. */
+#define CHAIN_H0_FRACTION 0.05
+/* Largest mu tan(|dth|/2) for which the high-side branch eq. (63) has a positive denominator. */
+#define CHAIN_MAX_WEDGE 0.999
+/* Progress callback granularity (fraction of the run). */
+#define CHAIN_PROGRESS_STEP 0.01
+/* pi (M_PI is not in strict C11). */
+#define CHAIN_PI 3.14159265358979323846
+
+struct chain_ws {
+    size_t n;
+    /* per-block coefficients, set by chain_prepare */
+    double *gc;  /* Bf m g cos th: axial weight (N) */
+    double *gs;  /* Bf m g sin th: normal weight (N) */
+    double *sh;  /* sin(dth/2) */
+    double *ch;  /* cos(dth/2) */
+    double *im;  /* 1/m */
+    double *K;   /* spring stiffness */
+    double *F0;  /* static spring forces */
+    double *D;   /* damping */
+    double *mu;  /* friction factor */
+    double *F;   /* scratch: spring forces */
+    double *y;   /* state: u[0..n-1], v[0..n-1] */
+    struct chain_friction fr;
+    enum chain_motion motion;
+    /* block position */
+    const struct chain *c;
+    double bpos0;  /* bpos at t_start */
+    double b_held; /* relative travel held during a stepwise interval */
+    gsl_interp *interp;
+    gsl_interp_accel *acc;
+    size_t interp_n;
+    /* stochastic friction samples xi[k * ns + j] at t_start + j / freq */
+    double *xi;
+    size_t xi_cap, ns;
+    double t_start;
+    /* integrator */
+    gsl_odeiv2_system sys;
+    gsl_odeiv2_driver *drv;
+    enum chain_stepper drv_stepper;
+    unsigned long evals;
+    int (*progress)(double frac, void *ctx);
+    void *progress_ctx;
+};
+
+static const char *const law_names[CHAIN_LAW_COUNT] = {
+    "resisting", "coulomb", "stribeck", "viscous", "coulomb-viscous",
+};
+
+static const char *const stepper_names[CHAIN_STEPPER_COUNT] = {
+    "rkf45", "rkck", "rk8pd", "rk4", "msadams",
+};
+
+const char *chain_law_name(enum chain_law law)
+{
+    return (unsigned)law < CHAIN_LAW_COUNT ? law_names[law] : "?";
+}
+
+const char *chain_stepper_name(enum chain_stepper s)
+{
+    return (unsigned)s < CHAIN_STEPPER_COUNT ? stepper_names[s] : "?";
+}
+
+int chain_law_parse(const char *s, enum chain_law *law)
+{
+    int i;
+
+    for (i = 0; i < CHAIN_LAW_COUNT; i++)
+        if (strcmp(s, law_names[i]) == 0) {
+            *law = (enum chain_law)i;
+            return 0;
+        }
+    return -1;
+}
+
+int chain_stepper_parse(const char *s, enum chain_stepper *s_out)
+{
+    int i;
+
+    for (i = 0; i < CHAIN_STEPPER_COUNT; i++)
+        if (strcmp(s, stepper_names[i]) == 0) {
+            *s_out = (enum chain_stepper)i;
+            return 0;
+        }
+    return -1;
+}
+
+/* The GSL step type of a stepper. */
+static const gsl_odeiv2_step_type *stepper_type(enum chain_stepper s)
+{
+    switch (s) {
+    case CHAIN_STEPPER_RKCK:
+        return gsl_odeiv2_step_rkck;
+    case CHAIN_STEPPER_RK8PD:
+        return gsl_odeiv2_step_rk8pd;
+    case CHAIN_STEPPER_RK4:
+        return gsl_odeiv2_step_rk4;
+    case CHAIN_STEPPER_MSADAMS:
+        return gsl_odeiv2_step_msadams;
+    case CHAIN_STEPPER_RKF45:
+    default:
+        return gsl_odeiv2_step_rkf45;
+    }
+}
+
+/* ---- The chain ---- */
+
+struct chain *chain_alloc(size_t n)
+{
+    struct chain *c;
+    size_t k;
+
+    if (n == 0 || n > CHAIN_MAX_BLOCKS)
+        return NULL;
+    c = calloc(1, sizeof *c);
+    if (c == NULL)
+        return NULL;
+    c->block = calloc(n, sizeof *c->block);
+    if (c->block == NULL) {
+        free(c);
+        return NULL;
+    }
+    c->n = n;
+    for (k = 0; k < n; k++)
+        c->block[k].mu = NAN;
+    c->friction.law = CHAIN_LAW_RESISTING;
+    c->friction.mu = 0.25;
+    c->friction.mu_break = NAN;
+    c->friction.cv = CHAIN_DEFAULT_STRIBECK_CV;
+    c->friction.k_tanh = CHAIN_DEFAULT_K_TANH;
+    c->friction.k_sat = CHAIN_DEFAULT_K_SAT;
+    c->friction.stoch_frequency = CHAIN_DEFAULT_STOCH_FREQ;
+    c->buoyancy = 1.0;
+    c->gravity = 9.81;
+    c->bpos.kind = CHAIN_BPOS_PROFILE;
+    c->motion = CHAIN_MOTION_CONTINUOUS;
+    c->init = CHAIN_INIT_STATIC;
+    c->t_end = NAN;
+    c->output_interval = CHAIN_DEFAULT_OUTPUT;
+    c->hold_interval = NAN;
+    c->rel_tol = CHAIN_DEFAULT_REL_TOL;
+    c->abs_tol = CHAIN_DEFAULT_ABS_TOL;
+    c->stepper = CHAIN_STEPPER_RKF45;
+    return c;
+}
+
+void chain_free(struct chain *c)
+{
+    if (c == NULL)
+        return;
+    free(c->block);
+    free(c->bpos.t);
+    free(c->bpos.pos);
+    free(c);
+}
+
+struct chain *chain_copy(const struct chain *c)
+{
+    struct chain *k = chain_alloc(c->n);
+    struct chain_block *blocks;
+
+    if (k == NULL)
+        return NULL;
+    blocks = k->block;
+    *k = *c;
+    k->block = blocks;
+    memcpy(k->block, c->block, c->n * sizeof *c->block);
+    k->bpos.t = k->bpos.pos = NULL;
+    if (c->bpos.t != NULL) {
+        enum chain_bpos_kind kind = c->bpos.kind;
+        if (chain_set_samples(k, c->bpos.t, c->bpos.pos, c->bpos.n) != 0) {
+            chain_free(k);
+            return NULL;
+        }
+        k->bpos.kind = kind;
+    }
+    return k;
+}
+
+int chain_set_samples(struct chain *c, const double *t, const double *pos, size_t n)
+{
+    double *nt = malloc((n ? n : 1) * sizeof *nt), *np = malloc((n ? n : 1) * sizeof *np);
+
+    if (nt == NULL || np == NULL) {
+        free(nt);
+        free(np);
+        return -1;
+    }
+    memcpy(nt, t, n * sizeof *nt);
+    memcpy(np, pos, n * sizeof *np);
+    free(c->bpos.t);
+    free(c->bpos.pos);
+    c->bpos.t = nt;
+    c->bpos.pos = np;
+    c->bpos.n = n;
+    c->bpos.kind = CHAIN_BPOS_SAMPLED;
+    return 0;
+}
+
+double chain_t_start(const struct chain *c)
+{
+    if (c->bpos.kind == CHAIN_BPOS_SAMPLED && c->bpos.n > 0)
+        return c->bpos.t[0];
+    return 0.0;
+}
+
+double chain_t_end(const struct chain *c)
+{
+    if (isfinite(c->t_end))
+        return c->t_end;
+    if (c->bpos.kind == CHAIN_BPOS_SAMPLED && c->bpos.n > 0)
+        return c->bpos.t[c->bpos.n - 1];
+    return c->bpos.profile.end;
+}
+
+/* Appendix C simulated_BPOS: still to t0, v0 + a (t - t0) to t1, then constant velocity. */
+double chain_profile_bpos(const struct chain_profile *p, double t)
+{
+    double t0 = p->still_until, t1 = p->accelerate_until, dt1 = t1 - t0;
+
+    if (t <= t0)
+        return 0.0;
+    if (t <= t1)
+        return p->v0 * (t - t0) + 0.5 * p->acceleration * (t - t0) * (t - t0);
+    return p->v0 * dt1 + 0.5 * p->acceleration * dt1 * dt1 +
+           (p->v0 + p->acceleration * dt1) * (t - t1);
+}
+
+/* Friction factor of block k. */
+static double block_mu(const struct chain *c, size_t k)
+{
+    return isnan(c->block[k].mu) ? c->friction.mu : c->block[k].mu;
+}
+
+/* Number of output samples of a run of c (0 when the span is invalid). */
+static size_t output_count(const struct chain *c)
+{
+    double t0 = chain_t_start(c), t1 = chain_t_end(c), span = t1 - t0, dt = c->output_interval;
+    double m;
+    size_t n;
+
+    if (c->out_times != NULL)
+        return c->n_out_times;
+    if (!(span > 0) || !(dt > 0) || !isfinite(span / dt))
+        return 0;
+    m = span / dt;
+    if (m > (double)CHAIN_MAX_OUTPUT)
+        return (size_t)CHAIN_MAX_OUTPUT + 1;
+    n = (size_t)floor(m + CHAIN_TIME_EPS) + 1;
+    if (t0 + (double)(n - 1) * dt < t1 - CHAIN_TIME_EPS * dt)
+        n++; /* a last, shorter interval ends at t_end */
+    return n;
+}
+
+/* Output time i of a run of c with n_out samples. */
+static double output_time(const struct chain *c, size_t i, size_t n_out)
+{
+    double t0 = chain_t_start(c), t1 = chain_t_end(c);
+
+    if (c->out_times != NULL)
+        return c->out_times[i];
+    if (i + 1 == n_out)
+        return t1;
+    return t0 + (double)i * c->output_interval;
+}
+
+int chain_validate(const struct chain *c, struct diag *d)
+{
+    const struct chain_friction *f = &c->friction;
+    size_t k, n_out;
+
+    if (c->n == 0 || c->n > CHAIN_MAX_BLOCKS)
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                        "a chain needs between 1 and %d blocks, got %zu", CHAIN_MAX_BLOCKS, c->n);
+    for (k = 0; k < c->n; k++) {
+        const struct chain_block *b = &c->block[k];
+        double mu = block_mu(c, k);
+        if (!(b->mass > 0) || !isfinite(b->mass))
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                            "block %zu: mass must be positive, got '%g'", k + 1, b->mass);
+        if (!(b->incl >= 0 && b->incl <= CHAIN_PI))
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                            "block %zu: inclination must be between 0 and pi rad, got '%g'",
+                            k + 1, b->incl);
+        if (!(fabs(b->dincl) < CHAIN_PI))
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                            "block %zu: inclination change must be below pi rad, got '%g'",
+                            k + 1, b->dincl);
+        if (!(b->spring > 0) || !isfinite(b->spring))
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                            "block %zu: spring must be positive, got '%g'", k + 1, b->spring);
+        if (!(b->damping >= 0) || !isfinite(b->damping))
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                            "block %zu: damping must not be negative, got '%g'", k + 1,
+                            b->damping);
+        if (!(mu >= 0) || !isfinite(mu))
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                            "block %zu: friction factor must not be negative, got '%g'", k + 1,
+                            mu);
+        /* eq. (63): the high-side denominator cos(dth/2) - mu sin(dth/2) must stay positive */
+        if (mu * tan(fabs(b->dincl) / 2) > CHAIN_MAX_WEDGE)
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                            "block %zu: friction %g with inclination change %g rad locks the "
+                            "block (mu tan(dth/2) >= 1)",
+                            k + 1, mu, b->dincl);
+    }
+    if ((unsigned)f->law >= CHAIN_LAW_COUNT)
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "unknown friction law %d", (int)f->law);
+    if (f->law == CHAIN_LAW_STRIBECK && !(f->mu_break >= 0 && isfinite(f->mu_break)))
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                        "stribeck friction needs a break-away factor, got '%g'", f->mu_break);
+    if (!(f->cv >= 0) || !(f->viscous >= 0) || !(f->k_tanh > 0) || !(f->k_sat > 0) ||
+        !isfinite(f->cv) || !isfinite(f->viscous) || !isfinite(f->k_tanh) || !isfinite(f->k_sat))
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                        "friction parameters must be positive (cv %g, viscous %g, k_tanh %g, "
+                        "k_sat %g)",
+                        f->cv, f->viscous, f->k_tanh, f->k_sat);
+    if (!(f->stoch_amplitude >= 0) || !isfinite(f->stoch_amplitude))
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                        "stochastic amplitude must not be negative, got '%g'",
+                        f->stoch_amplitude);
+    if (f->stoch_amplitude > 0 && !(f->stoch_frequency > 0 && isfinite(f->stoch_frequency)))
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                        "stochastic frequency must be positive, got '%g'", f->stoch_frequency);
+    if (!(c->buoyancy > 0) || !isfinite(c->buoyancy))
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                        "buoyancy factor must be positive, got '%g'", c->buoyancy);
+    if (!(c->gravity > 0) || !isfinite(c->gravity))
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "gravity must be positive, got '%g'",
+                        c->gravity);
+    if (c->bpos.kind == CHAIN_BPOS_PROFILE) {
+        const struct chain_profile *p = &c->bpos.profile;
+        if (!(p->still_until >= 0) || !(p->accelerate_until >= p->still_until) ||
+            !isfinite(p->accelerate_until) || !isfinite(p->acceleration) || !isfinite(p->v0))
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                            "block profile needs 0 <= still_until <= accelerate_until, got %g "
+                            "and %g",
+                            p->still_until, p->accelerate_until);
+        if (!isfinite(c->t_end) && !(p->end > 0 && isfinite(p->end)))
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                            "block profile end must be positive, got '%g'", p->end);
+    } else {
+        if (c->bpos.n < 2 || c->bpos.t == NULL || c->bpos.pos == NULL)
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                            "a measured block position needs at least 2 samples, got %zu",
+                            c->bpos.n);
+        for (k = 0; k < c->bpos.n; k++) {
+            if (!isfinite(c->bpos.t[k]) || !isfinite(c->bpos.pos[k]))
+                return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                                "block position sample %zu is not a number", k + 1);
+            if (k > 0 && !(c->bpos.t[k] > c->bpos.t[k - 1]))
+                return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                                "block position times must increase, sample %zu at %g s "
+                                "follows %g s",
+                                k + 1, c->bpos.t[k], c->bpos.t[k - 1]);
+        }
+    }
+    if (!(chain_t_end(c) > chain_t_start(c)))
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                        "the run must end after it starts (%g s to %g s)", chain_t_start(c),
+                        chain_t_end(c));
+    if (!(c->output_interval > 0) || !isfinite(c->output_interval))
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                        "output interval must be positive, got '%g'", c->output_interval);
+    if (!isnan(c->hold_interval) && !(c->hold_interval > 0 && isfinite(c->hold_interval)))
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                        "hold interval must be positive, got '%g'", c->hold_interval);
+    if (!(c->rel_tol > 0 && c->rel_tol < 1) || !(c->abs_tol > 0) || !isfinite(c->abs_tol))
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                        "tolerances must be positive (relative below 1), got %g and %g",
+                        c->rel_tol, c->abs_tol);
+    if (!(c->h_init >= 0) || !isfinite(c->h_init))
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                        "initial step must not be negative, got '%g'", c->h_init);
+    if ((unsigned)c->stepper >= CHAIN_STEPPER_COUNT)
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "unknown stepper %d", (int)c->stepper);
+    n_out = output_count(c);
+    if (n_out < 2 || n_out > (size_t)CHAIN_MAX_OUTPUT)
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                        "a run needs between 2 and %ld output samples, got %zu",
+                        CHAIN_MAX_OUTPUT, n_out);
+    if (c->out_times != NULL)
+        for (k = 1; k < c->n_out_times; k++)
+            if (!(c->out_times[k] > c->out_times[k - 1]) || !isfinite(c->out_times[k]))
+                return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                                "output times must increase, got %g after %g",
+                                c->out_times[k], c->out_times[k - 1]);
+    return 0;
+}
+
+/* ---- Static state ---- */
+
+/* Friction factor the static state uses: the law's friction at v = 0 must be mobilised. */
+static double static_mu(const struct chain *c, size_t k)
+{
+    /* Only the resisting law has friction at rest; the smoothed laws have none at
+       v = 0 (tanh(0) = 0, eqs. 5-7), so their exact rest state is frictionless. */
+    return c->friction.law == CHAIN_LAW_RESISTING ? block_mu(c, k) : 0.0;
+}
+
+void chain_static_forces(const struct chain *c, enum chain_init init, double *F)
+{
+    double Fb = 0.0; /* force at the block's lower end: 0 for the deepest (bit off bottom) */
+    size_t k;
+
+    for (k = 0; k < c->n; k++) {
+        const struct chain_block *b = &c->block[k];
+        double W = c->buoyancy * b->mass * c->gravity, mu = static_mu(c, k);
+        double s = sin(b->dincl / 2), co = cos(b->dincl / 2);
+        /* Appendix C static_drag_force divides by (ff sin(incl_dlt(1)/2) + cos(incl_dlt(1)/2))
+           for every section: incl_dlt(1) is the deepest block's change, 0 in Table 7 */
+        double sd = init == CHAIN_INIT_PRINTED_BUG ? sin(c->block[0].dincl / 2) : s;
+        double cd = init == CHAIN_INIT_PRINTED_BUG ? cos(c->block[0].dincl / 2) : co;
+        /* eq. (59) (eq. 60 for the deepest block): pipe on the low side, N > 0 */
+        double low = (W * (cos(b->incl) + mu * sin(b->incl)) - Fb * (mu * s - co)) / (mu * sd + cd);
+        /* eq. (63) (eq. 64): pipe on the high side, N < 0 */
+        double high =
+            (W * (cos(b->incl) - mu * sin(b->incl)) + Fb * (mu * s + co)) / (-mu * sd + cd);
+        /* 5.2.1: friction always resists pulling out, so the larger branch is the drag; it is
+           the root of the balance with mu|N|, since mu|N| >= +-mu N (NOTES.md, Table 5) */
+        F[k] = low > high ? low : high;
+        Fb = F[k];
+    }
+}
+
+/* ---- Workspace ---- */
+
+struct chain_ws *chain_ws_alloc(size_t n)
+{
+    struct chain_ws *w;
+    double **arrays[12];
+    size_t i, sizes[12];
+
+    if (n == 0 || n > CHAIN_MAX_BLOCKS)
+        return NULL;
+    w = calloc(1, sizeof *w);
+    if (w == NULL)
+        return NULL;
+    w->n = n;
+    arrays[0] = &w->gc, arrays[1] = &w->gs, arrays[2] = &w->sh, arrays[3] = &w->ch;
+    arrays[4] = &w->im, arrays[5] = &w->K, arrays[6] = &w->F0, arrays[7] = &w->D;
+    arrays[8] = &w->mu, arrays[9] = &w->F, arrays[10] = &w->y;
+    for (i = 0; i < 11; i++)
+        sizes[i] = n;
+    sizes[10] = 2 * n;
+    for (i = 0; i < 11; i++) {
+        *arrays[i] = calloc(sizes[i], sizeof(double));
+        if (*arrays[i] == NULL) {
+            chain_ws_free(w);
+            return NULL;
+        }
+    }
+    w->acc = gsl_interp_accel_alloc();
+    if (w->acc == NULL) {
+        chain_ws_free(w);
+        return NULL;
+    }
+    w->drv_stepper = CHAIN_STEPPER_COUNT;
+    return w;
+}
+
+void chain_ws_free(struct chain_ws *w)
+{
+    if (w == NULL)
+        return;
+    free(w->gc);
+    free(w->gs);
+    free(w->sh);
+    free(w->ch);
+    free(w->im);
+    free(w->K);
+    free(w->F0);
+    free(w->D);
+    free(w->mu);
+    free(w->F);
+    free(w->y);
+    free(w->xi);
+    if (w->interp != NULL)
+        gsl_interp_free(w->interp);
+    if (w->acc != NULL)
+        gsl_interp_accel_free(w->acc);
+    if (w->drv != NULL)
+        gsl_odeiv2_driver_free(w->drv);
+    free(w);
+}
+
+void chain_ws_progress(struct chain_ws *w, int (*fn)(double frac, void *ctx), void *ctx)
+{
+    w->progress = fn;
+    w->progress_ctx = ctx;
+}
+
+/* Upward travel of the block at t from its source (not relative to the start). */
+static double source_bpos(struct chain_ws *w, double t)
+{
+    const struct chain_bpos *b = &w->c->bpos;
+
+    if (b->kind == CHAIN_BPOS_PROFILE)
+        return chain_profile_bpos(&b->profile, t);
+    if (t <= b->t[0])
+        return b->pos[0];
+    if (t >= b->t[b->n - 1])
+        return b->pos[b->n - 1];
+    return gsl_interp_eval(w->interp, b->t, b->pos, t, w->acc);
+}
+
+/* Relative travel b(t) the right-hand side sees (held in stepwise mode). */
+static double rhs_bpos(struct chain_ws *w, double t)
+{
+    if (w->motion == CHAIN_MOTION_STEPWISE)
+        return w->b_held;
+    return source_bpos(w, t) - w->bpos0;
+}
+
+int chain_prepare(const struct chain *c, struct chain_ws *w, struct diag *d)
+{
+    size_t k;
+
+    if (chain_validate(c, d) != 0)
+        return -1;
+    if (c->n != w->n)
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                        "workspace is for %zu blocks, the chain has %zu", w->n, c->n);
+    w->c = c;
+    w->fr = c->friction;
+    w->motion = c->motion;
+    w->t_start = chain_t_start(c);
+    for (k = 0; k < c->n; k++) {
+        const struct chain_block *b = &c->block[k];
+        double W = c->buoyancy * b->mass * c->gravity;
+        w->gc[k] = W * cos(b->incl);
+        w->gs[k] = W * sin(b->incl);
+        w->sh[k] = sin(b->dincl / 2);
+        w->ch[k] = cos(b->dincl / 2);
+        w->im[k] = 1.0 / b->mass;
+        w->K[k] = b->spring;
+        w->D[k] = b->damping;
+        w->mu[k] = block_mu(c, k);
+    }
+    chain_static_forces(c, c->init, w->F0);
+
+    /* measured block position: Steffen's monotone cubic (no overshoot between samples) */
+    if (c->bpos.kind == CHAIN_BPOS_SAMPLED) {
+        const gsl_interp_type *T = c->bpos.n >= 3 ? gsl_interp_steffen : gsl_interp_linear;
+        if (w->interp == NULL || w->interp_n != c->bpos.n || gsl_interp_type_min_size(T) > c->bpos.n ||
+            strcmp(gsl_interp_name(w->interp), T->name) != 0) {
+            if (w->interp != NULL)
+                gsl_interp_free(w->interp);
+            w->interp = gsl_interp_alloc(T, c->bpos.n);
+            w->interp_n = c->bpos.n;
+            if (w->interp == NULL)
+                return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        }
+        if (gsl_interp_init(w->interp, c->bpos.t, c->bpos.pos, c->bpos.n) != GSL_SUCCESS)
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                            "cannot interpolate the block position");
+        gsl_interp_accel_reset(w->acc);
+    }
+    w->bpos0 = source_bpos(w, w->t_start);
+    w->b_held = 0.0;
+
+    /* eq. (9) stochastic term: unit Gaussian samples per block from a seeded generator */
+    w->ns = 0;
+    if (c->friction.stoch_amplitude > 0) {
+        double span = chain_t_end(c) - w->t_start;
+        double ns = floor(span * c->friction.stoch_frequency) + 2;
+        gsl_rng *rng;
+        size_t j;
+        if (ns * (double)c->n > 1e9)
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                            "stochastic frequency %g Hz is too high for this run",
+                            c->friction.stoch_frequency);
+        w->ns = (size_t)ns;
+        if (w->xi_cap < w->ns * c->n) {
+            free(w->xi);
+            w->xi = malloc(w->ns * c->n * sizeof *w->xi);
+            w->xi_cap = w->xi == NULL ? 0 : w->ns * c->n;
+            if (w->xi == NULL)
+                return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        }
+        rng = gsl_rng_alloc(gsl_rng_mt19937);
+        if (rng == NULL)
+            return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        gsl_rng_set(rng, c->friction.seed);
+        for (k = 0; k < c->n; k++)
+            for (j = 0; j < w->ns; j++)
+                w->xi[k * w->ns + j] = gsl_ran_gaussian_ziggurat(rng, 1.0);
+        gsl_rng_free(rng);
+    }
+    w->evals = 0;
+    return 0;
+}
+
+void chain_spring_forces(const struct chain_ws *w, const double *u, double b, double *F)
+{
+    size_t k, n = w->n;
+
+    /* eqs. (65)-(67): Hooke's law from the static forces */
+    for (k = 0; k + 1 < n; k++)
+        F[k] = w->F0[k] + w->K[k] * (u[k] - u[k + 1]);
+    /* eq. (66): the top spring hangs from the travelling block (travel b upward) */
+    F[n - 1] = w->F0[n - 1] + w->K[n - 1] * (u[n - 1] + b);
+}
+
+/* The stochastic sample of block k at time t (linear between samples), eq. (9). */
+static double stoch_xi(const struct chain_ws *w, size_t k, double t)
+{
+    double s = (t - w->t_start) * w->fr.stoch_frequency, f;
+    size_t j;
+
+    if (s <= 0)
+        return w->xi[k * w->ns];
+    j = (size_t)s;
+    if (j + 1 >= w->ns)
+        return w->xi[k * w->ns + w->ns - 1];
+    f = s - (double)j;
+    return (1 - f) * w->xi[k * w->ns + j] + f * w->xi[k * w->ns + j + 1];
+}
+
+/* Friction force on block k (N, positive downward = resisting pull-out), thesis 4.1. */
+static inline double friction(const struct chain_ws *w, size_t k, double N, double v, double t)
+{
+    const struct chain_friction *f = &w->fr;
+    double aN = fabs(N), dir, force, x;
+
+    switch (f->law) {
+    case CHAIN_LAW_COULOMB:
+        /* eq. (2) with sign(v) -> tanh(k v) (4.1.1); opposes the velocity */
+        dir = -tanh(f->k_tanh * v);
+        force = w->mu[k] * aN * dir;
+        break;
+    case CHAIN_LAW_STRIBECK:
+        /* eq. (7): (Fc + (Fbreak - Fc) exp(-cv |v|)) sign(v) + f v, opposing the velocity */
+        dir = -tanh(f->k_tanh * v);
+        force = (w->mu[k] + (f->mu_break - w->mu[k]) * exp(-f->cv * fabs(v))) * aN * dir -
+                f->viscous * v;
+        break;
+    case CHAIN_LAW_VISCOUS:
+        /* eq. (5): F = k_v v */
+        dir = -tanh(f->k_tanh * v);
+        force = -f->viscous * v;
+        break;
+    case CHAIN_LAW_COULOMB_VISCOUS:
+        /* eq. (6) read as Fc clamp(k_sat v, -1, 1) (the printed min(k v, -1) for v <= 0
+           would always be -1; the saturation is meant) */
+        x = f->k_sat * v;
+        dir = -(x > 1 ? 1 : x < -1 ? -1 : x);
+        force = w->mu[k] * aN * dir;
+        break;
+    case CHAIN_LAW_RESISTING:
+    default:
+        /* Appendix C active branch: +ff*abs(N), always resisting pull-out */
+        dir = 1.0;
+        force = w->mu[k] * aN;
+        break;
+    }
+    /* eq. (9): F_stoc = F_smooth + S(A, frq) */
+    if (w->ns > 0)
+        force += dir * f->stoch_amplitude * aN * stoch_xi(w, k, t);
+    return force;
+}
+
+/* Accelerations from displacements u and velocities v with relative block travel b. */
+static void accel_at(struct chain_ws *w, double t, double b, const double *u, const double *v,
+                     double *a)
+{
+    size_t k, n = w->n;
+    double Fb = 0.0; /* spring force below block k (none below the deepest) */
+
+    for (k = 0; k < n; k++) {
+        /* eqs. (65)-(67) */
+        double Fk = w->F0[k] + w->K[k] * (k + 1 < n ? u[k] - u[k + 1] : u[k] + b);
+        /* normal force, eq. (55)/(56) without the absolute value (negative: high side) */
+        double N = w->gs[k] - (Fk + Fb) * w->sh[k];
+        /* eqs. (68)-(72): axial balance of block k */
+        a[k] = (w->gc[k] + friction(w, k, N, v[k], t) - (Fk - Fb) * w->ch[k] - w->D[k] * v[k]) *
+               w->im[k];
+        Fb = Fk;
+    }
+}
+
+void chain_accel(struct chain_ws *w, double t, const double *u, const double *v, double *a)
+{
+    accel_at(w, t, rhs_bpos(w, t), u, v, a);
+}
+
+double chain_energy(const struct chain_ws *w, const double *u, const double *v, double b)
+{
+    /* With friction and damping 0 the model is (m_k / c_k) a_k = gc_k / c_k - F_k + F_{k-1},
+       c_k = cos(dth_k/2): a symmetric stiffness with masses m_k / c_k, so this is its
+       conserved energy (kinetic + strain + weight potential). */
+    double e = 0.0, F;
+    size_t k, n = w->n;
+
+    for (k = 0; k < n; k++) {
+        F = w->F0[k] + w->K[k] * (k + 1 < n ? u[k] - u[k + 1] : u[k] + b);
+        e += 0.5 * v[k] * v[k] / (w->im[k] * w->ch[k]) + 0.5 * F * F / w->K[k] -
+             w->gc[k] / w->ch[k] * u[k];
+    }
+    return e;
+}
+
+/* The GSL right-hand side: y = (u, v), dy/dt = (v, a). */
+static int rhs(double t, const double y[], double dydt[], void *params)
+{
+    struct chain_ws *w = params;
+    size_t n = w->n;
+
+    w->evals++;
+    memcpy(dydt, y + n, n * sizeof *dydt);
+    accel_at(w, t, rhs_bpos(w, t), y, y + n, dydt + n);
+    return GSL_SUCCESS;
+}
+
+/* ---- Results ---- */
+
+struct chain_result *chain_result_alloc(const struct chain *c)
+{
+    struct chain_result *r = calloc(1, sizeof *r);
+    size_t n_out = output_count(c);
+
+    if (r == NULL)
+        return NULL;
+    if (n_out == 0 || n_out > (size_t)CHAIN_MAX_OUTPUT)
+        n_out = 2; /* chain_run reports the invalid span */
+    r->cap = n_out;
+    r->n_blocks = c->n;
+    r->time = malloc(n_out * sizeof *r->time);
+    r->bpos = malloc(n_out * sizeof *r->bpos);
+    r->hkl = malloc(n_out * sizeof *r->hkl);
+    r->bottom = malloc(n_out * sizeof *r->bottom);
+    r->f_static = malloc(c->n * sizeof *r->f_static);
+    r->travel = malloc(c->n * sizeof *r->travel);
+    if (c->store_blocks) {
+        r->u = malloc(n_out * c->n * sizeof *r->u);
+        r->v = malloc(n_out * c->n * sizeof *r->v);
+    }
+    if (r->time == NULL || r->bpos == NULL || r->hkl == NULL || r->bottom == NULL ||
+        r->f_static == NULL || r->travel == NULL ||
+        (c->store_blocks && (r->u == NULL || r->v == NULL))) {
+        chain_result_free(r);
+        return NULL;
+    }
+    return r;
+}
+
+void chain_result_free(struct chain_result *r)
+{
+    if (r == NULL)
+        return;
+    free(r->time);
+    free(r->bpos);
+    free(r->hkl);
+    free(r->bottom);
+    free(r->u);
+    free(r->v);
+    free(r->f_static);
+    free(r->travel);
+    free(r);
+}
+
+/* Store output sample i at time t from state y with the actual block travel. */
+static void record(struct chain_ws *w, struct chain_result *r, size_t i, double t,
+                   const double *y)
+{
+    size_t n = w->n;
+    double b = source_bpos(w, t) - w->bpos0;
+
+    chain_spring_forces(w, y, b, w->F);
+    r->time[i] = t;
+    r->bpos[i] = b;
+    r->hkl[i] = w->F[n - 1];
+    r->bottom[i] = w->F[0];
+    if (r->u != NULL) {
+        memcpy(r->u + i * n, y, n * sizeof *y);
+        memcpy(r->v + i * n, y + n, n * sizeof *y);
+    }
+}
+
+/* (Re)create the GSL driver for the stepper and set tolerances and the first step. */
+static int setup_driver(const struct chain *c, struct chain_ws *w, struct diag *d)
+{
+    double wmax = 0, h0 = c->h_init;
+    size_t k;
+
+    /* shortest period: omega_k^2 ~ (K_k + K_{k-1}) / m_k */
+    for (k = 0; k < c->n; k++) {
+        double K = w->K[k] + (k > 0 ? w->K[k - 1] : 0.0);
+        double om = sqrt(K * w->im[k]);
+        if (om > wmax)
+            wmax = om;
+    }
+    if (h0 <= 0)
+        h0 = CHAIN_H0_FRACTION / wmax;
+    if (h0 > c->output_interval)
+        h0 = c->output_interval;
+    w->sys.function = rhs;
+    w->sys.jacobian = NULL;
+    w->sys.dimension = 2 * c->n;
+    w->sys.params = w;
+    if (w->drv == NULL || w->drv_stepper != c->stepper) {
+        if (w->drv != NULL)
+            gsl_odeiv2_driver_free(w->drv);
+        w->drv = gsl_odeiv2_driver_alloc_y_new(&w->sys, stepper_type(c->stepper), h0,
+                                               c->abs_tol, c->rel_tol);
+        w->drv_stepper = c->stepper;
+        if (w->drv == NULL)
+            return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+    }
+    if (gsl_odeiv2_control_init(w->drv->c, c->abs_tol, c->rel_tol, 1.0, 0.0) != GSL_SUCCESS ||
+        gsl_odeiv2_driver_reset_hstart(w->drv, h0) != GSL_SUCCESS)
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "cannot set up the integrator");
+    return 0;
+}
+
+/* Hold interval of a stepwise run. */
+static double hold_interval(const struct chain *c)
+{
+    return isfinite(c->hold_interval) && c->hold_interval > 0 ? c->hold_interval
+                                                               : c->output_interval;
+}
+
+/* Integrate w->y from *t to t1 with the current right-hand side. */
+static int integrate(struct chain_ws *w, double *t, double t1, double *h, unsigned long *steps,
+                     struct diag *d)
+{
+    while (*t < t1) {
+        int status =
+            gsl_odeiv2_evolve_apply(w->drv->e, w->drv->c, w->drv->s, &w->sys, t, t1, h, w->y);
+        if (status != GSL_SUCCESS)
+            return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "integrator failed at t = %g s: %s", *t,
+                            gsl_strerror(status));
+        if (++*steps > CHAIN_MAX_STEPS)
+            return diag_set(d, EXIT_SYSTEM, NULL, 0, 0,
+                            "integrator needs more than %lu steps (stopped at t = %g s)",
+                            CHAIN_MAX_STEPS, *t);
+    }
+    return 0;
+}
+
+int chain_run(const struct chain *c, struct chain_ws *w, struct chain_result *r, struct diag *d)
+{
+    size_t i, k, n, n_out, j = 1;
+    double t, t_start, t_end, next_progress = CHAIN_PROGRESS_STEP, h, hold, eps;
+    unsigned long steps = 0;
+
+    if (chain_prepare(c, w, d) != 0)
+        return -1;
+    n = c->n;
+    n_out = output_count(c);
+    if (r->n_blocks != n || r->cap < n_out || (c->store_blocks && r->u == NULL))
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "result was allocated for a different run");
+    if (setup_driver(c, w, d) != 0)
+        return -1;
+    t_start = chain_t_start(c);
+    t_end = chain_t_end(c);
+    hold = hold_interval(c);
+    eps = CHAIN_TIME_EPS * hold;
+    memset(w->y, 0, 2 * n * sizeof *w->y);
+    t = t_start;
+    h = w->drv->h;
+    r->n_out = n_out;
+    record(w, r, 0, t, w->y);
+    for (i = 1; i < n_out; i++) {
+        double t1 = output_time(c, i, n_out);
+        while (t < t1) {
+            double tb = t1;
+            int at_grid = 0;
+            if (c->motion == CHAIN_MOTION_STEPWISE) {
+                /* Appendix C main loop: BPOS_current = BPOS(i) over [time(i), time(i+1)] */
+                double tg = t_start + (double)j * hold;
+                if (tg < t1 - eps)
+                    tb = tg, at_grid = 1;
+                else if (tg <= t1 + eps)
+                    at_grid = 1;
+                w->b_held = source_bpos(w, t_start + (double)(j - 1) * hold) - w->bpos0;
+            }
+            if (integrate(w, &t, tb, &h, &steps, d) != 0)
+                return -1;
+            if (at_grid)
+                j++;
+        }
+        record(w, r, i, t1, w->y);
+        if (w->progress != NULL) {
+            double frac = (t1 - t_start) / (t_end - t_start);
+            if (frac >= next_progress || i + 1 == n_out) {
+                if (w->progress(frac, w->progress_ctx) != 0)
+                    return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "simulation interrupted");
+                next_progress = frac + CHAIN_PROGRESS_STEP;
+            }
+        }
+    }
+
+    /* summary */
+    memcpy(r->f_static, w->F0, n * sizeof *w->F0);
+    r->hkl_static = w->F0[n - 1];
+    r->hkl_peak = r->hkl[0];
+    r->t_peak = r->time[0];
+    for (i = 1; i < n_out; i++)
+        if (r->hkl[i] > r->hkl_peak) {
+            r->hkl_peak = r->hkl[i];
+            r->t_peak = r->time[i];
+        }
+    r->hkl_end = r->hkl[n_out - 1];
+    r->bpos_travel = r->bpos[n_out - 1];
+    for (k = 0; k < n; k++)
+        r->travel[k] = -w->y[k];
+    r->steps = steps;
+    r->rejected = w->drv->e->failed_steps;
+    r->evals = w->evals;
+    return 0;
+}
