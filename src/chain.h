@@ -109,10 +109,12 @@ struct chain_bpos {
 };
 
 /*
- * How the block moves between output times.  Continuous: bpos(t) itself.
- * Stepwise reproduces the Appendix C program: bpos is held at its value at
- * the start of each output interval, and the HKL printed at the interval's
- * end uses the next value (the listing restarts ode45 every dt).
+ * How the block moves.  Continuous: bpos(t) itself.  Stepwise reproduces
+ * the Appendix C program: bpos is held at its value at the start of each
+ * hold interval (the listing's dt, by default the output interval), and the
+ * HKL printed at the interval's end uses the next value (the listing
+ * restarts ode45 every dt with BPOS_current = BPOS(i), then evaluates hkl
+ * with BPOS(i+1)).
  */
 enum chain_motion { CHAIN_MOTION_CONTINUOUS, CHAIN_MOTION_STEPWISE };
 
@@ -144,6 +146,7 @@ struct chain {
     enum chain_init init;
     double t_end;           /* s; NAN = the profile's end or the last sample */
     double output_interval; /* s, > 0 */
+    double hold_interval;   /* s, stepwise: bpos held over each such interval; NAN = output */
     const double *out_times; /* optional ascending output times (not owned); NULL = uniform */
     size_t n_out_times;
     double rel_tol, abs_tol; /* per-step error tolerances (displacement m, velocity m/s) */
