@@ -94,7 +94,7 @@ static void check_inside(const struct scale_result *r, const struct scale_chain 
     else
         add_item(p, "inside", ch->inside_after_trip ? CHECK_PASS : CHECK_FAIL,
                  ch->chain_length + r->trip_distance, r->lab_length, "m",
-                 "chain %.3f m + trip %.4f m %s bent pipe %.3f m", ch->chain_length,
+                 "loaded chain %.3f m + trip %.4f m %s bent pipe %.3f m", ch->chain_length,
                  r->trip_distance, ch->inside_after_trip ? "<=" : ">", r->lab_length);
 }
 
@@ -299,8 +299,8 @@ static void bill(const struct scale_result *r, const struct check_pair *p, struc
     add_bom(c, "rigid blocks (cut list)", ch->blocks, "pcs", "%.3f m each, %.2f kg each",
             ch->block_length, ch->block_mass);
     if (ch->springs > 0)
-        add_bom(c, "springs", ch->springs, "pcs", "%.0f N/m, %.3f m long", ch->spring_stiffness,
-                ch->spring_length);
+        add_bom(c, "springs", ch->springs, "pcs", "%.0f N/m, %.3f m free, %.3f m stretched",
+                ch->spring_stiffness, ch->spring_length, ch->spring_length + ch->spring_stretch);
     add_bom(c, "upper wireline", ch->wire_upper_length, "m",
             "to the winch; target stiffness %.0f N/m, load %.0f N", ch->wire_upper_stiffness,
             cd->lab.f.upper);

@@ -121,7 +121,8 @@ static double or_default(double v, double def)
 /* Lay out the chain of chain pipe p for a lab weight and lab stiffness (rules a, b, c). */
 static void layout_chain(const struct scale_input *in, const struct scale_result *r,
                          const struct scale_pipe *field, const struct scale_pipe *p,
-                         double lab_weight, double k_lab, struct scale_chain *c)
+                         double lab_weight, double k_lab, double t_mean,
+                         struct scale_chain *c)
 {
     double allowance =
         in->wireline_allowance >= 0 ? in->wireline_allowance : SCALE_DEFAULT_WIRELINE_ALLOWANCE;
@@ -160,7 +161,11 @@ static void layout_chain(const struct scale_input *in, const struct scale_result
     /* lumped-mass chain: each spring stands for one block pitch L/n of the
        pipe, so it is n times stiffer than the whole section (K_lab) */
     c->spring_stiffness = n > 1 ? n * k_lab : NAN;
-    c->chain_length = c->total_block_length + c->springs * c->spring_length;
+    /* installed under load, each spring stretches by the mean lab tension
+       over its stiffness (Hooke); rule (b) holds for the loaded chain */
+    c->spring_stretch = n > 1 && t_mean > 0 ? t_mean / c->spring_stiffness : 0;
+    c->chain_free_length = c->total_block_length + c->springs * c->spring_length;
+    c->chain_length = c->chain_free_length + c->springs * c->spring_stretch;
     c->passes_bend = c->fits && c->block_length <= c->max_block_length;
     /* rule (b): chain length + trip fits in the bent pipe; the slack is
        shared, so both ends keep slack/2 over the whole trip */
@@ -190,7 +195,8 @@ static void layout_chain(const struct scale_input *in, const struct scale_result
         struct scale_block *b = &c->block[i];
         double i0, i1;
         /* block 0 is the deepest, as the chain model numbers them */
-        b->bottom = c->start_top + c->chain_length - i * (c->block_length + c->spring_length);
+        b->bottom = c->start_top + c->chain_length -
+                    i * (c->block_length + c->spring_length + c->spring_stretch);
         b->top = b->bottom - c->block_length;
         b->length = c->block_length;
         b->mass = c->block_mass;
@@ -318,7 +324,7 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
             c->lab.chain_lengths[j] =
                 scale_equivalent_length(in->lab_length, c->pipe.mass, r->chain_pipe[j].mass);
             layout_chain(in, r, &c->pipe, &r->chain_pipe[j], c->lab.weight, c->lab.stiffness,
-                         &c->chain[j]);
+                         (c->lab.f.lower + c->lab.f.upper) / 2, &c->chain[j]);
         }
     }
     return r;

@@ -131,8 +131,10 @@ struct scale_chain {
     int springs;               /* blocks - 1 */
     double spring_length;      /* each [m] */
     double spring_stiffness;   /* each [N/m]: blocks * K_lab (one block pitch of pipe) */
-    double chain_length;       /* blocks and springs end to end [m] */
-    double slack;              /* lab length - chain length - lab trip [m], rule (b) needs >= 0 */
+    double spring_stretch;     /* each spring's static stretch under the mean lab tension [m] */
+    double chain_free_length;  /* blocks and unloaded springs end to end [m] */
+    double chain_length;       /* installed (loaded) length: free + stretch [m] */
+    double slack;              /* lab length - loaded chain length - lab trip [m], rule (b) needs >= 0 */
     double start_top;          /* lab MD of the chain top at the start [m] */
     double wire_upper_inside;  /* upper wireline inside the bent pipe at the start [m] */
     double wire_lower_inside;  /* lower wireline inside the bent pipe at the start [m] */

@@ -73,8 +73,9 @@ static void test_c47(void)
     it = item(p, "inside");
     test_ok(it != NULL && it->status == CHECK_FAIL && p->status == CHECK_FAIL,
             "2-3/8 chain for 2-3/8 fails: not inside after the trip");
-    test_rel(it->value, 10 + r->cand[0].chain[0].springs * 0.48 + 30 / 66.8,
-             1e-9, "inside: chain + trip is the value checked");
+    test_rel(it->value, r->cand[0].chain[0].chain_length + 30 / 66.8, 1e-12,
+             "inside: loaded chain + trip is the value checked");
+    test_ok(r->cand[0].chain[0].chain_length > 10, "a 10 m chain is longer than the pipe");
     /* 2-7/8 chain for 2-3/8 string (the thesis's choice) passes everything */
     p = &c->pair[1];
     test_ok(p->status == CHECK_PASS && p->fails == 0 && p->warns == 0,

@@ -159,8 +159,13 @@ static void test_chain(void)
     test_ok(2.36 > c->max_block_length, "thesis 2.36 m block is longer than the chord");
     test_rel(c->block_mass * c->blocks, r->cand[0].lab.weight, 1e-12,
              "rule (a): blocks weigh the lab weight");
-    test_rel(c->chain_length, c->total_block_length + (c->blocks - 1) * 0.48, 1e-12,
-             "chain = blocks + 0.48 m springs");
+    test_rel(c->chain_free_length, c->total_block_length + (c->blocks - 1) * 0.48, 1e-12,
+             "free chain = blocks + 0.48 m springs");
+    /* Hooke: each spring stretches (1386 + 1981)/2 N / (5 K_lab) */
+    test_rel(c->spring_stretch, (f_lower[0] + f_upper[0]) / 2 / 66.8 / c->spring_stiffness,
+             1e-12, "spring stretch = mean lab tension / k");
+    test_rel(c->chain_length, c->chain_free_length + (c->blocks - 1) * c->spring_stretch, 1e-12,
+             "loaded chain = free chain + stretch");
     test_ok(c->inside_after_trip, "rule (b) holds for 2-7/8");
     test_rel(c->slack, 10 - c->chain_length - 30 / 66.8, 1e-12, "slack");
     test_rel(c->start_top - r->trip_distance, c->slack / 2, 1e-12,
