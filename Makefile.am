@@ -59,6 +59,12 @@ UNIT_TESTS = tests/unit/test-out
 UNIT_TESTS += tests/unit/test-units
 tests_unit_test_units_SOURCES = tests/unit/test-units.c tests/unit/testlib.h
 tests_unit_test_units_LDADD = $(BENDRIG_LIBS)
+UNIT_TESTS += tests/unit/test-survey
+tests_unit_test_survey_SOURCES = tests/unit/test-survey.c tests/unit/testlib.h
+tests_unit_test_survey_LDADD = $(BENDRIG_LIBS)
+UNIT_TESTS += tests/unit/test-trajectory
+tests_unit_test_trajectory_SOURCES = tests/unit/test-trajectory.c tests/unit/testlib.h
+tests_unit_test_trajectory_LDADD = $(BENDRIG_LIBS)
 # -- design tests
 # -- sizing tests
 UNIT_TESTS += tests/unit/test-scale

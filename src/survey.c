@@ -142,8 +142,8 @@ static int find_columns(const struct csv *c, int col[C_COUNT], char unit[C_COUNT
         ls += (size_t)snprintf(seen + ls, sizeof seen - ls, "%s'%s'", i ? ", " : "",
                                c->header.cell[i]);
     return csv_error(c, (size_t)-1, -1, d, EXIT_BAD_INPUT,
-                     "no %s column%s (accepted names: %s); columns seen: %s", missing,
-                     nmiss > 1 ? "s" : "", accepted, seen);
+                     "missing column%s: %s (accepted names: %s); columns seen: %s",
+                     nmiss > 1 ? "s" : "", missing, accepted, seen);
 }
 
 /* Resolve the unit of column i into an SI factor; returns 0 or -1 with d set. */
