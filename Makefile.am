@@ -26,7 +26,16 @@ libbendrig_a_SOURCES += \
 
 # -- design, catalog, drag (issue 3)
 libbendrig_a_SOURCES += \
+	src/yamldoc.c src/yamldoc.h \
+	src/catalog.c src/catalog.h \
+	src/design.c src/design.h \
+	src/drag.c src/drag.h \
+	src/simcfg.c src/simcfg.h \
 	src/cmd-catalog.c src/cmd-drag.c
+AM_CPPFLAGS += -DSRCDIR='"$(abs_top_srcdir)"'
+catalogs_DATA = templates/catalogs/drillpipe.yaml
+designs_DATA = designs/c47-buildup.yaml designs/c47-buildup-survey.csv
+dist_man5_MANS = man/bendrig-design.5
 # -- end design
 
 # -- sizing and checks (issue 4)
@@ -66,6 +75,16 @@ UNIT_TESTS += tests/unit/test-trajectory
 tests_unit_test_trajectory_SOURCES = tests/unit/test-trajectory.c tests/unit/testlib.h
 tests_unit_test_trajectory_LDADD = $(BENDRIG_LIBS)
 # -- design tests
+UNIT_TESTS += tests/unit/test-yamldoc tests/unit/test-catalog tests/unit/test-design \
+	tests/unit/test-drag
+tests_unit_test_yamldoc_SOURCES = tests/unit/test-yamldoc.c tests/unit/testlib.h
+tests_unit_test_yamldoc_LDADD = $(BENDRIG_LIBS)
+tests_unit_test_catalog_SOURCES = tests/unit/test-catalog.c tests/unit/testlib.h
+tests_unit_test_catalog_LDADD = $(BENDRIG_LIBS)
+tests_unit_test_design_SOURCES = tests/unit/test-design.c tests/unit/testlib.h
+tests_unit_test_design_LDADD = $(BENDRIG_LIBS)
+tests_unit_test_drag_SOURCES = tests/unit/test-drag.c tests/unit/testlib.h
+tests_unit_test_drag_LDADD = $(BENDRIG_LIBS)
 # -- sizing tests
 UNIT_TESTS += tests/unit/test-scale
 tests_unit_test_scale_SOURCES = tests/unit/test-scale.c tests/unit/testlib.h tests/unit/scale-c47.h

@@ -67,6 +67,7 @@ struct drag_station {
     double normal;  /* N, total normal force of the interval BELOW the station
                        (the last station: 0), negative = high side */
     int side;       /* +1 low side, -1 high side, 0 no contact; of that interval */
+    double normal_rate; /* N/m, normal / interval length (0 for a kink or the last station) */
 };
 
 /* The summary over a section [from, to] of the path. */

@@ -1,0 +1,349 @@
+/* The pipe catalog: reading, derived properties, lookup with suggestions. */
+#include "catalog.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "units.h"
+#include "yamldoc.h"
+
+#ifndef PKGDATADIR
+#define PKGDATADIR "/usr/local/share/bendrig"
+#endif
+
+/* Density of steel for plain-end mass when no weight is given (kg/m^3). */
+#define CATALOG_RHO_STEEL 7850.0
+/* pi (CATALOG_PI is not in strict C11). */
+#define CATALOG_PI 3.14159265358979323846
+
+static const char *const kind_names[] = {"drillpipe", "heavy-weight", "collar", "casing",
+                                         "tubing",    NULL};
+
+const char *pipe_kind_name(enum pipe_kind k)
+{
+    if ((int)k < 0 || k > PIPE_TUBING)
+        return "?";
+    return kind_names[k];
+}
+
+void pipe_derive(struct pipe *p)
+{
+    /* Annulus of a thick-walled tube: A = pi/4 (D^2 - d^2), I = pi/64 (D^4 - d^4). */
+    if (isnan(p->area))
+        p->area = CATALOG_PI / 4 * (p->od * p->od - p->id * p->id);
+    if (isnan(p->inertia))
+        p->inertia = CATALOG_PI / 64 * (pow(p->od, 4) - pow(p->id, 4));
+    if (isnan(p->mass))
+        p->mass = !isnan(p->nominal_weight) ? p->nominal_weight : CATALOG_RHO_STEEL * p->area;
+}
+
+/* Parsing state of one catalog entry. */
+struct entry_ctx {
+    struct pipe *p;
+};
+
+/* Handler: kind. */
+static int h_kind(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    struct entry_ctx *e = ctx;
+    int k;
+
+    if (yamldoc_enum(y, v, "pipe kind", kind_names, &k, d) < 0)
+        return -1;
+    e->p->kind = (enum pipe_kind)k;
+    return 0;
+}
+
+/* A positive quantity into *out. */
+static int positive(struct yamldoc *y, yaml_node_t *v, const char *what, enum unit_kind kind,
+                    double *out, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, what, kind, 0, HUGE_VAL, 1, out, d);
+}
+
+static int h_od(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return positive(y, v, "od", UNIT_LENGTH, &((struct entry_ctx *)ctx)->p->od, d);
+}
+
+static int h_id(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "id", UNIT_LENGTH, 0, HUGE_VAL, 0,
+                                  &((struct entry_ctx *)ctx)->p->id, d);
+}
+
+static int h_nominal(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return positive(y, v, "nominal_weight", UNIT_LINEAR_MASS,
+                    &((struct entry_ctx *)ctx)->p->nominal_weight, d);
+}
+
+static int h_mass(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return positive(y, v, "mass", UNIT_LINEAR_MASS, &((struct entry_ctx *)ctx)->p->mass, d);
+}
+
+static int h_area(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return positive(y, v, "area", UNIT_AREA, &((struct entry_ctx *)ctx)->p->area, d);
+}
+
+static int h_inertia(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return positive(y, v, "second_moment", UNIT_SECOND_MOMENT,
+                    &((struct entry_ctx *)ctx)->p->inertia, d);
+}
+
+static int h_youngs(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return positive(y, v, "youngs_modulus", UNIT_PRESSURE,
+                    &((struct entry_ctx *)ctx)->p->youngs_modulus, d);
+}
+
+static int h_yield(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return positive(y, v, "yield_strength", UNIT_PRESSURE,
+                    &((struct entry_ctx *)ctx)->p->yield_strength, d);
+}
+
+static int h_tj(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return positive(y, v, "tool_joint_od", UNIT_LENGTH,
+                    &((struct entry_ctx *)ctx)->p->tool_joint_od, d);
+}
+
+static int h_grade(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    struct entry_ctx *e = ctx;
+    return yamldoc_string(y, v, "grade", e->p->grade, sizeof e->p->grade, d);
+}
+
+static const struct yamldoc_key entry_keys[] = {
+    {"kind", YAML_SCALAR_NODE, h_kind, YAMLDOC_REQUIRED},
+    {"od", YAML_SCALAR_NODE, h_od, YAMLDOC_REQUIRED},
+    {"id", YAML_SCALAR_NODE, h_id, YAMLDOC_REQUIRED},
+    {"nominal_weight", YAML_SCALAR_NODE, h_nominal, 0},
+    {"mass", YAML_SCALAR_NODE, h_mass, 0},
+    {"area", YAML_SCALAR_NODE, h_area, 0},
+    {"second_moment", YAML_SCALAR_NODE, h_inertia, 0},
+    {"youngs_modulus", YAML_SCALAR_NODE, h_youngs, 0},
+    {"yield_strength", YAML_SCALAR_NODE, h_yield, 0},
+    {"tool_joint_od", YAML_SCALAR_NODE, h_tj, 0},
+    {"grade", YAML_SCALAR_NODE, h_grade, 0},
+    {"note", YAML_SCALAR_NODE, NULL, 0},
+    {NULL, 0, NULL, 0},
+};
+
+/* Parsing state of the whole catalog. */
+struct cat_ctx {
+    struct catalog *c;
+};
+
+/* Handler: pipes, a mapping from id to entry. */
+static int h_pipes(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    struct catalog *c = ((struct cat_ctx *)ctx)->c;
+    yaml_node_pair_t *pr;
+    size_t n = (size_t)(v->data.mapping.pairs.top - v->data.mapping.pairs.start);
+    int i;
+
+    if (n == 0)
+        return yamldoc_error(y, v, d, "pipes is empty");
+    if (n > CATALOG_MAX_PIPES)
+        return yamldoc_error(y, v, d, "more than %d pipes", CATALOG_MAX_PIPES);
+    c->pipes = calloc(n, sizeof *c->pipes);
+    if (c->pipes == NULL)
+        return diag_set(d, EXIT_SYSTEM, y->file, 0, 0, "out of memory");
+    for (pr = v->data.mapping.pairs.start; pr < v->data.mapping.pairs.top; pr++) {
+        yaml_node_t *key = yaml_document_get_node(&y->doc, pr->key);
+        yaml_node_t *val = yaml_document_get_node(&y->doc, pr->value);
+        struct pipe *p = &c->pipes[c->n];
+        struct entry_ctx e = {p};
+        char what[CATALOG_ID_MAX + 16];
+
+        if (yamldoc_string(y, key, "pipe id", p->name, sizeof p->name, d) < 0)
+            return -1;
+        if (p->name[0] == '\0')
+            return yamldoc_error(y, key, d, "pipe id is empty");
+        for (i = 0; i < c->n; i++)
+            if (strcmp(c->pipes[i].name, p->name) == 0)
+                return yamldoc_error(y, key, d, "duplicate pipe id '%s'", p->name);
+        p->od = p->id = NAN;
+        p->nominal_weight = p->mass = p->area = p->inertia = NAN;
+        p->youngs_modulus = p->yield_strength = p->tool_joint_od = NAN;
+        snprintf(what, sizeof what, "pipe '%s'", p->name);
+        if (yamldoc_walk_map(y, val, what, entry_keys, &e, d) < 0)
+            return -1;
+        if (!(p->id < p->od))
+            return yamldoc_error(y, yamldoc_map_get(y, val, "id"), d,
+                                 "id must be smaller than od in pipe '%s'", p->name);
+        pipe_derive(p);
+        c->n++;
+    }
+    return 0;
+}
+
+static const struct yamldoc_key top_keys[] = {
+    {"pipes", YAML_MAPPING_NODE, h_pipes, YAMLDOC_REQUIRED},
+    {"description", YAML_SCALAR_NODE, NULL, 0},
+    {NULL, 0, NULL, 0},
+};
+
+/* Parse a loaded document into a catalog. */
+static struct catalog *catalog_from_doc(struct yamldoc *y, struct diag *d)
+{
+    struct catalog *c = calloc(1, sizeof *c);
+    struct cat_ctx ctx;
+
+    if (c == NULL) {
+        diag_set(d, EXIT_SYSTEM, y->file, 0, 0, "out of memory");
+        return NULL;
+    }
+    snprintf(c->path, sizeof c->path, "%s", y->file);
+    ctx.c = c;
+    if (yamldoc_walk_map(y, yamldoc_root(y), "the catalog", top_keys, &ctx, d) < 0) {
+        catalog_free(c);
+        return NULL;
+    }
+    return c;
+}
+
+struct catalog *catalog_load(const char *path, struct diag *d)
+{
+    struct yamldoc y;
+    struct catalog *c = NULL;
+
+    if (yamldoc_load_file(&y, path, d) == 0)
+        c = catalog_from_doc(&y, d);
+    yamldoc_free(&y);
+    return c;
+}
+
+struct catalog *catalog_load_buffer(const char *name, const char *buf, size_t len,
+                                    struct diag *d)
+{
+    struct yamldoc y;
+    struct catalog *c = NULL;
+
+    if (yamldoc_load_buffer(&y, name, buf, len, d) == 0)
+        c = catalog_from_doc(&y, d);
+    yamldoc_free(&y);
+    return c;
+}
+
+void catalog_free(struct catalog *c)
+{
+    if (c == NULL)
+        return;
+    free(c->pipes);
+    free(c);
+}
+
+/* Whether name is a path rather than a shipped catalog name. */
+static int is_path(const char *name)
+{
+    size_t n = strlen(name);
+    return strchr(name, '/') != NULL || (n > 5 && strcmp(name + n - 5, ".yaml") == 0) ||
+           (n > 4 && strcmp(name + n - 4, ".yml") == 0);
+}
+
+int catalog_resolve(const char *name, const char *relative_to, char *buf, size_t size,
+                    struct diag *d)
+{
+    const char *dirs[3];
+    char tried[2048] = "";
+    size_t used = 0;
+    int i, n = 0;
+
+    if (name == NULL || name[0] == '\0')
+        name = CATALOG_DEFAULT;
+    if (is_path(name)) {
+        const char *slash = relative_to ? strrchr(relative_to, '/') : NULL;
+        if (name[0] == '/' || slash == NULL)
+            snprintf(buf, size, "%s", name);
+        else
+            snprintf(buf, size, "%.*s/%s", (int)(slash - relative_to), relative_to, name);
+        return 0;
+    }
+    if (getenv("BENDRIG_DATADIR") != NULL && getenv("BENDRIG_DATADIR")[0] != '\0')
+        dirs[n++] = getenv("BENDRIG_DATADIR");
+#ifdef SRCDIR
+    dirs[n++] = SRCDIR "/templates";
+#endif
+    dirs[n++] = PKGDATADIR;
+    for (i = 0; i < n; i++) {
+        snprintf(buf, size, "%s/catalogs/%s.yaml", dirs[i], name);
+        if (access(buf, R_OK) == 0)
+            return 0;
+        if (used < sizeof tried - 1)
+            used += (size_t)snprintf(tried + used, sizeof tried - used, "%s%s", i ? ", " : "",
+                                     buf);
+    }
+    return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                    "catalog '%s' not found (looked for %s; set BENDRIG_DATADIR)", name, tried);
+}
+
+const struct pipe *catalog_find(const struct catalog *c, const char *id)
+{
+    int i;
+
+    for (i = 0; c != NULL && i < c->n; i++)
+        if (strcmp(c->pipes[i].name, id) == 0)
+            return &c->pipes[i];
+    return NULL;
+}
+
+/* Copy s lowercased without spaces into out (size bytes). */
+static void squeeze(const char *s, char *out, size_t size)
+{
+    size_t n = 0;
+
+    for (; *s != '\0' && n + 1 < size; s++)
+        if (!isspace((unsigned char)*s))
+            out[n++] = (char)tolower((unsigned char)*s);
+    out[n] = '\0';
+}
+
+int catalog_suggest(const struct catalog *c, const char *id, int max, char *buf, size_t size)
+{
+    int best[8], bestd[8], k = 0, i, j, limit;
+    char a[CATALOG_ID_MAX * 2], b[CATALOG_ID_MAX];
+    size_t used = 0;
+
+    if (max > 8)
+        max = 8;
+    buf[0] = '\0';
+    squeeze(id, a, sizeof a);
+    limit = (int)strlen(a) / 2 + 2;
+    for (i = 0; c != NULL && i < c->n; i++) {
+        int dist;
+        squeeze(c->pipes[i].name, b, sizeof b);
+        dist = yamldoc_edit_distance(a, b);
+        if (dist > limit)
+            continue;
+        /* Insert into the sorted list of the max closest. */
+        for (j = k; j > 0 && bestd[j - 1] > dist; j--) {
+            if (j < max) {
+                best[j] = best[j - 1];
+                bestd[j] = bestd[j - 1];
+            }
+        }
+        if (j < max) {
+            best[j] = i;
+            bestd[j] = dist;
+            if (k < max)
+                k++;
+        }
+    }
+    for (i = 0; i < k && used < size; i++)
+        used += (size_t)snprintf(buf + used, size - used, "%s'%s'",
+                                 i == 0 ? "" : (i == k - 1 ? " or " : ", "),
+                                 c->pipes[best[i]].name);
+    return k;
+}

@@ -1,0 +1,933 @@
+/* The design file: loading and validating a YAML experiment description. */
+#include "design.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "simcfg.h"
+#include "survey.h"
+#include "trajectory.h"
+#include "units.h"
+#include "yamldoc.h"
+
+/* pi (M_PI is not in strict C11). */
+#define DESIGN_PI 3.14159265358979323846
+/* Largest contact-surface factor, thesis eq. (11): 4/pi. */
+#define DESIGN_MAX_CS (4 / DESIGN_PI)
+/* Most supporting lines of a block-and-tackle counterweight. */
+#define DESIGN_MAX_PARTS 16
+/* Most rigid blocks in a lab chain. */
+#define DESIGN_MAX_BLOCKS 10000
+
+/* Parsing state shared by the handlers. */
+struct ctx {
+    struct design *des;
+    struct yamldoc *y;
+    yaml_node_t *from_node, *to_node; /* section ends, checked after the survey */
+    yaml_node_t *survey_node;
+    yaml_node_t *cur_map;   /* the mapping being walked (for sibling checks) */
+    struct pipe *list;      /* pipe list being filled */
+    int *nlist;
+    const char *list_what;
+    yaml_node_t *bf_node, *mud_node;
+    int have_cw_gravity;
+    double lo, hi; /* scratch pair for {min, max} / {od, id} */
+};
+
+/* Resolve rel relative to the directory of base into buf. */
+static void relative_path(const char *base, const char *rel, char *buf, size_t size)
+{
+    const char *slash = strrchr(base, '/');
+
+    if (rel[0] == '/' || slash == NULL)
+        snprintf(buf, size, "%s", rel);
+    else
+        snprintf(buf, size, "%.*s/%s", (int)(slash - base), base, rel);
+}
+
+/* Look up a pipe id in the design's catalog; errors suggest the closest ids. */
+static int find_pipe(struct ctx *c, yaml_node_t *node, const char *what, struct pipe *out,
+                     struct diag *d)
+{
+    char id[CATALOG_ID_MAX], sugg[512];
+    const struct pipe *p;
+
+    if (yamldoc_string(c->y, node, what, id, sizeof id, d) < 0)
+        return -1;
+    p = catalog_find(c->des->catalog, id);
+    if (p == NULL) {
+        if (catalog_suggest(c->des->catalog, id, 3, sugg, sizeof sugg) > 0)
+            return yamldoc_error(c->y, node, d, "unknown pipe '%s' in catalog %s (did you mean %s?)",
+                                 id, c->des->catalog_path, sugg);
+        return yamldoc_error(c->y, node, d,
+                             "unknown pipe '%s' in catalog %s (`bendrig catalog` lists them)", id,
+                             c->des->catalog_path);
+    }
+    *out = *p; /* youngs_modulus NAN is filled in by fill_youngs() */
+    return 0;
+}
+
+/* ---- survey ---- */
+
+static int h_survey_file(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+    char rel[DESIGN_PATH_MAX];
+
+    if (yamldoc_string(y, v, "survey.file", rel, sizeof rel, d) < 0)
+        return -1;
+    relative_path(c->des->path, rel, c->des->survey_path, sizeof c->des->survey_path);
+    c->survey_node = v;
+    return 0;
+}
+
+static int h_survey_md_unit(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+    double f;
+
+    if (yamldoc_string(y, v, "survey.md_unit", c->des->survey_md_unit,
+                       sizeof c->des->survey_md_unit, d) < 0)
+        return -1;
+    if (units_factor(UNIT_LENGTH, c->des->survey_md_unit, &f) < 0)
+        return yamldoc_error(y, v, d, "survey.md_unit: unknown length unit '%s' (accepted: %s)",
+                             c->des->survey_md_unit, units_accepted(UNIT_LENGTH));
+    return 0;
+}
+
+static const struct yamldoc_key survey_keys[] = {
+    {"file", YAML_SCALAR_NODE, h_survey_file, YAMLDOC_REQUIRED},
+    {"md_unit", YAML_SCALAR_NODE, h_survey_md_unit, 0},
+    {NULL, 0, NULL, 0},
+};
+
+static int h_survey(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    if (v->type == YAML_SCALAR_NODE)
+        return h_survey_file(y, v, vc, d);
+    return yamldoc_walk_map(y, v, "survey", survey_keys, vc, d);
+}
+
+/* Read the survey named by the design and compute its trajectory. */
+static int load_survey(struct ctx *c, struct diag *d)
+{
+    struct design *des = c->des;
+    struct survey_opts opt;
+
+    if (access(des->survey_path, R_OK) != 0)
+        return yamldoc_error(c->y, c->survey_node, d, "cannot open survey file '%s': %s",
+                             des->survey_path, strerror(errno));
+    memset(&opt, 0, sizeof opt);
+    opt.md_unit = des->survey_md_unit[0] ? des->survey_md_unit : NULL;
+    des->survey = survey_read(des->survey_path, &opt, d);
+    if (des->survey == NULL)
+        return -1;
+    des->traj = traj_compute(des->survey, NAN, d);
+    return des->traj ? 0 : -1;
+}
+
+/* ---- section ---- */
+
+static int h_from(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+    c->from_node = v;
+    return yamldoc_quantity_range(y, v, "section.from", UNIT_LENGTH, 0, HUGE_VAL, 0,
+                                  &c->des->section_from, d);
+}
+
+static int h_to(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+    c->to_node = v;
+    return yamldoc_quantity_range(y, v, "section.to", UNIT_LENGTH, 0, HUGE_VAL, 1,
+                                  &c->des->section_to, d);
+}
+
+static const struct yamldoc_key section_keys[] = {
+    {"from", YAML_SCALAR_NODE, h_from, YAMLDOC_REQUIRED},
+    {"to", YAML_SCALAR_NODE, h_to, YAMLDOC_REQUIRED},
+    {NULL, 0, NULL, 0},
+};
+
+static int h_section(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+
+    if (yamldoc_walk_map(y, v, "section", section_keys, vc, d) < 0)
+        return -1;
+    if (!(c->des->section_to > c->des->section_from))
+        return yamldoc_error(y, c->to_node, d, "section.to must be deeper than section.from, got '%s'",
+                             yamldoc_text(c->to_node));
+    return 0;
+}
+
+/* ---- below ---- */
+
+struct below_ctx {
+    struct design_below *b;
+    int have_end;
+    double end_inc;
+};
+
+static int h_below_length(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct below_ctx *b = vc;
+    return yamldoc_quantity_range(y, v, "below.length", UNIT_LENGTH, 0, HUGE_VAL, 1,
+                                  &b->b->length, d);
+}
+
+static int h_below_inc(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct below_ctx *b = vc;
+    return yamldoc_quantity_range(y, v, "below.inclination", UNIT_ANGLE, 0, DESIGN_PI, 0,
+                                  &b->b->inclination, d);
+}
+
+static int h_below_azi(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct below_ctx *b = vc;
+    return yamldoc_quantity_range(y, v, "below.azimuth", UNIT_ANGLE, 0, 2 * DESIGN_PI, 0,
+                                  &b->b->azimuth, d);
+}
+
+static const struct yamldoc_key below_keys[] = {
+    {"length", YAML_SCALAR_NODE, h_below_length, YAMLDOC_REQUIRED},
+    {"inclination", YAML_SCALAR_NODE, h_below_inc, YAMLDOC_REQUIRED},
+    {"azimuth", YAML_SCALAR_NODE, h_below_azi, 0},
+    {NULL, 0, NULL, 0},
+};
+
+static int below_item(struct yamldoc *y, yaml_node_t *item, int i, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+    struct below_ctx b;
+
+    b.b = &c->des->below[i];
+    b.b->azimuth = NAN;
+    b.b->line = item ? (int)item->start_mark.line + 1 : 0;
+    if (yamldoc_walk_map(y, item, "below", below_keys, &b, d) < 0)
+        return -1;
+    c->des->nbelow = i + 1;
+    return 0;
+}
+
+static int h_below(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+    int n = yamldoc_seq_len(v);
+
+    if (n > DESIGN_MAX_LIST)
+        return yamldoc_error(y, v, d, "below has more than %d sections", DESIGN_MAX_LIST);
+    c->des->below_from_survey = 0;
+    if (n == 0)
+        return 0;
+    c->des->below = calloc((size_t)n, sizeof *c->des->below);
+    if (c->des->below == NULL)
+        return diag_set(d, EXIT_SYSTEM, y->file, 0, 0, "out of memory");
+    return yamldoc_walk_seq(y, v, "below", below_item, vc, d);
+}
+
+/* ---- field ---- */
+
+/* One {pipe, length, stiff} item of field.string. */
+struct part_ctx {
+    struct ctx *c;
+    struct design_string_part *part;
+    int have_length, have_stiff;
+    yaml_node_t *pipe_node;
+};
+
+static int h_part_pipe(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct part_ctx *p = vc;
+    (void)y;
+    p->pipe_node = v;
+    return find_pipe(p->c, v, "string pipe", &p->part->pipe, d);
+}
+
+static int h_part_length(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct part_ctx *p = vc;
+    p->have_length = 1;
+    return yamldoc_quantity_range(y, v, "string length", UNIT_LENGTH, 0, HUGE_VAL, 1,
+                                  &p->part->length, d);
+}
+
+static int h_part_stiff(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct part_ctx *p = vc;
+    p->have_stiff = 1;
+    return yamldoc_bool(y, v, "stiff", &p->part->stiff, d);
+}
+
+static const struct yamldoc_key part_keys[] = {
+    {"pipe", YAML_SCALAR_NODE, h_part_pipe, YAMLDOC_REQUIRED},
+    {"length", YAML_SCALAR_NODE, h_part_length, 0},
+    {"stiff", YAML_SCALAR_NODE, h_part_stiff, 0},
+    {NULL, 0, NULL, 0},
+};
+
+static int string_item(struct yamldoc *y, yaml_node_t *item, int i, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+    struct part_ctx p;
+    int last = i == c->des->nstring - 1;
+
+    memset(&p, 0, sizeof p);
+    p.c = c;
+    p.part = &c->des->string[i];
+    if (yamldoc_walk_map(y, item, "field.string item", part_keys, &p, d) < 0)
+        return -1;
+    if (!p.have_length) {
+        if (!last)
+            return yamldoc_error(y, item, d,
+                                 "field.string: every part but the top one needs a length");
+        p.part->length = INFINITY;
+    }
+    if (!p.have_stiff)
+        p.part->stiff = p.part->pipe.kind == PIPE_COLLAR;
+    return 0;
+}
+
+static int h_string(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+    struct design *des = c->des;
+    int n = v->type == YAML_SEQUENCE_NODE ? yamldoc_seq_len(v) : 1;
+
+    if (v->type == YAML_MAPPING_NODE)
+        return yamldoc_error(y, v, d, "field.string must be a pipe id or a list of {pipe, length}");
+    if (n == 0)
+        return yamldoc_error(y, v, d, "field.string is empty");
+    if (n > DESIGN_MAX_LIST)
+        return yamldoc_error(y, v, d, "field.string has more than %d parts", DESIGN_MAX_LIST);
+    free(des->string);
+    des->string = calloc((size_t)n, sizeof *des->string);
+    if (des->string == NULL)
+        return diag_set(d, EXIT_SYSTEM, y->file, 0, 0, "out of memory");
+    des->nstring = n;
+    if (v->type == YAML_SCALAR_NODE) {
+        if (find_pipe(c, v, "field.string", &des->string[0].pipe, d) < 0)
+            return -1;
+        des->string[0].length = INFINITY;
+        des->string[0].stiff = des->string[0].pipe.kind == PIPE_COLLAR;
+        return 0;
+    }
+    return yamldoc_walk_seq(y, v, "field.string", string_item, vc, d);
+}
+
+static int pipe_item(struct yamldoc *y, yaml_node_t *item, int i, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+    int j;
+
+    (void)y;
+    if (find_pipe(c, item, c->list_what, &c->list[i], d) < 0)
+        return -1;
+    for (j = 0; j < i; j++)
+        if (strcmp(c->list[j].name, c->list[i].name) == 0)
+            return yamldoc_error(y, item, d, "%s lists '%s' twice", c->list_what,
+                                 c->list[i].name);
+    *c->nlist = i + 1;
+    return 0;
+}
+
+/* Read a sequence of pipe ids into a new array. */
+static int pipe_list(struct ctx *c, yaml_node_t *v, const char *what, struct pipe **out, int *n,
+                     struct diag *d)
+{
+    int len = yamldoc_seq_len(v);
+
+    if (len == 0)
+        return yamldoc_error(c->y, v, d, "%s is empty", what);
+    if (len > DESIGN_MAX_LIST)
+        return yamldoc_error(c->y, v, d, "%s has more than %d pipes", what, DESIGN_MAX_LIST);
+    free(*out);
+    *n = 0;
+    *out = calloc((size_t)len, sizeof **out);
+    if (*out == NULL)
+        return diag_set(d, EXIT_SYSTEM, c->y->file, 0, 0, "out of memory");
+    c->list = *out;
+    c->nlist = n;
+    c->list_what = what;
+    return yamldoc_walk_seq(c->y, v, what, pipe_item, c, d);
+}
+
+static int h_candidates(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+    (void)y;
+    return pipe_list(c, v, "field.candidates", &c->des->candidates, &c->des->ncandidates, d);
+}
+
+/* A friction factor 0..1. */
+static int friction_value(struct yamldoc *y, yaml_node_t *v, const char *what, double *out,
+                          struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, what, UNIT_NONE, 0, 1, 0, out, d);
+}
+
+static int h_fr_cased(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return friction_value(y, v, "friction.cased", &((struct ctx *)vc)->des->friction_cased, d);
+}
+
+static int h_fr_open(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return friction_value(y, v, "friction.open", &((struct ctx *)vc)->des->friction_open, d);
+}
+
+static int h_fr_shoe(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "friction.shoe", UNIT_LENGTH, 0, HUGE_VAL, 0,
+                                  &((struct ctx *)vc)->des->casing_shoe, d);
+}
+
+static const struct yamldoc_key friction_keys[] = {
+    {"cased", YAML_SCALAR_NODE, h_fr_cased, YAMLDOC_REQUIRED},
+    {"open", YAML_SCALAR_NODE, h_fr_open, YAMLDOC_REQUIRED},
+    {"shoe", YAML_SCALAR_NODE, h_fr_shoe, YAMLDOC_REQUIRED},
+    {NULL, 0, NULL, 0},
+};
+
+static int h_friction(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+
+    if (v->type == YAML_SCALAR_NODE) {
+        if (friction_value(y, v, "friction", &c->des->friction_cased, d) < 0)
+            return -1;
+        c->des->friction_open = c->des->friction_cased;
+        c->des->casing_shoe = INFINITY;
+        return 0;
+    }
+    if (v->type != YAML_MAPPING_NODE)
+        return yamldoc_error(y, v, d, "friction must be a number or {cased, open, shoe}, got a %s",
+                             yamldoc_type_name(v->type));
+    return yamldoc_walk_map(y, v, "friction", friction_keys, vc, d);
+}
+
+static int h_bf(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+    c->bf_node = v;
+    return yamldoc_quantity_range(y, v, "buoyancy_factor", UNIT_NONE, 0, 1, 1,
+                                  &c->des->buoyancy_factor, d);
+}
+
+static int h_mud(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+    c->mud_node = v;
+    if (yamldoc_quantity_range(y, v, "mud_density", UNIT_DENSITY, 0, HUGE_VAL, 0,
+                               &c->des->mud_density, d) < 0)
+        return -1;
+    if (!(c->des->mud_density < DESIGN_RHO_STEEL))
+        return yamldoc_error(y, v, d, "mud_density must be below the density of steel (%g kg/m3), got '%s'",
+                             DESIGN_RHO_STEEL, yamldoc_text(v));
+    /* Bf = 1 - rho_mud / rho_steel (thesis ch. 3; Bourgoyne et al.) */
+    c->des->buoyancy_factor = 1 - c->des->mud_density / DESIGN_RHO_STEEL;
+    return 0;
+}
+
+static int h_youngs(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "youngs_modulus", UNIT_PRESSURE, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)vc)->des->youngs_modulus, d);
+}
+
+static int h_gravity(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "gravity", UNIT_ACCEL, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)vc)->des->gravity, d);
+}
+
+static int h_cs(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "contact_factor", UNIT_NONE, 1, DESIGN_MAX_CS, 0,
+                                  &((struct ctx *)vc)->des->contact_factor, d);
+}
+
+static int h_trip_distance(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "trip.distance", UNIT_LENGTH, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)vc)->des->trip_distance, d);
+}
+
+static int h_trip_velocity(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "trip.velocity", UNIT_VELOCITY, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)vc)->des->trip_velocity, d);
+}
+
+static const struct yamldoc_key trip_keys[] = {
+    {"distance", YAML_SCALAR_NODE, h_trip_distance, 0},
+    {"velocity", YAML_SCALAR_NODE, h_trip_velocity, 0},
+    {NULL, 0, NULL, 0},
+};
+
+static int h_trip(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_walk_map(y, v, "trip", trip_keys, vc, d);
+}
+
+/* Pipe ids are resolved after the scalars (youngs_modulus may follow them). */
+static const struct yamldoc_key field_scalar_keys[] = {
+    {"string", YAML_NO_NODE, NULL, 0},
+    {"candidates", YAML_SEQUENCE_NODE, NULL, 0},
+    {"friction", YAML_NO_NODE, h_friction, 0},
+    {"buoyancy_factor", YAML_SCALAR_NODE, h_bf, 0},
+    {"mud_density", YAML_SCALAR_NODE, h_mud, 0},
+    {"youngs_modulus", YAML_SCALAR_NODE, h_youngs, 0},
+    {"gravity", YAML_SCALAR_NODE, h_gravity, 0},
+    {"trip", YAML_MAPPING_NODE, h_trip, 0},
+    {"contact_factor", YAML_SCALAR_NODE, h_cs, 0},
+    {NULL, 0, NULL, 0},
+};
+
+static int h_field(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+    yaml_node_t *n;
+
+    if (yamldoc_walk_map(y, v, "field", field_scalar_keys, vc, d) < 0)
+        return -1;
+    if (c->bf_node != NULL && c->mud_node != NULL)
+        return yamldoc_error(y, c->mud_node, d,
+                             "give field.buoyancy_factor or field.mud_density, not both");
+    if ((n = yamldoc_map_get(y, v, "string")) == NULL)
+        return yamldoc_error(y, v, d, "missing key 'string' in field");
+    if (h_string(y, n, vc, d) < 0)
+        return -1;
+    if ((n = yamldoc_map_get(y, v, "candidates")) != NULL && h_candidates(y, n, vc, d) < 0)
+        return -1;
+    return 0;
+}
+
+/* ---- lab ---- */
+
+static int h_lab_length(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "lab.bent_pipe_length", UNIT_LENGTH, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)vc)->des->lab_length, d);
+}
+
+static int h_casing_od(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "casing.od", UNIT_LENGTH, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)vc)->des->lab_casing_od, d);
+}
+
+static int h_casing_id(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "casing.id", UNIT_LENGTH, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)vc)->des->lab_casing_id, d);
+}
+
+static const struct yamldoc_key casing_keys[] = {
+    {"od", YAML_SCALAR_NODE, h_casing_od, 0},
+    {"id", YAML_SCALAR_NODE, h_casing_id, YAMLDOC_REQUIRED},
+    {NULL, 0, NULL, 0},
+};
+
+static int h_casing(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct design *des = ((struct ctx *)vc)->des;
+
+    if (yamldoc_walk_map(y, v, "lab.casing", casing_keys, vc, d) < 0)
+        return -1;
+    if (!isnan(des->lab_casing_od) && !(des->lab_casing_id < des->lab_casing_od))
+        return yamldoc_error(y, yamldoc_map_get(y, v, "id"), d,
+                             "lab.casing.id must be smaller than its od");
+    return 0;
+}
+
+static int h_chain_pipes(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+    (void)y;
+    return pipe_list(c, v, "lab.chain_pipes", &c->des->chain_pipes, &c->des->nchain_pipes, d);
+}
+
+static const char *const rigging_names[] = {"direct", "fixed-pulley", "movable-pulley", "tackle",
+                                            NULL};
+
+const char *design_rigging_name(enum design_rigging r)
+{
+    return (int)r >= 0 && r <= RIGGING_TACKLE ? rigging_names[r] : "?";
+}
+
+static int h_cw_rigging(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct design_counterweight *cw = &((struct ctx *)vc)->des->counterweight;
+    int r;
+
+    if (yamldoc_enum(y, v, "rigging", rigging_names, &r, d) < 0)
+        return -1;
+    cw->rigging = (enum design_rigging)r;
+    if (cw->rigging == RIGGING_MOVABLE_PULLEY)
+        cw->parts = 2;
+    return 0;
+}
+
+static int h_cw_parts(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    long n;
+
+    if (yamldoc_int(y, v, "counterweight.parts", 1, DESIGN_MAX_PARTS, &n, d) < 0)
+        return -1;
+    ((struct ctx *)vc)->des->counterweight.parts = (int)n;
+    return 0;
+}
+
+static int h_cw_eff(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "sheave_efficiency", UNIT_NONE, 0, 1, 1,
+                                  &((struct ctx *)vc)->des->counterweight.sheave_efficiency, d);
+}
+
+static int h_cw_max(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "counterweight.max_mass", UNIT_MASS, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)vc)->des->counterweight.max_mass, d);
+}
+
+static int h_cw_gravity(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    ((struct ctx *)vc)->have_cw_gravity = 1;
+    return yamldoc_quantity_range(y, v, "counterweight.gravity", UNIT_ACCEL, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)vc)->des->counterweight.gravity, d);
+}
+
+static const struct yamldoc_key cw_keys[] = {
+    {"rigging", YAML_SCALAR_NODE, h_cw_rigging, 0},
+    {"parts", YAML_SCALAR_NODE, h_cw_parts, 0},
+    {"sheave_efficiency", YAML_SCALAR_NODE, h_cw_eff, 0},
+    {"max_mass", YAML_SCALAR_NODE, h_cw_max, 0},
+    {"gravity", YAML_SCALAR_NODE, h_cw_gravity, 0},
+    {NULL, 0, NULL, 0},
+};
+
+static int h_counterweight(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct design_counterweight *cw = &((struct ctx *)vc)->des->counterweight;
+
+    if (yamldoc_walk_map(y, v, "lab.counterweight", cw_keys, vc, d) < 0)
+        return -1;
+    if (yamldoc_map_get(y, v, "parts") != NULL && cw->rigging != RIGGING_TACKLE)
+        return yamldoc_error(y, yamldoc_map_get(y, v, "parts"), d,
+                             "counterweight.parts applies to rigging: tackle only");
+    return 0;
+}
+
+static int h_spring_min(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "springs.min", UNIT_STIFFNESS, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)vc)->des->spring_min, d);
+}
+
+static int h_spring_max(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "springs.max", UNIT_STIFFNESS, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)vc)->des->spring_max, d);
+}
+
+static const struct yamldoc_key spring_keys[] = {
+    {"min", YAML_SCALAR_NODE, h_spring_min, YAMLDOC_REQUIRED},
+    {"max", YAML_SCALAR_NODE, h_spring_max, YAMLDOC_REQUIRED},
+    {NULL, 0, NULL, 0},
+};
+
+static int h_springs(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct design *des = ((struct ctx *)vc)->des;
+
+    if (yamldoc_walk_map(y, v, "lab.springs", spring_keys, vc, d) < 0)
+        return -1;
+    if (!(des->spring_min <= des->spring_max))
+        return yamldoc_error(y, yamldoc_map_get(y, v, "max"), d,
+                             "springs.max must not be below springs.min");
+    return 0;
+}
+
+static int h_blocks(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    long n;
+
+    if (yamldoc_int(y, v, "lab.blocks", 1, DESIGN_MAX_BLOCKS, &n, d) < 0)
+        return -1;
+    ((struct ctx *)vc)->des->blocks = (int)n;
+    return 0;
+}
+
+static int h_wire_rating(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "wireline.rating", UNIT_FORCE, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)vc)->des->wireline_rating, d);
+}
+
+static const struct yamldoc_key wire_keys[] = {
+    {"rating", YAML_SCALAR_NODE, h_wire_rating, 0},
+    {NULL, 0, NULL, 0},
+};
+
+static int h_wireline(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_walk_map(y, v, "lab.wireline", wire_keys, vc, d);
+}
+
+static int h_chain_rating(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "lab.chain_rating", UNIT_FORCE, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)vc)->des->pipe_rating, d);
+}
+
+static const struct yamldoc_key lab_keys[] = {
+    {"bent_pipe_length", YAML_SCALAR_NODE, h_lab_length, 0},
+    {"casing", YAML_MAPPING_NODE, h_casing, 0},
+    {"chain_pipes", YAML_SEQUENCE_NODE, h_chain_pipes, 0},
+    {"counterweight", YAML_MAPPING_NODE, h_counterweight, 0},
+    {"springs", YAML_MAPPING_NODE, h_springs, 0},
+    {"blocks", YAML_SCALAR_NODE, h_blocks, 0},
+    {"wireline", YAML_MAPPING_NODE, h_wireline, 0},
+    {"chain_rating", YAML_SCALAR_NODE, h_chain_rating, 0},
+    {NULL, 0, NULL, 0},
+};
+
+static int h_lab(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_walk_map(y, v, "lab", lab_keys, vc, d);
+}
+
+/* ---- top level ---- */
+
+static int h_name(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct design *des = ((struct ctx *)vc)->des;
+    free(des->name);
+    return yamldoc_strdup(y, v, "name", &des->name, d);
+}
+
+static int h_simulation(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return simcfg_parse(y, v, &((struct ctx *)vc)->des->sim, d);
+}
+
+static int h_measurements(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return meascfg_parse(y, v, &((struct ctx *)vc)->des->meas, d);
+}
+
+/* `catalog` is read first (see parse_doc); the walk only checks its type. */
+static const struct yamldoc_key top_keys[] = {
+    {"name", YAML_SCALAR_NODE, h_name, 0},
+    {"description", YAML_SCALAR_NODE, NULL, 0},
+    {"catalog", YAML_SCALAR_NODE, NULL, 0},
+    {"survey", YAML_NO_NODE, h_survey, YAMLDOC_REQUIRED},
+    {"section", YAML_MAPPING_NODE, h_section, YAMLDOC_REQUIRED},
+    {"below", YAML_SEQUENCE_NODE, h_below, 0},
+    {"field", YAML_MAPPING_NODE, h_field, YAMLDOC_REQUIRED},
+    {"lab", YAML_MAPPING_NODE, h_lab, 0},
+    {"simulation", YAML_MAPPING_NODE, h_simulation, 0},
+    {"measurements", YAML_MAPPING_NODE, h_measurements, 0},
+    {NULL, 0, NULL, 0},
+};
+
+/* Set every optional value to its documented default. */
+static void set_defaults(struct design *des)
+{
+    des->friction_cased = des->friction_open = DESIGN_DEFAULT_FRICTION;
+    des->casing_shoe = INFINITY;
+    des->buoyancy_factor = DESIGN_DEFAULT_BUOYANCY;
+    des->mud_density = NAN;
+    des->youngs_modulus = DESIGN_DEFAULT_YOUNGS;
+    des->gravity = DESIGN_DEFAULT_GRAVITY;
+    des->trip_distance = des->trip_velocity = NAN;
+    des->contact_factor = 1;
+    des->lab_length = DESIGN_DEFAULT_LAB_LENGTH;
+    des->lab_casing_od = des->lab_casing_id = NAN;
+    des->counterweight.rigging = RIGGING_FIXED_PULLEY;
+    des->counterweight.parts = 1;
+    des->counterweight.sheave_efficiency = DESIGN_DEFAULT_SHEAVE_EFF;
+    des->counterweight.max_mass = NAN;
+    des->counterweight.gravity = NAN;
+    des->spring_min = des->spring_max = NAN;
+    des->blocks = 0;
+    des->wireline_rating = des->pipe_rating = NAN;
+    des->below_from_survey = 1;
+}
+
+/* Copy n pipes into a new array. */
+static struct pipe *copy_pipes(const struct pipe *src, int n)
+{
+    struct pipe *p = calloc((size_t)n, sizeof *p);
+    if (p != NULL)
+        memcpy(p, src, (size_t)n * sizeof *p);
+    return p;
+}
+
+/* Give pipes without their own Young's modulus the design's. */
+static void fill_youngs(struct design *des)
+{
+    int i;
+
+    for (i = 0; i < des->nstring; i++)
+        if (isnan(des->string[i].pipe.youngs_modulus))
+            des->string[i].pipe.youngs_modulus = des->youngs_modulus;
+    for (i = 0; i < des->ncandidates; i++)
+        if (isnan(des->candidates[i].youngs_modulus))
+            des->candidates[i].youngs_modulus = des->youngs_modulus;
+    for (i = 0; i < des->nchain_pipes; i++)
+        if (isnan(des->chain_pipes[i].youngs_modulus))
+            des->chain_pipes[i].youngs_modulus = des->youngs_modulus;
+}
+
+/* Check the section against the survey, once both are read. */
+static int check_section(struct ctx *c, struct diag *d)
+{
+    struct design *des = c->des;
+    const struct survey *s = des->survey;
+    double top = s->md[0], bottom = s->md[s->n - 1];
+    /* Allow MD rounding of a printed survey (a millimetre). */
+    const double slack = 1e-3;
+
+    if (des->section_from < top - slack || des->section_from > bottom + slack)
+        return yamldoc_error(c->y, c->from_node, d,
+                             "section.from '%s' is outside the survey (MD %g to %g m)",
+                             yamldoc_text(c->from_node), top, bottom);
+    if (des->section_to < top - slack || des->section_to > bottom + slack)
+        return yamldoc_error(c->y, c->to_node, d,
+                             "section.to '%s' is outside the survey (MD %g to %g m)",
+                             yamldoc_text(c->to_node), top, bottom);
+    des->section_from = fmax(top, fmin(bottom, des->section_from));
+    des->section_to = fmax(top, fmin(bottom, des->section_to));
+    if (des->below_from_survey && !(bottom > des->section_to + slack))
+        des->below_from_survey = 0; /* the bit is at the section bottom */
+    return 0;
+}
+
+/* Parse a loaded document into des. */
+static int parse_doc(struct yamldoc *y, struct design *des, struct diag *d)
+{
+    struct ctx c;
+    yaml_node_t *root = yamldoc_root(y), *cat;
+    char name[DESIGN_PATH_MAX] = CATALOG_DEFAULT;
+
+    memset(&c, 0, sizeof c);
+    c.des = des;
+    c.y = y;
+    set_defaults(des);
+    if (yamldoc_expect(y, root, YAML_MAPPING_NODE, "a design", d) < 0)
+        return -1;
+    cat = yamldoc_map_get(y, root, "catalog");
+    if (cat != NULL && yamldoc_string(y, cat, "catalog", name, sizeof name, d) < 0)
+        return -1;
+    if (catalog_resolve(name, des->path, des->catalog_path, sizeof des->catalog_path, d) < 0) {
+        if (cat != NULL)
+            return yamldoc_error(y, cat, d, "%s", d->msg);
+        return -1;
+    }
+    des->catalog = catalog_load(des->catalog_path, d);
+    if (des->catalog == NULL)
+        return -1;
+    if (yamldoc_walk_map(y, root, "the design", top_keys, &c, d) < 0)
+        return -1;
+    if (load_survey(&c, d) < 0 || check_section(&c, d) < 0)
+        return -1;
+    if (des->name == NULL && (des->name = calloc(1, 1)) == NULL)
+        return diag_set(d, EXIT_SYSTEM, y->file, 0, 0, "out of memory");
+    if (des->ncandidates == 0) {
+        des->candidates = copy_pipes(&des->string[des->nstring - 1].pipe, 1);
+        des->ncandidates = 1;
+    }
+    if (des->nchain_pipes == 0) {
+        des->chain_pipes = copy_pipes(des->candidates, des->ncandidates);
+        des->nchain_pipes = des->ncandidates;
+    }
+    if (des->candidates == NULL || des->chain_pipes == NULL)
+        return diag_set(d, EXIT_SYSTEM, y->file, 0, 0, "out of memory");
+    if (isnan(des->counterweight.gravity))
+        des->counterweight.gravity = des->gravity;
+    fill_youngs(des);
+    return 0;
+}
+
+/* Load from an already-read yamldoc; frees everything on failure. */
+static struct design *design_from(struct yamldoc *y, const char *path, int loaded,
+                                  struct diag *d)
+{
+    struct design *des;
+
+    if (!loaded)
+        return NULL;
+    des = calloc(1, sizeof *des);
+    if (des == NULL) {
+        diag_set(d, EXIT_SYSTEM, path, 0, 0, "out of memory");
+        return NULL;
+    }
+    snprintf(des->path, sizeof des->path, "%s", path);
+    if (parse_doc(y, des, d) < 0) {
+        design_free(des);
+        return NULL;
+    }
+    return des;
+}
+
+struct design *design_load(const char *path, struct diag *d)
+{
+    struct yamldoc y;
+    struct design *des = design_from(&y, path, yamldoc_load_file(&y, path, d) == 0, d);
+
+    yamldoc_free(&y);
+    return des;
+}
+
+struct design *design_parse(const char *name, const char *buf, size_t len, struct diag *d)
+{
+    struct yamldoc y;
+    struct design *des =
+        design_from(&y, name, yamldoc_load_buffer(&y, name, buf, len, d) == 0, d);
+
+    yamldoc_free(&y);
+    return des;
+}
+
+void design_free(struct design *des)
+{
+    if (des == NULL)
+        return;
+    free(des->name);
+    survey_free(des->survey);
+    traj_free(des->traj);
+    free(des->below);
+    free(des->string);
+    free(des->candidates);
+    free(des->chain_pipes);
+    catalog_free(des->catalog);
+    simcfg_free(des->sim);
+    meascfg_free(des->meas);
+    free(des);
+}
+
+double design_friction_at(const struct design *des, double md)
+{
+    return md < des->casing_shoe ? des->friction_cased : des->friction_open;
+}
+
+const struct design_string_part *design_string_at(const struct design *des, double s)
+{
+    double top = 0;
+    int i;
+
+    for (i = 0; i < des->nstring - 1; i++) {
+        top += des->string[i].length;
+        if (s < top)
+            return &des->string[i];
+    }
+    return &des->string[des->nstring - 1];
+}

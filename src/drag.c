@@ -1,0 +1,640 @@
+/* Static drag and side-force models: chord, soft string, discrete. */
+#include "drag.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "catalog.h"
+#include "design.h"
+#include "trajectory.h"
+
+/* pi (M_PI is not in strict C11). */
+#define DRAG_PI 3.14159265358979323846
+/* Doglegs below this (rad) count as straight when locating a kink's plane. */
+#define DRAG_TINY_ANGLE 1e-12
+
+static const char *const model_names[] = {"chord", "soft-string", "discrete"};
+static const char *const op_names[] = {"out", "in", "static"};
+
+int drag_model_parse(const char *s, enum drag_model *m)
+{
+    int i;
+
+    for (i = 0; i < 3; i++)
+        if (strcmp(s, model_names[i]) == 0) {
+            *m = (enum drag_model)i;
+            return 0;
+        }
+    return -1;
+}
+
+int drag_op_parse(const char *s, enum drag_op *op)
+{
+    int i;
+
+    for (i = 0; i < 3; i++)
+        if (strcmp(s, op_names[i]) == 0) {
+            *op = (enum drag_op)i;
+            return 0;
+        }
+    return -1;
+}
+
+const char *drag_model_name(enum drag_model m)
+{
+    return (int)m >= 0 && m <= DRAG_DISCRETE ? model_names[m] : "?";
+}
+
+const char *drag_op_name(enum drag_op op)
+{
+    return (int)op >= 0 && op <= DRAG_STATIC ? op_names[op] : "?";
+}
+
+double drag_stiff_force(double dtheta, double ei, double length)
+{
+    /* thesis eq. (22): P = |8 dtheta E I / L^2| */
+    if (!(length > 0))
+        return 0;
+    return fabs(8 * dtheta * ei / (length * length));
+}
+
+double drag_contact_factor(double gamma)
+{
+    /* thesis eq. (12): Cs = (2/pi) gamma (4/pi - 1) + 1 (gamma = pi/2 gives eq. 11, 4/pi) */
+    return 2 / DRAG_PI * gamma * (4 / DRAG_PI - 1) + 1;
+}
+
+/* Friction sign: +1 pulling out, -1 running in, 0 static. */
+static double op_sign(enum drag_op op)
+{
+    return op == DRAG_OUT ? 1.0 : op == DRAG_IN ? -1.0 : 0.0;
+}
+
+/* The effective contact factor of a path (unset = 1). */
+static double path_cs(const struct drag_path *p)
+{
+    return p->cs > 0 ? p->cs : 1.0;
+}
+
+/* Check a path's arrays; returns 0 or -1 with d set. */
+static int check_path(const struct drag_path *p, struct diag *d)
+{
+    size_t i;
+
+    if (p == NULL || p->n < 2 || p->md == NULL || p->inc == NULL || p->w == NULL ||
+        p->mu == NULL)
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "drag: a path needs at least 2 stations");
+    for (i = 0; i + 1 < p->n; i++) {
+        if (!(p->md[i + 1] >= p->md[i]))
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                            "drag: measured depth decreases at station %zu", i + 1);
+        if (!(p->w[i] >= 0) || !(p->mu[i] >= 0) || !isfinite(p->w[i]) || !isfinite(p->mu[i]))
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                            "drag: weight and friction of interval %zu must be finite and not "
+                            "negative",
+                            i);
+    }
+    if (!isfinite(p->t_bottom))
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "drag: bottom tension must be finite");
+    return 0;
+}
+
+/* Azimuth change a2 - a1 wrapped to (-pi, pi]. */
+static double wrap(double a2, double a1)
+{
+    double x = fmod(a2 - a1, 2 * DRAG_PI);
+    if (x > DRAG_PI)
+        x -= 2 * DRAG_PI;
+    else if (x <= -DRAG_PI)
+        x += 2 * DRAG_PI;
+    return x;
+}
+
+/* Dogleg angle between two directions (rad), minimum-curvature cosine law. */
+static double dogleg(double i1, double a1, double i2, double a2)
+{
+    double c = cos(i2 - i1) - sin(i1) * sin(i2) * (1 - cos(a2 - a1));
+    if (c > 1)
+        c = 1;
+    if (c < -1)
+        c = -1;
+    return acos(c);
+}
+
+/* Fill station i's position fields. */
+static void station_init(const struct drag_path *p, struct drag_station *st)
+{
+    size_t i;
+
+    for (i = 0; i < p->n; i++) {
+        st[i].md = p->md[i];
+        st[i].inc = p->inc[i];
+        st[i].tension = 0;
+        st[i].normal = 0;
+        st[i].normal_rate = 0;
+        st[i].side = 0;
+    }
+    st[p->n - 1].tension = p->t_bottom;
+}
+
+/* Stiff-pipe force of interval i (0 when soft). */
+static double stiff_force(const struct drag_path *p, size_t i, double dtheta)
+{
+    if (p->ei == NULL || !(p->ei[i] > 0))
+        return 0;
+    return drag_stiff_force(dtheta, p->ei[i], p->md[i + 1] - p->md[i]);
+}
+
+/* Store interval i's signed normal force n (stiff force already added). */
+static void store_normal(const struct drag_path *p, size_t i, double n, struct drag_station *st)
+{
+    double len = p->md[i + 1] - p->md[i];
+
+    st[i].normal = n;
+    st[i].side = n < 0 ? -1 : n > 0 ? 1 : 0;
+    st[i].normal_rate = len > 0 ? n / len : 0;
+}
+
+/* Add the stiff force P to a signed normal force, on the side it already presses. */
+static double add_stiff(double n, double P)
+{
+    return n < 0 ? n - P : n + P;
+}
+
+int drag_chord(enum drag_op op, const struct drag_path *p, struct drag_station *st,
+               struct diag *d)
+{
+    double sg = op_sign(op), cs;
+    size_t k;
+
+    if (check_path(p, d) < 0)
+        return -1;
+    cs = path_cs(p);
+    station_init(p, st);
+    for (k = p->n - 1; k > 0; k--) {
+        size_t i = k - 1;
+        double L = p->md[k] - p->md[i], a = (p->inc[i] + p->inc[k]) / 2;
+        double dth = p->inc[k] - p->inc[i], W = p->w[i] * L, mu = sg * cs * p->mu[i];
+        double P = stiff_force(p, i, dth), n;
+
+        /* thesis eq. (31) / Aadnoy & Andersen 1998: F2 = F1 + w ds (cos a +/- mu sin a),
+           plus the stiff-pipe force's friction (eq. 22) */
+        st[i].tension = st[k].tension + W * (cos(a) + mu * sin(a)) + mu * P;
+        /* The normal force the spreadsheet printed: eq. (55) with the chord's end
+           tensions (its own friction above used w ds sin a instead) */
+        n = W * sin(a) - (st[i].tension + st[k].tension) * sin(dth / 2);
+        store_normal(p, i, add_stiff(n, P), st);
+    }
+    return 0;
+}
+
+/* One soft-string interval: geometry and loads, s measured up from its bottom. */
+struct ss_iv {
+    double inc_bot, dinc; /* inclination at the bottom; change bottom -> top */
+    double kth, kaz;      /* d(inc)/dMD and d(azi)/dMD (downward), rad/m */
+    double len, w, mu;    /* m, N/m, signed friction sg * Cs * mu */
+    double prate;         /* N/m: stiff force spread over the interval */
+    int plane;            /* 1 when the interval has no azimuth change (2D) */
+};
+
+/* In-plane (n_p) and out-of-plane (n_b) normal force per length at s, tension T. */
+static void ss_normal(const struct ss_iv *iv, double s, double T, double *np, double *nb)
+{
+    double a = iv->inc_bot + iv->dinc * (s / iv->len);
+
+    /* Johancsik et al. 1984 (thesis eq. 24) per unit length, with the
+       tension-curvature term opposing the weight in a build:
+       n_p = w sin a - T da/dMD, n_b = T sin a dazi/dMD */
+    *np = iv->w * sin(a) - T * iv->kth;
+    *nb = T * sin(a) * iv->kaz;
+}
+
+/*
+ * Right-hand side at s for state (T, Nsum): dT/ds = w cos a + mu |N| + mu P/L,
+ * dNsum/ds = signed normal per length.  branch fixes the sign of the in-plane
+ * normal force for a 2D interval (so the step is smooth).
+ */
+static void ss_rhs(const struct ss_iv *iv, double s, const double y[2], int branch,
+                   double dy[2])
+{
+    double a = iv->inc_bot + iv->dinc * (s / iv->len), np, nb, mag;
+
+    ss_normal(iv, s, y[0], &np, &nb);
+    mag = iv->plane ? branch * np : sqrt(np * np + nb * nb);
+    /* soft-string ODE: dT/ds = w cos a +/- mu |N| (Johancsik; Aadnoy) */
+    dy[0] = iv->w * cos(a) + iv->mu * (mag + iv->prate);
+    dy[1] = (iv->plane ? branch : (np < 0 ? -1 : 1)) * (mag + iv->prate);
+}
+
+/* One classical RK4 step of length h from s with fixed branch. */
+static void ss_rk4(const struct ss_iv *iv, double s, double h, int branch, double y[2])
+{
+    double k1[2], k2[2], k3[2], k4[2], t[2];
+    int j;
+
+    ss_rhs(iv, s, y, branch, k1);
+    for (j = 0; j < 2; j++)
+        t[j] = y[j] + h / 2 * k1[j];
+    ss_rhs(iv, s + h / 2, t, branch, k2);
+    for (j = 0; j < 2; j++)
+        t[j] = y[j] + h / 2 * k2[j];
+    ss_rhs(iv, s + h / 2, t, branch, k3);
+    for (j = 0; j < 2; j++)
+        t[j] = y[j] + h * k3[j];
+    ss_rhs(iv, s + h, t, branch, k4);
+    for (j = 0; j < 2; j++)
+        y[j] += h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+}
+
+/* The contact side (+1 low, -1 high) of the in-plane normal force at s. */
+static int ss_side(const struct ss_iv *iv, double s, double T)
+{
+    double np, nb;
+
+    ss_normal(iv, s, T, &np, &nb);
+    return np < 0 ? -1 : 1;
+}
+
+/*
+ * Integrate a 2D interval step from s to s + h, switching branch where the
+ * in-plane normal force changes sign (located by bisection).
+ */
+static void ss_step(const struct ss_iv *iv, double s, double h, int *branch, double y[2])
+{
+    double y1[2] = {y[0], y[1]}, lo = 0, hi = h, mid, ym[2];
+    int it, b = *branch;
+
+    ss_rk4(iv, s, h, b, y1);
+    if (!iv->plane || ss_side(iv, s + h, y1[0]) == b) {
+        y[0] = y1[0];
+        y[1] = y1[1];
+        return;
+    }
+    /* The side switches inside the step: find where n_p = 0 on this branch. */
+    for (it = 0; it < DRAG_SWITCH_ITER; it++) {
+        mid = (lo + hi) / 2;
+        ym[0] = y[0];
+        ym[1] = y[1];
+        ss_rk4(iv, s, mid, b, ym);
+        if (ss_side(iv, s + mid, ym[0]) == b)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    ym[0] = y[0];
+    ym[1] = y[1];
+    ss_rk4(iv, s, hi, b, ym);
+    b = -b;
+    if (h - hi > 0)
+        ss_rk4(iv, s + hi, h - hi, b, ym);
+    *branch = b;
+    y[0] = ym[0];
+    y[1] = ym[1];
+}
+
+int drag_soft_string(enum drag_op op, const struct drag_path *p, struct drag_station *st,
+                     struct diag *d)
+{
+    double sg = op_sign(op), cs;
+    size_t k;
+
+    if (check_path(p, d) < 0)
+        return -1;
+    cs = path_cs(p);
+    station_init(p, st);
+    for (k = p->n - 1; k > 0; k--) {
+        size_t i = k - 1;
+        double L = p->md[k] - p->md[i], dth = p->inc[k] - p->inc[i];
+        double daz = p->azi ? wrap(p->azi[k], p->azi[i]) : 0;
+        double mu = sg * cs * p->mu[i], P = stiff_force(p, i, dth);
+        double T = st[k].tension;
+
+        if (!(L > 0)) {
+            /* A kink: capstan T_top = T_bot exp(mu beta) (Euler-Eytelwein), normal
+               force = integral of T dbeta on the inside of the bend. */
+            double beta = p->azi ? dogleg(p->inc[i], p->azi[i], p->inc[k], p->azi[k])
+                                 : fabs(dth);
+            double Ttop = T * exp(mu * beta) + mu * P;
+            double nint = fabs(mu) > 0 ? (Ttop - mu * P - T) / mu : T * beta;
+            double n = beta > DRAG_TINY_ANGLE ? (dth >= 0 ? -nint : nint) : 0;
+            st[i].tension = Ttop;
+            store_normal(p, i, add_stiff(n, P), st);
+            continue;
+        }
+        {
+            struct ss_iv iv;
+            double y[2] = {T, 0}, s = 0, h;
+            int nstep = (int)ceil(L / DRAG_MAX_STEP), j, branch;
+
+            iv.inc_bot = p->inc[k];
+            iv.dinc = -dth;
+            iv.kth = dth / L;
+            iv.kaz = daz / L;
+            iv.len = L;
+            iv.w = p->w[i];
+            iv.mu = mu;
+            iv.prate = P / L;
+            iv.plane = fabs(daz) <= DRAG_TINY_ANGLE;
+            branch = ss_side(&iv, 0, T);
+            h = L / nstep;
+            for (j = 0; j < nstep; j++, s += h)
+                ss_step(&iv, s, h, &branch, y);
+            st[i].tension = y[0];
+            store_normal(p, i, y[1], st);
+        }
+    }
+    return 0;
+}
+
+/*
+ * The discrete model, thesis eqs. (59)/(63) with the max rule (pull-out) or
+ * min rule (running in).  buggy = 1 uses the bottom segment's denominators
+ * for every segment above it, as Appendix C's static_drag_force does.
+ */
+static int discrete(enum drag_op op, const struct drag_path *p, struct drag_station *st,
+                    int buggy, struct diag *d)
+{
+    double sg = op_sign(op), cs, dth_bottom;
+    size_t k;
+
+    if (check_path(p, d) < 0)
+        return -1;
+    cs = path_cs(p);
+    station_init(p, st);
+    dth_bottom = p->inc[p->n - 1] - p->inc[p->n - 2];
+    for (k = p->n - 1; k > 0; k--) {
+        size_t i = k - 1;
+        double L = p->md[k] - p->md[i], th = (p->inc[i] + p->inc[k]) / 2;
+        double dth = p->inc[k] - p->inc[i], W = p->w[i] * L, mu = sg * cs * p->mu[i];
+        double P = stiff_force(p, i, dth), F0 = st[k].tension;
+        double s = sin(dth / 2), c = cos(dth / 2);
+        double dd = buggy ? dth_bottom : dth, sd = sin(dd / 2), cd = cos(dd / 2);
+        double den_low = mu * sd + cd, den_high = cd - mu * sd, f_low, f_high, F;
+
+        if (!(den_low > 0) || !(den_high > 0))
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                            "discrete: segment at MD %.1f m bends too sharply for friction "
+                            "%.3g (mu tan(dtheta/2) >= 1); use more segments",
+                            p->md[i], fabs(mu));
+        /* thesis eq. (59): pipe on the low side (N > 0); the stiff force's friction
+           mu P joins the weight term */
+        f_low = (W * (cos(th) + mu * sin(th)) + mu * P - F0 * (mu * s - c)) / den_low;
+        /* thesis eq. (63): pipe on the high side (N < 0) */
+        f_high = (W * (cos(th) - mu * sin(th)) + mu * P + F0 * (mu * s + c)) / den_high;
+        /* thesis ch. 5.2.1: the larger is right pulling out, since mu|N| >= +-mu N;
+           the same argument picks the smaller running in */
+        F = sg >= 0 ? fmax(f_low, f_high) : fmin(f_low, f_high);
+        st[i].tension = F;
+        /* thesis eq. (55): N = Bf m g sin(theta) - (F_k + F_k-1) sin(dtheta/2) */
+        store_normal(p, i, add_stiff(W * sin(th) - (F + F0) * s, P), st);
+    }
+    return 0;
+}
+
+int drag_discrete(enum drag_op op, const struct drag_path *p, struct drag_station *st,
+                  struct diag *d)
+{
+    return discrete(op, p, st, 0, d);
+}
+
+int drag_discrete_buggy(enum drag_op op, const struct drag_path *p, struct drag_station *st,
+                        struct diag *d)
+{
+    return discrete(op, p, st, 1, d);
+}
+
+int drag_run(enum drag_model m, enum drag_op op, const struct drag_path *path,
+             struct drag_station *st, struct diag *d)
+{
+    switch (m) {
+    case DRAG_CHORD:
+        return drag_chord(op, path, st, d);
+    case DRAG_DISCRETE:
+        return drag_discrete(op, path, st, d);
+    case DRAG_SOFT_STRING:
+    default:
+        return drag_soft_string(op, path, st, d);
+    }
+}
+
+/* Tension at md, linear inside an interval (exact at stations). */
+static double tension_at(const struct drag_path *p, const struct drag_station *st, double md)
+{
+    size_t i;
+
+    if (md <= p->md[0])
+        return st[0].tension;
+    for (i = 0; i + 1 < p->n; i++) {
+        if (md <= p->md[i + 1]) {
+            double L = p->md[i + 1] - p->md[i];
+            double f = L > 0 ? (md - p->md[i]) / L : 1;
+            /* Exactly at a station: the first (shallowest) one at this MD, so a
+               kink there belongs to the well below. */
+            if (md == p->md[i + 1])
+                return st[i + 1].tension;
+            return st[i].tension + f * (st[i + 1].tension - st[i].tension);
+        }
+    }
+    return st[p->n - 1].tension;
+}
+
+void drag_summarize(const struct drag_path *p, const struct drag_station *st, double from_md,
+                    double to_md, struct drag_summary *sum)
+{
+    size_t i;
+    double total = 0;
+
+    sum->upper = tension_at(p, st, from_md);
+    sum->lower = tension_at(p, st, to_md);
+    for (i = 0; i + 1 < p->n; i++) {
+        double a = fmax(p->md[i], from_md), b = fmin(p->md[i + 1], to_md);
+        double L = p->md[i + 1] - p->md[i];
+        if (L > 0 && b > a)
+            total += st[i].normal * (b - a) / L;
+        /* A kink inside the section counts in full; one at its bottom end belongs
+           to the well below. */
+        else if (L == 0 && p->md[i] >= from_md && p->md[i] < to_md)
+            total += st[i].normal;
+    }
+    sum->normal = total;
+    sum->hookload = sum->upper;
+}
+
+/* ---- A path from a design (glue: the models above never see a design) ---- */
+
+/* A path with the arrays it owns; p comes first so a drag_path * converts back. */
+struct path_store {
+    struct drag_path p;
+    size_t cap;
+    double *md, *inc, *azi, *w, *mu, *ei;
+};
+
+/* Append a station; returns 0 or -1 when out of memory. */
+static int push(struct path_store *s, double md, double inc, double azi)
+{
+    if (s->p.n == s->cap) {
+        size_t cap = s->cap ? 2 * s->cap : 64;
+        double *a = realloc(s->md, cap * sizeof *a), *b, *c;
+        if (a == NULL)
+            return -1;
+        s->md = a;
+        if ((b = realloc(s->inc, cap * sizeof *b)) == NULL)
+            return -1;
+        s->inc = b;
+        if ((c = realloc(s->azi, cap * sizeof *c)) == NULL)
+            return -1;
+        s->azi = c;
+        s->cap = cap;
+    }
+    s->md[s->p.n] = md;
+    s->inc[s->p.n] = inc;
+    s->azi[s->p.n] = azi;
+    s->p.n++;
+    return 0;
+}
+
+/* Insert a station at md inside an interval (linear inclination and azimuth). */
+static int split_at(struct path_store *s, double md)
+{
+    size_t i, j;
+
+    for (i = 0; i + 1 < s->p.n; i++)
+        if (s->md[i] < md && md < s->md[i + 1])
+            break;
+    if (i + 1 >= s->p.n)
+        return 0; /* outside, or already a station */
+    if (push(s, 0, 0, 0) < 0)
+        return -1;
+    for (j = s->p.n - 1; j > i + 1; j--) {
+        s->md[j] = s->md[j - 1];
+        s->inc[j] = s->inc[j - 1];
+        s->azi[j] = s->azi[j - 1];
+    }
+    {
+        double f = (md - s->md[i]) / (s->md[i + 2] - s->md[i]);
+        s->md[i + 1] = md;
+        s->inc[i + 1] = s->inc[i] + f * (s->inc[i + 2] - s->inc[i]);
+        s->azi[i + 1] = s->azi[i] + f * wrap(s->azi[i + 2], s->azi[i]);
+    }
+    return 0;
+}
+
+void drag_path_free(struct drag_path *p)
+{
+    struct path_store *s = (struct path_store *)p;
+
+    if (s == NULL)
+        return;
+    free(s->md);
+    free(s->inc);
+    free(s->azi);
+    free(s->w);
+    free(s->mu);
+    free(s->ei);
+    free(s);
+}
+
+/* Push the point of the trajectory at md. */
+static int push_traj(struct path_store *s, const struct traj *t, double md)
+{
+    struct traj_point pt;
+
+    if (traj_at(t, md, &pt) < 0)
+        return -2;
+    return push(s, md, pt.inc, pt.azi);
+}
+
+struct drag_path *drag_path_design(const struct design *des, const struct pipe *pipe,
+                                   enum drag_model m, int segments, struct diag *d)
+{
+    struct path_store *s = calloc(1, sizeof *s);
+    const struct traj *t = des->traj;
+    double from = des->section_from, to = des->section_to, md_bit, cum, azi_bot;
+    size_t i;
+    int k, rc = 0;
+
+    if (s == NULL)
+        goto nomem;
+    /* The section, top down. */
+    if (segments > 0) {
+        for (k = 0; rc == 0 && k <= segments; k++)
+            rc = push_traj(s, t, k == segments ? to : from + (to - from) * k / segments);
+    } else if (m == DRAG_CHORD) {
+        /* thesis Appendix D: the whole section as one chord at its mean inclination */
+        rc = push_traj(s, t, from);
+        if (rc == 0)
+            rc = push_traj(s, t, to);
+    } else {
+        rc = push_traj(s, t, from);
+        for (i = 0; rc == 0 && i < t->n; i++)
+            if (t->md[i] > from && t->md[i] < to)
+                rc = push(s, t->md[i], t->inc[i], t->azi[i]);
+        if (rc == 0)
+            rc = push_traj(s, t, to);
+    }
+    if (rc == -2) {
+        diag_set(d, EXIT_BAD_INPUT, des->path, 0, 0, "section %g to %g m is outside the survey",
+                 from, to);
+        drag_path_free(&s->p);
+        return NULL;
+    }
+    if (rc < 0)
+        goto nomem;
+    azi_bot = s->azi[s->p.n - 1];
+    /* The well below, top down: straight sections, or the survey itself. */
+    cum = to;
+    for (k = 0; k < des->nbelow; k++) {
+        const struct design_below *b = &des->below[k];
+        double az = isnan(b->azimuth) ? azi_bot : b->azimuth;
+        if (push(s, cum, b->inclination, az) < 0 || push(s, cum + b->length, b->inclination, az) < 0)
+            goto nomem;
+        cum += b->length;
+    }
+    if (des->below_from_survey && des->nbelow == 0)
+        for (i = 0; i < t->n; i++)
+            if (t->md[i] > to && push(s, t->md[i], t->inc[i], t->azi[i]) < 0)
+                goto nomem;
+    /* Stations where the string changes pipe, and at the casing shoe. */
+    md_bit = s->md[s->p.n - 1];
+    if (pipe == NULL) {
+        cum = 0;
+        for (k = 0; k + 1 < des->nstring; k++) {
+            cum += des->string[k].length;
+            if (split_at(s, md_bit - cum) < 0)
+                goto nomem;
+        }
+    }
+    if (isfinite(des->casing_shoe) && split_at(s, des->casing_shoe) < 0)
+        goto nomem;
+    /* Loads per interval. */
+    s->w = calloc(s->p.n, sizeof *s->w);
+    s->mu = calloc(s->p.n, sizeof *s->mu);
+    s->ei = calloc(s->p.n, sizeof *s->ei);
+    if (s->w == NULL || s->mu == NULL || s->ei == NULL)
+        goto nomem;
+    for (i = 0; i + 1 < s->p.n; i++) {
+        double mid = (s->md[i] + s->md[i + 1]) / 2;
+        const struct design_string_part *part = design_string_at(des, md_bit - mid);
+        const struct pipe *pp = pipe ? pipe : &part->pipe;
+        int stiff = pipe ? pipe->kind == PIPE_COLLAR : part->stiff;
+        double e = isnan(pp->youngs_modulus) ? des->youngs_modulus : pp->youngs_modulus;
+        /* buoyed weight per length w = Bf m g (thesis ch. 5.2.1) */
+        s->w[i] = des->buoyancy_factor * pp->mass * des->gravity;
+        s->mu[i] = design_friction_at(des, mid);
+        s->ei[i] = stiff ? e * pp->inertia : 0;
+    }
+    s->p.md = s->md;
+    s->p.inc = s->inc;
+    s->p.azi = s->azi;
+    s->p.w = s->w;
+    s->p.mu = s->mu;
+    s->p.ei = s->ei;
+    s->p.cs = des->contact_factor;
+    s->p.t_bottom = 0;
+    return &s->p;
+nomem:
+    diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+    drag_path_free(s ? &s->p : NULL);
+    return NULL;
+}

@@ -1,0 +1,621 @@
+/* Loaded YAML documents with located errors and a table-driven mapping walker. */
+#include "yamldoc.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+/* Longest key or enum name considered for "did you mean" (edit distance). */
+#define YAMLDOC_SUGGEST_LEN 255
+
+/* Node states of the expansion check. */
+enum { VISIT_NEW, VISIT_OPEN, VISIT_DONE };
+
+/* Find the start of line (0-based) in text; NULL when past the end. */
+static const char *line_start(const char *text, size_t len, size_t line, size_t *linelen)
+{
+    const char *p = text, *end = text + len, *nl;
+    size_t l = 0;
+
+    if (text == NULL)
+        return NULL;
+    while (l < line) {
+        nl = memchr(p, '\n', (size_t)(end - p));
+        if (nl == NULL)
+            return NULL;
+        p = nl + 1;
+        l++;
+    }
+    nl = memchr(p, '\n', (size_t)(end - p));
+    *linelen = nl ? (size_t)(nl - p) : (size_t)(end - p);
+    return p;
+}
+
+/* Record an error at a 0-based mark, with the source line and a caret. */
+static int error_at(struct yamldoc *y, size_t line, size_t col, struct diag *d, const char *msg)
+{
+    const char *src;
+    size_t n = 0;
+
+    diag_set(d, EXIT_BAD_INPUT, y->file, (int)line + 1, (int)col + 1, "%s", msg);
+    src = line_start(y->text, y->len, line, &n);
+    if (src != NULL && d != NULL)
+        diag_source(d, src, n, (int)col + 1);
+    return -1;
+}
+
+int yamldoc_error(struct yamldoc *y, const yaml_node_t *node, struct diag *d, const char *fmt, ...)
+{
+    char msg[1024];
+    va_list ap;
+
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    if (node == NULL)
+        return diag_set(d, EXIT_BAD_INPUT, y->file, 0, 0, "%s", msg);
+    return error_at(y, node->start_mark.line, node->start_mark.column, d, msg);
+}
+
+const char *yamldoc_type_name(yaml_node_type_t t)
+{
+    switch (t) {
+    case YAML_MAPPING_NODE:
+        return "mapping";
+    case YAML_SEQUENCE_NODE:
+        return "sequence";
+    case YAML_SCALAR_NODE:
+        return "scalar";
+    default:
+        return "empty node";
+    }
+}
+
+int yamldoc_expect(struct yamldoc *y, const yaml_node_t *node, yaml_node_type_t type,
+                   const char *what, struct diag *d)
+{
+    if (node != NULL && node->type == type)
+        return 0;
+    return yamldoc_error(y, node, d, "%s must be a %s, got a %s", what ? what : "value",
+                         yamldoc_type_name(type),
+                         node ? yamldoc_type_name(node->type) : "nothing");
+}
+
+/* Node number idx (1-based, as in libyaml items) or NULL. */
+static yaml_node_t *node_at(struct yamldoc *y, int idx)
+{
+    return yaml_document_get_node(&y->doc, idx);
+}
+
+/*
+ * Expanded size of node idx (each alias use counted in full), capped at
+ * YAMLDOC_MAX_EXPANDED + 1; -1 with d set for recursion or too deep nesting.
+ */
+static long expanded_size(struct yamldoc *y, int idx, int depth, unsigned char *state,
+                          long *size, struct diag *d)
+{
+    yaml_node_t *n = node_at(y, idx);
+    long total = 1, s;
+    yaml_node_item_t *it;
+    yaml_node_pair_t *pr;
+
+    if (n == NULL)
+        return 1;
+    if (state[idx] == VISIT_DONE)
+        return size[idx];
+    if (state[idx] == VISIT_OPEN)
+        return yamldoc_error(y, n, d, "recursive alias: a node contains itself");
+    if (depth > YAMLDOC_MAX_DEPTH)
+        return yamldoc_error(y, n, d, "nesting deeper than %d levels", YAMLDOC_MAX_DEPTH);
+    state[idx] = VISIT_OPEN;
+    if (n->type == YAML_SEQUENCE_NODE) {
+        for (it = n->data.sequence.items.start; it < n->data.sequence.items.top; it++) {
+            if ((s = expanded_size(y, *it, depth + 1, state, size, d)) < 0)
+                return -1;
+            total += s;
+            if (total > YAMLDOC_MAX_EXPANDED)
+                total = YAMLDOC_MAX_EXPANDED + 1;
+        }
+    } else if (n->type == YAML_MAPPING_NODE) {
+        for (pr = n->data.mapping.pairs.start; pr < n->data.mapping.pairs.top; pr++) {
+            if ((s = expanded_size(y, pr->key, depth + 1, state, size, d)) < 0)
+                return -1;
+            total += s;
+            if ((s = expanded_size(y, pr->value, depth + 1, state, size, d)) < 0)
+                return -1;
+            total += s;
+            if (total > YAMLDOC_MAX_EXPANDED)
+                total = YAMLDOC_MAX_EXPANDED + 1;
+        }
+    }
+    state[idx] = VISIT_DONE;
+    size[idx] = total;
+    return total;
+}
+
+/* Reject documents that nest too deep, recurse, or expand past the limit. */
+static int check_expansion(struct yamldoc *y, struct diag *d)
+{
+    int count = (int)(y->doc.nodes.top - y->doc.nodes.start);
+    unsigned char *state = calloc((size_t)count + 1, 1);
+    long *size = calloc((size_t)count + 1, sizeof *size);
+    long total;
+
+    if (state == NULL || size == NULL) {
+        free(state);
+        free(size);
+        return diag_set(d, EXIT_SYSTEM, y->file, 0, 0, "out of memory");
+    }
+    total = expanded_size(y, 1, 0, state, size, d);
+    free(state);
+    free(size);
+    if (total < 0)
+        return -1;
+    if (total > YAMLDOC_MAX_EXPANDED)
+        return yamldoc_error(y, yamldoc_root(y), d,
+                             "document expands to more than %ld nodes through aliases",
+                             YAMLDOC_MAX_EXPANDED);
+    return 0;
+}
+
+int yamldoc_load_buffer(struct yamldoc *y, const char *name, const char *buf, size_t len,
+                        struct diag *d)
+{
+    yaml_parser_t parser;
+    yaml_document_t extra;
+    char msg[700];
+    int ok;
+
+    memset(y, 0, sizeof *y);
+    snprintf(y->file, sizeof y->file, "%s", name ? name : "<input>");
+    if (len > (size_t)YAMLDOC_MAX_BYTES)
+        return diag_set(d, EXIT_BAD_INPUT, y->file, 0, 0, "file larger than %ld bytes",
+                        YAMLDOC_MAX_BYTES);
+    y->text = malloc(len + 1);
+    if (y->text == NULL)
+        return diag_set(d, EXIT_SYSTEM, y->file, 0, 0, "out of memory");
+    memcpy(y->text, buf, len);
+    y->text[len] = '\0';
+    y->len = len;
+
+    if (!yaml_parser_initialize(&parser))
+        return diag_set(d, EXIT_SYSTEM, y->file, 0, 0, "out of memory");
+    yaml_parser_set_input_string(&parser, (const unsigned char *)y->text, len);
+    ok = yaml_parser_load(&parser, &y->doc);
+    if (!ok) {
+        snprintf(msg, sizeof msg, "invalid yaml: %s%s%s",
+                 parser.problem ? parser.problem : "syntax error",
+                 parser.context ? " " : "", parser.context ? parser.context : "");
+        error_at(y, parser.problem_mark.line, parser.problem_mark.column, d, msg);
+        yaml_parser_delete(&parser);
+        return -1;
+    }
+    y->loaded = 1;
+    if (yaml_document_get_root_node(&y->doc) == NULL) {
+        yaml_parser_delete(&parser);
+        return diag_set(d, EXIT_BAD_INPUT, y->file, 0, 0, "empty document");
+    }
+    /* A second document would be silently ignored: refuse it. */
+    if (!yaml_parser_load(&parser, &extra)) {
+        snprintf(msg, sizeof msg, "invalid yaml: %s%s%s",
+                 parser.problem ? parser.problem : "syntax error",
+                 parser.context ? " " : "", parser.context ? parser.context : "");
+        error_at(y, parser.problem_mark.line, parser.problem_mark.column, d, msg);
+        yaml_parser_delete(&parser);
+        return -1;
+    }
+    if (yaml_document_get_root_node(&extra) != NULL) {
+        yaml_node_t *r = yaml_document_get_root_node(&extra);
+        size_t line = r->start_mark.line, col = r->start_mark.column;
+        yaml_document_delete(&extra);
+        yaml_parser_delete(&parser);
+        return error_at(y, line, col, d, "more than one yaml document in the file");
+    }
+    yaml_document_delete(&extra);
+    yaml_parser_delete(&parser);
+    return check_expansion(y, d);
+}
+
+int yamldoc_load_file(struct yamldoc *y, const char *path, struct diag *d)
+{
+    FILE *fp;
+    char *buf = NULL;
+    size_t len = 0, cap = 0, got;
+    int rc;
+
+    memset(y, 0, sizeof *y);
+    snprintf(y->file, sizeof y->file, "%s", path);
+    fp = fopen(path, "rb");
+    if (fp == NULL)
+        return diag_set(d, EXIT_BAD_INPUT, path, 0, 0, "cannot open: %s", strerror(errno));
+    for (;;) {
+        if (len == cap) {
+            char *nb;
+            if (cap >= (size_t)YAMLDOC_MAX_BYTES) {
+                free(buf);
+                fclose(fp);
+                return diag_set(d, EXIT_BAD_INPUT, path, 0, 0, "file larger than %ld bytes",
+                                YAMLDOC_MAX_BYTES);
+            }
+            cap = cap ? cap * 2 : 8192;
+            nb = realloc(buf, cap + 1);
+            if (nb == NULL) {
+                free(buf);
+                fclose(fp);
+                return diag_set(d, EXIT_SYSTEM, path, 0, 0, "out of memory");
+            }
+            buf = nb;
+        }
+        got = fread(buf + len, 1, cap - len, fp);
+        len += got;
+        if (got == 0)
+            break;
+    }
+    if (ferror(fp)) {
+        free(buf);
+        fclose(fp);
+        return diag_set(d, EXIT_BAD_INPUT, path, 0, 0, "cannot read: %s", strerror(errno));
+    }
+    fclose(fp);
+    rc = yamldoc_load_buffer(y, path, buf ? buf : "", len, d);
+    free(buf);
+    return rc;
+}
+
+void yamldoc_free(struct yamldoc *y)
+{
+    if (y == NULL)
+        return;
+    if (y->loaded)
+        yaml_document_delete(&y->doc);
+    free(y->text);
+    y->text = NULL;
+    y->loaded = 0;
+}
+
+yaml_node_t *yamldoc_root(struct yamldoc *y)
+{
+    return y->loaded ? yaml_document_get_root_node(&y->doc) : NULL;
+}
+
+int yamldoc_edit_distance(const char *a, const char *b)
+{
+    int la = (int)strlen(a), lb = (int)strlen(b), i, j;
+    int row[YAMLDOC_SUGGEST_LEN + 1], prev, tmp;
+
+    if (la > YAMLDOC_SUGGEST_LEN || lb > YAMLDOC_SUGGEST_LEN)
+        return INT_MAX / 2;
+    for (j = 0; j <= lb; j++)
+        row[j] = j;
+    for (i = 1; i <= la; i++) {
+        prev = row[0];
+        row[0] = i;
+        for (j = 1; j <= lb; j++) {
+            int best = prev + (tolower((unsigned char)a[i - 1]) != tolower((unsigned char)b[j - 1]));
+            if (row[j] + 1 < best)
+                best = row[j] + 1;
+            if (row[j - 1] + 1 < best)
+                best = row[j - 1] + 1;
+            tmp = row[j];
+            row[j] = best;
+            prev = tmp;
+        }
+    }
+    return row[lb];
+}
+
+/* Whether distance dist between word and candidate is close enough to suggest. */
+static int close_enough(const char *word, int dist)
+{
+    int len = (int)strlen(word);
+    return dist <= (len < 6 ? 2 : len / 3 + 1);
+}
+
+const char *yamldoc_text(const yaml_node_t *node)
+{
+    if (node == NULL || node->type != YAML_SCALAR_NODE)
+        return NULL;
+    return (const char *)node->data.scalar.value;
+}
+
+int yamldoc_walk_map(struct yamldoc *y, yaml_node_t *map, const char *what,
+                     const struct yamldoc_key *table, void *ctx, struct diag *d)
+{
+    yaml_node_pair_t *pr, *q;
+    const struct yamldoc_key *k;
+    int rc = 0;
+
+    if (yamldoc_expect(y, map, YAML_MAPPING_NODE, what, d) < 0)
+        return -1;
+    if (y->depth >= YAMLDOC_MAX_DEPTH)
+        return yamldoc_error(y, map, d, "nesting deeper than %d levels", YAMLDOC_MAX_DEPTH);
+    y->depth++;
+    for (pr = map->data.mapping.pairs.start; rc == 0 && pr < map->data.mapping.pairs.top; pr++) {
+        yaml_node_t *key = node_at(y, pr->key), *val = node_at(y, pr->value);
+        const char *name = yamldoc_text(key);
+
+        if (name == NULL) {
+            rc = yamldoc_error(y, key, d, "keys of %s must be scalars, got a %s", what,
+                               key ? yamldoc_type_name(key->type) : "nothing");
+            break;
+        }
+        for (q = map->data.mapping.pairs.start; q < pr; q++) {
+            const char *prev = yamldoc_text(node_at(y, q->key));
+            if (prev != NULL && strcmp(prev, name) == 0)
+                break;
+        }
+        if (q < pr) {
+            yaml_node_t *pk = node_at(y, q->key);
+            rc = yamldoc_error(y, key, d, "duplicate key '%s' in %s (first at line %d)", name,
+                               what, (int)pk->start_mark.line + 1);
+            break;
+        }
+        for (k = table; k->key != NULL; k++)
+            if (strcmp(k->key, name) == 0)
+                break;
+        if (k->key == NULL) {
+            const struct yamldoc_key *best = NULL;
+            int bestd = INT_MAX, dist;
+            char list[600] = "";
+            size_t used = 0;
+            for (k = table; k->key != NULL; k++) {
+                dist = yamldoc_edit_distance(name, k->key);
+                if (dist < bestd) {
+                    bestd = dist;
+                    best = k;
+                }
+                if (used < sizeof list - 1)
+                    used += (size_t)snprintf(list + used, sizeof list - used, "%s%s",
+                                             used ? ", " : "", k->key);
+            }
+            if (best != NULL && close_enough(name, bestd))
+                rc = yamldoc_error(y, key, d, "unknown key '%s' in %s (did you mean '%s'?)", name,
+                                   what, best->key);
+            else
+                rc = yamldoc_error(y, key, d, "unknown key '%s' in %s (valid keys: %s)", name,
+                                   what, list);
+            break;
+        }
+        if (k->type != YAML_NO_NODE && (val == NULL || val->type != k->type)) {
+            rc = yamldoc_error(y, val ? val : key, d, "%s must be a %s, got a %s", name,
+                               yamldoc_type_name(k->type),
+                               val ? yamldoc_type_name(val->type) : "nothing");
+            break;
+        }
+        if (k->handler != NULL)
+            rc = k->handler(y, val, ctx, d);
+    }
+    if (rc == 0) {
+        for (k = table; k->key != NULL; k++)
+            if ((k->flags & YAMLDOC_REQUIRED) && yamldoc_map_get(y, map, k->key) == NULL) {
+                rc = yamldoc_error(y, map, d, "missing key '%s' in %s", k->key, what);
+                break;
+            }
+    }
+    y->depth--;
+    return rc;
+}
+
+int yamldoc_walk_seq(struct yamldoc *y, yaml_node_t *seq, const char *what, yamldoc_item_fn fn,
+                     void *ctx, struct diag *d)
+{
+    int i, n, rc = 0;
+
+    if (yamldoc_expect(y, seq, YAML_SEQUENCE_NODE, what, d) < 0)
+        return -1;
+    if (y->depth >= YAMLDOC_MAX_DEPTH)
+        return yamldoc_error(y, seq, d, "nesting deeper than %d levels", YAMLDOC_MAX_DEPTH);
+    y->depth++;
+    n = yamldoc_seq_len(seq);
+    for (i = 0; rc == 0 && i < n; i++)
+        rc = fn(y, yamldoc_seq_item(y, seq, i), i, ctx, d);
+    y->depth--;
+    return rc;
+}
+
+int yamldoc_seq_len(const yaml_node_t *seq)
+{
+    if (seq == NULL || seq->type != YAML_SEQUENCE_NODE)
+        return 0;
+    return (int)(seq->data.sequence.items.top - seq->data.sequence.items.start);
+}
+
+yaml_node_t *yamldoc_seq_item(struct yamldoc *y, const yaml_node_t *seq, int i)
+{
+    if (i < 0 || i >= yamldoc_seq_len(seq))
+        return NULL;
+    return node_at(y, seq->data.sequence.items.start[i]);
+}
+
+yaml_node_t *yamldoc_map_get(struct yamldoc *y, const yaml_node_t *map, const char *key)
+{
+    yaml_node_pair_t *pr;
+
+    if (map == NULL || map->type != YAML_MAPPING_NODE)
+        return NULL;
+    for (pr = map->data.mapping.pairs.start; pr < map->data.mapping.pairs.top; pr++) {
+        const char *k = yamldoc_text(node_at(y, pr->key));
+        if (k != NULL && strcmp(k, key) == 0)
+            return node_at(y, pr->value);
+    }
+    return NULL;
+}
+
+yaml_node_t *yamldoc_map_key_of(struct yamldoc *y, const yaml_node_t *map,
+                                const yaml_node_t *value)
+{
+    yaml_node_pair_t *pr;
+
+    if (map == NULL || map->type != YAML_MAPPING_NODE)
+        return NULL;
+    for (pr = map->data.mapping.pairs.start; pr < map->data.mapping.pairs.top; pr++)
+        if (node_at(y, pr->value) == value)
+            return node_at(y, pr->key);
+    return NULL;
+}
+
+/* Check node is a scalar for what. */
+static int need_scalar(struct yamldoc *y, const yaml_node_t *node, const char *what,
+                       struct diag *d)
+{
+    return yamldoc_expect(y, node, YAML_SCALAR_NODE, what, d);
+}
+
+int yamldoc_string(struct yamldoc *y, const yaml_node_t *node, const char *what, char *buf,
+                   size_t size, struct diag *d)
+{
+    const char *t;
+
+    if (need_scalar(y, node, what, d) < 0)
+        return -1;
+    t = yamldoc_text(node);
+    if (node->data.scalar.length >= size)
+        return yamldoc_error(y, node, d, "%s is longer than %zu characters", what, size - 1);
+    if (strlen(t) != node->data.scalar.length)
+        return yamldoc_error(y, node, d, "%s contains a NUL character", what);
+    memcpy(buf, t, node->data.scalar.length + 1);
+    return 0;
+}
+
+int yamldoc_strdup(struct yamldoc *y, const yaml_node_t *node, const char *what, char **out,
+                   struct diag *d)
+{
+    *out = NULL;
+    if (need_scalar(y, node, what, d) < 0)
+        return -1;
+    *out = malloc(node->data.scalar.length + 1);
+    if (*out == NULL)
+        return diag_set(d, EXIT_SYSTEM, y->file, 0, 0, "out of memory");
+    memcpy(*out, node->data.scalar.value, node->data.scalar.length + 1);
+    return 0;
+}
+
+int yamldoc_int(struct yamldoc *y, const yaml_node_t *node, const char *what, long min, long max,
+                long *out, struct diag *d)
+{
+    const char *t;
+    char *end;
+    long v;
+
+    if (need_scalar(y, node, what, d) < 0)
+        return -1;
+    t = yamldoc_text(node);
+    errno = 0;
+    v = strtol(t, &end, 10);
+    while (*end == ' ')
+        end++;
+    if (end == t || *end != '\0' || errno == ERANGE)
+        return yamldoc_error(y, node, d, "%s must be a whole number, got '%s'", what, t);
+    if (v < min || v > max)
+        return yamldoc_error(y, node, d, "%s must be between %ld and %ld, got '%s'", what, min,
+                             max, t);
+    *out = v;
+    return 0;
+}
+
+int yamldoc_bool(struct yamldoc *y, const yaml_node_t *node, const char *what, int *out,
+                 struct diag *d)
+{
+    static const char *const yes[] = {"true", "yes", "on", NULL};
+    static const char *const no[] = {"false", "no", "off", NULL};
+    const char *t;
+    int i;
+
+    if (need_scalar(y, node, what, d) < 0)
+        return -1;
+    t = yamldoc_text(node);
+    for (i = 0; yes[i] != NULL; i++) {
+        if (strcasecmp(t, yes[i]) == 0) {
+            *out = 1;
+            return 0;
+        }
+        if (strcasecmp(t, no[i]) == 0) {
+            *out = 0;
+            return 0;
+        }
+    }
+    return yamldoc_error(y, node, d, "%s must be true or false, got '%s'", what, t);
+}
+
+int yamldoc_quantity(struct yamldoc *y, const yaml_node_t *node, const char *what,
+                     enum unit_kind kind, double *out, struct diag *d)
+{
+    char err[512], msg[700];
+    int errcol = 0, rc;
+    size_t col;
+
+    if (need_scalar(y, node, what, d) < 0)
+        return -1;
+    err[0] = '\0';
+    rc = units_parse(yamldoc_text(node), kind, out, err, sizeof err, &errcol);
+    if (rc == 0)
+        return 0;
+    col = node->start_mark.column;
+    if (node->data.scalar.style == YAML_SINGLE_QUOTED_SCALAR_STYLE ||
+        node->data.scalar.style == YAML_DOUBLE_QUOTED_SCALAR_STYLE)
+        col++;
+    if (errcol > 0)
+        col += (size_t)errcol - 1;
+    snprintf(msg, sizeof msg, "%s: %s", what, err[0] ? err : "not a valid quantity");
+    return error_at(y, node->start_mark.line, col, d, msg);
+}
+
+int yamldoc_quantity_range(struct yamldoc *y, const yaml_node_t *node, const char *what,
+                           enum unit_kind kind, double lo, double hi, int open_lo, double *out,
+                           struct diag *d)
+{
+    double v;
+    const char *t;
+
+    if (yamldoc_quantity(y, node, what, kind, &v, d) < 0)
+        return -1;
+    t = yamldoc_text(node);
+    if ((open_lo ? v <= lo : v < lo) || v > hi) {
+        if (isinf(hi) && lo == 0)
+            return yamldoc_error(y, node, d, "%s must be %s, got '%s'", what,
+                                 open_lo ? "positive" : "zero or positive", t);
+        if (isinf(hi))
+            return yamldoc_error(y, node, d, "%s must be %s %g, got '%s'", what,
+                                 open_lo ? "greater than" : "at least", lo, t);
+        return yamldoc_error(y, node, d, "%s must be between %g and %g, got '%s'", what, lo, hi,
+                             t);
+    }
+    *out = v;
+    return 0;
+}
+
+int yamldoc_enum(struct yamldoc *y, const yaml_node_t *node, const char *what,
+                 const char *const *names, int *out, struct diag *d)
+{
+    const char *t, *best = NULL;
+    int i, dist, bestd = INT_MAX;
+    char list[600] = "";
+    size_t used = 0;
+
+    if (need_scalar(y, node, what, d) < 0)
+        return -1;
+    t = yamldoc_text(node);
+    for (i = 0; names[i] != NULL; i++) {
+        if (strcmp(t, names[i]) == 0) {
+            *out = i;
+            return 0;
+        }
+        dist = yamldoc_edit_distance(t, names[i]);
+        if (dist < bestd) {
+            bestd = dist;
+            best = names[i];
+        }
+        if (used < sizeof list - 1)
+            used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", i ? ", " : "",
+                                     names[i]);
+    }
+    if (best != NULL && close_enough(t, bestd))
+        return yamldoc_error(y, node, d, "unknown %s '%s' (did you mean '%s'?)", what, t, best);
+    return yamldoc_error(y, node, d, "unknown %s '%s' (one of: %s)", what, t, list);
+}
