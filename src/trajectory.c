@@ -506,7 +506,7 @@ struct profile *profile_flatten(const struct traj *t, const struct survey *s, do
             p->max_tvd_dev = dev;
             p->max_tvd_dev_md = p->md[k];
         }
-        if (k > 0 && fmax(pts[k].inc, pts[k - 1].inc) >= TRAJ_AZI_MIN_INC) {
+        if (k > 0 && fmin(pts[k].inc, pts[k - 1].inc) >= TRAJ_AZI_MIN_INC) {
             azu += traj_wrap_azi(pts[k].azi, prev_azi);
             if (azu < azmin)
                 azmin = azu;

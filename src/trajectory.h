@@ -16,8 +16,8 @@
 
 /* Doglegs below this (rad) use the series expansion of the ratio factor. */
 #define TRAJ_SMALL_DOGLEG 1e-4
-/* Azimuth changes are not counted over intervals whose larger inclination is
-   below this (rad, 1 deg): near vertical the azimuth is meaningless. */
+/* Azimuth changes are not counted over intervals with an end inclined less
+   than this (rad, 1 deg): near vertical the azimuth is meaningless. */
 #define TRAJ_AZI_MIN_INC (1.0 * 3.14159265358979323846 / 180.0)
 /* flatten warns (stderr) when the section turns more than this (rad, 10 deg). */
 #define TRAJ_AZI_WARN (10.0 * 3.14159265358979323846 / 180.0)

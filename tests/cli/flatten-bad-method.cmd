@@ -1,0 +1,1 @@
+flatten ../../designs/c47-buildup-survey.csv --method planar

@@ -1,0 +1,1 @@
+flatten survey/vertical.csv --method chord --from 300

@@ -1,0 +1,1 @@
+flatten survey/turn.csv --format csv

@@ -1,0 +1,1 @@
+survey survey/azi-range.csv

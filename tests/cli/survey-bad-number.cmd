@@ -1,0 +1,1 @@
+survey survey/bad-number.csv

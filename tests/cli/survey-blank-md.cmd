@@ -1,0 +1,1 @@
+survey survey/blank-md.csv

@@ -1,0 +1,1 @@
+survey survey/bom-crlf.csv --format json

@@ -1,0 +1,1 @@
+survey survey/duplicate-column.csv

@@ -1,0 +1,1 @@
+survey survey/feet.csv --units field

@@ -1,0 +1,1 @@
+survey survey/inc-range.csv

@@ -1,0 +1,1 @@
+survey survey/many-errors.csv

@@ -1,0 +1,1 @@
+survey survey/md-order.csv

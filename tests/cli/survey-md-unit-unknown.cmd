@@ -1,0 +1,1 @@
+survey survey/vertical.csv --md-unit furlong

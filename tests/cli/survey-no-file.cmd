@@ -1,0 +1,1 @@
+survey survey/no-such-file.csv

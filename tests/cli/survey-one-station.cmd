@@ -1,0 +1,1 @@
+survey survey/one-station.csv

@@ -1,0 +1,1 @@
+survey survey/semicolon.csv --format csv

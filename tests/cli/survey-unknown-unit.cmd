@@ -1,0 +1,1 @@
+survey survey/unknown-unit.csv
