@@ -42,6 +42,7 @@ dist_man5_MANS = man/bendrig-design.5
 libbendrig_a_SOURCES += \
 	src/scale.c src/scale.h src/scale-design.c src/check.c src/check.h \
 	src/cmd-size.c src/cmd-check.c
+designs_DATA += designs/iscwsa1-buildup.yaml designs/iscwsa1-survey.csv
 # -- end sizing
 
 # -- dynamic chain and fit (issues 5, 8)

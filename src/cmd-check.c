@@ -1,25 +1,327 @@
-/* bendrig check: not implemented yet (placeholder until its issue lands). */
+/*
+ * bendrig check DESIGN [--model M]: "can I order this?"  Sizes the rig as
+ * `bendrig size` does, then prints every check of every (field pipe, chain
+ * pipe) pair with the numbers behind it, the similarity table of the best
+ * pair (what the length-only downscaling keeps and what it distorts) and
+ * the bill of materials of the best passing pair.  Exit status 0 when at
+ * least one pair passes, 1 (EXIT_CHECK_FAILED) when none does.
+ */
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
+#include "check.h"
 #include "cmd.h"
+#include "design.h"
+#include "drag.h"
+#include "out.h"
+#include "scale.h"
 
 extern const struct cmd_entry cmd_check_entry;
+
+enum { OPT_MODEL = CMD_OPT_BASE };
+
+struct check_ctx {
+    enum drag_model model;
+};
+
+/* Handle --model. */
+static int check_opt(int key, const char *arg, void *ctx)
+{
+    struct check_ctx *c = ctx;
+
+    if (key == OPT_MODEL && drag_model_parse(arg, &c->model) != 0) {
+        cmd_usage_error(&cmd_check_entry,
+                        "--model must be chord, soft-string or discrete, got '%s'", arg);
+        return -1;
+    }
+    return 0;
+}
+
+/* The pair whose similarity table is shown: the best, else the first. */
+static const struct check_pair *shown_pair(const struct check_result *c)
+{
+    return c->npair == 0 ? NULL : &c->pair[c->best >= 0 ? c->best : 0];
+}
+
+/* Everything as JSON (SI units). */
+static void write_json(FILE *fp, const struct scale_result *r, const struct check_result *c,
+                       enum drag_model m)
+{
+    struct json j;
+    size_t k;
+    int i;
+
+    json_init(&j, fp);
+    json_obj_begin(&j);
+    json_kv_str(&j, "model", drag_model_name(m));
+    json_kv_num(&j, "factor", r->factor);
+    json_kv_int(&j, "pass", c->npass);
+    json_key(&j, "best");
+    if (c->best < 0) {
+        json_null(&j);
+    } else {
+        json_obj_begin(&j);
+        json_kv_str(&j, "pipe", r->cand[c->pair[c->best].cand].pipe.name);
+        json_kv_str(&j, "chain", r->chain_pipe[c->pair[c->best].chain].name);
+        json_obj_end(&j);
+    }
+    json_key(&j, "pairs");
+    json_arr_begin(&j);
+    for (k = 0; k < c->npair; k++) {
+        const struct check_pair *p = &c->pair[k];
+        json_obj_begin(&j);
+        json_kv_str(&j, "pipe", r->cand[p->cand].pipe.name);
+        json_kv_str(&j, "chain", r->chain_pipe[p->chain].name);
+        json_kv_str(&j, "status", check_status_name(p->status));
+        json_kv_int(&j, "fails", p->fails);
+        json_kv_int(&j, "warns", p->warns);
+        json_key(&j, "checks");
+        json_arr_begin(&j);
+        for (i = 0; i < p->nitem; i++) {
+            const struct check_item *it = &p->item[i];
+            json_obj_begin(&j);
+            json_kv_str(&j, "id", it->id);
+            json_kv_str(&j, "status", check_status_name(it->status));
+            json_kv_num(&j, "value", it->value);
+            json_kv_num(&j, "limit", it->limit);
+            json_kv_str(&j, "unit", it->unit);
+            json_kv_str(&j, "detail", it->detail);
+            json_obj_end(&j);
+        }
+        json_arr_end(&j);
+        json_key(&j, "similarity");
+        json_arr_begin(&j);
+        for (i = 0; i < p->nsim; i++) {
+            const struct check_sim *s = &p->sim[i];
+            json_obj_begin(&j);
+            json_kv_str(&j, "quantity", s->quantity);
+            json_kv_str(&j, "unit", s->unit);
+            json_kv_num(&j, "field", s->field);
+            json_kv_num(&j, "lab", s->lab);
+            json_kv_num(&j, "ratio", s->ratio);
+            json_kv_bool(&j, "kept", s->kept);
+            json_kv_str(&j, "why", s->why);
+            json_obj_end(&j);
+        }
+        json_arr_end(&j);
+        json_obj_end(&j);
+    }
+    json_arr_end(&j);
+    json_key(&j, "bill");
+    json_arr_begin(&j);
+    for (i = 0; i < c->nbom; i++) {
+        json_obj_begin(&j);
+        json_kv_str(&j, "part", c->bom[i].part);
+        json_kv_num(&j, "quantity", c->bom[i].quantity);
+        json_kv_str(&j, "unit", c->bom[i].unit);
+        json_kv_str(&j, "spec", c->bom[i].spec);
+        json_obj_end(&j);
+    }
+    json_arr_end(&j);
+    json_obj_end(&j);
+    fputc('\n', fp);
+}
+
+/* A number as text with 4 significant digits ("" when NaN). */
+static const char *g4(char *buf, size_t n, double v)
+{
+    if (isnan(v))
+        snprintf(buf, n, "-");
+    else
+        snprintf(buf, n, "%.4g", v);
+    return buf;
+}
+
+/* A number with 4 significant digits and its unit ("-" when NaN). */
+static const char *g4u(char *buf, size_t n, double v, const char *unit)
+{
+    if (isnan(v))
+        snprintf(buf, n, "-");
+    else if (unit[0])
+        snprintf(buf, n, "%.4g %s", v, unit);
+    else
+        snprintf(buf, n, "%.4g", v);
+    return buf;
+}
+
+/* The checks, similarity and bill tables (aligned or CSV). */
+static int write_tables(FILE *fp, const struct scale_result *r, const struct check_result *c,
+                        enum drag_model m, enum out_format f)
+{
+    const struct check_pair *sp = shown_pair(c);
+    struct table *t;
+    char a[64];
+    size_t k;
+    int i, rc = 0;
+
+    if (f == OUT_TABLE)
+        fprintf(fp, "checks (model %s, factor %.4g)\n", drag_model_name(m), r->factor);
+    t = table_alloc(7);
+    if (t == NULL)
+        return -1;
+    table_column(t, 0, "field pipe", "", 0);
+    table_column(t, 1, "chain pipe", "", 0);
+    table_column(t, 2, "check", "", 0);
+    table_column(t, 3, "status", "", 0);
+    table_column(t, 4, "value", "", 0);
+    table_column(t, 5, "limit", "", 0);
+    table_column(t, 6, "numbers", "", 0);
+    for (k = 0; k < c->npair; k++) {
+        const struct check_pair *p = &c->pair[k];
+        for (i = 0; i < p->nitem; i++) {
+            const struct check_item *it = &p->item[i];
+            char v[64], l[64];
+            table_str(t, r->cand[p->cand].pipe.name);
+            table_str(t, r->chain_pipe[p->chain].name);
+            table_str(t, it->id);
+            table_str(t, check_status_name(it->status));
+            g4u(v, sizeof v, it->value, it->unit);
+            g4u(l, sizeof l, it->limit, it->unit);
+            table_str(t, v);
+            table_str(t, l);
+            table_str(t, it->detail);
+        }
+    }
+    rc |= table_print(t, fp, f);
+    table_free(t);
+
+    if (sp != NULL) {
+        if (f == OUT_TABLE)
+            fprintf(fp, "\nsimilarity of %s with a %s chain (derived; kept when within %g %%)\n",
+                    r->cand[sp->cand].pipe.name, r->chain_pipe[sp->chain].name,
+                    CHECK_SIMILAR_TOL * 100);
+        else
+            fputc('\n', fp);
+        t = table_alloc(7);
+        if (t == NULL)
+            return -1;
+        table_column(t, 0, "quantity", "", 0);
+        table_column(t, 1, "unit", "", 0);
+        table_column(t, 2, "field", "", 0);
+        table_column(t, 3, "lab", "", 0);
+        table_column(t, 4, "lab/field", "", 0);
+        table_column(t, 5, "scaling", "", 0);
+        table_column(t, 6, "why", "", 0);
+        for (i = 0; i < sp->nsim; i++) {
+            const struct check_sim *s = &sp->sim[i];
+            table_str(t, s->quantity);
+            table_str(t, s->unit[0] ? s->unit : "-");
+            table_str(t, g4(a, sizeof a, s->field));
+            table_str(t, g4(a, sizeof a, s->lab));
+            table_str(t, g4(a, sizeof a, s->ratio));
+            table_str(t, s->kept ? "kept" : "distorted");
+            table_str(t, s->why);
+        }
+        rc |= table_print(t, fp, f);
+        table_free(t);
+    }
+
+    if (c->best >= 0) {
+        const struct check_pair *p = &c->pair[c->best];
+        if (f == OUT_TABLE)
+            fprintf(fp, "\nbill of materials: %s in the field, %s chain\n",
+                    r->cand[p->cand].pipe.name, r->chain_pipe[p->chain].name);
+        else
+            fputc('\n', fp);
+        t = table_alloc(4);
+        if (t == NULL)
+            return -1;
+        table_column(t, 0, "part", "", 0);
+        table_column(t, 1, "quantity", "", 0);
+        table_column(t, 2, "unit", "", 0);
+        table_column(t, 3, "specification", "", 0);
+        for (i = 0; i < c->nbom; i++) {
+            const struct check_bom_item *b = &c->bom[i];
+            if (strcmp(b->unit, "pcs") == 0)
+                snprintf(a, sizeof a, "%.0f", b->quantity);
+            else
+                snprintf(a, sizeof a, "%.3f", b->quantity);
+            table_str(t, b->part);
+            table_str(t, a);
+            table_str(t, b->unit);
+            table_str(t, b->spec);
+        }
+        rc |= table_print(t, fp, f);
+        table_free(t);
+    }
+    if (f == OUT_TABLE) {
+        if (c->best >= 0)
+            fprintf(fp, "\n%d of %zu pairs pass; best: %s with a %s chain\n", c->npass, c->npair,
+                    r->cand[c->pair[c->best].cand].pipe.name,
+                    r->chain_pipe[c->pair[c->best].chain].name);
+        else
+            fprintf(fp, "\nno pair passes (%zu checked)\n", c->npair);
+    }
+    return rc;
+}
+
+/* Load, size, check, write; exit 1 when no pair passes. */
 static int run(int argc, char **argv)
 {
+    struct check_ctx ctx = {DRAG_SOFT_STRING};
+    static const struct option opts[] = {
+        {"model", required_argument, NULL, OPT_MODEL},
+        {NULL, 0, NULL, 0},
+    };
     struct cmd_opts o;
-    int status;
+    struct design *des;
+    struct scale_result *r;
+    struct check_result *c;
+    struct out out;
+    struct diag d;
+    int status, first, rc, npass;
 
-    if (cmd_parse(&cmd_check_entry, argc, argv, NULL, NULL, NULL, &o, &status) < 0)
+    diag_clear(&d);
+    first = cmd_parse(&cmd_check_entry, argc, argv, opts, check_opt, &ctx, &o, &status);
+    if (first < 0)
         return status;
-    fputs("bendrig: check: not implemented yet\n", stderr);
-    return EXIT_SYSTEM;
+    des = design_load(argv[first], &d);
+    if (des == NULL)
+        return cmd_fail(&d);
+    r = scale_design(des, ctx.model, &d);
+    design_free(des);
+    if (r == NULL)
+        return cmd_fail(&d);
+    c = check_run(r, &d);
+    if (c == NULL) {
+        scale_result_free(r);
+        return cmd_fail(&d);
+    }
+    if (out_open(&out, o.output, &d) != 0) {
+        check_result_free(c);
+        scale_result_free(r);
+        return cmd_fail(&d);
+    }
+    if (o.format == OUT_JSON) {
+        write_json(out.fp, r, c, ctx.model);
+        rc = 0;
+    } else {
+        rc = write_tables(out.fp, r, c, ctx.model, o.format);
+    }
+    npass = c->npass;
+    check_result_free(c);
+    scale_result_free(r);
+    if (rc != 0) {
+        out_abort(&out);
+        diag_set(&d, EXIT_SYSTEM, "", 0, 0, "cannot write the results");
+        return cmd_fail(&d);
+    }
+    if (out_commit(&out, &d) != 0)
+        return cmd_fail(&d);
+    return npass > 0 ? EXIT_OK : EXIT_CHECK_FAILED;
 }
 
 const struct cmd_entry cmd_check_entry = {
     .name = "check",
-    .summary = "(not implemented yet)",
-    .usage = "ARGS",
-    .min_args = 0,
-    .max_args = -1,
+    .summary = "check every (field pipe, chain pipe) pair; similarity table; bill of materials",
+    .usage = "DESIGN",
+    .help = "options:\n"
+            "  --model chord|soft-string|discrete  drag model for the field forces\n"
+            "                                      (default soft-string)\n"
+            "exit status 0 when at least one pair passes, 1 when none does\n",
+    .min_args = 1,
+    .max_args = 1,
     .run = run,
 };

@@ -1,25 +1,373 @@
-/* bendrig size: not implemented yet (placeholder until its issue lands). */
+/*
+ * bendrig size DESIGN [--model chord|soft-string|discrete]: the downscaling
+ * of thesis Appendix D for any survey.  For every field candidate pipe it
+ * prints the field side (forces from the drag model, section weight,
+ * K = E A / L), the lab side (forces / factor, counterweight, K_lab, chain
+ * weight, the equivalent length of every chain pipe) and the chain layout
+ * with every chain pipe (rigid blocks, springs, end wirelines).
+ */
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "cmd.h"
+#include "design.h"
+#include "drag.h"
+#include "out.h"
+#include "scale.h"
+#include "units.h"
 
 extern const struct cmd_entry cmd_size_entry;
+
+enum { OPT_MODEL = CMD_OPT_BASE };
+
+struct size_ctx {
+    enum drag_model model;
+};
+
+/* Handle --model. */
+static int size_opt(int key, const char *arg, void *ctx)
+{
+    struct size_ctx *c = ctx;
+
+    if (key == OPT_MODEL && drag_model_parse(arg, &c->model) != 0) {
+        cmd_usage_error(&cmd_size_entry, "--model must be chord, soft-string or discrete, got '%s'",
+                        arg);
+        return -1;
+    }
+    return 0;
+}
+
+/* Write a chain layout as a JSON object. */
+static void json_chain(struct json *j, const char *pipe, const struct scale_chain *c)
+{
+    int k;
+
+    json_obj_begin(j);
+    json_kv_str(j, "pipe", pipe);
+    json_kv_num(j, "total_block_length", c->total_block_length);
+    json_kv_int(j, "blocks", c->blocks);
+    json_kv_bool(j, "blocks_auto", c->blocks_auto);
+    json_kv_num(j, "block_length", c->block_length);
+    json_kv_num(j, "block_mass", c->block_mass);
+    json_kv_num(j, "clearance", c->clearance);
+    json_kv_num(j, "radius", c->radius);
+    json_kv_num(j, "max_block_length", c->max_block_length);
+    json_kv_int(j, "springs", c->springs);
+    json_kv_num(j, "spring_length", c->spring_length);
+    json_kv_num(j, "spring_stiffness", c->spring_stiffness);
+    json_kv_num(j, "spring_stretch", c->spring_stretch);
+    json_kv_num(j, "chain_free_length", c->chain_free_length);
+    json_kv_num(j, "chain_length", c->chain_length);
+    json_kv_num(j, "slack", c->slack);
+    json_kv_num(j, "start_top", c->start_top);
+    json_key(j, "wireline");
+    json_obj_begin(j);
+    json_key(j, "upper");
+    json_obj_begin(j);
+    json_kv_num(j, "inside", c->wire_upper_inside);
+    json_kv_num(j, "length", c->wire_upper_length);
+    json_kv_num(j, "stiffness", c->wire_upper_stiffness);
+    json_obj_end(j);
+    json_key(j, "lower");
+    json_obj_begin(j);
+    json_kv_num(j, "inside", c->wire_lower_inside);
+    json_kv_num(j, "length", c->wire_lower_length);
+    json_kv_num(j, "stiffness", c->wire_lower_stiffness);
+    json_obj_end(j);
+    json_obj_end(j);
+    json_kv_num(j, "buy_length", c->buy_length);
+    json_kv_bool(j, "fits", c->fits);
+    json_kv_bool(j, "passes_bend", c->passes_bend);
+    json_kv_bool(j, "inside_after_trip", c->inside_after_trip);
+    json_key(j, "block_list");
+    json_arr_begin(j);
+    for (k = 0; k < c->nblock; k++) {
+        json_obj_begin(j);
+        json_kv_num(j, "top", c->block[k].top);
+        json_kv_num(j, "bottom", c->block[k].bottom);
+        json_kv_num(j, "mass", c->block[k].mass);
+        json_kv_num(j, "inclination", c->block[k].inclination);
+        json_kv_num(j, "inclination_change", c->block[k].inclination_change);
+        json_obj_end(j);
+    }
+    json_arr_end(j);
+    json_obj_end(j);
+}
+
+/* Write a numeric array under key. */
+static void json_array(struct json *j, const char *key, size_t n, const double *v)
+{
+    size_t i;
+
+    json_key(j, key);
+    json_arr_begin(j);
+    for (i = 0; v != NULL && i < n; i++)
+        json_num(j, v[i]);
+    json_arr_end(j);
+}
+
+/* The whole sizing as JSON (SI units; keys of issue 4 first). */
+static void write_json(FILE *fp, const struct scale_result *r, enum drag_model m)
+{
+    struct json j;
+    size_t i, k;
+
+    json_init(&j, fp);
+    json_obj_begin(&j);
+    json_kv_num(&j, "factor", r->factor);
+    json_key(&j, "trip");
+    json_obj_begin(&j);
+    json_kv_num(&j, "distance", r->trip_distance);
+    json_kv_num(&j, "velocity", r->trip_velocity);
+    json_obj_end(&j);
+    json_key(&j, "candidates");
+    json_arr_begin(&j);
+    for (i = 0; i < r->ncand; i++) {
+        const struct scale_candidate *c = &r->cand[i];
+        json_obj_begin(&j);
+        json_kv_str(&j, "pipe", c->pipe.name);
+        json_key(&j, "field");
+        json_obj_begin(&j);
+        json_kv_num(&j, "lower", c->field.f.lower);
+        json_kv_num(&j, "upper", c->field.f.upper);
+        json_kv_num(&j, "normal", c->field.f.normal);
+        json_kv_num(&j, "weight", c->field.weight);
+        json_kv_num(&j, "stiffness", c->field.stiffness);
+        json_obj_end(&j);
+        json_key(&j, "lab");
+        json_obj_begin(&j);
+        json_kv_num(&j, "lower", c->lab.f.lower);
+        json_kv_num(&j, "upper", c->lab.f.upper);
+        json_kv_num(&j, "normal", c->lab.f.normal);
+        json_kv_num(&j, "counterweight", c->lab.counterweight);
+        json_kv_num(&j, "stiffness", c->lab.stiffness);
+        json_kv_num(&j, "weight", c->lab.weight);
+        json_key(&j, "chain_lengths");
+        json_obj_begin(&j);
+        for (k = 0; k < r->nchain; k++)
+            json_kv_num(&j, r->chain_pipe[k].name, c->lab.chain_lengths[k]);
+        json_obj_end(&j);
+        json_key(&j, "chains");
+        json_arr_begin(&j);
+        for (k = 0; k < r->nchain; k++)
+            json_chain(&j, r->chain_pipe[k].name, &c->chain[k]);
+        json_arr_end(&j);
+        json_obj_end(&j);
+        json_obj_end(&j);
+    }
+    json_arr_end(&j);
+    json_kv_str(&j, "model", drag_model_name(m));
+    json_kv_num(&j, "section_length", r->section_length);
+    json_kv_num(&j, "lab_length", r->lab_length);
+    json_kv_num(&j, "lab_radius", r->lab_radius);
+    json_kv_num(&j, "lab_radius_md", r->radius_md);
+    json_key(&j, "counterweight");
+    json_obj_begin(&j);
+    json_kv_num(&j, "mechanical_advantage", r->mech_advantage);
+    json_kv_int(&j, "sheaves", r->sheaves);
+    json_kv_num(&j, "sheave_efficiency", r->sheave_efficiency);
+    json_kv_num(&j, "gravity", r->cw_gravity);
+    json_obj_end(&j);
+    json_key(&j, "profile");
+    json_obj_begin(&j);
+    json_array(&j, "md", r->profile_n, r->profile_md);
+    json_array(&j, "inclination", r->profile_n, r->profile_inc);
+    json_array(&j, "tvd", r->profile_n, r->profile_tvd);
+    json_array(&j, "horizontal", r->profile_n, r->profile_horiz);
+    json_obj_end(&j);
+    json_obj_end(&j);
+    fputc('\n', fp);
+}
+
+/* Column setup helper: name, unit kind in the chosen unit system, digits. */
+static void col(struct table *t, int i, const char *name, enum unit_kind k,
+                enum unit_system u, int prec)
+{
+    table_column(t, i, name, k == UNIT_NONE ? "" : units_name(k, u), prec);
+}
+
+/* A cell in display units. */
+static void num(struct table *t, double si, enum unit_kind k, enum unit_system u)
+{
+    table_num(t, k == UNIT_NONE ? si : units_display(si, k, u));
+}
+
+/* The tables: field and lab per candidate, equivalent lengths, chain layouts. */
+static int write_tables(FILE *fp, const struct scale_result *r, const struct design *des,
+                        enum drag_model m, const struct cmd_opts *o)
+{
+    enum unit_system u = o->units;
+    struct table *t;
+    size_t i, k;
+    char a[64], b[64], c[64], dd[64];
+    int rc = 0;
+
+    if (o->format == OUT_TABLE) {
+        fprintf(fp, "%s%smodel %s: factor %.4g = section %s / lab bent pipe %s\n",
+                des->name && des->name[0] ? des->name : "", des->name && des->name[0] ? ", " : "",
+                drag_model_name(m), r->factor,
+                units_format(a, sizeof a, r->section_length, UNIT_LENGTH, u, 1),
+                units_format(b, sizeof b, r->lab_length, UNIT_LENGTH, u, 2));
+        fprintf(fp, "lab trip %s at %s; tightest lab radius %s at lab MD %s\n\n",
+                units_format(a, sizeof a, r->trip_distance, UNIT_LENGTH, u, 4),
+                units_format(b, sizeof b, r->trip_velocity, UNIT_VELOCITY, u, 5),
+                units_format(c, sizeof c, r->lab_radius, UNIT_LENGTH, u, 3),
+                units_format(dd, sizeof dd, r->radius_md, UNIT_LENGTH, u, 3));
+    }
+
+    t = table_alloc(12);
+    if (t == NULL)
+        return -1;
+    col(t, 0, "pipe", UNIT_NONE, u, 0);
+    col(t, 1, "field lower", UNIT_FORCE, u, 0);
+    col(t, 2, "field upper", UNIT_FORCE, u, 0);
+    col(t, 3, "field normal", UNIT_FORCE, u, 0);
+    col(t, 4, "weight", UNIT_MASS, u, 0);
+    col(t, 5, "K", UNIT_STIFFNESS, u, 0);
+    col(t, 6, "lab lower", UNIT_FORCE, u, 0);
+    col(t, 7, "lab upper", UNIT_FORCE, u, 0);
+    col(t, 8, "lab normal", UNIT_FORCE, u, 0);
+    col(t, 9, "counterweight", UNIT_MASS, u, 0);
+    col(t, 10, "K lab", UNIT_STIFFNESS, u, 0);
+    col(t, 11, "lab weight", UNIT_MASS, u, 2);
+    for (i = 0; i < r->ncand; i++) {
+        const struct scale_candidate *cd = &r->cand[i];
+        table_str(t, cd->pipe.name);
+        num(t, cd->field.f.lower, UNIT_FORCE, u);
+        num(t, cd->field.f.upper, UNIT_FORCE, u);
+        num(t, cd->field.f.normal, UNIT_FORCE, u);
+        num(t, cd->field.weight, UNIT_MASS, u);
+        num(t, cd->field.stiffness, UNIT_STIFFNESS, u);
+        num(t, cd->lab.f.lower, UNIT_FORCE, u);
+        num(t, cd->lab.f.upper, UNIT_FORCE, u);
+        num(t, cd->lab.f.normal, UNIT_FORCE, u);
+        num(t, cd->lab.counterweight, UNIT_MASS, u);
+        num(t, cd->lab.stiffness, UNIT_STIFFNESS, u);
+        num(t, cd->lab.weight, UNIT_MASS, u);
+    }
+    rc |= table_print(t, fp, o->format);
+    table_free(t);
+
+    if (o->format == OUT_TABLE)
+        fputs("\nequivalent lengths (chain pipe weighing as much as the lab weight)\n", fp);
+    else
+        fputc('\n', fp);
+    t = table_alloc((int)r->nchain + 1);
+    if (t == NULL)
+        return -1;
+    col(t, 0, "field pipe", UNIT_NONE, u, 0);
+    for (k = 0; k < r->nchain; k++)
+        col(t, (int)k + 1, r->chain_pipe[k].name, UNIT_LENGTH, u, 1);
+    for (i = 0; i < r->ncand; i++) {
+        table_str(t, r->cand[i].pipe.name);
+        for (k = 0; k < r->nchain; k++)
+            num(t, r->cand[i].lab.chain_lengths[k], UNIT_LENGTH, u);
+    }
+    rc |= table_print(t, fp, o->format);
+    table_free(t);
+
+    if (o->format == OUT_TABLE)
+        fputs("\nchain layouts: (a) weight, (b) inside after the trip, (c) blocks pass the bend\n",
+              fp);
+    else
+        fputc('\n', fp);
+    t = table_alloc(12);
+    if (t == NULL)
+        return -1;
+    col(t, 0, "field pipe", UNIT_NONE, u, 0);
+    col(t, 1, "chain pipe", UNIT_NONE, u, 0);
+    col(t, 2, "blocks", UNIT_NONE, u, 0);
+    col(t, 3, "block", UNIT_LENGTH, u, 3);
+    col(t, 4, "max block", UNIT_LENGTH, u, 3);
+    col(t, 5, "block mass", UNIT_MASS, u, 2);
+    col(t, 6, "spring", UNIT_STIFFNESS, u, 0);
+    col(t, 7, "chain", UNIT_LENGTH, u, 3);
+    col(t, 8, "slack", UNIT_LENGTH, u, 3);
+    col(t, 9, "fits", UNIT_NONE, u, 0);
+    col(t, 10, "(b) inside", UNIT_NONE, u, 0);
+    col(t, 11, "(c) bend", UNIT_NONE, u, 0);
+    for (i = 0; i < r->ncand; i++)
+        for (k = 0; k < r->nchain; k++) {
+            const struct scale_chain *ch = &r->cand[i].chain[k];
+            table_str(t, r->cand[i].pipe.name);
+            table_str(t, r->chain_pipe[k].name);
+            table_num(t, ch->blocks);
+            num(t, ch->block_length, UNIT_LENGTH, u);
+            num(t, ch->max_block_length, UNIT_LENGTH, u);
+            num(t, ch->block_mass, UNIT_MASS, u);
+            num(t, ch->spring_stiffness, UNIT_STIFFNESS, u);
+            num(t, ch->chain_length, UNIT_LENGTH, u);
+            num(t, ch->slack, UNIT_LENGTH, u);
+            table_str(t, ch->fits ? "yes" : "no");
+            table_str(t, ch->inside_after_trip ? "yes" : "no");
+            table_str(t, ch->passes_bend ? "yes" : "no");
+        }
+    rc |= table_print(t, fp, o->format);
+    table_free(t);
+    return rc;
+}
+
+/* Load the design, size it, write the result. */
 static int run(int argc, char **argv)
 {
+    struct size_ctx ctx = {DRAG_SOFT_STRING};
+    static const struct option opts[] = {
+        {"model", required_argument, NULL, OPT_MODEL},
+        {NULL, 0, NULL, 0},
+    };
     struct cmd_opts o;
-    int status;
+    struct design *des;
+    struct scale_result *r;
+    struct out out;
+    struct diag d;
+    int status, first, rc;
 
-    if (cmd_parse(&cmd_size_entry, argc, argv, NULL, NULL, NULL, &o, &status) < 0)
+    diag_clear(&d);
+    first = cmd_parse(&cmd_size_entry, argc, argv, opts, size_opt, &ctx, &o, &status);
+    if (first < 0)
         return status;
-    fputs("bendrig: size: not implemented yet\n", stderr);
-    return EXIT_SYSTEM;
+    des = design_load(argv[first], &d);
+    if (des == NULL)
+        return cmd_fail(&d);
+    r = scale_design(des, ctx.model, &d);
+    if (r == NULL) {
+        design_free(des);
+        return cmd_fail(&d);
+    }
+    if (out_open(&out, o.output, &d) != 0) {
+        scale_result_free(r);
+        design_free(des);
+        return cmd_fail(&d);
+    }
+    if (o.format == OUT_JSON) {
+        write_json(out.fp, r, ctx.model);
+        rc = 0;
+    } else {
+        rc = write_tables(out.fp, r, des, ctx.model, &o);
+    }
+    scale_result_free(r);
+    design_free(des);
+    if (rc != 0) {
+        out_abort(&out);
+        diag_set(&d, EXIT_SYSTEM, "", 0, 0, "cannot write the results");
+        return cmd_fail(&d);
+    }
+    if (out_commit(&out, &d) != 0)
+        return cmd_fail(&d);
+    return EXIT_OK;
 }
 
 const struct cmd_entry cmd_size_entry = {
     .name = "size",
-    .summary = "(not implemented yet)",
-    .usage = "ARGS",
-    .min_args = 0,
-    .max_args = -1,
+    .summary = "downscale the section and size the lab rig (thesis Appendix D)",
+    .usage = "DESIGN",
+    .help = "options:\n"
+            "  --model chord|soft-string|discrete  drag model for the field forces\n"
+            "                                      (default soft-string; chord = the thesis\n"
+            "                                      spreadsheet)\n",
+    .min_args = 1,
+    .max_args = 1,
     .run = run,
 };

@@ -1,0 +1,1 @@
+check ../../designs/iscwsa1-buildup.yaml --model chord

@@ -1,0 +1,1 @@
+size size/missing.yaml
