@@ -55,6 +55,8 @@ libbendrig_a_SOURCES += \
 libbendrig_a_SOURCES += \
 	src/plot.c src/plot.h src/plot-cairo.c \
 	src/page.c src/page.h \
+	src/layout.c src/layout.h \
+	src/report.c src/report.h \
 	src/cmd-layout.c src/cmd-report.c src/cmd-design.c
 # -- end rendering
 

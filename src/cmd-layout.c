@@ -1,25 +1,88 @@
-/* bendrig layout: not implemented yet (placeholder until its issue lands). */
+/*
+ * bendrig layout DESIGN [-o FILE] [--model M] [--circulation]: the rig
+ * drawing.  Sizes and checks the design, takes the recommended (field pipe,
+ * chain pipe) pair and draws a to-scale side elevation of the lab rig with
+ * numbered call-outs, a parts list, dimension lines, a scale bar and a
+ * title block.  PDF, SVG or PNG by the output file's extension (default
+ * layout.pdf).
+ */
 #include <stdio.h>
+#include <string.h>
 
 #include "cmd.h"
+#include "design.h"
+#include "drag.h"
+#include "layout.h"
+#include "report.h"
 
 extern const struct cmd_entry cmd_layout_entry;
+
+enum { OPT_MODEL = CMD_OPT_BASE, OPT_CIRCULATION };
+
+struct layout_ctx {
+    enum drag_model model;
+    int circulation;
+};
+
+/* Handle --model and --circulation. */
+static int layout_opt(int key, const char *arg, void *ctx)
+{
+    struct layout_ctx *c = ctx;
+
+    if (key == OPT_MODEL && drag_model_parse(arg, &c->model) != 0) {
+        cmd_usage_error(&cmd_layout_entry,
+                        "--model must be chord, soft-string or discrete, got '%s'", arg);
+        return -1;
+    }
+    if (key == OPT_CIRCULATION)
+        c->circulation = 1;
+    return 0;
+}
+
+/* Load, size and draw. */
 static int run(int argc, char **argv)
 {
+    static const struct option longopts[] = {
+        {"model", required_argument, NULL, OPT_MODEL},
+        {"circulation", no_argument, NULL, OPT_CIRCULATION},
+        {NULL, 0, NULL, 0},
+    };
+    struct layout_ctx ctx = {DRAG_SOFT_STRING, 0};
     struct cmd_opts o;
-    int status;
+    struct design *des;
+    struct report_data rd;
+    struct layout_input li;
+    struct diag d;
+    int status, first;
 
-    if (cmd_parse(&cmd_layout_entry, argc, argv, NULL, NULL, NULL, &o, &status) < 0)
+    first = cmd_parse(&cmd_layout_entry, argc, argv, longopts, layout_opt, &ctx, &o, &status);
+    if (first < 0)
         return status;
-    fputs("bendrig: layout: not implemented yet\n", stderr);
-    return EXIT_SYSTEM;
+    diag_clear(&d);
+    des = design_load(argv[first], &d);
+    if (des == NULL)
+        return cmd_fail(&d);
+    if (report_collect(des, ctx.model, &rd, &d) < 0) {
+        design_free(des);
+        return cmd_fail(&d);
+    }
+    report_layout(&rd, &li);
+    li.circulation = ctx.circulation;
+    status = layout_write(o.output ? o.output : "layout.pdf", &li, &d) < 0 ? cmd_fail(&d) : EXIT_OK;
+    report_data_free(&rd);
+    design_free(des);
+    return status;
 }
 
 const struct cmd_entry cmd_layout_entry = {
     .name = "layout",
-    .summary = "(not implemented yet)",
-    .usage = "ARGS",
-    .min_args = 0,
-    .max_args = -1,
+    .summary = "draw the lab rig to scale (side elevation, parts list)",
+    .usage = "DESIGN",
+    .help = "  -o FILE             output file, .pdf, .svg or .png (default layout.pdf)\n"
+            "  --model M           drag model for the sizing: chord, soft-string (default),\n"
+            "                      discrete\n"
+            "  --circulation       also draw the parts for future circulation tests\n",
+    .min_args = 1,
+    .max_args = 1,
     .run = run,
 };

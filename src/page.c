@@ -20,6 +20,10 @@ static const double heading_pt[3] = {14.0, 11.0, 9.5};
 #define PAGE_TABLE_PT 7.5
 #define PAGE_TABLE_MIN_PT 5.0
 #define PAGE_CELL_PAD 3.0
+/* Narrowest wrapped column (pt); a table that cannot give it this much shrinks its type. */
+#define PAGE_WRAP_MIN 90.0
+/* Fewest rows left alone on a table's last page (widow control). */
+#define PAGE_TABLE_MIN_ROWS 3
 /* A table narrower than this fraction of the text width keeps its natural width. */
 #define PAGE_TABLE_STRETCH 0.6
 /* Gap between plots set side by side (pt). */
@@ -83,8 +87,8 @@ static int has_ext(const char *path, const char *ext)
 /* Set the layout's font to PAGE_FONT at size pt (absolute: 1 pt = 1 user unit). */
 static void set_font(PangoLayout *l, double pt, int bold, int mono)
 {
-    PangoFontDescription *fd = pango_font_description_from_string(mono ? "DejaVu Sans Mono"
-                                                                        : PAGE_FONT);
+    PangoFontDescription *fd =
+        pango_font_description_from_string(mono ? "DejaVu Sans Mono" : PAGE_FONT);
     pango_font_description_set_absolute_size(fd, pt * PANGO_SCALE);
     if (bold)
         pango_font_description_set_weight(fd, PANGO_WEIGHT_BOLD);
@@ -117,8 +121,8 @@ static void set_metadata(cairo_surface_t *s, const struct page_meta *m)
         cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, m->creator);
 }
 
-int page_open(struct page_doc *doc, const char *path, double w, double h,
-              const struct page_meta *m, struct diag *d)
+int page_open(struct page_doc *doc, const char *path, double w, double h, const struct page_meta *m,
+              struct diag *d)
 {
     cairo_status_t st;
 
@@ -225,8 +229,7 @@ int page_close(struct page_doc *doc, struct diag *d)
         out_abort(&doc->out);
         if (doc->write_error)
             return diag_set(d, EXIT_SYSTEM, path, 0, 0, "write error");
-        return diag_set(d, EXIT_SYSTEM, path, 0, 0, "cannot draw: %s",
-                        cairo_status_to_string(st));
+        return diag_set(d, EXIT_SYSTEM, path, 0, 0, "cannot draw: %s", cairo_status_to_string(st));
     }
     return out_commit(&doc->out, d);
 }
@@ -292,6 +295,7 @@ double page_markup_at(struct page_doc *doc, const char *markup, double pt, doubl
     cairo_move_to(doc->cr, x, y);
     pango_cairo_update_layout(doc->cr, doc->layout);
     pango_cairo_show_layout(doc->cr, doc->layout);
+    cairo_new_path(doc->cr);
     return (double)log.height / PANGO_SCALE;
 }
 
@@ -320,6 +324,7 @@ int page_heading(struct page_doc *doc, int level, const char *text, double keep)
     cairo_move_to(doc->cr, doc->ml, doc->y);
     pango_cairo_update_layout(doc->cr, doc->layout);
     pango_cairo_show_layout(doc->cr, doc->layout);
+    cairo_new_path(doc->cr);
     g_free(esc);
     id = 0;
     if (doc->format == PAGE_PDF) {
@@ -484,17 +489,30 @@ int page_table_split(const double *rowh, int nrow, double headh, double first, d
         avail = full;
     }
     brk[np] = nrow;
+    /* Widow control: the last page gets at least PAGE_TABLE_MIN_ROWS rows when
+       the page before can spare them and they fit. */
+    if (np >= 2 && brk[np - 1] - brk[np - 2] > 2 * PAGE_TABLE_MIN_ROWS) {
+        double used = headh;
+        for (r = brk[np - 1]; r < nrow; r++)
+            used += rowh[r];
+        while (brk[np] - brk[np - 1] < PAGE_TABLE_MIN_ROWS &&
+               used + rowh[brk[np - 1] - 1] <= full) {
+            brk[np - 1]--;
+            used += rowh[brk[np - 1]];
+        }
+    }
     return np;
 }
 
-/* Logical size of plain text s in font size pt (bold when head). */
-static void cell_size(struct page_doc *doc, const char *s, double pt, int bold, double *w,
-                      double *h)
+/* Logical size of plain text s in font size pt (bold when head), wrapped at wrap pt (0 = not). */
+static void cell_size(struct page_doc *doc, const char *s, double pt, int bold, double wrap,
+                      double *w, double *h)
 {
     PangoRectangle log;
 
     set_font(doc->layout, pt, bold, 0);
-    pango_layout_set_width(doc->layout, -1);
+    pango_layout_set_width(doc->layout, wrap > 0 ? (int)(wrap * PANGO_SCALE) : -1);
+    pango_layout_set_wrap(doc->layout, PANGO_WRAP_WORD_CHAR);
     pango_layout_set_alignment(doc->layout, PANGO_ALIGN_LEFT);
     pango_layout_set_text(doc->layout, s, -1);
     pango_layout_get_extents(doc->layout, NULL, &log);
@@ -504,26 +522,26 @@ static void cell_size(struct page_doc *doc, const char *s, double pt, int bold, 
 
 /* Draw one row of cells (header when bold) at y; returns nothing. */
 static void draw_row(struct page_doc *doc, struct page_table *t, char **cells, const double *colw,
-                     double x, double y, double pt, int bold)
+                     const double *wrap, double x, double y, double pt, int bold)
 {
     int i;
 
     for (i = 0; i < t->ncol; i++) {
         double w, h, cx;
-        cell_size(doc, cells[i] ? cells[i] : "", pt, bold, &w, &h);
+        cell_size(doc, cells[i] ? cells[i] : "", pt, bold, wrap[i], &w, &h);
         if (t->align[i] == 2)
             cx = x + colw[i] - PAGE_CELL_PAD - w;
         else if (t->align[i] == 1)
             cx = x + (colw[i] - w) / 2;
         else
             cx = x + PAGE_CELL_PAD;
-        pango_layout_set_alignment(doc->layout,
-                                   t->align[i] == 2   ? PANGO_ALIGN_RIGHT
-                                   : t->align[i] == 1 ? PANGO_ALIGN_CENTER
-                                                      : PANGO_ALIGN_LEFT);
+        pango_layout_set_alignment(doc->layout, t->align[i] == 2   ? PANGO_ALIGN_RIGHT
+                                                : t->align[i] == 1 ? PANGO_ALIGN_CENTER
+                                                                   : PANGO_ALIGN_LEFT);
         cairo_move_to(doc->cr, cx, y + PAGE_CELL_PAD / 2);
         pango_cairo_update_layout(doc->cr, doc->layout);
         pango_cairo_show_layout(doc->cr, doc->layout);
+        cairo_new_path(doc->cr);
         x += colw[i];
     }
 }
@@ -534,31 +552,46 @@ int page_table_draw(struct page_doc *doc, struct page_table *t)
     double *colw = calloc((size_t)t->ncol, sizeof *colw);
     double *rowh = calloc((size_t)nrow + 1, sizeof *rowh);
     int *brk = calloc((size_t)nrow + 2, sizeof *brk);
+    double *wrap = calloc((size_t)t->ncol, sizeof *wrap);
     double total = 0, headh = 0, pt = t->pt, width = page_width(doc), w, h, scale = 1;
+    int wrapped = 0;
 
-    if (colw == NULL || rowh == NULL || brk == NULL)
+    if (colw == NULL || rowh == NULL || brk == NULL || wrap == NULL)
         goto done;
-    /* Natural column widths; shrink the type when the table is too wide. */
+    /* Natural column widths.  A table too wide first wraps its widest text
+       column, and only then shrinks the type. */
     for (;;) {
         total = 0;
         headh = 0;
         for (i = 0; i < t->ncol; i++) {
-            cell_size(doc, t->head[i] ? t->head[i] : "", pt, 1, &w, &h);
-            colw[i] = w + 2 * PAGE_CELL_PAD;
+            cell_size(doc, t->head[i] ? t->head[i] : "", pt, 1, 0, &w, &h);
+            colw[i] = wrap[i] > 0 ? wrap[i] + 2 * PAGE_CELL_PAD : w + 2 * PAGE_CELL_PAD;
             headh = fmax(headh, h + PAGE_CELL_PAD);
         }
         for (r = 0; r < nrow; r++) {
             rowh[r] = 0;
             for (i = 0; i < t->ncol; i++) {
-                cell_size(doc, t->cell[(size_t)r * t->ncol + i], pt, 0, &w, &h);
-                colw[i] = fmax(colw[i], w + 2 * PAGE_CELL_PAD);
+                cell_size(doc, t->cell[(size_t)r * t->ncol + i], pt, 0, wrap[i], &w, &h);
+                if (wrap[i] <= 0)
+                    colw[i] = fmax(colw[i], w + 2 * PAGE_CELL_PAD);
                 rowh[r] = fmax(rowh[r], h + PAGE_CELL_PAD);
             }
         }
         for (i = 0; i < t->ncol; i++)
             total += colw[i];
-        if (total <= width || pt <= PAGE_TABLE_MIN_PT)
+        if (total <= width + 1e-9 || pt <= PAGE_TABLE_MIN_PT)
             break;
+        if (!wrapped) {
+            int wc = -1;
+            wrapped = 1;
+            for (i = 0; i < t->ncol; i++)
+                if (t->align[i] == 0 && (wc < 0 || colw[i] > colw[wc]))
+                    wc = i;
+            if (wc >= 0 && width - (total - colw[wc]) >= PAGE_WRAP_MIN) {
+                wrap[wc] = width - (total - colw[wc]) - 2 * PAGE_CELL_PAD;
+                continue;
+            }
+        }
         pt = fmax(PAGE_TABLE_MIN_PT, pt * width / total * 0.98);
     }
     if (total > PAGE_TABLE_STRETCH * width && total < width)
@@ -567,8 +600,8 @@ int page_table_draw(struct page_doc *doc, struct page_table *t)
         colw[i] *= scale;
     total *= scale;
 
-    np = page_table_split(rowh, nrow, headh, page_left(doc), doc->h - doc->mt - doc->mb, brk,
-                          &skip);
+    np =
+        page_table_split(rowh, nrow, headh, page_left(doc), doc->h - doc->mt - doc->mb, brk, &skip);
     if (skip || nrow == 0)
         page_need(doc, headh + (nrow ? rowh[0] : 0));
     for (p = 0; p < np || (np == 0 && p == 0); p++) {
@@ -581,7 +614,7 @@ int page_table_draw(struct page_doc *doc, struct page_table *t)
         cairo_rectangle(doc->cr, doc->ml, y, total, headh);
         cairo_fill(doc->cr);
         cairo_set_source_rgb(doc->cr, 0, 0, 0);
-        draw_row(doc, t, t->head, colw, doc->ml, y, pt, 1);
+        draw_row(doc, t, t->head, colw, wrap, doc->ml, y, pt, 1);
         y += headh;
         cairo_set_line_width(doc->cr, 0.6);
         cairo_move_to(doc->cr, doc->ml, y);
@@ -594,7 +627,7 @@ int page_table_draw(struct page_doc *doc, struct page_table *t)
                 cairo_fill(doc->cr);
             }
             cairo_set_source_rgb(doc->cr, 0, 0, 0);
-            draw_row(doc, t, &t->cell[(size_t)r * t->ncol], colw, doc->ml, y, pt, 0);
+            draw_row(doc, t, &t->cell[(size_t)r * t->ncol], colw, wrap, doc->ml, y, pt, 0);
             y += rowh[r];
         }
         cairo_set_line_width(doc->cr, 0.6);
@@ -605,6 +638,7 @@ int page_table_draw(struct page_doc *doc, struct page_table *t)
     }
     rc = np > 0 ? np : 1;
 done:
+    free(wrap);
     free(colw);
     free(rowh);
     free(brk);

@@ -39,14 +39,14 @@ struct page_doc {
     cairo_t *cr;
     PangoLayout *layout; /* reused for every text */
     struct out out;
-    double w, h;                    /* page size, pt */
-    double ml, mr, mt, mb;          /* margins, pt */
-    double y;                       /* cursor: top of the free space on this page */
-    int page;                       /* current page, 1-based */
-    int outline[3];                 /* last outline id at each heading level */
-    int numbers;                    /* draw "page N" footers */
-    char footer[160];               /* left footer text */
-    int write_error;                /* the stream writer failed */
+    double w, h;           /* page size, pt */
+    double ml, mr, mt, mb; /* margins, pt */
+    double y;              /* cursor: top of the free space on this page */
+    int page;              /* current page, 1-based */
+    int outline[3];        /* last outline id at each heading level */
+    int numbers;           /* draw "page N" footers */
+    char footer[160];      /* left footer text */
+    int write_error;       /* the stream writer failed */
 };
 
 /*
@@ -60,8 +60,8 @@ time_t page_date(void);
  * .svg, .png, else PDF; PNG and SVG hold a single page).  Returns 0, or -1
  * with d set (EXIT_SYSTEM).
  */
-int page_open(struct page_doc *doc, const char *path, double w, double h,
-              const struct page_meta *m, struct diag *d);
+int page_open(struct page_doc *doc, const char *path, double w, double h, const struct page_meta *m,
+              struct diag *d);
 /* Finish the last page, finish the surface, check it and rename into place. 0 or -1. */
 int page_close(struct page_doc *doc, struct diag *d);
 /* Drop the document and its temporary file. */

@@ -29,9 +29,8 @@
 
 /* Okabe-Ito colour-blind-safe palette, plus black. */
 static const double palette[][3] = {
-    {0.000, 0.447, 0.698}, {0.835, 0.369, 0.000}, {0.000, 0.620, 0.451},
-    {0.800, 0.475, 0.655}, {0.902, 0.624, 0.000}, {0.337, 0.706, 0.914},
-    {0.941, 0.894, 0.259}, {0.000, 0.000, 0.000},
+    {0.000, 0.447, 0.698}, {0.835, 0.369, 0.000}, {0.000, 0.620, 0.451}, {0.800, 0.475, 0.655},
+    {0.902, 0.624, 0.000}, {0.337, 0.706, 0.914}, {0.941, 0.894, 0.259}, {0.000, 0.000, 0.000},
 };
 #define PLOT_NCOLORS ((int)(sizeof palette / sizeof palette[0]))
 
@@ -89,6 +88,7 @@ static void text_at(cairo_t *cr, PangoLayout *l, const char *s, double x, double
     cairo_move_to(cr, x - ax * w, y - ay * h);
     pango_cairo_update_layout(cr, l);
     pango_cairo_show_layout(cr, l);
+    cairo_new_path(cr);
 }
 
 /* "label [unit]" or just "label". */
@@ -282,6 +282,7 @@ int plot_draw(cairo_t *cr, struct plot *p, double x, double y, double w, double 
     double lx = 0, ly = 0;
 
     cairo_save(cr);
+    cairo_new_path(cr);
     xtarget = (int)fmax(3, w / PLOT_XTICK_SPACING);
     ytarget = (int)fmax(3, h / PLOT_YTICK_SPACING);
     plot_autorange(p, xtarget, ytarget, &xt, &yt);
@@ -442,6 +443,7 @@ int plot_draw(cairo_t *cr, struct plot *p, double x, double y, double w, double 
         pango_layout_set_text(l, p->ref[i].text, -1);
         pango_cairo_update_layout(cr, l);
         pango_cairo_show_layout(cr, l);
+        cairo_new_path(cr);
     }
     for (i = 0; i < p->nnotes; i++) {
         struct plot_rect r;
@@ -466,6 +468,7 @@ int plot_draw(cairo_t *cr, struct plot *p, double x, double y, double w, double 
         pango_layout_set_text(l, p->note[i].text, -1);
         pango_cairo_update_layout(cr, l);
         pango_cairo_show_layout(cr, l);
+        cairo_new_path(cr);
     }
     plot_placer_free(&pl);
     g_object_unref(l);

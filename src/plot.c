@@ -287,8 +287,7 @@ int plot_placer_hits(const struct plot_placer *pl, struct plot_rect r)
     for (i = 0; i < pl->nbox; i++)
         hits += rects_overlap(r, pl->box[i]);
     for (i = 0; i < pl->nseg; i++)
-        hits += plot_seg_hits_rect(pl->seg[i].x0, pl->seg[i].y0, pl->seg[i].x1, pl->seg[i].y1,
-                                   r);
+        hits += plot_seg_hits_rect(pl->seg[i].x0, pl->seg[i].y0, pl->seg[i].x1, pl->seg[i].y1, r);
     return hits;
 }
 

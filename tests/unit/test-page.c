@@ -141,6 +141,10 @@ int main(void)
     np = page_table_split(big, 3, 12, 700, 700, brk, &skip);
     test_ok(np == 3 && brk[1] == 1 && brk[2] == 2, "an oversized row takes a page alone");
     test_ok(page_table_split(rowh, 0, 12, 700, 700, brk, &skip) == 0, "an empty table has no rows");
+    /* Widow control: 70 rows with 68 per page would leave 2 alone on page 2;
+       one row moves down so the last page holds 3 (PAGE_TABLE_MIN_ROWS). */
+    np = page_table_split(rowh, 70, 12, 700, 700, brk, &skip);
+    test_ok(np == 2 && brk[1] == 67, "no fewer than 3 rows alone on the last page");
 
     /* A PDF written twice with SOURCE_DATE_EPOCH is byte-identical, and carries
        its date: 1700000000 s = 2023-11-14T22:13:20Z (date -u -d @1700000000). */
@@ -213,7 +217,8 @@ int main(void)
     page_abort(&doc);
     test_ok(access(a, F_OK) != 0, "page_abort leaves no file");
 
-    if (getenv("KEEP")) return test_done();
+    if (getenv("KEEP"))
+        return test_done();
     snprintf(a, sizeof a, "rm -rf '%s'", dir);
     if (system(a) != 0)
         return 1;

@@ -138,6 +138,7 @@ int main(void)
     test_ok(plot_add_note(&p, 0, 0, "a") == 0, "note added");
     for (i = 0; i < PLOT_MAX_SERIES; i++)
         plot_add(&p, "s", x, y, 1, PLOT_LINE, PLOT_SOLID);
-    test_ok(plot_add(&p, "s", x, y, 1, PLOT_LINE, PLOT_SOLID) == -1, "a full plot refuses a series");
+    test_ok(plot_add(&p, "s", x, y, 1, PLOT_LINE, PLOT_SOLID) == -1,
+            "a full plot refuses a series");
     return test_done();
 }

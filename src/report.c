@@ -1,0 +1,997 @@
+/* The design report: collecting the model results, then drawing them page by page. */
+#include "config.h"
+
+#include "report.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "chain.h"
+#include "design.h"
+#include "page.h"
+#include "plot.h"
+#include "survey.h"
+#include "trajectory.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+#define DEG (180.0 / M_PI)
+/* DLS is printed per 30 m (thesis survey tables). */
+#define DLS_LENGTH 30.0
+/* Heights of plots on a page (pt) and how much content a heading keeps with it. */
+#define PLOT_TALL 330.0
+#define PLOT_MID 230.0
+#define PLOT_SHORT 200.0
+#define KEEP 120.0
+/* Most points a plot series copies (the rest are thinned evenly). */
+#define REPORT_MAX_POINTS 4000
+
+static const enum drag_model models[REPORT_NMODELS] = {DRAG_CHORD, DRAG_SOFT_STRING, DRAG_DISCRETE};
+
+/* Copy src into dst of size n, truncated and terminated. */
+static void trunc_copy(char *dst, size_t n, const char *src)
+{
+    size_t len = strlen(src);
+
+    if (n == 0)
+        return;
+    if (len >= n)
+        len = n - 1;
+    memcpy(dst, src, len);
+    dst[len] = '\0';
+}
+
+/* Free what rd owns; safe on a zeroed struct. */
+void report_data_free(struct report_data *rd)
+{
+    int m;
+
+    scale_result_free(rd->size);
+    check_result_free(rd->check);
+    profile_free(rd->prof);
+    for (m = 0; m < REPORT_NMODELS; m++)
+        free(rd->drag[m].st);
+    memset(rd, 0, sizeof *rd);
+}
+
+/* The chain layout of pair (c, j), or NULL when out of range. */
+static const struct scale_chain *pair_chain(const struct report_data *rd, long c, long j)
+{
+    if (rd->size == NULL || c < 0 || j < 0 || (size_t)c >= rd->size->ncand ||
+        (size_t)j >= rd->size->nchain)
+        return NULL;
+    return &rd->size->cand[c].chain[j];
+}
+
+/* Choose the pair the report recommends: the checks' best, else the one with fewest fails. */
+static void choose_pair(struct report_data *rd)
+{
+    const struct check_result *ck = rd->check;
+    size_t i, best = 0;
+
+    rd->cand = rd->chain = 0;
+    rd->recommended = 0;
+    if (ck == NULL || ck->npair == 0)
+        return;
+    if (ck->best >= 0) {
+        best = (size_t)ck->best;
+        rd->recommended = 1;
+    } else {
+        for (i = 1; i < ck->npair; i++)
+            if (ck->pair[i].fails < ck->pair[best].fails ||
+                (ck->pair[i].fails == ck->pair[best].fails &&
+                 ck->pair[i].warns < ck->pair[best].warns))
+                best = i;
+    }
+    rd->cand = (long)ck->pair[best].cand;
+    rd->chain = (long)ck->pair[best].chain;
+}
+
+int report_collect(const struct design *des, int model, struct report_data *rd, struct diag *d)
+{
+    int m;
+    size_t c;
+    time_t t = page_date();
+    struct tm tm;
+
+    memset(rd, 0, sizeof *rd);
+    rd->des = des;
+    rd->model = model;
+    gmtime_r(&t, &tm);
+    strftime(rd->date, sizeof rd->date, "%Y-%m-%d", &tm);
+    rd->size = scale_design(des, model, d);
+    if (rd->size == NULL)
+        goto fail;
+    rd->check = check_run(rd->size, d);
+    if (rd->check == NULL)
+        goto fail;
+    choose_pair(rd);
+    rd->prof = profile_flatten(des->traj, des->survey, des->section_from, des->section_to,
+                               FLATTEN_UNROLL, d);
+    if (rd->prof == NULL)
+        goto fail;
+    profile_scale(rd->prof, rd->size->factor);
+
+    /* Every drag model for every candidate; stations kept for the recommended pipe. */
+    for (m = 0; m < REPORT_NMODELS; m++) {
+        struct report_drag *rdg = &rd->drag[m];
+        rdg->model = models[m];
+        rdg->ok = 1;
+        for (c = 0; c < (size_t)des->ncandidates && c < SCALE_MAX_PIPES; c++) {
+            struct diag dd;
+            struct drag_path *path = drag_path_design(des, &des->candidates[c], models[m], 0, &dd);
+            struct drag_station *st;
+            if (path == NULL) {
+                rdg->ok = 0;
+                trunc_copy(rdg->why, sizeof rdg->why, dd.msg);
+                break;
+            }
+            st = calloc(path->n, sizeof *st);
+            if (st == NULL) {
+                drag_path_free(path);
+                diag_set(d, EXIT_SYSTEM, "report", 0, 0, "out of memory");
+                goto fail;
+            }
+            if (drag_run(models[m], DRAG_OUT, path, st, &dd) != 0) {
+                rdg->ok = 0;
+                trunc_copy(rdg->why, sizeof rdg->why, dd.msg);
+                free(st);
+                drag_path_free(path);
+                break;
+            }
+            drag_summarize(path, st, des->section_from, des->section_to, &rdg->sum[c]);
+            if ((long)c == rd->cand) {
+                rdg->st = st;
+                rdg->n = path->n;
+            } else {
+                free(st);
+            }
+            drag_path_free(path);
+        }
+    }
+    return 0;
+fail:
+    report_data_free(rd);
+    return -1;
+}
+
+void report_layout(const struct report_data *rd, struct layout_input *li)
+{
+    const struct scale_result *r = rd->size;
+    const struct scale_chain *ch = pair_chain(rd, rd->cand, rd->chain);
+    const struct scale_candidate *cd = &r->cand[rd->cand];
+    int i;
+
+    memset(li, 0, sizeof *li);
+    li->name = rd->des->name;
+    li->date = rd->date;
+    li->source = rd->des->survey_path;
+    li->factor = r->factor;
+    li->n = r->profile_n;
+    li->md = r->profile_md;
+    li->inc = r->profile_inc;
+    li->bend_radius = r->lab_radius;
+    li->casing_od = r->casing_od;
+    li->casing_id = r->casing_id;
+    li->chain_pipe = r->chain_pipe[rd->chain].name;
+    li->chain_od = r->chain_pipe[rd->chain].od;
+    li->nblock = ch->nblock < LAYOUT_MAX_BLOCKS ? ch->nblock : LAYOUT_MAX_BLOCKS;
+    for (i = 0; i < li->nblock; i++) {
+        li->block[i].top = ch->block[i].top;
+        li->block[i].bottom = ch->block[i].bottom;
+    }
+    li->block_length = ch->block_length;
+    li->block_mass = ch->block_mass;
+    li->spring_stiffness = ch->spring_stiffness;
+    li->trip = r->trip_distance;
+    li->wire_upper = ch->wire_upper_length;
+    li->wire_lower = ch->wire_lower_length;
+    li->counterweight = cd->lab.counterweight;
+    li->lab_force_upper = cd->lab.f.upper;
+    li->lab_force_lower = cd->lab.f.lower;
+}
+
+/* ---- formatting ---- */
+
+/* Print v with prec decimals into buf, "-" when not a number. */
+static const char *num(char *buf, size_t n, double v, int prec)
+{
+    if (!isfinite(v))
+        snprintf(buf, n, isinf(v) ? (v > 0 ? "inf" : "-inf") : "-");
+    else
+        snprintf(buf, n, "%.*f", prec, v);
+    return buf;
+}
+
+/* Append a number cell. */
+static void tnum(struct page_table *t, double v, int prec)
+{
+    char buf[64];
+
+    page_table_add(t, num(buf, sizeof buf, v, prec));
+}
+
+/* Paragraph from printf-style plain text (escaped). */
+static void textf(struct page_doc *doc, double pt, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static void textf(struct page_doc *doc, double pt, const char *fmt, ...)
+{
+    char buf[2048];
+    va_list ap;
+
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    page_text(doc, buf, pt);
+}
+
+/* A two-column key/value table. */
+static struct page_table *kv_table(void)
+{
+    struct page_table *t = page_table_alloc(2);
+
+    if (t) {
+        page_table_head(t, 0, "Item", 0);
+        page_table_head(t, 1, "Value", 0);
+    }
+    return t;
+}
+
+/* Append a key/value row from printf-style text. */
+static void kv(struct page_table *t, const char *key, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static void kv(struct page_table *t, const char *key, const char *fmt, ...)
+{
+    char buf[512];
+    va_list ap;
+
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    page_table_add(t, key);
+    page_table_add(t, buf);
+}
+
+/* Draw and free a table (NULL tolerated). */
+static void table_out(struct page_doc *doc, struct page_table *t)
+{
+    if (t == NULL)
+        return;
+    page_table_draw(doc, t);
+    page_table_free(t);
+}
+
+/* The file name part of a path. */
+static const char *base_name(const char *p)
+{
+    const char *s = strrchr(p, '/');
+
+    return s ? s + 1 : p;
+}
+
+/* ---- pages ---- */
+
+/* 1. Summary: design, survey, section, factor, the recommended pair and every verdict. */
+static void page_summary(struct page_doc *doc, const struct report_data *rd)
+{
+    const struct design *des = rd->des;
+    const struct scale_result *r = rd->size;
+    const struct check_result *ck = rd->check;
+    const struct scale_candidate *cd = &r->cand[rd->cand];
+    const struct scale_chain *ch = pair_chain(rd, rd->cand, rd->chain);
+    struct page_table *t;
+    char buf[512];
+    size_t i;
+    int k;
+
+    page_markup(doc, "<span size='small'>bendrig design report</span>", PAGE_BODY_PT);
+    page_heading(doc, 1, "1. Summary", KEEP);
+    t = kv_table();
+    kv(t, "Design", "%s", des->name && des->name[0] ? des->name : base_name(des->path));
+    kv(t, "Design file", "%s", base_name(des->path));
+    kv(t, "Survey", "%s (%zu stations, MD %.1f to %.1f m)", base_name(des->survey_path),
+       des->survey->n, des->survey->md[0], des->survey->md[des->survey->n - 1]);
+    kv(t, "Section (the bend)", "MD %.1f to %.1f m, %.1f m long, inclination %.1f to %.1f deg",
+       des->section_from, des->section_to, r->section_length,
+       r->profile_n ? r->profile_inc[0] * DEG : NAN,
+       r->profile_n ? r->profile_inc[r->profile_n - 1] * DEG : NAN);
+    kv(t, "Lab bent pipe", "%.2f m, casing OD %.1f mm / ID %.1f mm", r->lab_length,
+       r->casing_od * 1e3, r->casing_id * 1e3);
+    kv(t, "Scale factor (field / lab length)", "%.1f", r->factor);
+    kv(t, "Tightest lab radius", "%.2f m at lab MD %.2f m (field %.0f m)", r->lab_radius,
+       r->radius_md, r->field_radius);
+    kv(t, "Trip, field / lab", "%.1f m at %.3f m/s / %.4f m at %.5f m/s", r->field_trip_distance,
+       r->field_trip_velocity, r->trip_distance, r->trip_velocity);
+    kv(t, "Friction, buoyancy factor", "%.3f, %.5f", r->friction, r->buoyancy_factor);
+    kv(t, "Drag model for the sizing", "%s", drag_model_name((enum drag_model)rd->model));
+    kv(t, "Section azimuth change", "%.1f deg", r->azimuth_change * DEG);
+    kv(t, "Date", "%s", rd->date);
+    table_out(doc, t);
+
+    page_heading(doc, 2, "Recommended pipe pair", 60);
+    if (ch != NULL) {
+        snprintf(buf, sizeof buf,
+                 "%s field pipe with a %s chain%s: %d blocks of %.3f m (%.2f kg each), %d "
+                 "springs of %.0f N/m, counterweight %.1f kg, lab stiffness %.0f N/m.",
+                 cd->pipe.name, r->chain_pipe[rd->chain].name,
+                 rd->recommended ? "" : " (NO pair passes every check; this one fails least)",
+                 ch->blocks, ch->block_length, ch->block_mass, ch->springs, ch->spring_stiffness,
+                 cd->lab.counterweight, cd->lab.stiffness);
+        page_text(doc, buf, PAGE_BODY_PT);
+    }
+    page_text(doc, "Every candidate (lab numbers at the scale factor above):", PAGE_BODY_PT);
+    t = page_table_alloc(8);
+    page_table_head(t, 0, "Field pipe", 0);
+    page_table_head(t, 1, "Field lower\n[N]", 2);
+    page_table_head(t, 2, "Field upper\n[N]", 2);
+    page_table_head(t, 3, "Lab lower\n[N]", 2);
+    page_table_head(t, 4, "Lab upper\n[N]", 2);
+    page_table_head(t, 5, "Counterweight\n[kg]", 2);
+    page_table_head(t, 6, "Lab stiffness\n[N/m]", 2);
+    page_table_head(t, 7, "Lab weight\n[kg]", 2);
+    for (i = 0; i < r->ncand; i++) {
+        const struct scale_candidate *c = &r->cand[i];
+        page_table_add(t, c->pipe.name);
+        tnum(t, c->field.f.lower, 0);
+        tnum(t, c->field.f.upper, 0);
+        tnum(t, c->lab.f.lower, 0);
+        tnum(t, c->lab.f.upper, 0);
+        tnum(t, c->lab.counterweight, 1);
+        tnum(t, c->lab.stiffness, 0);
+        tnum(t, c->lab.weight, 2);
+    }
+    table_out(doc, t);
+
+    page_heading(doc, 2, "Check verdicts, every pair", 60);
+    if (ck != NULL && ck->npair > 0) {
+        const struct check_pair *p0 = &ck->pair[0];
+        t = page_table_alloc(3 + p0->nitem);
+        page_table_head(t, 0, "Field pipe", 0);
+        page_table_head(t, 1, "Chain pipe", 0);
+        for (k = 0; k < p0->nitem; k++)
+            page_table_head(t, 2 + k, p0->item[k].id, 1);
+        page_table_head(t, 2 + p0->nitem, "Verdict", 1);
+        for (i = 0; i < ck->npair; i++) {
+            const struct check_pair *p = &ck->pair[i];
+            page_table_add(t, r->cand[p->cand].pipe.name);
+            page_table_add(t, r->chain_pipe[p->chain].name);
+            for (k = 0; k < p0->nitem; k++)
+                page_table_add(t, k < p->nitem ? check_status_name(p->item[k].status) : "");
+            snprintf(buf, sizeof buf, "%s%s", check_status_name(p->status),
+                     ck->best == (long)i ? " (best)" : "");
+            page_table_add(t, buf);
+        }
+        table_out(doc, t);
+        textf(doc, PAGE_BODY_PT - 1, "%d of %zu pairs pass (no FAIL). Details in section 6.",
+              ck->npass, ck->npair);
+    }
+}
+
+/* 2. Field trajectory: TVD vs horizontal displacement, inclination and DLS vs MD. */
+static void page_trajectory(struct page_doc *doc, const struct report_data *rd)
+{
+    const struct traj *tr = rd->des->traj;
+    size_t n = tr->n, i, a = 0, b = 0;
+    double *hz = malloc(n * sizeof *hz), *incd = malloc(n * sizeof *incd),
+           *dls = malloc(n * sizeof *dls);
+    struct plot p[2];
+    char buf[160];
+
+    page_break(doc);
+    page_heading(doc, 1, "2. Field trajectory", KEEP);
+    if (hz == NULL || incd == NULL || dls == NULL)
+        goto done;
+    for (i = 0; i < n; i++) {
+        hz[i] = hypot(tr->north[i], tr->east[i]);
+        incd[i] = tr->inc[i] * DEG;
+        dls[i] = tr->dls[i] * DEG * DLS_LENGTH;
+        if (tr->md[i] <= rd->des->section_from)
+            a = i;
+        if (tr->md[i] <= rd->des->section_to)
+            b = i;
+    }
+    if (b + 1 < n && tr->md[b] < rd->des->section_to)
+        b++;
+    textf(doc, PAGE_BODY_PT,
+          "Minimum-curvature trajectory of %s; the section MD %.1f to %.1f m is drawn thick. "
+          "Horizontal displacement is the closure sqrt(N^2 + E^2) from the tie-in.",
+          base_name(rd->des->survey_path), rd->des->section_from, rd->des->section_to);
+    plot_init(&p[0], "TVD vs horizontal displacement (to scale)", "Horizontal displacement", "m",
+              "TVD", "m");
+    p[0].y.reverse = 1;
+    p[0].equal_aspect = 1;
+    plot_add(&p[0], "survey", hz, tr->tvd, (int)n, PLOT_LINE_MARKERS, PLOT_SOLID);
+    i = (size_t)plot_add(&p[0], "section", hz + a, tr->tvd + a, (int)(b - a + 1), PLOT_LINE,
+                         PLOT_SOLID);
+    p[0].s[i].width = 3;
+    snprintf(buf, sizeof buf, "section top, MD %.1f m", rd->des->section_from);
+    plot_add_note(&p[0], hz[a], tr->tvd[a], buf);
+    snprintf(buf, sizeof buf, "section bottom, MD %.1f m", rd->des->section_to);
+    plot_add_note(&p[0], hz[b], tr->tvd[b], buf);
+    page_plot(doc, &p[0], PLOT_TALL);
+
+    plot_init(&p[0], "Inclination", "MD", "m", "Inclination", "deg");
+    plot_add(&p[0], "survey", tr->md, incd, (int)n, PLOT_LINE_MARKERS, PLOT_SOLID);
+    i = (size_t)plot_add(&p[0], "section", tr->md + a, incd + a, (int)(b - a + 1), PLOT_LINE,
+                         PLOT_SOLID);
+    p[0].s[i].width = 3;
+    plot_init(&p[1], "Dogleg severity", "MD", "m", "DLS", "deg/30 m");
+    plot_add(&p[1], "survey", tr->md, dls, (int)n, PLOT_LINE_MARKERS, PLOT_SOLID);
+    i = (size_t)plot_add(&p[1], "section", tr->md + a, dls + a, (int)(b - a + 1), PLOT_LINE,
+                         PLOT_SOLID);
+    p[1].s[i].width = 3;
+    page_plots(doc, p, 2, PLOT_SHORT);
+done:
+    free(hz);
+    free(incd);
+    free(dls);
+}
+
+/* The chain's blocks as one series with NaN gaps: lab (horiz, tvd) of each block's ends. */
+static size_t chain_series(const struct report_data *rd, const struct scale_chain *ch, double shift,
+                           double *x, double *y)
+{
+    const struct profile *pr = rd->prof;
+    size_t k = 0;
+    int i;
+
+    for (i = 0; i < ch->nblock; i++) {
+        double ends[2] = {ch->block[i].top - shift, ch->block[i].bottom - shift};
+        int e;
+        for (e = 0; e < 2; e++) {
+            /* Interpolate the lab profile linearly in lab MD. */
+            size_t j = 0;
+            double t, m = ends[e];
+            while (j + 2 < pr->n && pr->lab_md[j + 1] < m)
+                j++;
+            t = (m - pr->lab_md[j]) / (pr->lab_md[j + 1] - pr->lab_md[j]);
+            x[k] = pr->lab_horiz[j] + t * (pr->lab_horiz[j + 1] - pr->lab_horiz[j]);
+            y[k] = pr->lab_tvd[j] + t * (pr->lab_tvd[j + 1] - pr->lab_tvd[j]);
+            k++;
+        }
+        x[k] = y[k] = NAN;
+        k++;
+    }
+    return k;
+}
+
+/* 3. Lab profile to scale with the chain before and after the trip. */
+static void page_lab(struct page_doc *doc, const struct report_data *rd)
+{
+    const struct scale_result *r = rd->size;
+    const struct scale_chain *ch = pair_chain(rd, rd->cand, rd->chain);
+    const struct profile *pr = rd->prof;
+    struct plot p;
+    struct page_table *t;
+    double *x0 = NULL, *y0 = NULL, *x1 = NULL, *y1 = NULL;
+    size_t n0, n1;
+    int i, s;
+    char buf[200];
+
+    page_break(doc);
+    page_heading(doc, 1, "3. Lab profile and chain", KEEP);
+    if (ch == NULL || pr == NULL)
+        return;
+    x0 = malloc((3 * (size_t)ch->nblock + 1) * sizeof *x0);
+    y0 = malloc((3 * (size_t)ch->nblock + 1) * sizeof *y0);
+    x1 = malloc((3 * (size_t)ch->nblock + 1) * sizeof *x1);
+    y1 = malloc((3 * (size_t)ch->nblock + 1) * sizeof *y1);
+    if (x0 && y0 && x1 && y1) {
+        n0 = chain_series(rd, ch, 0, x0, y0);
+        n1 = chain_series(rd, ch, r->trip_distance, x1, y1);
+        textf(doc, PAGE_BODY_PT,
+              "The bent pipe's centre line (lab scale, 1:%.1f of the field section), with the %s "
+              "chain of the recommended pair at the start of the trip and after pulling %.4f m.",
+              r->factor, r->chain_pipe[rd->chain].name, r->trip_distance);
+        plot_init(&p, "Lab profile (to scale)", "Lab horizontal", "m", "Lab TVD", "m");
+        p.y.reverse = 1;
+        p.equal_aspect = 1;
+        plot_add(&p, "bent pipe centre line", pr->lab_horiz, pr->lab_tvd, (int)pr->n, PLOT_LINE,
+                 PLOT_SOLID);
+        s = plot_add(&p, "chain after the trip", x1, y1, (int)n1, PLOT_LINE, PLOT_DASHED);
+        p.s[s].width = 2.5;
+        p.s[s].color = 7;
+        s = plot_add(&p, "chain at the start", x0, y0, (int)n0, PLOT_LINE, PLOT_SOLID);
+        p.s[s].width = 4;
+        p.s[s].color = 1;
+        snprintf(buf, sizeof buf, "top, %.1f deg", pr->inc[0] * DEG);
+        plot_add_note(&p, pr->lab_horiz[0], pr->lab_tvd[0], buf);
+        snprintf(buf, sizeof buf, "bottom, %.1f deg", pr->inc[pr->n - 1] * DEG);
+        plot_add_note(&p, pr->lab_horiz[pr->n - 1], pr->lab_tvd[pr->n - 1], buf);
+        page_plot(doc, &p, PLOT_TALL + 40);
+    }
+    free(x0);
+    free(y0);
+    free(x1);
+    free(y1);
+
+    page_heading(doc, 2, "Chain blocks at the start of the trip", 60);
+    t = page_table_alloc(7);
+    page_table_head(t, 0, "Block", 2);
+    page_table_head(t, 1, "Top\nlab MD [m]", 2);
+    page_table_head(t, 2, "Bottom\nlab MD [m]", 2);
+    page_table_head(t, 3, "Length\n[m]", 2);
+    page_table_head(t, 4, "Mass\n[kg]", 2);
+    page_table_head(t, 5, "Inclination\n[deg]", 2);
+    page_table_head(t, 6, "Inclination\nchange [deg]", 2);
+    for (i = 0; i < ch->nblock; i++) {
+        page_table_addf(t, "%d", i + 1);
+        tnum(t, ch->block[i].top, 3);
+        tnum(t, ch->block[i].bottom, 3);
+        tnum(t, ch->block[i].length, 3);
+        tnum(t, ch->block[i].mass, 2);
+        tnum(t, ch->block[i].inclination * DEG, 2);
+        tnum(t, ch->block[i].inclination_change * DEG, 2);
+    }
+    table_out(doc, t);
+    textf(doc, PAGE_BODY_PT - 1,
+          "Springs: %d of %.3f m, %.0f N/m each. Chain length %.3f m, slack after the trip %.3f "
+          "m. Wirelines inside the pipe at the start: upper %.3f m, lower %.3f m.",
+          ch->springs, ch->spring_length, ch->spring_stiffness, ch->chain_length, ch->slack,
+          ch->wire_upper_inside, ch->wire_lower_inside);
+}
+
+/* 4. Sizing tables: every Appendix D number per candidate, and the equivalent lengths. */
+static void page_sizing(struct page_doc *doc, const struct report_data *rd)
+{
+    const struct scale_result *r = rd->size;
+    struct page_table *t;
+    size_t i, j;
+    char buf[96];
+
+    page_break(doc);
+    page_heading(doc, 1, "4. Sizing (the spreadsheet's Appendix D)", KEEP);
+    textf(doc, PAGE_BODY_PT,
+          "Field forces from the %s drag model, pulling out. Lab = field / %.1f; counterweight = "
+          "lab lower force x efficiency^%d / (%.2f x %.2f m/s^2).",
+          drag_model_name((enum drag_model)rd->model), r->factor, r->sheaves, r->mech_advantage,
+          r->cw_gravity);
+    t = page_table_alloc((int)r->ncand + 2);
+    page_table_head(t, 0, "Quantity", 0);
+    page_table_head(t, 1, "Unit", 0);
+    for (i = 0; i < r->ncand; i++)
+        page_table_head(t, 2 + (int)i, r->cand[i].pipe.name, 2);
+#define ROW(label, unit, expr, prec)                                                               \
+    do {                                                                                           \
+        page_table_add(t, label);                                                                  \
+        page_table_add(t, unit);                                                                   \
+        for (i = 0; i < r->ncand; i++) {                                                           \
+            const struct scale_candidate *c = &r->cand[i];                                         \
+            (void)c;                                                                               \
+            tnum(t, (expr), prec);                                                                 \
+        }                                                                                          \
+    } while (0)
+    ROW("Pipe OD", "mm", c->pipe.od * 1e3, 2);
+    ROW("Pipe ID", "mm", c->pipe.id * 1e3, 2);
+    ROW("Linear mass", "kg/m", c->pipe.mass, 4);
+    ROW("Cross-section", "mm^2", c->pipe.area * 1e6, 1);
+    ROW("Field section length", "m", r->section_length, 1);
+    ROW("Field weight in the section", "kg", c->field.weight, 0);
+    ROW("Field tension, lower end", "N", c->field.f.lower, 0);
+    ROW("Field tension, upper end", "N", c->field.f.upper, 0);
+    ROW("Field normal force, section", "N", c->field.f.normal, 0);
+    ROW("Field stiffness K = EA/L", "N/m", c->field.stiffness, 0);
+    ROW("Scale factor", "-", r->factor, 1);
+    ROW("Lab force, lower end", "N", c->lab.f.lower, 0);
+    ROW("Lab force, upper end", "N", c->lab.f.upper, 0);
+    ROW("Lab normal force", "N", c->lab.f.normal, 1);
+    ROW("Counterweight", "kg", c->lab.counterweight, 1);
+    ROW("Lab stiffness K/f", "N/m", c->lab.stiffness, 0);
+    ROW("Lab chain weight", "kg", c->lab.weight, 2);
+    ROW("Lab trip distance", "m", r->trip_distance, 4);
+    ROW("Lab trip velocity", "m/s", r->trip_velocity, 5);
+#undef ROW
+    table_out(doc, t);
+
+    page_heading(doc, 2, "Equivalent chain lengths [m]", 80);
+    textf(doc, PAGE_BODY_PT - 1,
+          "Length of each chain pipe (columns) that weighs as much as the lab chain weight of "
+          "each field candidate (rows).");
+    t = page_table_alloc((int)r->nchain + 1);
+    page_table_head(t, 0, "Field pipe \\ chain pipe", 0);
+    for (j = 0; j < r->nchain; j++)
+        page_table_head(t, 1 + (int)j, r->chain_pipe[j].name, 2);
+    for (i = 0; i < r->ncand; i++) {
+        page_table_add(t, r->cand[i].pipe.name);
+        for (j = 0; j < r->nchain; j++)
+            tnum(t, r->cand[i].lab.chain_lengths[j], 2);
+    }
+    table_out(doc, t);
+
+    page_heading(doc, 2, "Chain layout of every pair", 80);
+    t = page_table_alloc(11);
+    page_table_head(t, 0, "Field pipe", 0);
+    page_table_head(t, 1, "Chain pipe", 0);
+    page_table_head(t, 2, "Blocks", 2);
+    page_table_head(t, 3, "Block\n[m]", 2);
+    page_table_head(t, 4, "Max block\n[m]", 2);
+    page_table_head(t, 5, "Clearance\n[mm]", 2);
+    page_table_head(t, 6, "Spring\n[N/m]", 2);
+    page_table_head(t, 7, "Chain\n[m]", 2);
+    page_table_head(t, 8, "Slack\n[m]", 2);
+    page_table_head(t, 9, "Buy\n[m]", 2);
+    page_table_head(t, 10, "Rules\nfit/bend/inside", 1);
+    for (i = 0; i < r->ncand; i++)
+        for (j = 0; j < r->nchain; j++) {
+            const struct scale_chain *ch = &r->cand[i].chain[j];
+            page_table_add(t, r->cand[i].pipe.name);
+            page_table_add(t, r->chain_pipe[j].name);
+            page_table_addf(t, "%d", ch->blocks);
+            tnum(t, ch->block_length, 3);
+            tnum(t, ch->max_block_length, 3);
+            tnum(t, ch->clearance * 1e3, 1);
+            tnum(t, ch->spring_stiffness, 0);
+            tnum(t, ch->chain_length, 3);
+            tnum(t, ch->slack, 3);
+            tnum(t, ch->buy_length, 2);
+            snprintf(buf, sizeof buf, "%s/%s/%s", ch->fits ? "yes" : "no",
+                     ch->passes_bend ? "yes" : "no", ch->inside_after_trip ? "yes" : "no");
+            page_table_add(t, buf);
+        }
+    table_out(doc, t);
+}
+
+/* 5. Static forces: tension and normal force vs MD per model, and the Table 5 comparison. */
+static void page_forces(struct page_doc *doc, const struct report_data *rd)
+{
+    const struct scale_result *r = rd->size;
+    struct plot pt, pn;
+    double *md[REPORT_NMODELS] = {0}, *ten[REPORT_NMODELS] = {0}, *nrm[REPORT_NMODELS] = {0};
+    struct page_table *t;
+    size_t i;
+    int m;
+    char head[64];
+
+    page_break(doc);
+    page_heading(doc, 1, "5. Static forces", KEEP);
+    textf(doc, PAGE_BODY_PT,
+          "Pulling out the %s string, bit off bottom. chord = the spreadsheet (eq. 31 at the "
+          "section's mean inclination, no capstan friction); soft-string = the correct physics "
+          "(default); discrete = thesis eqs. (59)/(63) with correct denominators. The normal "
+          "force is per metre of pipe; below zero the pipe rides the HIGH side.",
+          r->cand[rd->cand].pipe.name);
+    plot_init(&pt, "Tension", "MD", "m", "Tension", "kN");
+    plot_init(&pn, "Normal force (contact side)", "MD", "m", "Normal force", "N/m");
+    for (m = 0; m < REPORT_NMODELS; m++) {
+        const struct report_drag *g = &rd->drag[m];
+        size_t k;
+        if (!g->ok || g->st == NULL)
+            continue;
+        md[m] = malloc(g->n * sizeof *md[m]);
+        ten[m] = malloc(g->n * sizeof *ten[m]);
+        nrm[m] = malloc(2 * g->n * sizeof *nrm[m]);
+        if (!md[m] || !ten[m] || !nrm[m])
+            continue;
+        for (k = 0; k < g->n; k++) {
+            md[m][k] = g->st[k].md;
+            ten[m][k] = g->st[k].tension / 1e3;
+        }
+        plot_add(&pt, drag_model_name(g->model), md[m], ten[m], (int)g->n, PLOT_LINE,
+                 m == 0   ? PLOT_DASHED
+                 : m == 2 ? PLOT_DOTTED
+                          : PLOT_SOLID);
+        /* Normal force per length, constant over each interval (a staircase). */
+        for (k = 0; k + 1 < g->n; k++) {
+            double len = g->st[k + 1].md - g->st[k].md;
+            nrm[m][2 * k] = nrm[m][2 * k + 1] = len > 0 ? g->st[k].normal / len : NAN;
+        }
+    }
+    /* The staircase x values need their own arrays. */
+    {
+        double *sx[REPORT_NMODELS] = {0};
+        for (m = 0; m < REPORT_NMODELS; m++) {
+            const struct report_drag *g = &rd->drag[m];
+            size_t k;
+            if (!nrm[m] || g->n < 2)
+                continue;
+            sx[m] = malloc(2 * g->n * sizeof *sx[m]);
+            if (sx[m] == NULL)
+                continue;
+            for (k = 0; k + 1 < g->n; k++) {
+                sx[m][2 * k] = g->st[k].md;
+                sx[m][2 * k + 1] = g->st[k + 1].md;
+            }
+            plot_add(&pn, drag_model_name(g->model), sx[m], nrm[m], (int)(2 * (g->n - 1)),
+                     PLOT_LINE,
+                     m == 0   ? PLOT_DASHED
+                     : m == 2 ? PLOT_DOTTED
+                              : PLOT_SOLID);
+        }
+        plot_add_ref(&pn, 0, "N = 0: high side below, low side above");
+        page_plot(doc, &pt, PLOT_MID);
+        page_plot(doc, &pn, PLOT_MID);
+        for (m = 0; m < REPORT_NMODELS; m++)
+            free(sx[m]);
+    }
+    for (m = 0; m < REPORT_NMODELS; m++) {
+        free(md[m]);
+        free(ten[m]);
+        free(nrm[m]);
+    }
+
+    page_heading(doc, 2, "Model comparison over the section (thesis Table 5 style)", 80);
+    t = page_table_alloc(1 + 3 * REPORT_NMODELS);
+    page_table_head(t, 0, "Field pipe", 0);
+    for (m = 0; m < REPORT_NMODELS; m++) {
+        snprintf(head, sizeof head, "%s\nlower [N]", drag_model_name(models[m]));
+        page_table_head(t, 1 + 3 * m, head, 2);
+        snprintf(head, sizeof head, "%s\nupper [N]", drag_model_name(models[m]));
+        page_table_head(t, 2 + 3 * m, head, 2);
+        snprintf(head, sizeof head, "%s\nnormal [N]", drag_model_name(models[m]));
+        page_table_head(t, 3 + 3 * m, head, 2);
+    }
+    for (i = 0; i < r->ncand; i++) {
+        page_table_add(t, r->cand[i].pipe.name);
+        for (m = 0; m < REPORT_NMODELS; m++) {
+            const struct report_drag *g = &rd->drag[m];
+            tnum(t, g->ok ? g->sum[i].lower : NAN, 0);
+            tnum(t, g->ok ? g->sum[i].upper : NAN, 0);
+            tnum(t, g->ok ? g->sum[i].normal : NAN, 0);
+        }
+    }
+    table_out(doc, t);
+    /* Differences against the spreadsheet, in per cent of the chord upper tension. */
+    t = page_table_alloc(3);
+    page_table_head(t, 0, "Field pipe", 0);
+    page_table_head(t, 1, "soft-string vs chord,\nupper tension [%]", 2);
+    page_table_head(t, 2, "discrete vs chord,\nupper tension [%]", 2);
+    for (i = 0; i < r->ncand; i++) {
+        double c = rd->drag[0].sum[i].upper;
+        page_table_add(t, r->cand[i].pipe.name);
+        tnum(t, rd->drag[0].ok && rd->drag[1].ok ? 100 * (rd->drag[1].sum[i].upper - c) / c : NAN,
+             2);
+        tnum(t, rd->drag[0].ok && rd->drag[2].ok ? 100 * (rd->drag[2].sum[i].upper - c) / c : NAN,
+             2);
+    }
+    table_out(doc, t);
+    for (m = 0; m < REPORT_NMODELS; m++)
+        if (!rd->drag[m].ok)
+            textf(doc, PAGE_BODY_PT - 1, "%s: not computed: %s", drag_model_name(models[m]),
+                  rd->drag[m].why);
+}
+
+/* 6. Checks of the recommended pair, its similarity table and the bill of materials. */
+static void page_checks(struct page_doc *doc, const struct report_data *rd)
+{
+    const struct scale_result *r = rd->size;
+    const struct check_result *ck = rd->check;
+    const struct check_pair *p = NULL;
+    struct page_table *t;
+    size_t i;
+    int k;
+    char buf[64];
+
+    page_break(doc);
+    page_heading(doc, 1, "6. Checks, similarity and bill of materials", KEEP);
+    if (ck == NULL)
+        return;
+    for (i = 0; i < ck->npair; i++)
+        if ((long)ck->pair[i].cand == rd->cand && (long)ck->pair[i].chain == rd->chain)
+            p = &ck->pair[i];
+    if (p == NULL)
+        return;
+    textf(doc, PAGE_BODY_PT, "Checks of the recommended pair: %s field pipe, %s chain.",
+          r->cand[p->cand].pipe.name, r->chain_pipe[p->chain].name);
+    t = page_table_alloc(5);
+    page_table_head(t, 0, "Check", 0);
+    page_table_head(t, 1, "Verdict", 1);
+    page_table_head(t, 2, "Value", 2);
+    page_table_head(t, 3, "Limit", 2);
+    page_table_head(t, 4, "Detail", 0);
+    for (k = 0; k < p->nitem; k++) {
+        const struct check_item *it = &p->item[k];
+        int prec = fabs(it->value) < 10 ? 4 : 1;
+        page_table_add(t, it->id);
+        page_table_add(t, check_status_name(it->status));
+        if (isfinite(it->value))
+            page_table_addf(t, "%s %s", num(buf, sizeof buf, it->value, prec), it->unit);
+        else
+            page_table_add(t, "-");
+        if (isfinite(it->limit))
+            page_table_addf(t, "%s %s", num(buf, sizeof buf, it->limit, prec), it->unit);
+        else
+            page_table_add(t, "-");
+        page_table_add(t, it->detail);
+    }
+    table_out(doc, t);
+
+    page_heading(doc, 2, "Similarity of the length-only downscaling", 80);
+    t = page_table_alloc(6);
+    page_table_head(t, 0, "Quantity", 0);
+    page_table_head(t, 1, "Field", 2);
+    page_table_head(t, 2, "Lab", 2);
+    page_table_head(t, 3, "Lab / field", 2);
+    page_table_head(t, 4, "Kept", 1);
+    page_table_head(t, 5, "Why", 0);
+    for (k = 0; k < p->nsim; k++) {
+        const struct check_sim *s = &p->sim[k];
+        page_table_addf(t, "%s%s%s%s", s->quantity, s->unit[0] ? " [" : "", s->unit,
+                        s->unit[0] ? "]" : "");
+        page_table_addf(t, "%.4g", s->field);
+        page_table_addf(t, "%.4g", s->lab);
+        page_table_addf(t, "%.4g", s->ratio);
+        page_table_add(t, s->kept ? "kept" : "distorted");
+        page_table_add(t, s->why);
+    }
+    table_out(doc, t);
+
+    page_heading(doc, 2, "Bill of materials", 80);
+    if (ck->nbom == 0) {
+        page_text(doc, "No pair passes every check, so there is nothing to order yet.",
+                  PAGE_BODY_PT);
+        return;
+    }
+    t = page_table_alloc(4);
+    page_table_head(t, 0, "Part", 0);
+    page_table_head(t, 1, "Quantity", 2);
+    page_table_head(t, 2, "Unit", 0);
+    page_table_head(t, 3, "Specification", 0);
+    for (k = 0; k < ck->nbom; k++) {
+        const struct check_bom_item *b = &ck->bom[k];
+        page_table_add(t, b->part);
+        tnum(t, b->quantity, b->quantity == floor(b->quantity) ? 0 : 2);
+        page_table_add(t, b->unit);
+        page_table_add(t, b->spec);
+    }
+    table_out(doc, t);
+}
+
+/* 7. The simulated hookload, block displacements and velocities. */
+static void page_simulation(struct page_doc *doc, const struct report_data *rd)
+{
+    const struct chain_result *s = rd->sim;
+    struct plot p;
+    double *hkl = NULL, *blk[PLOT_MAX_SERIES] = {0};
+    size_t i, nb, k, shown;
+    char name[32];
+
+    page_break(doc);
+    page_heading(doc, 1, "7. Dynamic simulation", KEEP);
+    textf(doc, PAGE_BODY_PT,
+          "Mass-spring chain (thesis ch. 5.2.2, eqs. 65-72) pulled by the travelling block: "
+          "static HKL %.2f N, peak %.2f N at %.2f s, %.2f N at the end; block travel %.2f mm.",
+          s->hkl_static, s->hkl_peak, s->t_peak, s->hkl_end, s->bpos_travel * 1e3);
+    hkl = malloc(s->n_out * sizeof *hkl);
+    if (hkl == NULL)
+        return;
+    for (i = 0; i < s->n_out; i++)
+        hkl[i] = s->hkl[i];
+    plot_init(&p, "Hookload", "Time", "s", "HKL", "N");
+    plot_add(&p, "HKL (top spring)", s->time, hkl, (int)s->n_out, PLOT_LINE, PLOT_SOLID);
+    page_plot(doc, &p, PLOT_SHORT);
+    free(hkl);
+    if (s->u == NULL || s->v == NULL)
+        return;
+    nb = s->n_blocks;
+    shown = nb < PLOT_MAX_SERIES - 1 ? nb : PLOT_MAX_SERIES - 1;
+    for (int pass = 0; pass < 2; pass++) {
+        plot_init(&p, pass ? "Block velocities" : "Block displacements (upward travel)", "Time",
+                  "s", pass ? "Velocity" : "Displacement", pass ? "mm/s" : "mm");
+        for (k = 0; k < shown; k++) {
+            /* Blocks shown evenly across the chain when there are many. */
+            size_t b = shown == nb ? k : k * (nb - 1) / (shown - 1);
+            blk[k] = malloc(s->n_out * sizeof *blk[k]);
+            if (blk[k] == NULL)
+                break;
+            for (i = 0; i < s->n_out; i++)
+                blk[k][i] = -(pass ? s->v : s->u)[i * nb + b] * 1e3;
+            snprintf(name, sizeof name, "block %zu", b + 1);
+            plot_add(&p, name, s->time, blk[k], (int)s->n_out, PLOT_LINE, PLOT_SOLID);
+        }
+        page_plot(doc, &p, PLOT_SHORT);
+        for (k = 0; k < shown; k++) {
+            free(blk[k]);
+            blk[k] = NULL;
+        }
+    }
+}
+
+/* 8. Appendix: the survey with the trajectory, flattening and lab columns. */
+static void page_appendix(struct page_doc *doc, const struct report_data *rd)
+{
+    const struct traj *tr = rd->des->traj;
+    const struct profile *pr = rd->prof;
+    struct page_table *t;
+    size_t i, j = 0;
+
+    page_break(doc);
+    page_heading(doc, 1, "Appendix: survey, flattening and lab columns", KEEP);
+    textf(doc, PAGE_BODY_PT - 1,
+          "Stations of %s with the minimum-curvature trajectory. Inside the section: the "
+          "unrolled 2D profile (horizontal) and the lab columns (relative to the section top, "
+          "divided by %.1f). Section ends between stations are interpolated.",
+          base_name(rd->des->survey_path), rd->size->factor);
+    t = page_table_alloc(12);
+    page_table_head(t, 0, "MD\n[m]", 2);
+    page_table_head(t, 1, "Inc\n[deg]", 2);
+    page_table_head(t, 2, "Azi\n[deg]", 2);
+    page_table_head(t, 3, "TVD\n[m]", 2);
+    page_table_head(t, 4, "North\n[m]", 2);
+    page_table_head(t, 5, "East\n[m]", 2);
+    page_table_head(t, 6, "DLS\n[deg/30 m]", 2);
+    page_table_head(t, 7, "2D TVD\n[m]", 2);
+    page_table_head(t, 8, "2D horiz.\n[m]", 2);
+    page_table_head(t, 9, "Lab MD\n[m]", 2);
+    page_table_head(t, 10, "Lab TVD\n[m]", 2);
+    page_table_head(t, 11, "Lab horiz.\n[m]", 2);
+    for (i = 0; i < tr->n; i++) {
+        /* Profile rows (interpolated ends included) in MD order with the stations. */
+        while (pr && j < pr->n && pr->md[j] < tr->md[i] - 1e-6) {
+            tnum(t, pr->md[j], 1);
+            tnum(t, pr->inc[j] * DEG, 2);
+            page_table_add(t, "");
+            page_table_add(t, "");
+            page_table_add(t, "");
+            page_table_add(t, "");
+            page_table_add(t, "");
+            tnum(t, pr->tvd[j], 2);
+            tnum(t, pr->horiz[j], 2);
+            tnum(t, pr->lab_md[j], 3);
+            tnum(t, pr->lab_tvd[j], 3);
+            tnum(t, pr->lab_horiz[j], 3);
+            j++;
+        }
+        tnum(t, tr->md[i], 1);
+        tnum(t, tr->inc[i] * DEG, 2);
+        tnum(t, tr->azi[i] * DEG, 2);
+        tnum(t, tr->tvd[i], 2);
+        tnum(t, tr->north[i], 2);
+        tnum(t, tr->east[i], 2);
+        tnum(t, tr->dls[i] * DEG * DLS_LENGTH, 2);
+        if (pr && j < pr->n && fabs(pr->md[j] - tr->md[i]) <= 1e-6) {
+            tnum(t, pr->tvd[j], 2);
+            tnum(t, pr->horiz[j], 2);
+            tnum(t, pr->lab_md[j], 3);
+            tnum(t, pr->lab_tvd[j], 3);
+            tnum(t, pr->lab_horiz[j], 3);
+            j++;
+        } else {
+            for (int e = 0; e < 5; e++)
+                page_table_add(t, "");
+        }
+    }
+    table_out(doc, t);
+}
+
+int report_write(const char *path, const struct report_data *rd, struct diag *d)
+{
+    struct page_doc doc;
+    struct page_meta m = {0};
+    char title[300];
+    size_t n;
+    const char *name = rd->des->name && rd->des->name[0] ? rd->des->name : base_name(rd->des->path);
+
+    trunc_copy(title, sizeof title, "Rig design report: ");
+    trunc_copy(title + strlen(title), sizeof title - strlen(title), name);
+    m.title = title;
+    m.subject = "Lab bent-pipe hookload rig: downscaling, sizing, forces and checks";
+    m.keywords = "bendrig, hookload, bent pipe, downscaling, torque and drag";
+    m.creator = "bendrig " PACKAGE_VERSION;
+    m.date = page_date();
+    if (page_open(&doc, path, PAGE_A4_W, PAGE_A4_H, &m, d) < 0)
+        return -1;
+    trunc_copy(doc.footer, sizeof doc.footer / 2, name);
+    n = strlen(doc.footer);
+    snprintf(doc.footer + n, sizeof doc.footer - n, " (%s)", rd->date);
+    page_summary(&doc, rd);
+    page_trajectory(&doc, rd);
+    page_lab(&doc, rd);
+    page_sizing(&doc, rd);
+    page_forces(&doc, rd);
+    page_checks(&doc, rd);
+    if (rd->sim != NULL)
+        page_simulation(&doc, rd);
+    page_appendix(&doc, rd);
+    if (cairo_status(doc.cr) != CAIRO_STATUS_SUCCESS) {
+        cairo_status_t st = cairo_status(doc.cr);
+        page_abort(&doc);
+        return diag_set(d, EXIT_SYSTEM, path, 0, 0, "cannot draw the report: %s",
+                        cairo_status_to_string(st));
+    }
+    return page_close(&doc, d);
+}
