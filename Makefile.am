@@ -47,7 +47,7 @@ designs_DATA += designs/iscwsa1-buildup.yaml designs/iscwsa1-survey.csv
 
 # -- dynamic chain and fit (issues 5, 8)
 libbendrig_a_SOURCES += \
-	src/chain.c src/chain.h \
+	src/chain.c src/chain.h src/chainbuild.c src/chainbuild.h \
 	src/cmd-simulate.c src/cmd-fit.c src/cmd-bench.c
 # -- end chain
 

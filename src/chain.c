@@ -6,18 +6,22 @@
  * Choice of stepper.  The chain is mildly stiff: the top wireline (277310
  * N/m) on a 20.38 kg block oscillates at about 117 rad/s while the block
  * moves over tens of seconds, and a field string of 9.1 m joints has axial
- * modes up to 2c/L ~ 1200 rad/s.  GSL's implicit steppers (rk2imp, rk4imp,
+ * modes up to 2c/L ~ 1100 rad/s.  GSL's implicit steppers (rk2imp, rk4imp,
  * bsimp, msbdf) factor a dense 2n x 2n Jacobian, O(n^3) time and O(n^2)
  * memory per factorisation, which rules out 1000- and 5000-block strings.
  * An explicit Runge-Kutta step costs O(n) (the right-hand side is a
- * tridiagonal sweep), and its stability limit h < ~3/omega_max depends on
- * the joint length and the pipe, not on n, so a run costs O(n) overall.
- * Where the chain oscillates (the stepwise block motion excites the top
- * block at 117 rad/s, and the thesis figures show it) the step is limited
+ * tridiagonal sweep), and its stability limit h < C/omega_max depends on
+ * the joint length and the pipe, not on n, so a run costs O(n) overall
+ * (measured: 1.1 ms per block per 60 s simulated, 10 to 5000 blocks).
+ * Where the chain oscillates (the stepwise block motion kicks the top block
+ * every 0.1 s, and the thesis figures show it ringing) the step is limited
  * by accuracy anyway, so an implicit method would buy nothing there.
- * rkf45 (6 evaluations, 5th-order solution) measured fastest for the
- * tolerances we need (tests/bench/chain-bench.sh, `bendrig bench`), so it
- * is the default; rkck, rk8pd, rk4 and msadams can be chosen for comparison.
+ * Field strings are stability-limited (the step count hardly changes from
+ * rel_tol 1e-6 to 1e-10), and there rk8pd's large stability region pays for
+ * its 13 stages: 222k right-hand sides per 60 s against 282k for rkck and
+ * 304k for rkf45; in the stepwise thesis case it needs 72k against 99k
+ * (rkck) and 128k (rkf45).  So rk8pd is the default; the others can be
+ * chosen (`stepper:`, --stepper) for comparison (`bendrig bench`).
  */
 #include "chain.h"
 
@@ -177,7 +181,7 @@ struct chain *chain_alloc(size_t n)
     c->hold_interval = NAN;
     c->rel_tol = CHAIN_DEFAULT_REL_TOL;
     c->abs_tol = CHAIN_DEFAULT_ABS_TOL;
-    c->stepper = CHAIN_STEPPER_RKF45;
+    c->stepper = CHAIN_STEPPER_RK8PD;
     return c;
 }
 
@@ -702,17 +706,35 @@ static void accel_at(struct chain_ws *w, double t, double b, const double *u, co
                      double *a)
 {
     size_t k, n = w->n;
-    double Fb = 0.0; /* spring force below block k (none below the deepest) */
+    double *restrict F = w->F;
+    const double *restrict F0 = w->F0, *restrict K = w->K, *restrict gc = w->gc;
+    const double *restrict gs = w->gs, *restrict sh = w->sh, *restrict ch = w->ch;
+    const double *restrict im = w->im, *restrict D = w->D, *restrict mu = w->mu;
 
-    for (k = 0; k < n; k++) {
-        /* eqs. (65)-(67) */
-        double Fk = w->F0[k] + w->K[k] * (k + 1 < n ? u[k] - u[k + 1] : u[k] + b);
-        /* normal force, eq. (55)/(56) without the absolute value (negative: high side) */
-        double N = w->gs[k] - (Fk + Fb) * w->sh[k];
-        /* eqs. (68)-(72): axial balance of block k */
-        a[k] = (w->gc[k] + friction(w, k, N, v[k], t) - (Fk - Fb) * w->ch[k] - w->D[k] * v[k]) *
-               w->im[k];
-        Fb = Fk;
+    /* eqs. (65)-(67): spring forces (a separate pass, so both loops vectorise) */
+    for (k = 0; k + 1 < n; k++)
+        F[k] = F0[k] + K[k] * (u[k] - u[k + 1]);
+    F[n - 1] = F0[n - 1] + K[n - 1] * (u[n - 1] + b);
+
+    /* deepest block: no spring below (bit off bottom), eq. (68)-(70) */
+    {
+        double N = gs[0] - F[0] * sh[0];
+        a[0] = (gc[0] + friction(w, 0, N, v[0], t) - F[0] * ch[0] - D[0] * v[0]) * im[0];
+    }
+    if (w->fr.law == CHAIN_LAW_RESISTING && w->ns == 0) {
+        /* the thesis's active branch, without the stochastic term: the fast path */
+        for (k = 1; k < n; k++) {
+            /* normal force, eq. (55)/(56) (negative: high side), friction +mu|N| */
+            double N = gs[k] - (F[k] + F[k - 1]) * sh[k];
+            /* eqs. (71)-(72): axial balance of block k */
+            a[k] = (gc[k] + mu[k] * fabs(N) - (F[k] - F[k - 1]) * ch[k] - D[k] * v[k]) * im[k];
+        }
+        return;
+    }
+    for (k = 1; k < n; k++) {
+        double N = gs[k] - (F[k] + F[k - 1]) * sh[k];
+        a[k] = (gc[k] + friction(w, k, N, v[k], t) - (F[k] - F[k - 1]) * ch[k] - D[k] * v[k]) *
+               im[k];
     }
 }
 
@@ -857,13 +879,17 @@ static double hold_interval(const struct chain *c)
                                                                : c->output_interval;
 }
 
-/* Integrate w->y from *t to t1 with the current right-hand side. */
-static int integrate(struct chain_ws *w, double *t, double t1, double *h, unsigned long *steps,
-                     struct diag *d)
+/* Integrate w->y from *t to t1 with the current right-hand side; *first gets the first step. */
+static int integrate(struct chain_ws *w, double *t, double t1, double *h, double *first,
+                     unsigned long *steps, struct diag *d)
 {
+    double t0 = *t;
+
     while (*t < t1) {
         int status =
             gsl_odeiv2_evolve_apply(w->drv->e, w->drv->c, w->drv->s, &w->sys, t, t1, h, w->y);
+        if (*t > t0 && first != NULL && *first == 0)
+            *first = *t - t0;
         if (status != GSL_SUCCESS)
             return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "integrator failed at t = %g s: %s", *t,
                             gsl_strerror(status));
@@ -879,6 +905,7 @@ int chain_run(const struct chain *c, struct chain_ws *w, struct chain_result *r,
 {
     size_t i, k, n, n_out, j = 1;
     double t, t_start, t_end, next_progress = CHAIN_PROGRESS_STEP, h, hold, eps;
+    double h_jump = 0; /* stepwise: the first step taken after the last jump of bpos */
     unsigned long steps = 0;
 
     if (chain_prepare(c, w, d) != 0)
@@ -912,10 +939,17 @@ int chain_run(const struct chain *c, struct chain_ws *w, struct chain_result *r,
                     at_grid = 1;
                 w->b_held = source_bpos(w, t_start + (double)(j - 1) * hold) - w->bpos0;
             }
-            if (integrate(w, &t, tb, &h, &steps, d) != 0)
+            if (integrate(w, &t, tb, &h, at_grid && h_jump == 0 ? &h_jump : NULL, &steps, d))
                 return -1;
-            if (at_grid)
+            if (at_grid) {
                 j++;
+                /* the next interval starts with a jump of bpos: start it with the step
+                   that worked after the previous jump instead of the smooth-flow step the
+                   controller has grown to (saves most rejected steps) */
+                if (h_jump > 0 && h > h_jump)
+                    h = h_jump;
+                h_jump = 0;
+            }
         }
         record(w, r, i, t1, w->y);
         if (w->progress != NULL) {

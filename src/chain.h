@@ -124,7 +124,7 @@ enum chain_init {
     CHAIN_INIT_PRINTED_BUG, /* Appendix C's static_drag_force: denominators use incl_dlt(1) */
 };
 
-/* GSL odeiv2 stepper (see chain_stepper_name; the default is justified in chain.c). */
+/* GSL odeiv2 stepper (see chain_stepper_name; the default, rk8pd, is justified in chain.c). */
 enum chain_stepper {
     CHAIN_STEPPER_RKF45,
     CHAIN_STEPPER_RKCK,

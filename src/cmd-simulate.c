@@ -1,25 +1,413 @@
-/* bendrig simulate: not implemented yet (placeholder until its issue lands). */
+/*
+ * bendrig simulate: run the dynamic mass-spring chain of a design's
+ * `simulation:` block (thesis 5.2.2, eqs. 65-72) and print the hookload the
+ * rig's load cell would read: CSV time, bpos, hkl (and each block's
+ * displacement and velocity with --blocks), or a JSON summary.  The design
+ * may be a full design (survey, field, lab) or a file holding only a
+ * `simulation:` block with an explicit chain (designs/thesis-chain.yaml).
+ */
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
 
+#include "chain.h"
+#include "chainbuild.h"
 #include "cmd.h"
+#include "design.h"
+#include "simcfg.h"
+#include "units.h"
+#include "yamldoc.h"
+
+/* Runs shorter than this (s of wall time) never show a progress bar. */
+#define SIM_PROGRESS_DELAY 1.0
+/* Width of the progress bar in characters. */
+#define SIM_PROGRESS_WIDTH 40
 
 extern const struct cmd_entry cmd_simulate_entry;
+
+enum { OPT_BLOCKS = CMD_OPT_BASE, OPT_FIELD, OPT_JOINT, OPT_STEPPER };
+
+struct sim_opts {
+    int blocks;
+    int field;
+    double joint; /* m, NAN = the design's */
+    int stepper;  /* -1 = the design's */
+};
+
+/* Handle simulate's own options. */
+static int opt_fn(int key, const char *arg, void *ctx)
+{
+    struct sim_opts *o = ctx;
+    char err[256];
+    enum chain_stepper st;
+
+    switch (key) {
+    case OPT_BLOCKS:
+        o->blocks = 1;
+        return 0;
+    case OPT_FIELD:
+        o->field = 1;
+        return 0;
+    case OPT_JOINT:
+        if (units_parse(arg, UNIT_LENGTH, &o->joint, err, sizeof err, NULL) != 0 ||
+            !(o->joint > 0)) {
+            cmd_usage_error(&cmd_simulate_entry, "--joint must be a positive length, got '%s'",
+                            arg);
+            return -1;
+        }
+        return 0;
+    case OPT_STEPPER:
+        if (chain_stepper_parse(arg, &st) != 0) {
+            cmd_usage_error(&cmd_simulate_entry,
+                            "--stepper must be rk8pd, rkf45, rkck, rk4 or msadams, got '%s'",
+                            arg);
+            return -1;
+        }
+        o->stepper = (int)st;
+        return 0;
+    }
+    return -1;
+}
+
+/* The progress bar state: drawn on stderr, only on a terminal, after SIM_PROGRESS_DELAY. */
+struct progress {
+    struct timespec start;
+    int tty, shown;
+};
+
+/* Seconds since p started. */
+static double elapsed(const struct progress *p)
+{
+    struct timespec now;
+
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    return (double)(now.tv_sec - p->start.tv_sec) + 1e-9 * (double)(now.tv_nsec - p->start.tv_nsec);
+}
+
+/* chain_run's progress callback: draw "[#####     ]  45 %". */
+static int progress_fn(double frac, void *ctx)
+{
+    struct progress *p = ctx;
+    int i, fill = (int)(frac * SIM_PROGRESS_WIDTH + 0.5);
+
+    if (!p->tty || elapsed(p) < SIM_PROGRESS_DELAY)
+        return 0;
+    p->shown = 1;
+    fputs("\rsimulate [", stderr);
+    for (i = 0; i < SIM_PROGRESS_WIDTH; i++)
+        fputc(i < fill ? '#' : ' ', stderr);
+    fprintf(stderr, "] %3d %%", (int)(frac * 100 + 0.5));
+    fflush(stderr);
+    return 0;
+}
+
+/* Top-level keys of a file that holds only a simulation block. */
+static int h_sim_only(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return simcfg_parse(y, v, (struct sim_config **)ctx, d);
+}
+
+static const struct yamldoc_key sim_only_keys[] = {
+    {"name", YAML_SCALAR_NODE, NULL, 0},
+    {"description", YAML_SCALAR_NODE, NULL, 0},
+    {"simulation", YAML_MAPPING_NODE, h_sim_only, YAMLDOC_REQUIRED},
+    {NULL, 0, NULL, 0},
+};
+
+/*
+ * Load path: a full design (it has `survey:`) through design_load, else a
+ * file with only a simulation block.  Sets *des (may stay NULL) and *sim
+ * (owned by *des when there is one).  Returns 0 or -1 with d set.
+ */
+static int load(const char *path, struct design **des, struct sim_config **sim,
+                struct sim_config **own, struct diag *d)
+{
+    struct yamldoc y;
+    yaml_node_t *root;
+    int full, rc;
+
+    memset(&y, 0, sizeof y);
+    *des = NULL;
+    *sim = *own = NULL;
+    if (yamldoc_load_file(&y, path, d) < 0) {
+        yamldoc_free(&y);
+        return -1;
+    }
+    root = yamldoc_root(&y);
+    if (yamldoc_expect(&y, root, YAML_MAPPING_NODE, "a design", d) < 0) {
+        yamldoc_free(&y);
+        return -1;
+    }
+    full = yamldoc_map_get(&y, root, "survey") != NULL;
+    if (!full) {
+        rc = yamldoc_walk_map(&y, root, "the design", sim_only_keys, own, d);
+        yamldoc_free(&y);
+        *sim = *own;
+        return rc;
+    }
+    yamldoc_free(&y);
+    *des = design_load(path, d);
+    if (*des == NULL)
+        return -1;
+    *sim = (*des)->sim;
+    if (*sim == NULL)
+        return diag_set(d, EXIT_BAD_INPUT, path, 0, 0,
+                        "the design has no simulation block (see bendrig-design(5))");
+    return 0;
+}
+
+/* Write the CSV time series: time, bpos, hkl (+ x_k, v_k per block). */
+static void write_csv(FILE *fp, const struct chain_result *r, int blocks, enum unit_system u)
+{
+    const char *lu = units_name(UNIT_LENGTH, u), *fu = units_name(UNIT_FORCE, u);
+    const char *vu = units_name(UNIT_VELOCITY, u);
+    size_t i, k, n = r->n_blocks;
+
+    fprintf(fp, "time [s],bpos [%s],hkl [%s]", lu, fu);
+    if (blocks)
+        for (k = 0; k < n; k++)
+            fprintf(fp, ",x%zu [%s],v%zu [%s]", k + 1, lu, k + 1, vu);
+    fputc('\n', fp);
+    for (i = 0; i < r->n_out; i++) {
+        fprintf(fp, "%.6g,%.9g,%.9g", r->time[i], units_display(r->bpos[i], UNIT_LENGTH, u),
+                units_display(r->hkl[i], UNIT_FORCE, u));
+        if (blocks)
+            for (k = 0; k < n; k++)
+                fprintf(fp, ",%.9g,%.9g", units_display(r->u[i * n + k], UNIT_LENGTH, u),
+                        units_display(r->v[i * n + k], UNIT_VELOCITY, u));
+        fputc('\n', fp);
+    }
+}
+
+/* Write the aligned table of the time series (--format table). */
+static int write_table(FILE *fp, const struct chain_result *r, int blocks, enum unit_system u)
+{
+    size_t i, k, n = r->n_blocks, ncol = 3 + (blocks ? 2 * n : 0);
+    struct table *t = table_alloc((int)ncol);
+    char name[32];
+    int rc;
+
+    if (t == NULL)
+        return -1;
+    table_column(t, 0, "time", "s", 2);
+    table_column(t, 1, "bpos", units_name(UNIT_LENGTH, u), 6);
+    table_column(t, 2, "hkl", units_name(UNIT_FORCE, u), 2);
+    for (k = 0; blocks && k < n; k++) {
+        snprintf(name, sizeof name, "x%zu", k + 1);
+        table_column(t, (int)(3 + 2 * k), name, units_name(UNIT_LENGTH, u), 6);
+        snprintf(name, sizeof name, "v%zu", k + 1);
+        table_column(t, (int)(4 + 2 * k), name, units_name(UNIT_VELOCITY, u), 6);
+    }
+    for (i = 0; i < r->n_out; i++) {
+        table_num(t, r->time[i]);
+        table_num(t, units_display(r->bpos[i], UNIT_LENGTH, u));
+        table_num(t, units_display(r->hkl[i], UNIT_FORCE, u));
+        for (k = 0; blocks && k < n; k++) {
+            table_num(t, units_display(r->u[i * n + k], UNIT_LENGTH, u));
+            table_num(t, units_display(r->v[i * n + k], UNIT_VELOCITY, u));
+        }
+    }
+    rc = table_print(t, fp, OUT_TABLE);
+    table_free(t);
+    return rc;
+}
+
+/* Write the JSON summary (SI). */
+static void write_json(FILE *fp, const struct chain_result *r)
+{
+    struct json j;
+    size_t k;
+
+    json_init(&j, fp);
+    json_obj_begin(&j);
+    json_kv_num(&j, "hkl_static", r->hkl_static);
+    json_kv_num(&j, "hkl_peak", r->hkl_peak);
+    json_kv_num(&j, "t_peak", r->t_peak);
+    json_kv_num(&j, "hkl_end", r->hkl_end);
+    json_kv_num(&j, "travel", r->bpos_travel);
+    json_key(&j, "displacement");
+    json_arr_begin(&j);
+    for (k = 0; k < r->n_blocks; k++)
+        json_num(&j, r->travel[k]);
+    json_arr_end(&j);
+    json_obj_end(&j);
+    fputc('\n', fp);
+}
+
+/* 1 when argv names --format explicitly (simulate prints CSV by default). */
+static int format_given(int argc, char **argv)
+{
+    int i;
+
+    for (i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--") == 0)
+            break;
+        if (strncmp(argv[i], "--format", 8) == 0 && (argv[i][8] == '\0' || argv[i][8] == '='))
+            return 1;
+    }
+    return 0;
+}
+
+/* 1 when option word a takes the next word as its argument. */
+static int takes_arg(const char *a)
+{
+    static const char *const with[] = {"-o", "--output", "--format", "--units", "--joint",
+                                       "--stepper", NULL};
+    int i;
+
+    for (i = 0; with[i] != NULL; i++)
+        if (strcmp(a, with[i]) == 0)
+            return 1;
+    return 0;
+}
+
+/*
+ * Move options written after DESIGN in front of it, so that the issue's
+ * `bendrig simulate DESIGN -o hkl.csv --blocks` parses (cmd_parse stops at
+ * the first positional word).  Permutes argv[1..argc-1] in place.
+ */
+static void options_first(int argc, char **argv)
+{
+    char **tmp = malloc((size_t)argc * sizeof *tmp);
+    int i, n = 1, npos = 0, dashdash = 0;
+    char **pos;
+
+    if (tmp == NULL)
+        return;
+    pos = malloc((size_t)argc * sizeof *pos);
+    if (pos == NULL) {
+        free(tmp);
+        return;
+    }
+    tmp[0] = argv[0];
+    for (i = 1; i < argc; i++) {
+        if (dashdash || argv[i][0] != '-' || argv[i][1] == '\0') {
+            pos[npos++] = argv[i];
+        } else if (strcmp(argv[i], "--") == 0) {
+            dashdash = 1;
+        } else {
+            tmp[n++] = argv[i];
+            if (takes_arg(argv[i]) && i + 1 < argc)
+                tmp[n++] = argv[++i];
+        }
+    }
+    if (dashdash)
+        tmp[n++] = "--";
+    for (i = 0; i < npos; i++)
+        tmp[n++] = pos[i];
+    memcpy(argv, tmp, (size_t)n * sizeof *argv);
+    free(pos);
+    free(tmp);
+}
+
 static int run(int argc, char **argv)
 {
+    static const struct option longopts[] = {
+        {"blocks", no_argument, NULL, OPT_BLOCKS},
+        {"field", no_argument, NULL, OPT_FIELD},
+        {"joint", required_argument, NULL, OPT_JOINT},
+        {"stepper", required_argument, NULL, OPT_STEPPER},
+        {NULL, 0, NULL, 0},
+    };
+    struct sim_opts so = {0, 0, NAN, -1};
     struct cmd_opts o;
-    int status;
+    struct design *des = NULL;
+    struct sim_config *sim = NULL, *own = NULL;
+    struct chain *c = NULL;
+    struct chain_ws *w = NULL;
+    struct chain_result *r = NULL;
+    struct progress prog;
+    struct out out;
+    struct diag d;
+    int status, first, rc = EXIT_OK;
+    enum out_format fmt;
 
-    if (cmd_parse(&cmd_simulate_entry, argc, argv, NULL, NULL, NULL, &o, &status) < 0)
+    options_first(argc, argv);
+    first = cmd_parse(&cmd_simulate_entry, argc, argv, longopts, opt_fn, &so, &o, &status);
+    if (first < 0)
         return status;
-    fputs("bendrig: simulate: not implemented yet\n", stderr);
-    return EXIT_SYSTEM;
+    fmt = format_given(argc, argv) ? o.format : OUT_CSV;
+    diag_clear(&d);
+    if (load(argv[first], &des, &sim, &own, &d) < 0) {
+        rc = cmd_fail(&d);
+        goto done;
+    }
+    if (so.field || sim->source != SIM_CHAIN_LIST) {
+        if (chainbuild_from_design(des, sim, so.field, so.joint, &c, &d) < 0) {
+            rc = cmd_fail(&d);
+            goto done;
+        }
+    } else if ((c = simcfg_chain(sim, sim->blocks, sim->nblocks, &d)) == NULL) {
+        rc = cmd_fail(&d);
+        goto done;
+    }
+    if (so.stepper >= 0)
+        c->stepper = (enum chain_stepper)so.stepper;
+    c->store_blocks = so.blocks && fmt != OUT_JSON;
+    if (chain_validate(c, &d) < 0) {
+        snprintf(d.file, sizeof d.file, "%s", argv[first]);
+        rc = cmd_fail(&d);
+        goto done;
+    }
+    w = chain_ws_alloc(c->n);
+    r = chain_result_alloc(c);
+    if (w == NULL || r == NULL) {
+        diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        rc = cmd_fail(&d);
+        goto done;
+    }
+    memset(&prog, 0, sizeof prog);
+    prog.tty = isatty(STDERR_FILENO);
+    clock_gettime(CLOCK_MONOTONIC, &prog.start);
+    chain_ws_progress(w, progress_fn, &prog);
+    status = chain_run(c, w, r, &d);
+    if (prog.shown)
+        fputs("\r\033[K", stderr);
+    if (status < 0) {
+        rc = cmd_fail(&d);
+        goto done;
+    }
+    if (out_open(&out, o.output, &d) < 0) {
+        rc = cmd_fail(&d);
+        goto done;
+    }
+    if (fmt == OUT_JSON)
+        write_json(out.fp, r);
+    else if (fmt == OUT_CSV)
+        write_csv(out.fp, r, c->store_blocks, o.units);
+    else if (write_table(out.fp, r, c->store_blocks, o.units) < 0) {
+        out_abort(&out);
+        diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        rc = cmd_fail(&d);
+        goto done;
+    }
+    if (out_commit(&out, &d) < 0)
+        rc = cmd_fail(&d);
+done:
+    chain_result_free(r);
+    chain_ws_free(w);
+    chain_free(c);
+    simcfg_free(own);
+    design_free(des);
+    return rc;
 }
 
 const struct cmd_entry cmd_simulate_entry = {
     .name = "simulate",
-    .summary = "(not implemented yet)",
-    .usage = "ARGS",
-    .min_args = 0,
-    .max_args = -1,
+    .summary = "simulate the hookload of the dynamic mass-spring chain",
+    .usage = "DESIGN [-o FILE] [--blocks] [--field [--joint LENGTH]]",
+    .help = "Runs the dynamic model of thesis 5.2.2 on the design's simulation block and\n"
+            "prints CSV time, bpos, hkl (default), an aligned table (--format table) or a\n"
+            "JSON summary (--format json).\n\n"
+            "options:\n"
+            "  --blocks          add each block's displacement x and velocity v\n"
+            "  --field           simulate the field string, one block per joint\n"
+            "  --joint LENGTH    joint length of the field chain (default 9.1 m)\n"
+            "  --stepper NAME    GSL stepper: rk8pd (default), rkf45, rkck, rk4, msadams\n",
+    .min_args = 1,
+    .max_args = 1,
     .run = run,
 };

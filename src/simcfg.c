@@ -1,23 +1,655 @@
 /*
- * Placeholder parsers of the `simulation:` and `measurements:` blocks, so
- * that designs link before the dynamic-chain module (issue 5) replaces this
- * file: both blocks are rejected as not supported yet.
+ * The `simulation:` block of a design (man/bendrig-design.5, SIMULATION):
+ * the chain, its friction law, the block motion and the run, read into a
+ * struct sim_config; and the measured block-position file it may name.
+ * The `measurements:` block (issue 8) is still rejected here.
  */
 #include "simcfg.h"
 
-#include <stddef.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "csvread.h"
+#include "units.h"
+
+/* Largest friction factor accepted (a steel-on-rock factor is below 1). */
+#define SIMCFG_MAX_MU 2.0
+/* Largest buoyancy factor accepted (1 = no mud; a light fluid cannot lift steel). */
+#define SIMCFG_MAX_BUOYANCY 1.0
+
+/* Parser state: the config being filled and the block item being read. */
+struct ctx {
+    struct sim_config *s;
+    struct chain_block *blk; /* current chain item */
+    int seen_still, seen_accel;
+    yaml_node_t *block_node;
+};
+
+/* Resolve rel relative to the directory of base into buf (absolute rel kept); 0 or -1. */
+static int relative_path(const char *base, const char *rel, char *buf, size_t size)
+{
+    const char *slash = base != NULL ? strrchr(base, '/') : NULL;
+    int n;
+
+    if (rel[0] == '/' || slash == NULL)
+        n = snprintf(buf, size, "%s", rel);
+    else
+        n = snprintf(buf, size, "%.*s%s", (int)(slash - base + 1), base, rel);
+    return n >= 0 && (size_t)n < size ? 0 : -1;
+}
+
+/* ---- chain items ---- */
+
+static int h_mass(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "mass", UNIT_MASS, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)c)->blk->mass, d);
+}
+
+static int h_incl(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "inclination", UNIT_ANGLE, 0, 3.14159265358979323846, 0,
+                                  &((struct ctx *)c)->blk->incl, d);
+}
+
+static int h_dincl(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "inclination_change", UNIT_ANGLE, -3.14, 3.14, 0,
+                                  &((struct ctx *)c)->blk->dincl, d);
+}
+
+static int h_spring(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "spring", UNIT_STIFFNESS, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)c)->blk->spring, d);
+}
+
+static int h_bdamping(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "damping", UNIT_DAMPING, 0, HUGE_VAL, 0,
+                                  &((struct ctx *)c)->blk->damping, d);
+}
+
+static int h_bfriction(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "friction", UNIT_NONE, 0, SIMCFG_MAX_MU, 0,
+                                  &((struct ctx *)c)->blk->mu, d);
+}
+
+static int h_ignore_length(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    double len;
+    (void)c;
+    return yamldoc_quantity_range(y, v, "length", UNIT_LENGTH, 0, HUGE_VAL, 0, &len, d);
+}
+
+static const struct yamldoc_key item_keys[] = {
+    {"mass", YAML_SCALAR_NODE, h_mass, YAMLDOC_REQUIRED},
+    {"inclination", YAML_SCALAR_NODE, h_incl, YAMLDOC_REQUIRED},
+    {"inclination_change", YAML_SCALAR_NODE, h_dincl, 0},
+    {"spring", YAML_SCALAR_NODE, h_spring, YAMLDOC_REQUIRED},
+    {"damping", YAML_SCALAR_NODE, h_bdamping, 0},
+    {"friction", YAML_SCALAR_NODE, h_bfriction, 0},
+    {"length", YAML_SCALAR_NODE, h_ignore_length, 0},
+    {NULL, 0, NULL, 0},
+};
+
+static int chain_item(struct yamldoc *y, yaml_node_t *item, int i, void *c, struct diag *d)
+{
+    struct ctx *x = c;
+
+    x->blk = &x->s->blocks[i];
+    x->blk->damping = NAN;
+    x->blk->mu = NAN;
+    return yamldoc_walk_map(y, item, "chain item", item_keys, c, d);
+}
+
+static int h_chain(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    static const char *const sources[] = {"list", "lab", "field", NULL};
+    struct sim_config *s = ((struct ctx *)c)->s;
+    int n, src;
+
+    if (v->type == YAML_SCALAR_NODE) {
+        if (yamldoc_enum(y, v, "chain", sources, &src, d) < 0)
+            return -1;
+        if (src == SIM_CHAIN_LIST)
+            return yamldoc_error(y, v, d, "chain must be lab, field or a list of blocks");
+        s->source = (enum sim_chain_source)src;
+        return 0;
+    }
+    if (v->type != YAML_SEQUENCE_NODE)
+        return yamldoc_error(y, v, d, "chain must be lab, field or a list of blocks, got a %s",
+                             yamldoc_type_name(v->type));
+    n = yamldoc_seq_len(v);
+    if (n < 1 || n > CHAIN_MAX_BLOCKS)
+        return yamldoc_error(y, v, d, "chain needs between 1 and %d blocks, got %d",
+                             CHAIN_MAX_BLOCKS, n);
+    s->blocks = calloc((size_t)n, sizeof *s->blocks);
+    if (s->blocks == NULL)
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+    s->nblocks = (size_t)n;
+    s->source = SIM_CHAIN_LIST;
+    return yamldoc_walk_seq(y, v, "chain", chain_item, c, d);
+}
+
+/* ---- damping: one number or a list ---- */
+
+static int damping_item(struct yamldoc *y, yaml_node_t *item, int i, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, item, "damping", UNIT_DAMPING, 0, HUGE_VAL, 0,
+                                  &((struct ctx *)c)->s->damping[i], d);
+}
+
+static int h_damping(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    struct sim_config *s = ((struct ctx *)c)->s;
+    int n;
+
+    if (v->type == YAML_SCALAR_NODE)
+        return yamldoc_quantity_range(y, v, "damping", UNIT_DAMPING, 0, HUGE_VAL, 0,
+                                      &s->damping_all, d);
+    if (v->type != YAML_SEQUENCE_NODE)
+        return yamldoc_error(y, v, d, "damping must be a number or a list, got a %s",
+                             yamldoc_type_name(v->type));
+    n = yamldoc_seq_len(v);
+    if (n < 1 || n > CHAIN_MAX_BLOCKS)
+        return yamldoc_error(y, v, d, "damping list needs between 1 and %d values, got %d",
+                             CHAIN_MAX_BLOCKS, n);
+    s->damping = calloc((size_t)n, sizeof *s->damping);
+    if (s->damping == NULL)
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+    s->ndamping = (size_t)n;
+    return yamldoc_walk_seq(y, v, "damping", damping_item, c, d);
+}
+
+/* ---- friction ---- */
+
+#define FR(c) (&((struct ctx *)(c))->s->run.friction)
+
+static int h_law(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    static const char *const names[] = {"resisting", "coulomb", "stribeck", "viscous",
+                                        "coulomb-viscous", NULL};
+    int law;
+
+    if (yamldoc_enum(y, v, "friction law", names, &law, d) < 0)
+        return -1;
+    FR(c)->law = (enum chain_law)law;
+    return 0;
+}
+
+static int h_mu(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "mu", UNIT_NONE, 0, SIMCFG_MAX_MU, 0, &FR(c)->mu, d);
+}
+
+static int h_mu_break(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "mu_break", UNIT_NONE, 0, SIMCFG_MAX_MU, 0,
+                                  &FR(c)->mu_break, d);
+}
+
+static int h_decay(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "decay (s/m)", UNIT_NONE, 0, HUGE_VAL, 0, &FR(c)->cv, d);
+}
+
+static int h_viscous(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "viscous", UNIT_DAMPING, 0, HUGE_VAL, 0,
+                                  &FR(c)->viscous, d);
+}
+
+static int h_k_tanh(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "k_tanh (s/m)", UNIT_NONE, 0, HUGE_VAL, 1,
+                                  &FR(c)->k_tanh, d);
+}
+
+static int h_k_sat(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "k_sat (s/m)", UNIT_NONE, 0, HUGE_VAL, 1, &FR(c)->k_sat,
+                                  d);
+}
+
+static int h_amplitude(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "amplitude", UNIT_NONE, 0, SIMCFG_MAX_MU, 0,
+                                  &FR(c)->stoch_amplitude, d);
+}
+
+static int h_frequency(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "frequency", UNIT_FREQUENCY, 0, HUGE_VAL, 1,
+                                  &FR(c)->stoch_frequency, d);
+}
+
+static int h_seed(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    long seed;
+
+    if (yamldoc_int(y, v, "seed", 0, 2147483647L, &seed, d) < 0)
+        return -1;
+    FR(c)->seed = (unsigned long)seed;
+    return 0;
+}
+
+static const struct yamldoc_key stoch_keys[] = {
+    {"amplitude", YAML_SCALAR_NODE, h_amplitude, YAMLDOC_REQUIRED},
+    {"frequency", YAML_SCALAR_NODE, h_frequency, 0},
+    {"seed", YAML_SCALAR_NODE, h_seed, 0},
+    {NULL, 0, NULL, 0},
+};
+
+static int h_stochastic(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_walk_map(y, v, "stochastic", stoch_keys, c, d);
+}
+
+static const struct yamldoc_key friction_keys[] = {
+    {"law", YAML_SCALAR_NODE, h_law, 0},
+    {"mu", YAML_SCALAR_NODE, h_mu, 0},
+    {"mu_break", YAML_SCALAR_NODE, h_mu_break, 0},
+    {"decay", YAML_SCALAR_NODE, h_decay, 0},
+    {"viscous", YAML_SCALAR_NODE, h_viscous, 0},
+    {"k_tanh", YAML_SCALAR_NODE, h_k_tanh, 0},
+    {"k_sat", YAML_SCALAR_NODE, h_k_sat, 0},
+    {"stochastic", YAML_MAPPING_NODE, h_stochastic, 0},
+    {NULL, 0, NULL, 0},
+};
+
+static int h_friction(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    if (v->type == YAML_SCALAR_NODE)
+        return h_mu(y, v, c, d);
+    if (v->type != YAML_MAPPING_NODE)
+        return yamldoc_error(y, v, d, "friction must be a number or a mapping, got a %s",
+                             yamldoc_type_name(v->type));
+    if (yamldoc_walk_map(y, v, "friction", friction_keys, c, d) < 0)
+        return -1;
+    if (FR(c)->law == CHAIN_LAW_STRIBECK && isnan(FR(c)->mu_break))
+        return yamldoc_error(y, v, d, "stribeck friction needs mu_break (eq. 7 F_break)");
+    return 0;
+}
+
+/* ---- block position ---- */
+
+#define PROF(c) (&((struct ctx *)(c))->s->run.bpos.profile)
+
+static int h_still(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    ((struct ctx *)c)->seen_still = 1;
+    return yamldoc_quantity_range(y, v, "still_until", UNIT_TIME, 0, HUGE_VAL, 0,
+                                  &PROF(c)->still_until, d);
+}
+
+static int h_accel_until(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    ((struct ctx *)c)->seen_accel = 1;
+    return yamldoc_quantity_range(y, v, "accelerate_until", UNIT_TIME, 0, HUGE_VAL, 0,
+                                  &PROF(c)->accelerate_until, d);
+}
+
+static int h_acceleration(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "acceleration", UNIT_ACCEL, -HUGE_VAL, HUGE_VAL, 0,
+                                  &PROF(c)->acceleration, d);
+}
+
+static int h_v0(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "initial_velocity", UNIT_VELOCITY, -HUGE_VAL, HUGE_VAL,
+                                  0, &PROF(c)->v0, d);
+}
+
+static int h_end(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    struct sim_config *s = ((struct ctx *)c)->s;
+
+    if (yamldoc_quantity_range(y, v, "end", UNIT_TIME, 0, HUGE_VAL, 1, &s->run.t_end, d) < 0)
+        return -1;
+    PROF(c)->end = s->run.t_end;
+    return 0;
+}
+
+static int h_file(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    struct sim_config *s = ((struct ctx *)c)->s;
+    char rel[4096];
+
+    if (yamldoc_string(y, v, "file", rel, sizeof rel, d) < 0)
+        return -1;
+    if (relative_path(y->file, rel, s->bpos_file, sizeof s->bpos_file) < 0)
+        return yamldoc_error(y, v, d, "file: path too long");
+    return 0;
+}
+
+static const struct yamldoc_key block_keys[] = {
+    {"still_until", YAML_SCALAR_NODE, h_still, 0},
+    {"accelerate_until", YAML_SCALAR_NODE, h_accel_until, 0},
+    {"acceleration", YAML_SCALAR_NODE, h_acceleration, 0},
+    {"initial_velocity", YAML_SCALAR_NODE, h_v0, 0},
+    {"end", YAML_SCALAR_NODE, h_end, 0},
+    {"file", YAML_SCALAR_NODE, h_file, 0},
+    {NULL, 0, NULL, 0},
+};
+
+static int h_block(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    struct ctx *x = c;
+    struct chain_profile *p = PROF(c);
+
+    x->block_node = v;
+    if (yamldoc_walk_map(y, v, "block", block_keys, c, d) < 0)
+        return -1;
+    if (!x->seen_accel)
+        p->accelerate_until = p->still_until;
+    if (p->accelerate_until < p->still_until)
+        return yamldoc_error(y, v, d,
+                             "block: accelerate_until (%g s) must not come before still_until "
+                             "(%g s)",
+                             p->accelerate_until, p->still_until);
+    if (x->s->bpos_file[0] == '\0' && !isfinite(x->s->run.t_end))
+        return yamldoc_error(y, v, d, "block needs an end time (or a measured file)");
+    if (x->s->bpos_file[0] == '\0' && !(x->s->run.t_end > p->still_until))
+        return yamldoc_error(y, v, d, "block: end (%g s) must come after still_until (%g s)",
+                             x->s->run.t_end, p->still_until);
+    return 0;
+}
+
+/* ---- run settings ---- */
+
+static int h_buoyancy(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    ((struct ctx *)c)->s->buoyancy_given = 1;
+    return yamldoc_quantity_range(y, v, "buoyancy_factor", UNIT_NONE, 0, SIMCFG_MAX_BUOYANCY, 1,
+                                  &((struct ctx *)c)->s->run.buoyancy, d);
+}
+
+static int h_gravity(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    ((struct ctx *)c)->s->gravity_given = 1;
+    return yamldoc_quantity_range(y, v, "gravity", UNIT_ACCEL, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)c)->s->run.gravity, d);
+}
+
+static int h_motion(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    static const char *const names[] = {"continuous", "stepwise", NULL};
+    int m;
+
+    if (yamldoc_enum(y, v, "block_motion", names, &m, d) < 0)
+        return -1;
+    ((struct ctx *)c)->s->run.motion = (enum chain_motion)m;
+    return 0;
+}
+
+static int h_output(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "output_interval", UNIT_TIME, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)c)->s->run.output_interval, d);
+}
+
+static int h_hold(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "hold_interval", UNIT_TIME, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)c)->s->run.hold_interval, d);
+}
+
+static int h_rel(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "relative", UNIT_NONE, 0, 0.1, 1,
+                                  &((struct ctx *)c)->s->run.rel_tol, d);
+}
+
+static int h_abs(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "absolute", UNIT_LENGTH, 0, 1, 1,
+                                  &((struct ctx *)c)->s->run.abs_tol, d);
+}
+
+static const struct yamldoc_key tol_keys[] = {
+    {"relative", YAML_SCALAR_NODE, h_rel, 0},
+    {"absolute", YAML_SCALAR_NODE, h_abs, 0},
+    {NULL, 0, NULL, 0},
+};
+
+static int h_tolerance(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_walk_map(y, v, "tolerance", tol_keys, c, d);
+}
+
+static int h_stepper(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    static const char *const names[] = {"rkf45", "rkck", "rk8pd", "rk4", "msadams", NULL};
+    int st;
+
+    if (yamldoc_enum(y, v, "stepper", names, &st, d) < 0)
+        return -1;
+    ((struct ctx *)c)->s->run.stepper = (enum chain_stepper)st;
+    return 0;
+}
+
+static int h_initial(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    static const char *const names[] = {"static", "printed-bug", NULL};
+    int i;
+
+    if (yamldoc_enum(y, v, "initial_state", names, &i, d) < 0)
+        return -1;
+    ((struct ctx *)c)->s->run.init = (enum chain_init)i;
+    return 0;
+}
+
+static int h_joint(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "joint_length", UNIT_LENGTH, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)c)->s->joint_length, d);
+}
+
+static const struct yamldoc_key sim_keys[] = {
+    {"chain", YAML_NO_NODE, h_chain, YAMLDOC_REQUIRED},
+    {"damping", YAML_NO_NODE, h_damping, 0},
+    {"friction", YAML_NO_NODE, h_friction, 0},
+    {"buoyancy_factor", YAML_SCALAR_NODE, h_buoyancy, 0},
+    {"gravity", YAML_SCALAR_NODE, h_gravity, 0},
+    {"block", YAML_MAPPING_NODE, h_block, YAMLDOC_REQUIRED},
+    {"block_motion", YAML_SCALAR_NODE, h_motion, 0},
+    {"output_interval", YAML_SCALAR_NODE, h_output, 0},
+    {"hold_interval", YAML_SCALAR_NODE, h_hold, 0},
+    {"tolerance", YAML_MAPPING_NODE, h_tolerance, 0},
+    {"stepper", YAML_SCALAR_NODE, h_stepper, 0},
+    {"initial_state", YAML_SCALAR_NODE, h_initial, 0},
+    {"joint_length", YAML_SCALAR_NODE, h_joint, 0},
+    {NULL, 0, NULL, 0},
+};
+
+/* Defaults of every optional key (man/bendrig-design.5). */
+static void set_defaults(struct sim_config *s)
+{
+    struct chain *def = chain_alloc(1);
+
+    if (def != NULL) {
+        s->run = *def;
+        free(def->block);
+        free(def);
+    }
+    s->run.n = 0;
+    s->run.block = NULL;
+    s->run.t_end = NAN;
+    s->damping_all = NAN;
+    s->joint_length = SIMCFG_DEFAULT_JOINT;
+}
 
 int simcfg_parse(struct yamldoc *doc, yaml_node_t *node, struct sim_config **out,
                  struct diag *d)
 {
+    struct sim_config *s = calloc(1, sizeof *s);
+    struct ctx x;
+
     *out = NULL;
-    return yamldoc_error(doc, node, d, "the simulation block is not supported yet");
+    if (s == NULL)
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+    set_defaults(s);
+    s->line = (int)node->start_mark.line + 1;
+    memset(&x, 0, sizeof x);
+    x.s = s;
+    if (yamldoc_walk_map(doc, node, "simulation", sim_keys, &x, d) < 0)
+        goto fail;
+    if (s->ndamping > 0 && s->source == SIM_CHAIN_LIST && s->ndamping != s->nblocks) {
+        yamldoc_error(doc, yamldoc_map_get(doc, node, "damping"), d,
+                      "damping list has %zu values for %zu blocks", s->ndamping, s->nblocks);
+        goto fail;
+    }
+    if (s->bpos_file[0] != '\0') {
+        /* the chain's template carries the samples; the run ends at the last one unless
+           block: end says otherwise */
+        struct chain tmp = s->run;
+        tmp.bpos.t = tmp.bpos.pos = NULL;
+        if (simcfg_read_bpos(s->bpos_file, &tmp, d) < 0) {
+            free(tmp.bpos.t);
+            free(tmp.bpos.pos);
+            goto fail;
+        }
+        s->run.bpos = tmp.bpos;
+    }
+    *out = s;
+    return 0;
+fail:
+    simcfg_free(s);
+    return -1;
 }
 
 void simcfg_free(struct sim_config *s)
 {
-    (void)s;
+    if (s == NULL)
+        return;
+    free(s->blocks);
+    free(s->damping);
+    free(s->run.bpos.t);
+    free(s->run.bpos.pos);
+    free(s);
 }
+
+struct chain *simcfg_chain(const struct sim_config *s, const struct chain_block *blocks,
+                           size_t n, struct diag *d)
+{
+    struct chain *c;
+    struct chain_block *keep;
+    size_t k;
+
+    if (s->ndamping > 0 && s->ndamping != n) {
+        diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "damping list has %zu values for %zu blocks",
+                 s->ndamping, n);
+        return NULL;
+    }
+    c = chain_alloc(n);
+    if (c == NULL) {
+        diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        return NULL;
+    }
+    keep = c->block;
+    *c = s->run;
+    c->n = n;
+    c->block = keep;
+    c->bpos.t = c->bpos.pos = NULL;
+    memcpy(c->block, blocks, n * sizeof *blocks);
+    for (k = 0; k < n; k++)
+        if (isnan(c->block[k].damping))
+            c->block[k].damping = s->ndamping > 0   ? s->damping[k]
+                                  : isnan(s->damping_all) ? 0.0
+                                                          : s->damping_all;
+    if (s->run.bpos.kind == CHAIN_BPOS_SAMPLED &&
+        chain_set_samples(c, s->run.bpos.t, s->run.bpos.pos, s->run.bpos.n) < 0) {
+        chain_free(c);
+        diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        return NULL;
+    }
+    return c;
+}
+
+/* Convert a column's cells to SI with its header unit (default_unit when none). */
+static int read_column(const struct csv *csv, int col, const char *unit, enum unit_kind kind,
+                       const char *default_unit, double *out, struct diag *d)
+{
+    double f = 1.0;
+    size_t i;
+
+    if (unit[0] != '\0' && units_factor(kind, unit, &f) != 0)
+        return csv_error(csv, (size_t)-1, col, d, EXIT_BAD_INPUT,
+                         "unknown unit '%s' in column %d (one of: %s)", unit, col + 1,
+                         units_accepted(kind));
+    if (unit[0] == '\0')
+        units_factor(kind, default_unit, &f);
+    for (i = 0; i < csv->nrows; i++) {
+        double v;
+        int rc = csv_number(csv, i, col, &v);
+        if (rc != 0)
+            return csv_error(csv, i, col, d, EXIT_BAD_INPUT, "%s '%s'",
+                             rc > 0 ? "missing value" : "not a number",
+                             csv_cell(csv, i, col));
+        out[i] = v * f;
+    }
+    return 0;
+}
+
+int simcfg_read_bpos(const char *path, struct chain *c, struct diag *d)
+{
+    static const char *const tnames[] = {"time", "t", NULL};
+    static const char *const pnames[] = {"bpos", "position", "block position",
+                                         "block_position", NULL};
+    char tunit[UNITS_NAME_MAX * 2], punit[UNITS_NAME_MAX * 2];
+    struct csv *csv = csv_read(path, d);
+    double *t = NULL, *x = NULL;
+    int tc, pc, rc = -1;
+    size_t i;
+
+    if (csv == NULL)
+        return -1;
+    tc = csv_find(csv, tnames, tunit, sizeof tunit, NULL);
+    pc = csv_find(csv, pnames, punit, sizeof punit, NULL);
+    if (tc < 0 || pc < 0) {
+        csv_error(csv, (size_t)-1, -1, d, EXIT_BAD_INPUT,
+                  "a block position file needs columns 'time' and 'bpos' (or 'position')");
+        goto done;
+    }
+    if (csv->nrows < 2) {
+        csv_error(csv, (size_t)-1, -1, d, EXIT_BAD_INPUT,
+                  "a block position file needs at least 2 rows, got %zu", csv->nrows);
+        goto done;
+    }
+    t = malloc(csv->nrows * sizeof *t);
+    x = malloc(csv->nrows * sizeof *x);
+    if (t == NULL || x == NULL) {
+        diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        goto done;
+    }
+    if (read_column(csv, tc, tunit, UNIT_TIME, "s", t, d) < 0 ||
+        read_column(csv, pc, punit, UNIT_LENGTH, "m", x, d) < 0)
+        goto done;
+    for (i = 1; i < csv->nrows; i++)
+        if (!(t[i] > t[i - 1])) {
+            csv_error(csv, i, tc, d, EXIT_BAD_INPUT,
+                      "time must increase, got '%s' after '%s'", csv_cell(csv, i, tc),
+                      csv_cell(csv, i - 1, tc));
+            goto done;
+        }
+    if (chain_set_samples(c, t, x, csv->nrows) < 0) {
+        diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        goto done;
+    }
+    rc = 0;
+done:
+    free(t);
+    free(x);
+    csv_free(csv);
+    return rc;
+}
+
+/* ---- measurements (issue 8) ---- */
 
 int meascfg_parse(struct yamldoc *doc, yaml_node_t *node, struct meas_config **out,
                   struct diag *d)

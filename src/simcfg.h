@@ -33,4 +33,52 @@ int meascfg_parse(struct yamldoc *doc, yaml_node_t *node, struct meas_config **o
 /* Free a meas_config; NULL is a no-op. */
 void meascfg_free(struct meas_config *m);
 
+/* ---- The `simulation:` block (defined by the dynamic-chain module, issue 5) ---- */
+
+#include <stddef.h>
+
+#include "chain.h"
+
+/* Joint length of a field-string chain when neither the design nor --joint gives one (m). */
+#define SIMCFG_DEFAULT_JOINT 9.1
+
+/* Where a simulation's chain comes from (`simulation: chain:`). */
+enum sim_chain_source {
+    SIM_CHAIN_LIST,  /* an explicit list of blocks and springs (the thesis's Table 6) */
+    SIM_CHAIN_LAB,   /* `chain: lab`: the lab chain sized from the design */
+    SIM_CHAIN_FIELD, /* `chain: field`: the field string, one block per joint */
+};
+
+struct sim_config {
+    enum sim_chain_source source;
+    size_t nblocks;             /* SIM_CHAIN_LIST: the blocks, deepest first */
+    struct chain_block *blocks; /* owned; damping and mu NAN where the item gave none */
+    double *damping;            /* owned: `damping:` as a list, ndamping entries */
+    size_t ndamping;
+    double damping_all;         /* N*s/m, `damping:` as one number; NAN when absent */
+    double joint_length;        /* m, field chains (`joint_length:`) */
+    int buoyancy_given;         /* buoyancy_factor given (else the design's, or 1) */
+    int gravity_given;          /* gravity given (else the design's, or 9.81) */
+    /* Every other setting: friction, buoyancy, gravity, block position (samples owned
+       here), motion, output, tolerances, stepper.  run.n is 0 and run.block NULL. */
+    struct chain run;
+    char bpos_file[4096]; /* measured block position file, "" = the generated profile */
+    int line;             /* source line of the block, for messages */
+};
+
+/*
+ * A new chain of the n given blocks (deepest first) with s's settings: the
+ * damping list (which must have n entries) or number fills each block's
+ * damping where the block gave none.  Returns NULL with d set.  Caller frees.
+ */
+struct chain *simcfg_chain(const struct sim_config *s, const struct chain_block *blocks,
+                           size_t n, struct diag *d);
+
+/*
+ * Read a measured block position (columns time and position, units in the
+ * header, e.g. "time [s],bpos [mm]") from path into c (chain_set_samples).
+ * Returns 0 or -1 with d set, located at the offending cell.
+ */
+int simcfg_read_bpos(const char *path, struct chain *c, struct diag *d);
+
 #endif
