@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 int out_open(struct out *o, const char *path, struct diag *d)
@@ -24,6 +25,12 @@ int out_open(struct out *o, const char *path, struct diag *d)
         int e = errno;
         o->tmp[0] = '\0';
         return diag_set(d, EXIT_SYSTEM, path, 0, 0, "cannot write: %s", strerror(e));
+    }
+    {
+        /* mkstemp makes the file 0600; give it the mode a plain fopen would (0666 & ~umask). */
+        mode_t mask = umask(0);
+        umask(mask);
+        fchmod(fd, 0666 & ~mask);
     }
     o->fp = fdopen(fd, "w");
     if (o->fp == NULL) {
