@@ -51,6 +51,13 @@ libbendrig_a_SOURCES += \
 	src/cmd-simulate.c src/cmd-fit.c src/cmd-bench.c
 # -- end chain
 
+# -- fit: rig logs and calibration (issue 8)
+libbendrig_a_SOURCES += \
+	src/riglog.c src/riglog.h \
+	src/fit.c src/fit.h \
+	src/meascfg.c src/meascfg.h
+# -- end fit
+
 # -- rendering and the main job (issue 6)
 libbendrig_a_SOURCES += \
 	src/plot.c src/plot.h src/plot-cairo.c \

@@ -1,25 +1,516 @@
-/* bendrig fit: not implemented yet (placeholder until its issue lands). */
+/*
+ * bendrig fit: calibrate the dynamic chain of a design's `simulation:` block
+ * against the rig logs its `measurements:` block names (issue 8).  Each log
+ * drives the simulation with its measured block position; the friction
+ * factor and the damping (and, when asked, per-block friction, the
+ * stochastic amplitude and the sheave friction) are fitted by nonlinear
+ * least squares on the measured loads (GSL multifit_nlinear).  Prints the
+ * estimates with standard errors, the residual RMS, the correlation of the
+ * parameters, and the static borehole friction factor of eq. (8) from the
+ * steady pull-out load.  --static prints only eq. (8); --synthesize writes
+ * a log simulated from the design (with seeded noise) instead of fitting.
+ */
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
+#include "chain.h"
+#include "chainbuild.h"
 #include "cmd.h"
+#include "design.h"
+#include "fit.h"
+#include "meascfg.h"
+#include "riglog.h"
+#include "simcfg.h"
+#include "units.h"
+#include "yamldoc.h"
+
+/* Significant digits of estimates and standard errors in tables. */
+#define FIT_PRINT_DIGITS 6
 
 extern const struct cmd_entry cmd_fit_entry;
+
+enum { OPT_STATIC = CMD_OPT_BASE, OPT_SYNTH, OPT_NOISE, OPT_SEED, OPT_LOG };
+
+struct fit_cmd {
+    int static_only;
+    const char *synth;  /* --synthesize FILE */
+    double noise;       /* fraction */
+    unsigned long seed;
+    const char *log;    /* --log FILE: instead of the design's logs */
+};
+
+/* Handle fit's own options. */
+static int opt_fn(int key, const char *arg, void *ctx)
+{
+    struct fit_cmd *o = ctx;
+    char *end;
+
+    switch (key) {
+    case OPT_STATIC:
+        o->static_only = 1;
+        return 0;
+    case OPT_SYNTH:
+        o->synth = arg;
+        return 0;
+    case OPT_LOG:
+        o->log = arg;
+        return 0;
+    case OPT_NOISE:
+        o->noise = strtod(arg, &end);
+        if (end == arg || *end != '\0' || !(o->noise >= 0) || !isfinite(o->noise)) {
+            cmd_usage_error(&cmd_fit_entry, "--noise must be a non-negative fraction, got '%s'",
+                            arg);
+            return -1;
+        }
+        return 0;
+    case OPT_SEED:
+        o->seed = strtoul(arg, &end, 10);
+        if (end == arg || *end != '\0' || arg[0] == '-') {
+            cmd_usage_error(&cmd_fit_entry, "--seed must be a non-negative integer, got '%s'",
+                            arg);
+            return -1;
+        }
+        return 0;
+    }
+    return -1;
+}
+
+/* Top-level keys of a file without `survey:` (simulation and measurements only). */
+struct sim_only {
+    struct sim_config *sim;
+    struct meas_config *meas;
+};
+
+static int h_sim(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return simcfg_parse(y, v, &((struct sim_only *)ctx)->sim, d);
+}
+
+static int h_meas(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return meascfg_parse(y, v, &((struct sim_only *)ctx)->meas, d);
+}
+
+static const struct yamldoc_key sim_only_keys[] = {
+    {"name", YAML_SCALAR_NODE, NULL, 0},
+    {"description", YAML_SCALAR_NODE, NULL, 0},
+    {"simulation", YAML_MAPPING_NODE, h_sim, YAMLDOC_REQUIRED},
+    {"measurements", YAML_MAPPING_NODE, h_meas, 0},
+    {NULL, 0, NULL, 0},
+};
+
+/* Load path as a full design (it has `survey:`) or a simulation-only file.  0 or -1. */
+static int load(const char *path, struct design **des, struct sim_only *own,
+                struct sim_config **sim, struct meas_config **meas, struct diag *d)
+{
+    struct yamldoc y;
+    yaml_node_t *root;
+    int rc;
+
+    memset(&y, 0, sizeof y);
+    *des = NULL;
+    if (yamldoc_load_file(&y, path, d) < 0) {
+        yamldoc_free(&y);
+        return -1;
+    }
+    root = yamldoc_root(&y);
+    if (yamldoc_expect(&y, root, YAML_MAPPING_NODE, "a design", d) < 0) {
+        yamldoc_free(&y);
+        return -1;
+    }
+    if (yamldoc_map_get(&y, root, "survey") == NULL) {
+        rc = yamldoc_walk_map(&y, root, "the design", sim_only_keys, own, d);
+        yamldoc_free(&y);
+        *sim = own->sim;
+        *meas = own->meas;
+        return rc;
+    }
+    yamldoc_free(&y);
+    if ((*des = design_load(path, d)) == NULL)
+        return -1;
+    *sim = (*des)->sim;
+    *meas = (*des)->meas;
+    if (*sim == NULL)
+        return diag_set(d, EXIT_BAD_INPUT, path, 0, 0,
+                        "the design has no simulation block (see bendrig-design(5))");
+    return 0;
+}
+
+/* Print a log's warnings (gaps). */
+static void print_warnings(const struct riglog *log)
+{
+    size_t i;
+
+    for (i = 0; i < log->nwarn; i++)
+        diag_warn(log->file, log->warn[i].line, log->warn[i].col, "%s", log->warn[i].msg);
+    if (log->nwarn_dropped > 0)
+        diag_warn(log->file, 0, 0, "%zu more gaps not listed", log->nwarn_dropped);
+}
+
+/* Write the synthetic log of --synthesize: time, bpos, hkl, bottom (SI). */
+static int write_synth(const char *path, const struct chain *c, const struct fit_cmd *fc,
+                       struct diag *d)
+{
+    struct chain_result *r = chain_result_alloc(c);
+    struct out out;
+    size_t i;
+    int rc = -1;
+
+    if (r == NULL)
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+    if (fit_synthesize(c, fc->noise, fc->seed, r, d) < 0)
+        goto done;
+    if (out_open(&out, path, d) < 0)
+        goto done;
+    fprintf(out.fp, "# synthetic rig log: bendrig fit --synthesize, noise %g, seed %lu\n",
+            fc->noise, fc->seed);
+    fprintf(out.fp, "time [s],bpos [m],hkl [N],bottom [N]\n");
+    for (i = 0; i < r->n_out; i++)
+        fprintf(out.fp, "%.6f,%.9g,%.9g,%.9g\n", r->time[i], r->bpos[i], r->hkl[i], r->bottom[i]);
+    rc = out_commit(&out, d);
+done:
+    chain_result_free(r);
+    return rc;
+}
+
+/* Format a number with FIT_PRINT_DIGITS significant digits ("" for NaN). */
+static const char *sig(char *buf, size_t n, double v)
+{
+    if (!isfinite(v))
+        snprintf(buf, n, "%s", isinf(v) ? (v > 0 ? "inf" : "-inf") : "");
+    else
+        snprintf(buf, n, "%.*g", FIT_PRINT_DIGITS, v);
+    return buf;
+}
+
+/* Display unit and factor of a parameter kind. */
+static const char *param_unit(enum fit_kind k, enum unit_system u)
+{
+    return k == FIT_DAMPING ? units_name(UNIT_DAMPING, u) : "";
+}
+
+static double param_disp(enum fit_kind k, double v, enum unit_system u)
+{
+    return k == FIT_DAMPING && isfinite(v) ? units_display(v, UNIT_DAMPING, u) : v;
+}
+
+/* The parameter table (table and CSV). */
+static int print_params(FILE *fp, const struct fit_result *r, enum out_format f,
+                        enum unit_system u)
+{
+    struct table *t = table_alloc((int)(7 + r->np));
+    char buf[64];
+    size_t i, j;
+    int rc;
+
+    if (t == NULL)
+        return -1;
+    table_column(t, 0, "parameter", NULL, 0);
+    table_column(t, 1, "unit", NULL, 0);
+    table_column(t, 2, "estimate", NULL, 0);
+    table_column(t, 3, "std_error", NULL, 0);
+    table_column(t, 4, "initial", NULL, 0);
+    table_column(t, 5, "min", NULL, 0);
+    table_column(t, 6, "max", NULL, 0);
+    for (j = 0; j < r->np; j++) {
+        char name[48];
+        snprintf(name, sizeof name, "corr_%s", r->param[j].name);
+        table_column(t, (int)(7 + j), name, NULL, 3);
+    }
+    for (i = 0; i < r->np; i++) {
+        const struct fit_param *p = &r->param[i];
+        table_str(t, p->name);
+        table_str(t, param_unit(p->kind, u));
+        table_str(t, sig(buf, sizeof buf, param_disp(p->kind, p->value, u)));
+        table_str(t, p->at_bound ? "at bound" : sig(buf, sizeof buf, param_disp(p->kind, p->se, u)));
+        table_str(t, sig(buf, sizeof buf, param_disp(p->kind, p->initial, u)));
+        table_str(t, sig(buf, sizeof buf, param_disp(p->kind, p->min, u)));
+        table_str(t, sig(buf, sizeof buf, param_disp(p->kind, p->max, u)));
+        for (j = 0; j < r->np; j++)
+            table_num(t, r->corr[i * r->np + j]);
+    }
+    rc = table_print(t, fp, f);
+    table_free(t);
+    return rc;
+}
+
+/* The eq. (8) lines of the table output. */
+static void print_static_text(FILE *fp, const struct fit_static *s, enum unit_system u)
+{
+    const char *fu = units_name(UNIT_FORCE, u), *vu = units_name(UNIT_VELOCITY, u);
+
+    fprintf(fp,
+            "static (eq. 8): mu_B = %.4f from the steady load %.1f %s (sd %.1f %s, %zu samples, "
+            "%g-%g s, block velocity %.4g %s)\n",
+            s->mu, units_display(s->hkl, UNIT_FORCE, u), fu,
+            units_display(s->hkl_sd, UNIT_FORCE, u), fu, s->n, s->from, s->to,
+            units_display(s->velocity, UNIT_VELOCITY, u), vu);
+    fprintf(fp, "  W_V %.1f %s, F_D %.1f %s, sum |N| %.1f %s\n",
+            units_display(s->weight, UNIT_FORCE, u), fu, units_display(s->drag, UNIT_FORCE, u),
+            fu, units_display(s->normal, UNIT_FORCE, u), fu);
+}
+
+/* The eq. (8) object of the JSON output (SI). */
+static void json_static(struct json *j, const struct fit_static *s, int ok)
+{
+    json_key(j, "static");
+    if (!ok) {
+        json_null(j);
+        return;
+    }
+    json_obj_begin(j);
+    json_kv_num(j, "mu", s->mu);
+    json_kv_num(j, "hkl", s->hkl);
+    json_kv_num(j, "hkl_sd", s->hkl_sd);
+    json_kv_num(j, "weight", s->weight);
+    json_kv_num(j, "drag", s->drag);
+    json_kv_num(j, "normal", s->normal);
+    json_kv_num(j, "velocity", s->velocity);
+    json_kv_num(j, "from", s->from);
+    json_kv_num(j, "to", s->to);
+    json_kv_int(j, "samples", (long)s->n);
+    json_obj_end(j);
+}
+
+/* The whole JSON result (SI units). */
+static void print_json(FILE *fp, const char *design, struct riglog *const *logs, size_t nlogs,
+                       const struct fit_result *r, const struct fit_static *s, int static_ok)
+{
+    struct json j;
+    size_t i, k;
+
+    json_init(&j, fp);
+    json_obj_begin(&j);
+    json_kv_str(&j, "design", design);
+    json_key(&j, "logs");
+    json_arr_begin(&j);
+    for (i = 0; i < nlogs; i++) {
+        json_obj_begin(&j);
+        json_kv_str(&j, "file", logs[i]->file);
+        json_kv_int(&j, "samples", (long)logs[i]->n);
+        json_kv_int(&j, "top", (long)logs[i]->ntop);
+        json_kv_int(&j, "bottom", (long)logs[i]->nbottom);
+        json_obj_end(&j);
+    }
+    json_arr_end(&j);
+    if (r != NULL) {
+        json_key(&j, "parameters");
+        json_arr_begin(&j);
+        for (i = 0; i < r->np; i++) {
+            const struct fit_param *p = &r->param[i];
+            json_obj_begin(&j);
+            json_kv_str(&j, "name", p->name);
+            json_kv_num(&j, "value", p->value);
+            json_kv_num(&j, "std_error", p->se);
+            json_kv_num(&j, "initial", p->initial);
+            json_kv_num(&j, "min", p->min);
+            json_kv_num(&j, "max", p->max);
+            json_kv_bool(&j, "at_bound", p->at_bound);
+            json_obj_end(&j);
+        }
+        json_arr_end(&j);
+        json_key(&j, "correlation");
+        json_arr_begin(&j);
+        for (i = 0; i < r->np; i++) {
+            json_arr_begin(&j);
+            for (k = 0; k < r->np; k++)
+                json_num(&j, r->corr[i * r->np + k]);
+            json_arr_end(&j);
+        }
+        json_arr_end(&j);
+        json_kv_num(&j, "rms", r->rms);
+        json_kv_num(&j, "rms_top", r->rms_top);
+        json_kv_num(&j, "rms_bottom", r->rms_bottom);
+        json_kv_num(&j, "rms_initial", r->rms_initial);
+        json_kv_int(&j, "residuals", (long)(r->ntop + r->nbottom));
+        json_kv_int(&j, "iterations", (long)r->iterations);
+        json_kv_int(&j, "simulations", (long)r->runs);
+        json_kv_bool(&j, "converged", r->converged);
+        json_kv_str(&j, "stop", r->stop);
+    }
+    json_static(&j, s, static_ok);
+    json_obj_end(&j);
+    fputc('\n', fp);
+}
+
+/* Table output: header line, parameter table, RMS, correlation, eq. (8). */
+static int print_table(FILE *fp, const char *design, size_t nlogs, const struct fit_result *r,
+                       const struct fit_static *s, int static_ok, enum unit_system u)
+{
+    const char *fu = units_name(UNIT_FORCE, u);
+
+    if (r != NULL) {
+        fprintf(fp, "fit of %s: %zu log%s, %zu top and %zu bottom load samples\n", design, nlogs,
+                nlogs == 1 ? "" : "s", r->ntop, r->nbottom);
+        if (print_params(fp, r, OUT_TABLE, u) < 0)
+            return -1;
+        fprintf(fp, "residual rms %.4g %s", units_display(r->rms, UNIT_FORCE, u), fu);
+        if (r->ntop && r->nbottom)
+            fprintf(fp, " (top %.4g %s, bottom %.4g %s)", units_display(r->rms_top, UNIT_FORCE, u),
+                    fu, units_display(r->rms_bottom, UNIT_FORCE, u), fu);
+        fprintf(fp, ", at the initial values %.4g %s\n", units_display(r->rms_initial, UNIT_FORCE, u),
+                fu);
+        fprintf(fp, "%s after %zu iterations and %zu simulations (%s)\n",
+                r->converged ? "converged" : "NOT converged", r->iterations, r->runs, r->stop);
+    }
+    if (static_ok)
+        print_static_text(fp, s, u);
+    return 0;
+}
+
+/* CSV output: the parameter table, then rms rows as parameters with an empty error. */
+static int print_csv(FILE *fp, const struct fit_result *r, const struct fit_static *s,
+                     int static_ok, enum unit_system u)
+{
+    if (r != NULL && print_params(fp, r, OUT_CSV, u) < 0)
+        return -1;
+    if (r == NULL)
+        fprintf(fp, "parameter,unit,estimate\n");
+    if (r != NULL) {
+        fprintf(fp, "rms,%s,%.9g\n", units_name(UNIT_FORCE, u),
+                units_display(r->rms, UNIT_FORCE, u));
+        if (r->ntop)
+            fprintf(fp, "rms_top,%s,%.9g\n", units_name(UNIT_FORCE, u),
+                    units_display(r->rms_top, UNIT_FORCE, u));
+        if (r->nbottom)
+            fprintf(fp, "rms_bottom,%s,%.9g\n", units_name(UNIT_FORCE, u),
+                    units_display(r->rms_bottom, UNIT_FORCE, u));
+    }
+    if (static_ok)
+        fprintf(fp, "static_friction,,%.9g\n", s->mu);
+    return 0;
+}
+
 static int run(int argc, char **argv)
 {
+    static const struct option longopts[] = {
+        {"static", no_argument, NULL, OPT_STATIC},
+        {"synthesize", required_argument, NULL, OPT_SYNTH},
+        {"noise", required_argument, NULL, OPT_NOISE},
+        {"seed", required_argument, NULL, OPT_SEED},
+        {"log", required_argument, NULL, OPT_LOG},
+        {NULL, 0, NULL, 0},
+    };
+    struct fit_cmd fc = {0, NULL, 0.0, 1, NULL};
     struct cmd_opts o;
-    int status;
+    struct design *des = NULL;
+    struct sim_only own = {NULL, NULL};
+    struct sim_config *sim = NULL;
+    struct meas_config *meas = NULL;
+    struct chain *c = NULL;
+    struct riglog **logs = NULL;
+    struct fit_result *res = NULL;
+    struct fit_options fopt;
+    struct fit_static st;
+    struct out out;
+    struct diag d;
+    size_t nlogs = 0, i;
+    int status, first, rc = EXIT_OK, static_ok = 0;
+    const char *path;
 
-    if (cmd_parse(&cmd_fit_entry, argc, argv, NULL, NULL, NULL, &o, &status) < 0)
+    first = cmd_parse(&cmd_fit_entry, argc, argv, longopts, opt_fn, &fc, &o, &status);
+    if (first < 0)
         return status;
-    fputs("bendrig: fit: not implemented yet\n", stderr);
-    return EXIT_SYSTEM;
+    path = argv[first];
+    diag_clear(&d);
+    if (load(path, &des, &own, &sim, &meas, &d) < 0)
+        goto fail;
+    if (sim->source != SIM_CHAIN_LIST) {
+        if (chainbuild_from_design(des, sim, 0, NAN, &c, &d) < 0)
+            goto fail;
+    } else if ((c = simcfg_chain(sim, sim->blocks, sim->nblocks, &d)) == NULL)
+        goto fail;
+    if (chain_validate(c, &d) < 0) {
+        snprintf(d.file, sizeof d.file, "%s", path);
+        goto fail;
+    }
+    if (fc.synth != NULL) {
+        if (write_synth(fc.synth, c, &fc, &d) < 0)
+            goto fail;
+        goto done;
+    }
+    if (meas == NULL && fc.log == NULL) {
+        diag_set(&d, EXIT_BAD_INPUT, path, 0, 0,
+                 "the design has no measurements block (see bendrig-design(5))");
+        goto fail;
+    }
+    nlogs = fc.log != NULL ? 1 : meas->nlogs;
+    logs = calloc(nlogs, sizeof *logs);
+    if (logs == NULL) {
+        diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        goto fail;
+    }
+    for (i = 0; i < nlogs; i++) {
+        logs[i] = riglog_read(fc.log != NULL ? fc.log : meas->logs[i].path, &d);
+        if (logs[i] == NULL)
+            goto fail;
+        print_warnings(logs[i]);
+    }
+    if (meas != NULL)
+        fopt = meas->fit;
+    else
+        fit_options_default(&fopt);
+    /* eq. (8): a quick check; it fails softly unless it is all that was asked */
+    {
+        struct diag ds;
+        diag_clear(&ds);
+        static_ok = fit_static(c, logs[0], meas != NULL ? meas->steady_from : NAN,
+                               meas != NULL ? meas->steady_to : NAN, &st, &ds) == 0;
+        if (!static_ok && fc.static_only) {
+            d = ds;
+            goto fail;
+        }
+        if (!static_ok)
+            diag_warn(logs[0]->file, 0, 0, "no static estimate: %s", ds.msg);
+    }
+    if (!fc.static_only &&
+        fit_run(c, (const struct riglog *const *)logs, nlogs, &fopt, &res, &d) < 0)
+        goto fail;
+    if (out_open(&out, o.output, &d) < 0)
+        goto fail;
+    if (o.format == OUT_JSON)
+        print_json(out.fp, path, logs, nlogs, res, &st, static_ok);
+    else if ((o.format == OUT_CSV ? print_csv(out.fp, res, &st, static_ok, o.units)
+                                  : print_table(out.fp, path, nlogs, res, &st, static_ok,
+                                                o.units)) < 0) {
+        out_abort(&out);
+        diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        goto fail;
+    }
+    if (out_commit(&out, &d) < 0)
+        goto fail;
+    goto done;
+fail:
+    rc = cmd_fail(&d);
+done:
+    fit_result_free(res);
+    for (i = 0; logs != NULL && i < nlogs; i++)
+        riglog_free(logs[i]);
+    free(logs);
+    chain_free(c);
+    simcfg_free(own.sim);
+    meascfg_free(own.meas);
+    design_free(des);
+    return rc;
 }
 
 const struct cmd_entry cmd_fit_entry = {
     .name = "fit",
-    .summary = "(not implemented yet)",
-    .usage = "ARGS",
-    .min_args = 0,
-    .max_args = -1,
+    .summary = "calibrate friction and damping of the dynamic chain against rig logs",
+    .usage = "DESIGN [--static] [--log FILE] [--synthesize FILE [--noise F] [--seed N]]",
+    .help = "Fits the design's simulation (friction factor, damping and what its\n"
+            "measurements block asks for) to the rig logs it names, driving each run with\n"
+            "the measured block position.  Prints estimates, standard errors, residual RMS,\n"
+            "the parameter correlation and the static friction factor of thesis eq. (8).\n\n"
+            "options:\n"
+            "  --static          only the static estimate of eq. (8) from the steady load\n"
+            "  --log FILE        fit this log instead of the design's\n"
+            "  --synthesize FILE write a log simulated from the design instead of fitting\n"
+            "  --noise F         relative Gaussian noise on the synthetic loads (0.01 = 1 %)\n"
+            "  --seed N          seed of the noise generator (default 1)\n",
+    .min_args = 1,
+    .max_args = 1,
     .run = run,
 };

@@ -649,16 +649,4 @@ done:
     return rc;
 }
 
-/* ---- measurements (issue 8) ---- */
-
-int meascfg_parse(struct yamldoc *doc, yaml_node_t *node, struct meas_config **out,
-                  struct diag *d)
-{
-    *out = NULL;
-    return yamldoc_error(doc, node, d, "the measurements block is not supported yet");
-}
-
-void meascfg_free(struct meas_config *m)
-{
-    (void)m;
-}
+/* The `measurements:` parser (issue 8) is in meascfg.c. */
