@@ -158,9 +158,11 @@ static void layout_chain(const struct scale_input *in, const struct scale_result
     c->block_mass = p->mass * c->block_length;
     c->springs = n - 1;
     c->spring_length = or_default(in->spring_length, SCALE_DEFAULT_SPRING_LENGTH);
-    /* lumped-mass chain: each spring stands for one block pitch L/n of the
-       pipe, so it is n times stiffer than the whole section (K_lab) */
-    c->spring_stiffness = n > 1 ? n * k_lab : NAN;
+    /* the n - 1 springs in series (the blocks are rigid) must together be
+       as stiff as the lab section, K_lab (thesis ch. 3.2 step 5): each is
+       (n - 1) K_lab.  The thesis's Table 6 chain uses K_lab for EACH spring,
+       which makes its chain (n - 1) times too soft. */
+    c->spring_stiffness = n > 1 ? (n - 1) * k_lab : NAN;
     /* installed under load, each spring stretches by the mean lab tension
        over its stiffness (Hooke); rule (b) holds for the loaded chain */
     c->spring_stretch = n > 1 && t_mean > 0 ? t_mean / c->spring_stiffness : 0;

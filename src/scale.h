@@ -130,7 +130,7 @@ struct scale_chain {
     double block_mass;         /* each [kg] */
     int springs;               /* blocks - 1 */
     double spring_length;      /* each [m] */
-    double spring_stiffness;   /* each [N/m]: blocks * K_lab (one block pitch of pipe) */
+    double spring_stiffness;   /* each [N/m]: (blocks - 1) K_lab, so the chain is K_lab end to end */
     double spring_stretch;     /* each spring's static stretch under the mean lab tension [m] */
     double chain_free_length;  /* blocks and unloaded springs end to end [m] */
     double chain_length;       /* installed (loaded) length: free + stretch [m] */

@@ -217,13 +217,13 @@ static void test_limits(void)
     check_result_free(c);
     r->max_mass = NAN;
 
-    /* springs: 5 x K_lab 4148 = 20742 N/m for the 2-7/8 chain */
+    /* springs: (5 - 1) x K_lab 4148.5 = 16594 N/m for the 5-block 2-7/8 chain */
     r->spring_min = 1000;
     r->spring_max = 10000;
     c = check_run(r, &d);
     it = item(&c->pair[1], "springs");
-    test_ok(it->status == CHECK_FAIL, "20742 N/m spring outside 1000..10000 fails");
-    test_rel(it->value, 5 * r->cand[0].lab.stiffness, 1e-12, "spring value = 5 K_lab");
+    test_ok(it->status == CHECK_FAIL, "16594 N/m spring outside 1000..10000 fails");
+    test_rel(it->value, 4 * r->cand[0].lab.stiffness, 1e-12, "spring value = 4 K_lab");
     check_result_free(c);
     r->spring_max = 1e5;
     c = check_run(r, &d);

@@ -161,7 +161,7 @@ static void test_chain(void)
              "rule (a): blocks weigh the lab weight");
     test_rel(c->chain_free_length, c->total_block_length + (c->blocks - 1) * 0.48, 1e-12,
              "free chain = blocks + 0.48 m springs");
-    /* Hooke: each spring stretches (1386 + 1981)/2 N / (5 K_lab) */
+    /* Hooke: each spring stretches (1386 + 1981)/2 N / (4 K_lab) */
     test_rel(c->spring_stretch, (f_lower[0] + f_upper[0]) / 2 / 66.8 / c->spring_stiffness,
              1e-12, "spring stretch = mean lab tension / k");
     test_rel(c->chain_length, c->chain_free_length + (c->blocks - 1) * c->spring_stretch, 1e-12,
@@ -172,10 +172,17 @@ static void test_chain(void)
              "after the trip the top keeps half the slack");
     test_rel(10 - c->start_top - c->chain_length, c->slack / 2, 1e-12,
              "before the trip the bottom keeps half the slack");
-    /* lumped chain: n springs of n K_lab in series with n - 1 of them
-       spanning (n-1)/n of the pipe: 1/k_total = (n-1)/(n K_lab) */
-    test_rel(c->spring_stiffness, c->blocks * r->cand[0].lab.stiffness, 1e-12,
-             "spring = blocks * K_lab");
+    /* rigid blocks, n - 1 springs in series: 1/K = (n - 1)/k_s, and the
+       chain end to end must be the lab section's K_lab (ch. 3.2 step 5) */
+    test_rel(c->spring_stiffness, (c->blocks - 1) * r->cand[0].lab.stiffness, 1e-12,
+             "spring = (blocks - 1) K_lab");
+    test_rel(1 / ((c->blocks - 1) / c->spring_stiffness), r->cand[0].lab.stiffness, 1e-12,
+             "springs in series give K_lab end to end");
+    /* the thesis's Table 6 chain: three blocks, 4151 N/m EACH between them:
+       in series 2075.5 N/m, half the K_lab it was meant to have */
+    test_rel(1 / (2 / 4151.0), 4151.0 / 2, 1e-12, "thesis chain springs: K_lab / 2 in series");
+    test_ok(fabs(1 / (2 / 4151.0) / 4151 - 1) > 0.4,
+            "thesis springs (K_lab each) do not give K_lab end to end");
     /* wirelines: E A / L_above / f, E A / L_below / f */
     test_rel(c->wire_upper_stiffness,
              220e9 * scale_tube_area(2.375 * IN, 1.995 * IN) / 740.5 / 66.8, 1e-12,
