@@ -209,10 +209,9 @@ static void summary(const struct report_data *rd, const struct design_out *o)
 
     printf("design:      %s\n", rd->des->name && rd->des->name[0] ? rd->des->name : rd->des->path);
     printf("section:     MD %.1f to %.1f m (%.1f m), factor %.1f to a %.2f m bent pipe\n",
-           rd->des->section_from, rd->des->section_to, r->section_length, r->factor,
-           r->lab_length);
-    printf("recommended: %s field pipe, %s chain%s\n", c->pipe.name,
-           r->chain_pipe[rd->chain].name, rd->recommended ? "" : " (FAILS a check)");
+           rd->des->section_from, rd->des->section_to, r->section_length, r->factor, r->lab_length);
+    printf("recommended: %s field pipe, %s chain%s\n", c->pipe.name, r->chain_pipe[rd->chain].name,
+           rd->recommended ? "" : " (FAILS a check)");
     printf("lab:         %d blocks of %.3f m (%.2f kg), %d springs of %.0f N/m,\n", ch->blocks,
            ch->block_length, ch->block_mass, ch->springs, ch->spring_stiffness);
     printf("             counterweight %.1f kg, lab stiffness %.0f N/m, forces %.0f / %.0f N\n",
@@ -269,20 +268,32 @@ static int run(int argc, char **argv)
     /* The tables, written by the commands that own them. */
     clock_gettime(CLOCK_MONOTONIC, &t0);
     {
-        const char *size_args[] = {argv[first], "--model", model, "--format", "csv", "-o",
-                                   out_path(&out, "size.csv", p, sizeof p), NULL};
+        const char *size_args[] = {argv[first],
+                                   "--model",
+                                   model,
+                                   "--format",
+                                   "csv",
+                                   "-o",
+                                   out_path(&out, "size.csv", p, sizeof p),
+                                   NULL};
         if ((rc = run_command("size", size_args)) != EXIT_OK)
             goto fail;
     }
     {
-        const char *drag_args[] = {argv[first], "--model", model, "--format", "csv", "-o",
-                                   out_path(&out, "drag.csv", p, sizeof p), NULL};
+        const char *drag_args[] = {argv[first],
+                                   "--model",
+                                   model,
+                                   "--format",
+                                   "csv",
+                                   "-o",
+                                   out_path(&out, "drag.csv", p, sizeof p),
+                                   NULL};
         if ((rc = run_command("drag", drag_args)) != EXIT_OK)
             goto fail;
     }
     {
-        const char *check_args[] = {argv[first], "--model", model, "-o",
-                                    out_path(&out, "check.txt", p, sizeof p), NULL};
+        const char *check_args[] = {
+            argv[first], "--model", model, "-o", out_path(&out, "check.txt", p, sizeof p), NULL};
         check_rc = run_command("check", check_args);
         if (check_rc != EXIT_OK && check_rc != EXIT_CHECK_FAILED) {
             rc = check_rc;
@@ -290,8 +301,8 @@ static int run(int argc, char **argv)
         }
     }
     if (des->sim != NULL) {
-        const char *sim_args[] = {argv[first], "--format", "csv", "-o",
-                                  out_path(&out, "hkl.csv", p, sizeof p), NULL};
+        const char *sim_args[] = {
+            argv[first], "--format", "csv", "-o", out_path(&out, "hkl.csv", p, sizeof p), NULL};
         if ((rc = run_command("simulate", sim_args)) != EXIT_OK)
             goto fail;
         progress("simulation", &t0);

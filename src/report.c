@@ -104,6 +104,13 @@ int report_collect(const struct design *des, int model, struct report_data *rd, 
     rd->model = model;
     gmtime_r(&t, &tm);
     strftime(rd->date, sizeof rd->date, "%Y-%m-%d", &tm);
+    {
+        const char *b = strrchr(des->survey_path, '/');
+        char file[128];
+        trunc_copy(file, sizeof file, b ? b + 1 : des->survey_path);
+        snprintf(rd->source, sizeof rd->source, "survey %s, section MD %.1f to %.1f m", file,
+                 des->section_from, des->section_to);
+    }
     rd->size = scale_design(des, model, d);
     if (rd->size == NULL)
         goto fail;
@@ -170,7 +177,7 @@ void report_layout(const struct report_data *rd, struct layout_input *li)
     memset(li, 0, sizeof *li);
     li->name = rd->des->name;
     li->date = rd->date;
-    li->source = rd->des->survey_path;
+    li->source = rd->source;
     li->factor = r->factor;
     li->n = r->profile_n;
     li->md = r->profile_md;
@@ -341,7 +348,7 @@ static void page_summary(struct page_doc *doc, const struct report_data *rd)
         tnum(t, c->field.f.upper, 0);
         tnum(t, c->lab.f.lower, 0);
         tnum(t, c->lab.f.upper, 0);
-        tnum(t, c->lab.counterweight, 1);
+        tnum(t, c->lab.counterweight, 0);
         tnum(t, c->lab.stiffness, 0);
         tnum(t, c->lab.weight, 2);
     }

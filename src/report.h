@@ -51,6 +51,7 @@ struct report_data {
     const struct chain *sim_chain;  /* borrowed; NULL when not simulated */
     const struct chain_result *sim; /* borrowed; NULL when not simulated */
     char date[32];                  /* YYYY-MM-DD of the document date */
+    char source[256];               /* "survey FILE, section MD a to b m" */
 };
 
 /*

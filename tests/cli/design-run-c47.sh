@@ -1,0 +1,24 @@
+# The main job on C-47: every file in the output directory, both PDFs
+# readable, the summary names the recommended pair, exit status as check (0:
+# some pair passes), and no staging directory left behind.
+set -e
+rc=0
+"$BENDRIG" design ../../designs/c47-buildup.yaml -o "$TMP/out" >"$TMP/stdout" 2>"$TMP/stderr" || rc=$?
+test "$rc" = 0
+test ! -s "$TMP/stderr"
+for f in report.pdf layout.pdf size.csv drag.csv check.txt; do
+    test -s "$TMP/out/$f" || { echo "missing $f"; exit 1; }
+done
+test ! -e "$TMP/out/hkl.csv" # no simulation block in this design
+test "$(ls -A "$TMP/out" | wc -l)" -eq 5
+pdfinfo "$TMP/out/report.pdf" >/dev/null
+pdfinfo "$TMP/out/layout.pdf" >/dev/null
+grep -q '^recommended: .* field pipe, .* chain$' "$TMP/stdout"
+grep -q '^checks: *[1-9][0-9]* of 25 pairs pass$' "$TMP/stdout"
+grep -q "$TMP/out/report.pdf" "$TMP/stdout"
+# The tables are those of the commands that own them.
+"$BENDRIG" size ../../designs/c47-buildup.yaml --format csv | cmp - "$TMP/out/size.csv"
+"$BENDRIG" check ../../designs/c47-buildup.yaml | cmp - "$TMP/out/check.txt"
+# Running again over an existing directory replaces the files.
+"$BENDRIG" design ../../designs/c47-buildup.yaml -o "$TMP/out" >/dev/null
+test "$(ls -A "$TMP/out" | wc -l)" -eq 5

@@ -1,0 +1,1 @@
+design no-such-design.yaml -o $TMP/out

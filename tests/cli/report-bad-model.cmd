@@ -1,0 +1,1 @@
+report ../../designs/c47-buildup.yaml --model fast -o $TMP/r.pdf

@@ -1,0 +1,1 @@
+report no-such-design.yaml -o $TMP/r.pdf
