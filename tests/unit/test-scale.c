@@ -3,6 +3,8 @@
 
 #include <stdlib.h>
 
+#include "design.h"
+#include "drag.h"
 #include "testlib.h"
 
 #include "scale-c47.h"
@@ -261,11 +263,114 @@ static void test_errors(void)
     scale_result_free(NULL); /* must not crash */
 }
 
+#ifndef SRCDIR
+#define SRCDIR "."
+#endif
+/* A design parsed under this name finds designs/c47-buildup-survey.csv. */
+#define BUFNAME SRCDIR "/designs/test-scale.yaml"
+
+/* designs/c47-buildup.yaml with the counterweight rigging replaced by rig. */
+static struct scale_result *c47_design(const char *rig, enum drag_model m, struct diag *d)
+{
+    char text[2048];
+    struct design *des;
+    struct scale_result *r;
+
+    snprintf(text, sizeof text,
+             "survey: { file: c47-buildup-survey.csv }\n"
+             "section: { from: 740.5 m, to: 1408.5 m }\n"
+             "below:\n"
+             "  - { length: 1829.5 m, inclination: 63.3 deg }\n"
+             "  - { length: 1099.6 m, inclination: 91.5 deg }\n"
+             "field:\n"
+             "  string: 2-3/8 DP 4.85\n"
+             "  candidates: [2-3/8 DP 4.85, 4-1/2 DP 13.75]\n"
+             "  friction: 0.25\n"
+             "  buoyancy_factor: 0.88506\n"
+             "  youngs_modulus: 220000 MPa\n"
+             "  gravity: 9.81 m/s^2\n"
+             "  trip: { distance: 30 m, velocity: 0.1 m/s }\n"
+             "lab:\n"
+             "  bent_pipe_length: 10 m\n"
+             "  casing: { od: 5 in, id: 4.78 in }\n"
+             "  chain_pipes: [2-7/8 DP 6.85]\n"
+             "  counterweight: { %s }\n",
+             rig);
+    diag_clear(d);
+    des = design_parse(BUFNAME, text, strlen(text), d);
+    if (des == NULL)
+        return NULL;
+    r = scale_design(des, m, d);
+    design_free(des);
+    return r;
+}
+
+/* The glue: design numbers reach the sizing; rigging sets MA and sheaves. */
+static void test_design_glue(void)
+{
+    struct scale_result *r, *r2;
+    struct diag d;
+    double f0;
+
+    r = c47_design("rigging: fixed-pulley, max_mass: 500 kg, gravity: 9.8 m/s^2", DRAG_CHORD, &d);
+    if (!test_ok(r != NULL, "scale_design on the C-47 design"))
+        return;
+    test_rel(r->factor, 66.8, 1e-12, "design: factor 66.8");
+    /* Appendix D via the chord model: 141 kg, within 5e-4 (NOTES.md) */
+    test_rel(r->cand[0].lab.counterweight, 92568 / 66.8 / 9.8, 5e-4,
+             "design: counterweight 141 kg from the chord lower force");
+    test_rel(r->cand[0].field.stiffness, 277310, 1e-3, "design: K_field 277310 N/m");
+    test_ok(r->mech_advantage == 1 && r->sheaves == 1, "fixed pulley: MA 1, one sheave");
+    test_rel(r->max_mass, 500, 1e-12, "max_mass carried to the result");
+    test_rel(r->buoyancy_factor, 0.88506, 1e-12, "Bf carried");
+    test_rel(r->friction, 0.25, 1e-12, "friction at mid-section carried");
+    /* survey azimuth 142.0 -> 135.0 deg; inclination 12.9 -> 60.9 deg */
+    test_abs(r->azimuth_change * 180 / SCALE_PI, 7.0, 1e-9, "azimuth change 7 deg");
+    test_abs(r->inclination_change * 180 / SCALE_PI, 48.0, 1e-9, "inclination change 48 deg");
+    test_rel(r->lab_radius, 26.4 / (3.3 * SCALE_PI / 180) / 66.8, 1e-3,
+             "tightest lab radius from the flattened profile");
+    test_rel(r->field_radius, r->lab_radius * 66.8, 1e-12, "field radius = lab * factor");
+    test_abs(r->profile_md[r->profile_n - 1], 10, 1e-9, "lab profile ends at 10 m");
+    test_ok(r->profile_tvd != NULL && r->profile_horiz != NULL &&
+                r->profile_tvd[r->profile_n - 1] > 0 && r->profile_horiz[r->profile_n - 1] > 0,
+            "lab profile TVD and horizontal filled");
+    /* wirelines: 740.5 m of string above, 1829.5 + 1099.6 m below */
+    test_rel(r->cand[0].chain[0].wire_upper_stiffness,
+             220e9 * r->cand[0].pipe.area / 740.5 / 66.8, 1e-12, "upper wireline: E A / 740.5 m / f");
+    test_rel(r->cand[0].chain[0].wire_lower_stiffness,
+             220e9 * r->cand[0].pipe.area / 2929.1 / 66.8, 1e-12,
+             "lower wireline: E A / 2929.1 m / f");
+    f0 = r->cand[1].lab.counterweight;
+
+    /* one movable pulley doubles the weight's pull: half the mass */
+    r2 = c47_design("rigging: movable-pulley, gravity: 9.8 m/s^2", DRAG_CHORD, &d);
+    test_ok(r2 != NULL && r2->mech_advantage == 2, "movable pulley: MA 2");
+    if (r2 != NULL)
+        test_rel(r2->cand[1].lab.counterweight, f0 / 2, 1e-12, "movable pulley halves the mass");
+    scale_result_free(r2);
+    /* a 4-part tackle with 0.95 sheaves: m = F 0.95^4 / (4 g) */
+    r2 = c47_design("rigging: tackle, parts: 4, sheave_efficiency: 0.95, gravity: 9.8 m/s^2",
+                    DRAG_CHORD, &d);
+    test_ok(r2 != NULL && r2->sheaves == 4, "tackle of 4 parts: 4 sheaves");
+    if (r2 != NULL)
+        test_rel(r2->cand[1].lab.counterweight, f0 * pow(0.95, 4) / 4, 1e-12,
+                 "tackle: m = F eta^4 / (4 g)");
+    scale_result_free(r2);
+    /* the correct physics gives more tension at the top than the spreadsheet */
+    r2 = c47_design("rigging: fixed-pulley, gravity: 9.8 m/s^2", DRAG_SOFT_STRING, &d);
+    test_ok(r2 != NULL && r2->cand[0].lab.f.upper > r->cand[0].lab.f.upper &&
+                r2->cand[0].lab.f.normal < 0,
+            "soft-string: higher upper force, high side");
+    scale_result_free(r2);
+    scale_result_free(r);
+}
+
 int main(void)
 {
     test_appendix_d();
     test_kernels();
     test_chain();
     test_errors();
+    test_design_glue();
     return test_done();
 }
