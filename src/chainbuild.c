@@ -1,21 +1,165 @@
-/* Chains built from a design: the field string per joint, or the sized lab chain. */
+/*
+ * Chains built from a design (issue 5): the field string discretised one
+ * block per joint along the well, each joint its own spring (K = E A / L),
+ * so the top spring is the top joint hanging from the travelling block.
+ * The well is the design's survey (minimum curvature) down to the section's
+ * end, then its `below` sections (straight, at their inclination), or the
+ * survey below when the design has none; the bit hangs off bottom at the
+ * end.  Inclinations are 2D (the thesis model): the normal force of a joint
+ * comes from its inclination change only, azimuth changes are ignored.
+ */
 #include "chainbuild.h"
 
 #include <math.h>
-#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "design.h"
 #include "simcfg.h"
+#include "survey.h"
+#include "trajectory.h"
+
+/* A remainder shorter than this fraction of a joint joins the bottom joint. */
+#define CHAINBUILD_MIN_REMAINDER 0.5
+
+/* The design's well: total string length and inclination at each measured depth. */
+struct well {
+    const struct design *des;
+    double end;    /* m MD of the bit */
+    double first;  /* m MD of the first survey station */
+    double first_inc;
+};
+
+/* Set up w for des; returns 0 or -1 with d set. */
+static int well_init(struct well *w, const struct design *des, struct diag *d)
+{
+    const struct traj *t = des->traj;
+    int i;
+
+    if (t == NULL || t->n < 1)
+        return diag_set(d, EXIT_BAD_INPUT, des->path, 0, 0,
+                        "a field chain needs the design's survey");
+    w->des = des;
+    w->first = t->md[0];
+    w->first_inc = t->inc[0];
+    if (des->nbelow > 0) {
+        w->end = des->section_to;
+        for (i = 0; i < des->nbelow; i++)
+            w->end += des->below[i].length;
+    } else if (des->below_from_survey) {
+        w->end = t->md[t->n - 1];
+    } else {
+        w->end = des->section_to;
+    }
+    if (!(w->end > 0))
+        return diag_set(d, EXIT_BAD_INPUT, des->path, 0, 0,
+                        "the well has no length for a field chain (bit at %g m)", w->end);
+    return 0;
+}
+
+/* Inclination (rad) at measured depth md. */
+static double well_inc(const struct well *w, double md)
+{
+    const struct design *des = w->des;
+    struct traj_point p;
+    double top;
+    int i;
+
+    if (des->nbelow > 0 && md > des->section_to) {
+        top = des->section_to;
+        for (i = 0; i < des->nbelow; i++) {
+            top += des->below[i].length;
+            if (md <= top || i + 1 == des->nbelow)
+                return des->below[i].inclination;
+        }
+    }
+    if (md < w->first) /* from the vertical at the surface to the first station */
+        return w->first > 0 ? w->first_inc * md / w->first : w->first_inc;
+    if (traj_at(des->traj, md, &p) == 0)
+        return p.inc;
+    return des->traj->inc[des->traj->n - 1];
+}
+
+/* The field string per joint of length joint (m) as blocks, deepest first; *n gets the count. */
+static struct chain_block *field_blocks(const struct well *w, double joint, int use_mu,
+                                        size_t *n, struct diag *d)
+{
+    const struct design *des = w->des;
+    double whole = floor(w->end / joint), rem = w->end - whole * joint;
+    size_t nj, k;
+    struct chain_block *b;
+    double bot;
+
+    nj = (size_t)whole;
+    if (nj == 0 || rem >= CHAINBUILD_MIN_REMAINDER * joint)
+        nj++; /* the remainder is its own (bottom) joint */
+    if (nj > CHAIN_MAX_BLOCKS) {
+        diag_set(d, EXIT_BAD_INPUT, des->path, 0, 0,
+                 "a %g m string in %g m joints needs %zu blocks, more than %d", w->end, joint,
+                 nj, CHAIN_MAX_BLOCKS);
+        return NULL;
+    }
+    b = calloc(nj, sizeof *b);
+    if (b == NULL) {
+        diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        return NULL;
+    }
+    bot = w->end;
+    for (k = 0; k < nj; k++) {
+        /* joints of length `joint` from the surface down; the bottom one takes the rest */
+        double len = k == 0 ? w->end - (double)(nj - 1) * joint : joint, top = bot - len;
+        double mid = 0.5 * (top + bot);
+        const struct design_string_part *part = design_string_at(des, w->end - mid);
+        double E = isnan(part->pipe.youngs_modulus) ? des->youngs_modulus
+                                                    : part->pipe.youngs_modulus;
+        double it = well_inc(w, top), im = well_inc(w, mid), ib = well_inc(w, bot);
+        b[k].mass = part->pipe.mass * len;
+        b[k].incl = (it + 4 * im + ib) / 6; /* Simpson mean over the joint */
+        b[k].dincl = ib - it;               /* lower end minus upper end */
+        b[k].spring = E * part->pipe.area / len; /* the joint's own stretch, E A / L */
+        b[k].damping = NAN;
+        /* thesis eq. (10): F_D = Cs mu F_n, cased above the shoe, open below */
+        b[k].mu = use_mu ? des->contact_factor * design_friction_at(des, mid) : NAN;
+        bot = top;
+    }
+    *n = nj;
+    return b;
+}
 
 int chainbuild_from_design(const struct design *des, const struct sim_config *sim, int field,
                            double joint, struct chain **out, struct diag *d)
 {
-    (void)sim;
-    (void)joint;
+    struct chain_block *blocks;
+    struct well w;
+    size_t n;
+
     *out = NULL;
+    if (!field && sim->source == SIM_CHAIN_LIST)
+        field = 0;
     if (des == NULL)
         return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                         "a %s chain needs a full design (survey, section, field)",
                         field || sim->source == SIM_CHAIN_FIELD ? "field" : "lab");
-    return diag_set(d, EXIT_BAD_INPUT, des->path, 0, 0, "this chain is not supported yet");
+    if (!field && sim->source == SIM_CHAIN_LAB)
+        return diag_set(d, EXIT_BAD_INPUT, des->path, sim->line, 0,
+                        "chain: lab is not supported yet; list the blocks or use chain: field");
+    if (isnan(joint))
+        joint = sim->joint_length;
+    if (!(joint > 0))
+        return diag_set(d, EXIT_BAD_INPUT, des->path, 0, 0,
+                        "joint length must be positive, got '%g'", joint);
+    if (well_init(&w, des, d) < 0)
+        return -1;
+    blocks = field_blocks(&w, joint, !sim->mu_given, &n, d);
+    if (blocks == NULL)
+        return -1;
+    *out = simcfg_chain(sim, blocks, n, d);
+    free(blocks);
+    if (*out == NULL)
+        return -1;
+    if (!sim->buoyancy_given)
+        (*out)->buoyancy = des->buoyancy_factor;
+    if (!sim->gravity_given)
+        (*out)->gravity = des->gravity;
+    return 0;
 }

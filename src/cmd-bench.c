@@ -1,25 +1,269 @@
-/* bendrig bench: not implemented yet (placeholder until its issue lands). */
+/*
+ * bendrig bench: time the dynamic chain (src/chain.c) on the thesis test
+ * case and on synthetic field strings of 10 to 5000 joints, and print the
+ * cost per block and simulated second, which should stay flat (linear
+ * cost).  Times are process CPU time of chain_run alone; the whole-process
+ * numbers come from tests/bench/chain-bench.sh.  Not a test: no pass/fail.
+ */
+#include <errno.h>
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
 
+#include "chain.h"
 #include "cmd.h"
 
+/* The synthetic field string: 5 in 19.5 ppf drillpipe in 9.1 m joints. */
+#define BENCH_JOINT 9.1            /* m */
+#define BENCH_PIPE_MASS 29.02      /* kg/m, 19.5 ppf nominal */
+#define BENCH_PIPE_AREA 3.41e-3    /* m^2, 5 in OD x 4.276 in ID */
+#define BENCH_YOUNGS 2.07e11       /* Pa */
+#define BENCH_KOP_FRACTION 0.3     /* kick-off point at 30 % of the string length */
+#define BENCH_BUILD (3.0 / 30.0)   /* deg per m (3 deg/30 m) */
+#define BENCH_MAX_INCL 60.0        /* deg, tangent inclination */
+#define BENCH_DAMPING 1000.0       /* N*s/m per joint */
+#define BENCH_FIELD_END 60.0       /* s simulated */
+#define BENCH_DEG (3.14159265358979323846 / 180.0)
+
 extern const struct cmd_entry cmd_bench_entry;
+
+enum { OPT_STEPPER = CMD_OPT_BASE, OPT_MAX_BLOCKS, OPT_REPEAT };
+
+struct bench_opts {
+    int stepper;  /* -1 = the default */
+    long max_blocks;
+    long repeat;
+};
+
+/* Handle bench's own options. */
+static int opt_fn(int key, const char *arg, void *ctx)
+{
+    struct bench_opts *o = ctx;
+    enum chain_stepper st;
+    char *end;
+
+    switch (key) {
+    case OPT_STEPPER:
+        if (chain_stepper_parse(arg, &st) != 0) {
+            cmd_usage_error(&cmd_bench_entry,
+                            "--stepper must be rk8pd, rkf45, rkck, rk4 or msadams, got '%s'",
+                            arg);
+            return -1;
+        }
+        o->stepper = (int)st;
+        return 0;
+    case OPT_MAX_BLOCKS:
+    case OPT_REPEAT:
+        errno = 0;
+        {
+            long v = strtol(arg, &end, 10);
+            if (*arg == '\0' || *end != '\0' || v < 1 || v > CHAIN_MAX_BLOCKS) {
+                cmd_usage_error(&cmd_bench_entry, "--%s must be a positive integer, got '%s'",
+                                key == OPT_REPEAT ? "repeat" : "max-blocks", arg);
+                return -1;
+            }
+            if (key == OPT_REPEAT)
+                o->repeat = v;
+            else
+                o->max_blocks = v;
+        }
+        return 0;
+    }
+    return -1;
+}
+
+/* The thesis test case, Tables 6-8 (same as designs/thesis-chain.yaml). */
+static struct chain *thesis_chain(enum chain_motion motion)
+{
+    static const double mass[4] = {2000, 20.38, 20.38, 20.38};
+    static const double spring[4] = {277310, 4151, 4151, 277310};
+    static const double incl[4] = {1.57, 1.32, 0.84, 0.31}, dincl[4] = {0, 0.25, 0.22, 0.31};
+    struct chain *c = chain_alloc(4);
+    int k;
+
+    if (c == NULL)
+        return NULL;
+    for (k = 0; k < 4; k++)
+        c->block[k] = (struct chain_block){mass[k], incl[k], dincl[k], spring[k], 300, NAN};
+    c->friction.mu = 0.25;
+    c->buoyancy = 0.79;
+    c->gravity = 9.81;
+    c->bpos.profile = (struct chain_profile){10, 13, 0.001, 0, 30};
+    c->motion = motion;
+    return c;
+}
+
+/* Inclination (rad) at measured depth md of the synthetic well of total depth td. */
+static double field_incl(double md, double td)
+{
+    double kop = BENCH_KOP_FRACTION * td;
+
+    if (md <= kop)
+        return 0;
+    return fmin((md - kop) * BENCH_BUILD, BENCH_MAX_INCL) * BENCH_DEG;
+}
+
+/* A field string of n joints: vertical, 3 deg/30 m build to 60 deg, tangent to the bit. */
+static struct chain *field_chain(size_t n)
+{
+    struct chain *c = chain_alloc(n);
+    double td = (double)n * BENCH_JOINT;
+    size_t k;
+
+    if (c == NULL)
+        return NULL;
+    for (k = 0; k < n; k++) {
+        double top = td - (double)(k + 1) * BENCH_JOINT, bot = td - (double)k * BENCH_JOINT;
+        double it = field_incl(top, td), ib = field_incl(bot, td);
+        c->block[k] = (struct chain_block){BENCH_PIPE_MASS * BENCH_JOINT, 0.5 * (it + ib), ib - it,
+                                           BENCH_YOUNGS * BENCH_PIPE_AREA / BENCH_JOINT,
+                                           BENCH_DAMPING, NAN};
+    }
+    c->friction.mu = 0.25;
+    c->buoyancy = 0.85;
+    c->gravity = 9.81;
+    /* still 1 s, accelerate to 0.1 m/s over 2 s, pull to 60 s */
+    c->bpos.profile = (struct chain_profile){1, 3, 0.05, 0, BENCH_FIELD_END};
+    return c;
+}
+
+/* Process CPU time in seconds. */
+static double cpu_now(void)
+{
+    struct timespec ts;
+
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Run c repeat times; add a table row.  Returns 0 or -1 with d set. */
+static int bench_one(struct table *t, const char *name, struct chain *c, long repeat,
+                     struct diag *d)
+{
+    struct chain_ws *w = chain_ws_alloc(c->n);
+    struct chain_result *r = chain_result_alloc(c);
+    double t0, cpu, span = chain_t_end(c) - chain_t_start(c);
+    long i;
+    int rc = 0;
+
+    if (w == NULL || r == NULL) {
+        rc = diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        goto done;
+    }
+    t0 = cpu_now();
+    for (i = 0; i < repeat && rc == 0; i++)
+        rc = chain_run(c, w, r, d);
+    cpu = (cpu_now() - t0) / (double)repeat;
+    if (rc != 0)
+        goto done;
+    table_str(t, name);
+    table_str(t, chain_stepper_name(c->stepper));
+    table_num(t, (double)c->n);
+    table_num(t, span);
+    table_num(t, (double)r->steps);
+    table_num(t, (double)r->evals);
+    table_num(t, cpu * 1e3);
+    table_num(t, cpu / ((double)c->n * span) * 1e6);
+    table_num(t, r->hkl_peak);
+done:
+    chain_result_free(r);
+    chain_ws_free(w);
+    return rc;
+}
+
 static int run(int argc, char **argv)
 {
+    static const struct option longopts[] = {
+        {"stepper", required_argument, NULL, OPT_STEPPER},
+        {"max-blocks", required_argument, NULL, OPT_MAX_BLOCKS},
+        {"repeat", required_argument, NULL, OPT_REPEAT},
+        {NULL, 0, NULL, 0},
+    };
+    static const size_t sizes[] = {10, 100, 1000, 5000};
+    struct bench_opts bo = {-1, 5000, 20};
     struct cmd_opts o;
-    int status;
+    struct table *t;
+    struct out out;
+    struct diag d;
+    int status, rc = EXIT_OK;
+    size_t i;
 
-    if (cmd_parse(&cmd_bench_entry, argc, argv, NULL, NULL, NULL, &o, &status) < 0)
+    if (cmd_parse(&cmd_bench_entry, argc, argv, longopts, opt_fn, &bo, &o, &status) < 0)
         return status;
-    fputs("bendrig: bench: not implemented yet\n", stderr);
-    return EXIT_SYSTEM;
+    diag_clear(&d);
+    t = table_alloc(9);
+    if (t == NULL) {
+        diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        return cmd_fail(&d);
+    }
+    table_column(t, 0, "case", NULL, 0);
+    table_column(t, 1, "stepper", NULL, 0);
+    table_column(t, 2, "blocks", NULL, 0);
+    table_column(t, 3, "simulated", "s", 0);
+    table_column(t, 4, "steps", NULL, 0);
+    table_column(t, 5, "rhs", NULL, 0);
+    table_column(t, 6, "cpu", "ms", 2);
+    table_column(t, 7, "cost", "us/block/s", 3);
+    table_column(t, 8, "hkl_peak", "N", 1);
+
+    for (i = 0; i < 2 + sizeof sizes / sizeof sizes[0] && rc == EXIT_OK; i++) {
+        struct chain *c;
+        const char *name;
+        char buf[64];
+        long repeat = bo.repeat;
+        if (i < 2) {
+            c = thesis_chain(i == 0 ? CHAIN_MOTION_STEPWISE : CHAIN_MOTION_CONTINUOUS);
+            name = i == 0 ? "thesis stepwise" : "thesis continuous";
+        } else {
+            if ((long)sizes[i - 2] > bo.max_blocks)
+                continue;
+            c = field_chain(sizes[i - 2]);
+            snprintf(buf, sizeof buf, "field %zu joints", sizes[i - 2]);
+            name = buf;
+            /* repeat small runs only: a 5000-block run takes seconds */
+            repeat = sizes[i - 2] >= 1000 ? 1 : (bo.repeat + 9) / 10;
+        }
+        if (c == NULL) {
+            diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+            rc = cmd_fail(&d);
+            break;
+        }
+        if (bo.stepper >= 0)
+            c->stepper = (enum chain_stepper)bo.stepper;
+        if (bench_one(t, name, c, repeat, &d) != 0)
+            rc = cmd_fail(&d);
+        chain_free(c);
+    }
+    if (rc == EXIT_OK) {
+        if (out_open(&out, o.output, &d) < 0) {
+            rc = cmd_fail(&d);
+        } else if (table_print(t, out.fp, o.format == OUT_CSV ? OUT_CSV : OUT_TABLE) < 0) {
+            out_abort(&out);
+            diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "cannot write the table");
+            rc = cmd_fail(&d);
+        } else if (out_commit(&out, &d) < 0) {
+            rc = cmd_fail(&d);
+        }
+    }
+    table_free(t);
+    return rc;
 }
 
 const struct cmd_entry cmd_bench_entry = {
     .name = "bench",
-    .summary = "(not implemented yet)",
-    .usage = "ARGS",
+    .summary = "time the dynamic chain: thesis case and field strings of 10-5000 joints",
+    .usage = "[--stepper NAME] [--max-blocks N] [--repeat N]",
+    .help = "Times chain_run (process CPU time) on the thesis test case (Tables 6-8, 30 s,\n"
+            "stepwise and continuous) and on field strings of 10, 100, 1000 and 5000\n"
+            "joints of 5 in drillpipe pulled for 60 s; the cost column (microseconds per\n"
+            "block per simulated second) stays flat when the cost grows linearly.\n\n"
+            "options:\n"
+            "  --stepper NAME    rk8pd (default), rkf45, rkck, rk4, msadams\n"
+            "  --max-blocks N    skip field strings longer than N joints (default 5000)\n"
+            "  --repeat N        runs of the thesis case to average (default 20)\n",
     .min_args = 0,
-    .max_args = -1,
+    .max_args = 0,
     .run = run,
 };

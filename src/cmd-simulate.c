@@ -233,8 +233,7 @@ static void write_json(FILE *fp, const struct chain_result *r)
     for (k = 0; k < r->n_blocks; k++)
         json_num(&j, r->travel[k]);
     json_arr_end(&j);
-    json_obj_end(&j);
-    fputc('\n', fp);
+    json_obj_end(&j); /* ends the line at depth 0 */
 }
 
 /* 1 when argv names --format explicitly (simulate prints CSV by default). */
@@ -337,10 +336,14 @@ static int run(int argc, char **argv)
     }
     if (so.field || sim->source != SIM_CHAIN_LIST) {
         if (chainbuild_from_design(des, sim, so.field, so.joint, &c, &d) < 0) {
+            if (d.file[0] == '\0')
+                snprintf(d.file, sizeof d.file, "%s", argv[first]);
             rc = cmd_fail(&d);
             goto done;
         }
     } else if ((c = simcfg_chain(sim, sim->blocks, sim->nblocks, &d)) == NULL) {
+        if (d.file[0] == '\0')
+            snprintf(d.file, sizeof d.file, "%s", argv[first]);
         rc = cmd_fail(&d);
         goto done;
     }

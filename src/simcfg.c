@@ -183,6 +183,7 @@ static int h_law(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 
 static int h_mu(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 {
+    ((struct ctx *)c)->s->mu_given = 1;
     return yamldoc_quantity_range(y, v, "mu", UNIT_NONE, 0, SIMCFG_MAX_MU, 0, &FR(c)->mu, d);
 }
 

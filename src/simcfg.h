@@ -59,6 +59,7 @@ struct sim_config {
     double joint_length;        /* m, field chains (`joint_length:`) */
     int buoyancy_given;         /* buoyancy_factor given (else the design's, or 1) */
     int gravity_given;          /* gravity given (else the design's, or 9.81) */
+    int mu_given;               /* friction mu given (else the design's, per depth) */
     /* Every other setting: friction, buoyancy, gravity, block position (samples owned
        here), motion, output, tolerances, stepper.  run.n is 0 and run.block NULL. */
     struct chain run;

@@ -1,0 +1,1 @@
+simulate sim/continuous.yaml --stepper bsimp

@@ -1,0 +1,1 @@
+simulate sim/damping-list.yaml

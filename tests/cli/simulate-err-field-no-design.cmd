@@ -1,0 +1,1 @@
+simulate sim/field-no-design.yaml

@@ -1,0 +1,1 @@
+simulate sim/measured.yaml --format json

@@ -1,0 +1,4 @@
+simulation:
+  chain:
+    - { mass: 2000 kg, inclination: 1.57 rad, spring: 277310 N }
+  block: { end: 2 s }
