@@ -21,6 +21,9 @@
 #define CATALOG_RHO_STEEL 7850.0
 /* pi (CATALOG_PI is not in strict C11). */
 #define CATALOG_PI 3.14159265358979323846
+/* Largest outside diameter accepted, m: above any conductor (42 in = 1.07 m), so
+   a typo such as "1e100 m" is an error instead of an infinite second moment. */
+#define CATALOG_MAX_OD 2.0
 
 static const char *const kind_names[] = {"drillpipe", "heavy-weight", "collar", "casing",
                                          "tubing",    NULL};
@@ -69,7 +72,14 @@ static int positive(struct yamldoc *y, yaml_node_t *v, const char *what, enum un
 
 static int h_od(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
 {
-    return positive(y, v, "od", UNIT_LENGTH, &((struct entry_ctx *)ctx)->p->od, d);
+    double *od = &((struct entry_ctx *)ctx)->p->od;
+
+    if (positive(y, v, "od", UNIT_LENGTH, od, d) < 0)
+        return -1;
+    if (*od > CATALOG_MAX_OD)
+        return yamldoc_error(y, v, d, "od must be at most %g m, got '%s'", CATALOG_MAX_OD,
+                             yamldoc_text(v));
+    return 0;
 }
 
 static int h_id(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
@@ -184,6 +194,9 @@ static int h_pipes(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
             return yamldoc_error(y, yamldoc_map_get(y, val, "id"), d,
                                  "id must be smaller than od in pipe '%s'", p->name);
         pipe_derive(p);
+        if (!(isfinite(p->area) && p->area > 0 && isfinite(p->inertia) && p->inertia > 0))
+            return yamldoc_error(y, val, d, "od and id of pipe '%s' give no usable cross-section",
+                                 p->name);
         c->n++;
     }
     return 0;

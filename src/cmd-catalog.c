@@ -1,25 +1,133 @@
-/* bendrig catalog: not implemented yet (placeholder until its issue lands). */
+/*
+ * bendrig catalog: list a pipe catalog (the shipped `drillpipe` catalog by
+ * default, or the catalog FILE / shipped NAME given), with every entry's
+ * diameters, weights and derived cross-section and second moment.
+ */
+#include <math.h>
 #include <stdio.h>
 
+#include "catalog.h"
 #include "cmd.h"
+#include "units.h"
 
 extern const struct cmd_entry cmd_catalog_entry;
+
+/* Print the catalog as JSON (SI). */
+static void print_json(FILE *fp, const struct catalog *c)
+{
+    struct json j;
+    int i;
+
+    json_init(&j, fp);
+    json_obj_begin(&j);
+    json_kv_str(&j, "catalog", c->path);
+    json_key(&j, "pipes");
+    json_arr_begin(&j);
+    for (i = 0; i < c->n; i++) {
+        const struct pipe *p = &c->pipes[i];
+        json_obj_begin(&j);
+        json_kv_str(&j, "id", p->name);
+        json_kv_str(&j, "kind", pipe_kind_name(p->kind));
+        json_kv_num(&j, "od", p->od);
+        json_kv_num(&j, "inner_diameter", p->id);
+        json_kv_num(&j, "nominal_weight", p->nominal_weight);
+        json_kv_num(&j, "mass", p->mass);
+        json_kv_num(&j, "area", p->area);
+        json_kv_num(&j, "second_moment", p->inertia);
+        json_kv_num(&j, "youngs_modulus", p->youngs_modulus);
+        json_kv_num(&j, "yield_strength", p->yield_strength);
+        json_kv_num(&j, "tool_joint_od", p->tool_joint_od);
+        json_kv_str(&j, "grade", p->grade);
+        json_obj_end(&j);
+    }
+    json_arr_end(&j);
+    json_obj_end(&j);
+}
+
+/* Print the catalog as a table or CSV: diameters in mm or in, areas mm2 or in2. */
+static int print_table(FILE *fp, const struct catalog *c, enum out_format f, enum unit_system u)
+{
+    int field = u == UNITS_FIELD, i, rc;
+    const char *dia = field ? "in" : "mm", *area = field ? "in2" : "mm2";
+    const char *mom = field ? "in4" : "cm4";
+    struct table *t = table_alloc(9);
+
+    if (t == NULL)
+        return -1;
+    table_column(t, 0, "Id", NULL, 0);
+    table_column(t, 1, "Kind", NULL, 0);
+    table_column(t, 2, "OD", dia, field ? 3 : 1);
+    table_column(t, 3, "ID", dia, field ? 3 : 1);
+    table_column(t, 4, "Nominal", units_name(UNIT_LINEAR_MASS, u), 2);
+    table_column(t, 5, "Mass", units_name(UNIT_LINEAR_MASS, u), 2);
+    table_column(t, 6, "Area", area, field ? 3 : 0);
+    table_column(t, 7, "I", mom, field ? 3 : 1);
+    table_column(t, 8, "Grade", NULL, 0);
+    for (i = 0; i < c->n; i++) {
+        const struct pipe *p = &c->pipes[i];
+        table_str(t, p->name);
+        table_str(t, pipe_kind_name(p->kind));
+        table_num(t, units_from_si(p->od, dia));
+        table_num(t, units_from_si(p->id, dia));
+        table_num(t, units_display(p->nominal_weight, UNIT_LINEAR_MASS, u));
+        table_num(t, units_display(p->mass, UNIT_LINEAR_MASS, u));
+        table_num(t, units_from_si(p->area, area));
+        table_num(t, units_from_si(p->inertia, mom));
+        table_str(t, p->grade);
+    }
+    if (f == OUT_TABLE)
+        fprintf(fp, "# %s: %d pipes\n", c->path, c->n);
+    rc = table_print(t, fp, f);
+    table_free(t);
+    return rc;
+}
+
 static int run(int argc, char **argv)
 {
     struct cmd_opts o;
-    int status;
+    struct diag d;
+    struct out out;
+    struct catalog *c;
+    char path[4096];
+    int status, first;
 
-    if (cmd_parse(&cmd_catalog_entry, argc, argv, NULL, NULL, NULL, &o, &status) < 0)
+    first = cmd_parse(&cmd_catalog_entry, argc, argv, NULL, NULL, NULL, &o, &status);
+    if (first < 0)
         return status;
-    fputs("bendrig: catalog: not implemented yet\n", stderr);
-    return EXIT_SYSTEM;
+    diag_clear(&d);
+    if (catalog_resolve(first < argc ? argv[first] : CATALOG_DEFAULT, NULL, path, sizeof path,
+                        &d) < 0)
+        return cmd_fail(&d);
+    c = catalog_load(path, &d);
+    if (c == NULL)
+        return cmd_fail(&d);
+    if (out_open(&out, o.output, &d) != 0) {
+        catalog_free(c);
+        return cmd_fail(&d);
+    }
+    if (o.format == OUT_JSON)
+        print_json(out.fp, c);
+    else if (print_table(out.fp, c, o.format, o.units) != 0) {
+        out_abort(&out);
+        catalog_free(c);
+        diag_set(&d, EXIT_SYSTEM, o.output ? o.output : "stdout", 0, 0, "write error");
+        return cmd_fail(&d);
+    }
+    catalog_free(c);
+    if (out_commit(&out, &d) != 0)
+        return cmd_fail(&d);
+    return EXIT_OK;
 }
 
 const struct cmd_entry cmd_catalog_entry = {
     .name = "catalog",
-    .summary = "(not implemented yet)",
-    .usage = "ARGS",
+    .summary = "list the pipes of a catalog",
+    .usage = "[FILE|NAME]",
+    .help = "FILE is a catalog file (a path or a name ending in .yaml); NAME a shipped\n"
+            "catalog looked up in $BENDRIG_DATADIR/catalogs, the source tree and the\n"
+            "installed data directory (default: drillpipe).  Diameters print in mm (in\n"
+            "with --units field), weights in kg/m (ppf); JSON is SI.\n",
     .min_args = 0,
-    .max_args = -1,
+    .max_args = 1,
     .run = run,
 };

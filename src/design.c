@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "simcfg.h"
@@ -38,15 +39,17 @@ struct ctx {
     double lo, hi; /* scratch pair for {min, max} / {od, id} */
 };
 
-/* Resolve rel relative to the directory of base into buf. */
-static void relative_path(const char *base, const char *rel, char *buf, size_t size)
+/* Resolve rel relative to the directory of base into buf; 0, or -1 when too long. */
+static int relative_path(const char *base, const char *rel, char *buf, size_t size)
 {
     const char *slash = strrchr(base, '/');
+    int n;
 
     if (rel[0] == '/' || slash == NULL)
-        snprintf(buf, size, "%s", rel);
+        n = snprintf(buf, size, "%s", rel);
     else
-        snprintf(buf, size, "%.*s/%s", (int)(slash - base), base, rel);
+        n = snprintf(buf, size, "%.*s/%s", (int)(slash - base), base, rel);
+    return n < 0 || (size_t)n >= size ? -1 : 0;
 }
 
 /* Look up a pipe id in the design's catalog; errors suggest the closest ids. */
@@ -61,11 +64,12 @@ static int find_pipe(struct ctx *c, yaml_node_t *node, const char *what, struct 
     p = catalog_find(c->des->catalog, id);
     if (p == NULL) {
         if (catalog_suggest(c->des->catalog, id, 3, sugg, sizeof sugg) > 0)
-            return yamldoc_error(c->y, node, d, "unknown pipe '%s' in catalog %s (did you mean %s?)",
-                                 id, c->des->catalog_path, sugg);
+            return yamldoc_error(c->y, node, d,
+                                 "unknown pipe '%s' in catalog '%s' (did you mean %s?)", id,
+                                 c->des->catalog_name, sugg);
         return yamldoc_error(c->y, node, d,
-                             "unknown pipe '%s' in catalog %s (`bendrig catalog` lists them)", id,
-                             c->des->catalog_path);
+                             "unknown pipe '%s' in catalog '%s' (`bendrig catalog` lists them)",
+                             id, c->des->catalog_name);
     }
     *out = *p; /* youngs_modulus NAN is filled in by fill_youngs() */
     return 0;
@@ -80,7 +84,8 @@ static int h_survey_file(struct yamldoc *y, yaml_node_t *v, void *vc, struct dia
 
     if (yamldoc_string(y, v, "survey.file", rel, sizeof rel, d) < 0)
         return -1;
-    relative_path(c->des->path, rel, c->des->survey_path, sizeof c->des->survey_path);
+    if (relative_path(c->des->path, rel, c->des->survey_path, sizeof c->des->survey_path) < 0)
+        return yamldoc_error(y, v, d, "survey.file: path too long");
     c->survey_node = v;
     return 0;
 }
@@ -117,10 +122,14 @@ static int load_survey(struct ctx *c, struct diag *d)
 {
     struct design *des = c->des;
     struct survey_opts opt;
+    struct stat st;
 
     if (access(des->survey_path, R_OK) != 0)
         return yamldoc_error(c->y, c->survey_node, d, "cannot open survey file '%s': %s",
                              des->survey_path, strerror(errno));
+    if (stat(des->survey_path, &st) == 0 && S_ISDIR(st.st_mode))
+        return yamldoc_error(c->y, c->survey_node, d, "survey file '%s' is a directory",
+                             des->survey_path);
     memset(&opt, 0, sizeof opt);
     opt.md_unit = des->survey_md_unit[0] ? des->survey_md_unit : NULL;
     des->survey = survey_read(des->survey_path, &opt, d);
@@ -816,7 +825,7 @@ static int parse_doc(struct yamldoc *y, struct design *des, struct diag *d)
 {
     struct ctx c;
     yaml_node_t *root = yamldoc_root(y), *cat;
-    char name[DESIGN_PATH_MAX] = CATALOG_DEFAULT;
+    char *name = des->catalog_name;
 
     memset(&c, 0, sizeof c);
     c.des = des;
@@ -825,7 +834,9 @@ static int parse_doc(struct yamldoc *y, struct design *des, struct diag *d)
     if (yamldoc_expect(y, root, YAML_MAPPING_NODE, "a design", d) < 0)
         return -1;
     cat = yamldoc_map_get(y, root, "catalog");
-    if (cat != NULL && yamldoc_string(y, cat, "catalog", name, sizeof name, d) < 0)
+    snprintf(des->catalog_name, sizeof des->catalog_name, "%s", CATALOG_DEFAULT);
+    if (cat != NULL &&
+        yamldoc_string(y, cat, "catalog", name, sizeof des->catalog_name, d) < 0)
         return -1;
     if (catalog_resolve(name, des->path, des->catalog_path, sizeof des->catalog_path, d) < 0) {
         if (cat != NULL)

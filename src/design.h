@@ -108,7 +108,8 @@ struct design {
     double wireline_rating;        /* N, NAN when absent */
     double pipe_rating;            /* N, lab chain pipe load rating, NAN when absent */
 
-    /* catalog: the file used and the catalog itself */
+    /* catalog: the name or path given (default "drillpipe"), the file used, the catalog */
+    char catalog_name[256];
     char catalog_path[DESIGN_PATH_MAX];
     struct catalog *catalog; /* owned */
 

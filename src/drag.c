@@ -311,12 +311,15 @@ int drag_soft_string(enum drag_op op, const struct drag_path *p, struct drag_sta
         double T = st[k].tension;
 
         if (!(L > 0)) {
-            /* A kink: capstan T_top = T_bot exp(mu beta) (Euler-Eytelwein), normal
-               force = integral of T dbeta on the inside of the bend. */
+            /* A kink: dT/dbeta = mu |T| (Euler-Eytelwein capstan), so T_top =
+               T_bot exp(mu beta) in tension and exp(-mu beta) in compression; the
+               normal force is the integral of T dbeta, on the inside of the bend
+               in tension and the outside in compression. */
             double beta = p->azi ? dogleg(p->inc[i], p->azi[i], p->inc[k], p->azi[k])
                                  : fabs(dth);
-            double Ttop = T * exp(mu * beta) + mu * P;
-            double nint = fabs(mu) > 0 ? (Ttop - mu * P - T) / mu : T * beta;
+            double me = T >= 0 ? mu : -mu;
+            double Ttop = T * exp(me * beta) + mu * P;
+            double nint = fabs(me) > 0 ? T * (exp(me * beta) - 1) / me : T * beta;
             double n = beta > DRAG_TINY_ANGLE ? (dth >= 0 ? -nint : nint) : 0;
             st[i].tension = Ttop;
             store_normal(p, i, add_stiff(n, P), st);

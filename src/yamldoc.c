@@ -164,12 +164,34 @@ static int check_expansion(struct yamldoc *y, struct diag *d)
     return 0;
 }
 
+/* Record libyaml's error: its problem, where, and what it was parsing. */
+static int syntax_error(struct yamldoc *y, const yaml_parser_t *p, struct diag *d)
+{
+    char msg[700];
+
+    if (p->context != NULL)
+        snprintf(msg, sizeof msg, "invalid yaml: %s (%s started at line %d)",
+                 p->problem ? p->problem : "syntax error", p->context,
+                 (int)p->context_mark.line + 1);
+    else
+        snprintf(msg, sizeof msg, "invalid yaml: %s", p->problem ? p->problem : "syntax error");
+    if (p->error == YAML_READER_ERROR) {
+        /* Reader errors (bad UTF-8, control bytes) give a byte offset, not a mark. */
+        size_t off = p->problem_offset < y->len ? p->problem_offset : y->len;
+        size_t line = 0, start = 0, i;
+        for (i = 0; i < off; i++)
+            if (y->text[i] == '\n')
+                line++, start = i + 1;
+        return error_at(y, line, off - start, d, msg);
+    }
+    return error_at(y, p->problem_mark.line, p->problem_mark.column, d, msg);
+}
+
 int yamldoc_load_buffer(struct yamldoc *y, const char *name, const char *buf, size_t len,
                         struct diag *d)
 {
     yaml_parser_t parser;
     yaml_document_t extra;
-    char msg[700];
     int ok;
 
     memset(y, 0, sizeof *y);
@@ -189,10 +211,7 @@ int yamldoc_load_buffer(struct yamldoc *y, const char *name, const char *buf, si
     yaml_parser_set_input_string(&parser, (const unsigned char *)y->text, len);
     ok = yaml_parser_load(&parser, &y->doc);
     if (!ok) {
-        snprintf(msg, sizeof msg, "invalid yaml: %s%s%s",
-                 parser.problem ? parser.problem : "syntax error",
-                 parser.context ? " " : "", parser.context ? parser.context : "");
-        error_at(y, parser.problem_mark.line, parser.problem_mark.column, d, msg);
+        syntax_error(y, &parser, d);
         yaml_parser_delete(&parser);
         return -1;
     }
@@ -203,10 +222,7 @@ int yamldoc_load_buffer(struct yamldoc *y, const char *name, const char *buf, si
     }
     /* A second document would be silently ignored: refuse it. */
     if (!yaml_parser_load(&parser, &extra)) {
-        snprintf(msg, sizeof msg, "invalid yaml: %s%s%s",
-                 parser.problem ? parser.problem : "syntax error",
-                 parser.context ? " " : "", parser.context ? parser.context : "");
-        error_at(y, parser.problem_mark.line, parser.problem_mark.column, d, msg);
+        syntax_error(y, &parser, d);
         yaml_parser_delete(&parser);
         return -1;
     }

@@ -194,6 +194,20 @@ static void test_soft_string(void)
     p = make_path(2, 0, 0.3, 1000);
     drag_soft_string(DRAG_OUT, &p, st, &d);
     test_rel(st[0].tension / 1000, 1.60198, 1e-5, "90 deg kink out x1.60198");
+    /* In compression the capstan reverses: dT/dbeta = mu |T|, so pulling out
+       T_top = T_bot exp(-mu beta) for T_bot = -1000 N: -624.23 N, for the kink and
+       for the arc alike */
+    p = make_path(2, 0, 0.3, -1000);
+    drag_soft_string(DRAG_OUT, &p, st, &d);
+    test_rel(st[0].tension, -1000 * exp(-0.3 * PI / 2), 1e-9, "compressed 90 deg kink out");
+    test_ok(st[0].normal > 0, "compressed kink presses the outside of the bend");
+    md[1] = 100;
+    p = make_path(2, 0, 0.3, -1000);
+    drag_soft_string(DRAG_OUT, &p, st, &d);
+    test_rel(st[0].tension, -1000 * exp(-0.3 * PI / 2), 1e-6, "compressed 90 deg arc out");
+    drag_discrete(DRAG_IN, &p, st, &d);
+    test_ok(st[0].tension < -1000, "running in adds compression through a bend (discrete)");
+    md[1] = 0;
     /* Contact factor Cs = 4/pi (eq. 11) multiplies mu: exp(0.3 * 4/pi * pi/2) = exp(0.6) */
     md[1] = 100;
     p = make_path(2, 0, 0.3, 1000);

@@ -1,5 +1,249 @@
+/* Unit tests of the YAML document walker (src/yamldoc.c). */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
 #include "testlib.h"
+#include "yamldoc.h"
+
+/* An alias bomb must be rejected in well under this (s of process time). */
+#define BOMB_CPU_LIMIT 0.05
+
+/* What the handlers below collect. */
+struct rec {
+    double length, mu;
+    long count;
+    int flag, kind;
+    char name[16];
+    int seen_sub;
+};
+
+static int h_length(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return yamldoc_quantity(y, v, "length", UNIT_LENGTH, &((struct rec *)ctx)->length, d);
+}
+
+static int h_mu(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "friction", UNIT_NONE, 0, 1, 0, &((struct rec *)ctx)->mu,
+                                  d);
+}
+
+static int h_count(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return yamldoc_int(y, v, "count", 1, 10, &((struct rec *)ctx)->count, d);
+}
+
+static int h_flag(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return yamldoc_bool(y, v, "flag", &((struct rec *)ctx)->flag, d);
+}
+
+static int h_kind(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    static const char *const names[] = {"fixed-pulley", "movable-pulley", "tackle", NULL};
+    return yamldoc_enum(y, v, "rigging", names, &((struct rec *)ctx)->kind, d);
+}
+
+static int h_name(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    struct rec *r = ctx;
+    return yamldoc_string(y, v, "name", r->name, sizeof r->name, d);
+}
+
+static int h_sub_item(struct yamldoc *y, yaml_node_t *item, int i, void *ctx, struct diag *d)
+{
+    (void)i;
+    ((struct rec *)ctx)->seen_sub++;
+    return yamldoc_expect(y, item, YAML_SCALAR_NODE, "list item", d);
+}
+
+static int h_list(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return yamldoc_walk_seq(y, v, "list", h_sub_item, ctx, d);
+}
+
+static const struct yamldoc_key keys[] = {
+    {"length", YAML_SCALAR_NODE, h_length, YAMLDOC_REQUIRED},
+    {"friction", YAML_SCALAR_NODE, h_mu, 0},
+    {"count", YAML_SCALAR_NODE, h_count, 0},
+    {"flag", YAML_SCALAR_NODE, h_flag, 0},
+    {"rigging", YAML_SCALAR_NODE, h_kind, 0},
+    {"name", YAML_SCALAR_NODE, h_name, 0},
+    {"list", YAML_SEQUENCE_NODE, h_list, 0},
+    {"sub", YAML_MAPPING_NODE, NULL, 0},
+    {NULL, 0, NULL, 0},
+};
+
+/* Load text and walk it with keys; returns the walker's result (or -2 when loading fails). */
+static int walk(const char *text, struct rec *r, struct diag *d)
+{
+    struct yamldoc y;
+    int rc = -2;
+
+    memset(r, 0, sizeof *r);
+    diag_clear(d);
+    if (yamldoc_load_buffer(&y, "t.yaml", text, strlen(text), d) == 0)
+        rc = yamldoc_walk_map(&y, yamldoc_root(&y), "test", keys, r, d);
+    yamldoc_free(&y);
+    return rc;
+}
+
+/* Whether d is an error at line:col whose message contains s. */
+static int err_is(const struct diag *d, int line, int col, const char *s)
+{
+    int ok = d->status == EXIT_BAD_INPUT && d->line == line && d->col == col &&
+             strstr(d->msg, s) != NULL;
+    if (!ok)
+        printf("# got %d:%d: %s\n", d->line, d->col, d->msg);
+    return ok;
+}
+
+static void test_good(void)
+{
+    struct rec r;
+    struct diag d;
+
+    test_ok(walk("length: 3 ft\nfriction: 0.25\ncount: 7\nflag: yes\nrigging: tackle\n"
+                 "name: \"abc\"\nlist: [a, b, c]\nsub: {x: 1}\n",
+                 &r, &d) == 0,
+            "a valid mapping walks");
+    /* 3 ft = 0.9144 m exactly */
+    test_rel(r.length, 0.9144, 1e-15, "quantity in ft converted to m");
+    test_abs(r.mu, 0.25, 0, "bare number");
+    test_ok(r.count == 7 && r.flag == 1 && r.kind == 2, "int, bool, enum");
+    test_str(r.name, "abc", "quoted string");
+    test_ok(r.seen_sub == 3, "sequence walked item by item");
+}
+
+static void test_errors(void)
+{
+    struct rec r;
+    struct diag d;
+
+    /* unknown key with a close valid one: located at the key (+1 line/col) */
+    test_ok(walk("length: 1 m\n  \nfricton: 0.3\n", &r, &d) == -1 &&
+                err_is(&d, 3, 1, "unknown key 'fricton' in test (did you mean 'friction'?)"),
+            "unknown key names the nearest valid key");
+    test_str(d.source, "fricton: 0.3", "the source line is attached");
+    test_ok(d.caret == 1, "caret at the key");
+    test_ok(walk("length: 1 m\nzzzzzzzzzzzz: 1\n", &r, &d) == -1 &&
+                err_is(&d, 2, 1, "valid keys: length, friction"),
+            "unknown key without a close one lists the valid keys");
+    /* wrong types */
+    test_ok(walk("length: [1, 2]\n", &r, &d) == -1 &&
+                err_is(&d, 1, 9, "length must be a scalar, got a sequence"),
+            "type error at the value");
+    test_ok(walk("length: 1\nsub: 3\n", &r, &d) == -1 &&
+                err_is(&d, 2, 6, "sub must be a mapping, got a scalar"),
+            "mapping expected");
+    test_ok(walk("- a\n- b\n", &r, &d) == -1 && err_is(&d, 1, 1, "test must be a mapping"),
+            "root of the wrong type");
+    /* duplicates and missing keys */
+    test_ok(walk("length: 1\nlength: 2\n", &r, &d) == -1 &&
+                err_is(&d, 2, 1, "duplicate key 'length' in test (first at line 1)"),
+            "duplicate key");
+    test_ok(walk("friction: 0.1\n", &r, &d) == -1 &&
+                err_is(&d, 1, 1, "missing key 'length' in test"),
+            "missing required key");
+    test_ok(walk("length: 1\n[a]: 2\n", &r, &d) == -1 &&
+                err_is(&d, 2, 1, "keys of test must be scalars"),
+            "non-scalar key");
+    /* values */
+    test_ok(walk("length: 1\nfriction: 1.4\n", &r, &d) == -1 &&
+                err_is(&d, 2, 11, "friction must be between 0 and 1, got '1.4'"),
+            "out of range, value quoted");
+    test_ok(walk("length: 12 furlong\n", &r, &d) == -1 &&
+                err_is(&d, 1, 9 + 3, "length: ") && strstr(d.msg, "m, ") != NULL,
+            "unknown unit: accepted units listed, caret at the unit");
+    test_ok(walk("length: 'x'\n", &r, &d) == -1 && d.line == 1 && d.col >= 10,
+            "caret inside a quoted value");
+    test_ok(walk("length: 1\ncount: 11\n", &r, &d) == -1 &&
+                err_is(&d, 2, 8, "count must be between 1 and 10, got '11'"),
+            "int out of range");
+    test_ok(walk("length: 1\ncount: 2.5\n", &r, &d) == -1 &&
+                err_is(&d, 2, 8, "count must be a whole number, got '2.5'"),
+            "int not whole");
+    test_ok(walk("length: 1\nflag: maybe\n", &r, &d) == -1 &&
+                err_is(&d, 2, 7, "flag must be true or false, got 'maybe'"),
+            "bad bool");
+    test_ok(walk("length: 1\nrigging: fixed-pully\n", &r, &d) == -1 &&
+                err_is(&d, 2, 10, "unknown rigging 'fixed-pully' (did you mean 'fixed-pulley'?)"),
+            "enum suggests the nearest name");
+    test_ok(walk("length: 1\nname: abcdefghijklmnopq\n", &r, &d) == -1 &&
+                err_is(&d, 2, 7, "name is longer than 15 characters"),
+            "string too long");
+    test_ok(walk("length: 1\nlist: [a, [b]]\n", &r, &d) == -1 &&
+                err_is(&d, 2, 11, "list item must be a scalar, got a sequence"),
+            "error inside a sequence item");
+}
+
+static void test_load(void)
+{
+    struct rec r;
+    struct diag d;
+    struct yamldoc y;
+    char deep[1000], bomb[4000];
+    clock_t t0;
+    int i, n = 0;
+
+    /* syntax errors: libyaml's problem and mark */
+    test_ok(walk("length: [1, 2\nfriction: 3\n", &r, &d) == -2 && d.line == 2 && d.col == 9 &&
+                strstr(d.msg, "invalid yaml: did not find expected ',' or ']' (while parsing a "
+                              "flow sequence started at line 1)") != NULL,
+            "syntax error reports libyaml's problem and mark");
+    test_ok(walk("a: b: c\n", &r, &d) == -2 && d.line == 1 && d.col == 5 &&
+                strstr(d.msg, "invalid yaml: mapping values are not allowed") != NULL,
+            "syntax error with line and column");
+    test_ok(walk("", &r, &d) == -2 && strstr(d.msg, "empty document") != NULL, "empty document");
+    test_ok(walk("# only a comment\n", &r, &d) == -2 && strstr(d.msg, "empty document") != NULL,
+            "comment-only document");
+    test_ok(walk("length: 1\n---\nlength: 2\n", &r, &d) == -2 && d.line == 3 &&
+                strstr(d.msg, "more than one yaml document") != NULL,
+            "a second document is refused");
+    /* deep nesting */
+    for (i = 0; i < 100; i++)
+        deep[n++] = '[';
+    for (i = 0; i < 100; i++)
+        deep[n++] = ']';
+    deep[n] = '\0';
+    test_ok(walk(deep, &r, &d) == -2 && strstr(d.msg, "nesting deeper than 64") != NULL,
+            "nesting is bounded");
+    /* billion laughs: 9 levels of 9 aliases = 9^9 nodes from 1 kB of text */
+    n = snprintf(bomb, sizeof bomb, "a0: &a0 [x, x, x, x, x, x, x, x, x]\n");
+    for (i = 1; i < 9; i++)
+        n += snprintf(bomb + n, sizeof bomb - (size_t)n,
+                      "a%d: &a%d [*a%d, *a%d, *a%d, *a%d, *a%d, *a%d, *a%d, *a%d, *a%d]\n", i, i,
+                      i - 1, i - 1, i - 1, i - 1, i - 1, i - 1, i - 1, i - 1, i - 1);
+    t0 = clock();
+    test_ok(yamldoc_load_buffer(&y, "bomb.yaml", bomb, strlen(bomb), &d) < 0 &&
+                strstr(d.msg, "expands to more than 100000 nodes") != NULL,
+            "alias bomb rejected at load");
+    yamldoc_free(&y);
+    test_ok((double)(clock() - t0) / CLOCKS_PER_SEC < BOMB_CPU_LIMIT,
+            "alias bomb rejected in milliseconds");
+    /* libyaml 0.2.5 builds a node that contains itself; it must not hang a walker */
+    test_ok(walk("length: 1\nlist: &a [1, *a]\n", &r, &d) == -2 &&
+                err_is(&d, 2, 7, "recursive alias: a node contains itself"),
+            "recursive alias rejected at load");
+    /* a few aliases are fine */
+    test_ok(walk("length: &l 2 m\nname: *l\n", &r, &d) == 0 && strcmp(r.name, "2 m") == 0,
+            "a plain alias resolves");
+    /* files */
+    test_ok(yamldoc_load_file(&y, "/nonexistent/x.yaml", &d) < 0 &&
+                strstr(d.msg, "cannot open") != NULL && d.status == EXIT_BAD_INPUT,
+            "missing file");
+    yamldoc_free(&y);
+    yamldoc_free(&y);
+    test_ok(1, "yamldoc_free twice is safe");
+    test_ok(yamldoc_edit_distance("fricton", "friction") == 1, "edit distance");
+}
+
 int main(void)
 {
+    test_good();
+    test_errors();
+    test_load();
     return test_done();
 }

@@ -1,0 +1,1 @@
+catalog design/bad-catalog.yaml

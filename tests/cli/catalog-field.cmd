@@ -1,0 +1,1 @@
+catalog --units field --format csv ../../templates/catalogs/drillpipe.yaml

@@ -1,0 +1,1 @@
+catalog --format json ../../templates/catalogs/drillpipe.yaml

@@ -1,0 +1,1 @@
+catalog ../../templates/catalogs/drillpipe.yaml

@@ -1,0 +1,1 @@
+drag design/no-such-design.yaml

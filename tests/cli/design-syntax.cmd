@@ -1,0 +1,1 @@
+drag design/bad-syntax.yaml

@@ -1,0 +1,1 @@
+drag ../../designs/c47-buildup.yaml --model chord --format json

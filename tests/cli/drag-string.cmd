@@ -1,0 +1,1 @@
+drag design/mixed-string.yaml --string --stations
