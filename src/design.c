@@ -180,7 +180,6 @@ static int h_section(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d
 struct below_ctx {
     struct design_below *b;
     int have_end;
-    double end_inc;
 };
 
 static int h_below_length(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
@@ -197,6 +196,14 @@ static int h_below_inc(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag 
                                   &b->b->inclination, d);
 }
 
+static int h_below_end(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct below_ctx *b = vc;
+    b->have_end = 1;
+    return yamldoc_quantity_range(y, v, "below.end_inclination", UNIT_ANGLE, 0, DESIGN_PI, 0,
+                                  &b->b->end_inclination, d);
+}
+
 static int h_below_azi(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 {
     struct below_ctx *b = vc;
@@ -207,6 +214,7 @@ static int h_below_azi(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag 
 static const struct yamldoc_key below_keys[] = {
     {"length", YAML_SCALAR_NODE, h_below_length, YAMLDOC_REQUIRED},
     {"inclination", YAML_SCALAR_NODE, h_below_inc, YAMLDOC_REQUIRED},
+    {"end_inclination", YAML_SCALAR_NODE, h_below_end, 0},
     {"azimuth", YAML_SCALAR_NODE, h_below_azi, 0},
     {NULL, 0, NULL, 0},
 };
@@ -217,10 +225,13 @@ static int below_item(struct yamldoc *y, yaml_node_t *item, int i, void *vc, str
     struct below_ctx b;
 
     b.b = &c->des->below[i];
+    b.have_end = 0;
     b.b->azimuth = NAN;
     b.b->line = item ? (int)item->start_mark.line + 1 : 0;
     if (yamldoc_walk_map(y, item, "below", below_keys, &b, d) < 0)
         return -1;
+    if (!b.have_end)
+        b.b->end_inclination = b.b->inclination;
     c->des->nbelow = i + 1;
     return 0;
 }
@@ -826,6 +837,7 @@ static int parse_doc(struct yamldoc *y, struct design *des, struct diag *d)
     struct ctx c;
     yaml_node_t *root = yamldoc_root(y), *cat;
     char *name = des->catalog_name;
+    struct stat st;
 
     memset(&c, 0, sizeof c);
     c.des = des;
@@ -843,6 +855,11 @@ static int parse_doc(struct yamldoc *y, struct design *des, struct diag *d)
             return yamldoc_error(y, cat, d, "%s", d->msg);
         return -1;
     }
+    if (cat != NULL && access(des->catalog_path, R_OK) != 0)
+        return yamldoc_error(y, cat, d, "cannot open catalog '%s': %s", des->catalog_path,
+                             strerror(errno));
+    if (cat != NULL && stat(des->catalog_path, &st) == 0 && S_ISDIR(st.st_mode))
+        return yamldoc_error(y, cat, d, "catalog '%s' is a directory", des->catalog_path);
     des->catalog = catalog_load(des->catalog_path, d);
     if (des->catalog == NULL)
         return -1;

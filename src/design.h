@@ -32,10 +32,12 @@ struct meas_config;
 /* Longest path kept for a design's files. */
 #define DESIGN_PATH_MAX 4096
 
-/* One straight section of the well below the studied section, top down. */
+/* One section of the well below the studied section, top down: straight, or
+   an arc of constant curvature when end_inclination is given. */
 struct design_below {
-    double length;      /* m, > 0 */
-    double inclination; /* rad */
+    double length;          /* m, > 0 */
+    double inclination;     /* rad, at its top */
+    double end_inclination; /* rad, at its bottom (= inclination when not given) */
     double azimuth;     /* rad, NAN = the azimuth at the section's bottom */
     int line;           /* source line (for messages) */
 };

@@ -590,7 +590,8 @@ struct drag_path *drag_path_design(const struct design *des, const struct pipe *
     for (k = 0; k < des->nbelow; k++) {
         const struct design_below *b = &des->below[k];
         double az = isnan(b->azimuth) ? azi_bot : b->azimuth;
-        if (push(s, cum, b->inclination, az) < 0 || push(s, cum + b->length, b->inclination, az) < 0)
+        if (push(s, cum, b->inclination, az) < 0 ||
+            push(s, cum + b->length, b->end_inclination, az) < 0)
             goto nomem;
         cum += b->length;
     }

@@ -138,6 +138,23 @@ static void test_defaults(void)
     test_str(des->name, "", "no name");
     design_free(des);
 
+    /* below: an arc when end_inclination is given (63.3 -> 91.5 deg over 300 m) */
+    des = parse(MINIMAL "below:\n  - { length: 300 m, inclination: 63.3 deg, end_inclination: "
+                        "91.5 deg }\n  - { length: 800 m, inclination: 91.5 deg }\n",
+                &d);
+    if (test_ok(des != NULL && des->nbelow == 2, "below with an arc loads")) {
+        struct drag_path *p = drag_path_design(des, NULL, DRAG_SOFT_STRING, 0, &d);
+        test_rel(des->below[0].end_inclination, 91.5 * DEG, 1e-12, "end_inclination");
+        test_rel(des->below[1].end_inclination, 91.5 * DEG, 1e-12,
+                 "a straight section ends at its own inclination");
+        /* stations: 25 survey, then 1408.5 (63.3), 1708.5 (91.5), 1708.5 (91.5), 2508.5 */
+        test_ok(p != NULL && p->n == 29 && p->md[26] == 1708.5 &&
+                    fabs(p->inc[26] - 91.5 * DEG) < 1e-12 && p->md[28] == 2508.5,
+                "the arc is one interval from 63.3 to 91.5 deg");
+        drag_path_free(p);
+    }
+    design_free(des);
+
     /* mud density: Bf = 1 - rho_mud / 7850 */
     des = parse(MINIMAL "  mud_density: 1.2 sg\n", &d);
     test_rel(des ? des->buoyancy_factor : NAN, 1 - 1200.0 / 7850, 1e-12, "Bf from mud density");
