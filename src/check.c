@@ -59,12 +59,12 @@ static void check_fit(const struct scale_result *r, const struct scale_chain *ch
                  "block OD %.4f m does not fit casing ID %.4f m", y->od, r->casing_id);
     else if (ch->clearance < r->min_clearance)
         add_item(p, "fit", CHECK_WARN, ch->clearance, r->min_clearance, "m",
-                 "clearance %.4f m below %.4f m (casing ID %.4f m, block OD %.4f m)",
-                 ch->clearance, r->min_clearance, r->casing_id, y->od);
+                 "clearance %.4f m below %.4f m (casing ID %.4f m, block OD %.4f m)", ch->clearance,
+                 r->min_clearance, r->casing_id, y->od);
     else
         add_item(p, "fit", CHECK_PASS, ch->clearance, r->min_clearance, "m",
-                 "clearance %.4f m >= %.4f m (casing ID %.4f m, block OD %.4f m)",
-                 ch->clearance, r->min_clearance, r->casing_id, y->od);
+                 "clearance %.4f m >= %.4f m (casing ID %.4f m, block OD %.4f m)", ch->clearance,
+                 r->min_clearance, r->casing_id, y->od);
 }
 
 /* Rule (c): each rigid block passes the tightest bend. */
@@ -78,10 +78,9 @@ static void check_bend(const struct scale_result *r, const struct scale_chain *c
                  "no block passes: the chain pipe does not fit the casing");
     else
         add_item(p, "bend", s, ch->block_length, ch->max_block_length, "m",
-                 "%d block%s of %.3f m %s chord %.3f m at R %.3f m (lab MD %.3f m)",
-                 ch->blocks, ch->blocks == 1 ? "" : "s", ch->block_length,
-                 s == CHECK_PASS ? "<=" : ">", ch->max_block_length, r->lab_radius,
-                 r->radius_md);
+                 "%d block%s of %.3f m %s chord %.3f m at R %.3f m (lab MD %.3f m)", ch->blocks,
+                 ch->blocks == 1 ? "" : "s", ch->block_length, s == CHECK_PASS ? "<=" : ">",
+                 ch->max_block_length, r->lab_radius, r->radius_md);
 }
 
 /* Rule (b): the chain is still inside the bent pipe after the trip. */
@@ -116,8 +115,7 @@ static void check_counterweight(const struct scale_result *r, const struct scale
         add_item(p, "counterweight", CHECK_PASS, c->lab.counterweight, NAN, "kg",
                  "%.1f kg (no limit set)", c->lab.counterweight);
     else
-        add_item(p, "counterweight",
-                 c->lab.counterweight <= r->max_mass ? CHECK_PASS : CHECK_FAIL,
+        add_item(p, "counterweight", c->lab.counterweight <= r->max_mass ? CHECK_PASS : CHECK_FAIL,
                  c->lab.counterweight, r->max_mass, "kg", "%.1f kg %s max %.1f kg",
                  c->lab.counterweight, c->lab.counterweight <= r->max_mass ? "<=" : ">",
                  r->max_mass);
@@ -161,8 +159,8 @@ static void check_rating(const struct scale_result *r, const struct scale_candid
         add_item(p, "rating", CHECK_PASS, f, NAN, "N", "largest lab force %.0f N (no rating set)",
                  f);
     else if (f > rating)
-        add_item(p, "rating", CHECK_FAIL, f, rating, "N", "largest lab force %.0f N > %s %.0f N",
-                 f, what, rating);
+        add_item(p, "rating", CHECK_FAIL, f, rating, "N", "largest lab force %.0f N > %s %.0f N", f,
+                 what, rating);
     else if (f > rating / CHECK_RATING_MARGIN)
         add_item(p, "rating", CHECK_WARN, f, rating, "N",
                  "largest lab force %.0f N within a factor %.1f of the %s rating %.0f N", f,
@@ -182,18 +180,17 @@ static void check_planar(const struct scale_result *r, struct check_pair *p)
         add_item(p, "planar", CHECK_PASS, NAN, CHECK_MAX_AZIMUTH_CHANGE, "rad",
                  "azimuth not known (plain 2D input)");
     else
-        add_item(p, "planar",
-                 r->azimuth_change <= CHECK_MAX_AZIMUTH_CHANGE ? CHECK_PASS : CHECK_WARN,
-                 r->azimuth_change, CHECK_MAX_AZIMUTH_CHANGE, "rad",
-                 "azimuth changes %.1f deg across the section (%s %.0f deg)",
-                 r->azimuth_change * deg,
-                 r->azimuth_change <= CHECK_MAX_AZIMUTH_CHANGE ? "<=" : ">",
-                 CHECK_MAX_AZIMUTH_CHANGE * deg);
+        add_item(
+            p, "planar", r->azimuth_change <= CHECK_MAX_AZIMUTH_CHANGE ? CHECK_PASS : CHECK_WARN,
+            r->azimuth_change, CHECK_MAX_AZIMUTH_CHANGE, "rad",
+            "azimuth changes %.1f deg across the section (%s %.0f deg)", r->azimuth_change * deg,
+            r->azimuth_change <= CHECK_MAX_AZIMUTH_CHANGE ? "<=" : ">",
+            CHECK_MAX_AZIMUTH_CHANGE * deg);
 }
 
 /* Append one similarity row, deciding kept from the ratio. */
-static void add_sim(struct check_pair *p, const char *q, const char *unit, double field,
-                    double lab, const char *kept_why, const char *distorted_why)
+static void add_sim(struct check_pair *p, const char *q, const char *unit, double field, double lab,
+                    const char *kept_why, const char *distorted_why)
 {
     struct check_sim *s;
 
@@ -216,8 +213,7 @@ static void similarity(const struct scale_result *r, const struct scale_candidat
 {
     double g = r->field_gravity, gl = r->cw_gravity, bf = r->buoyancy_factor;
     double m_chain = ch->block_mass * ch->blocks;
-    double lab_inc = r->profile_n >= 2 ? r->profile_inc[r->profile_n - 1] - r->profile_inc[0]
-                                       : NAN;
+    double lab_inc = r->profile_n >= 2 ? r->profile_inc[r->profile_n - 1] - r->profile_inc[0] : NAN;
     double e = c->pipe.youngs_modulus > 0 ? c->pipe.youngs_modulus : r->youngs_modulus;
     double ey = y->youngs_modulus > 0 ? y->youngs_modulus : r->youngs_modulus;
 
@@ -291,11 +287,10 @@ static void bill(const struct scale_result *r, const struct check_pair *p, struc
     add_bom(c, "bent pipe (casing)", r->lab_length, "m",
             "OD %.4f m, ID %.4f m, bent %.1f to %.1f deg, tightest radius %.3f m", r->casing_od,
             r->casing_id, inc0 * deg, inc1 * deg, r->lab_radius);
-    add_bom(c, "transition pipe", 1, "pcs", "casing as above, bent %.1f to 90.0 deg",
-            inc1 * deg);
+    add_bom(c, "transition pipe", 1, "pcs", "casing as above, bent %.1f to 90.0 deg", inc1 * deg);
     add_bom(c, "horizontal pipe (optional)", 1, "pcs", "casing as above, for later tests");
-    add_bom(c, "chain pipe", ch->buy_length, "m", "%s (OD %.4f m), incl. %.0f mm per cut",
-            y->name, y->od, SCALE_DEFAULT_CUT_ALLOWANCE * 1000);
+    add_bom(c, "chain pipe", ch->buy_length, "m", "%s (OD %.4f m), incl. %.0f mm per cut", y->name,
+            y->od, SCALE_DEFAULT_CUT_ALLOWANCE * 1000);
     add_bom(c, "rigid blocks (cut list)", ch->blocks, "pcs", "%.3f m each, %.2f kg each",
             ch->block_length, ch->block_mass);
     if (ch->springs > 0)
@@ -319,8 +314,9 @@ static void bill(const struct scale_result *r, const struct check_pair *p, struc
             cd->lab.f.upper, cd->lab.f.lower);
     add_bom(c, "velocity gauges", 2, "pcs", "winch and mass block, %.5f m/s nominal",
             r->trip_velocity);
-    add_bom(c, "winch and motor", 1, "pcs", "speed-controlled, %.5f m/s over %.4f m, pull >= %.0f N",
-            r->trip_velocity, r->trip_distance, cd->lab.f.upper);
+    add_bom(c, "winch and motor", 1, "pcs",
+            "speed-controlled, %.5f m/s over %.4f m, pull >= %.0f N", r->trip_velocity,
+            r->trip_distance, cd->lab.f.upper);
     add_bom(c, "scaffolds", 2, "pcs", "one for the bent pipe, one for the mass block");
 }
 

@@ -32,12 +32,12 @@ enum check_status { CHECK_PASS, CHECK_WARN, CHECK_FAIL };
 
 /* One verdict with the numbers behind it. */
 struct check_item {
-    const char *id;   /* stable key: fit, bend, inside, high-side, counterweight,
-                         springs, rating, planar (static string) */
+    const char *id; /* stable key: fit, bend, inside, high-side, counterweight,
+                       springs, rating, planar (static string) */
     enum check_status status;
-    double value;     /* the quantity checked (SI; NAN when not applicable) */
-    double limit;     /* the limit it is held against (SI; NAN when none) */
-    const char *unit; /* SI unit of value and limit ("m", "kg", "N/m", "N", "rad", "") */
+    double value;                /* the quantity checked (SI; NAN when not applicable) */
+    double limit;                /* the limit it is held against (SI; NAN when none) */
+    const char *unit;            /* SI unit of value and limit ("m", "kg", "N/m", "N", "rad", "") */
     char detail[CHECK_TEXT_MAX]; /* one line, e.g. "5 blocks of 1.416 m <= chord 1.627 m" */
 };
 
@@ -46,14 +46,14 @@ struct check_sim {
     const char *quantity; /* e.g. "natural frequency sqrt(K/m)" (static) */
     const char *unit;     /* SI unit of field and lab values ("" = dimensionless) */
     double field, lab;
-    double ratio;         /* lab / field */
-    int kept;             /* |ratio - 1| <= CHECK_SIMILAR_TOL */
-    const char *why;      /* what makes it kept or distorted (static) */
+    double ratio;    /* lab / field */
+    int kept;        /* |ratio - 1| <= CHECK_SIMILAR_TOL */
+    const char *why; /* what makes it kept or distorted (static) */
 };
 
 /* The checks of one (field candidate, chain pipe) pair. */
 struct check_pair {
-    size_t cand, chain;   /* indices into the scale_result's cand[] and chain_pipe[] */
+    size_t cand, chain; /* indices into the scale_result's cand[] and chain_pipe[] */
     int nitem;
     struct check_item item[CHECK_MAX_ITEMS];
     int fails, warns;
@@ -64,19 +64,19 @@ struct check_pair {
 
 /* One line of the bill of materials. */
 struct check_bom_item {
-    const char *part;     /* e.g. "bent pipe (casing)" (static) */
-    double quantity;      /* count or length or mass */
-    const char *unit;     /* "pcs", "m", "kg" */
+    const char *part; /* e.g. "bent pipe (casing)" (static) */
+    double quantity;  /* count or length or mass */
+    const char *unit; /* "pcs", "m", "kg" */
     char spec[CHECK_TEXT_MAX];
 };
 
 /* All checks of a sizing.  Allocate with check_run(); free with check_result_free(). */
 struct check_result {
-    size_t npair;              /* ncand * nchain, candidate-major */
+    size_t npair; /* ncand * nchain, candidate-major */
     struct check_pair *pair;
-    int npass;                 /* pairs without a FAIL */
-    long best;                 /* index of the best passing pair, -1 when none */
-    int nbom;                  /* bill of materials of the best pair (0 when none) */
+    int npass; /* pairs without a FAIL */
+    long best; /* index of the best passing pair, -1 when none */
+    int nbom;  /* bill of materials of the best pair (0 when none) */
     struct check_bom_item bom[CHECK_MAX_BOM];
 };
 

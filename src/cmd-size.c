@@ -182,8 +182,8 @@ static void write_json(FILE *fp, const struct scale_result *r, enum drag_model m
 }
 
 /* Column setup helper: name, unit kind in the chosen unit system, digits. */
-static void col(struct table *t, int i, const char *name, enum unit_kind k,
-                enum unit_system u, int prec)
+static void col(struct table *t, int i, const char *name, enum unit_kind k, enum unit_system u,
+                int prec)
 {
     table_column(t, i, name, k == UNIT_NONE ? "" : units_name(k, u), prec);
 }

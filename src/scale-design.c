@@ -78,8 +78,7 @@ static void rigging_numbers(const struct design_counterweight *cw, double *ma, i
     }
 }
 
-struct scale_result *scale_design(const struct design *des, enum drag_model model,
-                                  struct diag *d)
+struct scale_result *scale_design(const struct design *des, enum drag_model model, struct diag *d)
 {
     struct scale_input in;
     struct scale_pipe *cand = NULL, *chain = NULL;
@@ -91,8 +90,8 @@ struct scale_result *scale_design(const struct design *des, enum drag_model mode
     int k;
 
     memset(&in, 0, sizeof in);
-    pr = profile_flatten(des->traj, des->survey, des->section_from, des->section_to,
-                         FLATTEN_UNROLL, d);
+    pr = profile_flatten(des->traj, des->survey, des->section_from, des->section_to, FLATTEN_UNROLL,
+                         d);
     if (pr == NULL)
         return NULL;
     n = pr->n;

@@ -121,8 +121,7 @@ static double or_default(double v, double def)
 /* Lay out the chain of chain pipe p for a lab weight and lab stiffness (rules a, b, c). */
 static void layout_chain(const struct scale_input *in, const struct scale_result *r,
                          const struct scale_pipe *field, const struct scale_pipe *p,
-                         double lab_weight, double k_lab, double t_mean,
-                         struct scale_chain *c)
+                         double lab_weight, double k_lab, double t_mean, struct scale_chain *c)
 {
     double allowance =
         in->wireline_allowance >= 0 ? in->wireline_allowance : SCALE_DEFAULT_WIRELINE_ALLOWANCE;
@@ -183,13 +182,9 @@ static void layout_chain(const struct scale_input *in, const struct scale_result
     /* the wirelines stand for the string above and below the section
        (thesis ch. 3.2 "Wirelines ... representing the remaining part") */
     c->wire_upper_stiffness =
-        in->length_above > 0
-            ? scale_stiffness(e, area, in->length_above) / r->factor
-            : NAN;
+        in->length_above > 0 ? scale_stiffness(e, area, in->length_above) / r->factor : NAN;
     c->wire_lower_stiffness =
-        in->length_below > 0
-            ? scale_stiffness(e, area, in->length_below) / r->factor
-            : NAN;
+        in->length_below > 0 ? scale_stiffness(e, area, in->length_below) / r->factor : NAN;
     c->buy_length = c->total_block_length + n * SCALE_DEFAULT_CUT_ALLOWANCE;
 
     c->nblock = n < SCALE_MAX_BLOCKS ? n : SCALE_MAX_BLOCKS;
@@ -204,8 +199,8 @@ static void layout_chain(const struct scale_input *in, const struct scale_result
         b->mass = c->block_mass;
         i0 = scale_profile_inc(r->profile_n, r->profile_md, r->profile_inc, b->top);
         i1 = scale_profile_inc(r->profile_n, r->profile_md, r->profile_inc, b->bottom);
-        b->inclination = scale_profile_mean(r->profile_n, r->profile_md, r->profile_inc, b->top,
-                                            b->bottom);
+        b->inclination =
+            scale_profile_mean(r->profile_n, r->profile_md, r->profile_inc, b->top, b->bottom);
         b->inclination_change = i1 - i0;
     }
 }
@@ -236,8 +231,7 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
     }
     for (i = 0; i < in->ncand; i++)
         if (!(in->cand[i].mass > 0)) {
-            diag_set(d, EXIT_BAD_INPUT, "", 0, 0, "pipe '%s' has no linear mass",
-                     in->cand[i].name);
+            diag_set(d, EXIT_BAD_INPUT, "", 0, 0, "pipe '%s' has no linear mass", in->cand[i].name);
             return NULL;
         }
     for (j = 0; j < in->nchain; j++)
@@ -282,8 +276,8 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
             goto nomem;
         memcpy(r->profile_md, in->profile_md, in->profile_n * sizeof *r->profile_md);
         memcpy(r->profile_inc, in->profile_inc, in->profile_n * sizeof *r->profile_inc);
-        r->lab_radius = scale_min_radius(r->profile_n, r->profile_md, r->profile_inc,
-                                         &r->radius_md);
+        r->lab_radius =
+            scale_min_radius(r->profile_n, r->profile_md, r->profile_inc, &r->radius_md);
     } else {
         r->lab_radius = INFINITY;
         r->radius_md = NAN;
@@ -316,9 +310,8 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
         c->lab.f.lower = c->field.f.lower / f;
         c->lab.f.upper = c->field.f.upper / f;
         c->lab.f.normal = c->field.f.normal / f;
-        c->lab.counterweight = scale_counterweight(c->lab.f.lower, in->cw_gravity,
-                                                   in->mech_advantage, in->sheave_efficiency,
-                                                   in->sheaves);
+        c->lab.counterweight = scale_counterweight(
+            c->lab.f.lower, in->cw_gravity, in->mech_advantage, in->sheave_efficiency, in->sheaves);
         c->lab.stiffness = c->field.stiffness / f;
         c->lab.weight = c->field.weight / f;
         for (j = 0; j < in->nchain; j++) {

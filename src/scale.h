@@ -107,10 +107,10 @@ struct scale_input {
 
 /* One rigid block of a chain layout, at the start of the trip. */
 struct scale_block {
-    double top, bottom;       /* lab MD of its ends at the start [m] */
-    double length;            /* [m] */
-    double mass;              /* [kg] */
-    double inclination;       /* mean inclination over it [rad] */
+    double top, bottom;        /* lab MD of its ends at the start [m] */
+    double length;             /* [m] */
+    double mass;               /* [kg] */
+    double inclination;        /* mean inclination over it [rad] */
     double inclination_change; /* inclination change over it [rad] (signed, + = build) */
 };
 
@@ -130,23 +130,23 @@ struct scale_chain {
     double block_mass;         /* each [kg] */
     int springs;               /* blocks - 1 */
     double spring_length;      /* each [m] */
-    double spring_stiffness;   /* each [N/m]: (blocks - 1) K_lab, so the chain is K_lab end to end */
-    double spring_stretch;     /* each spring's static stretch under the mean lab tension [m] */
-    double chain_free_length;  /* blocks and unloaded springs end to end [m] */
-    double chain_length;       /* installed (loaded) length: free + stretch [m] */
-    double slack;              /* lab length - loaded chain length - lab trip [m], rule (b) needs >= 0 */
-    double start_top;          /* lab MD of the chain top at the start [m] */
-    double wire_upper_inside;  /* upper wireline inside the bent pipe at the start [m] */
-    double wire_lower_inside;  /* lower wireline inside the bent pipe at the start [m] */
-    double wire_upper_length;  /* to buy: inside + lab trip + allowance [m] */
-    double wire_lower_length;  /* to buy: inside + lab trip + allowance [m] */
+    double spring_stiffness;  /* each [N/m]: (blocks - 1) K_lab, so the chain is K_lab end to end */
+    double spring_stretch;    /* each spring's static stretch under the mean lab tension [m] */
+    double chain_free_length; /* blocks and unloaded springs end to end [m] */
+    double chain_length;      /* installed (loaded) length: free + stretch [m] */
+    double slack;     /* lab length - loaded chain length - lab trip [m], rule (b) needs >= 0 */
+    double start_top; /* lab MD of the chain top at the start [m] */
+    double wire_upper_inside;    /* upper wireline inside the bent pipe at the start [m] */
+    double wire_lower_inside;    /* lower wireline inside the bent pipe at the start [m] */
+    double wire_upper_length;    /* to buy: inside + lab trip + allowance [m] */
+    double wire_lower_length;    /* to buy: inside + lab trip + allowance [m] */
     double wire_upper_stiffness; /* target: E A / length_above / f [N/m] */
     double wire_lower_stiffness; /* target: E A / length_below / f [N/m] */
-    double buy_length;         /* chain pipe to buy incl. cut allowance [m] */
-    int fits;                  /* clearance > 0 */
-    int passes_bend;           /* block_length <= max_block_length, rule (c) */
-    int inside_after_trip;     /* slack >= 0, rule (b) */
-    int nblock;                /* entries in block[] (= blocks, capped at SCALE_MAX_BLOCKS) */
+    double buy_length;           /* chain pipe to buy incl. cut allowance [m] */
+    int fits;                    /* clearance > 0 */
+    int passes_bend;             /* block_length <= max_block_length, rule (c) */
+    int inside_after_trip;       /* slack >= 0, rule (b) */
+    int nblock;                  /* entries in block[] (= blocks, capped at SCALE_MAX_BLOCKS) */
     struct scale_block block[SCALE_MAX_BLOCKS];
 };
 
@@ -159,10 +159,10 @@ struct scale_candidate {
         double stiffness;      /* K = E A / L over the section [N/m] */
     } field;
     struct {
-        struct scale_forces f; /* field / factor [N] */
-        double counterweight;  /* [kg] */
-        double stiffness;      /* K_lab = K / factor [N/m] */
-        double weight;         /* lab chain mass = field weight / factor [kg] */
+        struct scale_forces f;                 /* field / factor [N] */
+        double counterweight;                  /* [kg] */
+        double stiffness;                      /* K_lab = K / factor [N/m] */
+        double weight;                         /* lab chain mass = field weight / factor [kg] */
         double chain_lengths[SCALE_MAX_PIPES]; /* length of chain pipe j weighing as much [m] */
     } lab;
     struct scale_chain chain[SCALE_MAX_PIPES]; /* layout with each chain pipe j */
@@ -170,33 +170,33 @@ struct scale_candidate {
 
 /* The whole sizing.  Allocate with scale_compute(); free with scale_result_free(). */
 struct scale_result {
-    double factor;        /* field section MD / lab bent-pipe length */
-    double lab_length;    /* [m] */
+    double factor;         /* field section MD / lab bent-pipe length */
+    double lab_length;     /* [m] */
     double section_length; /* [m] */
-    double trip_distance; /* lab [m] */
-    double trip_velocity; /* lab [m/s] */
+    double trip_distance;  /* lab [m] */
+    double trip_velocity;  /* lab [m/s] */
     double field_trip_distance, field_trip_velocity;
-    double lab_radius;    /* tightest lab radius of curvature [m] (inf = straight) */
-    double radius_md;     /* lab MD at the middle of the tightest interval [m] */
+    double lab_radius; /* tightest lab radius of curvature [m] (inf = straight) */
+    double radius_md;  /* lab MD at the middle of the tightest interval [m] */
     double casing_od, casing_id;
     double min_clearance; /* least radial gap block-casing the checks ask for [m] */
     double mech_advantage, sheave_efficiency, cw_gravity;
     int sheaves;
-    size_t profile_n;     /* lab profile: md [m], inclination [rad] */
+    size_t profile_n; /* lab profile: md [m], inclination [rad] */
     double *profile_md, *profile_inc;
     double *profile_tvd, *profile_horiz; /* lab TVD and horizontal from the section top
                                             [m]; NULL unless filled by scale_design() */
     /* Field context the checks and the similarity table use (scale_design()
        fills them; scale_compute() sets them NAN). */
-    double azimuth_change; /* range of azimuth across the section [rad] */
-    double inclination_change; /* last - first inclination of the section [rad] */
-    double friction;       /* field friction factor at the section middle */
-    double buoyancy_factor; /* field Bf */
-    double field_gravity;  /* field g [m/s^2] */
-    double youngs_modulus; /* E [Pa] */
-    double field_radius;   /* tightest field radius of the 2D profile [m] */
-    double max_mass;       /* lab.counterweight.max_mass [kg], NAN = no limit */
-    double spring_min, spring_max; /* available springs [N/m], NAN = not set */
+    double azimuth_change;               /* range of azimuth across the section [rad] */
+    double inclination_change;           /* last - first inclination of the section [rad] */
+    double friction;                     /* field friction factor at the section middle */
+    double buoyancy_factor;              /* field Bf */
+    double field_gravity;                /* field g [m/s^2] */
+    double youngs_modulus;               /* E [Pa] */
+    double field_radius;                 /* tightest field radius of the 2D profile [m] */
+    double max_mass;                     /* lab.counterweight.max_mass [kg], NAN = no limit */
+    double spring_min, spring_max;       /* available springs [N/m], NAN = not set */
     double wireline_rating, pipe_rating; /* [N], NAN = not rated */
     size_t ncand, nchain;
     struct scale_pipe chain_pipe[SCALE_MAX_PIPES];
@@ -266,7 +266,6 @@ struct design;
  * `below` sections or the survey under the section.  Returns a new result
  * (free with scale_result_free) or NULL with d set.
  */
-struct scale_result *scale_design(const struct design *des, enum drag_model model,
-                                  struct diag *d);
+struct scale_result *scale_design(const struct design *des, enum drag_model model, struct diag *d);
 
 #endif

@@ -95,9 +95,8 @@ static void test_c47(void)
             "best pair: 2-3/8 string with a 3-1/2 chain");
     ok = 1;
     for (k = 0; k < c->npair; k++)
-        if (c->pair[k].fails == 0 &&
-            r->cand[c->pair[k].cand].lab.counterweight <
-                r->cand[c->pair[c->best].cand].lab.counterweight - 1e-9)
+        if (c->pair[k].fails == 0 && r->cand[c->pair[k].cand].lab.counterweight <
+                                         r->cand[c->pair[c->best].cand].lab.counterweight - 1e-9)
             ok = 0;
     test_ok(ok, "no passing pair has a lighter counterweight than the best");
     test_ok(r->cand[0].chain[2].blocks == 4 && r->cand[0].chain[3].blocks == 4 &&
@@ -123,8 +122,7 @@ static void test_c47(void)
     test_ok(ok, "bill lists the 141 kg counterweight");
     for (i = 0, ok = 0; i < c->nbom; i++)
         if (strcmp(c->bom[i].part, "chain pipe") == 0 &&
-            fabs(c->bom[i].quantity - (r->cand[0].chain[2].total_block_length + 4 * 0.005)) <
-                1e-12)
+            fabs(c->bom[i].quantity - (r->cand[0].chain[2].total_block_length + 4 * 0.005)) < 1e-12)
             ok = 1;
     test_ok(ok, "chain pipe to buy: blocks + 5 mm per cut");
     check_result_free(c);
@@ -173,8 +171,8 @@ static void test_similarity(void)
     /* E I / (T R^2): T/f and R/f give f^3 I_lab / I_field */
     s = sim(p, "bending stiffness");
     test_rel(s->ratio,
-             pow(f, 3) * scale_tube_inertia(2.875, 2.441) / scale_tube_inertia(2.375, 1.995),
-             1e-9, "bending ratio = f^3 I_lab / I_field");
+             pow(f, 3) * scale_tube_inertia(2.875, 2.441) / scale_tube_inertia(2.375, 1.995), 1e-9,
+             "bending ratio = f^3 I_lab / I_field");
     test_ok(!s->kept, "bending stiffness distorted");
     /* the dry lab chain: T/(m g) vs T/(Bf m g): ratio Bf g / g_lab */
     s = sim(p, "upper tension / section weight");

@@ -154,8 +154,7 @@ static void test_chain(void)
     test_rel(c->max_block_length, lmax, 1e-3, "rule (c): longest block 2 sqrt(2Rc - c^2)");
     test_ok(c->blocks == (int)ceil(c->total_block_length / lmax), "fewest blocks passing (c)");
     test_ok(c->block_length <= c->max_block_length && c->passes_bend, "each block passes");
-    test_ok(c->blocks > 1 &&
-                (c->total_block_length / (c->blocks - 1)) > c->max_block_length,
+    test_ok(c->blocks > 1 && (c->total_block_length / (c->blocks - 1)) > c->max_block_length,
             "one block fewer would not pass");
     /* the thesis's 2.36 m blocks (Table 6) do not pass this tightest bend */
     test_ok(2.36 > c->max_block_length, "thesis 2.36 m block is longer than the chord");
@@ -164,8 +163,8 @@ static void test_chain(void)
     test_rel(c->chain_free_length, c->total_block_length + (c->blocks - 1) * 0.48, 1e-12,
              "free chain = blocks + 0.48 m springs");
     /* Hooke: each spring stretches (1386 + 1981)/2 N / (4 K_lab) */
-    test_rel(c->spring_stretch, (f_lower[0] + f_upper[0]) / 2 / 66.8 / c->spring_stiffness,
-             1e-12, "spring stretch = mean lab tension / k");
+    test_rel(c->spring_stretch, (f_lower[0] + f_upper[0]) / 2 / 66.8 / c->spring_stiffness, 1e-12,
+             "spring stretch = mean lab tension / k");
     test_rel(c->chain_length, c->chain_free_length + (c->blocks - 1) * c->spring_stretch, 1e-12,
              "loaded chain = free chain + stretch");
     test_ok(c->inside_after_trip, "rule (b) holds for 2-7/8");
@@ -335,11 +334,10 @@ static void test_design_glue(void)
                 r->profile_tvd[r->profile_n - 1] > 0 && r->profile_horiz[r->profile_n - 1] > 0,
             "lab profile TVD and horizontal filled");
     /* wirelines: 740.5 m of string above, 1829.5 + 1099.6 m below */
-    test_rel(r->cand[0].chain[0].wire_upper_stiffness,
-             220e9 * r->cand[0].pipe.area / 740.5 / 66.8, 1e-12, "upper wireline: E A / 740.5 m / f");
-    test_rel(r->cand[0].chain[0].wire_lower_stiffness,
-             220e9 * r->cand[0].pipe.area / 2929.1 / 66.8, 1e-12,
-             "lower wireline: E A / 2929.1 m / f");
+    test_rel(r->cand[0].chain[0].wire_upper_stiffness, 220e9 * r->cand[0].pipe.area / 740.5 / 66.8,
+             1e-12, "upper wireline: E A / 740.5 m / f");
+    test_rel(r->cand[0].chain[0].wire_lower_stiffness, 220e9 * r->cand[0].pipe.area / 2929.1 / 66.8,
+             1e-12, "lower wireline: E A / 2929.1 m / f");
     f0 = r->cand[1].lab.counterweight;
 
     /* one movable pulley doubles the weight's pull: half the mass */
