@@ -7,6 +7,11 @@
  * survey below when the design has none; the bit hangs off bottom at the
  * end.  Inclinations are 2D (the thesis model): the normal force of a joint
  * comes from its inclination change only, azimuth changes are ignored.
+ *
+ * The lab chain is the best passing (field pipe, chain pipe) pair of
+ * `bendrig check` (soft-string sizing): its rigid blocks at their start
+ * positions, the springs between them, the upper wireline to the winch and
+ * the lower wireline down to the counterweight, which is the deepest block.
  */
 #include "chainbuild.h"
 
@@ -14,7 +19,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "check.h"
 #include "design.h"
+#include "drag.h"
+#include "scale.h"
 #include "simcfg.h"
 #include "survey.h"
 #include "trajectory.h"
@@ -126,6 +134,59 @@ static struct chain_block *field_blocks(const struct well *w, double joint, int 
     return b;
 }
 
+/* The sized lab chain of des as blocks, deepest first; *n gets the count. */
+static struct chain_block *lab_blocks(const struct design *des, size_t *n, struct diag *d)
+{
+    struct scale_result *r = scale_design(des, DRAG_SOFT_STRING, d);
+    struct check_result *chk = r != NULL ? check_run(r, d) : NULL;
+    const struct check_pair *best;
+    const struct scale_chain *ch;
+    struct chain_block *b = NULL;
+    int i, nb;
+
+    if (chk == NULL)
+        goto done;
+    if (chk->best < 0) {
+        diag_set(d, EXIT_BAD_INPUT, des->path, 0, 0,
+                 "no (field pipe, chain pipe) pair passes the checks, so there is no lab "
+                 "chain to simulate (see bendrig check)");
+        goto done;
+    }
+    best = &chk->pair[chk->best];
+    ch = &r->cand[best->cand].chain[best->chain];
+    nb = ch->nblock;
+    b = calloc((size_t)nb + 1, sizeof *b);
+    if (b == NULL) {
+        diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        goto done;
+    }
+    /* the counterweight hangs from the lower wireline: a vertical block (inclination 0)
+       whose weight is the lab lower force (thesis ch. 3.2 step 8: m g = F for a fixed
+       pulley), frictionless over its pulley */
+    b[0].mass = r->cand[best->cand].lab.f.lower / r->cw_gravity;
+    b[0].incl = 0;
+    b[0].dincl = 0;
+    b[0].spring = ch->wire_lower_stiffness;
+    b[0].damping = NAN;
+    b[0].mu = 0;
+    /* scale lists the blocks top down at their start positions */
+    for (i = 0; i < nb; i++) {
+        const struct scale_block *sb = &ch->block[nb - 1 - i];
+        struct chain_block *cb = &b[i + 1];
+        cb->mass = sb->mass;
+        cb->incl = sb->inclination;
+        cb->dincl = sb->inclination_change;
+        cb->spring = i + 1 < nb ? ch->spring_stiffness : ch->wire_upper_stiffness;
+        cb->damping = NAN;
+        cb->mu = NAN;
+    }
+    *n = (size_t)nb + 1;
+done:
+    check_result_free(chk);
+    scale_result_free(r);
+    return b;
+}
+
 int chainbuild_from_design(const struct design *des, const struct sim_config *sim, int field,
                            double joint, struct chain **out, struct diag *d)
 {
@@ -140,9 +201,19 @@ int chainbuild_from_design(const struct design *des, const struct sim_config *si
         return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                         "a %s chain needs a full design (survey, section, field)",
                         field || sim->source == SIM_CHAIN_FIELD ? "field" : "lab");
-    if (!field && sim->source == SIM_CHAIN_LAB)
-        return diag_set(d, EXIT_BAD_INPUT, des->path, sim->line, 0,
-                        "chain: lab is not supported yet; list the blocks or use chain: field");
+    if (!field && sim->source == SIM_CHAIN_LAB) {
+        blocks = lab_blocks(des, &n, d);
+        if (blocks == NULL)
+            return -1;
+        *out = simcfg_chain(sim, blocks, n, d);
+        free(blocks);
+        if (*out == NULL)
+            return -1;
+        /* the lab chain hangs dry (Bf 1) unless the block says otherwise */
+        if (!sim->gravity_given)
+            (*out)->gravity = des->gravity;
+        return 0;
+    }
     if (isnan(joint))
         joint = sim->joint_length;
     if (!(joint > 0))
