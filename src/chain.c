@@ -420,6 +420,10 @@ int chain_validate(const struct chain *c, struct diag *d)
         return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                         "a run needs between 2 and %ld output samples, got %zu",
                         CHAIN_MAX_OUTPUT, n_out);
+    if (c->out_times != NULL && !(c->out_times[0] >= chain_t_start(c)))
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                        "output times must not start before the run (%g s < %g s)",
+                        c->out_times[0], chain_t_start(c));
     if (c->out_times != NULL)
         for (k = 1; k < c->n_out_times; k++)
             if (!(c->out_times[k] > c->out_times[k - 1]) || !isfinite(c->out_times[k]))
@@ -924,8 +928,7 @@ int chain_run(const struct chain *c, struct chain_ws *w, struct chain_result *r,
     t = t_start;
     h = w->drv->h;
     r->n_out = n_out;
-    record(w, r, 0, t, w->y);
-    for (i = 1; i < n_out; i++) {
+    for (i = 0; i < n_out; i++) {
         double t1 = output_time(c, i, n_out);
         while (t < t1) {
             double tb = t1;

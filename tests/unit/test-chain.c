@@ -220,6 +220,33 @@ static void test_interval(void)
     }
 }
 
+/* Output at given times only (the fit samples at the log's times): the first needs not be
+   the start, and stepwise holds still follow the 0.1 s grid, so 13.1 s gives the maximum. */
+static void test_out_times(void)
+{
+    static const double times[4] = {5.0, 10.0, 13.1, 30.0};
+    struct chain *c = thesis_chain(CHAIN_MOTION_STEPWISE);
+    struct chain_result *r;
+    struct diag d;
+
+    c->out_times = times;
+    c->n_out_times = 4;
+    c->hold_interval = 0.1;
+    r = run(c, "stepwise, output at 5, 10, 13.1, 30 s");
+    if (r != NULL) {
+        test_abs(r->time[0], 5.0, 0, "first output at 5 s");
+        test_abs(r->hkl[0], 4962.10, 0.005, "at rest at 5 s");
+        test_abs(r->hkl[2], 5046.53, 0.02, "maximum at 13.1 s with sparse output");
+        test_abs(r->travel[0] * 1e3, 54.27, 0.05, "block 1 moves 54.27 mm with sparse output");
+    }
+    chain_result_free(r);
+    c->out_times = (const double[]){-1.0, 1.0};
+    c->n_out_times = 2;
+    test_ok(chain_validate(c, &d) == -1 && strstr(d.msg, "must not start before") != NULL,
+            "output times before the start rejected");
+    chain_free(c);
+}
+
 /* Continuous block motion: issue 5 acceptance numbers. */
 static void test_continuous(void)
 {
@@ -656,6 +683,7 @@ int main(void)
     test_static();
     test_stepwise();
     test_interval();
+    test_out_times();
     test_continuous();
     test_energy();
     test_single_block();
