@@ -106,6 +106,12 @@ tests_unit_test_check_LDADD = $(BENDRIG_LIBS)
 UNIT_TESTS += tests/unit/test-chain
 tests_unit_test_chain_SOURCES = tests/unit/test-chain.c tests/unit/testlib.h
 tests_unit_test_chain_LDADD = $(BENDRIG_LIBS)
+# fit
+UNIT_TESTS += tests/unit/test-riglog tests/unit/test-fit
+tests_unit_test_riglog_SOURCES = tests/unit/test-riglog.c tests/unit/testlib.h
+tests_unit_test_riglog_LDADD = $(BENDRIG_LIBS)
+tests_unit_test_fit_SOURCES = tests/unit/test-fit.c tests/unit/testlib.h
+tests_unit_test_fit_LDADD = $(BENDRIG_LIBS)
 # -- rendering tests
 UNIT_TESTS += tests/unit/test-plot tests/unit/test-page
 tests_unit_test_plot_SOURCES = tests/unit/test-plot.c tests/unit/testlib.h

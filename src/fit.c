@@ -23,6 +23,13 @@
 /* Default first stochastic amplitude and sheave friction factor. */
 #define FIT_DEFAULT_STOCH_INIT 0.01
 #define FIT_DEFAULT_SHEAVE_INIT 0.01
+/*
+ * Default damping bound: this many times the critical damping 2 sqrt(K m) of the
+ * stiffest block.  Far more makes the chain stiff for the explicit steppers (a
+ * rate D/m far above the spring frequencies), so a trial step of the fit would
+ * crawl through millions of steps.
+ */
+#define FIT_DAMPING_CRIT_FACTOR 10.0
 /* Upper bound of the stochastic amplitude and the sheave friction factor. */
 #define FIT_DEFAULT_SMALL_MAX 1.0
 /* An initial value on a bound is moved this fraction of the range inside. */
@@ -111,6 +118,21 @@ static double mu_limit(const struct chain *c, size_t k)
     return lim;
 }
 
+/* Default upper bound of the damping: FIT_DAMPING_CRIT_FACTOR critical dampings. */
+static double damping_limit(const struct chain *c)
+{
+    double crit = 0;
+    size_t k;
+
+    for (k = 0; k < c->n; k++) {
+        double K = c->block[k].spring + (k > 0 ? c->block[k - 1].spring : 0.0);
+        double dc = 2 * sqrt(K * c->block[k].mass);
+        if (dc > crit)
+            crit = dc;
+    }
+    return FIT_DAMPING_CRIT_FACTOR * crit;
+}
+
 /* Mean damping of the chain's blocks. */
 static double mean_damping(const struct chain *c)
 {
@@ -144,7 +166,7 @@ static int make_param(struct fit_param *p, enum fit_kind kind, size_t block,
         break;
     case FIT_DAMPING:
         def_init = mean_damping(c) > 0 ? mean_damping(c) : FIT_DEFAULT_DAMPING_INIT;
-        def_max = INFINITY;
+        def_max = damping_limit(c);
         snprintf(p->name, sizeof p->name, "damping");
         break;
     case FIT_STOCHASTIC:

@@ -16,7 +16,10 @@
  * transformed parameters q with p = min + (max - min) / (1 + exp(-q))
  * (bounded) or p = min + exp(q) (no upper bound), so every trial point is
  * inside the bounds and the chain stays valid; the Jacobian is a forward
- * difference in q.  Standard errors: the covariance s^2 (J^T J)^-1 in q,
+ * difference in q.  Default bounds: friction factors 0 to FIT_DEFAULT_MU_MAX
+ * (less where mu tan(dth/2) would lock a block), damping 0 to ten times the
+ * critical damping of the stiffest block (beyond that the chain is stiff for
+ * the explicit steppers and one trial run could take millions of steps).  Standard errors: the covariance s^2 (J^T J)^-1 in q,
  * s^2 = chi^2 / (N - P), mapped to p by dp/dq (the correlation is the same
  * in both).
  *
