@@ -444,8 +444,16 @@ static int run(int argc, char **argv)
     }
     for (i = 0; i < nlogs; i++) {
         logs[i] = riglog_read(fc.log != NULL ? fc.log : meas->logs[i].path, &d);
-        if (logs[i] == NULL)
+        if (logs[i] == NULL) {
+            /* a file that cannot be read at all: point at the design's log entry */
+            if (d.line == 0 && fc.log == NULL) {
+                char msg[sizeof d.msg];
+                snprintf(msg, sizeof msg, "%s", d.msg);
+                diag_set(&d, EXIT_BAD_INPUT, path, meas->logs[i].line, meas->logs[i].col,
+                         "cannot read log '%s': %s", meas->logs[i].path, msg);
+            }
             goto fail;
+        }
         print_warnings(logs[i]);
     }
     if (meas != NULL)

@@ -1,0 +1,1 @@
+fit fit/badunit.yaml

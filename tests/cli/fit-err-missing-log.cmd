@@ -1,0 +1,1 @@
+fit fit/missing.yaml

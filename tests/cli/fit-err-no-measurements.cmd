@@ -1,0 +1,1 @@
+fit sim/continuous.yaml

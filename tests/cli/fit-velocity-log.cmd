@@ -1,0 +1,1 @@
+fit fit/velocity.yaml --format csv
