@@ -51,17 +51,17 @@
 struct chain_ws {
     size_t n;
     /* per-block coefficients, set by chain_prepare */
-    double *gc;  /* Bf m g cos th: axial weight (N) */
-    double *gs;  /* Bf m g sin th: normal weight (N) */
-    double *sh;  /* sin(dth/2) */
-    double *ch;  /* cos(dth/2) */
-    double *im;  /* 1/m */
-    double *K;   /* spring stiffness */
-    double *F0;  /* static spring forces */
-    double *D;   /* damping */
-    double *mu;  /* friction factor */
-    double *F;   /* scratch: spring forces */
-    double *y;   /* state: u[0..n-1], v[0..n-1] */
+    double *gc; /* Bf m g cos th: axial weight (N) */
+    double *gs; /* Bf m g sin th: normal weight (N) */
+    double *sh; /* sin(dth/2) */
+    double *ch; /* cos(dth/2) */
+    double *im; /* 1/m */
+    double *K;  /* spring stiffness */
+    double *F0; /* static spring forces */
+    double *D;  /* damping */
+    double *mu; /* friction factor */
+    double *F;  /* scratch: spring forces */
+    double *y;  /* state: u[0..n-1], v[0..n-1] */
     struct chain_friction fr;
     enum chain_motion motion;
     /* block position */
@@ -321,23 +321,21 @@ int chain_validate(const struct chain *c, struct diag *d)
                             "block %zu: mass must be positive, got '%g'", k + 1, b->mass);
         if (!(b->incl >= 0 && b->incl <= CHAIN_PI))
             return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
-                            "block %zu: inclination must be between 0 and pi rad, got '%g'",
-                            k + 1, b->incl);
+                            "block %zu: inclination must be between 0 and pi rad, got '%g'", k + 1,
+                            b->incl);
         if (!(fabs(b->dincl) < CHAIN_PI))
             return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
-                            "block %zu: inclination change must be below pi rad, got '%g'",
-                            k + 1, b->dincl);
+                            "block %zu: inclination change must be below pi rad, got '%g'", k + 1,
+                            b->dincl);
         if (!(b->spring > 0) || !isfinite(b->spring))
             return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                             "block %zu: spring must be positive, got '%g'", k + 1, b->spring);
         if (!(b->damping >= 0) || !isfinite(b->damping))
             return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
-                            "block %zu: damping must not be negative, got '%g'", k + 1,
-                            b->damping);
+                            "block %zu: damping must not be negative, got '%g'", k + 1, b->damping);
         if (!(mu >= 0) || !isfinite(mu))
             return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
-                            "block %zu: friction factor must not be negative, got '%g'", k + 1,
-                            mu);
+                            "block %zu: friction factor must not be negative, got '%g'", k + 1, mu);
         /* eq. (63): the high-side denominator cos(dth/2) - mu sin(dth/2) must stay positive */
         if (mu * tan(fabs(b->dincl) / 2) > CHAIN_MAX_WEDGE)
             return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
@@ -358,14 +356,13 @@ int chain_validate(const struct chain *c, struct diag *d)
                         f->cv, f->viscous, f->k_tanh, f->k_sat);
     if (!(f->stoch_amplitude >= 0) || !isfinite(f->stoch_amplitude))
         return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
-                        "stochastic amplitude must not be negative, got '%g'",
-                        f->stoch_amplitude);
+                        "stochastic amplitude must not be negative, got '%g'", f->stoch_amplitude);
     if (f->stoch_amplitude > 0 && !(f->stoch_frequency > 0 && isfinite(f->stoch_frequency)))
         return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                         "stochastic frequency must be positive, got '%g'", f->stoch_frequency);
     if (!(c->buoyancy > 0) || !isfinite(c->buoyancy))
-        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
-                        "buoyancy factor must be positive, got '%g'", c->buoyancy);
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "buoyancy factor must be positive, got '%g'",
+                        c->buoyancy);
     if (!(c->gravity > 0) || !isfinite(c->gravity))
         return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "gravity must be positive, got '%g'",
                         c->gravity);
@@ -401,15 +398,15 @@ int chain_validate(const struct chain *c, struct diag *d)
                         "the run must end after it starts (%g s to %g s)", chain_t_start(c),
                         chain_t_end(c));
     if (!(c->output_interval > 0) || !isfinite(c->output_interval))
-        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
-                        "output interval must be positive, got '%g'", c->output_interval);
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "output interval must be positive, got '%g'",
+                        c->output_interval);
     if (!isnan(c->hold_interval) && !(c->hold_interval > 0 && isfinite(c->hold_interval)))
-        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
-                        "hold interval must be positive, got '%g'", c->hold_interval);
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "hold interval must be positive, got '%g'",
+                        c->hold_interval);
     if (!(c->rel_tol > 0 && c->rel_tol < 1) || !(c->abs_tol > 0) || !isfinite(c->abs_tol))
         return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
-                        "tolerances must be positive (relative below 1), got %g and %g",
-                        c->rel_tol, c->abs_tol);
+                        "tolerances must be positive (relative below 1), got %g and %g", c->rel_tol,
+                        c->abs_tol);
     if (!(c->h_init >= 0) || !isfinite(c->h_init))
         return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                         "initial step must not be negative, got '%g'", c->h_init);
@@ -418,18 +415,18 @@ int chain_validate(const struct chain *c, struct diag *d)
     n_out = output_count(c);
     if (n_out < 2 || n_out > (size_t)CHAIN_MAX_OUTPUT)
         return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
-                        "a run needs between 2 and %ld output samples, got %zu",
-                        CHAIN_MAX_OUTPUT, n_out);
+                        "a run needs between 2 and %ld output samples, got %zu", CHAIN_MAX_OUTPUT,
+                        n_out);
     if (c->out_times != NULL && !(c->out_times[0] >= chain_t_start(c)))
         return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
-                        "output times must not start before the run (%g s < %g s)",
-                        c->out_times[0], chain_t_start(c));
+                        "output times must not start before the run (%g s < %g s)", c->out_times[0],
+                        chain_t_start(c));
     if (c->out_times != NULL)
         for (k = 1; k < c->n_out_times; k++)
             if (!(c->out_times[k] > c->out_times[k - 1]) || !isfinite(c->out_times[k]))
                 return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
-                                "output times must increase, got %g after %g",
-                                c->out_times[k], c->out_times[k - 1]);
+                                "output times must increase, got %g after %g", c->out_times[k],
+                                c->out_times[k - 1]);
     return 0;
 }
 
@@ -587,7 +584,8 @@ int chain_prepare(const struct chain *c, struct chain_ws *w, struct diag *d)
     /* measured block position: Steffen's monotone cubic (no overshoot between samples) */
     if (c->bpos.kind == CHAIN_BPOS_SAMPLED) {
         const gsl_interp_type *T = c->bpos.n >= 3 ? gsl_interp_steffen : gsl_interp_linear;
-        if (w->interp == NULL || w->interp_n != c->bpos.n || gsl_interp_type_min_size(T) > c->bpos.n ||
+        if (w->interp == NULL || w->interp_n != c->bpos.n ||
+            gsl_interp_type_min_size(T) > c->bpos.n ||
             strcmp(gsl_interp_name(w->interp), T->name) != 0) {
             if (w->interp != NULL)
                 gsl_interp_free(w->interp);
@@ -597,8 +595,7 @@ int chain_prepare(const struct chain *c, struct chain_ws *w, struct diag *d)
                 return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
         }
         if (gsl_interp_init(w->interp, c->bpos.t, c->bpos.pos, c->bpos.n) != GSL_SUCCESS)
-            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
-                            "cannot interpolate the block position");
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "cannot interpolate the block position");
         gsl_interp_accel_reset(w->acc);
     }
     w->bpos0 = source_bpos(w, w->t_start);
@@ -737,8 +734,8 @@ static void accel_at(struct chain_ws *w, double t, double b, const double *u, co
     }
     for (k = 1; k < n; k++) {
         double N = gs[k] - (F[k] + F[k - 1]) * sh[k];
-        a[k] = (gc[k] + friction(w, k, N, v[k], t) - (F[k] - F[k - 1]) * ch[k] - D[k] * v[k]) *
-               im[k];
+        a[k] =
+            (gc[k] + friction(w, k, N, v[k], t) - (F[k] - F[k - 1]) * ch[k] - D[k] * v[k]) * im[k];
     }
 }
 
@@ -823,8 +820,7 @@ void chain_result_free(struct chain_result *r)
 }
 
 /* Store output sample i at time t from state y with the actual block travel. */
-static void record(struct chain_ws *w, struct chain_result *r, size_t i, double t,
-                   const double *y)
+static void record(struct chain_ws *w, struct chain_result *r, size_t i, double t, const double *y)
 {
     size_t n = w->n;
     double b = source_bpos(w, t) - w->bpos0;
@@ -864,8 +860,8 @@ static int setup_driver(const struct chain *c, struct chain_ws *w, struct diag *
     if (w->drv == NULL || w->drv_stepper != c->stepper) {
         if (w->drv != NULL)
             gsl_odeiv2_driver_free(w->drv);
-        w->drv = gsl_odeiv2_driver_alloc_y_new(&w->sys, stepper_type(c->stepper), h0,
-                                               c->abs_tol, c->rel_tol);
+        w->drv = gsl_odeiv2_driver_alloc_y_new(&w->sys, stepper_type(c->stepper), h0, c->abs_tol,
+                                               c->rel_tol);
         w->drv_stepper = c->stepper;
         if (w->drv == NULL)
             return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
@@ -880,7 +876,7 @@ static int setup_driver(const struct chain *c, struct chain_ws *w, struct diag *
 static double hold_interval(const struct chain *c)
 {
     return isfinite(c->hold_interval) && c->hold_interval > 0 ? c->hold_interval
-                                                               : c->output_interval;
+                                                              : c->output_interval;
 }
 
 /* Integrate w->y from *t to t1 with the current right-hand side; *first gets the first step. */

@@ -41,13 +41,13 @@
 #define CHAIN_MAX_OUTPUT 10000000L
 
 /* Defaults (documented in man/bendrig-design.5). */
-#define CHAIN_DEFAULT_REL_TOL 1e-8       /* relative error per step */
-#define CHAIN_DEFAULT_ABS_TOL 1e-10      /* m and m/s, absolute error per step */
-#define CHAIN_DEFAULT_OUTPUT 0.1         /* s, output interval (the thesis's dt) */
-#define CHAIN_DEFAULT_K_TANH 10000.0     /* s/m, sign(v) ~ tanh(k v) (listing's 10000) */
-#define CHAIN_DEFAULT_K_SAT 10000.0      /* s/m, saturation slope of eq. (6) */
-#define CHAIN_DEFAULT_STRIBECK_CV 100.0  /* s/m, decay of the break-away excess, eq. (7) */
-#define CHAIN_DEFAULT_STOCH_FREQ 10.0    /* Hz, sample rate of the eq. (9) term */
+#define CHAIN_DEFAULT_REL_TOL 1e-8      /* relative error per step */
+#define CHAIN_DEFAULT_ABS_TOL 1e-10     /* m and m/s, absolute error per step */
+#define CHAIN_DEFAULT_OUTPUT 0.1        /* s, output interval (the thesis's dt) */
+#define CHAIN_DEFAULT_K_TANH 10000.0    /* s/m, sign(v) ~ tanh(k v) (listing's 10000) */
+#define CHAIN_DEFAULT_K_SAT 10000.0     /* s/m, saturation slope of eq. (6) */
+#define CHAIN_DEFAULT_STRIBECK_CV 100.0 /* s/m, decay of the break-away excess, eq. (7) */
+#define CHAIN_DEFAULT_STOCH_FREQ 10.0   /* Hz, sample rate of the eq. (9) term */
 
 /* How friction depends on the normal force and the velocity (thesis 4.1). */
 enum chain_law {
@@ -104,8 +104,8 @@ struct chain_profile {
 struct chain_bpos {
     enum chain_bpos_kind kind;
     struct chain_profile profile;
-    size_t n;          /* sampled: number of samples (>= 2) */
-    double *t, *pos;   /* sampled: s ascending, m upward travel; owned (chain_set_samples) */
+    size_t n;        /* sampled: number of samples (>= 2) */
+    double *t, *pos; /* sampled: s ascending, m upward travel; owned (chain_set_samples) */
 };
 
 /*
@@ -144,9 +144,9 @@ struct chain {
     struct chain_bpos bpos;
     enum chain_motion motion;
     enum chain_init init;
-    double t_end;           /* s; NAN = the profile's end or the last sample */
-    double output_interval; /* s, > 0 */
-    double hold_interval;   /* s, stepwise: bpos held over each such interval; NAN = output */
+    double t_end;            /* s; NAN = the profile's end or the last sample */
+    double output_interval;  /* s, > 0 */
+    double hold_interval;    /* s, stepwise: bpos held over each such interval; NAN = output */
     const double *out_times; /* optional ascending output times (not owned); NULL = uniform */
     size_t n_out_times;
     double rel_tol, abs_tol; /* per-step error tolerances (displacement m, velocity m/s) */
@@ -169,7 +169,7 @@ struct chain_result {
     double *f_static; /* n_blocks: spring forces at the start (N) */
     double *travel;   /* n_blocks: upward travel of each block at the end (m) */
     double hkl_static, hkl_peak, t_peak, hkl_end;
-    double bpos_travel; /* m, block travel over the run */
+    double bpos_travel;                   /* m, block travel over the run */
     unsigned long steps, evals, rejected; /* integrator statistics */
 };
 

@@ -33,8 +33,8 @@
 /* The design's well: total string length and inclination at each measured depth. */
 struct well {
     const struct design *des;
-    double end;    /* m MD of the bit */
-    double first;  /* m MD of the first survey station */
+    double end;   /* m MD of the bit */
+    double first; /* m MD of the first survey station */
     double first_inc;
 };
 
@@ -89,8 +89,8 @@ static double well_inc(const struct well *w, double md)
 }
 
 /* The field string per joint of length joint (m) as blocks, deepest first; *n gets the count. */
-static struct chain_block *field_blocks(const struct well *w, double joint, int use_mu,
-                                        size_t *n, struct diag *d)
+static struct chain_block *field_blocks(const struct well *w, double joint, int use_mu, size_t *n,
+                                        struct diag *d)
 {
     const struct design *des = w->des;
     double whole = floor(w->end / joint), rem = w->end - whole * joint;
@@ -103,8 +103,8 @@ static struct chain_block *field_blocks(const struct well *w, double joint, int 
         nj++; /* the remainder is its own (bottom) joint */
     if (nj > CHAIN_MAX_BLOCKS) {
         diag_set(d, EXIT_BAD_INPUT, des->path, 0, 0,
-                 "a %g m string in %g m joints needs %zu blocks, more than %d", w->end, joint,
-                 nj, CHAIN_MAX_BLOCKS);
+                 "a %g m string in %g m joints needs %zu blocks, more than %d", w->end, joint, nj,
+                 CHAIN_MAX_BLOCKS);
         return NULL;
     }
     b = calloc(nj, sizeof *b);
@@ -118,12 +118,12 @@ static struct chain_block *field_blocks(const struct well *w, double joint, int 
         double len = k == 0 ? w->end - (double)(nj - 1) * joint : joint, top = bot - len;
         double mid = 0.5 * (top + bot);
         const struct design_string_part *part = design_string_at(des, w->end - mid);
-        double E = isnan(part->pipe.youngs_modulus) ? des->youngs_modulus
-                                                    : part->pipe.youngs_modulus;
+        double E =
+            isnan(part->pipe.youngs_modulus) ? des->youngs_modulus : part->pipe.youngs_modulus;
         double it = well_inc(w, top), im = well_inc(w, mid), ib = well_inc(w, bot);
         b[k].mass = part->pipe.mass * len;
-        b[k].incl = (it + 4 * im + ib) / 6; /* Simpson mean over the joint */
-        b[k].dincl = ib - it;               /* lower end minus upper end */
+        b[k].incl = (it + 4 * im + ib) / 6;      /* Simpson mean over the joint */
+        b[k].dincl = ib - it;                    /* lower end minus upper end */
         b[k].spring = E * part->pipe.area / len; /* the joint's own stretch, E A / L */
         b[k].damping = NAN;
         /* thesis eq. (10): F_D = Cs mu F_n, cased above the shoe, open below */

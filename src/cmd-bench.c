@@ -16,15 +16,15 @@
 #include "cmd.h"
 
 /* The synthetic field string: 5 in 19.5 ppf drillpipe in 9.1 m joints. */
-#define BENCH_JOINT 9.1            /* m */
-#define BENCH_PIPE_MASS 29.02      /* kg/m, 19.5 ppf nominal */
-#define BENCH_PIPE_AREA 3.41e-3    /* m^2, 5 in OD x 4.276 in ID */
-#define BENCH_YOUNGS 2.07e11       /* Pa */
-#define BENCH_KOP_FRACTION 0.3     /* kick-off point at 30 % of the string length */
-#define BENCH_BUILD (3.0 / 30.0)   /* deg per m (3 deg/30 m) */
-#define BENCH_MAX_INCL 60.0        /* deg, tangent inclination */
-#define BENCH_DAMPING 1000.0       /* N*s/m per joint */
-#define BENCH_FIELD_END 60.0       /* s simulated */
+#define BENCH_JOINT 9.1          /* m */
+#define BENCH_PIPE_MASS 29.02    /* kg/m, 19.5 ppf nominal */
+#define BENCH_PIPE_AREA 3.41e-3  /* m^2, 5 in OD x 4.276 in ID */
+#define BENCH_YOUNGS 2.07e11     /* Pa */
+#define BENCH_KOP_FRACTION 0.3   /* kick-off point at 30 % of the string length */
+#define BENCH_BUILD (3.0 / 30.0) /* deg per m (3 deg/30 m) */
+#define BENCH_MAX_INCL 60.0      /* deg, tangent inclination */
+#define BENCH_DAMPING 1000.0     /* N*s/m per joint */
+#define BENCH_FIELD_END 60.0     /* s simulated */
 #define BENCH_DEG (3.14159265358979323846 / 180.0)
 
 extern const struct cmd_entry cmd_bench_entry;
@@ -32,7 +32,7 @@ extern const struct cmd_entry cmd_bench_entry;
 enum { OPT_STEPPER = CMD_OPT_BASE, OPT_MAX_BLOCKS, OPT_REPEAT };
 
 struct bench_opts {
-    int stepper;  /* -1 = the default */
+    int stepper; /* -1 = the default */
     long max_blocks;
     long repeat;
 };
@@ -48,8 +48,7 @@ static int opt_fn(int key, const char *arg, void *ctx)
     case OPT_STEPPER:
         if (chain_stepper_parse(arg, &st) != 0) {
             cmd_usage_error(&cmd_bench_entry,
-                            "--stepper must be rk8pd, rkf45, rkck, rk4 or msadams, got '%s'",
-                            arg);
+                            "--stepper must be rk8pd, rkf45, rkck, rk4 or msadams, got '%s'", arg);
             return -1;
         }
         o->stepper = (int)st;
@@ -117,9 +116,12 @@ static struct chain *field_chain(size_t n)
     for (k = 0; k < n; k++) {
         double top = td - (double)(k + 1) * BENCH_JOINT, bot = td - (double)k * BENCH_JOINT;
         double it = field_incl(top, td), ib = field_incl(bot, td);
-        c->block[k] = (struct chain_block){BENCH_PIPE_MASS * BENCH_JOINT, 0.5 * (it + ib), ib - it,
+        c->block[k] = (struct chain_block){BENCH_PIPE_MASS * BENCH_JOINT,
+                                           0.5 * (it + ib),
+                                           ib - it,
                                            BENCH_YOUNGS * BENCH_PIPE_AREA / BENCH_JOINT,
-                                           BENCH_DAMPING, NAN};
+                                           BENCH_DAMPING,
+                                           NAN};
     }
     c->friction.mu = 0.25;
     c->buoyancy = 0.85;

@@ -62,8 +62,7 @@ static int opt_fn(int key, const char *arg, void *ctx)
     case OPT_STEPPER:
         if (chain_stepper_parse(arg, &st) != 0) {
             cmd_usage_error(&cmd_simulate_entry,
-                            "--stepper must be rk8pd, rkf45, rkck, rk4 or msadams, got '%s'",
-                            arg);
+                            "--stepper must be rk8pd, rkf45, rkck, rk4 or msadams, got '%s'", arg);
             return -1;
         }
         o->stepper = (int)st;
@@ -253,8 +252,8 @@ static int format_given(int argc, char **argv)
 /* 1 when option word a takes the next word as its argument. */
 static int takes_arg(const char *a)
 {
-    static const char *const with[] = {"-o", "--output", "--format", "--units", "--joint",
-                                       "--stepper", NULL};
+    static const char *const with[] = {"-o",      "--output",  "--format", "--units",
+                                       "--joint", "--stepper", NULL};
     int i;
 
     for (i = 0; with[i] != NULL; i++)

@@ -171,8 +171,8 @@ static int h_damping(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 
 static int h_law(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 {
-    static const char *const names[] = {"resisting", "coulomb", "stribeck", "viscous",
-                                        "coulomb-viscous", NULL};
+    static const char *const names[] = {"resisting", "coulomb",         "stribeck",
+                                        "viscous",   "coulomb-viscous", NULL};
     int law;
 
     if (yamldoc_enum(y, v, "friction law", names, &law, d) < 0)
@@ -200,20 +200,19 @@ static int h_decay(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 
 static int h_viscous(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 {
-    return yamldoc_quantity_range(y, v, "viscous", UNIT_DAMPING, 0, HUGE_VAL, 0,
-                                  &FR(c)->viscous, d);
+    return yamldoc_quantity_range(y, v, "viscous", UNIT_DAMPING, 0, HUGE_VAL, 0, &FR(c)->viscous,
+                                  d);
 }
 
 static int h_k_tanh(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 {
-    return yamldoc_quantity_range(y, v, "k_tanh (s/m)", UNIT_NONE, 0, HUGE_VAL, 1,
-                                  &FR(c)->k_tanh, d);
+    return yamldoc_quantity_range(y, v, "k_tanh (s/m)", UNIT_NONE, 0, HUGE_VAL, 1, &FR(c)->k_tanh,
+                                  d);
 }
 
 static int h_k_sat(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 {
-    return yamldoc_quantity_range(y, v, "k_sat (s/m)", UNIT_NONE, 0, HUGE_VAL, 1, &FR(c)->k_sat,
-                                  d);
+    return yamldoc_quantity_range(y, v, "k_sat (s/m)", UNIT_NONE, 0, HUGE_VAL, 1, &FR(c)->k_sat, d);
 }
 
 static int h_amplitude(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
@@ -302,8 +301,8 @@ static int h_acceleration(struct yamldoc *y, yaml_node_t *v, void *c, struct dia
 
 static int h_v0(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 {
-    return yamldoc_quantity_range(y, v, "initial_velocity", UNIT_VELOCITY, -HUGE_VAL, HUGE_VAL,
-                                  0, &PROF(c)->v0, d);
+    return yamldoc_quantity_range(y, v, "initial_velocity", UNIT_VELOCITY, -HUGE_VAL, HUGE_VAL, 0,
+                                  &PROF(c)->v0, d);
 }
 
 static int h_end(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
@@ -485,8 +484,7 @@ static void set_defaults(struct sim_config *s)
     s->joint_length = SIMCFG_DEFAULT_JOINT;
 }
 
-int simcfg_parse(struct yamldoc *doc, yaml_node_t *node, struct sim_config **out,
-                 struct diag *d)
+int simcfg_parse(struct yamldoc *doc, yaml_node_t *node, struct sim_config **out, struct diag *d)
 {
     struct sim_config *s = calloc(1, sizeof *s);
     struct ctx x;
@@ -535,8 +533,8 @@ void simcfg_free(struct sim_config *s)
     free(s);
 }
 
-struct chain *simcfg_chain(const struct sim_config *s, const struct chain_block *blocks,
-                           size_t n, struct diag *d)
+struct chain *simcfg_chain(const struct sim_config *s, const struct chain_block *blocks, size_t n,
+                           struct diag *d)
 {
     struct chain *c;
     struct chain_block *keep;
@@ -560,7 +558,7 @@ struct chain *simcfg_chain(const struct sim_config *s, const struct chain_block 
     memcpy(c->block, blocks, n * sizeof *blocks);
     for (k = 0; k < n; k++)
         if (isnan(c->block[k].damping))
-            c->block[k].damping = s->ndamping > 0   ? s->damping[k]
+            c->block[k].damping = s->ndamping > 0         ? s->damping[k]
                                   : isnan(s->damping_all) ? 0.0
                                                           : s->damping_all;
     if (s->run.bpos.kind == CHAIN_BPOS_SAMPLED &&
@@ -590,8 +588,7 @@ static int read_column(const struct csv *csv, int col, const char *unit, enum un
         int rc = csv_number(csv, i, col, &v);
         if (rc != 0)
             return csv_error(csv, i, col, d, EXIT_BAD_INPUT, "%s '%s'",
-                             rc > 0 ? "missing value" : "not a number",
-                             csv_cell(csv, i, col));
+                             rc > 0 ? "missing value" : "not a number", csv_cell(csv, i, col));
         out[i] = v * f;
     }
     return 0;
@@ -600,8 +597,8 @@ static int read_column(const struct csv *csv, int col, const char *unit, enum un
 int simcfg_read_bpos(const char *path, struct chain *c, struct diag *d)
 {
     static const char *const tnames[] = {"time", "t", NULL};
-    static const char *const pnames[] = {"bpos", "position", "block position",
-                                         "block_position", NULL};
+    static const char *const pnames[] = {"bpos", "position", "block position", "block_position",
+                                         NULL};
     char tunit[UNITS_NAME_MAX * 2], punit[UNITS_NAME_MAX * 2];
     struct csv *csv = csv_read(path, d);
     double *t = NULL, *x = NULL;
@@ -633,9 +630,8 @@ int simcfg_read_bpos(const char *path, struct chain *c, struct diag *d)
         goto done;
     for (i = 1; i < csv->nrows; i++)
         if (!(t[i] > t[i - 1])) {
-            csv_error(csv, i, tc, d, EXIT_BAD_INPUT,
-                      "time must increase, got '%s' after '%s'", csv_cell(csv, i, tc),
-                      csv_cell(csv, i - 1, tc));
+            csv_error(csv, i, tc, d, EXIT_BAD_INPUT, "time must increase, got '%s' after '%s'",
+                      csv_cell(csv, i, tc), csv_cell(csv, i - 1, tc));
             goto done;
         }
     if (chain_set_samples(c, t, x, csv->nrows) < 0) {

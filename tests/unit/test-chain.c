@@ -388,9 +388,9 @@ static double friction_of(struct chain *c, double v)
         chain_accel(w, 0.0, &u, &v, &a);
         chain_spring_forces(w, &u, 0.0, &F);
         /* m a = gc + friction - F cos(0) - D v */
-        a = c->block[0].mass * a - c->buoyancy * c->block[0].mass * c->gravity *
-                                       cos(c->block[0].incl) +
-            F + c->block[0].damping * v;
+        a = c->block[0].mass * a -
+            c->buoyancy * c->block[0].mass * c->gravity * cos(c->block[0].incl) + F +
+            c->block[0].damping * v;
     }
     chain_ws_free(w);
     return a;
