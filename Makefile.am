@@ -65,6 +65,21 @@ libbendrig_a_SOURCES += \
 	src/layout.c src/layout.h \
 	src/report.c src/report.h \
 	src/cmd-layout.c src/cmd-report.c src/cmd-design.c
+dist_noinst_DATA = doc/report-page1.png doc/layout.png
+
+# The README's pictures: page 1 of the C-47 report and the rig layout as PNG
+# (needs pdftoppm from poppler-utils).  `make readme-images`, then commit doc/.
+README_EPOCH = 1781308800
+readme-images: bendrig
+	$(MKDIR_P) $(top_srcdir)/doc
+	SOURCE_DATE_EPOCH=$(README_EPOCH) ./bendrig report \
+	  $(top_srcdir)/designs/c47-buildup.yaml -o readme-report.pdf
+	SOURCE_DATE_EPOCH=$(README_EPOCH) ./bendrig layout \
+	  $(top_srcdir)/designs/c47-buildup.yaml -o readme-layout.pdf
+	pdftoppm -png -r 80 -f 1 -l 1 -singlefile readme-report.pdf $(top_srcdir)/doc/report-page1
+	pdftoppm -png -r 80 -singlefile readme-layout.pdf $(top_srcdir)/doc/layout
+	rm -f readme-report.pdf readme-layout.pdf
+.PHONY: readme-images
 # -- end rendering
 
 bin_PROGRAMS = bendrig

@@ -260,6 +260,12 @@ static int run(int argc, char **argv)
         return cmd_fail(&d);
     }
     progress("sizing and checks", &t0);
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    if (report_simulate(&rd, &d) < 0) {
+        rc = cmd_fail(&d);
+        goto done;
+    }
+    progress("simulation", &t0);
     if (out_begin(&out, dir, &d) < 0) {
         rc = cmd_fail(&d);
         goto done;
@@ -305,7 +311,6 @@ static int run(int argc, char **argv)
             argv[first], "--format", "csv", "-o", out_path(&out, "hkl.csv", p, sizeof p), NULL};
         if ((rc = run_command("simulate", sim_args)) != EXIT_OK)
             goto fail;
-        progress("simulation", &t0);
     }
 
     /* The two documents. */

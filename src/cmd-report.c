@@ -54,6 +54,11 @@ static int run(int argc, char **argv)
         design_free(des);
         return cmd_fail(&d);
     }
+    if (report_simulate(&rd, &d) < 0) {
+        report_data_free(&rd);
+        design_free(des);
+        return cmd_fail(&d);
+    }
     status = report_write(o.output ? o.output : "report.pdf", &rd, &d) < 0 ? cmd_fail(&d) : EXIT_OK;
     report_data_free(&rd);
     design_free(des);

@@ -10,9 +10,11 @@
 #include <string.h>
 
 #include "chain.h"
+#include "chainbuild.h"
 #include "design.h"
 #include "page.h"
 #include "plot.h"
+#include "simcfg.h"
 #include "survey.h"
 #include "trajectory.h"
 
@@ -56,6 +58,8 @@ void report_data_free(struct report_data *rd)
     profile_free(rd->prof);
     for (m = 0; m < REPORT_NMODELS; m++)
         free(rd->drag[m].st);
+    chain_result_free(rd->sim);
+    chain_free(rd->sim_chain);
     memset(rd, 0, sizeof *rd);
 }
 
@@ -164,6 +168,43 @@ int report_collect(const struct design *des, int model, struct report_data *rd, 
     return 0;
 fail:
     report_data_free(rd);
+    return -1;
+}
+
+int report_simulate(struct report_data *rd, struct diag *d)
+{
+    const struct sim_config *sim = rd->des->sim;
+    struct chain *c = NULL;
+    struct chain_ws *w = NULL;
+    struct chain_result *r = NULL;
+
+    if (sim == NULL)
+        return 0;
+    if (sim->source != SIM_CHAIN_LIST) {
+        if (chainbuild_from_design(rd->des, sim, 0, NAN, &c, d) < 0)
+            return -1;
+    } else if ((c = simcfg_chain(sim, sim->blocks, sim->nblocks, d)) == NULL) {
+        return -1;
+    }
+    c->store_blocks = 1;
+    if (chain_validate(c, d) < 0)
+        goto fail;
+    w = chain_ws_alloc(c->n);
+    r = chain_result_alloc(c);
+    if (w == NULL || r == NULL) {
+        diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        goto fail;
+    }
+    if (chain_run(c, w, r, d) < 0)
+        goto fail;
+    chain_ws_free(w);
+    rd->sim_chain = c;
+    rd->sim = r;
+    return 0;
+fail:
+    chain_result_free(r);
+    chain_ws_free(w);
+    chain_free(c);
     return -1;
 }
 

@@ -46,12 +46,12 @@ struct report_data {
     struct check_result *check; /* owned */
     struct profile *prof;       /* owned: the section flattened (unroll), lab columns set */
     struct report_drag drag[REPORT_NMODELS];
-    long cand, chain;               /* the recommended pair (best passing, else the least bad) */
-    int recommended;                /* 1 when that pair passes every check */
-    const struct chain *sim_chain;  /* borrowed; NULL when not simulated */
-    const struct chain_result *sim; /* borrowed; NULL when not simulated */
-    char date[32];                  /* YYYY-MM-DD of the document date */
-    char source[256];               /* "survey FILE, section MD a to b m" */
+    long cand, chain;         /* the recommended pair (best passing, else the least bad) */
+    int recommended;          /* 1 when that pair passes every check */
+    struct chain *sim_chain;  /* owned; NULL when not simulated (report_simulate) */
+    struct chain_result *sim; /* owned; NULL when not simulated */
+    char date[32];            /* YYYY-MM-DD of the document date */
+    char source[256];         /* "survey FILE, section MD a to b m" */
 };
 
 /*
@@ -60,6 +60,12 @@ struct report_data {
  * with d set.
  */
 int report_collect(const struct design *des, int model, struct report_data *rd, struct diag *d);
+/*
+ * When the design has a simulation block, build its chain and run it with
+ * every block's motion stored, into rd->sim_chain and rd->sim.  Returns 0
+ * (also when there is nothing to simulate), or -1 with d set.
+ */
+int report_simulate(struct report_data *rd, struct diag *d);
 /* Free what rd owns; safe on a zeroed struct. */
 void report_data_free(struct report_data *rd);
 
