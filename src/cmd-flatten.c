@@ -212,9 +212,8 @@ static int print_table(FILE *fp, const struct profile *p, const struct survey *s
         }
     }
     fprintf(fp, "# %s: section MD %.2f to %.2f %s (%.2f %s), %zu points, method %s\n", s->file,
-            units_display(p->md[0], UNIT_LENGTH, u),
-            units_display(p->md[p->n - 1], UNIT_LENGTH, u), lu,
-            units_display(p->md[p->n - 1] - p->md0, UNIT_LENGTH, u), lu, p->n,
+            units_display(p->md[0], UNIT_LENGTH, u), units_display(p->md[p->n - 1], UNIT_LENGTH, u),
+            lu, units_display(p->md[p->n - 1] - p->md0, UNIT_LENGTH, u), lu, p->n,
             flatten_method_name(p->method));
     if (p->method == FLATTEN_CHORD)
         fprintf(fp, "# TVD: %s\n",
@@ -320,19 +319,18 @@ const struct cmd_entry cmd_flatten_entry = {
     .summary = "flatten a survey section into a 2D profile, optionally scaled to the lab",
     .usage = "[--from MD] [--to MD] [--method unroll|chord|vsec] [--scale F | --lab-length L] "
              "SURVEY",
-    .help =
-        "options:\n"
-        "  --from MD, --to MD    section to flatten (default: the whole survey); a bare\n"
-        "                        number is metres, e.g. 740.5 or '2429 ft'\n"
-        "  --method M            unroll (default): each interval a planar arc, MD and\n"
-        "                        inclination kept exactly; chord: the thesis spreadsheet,\n"
-        "                        dH = sqrt(dMD^2 - dTVD^2) with the file's TVD when it has\n"
-        "                        one; vsec: projection on the vertical-section azimuth\n"
-        "  --scale F             divide every length by F (lab = field / F)\n"
-        "  --lab-length L        choose F so that the section is L long in the lab\n"
-        "  --md-unit UNIT        unit of MD/TVD/N/E when the header names none\n"
-        "  --vs-azimuth ANGLE    vertical-section azimuth for vsec (default: tie-in to last\n"
-        "                        station)\n",
+    .help = "options:\n"
+            "  --from MD, --to MD    section to flatten (default: the whole survey); a bare\n"
+            "                        number is metres, e.g. 740.5 or '2429 ft'\n"
+            "  --method M            unroll (default): each interval a planar arc, MD and\n"
+            "                        inclination kept exactly; chord: the thesis spreadsheet,\n"
+            "                        dH = sqrt(dMD^2 - dTVD^2) with the file's TVD when it has\n"
+            "                        one; vsec: projection on the vertical-section azimuth\n"
+            "  --scale F             divide every length by F (lab = field / F)\n"
+            "  --lab-length L        choose F so that the section is L long in the lab\n"
+            "  --md-unit UNIT        unit of MD/TVD/N/E when the header names none\n"
+            "  --vs-azimuth ANGLE    vertical-section azimuth for vsec (default: tie-in to last\n"
+            "                        station)\n",
     .min_args = 1,
     .max_args = 1,
     .run = run,

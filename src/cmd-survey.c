@@ -77,8 +77,7 @@ static struct survey *load(const char *path, const char *md_unit, int *status)
 }
 
 /* One line saying where the trajectory starts. */
-static void describe_tie(FILE *fp, const struct traj *t, const struct survey *s,
-                         enum unit_system u)
+static void describe_tie(FILE *fp, const struct traj *t, const struct survey *s, enum unit_system u)
 {
     const char *lu = units_name(UNIT_LENGTH, u);
 
@@ -91,13 +90,12 @@ static void describe_tie(FILE *fp, const struct traj *t, const struct survey *s,
                 units_display(t->tie_north, UNIT_LENGTH, u), lu,
                 units_display(t->tie_east, UNIT_LENGTH, u), lu,
                 s->tie_has_north && s->tie_has_east ? ""
-                : s->tie_has_north                   ? "; no East, taken as 0"
-                : s->tie_has_east                    ? "; no North, taken as 0"
-                                                     : "; no North/East, taken as 0");
+                : s->tie_has_north                  ? "; no East, taken as 0"
+                : s->tie_has_east                   ? "; no North, taken as 0"
+                                                    : "; no North/East, taken as 0");
     else
-        fprintf(fp,
-                "# tie-in: none in the file; tied on vertically at MD 0 (TVD = North = East = "
-                "0, inclination 0)\n");
+        fprintf(fp, "# tie-in: none in the file; tied on vertically at MD 0 (TVD = North = East = "
+                    "0, inclination 0)\n");
 }
 
 static int run(int argc, char **argv)

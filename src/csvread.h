@@ -21,22 +21,22 @@
 
 /* One row: its source line and its cells (trimmed, NUL-terminated). */
 struct csv_row {
-    int line;          /* 1-based line number in the file */
-    size_t src;        /* offset of the line in csv.text */
-    size_t srclen;     /* length of the line, line end excluded */
-    int ncell;         /* cells present on this line */
-    char **cell;       /* cell[i], i < ncell */
-    int *caret;        /* 1-based character position of cell i in the line */
+    int line;      /* 1-based line number in the file */
+    size_t src;    /* offset of the line in csv.text */
+    size_t srclen; /* length of the line, line end excluded */
+    int ncell;     /* cells present on this line */
+    char **cell;   /* cell[i], i < ncell */
+    int *caret;    /* 1-based character position of cell i in the line */
 };
 
 struct csv {
-    char name[512];     /* file name used in messages */
-    char *text;         /* the whole input (owned) */
+    char name[512]; /* file name used in messages */
+    char *text;     /* the whole input (owned) */
     size_t len;
-    char delim;         /* ',', '\t' or ';' */
-    int decimal_comma;  /* 1 when numbers may use ',' as decimal point */
+    char delim;        /* ',', '\t' or ';' */
+    int decimal_comma; /* 1 when numbers may use ',' as decimal point */
     struct csv_row header;
-    size_t nrows;       /* data rows (header and comments excluded) */
+    size_t nrows; /* data rows (header and comments excluded) */
     struct csv_row *rows;
     /* private: storage of the cell strings and positions */
     char *priv_split;
@@ -87,7 +87,7 @@ int csv_number(const struct csv *c, size_t row, int col, double *v);
  * Record an error located at cell (row, col) (col -1 = the whole line; row
  * (size_t)-1 = the header row) with the source line and a caret; returns -1.
  */
-int csv_error(const struct csv *c, size_t row, int col, struct diag *d, int status,
-              const char *fmt, ...) __attribute__((format(printf, 6, 7)));
+int csv_error(const struct csv *c, size_t row, int col, struct diag *d, int status, const char *fmt,
+              ...) __attribute__((format(printf, 6, 7)));
 
 #endif

@@ -127,8 +127,7 @@ static int find_columns(const struct csv *c, int col[C_COUNT], char unit[C_COUNT
             if (nmiss > 0 && lm < sizeof missing)
                 lm += (size_t)snprintf(missing + lm, sizeof missing - lm, ", ");
             if (lm < sizeof missing)
-                lm += (size_t)snprintf(missing + lm, sizeof missing - lm, "%s",
-                                       col_defs[i].what);
+                lm += (size_t)snprintf(missing + lm, sizeof missing - lm, "%s", col_defs[i].what);
             if (nmiss > 0 && la < sizeof accepted)
                 la += (size_t)snprintf(accepted + la, sizeof accepted - la, "; ");
             if (la < sizeof accepted)
@@ -208,7 +207,10 @@ static struct survey *survey_from_csv(const struct csv *c, const struct survey_o
         if (col[i] < 0)
             continue;
         if (column_factor(c, col[i], unit[i], angle ? UNIT_ANGLE : UNIT_LENGTH,
-                          angle ? NULL : (unit[C_MD][0] ? unit[C_MD] : md_unit ? md_unit : "m"),
+                          angle ? NULL
+                                : (unit[C_MD][0] ? unit[C_MD]
+                                   : md_unit     ? md_unit
+                                                 : "m"),
                           &f[i], d) != 0)
             return NULL;
     }
@@ -220,7 +222,9 @@ static struct survey *survey_from_csv(const struct csv *c, const struct survey_o
     }
     snprintf(s->file, sizeof s->file, "%s", c->name);
     snprintf(s->md_unit, sizeof s->md_unit, "%.15s",
-             unit[C_MD][0] ? unit[C_MD] : md_unit ? md_unit : "m");
+             unit[C_MD][0] ? unit[C_MD]
+             : md_unit     ? md_unit
+                           : "m");
     s->md_col = col[C_MD] + 1;
 
     for (r = 0; r < c->nrows; r++) {
@@ -362,8 +366,8 @@ struct survey *survey_read(const char *path, const struct survey_opts *opt, stru
     return s;
 }
 
-struct survey *survey_from_arrays(size_t n, const double *md, const double *inc,
-                                  const double *azi, struct diag *d)
+struct survey *survey_from_arrays(size_t n, const double *md, const double *inc, const double *azi,
+                                  struct diag *d)
 {
     struct survey *s;
     size_t i;
@@ -384,8 +388,8 @@ struct survey *survey_from_arrays(size_t n, const double *md, const double *inc,
                    NULL;
         if (!(azi[i] >= 0 && azi[i] <= 2 * PI))
             return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
-                            "station %zu: azimuth must be between 0 and 360 deg, got %g deg",
-                            i + 1, azi[i] * 180 / PI),
+                            "station %zu: azimuth must be between 0 and 360 deg, got %g deg", i + 1,
+                            azi[i] * 180 / PI),
                    NULL;
     }
     s = survey_new(n, 0, 0, 0);

@@ -43,10 +43,10 @@ struct survey_opts {
  * rad (0..2pi).  Owned by the survey; free with survey_free().
  */
 struct survey {
-    char file[512];  /* source file name ("" when generated) */
-    size_t n;        /* stations, >= 2 */
+    char file[512]; /* source file name ("" when generated) */
+    size_t n;       /* stations, >= 2 */
     double *md, *inc, *azi;
-    int *line;       /* source line of each station (0 when generated) */
+    int *line; /* source line of each station (0 when generated) */
     /* Tie-in: position of station 0 from the file's first row.  has_tie 0
        means none was given: the survey is tied on vertically at MD 0
        (TVD = N = E = 0, inclination 0 at MD 0). */
@@ -74,8 +74,8 @@ struct survey *survey_parse(const char *buf, size_t len, const char *name,
  * No tie-in: tied on vertically at MD 0 unless the caller sets has_tie and
  * tie_* afterwards.  Returns NULL with d set.
  */
-struct survey *survey_from_arrays(size_t n, const double *md, const double *inc,
-                                  const double *azi, struct diag *d);
+struct survey *survey_from_arrays(size_t n, const double *md, const double *inc, const double *azi,
+                                  struct diag *d);
 
 /* Free a survey; survey_free(NULL) is a no-op. */
 void survey_free(struct survey *s);

@@ -68,8 +68,8 @@ static double sinc(double x)
  * dTVD = dmd/2 (cos i1 + cos i2) RF, dN = dmd/2 (sin i1 cos a1 + sin i2 cos a2) RF,
  * dE = dmd/2 (sin i1 sin a1 + sin i2 sin a2) RF.
  */
-static void mc_step(double dmd, double i1, double a1, double i2, double a2, double b,
-                    double *dtvd, double *dn, double *de)
+static void mc_step(double dmd, double i1, double a1, double i2, double a2, double b, double *dtvd,
+                    double *dn, double *de)
 {
     double k = 0.5 * dmd * ratio_factor(b);
 
@@ -135,8 +135,7 @@ struct traj *traj_compute(const struct survey *s, double vs_azimuth, struct diag
         double dmd = s->md[0], b = s->inc[0];
         t->tie_from_file = 0;
         t->tie_md = t->tie_tvd = t->tie_north = t->tie_east = 0;
-        mc_step(dmd, 0, s->azi[0], s->inc[0], s->azi[0], b, &t->tvd[0], &t->north[0],
-                &t->east[0]);
+        mc_step(dmd, 0, s->azi[0], s->inc[0], s->azi[0], b, &t->tvd[0], &t->north[0], &t->east[0]);
         t->dogleg[0] = dmd > 0 ? b : 0;
         t->dls[0] = dmd > 0 ? b / dmd : 0;
         t->build[0] = dmd > 0 ? s->inc[0] / dmd : 0;

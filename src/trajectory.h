@@ -106,14 +106,14 @@ struct profile {
     double *md, *inc, *tvd, *horiz;
     double *lab_md, *lab_tvd, *lab_horiz;
     double md0, tvd0, horiz0;
-    double factor;         /* length scale factor, field / lab */
-    double azimuth_change; /* rad: range (max - min) of the unwrapped azimuth
-                              across the section (intervals below
-                              TRAJ_AZI_MIN_INC not counted) */
-    double net_azimuth_change; /* rad: signed, last minus first (unwrapped) */
-    double max_tvd_dev;    /* m: largest |TVD(2D) - TVD(3D, computed)| */
-    double max_tvd_dev_md; /* m: where */
-    int tvd_from_file;     /* chord only: 1 when TVD came from the file's TVD column */
+    double factor;              /* length scale factor, field / lab */
+    double azimuth_change;      /* rad: range (max - min) of the unwrapped azimuth
+                                   across the section (intervals below
+                                   TRAJ_AZI_MIN_INC not counted) */
+    double net_azimuth_change;  /* rad: signed, last minus first (unwrapped) */
+    double max_tvd_dev;         /* m: largest |TVD(2D) - TVD(3D, computed)| */
+    double max_tvd_dev_md;      /* m: where */
+    int tvd_from_file;          /* chord only: 1 when TVD came from the file's TVD column */
     int from_interp, to_interp; /* 1 when the end station was interpolated */
 };
 

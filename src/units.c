@@ -93,8 +93,8 @@ static const struct unit_def unit_defs[] = {
     {UNIT_AREA, "cm^2", 1e-4},
     {UNIT_AREA, "mm2", 1e-6},
     {UNIT_AREA, "mm^2", 1e-6},
-    {UNIT_AREA, "in2", INCH * INCH},
-    {UNIT_AREA, "in^2", INCH * INCH},
+    {UNIT_AREA, "in2", INCH *INCH},
+    {UNIT_AREA, "in^2", INCH *INCH},
     {UNIT_FORCE_PER_LENGTH, "N/m", 1.0},
     {UNIT_FORCE_PER_LENGTH, "kN/m", 1e3},
     {UNIT_FORCE_PER_LENGTH, "lbf/ft", LBF / FT},
@@ -109,8 +109,8 @@ static const struct unit_def unit_defs[] = {
     {UNIT_SECOND_MOMENT, "cm^4", 1e-8},
     {UNIT_SECOND_MOMENT, "mm4", 1e-12},
     {UNIT_SECOND_MOMENT, "mm^4", 1e-12},
-    {UNIT_SECOND_MOMENT, "in4", INCH * INCH * INCH * INCH},
-    {UNIT_SECOND_MOMENT, "in^4", INCH * INCH * INCH * INCH},
+    {UNIT_SECOND_MOMENT, "in4", INCH *INCH *INCH *INCH},
+    {UNIT_SECOND_MOMENT, "in^4", INCH *INCH *INCH *INCH},
     {UNIT_FREQUENCY, "Hz", 1.0},
     {UNIT_FREQUENCY, "1/s", 1.0},
 };
@@ -118,19 +118,46 @@ static const struct unit_def unit_defs[] = {
 
 /* Names of the kinds, for messages. */
 static const char *const kind_names[UNIT_KIND_COUNT] = {
-    "dimensionless", "length",    "angle",   "mass",   "mass per length", "density",
-    "pressure",      "velocity",  "acceleration", "force", "stiffness",   "damping",
-    "time",          "area",      "force per length", "curvature", "second moment of area",
+    "dimensionless",
+    "length",
+    "angle",
+    "mass",
+    "mass per length",
+    "density",
+    "pressure",
+    "velocity",
+    "acceleration",
+    "force",
+    "stiffness",
+    "damping",
+    "time",
+    "area",
+    "force per length",
+    "curvature",
+    "second moment of area",
     "frequency",
 };
 
 /* Display units: [kind][UNITS_SI, UNITS_FIELD]. */
 static const char *const display_names[UNIT_KIND_COUNT][2] = {
-    {"", ""},           {"m", "ft"},         {"deg", "deg"},         {"kg", "lbm"},
-    {"kg/m", "ppf"},    {"kg/m3", "ppg"},    {"Pa", "psi"},          {"m/s", "ft/s"},
-    {"m/s^2", "ft/s^2"}, {"N", "lbf"},       {"N/m", "lbf/in"},      {"N*s/m", "lbf*s/in"},
-    {"s", "s"},         {"m2", "in2"},       {"N/m", "lbf/ft"},      {"deg/30m", "deg/100ft"},
-    {"m4", "in4"},      {"Hz", "Hz"},
+    {"", ""},
+    {"m", "ft"},
+    {"deg", "deg"},
+    {"kg", "lbm"},
+    {"kg/m", "ppf"},
+    {"kg/m3", "ppg"},
+    {"Pa", "psi"},
+    {"m/s", "ft/s"},
+    {"m/s^2", "ft/s^2"},
+    {"N", "lbf"},
+    {"N/m", "lbf/in"},
+    {"N*s/m", "lbf*s/in"},
+    {"s", "s"},
+    {"m2", "in2"},
+    {"N/m", "lbf/ft"},
+    {"deg/30m", "deg/100ft"},
+    {"m4", "in4"},
+    {"Hz", "Hz"},
 };
 
 /* Find a unit of kind (UNIT_KIND_COUNT = any kind): exact spelling first, then ignoring case. */
@@ -304,13 +331,12 @@ int units_parse_in(const char *text, enum unit_kind kind, const char *default_un
     if (len == 0 || len >= sizeof num) {
         if (strncasecmp(p, "nan", 3) == 0 || strncasecmp(p, "inf", 3) == 0 ||
             strncasecmp(p + (*p == '-' || *p == '+'), "inf", 3) == 0)
-            return fail(err, errlen, errcol, (int)(p - text) + 1,
-                        "'%s' is not a finite number", text);
+            return fail(err, errlen, errcol, (int)(p - text) + 1, "'%s' is not a finite number",
+                        text);
         return fail(err, errlen, errcol, (int)(p - text) + 1, "'%s' is not a number", text);
     }
     if ((p[len] == 'x' || p[len] == 'X') && len == 1 && p[0] == '0')
-        return fail(err, errlen, errcol, (int)(p - text) + 1,
-                    "'%s' is not a decimal number", text);
+        return fail(err, errlen, errcol, (int)(p - text) + 1, "'%s' is not a decimal number", text);
     memcpy(num, p, len);
     num[len] = '\0';
     errno = 0;

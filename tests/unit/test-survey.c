@@ -134,7 +134,8 @@ int main(void)
         s = survey_read(p, &o, &d);
         test_ok(s == NULL && d.status == EXIT_BAD_INPUT, "thesis TSV rejected (exit 3)");
         test_ok(el->n == 4 && el->dropped == 0, "four blank required cells reported");
-        /* issue 2: "c47-buildup-survey-thesis.tsv:23:3: error: inclination is missing at MD 1326.1 m" */
+        /* issue 2: "c47-buildup-survey-thesis.tsv:23:3: error: inclination is missing at MD 1326.1
+         * m" */
         test_ok(d.line == 23 && d.col == 3, "first error at 23:3");
         test_str(d.msg, "inclination is missing at MD 1326.1 m", "first error message");
         test_ok(el->e[1].line == 24 && el->e[1].col == 3 &&
@@ -225,7 +226,8 @@ int main(void)
     reject("md,inc [grad],azi\n0,0,0\n1,1,1\n", 1, 2, "unknown angle unit 'grad'",
            "unknown angle unit");
     reject("depth,incl,foo\n0,0,0\n1,1,1\n", 1, 0,
-           "missing columns: measured depth, azimuth (accepted names: md, depth md, measured depth, md "
+           "missing columns: measured depth, azimuth (accepted names: md, depth md, measured "
+           "depth, md "
            "depth; azi, az, azim, azimuth); columns seen: 'depth', 'incl', 'foo'",
            "missing columns named, seen columns listed");
     reject("md,inc,azi,inclination\n0,0,0,0\n1,1,1,1\n", 1, 4,

@@ -20,10 +20,10 @@ struct good {
  */
 static const struct good goods[] = {
     {"740.5 m", UNIT_LENGTH, 740.5},
-    {"740.5", UNIT_LENGTH, 740.5},                     /* bare = SI */
-    {"2429 ft", UNIT_LENGTH, 2429 * 0.3048},           /* 740.3592 m */
-    {"2429ft", UNIT_LENGTH, 2429 * 0.3048},            /* no space */
-    {"  6.625 in ", UNIT_LENGTH, 6.625 * 0.0254},      /* blanks around */
+    {"740.5", UNIT_LENGTH, 740.5},                /* bare = SI */
+    {"2429 ft", UNIT_LENGTH, 2429 * 0.3048},      /* 740.3592 m */
+    {"2429ft", UNIT_LENGTH, 2429 * 0.3048},       /* no space */
+    {"  6.625 in ", UNIT_LENGTH, 6.625 * 0.0254}, /* blanks around */
     {"127 mm", UNIT_LENGTH, 0.127},
     {"1.5 km", UNIT_LENGTH, 1500},
     {"29.41 ppf", UNIT_LINEAR_MASS, 29.41 * 0.45359237 / 0.3048}, /* NOTES.md: exact ppf */
