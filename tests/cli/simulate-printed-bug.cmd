@@ -1,0 +1,1 @@
+simulate sim/printed-bug.yaml --format json

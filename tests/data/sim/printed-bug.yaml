@@ -1,0 +1,16 @@
+# The thesis chain started from the printed static forces (the bug of Appendix C).
+name: thesis dynamic test case (Tables 6-8)
+simulation:
+  chain:                     # deepest block first
+    - { mass: 2000 kg,  inclination: 1.57 rad, inclination_change: 0 rad,    spring: 277310 N/m }
+    - { mass: 20.38 kg, inclination: 1.32 rad, inclination_change: 0.25 rad, spring: 4151 N/m }
+    - { mass: 20.38 kg, inclination: 0.84 rad, inclination_change: 0.22 rad, spring: 4151 N/m }
+    - { mass: 20.38 kg, inclination: 0.31 rad, inclination_change: 0.31 rad, spring: 277310 N/m }
+  damping: 300 N*s/m         # or a list, one per block
+  friction: { law: resisting, mu: 0.25 }
+  buoyancy_factor: 0.79
+  gravity: 9.81 m/s^2
+  block: { still_until: 10 s, accelerate_until: 13 s, acceleration: 0.001 m/s^2, end: 30 s }
+  block_motion: stepwise
+  initial_state: printed-bug   # Appendix C static_drag_force (issue 5)
+  output_interval: 0.1 s
