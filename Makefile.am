@@ -150,3 +150,62 @@ dist_man_MANS = man/bendrig.1
 
 designsdir = $(pkgdatadir)/designs
 catalogsdir = $(pkgdatadir)/catalogs
+
+# -- fuzzing (issue 7)
+## libFuzzer targets, built by `make` in a tree configured with
+## CC=clang ./configure --enable-fuzzing.  `make fuzz-smoke` runs each for
+## FUZZ_SMOKE_SECONDS on a scratch copy of its seed corpus; `make fuzz-long`
+## the same for FUZZ_LONG_SECONDS.  Crash inputs land in tests/fuzz/ of the
+## build tree (crash-*, leak-*, timeout-*).
+FUZZ_NAMES = survey design catalog units
+FUZZ_SMOKE_SECONDS = 30
+FUZZ_LONG_SECONDS = 600
+FUZZ_FLAGS = -timeout=5 -rss_limit_mb=2048 -print_final_stats=1
+EXTRA_DIST += tests/fuzz tests/bench
+if FUZZING
+noinst_PROGRAMS = tests/fuzz/fuzz-survey tests/fuzz/fuzz-design tests/fuzz/fuzz-catalog \
+	tests/fuzz/fuzz-units
+FUZZ_LINK = $(AM_LDFLAGS) -fsanitize=fuzzer
+tests_fuzz_fuzz_survey_SOURCES = tests/fuzz/fuzz-survey.c
+tests_fuzz_fuzz_survey_LDADD = $(BENDRIG_LIBS)
+tests_fuzz_fuzz_survey_LDFLAGS = $(FUZZ_LINK)
+tests_fuzz_fuzz_design_SOURCES = tests/fuzz/fuzz-design.c
+tests_fuzz_fuzz_design_LDADD = $(BENDRIG_LIBS)
+tests_fuzz_fuzz_design_LDFLAGS = $(FUZZ_LINK)
+tests_fuzz_fuzz_catalog_SOURCES = tests/fuzz/fuzz-catalog.c
+tests_fuzz_fuzz_catalog_LDADD = $(BENDRIG_LIBS)
+tests_fuzz_fuzz_catalog_LDFLAGS = $(FUZZ_LINK)
+tests_fuzz_fuzz_units_SOURCES = tests/fuzz/fuzz-units.c
+tests_fuzz_fuzz_units_LDADD = $(BENDRIG_LIBS)
+tests_fuzz_fuzz_units_LDFLAGS = $(FUZZ_LINK)
+fuzz-smoke: $(noinst_PROGRAMS)
+	@$(MAKE) $(AM_MAKEFLAGS) fuzz-run FUZZ_SECONDS=$(FUZZ_SMOKE_SECONDS)
+fuzz-long: $(noinst_PROGRAMS)
+	@$(MAKE) $(AM_MAKEFLAGS) fuzz-run FUZZ_SECONDS=$(FUZZ_LONG_SECONDS)
+## Each target runs on a scratch corpus seeded from tests/fuzz/corpus-NAME;
+## any crash, leak, timeout or sanitizer report fails the rule.
+fuzz-run:
+	@set -e; for n in $(FUZZ_NAMES); do \
+	  work=tests/fuzz/work-$$n; rm -rf $$work; mkdir -p $$work; \
+	  dict=""; [ -f $(srcdir)/tests/fuzz/$$n.dict ] && dict=-dict=$(srcdir)/tests/fuzz/$$n.dict; \
+	  echo "fuzz-$$n: $(FUZZ_SECONDS) s"; \
+	  if ./tests/fuzz/fuzz-$$n -max_total_time=$(FUZZ_SECONDS) $(FUZZ_FLAGS) $$dict \
+	      -artifact_prefix=tests/fuzz/ $$work $(srcdir)/tests/fuzz/corpus-$$n \
+	      >tests/fuzz/fuzz-$$n.log 2>&1; then \
+	    grep -E '^stat::(number_of_executed_units|average_exec_per_sec)' tests/fuzz/fuzz-$$n.log; \
+	    rm -rf $$work; \
+	  else \
+	    tail -n 40 tests/fuzz/fuzz-$$n.log; echo "fuzz-$$n: FAILED (log tests/fuzz/fuzz-$$n.log)"; \
+	    exit 1; \
+	  fi; \
+	done
+else
+fuzz-smoke fuzz-long:
+	@echo "fuzzing not enabled (configure with CC=clang ./configure --enable-fuzzing); skipped"
+endif
+.PHONY: fuzz-smoke fuzz-long fuzz-run
+# -- robustness tests (issue 7)
+UNIT_TESTS += tests/unit/test-edge
+tests_unit_test_edge_SOURCES = tests/unit/test-edge.c tests/unit/testlib.h
+tests_unit_test_edge_LDADD = $(BENDRIG_LIBS)
+# -- end fuzzing

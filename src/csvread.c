@@ -134,7 +134,11 @@ struct csv *csv_parse(const char *buf, size_t len, const char *name, struct diag
     c->text[len] = '\0';
     c->len = len;
     if (memchr(buf, '\0', len) != NULL) {
-        diag_set(d, EXIT_BAD_INPUT, c->name, 0, 0, "not a text file (contains NUL bytes)");
+        /* Locate the first NUL by its line; the line itself is not quoted (binary). */
+        const char *nul = memchr(buf, '\0', len), *q;
+        for (q = buf, line = 1; (q = memchr(q, '\n', (size_t)(nul - q))) != NULL; q++)
+            line++;
+        diag_set(d, EXIT_BAD_INPUT, c->name, line, 0, "not a text file (contains NUL bytes)");
         goto fail;
     }
     memcpy(w, buf, len);

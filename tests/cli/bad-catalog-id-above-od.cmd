@@ -1,0 +1,1 @@
+catalog bad/catalog-id-above-od.yaml

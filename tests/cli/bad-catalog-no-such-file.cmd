@@ -1,0 +1,1 @@
+catalog bad/no-such-catalog.yaml

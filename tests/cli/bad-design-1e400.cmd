@@ -1,0 +1,1 @@
+drag bad/design-1e400.yaml

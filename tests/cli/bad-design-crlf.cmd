@@ -1,0 +1,1 @@
+drag bad/design-crlf.yaml

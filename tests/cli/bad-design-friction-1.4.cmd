@@ -1,0 +1,1 @@
+drag bad/design-friction-1.4.yaml

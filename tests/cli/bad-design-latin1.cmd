@@ -1,0 +1,1 @@
+drag bad/design-latin1.yaml

@@ -1,0 +1,1 @@
+drag bad/design-wrong-unit-kind.yaml

@@ -1,0 +1,1 @@
+survey bad/survey-1e400.csv

@@ -1,0 +1,1 @@
+survey bad/survey-azi-361.csv

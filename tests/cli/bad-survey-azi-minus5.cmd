@@ -1,0 +1,1 @@
+survey bad/survey-azi-minus5.csv

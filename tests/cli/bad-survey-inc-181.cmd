@@ -1,0 +1,1 @@
+survey bad/survey-inc-181.csv

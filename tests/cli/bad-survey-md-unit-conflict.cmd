@@ -1,0 +1,1 @@
+survey --md-unit ft robust/survey.csv

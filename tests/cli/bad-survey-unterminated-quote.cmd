@@ -1,0 +1,1 @@
+survey bad/survey-unterminated-quote.csv

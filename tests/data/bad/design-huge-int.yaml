@@ -1,0 +1,9 @@
+name: robustness base
+survey: ../robust/survey.csv
+section: { from: 300 m, to: 900 m }
+field:
+  string: 2-3/8 DP 4.85
+  friction: 0.25
+lab:
+  bent_pipe_length: 10 m
+  blocks: 99999999999999999999999

@@ -1,0 +1,7 @@
+name: robustness base
+survey: ../robust/survey.csv
+field:
+  string: 2-3/8 DP 4.85
+  friction: 0.25
+lab:
+  bent_pipe_length: 10 m

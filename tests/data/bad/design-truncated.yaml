@@ -1,0 +1,5 @@
+name: robustness base
+survey: ../robust/survey.csv
+section: { from: 300 m, to: 900 m }
+field:
+  stri

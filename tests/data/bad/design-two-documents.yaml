@@ -1,0 +1,3 @@
+survey: ../robust/survey.csv
+---
+survey: ../robust/survey.csv

@@ -1,0 +1,2 @@
+- survey: ../robust/survey.csv
+- section: { from: 300 m, to: 900 m }

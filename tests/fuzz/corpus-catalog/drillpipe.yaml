@@ -1,0 +1,68 @@
+# bendrig pipe catalog: drillpipe, heavy-weight, collars, casing, tubing.
+#
+# Each key under `pipes` is the id a design uses (`field.string`,
+# `field.candidates`, `lab.chain_pipes`).  Keys of an entry (see
+# bendrig-design(5)):
+#   kind            drillpipe | heavy-weight | collar | casing | tubing
+#   od, id          body outside / inside diameter
+#   nominal_weight  nominal weight per length (ppf is exactly 1.48816394 kg/m)
+#   mass            linear mass used for the string weight (default:
+#                   nominal_weight; without either, plain-end steel 7850 kg/m3)
+#   area, second_moment   derived from od and id unless given
+#   youngs_modulus  default: the design's field.youngs_modulus
+#   yield_strength, grade, tool_joint_od, note   optional
+#
+# Sources: API Spec 5DP / RP 7G nominal sizes (body od, id, nominal weight);
+# the thesis's Table 4 (the five test pipes), Table 2 and Table 3 (5 in and
+# 6-5/8 in pipe of well C-47).
+description: API drillpipe sizes 2-3/8 to 6-5/8 in, plus the pipes of the thesis
+pipes:
+  # Thesis Table 4 (and API): the five candidate pipes.  Table 4 prints
+  # kg/m rounded from ppf * 1.488 (7.22, 10.19, 14.14, 17.63, 20.46); the
+  # catalog uses the exact factor.  The 4 in 11.85 ppf ID is the API 3.476 in
+  # (Table 4's 3.478 is a typo: its own 1984 mm2 area matches 3.476).
+  2-3/8 DP 4.85:  { kind: drillpipe, od: 2.375 in, id: 1.995 in, nominal_weight: 4.85 ppf }
+  2-3/8 DP 6.65:  { kind: drillpipe, od: 2.375 in, id: 1.815 in, nominal_weight: 6.65 ppf }
+  2-7/8 DP 6.85:  { kind: drillpipe, od: 2.875 in, id: 2.441 in, nominal_weight: 6.85 ppf }
+  2-7/8 DP 10.40: { kind: drillpipe, od: 2.875 in, id: 2.151 in, nominal_weight: 10.40 ppf }
+  3-1/2 DP 9.50:  { kind: drillpipe, od: 3.5 in, id: 2.992 in, nominal_weight: 9.50 ppf }
+  3-1/2 DP 13.30: { kind: drillpipe, od: 3.5 in, id: 2.764 in, nominal_weight: 13.30 ppf }
+  3-1/2 DP 15.50: { kind: drillpipe, od: 3.5 in, id: 2.602 in, nominal_weight: 15.50 ppf }
+  4 DP 11.85:     { kind: drillpipe, od: 4 in, id: 3.476 in, nominal_weight: 11.85 ppf }
+  4 DP 14.00:     { kind: drillpipe, od: 4 in, id: 3.340 in, nominal_weight: 14.00 ppf }
+  4 DP 15.70:     { kind: drillpipe, od: 4 in, id: 3.240 in, nominal_weight: 15.70 ppf }
+  4-1/2 DP 13.75: { kind: drillpipe, od: 4.5 in, id: 3.958 in, nominal_weight: 13.75 ppf }
+  4-1/2 DP 16.60: { kind: drillpipe, od: 4.5 in, id: 3.826 in, nominal_weight: 16.60 ppf }
+  4-1/2 DP 20.00: { kind: drillpipe, od: 4.5 in, id: 3.640 in, nominal_weight: 20.00 ppf }
+  5 DP 16.25:     { kind: drillpipe, od: 5 in, id: 4.408 in, nominal_weight: 16.25 ppf }
+  # Thesis Table 2: 5 in pipe in well C-47 weighs 31.06 kg/m (with tool
+  # joints), its cross-section 3401 mm2 matches the 19.50 ppf body.
+  5 DP 19.50:     { kind: drillpipe, od: 5 in, id: 4.276 in, nominal_weight: 19.50 ppf, mass: 31.06 kg/m,
+                    note: "mass from thesis Table 2 (with tool joints)" }
+  5 DP 25.60:     { kind: drillpipe, od: 5 in, id: 4.000 in, nominal_weight: 25.60 ppf }
+  5-1/2 DP 21.90: { kind: drillpipe, od: 5.5 in, id: 4.778 in, nominal_weight: 21.90 ppf }
+  5-1/2 DP 24.70: { kind: drillpipe, od: 5.5 in, id: 4.670 in, nominal_weight: 24.70 ppf }
+  6-5/8 DP 25.20: { kind: drillpipe, od: 6.625 in, id: 5.965 in, nominal_weight: 25.20 ppf }
+  6-5/8 DP 27.70: { kind: drillpipe, od: 6.625 in, id: 5.901 in, nominal_weight: 27.70 ppf }
+  # Thesis Table 3 / Appendix D: "DP 6-5/8 in, weight 29.41 ppf, ID 5.965 in"
+  # (43.76 kg/m in Table 2).  Table 2's cross-section 4593 mm2 is the
+  # 5.901 in ID body (27.70 ppf), not 5.965 in; kept as printed.
+  6-5/8 DP 29.41: { kind: drillpipe, od: 6.625 in, id: 5.965 in, nominal_weight: 29.41 ppf, area: 4593 mm2,
+                    note: "as used in the thesis (Table 2, 3)" }
+
+  # Heavy-weight drillpipe (body dimensions, approximate weight with tool joints).
+  3-1/2 HWDP 25.30: { kind: heavy-weight, od: 3.5 in, id: 2.0625 in, nominal_weight: 25.30 ppf }
+  4 HWDP 29.70:     { kind: heavy-weight, od: 4 in, id: 2.5625 in, nominal_weight: 29.70 ppf }
+  5 HWDP 49.30:     { kind: heavy-weight, od: 5 in, id: 3.0 in, nominal_weight: 49.30 ppf }
+
+  # Drill collars: plain-end steel mass from od and id.
+  4-3/4 DC:       { kind: collar, od: 4.75 in, id: 2.25 in }
+  6-1/2 DC:       { kind: collar, od: 6.5 in, id: 2.8125 in }
+  8 DC:           { kind: collar, od: 8 in, id: 2.8125 in }
+
+  # Casing and tubing.
+  20 CSG 133:     { kind: casing, od: 20 in, id: 18.730 in, nominal_weight: 133 ppf, grade: N-80,
+                    yield_strength: 551.6 MPa, note: "thesis Table 3" }
+  5 CSG 18.00:    { kind: casing, od: 5 in, id: 4.276 in, nominal_weight: 18.00 ppf }
+  2-3/8 TBG 4.70: { kind: tubing, od: 2.375 in, id: 1.995 in, nominal_weight: 4.70 ppf }
+  2-7/8 TBG 6.50: { kind: tubing, od: 2.875 in, id: 2.441 in, nominal_weight: 6.50 ppf }

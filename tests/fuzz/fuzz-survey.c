@@ -1,0 +1,57 @@
+/*
+ * libFuzzer target for the survey reader: feeds arbitrary bytes to
+ * survey_parse() (CSV/TSV splitting, header matching, units, validation),
+ * once stopping at the first error and once collecting every row error.
+ * A successful parse must give a valid survey (n >= 2, MD increasing,
+ * angles in range); anything else aborts so the fuzzer reports it.
+ */
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+
+#include "survey.h"
+
+#define PI 3.14159265358979323846
+
+/* Abort unless the survey obeys the invariants survey.h promises. */
+static void check_survey(const struct survey *s)
+{
+    size_t i;
+
+    if (s->n < 2)
+        abort();
+    for (i = 0; i < s->n; i++) {
+        if (!isfinite(s->md[i]) || s->md[i] < 0 || (i > 0 && !(s->md[i] > s->md[i - 1])))
+            abort();
+        if (!(s->inc[i] >= 0 && s->inc[i] <= PI) || !(s->azi[i] >= 0 && s->azi[i] <= 2 * PI))
+            abort();
+    }
+}
+
+/* One fuzz input: parse it both ways. */
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    static struct survey_errlist errs;
+    struct survey_opts all = {NULL, &errs}, ft = {"ft", NULL};
+    struct diag d;
+    struct survey *s;
+
+    diag_clear(&d);
+    s = survey_parse((const char *)data, size, "fuzz.csv", NULL, &d);
+    if (s != NULL)
+        check_survey(s);
+    else if (d.status == 0)
+        abort(); /* NULL without a diagnostic */
+    survey_free(s);
+
+    diag_clear(&d);
+    s = survey_parse((const char *)data, size, "fuzz.csv", &all, &d);
+    if (s != NULL)
+        check_survey(s);
+    survey_free(s);
+
+    diag_clear(&d);
+    s = survey_parse((const char *)data, size, "fuzz.csv", &ft, &d);
+    survey_free(s);
+    return 0;
+}
