@@ -49,6 +49,7 @@ designs_DATA += designs/iscwsa1-buildup.yaml designs/iscwsa1-survey.csv
 libbendrig_a_SOURCES += \
 	src/chain.c src/chain.h src/chainbuild.c src/chainbuild.h \
 	src/cmd-simulate.c src/cmd-fit.c src/cmd-bench.c
+designs_DATA += designs/thesis-chain.yaml
 # -- end chain
 
 # -- fit: rig logs and calibration (issue 8)
