@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "layout.h"
 #include "page.h"
 #include "testlib.h"
 
@@ -219,6 +220,49 @@ int main(void)
 
     if (getenv("KEEP"))
         return test_done();
+    /* The rig drawing: a 10 m bend from 0 to 90 deg of constant curvature
+       (radius 20 / pi = 6.37 m) with a 4-block chain. */
+    {
+        static struct layout_input in;
+        struct layout_part parts[32];
+        double md[11], inc[11];
+        int k;
+        for (k = 0; k <= 10; k++)
+            md[k] = k, inc[k] = k * 9.0 * 3.14159265358979323846 / 180;
+        in.name = "test rig";
+        in.date = "2026-12-13";
+        in.factor = 66.8;
+        in.n = 11, in.md = md, in.inc = inc;
+        in.bend_radius = 20 / 3.14159265358979323846;
+        in.casing_od = 0.127, in.casing_id = 0.1214, in.chain_od = 0.0889;
+        in.nblock = 4;
+        for (k = 0; k < 4; k++)
+            in.block[k].top = 2 + 1.5 * k, in.block[k].bottom = 3 + 1.5 * k;
+        in.counterweight = 146, in.trip = 0.45;
+        /* Thesis ch. 3.3 numbers parts 1-20; 10, 12-16 and 20 are the circulation parts. */
+        test_ok(layout_parts(&in, parts, 32) == 13, "13 parts without circulation");
+        test_ok(parts[0].number == 1 && parts[12].number == 19, "parts numbered 1 .. 19");
+        in.circulation = 1;
+        test_ok(layout_parts(&in, parts, 32) == 20, "all 20 parts with circulation");
+        test_ok(layout_parts(&in, parts, 5) == 5, "the parts list respects its room");
+        /* Extents (layout.c constants): bend ends at x = z = R = 6.37 m (no transition at
+           90 deg), horizontal pipe to 8.37, counterweight pulley 8.97, sheet edge +0.95 =
+           9.92 m; winch 3.05 m left of the axis, edge -3.75 m: 13.67 m wide.  Height
+           from -1.65 m (pulley 1 m above the top, margin) to floor 6.37 + 1.6 + 0.9 =
+           8.87 m: 10.52 m.  1 m at 1:N is 72000 / 25.4 / N pt: at 1:75 that is
+           13.67 x 37.8 = 517 pt <= 560 and 10.52 x 37.8 = 398 <= 520; at 1:50, 775 > 560. */
+        test_abs(layout_scale(&in, 560, 520), 75, 0, "drawing scale 1:75 for a 560 x 520 pt box");
+        test_abs(layout_scale(&in, 500, 520), 100, 0, "a narrower box (517 > 500) needs 1:100");
+        snprintf(b, sizeof b, "%s/rig.pdf", dir);
+        test_ok(layout_write(b, &in, &d) == 0, "the drawing is written");
+        fa = slurp(b, &la);
+        test_ok(fa && contains(fa, la, "/Title (Rig layout: test rig)"), "drawing metadata");
+        free(fa);
+        snprintf(b, sizeof b, "%s/missing/rig.pdf", dir);
+        test_ok(layout_write(b, &in, &d) == -1 && d.status == EXIT_SYSTEM,
+                "an unwritable drawing fails with a system error");
+    }
+
     snprintf(a, sizeof a, "rm -rf '%s'", dir);
     if (system(a) != 0)
         return 1;
