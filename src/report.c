@@ -516,8 +516,8 @@ static void page_lab(struct page_doc *doc, const struct report_data *rd)
     const struct profile *pr = rd->prof;
     struct plot p;
     struct page_table *t;
-    double *x0 = NULL, *y0 = NULL, *x1 = NULL, *y1 = NULL;
-    size_t n0, n1;
+    double *x0 = NULL, *y0 = NULL, *x1 = NULL, *y1 = NULL, *sx = NULL, *sy = NULL;
+    size_t n0, n1, ns;
     int i, s;
     char buf[200];
 
@@ -529,7 +529,9 @@ static void page_lab(struct page_doc *doc, const struct report_data *rd)
     y0 = malloc((3 * (size_t)ch->nblock + 1) * sizeof *y0);
     x1 = malloc((3 * (size_t)ch->nblock + 1) * sizeof *x1);
     y1 = malloc((3 * (size_t)ch->nblock + 1) * sizeof *y1);
-    if (x0 && y0 && x1 && y1) {
+    sx = malloc((3 * (size_t)ch->nblock + 1) * sizeof *sx);
+    sy = malloc((3 * (size_t)ch->nblock + 1) * sizeof *sy);
+    if (x0 && y0 && x1 && y1 && sx && sy) {
         n0 = chain_series(rd, ch, 0, x0, y0);
         n1 = chain_series(rd, ch, r->trip_distance, x1, y1);
         textf(doc, PAGE_BODY_PT,
@@ -547,6 +549,20 @@ static void page_lab(struct page_doc *doc, const struct report_data *rd)
         s = plot_add(&p, "chain at the start", x0, y0, (int)n0, PLOT_LINE, PLOT_SOLID);
         p.s[s].width = 4;
         p.s[s].color = 1;
+        /* Springs: between the facing ends of neighbouring blocks (block i's ends are
+           points 3i and 3i + 1 of the block series). */
+        for (i = 0, ns = 0; i + 1 < ch->nblock; i++) {
+            int deeper = ch->block[i].top > ch->block[i + 1].top;
+            size_t a = 3 * (size_t)i + (deeper ? 0 : 1), b = 3 * (size_t)(i + 1) + (deeper ? 1 : 0);
+            sx[ns] = x0[a], sy[ns] = y0[a], ns++;
+            sx[ns] = x0[b], sy[ns] = y0[b], ns++;
+            sx[ns] = sy[ns] = NAN, ns++;
+        }
+        if (ns > 0) {
+            s = plot_add(&p, "springs", sx, sy, (int)ns, PLOT_LINE, PLOT_DOTTED);
+            p.s[s].width = 1.5;
+            p.s[s].color = 2;
+        }
         snprintf(buf, sizeof buf, "top, %.1f deg", pr->inc[0] * DEG);
         plot_add_note(&p, pr->lab_horiz[0], pr->lab_tvd[0], buf);
         snprintf(buf, sizeof buf, "bottom, %.1f deg", pr->inc[pr->n - 1] * DEG);
@@ -557,6 +573,8 @@ static void page_lab(struct page_doc *doc, const struct report_data *rd)
     free(y0);
     free(x1);
     free(y1);
+    free(sx);
+    free(sy);
 
     page_heading(doc, 2, "Chain blocks at the start of the trip", 60);
     t = page_table_alloc(7);
