@@ -118,6 +118,9 @@ tests_unit_test_scale_LDADD = $(BENDRIG_LIBS)
 UNIT_TESTS += tests/unit/test-check
 tests_unit_test_check_SOURCES = tests/unit/test-check.c tests/unit/testlib.h tests/unit/scale-c47.h
 tests_unit_test_check_LDADD = $(BENDRIG_LIBS)
+UNIT_TESTS += tests/unit/test-scale-keys
+tests_unit_test_scale_keys_SOURCES = tests/unit/test-scale-keys.c tests/unit/testlib.h
+tests_unit_test_scale_keys_LDADD = $(BENDRIG_LIBS)
 # -- chain tests
 UNIT_TESTS += tests/unit/test-chain
 tests_unit_test_chain_SOURCES = tests/unit/test-chain.c tests/unit/testlib.h

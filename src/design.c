@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "scale.h"
 #include "simcfg.h"
 #include "survey.h"
 #include "trajectory.h"
@@ -657,9 +658,16 @@ static int h_spring_max(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag
                                   &((struct ctx *)vc)->des->spring_max, d);
 }
 
+static int h_spring_length(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "springs.length", UNIT_LENGTH, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)vc)->des->spring_length, d);
+}
+
 static const struct yamldoc_key spring_keys[] = {
-    {"min", YAML_SCALAR_NODE, h_spring_min, YAMLDOC_REQUIRED},
-    {"max", YAML_SCALAR_NODE, h_spring_max, YAMLDOC_REQUIRED},
+    {"length", YAML_SCALAR_NODE, h_spring_length, 0},
+    {"min", YAML_SCALAR_NODE, h_spring_min, 0},
+    {"max", YAML_SCALAR_NODE, h_spring_max, 0},
     {NULL, 0, NULL, 0},
 };
 
@@ -669,7 +677,8 @@ static int h_springs(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d
 
     if (yamldoc_walk_map(y, v, "lab.springs", spring_keys, vc, d) < 0)
         return -1;
-    if (!(des->spring_min <= des->spring_max))
+    /* either bound alone is a one-sided range; both must be ordered */
+    if (!isnan(des->spring_min) && !isnan(des->spring_max) && !(des->spring_min <= des->spring_max))
         return yamldoc_error(y, yamldoc_map_get(y, v, "max"), d,
                              "springs.max must not be below springs.min");
     return 0;
@@ -683,6 +692,18 @@ static int h_blocks(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
         return -1;
     ((struct ctx *)vc)->des->blocks = (int)n;
     return 0;
+}
+
+static int h_min_clearance(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "lab.min_clearance", UNIT_LENGTH, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)vc)->des->min_clearance, d);
+}
+
+static int h_wire_allowance(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_quantity_range(y, v, "lab.wireline_allowance", UNIT_LENGTH, 0, HUGE_VAL, 1,
+                                  &((struct ctx *)vc)->des->wireline_allowance, d);
 }
 
 static int h_wire_rating(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
@@ -716,6 +737,8 @@ static const struct yamldoc_key lab_keys[] = {
     {"blocks", YAML_SCALAR_NODE, h_blocks, 0},
     {"wireline", YAML_MAPPING_NODE, h_wireline, 0},
     {"chain_rating", YAML_SCALAR_NODE, h_chain_rating, 0},
+    {"min_clearance", YAML_SCALAR_NODE, h_min_clearance, 0},
+    {"wireline_allowance", YAML_SCALAR_NODE, h_wire_allowance, 0},
     {NULL, 0, NULL, 0},
 };
 
@@ -777,6 +800,9 @@ static void set_defaults(struct design *des)
     des->counterweight.max_mass = NAN;
     des->counterweight.gravity = NAN;
     des->spring_min = des->spring_max = NAN;
+    des->spring_length = SCALE_DEFAULT_SPRING_LENGTH;
+    des->min_clearance = SCALE_DEFAULT_MIN_CLEARANCE;
+    des->wireline_allowance = SCALE_DEFAULT_WIRELINE_ALLOWANCE;
     des->blocks = 0;
     des->wireline_rating = des->pipe_rating = NAN;
     des->below_from_survey = 1;

@@ -106,6 +106,10 @@ struct design {
     struct pipe *chain_pipes; /* owned; default: the candidates */
     struct design_counterweight counterweight;
     double spring_min, spring_max; /* N/m, available spring range; NAN when absent */
+    /* Sizing allowances; defaults are the SCALE_DEFAULT_* of scale.h. */
+    double spring_length;      /* m, one inter-block spring, lab.springs.length (0.48) */
+    double min_clearance;      /* m, least radial gap block-casing, lab.min_clearance (0.003) */
+    double wireline_allowance; /* m, per end outside the bent pipe, lab.wireline_allowance (3) */
     int blocks;                    /* number of rigid blocks, 0 = choose automatically */
     double wireline_rating;        /* N, NAN when absent */
     double pipe_rating;            /* N, lab chain pipe load rating, NAN when absent */

@@ -132,7 +132,9 @@ struct scale_result *scale_design(const struct design *des, enum drag_model mode
     in.casing_od = des->lab_casing_od;
     in.casing_id = des->lab_casing_id;
     in.blocks = des->blocks;
-    in.wireline_allowance = -1;
+    in.spring_length = des->spring_length;
+    in.min_clearance = des->min_clearance;
+    in.wireline_allowance = des->wireline_allowance;
     in.profile_n = n;
     in.profile_md = lmd;
     in.profile_inc = linc;

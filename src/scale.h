@@ -39,9 +39,12 @@
 /* Most stations of the lab profile kept in a result. */
 #define SCALE_MAX_PROFILE 4096
 
-/* Default length of one inter-block spring (thesis Table 6: 0.48 m). */
+/* Defaults of the design keys lab.springs.length, lab.min_clearance and
+   lab.wireline_allowance (man/bendrig-design.5), and of scale_input fields
+   left at 0 (or < 0 for the allowance). */
+/* Length of one inter-block spring (thesis Table 6: 0.48 m). */
 #define SCALE_DEFAULT_SPRING_LENGTH 0.48
-/* Default minimum radial clearance between chain block and lab casing [m]. */
+/* Minimum radial clearance between chain block and lab casing [m]. */
 #define SCALE_DEFAULT_MIN_CLEARANCE 0.003
 /* Wireline allowance per end beyond the bent pipe (to pulley, winch or weight) [m]. */
 #define SCALE_DEFAULT_WIRELINE_ALLOWANCE 3.0

@@ -37,7 +37,9 @@ lab:                                             # (optional)
   casing: { od: 5 in, id: 4.78 in }
   chain_pipes: [2-3/8 DP 4.85, 2-7/8 DP 6.85]    # default: the candidates
   counterweight: { rigging: fixed-pulley, sheave_efficiency: 1, max_mass: 500 kg, gravity: 9.81 m/s^2 }
-  # springs: { min: 1000 N/m, max: 20000 N/m }   # available spring range
+  # springs: { length: 0.48 m, min: 1000 N/m, max: 20000 N/m }  # free length; available range
+  # min_clearance: 3 mm                          # least casing ID - block OD (fit check)
+  # wireline_allowance: 3 m                      # per end outside the bent pipe
   # blocks: 3                                    # rigid blocks (default: automatic)
   # wireline: { rating: 10 kN }
 

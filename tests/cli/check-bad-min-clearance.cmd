@@ -1,0 +1,1 @@
+check keys/bad-min-clearance.yaml

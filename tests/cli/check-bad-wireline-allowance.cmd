@@ -1,0 +1,1 @@
+check keys/bad-wireline-allowance.yaml --units field

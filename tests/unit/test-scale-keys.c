@@ -1,0 +1,294 @@
+/*
+ * Unit tests of the sizing allowances as design keys (lab.springs.length,
+ * lab.min_clearance, lab.wireline_allowance): loader defaults and errors,
+ * and that each key moves the sizing exactly as its closed form says.
+ * Also the guards against garbage input in design.c, scale.c and check.c.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "design.h"
+#include "scale.h"
+#include "testlib.h"
+
+#ifndef SRCDIR
+#define SRCDIR "."
+#endif
+#define IN 0.0254
+/* A design parsed from a buffer named here finds designs/c47-buildup-survey.csv. */
+#define BUFNAME SRCDIR "/designs/test.yaml"
+/* Float noise allowed when comparing lengths built from the same numbers [m]. */
+#define LEN_TOL 1e-12
+
+/* The C-47 design (designs/c47-buildup.yaml) with extra lab keys appended. */
+static struct design *c47(const char *lab_extra, struct diag *d)
+{
+    char text[4096];
+
+    snprintf(text, sizeof text,
+             "survey: { file: c47-buildup-survey.csv }\n"
+             "section: { from: 740.5 m, to: 1408.5 m }\n"
+             "below:\n"
+             "  - { length: 1829.5 m, inclination: 63.3 deg }\n"
+             "  - { length: 1099.6 m, inclination: 91.5 deg }\n"
+             "field:\n"
+             "  string: 2-3/8 DP 4.85\n"
+             "  candidates: [2-3/8 DP 4.85, 2-7/8 DP 6.85, 3-1/2 DP 9.50, 4 DP 11.85, 4-1/2 DP "
+             "13.75]\n"
+             "  friction: 0.25\n"
+             "  buoyancy_factor: 0.88506\n"
+             "  youngs_modulus: 220000 MPa\n"
+             "  gravity: 9.81 m/s^2\n"
+             "  trip: { distance: 30 m, velocity: 0.1 m/s }\n"
+             "lab:\n"
+             "  bent_pipe_length: 10 m\n"
+             "  casing: { od: 5 in, id: 4.78 in }\n"
+             "  counterweight: { rigging: fixed-pulley, max_mass: 500 kg, gravity: 9.8 m/s^2 }\n"
+             "%s",
+             lab_extra);
+    diag_clear(d);
+    return design_parse(BUFNAME, text, strlen(text), d);
+}
+
+/* Size the C-47 design with extra lab keys (chord model); NULL with d set. */
+static struct scale_result *c47_sized(const char *lab_extra, struct diag *d)
+{
+    struct design *des = c47(lab_extra, d);
+    struct scale_result *r;
+
+    if (des == NULL)
+        return NULL;
+    r = scale_design(des, DRAG_CHORD, d);
+    design_free(des);
+    return r;
+}
+
+/* The check item id of pair p (NULL when absent). */
+static const struct check_item *item(const struct check_pair *p, const char *id)
+{
+    int i;
+
+    for (i = 0; i < p->nitem; i++)
+        if (strcmp(p->item[i].id, id) == 0)
+            return &p->item[i];
+    return NULL;
+}
+
+/* Defaults equal the constants the sizing used before they were keys. */
+static void test_defaults(void)
+{
+    struct diag d;
+    struct design *des = c47("", &d);
+
+    if (!test_ok(des != NULL, "C-47 design without the new keys loads"))
+        return;
+    /* thesis Table 6: 0.48 m springs; scale.h: 3 mm, 3 m */
+    test_abs(des->spring_length, 0.48, 0, "default lab.springs.length 0.48 m");
+    test_abs(des->min_clearance, 0.003, 0, "default lab.min_clearance 3 mm");
+    test_abs(des->wireline_allowance, 3.0, 0, "default lab.wireline_allowance 3 m");
+    test_ok(isnan(des->spring_min) && isnan(des->spring_max), "no spring range by default");
+    design_free(des);
+
+    /* units: 50 cm = 0.5 m, 0.25 in = 6.35 mm, 10 ft = 3.048 m */
+    des = c47("  springs: { length: 50 cm, min: 1000 N/m, max: 20 kN/m }\n"
+              "  min_clearance: 0.25 in\n"
+              "  wireline_allowance: 10 ft\n",
+              &d);
+    if (!test_ok(des != NULL, "C-47 design with the new keys loads")) {
+        diag_print(&d, stdout);
+        return;
+    }
+    test_abs(des->spring_length, 0.5, LEN_TOL, "lab.springs.length: 50 cm = 0.5 m");
+    test_abs(des->spring_min, 1000, 0, "lab.springs.min kept beside length");
+    test_abs(des->spring_max, 20000, 1e-9, "lab.springs.max kept beside length");
+    test_abs(des->min_clearance, 0.25 * IN, LEN_TOL, "lab.min_clearance: 0.25 in");
+    test_rel(des->wireline_allowance, 10 * 0.3048, 1e-15, "lab.wireline_allowance: 10 ft");
+    design_free(des);
+
+    /* a one-sided range: min alone */
+    des = c47("  springs: { min: 1000 N/m }\n", &d);
+    test_ok(des != NULL && des->spring_min == 1000 && isnan(des->spring_max) &&
+                des->spring_length == SCALE_DEFAULT_SPRING_LENGTH,
+            "lab.springs with min only: max unlimited, default length");
+    design_free(des);
+}
+
+/* Each bad value is an error at its key, with the value quoted. */
+static void test_errors(void)
+{
+    static const struct {
+        const char *yaml, *msg;
+    } bad[] = {
+        /* line 18 of the generated design: the first appended lab line */
+        {"  min_clearance: -3 mm\n",
+         "18:18: error: lab.min_clearance must be positive, got '-3 mm'"},
+        {"  min_clearance: 0 mm\n", "18:18: error: lab.min_clearance must be positive, got '0 mm'"},
+        {"  wireline_allowance: -1 m\n",
+         "18:23: error: lab.wireline_allowance must be positive, got '-1 m'"},
+        {"  springs: { length: 0 m }\n",
+         "18:22: error: springs.length must be positive, got '0 m'"},
+        {"  springs: { length: -0.48 m, min: 1 N/m, max: 2 N/m }\n",
+         "18:22: error: springs.length must be positive, got '-0.48 m'"},
+        /* unit errors point at the unit inside the value */
+        {"  springs: { length: 0.48 kg }\n",
+         "18:27: error: springs.length: '0.48 kg' is a mass, expected a length"},
+        {"  min_clearance: 3 mm/s\n",
+         "18:20: error: lab.min_clearance: '3 mm/s' is a velocity, expected a length"},
+        {"  springs: { min: 2000 N/m, max: 1000 N/m }\n",
+         "18:34: error: springs.max must not be below springs.min"},
+        {"  springs: { length: 0.5 m, stiffness: 10 N/m }\n",
+         "18:29: error: unknown key 'stiffness' in lab.springs (valid keys: length, min, max)"},
+        {"  min_clearance: [3 mm]\n", "18:18: error: "},
+    };
+    char buf[2048], what[160]; /* diag file[512] + msg[1024] + position */
+    size_t i;
+
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        struct diag d;
+        struct design *des = c47(bad[i].yaml, &d);
+
+        snprintf(buf, sizeof buf, "%s:%d:%d: error: %s", d.file, d.line, d.col, d.msg);
+        snprintf(what, sizeof what, "rejected at its key: %.*s", (int)strlen(bad[i].yaml) - 1,
+                 bad[i].yaml);
+        test_ok(des == NULL && d.status == EXIT_BAD_INPUT && strstr(buf, bad[i].msg) != NULL,
+                what);
+        if (i == 0)
+            test_str(d.file, BUFNAME, "the error names the design file");
+        if (des != NULL || strstr(buf, bad[i].msg) == NULL)
+            printf("# got: %s\n", des != NULL ? "(loaded)" : buf);
+        design_free(des);
+    }
+}
+
+/* A longer spring lengthens every loaded chain by (n - 1) delta. */
+static void test_spring_length(void)
+{
+    struct diag d;
+    struct scale_result *a = c47_sized("", &d), *b = c47_sized("  springs: { length: 0.58 m }\n", &d);
+    const double delta = 0.10; /* 0.58 - 0.48 m */
+    size_t i, j;
+    int ok_len = 1, ok_free = 1, ok_slack = 1, ok_blocks = 1, ok_top = 1, n_multi = 0;
+
+    if (!test_ok(a != NULL && b != NULL, "C-47 sized with 0.48 m and 0.58 m springs")) {
+        diag_print(&d, stdout);
+        scale_result_free(a);
+        scale_result_free(b);
+        return;
+    }
+    test_abs(a->cand[0].chain[0].spring_length, 0.48, 0, "default spring length reaches sizing");
+    test_abs(b->cand[0].chain[0].spring_length, 0.58, LEN_TOL, "0.58 m reaches the sizing");
+    for (i = 0; i < a->ncand; i++)
+        for (j = 0; j < a->nchain; j++) {
+            const struct scale_chain *ca = &a->cand[i].chain[j], *cb = &b->cand[i].chain[j];
+            int n = ca->blocks;
+            /* rule (c) does not see the springs; the stretch T/K does not either */
+            if (cb->blocks != n || cb->spring_stretch != ca->spring_stretch)
+                ok_blocks = 0;
+            if (n > 1)
+                n_multi++;
+            /* chain = blocks + (n-1) (spring + stretch): +(n-1) delta */
+            if (fabs(cb->chain_length - ca->chain_length - (n - 1) * delta) > 1e-9)
+                ok_len = 0;
+            if (fabs(cb->chain_free_length - ca->chain_free_length - (n - 1) * delta) > 1e-9)
+                ok_free = 0;
+            /* slack = lab length - chain - trip: -(n-1) delta */
+            if (fabs(cb->slack - ca->slack + (n - 1) * delta) > 1e-9)
+                ok_slack = 0;
+            /* the deepest block's bottom = start top + chain length, shared slack */
+            if (cb->inside_after_trip && ca->inside_after_trip &&
+                fabs(cb->block[0].bottom - cb->start_top - cb->chain_length) > 1e-9)
+                ok_top = 0;
+        }
+    test_ok(n_multi > 10, "most C-47 pairs have several blocks (the test has teeth)");
+    test_ok(ok_blocks, "spring length changes neither block count nor stretch");
+    test_ok(ok_len, "loaded chain longer by (n - 1) * 0.1 m for every pair");
+    test_ok(ok_free, "free chain longer by (n - 1) * 0.1 m for every pair");
+    test_ok(ok_slack, "slack shorter by (n - 1) * 0.1 m for every pair");
+    test_ok(ok_top, "deepest block ends at start top + loaded chain length");
+    scale_result_free(a);
+    scale_result_free(b);
+}
+
+/* min_clearance moves the fit check's limit; the gap itself is ID - OD. */
+static void test_min_clearance(void)
+{
+    struct diag d;
+    struct scale_result *a = c47_sized("", &d), *b = c47_sized("  min_clearance: 10 mm\n", &d);
+    struct check_result *ca = NULL, *cb = NULL;
+    const struct check_item *ia, *ib;
+    /* 4-1/2 in chain (index 4) in a 4.78 in ID casing: 0.28 in = 7.112 mm */
+    const double gap = (4.78 - 4.5) * IN;
+
+    if (!test_ok(a != NULL && b != NULL, "C-47 sized with 3 mm and 10 mm clearance"))
+        goto out;
+    test_abs(a->min_clearance, 0.003, 0, "default 3 mm reaches the result");
+    test_abs(b->min_clearance, 0.010, LEN_TOL, "10 mm reaches the result");
+    test_abs(b->cand[0].chain[4].clearance, gap, LEN_TOL, "4-1/2 chain clearance 7.112 mm");
+    ca = check_run(a, &d);
+    cb = check_run(b, &d);
+    if (!test_ok(ca != NULL && cb != NULL, "checks run"))
+        goto out;
+    /* pair (2-3/8 field, 4-1/2 chain): 7.1 mm >= 3 mm passes, < 10 mm warns */
+    ia = item(&ca->pair[4], "fit");
+    ib = item(&cb->pair[4], "fit");
+    test_ok(ia != NULL && ia->status == CHECK_PASS && ia->limit == 0.003,
+            "fit PASS: 7.1 mm >= 3 mm");
+    test_ok(ib != NULL && ib->status == CHECK_WARN && fabs(ib->limit - 0.010) < LEN_TOL,
+            "fit WARN: 7.1 mm < 10 mm");
+    /* 2-3/8 chain (index 0): 2.405 in = 61 mm passes both */
+    ib = item(&cb->pair[0], "fit");
+    test_ok(ib != NULL && ib->status == CHECK_PASS, "fit PASS: 61 mm >= 10 mm");
+    /* the warning demotes the 4-1/2 chain pairs in the ranking only */
+    test_ok(cb->npass == ca->npass, "a WARN is not a FAIL: same number of passing pairs");
+out:
+    check_result_free(ca);
+    check_result_free(cb);
+    scale_result_free(a);
+    scale_result_free(b);
+}
+
+/* wireline_allowance adds to both wirelines to buy, nothing else. */
+static void test_wireline_allowance(void)
+{
+    struct diag d;
+    struct scale_result *a = c47_sized("", &d),
+                        *b = c47_sized("  wireline_allowance: 5 m\n", &d);
+    size_t i, j;
+    int ok = 1, same = 1;
+
+    if (!test_ok(a != NULL && b != NULL, "C-47 sized with 3 m and 5 m wireline allowance"))
+        goto out;
+    for (i = 0; i < a->ncand; i++)
+        for (j = 0; j < a->nchain; j++) {
+            const struct scale_chain *ca = &a->cand[i].chain[j], *cb = &b->cand[i].chain[j];
+            /* to buy: inside + lab trip + allowance, so +2 m each */
+            if (fabs(cb->wire_upper_length - ca->wire_upper_length - 2) > 1e-9 ||
+                fabs(cb->wire_lower_length - ca->wire_lower_length - 2) > 1e-9)
+                ok = 0;
+            if (cb->wire_upper_inside != ca->wire_upper_inside ||
+                cb->chain_length != ca->chain_length)
+                same = 0;
+        }
+    test_ok(ok, "both wirelines 2 m longer for every pair");
+    test_ok(same, "allowance leaves the chain and the inside wireline unchanged");
+    /* closed form for one pair: inside + 30/66.8 + 3 */
+    test_abs(a->cand[0].chain[1].wire_upper_length,
+             a->cand[0].chain[1].wire_upper_inside + 30 / 66.8 + 3, 1e-9,
+             "upper wireline = inside + lab trip + 3 m");
+out:
+    scale_result_free(a);
+    scale_result_free(b);
+}
+
+int main(void)
+{
+    test_defaults();
+    test_errors();
+    test_spring_length();
+    test_min_clearance();
+    test_wireline_allowance();
+    return test_done();
+}
