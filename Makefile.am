@@ -56,7 +56,8 @@ designs_DATA += designs/thesis-chain.yaml
 libbendrig_a_SOURCES += \
 	src/riglog.c src/riglog.h \
 	src/fit.c src/fit.h \
-	src/meascfg.c src/meascfg.h
+	src/meascfg.c src/meascfg.h \
+	src/compare.c src/compare.h
 # -- end fit
 
 # -- rendering and the main job (issue 6)

@@ -35,10 +35,10 @@ enum { OPT_STATIC = CMD_OPT_BASE, OPT_SYNTH, OPT_NOISE, OPT_SEED, OPT_LOG };
 
 struct fit_cmd {
     int static_only;
-    const char *synth;  /* --synthesize FILE */
-    double noise;       /* fraction */
+    const char *synth; /* --synthesize FILE */
+    double noise;      /* fraction */
     unsigned long seed;
-    const char *log;    /* --log FILE: instead of the design's logs */
+    const char *log; /* --log FILE: instead of the design's logs */
 };
 
 /* Handle fit's own options. */
@@ -68,8 +68,7 @@ static int opt_fn(int key, const char *arg, void *ctx)
     case OPT_SEED:
         o->seed = strtoul(arg, &end, 10);
         if (end == arg || *end != '\0' || arg[0] == '-') {
-            cmd_usage_error(&cmd_fit_entry, "--seed must be a non-negative integer, got '%s'",
-                            arg);
+            cmd_usage_error(&cmd_fit_entry, "--seed must be a non-negative integer, got '%s'", arg);
             return -1;
         }
         return 0;
@@ -197,8 +196,7 @@ static double param_disp(enum fit_kind k, double v, enum unit_system u)
 }
 
 /* The parameter table (table and CSV). */
-static int print_params(FILE *fp, const struct fit_result *r, enum out_format f,
-                        enum unit_system u)
+static int print_params(FILE *fp, const struct fit_result *r, enum out_format f, enum unit_system u)
 {
     struct table *t = table_alloc((int)(7 + r->np));
     char buf[64];
@@ -224,7 +222,8 @@ static int print_params(FILE *fp, const struct fit_result *r, enum out_format f,
         table_str(t, p->name);
         table_str(t, param_unit(p->kind, u));
         table_str(t, sig(buf, sizeof buf, param_disp(p->kind, p->value, u)));
-        table_str(t, p->at_bound ? "at bound" : sig(buf, sizeof buf, param_disp(p->kind, p->se, u)));
+        table_str(t,
+                  p->at_bound ? "at bound" : sig(buf, sizeof buf, param_disp(p->kind, p->se, u)));
         table_str(t, sig(buf, sizeof buf, param_disp(p->kind, p->initial, u)));
         table_str(t, sig(buf, sizeof buf, param_disp(p->kind, p->min, u)));
         table_str(t, sig(buf, sizeof buf, param_disp(p->kind, p->max, u)));
@@ -248,8 +247,8 @@ static void print_static_text(FILE *fp, const struct fit_static *s, enum unit_sy
             units_display(s->hkl_sd, UNIT_FORCE, u), fu, s->n, s->from, s->to,
             units_display(s->velocity, UNIT_VELOCITY, u), vu);
     fprintf(fp, "  W_V %.1f %s, F_D %.1f %s, sum |N| %.1f %s\n",
-            units_display(s->weight, UNIT_FORCE, u), fu, units_display(s->drag, UNIT_FORCE, u),
-            fu, units_display(s->normal, UNIT_FORCE, u), fu);
+            units_display(s->weight, UNIT_FORCE, u), fu, units_display(s->drag, UNIT_FORCE, u), fu,
+            units_display(s->normal, UNIT_FORCE, u), fu);
 }
 
 /* The eq. (8) object of the JSON output (SI). */
@@ -350,8 +349,8 @@ static int print_table(FILE *fp, const char *design, size_t nlogs, const struct 
         if (r->ntop && r->nbottom)
             fprintf(fp, " (top %.4g %s, bottom %.4g %s)", units_display(r->rms_top, UNIT_FORCE, u),
                     fu, units_display(r->rms_bottom, UNIT_FORCE, u), fu);
-        fprintf(fp, ", at the initial values %.4g %s\n", units_display(r->rms_initial, UNIT_FORCE, u),
-                fu);
+        fprintf(fp, ", at the initial values %.4g %s\n",
+                units_display(r->rms_initial, UNIT_FORCE, u), fu);
         fprintf(fp, "%s after %zu iterations and %zu simulations (%s)\n",
                 r->converged ? "converged" : "NOT converged", r->iterations, r->runs, r->stop);
     }
@@ -480,9 +479,9 @@ static int run(int argc, char **argv)
         goto fail;
     if (o.format == OUT_JSON)
         print_json(out.fp, path, logs, nlogs, res, &st, static_ok);
-    else if ((o.format == OUT_CSV ? print_csv(out.fp, res, &st, static_ok, o.units)
-                                  : print_table(out.fp, path, nlogs, res, &st, static_ok,
-                                                o.units)) < 0) {
+    else if ((o.format == OUT_CSV
+                  ? print_csv(out.fp, res, &st, static_ok, o.units)
+                  : print_table(out.fp, path, nlogs, res, &st, static_ok, o.units)) < 0) {
         out_abort(&out);
         diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
         goto fail;

@@ -16,6 +16,7 @@
 #include "chain.h"
 #include "chainbuild.h"
 #include "cmd.h"
+#include "compare.h"
 #include "design.h"
 #include "simcfg.h"
 #include "units.h"
@@ -28,13 +29,14 @@
 
 extern const struct cmd_entry cmd_simulate_entry;
 
-enum { OPT_BLOCKS = CMD_OPT_BASE, OPT_FIELD, OPT_JOINT, OPT_STEPPER };
+enum { OPT_BLOCKS = CMD_OPT_BASE, OPT_FIELD, OPT_JOINT, OPT_STEPPER, OPT_COMPARE };
 
 struct sim_opts {
     int blocks;
     int field;
-    double joint; /* m, NAN = the design's */
-    int stepper;  /* -1 = the design's */
+    double joint;        /* m, NAN = the design's */
+    int stepper;         /* -1 = the design's */
+    const char *compare; /* --compare LOG (issue 8, compare.c) */
 };
 
 /* Handle simulate's own options. */
@@ -47,6 +49,9 @@ static int opt_fn(int key, const char *arg, void *ctx)
     switch (key) {
     case OPT_BLOCKS:
         o->blocks = 1;
+        return 0;
+    case OPT_COMPARE:
+        o->compare = arg;
         return 0;
     case OPT_FIELD:
         o->field = 1;
@@ -113,6 +118,7 @@ static const struct yamldoc_key sim_only_keys[] = {
     {"name", YAML_SCALAR_NODE, NULL, 0},
     {"description", YAML_SCALAR_NODE, NULL, 0},
     {"simulation", YAML_MAPPING_NODE, h_sim_only, YAMLDOC_REQUIRED},
+    {"measurements", YAML_MAPPING_NODE, NULL, 0}, /* read by bendrig fit */
     {NULL, 0, NULL, 0},
 };
 
@@ -252,8 +258,8 @@ static int format_given(int argc, char **argv)
 /* 1 when option word a takes the next word as its argument. */
 static int takes_arg(const char *a)
 {
-    static const char *const with[] = {"-o",      "--output",  "--format", "--units",
-                                       "--joint", "--stepper", NULL};
+    static const char *const with[] = {"-o",      "--output",  "--format",  "--units",
+                                       "--joint", "--stepper", "--compare", NULL};
     int i;
 
     for (i = 0; with[i] != NULL; i++)
@@ -308,9 +314,10 @@ static int run(int argc, char **argv)
         {"field", no_argument, NULL, OPT_FIELD},
         {"joint", required_argument, NULL, OPT_JOINT},
         {"stepper", required_argument, NULL, OPT_STEPPER},
+        {"compare", required_argument, NULL, OPT_COMPARE},
         {NULL, 0, NULL, 0},
     };
-    struct sim_opts so = {0, 0, NAN, -1};
+    struct sim_opts so = {0, 0, NAN, -1, NULL};
     struct cmd_opts o;
     struct design *des = NULL;
     struct sim_config *sim = NULL, *own = NULL;
@@ -352,6 +359,10 @@ static int run(int argc, char **argv)
     if (chain_validate(c, &d) < 0) {
         snprintf(d.file, sizeof d.file, "%s", argv[first]);
         rc = cmd_fail(&d);
+        goto done;
+    }
+    if (so.compare != NULL) {
+        rc = compare_command(c, so.compare, &o);
         goto done;
     }
     w = chain_ws_alloc(c->n);
@@ -408,7 +419,8 @@ const struct cmd_entry cmd_simulate_entry = {
             "  --blocks          add each block's displacement x and velocity v\n"
             "  --field           simulate the field string, one block per joint\n"
             "  --joint LENGTH    joint length of the field chain (default 9.1 m)\n"
-            "  --stepper NAME    GSL stepper: rk8pd (default), rkf45, rkck, rk4, msadams\n",
+            "  --stepper NAME    GSL stepper: rk8pd (default), rkf45, rkck, rk4, msadams\n"
+            "  --compare LOG     run with the rig log's block position and compare loads\n",
     .min_args = 1,
     .max_args = 1,
     .run = run,

@@ -170,8 +170,8 @@ static int make_param(struct fit_param *p, enum fit_kind kind, size_t block,
         snprintf(p->name, sizeof p->name, "damping");
         break;
     case FIT_STOCHASTIC:
-        def_init = c->friction.stoch_amplitude > 0 ? c->friction.stoch_amplitude
-                                                   : FIT_DEFAULT_STOCH_INIT;
+        def_init =
+            c->friction.stoch_amplitude > 0 ? c->friction.stoch_amplitude : FIT_DEFAULT_STOCH_INIT;
         def_max = FIT_DEFAULT_SMALL_MAX;
         snprintf(p->name, sizeof p->name, "stochastic_amplitude");
         break;
@@ -195,8 +195,8 @@ static int make_param(struct fit_param *p, enum fit_kind kind, size_t block,
                         p->name, p->max, def_max);
     if (!(p->initial >= p->min && p->initial <= p->max))
         return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
-                        "%s: initial value %g is outside its bounds [%g, %g]", p->name,
-                        p->initial, p->min, p->max);
+                        "%s: initial value %g is outside its bounds [%g, %g]", p->name, p->initial,
+                        p->min, p->max);
     /* the transform reaches the bounds only in the limit: start inside */
     {
         double range = isfinite(p->max) ? p->max - p->min : fmax(fabs(p->initial), 1.0);
@@ -240,7 +240,7 @@ struct fit_ctx {
     struct log_run *lr;
     struct fit_param *param;
     const struct fit_options *o;
-    double sheave;  /* current sheave friction factor */
+    double sheave; /* current sheave friction factor */
     size_t runs;
     struct diag *d;
     int failed;
@@ -376,8 +376,8 @@ void fit_result_free(struct fit_result *r)
 }
 
 /* Build the parameter list from the options; returns the count or -1 with d set. */
-static long make_params(const struct chain *c, const struct fit_options *o,
-                        struct fit_param **out, struct diag *d)
+static long make_params(const struct chain *c, const struct fit_options *o, struct fit_param **out,
+                        struct diag *d)
 {
     size_t np = 0, k, cap = c->n + FIT_KIND_COUNT;
     struct fit_param *p = calloc(cap, sizeof *p);
@@ -573,8 +573,8 @@ int fit_run(const struct chain *c, const struct riglog *const *logs, size_t nlog
         double f2;
         gsl_blas_ddot(gsl_multifit_nlinear_residual(w), gsl_multifit_nlinear_residual(w), &f2);
         res->rms_initial = sqrt(f2 / (double)x.nres);
-        status = gsl_multifit_nlinear_driver((size_t)o->max_iter, o->xtol, o->gtol, 0.0, NULL,
-                                             NULL, &info, w);
+        status = gsl_multifit_nlinear_driver((size_t)o->max_iter, o->xtol, o->gtol, 0.0, NULL, NULL,
+                                             &info, w);
     }
     if (x.failed)
         goto done;
@@ -705,12 +705,12 @@ int fit_static(const struct chain *c, const struct riglog *log, double from, dou
             out->n++;
         }
     if (out->n == 0)
-        return diag_set(d, EXIT_BAD_INPUT, log->file, 0, 0,
-                        "no top load between %g s and %g s", from, to);
+        return diag_set(d, EXIT_BAD_INPUT, log->file, 0, 0, "no top load between %g s and %g s",
+                        from, to);
     out->hkl = sum / (double)out->n;
-    out->hkl_sd = out->n > 1 ? sqrt(fmax(0, (sum2 - sum * sum / (double)out->n) /
-                                                (double)(out->n - 1)))
-                             : 0.0;
+    out->hkl_sd = out->n > 1
+                      ? sqrt(fmax(0, (sum2 - sum * sum / (double)out->n) / (double)(out->n - 1)))
+                      : 0.0;
     out->velocity = (riglog_pos_at(log, to) - riglog_pos_at(log, from)) / (to - from);
     if (!(out->velocity > 0))
         return diag_set(d, EXIT_BAD_INPUT, log->file, 0, 0,
@@ -735,8 +735,7 @@ int fit_static(const struct chain *c, const struct riglog *log, double from, dou
                         out->hkl - static_residual(lo, &s));
     if (static_residual(hi, &s) < 0)
         return diag_set(d, EXIT_BAD_INPUT, log->file, 0, 0,
-                        "the steady load %.1f N needs a friction factor above %.3g", out->hkl,
-                        hi);
+                        "the steady load %.1f N needs a friction factor above %.3g", out->hkl, hi);
     fn.function = static_residual;
     fn.params = &s;
     rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
@@ -747,8 +746,8 @@ int fit_static(const struct chain *c, const struct riglog *log, double from, dou
         if (gsl_root_fsolver_iterate(rs) != GSL_SUCCESS)
             break;
         mu = gsl_root_fsolver_root(rs);
-        status = gsl_root_test_interval(gsl_root_fsolver_x_lower(rs),
-                                        gsl_root_fsolver_x_upper(rs), 0, FIT_ROOT_TOL);
+        status = gsl_root_test_interval(gsl_root_fsolver_x_lower(rs), gsl_root_fsolver_x_upper(rs),
+                                        0, FIT_ROOT_TOL);
         if (status == GSL_SUCCESS)
             break;
     }
@@ -846,8 +845,8 @@ done:
     return rc;
 }
 
-int fit_synthesize(const struct chain *c, double noise, unsigned long seed,
-                   struct chain_result *r, struct diag *d)
+int fit_synthesize(const struct chain *c, double noise, unsigned long seed, struct chain_result *r,
+                   struct diag *d)
 {
     struct chain_ws *w;
     gsl_rng *rng;

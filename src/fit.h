@@ -19,9 +19,9 @@
  * difference in q.  Default bounds: friction factors 0 to FIT_DEFAULT_MU_MAX
  * (less where mu tan(dth/2) would lock a block), damping 0 to ten times the
  * critical damping of the stiffest block (beyond that the chain is stiff for
- * the explicit steppers and one trial run could take millions of steps).  Standard errors: the covariance s^2 (J^T J)^-1 in q,
- * s^2 = chi^2 / (N - P), mapped to p by dp/dq (the correlation is the same
- * in both).
+ * the explicit steppers and one trial run could take millions of steps).  Standard errors: the
+ * covariance s^2 (J^T J)^-1 in q, s^2 = chi^2 / (N - P), mapped to p by dp/dq (the correlation is
+ * the same in both).
  *
  * The static alternative (thesis 4.1.5, eq. 8, Maidla and Wojtanowicz
  * 1990): the borehole friction factor from the steady pull-out load,
@@ -45,12 +45,12 @@
 
 /* Defaults (documented in man/bendrig-design.5). */
 #define FIT_DEFAULT_MAX_ITER 100
-#define FIT_DEFAULT_XTOL 1e-10     /* relative step in q that ends the fit */
-#define FIT_DEFAULT_GTOL 1e-12     /* scaled gradient that ends the fit */
-#define FIT_DEFAULT_FD_STEP 1e-5   /* forward-difference step in q */
-#define FIT_DEFAULT_MU_MAX 1.0     /* upper bound of friction factors */
+#define FIT_DEFAULT_XTOL 1e-10                         /* relative step in q that ends the fit */
+#define FIT_DEFAULT_GTOL 1e-12                         /* scaled gradient that ends the fit */
+#define FIT_DEFAULT_FD_STEP 1e-5                       /* forward-difference step in q */
+#define FIT_DEFAULT_MU_MAX 1.0                         /* upper bound of friction factors */
 #define FIT_DEFAULT_SHEAVE_WRAP 3.14159265358979323846 /* rad: wireline turns 180 deg */
-#define FIT_STEADY_FRACTION 0.25   /* automatic steady window: the last quarter of the log */
+#define FIT_STEADY_FRACTION 0.25 /* automatic steady window: the last quarter of the log */
 
 /* The kinds of parameters a fit can estimate. */
 enum fit_kind {
@@ -64,14 +64,14 @@ enum fit_kind {
 
 /* Initial value and bounds of one kind; NAN = the default (see fit.c). */
 struct fit_bound {
-    int enabled;                /* friction and damping are always fitted */
-    double initial, min, max;   /* SI; max may be INFINITY */
+    int enabled;              /* friction and damping are always fitted */
+    double initial, min, max; /* SI; max may be INFINITY */
 };
 
 /* What to fit and how (the `measurements: fit:` block). */
 struct fit_options {
     struct fit_bound bound[FIT_KIND_COUNT];
-    double sheave_wrap; /* rad, wrap angle of the top wireline on the sheave */
+    double sheave_wrap;      /* rad, wrap angle of the top wireline on the sheave */
     int use_top, use_bottom; /* 1 = fit this load when the log has it; 0 = ignore it */
     int max_iter;
     double xtol, gtol, fd_step;
@@ -80,26 +80,26 @@ struct fit_options {
 /* One estimated parameter. */
 struct fit_param {
     enum fit_kind kind;
-    size_t block;   /* FIT_BLOCK_FRICTION: the block (0 = deepest) */
-    char name[32];  /* "friction", "damping", "friction_2", "stochastic_amplitude", ... */
+    size_t block;  /* FIT_BLOCK_FRICTION: the block (0 = deepest) */
+    char name[32]; /* "friction", "damping", "friction_2", "stochastic_amplitude", ... */
     double initial, min, max;
-    double value;   /* estimate */
-    double se;      /* standard error (NAN when the fit has no degrees of freedom) */
-    int at_bound;   /* 1 when the estimate sits on a bound (its se is then meaningless) */
+    double value; /* estimate */
+    double se;    /* standard error (NAN when the fit has no degrees of freedom) */
+    int at_bound; /* 1 when the estimate sits on a bound (its se is then meaningless) */
 };
 
 struct fit_result {
     size_t np;
-    struct fit_param *param; /* np entries, owned */
-    double *corr;            /* np x np correlation matrix, row-major, owned */
-    size_t ntop, nbottom;    /* residuals of each load */
+    struct fit_param *param;         /* np entries, owned */
+    double *corr;                    /* np x np correlation matrix, row-major, owned */
+    size_t ntop, nbottom;            /* residuals of each load */
     double rms, rms_top, rms_bottom; /* N, residual RMS (all, top, bottom) */
-    double rms_initial;      /* N, residual RMS at the initial values */
-    double chisq;            /* N^2, sum of squared residuals */
-    size_t dof;              /* residuals minus parameters */
-    size_t iterations, runs; /* trust-region iterations, simulations run */
-    int converged;           /* 1 when a convergence test was met */
-    const char *stop;        /* why it stopped: "small step", "small gradient", ... */
+    double rms_initial;              /* N, residual RMS at the initial values */
+    double chisq;                    /* N^2, sum of squared residuals */
+    size_t dof;                      /* residuals minus parameters */
+    size_t iterations, runs;         /* trust-region iterations, simulations run */
+    int converged;                   /* 1 when a convergence test was met */
+    const char *stop;                /* why it stopped: "small step", "small gradient", ... */
 };
 
 /* Set o to the defaults: friction and damping fitted, both loads, GSL tolerances. */
@@ -166,14 +166,14 @@ double fit_static_load(const struct chain *c, double mu, double v, double *norma
 
 /* Measured against simulated load: `bendrig simulate --compare LOG`. */
 struct fit_compare {
-    size_t n;          /* samples compared (load present in the log) */
-    double rms;        /* N, RMS of simulated - measured */
-    double bias;       /* N, mean of simulated - measured */
-    double max_err;    /* N, largest |simulated - measured| */
-    double t_max_err;  /* s, where it occurs */
+    size_t n;                      /* samples compared (load present in the log) */
+    double rms;                    /* N, RMS of simulated - measured */
+    double bias;                   /* N, mean of simulated - measured */
+    double max_err;                /* N, largest |simulated - measured| */
+    double t_max_err;              /* s, where it occurs */
     double peak_meas, t_peak_meas; /* N, s: largest measured load */
     double peak_sim, t_peak_sim;   /* N, s: largest simulated load */
-    double peak_err;   /* N, peak_sim - peak_meas */
+    double peak_err;               /* N, peak_sim - peak_meas */
 };
 
 /*
@@ -199,7 +199,7 @@ int fit_compare_run(const struct chain *c, const struct riglog *log, struct fit_
  * mt19937 generator seeded with seed (noise 0: exact).  r is allocated by
  * chain_result_alloc(c).  Returns 0 or -1 with d set.
  */
-int fit_synthesize(const struct chain *c, double noise, unsigned long seed,
-                   struct chain_result *r, struct diag *d);
+int fit_synthesize(const struct chain *c, double noise, unsigned long seed, struct chain_result *r,
+                   struct diag *d);
 
 #endif

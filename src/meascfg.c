@@ -131,10 +131,10 @@ static int read_bound(struct yamldoc *y, yaml_node_t *v, struct mctx *x, enum fi
     if (yamldoc_walk_map(y, v, fit_kind_name(k), bound_keys, x, d) < 0)
         return -1;
     if (!isnan(b->min) && !isnan(b->max) && !(b->max > b->min))
-        return yamldoc_error(y, v, d, "%s: max must be above min, got %g and %g",
-                             fit_kind_name(k), b->max, b->min);
-    if (!isnan(b->initial) && ((!isnan(b->min) && b->initial < b->min) ||
-                               (!isnan(b->max) && b->initial > b->max)))
+        return yamldoc_error(y, v, d, "%s: max must be above min, got %g and %g", fit_kind_name(k),
+                             b->max, b->min);
+    if (!isnan(b->initial) &&
+        ((!isnan(b->min) && b->initial < b->min) || (!isnan(b->max) && b->initial > b->max)))
         return yamldoc_error(y, v, d, "%s: initial value %g is outside [min, max]",
                              fit_kind_name(k), b->initial);
     return 0;
@@ -251,8 +251,7 @@ static const struct yamldoc_key meas_keys[] = {
     {NULL, 0, NULL, 0},
 };
 
-int meascfg_parse(struct yamldoc *doc, yaml_node_t *node, struct meas_config **out,
-                  struct diag *d)
+int meascfg_parse(struct yamldoc *doc, yaml_node_t *node, struct meas_config **out, struct diag *d)
 {
     struct meas_config *m = calloc(1, sizeof *m);
     struct mctx x;

@@ -11,10 +11,10 @@
 
 /* Accepted column names (lowercase, after csv_header_split). */
 static const char *const time_names[] = {"time", "t", NULL};
-static const char *const pos_names[] = {"bpos", "position", "block position", "block_position",
-                                        "block pos", NULL};
-static const char *const vel_names[] = {"velocity", "block velocity", "block_velocity", "bvel",
-                                        "vel", NULL};
+static const char *const pos_names[] = {"bpos",           "position",  "block position",
+                                        "block_position", "block pos", NULL};
+static const char *const vel_names[] = {
+    "velocity", "block velocity", "block_velocity", "bvel", "vel", NULL};
 static const char *const top_names[] = {"hkl", "top", "top load", "top_load", "hookload", NULL};
 static const char *const bottom_names[] = {"bottom", "bottom load", "bottom_load", NULL};
 
@@ -60,8 +60,8 @@ static int cell_value(const struct csv *csv, size_t row, const struct col *c, co
         return csv_error(csv, row, c->index, d, EXIT_BAD_INPUT, "%s is missing", what);
     }
     if (rc < 0)
-        return csv_error(csv, row, c->index, d, EXIT_BAD_INPUT,
-                         "%s must be a number, got '%s'", what, csv_cell(csv, row, c->index));
+        return csv_error(csv, row, c->index, d, EXIT_BAD_INPUT, "%s must be a number, got '%s'",
+                         what, csv_cell(csv, row, c->index));
     *v *= c->factor;
     return 0;
 }
@@ -76,8 +76,8 @@ static int alloc_arrays(struct riglog *log, size_t n, int top, int bottom)
         log->top = malloc(n * sizeof *log->top);
     if (bottom)
         log->bottom = malloc(n * sizeof *log->bottom);
-    return log->t == NULL || log->pos == NULL || log->line == NULL ||
-                   (top && log->top == NULL) || (bottom && log->bottom == NULL)
+    return log->t == NULL || log->pos == NULL || log->line == NULL || (top && log->top == NULL) ||
+                   (bottom && log->bottom == NULL)
                ? -1
                : 0;
 }
@@ -153,8 +153,7 @@ static struct riglog *from_csv(const struct csv *csv, struct diag *d)
     }
     if (csv->nrows < RIGLOG_MIN_SAMPLES) {
         csv_error(csv, (size_t)-1, -1, d, EXIT_BAD_INPUT,
-                  "a rig log needs at least %d samples, got %zu", RIGLOG_MIN_SAMPLES,
-                  csv->nrows);
+                  "a rig log needs at least %d samples, got %zu", RIGLOG_MIN_SAMPLES, csv->nrows);
         return NULL;
     }
     log = calloc(1, sizeof *log);
@@ -173,9 +172,8 @@ static struct riglog *from_csv(const struct csv *csv, struct diag *d)
         if (cell_value(csv, i, &tc, "time", 0, &log->t[i], d) < 0)
             goto fail;
         if (i > 0 && log->t[i] == log->t[i - 1]) {
-            csv_error(csv, i, time_col, d, EXIT_BAD_INPUT,
-                      "duplicate time '%s' (also on line %d)", csv_cell(csv, i, time_col),
-                      log->line[i - 1]);
+            csv_error(csv, i, time_col, d, EXIT_BAD_INPUT, "duplicate time '%s' (also on line %d)",
+                      csv_cell(csv, i, time_col), log->line[i - 1]);
             goto fail;
         }
         if (i > 0 && log->t[i] < log->t[i - 1]) {
@@ -191,8 +189,8 @@ static struct riglog *from_csv(const struct csv *csv, struct diag *d)
             if (cell_value(csv, i, &vc, "block velocity", 0, &v, d) < 0)
                 goto fail;
             /* trapezoidal rule: x_i = x_{i-1} + (v_i + v_{i-1}) (t_i - t_{i-1}) / 2 */
-            log->pos[i] = i == 0 ? 0.0
-                                 : log->pos[i - 1] + 0.5 * (v + v_prev) * (log->t[i] - log->t[i - 1]);
+            log->pos[i] =
+                i == 0 ? 0.0 : log->pos[i - 1] + 0.5 * (v + v_prev) * (log->t[i] - log->t[i - 1]);
             v_prev = v;
         }
         if (topc.index >= 0) {

@@ -42,16 +42,16 @@ struct riglog_warning {
 };
 
 struct riglog {
-    char file[512];          /* name used in messages */
-    size_t n;                /* samples */
-    double *t;               /* s, strictly increasing */
-    double *pos;             /* m, upward block travel */
-    double *top;             /* N, NAN where blank; NULL when the log has no top load */
-    double *bottom;          /* N, NAN where blank; NULL when the log has no bottom load */
-    int *line;               /* source line of each sample */
-    int pos_from_velocity;   /* 1 when pos was integrated from a velocity column */
-    size_t ntop, nbottom;    /* load samples present (not blank) */
-    double dt_median;        /* s, median time step */
+    char file[512];        /* name used in messages */
+    size_t n;              /* samples */
+    double *t;             /* s, strictly increasing */
+    double *pos;           /* m, upward block travel */
+    double *top;           /* N, NAN where blank; NULL when the log has no top load */
+    double *bottom;        /* N, NAN where blank; NULL when the log has no bottom load */
+    int *line;             /* source line of each sample */
+    int pos_from_velocity; /* 1 when pos was integrated from a velocity column */
+    size_t ntop, nbottom;  /* load samples present (not blank) */
+    double dt_median;      /* s, median time step */
     size_t nwarn, nwarn_dropped;
     struct riglog_warning warn[RIGLOG_MAX_WARNINGS];
 };

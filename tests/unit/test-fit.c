@@ -320,9 +320,8 @@ static void test_static(void)
     one->block[0].damping = 50;
     one->buoyancy = 0.8;
     W = 0.8 * 100 * 9.81;
-    test_rel(fit_static_load(one, 0.3, 0.2, &normal),
-             W * (cos(0.6) + 0.3 * sin(0.6)) + 50 * 0.2, 1e-14,
-             "straight incline: W (cos + mu sin) + D v");
+    test_rel(fit_static_load(one, 0.3, 0.2, &normal), W * (cos(0.6) + 0.3 * sin(0.6)) + 50 * 0.2,
+             1e-14, "straight incline: W (cos + mu sin) + D v");
     test_rel(normal, W * sin(0.6), 1e-14, "straight incline: |N| = W sin th");
 
     /* a log at exactly the steady load for mu 0.3: eq. (8) returns 0.3 */
@@ -460,18 +459,17 @@ static struct meas_config *parse_meas(const char *text, struct diag *d)
 static void test_meascfg(void)
 {
     struct diag d;
-    struct meas_config *m =
-        parse_meas("measurements:\n"
-                   "  logs: [a.csv, /abs/b.csv]\n"
-                   "  loads: bottom\n"
-                   "  fit:\n"
-                   "    friction: { initial: 0.2, min: 0.1, max: 0.6 }\n"
-                   "    damping: { initial: 0.3 kN*s/m }\n"
-                   "    sheave_friction: true\n"
-                   "    sheave_wrap: 90 deg\n"
-                   "    max_iterations: 20\n"
-                   "  steady: { from: 4 s, to: 8000 ms }\n",
-                   &d);
+    struct meas_config *m = parse_meas("measurements:\n"
+                                       "  logs: [a.csv, /abs/b.csv]\n"
+                                       "  loads: bottom\n"
+                                       "  fit:\n"
+                                       "    friction: { initial: 0.2, min: 0.1, max: 0.6 }\n"
+                                       "    damping: { initial: 0.3 kN*s/m }\n"
+                                       "    sheave_friction: true\n"
+                                       "    sheave_wrap: 90 deg\n"
+                                       "    max_iterations: 20\n"
+                                       "  steady: { from: 4 s, to: 8000 ms }\n",
+                                       &d);
 
     if (test_ok(m != NULL, "measurements block parses")) {
         test_ok(m->nlogs == 2, "two logs");

@@ -97,8 +97,7 @@ static void test_gap(void)
 {
     struct diag d;
     /* steps 0.1 0.1 1.3 0.1: median 0.1, 1.3 s is 13 medians > RIGLOG_GAP_FACTOR = 5 */
-    struct riglog *log =
-        parse("time,bpos,hkl\n0,0,1\n0.1,0,1\n0.2,0,1\n1.5,0,1\n1.6,0,1\n", &d);
+    struct riglog *log = parse("time,bpos,hkl\n0,0,1\n0.1,0,1\n0.2,0,1\n1.5,0,1\n1.6,0,1\n", &d);
 
     if (!test_ok(log != NULL, "log with a gap reads"))
         return;
@@ -131,8 +130,8 @@ static void test_errors(void)
                  "unknown unit 'fortnight' for time", "bad time unit");
     expect_error("time,bpos [kg],hkl\n0,0,1\n1,0,1\n", 1, 2, "unknown unit 'kg' for block position",
                  "position in a mass unit");
-    expect_error("time,bpos,hkl\n0,0,1\n1,abc,1\n", 3, 2, "block position must be a number, got 'abc'",
-                 "bad number");
+    expect_error("time,bpos,hkl\n0,0,1\n1,abc,1\n", 3, 2,
+                 "block position must be a number, got 'abc'", "bad number");
     expect_error("time,bpos,hkl\n0,0,1\n,0,1\n", 3, 1, "time is missing", "blank time");
     expect_error("time,bpos,hkl\n0,0,1\n", 1, 0, "at least 2 samples", "one sample");
     expect_error("time,bpos,hkl\n0,0,\n1,0,\n", 1, 3, "every load cell of the log is blank",

@@ -1,0 +1,1 @@
+simulate fit/small.yaml --compare fit/dup-time.csv
