@@ -12,7 +12,7 @@
 static int test_n, test_failed;
 
 /* Record one check. */
-static int test_ok(int cond, const char *what)
+__attribute__((unused)) static int test_ok(int cond, const char *what)
 {
     test_n++;
     if (!cond)
@@ -22,7 +22,7 @@ static int test_ok(int cond, const char *what)
 }
 
 /* got equals want within relative tolerance tol (absolute when want is 0). */
-static int test_rel(double got, double want, double tol, const char *what)
+__attribute__((unused)) static int test_rel(double got, double want, double tol, const char *what)
 {
     double err = want != 0 ? fabs(got - want) / fabs(want) : fabs(got);
     int ok = isfinite(got) && err <= tol;
@@ -39,7 +39,7 @@ static int test_rel(double got, double want, double tol, const char *what)
 }
 
 /* got equals want within absolute tolerance tol. */
-static int test_abs(double got, double want, double tol, const char *what)
+__attribute__((unused)) static int test_abs(double got, double want, double tol, const char *what)
 {
     int ok = isfinite(got) && fabs(got - want) <= tol;
 
@@ -55,7 +55,7 @@ static int test_abs(double got, double want, double tol, const char *what)
 }
 
 /* Strings equal. */
-static int test_str(const char *got, const char *want, const char *what)
+__attribute__((unused)) static int test_str(const char *got, const char *want, const char *what)
 {
     int ok = got != NULL && strcmp(got, want) == 0;
 
@@ -71,7 +71,7 @@ static int test_str(const char *got, const char *want, const char *what)
 }
 
 /* Exit status for main(). */
-static int test_done(void)
+__attribute__((unused)) static int test_done(void)
 {
     printf("1..%d\n", test_n);
     return test_failed ? 1 : 0;
