@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "units.h"
+
 const char *check_status_name(enum check_status s)
 {
     switch (s) {
@@ -21,10 +23,11 @@ const char *check_status_name(enum check_status s)
 
 /* Append a check to pair p with a printf-style detail. */
 static void add_item(struct check_pair *p, const char *id, enum check_status s, double value,
-                     double limit, const char *unit, const char *fmt, ...)
-    __attribute__((format(printf, 7, 8)));
+                     double limit, const char *unit, const char *field_unit, const char *fmt,
+                     ...) __attribute__((format(printf, 8, 9)));
 static void add_item(struct check_pair *p, const char *id, enum check_status s, double value,
-                     double limit, const char *unit, const char *fmt, ...)
+                     double limit, const char *unit, const char *field_unit, const char *fmt,
+                     ...)
 {
     struct check_item *it;
     va_list ap;
@@ -37,6 +40,7 @@ static void add_item(struct check_pair *p, const char *id, enum check_status s, 
     it->value = value;
     it->limit = limit;
     it->unit = unit;
+    it->field_unit = field_unit;
     va_start(ap, fmt);
     vsnprintf(it->detail, sizeof it->detail, fmt, ap);
     va_end(ap);
@@ -48,104 +52,165 @@ static void add_item(struct check_pair *p, const char *id, enum check_status s, 
         p->status = s;
 }
 
+/*
+ * An SI value as "NUMBER UNIT" in unit system u: si_prec decimals of
+ * si_unit, or field_prec decimals of field_unit (units.h) under UNITS_FIELD.
+ */
+static const char *qty(char *buf, double si, enum unit_system u, const char *si_unit,
+                       int si_prec, const char *field_unit, int field_prec)
+{
+    if (u == UNITS_FIELD)
+        snprintf(buf, CHECK_QTY_MAX, "%.*f %s", field_prec, units_from_si(si, field_unit),
+                 field_unit);
+    else
+        snprintf(buf, CHECK_QTY_MAX, "%.*f %s", si_prec, si, si_unit);
+    return buf;
+}
+
+/* Shorthands of qty() for the quantities the checks print. */
+#define DIAM(b, v) qty(b, v, u, "m", 4, "in", 3)      /* diameters and gaps */
+#define LEN(b, v, pr) qty(b, v, u, "m", pr, "ft", pr) /* lengths */
+#define FORCE(b, v) qty(b, v, u, "N", 0, "lbf", 0)
+#define MASS(b, v, pr) qty(b, v, u, "kg", pr, "lbm", pr)
+#define STIFF(b, v) qty(b, v, u, "N/m", 0, "lbf/in", 1)
+#define VEL(b, v) qty(b, v, u, "m/s", 5, "ft/s", 5)
+
 /* Rule (c) fit: the chain pipe passes into the casing with clearance. */
 static void check_fit(const struct scale_result *r, const struct scale_chain *ch,
-                      const struct scale_pipe *y, struct check_pair *p)
+                      const struct scale_pipe *y, enum unit_system u, struct check_pair *p)
 {
+    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], c[CHECK_QTY_MAX], e[CHECK_QTY_MAX];
+
     if (!isfinite(r->casing_id))
-        add_item(p, "fit", CHECK_FAIL, NAN, NAN, "m", "no lab casing given (lab.casing)");
+        add_item(p, "fit", CHECK_FAIL, NAN, NAN, "m", "in", "no lab casing given (lab.casing)");
     else if (!(ch->clearance > 0))
-        add_item(p, "fit", CHECK_FAIL, ch->clearance, r->min_clearance, "m",
-                 "block OD %.4f m does not fit casing ID %.4f m", y->od, r->casing_id);
+        add_item(p, "fit", CHECK_FAIL, ch->clearance, r->min_clearance, "m", "in",
+                 "block OD %s does not fit casing ID %s", DIAM(a, y->od), DIAM(b, r->casing_id));
     else if (ch->clearance < r->min_clearance)
-        add_item(p, "fit", CHECK_WARN, ch->clearance, r->min_clearance, "m",
-                 "clearance %.4f m below %.4f m (casing ID %.4f m, block OD %.4f m)", ch->clearance,
-                 r->min_clearance, r->casing_id, y->od);
+        add_item(p, "fit", CHECK_WARN, ch->clearance, r->min_clearance, "m", "in",
+                 "clearance %s below %s (casing ID %s, block OD %s)", DIAM(a, ch->clearance),
+                 DIAM(b, r->min_clearance), DIAM(c, r->casing_id), DIAM(e, y->od));
     else
-        add_item(p, "fit", CHECK_PASS, ch->clearance, r->min_clearance, "m",
-                 "clearance %.4f m >= %.4f m (casing ID %.4f m, block OD %.4f m)", ch->clearance,
-                 r->min_clearance, r->casing_id, y->od);
+        add_item(p, "fit", CHECK_PASS, ch->clearance, r->min_clearance, "m", "in",
+                 "clearance %s >= %s (casing ID %s, block OD %s)", DIAM(a, ch->clearance),
+                 DIAM(b, r->min_clearance), DIAM(c, r->casing_id), DIAM(e, y->od));
 }
 
 /* Rule (c): each rigid block passes the tightest bend. */
 static void check_bend(const struct scale_result *r, const struct scale_chain *ch,
-                       struct check_pair *p)
+                       enum unit_system u, struct check_pair *p)
 {
     enum check_status s = ch->passes_bend ? CHECK_PASS : CHECK_FAIL;
+    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], c[CHECK_QTY_MAX], e[CHECK_QTY_MAX];
 
     if (!ch->fits)
-        add_item(p, "bend", CHECK_FAIL, ch->block_length, 0, "m",
+        add_item(p, "bend", CHECK_FAIL, ch->block_length, 0, "m", "ft",
                  "no block passes: the chain pipe does not fit the casing");
     else
-        add_item(p, "bend", s, ch->block_length, ch->max_block_length, "m",
-                 "%d block%s of %.3f m %s chord %.3f m at R %.3f m (lab MD %.3f m)", ch->blocks,
-                 ch->blocks == 1 ? "" : "s", ch->block_length, s == CHECK_PASS ? "<=" : ">",
-                 ch->max_block_length, r->lab_radius, r->radius_md);
+        add_item(p, "bend", s, ch->block_length, ch->max_block_length, "m", "ft",
+                 "%d block%s of %s %s chord %s at R %s (lab MD %s)", ch->blocks,
+                 ch->blocks == 1 ? "" : "s", LEN(a, ch->block_length, 3),
+                 s == CHECK_PASS ? "<=" : ">", LEN(b, ch->max_block_length, 3),
+                 LEN(c, r->lab_radius, 3), LEN(e, r->radius_md, 3));
 }
 
 /* Rule (b): the chain is still inside the bent pipe after the trip. */
 static void check_inside(const struct scale_result *r, const struct scale_chain *ch,
-                         struct check_pair *p)
+                         enum unit_system u, struct check_pair *p)
 {
+    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], c[CHECK_QTY_MAX];
+
     if (!isfinite(r->trip_distance))
-        add_item(p, "inside", CHECK_FAIL, ch->chain_length, r->lab_length, "m",
+        add_item(p, "inside", CHECK_FAIL, ch->chain_length, r->lab_length, "m", "ft",
                  "no trip distance given (field.trip)");
     else
         add_item(p, "inside", ch->inside_after_trip ? CHECK_PASS : CHECK_FAIL,
-                 ch->chain_length + r->trip_distance, r->lab_length, "m",
-                 "loaded chain %.3f m + trip %.4f m %s bent pipe %.3f m", ch->chain_length,
-                 r->trip_distance, ch->inside_after_trip ? "<=" : ">", r->lab_length);
+                 ch->chain_length + r->trip_distance, r->lab_length, "m", "ft",
+                 "loaded chain %s + trip %s %s bent pipe %s", LEN(a, ch->chain_length, 3),
+                 LEN(b, r->trip_distance, 4), ch->inside_after_trip ? "<=" : ">",
+                 LEN(c, r->lab_length, 3));
 }
 
 /* The string rides the high side of the bend (total normal force negative). */
-static void check_high_side(const struct scale_candidate *c, struct check_pair *p)
+static void check_high_side(const struct scale_candidate *c, enum unit_system u,
+                            struct check_pair *p)
 {
     int high = c->lab.f.normal < 0;
+    char a[CHECK_QTY_MAX];
 
-    add_item(p, "high-side", high ? CHECK_PASS : CHECK_FAIL, c->lab.f.normal, 0, "N",
-             "lab normal force %.0f N: the string rides the %s side", c->lab.f.normal,
+    add_item(p, "high-side", high ? CHECK_PASS : CHECK_FAIL, c->lab.f.normal, 0, "N", "lbf",
+             "lab normal force %s: the string rides the %s side", FORCE(a, c->lab.f.normal),
              high ? "high" : "low");
 }
 
 /* The counterweight is within the design's limit. */
 static void check_counterweight(const struct scale_result *r, const struct scale_candidate *c,
-                                struct check_pair *p)
+                                enum unit_system u, struct check_pair *p)
 {
+    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX];
+
     if (!isfinite(r->max_mass))
-        add_item(p, "counterweight", CHECK_PASS, c->lab.counterweight, NAN, "kg",
-                 "%.1f kg (no limit set)", c->lab.counterweight);
+        add_item(p, "counterweight", CHECK_PASS, c->lab.counterweight, NAN, "kg", "lbm",
+                 "%s (no limit set)", MASS(a, c->lab.counterweight, 1));
     else
         add_item(p, "counterweight", c->lab.counterweight <= r->max_mass ? CHECK_PASS : CHECK_FAIL,
-                 c->lab.counterweight, r->max_mass, "kg", "%.1f kg %s max %.1f kg",
-                 c->lab.counterweight, c->lab.counterweight <= r->max_mass ? "<=" : ">",
-                 r->max_mass);
+                 c->lab.counterweight, r->max_mass, "kg", "lbm", "%s %s max %s",
+                 MASS(a, c->lab.counterweight, 1),
+                 c->lab.counterweight <= r->max_mass ? "<=" : ">", MASS(b, r->max_mass, 1));
+}
+
+/* The available spring range as text: "MIN..MAX UNIT", ">= MIN UNIT" or "<= MAX UNIT". */
+static const char *spring_range(char *buf, size_t n, const struct scale_result *r,
+                                enum unit_system u)
+{
+    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX];
+
+    if (isfinite(r->spring_min) && isfinite(r->spring_max)) {
+        /* "1000..20000 N/m": the unit once, after the upper bound */
+        STIFF(b, r->spring_max);
+        if (u == UNITS_FIELD)
+            snprintf(a, sizeof a, "%.1f", units_from_si(r->spring_min, "lbf/in"));
+        else
+            snprintf(a, sizeof a, "%.0f", r->spring_min);
+        snprintf(buf, n, "%s..%s", a, b);
+    } else if (isfinite(r->spring_min)) {
+        snprintf(buf, n, ">= %s", STIFF(a, r->spring_min));
+    } else {
+        snprintf(buf, n, "<= %s", STIFF(a, r->spring_max));
+    }
+    return buf;
 }
 
 /* The required spring stiffness is in the available range. */
 static void check_springs(const struct scale_result *r, const struct scale_chain *ch,
-                          struct check_pair *p)
+                          enum unit_system u, struct check_pair *p)
 {
     double k = ch->spring_stiffness;
+    char a[CHECK_QTY_MAX], range[2 * CHECK_QTY_MAX + 8];
 
-    if (ch->springs == 0)
-        add_item(p, "springs", CHECK_PASS, NAN, NAN, "N/m", "one block, no springs");
-    else if (!isfinite(r->spring_min) && !isfinite(r->spring_max))
-        add_item(p, "springs", CHECK_PASS, k, NAN, "N/m", "%d x %.0f N/m (no range set)",
-                 ch->springs, k);
-    else if ((isfinite(r->spring_min) && k < r->spring_min) ||
-             (isfinite(r->spring_max) && k > r->spring_max))
-        add_item(p, "springs", CHECK_FAIL, k, k < r->spring_min ? r->spring_min : r->spring_max,
-                 "N/m", "%.0f N/m outside the available %.0f..%.0f N/m", k, r->spring_min,
-                 r->spring_max);
+    if (ch->springs == 0) {
+        add_item(p, "springs", CHECK_PASS, NAN, NAN, "N/m", "lbf/in", "one block, no springs");
+        return;
+    }
+    if (!isfinite(r->spring_min) && !isfinite(r->spring_max)) {
+        add_item(p, "springs", CHECK_PASS, k, NAN, "N/m", "lbf/in", "%d x %s (no range set)",
+                 ch->springs, STIFF(a, k));
+        return;
+    }
+    spring_range(range, sizeof range, r, u);
+    if ((isfinite(r->spring_min) && k < r->spring_min) ||
+        (isfinite(r->spring_max) && k > r->spring_max))
+        add_item(p, "springs", CHECK_FAIL, k,
+                 isfinite(r->spring_min) && k < r->spring_min ? r->spring_min : r->spring_max,
+                 "N/m", "lbf/in", "%s outside the available %s", STIFF(a, k), range);
     else
-        add_item(p, "springs", CHECK_PASS, k, r->spring_max, "N/m",
-                 "%d x %.0f N/m within %.0f..%.0f N/m", ch->springs, k, r->spring_min,
-                 r->spring_max);
+        add_item(p, "springs", CHECK_PASS, k, isfinite(r->spring_max) ? r->spring_max : r->spring_min,
+                 "N/m", "lbf/in", "%d x %s within %s", ch->springs, STIFF(a, k), range);
 }
 
 /* The lab forces stay within the wireline's and the chain pipe's ratings. */
 static void check_rating(const struct scale_result *r, const struct scale_candidate *c,
-                         const struct scale_pipe *y, struct check_pair *p)
+                         const struct scale_pipe *y, enum unit_system u, struct check_pair *p)
 {
     double f = fmax(c->lab.f.upper, c->lab.f.lower);
     double pipe = isfinite(r->pipe_rating) ? r->pipe_rating
@@ -154,20 +219,21 @@ static void check_rating(const struct scale_result *r, const struct scale_candid
     double wire = r->wireline_rating;
     double rating = fmin(isfinite(pipe) ? pipe : INFINITY, isfinite(wire) ? wire : INFINITY);
     const char *what = isfinite(wire) && (!isfinite(pipe) || wire <= pipe) ? "wireline" : "pipe";
+    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX];
 
     if (isinf(rating))
-        add_item(p, "rating", CHECK_PASS, f, NAN, "N", "largest lab force %.0f N (no rating set)",
-                 f);
+        add_item(p, "rating", CHECK_PASS, f, NAN, "N", "lbf",
+                 "largest lab force %s (no rating set)", FORCE(a, f));
     else if (f > rating)
-        add_item(p, "rating", CHECK_FAIL, f, rating, "N", "largest lab force %.0f N > %s %.0f N", f,
-                 what, rating);
+        add_item(p, "rating", CHECK_FAIL, f, rating, "N", "lbf", "largest lab force %s > %s %s",
+                 FORCE(a, f), what, FORCE(b, rating));
     else if (f > rating / CHECK_RATING_MARGIN)
-        add_item(p, "rating", CHECK_WARN, f, rating, "N",
-                 "largest lab force %.0f N within a factor %.1f of the %s rating %.0f N", f,
-                 CHECK_RATING_MARGIN, what, rating);
+        add_item(p, "rating", CHECK_WARN, f, rating, "N", "lbf",
+                 "largest lab force %s within a factor %.1f of the %s rating %s", FORCE(a, f),
+                 CHECK_RATING_MARGIN, what, FORCE(b, rating));
     else
-        add_item(p, "rating", CHECK_PASS, f, rating, "N",
-                 "largest lab force %.0f N <= %s %.0f N / %.1f", f, what, rating,
+        add_item(p, "rating", CHECK_PASS, f, rating, "N", "lbf",
+                 "largest lab force %s <= %s %s / %.1f", FORCE(a, f), what, FORCE(b, rating),
                  CHECK_RATING_MARGIN);
 }
 
@@ -177,12 +243,12 @@ static void check_planar(const struct scale_result *r, struct check_pair *p)
     double deg = 180 / SCALE_PI;
 
     if (!isfinite(r->azimuth_change))
-        add_item(p, "planar", CHECK_PASS, NAN, CHECK_MAX_AZIMUTH_CHANGE, "rad",
+        add_item(p, "planar", CHECK_PASS, NAN, CHECK_MAX_AZIMUTH_CHANGE, "rad", "deg",
                  "azimuth not known (plain 2D input)");
     else
         add_item(
             p, "planar", r->azimuth_change <= CHECK_MAX_AZIMUTH_CHANGE ? CHECK_PASS : CHECK_WARN,
-            r->azimuth_change, CHECK_MAX_AZIMUTH_CHANGE, "rad",
+            r->azimuth_change, CHECK_MAX_AZIMUTH_CHANGE, "rad", "deg",
             "azimuth changes %.1f deg across the section (%s %.0f deg)", r->azimuth_change * deg,
             r->azimuth_change <= CHECK_MAX_AZIMUTH_CHANGE ? "<=" : ">",
             CHECK_MAX_AZIMUTH_CHANGE * deg);
@@ -274,8 +340,9 @@ static void add_bom(struct check_result *c, const char *part, double q, const ch
     va_end(ap);
 }
 
-/* The bill of materials of pair p: thesis ch. 3.3 setup list, sized. */
-static void bill(const struct scale_result *r, const struct check_pair *p, struct check_result *c)
+/* The bill of materials of pair p: thesis ch. 3.3 setup list, sized, in unit system u. */
+static void bill(const struct scale_result *r, const struct check_pair *p, enum unit_system u,
+                 struct check_result *c)
 {
     const struct scale_candidate *cd = &r->cand[p->cand];
     const struct scale_chain *ch = &cd->chain[p->chain];
@@ -283,40 +350,49 @@ static void bill(const struct scale_result *r, const struct check_pair *p, struc
     double deg = 180 / SCALE_PI;
     double inc0 = r->profile_n ? r->profile_inc[0] : 0;
     double inc1 = r->profile_n ? r->profile_inc[r->profile_n - 1] : 0;
+    int field = u == UNITS_FIELD;
+    /* bill quantities: lengths and masses in the unit system's units */
+    const char *lu = field ? "ft" : "m", *mu = field ? "lbm" : "kg";
+    double lf = field ? units_from_si(1, "ft") : 1, mf = field ? units_from_si(1, "lbm") : 1;
+    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], e[CHECK_QTY_MAX];
 
-    add_bom(c, "bent pipe (casing)", r->lab_length, "m",
-            "OD %.4f m, ID %.4f m, bent %.1f to %.1f deg, tightest radius %.3f m", r->casing_od,
-            r->casing_id, inc0 * deg, inc1 * deg, r->lab_radius);
+    add_bom(c, "bent pipe (casing)", r->lab_length * lf, lu,
+            "OD %s, ID %s, bent %.1f to %.1f deg, tightest radius %s", DIAM(a, r->casing_od),
+            DIAM(b, r->casing_id), inc0 * deg, inc1 * deg, LEN(e, r->lab_radius, 3));
     add_bom(c, "transition pipe", 1, "pcs", "casing as above, bent %.1f to 90.0 deg", inc1 * deg);
     add_bom(c, "horizontal pipe (optional)", 1, "pcs", "casing as above, for later tests");
-    add_bom(c, "chain pipe", ch->buy_length, "m", "%s (OD %.4f m), incl. %.0f mm per cut", y->name,
-            y->od, SCALE_DEFAULT_CUT_ALLOWANCE * 1000);
-    add_bom(c, "rigid blocks (cut list)", ch->blocks, "pcs", "%.3f m each, %.2f kg each",
-            ch->block_length, ch->block_mass);
+    if (field)
+        snprintf(b, sizeof b, "%.2f in", units_from_si(SCALE_DEFAULT_CUT_ALLOWANCE, "in"));
+    else
+        snprintf(b, sizeof b, "%.0f mm", SCALE_DEFAULT_CUT_ALLOWANCE * 1000);
+    add_bom(c, "chain pipe", ch->buy_length * lf, lu, "%s (OD %s), incl. %s per cut", y->name,
+            DIAM(a, y->od), b);
+    add_bom(c, "rigid blocks (cut list)", ch->blocks, "pcs", "%s each, %s each",
+            LEN(a, ch->block_length, 3), MASS(b, ch->block_mass, 2));
     if (ch->springs > 0)
-        add_bom(c, "springs", ch->springs, "pcs", "%.0f N/m, %.3f m free, %.3f m stretched",
-                ch->spring_stiffness, ch->spring_length, ch->spring_length + ch->spring_stretch);
-    add_bom(c, "upper wireline", ch->wire_upper_length, "m",
-            "to the winch; target stiffness %.0f N/m, load %.0f N", ch->wire_upper_stiffness,
-            cd->lab.f.upper);
-    add_bom(c, "lower wireline", ch->wire_lower_length, "m",
-            "to the counterweight; target stiffness %.0f N/m, load %.0f N",
-            ch->wire_lower_stiffness, cd->lab.f.lower);
-    add_bom(c, "counterweight (mass block)", cd->lab.counterweight, "kg",
+        add_bom(c, "springs", ch->springs, "pcs", "%s, %s free, %s stretched",
+                STIFF(a, ch->spring_stiffness), LEN(b, ch->spring_length, 3),
+                LEN(e, ch->spring_length + ch->spring_stretch, 3));
+    add_bom(c, "upper wireline", ch->wire_upper_length * lf, lu,
+            "to the winch; target stiffness %s, load %s", STIFF(a, ch->wire_upper_stiffness),
+            FORCE(b, cd->lab.f.upper));
+    add_bom(c, "lower wireline", ch->wire_lower_length * lf, lu,
+            "to the counterweight; target stiffness %s, load %s",
+            STIFF(a, ch->wire_lower_stiffness), FORCE(b, cd->lab.f.lower));
+    add_bom(c, "counterweight (mass block)", cd->lab.counterweight * mf, mu,
             "mechanical advantage %.0f, %d sheave%s at efficiency %.2f", r->mech_advantage,
             r->sheaves, r->sheaves == 1 ? "" : "s", r->sheave_efficiency);
-    add_bom(c, "pulley on the bent-pipe scaffold", 1, "pcs", "guides the upper wireline, %.0f N",
-            cd->lab.f.upper);
+    add_bom(c, "pulley on the bent-pipe scaffold", 1, "pcs", "guides the upper wireline, %s",
+            FORCE(a, cd->lab.f.upper));
     if (r->sheaves > 0)
         add_bom(c, "counterweight sheaves", r->sheaves, "pcs", "on the mass-block scaffold");
     add_bom(c, "surface pulley", 1, "pcs", "leads the upper wireline to the winch");
-    add_bom(c, "load cells", 2, "pcs", "winch side >= %.0f N, counterweight side >= %.0f N",
-            cd->lab.f.upper, cd->lab.f.lower);
-    add_bom(c, "velocity gauges", 2, "pcs", "winch and mass block, %.5f m/s nominal",
-            r->trip_velocity);
-    add_bom(c, "winch and motor", 1, "pcs",
-            "speed-controlled, %.5f m/s over %.4f m, pull >= %.0f N", r->trip_velocity,
-            r->trip_distance, cd->lab.f.upper);
+    add_bom(c, "load cells", 2, "pcs", "winch side >= %s, counterweight side >= %s",
+            FORCE(a, cd->lab.f.upper), FORCE(b, cd->lab.f.lower));
+    add_bom(c, "velocity gauges", 2, "pcs", "winch and mass block, %s nominal",
+            VEL(a, r->trip_velocity));
+    add_bom(c, "winch and motor", 1, "pcs", "speed-controlled, %s over %s, pull >= %s",
+            VEL(a, r->trip_velocity), LEN(b, r->trip_distance, 4), FORCE(e, cd->lab.f.upper));
     add_bom(c, "scaffolds", 2, "pcs", "one for the bent pipe, one for the mass block");
 }
 
@@ -339,6 +415,12 @@ static int better(const struct scale_result *r, const struct check_pair *a,
 
 struct check_result *check_run(const struct scale_result *r, struct diag *d)
 {
+    return check_run_units(r, UNITS_SI, d);
+}
+
+struct check_result *check_run_units(const struct scale_result *r, enum unit_system u,
+                                     struct diag *d)
+{
     struct check_result *c = calloc(1, sizeof *c);
     size_t i, j, k;
 
@@ -349,6 +431,7 @@ struct check_result *check_run(const struct scale_result *r, struct diag *d)
     }
     c->npair = r->ncand * r->nchain;
     c->best = -1;
+    c->units = u;
     for (i = 0; i < r->ncand; i++)
         for (j = 0; j < r->nchain; j++) {
             struct check_pair *p = &c->pair[i * r->nchain + j];
@@ -358,13 +441,13 @@ struct check_result *check_run(const struct scale_result *r, struct diag *d)
 
             p->cand = i;
             p->chain = j;
-            check_fit(r, ch, y, p);
-            check_bend(r, ch, p);
-            check_inside(r, ch, p);
-            check_high_side(cd, p);
-            check_counterweight(r, cd, p);
-            check_springs(r, ch, p);
-            check_rating(r, cd, y, p);
+            check_fit(r, ch, y, u, p);
+            check_bend(r, ch, u, p);
+            check_inside(r, ch, u, p);
+            check_high_side(cd, u, p);
+            check_counterweight(r, cd, u, p);
+            check_springs(r, ch, u, p);
+            check_rating(r, cd, y, u, p);
             check_planar(r, p);
             similarity(r, cd, ch, y, p);
         }
@@ -376,7 +459,7 @@ struct check_result *check_run(const struct scale_result *r, struct diag *d)
             c->best = (long)k;
     }
     if (c->best >= 0)
-        bill(r, &c->pair[c->best], c);
+        bill(r, &c->pair[c->best], u, c);
     return c;
 }
 

@@ -13,6 +13,7 @@
 #include <stddef.h>
 
 #include "diag.h"
+#include "out.h" /* enum unit_system */
 #include "scale.h"
 
 /* A similarity ratio within this of 1 counts as kept by the downscaling. */
@@ -27,6 +28,8 @@
 #define CHECK_MAX_BOM 24
 /* Longest detail text of a check or specification text of a part. */
 #define CHECK_TEXT_MAX 200
+/* Longest quantity with its unit inside a detail text, e.g. "0.0071 m". */
+#define CHECK_QTY_MAX 48
 
 enum check_status { CHECK_PASS, CHECK_WARN, CHECK_FAIL };
 
@@ -38,7 +41,11 @@ struct check_item {
     double value;                /* the quantity checked (SI; NAN when not applicable) */
     double limit;                /* the limit it is held against (SI; NAN when none) */
     const char *unit;            /* SI unit of value and limit ("m", "kg", "N/m", "N", "rad", "") */
-    char detail[CHECK_TEXT_MAX]; /* one line, e.g. "5 blocks of 1.416 m <= chord 1.627 m" */
+    const char *field_unit;      /* unit to show value and limit in with --units field
+                                    ("in", "ft", "lbm", "lbf/in", "lbf", "deg"); convert with
+                                    units_from_si() */
+    char detail[CHECK_TEXT_MAX]; /* one line in the result's unit system,
+                                    e.g. "5 blocks of 1.416 m <= chord 1.627 m" */
 };
 
 /* One similarity row: a quantity in the field and in the lab. */
@@ -65,9 +72,9 @@ struct check_pair {
 /* One line of the bill of materials. */
 struct check_bom_item {
     const char *part; /* e.g. "bent pipe (casing)" (static) */
-    double quantity;  /* count or length or mass */
-    const char *unit; /* "pcs", "m", "kg" */
-    char spec[CHECK_TEXT_MAX];
+    double quantity;  /* count or length or mass, in the result's unit system */
+    const char *unit; /* "pcs", "m", "kg" (field units: "pcs", "ft", "lbm") */
+    char spec[CHECK_TEXT_MAX]; /* in the result's unit system */
 };
 
 /* All checks of a sizing.  Allocate with check_run(); free with check_result_free(). */
@@ -78,6 +85,7 @@ struct check_result {
     long best; /* index of the best passing pair, -1 when none */
     int nbom;  /* bill of materials of the best pair (0 when none) */
     struct check_bom_item bom[CHECK_MAX_BOM];
+    enum unit_system units; /* of the detail and spec texts and the bill's quantities */
 };
 
 /* "PASS", "WARN" or "FAIL". */
@@ -87,9 +95,20 @@ const char *check_status_name(enum check_status s);
  * Check every pair of r, derive the similarity table of each, rank the
  * passing pairs (fewest warnings, then smallest counterweight, then fewest
  * blocks, then largest clearance) and list the materials of the best.
- * Returns a new result (caller frees) or NULL with d set (EXIT_SYSTEM).
+ * Returns a new result (caller frees) or NULL with d set (EXIT_SYSTEM, or
+ * EXIT_BAD_INPUT when r is inconsistent: no lab length, too many pipes).
+ * Texts and the bill of materials are in SI.
  */
 struct check_result *check_run(const struct scale_result *r, struct diag *d);
+
+/*
+ * As check_run(), with the detail and specification texts and the bill's
+ * quantities in unit system u (UNITS_FIELD: lengths in ft, diameters and
+ * gaps in in, masses lbm, forces lbf, stiffness lbf/in, velocity ft/s).
+ * Item values and limits stay SI (their field_unit names the display unit).
+ */
+struct check_result *check_run_units(const struct scale_result *r, enum unit_system u,
+                                     struct diag *d);
 
 /* Free a result; NULL is a no-op. */
 void check_result_free(struct check_result *c);

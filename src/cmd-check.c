@@ -17,6 +17,7 @@
 #include "drag.h"
 #include "out.h"
 #include "scale.h"
+#include "units.h"
 
 extern const struct cmd_entry cmd_check_entry;
 
@@ -45,7 +46,7 @@ static const struct check_pair *shown_pair(const struct check_result *c)
     return c->npair == 0 ? NULL : &c->pair[c->best >= 0 ? c->best : 0];
 }
 
-/* Everything as JSON (SI units). */
+/* Everything as JSON (SI units, whatever --units says). */
 static void write_json(FILE *fp, const struct scale_result *r, const struct check_result *c,
                        enum drag_model m)
 {
@@ -124,7 +125,7 @@ static void write_json(FILE *fp, const struct scale_result *r, const struct chec
     fputc('\n', fp);
 }
 
-/* A number as text with 4 significant digits ("" when NaN). */
+/* A number as text with 4 significant digits ("-" when NaN). */
 static const char *g4(char *buf, size_t n, double v)
 {
     if (isnan(v))
@@ -146,7 +147,7 @@ static const char *g4u(char *buf, size_t n, double v, const char *unit)
     return buf;
 }
 
-/* The checks, similarity and bill tables (aligned or CSV). */
+/* The checks, similarity and bill tables (aligned or CSV), in c's unit system. */
 static int write_tables(FILE *fp, const struct scale_result *r, const struct check_result *c,
                         enum drag_model m, enum out_format f)
 {
@@ -177,8 +178,13 @@ static int write_tables(FILE *fp, const struct scale_result *r, const struct che
             table_str(t, r->chain_pipe[p->chain].name);
             table_str(t, it->id);
             table_str(t, check_status_name(it->status));
-            g4u(v, sizeof v, it->value, it->unit);
-            g4u(l, sizeof l, it->limit, it->unit);
+            if (c->units == UNITS_FIELD) {
+                g4u(v, sizeof v, units_from_si(it->value, it->field_unit), it->field_unit);
+                g4u(l, sizeof l, units_from_si(it->limit, it->field_unit), it->field_unit);
+            } else {
+                g4u(v, sizeof v, it->value, it->unit);
+                g4u(l, sizeof l, it->limit, it->unit);
+            }
             table_str(t, v);
             table_str(t, l);
             table_str(t, it->detail);
@@ -284,7 +290,8 @@ static int run(int argc, char **argv)
     design_free(des);
     if (r == NULL)
         return cmd_fail(&d);
-    c = check_run(r, &d);
+    /* JSON stays SI, as for bendrig size; tables follow --units */
+    c = check_run_units(r, o.format == OUT_JSON ? UNITS_SI : o.units, &d);
     if (c == NULL) {
         scale_result_free(r);
         return cmd_fail(&d);
@@ -320,6 +327,8 @@ const struct cmd_entry cmd_check_entry = {
     .help = "options:\n"
             "  --model chord|soft-string|discrete  drag model for the field forces\n"
             "                                      (default soft-string)\n"
+            "--units field prints lengths in ft (diameters and gaps in in), masses lbm,\n"
+            "forces lbf, stiffness lbf/in; JSON is always SI\n"
             "exit status 0 when at least one pair passes, 1 when none does\n",
     .min_args = 1,
     .max_args = 1,

@@ -283,6 +283,99 @@ out:
     scale_result_free(b);
 }
 
+/* The detail text of check id of pair k, "" when absent. */
+static const char *detail(const struct check_result *c, size_t k, const char *id)
+{
+    const struct check_item *it = item(&c->pair[k], id);
+    return it != NULL ? it->detail : "";
+}
+
+/* The bill line of part, NULL when absent. */
+static const struct check_bom_item *bom(const struct check_result *c, const char *part)
+{
+    int i;
+
+    for (i = 0; i < c->nbom; i++)
+        if (strcmp(c->bom[i].part, part) == 0)
+            return &c->bom[i];
+    return NULL;
+}
+
+/* Equal, or both NaN. */
+static int same_num(double a, double b)
+{
+    return a == b || (isnan(a) && isnan(b));
+}
+
+/* check_run_units(): texts and bill in field units; values stay SI. */
+static void test_field_units(void)
+{
+    struct diag d;
+    struct scale_result *r = c47_sized("  springs: { min: 1000 N/m }\n", &d);
+    struct check_result *si = NULL, *fu = NULL, *plain = NULL;
+    const struct check_bom_item *b;
+    const struct check_item *it;
+    size_t k;
+    int i, same = 1;
+
+    if (!test_ok(r != NULL, "C-47 sized with a one-sided spring range"))
+        goto out;
+    si = check_run_units(r, UNITS_SI, &d);
+    fu = check_run_units(r, UNITS_FIELD, &d);
+    plain = check_run(r, &d);
+    if (!test_ok(si != NULL && fu != NULL && plain != NULL, "checks run in SI and field units"))
+        goto out;
+    test_ok(si->units == UNITS_SI && fu->units == UNITS_FIELD && plain->units == UNITS_SI,
+            "result records its unit system; check_run is SI");
+    for (k = 0; k < si->npair; k++)
+        for (i = 0; i < si->pair[k].nitem; i++)
+            if (strcmp(si->pair[k].item[i].detail, plain->pair[k].item[i].detail) != 0 ||
+                !same_num(si->pair[k].item[i].value, fu->pair[k].item[i].value) ||
+                !same_num(si->pair[k].item[i].limit, fu->pair[k].item[i].limit) ||
+                si->pair[k].status != fu->pair[k].status)
+                same = 0;
+    test_ok(same, "values, limits and verdicts do not depend on the unit system");
+    /* pair (2-3/8, 4-1/2 chain): 4.78 - 4.5 = 0.280 in; 3 mm / 25.4 = 0.118 in */
+    test_str(detail(fu, 4, "fit"),
+             "clearance 0.280 in >= 0.118 in (casing ID 4.780 in, block OD 4.500 in)",
+             "fit detail in inches");
+    test_str(detail(si, 4, "fit"),
+             "clearance 0.0071 m >= 0.0030 m (casing ID 0.1214 m, block OD 0.1143 m)",
+             "fit detail in metres");
+    it = item(&fu->pair[4], "fit");
+    test_str(it != NULL ? it->field_unit : NULL, "in", "fit field unit: in");
+    it = item(&fu->pair[0], "counterweight");
+    test_str(it != NULL ? it->field_unit : NULL, "lbm", "counterweight field unit: lbm");
+    /* one-sided spring range: ">= 1000 N/m", 1000 N/m = 5.7 lbf/in */
+    it = item(&si->pair[1], "springs");
+    test_ok(it != NULL && strstr(it->detail, "within >= 1000 N/m") != NULL &&
+                strstr(it->detail, "nan") == NULL,
+            "min-only spring range printed as >= 1000 N/m");
+    it = item(&fu->pair[1], "springs");
+    test_ok(it != NULL && strstr(it->detail, "within >= 5.7 lbf/in") != NULL,
+            "min-only spring range in lbf/in: >= 5.7");
+    /* bill: 10 m = 32.808 ft; counterweight kg / 0.45359237 lbm */
+    if (test_ok(fu->best == si->best && fu->best >= 0, "same best pair in both unit systems")) {
+        b = bom(fu, "bent pipe (casing)");
+        test_ok(b != NULL && strcmp(b->unit, "ft") == 0, "bent pipe bought in ft");
+        if (b != NULL)
+            test_rel(b->quantity, 10 / 0.3048, 1e-12, "bent pipe 10 m = 32.808 ft");
+        b = bom(fu, "counterweight (mass block)");
+        test_ok(b != NULL && strcmp(b->unit, "lbm") == 0, "counterweight in lbm");
+        if (b != NULL)
+            test_rel(b->quantity, bom(si, "counterweight (mass block)")->quantity / 0.45359237,
+                     1e-12, "counterweight kg / 0.45359237");
+        b = bom(fu, "chain pipe");
+        test_ok(b != NULL && strstr(b->spec, "incl. 0.20 in per cut") != NULL,
+                "cut allowance 5 mm = 0.20 in");
+    }
+out:
+    check_result_free(si);
+    check_result_free(fu);
+    check_result_free(plain);
+    scale_result_free(r);
+}
+
 int main(void)
 {
     test_defaults();
@@ -290,5 +383,6 @@ int main(void)
     test_spring_length();
     test_min_clearance();
     test_wireline_allowance();
+    test_field_units();
     return test_done();
 }
