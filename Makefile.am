@@ -213,4 +213,12 @@ endif
 UNIT_TESTS += tests/unit/test-edge
 tests_unit_test_edge_SOURCES = tests/unit/test-edge.c tests/unit/testlib.h
 tests_unit_test_edge_LDADD = $(BENDRIG_LIBS)
+## The 100000-station benchmark: `make bench-survey` (use a non-sanitizer build).
+check_PROGRAMS += tests/bench/bench-survey
+tests_bench_bench_survey_SOURCES = tests/bench/bench-survey.c
+tests_bench_bench_survey_LDADD = $(BENDRIG_LIBS)
+bench-survey: tests/bench/bench-survey$(EXEEXT) bendrig$(EXEEXT)
+	BENDRIG=./bendrig$(EXEEXT) BENCH=./tests/bench/bench-survey$(EXEEXT) \
+	  $(SHELL) $(srcdir)/tests/bench/survey100k.sh
+.PHONY: bench-survey
 # -- end fuzzing

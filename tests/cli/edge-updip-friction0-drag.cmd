@@ -1,0 +1,1 @@
+drag robust/updip-friction0.yaml --format csv

@@ -1,0 +1,1 @@
+flatten robust/updip-wrap.csv --from 100 --to 800

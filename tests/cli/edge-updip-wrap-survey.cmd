@@ -1,0 +1,1 @@
+survey robust/updip-wrap.csv

@@ -1,0 +1,1 @@
+drag robust/vertical.yaml --format csv
