@@ -106,6 +106,10 @@ static void check_bend(const struct scale_result *r, const struct scale_chain *c
     if (!ch->fits)
         add_item(p, "bend", CHECK_FAIL, ch->block_length, 0, "m", "ft",
                  "no block passes: the chain pipe does not fit the casing");
+    else if (isinf(r->lab_radius))
+        add_item(p, "bend", s, ch->block_length, ch->max_block_length, "m", "ft",
+                 "%d block%s of %s: the section is straight", ch->blocks,
+                 ch->blocks == 1 ? "" : "s", LEN(a, ch->block_length, 3));
     else
         add_item(p, "bend", s, ch->block_length, ch->max_block_length, "m", "ft",
                  "%d block%s of %s %s chord %s at R %s (lab MD %s)", ch->blocks,
@@ -267,9 +271,13 @@ static void add_sim(struct check_pair *p, const char *q, const char *unit, doubl
     s->unit = unit;
     s->field = field;
     s->lab = lab;
-    s->ratio = lab / field;
+    /* equal values are kept, also 0 and 0 (a straight section has no
+       inclination change and no curvature in either) */
+    s->ratio = field == lab ? 1 : lab / field;
     s->kept = fabs(s->ratio - 1) <= CHECK_SIMILAR_TOL;
     s->why = s->kept ? kept_why : distorted_why;
+    if (isnan(s->ratio)) /* a design input is missing (e.g. field.trip) */
+        s->why = "not known: an input of this ratio is missing";
 }
 
 /* The similarity table of pair p, derived from the field and lab numbers. */
@@ -356,9 +364,13 @@ static void bill(const struct scale_result *r, const struct check_pair *p, enum 
     double lf = field ? units_from_si(1, "ft") : 1, mf = field ? units_from_si(1, "lbm") : 1;
     char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], e[CHECK_QTY_MAX];
 
+    if (isinf(r->lab_radius))
+        snprintf(e, sizeof e, "none (straight)");
+    else
+        LEN(e, r->lab_radius, 3);
     add_bom(c, "bent pipe (casing)", r->lab_length * lf, lu,
             "OD %s, ID %s, bent %.1f to %.1f deg, tightest radius %s", DIAM(a, r->casing_od),
-            DIAM(b, r->casing_id), inc0 * deg, inc1 * deg, LEN(e, r->lab_radius, 3));
+            DIAM(b, r->casing_id), inc0 * deg, inc1 * deg, e);
     add_bom(c, "transition pipe", 1, "pcs", "casing as above, bent %.1f to 90.0 deg", inc1 * deg);
     add_bom(c, "horizontal pipe (optional)", 1, "pcs", "casing as above, for later tests");
     if (field)

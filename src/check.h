@@ -53,9 +53,9 @@ struct check_sim {
     const char *quantity; /* e.g. "natural frequency sqrt(K/m)" (static) */
     const char *unit;     /* SI unit of field and lab values ("" = dimensionless) */
     double field, lab;
-    double ratio;    /* lab / field */
+    double ratio;    /* lab / field (1 when equal, also both 0; NaN when an input is missing) */
     int kept;        /* |ratio - 1| <= CHECK_SIMILAR_TOL */
-    const char *why; /* what makes it kept or distorted (static) */
+    const char *why; /* what makes it kept or distorted, or that it is not known (static) */
 };
 
 /* The checks of one (field candidate, chain pipe) pair. */

@@ -217,7 +217,7 @@ static int write_tables(FILE *fp, const struct scale_result *r, const struct che
             table_str(t, g4(a, sizeof a, s->field));
             table_str(t, g4(a, sizeof a, s->lab));
             table_str(t, g4(a, sizeof a, s->ratio));
-            table_str(t, s->kept ? "kept" : "distorted");
+            table_str(t, s->kept ? "kept" : isnan(s->ratio) ? "unknown" : "distorted");
             table_str(t, s->why);
         }
         rc |= table_print(t, fp, f);

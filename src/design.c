@@ -22,8 +22,8 @@
 #define DESIGN_MAX_CS (4 / DESIGN_PI)
 /* Most supporting lines of a block-and-tackle counterweight. */
 #define DESIGN_MAX_PARTS 16
-/* Most rigid blocks in a lab chain. */
-#define DESIGN_MAX_BLOCKS 10000
+/* Most rigid blocks in a lab chain: as many as a sizing lays out (and simulates). */
+#define DESIGN_MAX_BLOCKS SCALE_MAX_BLOCKS
 
 /* Parsing state shared by the handlers. */
 struct ctx {
@@ -852,6 +852,12 @@ static int check_section(struct ctx *c, struct diag *d)
                              yamldoc_text(c->to_node), top, bottom);
     des->section_from = fmax(top, fmin(bottom, des->section_from));
     des->section_to = fmax(top, fmin(bottom, des->section_to));
+    /* both ends within the rounding slack beyond the same survey end */
+    if (!(des->section_to > des->section_from))
+        return yamldoc_error(c->y, c->to_node, d,
+                             "section.to '%s' leaves an empty section inside the survey (MD %g to "
+                             "%g m)",
+                             yamldoc_text(c->to_node), top, bottom);
     if (des->below_from_survey && !(bottom > des->section_to + slack))
         des->below_from_survey = 0; /* the bit is at the section bottom */
     return 0;

@@ -147,7 +147,9 @@ static void layout_chain(const struct scale_input *in, const struct scale_result
             n = 1;
         else {
             double q = c->total_block_length / c->max_block_length;
-            n = q > SCALE_MAX_BLOCKS ? SCALE_MAX_BLOCKS + 1 : (int)ceil(q - 1e-12);
+            /* more than SCALE_MAX_BLOCKS would be needed: lay out the most
+               there may be, which then fails rule (c) */
+            n = q > SCALE_MAX_BLOCKS ? SCALE_MAX_BLOCKS : (int)ceil(q - 1e-12);
             if (n < 1)
                 n = 1;
         }
@@ -187,7 +189,7 @@ static void layout_chain(const struct scale_input *in, const struct scale_result
         in->length_below > 0 ? scale_stiffness(e, area, in->length_below) / r->factor : NAN;
     c->buy_length = c->total_block_length + n * SCALE_DEFAULT_CUT_ALLOWANCE;
 
-    c->nblock = n < SCALE_MAX_BLOCKS ? n : SCALE_MAX_BLOCKS;
+    c->nblock = n; /* n <= SCALE_MAX_BLOCKS: scale_compute() checks in->blocks */
     for (i = 0; i < c->nblock; i++) {
         struct scale_block *b = &c->block[i];
         double i0, i1;
@@ -229,11 +231,31 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
                  in->cw_gravity, in->mech_advantage, in->sheave_efficiency);
         return NULL;
     }
-    for (i = 0; i < in->ncand; i++)
+    if (in->blocks < 0 || in->blocks > SCALE_MAX_BLOCKS) {
+        diag_set(d, EXIT_BAD_INPUT, "", 0, 0, "number of rigid blocks must be 0 (automatic) to %d, got '%d'",
+                 SCALE_MAX_BLOCKS, in->blocks);
+        return NULL;
+    }
+    /* 0 / NaN (and < 0 for the allowance) take the defaults; infinities do not */
+    if (isinf(in->spring_length) || isinf(in->min_clearance) || isinf(in->wireline_allowance)) {
+        diag_set(d, EXIT_BAD_INPUT, "", 0, 0,
+                 "spring length, minimum clearance and wireline allowance must be finite, got "
+                 "'%g', '%g', '%g'",
+                 in->spring_length, in->min_clearance, in->wireline_allowance);
+        return NULL;
+    }
+    for (i = 0; i < in->ncand; i++) {
         if (!(in->cand[i].mass > 0)) {
             diag_set(d, EXIT_BAD_INPUT, "", 0, 0, "pipe '%s' has no linear mass", in->cand[i].name);
             return NULL;
         }
+        /* K = E A / L needs E: the pipe's own or the input's */
+        if (!(in->cand[i].youngs_modulus > 0) && !(in->youngs_modulus > 0)) {
+            diag_set(d, EXIT_BAD_INPUT, "", 0, 0, "pipe '%s' has no Young's modulus",
+                     in->cand[i].name);
+            return NULL;
+        }
+    }
     for (j = 0; j < in->nchain; j++)
         if (!(in->chain[j].mass > 0)) {
             diag_set(d, EXIT_BAD_INPUT, "", 0, 0, "pipe '%s' has no linear mass",

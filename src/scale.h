@@ -90,7 +90,7 @@ struct scale_input {
     double casing_od, casing_id; /* [m] */
     double min_clearance;        /* least radial gap block-casing [m] (0 = default) */
     double spring_length;        /* length of one inter-block spring [m] (0 = default) */
-    int blocks;                  /* number of rigid blocks; 0 = smallest passing rule (c) */
+    int blocks;                  /* rigid blocks, <= SCALE_MAX_BLOCKS; 0 = smallest passing (c) */
     double wireline_allowance;   /* per end, outside the bent pipe [m] (<0 = default) */
 
     /* Lab profile of the bend: lab MD from 0 (top) to lab_length, inclination
@@ -128,7 +128,8 @@ struct scale_chain {
     double radius;             /* tightest lab radius of curvature used in (c) [m] */
     double max_block_length;   /* 2 sqrt(R^2 - (R - c)^2) [m], inf when straight */
     int blocks;                /* number of rigid blocks */
-    int blocks_auto;           /* 1 when chosen as the smallest passing (c) */
+    int blocks_auto;           /* 1 when chosen as the smallest passing (c), at most
+                                  SCALE_MAX_BLOCKS (then failing (c) when more are needed) */
     double block_length;       /* each [m] */
     double block_mass;         /* each [kg] */
     int springs;               /* blocks - 1 */
@@ -149,7 +150,7 @@ struct scale_chain {
     int fits;                    /* clearance > 0 */
     int passes_bend;             /* block_length <= max_block_length, rule (c) */
     int inside_after_trip;       /* slack >= 0, rule (b) */
-    int nblock;                  /* entries in block[] (= blocks, capped at SCALE_MAX_BLOCKS) */
+    int nblock;                  /* entries in block[] (= blocks <= SCALE_MAX_BLOCKS) */
     struct scale_block block[SCALE_MAX_BLOCKS];
 };
 

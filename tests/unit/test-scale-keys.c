@@ -376,6 +376,226 @@ out:
     scale_result_free(r);
 }
 
+/* One 2-3/8 in pipe (Table 4: 2.375 x 1.995 in, 4.85 ppf) and its forces;
+   the chain pipe is the same tube four times as heavy, so the 10 m lab
+   weight makes 2.5 m of blocks, which fit with the 3 m lab trip. */
+static struct scale_pipe one_pipe, heavy_pipe;
+static struct scale_forces one_forces;
+static double p_md[2], p_inc[2];
+
+/* A plain 100 m section in a 10 m lab pipe: profile from inc0 to inc1 [rad]. */
+static void plain_input(struct scale_input *in, double inc0, double inc1)
+{
+    memset(in, 0, sizeof *in);
+    memset(&one_pipe, 0, sizeof one_pipe);
+    snprintf(one_pipe.name, sizeof one_pipe.name, "2-3/8 DP 4.85");
+    one_pipe.od = 2.375 * IN;
+    one_pipe.id = 1.995 * IN;
+    one_pipe.mass = 4.85 * 1.488164;
+    heavy_pipe = one_pipe;
+    heavy_pipe.mass = 4 * one_pipe.mass;
+    one_forces.lower = 1000;
+    one_forces.upper = 2000;
+    one_forces.normal = -500; /* high side */
+    p_md[0] = 0;
+    p_md[1] = 10;
+    p_inc[0] = inc0;
+    p_inc[1] = inc1;
+    in->section_length = 100;
+    in->lab_length = 10;
+    in->trip_distance = 30;
+    in->trip_velocity = 0.1;
+    in->youngs_modulus = 206.8e9;
+    in->length_above = 500;
+    in->length_below = 500;
+    in->cw_gravity = 9.81;
+    in->mech_advantage = 1;
+    in->sheave_efficiency = 1;
+    in->sheaves = 1;
+    in->casing_od = 5 * IN;
+    in->casing_id = 4.78 * IN;
+    in->wireline_allowance = -1;
+    in->profile_n = 2;
+    in->profile_md = p_md;
+    in->profile_inc = p_inc;
+    in->ncand = 1;
+    in->cand = &one_pipe;
+    in->forces = &one_forces;
+    in->nchain = 1;
+    in->chain = &heavy_pipe;
+}
+
+/* No detail or spec text of c shows "nan" or "inf". */
+static int texts_clean(const struct check_result *c)
+{
+    size_t k;
+    int i;
+
+    for (k = 0; k < c->npair; k++)
+        for (i = 0; i < c->pair[k].nitem; i++)
+            if (strstr(c->pair[k].item[i].detail, "nan") || strstr(c->pair[k].item[i].detail, "inf"))
+                return 0;
+    for (i = 0; i < c->nbom; i++)
+        if (strstr(c->bom[i].spec, "nan") || strstr(c->bom[i].spec, "inf"))
+            return 0;
+    return 1;
+}
+
+/* The similarity row named q of pair 0, NULL when absent. */
+static const struct check_sim *sim(const struct check_result *c, const char *q)
+{
+    int i;
+
+    for (i = 0; i < c->pair[0].nsim; i++)
+        if (strcmp(c->pair[0].sim[i].quantity, q) == 0)
+            return &c->pair[0].sim[i];
+    return NULL;
+}
+
+/* A straight section and a missing trip: no NaN verdicts, no "inf m" texts. */
+static void test_straight_and_missing(void)
+{
+    struct scale_input in;
+    struct scale_result *r;
+    struct check_result *c;
+    const struct check_sim *s;
+    const struct check_bom_item *b;
+    struct diag d;
+
+    /* a straight 30 deg section: no curvature in the field or in the lab */
+    plain_input(&in, 0.5, 0.5);
+    r = scale_compute(&in, &d);
+    if (!test_ok(r != NULL && isinf(r->lab_radius), "straight section sizes, radius inf"))
+        goto out;
+    /* the field context scale_design() fills from the survey */
+    r->inclination_change = 0;
+    r->azimuth_change = 0;
+    r->field_radius = r->lab_radius * r->factor;
+    r->friction = 0.25;
+    r->buoyancy_factor = 1;
+    r->field_gravity = 9.81;
+    c = check_run(r, &d);
+    if (!test_ok(c != NULL && c->npass == 1, "straight section: the pair passes"))
+        goto out;
+    test_ok(texts_clean(c), "straight section: no nan or inf in the texts");
+    test_str(detail(c, 0, "bend"), "1 block of 2.500 m: the section is straight",
+             "bend detail for a straight section");
+    /* both 0: equal, kept (no inclination change, no curvature in either) */
+    s = sim(c, "inclination change over the section");
+    test_ok(s != NULL && s->ratio == 1 && s->kept, "0 and 0 inclination change: ratio 1, kept");
+    s = sim(c, "section length / tightest radius");
+    test_ok(s != NULL && s->ratio == 1 && s->kept, "0 and 0 curvature: ratio 1, kept");
+    b = bom(c, "bent pipe (casing)");
+    test_ok(b != NULL && strstr(b->spec, "tightest radius none (straight)") != NULL,
+            "bill: a straight bent pipe has no radius");
+    check_result_free(c);
+    scale_result_free(r);
+
+    /* no trip given: the trip ratios are unknown, not "distorted" numbers */
+    plain_input(&in, 0, 1);
+    in.trip_distance = in.trip_velocity = NAN;
+    r = scale_compute(&in, &d);
+    c = r != NULL ? check_run(r, &d) : NULL;
+    if (!test_ok(c != NULL, "sizing and checks without a trip"))
+        goto out;
+    s = sim(c, "time scale: trip distance / velocity");
+    test_ok(s != NULL && isnan(s->ratio) && !s->kept &&
+                strcmp(s->why, "not known: an input of this ratio is missing") == 0,
+            "no trip: time-scale ratio unknown");
+    test_ok(texts_clean(c), "no trip: no nan or inf in the texts");
+    check_result_free(c);
+out:
+    scale_result_free(r);
+}
+
+/* Block counts stay within the block[] array; garbage inputs are refused. */
+static void test_guards(void)
+{
+    struct scale_input in;
+    struct scale_result *r;
+    struct diag d;
+    struct design *des;
+
+    /* R = 10 m / 1 rad = 10 m, gap 1 um: chord 2 sqrt(2 R c) = 8.9 mm, so the
+       2.5 m of blocks would need 280 blocks > SCALE_MAX_BLOCKS */
+    plain_input(&in, 0, 1);
+    in.casing_id = one_pipe.od + 1e-6;
+    r = scale_compute(&in, &d);
+    if (test_ok(r != NULL, "tiny clearance sizes")) {
+        const struct scale_chain *ch = &r->cand[0].chain[0];
+        test_rel(ch->max_block_length, 2 * sqrt(100 - (10 - 1e-6) * (10 - 1e-6)), 1e-9,
+                 "chord with a 1 um gap");
+        test_ok(ch->blocks == SCALE_MAX_BLOCKS && ch->nblock == ch->blocks,
+                "automatic blocks capped at SCALE_MAX_BLOCKS, every block laid out");
+        test_ok(!ch->passes_bend, "capped chain fails rule (c)");
+    }
+    scale_result_free(r);
+
+    plain_input(&in, 0, 1);
+    in.blocks = SCALE_MAX_BLOCKS;
+    r = scale_compute(&in, &d);
+    test_ok(r != NULL && r->cand[0].chain[0].nblock == SCALE_MAX_BLOCKS,
+            "SCALE_MAX_BLOCKS blocks by request: all laid out");
+    scale_result_free(r);
+    in.blocks = SCALE_MAX_BLOCKS + 1;
+    r = scale_compute(&in, &d);
+    test_ok(r == NULL && d.status == EXIT_BAD_INPUT && strstr(d.msg, "rigid blocks") != NULL,
+            "more blocks than can be laid out: refused");
+    scale_result_free(r);
+
+    plain_input(&in, 0, 1);
+    in.youngs_modulus = 0; /* and the pipe has none of its own */
+    r = scale_compute(&in, &d);
+    test_ok(r == NULL && d.status == EXIT_BAD_INPUT && strstr(d.msg, "Young's modulus") != NULL,
+            "no Young's modulus: refused, not K = 0");
+    scale_result_free(r);
+    one_pipe.youngs_modulus = 206.8e9; /* the pipe's own is enough */
+    r = scale_compute(&in, &d);
+    test_ok(r != NULL && r->cand[0].field.stiffness > 0, "the pipe's own E is used");
+    scale_result_free(r);
+
+    plain_input(&in, 0, 1);
+    in.spring_length = INFINITY;
+    r = scale_compute(&in, &d);
+    test_ok(r == NULL && d.status == EXIT_BAD_INPUT, "infinite spring length refused");
+    scale_result_free(r);
+    plain_input(&in, 0, 1);
+    in.min_clearance = NAN; /* NaN takes the default */
+    r = scale_compute(&in, &d);
+    test_ok(r != NULL && r->min_clearance == SCALE_DEFAULT_MIN_CLEARANCE,
+            "NaN clearance takes the 3 mm default");
+    scale_result_free(r);
+
+    /* the loader: lab.blocks within what the sizing lays out */
+    des = c47("  blocks: 256\n", &d);
+    test_ok(des != NULL && des->blocks == 256, "lab.blocks 256 accepted");
+    design_free(des);
+    des = c47("  blocks: 257\n", &d);
+    test_ok(des == NULL && d.line == 18 && d.col == 11 &&
+                strcmp(d.msg, "lab.blocks must be between 1 and 256, got '257'") == 0,
+            "lab.blocks 257 rejected at the key");
+    design_free(des);
+}
+
+/* A section that clamps to nothing at the survey's end is an error at section.to. */
+static void test_empty_section(void)
+{
+    static const char text[] = "survey: { file: c47-buildup-survey.csv }\n"
+                               "section: { from: 1408.5004 m, to: 1408.5008 m }\n"
+                               "field:\n"
+                               "  string: 2-3/8 DP 4.85\n";
+    struct diag d;
+    struct design *des;
+
+    /* both within the 1 mm rounding slack beyond the last station, 1408.5 m */
+    diag_clear(&d);
+    des = design_parse(BUFNAME, text, strlen(text), &d);
+    test_ok(des == NULL && d.status == EXIT_BAD_INPUT && d.line == 2 && d.col == 35 &&
+                strstr(d.msg, "section.to '1408.5008 m' leaves an empty section") != NULL,
+            "section clamped to zero length: error at section.to");
+    design_free(des);
+}
+
 int main(void)
 {
     test_defaults();
@@ -384,5 +604,8 @@ int main(void)
     test_min_clearance();
     test_wireline_allowance();
     test_field_units();
+    test_straight_and_missing();
+    test_guards();
+    test_empty_section();
     return test_done();
 }
