@@ -58,6 +58,7 @@ libbendrig_a_SOURCES += \
 	src/fit.c src/fit.h \
 	src/meascfg.c src/meascfg.h \
 	src/compare.c src/compare.h
+designs_DATA += designs/fit-example.yaml designs/fit-example-log.csv
 # -- end fit
 
 # -- rendering and the main job (issue 6)

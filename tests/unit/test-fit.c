@@ -202,6 +202,39 @@ static void test_nonuniform(void)
     chain_free(c);
 }
 
+/* Two logs fitted together, one starting at 100 s: the model only sees relative times. */
+static void test_two_logs(void)
+{
+    struct chain *c = thesis_chain(0.01, 3.0);
+    struct riglog *logs[2];
+    struct fit_options o;
+    struct fit_result *r = NULL;
+    struct diag d;
+    size_t i;
+
+    logs[0] = synth_log(c, 0.0, 0, 0);
+    /* a second pull: 0.1 m/s^2 from 0.5 s to 1.5 s (0.1 m/s), to 3 s */
+    c->bpos.profile.still_until = 0.5;
+    c->bpos.profile.accelerate_until = 1.5;
+    c->bpos.profile.acceleration = 0.1;
+    logs[1] = synth_log(c, 0.0, 0, 1);
+    for (i = 0; i < logs[1]->n; i++)
+        logs[1]->t[i] += 100.0;
+    start_options(&o);
+    diag_clear(&d);
+    if (test_ok(fit_run(c, (const struct riglog *const *)logs, 2, &o, &r, &d) == 0,
+                "two logs fit together")) {
+        test_rel(r->param[0].value, TRUE_MU, 1e-4, "two logs: mu to 1e-4");
+        test_rel(r->param[1].value, TRUE_DAMPING, 1e-4, "two logs: damping to 1e-4");
+        /* 301 top loads in each, and the second log's 301 bottom loads */
+        test_ok(r->ntop == 602 && r->nbottom == 301, "two logs: 602 top and 301 bottom loads");
+    }
+    fit_result_free(r);
+    riglog_free(logs[0]);
+    riglog_free(logs[1]);
+    chain_free(c);
+}
+
 /* Optional parameters: sheave friction with both loads, stochastic amplitude, per block. */
 static void test_optional(void)
 {
@@ -513,6 +546,7 @@ int main(void)
 {
     test_acceptance();
     test_nonuniform();
+    test_two_logs();
     test_optional();
     test_unidentifiable();
     test_static();
