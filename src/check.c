@@ -23,11 +23,10 @@ const char *check_status_name(enum check_status s)
 
 /* Append a check to pair p with a printf-style detail. */
 static void add_item(struct check_pair *p, const char *id, enum check_status s, double value,
-                     double limit, const char *unit, const char *field_unit, const char *fmt,
-                     ...) __attribute__((format(printf, 8, 9)));
+                     double limit, const char *unit, const char *field_unit, const char *fmt, ...)
+    __attribute__((format(printf, 8, 9)));
 static void add_item(struct check_pair *p, const char *id, enum check_status s, double value,
-                     double limit, const char *unit, const char *field_unit, const char *fmt,
-                     ...)
+                     double limit, const char *unit, const char *field_unit, const char *fmt, ...)
 {
     struct check_item *it;
     va_list ap;
@@ -56,8 +55,8 @@ static void add_item(struct check_pair *p, const char *id, enum check_status s, 
  * An SI value as "NUMBER UNIT" in unit system u: si_prec decimals of
  * si_unit, or field_prec decimals of field_unit (units.h) under UNITS_FIELD.
  */
-static const char *qty(char *buf, double si, enum unit_system u, const char *si_unit,
-                       int si_prec, const char *field_unit, int field_prec)
+static const char *qty(char *buf, double si, enum unit_system u, const char *si_unit, int si_prec,
+                       const char *field_unit, int field_prec)
 {
     if (u == UNITS_FIELD)
         snprintf(buf, CHECK_QTY_MAX, "%.*f %s", field_prec, units_from_si(si, field_unit),
@@ -159,8 +158,8 @@ static void check_counterweight(const struct scale_result *r, const struct scale
     else
         add_item(p, "counterweight", c->lab.counterweight <= r->max_mass ? CHECK_PASS : CHECK_FAIL,
                  c->lab.counterweight, r->max_mass, "kg", "lbm", "%s %s max %s",
-                 MASS(a, c->lab.counterweight, 1),
-                 c->lab.counterweight <= r->max_mass ? "<=" : ">", MASS(b, r->max_mass, 1));
+                 MASS(a, c->lab.counterweight, 1), c->lab.counterweight <= r->max_mass ? "<=" : ">",
+                 MASS(b, r->max_mass, 1));
 }
 
 /* The available spring range as text: "MIN..MAX UNIT", ">= MIN UNIT" or "<= MAX UNIT". */
@@ -208,8 +207,9 @@ static void check_springs(const struct scale_result *r, const struct scale_chain
                  isfinite(r->spring_min) && k < r->spring_min ? r->spring_min : r->spring_max,
                  "N/m", "lbf/in", "%s outside the available %s", STIFF(a, k), range);
     else
-        add_item(p, "springs", CHECK_PASS, k, isfinite(r->spring_max) ? r->spring_max : r->spring_min,
-                 "N/m", "lbf/in", "%d x %s within %s", ch->springs, STIFF(a, k), range);
+        add_item(p, "springs", CHECK_PASS, k,
+                 isfinite(r->spring_max) ? r->spring_max : r->spring_min, "N/m", "lbf/in",
+                 "%d x %s within %s", ch->springs, STIFF(a, k), range);
 }
 
 /* The lab forces stay within the wireline's and the chain pipe's ratings. */
@@ -348,6 +348,16 @@ static void add_bom(struct check_result *c, const char *part, double q, const ch
     va_end(ap);
 }
 
+/* A wireline's target stiffness, "any" when no string is beyond the section (NaN). */
+static const char *wire_stiffness(char *buf, double k, enum unit_system u)
+{
+    if (!isfinite(k)) {
+        snprintf(buf, CHECK_QTY_MAX, "any (no string beyond the section)");
+        return buf;
+    }
+    return STIFF(buf, k);
+}
+
 /* The bill of materials of pair p: thesis ch. 3.3 setup list, sized, in unit system u. */
 static void bill(const struct scale_result *r, const struct check_pair *p, enum unit_system u,
                  struct check_result *c)
@@ -386,11 +396,11 @@ static void bill(const struct scale_result *r, const struct check_pair *p, enum 
                 STIFF(a, ch->spring_stiffness), LEN(b, ch->spring_length, 3),
                 LEN(e, ch->spring_length + ch->spring_stretch, 3));
     add_bom(c, "upper wireline", ch->wire_upper_length * lf, lu,
-            "to the winch; target stiffness %s, load %s", STIFF(a, ch->wire_upper_stiffness),
-            FORCE(b, cd->lab.f.upper));
+            "to the winch; target stiffness %s, load %s",
+            wire_stiffness(a, ch->wire_upper_stiffness, u), FORCE(b, cd->lab.f.upper));
     add_bom(c, "lower wireline", ch->wire_lower_length * lf, lu,
             "to the counterweight; target stiffness %s, load %s",
-            STIFF(a, ch->wire_lower_stiffness), FORCE(b, cd->lab.f.lower));
+            wire_stiffness(a, ch->wire_lower_stiffness, u), FORCE(b, cd->lab.f.lower));
     add_bom(c, "counterweight (mass block)", cd->lab.counterweight * mf, mu,
             "mechanical advantage %.0f, %d sheave%s at efficiency %.2f", r->mech_advantage,
             r->sheaves, r->sheaves == 1 ? "" : "s", r->sheave_efficiency);

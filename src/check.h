@@ -71,9 +71,9 @@ struct check_pair {
 
 /* One line of the bill of materials. */
 struct check_bom_item {
-    const char *part; /* e.g. "bent pipe (casing)" (static) */
-    double quantity;  /* count or length or mass, in the result's unit system */
-    const char *unit; /* "pcs", "m", "kg" (field units: "pcs", "ft", "lbm") */
+    const char *part;          /* e.g. "bent pipe (casing)" (static) */
+    double quantity;           /* count or length or mass, in the result's unit system */
+    const char *unit;          /* "pcs", "m", "kg" (field units: "pcs", "ft", "lbm") */
     char spec[CHECK_TEXT_MAX]; /* in the result's unit system */
 };
 

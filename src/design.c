@@ -31,8 +31,8 @@ struct ctx {
     struct yamldoc *y;
     yaml_node_t *from_node, *to_node; /* section ends, checked after the survey */
     yaml_node_t *survey_node;
-    yaml_node_t *cur_map;   /* the mapping being walked (for sibling checks) */
-    struct pipe *list;      /* pipe list being filled */
+    yaml_node_t *cur_map; /* the mapping being walked (for sibling checks) */
+    struct pipe *list;    /* pipe list being filled */
     int *nlist;
     const char *list_what;
     yaml_node_t *bf_node, *mud_node;
@@ -69,8 +69,8 @@ static int find_pipe(struct ctx *c, yaml_node_t *node, const char *what, struct 
                                  "unknown pipe '%s' in catalog '%s' (did you mean %s?)", id,
                                  c->des->catalog_name, sugg);
         return yamldoc_error(c->y, node, d,
-                             "unknown pipe '%s' in catalog '%s' (`bendrig catalog` lists them)",
-                             id, c->des->catalog_name);
+                             "unknown pipe '%s' in catalog '%s' (`bendrig catalog` lists them)", id,
+                             c->des->catalog_name);
     }
     *out = *p; /* youngs_modulus NAN is filled in by fill_youngs() */
     return 0;
@@ -171,7 +171,8 @@ static int h_section(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d
     if (yamldoc_walk_map(y, v, "section", section_keys, vc, d) < 0)
         return -1;
     if (!(c->des->section_to > c->des->section_from))
-        return yamldoc_error(y, c->to_node, d, "section.to must be deeper than section.from, got '%s'",
+        return yamldoc_error(y, c->to_node, d,
+                             "section.to must be deeper than section.from, got '%s'",
                              yamldoc_text(c->to_node));
     return 0;
 }
@@ -186,8 +187,8 @@ struct below_ctx {
 static int h_below_length(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 {
     struct below_ctx *b = vc;
-    return yamldoc_quantity_range(y, v, "below.length", UNIT_LENGTH, 0, HUGE_VAL, 1,
-                                  &b->b->length, d);
+    return yamldoc_quantity_range(y, v, "below.length", UNIT_LENGTH, 0, HUGE_VAL, 1, &b->b->length,
+                                  d);
 }
 
 static int h_below_inc(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
@@ -352,8 +353,7 @@ static int pipe_item(struct yamldoc *y, yaml_node_t *item, int i, void *vc, stru
         return -1;
     for (j = 0; j < i; j++)
         if (strcmp(c->list[j].name, c->list[i].name) == 0)
-            return yamldoc_error(y, item, d, "%s lists '%s' twice", c->list_what,
-                                 c->list[i].name);
+            return yamldoc_error(y, item, d, "%s lists '%s' twice", c->list_what, c->list[i].name);
     *c->nlist = i + 1;
     return 0;
 }
@@ -449,7 +449,8 @@ static int h_mud(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
                                &c->des->mud_density, d) < 0)
         return -1;
     if (!(c->des->mud_density < DESIGN_RHO_STEEL))
-        return yamldoc_error(y, v, d, "mud_density must be below the density of steel (%g kg/m3), got '%s'",
+        return yamldoc_error(y, v, d,
+                             "mud_density must be below the density of steel (%g kg/m3), got '%s'",
                              DESIGN_RHO_STEEL, yamldoc_text(v));
     /* Bf = 1 - rho_mud / rho_steel (thesis ch. 3; Bourgoyne et al.) */
     c->des->buoyancy_factor = 1 - c->des->mud_density / DESIGN_RHO_STEEL;
@@ -879,8 +880,7 @@ static int parse_doc(struct yamldoc *y, struct design *des, struct diag *d)
         return -1;
     cat = yamldoc_map_get(y, root, "catalog");
     snprintf(des->catalog_name, sizeof des->catalog_name, "%s", CATALOG_DEFAULT);
-    if (cat != NULL &&
-        yamldoc_string(y, cat, "catalog", name, sizeof des->catalog_name, d) < 0)
+    if (cat != NULL && yamldoc_string(y, cat, "catalog", name, sizeof des->catalog_name, d) < 0)
         return -1;
     if (catalog_resolve(name, des->path, des->catalog_path, sizeof des->catalog_path, d) < 0) {
         if (cat != NULL)
@@ -918,8 +918,7 @@ static int parse_doc(struct yamldoc *y, struct design *des, struct diag *d)
 }
 
 /* Load from an already-read yamldoc; frees everything on failure. */
-static struct design *design_from(struct yamldoc *y, const char *path, int loaded,
-                                  struct diag *d)
+static struct design *design_from(struct yamldoc *y, const char *path, int loaded, struct diag *d)
 {
     struct design *des;
 
@@ -950,8 +949,7 @@ struct design *design_load(const char *path, struct diag *d)
 struct design *design_parse(const char *name, const char *buf, size_t len, struct diag *d)
 {
     struct yamldoc y;
-    struct design *des =
-        design_from(&y, name, yamldoc_load_buffer(&y, name, buf, len, d) == 0, d);
+    struct design *des = design_from(&y, name, yamldoc_load_buffer(&y, name, buf, len, d) == 0, d);
 
     yamldoc_free(&y);
     return des;

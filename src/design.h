@@ -22,11 +22,11 @@ struct meas_config;
 #define DESIGN_RHO_STEEL 7850.0
 /* Defaults of optional keys (documented in man/bendrig-design.5). */
 #define DESIGN_DEFAULT_FRICTION 0.25
-#define DESIGN_DEFAULT_BUOYANCY 1.0        /* no mud: Bf = 1 */
-#define DESIGN_DEFAULT_YOUNGS 206.8e9      /* Pa, steel */
-#define DESIGN_DEFAULT_GRAVITY 9.81        /* m/s^2 */
-#define DESIGN_DEFAULT_LAB_LENGTH 10.0     /* m, lab.bent_pipe_length */
-#define DESIGN_DEFAULT_SHEAVE_EFF 1.0      /* lossless pulley */
+#define DESIGN_DEFAULT_BUOYANCY 1.0    /* no mud: Bf = 1 */
+#define DESIGN_DEFAULT_YOUNGS 206.8e9  /* Pa, steel */
+#define DESIGN_DEFAULT_GRAVITY 9.81    /* m/s^2 */
+#define DESIGN_DEFAULT_LAB_LENGTH 10.0 /* m, lab.bent_pipe_length */
+#define DESIGN_DEFAULT_SHEAVE_EFF 1.0  /* lossless pulley */
 /* Most entries in a list (string sections, candidates, below, chain pipes). */
 #define DESIGN_MAX_LIST 256
 /* Longest path kept for a design's files. */
@@ -38,8 +38,8 @@ struct design_below {
     double length;          /* m, > 0 */
     double inclination;     /* rad, at its top */
     double end_inclination; /* rad, at its bottom (= inclination when not given) */
-    double azimuth;     /* rad, NAN = the azimuth at the section's bottom */
-    int line;           /* source line (for messages) */
+    double azimuth;         /* rad, NAN = the azimuth at the section's bottom */
+    int line;               /* source line (for messages) */
 };
 
 /* One piece of the field string, listed bottom first. */
@@ -89,7 +89,7 @@ struct design {
     int nstring;
     struct design_string_part *string; /* owned, bottom first, >= 1 part */
     int ncandidates;
-    struct pipe *candidates; /* owned; default: the (first) string pipe */
+    struct pipe *candidates;              /* owned; default: the (first) string pipe */
     double friction_cased, friction_open; /* equal when one number was given */
     double casing_shoe;                   /* m MD: cased above, open below; INFINITY = all cased */
     double buoyancy_factor;               /* given, or 1 - mud_density / DESIGN_RHO_STEEL */
@@ -100,7 +100,7 @@ struct design {
     double contact_factor;                /* Cs of thesis eq. (10), default 1; eq. (11) = 4/pi */
 
     /* lab */
-    double lab_length;                  /* m, bent pipe length */
+    double lab_length;                   /* m, bent pipe length */
     double lab_casing_od, lab_casing_id; /* m, NAN when absent */
     int nchain_pipes;
     struct pipe *chain_pipes; /* owned; default: the candidates */
@@ -110,9 +110,9 @@ struct design {
     double spring_length;      /* m, one inter-block spring, lab.springs.length (0.48) */
     double min_clearance;      /* m, least radial gap block-casing, lab.min_clearance (0.003) */
     double wireline_allowance; /* m, per end outside the bent pipe, lab.wireline_allowance (3) */
-    int blocks;                    /* number of rigid blocks, 0 = choose automatically */
-    double wireline_rating;        /* N, NAN when absent */
-    double pipe_rating;            /* N, lab chain pipe load rating, NAN when absent */
+    int blocks;                /* number of rigid blocks, 0 = choose automatically */
+    double wireline_rating;    /* N, NAN when absent */
+    double pipe_rating;        /* N, lab chain pipe load rating, NAN when absent */
 
     /* catalog: the name or path given (default "drillpipe"), the file used, the catalog */
     char catalog_name[256];

@@ -232,8 +232,9 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
         return NULL;
     }
     if (in->blocks < 0 || in->blocks > SCALE_MAX_BLOCKS) {
-        diag_set(d, EXIT_BAD_INPUT, "", 0, 0, "number of rigid blocks must be 0 (automatic) to %d, got '%d'",
-                 SCALE_MAX_BLOCKS, in->blocks);
+        diag_set(d, EXIT_BAD_INPUT, "", 0, 0,
+                 "number of rigid blocks must be 0 (automatic) to %d, got '%d'", SCALE_MAX_BLOCKS,
+                 in->blocks);
         return NULL;
     }
     /* 0 / NaN (and < 0 for the allowance) take the defaults; infinities do not */

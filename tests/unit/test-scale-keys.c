@@ -153,8 +153,7 @@ static void test_errors(void)
         snprintf(buf, sizeof buf, "%s:%d:%d: error: %s", d.file, d.line, d.col, d.msg);
         snprintf(what, sizeof what, "rejected at its key: %.*s", (int)strlen(bad[i].yaml) - 1,
                  bad[i].yaml);
-        test_ok(des == NULL && d.status == EXIT_BAD_INPUT && strstr(buf, bad[i].msg) != NULL,
-                what);
+        test_ok(des == NULL && d.status == EXIT_BAD_INPUT && strstr(buf, bad[i].msg) != NULL, what);
         if (i == 0)
             test_str(d.file, BUFNAME, "the error names the design file");
         if (des != NULL || strstr(buf, bad[i].msg) == NULL)
@@ -167,7 +166,8 @@ static void test_errors(void)
 static void test_spring_length(void)
 {
     struct diag d;
-    struct scale_result *a = c47_sized("", &d), *b = c47_sized("  springs: { length: 0.58 m }\n", &d);
+    struct scale_result *a = c47_sized("", &d),
+                        *b = c47_sized("  springs: { length: 0.58 m }\n", &d);
     const double delta = 0.10; /* 0.58 - 0.48 m */
     size_t i, j;
     int ok_len = 1, ok_free = 1, ok_slack = 1, ok_blocks = 1, ok_top = 1, n_multi = 0;
@@ -254,8 +254,7 @@ out:
 static void test_wireline_allowance(void)
 {
     struct diag d;
-    struct scale_result *a = c47_sized("", &d),
-                        *b = c47_sized("  wireline_allowance: 5 m\n", &d);
+    struct scale_result *a = c47_sized("", &d), *b = c47_sized("  wireline_allowance: 5 m\n", &d);
     size_t i, j;
     int ok = 1, same = 1;
 
@@ -433,7 +432,8 @@ static int texts_clean(const struct check_result *c)
 
     for (k = 0; k < c->npair; k++)
         for (i = 0; i < c->pair[k].nitem; i++)
-            if (strstr(c->pair[k].item[i].detail, "nan") || strstr(c->pair[k].item[i].detail, "inf"))
+            if (strstr(c->pair[k].item[i].detail, "nan") ||
+                strstr(c->pair[k].item[i].detail, "inf"))
                 return 0;
     for (i = 0; i < c->nbom; i++)
         if (strstr(c->bom[i].spec, "nan") || strstr(c->bom[i].spec, "inf"))
@@ -488,6 +488,21 @@ static void test_straight_and_missing(void)
     b = bom(c, "bent pipe (casing)");
     test_ok(b != NULL && strstr(b->spec, "tightest radius none (straight)") != NULL,
             "bill: a straight bent pipe has no radius");
+    check_result_free(c);
+    scale_result_free(r);
+
+    /* the bit at the section's bottom: no string below, so no lower wireline target */
+    plain_input(&in, 0, 1);
+    in.length_below = 0;
+    r = scale_compute(&in, &d);
+    c = r != NULL ? check_run(r, &d) : NULL;
+    if (!test_ok(c != NULL && c->npass == 1, "no string below: sizes and passes"))
+        goto out;
+    test_ok(isnan(r->cand[0].chain[0].wire_lower_stiffness), "lower wireline target: none");
+    b = bom(c, "lower wireline");
+    test_ok(b != NULL && strstr(b->spec, "target stiffness any (no string beyond the section)"),
+            "bill: no lower wireline stiffness to aim at");
+    test_ok(texts_clean(c), "no string below: no nan or inf in the texts");
     check_result_free(c);
     scale_result_free(r);
 
