@@ -245,7 +245,7 @@ struct fit_ctx {
     struct diag *d;
     int failed;
     /* the last evaluation, reused by the Jacobian at the same point */
-    gsl_vector *last_q, *last_f, *qh, *fh;
+    gsl_vector *last_q, *last_f, *qh, *fh, *f0;
     int have_last;
 };
 
@@ -321,33 +321,26 @@ static int eval_df(const gsl_vector *q, void *params, gsl_matrix *J)
     struct fit_ctx *x = params;
     size_t i, r;
     int same = x->have_last, status;
-    gsl_vector *f0 = gsl_vector_alloc(x->nres);
+    gsl_vector *f0 = x->f0;
 
-    if (f0 == NULL)
-        return GSL_ENOMEM;
     for (i = 0; same && i < x->np; i++)
         same = gsl_vector_get(q, i) == gsl_vector_get(x->last_q, i);
     if (same)
         gsl_vector_memcpy(f0, x->last_f);
-    else if ((status = eval_f(q, params, f0)) != GSL_SUCCESS) {
-        gsl_vector_free(f0);
+    else if ((status = eval_f(q, params, f0)) != GSL_SUCCESS)
         return status;
-    }
     for (i = 0; i < x->np; i++) {
         double h = x->o->fd_step;
         gsl_vector_memcpy(x->qh, q);
         gsl_vector_set(x->qh, i, gsl_vector_get(q, i) + h);
-        if ((status = eval_f(x->qh, params, x->fh)) != GSL_SUCCESS) {
-            gsl_vector_free(f0);
+        if ((status = eval_f(x->qh, params, x->fh)) != GSL_SUCCESS)
             return status;
-        }
         for (r = 0; r < x->nres; r++)
             gsl_matrix_set(J, r, i, (gsl_vector_get(x->fh, r) - gsl_vector_get(f0, r)) / h);
     }
     /* leave f at q as the last evaluation */
     gsl_vector_memcpy(x->last_q, q);
     gsl_vector_memcpy(x->last_f, f0);
-    gsl_vector_free(f0);
     return GSL_SUCCESS;
 }
 
@@ -546,8 +539,10 @@ int fit_run(const struct chain *c, const struct riglog *const *logs, size_t nlog
     x.qh = gsl_vector_alloc(x.np);
     x.last_f = gsl_vector_alloc(x.nres);
     x.fh = gsl_vector_alloc(x.nres);
+    x.f0 = gsl_vector_alloc(x.nres);
     q0 = gsl_vector_alloc(x.np);
-    if (x.last_q == NULL || x.qh == NULL || x.last_f == NULL || x.fh == NULL || q0 == NULL) {
+    if (x.last_q == NULL || x.qh == NULL || x.last_f == NULL || x.fh == NULL || x.f0 == NULL ||
+        q0 == NULL) {
         diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
         goto done;
     }
@@ -598,6 +593,7 @@ done:
     gsl_vector_free(x.qh);
     gsl_vector_free(x.last_f);
     gsl_vector_free(x.fh);
+    gsl_vector_free(x.f0);
     free_runs(x.lr, x.nlogs);
     fit_result_free(res);
     return rc;

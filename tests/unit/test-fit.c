@@ -165,6 +165,21 @@ static void test_acceptance(void)
         test_abs(r->corr[1], r->corr[2], 1e-12, "correlation is symmetric");
         test_ok(r->corr[1] < 0 && r->corr[1] > -1, "mu and damping negatively correlated");
         test_ok(r->dof == noisy->n - 2, "degrees of freedom = samples - parameters");
+        /* the fitted values set into a chain reproduce the fit's residual RMS */
+        {
+            struct chain *k = chain_copy(c);
+            struct fit_compare cmp[2];
+            struct diag d;
+            double sheave;
+            diag_clear(&d);
+            fit_apply(r, k, &sheave);
+            test_ok(k->friction.mu == r->param[0].value &&
+                        k->block[2].damping == r->param[1].value && sheave == 0,
+                    "fit_apply sets friction and damping");
+            test_ok(fit_compare_run(k, noisy, cmp, NULL, &d) == 0, "compare with the fitted chain");
+            test_rel(cmp[0].rms, r->rms_top, 1e-9, "compare rms = fit rms at the estimates");
+            chain_free(k);
+        }
     }
     fit_result_free(r);
     riglog_free(clean);
