@@ -378,9 +378,13 @@ static void bill(const struct scale_result *r, const struct check_pair *p, enum 
         snprintf(e, sizeof e, "none (straight)");
     else
         LEN(e, r->lab_radius, 3);
+    if (isfinite(r->casing_od))
+        DIAM(a, r->casing_od);
+    else /* lab.casing.od is optional */
+        snprintf(a, sizeof a, "not given");
     add_bom(c, "bent pipe (casing)", r->lab_length * lf, lu,
-            "OD %s, ID %s, bent %.1f to %.1f deg, tightest radius %s", DIAM(a, r->casing_od),
-            DIAM(b, r->casing_id), inc0 * deg, inc1 * deg, e);
+            "OD %s, ID %s, bent %.1f to %.1f deg, tightest radius %s", a, DIAM(b, r->casing_id),
+            inc0 * deg, inc1 * deg, e);
     add_bom(c, "transition pipe", 1, "pcs", "casing as above, bent %.1f to 90.0 deg", inc1 * deg);
     add_bom(c, "horizontal pipe (optional)", 1, "pcs", "casing as above, for later tests");
     if (field)

@@ -491,9 +491,11 @@ static void test_straight_and_missing(void)
     check_result_free(c);
     scale_result_free(r);
 
-    /* the bit at the section's bottom: no string below, so no lower wireline target */
+    /* the bit at the section's bottom: no string below, so no lower wireline
+       target; and no casing OD given (lab.casing.od is optional) */
     plain_input(&in, 0, 1);
     in.length_below = 0;
+    in.casing_od = NAN;
     r = scale_compute(&in, &d);
     c = r != NULL ? check_run(r, &d) : NULL;
     if (!test_ok(c != NULL && c->npass == 1, "no string below: sizes and passes"))
@@ -502,7 +504,10 @@ static void test_straight_and_missing(void)
     b = bom(c, "lower wireline");
     test_ok(b != NULL && strstr(b->spec, "target stiffness any (no string beyond the section)"),
             "bill: no lower wireline stiffness to aim at");
-    test_ok(texts_clean(c), "no string below: no nan or inf in the texts");
+    b = bom(c, "bent pipe (casing)");
+    test_ok(b != NULL && strstr(b->spec, "OD not given, ID 0.1214 m") != NULL,
+            "bill: casing OD not given");
+    test_ok(texts_clean(c), "no string below, no casing OD: no nan or inf in the texts");
     check_result_free(c);
     scale_result_free(r);
 
