@@ -5,6 +5,7 @@ AM_CPPFLAGS = -I$(top_srcdir)/src -DPKGDATADIR='"$(pkgdatadir)"'
 AM_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra $(SAN_CFLAGS) \
 	$(YAML_CFLAGS) $(CAIRO_CFLAGS) $(PANGO_CFLAGS) $(GSL_CFLAGS)
 AM_LDFLAGS = $(SAN_CFLAGS)
+dist_man_MANS = man/bendrig.1
 BENDRIG_LIBS = libbendrig.a $(YAML_LIBS) $(PANGO_LIBS) $(CAIRO_LIBS) $(GSL_LIBS) -lm
 
 ## The core library: everything but main.c.  Each block below belongs to one
@@ -150,9 +151,8 @@ check-local: $(UNIT_TESTS) bendrig
 	  builddir="$(abs_top_builddir)" \
 	  $(SHELL) $(top_srcdir)/tests/run-tests $(UNIT_TESTS)
 
-EXTRA_DIST = bootstrap README.md .clang-format .ci/run tests/run-tests \
+EXTRA_DIST = bootstrap README.md .clang-format .ci/run tests/run-tests tests/lsan.supp \
 	tests/cli tests/data designs templates
-dist_man_MANS = man/bendrig.1
 
 designsdir = $(pkgdatadir)/designs
 catalogsdir = $(pkgdatadir)/catalogs
