@@ -729,6 +729,12 @@ static int h_chain_rating(struct yamldoc *y, yaml_node_t *v, void *vc, struct di
                                   &((struct ctx *)vc)->des->pipe_rating, d);
 }
 
+/* lab.circulation: draw the parts for future circulation tests (issue 6). */
+static int h_circulation(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_bool(y, v, "lab.circulation", &((struct ctx *)vc)->des->circulation, d);
+}
+
 static const struct yamldoc_key lab_keys[] = {
     {"bent_pipe_length", YAML_SCALAR_NODE, h_lab_length, 0},
     {"casing", YAML_MAPPING_NODE, h_casing, 0},
@@ -740,6 +746,7 @@ static const struct yamldoc_key lab_keys[] = {
     {"chain_rating", YAML_SCALAR_NODE, h_chain_rating, 0},
     {"min_clearance", YAML_SCALAR_NODE, h_min_clearance, 0},
     {"wireline_allowance", YAML_SCALAR_NODE, h_wire_allowance, 0},
+    {"circulation", YAML_SCALAR_NODE, h_circulation, 0},
     {NULL, 0, NULL, 0},
 };
 
@@ -805,6 +812,7 @@ static void set_defaults(struct design *des)
     des->min_clearance = SCALE_DEFAULT_MIN_CLEARANCE;
     des->wireline_allowance = SCALE_DEFAULT_WIRELINE_ALLOWANCE;
     des->blocks = 0;
+    des->circulation = 0;
     des->wireline_rating = des->pipe_rating = NAN;
     des->below_from_survey = 1;
 }

@@ -113,6 +113,7 @@ struct design {
     int blocks;                /* number of rigid blocks, 0 = choose automatically */
     double wireline_rating;    /* N, NAN when absent */
     double pipe_rating;        /* N, lab chain pipe load rating, NAN when absent */
+    int circulation;           /* 1: draw the circulation-test parts, lab.circulation (0) */
 
     /* catalog: the name or path given (default "drillpipe"), the file used, the catalog */
     char catalog_name[256];

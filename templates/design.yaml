@@ -42,5 +42,6 @@ lab:                                             # (optional)
   # wireline_allowance: 3 m                      # per end outside the bent pipe
   # blocks: 3                                    # rigid blocks (default: automatic)
   # wireline: { rating: 10 kN }
+  # circulation: false                           # true: draw the circulation-test parts
 
 catalog: drillpipe                               # (optional) a shipped name or a path
