@@ -1,5 +1,5 @@
 /*
- * bendrig design DESIGN [-o DIR] [--model M] [--circulation]: the main job.
+ * bendrig design DESIGN [-o DIR] [--model M] [--[no-]circulation]: the main job.
  * Runs everything for one design and writes into DIR (default
  * ./DESIGNNAME-out/): report.pdf, layout.pdf, size.csv, drag.csv,
  * check.txt, and hkl.csv when the design has a simulation block.  Every
@@ -31,11 +31,11 @@
 
 extern const struct cmd_entry cmd_design_entry;
 
-enum { OPT_MODEL = CMD_OPT_BASE, OPT_CIRCULATION };
+enum { OPT_MODEL = CMD_OPT_BASE, OPT_CIRCULATION, OPT_NO_CIRCULATION };
 
 struct design_ctx {
     enum drag_model model;
-    int circulation;
+    int circulation; /* -1 = the design's lab.circulation, else the option */
 };
 
 /* The files of one run: staged in stage/, moved to dir/ at the end. */
@@ -47,7 +47,7 @@ struct design_out {
     char file[DESIGN_MAX_FILES][32];
 };
 
-/* Handle --model and --circulation. */
+/* Handle --model, --circulation and --no-circulation. */
 static int design_opt(int key, const char *arg, void *ctx)
 {
     struct design_ctx *c = ctx;
@@ -59,6 +59,8 @@ static int design_opt(int key, const char *arg, void *ctx)
     }
     if (key == OPT_CIRCULATION)
         c->circulation = 1;
+    if (key == OPT_NO_CIRCULATION)
+        c->circulation = 0;
     return 0;
 }
 
@@ -228,9 +230,10 @@ static int run(int argc, char **argv)
     static const struct option longopts[] = {
         {"model", required_argument, NULL, OPT_MODEL},
         {"circulation", no_argument, NULL, OPT_CIRCULATION},
+        {"no-circulation", no_argument, NULL, OPT_NO_CIRCULATION},
         {NULL, 0, NULL, 0},
     };
-    struct design_ctx ctx = {DRAG_SOFT_STRING, 0};
+    struct design_ctx ctx = {DRAG_SOFT_STRING, -1};
     struct cmd_opts o;
     struct design *des;
     struct report_data rd;
@@ -261,7 +264,9 @@ static int run(int argc, char **argv)
     }
     progress("sizing and checks", &t0);
     clock_gettime(CLOCK_MONOTONIC, &t0);
-    if (report_simulate(&rd, &d) < 0) {
+    if (ctx.circulation >= 0)
+        rd.circulation = ctx.circulation;
+    if (report_simulate(&rd, &d) < 0 || report_compare(&rd, &d) < 0) {
         rc = cmd_fail(&d);
         goto done;
     }
@@ -318,7 +323,6 @@ static int run(int argc, char **argv)
     if (report_write(out_path(&out, "report.pdf", p, sizeof p), &rd, &d) < 0)
         goto fail_diag;
     report_layout(&rd, &li);
-    li.circulation = ctx.circulation;
     if (layout_write(out_path(&out, "layout.pdf", p, sizeof p), &li, &d) < 0)
         goto fail_diag;
     progress("drawing", &t0);
@@ -345,7 +349,9 @@ const struct cmd_entry cmd_design_entry = {
     .help = "  -o DIR              output directory (default ./DESIGNNAME-out/)\n"
             "  --model M           drag model for the sizing: chord, soft-string (default),\n"
             "                      discrete\n"
-            "  --circulation       draw the parts for future circulation tests\n"
+            "  --circulation       draw the parts for future circulation tests in the\n"
+            "                      layout and the report (default: lab.circulation)\n"
+            "  --no-circulation    leave them out even when the design asks for them\n"
             "Writes report.pdf, layout.pdf, size.csv, drag.csv, check.txt and, when the\n"
             "design has a simulation block, hkl.csv.  Exit status as `bendrig check`.\n",
     .min_args = 1,

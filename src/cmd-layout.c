@@ -1,5 +1,5 @@
 /*
- * bendrig layout DESIGN [-o FILE] [--model M] [--circulation]: the rig
+ * bendrig layout DESIGN [-o FILE] [--model M] [--[no-]circulation]: the rig
  * drawing.  Sizes and checks the design, takes the recommended (field pipe,
  * chain pipe) pair and draws a to-scale side elevation of the lab rig with
  * numbered call-outs, a parts list, dimension lines, a scale bar and a
@@ -17,14 +17,14 @@
 
 extern const struct cmd_entry cmd_layout_entry;
 
-enum { OPT_MODEL = CMD_OPT_BASE, OPT_CIRCULATION };
+enum { OPT_MODEL = CMD_OPT_BASE, OPT_CIRCULATION, OPT_NO_CIRCULATION };
 
 struct layout_ctx {
     enum drag_model model;
-    int circulation;
+    int circulation; /* -1 = the design's lab.circulation, else the option */
 };
 
-/* Handle --model and --circulation. */
+/* Handle --model, --circulation and --no-circulation. */
 static int layout_opt(int key, const char *arg, void *ctx)
 {
     struct layout_ctx *c = ctx;
@@ -36,6 +36,8 @@ static int layout_opt(int key, const char *arg, void *ctx)
     }
     if (key == OPT_CIRCULATION)
         c->circulation = 1;
+    if (key == OPT_NO_CIRCULATION)
+        c->circulation = 0;
     return 0;
 }
 
@@ -45,9 +47,10 @@ static int run(int argc, char **argv)
     static const struct option longopts[] = {
         {"model", required_argument, NULL, OPT_MODEL},
         {"circulation", no_argument, NULL, OPT_CIRCULATION},
+        {"no-circulation", no_argument, NULL, OPT_NO_CIRCULATION},
         {NULL, 0, NULL, 0},
     };
-    struct layout_ctx ctx = {DRAG_SOFT_STRING, 0};
+    struct layout_ctx ctx = {DRAG_SOFT_STRING, -1};
     struct cmd_opts o;
     struct design *des;
     struct report_data rd;
@@ -67,7 +70,8 @@ static int run(int argc, char **argv)
         return cmd_fail(&d);
     }
     report_layout(&rd, &li);
-    li.circulation = ctx.circulation;
+    if (ctx.circulation >= 0)
+        li.circulation = ctx.circulation;
     status = layout_write(o.output ? o.output : "layout.pdf", &li, &d) < 0 ? cmd_fail(&d) : EXIT_OK;
     report_data_free(&rd);
     design_free(des);
@@ -81,7 +85,9 @@ const struct cmd_entry cmd_layout_entry = {
     .help = "  -o FILE             output file, .pdf, .svg or .png (default layout.pdf)\n"
             "  --model M           drag model for the sizing: chord, soft-string (default),\n"
             "                      discrete\n"
-            "  --circulation       also draw the parts for future circulation tests\n",
+            "  --circulation       also draw the parts for future circulation tests\n"
+            "                      (default: the design's lab.circulation)\n"
+            "  --no-circulation    leave them out even when the design asks for them\n",
     .min_args = 1,
     .max_args = 1,
     .run = run,

@@ -1,8 +1,11 @@
 /*
- * bendrig report DESIGN [-o FILE] [--model M]: the multi-page A4 design
- * report (summary, trajectory, lab profile, sizing tables, static forces,
- * checks and bill of materials, survey appendix) as a PDF.  With
- * SOURCE_DATE_EPOCH set, the same input gives a byte-identical file.
+ * bendrig report DESIGN [-o FILE] [--model M] [--[no-]circulation]: the
+ * multi-page A4 design report (summary, trajectory, lab profile, sizing
+ * tables, static forces, checks and bill of materials, the simulation and
+ * its comparison with the design's rig logs, survey appendix) as a PDF.  A
+ * file with only `simulation:` and `measurements:` blocks gets a short
+ * report of the simulation and the logs.  With SOURCE_DATE_EPOCH set, the
+ * same input gives a byte-identical file.
  */
 #include <stdio.h>
 #include <string.h>
@@ -14,18 +17,27 @@
 
 extern const struct cmd_entry cmd_report_entry;
 
-enum { OPT_MODEL = CMD_OPT_BASE };
+enum { OPT_MODEL = CMD_OPT_BASE, OPT_CIRCULATION, OPT_NO_CIRCULATION };
 
-/* Handle --model. */
+struct report_ctx {
+    enum drag_model model;
+    int circulation; /* -1 = the design's lab.circulation, else the option */
+};
+
+/* Handle --model, --circulation and --no-circulation. */
 static int report_opt(int key, const char *arg, void *ctx)
 {
-    enum drag_model *m = ctx;
+    struct report_ctx *c = ctx;
 
-    if (key == OPT_MODEL && drag_model_parse(arg, m) != 0) {
+    if (key == OPT_MODEL && drag_model_parse(arg, &c->model) != 0) {
         cmd_usage_error(&cmd_report_entry,
                         "--model must be chord, soft-string or discrete, got '%s'", arg);
         return -1;
     }
+    if (key == OPT_CIRCULATION)
+        c->circulation = 1;
+    if (key == OPT_NO_CIRCULATION)
+        c->circulation = 0;
     return 0;
 }
 
@@ -34,27 +46,31 @@ static int run(int argc, char **argv)
 {
     static const struct option longopts[] = {
         {"model", required_argument, NULL, OPT_MODEL},
+        {"circulation", no_argument, NULL, OPT_CIRCULATION},
+        {"no-circulation", no_argument, NULL, OPT_NO_CIRCULATION},
         {NULL, 0, NULL, 0},
     };
-    enum drag_model model = DRAG_SOFT_STRING;
+    struct report_ctx ctx = {DRAG_SOFT_STRING, -1};
     struct cmd_opts o;
     struct design *des;
     struct report_data rd;
     struct diag d;
     int status, first;
 
-    first = cmd_parse(&cmd_report_entry, argc, argv, longopts, report_opt, &model, &o, &status);
+    first = cmd_parse(&cmd_report_entry, argc, argv, longopts, report_opt, &ctx, &o, &status);
     if (first < 0)
         return status;
     diag_clear(&d);
-    des = design_load(argv[first], &d);
+    des = report_load(argv[first], &d);
     if (des == NULL)
         return cmd_fail(&d);
-    if (report_collect(des, model, &rd, &d) < 0) {
+    if (report_collect(des, ctx.model, &rd, &d) < 0) {
         design_free(des);
         return cmd_fail(&d);
     }
-    if (report_simulate(&rd, &d) < 0) {
+    if (ctx.circulation >= 0)
+        rd.circulation = ctx.circulation;
+    if (report_simulate(&rd, &d) < 0 || report_compare(&rd, &d) < 0) {
         report_data_free(&rd);
         design_free(des);
         return cmd_fail(&d);
@@ -72,6 +88,9 @@ const struct cmd_entry cmd_report_entry = {
     .help = "  -o FILE             output PDF (default report.pdf)\n"
             "  --model M           drag model for the sizing: chord, soft-string (default),\n"
             "                      discrete\n"
+            "  --circulation       list the circulation-test parts (default: the design's\n"
+            "                      lab.circulation)\n"
+            "  --no-circulation    leave them out even when the design asks for them\n"
             "Set SOURCE_DATE_EPOCH for a reproducible document date.\n",
     .min_args = 1,
     .max_args = 1,

@@ -570,8 +570,8 @@ double layout_scale(const struct layout_input *in, double w, double h)
 static void draw_column(cairo_t *cr, PangoLayout *l, const struct layout_input *in, double x,
                         double y, double w, double h, double scale_n)
 {
-    struct layout_part parts[24];
-    int np = layout_parts(in, parts, 24), i;
+    struct layout_part parts[LAYOUT_MAX_PARTS];
+    int np = layout_parts(in, parts, LAYOUT_MAX_PARTS), i;
     double yy = y, th, tb_h = 92, numw = 16, namew = 84;
     char buf[512], *e1, *e2;
 

@@ -53,6 +53,9 @@ struct layout_input {
     int circulation;                         /* 1 = draw the circulation parts (10, 12-16, 20) */
 };
 
+/* Room for every part of the parts list (thesis ch. 3.3 numbers 20). */
+#define LAYOUT_MAX_PARTS 24
+
 /* A call-out of the drawing: its number, name and size text (for the parts list). */
 struct layout_part {
     int number;

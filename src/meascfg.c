@@ -208,6 +208,7 @@ static const struct yamldoc_key fit_keys[] = {
 
 static int h_fit(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 {
+    ((struct mctx *)c)->m->fit_given = 1;
     return yamldoc_walk_map(y, v, "fit", fit_keys, c, d);
 }
 

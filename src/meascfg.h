@@ -41,6 +41,7 @@ struct meas_config {
     struct fit_options fit;
     double steady_from, steady_to; /* s, NAN = automatic */
     int line;                      /* source line of the block */
+    int fit_given;                 /* 1 when the block has a `fit:` entry */
 };
 
 #endif

@@ -12,11 +12,15 @@
 #include "chain.h"
 #include "chainbuild.h"
 #include "design.h"
+#include "fit.h"
+#include "meascfg.h"
 #include "page.h"
 #include "plot.h"
+#include "riglog.h"
 #include "simcfg.h"
 #include "survey.h"
 #include "trajectory.h"
+#include "yamldoc.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -30,8 +34,14 @@
 #define PLOT_MID 230.0
 #define PLOT_SHORT 200.0
 #define KEEP 120.0
+/* A section starts on the page of the one before when this share of the text height is free. */
+#define SECTION_MIN_FREE 0.45
+/* Space above a section heading that continues a page (pt). */
+#define SECTION_GAP 18.0
 /* Most points a plot series copies (the rest are thinned evenly). */
 #define REPORT_MAX_POINTS 4000
+
+static const char *base_name(const char *p);
 
 static const enum drag_model models[REPORT_NMODELS] = {DRAG_CHORD, DRAG_SOFT_STRING, DRAG_DISCRETE};
 
@@ -60,6 +70,13 @@ void report_data_free(struct report_data *rd)
         free(rd->drag[m].st);
     chain_result_free(rd->sim);
     chain_free(rd->sim_chain);
+    for (size_t i = 0; i < rd->nmeas; i++) {
+        riglog_free(rd->meas[i].log);
+        chain_result_free(rd->meas[i].run);
+        chain_result_free(rd->meas[i].run_fit);
+    }
+    free(rd->meas);
+    fit_result_free(rd->fit);
     memset(rd, 0, sizeof *rd);
 }
 
@@ -106,8 +123,14 @@ int report_collect(const struct design *des, int model, struct report_data *rd, 
     memset(rd, 0, sizeof *rd);
     rd->des = des;
     rd->model = model;
+    rd->circulation = des->circulation;
     gmtime_r(&t, &tm);
     strftime(rd->date, sizeof rd->date, "%Y-%m-%d", &tm);
+    if (des->survey == NULL) {
+        /* A simulation-only file (report_load): nothing to size. */
+        snprintf(rd->source, sizeof rd->source, "no survey: simulation and measurements only");
+        return 0;
+    }
     {
         const char *b = strrchr(des->survey_path, '/');
         char file[128];
@@ -180,6 +203,9 @@ int report_simulate(struct report_data *rd, struct diag *d)
 
     if (sim == NULL)
         return 0;
+    if (sim->source != SIM_CHAIN_LIST && rd->des->survey == NULL)
+        return diag_set(d, EXIT_BAD_INPUT, rd->des->path, 0, 0,
+                        "simulation.chain: lab and field need a design with a survey");
     if (sim->source != SIM_CHAIN_LIST) {
         if (chainbuild_from_design(rd->des, sim, 0, NAN, &c, d) < 0)
             return -1;
@@ -206,6 +232,145 @@ fail:
     chain_ws_free(w);
     chain_free(c);
     return -1;
+}
+
+/* Top-level keys of a file without `survey:` (name, simulation, measurements). */
+static int h_name(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    struct design *des = ctx;
+
+    free(des->name);
+    return yamldoc_strdup(y, v, "name", &des->name, d);
+}
+
+static int h_sim(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return simcfg_parse(y, v, &((struct design *)ctx)->sim, d);
+}
+
+static int h_meas(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return meascfg_parse(y, v, &((struct design *)ctx)->meas, d);
+}
+
+static const struct yamldoc_key sim_only_keys[] = {
+    {"name", YAML_SCALAR_NODE, h_name, 0},
+    {"description", YAML_SCALAR_NODE, NULL, 0},
+    {"simulation", YAML_MAPPING_NODE, h_sim, YAMLDOC_REQUIRED},
+    {"measurements", YAML_MAPPING_NODE, h_meas, 0},
+    {NULL, 0, NULL, 0},
+};
+
+struct design *report_load(const char *path, struct diag *d)
+{
+    struct yamldoc y;
+    yaml_node_t *root;
+    struct design *des;
+
+    memset(&y, 0, sizeof y);
+    if (yamldoc_load_file(&y, path, d) < 0) {
+        yamldoc_free(&y);
+        return NULL;
+    }
+    root = yamldoc_root(&y);
+    if (yamldoc_expect(&y, root, YAML_MAPPING_NODE, "a design", d) < 0 ||
+        yamldoc_map_get(&y, root, "survey") != NULL) {
+        /* a full design (or not a mapping: design_load says so the same way) */
+        yamldoc_free(&y);
+        return design_load(path, d);
+    }
+    des = calloc(1, sizeof *des);
+    if (des == NULL) {
+        yamldoc_free(&y);
+        diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        return NULL;
+    }
+    trunc_copy(des->path, sizeof des->path, path);
+    if (yamldoc_walk_map(&y, root, "the design", sim_only_keys, des, d) < 0) {
+        yamldoc_free(&y);
+        design_free(des);
+        return NULL;
+    }
+    yamldoc_free(&y);
+    return des;
+}
+
+/* Compare one log with the chain c (and its fitted copy cf, may be NULL) into m. */
+static int compare_log(const struct chain *c, const struct chain *cf, double sheave, double wrap,
+                       struct report_meas *m, struct diag *d)
+{
+    const struct riglog *log = m->log;
+
+    if (fit_compare_run(c, log, m->cmp, &m->run, d) < 0)
+        return -1;
+    if (cf == NULL)
+        return 0;
+    if (fit_compare_run(cf, log, m->cmp_fit, &m->run_fit, d) < 0)
+        return -1;
+    /* The fitted sheave multiplies the top load (Euler-Eytelwein capstan, see fit.h). */
+    if (sheave > 0 && log->top != NULL && log->ntop > 0 &&
+        fit_compare(log, m->run_fit, 0, exp(sheave * wrap), &m->cmp_fit[0], d) < 0)
+        return -1;
+    return 0;
+}
+
+int report_compare(struct report_data *rd, struct diag *d)
+{
+    const struct meas_config *mc = rd->des->meas;
+    struct chain *cf = NULL;
+    size_t i;
+
+    if (mc == NULL || mc->nlogs == 0 || rd->sim_chain == NULL)
+        return 0;
+    rd->meas = calloc(mc->nlogs, sizeof *rd->meas);
+    if (rd->meas == NULL)
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+    rd->nmeas = mc->nlogs;
+    for (i = 0; i < mc->nlogs; i++) {
+        struct report_meas *m = &rd->meas[i];
+        m->log = riglog_read(mc->logs[i].path, d);
+        if (m->log == NULL) {
+            /* a file that cannot be read at all: point at the design's log entry */
+            if (d->line == 0) {
+                char msg[sizeof d->msg];
+                trunc_copy(msg, sizeof msg, d->msg);
+                diag_set(d, EXIT_BAD_INPUT, rd->des->path, mc->logs[i].line, mc->logs[i].col,
+                         "cannot read log '%s': %s", mc->logs[i].path, msg);
+            }
+            return -1;
+        }
+        trunc_copy(m->file, sizeof m->file, base_name(mc->logs[i].path));
+    }
+    if (mc->fit_given) {
+        struct diag df;
+        struct riglog **logs = malloc(rd->nmeas * sizeof *logs);
+        if (logs == NULL)
+            return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        for (i = 0; i < rd->nmeas; i++)
+            logs[i] = rd->meas[i].log;
+        diag_clear(&df);
+        /* A fit that cannot run is told in the report, not an error of the report. */
+        if (fit_run(rd->sim_chain, (const struct riglog *const *)logs, rd->nmeas, &mc->fit,
+                    &rd->fit, &df) < 0) {
+            rd->fit = NULL;
+            trunc_copy(rd->fit_why, sizeof rd->fit_why, df.msg);
+        }
+        free(logs);
+        if (rd->fit != NULL) {
+            cf = chain_copy(rd->sim_chain);
+            if (cf == NULL)
+                return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+            fit_apply(rd->fit, cf, &rd->fit_sheave);
+        }
+    }
+    for (i = 0; i < rd->nmeas; i++)
+        if (compare_log(rd->sim_chain, cf, rd->fit_sheave, mc->fit.sheave_wrap, &rd->meas[i], d) <
+            0) {
+            chain_free(cf);
+            return -1;
+        }
+    chain_free(cf);
+    return 0;
 }
 
 void report_layout(const struct report_data *rd, struct layout_input *li)
@@ -242,6 +407,7 @@ void report_layout(const struct report_data *rd, struct layout_input *li)
     li->counterweight = cd->lab.counterweight;
     li->lab_force_upper = cd->lab.f.upper;
     li->lab_force_lower = cd->lab.f.lower;
+    li->circulation = rd->circulation;
 }
 
 /* ---- formatting ---- */
@@ -253,6 +419,16 @@ static const char *num(char *buf, size_t n, double v, int prec)
         snprintf(buf, n, isinf(v) ? (v > 0 ? "inf" : "-inf") : "-");
     else
         snprintf(buf, n, "%.*f", prec, v);
+    return buf;
+}
+
+/* Print v with 4 significant digits into buf, "-" when not a number. */
+static const char *sig4(char *buf, size_t n, double v)
+{
+    if (isnan(v))
+        snprintf(buf, n, "-");
+    else
+        snprintf(buf, n, "%.4g", v);
     return buf;
 }
 
@@ -320,6 +496,18 @@ static const char *base_name(const char *p)
     const char *s = strrchr(p, '/');
 
     return s ? s + 1 : p;
+}
+
+/* Start a level-1 section: on this page when enough of it is free, else on the next. */
+static void section(struct page_doc *doc, const char *title)
+{
+    double body = doc->h - doc->mt - doc->mb;
+
+    if (doc->y > doc->mt && page_left(doc) < SECTION_MIN_FREE * body)
+        page_break(doc);
+    else if (doc->y > doc->mt)
+        page_skip(doc, SECTION_GAP);
+    page_heading(doc, 1, title, KEEP);
 }
 
 /* ---- pages ---- */
@@ -430,8 +618,7 @@ static void page_trajectory(struct page_doc *doc, const struct report_data *rd)
     struct plot p[2];
     char buf[160];
 
-    page_break(doc);
-    page_heading(doc, 1, "2. Field trajectory", KEEP);
+    section(doc, "2. Field trajectory");
     if (hz == NULL || incd == NULL || dls == NULL)
         goto done;
     for (i = 0; i < n; i++) {
@@ -521,8 +708,7 @@ static void page_lab(struct page_doc *doc, const struct report_data *rd)
     int i, s;
     char buf[200];
 
-    page_break(doc);
-    page_heading(doc, 1, "3. Lab profile and chain", KEEP);
+    section(doc, "3. Lab profile and chain");
     if (ch == NULL || pr == NULL)
         return;
     x0 = malloc((3 * (size_t)ch->nblock + 1) * sizeof *x0);
@@ -610,8 +796,7 @@ static void page_sizing(struct page_doc *doc, const struct report_data *rd)
     size_t i, j;
     char buf[96];
 
-    page_break(doc);
-    page_heading(doc, 1, "4. Sizing (the spreadsheet's Appendix D)", KEEP);
+    section(doc, "4. Sizing (the spreadsheet's Appendix D)");
     textf(doc, PAGE_BODY_PT,
           "Field forces from the %s drag model, pulling out. Lab = field / %.1f; counterweight = "
           "lab lower force x efficiency^%d / (%.2f x %.2f m/s^2).",
@@ -713,8 +898,7 @@ static void page_forces(struct page_doc *doc, const struct report_data *rd)
     int m;
     char head[64];
 
-    page_break(doc);
-    page_heading(doc, 1, "5. Static forces", KEEP);
+    section(doc, "5. Static forces");
     textf(doc, PAGE_BODY_PT,
           "Pulling out the %s string, bit off bottom. chord = the spreadsheet (eq. 31 at the "
           "section's mean inclination, no capstan friction); soft-string = the correct physics "
@@ -821,6 +1005,40 @@ static void page_forces(struct page_doc *doc, const struct report_data *rd)
                   rd->drag[m].why);
 }
 
+/* The parts for future circulation tests (lab.circulation), as numbered in the rig drawing. */
+static void page_circulation(struct page_doc *doc, const struct report_data *rd)
+{
+    struct layout_input li;
+    struct layout_part with[LAYOUT_MAX_PARTS], without[LAYOUT_MAX_PARTS];
+    struct page_table *t;
+    int nw, no, i, k;
+
+    report_layout(rd, &li);
+    nw = layout_parts(&li, with, LAYOUT_MAX_PARTS);
+    li.circulation = 0;
+    no = layout_parts(&li, without, LAYOUT_MAX_PARTS);
+    page_heading(doc, 2, "Parts for circulation tests", 60);
+    page_text(doc,
+              "The design asks for the circulation parts (lab.circulation): they are drawn in "
+              "the rig layout with these call-outs (thesis ch. 3.3), for future tests with mud "
+              "and cuttings.",
+              PAGE_BODY_PT);
+    t = page_table_alloc(3);
+    page_table_head(t, 0, "Part", 2);
+    page_table_head(t, 1, "Name", 0);
+    page_table_head(t, 2, "Purpose", 0);
+    for (i = 0; i < nw; i++) {
+        for (k = 0; k < no && without[k].number != with[i].number; k++)
+            ;
+        if (k < no)
+            continue;
+        page_table_addf(t, "%d", with[i].number);
+        page_table_add(t, with[i].name);
+        page_table_add(t, with[i].size);
+    }
+    table_out(doc, t);
+}
+
 /* 6. Checks of the recommended pair, its similarity table and the bill of materials. */
 static void page_checks(struct page_doc *doc, const struct report_data *rd)
 {
@@ -832,8 +1050,7 @@ static void page_checks(struct page_doc *doc, const struct report_data *rd)
     int k;
     char buf[64];
 
-    page_break(doc);
-    page_heading(doc, 1, "6. Checks, similarity and bill of materials", KEEP);
+    section(doc, "6. Checks, similarity and bill of materials");
     if (ck == NULL)
         return;
     for (i = 0; i < ck->npair; i++)
@@ -878,10 +1095,11 @@ static void page_checks(struct page_doc *doc, const struct report_data *rd)
         const struct check_sim *s = &p->sim[k];
         page_table_addf(t, "%s%s%s%s", s->quantity, s->unit[0] ? " [" : "", s->unit,
                         s->unit[0] ? "]" : "");
-        page_table_addf(t, "%.4g", s->field);
-        page_table_addf(t, "%.4g", s->lab);
-        page_table_addf(t, "%.4g", s->ratio);
-        page_table_add(t, s->kept ? "kept" : "distorted");
+        page_table_add(t, sig4(buf, sizeof buf, s->field));
+        page_table_add(t, sig4(buf, sizeof buf, s->lab));
+        page_table_add(t, sig4(buf, sizeof buf, s->ratio));
+        /* A ratio that is not known (an input missing) is neither kept nor distorted. */
+        page_table_add(t, s->kept ? "kept" : isnan(s->ratio) ? "unknown" : "distorted");
         page_table_add(t, s->why);
     }
     table_out(doc, t);
@@ -905,10 +1123,12 @@ static void page_checks(struct page_doc *doc, const struct report_data *rd)
         page_table_add(t, b->spec);
     }
     table_out(doc, t);
+    if (rd->circulation)
+        page_circulation(doc, rd);
 }
 
 /* 7. The simulated hookload, block displacements and velocities. */
-static void page_simulation(struct page_doc *doc, const struct report_data *rd)
+static void page_simulation(struct page_doc *doc, const struct report_data *rd, int secno)
 {
     const struct chain_result *s = rd->sim;
     struct plot p;
@@ -916,8 +1136,8 @@ static void page_simulation(struct page_doc *doc, const struct report_data *rd)
     size_t i, nb, k, shown;
     char name[32];
 
-    page_break(doc);
-    page_heading(doc, 1, "7. Dynamic simulation", KEEP);
+    snprintf(name, sizeof name, "%d. Dynamic simulation", secno);
+    section(doc, name);
     textf(doc, PAGE_BODY_PT,
           "Mass-spring chain (thesis ch. 5.2.2, eqs. 65-72) pulled by the travelling block: "
           "static HKL %.2f N, peak %.2f N at %.2f s, %.2f N at the end; block travel %.2f mm.",
@@ -957,6 +1177,219 @@ static void page_simulation(struct page_doc *doc, const struct report_data *rd)
     }
 }
 
+/* Copy up to REPORT_MAX_POINTS of (x, y * f) into new arrays (evenly thinned); n in *np. */
+static int thin_copy(const double *x, const double *y, size_t n, double f, double **xo, double **yo,
+                     int *np)
+{
+    size_t stride = n > REPORT_MAX_POINTS ? (n + REPORT_MAX_POINTS - 1) / REPORT_MAX_POINTS : 1;
+    size_t i, k = 0;
+
+    *xo = malloc((n / stride + 1) * sizeof **xo);
+    *yo = malloc((n / stride + 1) * sizeof **yo);
+    if (*xo == NULL || *yo == NULL) {
+        free(*xo);
+        free(*yo);
+        *xo = *yo = NULL;
+        return -1;
+    }
+    for (i = 0; i < n; i += stride, k++) {
+        (*xo)[k] = x[i];
+        (*yo)[k] = y[i] * f;
+    }
+    *np = (int)k;
+    return 0;
+}
+
+/* The comparison table of one log: a row per load cell and run. */
+static void compare_table(struct page_doc *doc, const struct report_meas *m)
+{
+    static const char *const load[2] = {"top", "bottom"};
+    struct page_table *t = page_table_alloc(9);
+    int w, run;
+
+    page_table_head(t, 0, "Load cell", 0);
+    page_table_head(t, 1, "Simulation", 0);
+    page_table_head(t, 2, "Samples", 2);
+    page_table_head(t, 3, "RMS error\n[N]", 2);
+    page_table_head(t, 4, "Bias\n[N]", 2);
+    page_table_head(t, 5, "Max error\n[N]", 2);
+    page_table_head(t, 6, "at\n[s]", 2);
+    page_table_head(t, 7, "Peak measured /\nsimulated [N]", 2);
+    page_table_head(t, 8, "Peak error\n[N]", 2);
+    for (w = 0; w < 2; w++)
+        for (run = 0; run < 2; run++) {
+            const struct fit_compare *c = run ? &m->cmp_fit[w] : &m->cmp[w];
+            char a[32], b[32];
+            if (c->n == 0 || (run && m->run_fit == NULL))
+                continue;
+            page_table_add(t, load[w]);
+            page_table_add(t, run ? "fitted parameters" : "design parameters");
+            page_table_addf(t, "%zu", c->n);
+            tnum(t, c->rms, 2);
+            tnum(t, c->bias, 2);
+            tnum(t, c->max_err, 2);
+            tnum(t, c->t_max_err, 3);
+            page_table_addf(t, "%s / %s", num(a, sizeof a, c->peak_meas, 1),
+                            num(b, sizeof b, c->peak_sim, 1));
+            tnum(t, c->peak_err, 2);
+        }
+    table_out(doc, t);
+}
+
+/* The fitted parameters (bendrig fit) with their standard errors and bounds. */
+static void fit_table(struct page_doc *doc, const struct report_data *rd)
+{
+    const struct fit_result *f = rd->fit;
+    struct page_table *t = page_table_alloc(6);
+    size_t i;
+
+    page_table_head(t, 0, "Parameter", 0);
+    page_table_head(t, 1, "Estimate", 2);
+    page_table_head(t, 2, "Std. error", 2);
+    page_table_head(t, 3, "Initial", 2);
+    page_table_head(t, 4, "Min", 2);
+    page_table_head(t, 5, "Max", 2);
+    for (i = 0; i < f->np; i++) {
+        const struct fit_param *p = &f->param[i];
+        char buf[64];
+        if (p->kind == FIT_DAMPING)
+            page_table_addf(t, "%s [N*s/m]", p->name);
+        else
+            page_table_add(t, p->name);
+        page_table_addf(t, "%.6g", p->value);
+        if (p->at_bound)
+            page_table_add(t, "at bound");
+        else
+            page_table_add(t, sig4(buf, sizeof buf, p->se));
+        page_table_addf(t, "%.4g", p->initial);
+        page_table_addf(t, "%.4g", p->min);
+        page_table_add(t, isinf(p->max) ? "none" : sig4(buf, sizeof buf, p->max));
+    }
+    table_out(doc, t);
+    textf(doc, PAGE_BODY_PT - 1,
+          "Residual RMS %.2f N (%.2f N at the initial values) over %zu top and %zu bottom load "
+          "samples; %s after %zu iterations and %zu simulations (%s).",
+          f->rms, f->rms_initial, f->ntop, f->nbottom, f->converged ? "converged" : "NOT converged",
+          f->iterations, f->runs, f->stop ? f->stop : "");
+    if (f->np >= 2)
+        textf(doc, PAGE_BODY_PT - 1, "Correlation of %s and %s: %.3f.", f->param[0].name,
+              f->param[1].name, f->corr[1]);
+}
+
+/* Measured against simulated loads of every log (issue 8), with the fit when asked for. */
+static void page_measurements(struct page_doc *doc, const struct report_data *rd, int secno)
+{
+    char buf[400];
+    size_t i;
+
+    snprintf(buf, sizeof buf, "%d. Measured against simulated loads", secno);
+    section(doc, buf);
+    textf(doc, PAGE_BODY_PT,
+          "Each rig log of the design's measurements block drives the simulation with its "
+          "MEASURED block position (bendrig simulate --compare); the simulated top load (top "
+          "spring) and bottom load (spring 0) are compared with the load cells. Errors are "
+          "simulated minus measured.%s",
+          rd->fit != NULL ? " The fitted run uses the parameters of the calibration below "
+                            "(bendrig fit: nonlinear least squares on the measured loads)."
+                          : "");
+    if (rd->des->meas != NULL && rd->des->meas->fit_given) {
+        page_heading(doc, 2, "Calibration (bendrig fit)", 80);
+        if (rd->fit != NULL)
+            fit_table(doc, rd);
+        else
+            textf(doc, PAGE_BODY_PT, "The fit did not run: %s.", rd->fit_why);
+    }
+    for (i = 0; i < rd->nmeas; i++) {
+        const struct report_meas *m = &rd->meas[i];
+        const struct riglog *log = m->log;
+        double *x[6] = {0}, *y[6] = {0};
+        int n[6] = {0}, w, s, k = 0;
+        struct plot p;
+
+        snprintf(buf, sizeof buf, "Log %s: %zu samples, %.2f to %.2f s", m->file, log->n, log->t[0],
+                 log->t[log->n - 1]);
+        page_heading(doc, 2, buf, PLOT_SHORT + 60);
+        for (w = 0; w < 2; w++) {
+            const double *meas = w ? log->bottom : log->top;
+            double f = w == 0 && rd->fit != NULL
+                           ? exp(rd->fit_sheave * rd->des->meas->fit.sheave_wrap)
+                           : 1.0;
+            if (meas == NULL || m->cmp[w].n == 0)
+                continue;
+            plot_init(&p, w ? "Bottom load" : "Top load (hookload)", "Time", "s",
+                      w ? "Bottom load" : "Top load", "N");
+            p.legend = 1;
+            if (thin_copy(log->t, meas, log->n, 1.0, &x[k], &y[k], &n[k]) == 0) {
+                s = plot_add(&p, "measured", x[k], y[k], n[k], PLOT_LINE, PLOT_SOLID);
+                p.s[s].color = 5;
+                p.s[s].width = 0.6;
+            }
+            k++;
+            if (thin_copy(log->t, w ? m->run->bottom : m->run->hkl, log->n, 1.0, &x[k], &y[k],
+                          &n[k]) == 0) {
+                s = plot_add(&p, "simulated (design)", x[k], y[k], n[k], PLOT_LINE, PLOT_DASHED);
+                p.s[s].color = 1;
+                p.s[s].width = 1.4;
+            }
+            k++;
+            if (m->run_fit != NULL && thin_copy(log->t, w ? m->run_fit->bottom : m->run_fit->hkl,
+                                                log->n, f, &x[k], &y[k], &n[k]) == 0) {
+                s = plot_add(&p, "simulated (fitted)", x[k], y[k], n[k], PLOT_LINE, PLOT_SOLID);
+                p.s[s].color = 7;
+                p.s[s].width = 1.0;
+            }
+            k++;
+            page_plot(doc, &p, PLOT_SHORT);
+        }
+        compare_table(doc, m);
+        for (k = 0; k < 6; k++) {
+            free(x[k]);
+            free(y[k]);
+        }
+    }
+}
+
+/* 1. Summary of a simulation-only file: the chain, its simulation and the logs. */
+static void page_summary_sim(struct page_doc *doc, const struct report_data *rd)
+{
+    const struct design *des = rd->des;
+    const struct chain *c = rd->sim_chain;
+    const struct chain_result *s = rd->sim;
+    struct page_table *t;
+    double mass = 0;
+    size_t i;
+
+    page_markup(doc, "<span size='small'>bendrig design report</span>", PAGE_BODY_PT);
+    page_heading(doc, 1, "1. Summary", KEEP);
+    page_text(doc,
+              "This design file has no survey: it holds a simulation chain and rig logs only, "
+              "so the report shows the dynamic simulation and its comparison with the "
+              "measurements (no sizing, forces or checks).",
+              PAGE_BODY_PT);
+    t = kv_table();
+    kv(t, "Design", "%s", des->name && des->name[0] ? des->name : base_name(des->path));
+    kv(t, "Design file", "%s", base_name(des->path));
+    if (c != NULL) {
+        for (i = 0; i < c->n; i++)
+            mass += c->block[i].mass;
+        kv(t, "Chain", "%zu blocks, %.2f kg in all", c->n, mass);
+        kv(t, "Friction factor (design)", "%.4g", c->friction.mu);
+        kv(t, "Damping of the deepest block (design)", "%.4g N*s/m", c->block[0].damping);
+        kv(t, "Buoyancy factor, gravity", "%.4g, %.4g m/s^2", c->buoyancy, c->gravity);
+    }
+    if (s != NULL)
+        kv(t, "Simulated HKL (own block motion)", "static %.2f N, peak %.2f N at %.2f s",
+           s->hkl_static, s->hkl_peak, s->t_peak);
+    for (i = 0; i < rd->nmeas; i++)
+        kv(t, i == 0 ? "Rig logs" : "", "%s (%zu samples)", rd->meas[i].file, rd->meas[i].log->n);
+    if (rd->fit != NULL)
+        for (i = 0; i < rd->fit->np; i++)
+            kv(t, i == 0 ? "Fitted" : "", "%s = %.6g", rd->fit->param[i].name,
+               rd->fit->param[i].value);
+    kv(t, "Date", "%s", rd->date);
+    table_out(doc, t);
+}
+
 /* 8. Appendix: the survey with the trajectory, flattening and lab columns. */
 static void page_appendix(struct page_doc *doc, const struct report_data *rd)
 {
@@ -965,8 +1398,7 @@ static void page_appendix(struct page_doc *doc, const struct report_data *rd)
     struct page_table *t;
     size_t i, j = 0;
 
-    page_break(doc);
-    page_heading(doc, 1, "Appendix: survey, flattening and lab columns", KEEP);
+    section(doc, "Appendix: survey, flattening and lab columns");
     textf(doc, PAGE_BODY_PT - 1,
           "Stations of %s with the minimum-curvature trajectory. Inside the section: the "
           "unrolled 2D profile (horizontal) and the lab columns (relative to the section top, "
@@ -1044,15 +1476,27 @@ int report_write(const char *path, const struct report_data *rd, struct diag *d)
     trunc_copy(doc.footer, sizeof doc.footer / 2, name);
     n = strlen(doc.footer);
     snprintf(doc.footer + n, sizeof doc.footer - n, " (%s)", rd->date);
-    page_summary(&doc, rd);
-    page_trajectory(&doc, rd);
-    page_lab(&doc, rd);
-    page_sizing(&doc, rd);
-    page_forces(&doc, rd);
-    page_checks(&doc, rd);
-    if (rd->sim != NULL)
-        page_simulation(&doc, rd);
-    page_appendix(&doc, rd);
+    if (rd->size == NULL) {
+        /* simulation-only file: summary, simulation, measurements */
+        int sec = 2;
+        page_summary_sim(&doc, rd);
+        if (rd->sim != NULL)
+            page_simulation(&doc, rd, sec++);
+        if (rd->nmeas > 0)
+            page_measurements(&doc, rd, sec++);
+    } else {
+        page_summary(&doc, rd);
+        page_trajectory(&doc, rd);
+        page_lab(&doc, rd);
+        page_sizing(&doc, rd);
+        page_forces(&doc, rd);
+        page_checks(&doc, rd);
+        if (rd->sim != NULL)
+            page_simulation(&doc, rd, 7);
+        if (rd->nmeas > 0)
+            page_measurements(&doc, rd, rd->sim != NULL ? 8 : 7);
+        page_appendix(&doc, rd);
+    }
     if (cairo_status(doc.cr) != CAIRO_STATUS_SUCCESS) {
         cairo_status_t st = cairo_status(doc.cr);
         page_abort(&doc);

@@ -18,6 +18,7 @@
 #include "check.h"
 #include "diag.h"
 #include "drag.h"
+#include "fit.h"
 #include "layout.h"
 #include "scale.h"
 
@@ -39,6 +40,16 @@ struct report_drag {
     char why[160];
 };
 
+/* One rig log of the design's `measurements:` block against the simulation (issue 8). */
+struct report_meas {
+    char file[256];                /* the log's file name */
+    struct riglog *log;            /* owned */
+    struct chain_result *run;      /* owned: the design's chain driven by the log's position */
+    struct fit_compare cmp[2];     /* top, bottom (n = 0 when the log lacks that load) */
+    struct chain_result *run_fit;  /* owned: the same with the fitted parameters, or NULL */
+    struct fit_compare cmp_fit[2]; /* of run_fit */
+};
+
 struct report_data {
     const struct design *des;   /* borrowed */
     int model;                  /* drag model of the sizing (enum drag_model) */
@@ -50,6 +61,12 @@ struct report_data {
     int recommended;          /* 1 when that pair passes every check */
     struct chain *sim_chain;  /* owned; NULL when not simulated (report_simulate) */
     struct chain_result *sim; /* owned; NULL when not simulated */
+    int circulation;          /* 1: the rig has the circulation-test parts (lab.circulation) */
+    size_t nmeas;             /* logs compared (report_compare), 0 when none */
+    struct report_meas *meas; /* owned, nmeas entries */
+    struct fit_result *fit;   /* owned: the calibration the design asks for, or NULL */
+    double fit_sheave;        /* fitted sheave friction factor (0 when not fitted) */
+    char fit_why[256];        /* why the fit is missing when it was asked for ("" = ok) */
     char date[32];            /* YYYY-MM-DD of the document date */
     char source[256];         /* "survey FILE, section MD a to b m" */
 };
@@ -66,6 +83,22 @@ int report_collect(const struct design *des, int model, struct report_data *rd, 
  * (also when there is nothing to simulate), or -1 with d set.
  */
 int report_simulate(struct report_data *rd, struct diag *d);
+/*
+ * When the design has a `measurements:` block, drive its simulation chain
+ * with each log's measured block position and compare the loads
+ * (fit_compare_run); when the block has a `fit:` entry, also calibrate
+ * (fit_run) and rerun with the fitted parameters.  Returns 0 (also when
+ * there is nothing to compare, or when only the fit fails: see fit_why), or
+ * -1 with d set (a log that cannot be read, a simulation that fails).
+ */
+int report_compare(struct report_data *rd, struct diag *d);
+/*
+ * Load a design for the report: a full design (design_load), or a file
+ * with only `simulation:` and `measurements:` blocks (no `survey:`), which
+ * gives a design whose survey is NULL and whose report holds the summary,
+ * the simulation and the comparison with the logs.  NULL with d set.
+ */
+struct design *report_load(const char *path, struct diag *d);
 /* Free what rd owns; safe on a zeroed struct. */
 void report_data_free(struct report_data *rd);
 

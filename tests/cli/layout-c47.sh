@@ -14,7 +14,7 @@ for word in 'Parts list' 'Bent pipe' 'Transition pipe' 'Horizontal pipe' 'Mass-s
     grep -qF "$word" "$TMP/layout.txt" || { echo "missing: $word"; exit 1; }
 done
 # Circulation parts only when asked for.
-! grep -qF 'Mud pump' "$TMP/layout.txt"
+if grep -qF 'Mud pump' "$TMP/layout.txt"; then exit 1; fi
 "$BENDRIG" layout ../../designs/c47-buildup.yaml --circulation -o "$TMP/circ.pdf"
 pdftotext "$TMP/circ.pdf" - | grep -qF 'Mud pump'
 "$BENDRIG" layout ../../designs/c47-buildup.yaml -o "$TMP/layout.png"

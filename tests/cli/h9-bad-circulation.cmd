@@ -1,0 +1,1 @@
+check h9/bad-circulation.yaml

@@ -1,0 +1,29 @@
+# lab.circulation: true draws the circulation parts (thesis ch. 3.3 parts
+# 10, 12-16 and 20) in the layout and lists them in the report, without a
+# command-line flag; --no-circulation overrides the key, and --circulation
+# still turns them on for a design without it.
+set -e
+parts='Fluid piping|Flowmeter|Two-phase separator|Mud tank|Cuttings tank|Mud pump|Pipe T & seal'
+"$BENDRIG" layout h9/circulation.yaml -o "$TMP/l.pdf"
+pdftotext "$TMP/l.pdf" "$TMP/l.txt"
+test "$(grep -Ec "$parts" "$TMP/l.txt")" -eq 7
+"$BENDRIG" layout h9/circulation.yaml --no-circulation -o "$TMP/n.pdf"
+pdftotext "$TMP/n.pdf" "$TMP/n.txt"
+if grep -Eq "$parts" "$TMP/n.txt"; then exit 1; fi
+grep -qF 'Mass-spring chain' "$TMP/n.txt"
+# The design without the key: none, unless asked for on the command line.
+"$BENDRIG" layout ../../designs/c47-buildup.yaml -o "$TMP/c.pdf"
+if pdftotext "$TMP/c.pdf" - | grep -Eq "$parts"; then exit 1; fi
+"$BENDRIG" layout ../../designs/c47-buildup.yaml --circulation -o "$TMP/c.pdf"
+test "$(pdftotext "$TMP/c.pdf" - | grep -Ec "$parts")" -eq 7
+# The report lists them in section 6 (and not without the key).
+"$BENDRIG" report h9/circulation.yaml -o "$TMP/r.pdf"
+pdftotext -layout "$TMP/r.pdf" "$TMP/r.txt"
+grep -qF 'Parts for circulation tests' "$TMP/r.txt"
+grep -Eq '^ *16 +Mud pump +liquid flow' "$TMP/r.txt"
+"$BENDRIG" report h9/circulation.yaml --no-circulation -o "$TMP/r.pdf"
+if pdftotext "$TMP/r.pdf" - | grep -qF 'Parts for circulation tests'; then exit 1; fi
+# bendrig design: the same key reaches both documents.
+"$BENDRIG" design h9/circulation.yaml -o "$TMP/out" >/dev/null
+pdftotext "$TMP/out/layout.pdf" - | grep -qF 'Mud pump'
+pdftotext "$TMP/out/report.pdf" - | grep -qF 'Parts for circulation tests'
