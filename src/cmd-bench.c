@@ -241,12 +241,9 @@ static int run(int argc, char **argv)
     if (rc == EXIT_OK) {
         if (out_open(&out, o.output, &d) < 0) {
             rc = cmd_fail(&d);
-        } else if (table_print(t, out.fp, o.format == OUT_CSV ? OUT_CSV : OUT_TABLE) < 0) {
-            out_abort(&out);
-            diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "cannot write the table");
-            rc = cmd_fail(&d);
-        } else if (out_commit(&out, &d) < 0) {
-            rc = cmd_fail(&d);
+        } else {
+            int wrc = table_print(t, out.fp, o.format == OUT_CSV ? OUT_CSV : OUT_TABLE);
+            rc = cmd_out_finish(&out, wrc, NULL, "cannot write the table", &d);
         }
     }
     table_free(t);

@@ -89,7 +89,7 @@ static int run(int argc, char **argv)
     struct out out;
     struct catalog *c;
     char path[4096];
-    int status, first;
+    int status, first, rc;
 
     first = cmd_parse(&cmd_catalog_entry, argc, argv, NULL, NULL, NULL, &o, &status);
     if (first < 0)
@@ -105,18 +105,14 @@ static int run(int argc, char **argv)
         catalog_free(c);
         return cmd_fail(&d);
     }
-    if (o.format == OUT_JSON)
+    if (o.format == OUT_JSON) {
         print_json(out.fp, c);
-    else if (print_table(out.fp, c, o.format, o.units) != 0) {
-        out_abort(&out);
-        catalog_free(c);
-        diag_set(&d, EXIT_SYSTEM, o.output ? o.output : "stdout", 0, 0, "write error");
-        return cmd_fail(&d);
+        rc = 0;
+    } else {
+        rc = print_table(out.fp, c, o.format, o.units);
     }
     catalog_free(c);
-    if (out_commit(&out, &d) != 0)
-        return cmd_fail(&d);
-    return EXIT_OK;
+    return cmd_out_finish(&out, rc, o.output ? o.output : "stdout", "write error", &d);
 }
 
 const struct cmd_entry cmd_catalog_entry = {

@@ -310,13 +310,9 @@ static int run(int argc, char **argv)
     npass = c->npass;
     check_result_free(c);
     scale_result_free(r);
-    if (rc != 0) {
-        out_abort(&out);
-        diag_set(&d, EXIT_SYSTEM, "", 0, 0, "cannot write the results");
-        return cmd_fail(&d);
-    }
-    if (out_commit(&out, &d) != 0)
-        return cmd_fail(&d);
+    status = cmd_out_finish(&out, rc, "", "cannot write the results", &d);
+    if (status != EXIT_OK)
+        return status;
     return npass > 0 ? EXIT_OK : EXIT_CHECK_FAILED;
 }
 

@@ -381,7 +381,7 @@ static int run(int argc, char **argv)
     struct design *des;
     const struct pipe *list[DESIGN_MAX_LIST];
     struct result (*res)[3] = NULL;
-    int status, first, n = 0, i, m, rc = -1, ok = 0;
+    int status, first, n = 0, i, m, rc = -1, finished = 0;
 
     first = cmd_parse(&cmd_drag_entry, argc, argv, extra, on_opt, &a, &o, &status);
     if (first < 0)
@@ -432,20 +432,15 @@ static int run(int argc, char **argv)
             free(one);
         }
     }
-    if (rc != 0) {
-        out_abort(&out);
-        diag_set(&d, EXIT_SYSTEM, o.output ? o.output : "stdout", 0, 0, "write error");
-        goto done;
-    }
-    if (out_commit(&out, &d) == 0)
-        ok = 1;
+    rc = cmd_out_finish(&out, rc, o.output ? o.output : "stdout", "write error", &d);
+    finished = 1;
 done:
     for (i = 0; res != NULL && i < n; i++)
         for (m = 0; m < 3; m++)
             result_free(&res[i][m]);
     free(res);
     design_free(des);
-    return ok ? EXIT_OK : cmd_fail(&d);
+    return finished ? rc : cmd_fail(&d);
 }
 
 const struct cmd_entry cmd_drag_entry = {

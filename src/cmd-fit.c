@@ -477,17 +477,15 @@ static int run(int argc, char **argv)
         goto fail;
     if (out_open(&out, o.output, &d) < 0)
         goto fail;
-    if (o.format == OUT_JSON)
+    if (o.format == OUT_JSON) {
         print_json(out.fp, path, logs, nlogs, res, &st, static_ok);
-    else if ((o.format == OUT_CSV
-                  ? print_csv(out.fp, res, &st, static_ok, o.units)
-                  : print_table(out.fp, path, nlogs, res, &st, static_ok, o.units)) < 0) {
-        out_abort(&out);
-        diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
-        goto fail;
+        status = 0;
+    } else if (o.format == OUT_CSV) {
+        status = print_csv(out.fp, res, &st, static_ok, o.units);
+    } else {
+        status = print_table(out.fp, path, nlogs, res, &st, static_ok, o.units);
     }
-    if (out_commit(&out, &d) < 0)
-        goto fail;
+    rc = cmd_out_finish(&out, status, NULL, "out of memory", &d);
     goto done;
 fail:
     rc = cmd_fail(&d);

@@ -251,7 +251,7 @@ static int run(int argc, char **argv)
     struct survey *s;
     struct traj *t;
     struct profile *p;
-    int status, first;
+    int status, first, rc;
     const struct option extra[] = {
         {"md-unit", required_argument, NULL, OPT_MD_UNIT},
         {"vs-azimuth", required_argument, NULL, OPT_VS_AZIMUTH},
@@ -293,19 +293,17 @@ static int run(int argc, char **argv)
                   p->azimuth_change * RAD2DEG, TRAJ_AZI_WARN * RAD2DEG, p->max_tvd_dev);
     if (out_open(&out, o.output, &d) != 0)
         goto fail;
-    if (o.format == OUT_JSON)
+    if (o.format == OUT_JSON) {
         print_json(out.fp, p, &a);
-    else if (print_table(out.fp, p, s, &a, o.format, o.units) != 0) {
-        out_abort(&out);
-        diag_set(&d, EXIT_SYSTEM, o.output ? o.output : "stdout", 0, 0, "write error");
-        goto fail;
+        rc = 0;
+    } else {
+        rc = print_table(out.fp, p, s, &a, o.format, o.units);
     }
-    if (out_commit(&out, &d) != 0)
-        goto fail;
+    status = cmd_out_finish(&out, rc, o.output ? o.output : "stdout", "write error", &d);
     profile_free(p);
     traj_free(t);
     survey_free(s);
-    return EXIT_OK;
+    return status;
 
 fail:
     profile_free(p);

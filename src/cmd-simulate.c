@@ -387,18 +387,14 @@ static int run(int argc, char **argv)
         rc = cmd_fail(&d);
         goto done;
     }
+    status = 0;
     if (fmt == OUT_JSON)
         write_json(out.fp, r);
     else if (fmt == OUT_CSV)
         write_csv(out.fp, r, c->store_blocks, o.units);
-    else if (write_table(out.fp, r, c->store_blocks, o.units) < 0) {
-        out_abort(&out);
-        diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
-        rc = cmd_fail(&d);
-        goto done;
-    }
-    if (out_commit(&out, &d) < 0)
-        rc = cmd_fail(&d);
+    else
+        status = write_table(out.fp, r, c->store_blocks, o.units);
+    rc = cmd_out_finish(&out, status, NULL, "out of memory", &d);
 done:
     chain_result_free(r);
     chain_ws_free(w);

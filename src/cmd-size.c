@@ -349,14 +349,7 @@ static int run(int argc, char **argv)
     }
     scale_result_free(r);
     design_free(des);
-    if (rc != 0) {
-        out_abort(&out);
-        diag_set(&d, EXIT_SYSTEM, "", 0, 0, "cannot write the results");
-        return cmd_fail(&d);
-    }
-    if (out_commit(&out, &d) != 0)
-        return cmd_fail(&d);
-    return EXIT_OK;
+    return cmd_out_finish(&out, rc, "", "cannot write the results", &d);
 }
 
 const struct cmd_entry cmd_size_entry = {

@@ -102,6 +102,18 @@ int cmd_fail(const struct diag *d)
     return d->status ? d->status : EXIT_BAD_INPUT;
 }
 
+int cmd_out_finish(struct out *o, int write_rc, const char *file, const char *msg, struct diag *d)
+{
+    if (write_rc != 0) {
+        out_abort(o);
+        diag_set(d, EXIT_SYSTEM, file, 0, 0, "%s", msg);
+        return cmd_fail(d);
+    }
+    if (out_commit(o, d) != 0)
+        return cmd_fail(d);
+    return EXIT_OK;
+}
+
 enum { OPT_FORMAT = 1, OPT_UNITS };
 
 int cmd_parse(const struct cmd_entry *e, int argc, char **argv, const struct option *extra,

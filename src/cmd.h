@@ -53,6 +53,14 @@ int cmd_usage_error(const struct cmd_entry *e, const char *fmt, ...)
 /* Print d and return its status (EXIT_BAD_INPUT when unset). */
 int cmd_fail(const struct diag *d);
 
+/*
+ * Finish the output o opened by out_open(): when write_rc is nonzero (the
+ * writer failed) remove it and fail with EXIT_SYSTEM and msg at file (NULL
+ * for none), else commit it.  Returns EXIT_OK, or the status of the diag it
+ * printed (d is scratch).
+ */
+int cmd_out_finish(struct out *o, int write_rc, const char *file, const char *msg, struct diag *d);
+
 /* Option keys for command-specific long options start here. */
 #define CMD_OPT_BASE 256
 

@@ -92,7 +92,7 @@ int compare_command(const struct chain *c, const char *log_path, const struct cm
     struct out out;
     struct diag d;
     size_t i;
-    int rc = EXIT_OK;
+    int rc = 0;
 
     diag_clear(&d);
     log = riglog_read(log_path, &d);
@@ -106,13 +106,9 @@ int compare_command(const struct chain *c, const char *log_path, const struct cm
     }
     if (o->format == OUT_JSON)
         write_json(out.fp, log->file, cmp);
-    else if (write_table(out.fp, cmp, o->format, o->units) < 0) {
-        out_abort(&out);
-        diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
-        rc = cmd_fail(&d);
-    }
-    if (rc == EXIT_OK && out_commit(&out, &d) < 0)
-        rc = cmd_fail(&d);
+    else
+        rc = write_table(out.fp, cmp, o->format, o->units);
+    rc = cmd_out_finish(&out, rc, NULL, "out of memory", &d);
     riglog_free(log);
     return rc;
 }
