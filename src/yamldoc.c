@@ -164,6 +164,61 @@ static int check_expansion(struct yamldoc *y, struct diag *d)
     return 0;
 }
 
+/* Record an error at byte offset off of the text (line and column counted from it). */
+static int error_at_offset(struct yamldoc *y, size_t off, struct diag *d, const char *msg)
+{
+    size_t line = 0, start = 0, i;
+
+    for (i = 0; i < off && i < y->len; i++)
+        if (y->text[i] == '\n')
+            line++, start = i + 1;
+    return error_at(y, line, off - start, d, msg);
+}
+
+/*
+ * Reject flow nesting ([ and { outside quotes and comments) deeper than
+ * YAMLDOC_MAX_DEPTH before libyaml sees the text: its scanner keeps a
+ * possible simple key per flow level and rescans them for every token, so
+ * "[[[[..." costs quadratic time (100000 levels took minutes).  A heuristic
+ * that can only under-count: a quote opens only where a scalar may start.
+ */
+static int check_flow_depth(struct yamldoc *y, struct diag *d)
+{
+    const char *t = y->text;
+    char quote = 0, prev = '\n';
+    int depth = 0;
+    size_t i;
+
+    for (i = 0; i < y->len; prev = t[i], i++) {
+        char ch = t[i];
+        if (quote != 0) {
+            if (quote == '"' && ch == '\\' && i + 1 < y->len)
+                i++; /* an escape: skip the escaped character */
+            else if (ch == quote && quote == '\'' && i + 1 < y->len && t[i + 1] == '\'')
+                i++; /* '' inside single quotes */
+            else if (ch == quote)
+                quote = 0;
+            continue;
+        }
+        if (ch == '#' && (prev == ' ' || prev == '\t' || prev == '\n')) {
+            while (i + 1 < y->len && t[i + 1] != '\n')
+                i++;
+            continue;
+        }
+        if ((ch == '"' || ch == '\'') && strchr(" \t\n\r[{,:", prev) != NULL)
+            quote = ch;
+        else if (ch == '[' || ch == '{') {
+            if (++depth > YAMLDOC_MAX_DEPTH) {
+                char msg[64];
+                snprintf(msg, sizeof msg, "nesting deeper than %d levels", YAMLDOC_MAX_DEPTH);
+                return error_at_offset(y, i, d, msg);
+            }
+        } else if ((ch == ']' || ch == '}') && depth > 0)
+            depth--;
+    }
+    return 0;
+}
+
 /* Record libyaml's error: its problem, where, and what it was parsing. */
 static int syntax_error(struct yamldoc *y, const yaml_parser_t *p, struct diag *d)
 {
@@ -177,12 +232,8 @@ static int syntax_error(struct yamldoc *y, const yaml_parser_t *p, struct diag *
         snprintf(msg, sizeof msg, "invalid yaml: %s", p->problem ? p->problem : "syntax error");
     if (p->error == YAML_READER_ERROR) {
         /* Reader errors (bad UTF-8, control bytes) give a byte offset, not a mark. */
-        size_t off = p->problem_offset < y->len ? p->problem_offset : y->len;
-        size_t line = 0, start = 0, i;
-        for (i = 0; i < off; i++)
-            if (y->text[i] == '\n')
-                line++, start = i + 1;
-        return error_at(y, line, off - start, d, msg);
+        return error_at_offset(y, p->problem_offset < y->len ? p->problem_offset : y->len, d,
+                               msg);
     }
     return error_at(y, p->problem_mark.line, p->problem_mark.column, d, msg);
 }
@@ -205,6 +256,8 @@ int yamldoc_load_buffer(struct yamldoc *y, const char *name, const char *buf, si
     memcpy(y->text, buf, len);
     y->text[len] = '\0';
     y->len = len;
+    if (check_flow_depth(y, d) < 0)
+        return -1;
 
     if (!yaml_parser_initialize(&parser))
         return diag_set(d, EXIT_SYSTEM, y->file, 0, 0, "out of memory");
