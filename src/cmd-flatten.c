@@ -35,49 +35,24 @@ struct flatten_args {
     double scale, lab_length; /* NaN = not given */
 };
 
-/* Parse a positive length option into *v; prints the usage error. */
-static int length_opt(const char *name, const char *arg, double *v, int positive)
-{
-    char err[512];
-
-    if (units_parse(arg, UNIT_LENGTH, v, err, sizeof err, NULL) != 0) {
-        cmd_usage_error(&cmd_flatten_entry, "%s: %s", name, err);
-        return -1;
-    }
-    if (positive && !(*v > 0)) {
-        cmd_usage_error(&cmd_flatten_entry, "%s must be positive, got '%s'", name, arg);
-        return -1;
-    }
-    return 0;
-}
-
 /* Handle the command's own options. */
 static int on_opt(int key, const char *arg, void *ctx)
 {
     struct flatten_args *a = ctx;
-    char err[512];
-    double f;
 
     switch (key) {
     case OPT_MD_UNIT:
-        if (units_factor(UNIT_LENGTH, arg, &f) != 0) {
-            cmd_usage_error(&cmd_flatten_entry,
-                            "--md-unit: unknown length unit '%s' (accepted: %s)", arg,
-                            units_accepted(UNIT_LENGTH));
+        if (cmd_md_unit_arg(&cmd_flatten_entry, arg) != 0)
             return -1;
-        }
         a->md_unit = arg;
         return 0;
     case OPT_VS_AZIMUTH:
-        if (units_parse(arg, UNIT_ANGLE, &a->vs_azimuth, err, sizeof err, NULL) != 0) {
-            cmd_usage_error(&cmd_flatten_entry, "--vs-azimuth: %s", err);
-            return -1;
-        }
-        return 0;
+        return cmd_quantity_arg(&cmd_flatten_entry, "--vs-azimuth", arg, UNIT_ANGLE, 0,
+                                &a->vs_azimuth);
     case OPT_FROM:
-        return length_opt("--from", arg, &a->from, 0);
+        return cmd_quantity_arg(&cmd_flatten_entry, "--from", arg, UNIT_LENGTH, 0, &a->from);
     case OPT_TO:
-        return length_opt("--to", arg, &a->to, 0);
+        return cmd_quantity_arg(&cmd_flatten_entry, "--to", arg, UNIT_LENGTH, 0, &a->to);
     case OPT_METHOD:
         if (flatten_method_parse(arg, &a->method) != 0) {
             cmd_usage_error(&cmd_flatten_entry, "--method must be unroll, chord or vsec, got '%s'",
@@ -86,45 +61,12 @@ static int on_opt(int key, const char *arg, void *ctx)
         }
         return 0;
     case OPT_SCALE:
-        if (units_parse(arg, UNIT_NONE, &a->scale, err, sizeof err, NULL) != 0) {
-            cmd_usage_error(&cmd_flatten_entry, "--scale: %s", err);
-            return -1;
-        }
-        if (!(a->scale > 0)) {
-            cmd_usage_error(&cmd_flatten_entry, "--scale must be positive, got '%s'", arg);
-            return -1;
-        }
-        return 0;
+        return cmd_quantity_arg(&cmd_flatten_entry, "--scale", arg, UNIT_NONE, 1, &a->scale);
     case OPT_LAB_LENGTH:
-        return length_opt("--lab-length", arg, &a->lab_length, 1);
+        return cmd_quantity_arg(&cmd_flatten_entry, "--lab-length", arg, UNIT_LENGTH, 1,
+                                &a->lab_length);
     }
     return -1;
-}
-
-/* Read the survey, printing every error found; returns NULL with *status set. */
-static struct survey *load(const char *path, const char *md_unit, int *status)
-{
-    struct survey_errlist *errs = calloc(1, sizeof *errs);
-    struct survey_opts so = {md_unit, errs};
-    struct diag d;
-    struct survey *s;
-    size_t i;
-
-    diag_clear(&d);
-    s = survey_read(path, &so, &d);
-    if (s == NULL) {
-        if (errs != NULL && errs->n > 0) {
-            for (i = 0; i < errs->n; i++)
-                diag_print(&errs->e[i], stderr);
-            if (errs->dropped > 0)
-                fprintf(stderr, "bendrig: %s: %zu more errors not shown\n", path, errs->dropped);
-        } else {
-            diag_print(&d, stderr);
-        }
-        *status = d.status ? d.status : EXIT_BAD_INPUT;
-    }
-    free(errs);
-    return s;
 }
 
 /* Print the profile as JSON (lengths m, angles deg). */
@@ -271,7 +213,7 @@ static int run(int argc, char **argv)
     if (isfinite(a.from) && isfinite(a.to) && !(a.to > a.from))
         return cmd_usage_error(&cmd_flatten_entry, "--to (%g m) must be deeper than --from (%g m)",
                                a.to, a.from);
-    s = load(argv[first], a.md_unit, &status);
+    s = cmd_survey_load(argv[first], a.md_unit, &status);
     if (s == NULL)
         return status;
     diag_clear(&d);

@@ -28,52 +28,18 @@ struct survey_args {
 static int on_opt(int key, const char *arg, void *ctx)
 {
     struct survey_args *a = ctx;
-    char err[512];
-    double f;
 
     switch (key) {
     case OPT_MD_UNIT:
-        if (units_factor(UNIT_LENGTH, arg, &f) != 0) {
-            cmd_usage_error(&cmd_survey_entry, "--md-unit: unknown length unit '%s' (accepted: %s)",
-                            arg, units_accepted(UNIT_LENGTH));
+        if (cmd_md_unit_arg(&cmd_survey_entry, arg) != 0)
             return -1;
-        }
         a->md_unit = arg;
         return 0;
     case OPT_VS_AZIMUTH:
-        if (units_parse(arg, UNIT_ANGLE, &a->vs_azimuth, err, sizeof err, NULL) != 0) {
-            cmd_usage_error(&cmd_survey_entry, "--vs-azimuth: %s", err);
-            return -1;
-        }
-        return 0;
+        return cmd_quantity_arg(&cmd_survey_entry, "--vs-azimuth", arg, UNIT_ANGLE, 0,
+                                &a->vs_azimuth);
     }
     return -1;
-}
-
-/* Read the survey, printing every error found; returns NULL with *status set. */
-static struct survey *load(const char *path, const char *md_unit, int *status)
-{
-    struct survey_errlist *errs = calloc(1, sizeof *errs);
-    struct survey_opts so = {md_unit, errs};
-    struct diag d;
-    struct survey *s;
-    size_t i;
-
-    diag_clear(&d);
-    s = survey_read(path, &so, &d);
-    if (s == NULL) {
-        if (errs != NULL && errs->n > 0) {
-            for (i = 0; i < errs->n; i++)
-                diag_print(&errs->e[i], stderr);
-            if (errs->dropped > 0)
-                fprintf(stderr, "bendrig: %s: %zu more errors not shown\n", path, errs->dropped);
-        } else {
-            diag_print(&d, stderr);
-        }
-        *status = d.status ? d.status : EXIT_BAD_INPUT;
-    }
-    free(errs);
-    return s;
 }
 
 /* One line saying where the trajectory starts. */
@@ -117,7 +83,7 @@ static int run(int argc, char **argv)
     first = cmd_parse(&cmd_survey_entry, argc, argv, extra, on_opt, &a, &o, &status);
     if (first < 0)
         return status;
-    s = load(argv[first], a.md_unit, &status);
+    s = cmd_survey_load(argv[first], a.md_unit, &status);
     if (s == NULL)
         return status;
     diag_clear(&d);

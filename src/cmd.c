@@ -6,6 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "survey.h"
+
 extern const struct cmd_entry cmd_survey_entry, cmd_flatten_entry, cmd_catalog_entry,
     cmd_drag_entry, cmd_size_entry, cmd_check_entry, cmd_simulate_entry, cmd_fit_entry,
     cmd_layout_entry, cmd_report_entry, cmd_design_entry, cmd_bench_entry;
@@ -112,6 +114,59 @@ int cmd_out_finish(struct out *o, int write_rc, const char *file, const char *ms
     if (out_commit(o, d) != 0)
         return cmd_fail(d);
     return EXIT_OK;
+}
+
+int cmd_quantity_arg(const struct cmd_entry *e, const char *name, const char *arg, enum unit_kind k,
+                     int positive, double *v)
+{
+    char err[512];
+
+    if (units_parse(arg, k, v, err, sizeof err, NULL) != 0) {
+        cmd_usage_error(e, "%s: %s", name, err);
+        return -1;
+    }
+    if (positive && !(*v > 0)) {
+        cmd_usage_error(e, "%s must be positive, got '%s'", name, arg);
+        return -1;
+    }
+    return 0;
+}
+
+int cmd_md_unit_arg(const struct cmd_entry *e, const char *arg)
+{
+    double f;
+
+    if (units_factor(UNIT_LENGTH, arg, &f) != 0) {
+        cmd_usage_error(e, "--md-unit: unknown length unit '%s' (accepted: %s)", arg,
+                        units_accepted(UNIT_LENGTH));
+        return -1;
+    }
+    return 0;
+}
+
+struct survey *cmd_survey_load(const char *path, const char *md_unit, int *status)
+{
+    struct survey_errlist *errs = calloc(1, sizeof *errs);
+    struct survey_opts so = {md_unit, errs};
+    struct diag d;
+    struct survey *s;
+    size_t i;
+
+    diag_clear(&d);
+    s = survey_read(path, &so, &d);
+    if (s == NULL) {
+        if (errs != NULL && errs->n > 0) {
+            for (i = 0; i < errs->n; i++)
+                diag_print(&errs->e[i], stderr);
+            if (errs->dropped > 0)
+                fprintf(stderr, "bendrig: %s: %zu more errors not shown\n", path, errs->dropped);
+        } else {
+            diag_print(&d, stderr);
+        }
+        *status = d.status ? d.status : EXIT_BAD_INPUT;
+    }
+    free(errs);
+    return s;
 }
 
 enum { OPT_FORMAT = 1, OPT_UNITS };

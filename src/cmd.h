@@ -6,6 +6,9 @@
 
 #include "diag.h"
 #include "out.h"
+#include "units.h"
+
+struct survey;
 
 /* Options common to every command that prints results. */
 struct cmd_opts {
@@ -60,6 +63,24 @@ int cmd_fail(const struct diag *d);
  * printed (d is scratch).
  */
 int cmd_out_finish(struct out *o, int write_rc, const char *file, const char *msg, struct diag *d);
+
+/*
+ * Parse the value of option name (e.g. "--from") as a quantity of kind k
+ * into *v; positive asks for v > 0.  Returns 0, or -1 after printing a
+ * usage error for e.
+ */
+int cmd_quantity_arg(const struct cmd_entry *e, const char *name, const char *arg, enum unit_kind k,
+                     int positive, double *v);
+
+/* Check the value of --md-unit (a length unit); 0, or -1 after printing a usage error for e. */
+int cmd_md_unit_arg(const struct cmd_entry *e, const char *arg);
+
+/*
+ * Read the survey at path (md_unit: unit of MD/TVD/N/E when the header
+ * names none, NULL for the default), printing every error found.  Returns
+ * the survey (caller frees with survey_free), or NULL with *status set.
+ */
+struct survey *cmd_survey_load(const char *path, const char *md_unit, int *status);
 
 /* Option keys for command-specific long options start here. */
 #define CMD_OPT_BASE 256
