@@ -29,8 +29,10 @@
 #define YAMLDOC_MAX_DEPTH 64
 /* Most nodes a document may expand to, counting each alias use in full. */
 #define YAMLDOC_MAX_EXPANDED 100000L
-/* Longest input accepted, in bytes (a design is a few kilobytes). */
-#define YAMLDOC_MAX_BYTES (16L * 1024 * 1024)
+/* Longest input accepted, in bytes: a design is a few kilobytes, a catalog of
+   CATALOG_MAX_PIPES entries under 1 MB.  libyaml needs about 80 bytes of
+   memory per input byte for a dense document (16 MB took 1.2 GB and 5 s). */
+#define YAMLDOC_MAX_BYTES (4L * 1024 * 1024)
 
 /* A loaded document plus the source text, for quoting lines in errors. */
 struct yamldoc {
