@@ -23,21 +23,10 @@ extern const struct cmd_entry cmd_check_entry;
 
 enum { OPT_MODEL = CMD_OPT_BASE };
 
-struct check_ctx {
-    enum drag_model model;
-};
-
-/* Handle --model. */
+/* Handle --model (ctx: the enum drag_model). */
 static int check_opt(int key, const char *arg, void *ctx)
 {
-    struct check_ctx *c = ctx;
-
-    if (key == OPT_MODEL && drag_model_parse(arg, &c->model) != 0) {
-        cmd_usage_error(&cmd_check_entry,
-                        "--model must be chord, soft-string or discrete, got '%s'", arg);
-        return -1;
-    }
-    return 0;
+    return key == OPT_MODEL ? cmd_model_arg(&cmd_check_entry, arg, ctx) : 0;
 }
 
 /* The pair whose similarity table is shown: the best, else the first. */
@@ -266,7 +255,7 @@ static int write_tables(FILE *fp, const struct scale_result *r, const struct che
 /* Load, size, check, write; exit 1 when no pair passes. */
 static int run(int argc, char **argv)
 {
-    struct check_ctx ctx = {DRAG_SOFT_STRING};
+    enum drag_model model = DRAG_SOFT_STRING;
     static const struct option opts[] = {
         {"model", required_argument, NULL, OPT_MODEL},
         {NULL, 0, NULL, 0},
@@ -280,13 +269,13 @@ static int run(int argc, char **argv)
     int status, first, rc, npass;
 
     diag_clear(&d);
-    first = cmd_parse(&cmd_check_entry, argc, argv, opts, check_opt, &ctx, &o, &status);
+    first = cmd_parse(&cmd_check_entry, argc, argv, opts, check_opt, &model, &o, &status);
     if (first < 0)
         return status;
     des = design_load(argv[first], &d);
     if (des == NULL)
         return cmd_fail(&d);
-    r = scale_design(des, ctx.model, &d);
+    r = scale_design(des, model, &d);
     design_free(des);
     if (r == NULL)
         return cmd_fail(&d);
@@ -302,10 +291,10 @@ static int run(int argc, char **argv)
         return cmd_fail(&d);
     }
     if (o.format == OUT_JSON) {
-        write_json(out.fp, r, c, ctx.model);
+        write_json(out.fp, r, c, model);
         rc = 0;
     } else {
-        rc = write_tables(out.fp, r, c, ctx.model, o.format);
+        rc = write_tables(out.fp, r, c, model, o.format);
     }
     npass = c->npass;
     check_result_free(c);

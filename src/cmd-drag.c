@@ -43,11 +43,7 @@ static int on_opt(int key, const char *arg, void *ctx)
 
     switch (key) {
     case OPT_MODEL:
-        if (drag_model_parse(arg, &a->model) == 0)
-            return 0;
-        cmd_usage_error(&cmd_drag_entry, "--model must be chord, soft-string or discrete, got '%s'",
-                        arg);
-        return -1;
+        return cmd_model_arg(&cmd_drag_entry, arg, &a->model);
     case OPT_OP:
         if (drag_op_parse(arg, &a->op) == 0)
             return 0;

@@ -22,21 +22,10 @@ extern const struct cmd_entry cmd_size_entry;
 
 enum { OPT_MODEL = CMD_OPT_BASE };
 
-struct size_ctx {
-    enum drag_model model;
-};
-
-/* Handle --model. */
+/* Handle --model (ctx: the enum drag_model). */
 static int size_opt(int key, const char *arg, void *ctx)
 {
-    struct size_ctx *c = ctx;
-
-    if (key == OPT_MODEL && drag_model_parse(arg, &c->model) != 0) {
-        cmd_usage_error(&cmd_size_entry, "--model must be chord, soft-string or discrete, got '%s'",
-                        arg);
-        return -1;
-    }
-    return 0;
+    return key == OPT_MODEL ? cmd_model_arg(&cmd_size_entry, arg, ctx) : 0;
 }
 
 /* Write a chain layout as a JSON object. */
@@ -312,7 +301,7 @@ static int write_tables(FILE *fp, const struct scale_result *r, const struct des
 /* Load the design, size it, write the result. */
 static int run(int argc, char **argv)
 {
-    struct size_ctx ctx = {DRAG_SOFT_STRING};
+    enum drag_model model = DRAG_SOFT_STRING;
     static const struct option opts[] = {
         {"model", required_argument, NULL, OPT_MODEL},
         {NULL, 0, NULL, 0},
@@ -325,13 +314,13 @@ static int run(int argc, char **argv)
     int status, first, rc;
 
     diag_clear(&d);
-    first = cmd_parse(&cmd_size_entry, argc, argv, opts, size_opt, &ctx, &o, &status);
+    first = cmd_parse(&cmd_size_entry, argc, argv, opts, size_opt, &model, &o, &status);
     if (first < 0)
         return status;
     des = design_load(argv[first], &d);
     if (des == NULL)
         return cmd_fail(&d);
-    r = scale_design(des, ctx.model, &d);
+    r = scale_design(des, model, &d);
     if (r == NULL) {
         design_free(des);
         return cmd_fail(&d);
@@ -342,10 +331,10 @@ static int run(int argc, char **argv)
         return cmd_fail(&d);
     }
     if (o.format == OUT_JSON) {
-        write_json(out.fp, r, ctx.model);
+        write_json(out.fp, r, model);
         rc = 0;
     } else {
-        rc = write_tables(out.fp, r, des, ctx.model, &o);
+        rc = write_tables(out.fp, r, des, model, &o);
     }
     scale_result_free(r);
     design_free(des);

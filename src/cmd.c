@@ -132,6 +132,15 @@ int cmd_quantity_arg(const struct cmd_entry *e, const char *name, const char *ar
     return 0;
 }
 
+int cmd_model_arg(const struct cmd_entry *e, const char *arg, enum drag_model *m)
+{
+    if (drag_model_parse(arg, m) != 0) {
+        cmd_usage_error(e, "--model must be chord, soft-string or discrete, got '%s'", arg);
+        return -1;
+    }
+    return 0;
+}
+
 int cmd_md_unit_arg(const struct cmd_entry *e, const char *arg)
 {
     double f;

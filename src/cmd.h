@@ -5,6 +5,7 @@
 #include <getopt.h>
 
 #include "diag.h"
+#include "drag.h"
 #include "out.h"
 #include "units.h"
 
@@ -71,6 +72,9 @@ int cmd_out_finish(struct out *o, int write_rc, const char *file, const char *ms
  */
 int cmd_quantity_arg(const struct cmd_entry *e, const char *name, const char *arg, enum unit_kind k,
                      int positive, double *v);
+
+/* Parse the value of --model into *m; 0, or -1 after printing a usage error for e. */
+int cmd_model_arg(const struct cmd_entry *e, const char *arg, enum drag_model *m);
 
 /* Check the value of --md-unit (a length unit); 0, or -1 after printing a usage error for e. */
 int cmd_md_unit_arg(const struct cmd_entry *e, const char *arg);
