@@ -13,8 +13,8 @@ t1=$(date +%s)
 [ "$rc" = 3 ] || fail "exit $rc, want 3"
 grep -q "deep.yaml:1:72: error: nesting deeper than 64 levels" "$TMP/err" || fail "message: $(head -n 1 "$TMP/err")"
 [ $((t1 - t0)) -le 5 ] || fail "took $((t1 - t0)) s"
-# The same for flow mappings, inside a design.
-awk 'BEGIN { printf "name: "; for (i = 0; i < 1000000; i++) printf "{a: "; for (i = 0; i < 1000000; i++) printf "}"; print "" }' \
+# The same for flow mappings (500000 levels, under the 4 MiB limit), in a design.
+awk 'BEGIN { printf "name: "; for (i = 0; i < 500000; i++) printf "{a: "; for (i = 0; i < 500000; i++) printf "}"; print "" }' \
     >"$TMP/deep2.yaml"
 t0=$(date +%s)
 "$BENDRIG" drag "$TMP/deep2.yaml" >/dev/null 2>"$TMP/err"
