@@ -195,8 +195,10 @@ int chainbuild_from_design(const struct design *des, const struct sim_config *si
     size_t n;
 
     *out = NULL;
-    if (!field && sim->source == SIM_CHAIN_LIST)
-        field = 0;
+    if (!field && sim->source == SIM_CHAIN_LIST) {
+        *out = simcfg_chain(sim, sim->blocks, sim->nblocks, d);
+        return *out == NULL ? -1 : 0;
+    }
     if (des == NULL)
         return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                         "a %s chain needs a full design (survey, section, field)",

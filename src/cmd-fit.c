@@ -416,10 +416,7 @@ static int run(int argc, char **argv)
     diag_clear(&d);
     if (load(path, &des, &own, &sim, &meas, &d) < 0)
         goto fail;
-    if (sim->source != SIM_CHAIN_LIST) {
-        if (chainbuild_from_design(des, sim, 0, NAN, &c, &d) < 0)
-            goto fail;
-    } else if ((c = simcfg_chain(sim, sim->blocks, sim->nblocks, &d)) == NULL)
+    if (chainbuild_from_design(des, sim, 0, NAN, &c, &d) < 0)
         goto fail;
     if (chain_validate(c, &d) < 0) {
         snprintf(d.file, sizeof d.file, "%s", path);

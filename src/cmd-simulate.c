@@ -340,14 +340,7 @@ static int run(int argc, char **argv)
         rc = cmd_fail(&d);
         goto done;
     }
-    if (so.field || sim->source != SIM_CHAIN_LIST) {
-        if (chainbuild_from_design(des, sim, so.field, so.joint, &c, &d) < 0) {
-            if (d.file[0] == '\0')
-                snprintf(d.file, sizeof d.file, "%s", argv[first]);
-            rc = cmd_fail(&d);
-            goto done;
-        }
-    } else if ((c = simcfg_chain(sim, sim->blocks, sim->nblocks, &d)) == NULL) {
+    if (chainbuild_from_design(des, sim, so.field, so.joint, &c, &d) < 0) {
         if (d.file[0] == '\0')
             snprintf(d.file, sizeof d.file, "%s", argv[first]);
         rc = cmd_fail(&d);
