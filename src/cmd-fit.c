@@ -18,13 +18,10 @@
 #include "chain.h"
 #include "chainbuild.h"
 #include "cmd.h"
-#include "design.h"
 #include "fit.h"
 #include "meascfg.h"
 #include "riglog.h"
-#include "simcfg.h"
 #include "units.h"
-#include "yamldoc.h"
 
 /* Significant digits of estimates and standard errors in tables. */
 #define FIT_PRINT_DIGITS 6
@@ -74,67 +71,6 @@ static int opt_fn(int key, const char *arg, void *ctx)
         return 0;
     }
     return -1;
-}
-
-/* Top-level keys of a file without `survey:` (simulation and measurements only). */
-struct sim_only {
-    struct sim_config *sim;
-    struct meas_config *meas;
-};
-
-static int h_sim(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
-{
-    return simcfg_parse(y, v, &((struct sim_only *)ctx)->sim, d);
-}
-
-static int h_meas(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
-{
-    return meascfg_parse(y, v, &((struct sim_only *)ctx)->meas, d);
-}
-
-static const struct yamldoc_key sim_only_keys[] = {
-    {"name", YAML_SCALAR_NODE, NULL, 0},
-    {"description", YAML_SCALAR_NODE, NULL, 0},
-    {"simulation", YAML_MAPPING_NODE, h_sim, YAMLDOC_REQUIRED},
-    {"measurements", YAML_MAPPING_NODE, h_meas, 0},
-    {NULL, 0, NULL, 0},
-};
-
-/* Load path as a full design (it has `survey:`) or a simulation-only file.  0 or -1. */
-static int load(const char *path, struct design **des, struct sim_only *own,
-                struct sim_config **sim, struct meas_config **meas, struct diag *d)
-{
-    struct yamldoc y;
-    yaml_node_t *root;
-    int rc;
-
-    memset(&y, 0, sizeof y);
-    *des = NULL;
-    if (yamldoc_load_file(&y, path, d) < 0) {
-        yamldoc_free(&y);
-        return -1;
-    }
-    root = yamldoc_root(&y);
-    if (yamldoc_expect(&y, root, YAML_MAPPING_NODE, "a design", d) < 0) {
-        yamldoc_free(&y);
-        return -1;
-    }
-    if (yamldoc_map_get(&y, root, "survey") == NULL) {
-        rc = yamldoc_walk_map(&y, root, "the design", sim_only_keys, own, d);
-        yamldoc_free(&y);
-        *sim = own->sim;
-        *meas = own->meas;
-        return rc;
-    }
-    yamldoc_free(&y);
-    if ((*des = design_load(path, d)) == NULL)
-        return -1;
-    *sim = (*des)->sim;
-    *meas = (*des)->meas;
-    if (*sim == NULL)
-        return diag_set(d, EXIT_BAD_INPUT, path, 0, 0,
-                        "the design has no simulation block (see bendrig-design(5))");
-    return 0;
 }
 
 /* Print a log's warnings (gaps). */
@@ -394,10 +330,8 @@ static int run(int argc, char **argv)
     };
     struct fit_cmd fc = {0, NULL, 0.0, 1, NULL};
     struct cmd_opts o;
-    struct design *des = NULL;
-    struct sim_only own = {NULL, NULL};
-    struct sim_config *sim = NULL;
-    struct meas_config *meas = NULL;
+    struct cmd_sim cs = {0};
+    struct meas_config *meas;
     struct chain *c = NULL;
     struct riglog **logs = NULL;
     struct fit_result *res = NULL;
@@ -414,9 +348,10 @@ static int run(int argc, char **argv)
         return status;
     path = argv[first];
     diag_clear(&d);
-    if (load(path, &des, &own, &sim, &meas, &d) < 0)
+    if (cmd_sim_load(path, 1, &cs, &d) < 0)
         goto fail;
-    if (chainbuild_from_design(des, sim, 0, NAN, &c, &d) < 0)
+    meas = cs.meas;
+    if (chainbuild_from_design(cs.des, cs.sim, 0, NAN, &c, &d) < 0)
         goto fail;
     if (chain_validate(c, &d) < 0) {
         snprintf(d.file, sizeof d.file, "%s", path);
@@ -492,9 +427,7 @@ done:
         riglog_free(logs[i]);
     free(logs);
     chain_free(c);
-    simcfg_free(own.sim);
-    meascfg_free(own.meas);
-    design_free(des);
+    cmd_sim_free(&cs);
     return rc;
 }
 

@@ -17,10 +17,7 @@
 #include "chainbuild.h"
 #include "cmd.h"
 #include "compare.h"
-#include "design.h"
-#include "simcfg.h"
 #include "units.h"
-#include "yamldoc.h"
 
 /* Runs shorter than this (s of wall time) never show a progress bar. */
 #define SIM_PROGRESS_DELAY 1.0
@@ -105,62 +102,6 @@ static int progress_fn(double frac, void *ctx)
         fputc(i < fill ? '#' : ' ', stderr);
     fprintf(stderr, "] %3d %%", (int)(frac * 100 + 0.5));
     fflush(stderr);
-    return 0;
-}
-
-/* Top-level keys of a file that holds only a simulation block. */
-static int h_sim_only(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
-{
-    return simcfg_parse(y, v, (struct sim_config **)ctx, d);
-}
-
-static const struct yamldoc_key sim_only_keys[] = {
-    {"name", YAML_SCALAR_NODE, NULL, 0},
-    {"description", YAML_SCALAR_NODE, NULL, 0},
-    {"simulation", YAML_MAPPING_NODE, h_sim_only, YAMLDOC_REQUIRED},
-    {"measurements", YAML_MAPPING_NODE, NULL, 0}, /* read by bendrig fit */
-    {NULL, 0, NULL, 0},
-};
-
-/*
- * Load path: a full design (it has `survey:`) through design_load, else a
- * file with only a simulation block.  Sets *des (may stay NULL) and *sim
- * (owned by *des when there is one).  Returns 0 or -1 with d set.
- */
-static int load(const char *path, struct design **des, struct sim_config **sim,
-                struct sim_config **own, struct diag *d)
-{
-    struct yamldoc y;
-    yaml_node_t *root;
-    int full, rc;
-
-    memset(&y, 0, sizeof y);
-    *des = NULL;
-    *sim = *own = NULL;
-    if (yamldoc_load_file(&y, path, d) < 0) {
-        yamldoc_free(&y);
-        return -1;
-    }
-    root = yamldoc_root(&y);
-    if (yamldoc_expect(&y, root, YAML_MAPPING_NODE, "a design", d) < 0) {
-        yamldoc_free(&y);
-        return -1;
-    }
-    full = yamldoc_map_get(&y, root, "survey") != NULL;
-    if (!full) {
-        rc = yamldoc_walk_map(&y, root, "the design", sim_only_keys, own, d);
-        yamldoc_free(&y);
-        *sim = *own;
-        return rc;
-    }
-    yamldoc_free(&y);
-    *des = design_load(path, d);
-    if (*des == NULL)
-        return -1;
-    *sim = (*des)->sim;
-    if (*sim == NULL)
-        return diag_set(d, EXIT_BAD_INPUT, path, 0, 0,
-                        "the design has no simulation block (see bendrig-design(5))");
     return 0;
 }
 
@@ -319,8 +260,7 @@ static int run(int argc, char **argv)
     };
     struct sim_opts so = {0, 0, NAN, -1, NULL};
     struct cmd_opts o;
-    struct design *des = NULL;
-    struct sim_config *sim = NULL, *own = NULL;
+    struct cmd_sim cs = {0};
     struct chain *c = NULL;
     struct chain_ws *w = NULL;
     struct chain_result *r = NULL;
@@ -336,11 +276,11 @@ static int run(int argc, char **argv)
         return status;
     fmt = format_given(argc, argv) ? o.format : OUT_CSV;
     diag_clear(&d);
-    if (load(argv[first], &des, &sim, &own, &d) < 0) {
+    if (cmd_sim_load(argv[first], 0, &cs, &d) < 0) {
         rc = cmd_fail(&d);
         goto done;
     }
-    if (chainbuild_from_design(des, sim, so.field, so.joint, &c, &d) < 0) {
+    if (chainbuild_from_design(cs.des, cs.sim, so.field, so.joint, &c, &d) < 0) {
         if (d.file[0] == '\0')
             snprintf(d.file, sizeof d.file, "%s", argv[first]);
         rc = cmd_fail(&d);
@@ -392,8 +332,7 @@ done:
     chain_result_free(r);
     chain_ws_free(w);
     chain_free(c);
-    simcfg_free(own);
-    design_free(des);
+    cmd_sim_free(&cs);
     return rc;
 }
 

@@ -9,6 +9,9 @@
 #include "out.h"
 #include "units.h"
 
+struct design;
+struct meas_config;
+struct sim_config;
 struct survey;
 
 /* Options common to every command that prints results. */
@@ -85,6 +88,26 @@ int cmd_md_unit_arg(const struct cmd_entry *e, const char *arg);
  * the survey (caller frees with survey_free), or NULL with *status set.
  */
 struct survey *cmd_survey_load(const char *path, const char *md_unit, int *status);
+
+/* The DESIGN argument of simulate and fit: a full design or a simulation-only file. */
+struct cmd_sim {
+    struct design *des;           /* the full design (it has `survey:`), else NULL */
+    struct sim_config *sim;       /* the simulation block */
+    struct meas_config *meas;     /* the measurements block, NULL if none (or not read) */
+    struct sim_config *own_sim;   /* the blocks of a simulation-only file, */
+    struct meas_config *own_meas; /* freed by cmd_sim_free() */
+};
+
+/*
+ * Load path into s: a full design (it has `survey:`) through design_load,
+ * else a file with only `simulation:` (and `measurements:`, parsed when
+ * meas is set, else skipped).  Returns 0, or -1 with d set (also when a
+ * full design has no simulation block); call cmd_sim_free(s) in either case.
+ */
+int cmd_sim_load(const char *path, int meas, struct cmd_sim *s, struct diag *d);
+
+/* Free what cmd_sim_load() loaded into s. */
+void cmd_sim_free(struct cmd_sim *s);
 
 /* Option keys for command-specific long options start here. */
 #define CMD_OPT_BASE 256
