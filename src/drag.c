@@ -100,17 +100,6 @@ static int check_path(const struct drag_path *p, struct diag *d)
     return 0;
 }
 
-/* Azimuth change a2 - a1 wrapped to (-pi, pi]. */
-static double wrap(double a2, double a1)
-{
-    double x = fmod(a2 - a1, 2 * DRAG_PI);
-    if (x > DRAG_PI)
-        x -= 2 * DRAG_PI;
-    else if (x <= -DRAG_PI)
-        x += 2 * DRAG_PI;
-    return x;
-}
-
 /* Dogleg angle between two directions (rad), minimum-curvature cosine law. */
 static double dogleg(double i1, double a1, double i2, double a2)
 {
@@ -306,7 +295,7 @@ int drag_soft_string(enum drag_op op, const struct drag_path *p, struct drag_sta
     for (k = p->n - 1; k > 0; k--) {
         size_t i = k - 1;
         double L = p->md[k] - p->md[i], dth = p->inc[k] - p->inc[i];
-        double daz = p->azi ? wrap(p->azi[k], p->azi[i]) : 0;
+        double daz = p->azi ? traj_wrap_azi(p->azi[k], p->azi[i]) : 0;
         double mu = sg * cs * p->mu[i], P = stiff_force(p, i, dth);
         double T = st[k].tension;
 
@@ -518,7 +507,7 @@ static int split_at(struct path_store *s, double md)
         double f = (md - s->md[i]) / (s->md[i + 2] - s->md[i]);
         s->md[i + 1] = md;
         s->inc[i + 1] = s->inc[i] + f * (s->inc[i + 2] - s->inc[i]);
-        s->azi[i + 1] = s->azi[i] + f * wrap(s->azi[i + 2], s->azi[i]);
+        s->azi[i + 1] = s->azi[i] + f * traj_wrap_azi(s->azi[i + 2], s->azi[i]);
     }
     return 0;
 }
