@@ -111,11 +111,20 @@ static double dogleg(double i1, double a1, double i2, double a2)
     return acos(c);
 }
 
-/* Fill station i's position fields. */
-static void station_init(const struct drag_path *p, struct drag_station *st)
+/*
+ * Start a model run: check p, give every station its position and zero
+ * loads, the bottom station the bottom tension, and set *fric to the factor
+ * of each interval's mu (the friction sign of op times the contact factor).
+ * Returns 0 or -1 with d set.
+ */
+static int model_begin(enum drag_op op, const struct drag_path *p, struct drag_station *st,
+                       double *fric, struct diag *d)
 {
     size_t i;
 
+    if (check_path(p, d) < 0)
+        return -1;
+    *fric = op_sign(op) * path_cs(p);
     for (i = 0; i < p->n; i++) {
         st[i].md = p->md[i];
         st[i].inc = p->inc[i];
@@ -125,6 +134,7 @@ static void station_init(const struct drag_path *p, struct drag_station *st)
         st[i].side = 0;
     }
     st[p->n - 1].tension = p->t_bottom;
+    return 0;
 }
 
 /* Stiff-pipe force of interval i (0 when soft). */
@@ -154,17 +164,15 @@ static double add_stiff(double n, double P)
 int drag_chord(enum drag_op op, const struct drag_path *p, struct drag_station *st,
                struct diag *d)
 {
-    double sg = op_sign(op), cs;
+    double fric;
     size_t k;
 
-    if (check_path(p, d) < 0)
+    if (model_begin(op, p, st, &fric, d) < 0)
         return -1;
-    cs = path_cs(p);
-    station_init(p, st);
     for (k = p->n - 1; k > 0; k--) {
         size_t i = k - 1;
         double L = p->md[k] - p->md[i], a = (p->inc[i] + p->inc[k]) / 2;
-        double dth = p->inc[k] - p->inc[i], W = p->w[i] * L, mu = sg * cs * p->mu[i];
+        double dth = p->inc[k] - p->inc[i], W = p->w[i] * L, mu = fric * p->mu[i];
         double P = stiff_force(p, i, dth), n;
 
         /* thesis eq. (31) / Aadnoy & Andersen 1998: F2 = F1 + w ds (cos a +/- mu sin a),
@@ -285,18 +293,16 @@ static void ss_step(const struct ss_iv *iv, double s, double h, int *branch, dou
 int drag_soft_string(enum drag_op op, const struct drag_path *p, struct drag_station *st,
                      struct diag *d)
 {
-    double sg = op_sign(op), cs;
+    double fric;
     size_t k;
 
-    if (check_path(p, d) < 0)
+    if (model_begin(op, p, st, &fric, d) < 0)
         return -1;
-    cs = path_cs(p);
-    station_init(p, st);
     for (k = p->n - 1; k > 0; k--) {
         size_t i = k - 1;
         double L = p->md[k] - p->md[i], dth = p->inc[k] - p->inc[i];
         double daz = p->azi ? traj_wrap_azi(p->azi[k], p->azi[i]) : 0;
-        double mu = sg * cs * p->mu[i], P = stiff_force(p, i, dth);
+        double mu = fric * p->mu[i], P = stiff_force(p, i, dth);
         double T = st[k].tension;
 
         if (!(L > 0)) {
@@ -347,18 +353,16 @@ int drag_soft_string(enum drag_op op, const struct drag_path *p, struct drag_sta
 static int discrete(enum drag_op op, const struct drag_path *p, struct drag_station *st,
                     int buggy, struct diag *d)
 {
-    double sg = op_sign(op), cs, dth_bottom;
+    double sg = op_sign(op), fric, dth_bottom;
     size_t k;
 
-    if (check_path(p, d) < 0)
+    if (model_begin(op, p, st, &fric, d) < 0)
         return -1;
-    cs = path_cs(p);
-    station_init(p, st);
     dth_bottom = p->inc[p->n - 1] - p->inc[p->n - 2];
     for (k = p->n - 1; k > 0; k--) {
         size_t i = k - 1;
         double L = p->md[k] - p->md[i], th = (p->inc[i] + p->inc[k]) / 2;
-        double dth = p->inc[k] - p->inc[i], W = p->w[i] * L, mu = sg * cs * p->mu[i];
+        double dth = p->inc[k] - p->inc[i], W = p->w[i] * L, mu = fric * p->mu[i];
         double P = stiff_force(p, i, dth), F0 = st[k].tension;
         double s = sin(dth / 2), c = cos(dth / 2);
         double dd = buggy ? dth_bottom : dth, sd = sin(dd / 2), cd = cos(dd / 2);
