@@ -2,7 +2,6 @@
 #include "meascfg.h"
 
 #include <math.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -15,19 +14,6 @@ struct mctx {
     enum unit_kind unit; /* its unit */
     const char *what;
 };
-
-/* Resolve rel relative to the directory of base into buf (absolute rel kept); 0 or -1. */
-static int relative_path(const char *base, const char *rel, char *buf, size_t size)
-{
-    const char *slash = base != NULL ? strrchr(base, '/') : NULL;
-    int n;
-
-    if (rel[0] == '/' || slash == NULL)
-        n = snprintf(buf, size, "%s", rel);
-    else
-        n = snprintf(buf, size, "%.*s%s", (int)(slash - base + 1), base, rel);
-    return n >= 0 && (size_t)n < size ? 0 : -1;
-}
 
 /* ---- logs ---- */
 
@@ -44,7 +30,7 @@ static int add_log(struct yamldoc *y, yaml_node_t *node, struct meas_config *m, 
     if (m->nlogs == MEASCFG_MAX_LOGS)
         return yamldoc_error(y, node, d, "at most %d logs", MEASCFG_MAX_LOGS);
     l = &m->logs[m->nlogs];
-    if (relative_path(y->file, rel, l->path, sizeof l->path) < 0)
+    if (simcfg_relative_path(y->file, rel, l->path, sizeof l->path) < 0)
         return yamldoc_error(y, node, d, "log path too long");
     l->line = (int)node->start_mark.line + 1;
     l->col = (int)node->start_mark.column + 1;

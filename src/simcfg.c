@@ -27,8 +27,7 @@ struct ctx {
     yaml_node_t *block_node;
 };
 
-/* Resolve rel relative to the directory of base into buf (absolute rel kept); 0 or -1. */
-static int relative_path(const char *base, const char *rel, char *buf, size_t size)
+int simcfg_relative_path(const char *base, const char *rel, char *buf, size_t size)
 {
     const char *slash = base != NULL ? strrchr(base, '/') : NULL;
     int n;
@@ -322,7 +321,7 @@ static int h_file(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 
     if (yamldoc_string(y, v, "file", rel, sizeof rel, d) < 0)
         return -1;
-    if (relative_path(y->file, rel, s->bpos_file, sizeof s->bpos_file) < 0)
+    if (simcfg_relative_path(y->file, rel, s->bpos_file, sizeof s->bpos_file) < 0)
         return yamldoc_error(y, v, d, "file: path too long");
     return 0;
 }

@@ -82,4 +82,11 @@ struct chain *simcfg_chain(const struct sim_config *s, const struct chain_block 
  */
 int simcfg_read_bpos(const char *path, struct chain *c, struct diag *d);
 
+/*
+ * A file name rel given in the design at base, resolved relative to the
+ * design's directory into buf (an absolute rel, or a base without a
+ * directory, is kept as it is).  Returns 0, or -1 when it does not fit.
+ */
+int simcfg_relative_path(const char *base, const char *rel, char *buf, size_t size);
+
 #endif
