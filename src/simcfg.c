@@ -2,7 +2,7 @@
  * The `simulation:` block of a design (man/bendrig-design.5, SIMULATION):
  * the chain, its friction law, the block motion and the run, read into a
  * struct sim_config; and the measured block-position file it may name.
- * The `measurements:` block (issue 8) is still rejected here.
+ * The `measurements:` block (issue 8) is read by meascfg.c.
  */
 #include "simcfg.h"
 
