@@ -219,9 +219,9 @@ fail:
     return NULL;
 }
 
-struct riglog *riglog_read(const char *path, struct diag *d)
+/* The log in csv (NULL: the CSV reader failed, d set), freeing csv. */
+static struct riglog *from_csv_free(struct csv *csv, struct diag *d)
 {
-    struct csv *csv = csv_read(path, d);
     struct riglog *log;
 
     if (csv == NULL)
@@ -231,16 +231,14 @@ struct riglog *riglog_read(const char *path, struct diag *d)
     return log;
 }
 
+struct riglog *riglog_read(const char *path, struct diag *d)
+{
+    return from_csv_free(csv_read(path, d), d);
+}
+
 struct riglog *riglog_parse(const char *buf, size_t len, const char *name, struct diag *d)
 {
-    struct csv *csv = csv_parse(buf, len, name, d);
-    struct riglog *log;
-
-    if (csv == NULL)
-        return NULL;
-    log = from_csv(csv, d);
-    csv_free(csv);
-    return log;
+    return from_csv_free(csv_parse(buf, len, name, d), d);
 }
 
 void riglog_free(struct riglog *log)
