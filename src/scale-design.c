@@ -181,6 +181,12 @@ struct scale_result *scale_design(const struct design *des, enum drag_model mode
     r->spring_max = des->spring_max;
     r->wireline_rating = des->wireline_rating;
     r->pipe_rating = des->pipe_rating;
+    goto done;
+
+fail:
+    scale_result_free(r);
+    r = NULL;
+done:
     free(lmd);
     free(linc);
     free(cand);
@@ -188,14 +194,4 @@ struct scale_result *scale_design(const struct design *des, enum drag_model mode
     free(chain);
     profile_free(pr);
     return r;
-
-fail:
-    scale_result_free(r);
-    free(lmd);
-    free(linc);
-    free(cand);
-    free(forces);
-    free(chain);
-    profile_free(pr);
-    return NULL;
 }
