@@ -160,31 +160,29 @@ static int data_range(const struct plot *p, int which, double *lo, double *hi)
     return any;
 }
 
-void plot_autorange(struct plot *p, int xtarget, int ytarget, struct plot_ticks *xt,
-                    struct plot_ticks *yt)
+/* Finish axis a (which: 0 = x, 1 = y) of p with about target ticks. */
+static void autorange_axis(const struct plot *p, int which, struct plot_axis *a, int target,
+                           struct plot_ticks *t)
 {
     double lo, hi;
 
-    if (!p->x.fixed) {
-        data_range(p, 0, &lo, &hi);
-        plot_ticks(&lo, &hi, xtarget, 1, xt);
-        p->x.min = lo;
-        p->x.max = hi;
+    if (!a->fixed) {
+        data_range(p, which, &lo, &hi);
+        plot_ticks(&lo, &hi, target, 1, t);
+        a->min = lo;
+        a->max = hi;
     } else {
-        lo = p->x.min;
-        hi = p->x.max;
-        plot_ticks(&lo, &hi, xtarget, 0, xt);
+        lo = a->min;
+        hi = a->max;
+        plot_ticks(&lo, &hi, target, 0, t);
     }
-    if (!p->y.fixed) {
-        data_range(p, 1, &lo, &hi);
-        plot_ticks(&lo, &hi, ytarget, 1, yt);
-        p->y.min = lo;
-        p->y.max = hi;
-    } else {
-        lo = p->y.min;
-        hi = p->y.max;
-        plot_ticks(&lo, &hi, ytarget, 0, yt);
-    }
+}
+
+void plot_autorange(struct plot *p, int xtarget, int ytarget, struct plot_ticks *xt,
+                    struct plot_ticks *yt)
+{
+    autorange_axis(p, 0, &p->x, xtarget, xt);
+    autorange_axis(p, 1, &p->y, ytarget, yt);
 }
 
 /* ---- label placer ---- */
