@@ -114,16 +114,6 @@ static void write_json(FILE *fp, const struct scale_result *r, const struct chec
     fputc('\n', fp);
 }
 
-/* A number as text with 4 significant digits ("-" when NaN). */
-static const char *g4(char *buf, size_t n, double v)
-{
-    if (isnan(v))
-        snprintf(buf, n, "-");
-    else
-        snprintf(buf, n, "%.4g", v);
-    return buf;
-}
-
 /* A number with 4 significant digits and its unit ("-" when NaN). */
 static const char *g4u(char *buf, size_t n, double v, const char *unit)
 {
@@ -134,6 +124,12 @@ static const char *g4u(char *buf, size_t n, double v, const char *unit)
     else
         snprintf(buf, n, "%.4g", v);
     return buf;
+}
+
+/* A number as text with 4 significant digits ("-" when NaN). */
+static const char *g4(char *buf, size_t n, double v)
+{
+    return g4u(buf, n, v, "");
 }
 
 /* The checks, similarity and bill tables (aligned or CSV), in c's unit system. */
