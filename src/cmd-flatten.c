@@ -70,7 +70,7 @@ static int on_opt(int key, const char *arg, void *ctx)
 }
 
 /* Print the profile as JSON (lengths m, angles deg). */
-static void print_json(FILE *fp, const struct profile *p, const struct flatten_args *a)
+static void print_json(FILE *fp, const struct profile *p)
 {
     struct json j;
     double at, rmin = profile_min_radius(p, &at);
@@ -110,7 +110,6 @@ static void print_json(FILE *fp, const struct profile *p, const struct flatten_a
     json_kv_num(&j, "min_radius", rmin);
     json_kv_bool(&j, "from_interpolated", p->from_interp);
     json_kv_bool(&j, "to_interpolated", p->to_interp);
-    (void)a;
     json_obj_end(&j);
 }
 
@@ -236,7 +235,7 @@ static int run(int argc, char **argv)
     if (out_open(&out, o.output, &d) != 0)
         goto fail;
     if (o.format == OUT_JSON) {
-        print_json(out.fp, p, &a);
+        print_json(out.fp, p);
         rc = 0;
     } else {
         rc = print_table(out.fp, p, s, &a, o.format, o.units);
