@@ -193,6 +193,7 @@ int chainbuild_from_design(const struct design *des, const struct sim_config *si
     struct chain_block *blocks;
     struct well w;
     size_t n;
+    int lab;
 
     *out = NULL;
     if (!field && sim->source == SIM_CHAIN_LIST) {
@@ -203,34 +204,27 @@ int chainbuild_from_design(const struct design *des, const struct sim_config *si
         return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                         "a %s chain needs a full design (survey, section, field)",
                         field || sim->source == SIM_CHAIN_FIELD ? "field" : "lab");
-    if (!field && sim->source == SIM_CHAIN_LAB) {
+    lab = !field && sim->source == SIM_CHAIN_LAB;
+    if (lab) {
         blocks = lab_blocks(des, &n, d);
-        if (blocks == NULL)
+    } else {
+        if (isnan(joint))
+            joint = sim->joint_length;
+        if (!(joint > 0))
+            return diag_set(d, EXIT_BAD_INPUT, des->path, 0, 0,
+                            "joint length must be positive, got '%g'", joint);
+        if (well_init(&w, des, d) < 0)
             return -1;
-        *out = simcfg_chain(sim, blocks, n, d);
-        free(blocks);
-        if (*out == NULL)
-            return -1;
-        /* the lab chain hangs dry (Bf 1) unless the block says otherwise */
-        if (!sim->gravity_given)
-            (*out)->gravity = des->gravity;
-        return 0;
+        blocks = field_blocks(&w, joint, !sim->mu_given, &n, d);
     }
-    if (isnan(joint))
-        joint = sim->joint_length;
-    if (!(joint > 0))
-        return diag_set(d, EXIT_BAD_INPUT, des->path, 0, 0,
-                        "joint length must be positive, got '%g'", joint);
-    if (well_init(&w, des, d) < 0)
-        return -1;
-    blocks = field_blocks(&w, joint, !sim->mu_given, &n, d);
     if (blocks == NULL)
         return -1;
     *out = simcfg_chain(sim, blocks, n, d);
     free(blocks);
     if (*out == NULL)
         return -1;
-    if (!sim->buoyancy_given)
+    /* the lab chain hangs dry (Bf 1) unless the block says otherwise */
+    if (!lab && !sim->buoyancy_given)
         (*out)->buoyancy = des->buoyancy_factor;
     if (!sim->gravity_given)
         (*out)->gravity = des->gravity;
