@@ -41,18 +41,11 @@ struct bench_opts {
 static int opt_fn(int key, const char *arg, void *ctx)
 {
     struct bench_opts *o = ctx;
-    enum chain_stepper st;
     char *end;
 
     switch (key) {
     case OPT_STEPPER:
-        if (chain_stepper_parse(arg, &st) != 0) {
-            cmd_usage_error(&cmd_bench_entry,
-                            "--stepper must be rk8pd, rkf45, rkck, rk4 or msadams, got '%s'", arg);
-            return -1;
-        }
-        o->stepper = (int)st;
-        return 0;
+        return cmd_stepper_arg(&cmd_bench_entry, arg, &o->stepper);
     case OPT_MAX_BLOCKS:
     case OPT_REPEAT:
         errno = 0;

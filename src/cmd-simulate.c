@@ -41,7 +41,6 @@ static int opt_fn(int key, const char *arg, void *ctx)
 {
     struct sim_opts *o = ctx;
     char err[256];
-    enum chain_stepper st;
 
     switch (key) {
     case OPT_BLOCKS:
@@ -62,13 +61,7 @@ static int opt_fn(int key, const char *arg, void *ctx)
         }
         return 0;
     case OPT_STEPPER:
-        if (chain_stepper_parse(arg, &st) != 0) {
-            cmd_usage_error(&cmd_simulate_entry,
-                            "--stepper must be rk8pd, rkf45, rkck, rk4 or msadams, got '%s'", arg);
-            return -1;
-        }
-        o->stepper = (int)st;
-        return 0;
+        return cmd_stepper_arg(&cmd_simulate_entry, arg, &o->stepper);
     }
     return -1;
 }

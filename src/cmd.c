@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "chain.h"
 #include "design.h"
 #include "meascfg.h"
 #include "simcfg.h"
@@ -142,6 +143,18 @@ int cmd_model_arg(const struct cmd_entry *e, const char *arg, enum drag_model *m
         cmd_usage_error(e, "--model must be chord, soft-string or discrete, got '%s'", arg);
         return -1;
     }
+    return 0;
+}
+
+int cmd_stepper_arg(const struct cmd_entry *e, const char *arg, int *stepper)
+{
+    enum chain_stepper st;
+
+    if (chain_stepper_parse(arg, &st) != 0) {
+        cmd_usage_error(e, "--stepper must be rk8pd, rkf45, rkck, rk4 or msadams, got '%s'", arg);
+        return -1;
+    }
+    *stepper = (int)st;
     return 0;
 }
 

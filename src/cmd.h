@@ -79,6 +79,9 @@ int cmd_quantity_arg(const struct cmd_entry *e, const char *name, const char *ar
 /* Parse the value of --model into *m; 0, or -1 after printing a usage error for e. */
 int cmd_model_arg(const struct cmd_entry *e, const char *arg, enum drag_model *m);
 
+/* Parse --stepper into *stepper (an enum chain_stepper); 0, or -1 after a usage error for e. */
+int cmd_stepper_arg(const struct cmd_entry *e, const char *arg, int *stepper);
+
 /* Check the value of --md-unit (a length unit); 0, or -1 after printing a usage error for e. */
 int cmd_md_unit_arg(const struct cmd_entry *e, const char *arg);
 
