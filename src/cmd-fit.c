@@ -299,19 +299,18 @@ static int print_table(FILE *fp, const char *design, size_t nlogs, const struct 
 static int print_csv(FILE *fp, const struct fit_result *r, const struct fit_static *s,
                      int static_ok, enum unit_system u)
 {
-    if (r != NULL && print_params(fp, r, OUT_CSV, u) < 0)
-        return -1;
-    if (r == NULL)
+    const char *fu = units_name(UNIT_FORCE, u);
+
+    if (r == NULL) {
         fprintf(fp, "parameter,unit,estimate\n");
-    if (r != NULL) {
-        fprintf(fp, "rms,%s,%.9g\n", units_name(UNIT_FORCE, u),
-                units_display(r->rms, UNIT_FORCE, u));
+    } else {
+        if (print_params(fp, r, OUT_CSV, u) < 0)
+            return -1;
+        fprintf(fp, "rms,%s,%.9g\n", fu, units_display(r->rms, UNIT_FORCE, u));
         if (r->ntop)
-            fprintf(fp, "rms_top,%s,%.9g\n", units_name(UNIT_FORCE, u),
-                    units_display(r->rms_top, UNIT_FORCE, u));
+            fprintf(fp, "rms_top,%s,%.9g\n", fu, units_display(r->rms_top, UNIT_FORCE, u));
         if (r->nbottom)
-            fprintf(fp, "rms_bottom,%s,%.9g\n", units_name(UNIT_FORCE, u),
-                    units_display(r->rms_bottom, UNIT_FORCE, u));
+            fprintf(fp, "rms_bottom,%s,%.9g\n", fu, units_display(r->rms_bottom, UNIT_FORCE, u));
     }
     if (static_ok)
         fprintf(fp, "static_friction,,%.9g\n", s->mu);
