@@ -72,7 +72,7 @@ static int run(int argc, char **argv)
     struct out out;
     struct survey *s;
     struct traj *t;
-    int status, first;
+    int status, first, rc;
     size_t i;
     const struct option extra[] = {
         {"md-unit", required_argument, NULL, OPT_MD_UNIT},
@@ -175,8 +175,15 @@ static int run(int argc, char **argv)
         describe_tie(out.fp, t, s, u);
         fprintf(out.fp, "# vertical section azimuth: %.2f deg%s\n", t->vs_azimuth * RAD2DEG,
                 isfinite(a.vs_azimuth) ? "" : " (tie-in to last station)");
-        table_print(tb, out.fp, o.format);
+        rc = table_print(tb, out.fp, o.format);
         table_free(tb);
+        if (rc != 0) {
+            out_abort(&out);
+            traj_free(t);
+            survey_free(s);
+            diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "cannot write the table (out of memory?)");
+            return cmd_fail(&d);
+        }
     }
     traj_free(t);
     survey_free(s);

@@ -237,6 +237,7 @@ struct table {
     struct table_col *cols;
     char **cells; /* row-major */
     size_t ncell, cap;
+    int failed; /* a cell could not be added: printing it would misalign */
 };
 
 struct table *table_alloc(int ncol)
@@ -283,14 +284,18 @@ int table_str(struct table *t, const char *s)
     if (t->ncell == t->cap) {
         size_t cap = t->cap ? 2 * t->cap : 64;
         char **p = realloc(t->cells, cap * sizeof *p);
-        if (p == NULL)
+        if (p == NULL) {
+            t->failed = 1;
             return -1;
+        }
         t->cells = p;
         t->cap = cap;
     }
     c = strdup(s ? s : "");
-    if (c == NULL)
+    if (c == NULL) {
+        t->failed = 1;
         return -1;
+    }
     t->cells[t->ncell++] = c;
     return 0;
 }
@@ -340,6 +345,8 @@ int table_print(const struct table *t, FILE *fp, enum out_format f)
     size_t r, nrow = t->ncell / (size_t)t->ncol;
     int i;
 
+    if (t->failed)
+        return -1;
     if (f == OUT_CSV) {
         for (i = 0; i < t->ncol; i++) {
             col_head(&t->cols[i], head, sizeof head);

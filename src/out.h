@@ -64,7 +64,7 @@ void table_column(struct table *t, int i, const char *name, const char *unit, in
 /* Append a cell to the current row; a row ends when ncol cells are added. */
 int table_num(struct table *t, double v);
 int table_str(struct table *t, const char *s);
-/* Print the table; returns 0 or -1 on write error. */
+/* Print the table; returns 0, or -1 on a write error or when a cell could not be added. */
 int table_print(const struct table *t, FILE *fp, enum out_format f);
 
 /* Parse "table", "csv" or "json"; returns 0 or -1. */
