@@ -52,11 +52,8 @@ static int design_opt(int key, const char *arg, void *ctx)
 {
     struct design_ctx *c = ctx;
 
-    if (key == OPT_MODEL && drag_model_parse(arg, &c->model) != 0) {
-        cmd_usage_error(&cmd_design_entry,
-                        "--model must be chord, soft-string or discrete, got '%s'", arg);
+    if (key == OPT_MODEL && cmd_model_arg(&cmd_design_entry, arg, &c->model) != 0)
         return -1;
-    }
     if (key == OPT_CIRCULATION)
         c->circulation = 1;
     if (key == OPT_NO_CIRCULATION)

@@ -29,11 +29,8 @@ static int report_opt(int key, const char *arg, void *ctx)
 {
     struct report_ctx *c = ctx;
 
-    if (key == OPT_MODEL && drag_model_parse(arg, &c->model) != 0) {
-        cmd_usage_error(&cmd_report_entry,
-                        "--model must be chord, soft-string or discrete, got '%s'", arg);
+    if (key == OPT_MODEL && cmd_model_arg(&cmd_report_entry, arg, &c->model) != 0)
         return -1;
-    }
     if (key == OPT_CIRCULATION)
         c->circulation = 1;
     if (key == OPT_NO_CIRCULATION)
