@@ -230,14 +230,21 @@ struct table_col {
     char name[64];
     char unit[32];
     int prec;
+    size_t width; /* widest cell so far, header excluded */
 };
 
+/*
+ * Cells live in one text arena (each NUL-terminated, addressed by offset),
+ * so a 100000-row table costs a few reallocations, not one per cell.
+ */
 struct table {
     int ncol;
     struct table_col *cols;
-    char **cells; /* row-major */
+    char *text;   /* the cells' text, back to back */
+    size_t len, textcap;
+    size_t *off;  /* offset of each cell in text, row-major */
     size_t ncell, cap;
-    int failed; /* a cell could not be added: printing it would misalign */
+    int failed;   /* a cell could not be added: printing it would misalign */
 };
 
 struct table *table_alloc(int ncol)
@@ -257,13 +264,10 @@ struct table *table_alloc(int ncol)
 
 void table_free(struct table *t)
 {
-    size_t i;
-
     if (t == NULL)
         return;
-    for (i = 0; i < t->ncell; i++)
-        free(t->cells[i]);
-    free(t->cells);
+    free(t->text);
+    free(t->off);
     free(t->cols);
     free(t);
 }
@@ -277,41 +281,65 @@ void table_column(struct table *t, int i, const char *name, const char *unit, in
     t->cols[i].prec = prec;
 }
 
-int table_str(struct table *t, const char *s)
+/* Grow *p (of *cap elements of size sz) to hold at least need; 0 or -1. */
+static int grow(void **p, size_t *cap, size_t need, size_t sz)
 {
-    char *c;
+    size_t ncap = *cap ? *cap : 256;
+    void *np;
 
-    if (t->ncell == t->cap) {
-        size_t cap = t->cap ? 2 * t->cap : 64;
-        char **p = realloc(t->cells, cap * sizeof *p);
-        if (p == NULL) {
-            t->failed = 1;
-            return -1;
-        }
-        t->cells = p;
-        t->cap = cap;
-    }
-    c = strdup(s ? s : "");
-    if (c == NULL) {
+    if (need <= *cap)
+        return 0;
+    while (ncap < need)
+        ncap *= 2;
+    np = realloc(*p, ncap * sz);
+    if (np == NULL)
+        return -1;
+    *p = np;
+    *cap = ncap;
+    return 0;
+}
+
+/* Append n bytes of s as the next cell. */
+static int table_cell(struct table *t, const char *s, size_t n)
+{
+    struct table_col *c = &t->cols[t->ncell % (size_t)t->ncol];
+
+    if (grow((void **)&t->off, &t->cap, t->ncell + 1, sizeof *t->off) != 0 ||
+        grow((void **)&t->text, &t->textcap, t->len + n + 1, 1) != 0) {
         t->failed = 1;
         return -1;
     }
-    t->cells[t->ncell++] = c;
+    memcpy(t->text + t->len, s, n);
+    t->text[t->len + n] = '\0';
+    t->off[t->ncell++] = t->len;
+    t->len += n + 1;
+    if (n > c->width)
+        c->width = n;
     return 0;
+}
+
+int table_str(struct table *t, const char *s)
+{
+    if (s == NULL)
+        s = "";
+    return table_cell(t, s, strlen(s));
 }
 
 int table_num(struct table *t, double v)
 {
     char buf[64];
     int prec = t->cols[t->ncell % (size_t)t->ncol].prec;
+    int n;
 
     if (!isfinite(v))
-        snprintf(buf, sizeof buf, "%s", "");
-    else
-        snprintf(buf, sizeof buf, "%.*f", prec, v);
-    if (strcmp(buf, "-0") == 0 || (buf[0] == '-' && strspn(buf + 1, "0.") == strlen(buf + 1)))
-        memmove(buf, buf + 1, strlen(buf));
-    return table_str(t, buf);
+        return table_cell(t, "", 0);
+    n = snprintf(buf, sizeof buf, "%.*f", prec, v);
+    if (n < 0 || n >= (int)sizeof buf)
+        n = (int)strlen(buf);
+    /* "-0.00" prints as "0.00". */
+    if (buf[0] == '-' && strspn(buf + 1, "0.") == (size_t)(n - 1))
+        return table_cell(t, buf + 1, (size_t)(n - 1));
+    return table_cell(t, buf, (size_t)n);
 }
 
 /* Header text of column i: "name [unit]" or "name". */
@@ -339,10 +367,22 @@ static void csv_field(FILE *fp, const char *s)
     fputc('"', fp);
 }
 
+/* Write s right-aligned in a field of width w, after sep. */
+static void padded(FILE *fp, const char *sep, const char *s, size_t w)
+{
+    size_t n = strlen(s);
+
+    fputs(sep, fp);
+    for (; n < w; n++)
+        fputc(' ', fp);
+    fputs(s, fp);
+}
+
 int table_print(const struct table *t, FILE *fp, enum out_format f)
 {
     char head[128];
     size_t r, nrow = t->ncell / (size_t)t->ncol;
+    size_t *w;
     int i;
 
     if (t->failed)
@@ -359,36 +399,27 @@ int table_print(const struct table *t, FILE *fp, enum out_format f)
             for (i = 0; i < t->ncol; i++) {
                 if (i)
                     fputc(',', fp);
-                csv_field(fp, t->cells[r * (size_t)t->ncol + (size_t)i]);
+                csv_field(fp, t->text + t->off[r * (size_t)t->ncol + (size_t)i]);
             }
             fputc('\n', fp);
         }
-    } else {
-        int *w = calloc((size_t)t->ncol, sizeof *w);
-        if (w == NULL)
-            return -1;
-        for (i = 0; i < t->ncol; i++) {
-            col_head(&t->cols[i], head, sizeof head);
-            w[i] = (int)strlen(head);
-            for (r = 0; r < nrow; r++) {
-                int l = (int)strlen(t->cells[r * (size_t)t->ncol + (size_t)i]);
-                if (l > w[i])
-                    w[i] = l;
-            }
-        }
-        for (i = 0; i < t->ncol; i++) {
-            col_head(&t->cols[i], head, sizeof head);
-            fprintf(fp, "%s%*s", i ? "  " : "", w[i], head);
-        }
-        fputc('\n', fp);
-        for (r = 0; r < nrow; r++) {
-            for (i = 0; i < t->ncol; i++)
-                fprintf(fp, "%s%*s", i ? "  " : "", w[i],
-                        t->cells[r * (size_t)t->ncol + (size_t)i]);
-            fputc('\n', fp);
-        }
-        free(w);
+        return ferror(fp) ? -1 : 0;
     }
+    w = calloc((size_t)t->ncol, sizeof *w);
+    if (w == NULL)
+        return -1;
+    for (i = 0; i < t->ncol; i++) {
+        col_head(&t->cols[i], head, sizeof head);
+        w[i] = strlen(head) > t->cols[i].width ? strlen(head) : t->cols[i].width;
+        padded(fp, i ? "  " : "", head, w[i]);
+    }
+    fputc('\n', fp);
+    for (r = 0; r < nrow; r++) {
+        for (i = 0; i < t->ncol; i++)
+            padded(fp, i ? "  " : "", t->text + t->off[r * (size_t)t->ncol + (size_t)i], w[i]);
+        fputc('\n', fp);
+    }
+    free(w);
     return ferror(fp) ? -1 : 0;
 }
 
