@@ -259,6 +259,11 @@ char *units_format(char *buf, size_t n, double si, enum unit_kind kind, enum uni
 {
     const char *u = units_name(kind, sys);
 
+    /* A quantity the input did not give (NaN) prints as such, never as "nan m". */
+    if (!isfinite(si)) {
+        snprintf(buf, n, "%s", "(not given)");
+        return buf;
+    }
     snprintf(buf, n, "%.*f%s%s", prec, units_display(si, kind, sys), u[0] ? " " : "", u);
     return buf;
 }

@@ -94,7 +94,8 @@ double units_display(double si, enum unit_kind kind, enum unit_system sys);
 
 /*
  * Format an SI value in the display unit of kind with prec digits after the
- * point, e.g. "740.5 m" or "2429.5 ft"; returns buf.
+ * point, e.g. "740.5 m" or "2429.5 ft"; a non-finite value (a quantity the
+ * input did not give) prints as "(not given)".  Returns buf.
  */
 char *units_format(char *buf, size_t n, double si, enum unit_kind kind, enum unit_system sys,
                    int prec);

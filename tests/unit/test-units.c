@@ -163,6 +163,9 @@ int main(void)
                  "format 740.5 m");
         test_str(units_format(buf, sizeof buf, 30.48, UNIT_LENGTH, UNITS_FIELD, 1), "100.0 ft",
                  "format 30.48 m in field units");
+        /* A design without field.trip leaves the trip NaN: never print "nan m/s". */
+        test_str(units_format(buf, sizeof buf, NAN, UNIT_VELOCITY, UNITS_SI, 5), "(not given)",
+                 "format of a quantity not given");
     }
     test_str(units_accepted(UNIT_ANGLE), "rad, deg", "accepted angle units");
     return test_done();
