@@ -1,6 +1,7 @@
 /* Directional surveys: reading, validation and tie-in. */
 #include "survey.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -11,6 +12,17 @@
 #include "units.h"
 
 #define PI 3.14159265358979323846
+
+/* Whether cell is a number that strtod reads whole but that is NaN, infinite or overflows. */
+static int looks_non_finite(const char *cell)
+{
+    char *end;
+    double x;
+
+    errno = 0;
+    x = strtod(cell, &end);
+    return end != cell && *end == '\0' && (!isfinite(x) || errno == ERANGE);
+}
 
 /* Accepted header names (after csv_header_split: lowercase, unit removed). */
 static const char *const md_names[] = {"md", "depth md", "measured depth", "md depth", NULL};
@@ -253,6 +265,10 @@ static struct survey *survey_from_csv(const struct csv *c, const struct survey_o
                 snprintf(at, sizeof at, " at MD %s %s", mdtext, s->md_unit);
             if (rc > 0)
                 csv_error(c, r, col[i], &tmp, EXIT_BAD_INPUT, "%s is missing%s", what, at);
+            else if (looks_non_finite(csv_cell(c, r, col[i])))
+                csv_error(c, r, col[i], &tmp, EXIT_BAD_INPUT,
+                          "%s must be a finite number, got '%s'%s", what,
+                          csv_cell(c, r, col[i]), at);
             else
                 csv_error(c, r, col[i], &tmp, EXIT_BAD_INPUT, "%s must be a number, got '%s'%s",
                           what, csv_cell(c, r, col[i]), at);
