@@ -267,8 +267,8 @@ static struct survey *survey_from_csv(const struct csv *c, const struct survey_o
                 csv_error(c, r, col[i], &tmp, EXIT_BAD_INPUT, "%s is missing%s", what, at);
             else if (looks_non_finite(csv_cell(c, r, col[i])))
                 csv_error(c, r, col[i], &tmp, EXIT_BAD_INPUT,
-                          "%s must be a finite number, got '%s'%s", what,
-                          csv_cell(c, r, col[i]), at);
+                          "%s must be a finite number, got '%s'%s", what, csv_cell(c, r, col[i]),
+                          at);
             else
                 csv_error(c, r, col[i], &tmp, EXIT_BAD_INPUT, "%s must be a number, got '%s'%s",
                           what, csv_cell(c, r, col[i]), at);

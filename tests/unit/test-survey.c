@@ -198,8 +198,8 @@ int main(void)
            "non-numeric inclination");
     reject("md,inc,azi\n0,0,0\n10,1,nan\n", 3, 3,
            "azimuth must be a finite number, got 'nan' at MD 10 m", "NaN azimuth");
-    reject("md,inc,azi\n0,0,0\n1e400,1,1\n", 3, 1, "measured depth must be a finite number, got '1e400'",
-           "MD that overflows a double");
+    reject("md,inc,azi\n0,0,0\n1e400,1,1\n", 3, 1,
+           "measured depth must be a finite number, got '1e400'", "MD that overflows a double");
     reject("md,inc,azi\n0,0,0\n,1,1\n", 3, 1, "measured depth is missing", "blank MD");
     reject("md,inc,azi\n0,0,0\n10,1\n", 3, 3, "azimuth is missing at MD 10 m", "short row");
     reject("md,inc,azi\n0,0,0\n10,1,1\n10,1,1\n", 4, 1,
