@@ -16,6 +16,8 @@
 #define PLOT_TITLE_PT 8.5
 #define PLOT_LABEL_PT 7.5
 #define PLOT_TICK_PT 6.5
+/* Legend entries: measured and drawn in this one size, so the box fits them. */
+#define PLOT_LEGEND_PT (PLOT_TICK_PT + 0.5)
 #define PLOT_NOTE_PT 6.5
 /* Geometry (pt): tick length, padding between text and frame, marker radius. */
 #define PLOT_TICK_LEN 3.0
@@ -303,8 +305,11 @@ int plot_draw(cairo_t *cr, struct plot *p, double x, double y, double w, double 
     ytw = ticks_width(l, &yt);
     for (i = 0; i < p->nseries; i++)
         nlegend += p->s[i].name[0] != 0;
-    if (p->legend && nlegend > 0)
+    if (p->legend && nlegend > 0) {
+        set_font(l, PLOT_LEGEND_PT, 0);
         legend_size(l, p, &lw, &lh, &rowh);
+        set_font(l, PLOT_TICK_PT, 0);
+    }
 
     top = y + title_h + th / 2;
     for (;;) {
@@ -427,7 +432,7 @@ int plot_draw(cairo_t *cr, struct plot *p, double x, double y, double w, double 
     /* Legend, then notes and reference labels where the placer finds room. */
     if (lw > 0) {
         struct plot_rect r = {lx, ly, lx + lw, ly + lh};
-        set_font(l, PLOT_TICK_PT + 0.5, 0);
+        set_font(l, PLOT_LEGEND_PT, 0);
         draw_legend(cr, l, p, lx, ly, lw, lh, rowh);
         plot_placer_box(&pl, r);
     }
