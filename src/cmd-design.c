@@ -31,13 +31,6 @@
 
 extern const struct cmd_entry cmd_design_entry;
 
-enum { OPT_MODEL = CMD_OPT_BASE, OPT_CIRCULATION, OPT_NO_CIRCULATION };
-
-struct design_ctx {
-    enum drag_model model;
-    int circulation; /* -1 = the design's lab.circulation, else the option */
-};
-
 /* The files of one run: staged in stage/, moved to dir/ at the end. */
 struct design_out {
     char dir[2048];
@@ -46,20 +39,6 @@ struct design_out {
     int nfile;
     char file[DESIGN_MAX_FILES][32];
 };
-
-/* Handle --model, --circulation and --no-circulation. */
-static int design_opt(int key, const char *arg, void *ctx)
-{
-    struct design_ctx *c = ctx;
-
-    if (key == OPT_MODEL && cmd_model_arg(&cmd_design_entry, arg, &c->model) != 0)
-        return -1;
-    if (key == OPT_CIRCULATION)
-        c->circulation = 1;
-    if (key == OPT_NO_CIRCULATION)
-        c->circulation = 0;
-    return 0;
-}
 
 /* Seconds since t0 on the monotonic clock. */
 static double since(const struct timespec *t0)
@@ -224,13 +203,7 @@ static void summary(const struct report_data *rd, const struct design_out *o)
 /* Load, run every step into the staging directory, and move the results into place. */
 static int run(int argc, char **argv)
 {
-    static const struct option longopts[] = {
-        {"model", required_argument, NULL, OPT_MODEL},
-        {"circulation", no_argument, NULL, OPT_CIRCULATION},
-        {"no-circulation", no_argument, NULL, OPT_NO_CIRCULATION},
-        {NULL, 0, NULL, 0},
-    };
-    struct design_ctx ctx = {DRAG_SOFT_STRING, -1};
+    struct cmd_render ctx = {&cmd_design_entry, DRAG_SOFT_STRING, -1};
     struct cmd_opts o;
     struct design *des;
     struct report_data rd;
@@ -242,7 +215,8 @@ static int run(int argc, char **argv)
     const char *model;
     int status, first, rc, check_rc = EXIT_OK;
 
-    first = cmd_parse(&cmd_design_entry, argc, argv, longopts, design_opt, &ctx, &o, &status);
+    first = cmd_parse(&cmd_design_entry, argc, argv, cmd_render_longopts, cmd_render_opt, &ctx, &o,
+                      &status);
     if (first < 0)
         return status;
     model = drag_model_name(ctx.model);

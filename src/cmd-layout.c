@@ -17,37 +17,10 @@
 
 extern const struct cmd_entry cmd_layout_entry;
 
-enum { OPT_MODEL = CMD_OPT_BASE, OPT_CIRCULATION, OPT_NO_CIRCULATION };
-
-struct layout_ctx {
-    enum drag_model model;
-    int circulation; /* -1 = the design's lab.circulation, else the option */
-};
-
-/* Handle --model, --circulation and --no-circulation. */
-static int layout_opt(int key, const char *arg, void *ctx)
-{
-    struct layout_ctx *c = ctx;
-
-    if (key == OPT_MODEL && cmd_model_arg(&cmd_layout_entry, arg, &c->model) != 0)
-        return -1;
-    if (key == OPT_CIRCULATION)
-        c->circulation = 1;
-    if (key == OPT_NO_CIRCULATION)
-        c->circulation = 0;
-    return 0;
-}
-
 /* Load, size and draw. */
 static int run(int argc, char **argv)
 {
-    static const struct option longopts[] = {
-        {"model", required_argument, NULL, OPT_MODEL},
-        {"circulation", no_argument, NULL, OPT_CIRCULATION},
-        {"no-circulation", no_argument, NULL, OPT_NO_CIRCULATION},
-        {NULL, 0, NULL, 0},
-    };
-    struct layout_ctx ctx = {DRAG_SOFT_STRING, -1};
+    struct cmd_render ctx = {&cmd_layout_entry, DRAG_SOFT_STRING, -1};
     struct cmd_opts o;
     struct design *des;
     struct report_data rd;
@@ -55,7 +28,8 @@ static int run(int argc, char **argv)
     struct diag d;
     int status, first;
 
-    first = cmd_parse(&cmd_layout_entry, argc, argv, longopts, layout_opt, &ctx, &o, &status);
+    first = cmd_parse(&cmd_layout_entry, argc, argv, cmd_render_longopts, cmd_render_opt, &ctx, &o,
+                      &status);
     if (first < 0)
         return status;
     diag_clear(&d);

@@ -146,6 +146,28 @@ int cmd_model_arg(const struct cmd_entry *e, const char *arg, enum drag_model *m
     return 0;
 }
 
+enum { OPT_RENDER_MODEL = CMD_OPT_BASE + 100, OPT_RENDER_CIRC, OPT_RENDER_NO_CIRC };
+
+const struct option cmd_render_longopts[] = {
+    {"model", required_argument, NULL, OPT_RENDER_MODEL},
+    {"circulation", no_argument, NULL, OPT_RENDER_CIRC},
+    {"no-circulation", no_argument, NULL, OPT_RENDER_NO_CIRC},
+    {NULL, 0, NULL, 0},
+};
+
+int cmd_render_opt(int key, const char *arg, void *ctx)
+{
+    struct cmd_render *c = ctx;
+
+    if (key == OPT_RENDER_MODEL)
+        return cmd_model_arg(c->entry, arg, &c->model);
+    if (key == OPT_RENDER_CIRC)
+        c->circulation = 1;
+    if (key == OPT_RENDER_NO_CIRC)
+        c->circulation = 0;
+    return 0;
+}
+
 int cmd_stepper_arg(const struct cmd_entry *e, const char *arg, int *stepper)
 {
     enum chain_stepper st;

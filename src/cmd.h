@@ -79,6 +79,19 @@ int cmd_quantity_arg(const struct cmd_entry *e, const char *name, const char *ar
 /* Parse the value of --model into *m; 0, or -1 after printing a usage error for e. */
 int cmd_model_arg(const struct cmd_entry *e, const char *arg, enum drag_model *m);
 
+/*
+ * The options of the commands that draw a design (layout, report, design):
+ * --model M, --circulation, --no-circulation.  Pass cmd_render_longopts and
+ * cmd_render_opt to cmd_parse with a struct cmd_render as the context.
+ */
+struct cmd_render {
+    const struct cmd_entry *entry; /* for usage errors */
+    enum drag_model model;         /* default DRAG_SOFT_STRING */
+    int circulation;               /* -1 = the design's lab.circulation, else the option */
+};
+extern const struct option cmd_render_longopts[];
+int cmd_render_opt(int key, const char *arg, void *ctx);
+
 /* Parse --stepper into *stepper (an enum chain_stepper); 0, or -1 after a usage error for e. */
 int cmd_stepper_arg(const struct cmd_entry *e, const char *arg, int *stepper);
 
