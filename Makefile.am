@@ -134,6 +134,10 @@ tests_unit_test_riglog_SOURCES = tests/unit/test-riglog.c tests/unit/testlib.h
 tests_unit_test_riglog_LDADD = $(BENDRIG_LIBS)
 tests_unit_test_fit_SOURCES = tests/unit/test-fit.c tests/unit/testlib.h
 tests_unit_test_fit_LDADD = $(BENDRIG_LIBS)
+# -- similitude tests
+UNIT_TESTS += tests/unit/test-rig
+tests_unit_test_rig_SOURCES = tests/unit/test-rig.c tests/unit/testlib.h
+tests_unit_test_rig_LDADD = $(BENDRIG_LIBS)
 # -- rendering tests
 UNIT_TESTS += tests/unit/test-plot tests/unit/test-page
 tests_unit_test_plot_SOURCES = tests/unit/test-plot.c tests/unit/testlib.h
@@ -223,3 +227,6 @@ bench-survey: tests/bench/bench-survey$(EXEEXT) bendrig$(EXEEXT)
 	  $(SHELL) $(srcdir)/tests/bench/survey100k.sh
 .PHONY: bench-survey
 # -- end fuzzing
+
+# -- similitude
+EXTRA_DIST += tests/unit/c47-lab-static.py

@@ -169,9 +169,10 @@ static struct chain_block *lab_blocks(const struct design *des, size_t *n, struc
     b[0].spring = ch->wire_lower_stiffness;
     b[0].damping = NAN;
     b[0].mu = 0;
-    /* scale lists the blocks top down at their start positions */
+    /* scale lists the blocks deepest first at their start positions (scale.h), as the
+       chain numbers them: chain block i + 1 is sized block i */
     for (i = 0; i < nb; i++) {
-        const struct scale_block *sb = &ch->block[nb - 1 - i];
+        const struct scale_block *sb = &ch->block[i];
         struct chain_block *cb = &b[i + 1];
         cb->mass = sb->mass;
         cb->incl = sb->inclination;
