@@ -33,7 +33,7 @@ libbendrig_a_SOURCES += \
 	src/drag.c src/drag.h \
 	src/simcfg.c src/simcfg.h \
 	src/cmd-catalog.c src/cmd-drag.c
-AM_CPPFLAGS += -DSRCDIR='"$(abs_top_srcdir)"'
+AM_CPPFLAGS += -DSRCDIR='"$(abs_top_srcdir)"' -DBUILDDIR='"$(abs_top_builddir)"'
 catalogs_DATA = templates/catalogs/drillpipe.yaml
 designs_DATA = designs/c47-buildup.yaml designs/c47-buildup-survey.csv
 dist_man5_MANS = man/bendrig-design.5
@@ -155,8 +155,58 @@ check-local: $(UNIT_TESTS) bendrig
 	  builddir="$(abs_top_builddir)" \
 	  $(SHELL) $(top_srcdir)/tests/run-tests $(UNIT_TESTS)
 
-EXTRA_DIST = bootstrap README.md .clang-format .ci/run tests/run-tests tests/lsan.supp \
+EXTRA_DIST = bootstrap .clang-format .ci/run tests/run-tests tests/lsan.supp \
 	tests/cli tests/data designs templates
+dist_doc_DATA = README.md doc/validation.md
+
+# -- release (issue 20)
+## EXTRA_DIST names some folders whole.  The tarball keeps, in those folders,
+## only what git tracks, so a scratch design left in designs/ or a test
+## binary built in tests/bench/ never ships; from a tree that is not a git
+## checkout (an unpacked tarball) it drops build products instead.
+DIST_TREES = tests/cli tests/data tests/fuzz tests/bench designs templates
+dist-hook:
+	@cd "$(distdir)" && \
+	if git -C "$(abs_top_srcdir)" rev-parse --is-inside-work-tree >/dev/null 2>&1; then \
+	  git -C "$(abs_top_srcdir)" ls-files -- $(DIST_TREES) | LC_ALL=C sort >dist-tracked.lst; \
+	  find $(DIST_TREES) -type f | LC_ALL=C sort | LC_ALL=C comm -23 - dist-tracked.lst | \
+	    while IFS= read -r f; do rm -f "$$f"; done; \
+	  rm -f dist-tracked.lst; \
+	else \
+	  find $(DIST_TREES) \( -name '*.o' -o -name '*.a' -o -name '.dirstamp' -o -name '*.log' \
+	    -o -name '*.trs' \) -type f -exec rm -f {} +; \
+	  find $(DIST_TREES) -type d -name .deps -exec rm -rf {} +; \
+	  find $(DIST_TREES) -type f ! -name '*.*' | while IFS= read -r f; do \
+	    case "$$(head -c 4 "$$f" | od -An -c | tr -d ' ')" in '177ELF') rm -f "$$f" ;; esac; done; \
+	fi; \
+	find $(DIST_TREES) -type d -empty -delete
+
+## `make distcheck` refuses a tarball that holds an object file or a binary.
+distcheck-hook:
+	@bad=$$(cd "$(distdir)" && { find . -type f \( -name '*.o' -o -name '*.a' \) -print; \
+	  find . -type f ! -name '*.*' -exec sh -c 'for f; do case "$$(head -c 4 "$$f" | od -An -c | tr -d " ")" in 177ELF) echo "$$f";; esac; done' sh {} +; }); \
+	if test -n "$$bad"; then echo "distcheck: the tarball holds build products:"; echo "$$bad"; exit 1; fi
+
+## `make installcheck` (run by `make distcheck` on its own prefix): the
+## installed program reads the installed data, not the build tree's, and
+## runs the main job on the installed example design.
+installcheck-local:
+	@set -e; bin="$(bindir)/bendrig$(EXEEXT)"; \
+	scratch=$$(mktemp -d "$${TMPDIR:-/tmp}/bendrig-installcheck.XXXXXX"); \
+	trap 'rm -rf "$$scratch"' EXIT INT TERM; \
+	env -u BENDRIG_DATADIR "$$bin" catalog >"$$scratch/catalog.txt"; \
+	if ! head -n 1 "$$scratch/catalog.txt" | grep -F "# $(pkgdatadir)/catalogs/drillpipe.yaml:" >/dev/null; then \
+	  echo "installcheck: the installed bendrig did not read $(pkgdatadir):"; \
+	  head -n 1 "$$scratch/catalog.txt"; exit 1; fi; \
+	(cd "$$scratch" && env -u BENDRIG_DATADIR "$$bin" design \
+	  "$(pkgdatadir)/designs/c47-buildup.yaml" -o "$$scratch/out" >"$$scratch/design.txt" || \
+	  test $$? -eq 1); \
+	for f in size.csv check.txt report.pdf layout.pdf; do \
+	  if ! test -s "$$scratch/out/$$f"; then \
+	    echo "installcheck: the main job on the installed design wrote no $$f"; exit 1; fi; done; \
+	echo "installcheck: installed bendrig read $(pkgdatadir) and ran the main job"
+.PHONY: installcheck-local
+# -- end release
 
 designsdir = $(pkgdatadir)/designs
 catalogsdir = $(pkgdatadir)/catalogs

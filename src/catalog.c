@@ -259,6 +259,38 @@ void catalog_free(struct catalog *c)
 }
 
 /* Whether name is a path rather than a shipped catalog name. */
+/* True when this process runs from the build tree: its executable sits in
+   BUILDDIR itself (the program) or below BUILDDIR/tests (tests, fuzzers). */
+static int running_from_build_tree(void)
+{
+#ifdef BUILDDIR
+    char exe[PATH_MAX];
+    ssize_t len = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    size_t nb = strlen(BUILDDIR);
+    char *slash;
+
+    if (len <= 0)
+        return 0;
+    exe[len] = '\0';
+    if ((slash = strrchr(exe, '/')) == NULL)
+        return 0;
+    *slash = '\0';
+    return strcmp(exe, BUILDDIR) == 0 ||
+           (strncmp(exe, BUILDDIR "/tests", nb + 6) == 0 && (exe[nb + 6] == '/' || exe[nb + 6] == '\0'));
+#else
+    return 0;
+#endif
+}
+
+const char *catalog_datadir(void)
+{
+#ifdef SRCDIR
+    if (running_from_build_tree())
+        return SRCDIR "/templates";
+#endif
+    return PKGDATADIR;
+}
+
 static int is_path(const char *name)
 {
     size_t n = strlen(name);
@@ -286,10 +318,7 @@ int catalog_resolve(const char *name, const char *relative_to, char *buf, size_t
     }
     if (getenv("BENDRIG_DATADIR") != NULL && getenv("BENDRIG_DATADIR")[0] != '\0')
         dirs[n++] = getenv("BENDRIG_DATADIR");
-#ifdef SRCDIR
-    dirs[n++] = SRCDIR "/templates";
-#endif
-    dirs[n++] = PKGDATADIR;
+    dirs[n++] = catalog_datadir();
     for (i = 0; i < n; i++) {
         snprintf(buf, size, "%s/catalogs/%s.yaml", dirs[i], name);
         if (access(buf, R_OK) == 0)

@@ -63,13 +63,21 @@ struct catalog *catalog_load_buffer(const char *name, const char *buf, size_t le
 void catalog_free(struct catalog *c);
 
 /*
+ * The folder of the shipped data: the source tree's templates/ when this
+ * process is the build tree's program, a unit test or a fuzzer (so a build
+ * tree tests its own data), else the installed PKGDATADIR.  An installed
+ * program never reads the build tree, even while the tree exists.  Static
+ * storage; not NULL.
+ */
+const char *catalog_datadir(void);
+
+/*
  * Resolve a design's `catalog:` value to a file.  A value containing '/' or
  * ending in .yaml/.yml is a path, relative to the directory of relative_to
  * (a file path, may be NULL = cwd).  A bare name N is looked up as
- * N.yaml in $BENDRIG_DATADIR/catalogs, then the source tree's
- * templates/catalogs (for running from a build directory), then
- * PKGDATADIR/catalogs.  Writes the path to buf; returns 0, or -1 with d set
- * (listing where it looked).
+ * N.yaml in $BENDRIG_DATADIR/catalogs, then in catalog_datadir()/catalogs.
+ * Writes the path to buf; returns 0, or -1 with d set (listing where it
+ * looked).
  */
 int catalog_resolve(const char *name, const char *relative_to, char *buf, size_t size,
                     struct diag *d);

@@ -120,8 +120,9 @@ const struct cmd_entry cmd_catalog_entry = {
     .summary = "list the pipes of a catalog",
     .usage = "[FILE|NAME]",
     .help = "FILE is a catalog file (a path or a name ending in .yaml); NAME a shipped\n"
-            "catalog looked up in $BENDRIG_DATADIR/catalogs, the source tree and the\n"
-            "installed data directory (default: drillpipe).  Diameters print in mm (in\n"
+            "catalog looked up in $BENDRIG_DATADIR/catalogs, then in the installed data\n"
+            "directory (the source tree's templates/ for the build tree's own program;\n"
+            "default: drillpipe).  Diameters print in mm (in\n"
             "with --units field), weights in kg/m (ppf); JSON is SI.\n",
     .min_args = 0,
     .max_args = 1,
