@@ -148,14 +148,29 @@ check_PROGRAMS = $(UNIT_TESTS)
 tests_unit_test_out_SOURCES = tests/unit/test-out.c tests/unit/testlib.h
 tests_unit_test_out_LDADD = $(BENDRIG_LIBS)
 
-## `make check` runs tests/run-tests: every unit test program, then every CLI
-## case under tests/cli, and ends with "N passed, N failed".
-check-local: $(UNIT_TESTS) bendrig
-	@BENDRIG="$(abs_top_builddir)/bendrig" srcdir="$(abs_top_srcdir)" \
-	  builddir="$(abs_top_builddir)" \
-	  $(SHELL) $(top_srcdir)/tests/run-tests $(UNIT_TESTS)
+## `make check` runs automake's parallel harness (`make -j2 check`): one test
+## per unit program and one per CLI shard, each with its own .log/.trs; the
+## .trs holds one result per check.  A CLI case is added by adding its files
+## under tests/cli: shard cli-KofN takes every Nth case in name order, so no
+## list here names a case.  check-local then prints "N passed, N failed" over
+## every check and fails if any did (.IGNORE lets the line follow a failure).
+# -- tables: test harness
+CLI_SHARDS = tests/cli-1of4 tests/cli-2of4 tests/cli-3of4 tests/cli-4of4
+TESTS = $(UNIT_TESTS) $(CLI_SHARDS)
+LOG_DRIVER = $(SHELL) $(top_srcdir)/tests/check-driver
+LOG_COMPILER = $(SHELL) $(top_srcdir)/tests/run-tests
+AM_TESTS_ENVIRONMENT = BENDRIG='$(abs_top_builddir)/bendrig'; srcdir='$(abs_top_srcdir)'; \
+	builddir='$(abs_top_builddir)'; export BENDRIG srcdir builddir;
+$(CLI_SHARDS): bendrig$(EXEEXT)
+	@:
+.IGNORE: check-TESTS
+check-local: check-TESTS
+	@cat $(TEST_LOGS:.log=.trs) 2>/dev/null | awk \
+	  '/^:test-result: (PASS|XFAIL|SKIP)/ { p++ } /^:test-result: (FAIL|XPASS|ERROR)/ { f++ } \
+	  END { printf "%d passed, %d failed\n", p, f; exit (f > 0 || p == 0) }'
+# -- end tables
 
-EXTRA_DIST = bootstrap .clang-format .ci/run tests/run-tests tests/lsan.supp \
+EXTRA_DIST = bootstrap .clang-format .ci/run tests/run-tests tests/check-driver tests/lsan.supp \
 	tests/cli tests/data designs templates
 dist_doc_DATA = README.md doc/validation.md
 
