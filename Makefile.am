@@ -84,6 +84,9 @@ readme-images: bendrig
 	pdftoppm -png -r 80 -singlefile readme-layout.pdf $(top_srcdir)/doc/layout
 	rm -f readme-report.pdf readme-layout.pdf
 .PHONY: readme-images
+# -- render (issue 14, pager and layout parts of issue 11)
+libbendrig_a_SOURCES += src/layoutgeom.c src/layoutgeom.h
+# -- end render
 # -- end rendering
 
 bin_PROGRAMS = bendrig
@@ -144,6 +147,11 @@ tests_unit_test_plot_SOURCES = tests/unit/test-plot.c tests/unit/testlib.h
 tests_unit_test_plot_LDADD = $(BENDRIG_LIBS)
 tests_unit_test_page_SOURCES = tests/unit/test-page.c tests/unit/testlib.h
 tests_unit_test_page_LDADD = $(BENDRIG_LIBS)
+# -- render tests
+UNIT_TESTS += tests/unit/test-layoutgeom
+tests_unit_test_layoutgeom_SOURCES = tests/unit/test-layoutgeom.c tests/unit/testlib.h
+tests_unit_test_layoutgeom_LDADD = $(BENDRIG_LIBS)
+# -- end render tests
 check_PROGRAMS = $(UNIT_TESTS)
 tests_unit_test_out_SOURCES = tests/unit/test-out.c tests/unit/testlib.h
 tests_unit_test_out_LDADD = $(BENDRIG_LIBS)

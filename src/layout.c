@@ -17,18 +17,7 @@
 #endif
 
 /* Rig geometry not given by the design (m): chosen here, named, and drawn to scale. */
-#define LAYOUT_HPIPE_LEN 2.0        /* horizontal pipe, part 3 */
-#define LAYOUT_TRANSITION_R 2.0     /* transition radius when the bend is straight */
-#define LAYOUT_TRANSITION_RMAX 12.0 /* largest transition radius drawn */
-#define LAYOUT_PULLEY_R 0.15        /* pulley radius, parts 5 and 8 */
-#define LAYOUT_PULLEY_ABOVE 1.0     /* scaffold pulley above the bent pipe's top */
-#define LAYOUT_FLOOR_BELOW 1.6      /* floor below the horizontal pipe's axis */
-#define LAYOUT_WINCH_DX 2.6         /* winch left of the upper wireline's descent */
-#define LAYOUT_CW_PULLEY_DX 0.6     /* counterweight pulley right of the horizontal pipe */
-#define LAYOUT_RHO_STEEL 7850.0     /* kg/m^3, to size the counterweight block */
-#define LAYOUT_SAMPLES 240          /* points along the bent pipe's centre line */
-/* Standard drawing scales, 1:N, tried from the largest picture down. */
-static const double scales[] = {20, 25, 50, 75, 100, 125, 150, 200, 250, 300, 400, 500, 1000};
+#define LAYOUT_SAMPLES 240 /* points along the bent pipe's centre line */
 /* Sheet layout (pt): margin, width of the parts column, balloon radius, type sizes. */
 #define SHEET_MARGIN 24.0
 #define SHEET_COLUMN 232.0
@@ -37,52 +26,6 @@ static const double scales[] = {20, 25, 50, 75, 100, 125, 150, 200, 250, 300, 40
 #define TEXT_PT 7.0
 #define SMALL_PT 6.2
 #define TITLE_PT 10.0
-/* Points per metre at 1:1 (1 m = 1000 mm = 1000 / 25.4 in = 72000 / 25.4 pt). */
-#define PT_PER_M (72000.0 / 25.4)
-
-/* Part numbers of thesis chapter 3.3. */
-enum {
-    P_BENT = 1,
-    P_TRANSITION,
-    P_HORIZONTAL,
-    P_CHAIN,
-    P_PULLEY,
-    P_GAUGE,
-    P_LOADCELL,
-    P_SURFACE_PULLEY,
-    P_WIRELINE,
-    P_FLUID,
-    P_MASS,
-    P_FLOWMETER,
-    P_SEPARATOR,
-    P_MUDTANK,
-    P_CUTTINGS,
-    P_PUMP,
-    P_WINCH,
-    P_SCAFFOLD_PIPE,
-    P_SCAFFOLD_MASS,
-    P_TEE
-};
-
-/* The geometry of the rig in metres: x to the right, z downward (depth). */
-struct geom {
-    size_t n;
-    const double *md, *inc;
-    double *X, *Z;       /* bent pipe stations */
-    double L;            /* bent pipe length */
-    double xe, ze, ince; /* bottom end of the bent pipe */
-    double rt, lt;       /* transition radius and length */
-    double xt, zt;       /* end of the transition (start of the horizontal pipe) */
-    double xh;           /* end of the horizontal pipe */
-    double zfloor;
-    double up_x, up_z;      /* scaffold pulley centre */
-    double fl_x, fl_z;      /* surface pulley centre */
-    double winch_x;         /* winch centre x */
-    double cw_x, cw_z;      /* counterweight pulley centre */
-    double cw_side, cw_top; /* counterweight block */
-    double xmin, xmax, zmin, zmax;
-};
-
 /* The page transform: metres to points. */
 struct view {
     double s;      /* pt per m on paper */
@@ -100,107 +43,6 @@ static double PX(const struct view *v, double x)
 static double PY(const struct view *v, double z)
 {
     return v->oy + (z - v->zmin) * v->s;
-}
-
-/* Displacement along a 2D arc with inclination linear from i1 to i2 over len (exact). */
-static void arc_step(double i1, double i2, double len, double *dx, double *dz)
-{
-    double di = i2 - i1;
-
-    if (fabs(di) < 1e-9) {
-        *dx = len * sin(0.5 * (i1 + i2));
-        *dz = len * cos(0.5 * (i1 + i2));
-    } else {
-        /* integral of (sin i, cos i) ds with i linear in s */
-        *dx = len * (cos(i1) - cos(i2)) / di;
-        *dz = len * (sin(i2) - sin(i1)) / di;
-    }
-}
-
-/* Position and inclination at path distance s along bend + transition + horizontal pipe. */
-static void path_at(const struct geom *g, double s, double *x, double *z, double *inc)
-{
-    double dx, dz;
-    size_t i;
-
-    if (s <= 0) {
-        *x = 0, *z = 0, *inc = g->n ? g->inc[0] : 0;
-        /* above the top: straight up along the top inclination */
-        *x = s * sin(*inc), *z = s * cos(*inc);
-        return;
-    }
-    if (s <= g->L && g->n >= 2) {
-        for (i = 0; i + 2 < g->n && g->md[i + 1] < s; i++)
-            ;
-        {
-            double l = g->md[i + 1] - g->md[i], t = l > 0 ? (s - g->md[i]) / l : 0;
-            double ia = g->inc[i], ib = g->inc[i] + t * (g->inc[i + 1] - g->inc[i]);
-            arc_step(ia, ib, s - g->md[i], &dx, &dz);
-            *x = g->X[i] + dx, *z = g->Z[i] + dz, *inc = ib;
-        }
-        return;
-    }
-    s -= g->L;
-    if (s <= g->lt) {
-        double ib = g->ince + (g->lt > 0 ? s / g->lt : 0) * (M_PI / 2 - g->ince);
-        arc_step(g->ince, ib, s, &dx, &dz);
-        *x = g->xe + dx, *z = g->ze + dz, *inc = ib;
-        return;
-    }
-    s -= g->lt;
-    *x = g->xt + s, *z = g->zt, *inc = M_PI / 2;
-}
-
-/* Build the rig geometry from the input; X and Z have in->n entries. */
-static void geom_build(struct geom *g, const struct layout_input *in, double *X, double *Z)
-{
-    size_t i;
-    double dx, dz, inc;
-
-    memset(g, 0, sizeof *g);
-    g->n = in->n;
-    g->md = in->md;
-    g->inc = in->inc;
-    g->X = X;
-    g->Z = Z;
-    if (in->n >= 1) {
-        X[0] = Z[0] = 0;
-    }
-    for (i = 1; i < in->n; i++) {
-        arc_step(in->inc[i - 1], in->inc[i], in->md[i] - in->md[i - 1], &dx, &dz);
-        X[i] = X[i - 1] + dx;
-        Z[i] = Z[i - 1] + dz;
-    }
-    g->L = in->n ? in->md[in->n - 1] - in->md[0] : 0;
-    g->xe = in->n ? X[in->n - 1] : 0;
-    g->ze = in->n ? Z[in->n - 1] : 0;
-    g->ince = in->n ? in->inc[in->n - 1] : 0;
-    /* Part 2 turns the bend's end inclination to horizontal at the bend's radius. */
-    g->rt = isfinite(in->bend_radius) && in->bend_radius > 0
-                ? fmin(in->bend_radius, LAYOUT_TRANSITION_RMAX)
-                : LAYOUT_TRANSITION_R;
-    g->lt = g->ince < M_PI / 2 ? g->rt * (M_PI / 2 - g->ince) : 0;
-    inc = g->ince < M_PI / 2 ? M_PI / 2 : g->ince;
-    arc_step(g->ince, inc, g->lt, &dx, &dz);
-    g->xt = g->xe + dx;
-    g->zt = g->ze + dz;
-    g->xh = g->xt + LAYOUT_HPIPE_LEN;
-    g->zfloor = fmax(g->zt, g->ze) + LAYOUT_FLOOR_BELOW;
-    /* The upper wireline leaves the top along its inclination, over the scaffold pulley. */
-    g->up_x = -LAYOUT_PULLEY_R;
-    g->up_z = -LAYOUT_PULLEY_ABOVE;
-    g->fl_x = g->up_x - 2 * LAYOUT_PULLEY_R; /* its right side under the descent */
-    g->fl_z = g->zfloor - 2 * LAYOUT_PULLEY_R;
-    g->winch_x = g->fl_x - LAYOUT_WINCH_DX;
-    /* The lower wireline leaves the horizontal pipe over the counterweight pulley. */
-    g->cw_x = g->xh + LAYOUT_CW_PULLEY_DX;
-    g->cw_z = g->zt + LAYOUT_PULLEY_R;
-    g->cw_side = cbrt(fmax(in->counterweight, 1.0) / LAYOUT_RHO_STEEL);
-    g->cw_top = g->zfloor - 0.35 - g->cw_side;
-    g->xmin = g->winch_x - 0.7;
-    g->xmax = g->cw_x + LAYOUT_PULLEY_R + 0.8;
-    g->zmin = g->up_z - LAYOUT_PULLEY_R - 0.5;
-    g->zmax = g->zfloor + 0.9; /* room for the dimension line */
 }
 
 /* Set a pango font (absolute size in pt). */
@@ -278,13 +120,14 @@ static void rec_box(struct plot_placer *pl, double x0, double y0, double x1, dou
 }
 
 /* Trace the pipe centre line from path distance s0 to s1 as a cairo path. */
-static void trace(cairo_t *cr, const struct view *v, const struct geom *g, double s0, double s1)
+static void trace(cairo_t *cr, const struct view *v, const struct layout_geom *g, double s0,
+                  double s1)
 {
     int k, nk = LAYOUT_SAMPLES;
     double x, z, inc;
 
     for (k = 0; k <= nk; k++) {
-        path_at(g, s0 + (s1 - s0) * k / nk, &x, &z, &inc);
+        layout_geom_at(g, s0 + (s1 - s0) * k / nk, &x, &z, &inc);
         if (k == 0)
             cairo_move_to(cr, PX(v, x), PY(v, z));
         else
@@ -310,22 +153,19 @@ static void spring(cairo_t *cr, double ax, double ay, double bx, double by, doub
 }
 
 /* Draw the chain with its blocks shifted up by shift (m of lab MD); dashed outlines when ghost. */
-static void draw_chain(cairo_t *cr, const struct view *v, const struct geom *g,
+static void draw_chain(cairo_t *cr, const struct view *v, const struct layout_geom *g,
                        const struct layout_input *in, double shift, int ghost,
                        struct plot_placer *pl)
 {
     static const double dash[] = {2.0, 1.5};
     double w = fmax(in->chain_od * v->s, 1.2), prevx = 0, prevy = 0;
     int i, first = 1;
-    /* Blocks top first, whatever order the input has. */
-    int up = in->nblock > 1 && in->block[0].top > in->block[1].top;
 
     for (i = 0; i < in->nblock; i++) {
-        const struct layout_block *b = &in->block[up ? in->nblock - 1 - i : i];
-        double x0, z0, x1, z1, inc, ax, ay, bx, by, len, ux, uy;
-        path_at(g, b->top - shift, &x0, &z0, &inc);
-        path_at(g, b->bottom - shift, &x1, &z1, &inc);
-        ax = PX(v, x0), ay = PY(v, z0), bx = PX(v, x1), by = PY(v, z1);
+        struct layout_seg b;
+        double ax, ay, bx, by, len, ux, uy;
+        layout_geom_block(g, in, i, shift, &b);
+        ax = PX(v, b.x0), ay = PY(v, b.z0), bx = PX(v, b.x1), by = PY(v, b.z1);
         if (!first) {
             cairo_set_line_width(cr, 0.35);
             cairo_set_dash(cr, ghost ? dash : NULL, ghost ? 2 : 0, 0);
@@ -493,79 +333,6 @@ static void balloon(cairo_t *cr, PangoLayout *l, struct plot_placer *pl, int n, 
     pango_layout_set_width(l, -1);
     show(cr, l, buf, cx, cy, 0.5, 0.5);
 }
-
-int layout_parts(const struct layout_input *in, struct layout_part *parts, int max)
-{
-    int n = 0;
-    double r = in->bend_radius;
-    char rbuf[32];
-
-#define PART(num, nm, ...)                                                                         \
-    do {                                                                                           \
-        if (n < max) {                                                                             \
-            parts[n].number = (num);                                                               \
-            snprintf(parts[n].name, sizeof parts[n].name, "%s", nm);                               \
-            snprintf(parts[n].size, sizeof parts[n].size, __VA_ARGS__);                            \
-            n++;                                                                                   \
-        }                                                                                          \
-    } while (0)
-
-    if (isfinite(r))
-        snprintf(rbuf, sizeof rbuf, "R min %.2f m", r);
-    else
-        snprintf(rbuf, sizeof rbuf, "straight");
-    PART(P_BENT, "Bent pipe", "%.2f m, OD %.1f / ID %.1f mm, %s, %.1f to %.1f deg",
-         in->md[in->n - 1] - in->md[0], in->casing_od * 1e3, in->casing_id * 1e3, rbuf,
-         in->inc[0] * 180 / M_PI, in->inc[in->n - 1] * 180 / M_PI);
-    PART(P_TRANSITION, "Transition pipe", "to horizontal, %.0f deg turn",
-         fmax(0, 90 - in->inc[in->n - 1] * 180 / M_PI));
-    PART(P_HORIZONTAL, "Horizontal pipe", "%.1f m, same OD/ID as part 1", LAYOUT_HPIPE_LEN);
-    PART(P_CHAIN, "Mass-spring chain", "%d blocks %s x %.3f m, %.2f kg each; %d springs %.0f N/m",
-         in->nblock, in->chain_pipe ? in->chain_pipe : "", in->block_length, in->block_mass,
-         in->nblock > 0 ? in->nblock - 1 : 0, in->spring_stiffness);
-    PART(P_PULLEY, "Fixed pulleys on scaffolds", "2, for parts 18 and 19");
-    PART(P_GAUGE, "Velocity gauges", "2: at the winch and at the mass block");
-    PART(P_LOADCELL, "Load cells", "2: upper >= %.0f N, lower >= %.0f N", in->lab_force_upper,
-         in->lab_force_lower);
-    PART(P_SURFACE_PULLEY, "Surface pulley", "1, turns the upper wireline to the winch");
-    PART(P_WIRELINE, "Wirelines", "upper %.2f m, lower %.2f m", in->wire_upper, in->wire_lower);
-    if (in->circulation)
-        PART(P_FLUID, "Fluid piping", "circulation loop (future tests)");
-    PART(P_MASS, "Mass block (counterweight)", "%.1f kg", in->counterweight);
-    if (in->circulation) {
-        PART(P_FLOWMETER, "Flowmeter", "circulation rate");
-        PART(P_SEPARATOR, "Two-phase separator", "cuttings from mud");
-        PART(P_MUDTANK, "Mud tank", "after the separator");
-        PART(P_CUTTINGS, "Cuttings tank", "after the separator");
-        PART(P_PUMP, "Mud pump", "liquid flow");
-    }
-    PART(P_WINCH, "Winch & motor", "speed-controlled, trip %.3f m", in->trip);
-    PART(P_SCAFFOLD_PIPE, "Scaffold for the bent pipe", "carries parts 1 and 5");
-    PART(P_SCAFFOLD_MASS, "Scaffold for the mass block", "carries the pulley of part 11");
-    if (in->circulation)
-        PART(P_TEE, "Pipe T & seal", "both ends of part 1");
-#undef PART
-    return n;
-}
-
-double layout_scale(const struct layout_input *in, double w, double h)
-{
-    struct geom g;
-    double X[4096], Z[4096];
-    struct layout_input tmp = *in;
-    size_t k;
-
-    if (tmp.n > 4096)
-        tmp.n = 4096;
-    geom_build(&g, &tmp, X, Z);
-    for (k = 0; k < sizeof scales / sizeof scales[0]; k++) {
-        double s = PT_PER_M / scales[k];
-        if ((g.xmax - g.xmin) * s <= w && (g.zmax - g.zmin) * s <= h)
-            return scales[k];
-    }
-    return scales[sizeof scales / sizeof scales[0] - 1];
-}
-
 /* Draw the parts list and the title block in the right column; returns 0. */
 static void draw_column(cairo_t *cr, PangoLayout *l, const struct layout_input *in, double x,
                         double y, double w, double h, double scale_n)
@@ -665,286 +432,352 @@ static void draw_column(cairo_t *cr, PangoLayout *l, const struct layout_input *
     }
 }
 
-int layout_draw(struct _cairo *cr_, const struct layout_input *in, double x, double y, double w,
-                double h)
-{
-    cairo_t *cr = (cairo_t *)cr_;
+/* One sheet being drawn: cairo, pango, the page transform and the call-out placer. */
+struct sheet {
+    cairo_t *cr;
     PangoLayout *l;
-    struct geom g;
+    const struct layout_input *in;
+    const struct layout_geom *g;
     struct view v;
     struct plot_placer pl;
-    struct plot_rect bounds;
-    double X[4096], Z[4096], dw, dh, scale_n, px, pz, inc, ytop;
-    double odw, idw, s_chain_top = 0, s_chain_bot = 0;
-    struct layout_input tmp = *in;
-    char buf[128];
-    int i;
+    double odw; /* pipe OD on paper (pt) */
+};
 
-    if (tmp.n > 4096)
-        tmp.n = 4096;
-    if (tmp.n < 2)
-        return -1;
-    in = &tmp;
-    l = pango_cairo_create_layout(cr);
-    cairo_save(cr);
-    geom_build(&g, in, X, Z);
+/* Scaffolds (parts 18, 19) and the floor, behind everything. */
+static void draw_floor(struct sheet *sh)
+{
+    cairo_t *cr = sh->cr;
+    const struct layout_geom *g = sh->g;
+    const struct view *v = &sh->v;
+    double px;
 
-    /* Heading, then the drawing box left of the parts column. */
-    set_font(l, TITLE_PT + 1, 1);
-    ytop = y + show(cr, l, "Rig layout, side elevation", x, y, 0, 0) + 4;
-    dw = w - SHEET_COLUMN - SHEET_GAP;
-    dh = y + h - ytop;
-    scale_n = layout_scale(in, dw, dh);
-    v.s = PT_PER_M / scale_n;
-    v.xmin = g.xmin, v.zmin = g.zmin;
-    v.ox = x + (dw - (g.xmax - g.xmin) * v.s) / 2;
-    v.oy = ytop + (dh - (g.zmax - g.zmin) * v.s) / 2;
-    bounds.x0 = x, bounds.y0 = ytop, bounds.x1 = x + dw, bounds.y1 = y + h;
-    plot_placer_init(&pl, bounds);
-
-    /* Scaffolds (parts 18, 19) and the floor, behind everything. */
-    scaffold(cr, &v, g.up_x - 0.6, fmax(g.xe, g.xt) + 0.3, g.up_z - LAYOUT_PULLEY_R - 0.05,
-             g.zfloor, &pl);
-    scaffold(cr, &v, g.cw_x - 0.45, g.cw_x + 0.45, g.cw_z - LAYOUT_PULLEY_R - 0.05, g.zfloor, &pl);
+    scaffold(cr, v, g->up_x - 0.6, fmax(g->xe, g->xt) + 0.3, g->up_z - LAYOUT_PULLEY_R - 0.05,
+             g->zfloor, &sh->pl);
+    scaffold(cr, v, g->cw_x - 0.45, g->cw_x + 0.45, g->cw_z - LAYOUT_PULLEY_R - 0.05, g->zfloor,
+             &sh->pl);
     cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
     cairo_set_line_width(cr, 1.2);
-    cairo_move_to(cr, PX(&v, g.xmin + 0.2), PY(&v, g.zfloor));
-    cairo_line_to(cr, PX(&v, g.xmax - 0.2), PY(&v, g.zfloor));
-    stroke_rec(cr, &pl);
-    for (px = g.xmin + 0.3; px < g.xmax - 0.2; px += 0.3) {
-        cairo_move_to(cr, PX(&v, px), PY(&v, g.zfloor));
-        cairo_line_to(cr, PX(&v, px - 0.15), PY(&v, g.zfloor + 0.15));
+    cairo_move_to(cr, PX(v, g->xmin + 0.2), PY(v, g->zfloor));
+    cairo_line_to(cr, PX(v, g->xmax - 0.2), PY(v, g->zfloor));
+    stroke_rec(cr, &sh->pl);
+    for (px = g->xmin + 0.3; px < g->xmax - 0.2; px += 0.3) {
+        cairo_move_to(cr, PX(v, px), PY(v, g->zfloor));
+        cairo_line_to(cr, PX(v, px - 0.15), PY(v, g->zfloor + 0.15));
     }
     cairo_set_line_width(cr, 0.3);
     cairo_stroke(cr);
+}
 
-    /* Pipes 1-3: steel wall (OD) with the bore (ID), to scale. */
-    odw = fmax(in->casing_od * v.s, 2.0);
-    idw = fmax(in->casing_id * v.s, odw - 0.8);
+/* Pipes 1-3: steel wall (OD) with the bore (ID), to scale, and ticks at their joints. */
+static void draw_pipes(struct sheet *sh)
+{
+    cairo_t *cr = sh->cr;
+    const struct layout_geom *g = sh->g;
+    const struct view *v = &sh->v;
+    double idw = fmax(sh->in->casing_id * v->s, sh->odw - 0.8),
+           sj[2] = {g->length, g->length + g->lt};
+    double odw = sh->odw;
+    int i;
+
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
     cairo_set_source_rgb(cr, 0.35, 0.38, 0.42);
     cairo_set_line_width(cr, odw);
-    trace(cr, &v, &g, 0, g.L + g.lt + LAYOUT_HPIPE_LEN);
-    stroke_rec(cr, &pl);
+    trace(cr, v, g, 0, g->path_end);
+    stroke_rec(cr, &sh->pl);
     cairo_set_source_rgb(cr, 0.93, 0.95, 0.97);
     cairo_set_line_width(cr, idw);
-    trace(cr, &v, &g, 0, g.L + g.lt + LAYOUT_HPIPE_LEN);
+    trace(cr, v, g, 0, g->path_end);
     cairo_stroke(cr);
-    /* Joints between the parts: short ticks across the wall. */
-    {
-        double sj[2] = {g.L, g.L + g.lt};
-        for (i = 0; i < 2; i++) {
-            double nx, nz;
-            path_at(&g, sj[i], &px, &pz, &inc);
-            nx = cos(inc), nz = -sin(inc); /* normal to the axis */
-            cairo_set_source_rgb(cr, 0, 0, 0);
-            cairo_set_line_width(cr, 0.6);
-            cairo_move_to(cr, PX(&v, px) + nx * (odw / 2 + 2), PY(&v, pz) + nz * (odw / 2 + 2));
-            cairo_line_to(cr, PX(&v, px) - nx * (odw / 2 + 2), PY(&v, pz) - nz * (odw / 2 + 2));
-            cairo_stroke(cr);
-        }
+    for (i = 0; i < 2; i++) {
+        double px, pz, inc, nx, nz;
+        layout_geom_at(g, sj[i], &px, &pz, &inc);
+        nx = cos(inc), nz = -sin(inc); /* normal to the axis */
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        cairo_set_line_width(cr, 0.6);
+        cairo_move_to(cr, PX(v, px) + nx * (odw / 2 + 2), PY(v, pz) + nz * (odw / 2 + 2));
+        cairo_line_to(cr, PX(v, px) - nx * (odw / 2 + 2), PY(v, pz) - nz * (odw / 2 + 2));
+        cairo_stroke(cr);
     }
+}
 
-    /* Wirelines (part 9): the upper one from the chain top out of the pipe,
-       over the scaffold pulley and the surface pulley to the winch; the lower
-       one from the chain bottom through parts 2 and 3 over its pulley to the
-       mass block. */
-    for (i = 0; i < in->nblock; i++) {
-        double t = fmin(in->block[i].top, in->block[i].bottom);
-        double b = fmax(in->block[i].top, in->block[i].bottom);
-        if (i == 0 || t < s_chain_top)
-            s_chain_top = t;
-        if (i == 0 || b > s_chain_bot)
-            s_chain_bot = b;
-    }
+/* Wirelines (part 9): the upper one from the chain top out of the pipe, over the
+   scaffold pulley and the surface pulley to the winch; the lower one from the
+   chain bottom through parts 2 and 3 over its pulley to the mass block. */
+static void draw_wirelines(struct sheet *sh)
+{
+    cairo_t *cr = sh->cr;
+    const struct layout_geom *g = sh->g;
+    const struct view *v = &sh->v;
+
     cairo_set_source_rgb(cr, 0.05, 0.25, 0.6);
     cairo_set_line_width(cr, 0.7);
-    trace(cr, &v, &g, 0, s_chain_top);
-    {
-        double tx, tz;
-        path_at(&g, 0, &tx, &tz, &inc);
-        cairo_move_to(cr, PX(&v, 0), PY(&v, 0));
-        cairo_line_to(cr, PX(&v, 0), PY(&v, g.up_z));
-        cairo_arc_negative(cr, PX(&v, g.up_x), PY(&v, g.up_z), LAYOUT_PULLEY_R * v.s, 0, M_PI);
-        cairo_line_to(cr, PX(&v, g.fl_x + LAYOUT_PULLEY_R), PY(&v, g.fl_z));
-        cairo_arc(cr, PX(&v, g.fl_x), PY(&v, g.fl_z), LAYOUT_PULLEY_R * v.s, 0, M_PI / 2);
-        cairo_line_to(cr, PX(&v, g.winch_x), PY(&v, g.fl_z + LAYOUT_PULLEY_R));
-    }
-    stroke_rec(cr, &pl);
-    trace(cr, &v, &g, s_chain_bot, g.L + g.lt + LAYOUT_HPIPE_LEN);
-    cairo_line_to(cr, PX(&v, g.cw_x), PY(&v, g.zt));
-    cairo_arc(cr, PX(&v, g.cw_x), PY(&v, g.cw_z), LAYOUT_PULLEY_R * v.s, -M_PI / 2, 0);
-    cairo_line_to(cr, PX(&v, g.cw_x + LAYOUT_PULLEY_R), PY(&v, g.cw_top));
-    stroke_rec(cr, &pl);
+    trace(cr, v, g, 0, g->chain_top);
+    cairo_move_to(cr, PX(v, 0), PY(v, 0));
+    cairo_line_to(cr, PX(v, 0), PY(v, g->up_z));
+    cairo_arc_negative(cr, PX(v, g->up_x), PY(v, g->up_z), LAYOUT_PULLEY_R * v->s, 0, M_PI);
+    cairo_line_to(cr, PX(v, g->fl_x + LAYOUT_PULLEY_R), PY(v, g->fl_z));
+    cairo_arc(cr, PX(v, g->fl_x), PY(v, g->fl_z), LAYOUT_PULLEY_R * v->s, 0, M_PI / 2);
+    cairo_line_to(cr, PX(v, g->winch_x), PY(v, g->fl_z + LAYOUT_PULLEY_R));
+    stroke_rec(cr, &sh->pl);
+    trace(cr, v, g, g->chain_bot, g->path_end);
+    cairo_line_to(cr, PX(v, g->cw_x), PY(v, g->zt));
+    cairo_arc(cr, PX(v, g->cw_x), PY(v, g->cw_z), LAYOUT_PULLEY_R * v->s, -M_PI / 2, 0);
+    cairo_line_to(cr, PX(v, g->cw_x + LAYOUT_PULLEY_R), PY(v, g->cw_top));
+    stroke_rec(cr, &sh->pl);
+}
 
-    /* Pulleys (parts 5 and 8). */
-    {
-        double cxs[3] = {g.up_x, g.fl_x, g.cw_x}, czs[3] = {g.up_z, g.fl_z, g.cw_z};
-        for (i = 0; i < 3; i++) {
-            double r = LAYOUT_PULLEY_R * v.s;
-            cairo_new_sub_path(cr);
-            cairo_arc(cr, PX(&v, cxs[i]), PY(&v, czs[i]), r, 0, 2 * M_PI);
-            cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-            cairo_set_line_width(cr, 0.8);
-            cairo_stroke(cr);
-            cairo_arc(cr, PX(&v, cxs[i]), PY(&v, czs[i]), 1.0, 0, 2 * M_PI);
-            cairo_fill(cr);
-            rec_box(&pl, PX(&v, cxs[i]) - r, PY(&v, czs[i]) - r, PX(&v, cxs[i]) + r,
-                    PY(&v, czs[i]) + r);
-        }
-    }
+/* Pulleys (parts 5 and 8). */
+static void draw_pulleys(struct sheet *sh)
+{
+    cairo_t *cr = sh->cr;
+    const struct layout_geom *g = sh->g;
+    const struct view *v = &sh->v;
+    double cxs[3] = {g->up_x, g->fl_x, g->cw_x}, czs[3] = {g->up_z, g->fl_z, g->cw_z};
+    double r = LAYOUT_PULLEY_R * v->s;
+    int i;
 
-    /* Winch & motor (17) on the floor; load cell (7) and velocity gauge (6) beside it. */
-    {
-        double wx = PX(&v, g.winch_x), wy = PY(&v, g.fl_z + LAYOUT_PULLEY_R), r = 0.25 * v.s;
-        double lcx = PX(&v, g.winch_x + 1.5), gx = PX(&v, g.winch_x + 0.8);
-        cairo_rectangle(cr, wx - r * 1.6, PY(&v, g.zfloor) - r * 2.4, r * 3.2, r * 2.4);
-        cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
-        cairo_fill_preserve(cr);
-        cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-        cairo_set_line_width(cr, 0.6);
-        cairo_stroke(cr);
+    for (i = 0; i < 3; i++) {
         cairo_new_sub_path(cr);
-        cairo_arc(cr, wx, wy, r, 0, 2 * M_PI);
+        cairo_arc(cr, PX(v, cxs[i]), PY(v, czs[i]), r, 0, 2 * M_PI);
+        cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+        cairo_set_line_width(cr, 0.8);
         cairo_stroke(cr);
-        rec_box(&pl, wx - r * 1.6, PY(&v, g.zfloor) - r * 2.4, wx + r * 1.6, PY(&v, g.zfloor));
-        instrument(cr, lcx, wy, 0.22 * v.s, 0.12 * v.s, 0.95, 0.8, 0.2, &pl);
-        instrument(cr, gx, wy, 0.14 * v.s, 0.14 * v.s, 0.4, 0.75, 0.45, &pl);
-        /* Mass block (11) with its load cell (7) and velocity gauge (6). */
-        cairo_rectangle(cr, PX(&v, g.cw_x + LAYOUT_PULLEY_R - g.cw_side / 2), PY(&v, g.cw_top),
-                        g.cw_side * v.s, g.cw_side * v.s);
-        cairo_set_source_rgb(cr, 0.25, 0.25, 0.28);
+        cairo_arc(cr, PX(v, cxs[i]), PY(v, czs[i]), 1.0, 0, 2 * M_PI);
         cairo_fill(cr);
-        rec_box(&pl, PX(&v, g.cw_x + LAYOUT_PULLEY_R - g.cw_side / 2), PY(&v, g.cw_top),
-                PX(&v, g.cw_x + LAYOUT_PULLEY_R + g.cw_side / 2), PY(&v, g.cw_top + g.cw_side));
-        instrument(cr, PX(&v, g.cw_x + LAYOUT_PULLEY_R), PY(&v, (g.cw_z + g.cw_top) / 2 + 0.1),
-                   0.12 * v.s, 0.22 * v.s, 0.95, 0.8, 0.2, &pl);
-        instrument(cr, PX(&v, g.cw_x + LAYOUT_PULLEY_R), PY(&v, g.cw_top - 0.25), 0.14 * v.s,
-                   0.14 * v.s, 0.4, 0.75, 0.45, &pl);
+        rec_box(&sh->pl, PX(v, cxs[i]) - r, PY(v, czs[i]) - r, PX(v, cxs[i]) + r,
+                PY(v, czs[i]) + r);
     }
+}
 
-    /* Circulation parts (10, 12-16, 20), for future tests, when asked for. */
-    if (in->circulation) {
-        double bx = fmax(0.3, g.xe * 0.1), bw = 0.55, gap = 0.15, bz1 = g.zfloor;
-        const char *names[5] = {"12", "13", "14", "15", "16"};
-        double bxs[5];
-        for (i = 0; i < 5; i++) {
-            bxs[i] = bx + i * (bw + gap);
-            equipment(cr, l, &v, bxs[i], bz1 - (i == 1 ? 0.7 : 0.5), bxs[i] + bw, bz1, names[i],
-                      &pl);
-        }
-        cairo_set_source_rgb(cr, 0.1, 0.45, 0.75);
-        cairo_set_line_width(cr, 0.9);
-        /* Fluid piping from the pipe T at the horizontal end down to the row of boxes,
-           through them, and back up to the T at the top. */
-        cairo_move_to(cr, PX(&v, g.xh - 0.1), PY(&v, g.zt));
-        cairo_line_to(cr, PX(&v, g.xh - 0.1), PY(&v, bz1 - 0.85));
-        cairo_line_to(cr, PX(&v, bxs[4] + bw / 2), PY(&v, bz1 - 0.85));
-        cairo_line_to(cr, PX(&v, bxs[4] + bw / 2), PY(&v, bz1 - 0.5));
-        cairo_move_to(cr, PX(&v, bxs[0]), PY(&v, bz1 - 0.25));
-        cairo_line_to(cr, PX(&v, g.up_x - 0.52), PY(&v, bz1 - 0.25));
-        cairo_line_to(cr, PX(&v, g.up_x - 0.52), PY(&v, 0.15));
-        cairo_line_to(cr, PX(&v, -0.05), PY(&v, 0.15));
-        stroke_rec(cr, &pl);
-        /* Pipe T & seal at both ends. */
-        instrument(cr, PX(&v, 0), PY(&v, 0.15), 0.16 * v.s, 0.12 * v.s, 0.55, 0.55, 0.6, &pl);
-        instrument(cr, PX(&v, g.xh - 0.1), PY(&v, g.zt), 0.12 * v.s, 0.16 * v.s, 0.55, 0.55, 0.6,
-                   &pl);
+/* Winch & motor (17) on the floor and the mass block (11), each with its load cell (7)
+   and velocity gauge (6). */
+static void draw_winch_and_mass(struct sheet *sh)
+{
+    cairo_t *cr = sh->cr;
+    const struct layout_geom *g = sh->g;
+    const struct view *v = &sh->v;
+    double wx = PX(v, g->winch_x), wy = PY(v, g->fl_z + LAYOUT_PULLEY_R), r = 0.25 * v->s;
+    double lcx = PX(v, g->winch_x + 1.5), gx = PX(v, g->winch_x + 0.8);
+    double mx = g->cw_x + LAYOUT_PULLEY_R;
+
+    cairo_rectangle(cr, wx - r * 1.6, PY(v, g->zfloor) - r * 2.4, r * 3.2, r * 2.4);
+    cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    cairo_set_line_width(cr, 0.6);
+    cairo_stroke(cr);
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, wx, wy, r, 0, 2 * M_PI);
+    cairo_stroke(cr);
+    rec_box(&sh->pl, wx - r * 1.6, PY(v, g->zfloor) - r * 2.4, wx + r * 1.6, PY(v, g->zfloor));
+    instrument(cr, lcx, wy, 0.22 * v->s, 0.12 * v->s, 0.95, 0.8, 0.2, &sh->pl);
+    instrument(cr, gx, wy, 0.14 * v->s, 0.14 * v->s, 0.4, 0.75, 0.45, &sh->pl);
+    cairo_rectangle(cr, PX(v, mx - g->cw_side / 2), PY(v, g->cw_top), g->cw_side * v->s,
+                    g->cw_side * v->s);
+    cairo_set_source_rgb(cr, 0.25, 0.25, 0.28);
+    cairo_fill(cr);
+    rec_box(&sh->pl, PX(v, mx - g->cw_side / 2), PY(v, g->cw_top), PX(v, mx + g->cw_side / 2),
+            PY(v, g->cw_top + g->cw_side));
+    instrument(cr, PX(v, mx), PY(v, (g->cw_z + g->cw_top) / 2 + 0.1), 0.12 * v->s, 0.22 * v->s,
+               0.95, 0.8, 0.2, &sh->pl);
+    instrument(cr, PX(v, mx), PY(v, g->cw_top - 0.25), 0.14 * v->s, 0.14 * v->s, 0.4, 0.75, 0.45,
+               &sh->pl);
+}
+
+/* Circulation parts (10, 12-16, 20), for future tests. */
+static void draw_circulation(struct sheet *sh)
+{
+    cairo_t *cr = sh->cr;
+    const struct layout_geom *g = sh->g;
+    const struct view *v = &sh->v;
+    double bx = fmax(0.3, g->xe * 0.1), bw = 0.55, gap = 0.15, bz1 = g->zfloor, bxs[5];
+    static const char *const names[5] = {"12", "13", "14", "15", "16"};
+    int i;
+
+    for (i = 0; i < 5; i++) {
+        bxs[i] = bx + i * (bw + gap);
+        equipment(cr, sh->l, v, bxs[i], bz1 - (i == 1 ? 0.7 : 0.5), bxs[i] + bw, bz1, names[i],
+                  &sh->pl);
     }
+    cairo_set_source_rgb(cr, 0.1, 0.45, 0.75);
+    cairo_set_line_width(cr, 0.9);
+    /* Fluid piping from the pipe T at the horizontal end down to the row of boxes,
+       through them, and back up to the T at the top. */
+    cairo_move_to(cr, PX(v, g->xh - 0.1), PY(v, g->zt));
+    cairo_line_to(cr, PX(v, g->xh - 0.1), PY(v, bz1 - 0.85));
+    cairo_line_to(cr, PX(v, bxs[4] + bw / 2), PY(v, bz1 - 0.85));
+    cairo_line_to(cr, PX(v, bxs[4] + bw / 2), PY(v, bz1 - 0.5));
+    cairo_move_to(cr, PX(v, bxs[0]), PY(v, bz1 - 0.25));
+    cairo_line_to(cr, PX(v, g->up_x - 0.52), PY(v, bz1 - 0.25));
+    cairo_line_to(cr, PX(v, g->up_x - 0.52), PY(v, 0.15));
+    cairo_line_to(cr, PX(v, -0.05), PY(v, 0.15));
+    stroke_rec(cr, &sh->pl);
+    /* Pipe T & seal at both ends. */
+    instrument(cr, PX(v, 0), PY(v, 0.15), 0.16 * v->s, 0.12 * v->s, 0.55, 0.55, 0.6, &sh->pl);
+    instrument(cr, PX(v, g->xh - 0.1), PY(v, g->zt), 0.12 * v->s, 0.16 * v->s, 0.55, 0.55, 0.6,
+               &sh->pl);
+}
 
-    /* The chain (4): after the trip dashed, at the start solid. */
-    draw_chain(cr, &v, &g, in, in->trip, 1, &pl);
-    draw_chain(cr, &v, &g, in, 0, 0, &pl);
+/* Dimension lines: overall length and height. */
+static void draw_dimensions(struct sheet *sh)
+{
+    cairo_t *cr = sh->cr;
+    const struct layout_geom *g = sh->g;
+    const struct view *v = &sh->v;
+    double x0 = PX(v, g->winch_x - 0.4), x1 = PX(v, g->cw_x + LAYOUT_PULLEY_R + 0.45);
+    double yd = PY(v, g->zfloor + 0.55), z0 = g->up_z - LAYOUT_PULLEY_R;
+    double xv = PX(v, g->xmin + 0.15);
+    char buf[64];
 
-    /* Dimension lines: overall length and height. */
-    {
-        double x0 = PX(&v, g.winch_x - 0.4), x1 = PX(&v, g.cw_x + LAYOUT_PULLEY_R + 0.45);
-        double yd = PY(&v, g.zfloor + 0.55), z0 = g.up_z - LAYOUT_PULLEY_R;
-        double xv = PX(&v, g.xmin + 0.15);
-        cairo_set_source_rgb(cr, 0.5, 0.5, 0.5);
-        cairo_set_line_width(cr, 0.3);
-        cairo_move_to(cr, x0, PY(&v, g.zfloor) + 2), cairo_line_to(cr, x0, yd + 3);
-        cairo_move_to(cr, x1, PY(&v, g.zfloor) + 2), cairo_line_to(cr, x1, yd + 3);
-        cairo_move_to(cr, xv - 3, PY(&v, z0)), cairo_line_to(cr, PX(&v, g.up_x) - 6, PY(&v, z0));
+    cairo_set_source_rgb(cr, 0.5, 0.5, 0.5);
+    cairo_set_line_width(cr, 0.3);
+    cairo_move_to(cr, x0, PY(v, g->zfloor) + 2), cairo_line_to(cr, x0, yd + 3);
+    cairo_move_to(cr, x1, PY(v, g->zfloor) + 2), cairo_line_to(cr, x1, yd + 3);
+    cairo_move_to(cr, xv - 3, PY(v, z0)), cairo_line_to(cr, PX(v, g->up_x) - 6, PY(v, z0));
+    cairo_stroke(cr);
+    snprintf(buf, sizeof buf, "overall length %.2f m", (x1 - x0) / v->s);
+    dimension(cr, sh->l, x0, yd, x1, yd, buf, 0, &sh->pl);
+    snprintf(buf, sizeof buf, "height %.2f m", g->zfloor - z0);
+    dimension(cr, sh->l, xv, PY(v, z0), xv, PY(v, g->zfloor), buf, 1, &sh->pl);
+}
+
+/* Scale bar: 0 .. 1 .. 2 m with its left end at (sx, sy). */
+static void draw_scale_bar(struct sheet *sh, double sx, double sy)
+{
+    cairo_t *cr = sh->cr;
+    double len = sh->v.s;
+    int k, nseg = len < 25 ? 5 : 2;
+    char buf[16];
+
+    set_font(sh->l, SMALL_PT, 0);
+    pango_layout_set_width(sh->l, -1);
+    for (k = 0; k < nseg; k++) {
+        cairo_rectangle(cr, sx + k * len, sy, len, 3);
+        cairo_set_source_rgb(cr, k % 2 ? 1 : 0, k % 2 ? 1 : 0, k % 2 ? 1 : 0);
+        cairo_fill_preserve(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        cairo_set_line_width(cr, 0.4);
         cairo_stroke(cr);
-        snprintf(buf, sizeof buf, "overall length %.2f m", (x1 - x0) / v.s);
-        dimension(cr, l, x0, yd, x1, yd, buf, 0, &pl);
-        snprintf(buf, sizeof buf, "height %.2f m", g.zfloor - z0);
-        dimension(cr, l, xv, PY(&v, z0), xv, PY(&v, g.zfloor), buf, 1, &pl);
     }
-
-    /* Scale bar: 0 .. 1 .. 2 m, bottom left of the drawing. */
-    {
-        double sx = x + 4, sy = y + h - 8, len = v.s;
-        int k, nseg = len < 25 ? 5 : 2;
-        set_font(l, SMALL_PT, 0);
-        pango_layout_set_width(l, -1);
-        for (k = 0; k < nseg; k++) {
-            cairo_rectangle(cr, sx + k * len, sy, len, 3);
-            cairo_set_source_rgb(cr, k % 2 ? 1 : 0, k % 2 ? 1 : 0, k % 2 ? 1 : 0);
-            cairo_fill_preserve(cr);
-            cairo_set_source_rgb(cr, 0, 0, 0);
-            cairo_set_line_width(cr, 0.4);
-            cairo_stroke(cr);
-        }
-        for (k = 0; k <= nseg; k++) {
-            snprintf(buf, sizeof buf, k == nseg ? "%d m" : "%d", k);
-            show(cr, l, buf, sx + k * len, sy - 1, k == nseg ? 0.2 : 0.5, 1);
-        }
-        rec_box(&pl, sx - 4, sy - 10, sx + nseg * len + 12, sy + 4);
+    for (k = 0; k <= nseg; k++) {
+        snprintf(buf, sizeof buf, k == nseg ? "%d m" : "%d", k);
+        show(cr, sh->l, buf, sx + k * len, sy - 1, k == nseg ? 0.2 : 0.5, 1);
     }
+    rec_box(&sh->pl, sx - 4, sy - 10, sx + nseg * len + 12, sy + 4);
+}
 
-    /* Call-outs, most constrained first. */
-    {
-        double ax, az;
+/* Balloon n pointing at rig point (x, z), moved by (dx, dy) pt on paper. */
+static void callout(struct sheet *sh, int n, double x, double z, double dx, double dy)
+{
+    balloon(sh->cr, sh->l, &sh->pl, n, PX(&sh->v, x) + dx, PY(&sh->v, z) + dy);
+}
+
+/* Call-outs of the pipes and the chain, pointed at where the chain is not. */
+static void callouts_pipes(struct sheet *sh)
+{
+    const struct layout_geom *g = sh->g;
+    const struct layout_input *in = sh->in;
+    double ax, az, inc, odw = sh->odw;
+
+    layout_geom_at(
+        g, g->chain_top > 0.3 * g->length ? 0.5 * g->chain_top : 0.5 * (g->chain_bot + g->length),
+        &ax, &az, &inc);
+    callout(sh, LAYOUT_P_BENT, ax, az, odw / 2 * cos(inc), -odw / 2 * sin(inc));
+    layout_geom_at(g, g->length + g->lt / 2, &ax, &az, &inc);
+    callout(sh, LAYOUT_P_TRANSITION, ax, az, 0, odw / 2);
+    layout_geom_at(g, g->length + g->lt + LAYOUT_HPIPE_LEN * 0.6, &ax, &az, &inc);
+    callout(sh, LAYOUT_P_HORIZONTAL, ax, az, 0, odw / 2);
+    if (in->nblock > 0) {
         const struct layout_block *mid = &in->block[in->nblock / 2];
-        /* Part 1 is pointed at where the chain is not. */
-        path_at(&g, s_chain_top > 0.3 * g.L ? 0.5 * s_chain_top : 0.5 * (s_chain_bot + g.L), &ax,
-                &az, &inc);
-        balloon(cr, l, &pl, P_BENT, PX(&v, ax) + odw / 2 * cos(inc),
-                PY(&v, az) - odw / 2 * sin(inc));
-        path_at(&g, g.L + g.lt / 2, &ax, &az, &inc);
-        balloon(cr, l, &pl, P_TRANSITION, PX(&v, ax), PY(&v, az) + odw / 2);
-        path_at(&g, g.L + g.lt + LAYOUT_HPIPE_LEN * 0.6, &ax, &az, &inc);
-        balloon(cr, l, &pl, P_HORIZONTAL, PX(&v, ax), PY(&v, az) + odw / 2);
-        if (in->nblock > 0) {
-            path_at(&g, (mid->top + mid->bottom) / 2, &ax, &az, &inc);
-            balloon(cr, l, &pl, P_CHAIN, PX(&v, ax), PY(&v, az));
-        }
-        balloon(cr, l, &pl, P_PULLEY, PX(&v, g.up_x), PY(&v, g.up_z - LAYOUT_PULLEY_R));
-        balloon(cr, l, &pl, P_PULLEY, PX(&v, g.cw_x), PY(&v, g.cw_z - LAYOUT_PULLEY_R));
-        balloon(cr, l, &pl, P_SURFACE_PULLEY, PX(&v, g.fl_x), PY(&v, g.fl_z - LAYOUT_PULLEY_R));
-        balloon(cr, l, &pl, P_GAUGE, PX(&v, g.winch_x + 0.8),
-                PY(&v, g.fl_z + LAYOUT_PULLEY_R) - 0.07 * v.s);
-        balloon(cr, l, &pl, P_LOADCELL, PX(&v, g.winch_x + 1.5),
-                PY(&v, g.fl_z + LAYOUT_PULLEY_R) - 0.06 * v.s);
-        balloon(cr, l, &pl, P_GAUGE, PX(&v, g.cw_x + LAYOUT_PULLEY_R) + 0.07 * v.s,
-                PY(&v, g.cw_top - 0.25));
-        balloon(cr, l, &pl, P_LOADCELL, PX(&v, g.cw_x + LAYOUT_PULLEY_R) + 0.06 * v.s,
-                PY(&v, (g.cw_z + g.cw_top) / 2 + 0.1));
-        balloon(cr, l, &pl, P_MASS, PX(&v, g.cw_x + LAYOUT_PULLEY_R + g.cw_side / 2),
-                PY(&v, g.cw_top + g.cw_side / 2));
-        balloon(cr, l, &pl, P_WINCH, PX(&v, g.winch_x), PY(&v, g.zfloor) - 0.6 * v.s);
-        balloon(cr, l, &pl, P_WIRELINE, PX(&v, (g.fl_x + g.up_x) / 2 - LAYOUT_PULLEY_R),
-                PY(&v, (g.up_z + g.fl_z) / 2));
-        balloon(cr, l, &pl, P_WIRELINE, PX(&v, (g.xh + g.cw_x) / 2), PY(&v, g.zt));
-        balloon(cr, l, &pl, P_SCAFFOLD_PIPE, PX(&v, fmax(g.xe, g.xt) + 0.3),
-                PY(&v, g.zfloor - 0.5));
-        balloon(cr, l, &pl, P_SCAFFOLD_MASS, PX(&v, g.cw_x - 0.45), PY(&v, g.zfloor - 0.3));
-        if (in->circulation) {
-            balloon(cr, l, &pl, P_FLUID, PX(&v, g.up_x - 0.52), PY(&v, g.zfloor * 0.6));
-            balloon(cr, l, &pl, P_TEE, PX(&v, 0.1), PY(&v, 0.15));
-            balloon(cr, l, &pl, P_TEE, PX(&v, g.xh - 0.1), PY(&v, g.zt) + 0.1 * v.s);
-        }
+        layout_geom_at(g, (mid->top + mid->bottom) / 2, &ax, &az, &inc);
+        callout(sh, LAYOUT_P_CHAIN, ax, az, 0, 0);
     }
-    plot_placer_free(&pl);
+}
 
+/* Call-outs, most constrained first. */
+static void draw_callouts(struct sheet *sh)
+{
+    const struct layout_geom *g = sh->g;
+    double s = sh->v.s, mx = g->cw_x + LAYOUT_PULLEY_R, wy = g->fl_z + LAYOUT_PULLEY_R;
+
+    callouts_pipes(sh);
+    callout(sh, LAYOUT_P_PULLEY, g->up_x, g->up_z - LAYOUT_PULLEY_R, 0, 0);
+    callout(sh, LAYOUT_P_PULLEY, g->cw_x, g->cw_z - LAYOUT_PULLEY_R, 0, 0);
+    callout(sh, LAYOUT_P_SURFACE_PULLEY, g->fl_x, g->fl_z - LAYOUT_PULLEY_R, 0, 0);
+    callout(sh, LAYOUT_P_GAUGE, g->winch_x + 0.8, wy, 0, -0.07 * s);
+    callout(sh, LAYOUT_P_LOADCELL, g->winch_x + 1.5, wy, 0, -0.06 * s);
+    callout(sh, LAYOUT_P_GAUGE, mx, g->cw_top - 0.25, 0.07 * s, 0);
+    callout(sh, LAYOUT_P_LOADCELL, mx, (g->cw_z + g->cw_top) / 2 + 0.1, 0.06 * s, 0);
+    callout(sh, LAYOUT_P_MASS, mx + g->cw_side / 2, g->cw_top + g->cw_side / 2, 0, 0);
+    callout(sh, LAYOUT_P_WINCH, g->winch_x, g->zfloor, 0, -0.6 * s);
+    callout(sh, LAYOUT_P_WIRELINE, (g->fl_x + g->up_x) / 2 - LAYOUT_PULLEY_R,
+            (g->up_z + g->fl_z) / 2, 0, 0);
+    callout(sh, LAYOUT_P_WIRELINE, (g->xh + g->cw_x) / 2, g->zt, 0, 0);
+    callout(sh, LAYOUT_P_SCAFFOLD_PIPE, fmax(g->xe, g->xt) + 0.3, g->zfloor - 0.5, 0, 0);
+    callout(sh, LAYOUT_P_SCAFFOLD_MASS, g->cw_x - 0.45, g->zfloor - 0.3, 0, 0);
+    if (sh->in->circulation) {
+        callout(sh, LAYOUT_P_FLUID, g->up_x - 0.52, g->zfloor * 0.6, 0, 0);
+        callout(sh, LAYOUT_P_TEE, 0.1, 0.15, 0, 0);
+        callout(sh, LAYOUT_P_TEE, g->xh - 0.1, g->zt, 0, 0.1 * s);
+    }
+}
+
+/* The elevation into the box (x, y, w, h) at drawing scale 1:scale_n. */
+static void draw_elevation(struct sheet *sh, double x, double y, double w, double h, double scale_n)
+{
+    const struct layout_geom *g = sh->g;
+    struct plot_rect bounds = {x, y, x + w, y + h};
+
+    sh->v.s = LAYOUT_PT_PER_M / scale_n;
+    sh->v.xmin = g->xmin, sh->v.zmin = g->zmin;
+    sh->v.ox = x + (w - (g->xmax - g->xmin) * sh->v.s) / 2;
+    sh->v.oy = y + (h - (g->zmax - g->zmin) * sh->v.s) / 2;
+    sh->odw = fmax(sh->in->casing_od * sh->v.s, 2.0);
+    plot_placer_init(&sh->pl, bounds);
+    draw_floor(sh);
+    draw_pipes(sh);
+    draw_wirelines(sh);
+    draw_pulleys(sh);
+    draw_winch_and_mass(sh);
+    if (sh->in->circulation)
+        draw_circulation(sh);
+    /* The chain (4): after the trip dashed, at the start solid. */
+    draw_chain(sh->cr, &sh->v, g, sh->in, sh->in->trip, 1, &sh->pl);
+    draw_chain(sh->cr, &sh->v, g, sh->in, 0, 0, &sh->pl);
+    draw_dimensions(sh);
+    draw_scale_bar(sh, x + 4, y + h - 8);
+    draw_callouts(sh);
+    plot_placer_free(&sh->pl);
+}
+
+int layout_draw(struct _cairo *cr_, const struct layout_input *in, double x, double y, double w,
+                double h)
+{
+    struct sheet sh = {0};
+    struct layout_geom g;
+    double dw, dh, scale_n, ytop;
+
+    if (layout_geom_build(&g, in) < 0)
+        return -1;
+    sh.cr = (cairo_t *)cr_;
+    sh.in = in;
+    sh.g = &g;
+    sh.l = pango_cairo_create_layout(sh.cr);
+    cairo_save(sh.cr);
+    /* Heading, then the drawing box left of the parts column. */
+    set_font(sh.l, TITLE_PT + 1, 1);
+    ytop = y + show(sh.cr, sh.l, "Rig layout, side elevation", x, y, 0, 0) + 4;
+    dw = w - SHEET_COLUMN - SHEET_GAP;
+    dh = y + h - ytop;
+    scale_n = layout_geom_scale(&g, dw, dh);
+    draw_elevation(&sh, x, ytop, dw, dh, scale_n);
     /* The parts column. */
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    draw_column(cr, l, in, x + w - SHEET_COLUMN, y, SHEET_COLUMN, h, scale_n);
-    g_object_unref(l);
-    cairo_restore(cr);
-    return cairo_status(cr) == CAIRO_STATUS_SUCCESS ? 0 : -1;
+    cairo_set_source_rgb(sh.cr, 0, 0, 0);
+    draw_column(sh.cr, sh.l, in, x + w - SHEET_COLUMN, y, SHEET_COLUMN, h, scale_n);
+    g_object_unref(sh.l);
+    cairo_restore(sh.cr);
+    layout_geom_free(&g);
+    return cairo_status(sh.cr) == CAIRO_STATUS_SUCCESS ? 0 : -1;
 }
 
 int layout_write(const char *path, const struct layout_input *in, struct diag *d)

@@ -1,0 +1,258 @@
+/* The rig sheet's geometry in metres and its parts list (thesis ch. 3.3, Appendix A); no cairo. */
+#include "layoutgeom.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+/* Standard drawing scales, 1:N, tried from the largest picture down. */
+static const double scales[] = {20, 25, 50, 75, 100, 125, 150, 200, 250, 300, 400, 500, 1000};
+/* An inclination change below this (rad) is a straight step. */
+#define GEOM_STRAIGHT 1e-9
+
+/* Displacement along a 2D arc with inclination linear from i1 to i2 over len (exact). */
+static void arc_step(double i1, double i2, double len, double *dx, double *dz)
+{
+    double di = i2 - i1;
+
+    if (fabs(di) < GEOM_STRAIGHT) {
+        *dx = len * sin(0.5 * (i1 + i2));
+        *dz = len * cos(0.5 * (i1 + i2));
+    } else {
+        /* integral of (sin i, cos i) ds with i linear in s */
+        *dx = len * (cos(i1) - cos(i2)) / di;
+        *dz = len * (sin(i2) - sin(i1)) / di;
+    }
+}
+
+/* Index of the profile interval that holds path distance s (0 < s <= length): binary search. */
+static size_t interval(const struct layout_geom *g, double s)
+{
+    size_t lo = 0, hi = g->n - 1;
+
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (g->md[mid] - g->md[0] < s)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+void layout_geom_at(const struct layout_geom *g, double s, double *x, double *z, double *inc)
+{
+    double dx, dz;
+
+    if (g->n < 2) {
+        *x = *z = *inc = 0;
+        return;
+    }
+    if (s <= 0) {
+        /* above the top: straight up along the top inclination */
+        *inc = g->inc[0];
+        *x = s * sin(*inc), *z = s * cos(*inc);
+        return;
+    }
+    if (s <= g->length) {
+        size_t i = interval(g, s);
+        double a = g->md[i] - g->md[0], l = g->md[i + 1] - g->md[i];
+        double t = l > 0 ? (s - a) / l : 0, ib = g->inc[i] + t * (g->inc[i + 1] - g->inc[i]);
+        arc_step(g->inc[i], ib, s - a, &dx, &dz);
+        *x = g->x[i] + dx, *z = g->z[i] + dz, *inc = ib;
+        return;
+    }
+    s -= g->length;
+    if (s <= g->lt) {
+        double ib = g->ince + (g->lt > 0 ? s / g->lt : 0) * (M_PI / 2 - g->ince);
+        arc_step(g->ince, ib, s, &dx, &dz);
+        *x = g->xe + dx, *z = g->ze + dz, *inc = ib;
+        return;
+    }
+    s -= g->lt;
+    *x = g->xt + s, *z = g->zt, *inc = M_PI / 2;
+}
+
+/* The chain's ends at the start of the trip (path distance of the top and the bottom). */
+static void chain_ends(struct layout_geom *g, const struct layout_input *in)
+{
+    int i;
+
+    for (i = 0; i < in->nblock; i++) {
+        double t = fmin(in->block[i].top, in->block[i].bottom);
+        double b = fmax(in->block[i].top, in->block[i].bottom);
+        if (i == 0 || t < g->chain_top)
+            g->chain_top = t;
+        if (i == 0 || b > g->chain_bot)
+            g->chain_bot = b;
+    }
+}
+
+/* Pulleys, winch, counterweight, floor and the sheet's extent around the pipes. */
+static void place_equipment(struct layout_geom *g, const struct layout_input *in)
+{
+    g->xh = g->xt + LAYOUT_HPIPE_LEN;
+    g->path_end = g->length + g->lt + LAYOUT_HPIPE_LEN;
+    g->zfloor = fmax(g->zt, g->ze) + LAYOUT_FLOOR_BELOW;
+    /* The upper wireline leaves the top along its inclination, over the scaffold pulley. */
+    g->up_x = -LAYOUT_PULLEY_R;
+    g->up_z = -LAYOUT_PULLEY_ABOVE;
+    g->fl_x = g->up_x - 2 * LAYOUT_PULLEY_R; /* its right side under the descent */
+    g->fl_z = g->zfloor - 2 * LAYOUT_PULLEY_R;
+    g->winch_x = g->fl_x - LAYOUT_WINCH_DX;
+    /* The lower wireline leaves the horizontal pipe over the counterweight pulley. */
+    g->cw_x = g->xh + LAYOUT_CW_PULLEY_DX;
+    g->cw_z = g->zt + LAYOUT_PULLEY_R;
+    g->cw_side = cbrt(fmax(in->counterweight, 1.0) / LAYOUT_RHO_STEEL);
+    g->cw_top = g->zfloor - 0.35 - g->cw_side;
+    g->xmin = g->winch_x - 0.7;
+    g->xmax = g->cw_x + LAYOUT_PULLEY_R + 0.8;
+    g->zmin = g->up_z - LAYOUT_PULLEY_R - 0.5;
+    g->zmax = g->zfloor + 0.9; /* room for the dimension line */
+}
+
+int layout_geom_build(struct layout_geom *g, const struct layout_input *in)
+{
+    size_t i, n = in->n;
+    double dx, dz, inc;
+
+    memset(g, 0, sizeof *g);
+    if (n < 2 || in->md == NULL || in->inc == NULL)
+        return -1;
+    g->x = malloc(n * sizeof *g->x);
+    g->z = malloc(n * sizeof *g->z);
+    if (g->x == NULL || g->z == NULL) {
+        layout_geom_free(g);
+        return -1;
+    }
+    g->n = n;
+    g->md = in->md;
+    g->inc = in->inc;
+    g->x[0] = g->z[0] = 0;
+    for (i = 1; i < n; i++) {
+        arc_step(in->inc[i - 1], in->inc[i], in->md[i] - in->md[i - 1], &dx, &dz);
+        g->x[i] = g->x[i - 1] + dx;
+        g->z[i] = g->z[i - 1] + dz;
+    }
+    g->length = in->md[n - 1] - in->md[0];
+    g->xe = g->x[n - 1];
+    g->ze = g->z[n - 1];
+    g->ince = in->inc[n - 1];
+    /* Part 2 turns the bend's end inclination to horizontal at the bend's radius. */
+    g->rt = isfinite(in->bend_radius) && in->bend_radius > 0
+                ? fmin(in->bend_radius, LAYOUT_TRANSITION_RMAX)
+                : LAYOUT_TRANSITION_R;
+    g->lt = g->ince < M_PI / 2 ? g->rt * (M_PI / 2 - g->ince) : 0;
+    inc = g->ince < M_PI / 2 ? M_PI / 2 : g->ince;
+    arc_step(g->ince, inc, g->lt, &dx, &dz);
+    g->xt = g->xe + dx;
+    g->zt = g->ze + dz;
+    place_equipment(g, in);
+    chain_ends(g, in);
+    return 0;
+}
+
+void layout_geom_free(struct layout_geom *g)
+{
+    free(g->x);
+    free(g->z);
+    g->x = g->z = NULL;
+    g->n = 0;
+}
+
+void layout_geom_block(const struct layout_geom *g, const struct layout_input *in, int k,
+                       double shift, struct layout_seg *seg)
+{
+    /* Blocks top first, whatever order the input has. */
+    int up = in->nblock > 1 && in->block[0].top > in->block[1].top;
+    const struct layout_block *b = &in->block[up ? in->nblock - 1 - k : k];
+    double inc;
+
+    layout_geom_at(g, b->top - shift, &seg->x0, &seg->z0, &inc);
+    layout_geom_at(g, b->bottom - shift, &seg->x1, &seg->z1, &inc);
+}
+
+double layout_geom_scale(const struct layout_geom *g, double w, double h)
+{
+    size_t k;
+
+    for (k = 0; k < sizeof scales / sizeof scales[0]; k++) {
+        double s = LAYOUT_PT_PER_M / scales[k];
+        if ((g->xmax - g->xmin) * s <= w && (g->zmax - g->zmin) * s <= h)
+            return scales[k];
+    }
+    return scales[sizeof scales / sizeof scales[0] - 1];
+}
+
+double layout_scale(const struct layout_input *in, double w, double h)
+{
+    struct layout_geom g;
+    double n;
+
+    if (layout_geom_build(&g, in) < 0)
+        return 0;
+    n = layout_geom_scale(&g, w, h);
+    layout_geom_free(&g);
+    return n;
+}
+
+int layout_parts(const struct layout_input *in, struct layout_part *parts, int max)
+{
+    int n = 0;
+    double r = in->bend_radius;
+    char rbuf[32];
+
+#define PART(num, nm, ...)                                                                         \
+    do {                                                                                           \
+        if (n < max) {                                                                             \
+            parts[n].number = (num);                                                               \
+            snprintf(parts[n].name, sizeof parts[n].name, "%s", nm);                               \
+            snprintf(parts[n].size, sizeof parts[n].size, __VA_ARGS__);                            \
+            n++;                                                                                   \
+        }                                                                                          \
+    } while (0)
+
+    if (isfinite(r))
+        snprintf(rbuf, sizeof rbuf, "R min %.2f m", r);
+    else
+        snprintf(rbuf, sizeof rbuf, "straight");
+    PART(LAYOUT_P_BENT, "Bent pipe", "%.2f m, OD %.1f / ID %.1f mm, %s, %.1f to %.1f deg",
+         in->md[in->n - 1] - in->md[0], in->casing_od * 1e3, in->casing_id * 1e3, rbuf,
+         in->inc[0] * 180 / M_PI, in->inc[in->n - 1] * 180 / M_PI);
+    PART(LAYOUT_P_TRANSITION, "Transition pipe", "to horizontal, %.0f deg turn",
+         fmax(0, 90 - in->inc[in->n - 1] * 180 / M_PI));
+    PART(LAYOUT_P_HORIZONTAL, "Horizontal pipe", "%.1f m, same OD/ID as part 1", LAYOUT_HPIPE_LEN);
+    PART(LAYOUT_P_CHAIN, "Mass-spring chain",
+         "%d blocks %s x %.3f m, %.2f kg each; %d springs %.0f N/m", in->nblock,
+         in->chain_pipe ? in->chain_pipe : "", in->block_length, in->block_mass,
+         in->nblock > 0 ? in->nblock - 1 : 0, in->spring_stiffness);
+    PART(LAYOUT_P_PULLEY, "Fixed pulleys on scaffolds", "2, for parts 18 and 19");
+    PART(LAYOUT_P_GAUGE, "Velocity gauges", "2: at the winch and at the mass block");
+    PART(LAYOUT_P_LOADCELL, "Load cells", "2: upper >= %.0f N, lower >= %.0f N",
+         in->lab_force_upper, in->lab_force_lower);
+    PART(LAYOUT_P_SURFACE_PULLEY, "Surface pulley", "1, turns the upper wireline to the winch");
+    PART(LAYOUT_P_WIRELINE, "Wirelines", "upper %.2f m, lower %.2f m", in->wire_upper,
+         in->wire_lower);
+    if (in->circulation)
+        PART(LAYOUT_P_FLUID, "Fluid piping", "circulation loop (future tests)");
+    PART(LAYOUT_P_MASS, "Mass block (counterweight)", "%.1f kg", in->counterweight);
+    if (in->circulation) {
+        PART(LAYOUT_P_FLOWMETER, "Flowmeter", "circulation rate");
+        PART(LAYOUT_P_SEPARATOR, "Two-phase separator", "cuttings from mud");
+        PART(LAYOUT_P_MUDTANK, "Mud tank", "after the separator");
+        PART(LAYOUT_P_CUTTINGS, "Cuttings tank", "after the separator");
+        PART(LAYOUT_P_PUMP, "Mud pump", "liquid flow");
+    }
+    PART(LAYOUT_P_WINCH, "Winch & motor", "speed-controlled, trip %.3f m", in->trip);
+    PART(LAYOUT_P_SCAFFOLD_PIPE, "Scaffold for the bent pipe", "carries parts 1 and 5");
+    PART(LAYOUT_P_SCAFFOLD_MASS, "Scaffold for the mass block", "carries the pulley of part 11");
+    if (in->circulation)
+        PART(LAYOUT_P_TEE, "Pipe T & seal", "both ends of part 1");
+#undef PART
+    return n;
+}

@@ -1,0 +1,160 @@
+/*
+ * The geometry of the rig sheet, without cairo: where the bent pipe, the
+ * transition and horizontal pipes, the pulleys, the winch, the counterweight
+ * and every chain block lie, in metres (x to the right, z downward from the
+ * top of the bent pipe), and the parts list with its numbers.  The drawing
+ * (layout.c) and any other writer of the rig (DXF, tests) read this one
+ * geometry, so they cannot disagree.
+ *
+ * The input is a plain struct of SI numbers (the command layer fills it from
+ * the sizing result and the bill of materials), so this module knows no
+ * design file and no model.
+ */
+#ifndef BENDRIG_LAYOUTGEOM_H
+#define BENDRIG_LAYOUTGEOM_H
+
+#include <stddef.h>
+
+/* Most chain blocks drawn (the sizing never makes more: SCALE_MAX_BLOCKS). */
+#define LAYOUT_MAX_BLOCKS 256
+
+/* Rig geometry not given by the design (m): chosen here, named, and drawn to scale. */
+#define LAYOUT_HPIPE_LEN 2.0        /* horizontal pipe, part 3 */
+#define LAYOUT_TRANSITION_R 2.0     /* transition radius when the bend is straight */
+#define LAYOUT_TRANSITION_RMAX 12.0 /* largest transition radius drawn */
+#define LAYOUT_PULLEY_R 0.15        /* pulley radius, parts 5 and 8 */
+#define LAYOUT_PULLEY_ABOVE 1.0     /* scaffold pulley above the bent pipe's top */
+#define LAYOUT_FLOOR_BELOW 1.6      /* floor below the horizontal pipe's axis */
+#define LAYOUT_WINCH_DX 2.6         /* winch left of the upper wireline's descent */
+#define LAYOUT_CW_PULLEY_DX 0.6     /* counterweight pulley right of the horizontal pipe */
+#define LAYOUT_RHO_STEEL 7850.0     /* kg/m^3, to size the counterweight block */
+
+/* One rigid block of the chain at the start of the trip: lab MD of its ends (m). */
+struct layout_block {
+    double top, bottom;
+};
+
+struct layout_input {
+    const char *name;   /* design name for the title block */
+    const char *date;   /* "YYYY-MM-DD" */
+    const char *source; /* survey file and section, one line; may be NULL */
+    double factor;      /* field / lab length scale */
+
+    /* Lab profile of the bent pipe: lab MD from 0 at the top, inclination (rad). */
+    size_t n;
+    const double *md, *inc;
+    double bend_radius;          /* tightest lab radius of curvature (m), INFINITY = straight */
+    double casing_od, casing_id; /* bent pipe (m) */
+
+    /* Mass-spring chain. */
+    const char *chain_pipe; /* its catalog id */
+    double chain_od;        /* m */
+    int nblock;
+    struct layout_block block[LAYOUT_MAX_BLOCKS]; /* deepest first or top first: either */
+    double block_length, block_mass;              /* each (m, kg) */
+    double spring_stiffness;                      /* each (N/m) */
+    double trip;                                  /* lab trip distance (m) */
+
+    double wire_upper, wire_lower;           /* wireline lengths to buy (m) */
+    double counterweight;                    /* kg */
+    double lab_force_upper, lab_force_lower; /* N, for the load cell ranges */
+    int circulation;                         /* 1 = draw the circulation parts (10, 12-16, 20) */
+};
+
+/* The rig in metres: x to the right, z downward from the bent pipe's top (0, 0). */
+struct layout_geom {
+    size_t n;                      /* bent pipe stations */
+    const double *md, *inc;        /* the input's profile (not owned) */
+    double *x, *z;                 /* station positions (owned) */
+    double length;                 /* bent pipe length (m) */
+    double xe, ze, ince;           /* bottom end of the bent pipe and its inclination */
+    double rt, lt;                 /* transition radius and length */
+    double xt, zt;                 /* end of the transition (start of the horizontal pipe) */
+    double xh;                     /* end of the horizontal pipe */
+    double path_end;               /* path distance of xh: length + lt + LAYOUT_HPIPE_LEN */
+    double zfloor;                 /* floor depth */
+    double up_x, up_z;             /* scaffold pulley centre */
+    double fl_x, fl_z;             /* surface pulley centre */
+    double winch_x;                /* winch centre x */
+    double cw_x, cw_z;             /* counterweight pulley centre */
+    double cw_side, cw_top;        /* counterweight block: cube side and top depth */
+    double chain_top, chain_bot;   /* path distance of the chain's ends at the start */
+    double xmin, xmax, zmin, zmax; /* extent of the sheet's drawing, dimension lines included */
+};
+
+/* A rigid block as drawn: its chord from the top end (x0, z0) to the bottom end (x1, z1), m. */
+struct layout_seg {
+    double x0, z0, x1, z1;
+};
+
+/*
+ * Build the geometry of in.  Returns 0, or -1 when the profile has fewer
+ * than 2 stations or memory runs out (g is then empty).  Free with
+ * layout_geom_free(); layout_geom_free of a zeroed geom is a no-op.
+ */
+int layout_geom_build(struct layout_geom *g, const struct layout_input *in);
+void layout_geom_free(struct layout_geom *g);
+
+/*
+ * Position and inclination at path distance s along bent pipe, transition
+ * and horizontal pipe (s < 0: straight up along the top inclination; beyond
+ * the horizontal pipe's end: straight on).
+ */
+void layout_geom_at(const struct layout_geom *g, double s, double *x, double *z, double *inc);
+
+/* Block k of in, counted from the top (k = 0 is the shallowest), moved up
+   the path by shift (m): its chord. */
+void layout_geom_block(const struct layout_geom *g, const struct layout_input *in, int k,
+                       double shift, struct layout_seg *seg);
+
+/* The largest standard drawing scale 1:N at which the geometry fits w x h pt. */
+double layout_geom_scale(const struct layout_geom *g, double w, double h);
+
+/* Points per metre at 1:1 (1 m = 1000 mm = 1000 / 25.4 in = 72000 / 25.4 pt). */
+#define LAYOUT_PT_PER_M (72000.0 / 25.4)
+
+/* Part numbers of thesis chapter 3.3. */
+enum layout_part_number {
+    LAYOUT_P_BENT = 1,
+    LAYOUT_P_TRANSITION,
+    LAYOUT_P_HORIZONTAL,
+    LAYOUT_P_CHAIN,
+    LAYOUT_P_PULLEY,
+    LAYOUT_P_GAUGE,
+    LAYOUT_P_LOADCELL,
+    LAYOUT_P_SURFACE_PULLEY,
+    LAYOUT_P_WIRELINE,
+    LAYOUT_P_FLUID,
+    LAYOUT_P_MASS,
+    LAYOUT_P_FLOWMETER,
+    LAYOUT_P_SEPARATOR,
+    LAYOUT_P_MUDTANK,
+    LAYOUT_P_CUTTINGS,
+    LAYOUT_P_PUMP,
+    LAYOUT_P_WINCH,
+    LAYOUT_P_SCAFFOLD_PIPE,
+    LAYOUT_P_SCAFFOLD_MASS,
+    LAYOUT_P_TEE
+};
+
+/* Room for every part of the parts list (thesis ch. 3.3 numbers 20). */
+#define LAYOUT_MAX_PARTS 24
+
+/* A call-out of the drawing: its number, name and size text (for the parts list). */
+struct layout_part {
+    int number;
+    char name[48];
+    char size[128];
+};
+
+/*
+ * The parts list of the drawing (thesis ch. 3.3 numbering); parts 10, 12-16
+ * and 20 only when in->circulation.  Fills up to max entries of parts;
+ * returns how many.
+ */
+int layout_parts(const struct layout_input *in, struct layout_part *parts, int max);
+
+/* The drawing scale used for a box of w x h pt: the N of "1:N" (0 when in has no profile). */
+double layout_scale(const struct layout_input *in, double w, double h);
+
+#endif

@@ -1,0 +1,150 @@
+/*
+ * Unit tests for the rig sheet's cairo-free geometry (layoutgeom.c).  The
+ * expected positions are closed forms of circular arcs, derived in the
+ * comments: a profile whose inclination is linear in MD is an arc of radius
+ * R = dMD / dinc, so from inclination i1 to i2 it moves
+ * x = R (cos i1 - cos i2) to the right and z = R (sin i2 - sin i1) down.
+ */
+#include <stdlib.h>
+
+#include "layoutgeom.h"
+#include "testlib.h"
+
+#define PI 3.14159265358979323846
+#define DEG (PI / 180)
+
+/* Fill md/inc with n stations over len m, inclination linear from i1 to i2 (rad). */
+static void arc_profile(double *md, double *inc, size_t n, double len, double i1, double i2)
+{
+    size_t k;
+
+    for (k = 0; k < n; k++) {
+        md[k] = len * (double)k / (double)(n - 1);
+        inc[k] = i1 + (i2 - i1) * (double)k / (double)(n - 1);
+    }
+}
+
+/* A 10 m quarter circle (0 -> 90 deg, R = 20 / pi) with a 4-block chain. */
+static void quarter_circle(void)
+{
+    static struct layout_input in;
+    struct layout_geom g;
+    struct layout_seg seg;
+    double md[11], inc[11], R = 20 / PI, x, z, i;
+    int k;
+
+    arc_profile(md, inc, 11, 10, 0, 90 * DEG);
+    in.n = 11, in.md = md, in.inc = inc, in.bend_radius = R;
+    in.casing_od = 0.127, in.casing_id = 0.1214, in.chain_od = 0.0889, in.counterweight = 146;
+    in.nblock = 4;
+    /* deepest first, as chainbuild lists them: block 3 of the input is the top one */
+    for (k = 0; k < 4; k++)
+        in.block[3 - k].top = 2 + 1.5 * k, in.block[3 - k].bottom = 3 + 1.5 * k;
+    test_ok(layout_geom_build(&g, &in) == 0, "quarter circle: geometry built");
+    test_rel(g.length, 10, 1e-12, "bent pipe length 10 m");
+    test_rel(g.xe, R, 1e-12, "bend ends at x = R");
+    test_rel(g.ze, R, 1e-12, "bend ends at z = R");
+    /* station 5 is at 45 deg: x = R (1 - cos 45), z = R sin 45 */
+    test_rel(g.x[5], R * (1 - cos(45 * DEG)), 1e-12, "station at 45 deg: x = R (1 - cos 45)");
+    test_rel(g.z[5], R * sin(45 * DEG), 1e-12, "station at 45 deg: z = R sin 45");
+    /* between stations: s = 2.5 m is at 22.5 deg */
+    layout_geom_at(&g, 2.5, &x, &z, &i);
+    test_rel(x, R * (1 - cos(22.5 * DEG)), 1e-12, "s = 2.5 m between stations: x");
+    test_rel(z, R * sin(22.5 * DEG), 1e-12, "s = 2.5 m between stations: z");
+    test_rel(i, 22.5 * DEG, 1e-12, "s = 2.5 m: inclination 22.5 deg");
+    test_abs(g.lt, 0, 0, "no transition after a 90 deg bend");
+    test_rel(g.xh, R + LAYOUT_HPIPE_LEN, 1e-12, "horizontal pipe ends LAYOUT_HPIPE_LEN further");
+    test_rel(g.path_end, 10 + LAYOUT_HPIPE_LEN, 1e-12, "path length bend + horizontal pipe");
+    layout_geom_at(&g, 11, &x, &z, &i);
+    test_rel(x, R + 1, 1e-12, "1 m into the horizontal pipe: x");
+    test_rel(z, R, 1e-12, "1 m into the horizontal pipe: z = R");
+    /* a block from MD 2 to 3 spans 9 deg of the arc: chord 2 R sin 4.5 deg */
+    layout_geom_block(&g, &in, 0, 0, &seg);
+    test_rel(hypot(seg.x1 - seg.x0, seg.z1 - seg.z0), 2 * R * sin(4.5 * DEG), 1e-12,
+             "top block's chord 2 R sin(4.5 deg), whatever the input's order");
+    test_rel(seg.z0, R * sin(18 * DEG), 1e-12, "top block starts at MD 2 (18 deg)");
+    /* moved up 2.5 m by the trip, its top is 0.5 m above the pipe, straight up */
+    layout_geom_block(&g, &in, 0, 2.5, &seg);
+    test_abs(seg.x0, 0, 1e-12, "after the trip: above the top, x = 0");
+    test_rel(seg.z0, -0.5, 1e-12, "after the trip: 0.5 m above the top");
+    test_rel(g.chain_top, 2, 0, "chain top at MD 2");
+    test_rel(g.chain_bot, 7.5, 0, "chain bottom at MD 7.5");
+    /* Extent: winch 0.15 + 0.3 + 2.6 m left of the axis, edge 0.7 more (-3.75 m);
+       counterweight pulley 0.6 m past the horizontal pipe, edge 0.15 + 0.8 more. */
+    test_rel(g.xmin, -3.75, 1e-12, "sheet's left edge -3.75 m");
+    test_rel(g.xmax, R + 2 + 0.6 + 0.15 + 0.8, 1e-12, "sheet's right edge R + 3.55 m");
+    /* 13.67 m wide at 1:75 is 13.67 * 72000 / 25.4 / 75 = 517 pt; at 1:50 775 pt */
+    test_abs(layout_geom_scale(&g, 560, 520), 75, 0, "1:75 fits 560 x 520 pt");
+    test_abs(layout_geom_scale(&g, 500, 520), 100, 0, "500 pt wide needs 1:100");
+    layout_geom_free(&g);
+    layout_geom_free(&g);
+    test_ok(g.x == NULL && g.n == 0, "layout_geom_free twice is harmless");
+}
+
+/* 30 -> 60 deg over 10 m (R = 10 / (pi / 6) = 19.10 m): the transition turns to 90 deg. */
+static void build_with_transition(void)
+{
+    static struct layout_input in;
+    struct layout_geom g;
+    double md[31], inc[31], R = 10 / (PI / 6), rt;
+
+    arc_profile(md, inc, 31, 10, 30 * DEG, 60 * DEG);
+    in.n = 31, in.md = md, in.inc = inc, in.bend_radius = R;
+    test_ok(layout_geom_build(&g, &in) == 0, "30 -> 60 deg: geometry built");
+    test_rel(g.xe, R * (cos(30 * DEG) - cos(60 * DEG)), 1e-12, "bend end x = R (cos 30 - cos 60)");
+    test_rel(g.ze, R * (sin(60 * DEG) - sin(30 * DEG)), 1e-12, "bend end z = R (sin 60 - sin 30)");
+    /* the transition's radius is the bend's, at most LAYOUT_TRANSITION_RMAX (12 m) */
+    rt = LAYOUT_TRANSITION_RMAX;
+    test_rel(g.rt, rt, 0, "transition radius capped at 12 m");
+    test_rel(g.lt, rt * 30 * DEG, 1e-12, "transition length 12 m x 30 deg");
+    test_rel(g.xt - g.xe, rt * (cos(60 * DEG) - cos(90 * DEG)), 1e-12,
+             "transition moves 12 (cos 60 - cos 90) = 6 m right");
+    test_rel(g.zt - g.ze, rt * (1 - sin(60 * DEG)), 1e-12, "and 12 (1 - sin 60) = 1.61 m down");
+    layout_geom_free(&g);
+    in.bend_radius = INFINITY;
+    layout_geom_build(&g, &in);
+    test_rel(g.rt, LAYOUT_TRANSITION_R, 0, "a straight design gets the 2 m default transition");
+    layout_geom_free(&g);
+}
+
+/* 10001 stations (the old drawing kept 4096): nothing is cut. */
+static void long_profile(void)
+{
+    static struct layout_input in;
+    struct layout_geom g;
+    size_t n = 10001;
+    double *md = malloc(n * sizeof *md), *inc = malloc(n * sizeof *inc), R = 200 / PI, x, z, i;
+
+    arc_profile(md, inc, n, 100, 0, 90 * DEG);
+    in.n = n, in.md = md, in.inc = inc, in.bend_radius = R;
+    test_ok(layout_geom_build(&g, &in) == 0, "10001 stations: geometry built");
+    test_rel(g.length, 100, 1e-12, "all 100 m of the bend kept");
+    test_rel(g.xe, R, 1e-9, "long bend ends at x = R = 200 / pi");
+    test_rel(g.ze, R, 1e-9, "long bend ends at z = R");
+    layout_geom_at(&g, 75.005, &x, &z, &i);
+    test_rel(z, R * sin(75.005 / R), 1e-9, "a point past station 4096 is on the arc");
+    layout_geom_free(&g);
+    free(md);
+    free(inc);
+}
+
+/* A profile of fewer than 2 stations is refused. */
+static void errors(void)
+{
+    static struct layout_input in;
+    struct layout_geom g;
+    double md[1] = {0}, inc[1] = {0};
+
+    in.n = 1, in.md = md, in.inc = inc;
+    test_ok(layout_geom_build(&g, &in) == -1 && g.x == NULL, "one station: refused, nothing held");
+    test_abs(layout_scale(&in, 500, 500), 0, 0, "layout_scale of no profile is 0");
+}
+
+int main(void)
+{
+    quarter_circle();
+    build_with_transition();
+    long_profile();
+    errors();
+    return test_done();
+}
