@@ -38,6 +38,7 @@ struct page_table {
     char **head;
     int *align;
     double pt;
+    int lost; /* a cell or header was lost to out-of-memory */
 };
 
 time_t page_date(void)
@@ -225,8 +226,11 @@ int page_close(struct page_doc *doc, struct diag *d)
         st = cairo_surface_status(doc->surf);
     cairo_surface_destroy(doc->surf);
     doc->surf = NULL;
-    if (st != CAIRO_STATUS_SUCCESS || doc->write_error) {
+    if (st != CAIRO_STATUS_SUCCESS || doc->write_error || doc->error) {
         out_abort(&doc->out);
+        if (st == CAIRO_STATUS_SUCCESS && !doc->write_error)
+            return diag_set(d, EXIT_SYSTEM, path, 0, 0,
+                            "cannot draw: a table or plot was lost (out of memory)");
         if (doc->write_error)
             return diag_set(d, EXIT_SYSTEM, path, 0, 0, "write error");
         return diag_set(d, EXIT_SYSTEM, path, 0, 0, "cannot draw: %s", cairo_status_to_string(st));
@@ -299,9 +303,14 @@ double page_markup_at(struct page_doc *doc, const char *markup, double pt, doubl
     return (double)log.height / PANGO_SCALE;
 }
 
-int page_heading(struct page_doc *doc, int level, const char *text, double keep)
+void page_numbering(struct page_doc *doc, int on)
 {
-    char *esc, link[96];
+    doc->numbered = on;
+}
+
+int page_heading(struct page_doc *doc, int level, const char *title, double keep)
+{
+    char *esc, link[96], *text;
     double h;
     int id, parent;
 
@@ -309,6 +318,10 @@ int page_heading(struct page_doc *doc, int level, const char *text, double keep)
         level = 1;
     if (level > 3)
         level = 3;
+    if (level == 1 && doc->numbered)
+        text = g_strdup_printf("%d. %s", ++doc->section, title);
+    else
+        text = g_strdup(title);
     esc = g_markup_escape_text(text, -1);
     set_markup(doc, esc, heading_pt[level - 1], page_width(doc), 0, 1);
     {
@@ -339,6 +352,7 @@ int page_heading(struct page_doc *doc, int level, const char *text, double keep)
             doc->outline[level + 1] = id;
     }
     doc->y += h + PAGE_PARA_GAP;
+    g_free(text);
     return id;
 }
 
@@ -374,6 +388,8 @@ int page_plots(struct page_doc *doc, struct plot *p, int n, double h)
     for (i = 0; i < n; i++)
         rc |= plot_draw(doc->cr, &p[i], doc->ml + i * (w + PAGE_PLOT_GAP), doc->y, w, h);
     doc->y += h + PAGE_PARA_GAP * 2;
+    if (rc)
+        doc->error = 1;
     return rc;
 }
 
@@ -424,10 +440,12 @@ void page_table_free(struct page_table *t)
 
 void page_table_head(struct page_table *t, int i, const char *head, int align)
 {
-    if (i < 0 || i >= t->ncol)
+    if (t == NULL || i < 0 || i >= t->ncol)
         return;
     free(t->head[i]);
     t->head[i] = strdup(head ? head : "");
+    if (t->head[i] == NULL)
+        t->lost = 1;
     t->align[i] = align;
 }
 
@@ -435,40 +453,56 @@ int page_table_add(struct page_table *t, const char *s)
 {
     char *c;
 
+    if (t == NULL)
+        return -1;
     if (t->ncell == t->cap) {
         size_t nc = t->cap ? t->cap * 2 : 64;
         char **q = realloc(t->cell, nc * sizeof *q);
-        if (q == NULL)
+        if (q == NULL) {
+            t->lost = 1;
             return -1;
+        }
         t->cell = q;
         t->cap = nc;
     }
     c = strdup(s ? s : "");
-    if (c == NULL)
+    if (c == NULL) {
+        t->lost = 1;
         return -1;
+    }
     t->cell[t->ncell++] = c;
     return 0;
 }
 
 int page_table_addf(struct page_table *t, const char *fmt, ...)
 {
-    char buf[256];
+    char *buf;
     va_list ap;
+    int rc;
 
+    if (t == NULL)
+        return -1;
     va_start(ap, fmt);
-    vsnprintf(buf, sizeof buf, fmt, ap);
+    buf = g_strdup_vprintf(fmt, ap);
     va_end(ap);
-    return page_table_add(t, buf);
+    if (buf == NULL) {
+        t->lost = 1;
+        return -1;
+    }
+    rc = page_table_add(t, buf);
+    g_free(buf);
+    return rc;
 }
 
 void page_table_size(struct page_table *t, double pt)
 {
-    t->pt = pt;
+    if (t != NULL)
+        t->pt = pt;
 }
 
 int page_table_rows(const struct page_table *t)
 {
-    return (int)(t->ncell / (size_t)t->ncol);
+    return t != NULL ? (int)(t->ncell / (size_t)t->ncol) : 0;
 }
 
 int page_table_split(const double *rowh, int nrow, double headh, double first, double full,
@@ -546,7 +580,8 @@ static void draw_row(struct page_doc *doc, struct page_table *t, char **cells, c
     }
 }
 
-int page_table_draw(struct page_doc *doc, struct page_table *t)
+/* Draw a complete table (see page_table_draw); -1 out of memory. */
+static int table_draw(struct page_doc *doc, struct page_table *t)
 {
     int nrow = page_table_rows(t), np, skip, p, r, i, rc = -1;
     double *colw = calloc((size_t)t->ncol, sizeof *colw);
@@ -642,5 +677,17 @@ done:
     free(colw);
     free(rowh);
     free(brk);
+    return rc;
+}
+
+int page_table_draw(struct page_doc *doc, struct page_table *t)
+{
+    int rc = -1;
+
+    /* A lost cell or an incomplete row would shift every later cell: draw nothing. */
+    if (t != NULL && !t->lost && t->ncell % (size_t)t->ncol == 0)
+        rc = table_draw(doc, t);
+    if (rc < 0)
+        doc->error = 1;
     return rc;
 }

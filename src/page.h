@@ -47,6 +47,11 @@ struct page_doc {
     int numbers;           /* draw "page N" footers */
     char footer[160];      /* left footer text */
     int write_error;       /* the stream writer failed */
+    /* Sticky: a table lost a cell or could not be built, or a plot failed.
+       Set by page_table_draw and page_plot(s); page_close then fails. */
+    int error;
+    int numbered; /* page_heading numbers level-1 headings "1. ", "2. ", ... */
+    int section;  /* the last number given */
 };
 
 /*
@@ -62,7 +67,8 @@ time_t page_date(void);
  */
 int page_open(struct page_doc *doc, const char *path, double w, double h, const struct page_meta *m,
               struct diag *d);
-/* Finish the last page, finish the surface, check it and rename into place. 0 or -1. */
+/* Finish the last page, finish the surface, check it and rename into place.  0, or -1
+   with d set (EXIT_SYSTEM) and no file when drawing failed or doc->error is set. */
 int page_close(struct page_doc *doc, struct diag *d);
 /* Drop the document and its temporary file. */
 void page_abort(struct page_doc *doc);
@@ -79,9 +85,13 @@ void page_skip(struct page_doc *doc, double h);
 
 /*
  * A heading at level 1..3 (kept with the next keep pt of content) and its
- * outline entry under the last heading one level up.  Returns the outline id.
+ * outline entry under the last heading one level up.  While numbering is on,
+ * a level-1 heading gets the next section number ("2. Field trajectory").
+ * Returns the outline id.
  */
 int page_heading(struct page_doc *doc, int level, const char *text, double keep);
+/* Number the level-1 headings from here on (on = 1) or stop (on = 0, e.g. for an appendix). */
+void page_numbering(struct page_doc *doc, int on);
 /* A paragraph of pango markup at size pt, wrapped to the text width. */
 void page_markup(struct page_doc *doc, const char *markup, double pt);
 /* A paragraph of plain text (escaped for pango) at size pt. */
@@ -93,14 +103,21 @@ double page_markup_height(struct page_doc *doc, const char *markup, double pt, d
 double page_markup_at(struct page_doc *doc, const char *markup, double pt, double x, double y,
                       double w, int align);
 
-/* A plot h pt high across the text width. Returns 0 or -1 on a cairo error. */
+/* A plot h pt high across the text width. Returns 0, or -1 on a cairo error (and sets
+   doc->error, so that page_close fails). */
 int page_plot(struct page_doc *doc, struct plot *p, double h);
 /* n plots side by side, each h pt high. */
 int page_plots(struct page_doc *doc, struct plot *p, int n, double h);
 /* Reserve an h pt high box across the text width for a custom drawing: its origin in *x, *y. */
 cairo_t *page_box(struct page_doc *doc, double h, double *x, double *y);
 
-/* A table of text cells: header row (may hold '\n'), alignment per column. */
+/*
+ * A table of text cells: header row (may hold '\n'), alignment per column.
+ * Every page_table_* function takes a NULL table (a failed alloc) and does
+ * nothing; a table that lost a cell to out-of-memory is marked, and
+ * page_table_draw of it (or of NULL) draws nothing and sets doc->error, so a
+ * caller may ignore every result and let page_close report the loss.
+ */
 struct page_table;
 /* New table; NULL when out of memory.  Free with page_table_free. */
 struct page_table *page_table_alloc(int ncol);
@@ -116,7 +133,8 @@ void page_table_size(struct page_table *t, double pt);
 /* Number of complete rows. */
 int page_table_rows(const struct page_table *t);
 /* Draw the table at the cursor, breaking across pages with the header repeated.
- * Returns the number of pages it spans, or -1 out of memory. */
+ * Returns the number of pages it spans, or -1 (doc->error set) when the table is
+ * NULL, lost a cell, or memory ran out. */
 int page_table_draw(struct page_doc *doc, struct page_table *t);
 
 /*

@@ -484,8 +484,6 @@ static void kv(struct page_table *t, const char *key, const char *fmt, ...)
 /* Draw and free a table (NULL tolerated). */
 static void table_out(struct page_doc *doc, struct page_table *t)
 {
-    if (t == NULL)
-        return;
     page_table_draw(doc, t);
     page_table_free(t);
 }
@@ -526,7 +524,7 @@ static void page_summary(struct page_doc *doc, const struct report_data *rd)
     int k;
 
     page_markup(doc, "<span size='small'>bendrig design report</span>", PAGE_BODY_PT);
-    page_heading(doc, 1, "1. Summary", KEEP);
+    page_heading(doc, 1, "Summary", KEEP);
     t = kv_table();
     kv(t, "Design", "%s", des->name && des->name[0] ? des->name : base_name(des->path));
     kv(t, "Design file", "%s", base_name(des->path));
@@ -618,7 +616,7 @@ static void page_trajectory(struct page_doc *doc, const struct report_data *rd)
     struct plot p[2];
     char buf[160];
 
-    section(doc, "2. Field trajectory");
+    section(doc, "Field trajectory");
     if (hz == NULL || incd == NULL || dls == NULL)
         goto done;
     for (i = 0; i < n; i++) {
@@ -708,7 +706,7 @@ static void page_lab(struct page_doc *doc, const struct report_data *rd)
     int i, s;
     char buf[200];
 
-    section(doc, "3. Lab profile and chain");
+    section(doc, "Lab profile and chain");
     if (ch == NULL || pr == NULL)
         return;
     x0 = malloc((3 * (size_t)ch->nblock + 1) * sizeof *x0);
@@ -796,7 +794,7 @@ static void page_sizing(struct page_doc *doc, const struct report_data *rd)
     size_t i, j;
     char buf[96];
 
-    section(doc, "4. Sizing (the spreadsheet's Appendix D)");
+    section(doc, "Sizing (the spreadsheet's Appendix D)");
     textf(doc, PAGE_BODY_PT,
           "Field forces from the %s drag model, pulling out. Lab = field / %.1f; counterweight = "
           "lab lower force x efficiency^%d / (%.2f x %.2f m/s^2).",
@@ -898,7 +896,7 @@ static void page_forces(struct page_doc *doc, const struct report_data *rd)
     int m;
     char head[64];
 
-    section(doc, "5. Static forces");
+    section(doc, "Static forces");
     textf(doc, PAGE_BODY_PT,
           "Pulling out the %s string, bit off bottom. chord = the spreadsheet (eq. 31 at the "
           "section's mean inclination, no capstan friction); soft-string = the correct physics "
@@ -1050,7 +1048,7 @@ static void page_checks(struct page_doc *doc, const struct report_data *rd)
     int k;
     char buf[64];
 
-    section(doc, "6. Checks, similarity and bill of materials");
+    section(doc, "Checks, similarity and bill of materials");
     if (ck == NULL)
         return;
     for (i = 0; i < ck->npair; i++)
@@ -1128,7 +1126,7 @@ static void page_checks(struct page_doc *doc, const struct report_data *rd)
 }
 
 /* 7. The simulated hookload, block displacements and velocities. */
-static void page_simulation(struct page_doc *doc, const struct report_data *rd, int secno)
+static void page_simulation(struct page_doc *doc, const struct report_data *rd)
 {
     const struct chain_result *s = rd->sim;
     struct plot p;
@@ -1136,8 +1134,7 @@ static void page_simulation(struct page_doc *doc, const struct report_data *rd, 
     size_t i, nb, k, shown;
     char name[32];
 
-    snprintf(name, sizeof name, "%d. Dynamic simulation", secno);
-    section(doc, name);
+    section(doc, "Dynamic simulation");
     textf(doc, PAGE_BODY_PT,
           "Mass-spring chain (thesis ch. 5.2.2, eqs. 65-72) pulled by the travelling block: "
           "static HKL %.2f N, peak %.2f N at %.2f s, %.2f N at the end; block travel %.2f mm.",
@@ -1277,13 +1274,12 @@ static void fit_table(struct page_doc *doc, const struct report_data *rd)
 }
 
 /* Measured against simulated loads of every log (issue 8), with the fit when asked for. */
-static void page_measurements(struct page_doc *doc, const struct report_data *rd, int secno)
+static void page_measurements(struct page_doc *doc, const struct report_data *rd)
 {
     char buf[400];
     size_t i;
 
-    snprintf(buf, sizeof buf, "%d. Measured against simulated loads", secno);
-    section(doc, buf);
+    section(doc, "Measured against simulated loads");
     textf(doc, PAGE_BODY_PT,
           "Each rig log of the design's measurements block drives the simulation with its "
           "MEASURED block position (bendrig simulate --compare); the simulated top load (top "
@@ -1360,7 +1356,7 @@ static void page_summary_sim(struct page_doc *doc, const struct report_data *rd)
     size_t i;
 
     page_markup(doc, "<span size='small'>bendrig design report</span>", PAGE_BODY_PT);
-    page_heading(doc, 1, "1. Summary", KEEP);
+    page_heading(doc, 1, "Summary", KEEP);
     page_text(doc,
               "This design file has no survey: it holds a simulation chain and rig logs only, "
               "so the report shows the dynamic simulation and its comparison with the "
@@ -1476,14 +1472,14 @@ int report_write(const char *path, const struct report_data *rd, struct diag *d)
     trunc_copy(doc.footer, sizeof doc.footer / 2, name);
     n = strlen(doc.footer);
     snprintf(doc.footer + n, sizeof doc.footer - n, " (%s)", rd->date);
+    page_numbering(&doc, 1);
     if (rd->size == NULL) {
         /* simulation-only file: summary, simulation, measurements */
-        int sec = 2;
         page_summary_sim(&doc, rd);
         if (rd->sim != NULL)
-            page_simulation(&doc, rd, sec++);
+            page_simulation(&doc, rd);
         if (rd->nmeas > 0)
-            page_measurements(&doc, rd, sec++);
+            page_measurements(&doc, rd);
     } else {
         page_summary(&doc, rd);
         page_trajectory(&doc, rd);
@@ -1492,9 +1488,10 @@ int report_write(const char *path, const struct report_data *rd, struct diag *d)
         page_forces(&doc, rd);
         page_checks(&doc, rd);
         if (rd->sim != NULL)
-            page_simulation(&doc, rd, 7);
+            page_simulation(&doc, rd);
         if (rd->nmeas > 0)
-            page_measurements(&doc, rd, rd->sim != NULL ? 8 : 7);
+            page_measurements(&doc, rd);
+        page_numbering(&doc, 0);
         page_appendix(&doc, rd);
     }
     if (cairo_status(doc.cr) != CAIRO_STATUS_SUCCESS) {

@@ -84,13 +84,15 @@ static int render(const char *path, struct diag *d, int *pages)
 
     if (page_open(&doc, path, PAGE_A4_W, PAGE_A4_H, &m, d) < 0)
         return -1;
-    page_heading(&doc, 1, "1. Summary", 40);
+    /* Section numbers come from the pager: "Summary" becomes "1. Summary". */
+    page_numbering(&doc, 1);
+    page_heading(&doc, 1, "Summary", 40);
     page_text(&doc, "Plain text with <angle brackets> & an ampersand, escaped.", PAGE_BODY_PT);
     page_heading(&doc, 2, "1.1 Detail", 40);
     plot_init(&p, "Square", "x", "m", "y", "m^2");
     plot_add(&p, "y = x^2", x, y, 3, PLOT_LINE_MARKERS, PLOT_SOLID);
     page_plot(&doc, &p, 200);
-    page_heading(&doc, 1, "2. Table", 40);
+    page_heading(&doc, 1, "Table", 40);
     t = page_table_alloc(3);
     page_table_head(t, 0, "row", 2);
     page_table_head(t, 1, "value\n[N]", 2);
@@ -102,6 +104,8 @@ static int render(const char *path, struct diag *d, int *pages)
     }
     np = page_table_draw(&doc, t);
     page_table_free(t);
+    page_numbering(&doc, 0);
+    page_heading(&doc, 1, "Appendix", 40);
     *pages = doc.page;
     if (page_close(&doc, d) < 0)
         return -1;
@@ -168,7 +172,9 @@ int main(void)
             "page objects match the pager's page count");
     /* Headings: 3 outline entries, 2 of them top level (counted via their titles). */
     test_ok(fa && contains(fa, la, "(1.1 Detail)") && contains(fa, la, "(2. Table)"),
-            "outline entries carry the heading texts");
+            "outline entries carry the heading texts, numbered by the pager");
+    test_ok(fa && contains(fa, la, "(1. Summary)") && contains(fa, la, "(Appendix)"),
+            "numbering counts level-1 headings only while it is on");
     free(fa);
     free(fb);
     test_ok(dir_entries(dir) == 2, "no temporary files left beside the PDFs");
@@ -217,6 +223,44 @@ int main(void)
     page_text(&doc, "draft", PAGE_BODY_PT);
     page_abort(&doc);
     test_ok(access(a, F_OK) != 0, "page_abort leaves no file");
+
+    /* Sticky error: a table that could not be built (NULL), or that lost a cell
+       (an incomplete row shifts every later cell), is not drawn, and page_close
+       fails with a system error and leaves no file, though the caller ignored
+       every result. */
+    snprintf(a, sizeof a, "%s/lost.pdf", dir);
+    test_ok(page_open(&doc, a, PAGE_A4_W, PAGE_A4_H, NULL, &d) == 0, "open for a lost table");
+    page_table_head(NULL, 0, "x", 0);
+    test_ok(page_table_add(NULL, "x") == -1 && page_table_addf(NULL, "%d", 1) == -1,
+            "adding to a NULL table fails without a crash");
+    test_ok(page_table_draw(&doc, NULL) == -1 && doc.error, "drawing a NULL table sets the error");
+    page_text(&doc, "later text", PAGE_BODY_PT);
+    test_ok(page_close(&doc, &d) == -1 && d.status == EXIT_SYSTEM, "page_close reports it");
+    test_ok(strstr(d.msg, "lost") != NULL, "the message says a table or plot was lost");
+    test_ok(access(a, F_OK) != 0, "no file after a lost table");
+    test_ok(page_open(&doc, a, PAGE_A4_W, PAGE_A4_H, NULL, &d) == 0, "open for a short row");
+    {
+        struct page_table *t = page_table_alloc(2);
+        page_table_add(t, "a");
+        page_table_add(t, "b");
+        page_table_add(t, "c");
+        test_ok(page_table_draw(&doc, t) == -1, "a table with half a row is not drawn");
+        page_table_free(t);
+    }
+    test_ok(page_close(&doc, &d) == -1 && access(a, F_OK) != 0, "and the document fails");
+    /* A long cell is kept whole (page_table_addf had a 256-byte buffer). */
+    test_ok(page_open(&doc, a, PAGE_A4_W, PAGE_A4_H, NULL, &d) == 0, "open for a long cell");
+    {
+        struct page_table *t = page_table_alloc(1);
+        char longs[400];
+        memset(longs, 'w', sizeof longs - 1);
+        longs[sizeof longs - 1] = '\0';
+        page_table_addf(t, "%s", longs);
+        test_ok(page_table_rows(t) == 1 && page_table_draw(&doc, t) == 1,
+                "a 399-char cell is added and drawn");
+        page_table_free(t);
+    }
+    test_ok(page_close(&doc, &d) == 0, "a complete table closes fine");
 
     if (getenv("KEEP"))
         return test_done();
