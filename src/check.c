@@ -290,6 +290,8 @@ static void similarity(const struct scale_result *r, const struct scale_candidat
     double lab_inc = r->profile_n >= 2 ? r->profile_inc[r->profile_n - 1] - r->profile_inc[0] : NAN;
     double e = c->pipe.youngs_modulus > 0 ? c->pipe.youngs_modulus : r->youngs_modulus;
     double ey = y->youngs_modulus > 0 ? y->youngs_modulus : r->youngs_modulus;
+    struct scale_group grp[SCALE_MAX_GROUPS];
+    int k, n;
 
     add_sim(p, "inclination change over the section", "rad", r->inclination_change, lab_inc,
             "the bent pipe keeps the inclination profile", "the lab profile differs");
@@ -307,17 +309,11 @@ static void similarity(const struct scale_result *r, const struct scale_candidat
             c->field.f.upper / (bf * c->field.weight * g), c->lab.f.upper / (m_chain * gl),
             "forces and weights divide by the factor",
             "the lab chain is dry: its weight is not buoyed (Bf) as in mud");
-    add_sim(p, "natural frequency sqrt(K/m)", "rad/s", sqrt(c->field.stiffness / c->field.weight),
-            sqrt(c->lab.stiffness / m_chain), "K and m both divide by the factor",
-            "the chain mass or springs are off");
-    add_sim(p, "time scale: trip distance / velocity", "s",
-            r->field_trip_distance / r->field_trip_velocity, r->trip_distance / r->trip_velocity,
-            "distance and velocity both divide by the factor", "trip is not scaled alike");
-    /* stretch T/K is the same absolute length in field and lab */
-    add_sim(p, "elastic stretch / trip distance", "",
-            c->field.f.upper / c->field.stiffness / r->field_trip_distance,
-            c->lab.f.upper / c->lab.stiffness / r->trip_distance, "stretch scales like length",
-            "stretch T/K is unscaled while the trip shrinks: factor larger");
+    /* the dynamic groups depend on the similarity law (scale.c, issue 12) */
+    n = scale_groups(r, c, ch, grp);
+    for (k = 0; k < n; k++)
+        add_sim(p, grp[k].quantity, grp[k].unit, grp[k].field, grp[k].lab, grp[k].kept_why,
+                grp[k].distorted_why);
     add_sim(p, "diameter / length", "", c->pipe.od / r->section_length, y->od / r->lab_length,
             "diameters shrink with lengths", "only lengths shrink (thesis ch. 3.2 step 3)");
     /* stiff-string side force over tension-curvature force: E I / (T R^2) */
@@ -396,9 +392,10 @@ static void bill(const struct scale_result *r, const struct check_pair *p, enum 
     add_bom(c, "rigid blocks (cut list)", ch->blocks, "pcs", "%s each, %s each",
             LEN(a, ch->block_length, 3), MASS(b, ch->block_mass, 2));
     if (ch->springs > 0)
-        add_bom(c, "springs", ch->springs, "pcs", "%s, %s free, %s stretched",
+        add_bom(c, "springs", ch->springs, "pcs", "%s, %s free, %s stretched%s",
                 STIFF(a, ch->spring_stiffness), LEN(b, ch->spring_length, 3),
-                LEN(e, ch->spring_length + ch->spring_stretch, 3));
+                LEN(e, ch->spring_length + ch->spring_stretch, 3),
+                ch->rigid_links ? "; near-rigid links (short steel wire or solid links)" : "");
     add_bom(c, "upper wireline", ch->wire_upper_length * lf, lu,
             "to the winch; target stiffness %s, load %s",
             wire_stiffness(a, ch->wire_upper_stiffness, u), FORCE(b, cd->lab.f.upper));

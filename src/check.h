@@ -24,7 +24,7 @@
 #define CHECK_MAX_AZIMUTH_CHANGE (10.0 * SCALE_PI / 180.0)
 /* Most checks per pair, similarity rows, bill-of-materials lines. */
 #define CHECK_MAX_ITEMS 12
-#define CHECK_MAX_SIM 12
+#define CHECK_MAX_SIM 16
 #define CHECK_MAX_BOM 24
 /* Longest detail text of a check or specification text of a part. */
 #define CHECK_TEXT_MAX 200

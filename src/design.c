@@ -735,6 +735,12 @@ static int h_circulation(struct yamldoc *y, yaml_node_t *v, void *vc, struct dia
     return yamldoc_bool(y, v, "lab.circulation", &((struct ctx *)vc)->des->circulation, d);
 }
 
+/* lab.scaling: the similarity law of the dynamics, thesis (default) or froude (issue 12). */
+static int h_scaling(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_enum(y, v, "lab.scaling", scale_law_names, &((struct ctx *)vc)->des->scaling, d);
+}
+
 static const struct yamldoc_key lab_keys[] = {
     {"bent_pipe_length", YAML_SCALAR_NODE, h_lab_length, 0},
     {"casing", YAML_MAPPING_NODE, h_casing, 0},
@@ -747,6 +753,7 @@ static const struct yamldoc_key lab_keys[] = {
     {"min_clearance", YAML_SCALAR_NODE, h_min_clearance, 0},
     {"wireline_allowance", YAML_SCALAR_NODE, h_wire_allowance, 0},
     {"circulation", YAML_SCALAR_NODE, h_circulation, 0},
+    {"scaling", YAML_SCALAR_NODE, h_scaling, 0},
     {NULL, 0, NULL, 0},
 };
 

@@ -114,6 +114,7 @@ struct design {
     double wireline_rating;    /* N, NAN when absent */
     double pipe_rating;        /* N, lab chain pipe load rating, NAN when absent */
     int circulation;           /* 1: draw the circulation-test parts, lab.circulation (0) */
+    int scaling;               /* lab.scaling: enum scale_law (0 = thesis) */
 
     /* catalog: the name or path given (default "drillpipe"), the file used, the catalog */
     char catalog_name[256];

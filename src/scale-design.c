@@ -119,6 +119,7 @@ struct scale_result *scale_design(const struct design *des, enum drag_model mode
     }
     in.trip_distance = des->trip_distance;
     in.trip_velocity = des->trip_velocity;
+    in.law = (enum scale_law)des->scaling;
     in.youngs_modulus = des->youngs_modulus;
     in.length_above = des->section_from;
     if (des->nbelow > 0)

@@ -5,6 +5,25 @@
 #include <stdlib.h>
 #include <string.h>
 
+const char *const scale_law_names[] = {"thesis", "froude", NULL};
+
+void scale_law_factors(enum scale_law law, double f, struct scale_law_factors *out)
+{
+    double sf = sqrt(f);
+
+    out->length = out->force = out->mass = f;
+    if (law == SCALE_LAW_FROUDE) {
+        /* Froude: g and v^2 / (g L) kept, so v ~ sqrt L, t = L / v ~ sqrt L, a ~ L / t^2
+           kept; K = F / L kept; zeta = c / (2 sqrt(K M)) kept with c ~ sqrt(K M) ~ sqrt f */
+        out->time = out->velocity = out->damping = sf;
+        out->acceleration = out->stiffness = 1;
+    } else {
+        /* thesis ch. 3.2 steps 5, 9, 10: time kept, v = L / t, K = E A / L, c / f keeps zeta */
+        out->time = 1;
+        out->velocity = out->acceleration = out->stiffness = out->damping = f;
+    }
+}
+
 double scale_factor(double section_length, double lab_length)
 {
     /* thesis ch. 3.2 step 3: factor = field section MD / lab pipe length */
@@ -167,6 +186,8 @@ static void layout_chain(const struct scale_input *in, const struct scale_result
     /* installed under load, each spring stretches by the mean lab tension
        over its stiffness (Hooke); rule (b) holds for the loaded chain */
     c->spring_stretch = n > 1 && t_mean > 0 ? t_mean / c->spring_stiffness : 0;
+    c->rigid_links = n > 1 && c->springs * c->spring_stretch <
+                                  SCALE_RIGID_STRETCH * r->trip_distance;
     c->chain_free_length = c->total_block_length + c->springs * c->spring_length;
     c->chain_length = c->chain_free_length + c->springs * c->spring_stretch;
     c->passes_bend = c->fits && c->block_length <= c->max_block_length;
@@ -183,10 +204,12 @@ static void layout_chain(const struct scale_input *in, const struct scale_result
     c->wire_lower_length = c->wire_lower_inside + r->trip_distance + allowance;
     /* the wirelines stand for the string above and below the section
        (thesis ch. 3.2 "Wirelines ... representing the remaining part") */
-    c->wire_upper_stiffness =
-        in->length_above > 0 ? scale_stiffness(e, area, in->length_above) / r->factor : NAN;
-    c->wire_lower_stiffness =
-        in->length_below > 0 ? scale_stiffness(e, area, in->length_below) / r->factor : NAN;
+    c->wire_upper_stiffness = in->length_above > 0
+                                  ? scale_stiffness(e, area, in->length_above) / r->law_f.stiffness
+                                  : NAN;
+    c->wire_lower_stiffness = in->length_below > 0
+                                  ? scale_stiffness(e, area, in->length_below) / r->law_f.stiffness
+                                  : NAN;
     c->buy_length = c->total_block_length + n * SCALE_DEFAULT_CUT_ALLOWANCE;
 
     c->nblock = n; /* n <= SCALE_MAX_BLOCKS: scale_compute() checks in->blocks */
@@ -231,6 +254,10 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
                  in->cw_gravity, in->mech_advantage, in->sheave_efficiency);
         return NULL;
     }
+    if ((unsigned)in->law >= SCALE_LAW_COUNT) {
+        diag_set(d, EXIT_BAD_INPUT, "", 0, 0, "unknown similarity law '%d'", (int)in->law);
+        return NULL;
+    }
     if (in->blocks < 0 || in->blocks > SCALE_MAX_BLOCKS) {
         diag_set(d, EXIT_BAD_INPUT, "", 0, 0,
                  "number of rigid blocks must be 0 (automatic) to %d, got '%d'", SCALE_MAX_BLOCKS,
@@ -273,11 +300,14 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
     r->factor = scale_factor(in->section_length, in->lab_length);
     r->lab_length = in->lab_length;
     r->section_length = in->section_length;
-    /* thesis ch. 3.2 steps 9 and 10: trip distance and velocity / factor */
+    r->law = in->law;
+    scale_law_factors(in->law, r->factor, &r->law_f);
+    /* thesis ch. 3.2 steps 9 and 10: trip distance / factor, velocity / the law's factor */
     r->field_trip_distance = in->trip_distance;
     r->field_trip_velocity = in->trip_velocity;
     r->trip_distance = in->trip_distance / r->factor;
-    r->trip_velocity = in->trip_velocity / r->factor;
+    r->trip_velocity = in->trip_velocity / r->law_f.velocity;
+    r->trip_duration = r->trip_distance / r->trip_velocity;
     r->casing_od = in->casing_od;
     r->casing_id = in->casing_id;
     r->mech_advantage = in->mech_advantage;
@@ -335,7 +365,7 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
         c->lab.f.normal = c->field.f.normal / f;
         c->lab.counterweight = scale_counterweight(
             c->lab.f.lower, in->cw_gravity, in->mech_advantage, in->sheave_efficiency, in->sheaves);
-        c->lab.stiffness = c->field.stiffness / f;
+        c->lab.stiffness = c->field.stiffness / r->law_f.stiffness;
         c->lab.weight = c->field.weight / f;
         for (j = 0; j < in->nchain; j++) {
             /* Appendix D matrix: lab length * w_i / w_j */
@@ -351,6 +381,63 @@ nomem:
     scale_result_free(r);
     diag_set(d, EXIT_SYSTEM, "", 0, 0, "out of memory");
     return NULL;
+}
+
+/* Append one group row. */
+static int group(struct scale_group *g, int n, const char *q, const char *unit, double field,
+                 double lab, const char *kept, const char *distorted)
+{
+    g[n].quantity = q;
+    g[n].unit = unit;
+    g[n].field = field;
+    g[n].lab = lab;
+    g[n].kept_why = kept;
+    g[n].distorted_why = distorted;
+    return n + 1;
+}
+
+int scale_groups(const struct scale_result *r, const struct scale_candidate *c,
+                 const struct scale_chain *ch, struct scale_group *out)
+{
+    int froude = r->law == SCALE_LAW_FROUDE, n = 0;
+    double g = r->field_gravity; /* g is not scaled: the lab hangs in the same gravity */
+    double mf = c->field.weight, ml = ch->block_mass * ch->blocks;
+    double kf = c->field.stiffness, kl = c->lab.stiffness;
+    double vf = r->field_trip_velocity, vl = r->trip_velocity;
+    double df = r->field_trip_distance, dl = r->trip_distance;
+    double tf = df / vf, tl = r->trip_duration;
+    double af = vf * vf / df, al = vl * vl / dl; /* acceleration scale of the trip */
+
+    n = group(out, n, "natural frequency sqrt(K/m)", "rad/s", sqrt(kf / mf), sqrt(kl / ml),
+              "K and m both divide by the factor",
+              froude ? "Froude: K kept, m / f, so x sqrt(f) (oscillations per trip kept)"
+                     : "the chain mass or springs are off");
+    n = group(out, n, "time scale: trip distance / velocity", "s", tf, tl,
+              "distance and velocity both divide by the factor",
+              froude ? "Froude: times / sqrt(f)" : "trip is not scaled alike");
+    n = group(out, n, "oscillations per trip sqrt(K/m) t", "", sqrt(kf / mf) * tf,
+              sqrt(kl / ml) * tl, "sqrt(K/m) t: frequency x time kept",
+              "the chain mass, springs or trip are off");
+    /* stretch T/K over the trip: K / f with t kept leaves T / K unscaled (thesis) */
+    n = group(out, n, "elastic stretch / trip distance", "", c->field.f.upper / kf / df,
+              c->lab.f.upper / kl / dl,
+              froude ? "Froude: K kept, so stretch T/K shrinks like the trip"
+                     : "stretch scales like length",
+              "stretch T/K is unscaled while the trip shrinks: factor larger");
+    n = group(out, n, "Froude number v^2 / (g L)", "", vf * vf / (g * r->section_length),
+              vl * vl / (g * r->lab_length), "Froude: v^2 ~ L",
+              "v / f with L / f: v^2 / (g L) divides by the factor");
+    n = group(out, n, "trip acceleration / g (a = v^2 / trip)", "", af / g, al / g,
+              "Froude: accelerations kept", "accelerations divide by the factor");
+    n = group(out, n, "inertial / static force m a / T_upper", "", mf * af / c->field.f.upper,
+              ml * al / c->lab.f.upper, "m a and T both divide by the factor",
+              "the lab chain's inertia is weaker than its weight by the factor");
+    /* zeta = c / (2 sqrt(K M)) with c_lab = c_field / law.damping */
+    n = group(out, n, "damping ratio per N*s/m of field damping", "s/kg",
+              1 / (2 * sqrt(kf * mf)), 1 / r->law_f.damping / (2 * sqrt(kl * ml)),
+              froude ? "c_lab = c_field / sqrt(f)" : "c_lab = c_field / f",
+              "the chain mass or springs are off");
+    return n;
 }
 
 void scale_result_free(struct scale_result *r)

@@ -51,6 +51,34 @@
 /* Saw kerf and facing allowance per cut when buying chain pipe [m]. */
 #define SCALE_DEFAULT_CUT_ALLOWANCE 0.005
 
+/*
+ * The similarity law of the dynamics (design key lab.scaling, issue 12;
+ * derivation in doc/similitude.md).  Both shrink lengths, forces and masses
+ * by f.  thesis (Appendix D): time kept, velocity / f, acceleration / f,
+ * stiffness / f, damping / f.  froude: time / sqrt f, velocity / sqrt f,
+ * acceleration kept, stiffness kept, damping / sqrt f, which keeps stretch /
+ * trip, v^2 / (g L), a / g and inertial / static force as well.
+ */
+enum scale_law { SCALE_LAW_THESIS, SCALE_LAW_FROUDE, SCALE_LAW_COUNT };
+
+/* Names of the laws ("thesis", "froude"), NULL-terminated, in enum order. */
+extern const char *const scale_law_names[];
+
+/* Field value / lab value of each kind of quantity under a law at factor f. */
+struct scale_law_factors {
+    double length, force, mass;  /* f under both laws */
+    double time, velocity;       /* 1 and f (thesis); sqrt f and sqrt f (froude) */
+    double acceleration;         /* f (thesis); 1 (froude) */
+    double stiffness, damping;   /* f and f (thesis); 1 and sqrt f (froude) */
+};
+
+/* The factors of law at downscaling factor f (see enum scale_law). */
+void scale_law_factors(enum scale_law law, double f, struct scale_law_factors *out);
+
+/* The chain's springs count as near-rigid links when their total stretch under the
+   mean lab tension is below this fraction of the lab trip. */
+#define SCALE_RIGID_STRETCH 0.05
+
 /* One pipe as the sizing needs it (SI).  area/inertia 0 = derive from od/id. */
 struct scale_pipe {
     char name[SCALE_NAME_MAX]; /* catalog id, e.g. "2-3/8 DP 4.85" */
@@ -75,6 +103,7 @@ struct scale_input {
     double lab_length;     /* lab bent-pipe length [m] */
     double trip_distance;  /* field trip distance [m] */
     double trip_velocity;  /* field trip velocity [m/s] */
+    enum scale_law law;    /* similarity law of the dynamics (0 = thesis) */
     double youngs_modulus; /* E of the field string [Pa] */
     double length_above;   /* field string above the section [m] (upper wireline target) */
     double length_below;   /* field string below the section [m] (lower wireline target) */
@@ -136,6 +165,8 @@ struct scale_chain {
     double spring_length;      /* each [m] */
     double spring_stiffness;  /* each [N/m]: (blocks - 1) K_lab, so the chain is K_lab end to end */
     double spring_stretch;    /* each spring's static stretch under the mean lab tension [m] */
+    int rigid_links;          /* springs' total stretch < SCALE_RIGID_STRETCH x lab trip: the
+                                 springs are near-rigid links (froude) */
     double chain_free_length; /* blocks and unloaded springs end to end [m] */
     double chain_length;      /* installed (loaded) length: free + stretch [m] */
     double slack;     /* lab length - loaded chain length - lab trip [m], rule (b) needs >= 0 */
@@ -144,8 +175,8 @@ struct scale_chain {
     double wire_lower_inside;    /* lower wireline inside the bent pipe at the start [m] */
     double wire_upper_length;    /* to buy: inside + lab trip + allowance [m] */
     double wire_lower_length;    /* to buy: inside + lab trip + allowance [m] */
-    double wire_upper_stiffness; /* target: E A / length_above / f [N/m] */
-    double wire_lower_stiffness; /* target: E A / length_below / f [N/m] */
+    double wire_upper_stiffness; /* target: E A / length_above / stiffness factor [N/m] */
+    double wire_lower_stiffness; /* target: E A / length_below / stiffness factor [N/m] */
     double buy_length;           /* chain pipe to buy incl. cut allowance [m] */
     int fits;                    /* clearance > 0 */
     int passes_bend;             /* block_length <= max_block_length, rule (c) */
@@ -165,7 +196,7 @@ struct scale_candidate {
     struct {
         struct scale_forces f;                 /* field / factor [N] */
         double counterweight;                  /* [kg] */
-        double stiffness;                      /* K_lab = K / factor [N/m] */
+        double stiffness;                      /* K_lab = K / stiffness factor [N/m] */
         double weight;                         /* lab chain mass = field weight / factor [kg] */
         double chain_lengths[SCALE_MAX_PIPES]; /* length of chain pipe j weighing as much [m] */
     } lab;
@@ -178,8 +209,11 @@ struct scale_result {
     double lab_length;     /* [m] */
     double section_length; /* [m] */
     double trip_distance;  /* lab [m] */
-    double trip_velocity;  /* lab [m/s] */
+    double trip_velocity;  /* lab [m/s]: field / law.velocity */
+    double trip_duration;  /* lab [s]: distance / velocity */
     double field_trip_distance, field_trip_velocity;
+    enum scale_law law;                /* similarity law of the dynamics */
+    struct scale_law_factors law_f;    /* field / lab per kind of quantity */
     double lab_radius; /* tightest lab radius of curvature [m] (inf = straight) */
     double radius_md;  /* lab MD at the middle of the tightest interval [m] */
     double casing_od, casing_id;
@@ -257,6 +291,26 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
 
 /* Free a result; NULL is a no-op. */
 void scale_result_free(struct scale_result *r);
+
+/* One dynamic similarity group of a sized pair, field and lab value (SI). */
+struct scale_group {
+    const char *quantity, *unit; /* static strings; unit "" = dimensionless */
+    double field, lab;
+    const char *kept_why, *distorted_why; /* static: why the law keeps or distorts it */
+};
+
+/* Most rows scale_groups() fills. */
+#define SCALE_MAX_GROUPS 8
+
+/*
+ * The dynamic groups of candidate c with chain ch under r's law: natural
+ * frequency, trip duration, oscillations per trip, stretch / trip,
+ * v^2 / (g L), a / g and inertial / static force (a = v^2 / trip, the
+ * acceleration scale of the trip), and the damping ratio per N*s/m of field
+ * damping.  Fills out[0..SCALE_MAX_GROUPS-1]; returns the number filled.
+ */
+int scale_groups(const struct scale_result *r, const struct scale_candidate *c,
+                 const struct scale_chain *ch, struct scale_group *out);
 
 struct design;
 
