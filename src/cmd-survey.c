@@ -20,8 +20,8 @@ extern const struct cmd_entry cmd_survey_entry;
 enum { OPT_MD_UNIT = CMD_OPT_BASE, OPT_VS_AZIMUTH };
 
 struct survey_args {
-    const char *md_unit;
-    double vs_azimuth; /* rad, NaN = default */
+    struct survey_opts so; /* md_unit, columns, grid convergence, trajectory */
+    double vs_azimuth;     /* rad, NaN = default */
 };
 
 /* Handle the command's own options. */
@@ -29,11 +29,13 @@ static int on_opt(int key, const char *arg, void *ctx)
 {
     struct survey_args *a = ctx;
 
+    if (key >= CMD_SURVEY_OPT)
+        return cmd_survey_opt(&cmd_survey_entry, key, arg, &a->so);
     switch (key) {
     case OPT_MD_UNIT:
         if (cmd_md_unit_arg(&cmd_survey_entry, arg) != 0)
             return -1;
-        a->md_unit = arg;
+        a->so.md_unit = arg;
         return 0;
     case OPT_VS_AZIMUTH:
         return cmd_quantity_arg(&cmd_survey_entry, "--vs-azimuth", arg, UNIT_ANGLE, 0,
@@ -66,7 +68,7 @@ static void describe_tie(FILE *fp, const struct traj *t, const struct survey *s,
 
 static int run(int argc, char **argv)
 {
-    struct survey_args a = {NULL, NAN};
+    struct survey_args a = {{0}, NAN};
     struct cmd_opts o;
     struct diag d;
     struct out out;
@@ -77,13 +79,14 @@ static int run(int argc, char **argv)
     const struct option extra[] = {
         {"md-unit", required_argument, NULL, OPT_MD_UNIT},
         {"vs-azimuth", required_argument, NULL, OPT_VS_AZIMUTH},
+        CMD_SURVEY_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
 
     first = cmd_parse(&cmd_survey_entry, argc, argv, extra, on_opt, &a, &o, &status);
     if (first < 0)
         return status;
-    s = cmd_survey_load(argv[first], a.md_unit, &status);
+    s = cmd_survey_load_opts(argv[first], &a.so, &status);
     if (s == NULL)
         return status;
     diag_clear(&d);
@@ -173,6 +176,11 @@ static int run(int argc, char **argv)
                 units_display(t->md[0], UNIT_LENGTH, u),
                 units_display(t->md[t->n - 1], UNIT_LENGTH, u), lu);
         describe_tie(out.fp, t, s, u);
+        {
+            char notes[1024];
+            survey_notes(s, notes, sizeof notes);
+            fputs(notes, out.fp);
+        }
         fprintf(out.fp, "# vertical section azimuth: %.2f deg%s\n", t->vs_azimuth * RAD2DEG,
                 isfinite(a.vs_azimuth) ? "" : " (tie-in to last station)");
         rc = table_print(tb, out.fp, o.format);
@@ -195,11 +203,12 @@ static int run(int argc, char **argv)
 const struct cmd_entry cmd_survey_entry = {
     .name = "survey",
     .summary = "print the minimum-curvature trajectory of a survey",
-    .usage = "[--md-unit UNIT] [--vs-azimuth ANGLE] SURVEY",
+    .usage = "[--md-unit UNIT] [--vs-azimuth ANGLE] [--columns SPEC] [--grid-convergence ANGLE] "
+             "[--trajectory ID] SURVEY",
     .help = "options:\n"
             "  --md-unit UNIT        unit of MD/TVD/N/E when the header names none (m, ft, ...)\n"
             "  --vs-azimuth ANGLE    vertical-section azimuth (default: tie-in to last station;\n"
-            "                        bare number = degrees, e.g. 131.2 or '2.29 rad')\n",
+            "                        bare number = degrees, e.g. 131.2 or '2.29 rad')\n" CMD_SURVEY_HELP,
     .min_args = 1,
     .max_args = 1,
     .run = run,

@@ -194,12 +194,45 @@ int cmd_md_unit_arg(const struct cmd_entry *e, const char *arg)
 
 struct survey *cmd_survey_load(const char *path, const char *md_unit, int *status)
 {
+    struct survey_opts so;
+
+    memset(&so, 0, sizeof so);
+    so.md_unit = md_unit;
+    return cmd_survey_load_opts(path, &so, status);
+}
+
+int cmd_survey_opt(const struct cmd_entry *e, int key, const char *arg, struct survey_opts *so)
+{
+    char msg[256];
+
+    switch (key - CMD_SURVEY_OPT) {
+    case 0:
+        if (survey_columns_check(arg, msg, sizeof msg) != 0) {
+            cmd_usage_error(e, "--columns: %s", msg);
+            return -1;
+        }
+        so->columns = arg;
+        return 0;
+    case 1:
+        so->has_grid_convergence = 1;
+        return cmd_quantity_arg(e, "--grid-convergence", arg, UNIT_ANGLE, 0,
+                                &so->grid_convergence);
+    case 2:
+        so->trajectory = arg;
+        return 0;
+    }
+    return -1;
+}
+
+struct survey *cmd_survey_load_opts(const char *path, const struct survey_opts *opt, int *status)
+{
     struct survey_errlist *errs = calloc(1, sizeof *errs);
-    struct survey_opts so = {md_unit, errs};
+    struct survey_opts so = *opt;
     struct diag d;
     struct survey *s;
     size_t i;
 
+    so.errors = errs;
     diag_clear(&d);
     s = survey_read(path, &so, &d);
     if (s == NULL) {

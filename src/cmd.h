@@ -13,6 +13,7 @@ struct design;
 struct meas_config;
 struct sim_config;
 struct survey;
+struct survey_opts;
 
 /* Options common to every command that prints results. */
 struct cmd_opts {
@@ -104,6 +105,28 @@ int cmd_md_unit_arg(const struct cmd_entry *e, const char *arg);
  * the survey (caller frees with survey_free), or NULL with *status set.
  */
 struct survey *cmd_survey_load(const char *path, const char *md_unit, int *status);
+
+/* As cmd_survey_load(), with every survey_opts field but errors taken from opt. */
+struct survey *cmd_survey_load_opts(const char *path, const struct survey_opts *opt, int *status);
+
+/*
+ * The survey-reading options --columns SPEC, --grid-convergence ANGLE and
+ * --trajectory UID|NAME: put CMD_SURVEY_LONGOPTS in the extra table and pass
+ * keys >= CMD_SURVEY_OPT to cmd_survey_opt(), which fills so.  Returns 0, or
+ * -1 after printing a usage error for e.
+ */
+#define CMD_SURVEY_OPT (CMD_OPT_BASE + 200)
+#define CMD_SURVEY_LONGOPTS                                                                        \
+    {"columns", required_argument, NULL, CMD_SURVEY_OPT},                                          \
+        {"grid-convergence", required_argument, NULL, CMD_SURVEY_OPT + 1},                         \
+        {"trajectory", required_argument, NULL, CMD_SURVEY_OPT + 2}
+#define CMD_SURVEY_HELP                                                                            \
+    "  --columns SPEC        name columns the reader does not know, e.g.\n"                       \
+    "                        md=DEPTH,inc=DEVI,azi=AZIM (also tvd, north, east)\n"                \
+    "  --grid-convergence ANGLE  add to every azimuth (grid -> true; default: azimuths\n"          \
+    "                        are used as given)\n"                                                \
+    "  --trajectory ID       WITSML: the trajectory's uid or name (when there are several)\n"
+int cmd_survey_opt(const struct cmd_entry *e, int key, const char *arg, struct survey_opts *so);
 
 /* The DESIGN argument of simulate and fit: a full design or a simulation-only file. */
 struct cmd_sim {

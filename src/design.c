@@ -105,9 +105,44 @@ static int h_survey_md_unit(struct yamldoc *y, yaml_node_t *v, void *vc, struct 
     return 0;
 }
 
+static int h_survey_columns(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+    char msg[256];
+
+    if (yamldoc_string(y, v, "survey.columns", c->des->survey_columns,
+                       sizeof c->des->survey_columns, d) < 0)
+        return -1;
+    if (survey_columns_check(c->des->survey_columns, msg, sizeof msg) != 0)
+        return yamldoc_error(y, v, d, "survey.columns: %s", msg);
+    return 0;
+}
+
+static int h_survey_trajectory(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+
+    return yamldoc_string(y, v, "survey.trajectory", c->des->survey_trajectory,
+                          sizeof c->des->survey_trajectory, d) < 0
+               ? -1
+               : 0;
+}
+
+static int h_survey_grid_convergence(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+
+    c->des->survey_has_grid_convergence = 1;
+    return yamldoc_quantity(y, v, "survey.grid_convergence", UNIT_ANGLE,
+                            &c->des->survey_grid_convergence, d);
+}
+
 static const struct yamldoc_key survey_keys[] = {
     {"file", YAML_SCALAR_NODE, h_survey_file, YAMLDOC_REQUIRED},
     {"md_unit", YAML_SCALAR_NODE, h_survey_md_unit, 0},
+    {"columns", YAML_SCALAR_NODE, h_survey_columns, 0},
+    {"grid_convergence", YAML_SCALAR_NODE, h_survey_grid_convergence, 0},
+    {"trajectory", YAML_SCALAR_NODE, h_survey_trajectory, 0},
     {NULL, 0, NULL, 0},
 };
 
@@ -133,6 +168,10 @@ static int load_survey(struct ctx *c, struct diag *d)
                              des->survey_path);
     memset(&opt, 0, sizeof opt);
     opt.md_unit = des->survey_md_unit[0] ? des->survey_md_unit : NULL;
+    opt.columns = des->survey_columns[0] ? des->survey_columns : NULL;
+    opt.trajectory = des->survey_trajectory[0] ? des->survey_trajectory : NULL;
+    opt.has_grid_convergence = des->survey_has_grid_convergence;
+    opt.grid_convergence = des->survey_grid_convergence;
     des->survey = survey_read(des->survey_path, &opt, d);
     if (des->survey == NULL)
         return -1;

@@ -72,6 +72,10 @@ struct design {
     /* survey: the field survey, its trajectory, and the file */
     char survey_path[DESIGN_PATH_MAX]; /* resolved relative to the design file */
     char survey_md_unit[16];           /* survey.md_unit, "" = from the header / m */
+    char survey_columns[256];          /* survey.columns, "" = columns found by name */
+    char survey_trajectory[128];       /* survey.trajectory (WITSML uid or name), "" = none */
+    int survey_has_grid_convergence;   /* survey.grid_convergence given */
+    double survey_grid_convergence;    /* rad, added to the azimuths */
     struct survey *survey;             /* owned */
     struct traj *traj;                 /* owned, minimum curvature of survey */
 

@@ -1,6 +1,7 @@
 /* Directional surveys: reading, validation and tie-in. */
 #include "survey.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -24,25 +25,155 @@ static int looks_non_finite(const char *cell)
     return end != cell && *end == '\0' && (!isfinite(x) || errno == ERANGE);
 }
 
-/* Accepted header names (after csv_header_split: lowercase, unit removed). */
-static const char *const md_names[] = {"md", "depth md", "measured depth", "md depth", NULL};
-static const char *const inc_names[] = {"inc", "incl", "incli", "inclination", NULL};
+/* Accepted header names (after csv_header_split: lowercase, unit removed,
+   trailing '.' dropped), per role and in order of preference: vendor and
+   log-tool spellings (LAS mnemonics DEPT, DEVI, AZIM; Petrel, Compass,
+   wellpathpy exports). */
+static const char *const md_names[] = {"md",    "depth md", "measured depth", "md depth",
+                                       "depth", "dept",     NULL};
+static const char *const inc_names[] = {"inc",  "incl",      "incli", "inclination",
+                                        "devi", "deviation", NULL};
+static const char *const azi_true_names[] = {"azimuth true", "true azimuth", NULL};
 static const char *const azi_names[] = {"azi", "az", "azim", "azimuth", NULL};
+static const char *const azi_grid_names[] = {"azimuth grid", "grid azimuth", NULL};
 static const char *const tvd_names[] = {"tvd", "depth tvd", "true vertical depth", "tvd depth",
                                         NULL};
-static const char *const north_names[] = {"north", "n/s", "ns", "n", "northing", "+n/-s", NULL};
-static const char *const east_names[] = {"east", "e/w", "ew", "e", "easting", "+e/-w", NULL};
+static const char *const tvdss_names[] = {"tvdss", "tvd ss", "tvd subsea", NULL};
+static const char *const north_names[] = {"north", "n/s", "ns", "n", "+n/-s", "local north",
+                                          "dispns", NULL};
+static const char *const east_names[] = {"east", "e/w", "ew", "e", "+e/-w", "local east",
+                                         "dispew", NULL};
+static const char *const grid_north_names[] = {"northing", "grid northing", "map northing",
+                                               NULL};
+static const char *const grid_east_names[] = {"easting", "grid easting", "map easting", NULL};
 
-enum { C_MD, C_INC, C_AZI, C_TVD, C_NORTH, C_EAST, C_COUNT };
+/* Roles; C_GRID_N/E are map coordinates, read only to be reported. */
+enum { C_MD, C_INC, C_AZI, C_TVD, C_NORTH, C_EAST, C_GRID_N, C_GRID_E, C_COUNT };
+
+/* Alternatives of one role, in order of preference (NULL-terminated). */
+#define ALT_MAX 3
 
 static const struct {
     const char *what; /* in messages */
-    const char *const *names;
+    const char *key;  /* in --columns / survey.columns */
+    const char *const *alt[ALT_MAX + 1];
     int required;
 } col_defs[C_COUNT] = {
-    {"measured depth", md_names, 1}, {"inclination", inc_names, 1}, {"azimuth", azi_names, 1},
-    {"tvd", tvd_names, 0},           {"north", north_names, 0},     {"east", east_names, 0},
+    {"measured depth", "md", {md_names}, 1},
+    {"inclination", "inc", {inc_names}, 1},
+    {"azimuth", "azi", {azi_true_names, azi_names, azi_grid_names}, 1},
+    {"tvd", "tvd", {tvd_names, tvdss_names}, 0},
+    {"north", "north", {north_names}, 0},
+    {"east", "east", {east_names}, 0},
+    {"grid northing", "northing", {grid_north_names}, 0},
+    {"grid easting", "easting", {grid_east_names}, 0},
 };
+
+/* Index of the azimuth alternatives in col_defs[C_AZI].alt and of TVDSS in [C_TVD]. */
+enum { AZI_TRUE, AZI_PLAIN, AZI_GRID };
+enum { TVD_PLAIN, TVD_SUBSEA };
+
+/* A header cell split into its matching name (trailing '.' dropped) and unit. */
+static void header_name(const char *cell, char *name, size_t n, char *unit, size_t un)
+{
+    size_t len;
+
+    csv_header_split(cell, name, n, unit, un);
+    len = strlen(name);
+    while (len > 0 && (name[len - 1] == '.' || name[len - 1] == ' '))
+        name[--len] = '\0';
+}
+
+/* Whether name is in the NULL-terminated list names. */
+static int name_in(const char *name, const char *const *names)
+{
+    size_t k;
+
+    for (k = 0; names[k] != NULL; k++)
+        if (strcmp(name, names[k]) == 0)
+            return 1;
+    return 0;
+}
+
+/* First header column whose name is in names (unit copied), -1 if none; *dup a second one. */
+static int find_col(const struct csv *c, const char *const *names, char *unit, size_t un, int *dup)
+{
+    char name[256], u[64];
+    int col, found = -1;
+
+    *dup = -1;
+    for (col = 0; col < c->header.ncell; col++) {
+        header_name(c->header.cell[col], name, sizeof name, u, sizeof u);
+        if (!name_in(name, names))
+            continue;
+        if (found >= 0) {
+            *dup = col;
+            return found;
+        }
+        found = col;
+        snprintf(unit, un, "%s", u);
+    }
+    return found;
+}
+
+/* Case-insensitive equality of a and b. */
+static int same_text(const char *a, const char *b)
+{
+    for (; *a && *b; a++, b++)
+        if (tolower((unsigned char)*a) != tolower((unsigned char)*b))
+            return 0;
+    return *a == *b;
+}
+
+/* Parse a --columns spec "md=DEPTH,inc=DEVI" into over[role]; 0, or -1 with msg set. */
+static int columns_parse(const char *spec, char over[C_COUNT][128], char *msg, size_t n)
+{
+    const char *p = spec;
+    int i;
+
+    for (i = 0; i < C_COUNT; i++)
+        over[i][0] = '\0';
+    while (p != NULL && *p != '\0') {
+        const char *comma = strchr(p, ','), *eq = strchr(p, '=');
+        size_t len = comma ? (size_t)(comma - p) : strlen(p), klen, vlen;
+
+        if (eq == NULL || eq >= p + len || eq == p || eq + 1 == p + len) {
+            snprintf(msg, n, "expected ROLE=HEADER, got '%.*s'", (int)len, p);
+            return -1;
+        }
+        klen = (size_t)(eq - p);
+        vlen = len - klen - 1;
+        for (i = 0; i < C_COUNT; i++)
+            if (strlen(col_defs[i].key) == klen && strncmp(p, col_defs[i].key, klen) == 0)
+                break;
+        if (i == C_COUNT) {
+            snprintf(msg, n,
+                     "unknown role '%.*s' (accepted: md, inc, azi, tvd, north, east, northing, "
+                     "easting)",
+                     (int)klen, p);
+            return -1;
+        }
+        if (over[i][0] != '\0') {
+            snprintf(msg, n, "role '%s' given twice", col_defs[i].key);
+            return -1;
+        }
+        if (vlen >= sizeof over[i]) {
+            snprintf(msg, n, "header name for '%s' too long", col_defs[i].key);
+            return -1;
+        }
+        memcpy(over[i], eq + 1, vlen);
+        over[i][vlen] = '\0';
+        p = comma ? comma + 1 : NULL;
+    }
+    return 0;
+}
+
+int survey_columns_check(const char *spec, char *msg, size_t n)
+{
+    char over[C_COUNT][128];
+
+    return columns_parse(spec, over, msg, n);
+}
 
 void survey_free(struct survey *s)
 {
@@ -109,32 +240,86 @@ static int errs_add(struct errs *e, const struct diag *tmp)
     return 0;
 }
 
-/* Append "name (a, b, c)" lists of accepted names to buf. */
-static size_t list_names(char *buf, size_t n, const char *const *names)
+/* Append "name (a, b, c)" lists of accepted names of role i to buf. */
+static size_t list_names(char *buf, size_t n, int role)
 {
-    size_t len = 0, k;
+    size_t len = 0, k, a;
 
-    for (k = 0; names[k] != NULL && len < n; k++)
-        len += (size_t)snprintf(buf + len, n - len, "%s%s", k ? ", " : "", names[k]);
+    for (a = 0; col_defs[role].alt[a] != NULL; a++)
+        for (k = 0; col_defs[role].alt[a][k] != NULL && len < n; k++)
+            len += (size_t)snprintf(buf + len, n - len, "%s%s", len ? ", " : "",
+                                    col_defs[role].alt[a][k]);
     return len < n ? len : n;
 }
 
-/* Check the header: find every column, report missing or duplicated ones. */
-static int find_columns(const struct csv *c, int col[C_COUNT], char unit[C_COUNT][64],
-                        struct diag *d)
+/* The header cells as "'a', 'b', ..." into buf. */
+static void list_seen(const struct csv *c, char *buf, size_t n)
 {
-    char missing[512] = "", accepted[1024] = "", seen[1024] = "";
-    size_t lm = 0, la = 0, ls = 0;
-    int i, nmiss = 0, dup;
+    size_t len = 0;
+    int i;
 
+    buf[0] = '\0';
+    for (i = 0; i < c->header.ncell && len < n; i++)
+        len += (size_t)snprintf(buf + len, n - len, "%s'%s'", i ? ", " : "", c->header.cell[i]);
+}
+
+/* The column a --columns override names (raw header or its name, any case); -1 if none. */
+static int find_override(const struct csv *c, const char *want, char *unit, size_t un, int *alt,
+                         int role)
+{
+    char name[256], u[64];
+    int col, a;
+
+    for (col = 0; col < c->header.ncell; col++) {
+        header_name(c->header.cell[col], name, sizeof name, u, sizeof u);
+        if (!same_text(c->header.cell[col], want) && !same_text(name, want))
+            continue;
+        snprintf(unit, un, "%s", u);
+        *alt = 0;
+        for (a = 0; col_defs[role].alt[a] != NULL; a++)
+            if (name_in(name, col_defs[role].alt[a]))
+                *alt = a;
+        if (role == C_AZI && *alt == 0 && !name_in(name, azi_true_names))
+            *alt = AZI_PLAIN;
+        return col;
+    }
+    return -1;
+}
+
+/* Check the header: find every column (or the ones opt->columns names), report missing or
+   duplicated ones.  alt[i] is the alternative of role i that was found. */
+static int find_columns(const struct csv *c, const char *spec, int col[C_COUNT],
+                        char unit[C_COUNT][64], int alt[C_COUNT], struct diag *d)
+{
+    char missing[512] = "", accepted[1024] = "", seen[1024] = "", over[C_COUNT][128], msg[256];
+    size_t lm = 0, la = 0;
+    int i, a, nmiss = 0, dup;
+
+    if (columns_parse(spec, over, msg, sizeof msg) != 0)
+        return csv_error(c, (size_t)-1, -1, d, EXIT_BAD_INPUT, "columns: %s", msg);
     for (i = 0; i < C_COUNT; i++) {
         unit[i][0] = '\0';
-        col[i] = csv_find(c, col_defs[i].names, unit[i], sizeof unit[i], &dup);
-        if (col[i] >= 0 && dup >= 0)
-            return csv_error(c, (size_t)-1, dup, d, EXIT_BAD_INPUT,
-                             "two %s columns: '%s' (column %d) and '%s' (column %d)",
-                             col_defs[i].what, c->header.cell[col[i]], col[i] + 1,
-                             c->header.cell[dup], dup + 1);
+        col[i] = -1;
+        alt[i] = 0;
+        if (over[i][0] != '\0') {
+            col[i] = find_override(c, over[i], unit[i], sizeof unit[i], &alt[i], i);
+            if (col[i] < 0) {
+                list_seen(c, seen, sizeof seen);
+                return csv_error(c, (size_t)-1, -1, d, EXIT_BAD_INPUT,
+                                 "no column '%s' (columns %s=%s); columns seen: %s", over[i],
+                                 col_defs[i].key, over[i], seen);
+            }
+            continue;
+        }
+        for (a = 0; col[i] < 0 && col_defs[i].alt[a] != NULL; a++) {
+            col[i] = find_col(c, col_defs[i].alt[a], unit[i], sizeof unit[i], &dup);
+            alt[i] = a;
+            if (col[i] >= 0 && dup >= 0)
+                return csv_error(c, (size_t)-1, dup, d, EXIT_BAD_INPUT,
+                                 "two %s columns: '%s' (column %d) and '%s' (column %d)",
+                                 col_defs[i].what, c->header.cell[col[i]], col[i] + 1,
+                                 c->header.cell[dup], dup + 1);
+        }
         if (col[i] < 0 && col_defs[i].required) {
             if (nmiss > 0 && lm < sizeof missing)
                 lm += (size_t)snprintf(missing + lm, sizeof missing - lm, ", ");
@@ -143,17 +328,16 @@ static int find_columns(const struct csv *c, int col[C_COUNT], char unit[C_COUNT
             if (nmiss > 0 && la < sizeof accepted)
                 la += (size_t)snprintf(accepted + la, sizeof accepted - la, "; ");
             if (la < sizeof accepted)
-                la += list_names(accepted + la, sizeof accepted - la, col_defs[i].names);
+                la += list_names(accepted + la, sizeof accepted - la, i);
             nmiss++;
         }
     }
     if (nmiss == 0)
         return 0;
-    for (i = 0; i < c->header.ncell && ls < sizeof seen; i++)
-        ls += (size_t)snprintf(seen + ls, sizeof seen - ls, "%s'%s'", i ? ", " : "",
-                               c->header.cell[i]);
+    list_seen(c, seen, sizeof seen);
     return csv_error(c, (size_t)-1, -1, d, EXIT_BAD_INPUT,
-                     "missing column%s: %s (accepted names: %s); columns seen: %s",
+                     "missing column%s: %s (accepted names: %s; or name them with --columns "
+                     "md=HEADER,inc=HEADER,azi=HEADER); columns seen: %s",
                      nmiss > 1 ? "s" : "", missing, accepted, seen);
 }
 
@@ -175,6 +359,81 @@ static int column_factor(const struct csv *c, int col, const char *unit, enum un
     return 0;
 }
 
+/* The columns of one table: where each role is, its unit, SI factor and alternative. */
+struct cols {
+    int col[C_COUNT];
+    char unit[C_COUNT][64];
+    double f[C_COUNT];
+    int alt[C_COUNT];
+    const char *md_unit; /* the unit MD is in */
+};
+
+/* Find the columns and their units; 0, or -1 with d set. */
+static int resolve_columns(const struct csv *c, const struct survey_opts *opt, struct cols *k,
+                           struct diag *d)
+{
+    const char *md_unit = opt && opt->md_unit ? opt->md_unit : NULL;
+    int i;
+
+    if (find_columns(c, opt ? opt->columns : NULL, k->col, k->unit, k->alt, d) != 0)
+        return -1;
+    /* Units: MD from its header, else the option, else metres. */
+    if (md_unit != NULL) {
+        double fo;
+        if (units_factor(UNIT_LENGTH, md_unit, &fo) != 0) {
+            diag_set(d, EXIT_BAD_INPUT, c->name, 0, 0, "unknown length unit '%s' (accepted: %s)",
+                     md_unit, units_accepted(UNIT_LENGTH));
+            return -1;
+        }
+        if (k->unit[C_MD][0] != '\0' &&
+            units_factor(UNIT_LENGTH, k->unit[C_MD], &k->f[C_MD]) == 0 && k->f[C_MD] != fo)
+            return csv_error(c, (size_t)-1, k->col[C_MD], d, EXIT_BAD_INPUT,
+                             "measured depth unit given as '%s', but column '%s' is in '%s'",
+                             md_unit, c->header.cell[k->col[C_MD]], k->unit[C_MD]);
+    }
+    k->md_unit = k->unit[C_MD][0] ? k->unit[C_MD] : md_unit ? md_unit : "m";
+    if (column_factor(c, k->col[C_MD], k->unit[C_MD], UNIT_LENGTH, k->md_unit, &k->f[C_MD], d) !=
+        0)
+        return -1;
+    for (i = C_INC; i < C_COUNT; i++) {
+        int angle = i == C_INC || i == C_AZI;
+        if (k->col[i] < 0)
+            continue;
+        if (column_factor(c, k->col[i], k->unit[i], angle ? UNIT_ANGLE : UNIT_LENGTH,
+                          angle ? NULL : k->md_unit, &k->f[i], d) != 0)
+            return -1;
+    }
+    if (opt && opt->has_grid_convergence && k->alt[C_AZI] == AZI_TRUE)
+        return csv_error(c, (size_t)-1, k->col[C_AZI], d, EXIT_BAD_INPUT,
+                         "a grid convergence was given, but column '%s' is true azimuth",
+                         c->header.cell[k->col[C_AZI]]);
+    return 0;
+}
+
+/* Record in s where its azimuth, TVD and map coordinates came from. */
+static void set_provenance(struct survey *s, const struct csv *c, const struct cols *k,
+                           const struct survey_opts *opt)
+{
+    snprintf(s->azi_column, sizeof s->azi_column, "%.63s", c->header.cell[k->col[C_AZI]]);
+    s->azi_ref = k->alt[C_AZI] == AZI_TRUE   ? SURVEY_AZI_TRUE
+                 : k->alt[C_AZI] == AZI_GRID ? SURVEY_AZI_GRID
+                                             : SURVEY_AZI_UNSTATED;
+    if (opt && opt->has_grid_convergence) {
+        s->grid_corrected = 1;
+        s->grid_convergence = opt->grid_convergence;
+    }
+    s->tvd_subsea = k->col[C_TVD] >= 0 && k->alt[C_TVD] == TVD_SUBSEA;
+}
+
+/* Azimuth a (rad) plus the survey's grid convergence when one was given, in [0, 2pi]. */
+static double grid_to_true(double a, const struct survey *s)
+{
+    if (!s->grid_corrected)
+        return a;
+    a = fmod(a + s->grid_convergence, 2 * PI);
+    return a < 0 ? a + 2 * PI : a;
+}
+
 /* Build a survey from a split table. */
 static struct survey *survey_from_csv(const struct csv *c, const struct survey_opts *opt,
                                       struct diag *d)
@@ -182,10 +441,9 @@ static struct survey *survey_from_csv(const struct csv *c, const struct survey_o
     struct survey_errlist *list = opt ? opt->errors : NULL;
     struct errs e = {d, list, 0};
     struct diag tmp;
-    char unit[C_COUNT][64];
-    int col[C_COUNT], i, have_prev = 0;
-    double f[C_COUNT], prev_md = 0;
-    const char *md_unit = opt && opt->md_unit ? opt->md_unit : NULL;
+    struct cols k;
+    int *col = k.col, i, have_prev = 0;
+    double *f = k.f, prev_md = 0;
     size_t r, prev_row = 0;
     struct survey *s;
 
@@ -193,51 +451,17 @@ static struct survey *survey_from_csv(const struct csv *c, const struct survey_o
         list->n = 0;
         list->dropped = 0;
     }
-    if (find_columns(c, col, unit, d) != 0)
+    if (resolve_columns(c, opt, &k, d) != 0)
         return NULL;
-    /* Units: MD from its header, else the option, else metres. */
-    if (md_unit != NULL) {
-        double fo;
-        if (units_factor(UNIT_LENGTH, md_unit, &fo) != 0) {
-            diag_set(d, EXIT_BAD_INPUT, c->name, 0, 0, "unknown length unit '%s' (accepted: %s)",
-                     md_unit, units_accepted(UNIT_LENGTH));
-            return NULL;
-        }
-        if (unit[C_MD][0] != '\0' && units_factor(UNIT_LENGTH, unit[C_MD], &f[C_MD]) == 0 &&
-            f[C_MD] != fo) {
-            csv_error(c, (size_t)-1, col[C_MD], d, EXIT_BAD_INPUT,
-                      "measured depth unit given as '%s', but column '%s' is in '%s'", md_unit,
-                      c->header.cell[col[C_MD]], unit[C_MD]);
-            return NULL;
-        }
-    }
-    if (column_factor(c, col[C_MD], unit[C_MD], UNIT_LENGTH, md_unit ? md_unit : "m", &f[C_MD],
-                      d) != 0)
-        return NULL;
-    for (i = C_INC; i < C_COUNT; i++) {
-        int angle = i == C_INC || i == C_AZI;
-        if (col[i] < 0)
-            continue;
-        if (column_factor(c, col[i], unit[i], angle ? UNIT_ANGLE : UNIT_LENGTH,
-                          angle ? NULL
-                                : (unit[C_MD][0] ? unit[C_MD]
-                                   : md_unit     ? md_unit
-                                                 : "m"),
-                          &f[i], d) != 0)
-            return NULL;
-    }
-
     s = survey_new(c->nrows, col[C_TVD] >= 0, col[C_NORTH] >= 0, col[C_EAST] >= 0);
     if (s == NULL) {
         diag_set(d, EXIT_SYSTEM, c->name, 0, 0, "out of memory");
         return NULL;
     }
     snprintf(s->file, sizeof s->file, "%s", c->name);
-    snprintf(s->md_unit, sizeof s->md_unit, "%.15s",
-             unit[C_MD][0] ? unit[C_MD]
-             : md_unit     ? md_unit
-                           : "m");
+    snprintf(s->md_unit, sizeof s->md_unit, "%.15s", k.md_unit);
     s->md_col = col[C_MD] + 1;
+    set_provenance(s, c, &k, opt);
 
     for (r = 0; r < c->nrows; r++) {
         double v[C_COUNT];
@@ -319,8 +543,13 @@ static struct survey *survey_from_csv(const struct csv *c, const struct survey_o
             continue;
         s->md[s->n] = v[C_MD];
         s->inc[s->n] = v[C_INC];
-        s->azi[s->n] = v[C_AZI];
+        s->azi[s->n] = grid_to_true(v[C_AZI], s);
         s->line[s->n] = c->rows[r].line;
+        if (s->n == 0 && (ok[C_GRID_N] || ok[C_GRID_E])) {
+            s->has_grid = 1;
+            s->grid_north = v[C_GRID_N];
+            s->grid_east = v[C_GRID_E];
+        }
         if (s->tvd_file)
             s->tvd_file[s->n] = v[C_TVD];
         if (s->north_file)
@@ -416,4 +645,32 @@ struct survey *survey_from_arrays(size_t n, const double *md, const double *inc,
     memcpy(s->azi, azi, n * sizeof *azi);
     s->n = n;
     return s;
+}
+
+size_t survey_notes(const struct survey *s, char *buf, size_t n)
+{
+    size_t len = 0;
+
+    if (n == 0)
+        return 0;
+    buf[0] = '\0';
+    if (s->grid_corrected)
+        len += (size_t)snprintf(buf + len, n - len,
+                                "# azimuth: column '%s' taken as grid azimuth; true azimuth = "
+                                "grid + convergence %.4f deg\n",
+                                s->azi_column, s->grid_convergence * 180 / PI);
+    else if (s->azi_ref == SURVEY_AZI_GRID && len < n)
+        len += (size_t)snprintf(buf + len, n - len,
+                                "# azimuth: column '%s' is grid azimuth, used as given (no grid "
+                                "convergence; give --grid-convergence or survey.grid_convergence)\n",
+                                s->azi_column);
+    if (s->tvd_subsea && len < n)
+        len += (size_t)snprintf(buf + len, n - len,
+                                "# tvd: the tie-in TVD is from a TVDSS column (below sea level)\n");
+    if (s->has_grid && len < n)
+        len += (size_t)snprintf(buf + len, n - len,
+                                "# grid coordinates: first station at Northing %.2f m, Easting "
+                                "%.2f m; map coordinates are ignored (not local offsets)\n",
+                                s->grid_north, s->grid_east);
+    return len < n ? len : n - 1;
 }

@@ -3,13 +3,18 @@
  * from delimited text, validated, with an optional tie-in from the file's
  * TVD/North/East columns.
  *
- * Columns are found by name, case-insensitively: measured depth (md,
- * depth md, measured depth, md_m, Depth MD [m], MD (ft)), inclination (inc,
- * incl, incli, inclination), azimuth (azi, az, azim, azimuth); optional TVD
- * (tvd, depth tvd, true vertical depth), North (north, n/s, ns, n),
- * East (east, e/w, ew, e).  Units come from the header ([m], (ft), _ft,
- * deg, rad) or survey_opts.md_unit; default m and deg.  Other columns are
- * ignored.
+ * Columns are found by name, case-insensitively, a trailing '.' ignored:
+ * measured depth (md, depth md, measured depth, depth, dept, md_m,
+ * Depth MD [m], MD(m)), inclination (inc, incl, incli, inclination, devi,
+ * deviation), azimuth (azimuth true, then azi, az, azim, azimuth, then
+ * azimuth grid); optional TVD (tvd, depth tvd, true vertical depth; tvdss
+ * when there is no TVD), local North (north, n/s, ns, n, +n/-s), local East
+ * (east, e/w, ew, e, +e/-w).  Grid Northing/Easting are map coordinates, not
+ * local offsets: they are read from the first row only to be reported
+ * (survey.has_grid) and never used for the trajectory.  survey_opts.columns
+ * names columns the list does not know.  Units come from the header ([m],
+ * ( ft ), _ft, deg, rad) or survey_opts.md_unit; default m and deg.  Other
+ * columns are ignored.
  */
 #ifndef BENDRIG_SURVEY_H
 #define BENDRIG_SURVEY_H
@@ -36,7 +41,21 @@ struct survey_opts {
        or non-numeric cells, out-of-range angles, MD not increasing) is
        appended here and reading goes on; d still gets the first one. */
     struct survey_errlist *errors;
+    /* "md=DEPTH,inc=DEVI,azi=AZIM": header names (any case, with or without
+       the unit) for roles md, inc, azi, tvd, north, east, northing, easting;
+       NULL = find every column by name. */
+    const char *columns;
+    /* When set, grid_convergence (rad, east of true north positive) is added
+       to every azimuth: true azimuth = grid azimuth + convergence.  An
+       azimuth column named as true azimuth is then an error. */
+    int has_grid_convergence;
+    double grid_convergence;
+    /* WITSML: uid or name of the trajectory to read; NULL = the only one. */
+    const char *trajectory;
 };
+
+/* Where the azimuths of a survey are referenced, as its header says. */
+enum survey_azi_ref { SURVEY_AZI_UNSTATED, SURVEY_AZI_TRUE, SURVEY_AZI_GRID };
 
 /*
  * A survey in SI: md in m (strictly increasing), inc in rad (0..pi), azi in
@@ -59,7 +78,24 @@ struct survey {
     double *tvd_file, *north_file, *east_file;
     char md_unit[16]; /* unit the MD column was given in ("m", "ft", ...) */
     int md_col;       /* 1-based field columns of MD, inc, azi (0 when generated) */
+    char azi_column[64];          /* header of the azimuth column ("" when generated) */
+    enum survey_azi_ref azi_ref;  /* what that header says */
+    int grid_corrected;           /* 1: grid_convergence was added to every azimuth */
+    double grid_convergence;      /* rad */
+    int tvd_subsea;               /* 1: the tie-in TVD came from a TVDSS column */
+    int has_grid;                 /* 1: the file gave map coordinates (not used) */
+    double grid_north, grid_east; /* m, of the first station; NaN where not given */
 };
+
+/* Check a survey_opts.columns spec; 0, or -1 with a message (no location) in msg. */
+int survey_columns_check(const char *spec, char *msg, size_t n);
+
+/*
+ * Lines "# ...\n" saying how the file's azimuth reference, TVD datum and
+ * map coordinates were taken, into buf (n bytes, always terminated; "" when
+ * there is nothing to say).  Returns the length written.
+ */
+size_t survey_notes(const struct survey *s, char *buf, size_t n);
 
 /* Read a survey file.  Returns NULL with d set (EXIT_BAD_INPUT or EXIT_SYSTEM). */
 struct survey *survey_read(const char *path, const struct survey_opts *opt, struct diag *d);

@@ -32,7 +32,7 @@ static void check_survey(const struct survey *s)
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     static struct survey_errlist errs;
-    struct survey_opts all = {NULL, &errs}, ft = {"ft", NULL};
+    struct survey_opts all = {.errors = &errs}, ft = {.md_unit = "ft"};
     struct diag d;
     struct survey *s;
 

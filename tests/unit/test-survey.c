@@ -5,6 +5,7 @@
 
 #include "csvread.h"
 #include "survey.h"
+#include "trajectory.h"
 #include "testlib.h"
 
 #define PI 3.14159265358979323846
@@ -23,7 +24,7 @@ static const char *src_path(const char *rel)
 /* Parse text as a survey; NULL on error (d holds it). */
 static struct survey *parse(const char *text, const char *md_unit, struct diag *d)
 {
-    struct survey_opts o = {md_unit, NULL};
+    struct survey_opts o = {.md_unit = md_unit};
 
     diag_clear(d);
     return survey_parse(text, strlen(text), "t.csv", &o, d);
@@ -128,7 +129,7 @@ int main(void)
     /* --- the thesis table as printed: every blank required cell named --- */
     {
         struct survey_errlist *el = calloc(1, sizeof *el);
-        struct survey_opts o = {NULL, el};
+        struct survey_opts o = {.errors = el};
         const char *p = src_path("designs/c47-buildup-survey-thesis.tsv");
         diag_clear(&d);
         s = survey_read(p, &o, &d);
@@ -191,6 +192,76 @@ int main(void)
             "other columns ignored, azimuth 360 accepted");
     survey_free(s);
 
+    /* --- issue 15: vendor and log-tool header spellings, grid coordinates --- */
+    s = survey_read(src_path("tests/data/survey/nlog-depth-devi-azim.csv"), NULL, &d);
+    test_ok(s && s->n == 5 && s->md[4] == 2000 && fabs(s->inc[4] - 48.5 * DEG) < 1e-15 &&
+                fabs(s->azi[4] - 134.2 * DEG) < 1e-15 && !s->has_tie,
+            "NLOG DEPTH,DEVI,AZIM read without --columns");
+    survey_free(s);
+    s = survey_read(src_path("tests/data/survey/wellpath-grid.csv"), NULL, &d);
+    test_ok(s && s->n == 5 && s->azi_ref == SURVEY_AZI_GRID && !s->grid_corrected &&
+                fabs(s->azi[2] - 131.5 * DEG) < 1e-15,
+            "'Azimuth Grid ( deg )' found, grid azimuth used as given");
+    test_ok(s && s->has_grid && s->grid_north == 6478566.23 && s->grid_east == 461656.60 &&
+                s->has_tie && s->tie_north == 0 && s->tie_east == 0 && !s->north_file,
+            "Northing/Easting are map coordinates: reported, not local offsets");
+    if (s != NULL) {
+        struct traj *t = traj_compute(s, NAN, &d);
+        /* The vertical section is bounded by the MD drilled (2000 m); with the
+           Northing taken as local North it was -6.5e6 m. */
+        test_ok(t && fabs(t->vsec[4]) < 2000 && fabs(t->north[4]) < 2000,
+                "Northing/Easting-only file: vertical section within the MD drilled");
+        traj_free(t);
+    }
+    survey_free(s);
+    s = survey_read(src_path("tests/data/survey/vendor-true-northing.csv"), NULL, &d);
+    test_ok(s && s->azi_ref == SURVEY_AZI_TRUE && s->tvd_subsea && s->tie_tvd == 95.0 &&
+                s->md[0] == 120 && fabs(s->inc[2] - 12.0 * DEG) < 1e-15 && s->has_grid,
+            "MD(m), Inc., Azimuth True (deg), TVDSS (m)");
+    survey_free(s);
+    {
+        struct survey_opts o = {.has_grid_convergence = 1, .grid_convergence = 2 * DEG};
+        const char *t = "md,inc,azimuth grid\n0,0,0\n100,10,120\n200,10,359\n";
+        s = survey_parse(t, strlen(t), "g.csv", &o, &d);
+        test_ok(s && s->grid_corrected && fabs(s->azi[1] - 122 * DEG) < 1e-14 &&
+                    fabs(s->azi[2] - 1 * DEG) < 1e-14,
+                "grid convergence 2 deg: 120 -> 122, 359 -> 1 (wrapped)");
+        survey_free(s);
+        t = "md,inc,azimuth true\n0,0,0\n100,10,120\n";
+        s = survey_parse(t, strlen(t), "g.csv", &o, &d);
+        test_ok(s == NULL && d.line == 1 && d.col == 3 && strstr(d.msg, "is true azimuth"),
+                "grid convergence on a true-azimuth column rejected at 1:3");
+    }
+    {
+        struct survey_opts o = {.columns = "md=Tiefe,inc=NEIGUNG,azi=Richtung [gon]"};
+        const char *t = "Tiefe [ft];Neigung;Richtung [gon]\n0;0;0\n100;10;20\n";
+        char msg[128];
+        s = survey_parse(t, strlen(t), "c.csv", &o, &d);
+        test_ok(s == NULL && strstr(d.msg, "unknown angle unit 'gon'"),
+                "--columns: the named column's unit is still checked");
+        t = "Tiefe [ft];Neigung;Richtung\n0;0;0\n100;10;20\n";
+        o.columns = "md=Tiefe,inc=NEIGUNG,azi=Richtung";
+        s = survey_parse(t, strlen(t), "c.csv", &o, &d);
+        test_ok(s && fabs(s->md[1] - 30.48) < 1e-12 && fabs(s->azi[1] - 20 * DEG) < 1e-15,
+                "--columns md=Tiefe,inc=NEIGUNG,azi=Richtung (any case, unit from header)");
+        survey_free(s);
+        o.columns = "md=Depth";
+        s = survey_parse(t, strlen(t), "c.csv", &o, &d);
+        test_ok(s == NULL && d.line == 1 && strstr(d.msg, "no column 'Depth' (columns md=Depth)"),
+                "--columns naming an absent header rejected");
+        test_ok(survey_columns_check("md=A,dip=B", msg, sizeof msg) < 0 &&
+                    strstr(msg, "unknown role 'dip'"),
+                "unknown role rejected");
+        test_ok(survey_columns_check("md=A,md=B", msg, sizeof msg) < 0 &&
+                    strstr(msg, "role 'md' given twice"),
+                "role given twice rejected");
+        test_ok(survey_columns_check("md", msg, sizeof msg) < 0 &&
+                    strstr(msg, "expected ROLE=HEADER, got 'md'"),
+                "ROLE without =HEADER rejected");
+        test_ok(survey_columns_check("md=DEPTH,inc=DEVI,azi=AZIM", msg, sizeof msg) == 0,
+                "issue 15's --columns example accepted");
+    }
+
     /* --- every rejection, located (issue 2 "Rejected with a located error") --- */
     reject("md,inc,azi\n0,0,0\nabc,1,1\n", 3, 1, "measured depth must be a number, got 'abc'",
            "non-numeric MD");
@@ -227,17 +298,18 @@ int main(void)
            "unknown MD unit");
     reject("md,inc [grad],azi\n0,0,0\n1,1,1\n", 1, 2, "unknown angle unit 'grad'",
            "unknown angle unit");
-    reject("depth,incl,foo\n0,0,0\n1,1,1\n", 1, 0,
+    reject("dpth,incl,foo\n0,0,0\n1,1,1\n", 1, 0,
            "missing columns: measured depth, azimuth (accepted names: md, depth md, measured "
-           "depth, md "
-           "depth; azi, az, azim, azimuth); columns seen: 'depth', 'incl', 'foo'",
+           "depth, md depth, depth, dept; azimuth true, true azimuth, azi, az, azim, azimuth, "
+           "azimuth grid, grid azimuth; or name them with --columns "
+           "md=HEADER,inc=HEADER,azi=HEADER); columns seen: 'dpth', 'incl', 'foo'",
            "missing columns named, seen columns listed");
     reject("md,inc,azi,inclination\n0,0,0,0\n1,1,1,1\n", 1, 4,
            "two inclination columns: 'inc' (column 2) and 'inclination' (column 4)",
            "duplicate column");
     {
         struct survey_errlist el;
-        struct survey_opts o = {"ft", &el};
+        struct survey_opts o = {.md_unit = "ft", .errors = &el};
         const char *t = "md_m,inc,azi\n0,0,0\n1,1,1\n";
         diag_clear(&d);
         s = survey_parse(t, strlen(t), "t.csv", &o, &d);
@@ -254,7 +326,7 @@ int main(void)
         size_t len = (size_t)snprintf(big, sizeof big, "md,inc,azi\n");
         int i;
         struct survey_errlist *el = calloc(1, sizeof *el);
-        struct survey_opts o = {NULL, el};
+        struct survey_opts o = {.errors = el};
         for (i = 0; i < 40; i++)
             len += (size_t)snprintf(big + len, sizeof big - len, "%d,,1\n", i);
         s = survey_parse(big, len, "many.csv", &o, &d);

@@ -1,0 +1,1 @@
+drag design/bad-survey-columns.yaml

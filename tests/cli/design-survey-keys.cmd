@@ -1,0 +1,1 @@
+drag design/survey-keys.yaml

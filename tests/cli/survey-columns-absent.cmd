@@ -1,0 +1,1 @@
+survey --columns md=Tiefe,inc=Neigung,azi=Richtung survey/custom-names.csv

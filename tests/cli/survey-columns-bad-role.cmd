@@ -1,0 +1,1 @@
+survey --columns md=A,dip=B survey/custom-names.csv

@@ -1,0 +1,1 @@
+survey survey/custom-names.csv

@@ -1,0 +1,1 @@
+survey --columns md=Bohrlochteufe,inc=Neigung,azi=Richtung survey/custom-names.csv

@@ -1,0 +1,1 @@
+survey --grid-convergence 1.5 survey/wellpath-grid.csv

@@ -1,0 +1,1 @@
+survey survey/nlog-depth-devi-azim.csv

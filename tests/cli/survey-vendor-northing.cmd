@@ -1,0 +1,1 @@
+survey --format csv survey/vendor-true-northing.csv

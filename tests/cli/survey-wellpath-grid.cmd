@@ -1,0 +1,1 @@
+survey survey/wellpath-grid.csv
