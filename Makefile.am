@@ -89,6 +89,10 @@ libbendrig_a_SOURCES += src/layoutgeom.c src/layoutgeom.h
 # -- end render
 # -- end rendering
 
+# -- pipeline: the main job as one pass (issue 11)
+libbendrig_a_SOURCES += src/job.c src/job.h
+# -- end pipeline
+
 bin_PROGRAMS = bendrig
 bendrig_SOURCES = src/main.c
 bendrig_LDADD = $(BENDRIG_LIBS)
@@ -152,6 +156,11 @@ UNIT_TESTS += tests/unit/test-layoutgeom
 tests_unit_test_layoutgeom_SOURCES = tests/unit/test-layoutgeom.c tests/unit/testlib.h
 tests_unit_test_layoutgeom_LDADD = $(BENDRIG_LIBS)
 # -- end render tests
+# -- pipeline tests
+UNIT_TESTS += tests/unit/test-job
+tests_unit_test_job_SOURCES = tests/unit/test-job.c tests/unit/testlib.h
+tests_unit_test_job_LDADD = $(BENDRIG_LIBS)
+# -- end pipeline tests
 check_PROGRAMS = $(UNIT_TESTS)
 tests_unit_test_out_SOURCES = tests/unit/test-out.c tests/unit/testlib.h
 tests_unit_test_out_LDADD = $(BENDRIG_LIBS)

@@ -8,10 +8,11 @@
  * end.  Inclinations are 2D (the thesis model): the normal force of a joint
  * comes from its inclination change only, azimuth changes are ignored.
  *
- * The lab chain is the best passing (field pipe, chain pipe) pair of
- * `bendrig check` (soft-string sizing): its rigid blocks at their start
- * positions, the springs between them, the upper wireline to the winch and
- * the lower wireline down to the counterweight, which is the deepest block.
+ * The lab chain is the (field pipe, chain pipe) pair the caller chose from
+ * its sizing (the job's recommended pair; never re-sized here): its rigid
+ * blocks at their start positions, the springs between them, the upper
+ * wireline to the winch and the lower wireline down to the counterweight,
+ * which is the deepest block.
  */
 #include "chainbuild.h"
 
@@ -19,7 +20,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "check.h"
 #include "design.h"
 #include "drag.h"
 #include "scale.h"
@@ -134,36 +134,23 @@ static struct chain_block *field_blocks(const struct well *w, double joint, int 
     return b;
 }
 
-/* The sized lab chain of des as blocks, deepest first; *n gets the count. */
-static struct chain_block *lab_blocks(const struct design *des, size_t *n, struct diag *d)
+/* The lab chain of the sized pair lab as blocks, deepest first; *n gets the count. */
+static struct chain_block *lab_blocks(const struct chainbuild_pair *lab, size_t *n, struct diag *d)
 {
-    struct scale_result *r = scale_design(des, DRAG_SOFT_STRING, d);
-    struct check_result *chk = r != NULL ? check_run(r, d) : NULL;
-    const struct check_pair *best;
-    const struct scale_chain *ch;
-    struct chain_block *b = NULL;
-    int i, nb;
+    const struct scale_result *r = lab->size;
+    const struct scale_chain *ch = &r->cand[lab->cand].chain[lab->chain];
+    struct chain_block *b;
+    int i, nb = ch->nblock;
 
-    if (chk == NULL)
-        goto done;
-    if (chk->best < 0) {
-        diag_set(d, EXIT_BAD_INPUT, des->path, 0, 0,
-                 "no (field pipe, chain pipe) pair passes the checks, so there is no lab "
-                 "chain to simulate (see bendrig check)");
-        goto done;
-    }
-    best = &chk->pair[chk->best];
-    ch = &r->cand[best->cand].chain[best->chain];
-    nb = ch->nblock;
     b = calloc((size_t)nb + 1, sizeof *b);
     if (b == NULL) {
         diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
-        goto done;
+        return NULL;
     }
     /* the counterweight hangs from the lower wireline: a vertical block (inclination 0)
        whose weight is the lab lower force (thesis ch. 3.2 step 8: m g = F for a fixed
        pulley), frictionless over its pulley */
-    b[0].mass = r->cand[best->cand].lab.f.lower / r->cw_gravity;
+    b[0].mass = r->cand[lab->cand].lab.f.lower / r->cw_gravity;
     b[0].incl = 0;
     b[0].dincl = 0;
     b[0].spring = ch->wire_lower_stiffness;
@@ -182,14 +169,12 @@ static struct chain_block *lab_blocks(const struct design *des, size_t *n, struc
         cb->mu = NAN;
     }
     *n = (size_t)nb + 1;
-done:
-    check_result_free(chk);
-    scale_result_free(r);
     return b;
 }
 
 int chainbuild_from_design(const struct design *des, const struct sim_config *sim, int field,
-                           double joint, struct chain **out, struct diag *d)
+                           double joint, const struct chainbuild_pair *lab_pair, struct chain **out,
+                           struct diag *d)
 {
     struct chain_block *blocks;
     struct well w;
@@ -201,13 +186,15 @@ int chainbuild_from_design(const struct design *des, const struct sim_config *si
         *out = simcfg_chain(sim, sim->blocks, sim->nblocks, d);
         return *out == NULL ? -1 : 0;
     }
-    if (des == NULL)
+    if (des == NULL || des->survey == NULL)
         return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                         "a %s chain needs a full design (survey, section, field)",
                         field || sim->source == SIM_CHAIN_FIELD ? "field" : "lab");
     lab = !field && sim->source == SIM_CHAIN_LAB;
+    if (lab && (lab_pair == NULL || lab_pair->size == NULL))
+        return diag_set(d, EXIT_BAD_INPUT, des->path, 0, 0, "a lab chain needs the sizing");
     if (lab) {
-        blocks = lab_blocks(des, &n, d);
+        blocks = lab_blocks(lab_pair, &n, d);
     } else {
         if (isnan(joint))
             joint = sim->joint_length;

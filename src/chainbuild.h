@@ -11,16 +11,26 @@
 #include "diag.h"
 
 struct design;
+struct scale_result;
 struct sim_config;
+
+/* The sized pair a lab chain is built from: candidate cand, chain pipe chain of size. */
+struct chainbuild_pair {
+    const struct scale_result *size; /* borrowed */
+    long cand, chain;                /* in range of size */
+};
 
 /*
  * Build the chain the simulation block asks for (`chain: field`, `chain:
  * lab` or its own list of blocks), or the field string when field is set
  * (--field), with joint length joint (m; NAN = the block's joint_length).
- * des may be NULL, which is an error unless the block lists its blocks.
+ * `chain: lab` takes the pair lab (from the caller's sizing; never re-sized).
+ * des may be NULL (or have no survey), which is an error unless the block
+ * lists its blocks.
  * Returns 0 with a new chain in *out (caller frees), or -1 with d set.
  */
 int chainbuild_from_design(const struct design *des, const struct sim_config *sim, int field,
-                           double joint, struct chain **out, struct diag *d);
+                           double joint, const struct chainbuild_pair *lab, struct chain **out,
+                           struct diag *d);
 
 #endif

@@ -15,6 +15,7 @@
 #include "cmd.h"
 #include "design.h"
 #include "drag.h"
+#include "job.h"
 #include "out.h"
 #include "scale.h"
 #include "units.h"
@@ -248,53 +249,45 @@ static int write_tables(FILE *fp, const struct scale_result *r, const struct che
     return rc;
 }
 
+int check_write(FILE *fp, const struct scale_result *r, const struct check_result *c,
+                enum drag_model m, enum out_format f)
+{
+    if (f != OUT_JSON)
+        return write_tables(fp, r, c, m, f);
+    write_json(fp, r, c, m);
+    return 0;
+}
+
 /* Load, size, check, write; exit 1 when no pair passes. */
 static int run(int argc, char **argv)
 {
-    enum drag_model model = DRAG_SOFT_STRING;
     static const struct option opts[] = {
         {"model", required_argument, NULL, OPT_MODEL},
         {NULL, 0, NULL, 0},
     };
+    struct job_opts jo;
     struct cmd_opts o;
-    struct design *des;
-    struct scale_result *r;
-    struct check_result *c;
+    struct job j;
     struct out out;
     struct diag d;
     int status, first, rc, npass;
 
     diag_clear(&d);
-    first = cmd_parse(&cmd_check_entry, argc, argv, opts, check_opt, &model, &o, &status);
+    job_opts_init(&jo);
+    jo.full_design = 1;
+    first = cmd_parse(&cmd_check_entry, argc, argv, opts, check_opt, &jo.model, &o, &status);
     if (first < 0)
         return status;
-    des = design_load(argv[first], &d);
-    if (des == NULL)
-        return cmd_fail(&d);
-    r = scale_design(des, model, &d);
-    design_free(des);
-    if (r == NULL)
-        return cmd_fail(&d);
     /* JSON stays SI, as for bendrig size; tables follow --units */
-    c = check_run_units(r, o.format == OUT_JSON ? UNITS_SI : o.units, &d);
-    if (c == NULL) {
-        scale_result_free(r);
+    jo.units = o.format == OUT_JSON ? UNITS_SI : o.units;
+    if (job_load(&j, argv[first], &jo, &d) < 0 || job_run(&j, JOB_CHECK, &d) < 0 ||
+        out_open(&out, o.output, &d) != 0) {
+        job_free(&j);
         return cmd_fail(&d);
     }
-    if (out_open(&out, o.output, &d) != 0) {
-        check_result_free(c);
-        scale_result_free(r);
-        return cmd_fail(&d);
-    }
-    if (o.format == OUT_JSON) {
-        write_json(out.fp, r, c, model);
-        rc = 0;
-    } else {
-        rc = write_tables(out.fp, r, c, model, o.format);
-    }
-    npass = c->npass;
-    check_result_free(c);
-    scale_result_free(r);
+    rc = check_write(out.fp, j.size, j.check, jo.model, o.format);
+    npass = j.check->npass;
+    job_free(&j);
     status = cmd_out_finish(&out, rc, "", "cannot write the results", &d);
     if (status != EXIT_OK)
         return status;

@@ -21,6 +21,7 @@
 #include "cmd.h"
 #include "design.h"
 #include "drag.h"
+#include "job.h"
 #include "layout.h"
 #include "report.h"
 
@@ -159,26 +160,88 @@ static int out_finish(struct design_out *o, struct diag *d)
     return 0;
 }
 
-/* Run another command with arguments args (NULL-terminated); returns its exit status. */
-static int run_command(const char *name, const char **args)
-{
-    const struct cmd_entry *e = cmd_find(name);
-    char *argv[16];
-    int argc = 0, rc;
+/* One table file of the run: its name and the writer over the job's results. */
+struct design_table {
+    const char *name;
+    int (*write)(FILE *fp, const struct job *j, enum unit_system u);
+};
 
-    if (e == NULL)
-        return EXIT_SYSTEM;
-    argv[argc++] = (char *)name;
-    while (*args && argc < 15)
-        argv[argc++] = (char *)*args++;
-    argv[argc] = NULL;
-    rc = e->run(argc, argv);
-    fflush(stdout);
-    return rc;
+/* size.csv: the one sizing. */
+static int w_size(FILE *fp, const struct job *j, enum unit_system u)
+{
+    return size_write(fp, j->size, j->des->name, j->opts.model, OUT_CSV, u);
+}
+
+/* drag.csv: the sizing model's forces per candidate. */
+static int w_drag(FILE *fp, const struct job *j, enum unit_system u)
+{
+    const struct job_drag *jd = &j->drag[j->opts.model];
+
+    return drag_write(fp, j->des, jd, OUT_CSV, u);
+}
+
+/* check.txt: the checks of the one sizing (in the job's units). */
+static int w_check(FILE *fp, const struct job *j, enum unit_system u)
+{
+    (void)u;
+    return check_write(fp, j->size, j->check, j->opts.model, OUT_TABLE);
+}
+
+/* hkl.csv: the simulated hookload, when the design has a simulation block. */
+static int w_hkl(FILE *fp, const struct job *j, enum unit_system u)
+{
+    return simulate_write(fp, j->sim, 0, OUT_CSV, u);
+}
+
+static const struct design_table tables[] = {
+    {"size.csv", w_size},
+    {"drag.csv", w_drag},
+    {"check.txt", w_check},
+    {"hkl.csv", w_hkl},
+};
+
+/* Write table t of j into the staging directory; 0, or -1 with d set. */
+static int write_table(struct design_out *o, const struct design_table *t, const struct job *j,
+                       enum unit_system u, struct diag *d)
+{
+    char p[2400];
+    struct out out;
+
+    if (out_open(&out, out_path(o, t->name, p, sizeof p), d) != 0)
+        return -1;
+    if (t->write(out.fp, j, u) != 0) {
+        out_abort(&out);
+        return diag_set(d, EXIT_SYSTEM, p, 0, 0, "cannot write the results");
+    }
+    return out_commit(&out, d);
+}
+
+/* Every file of the run into the staging directory; 0, or -1 with d set. */
+static int write_all(struct design_out *o, const struct job *j, enum unit_system u, struct diag *d)
+{
+    struct layout_input li;
+    struct timespec t0;
+    char p[2400];
+    const struct job_drag *jd = &j->drag[j->opts.model];
+    size_t i;
+
+    if (!jd->ok)
+        return diag_set(d, EXIT_BAD_INPUT, j->des->path, 0, 0, "%s", jd->why);
+    for (i = 0; i < sizeof tables / sizeof tables[0]; i++)
+        if ((tables[i].write != w_hkl || j->sim != NULL) && write_table(o, &tables[i], j, u, d) < 0)
+            return -1;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    if (report_write(out_path(o, "report.pdf", p, sizeof p), j, d) < 0)
+        return -1;
+    report_layout(j, &li);
+    if (layout_write(out_path(o, "layout.pdf", p, sizeof p), &li, d) < 0)
+        return -1;
+    progress("drawing", &t0);
+    return 0;
 }
 
 /* Print the short summary of the run. */
-static void summary(const struct report_data *rd, const struct design_out *o)
+static void summary(const struct job *rd, const struct design_out *o)
 {
     const struct scale_result *r = rd->size;
     const struct scale_candidate *c = &r->cand[rd->cand];
@@ -200,116 +263,56 @@ static void summary(const struct report_data *rd, const struct design_out *o)
         printf("%s %s/%s\n", i == 0 ? "wrote:      " : "            ", o->dir, o->file[i]);
 }
 
-/* Load, run every step into the staging directory, and move the results into place. */
+/* Load once, run the whole job, write every file from its results, move them into place. */
 static int run(int argc, char **argv)
 {
     struct cmd_render ctx = {&cmd_design_entry, DRAG_SOFT_STRING, -1};
     struct cmd_opts o;
-    struct design *des;
-    struct report_data rd;
-    struct layout_input li;
+    struct job_opts jo;
+    struct job j;
     struct design_out out;
     struct diag d;
     struct timespec t0;
-    char dir[2048], p[2400];
-    const char *model;
-    int status, first, rc, check_rc = EXIT_OK;
+    char dir[2048];
+    int status, first, rc;
 
     first = cmd_parse(&cmd_design_entry, argc, argv, cmd_render_longopts, cmd_render_opt, &ctx, &o,
                       &status);
     if (first < 0)
         return status;
-    model = drag_model_name(ctx.model);
     diag_clear(&d);
+    job_opts_init(&jo);
+    jo.model = ctx.model;
+    jo.circulation = ctx.circulation;
+    jo.full_design = 1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
-    des = design_load(argv[first], &d);
-    if (des == NULL)
-        return cmd_fail(&d);
+    if (job_load(&j, argv[first], &jo, &d) < 0 ||
+        job_run(&j, JOB_SIZE | JOB_CHECK | JOB_PROFILE | JOB_DRAG, &d) < 0)
+        goto fail_job;
+    progress("sizing and checks", &t0);
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    if (job_run(&j, JOB_ALL, &d) < 0)
+        goto fail_job;
+    progress("simulation", &t0);
     if (o.output != NULL)
         snprintf(dir, sizeof dir, "%s", o.output);
     else
         default_dir(argv[first], dir, sizeof dir);
-    if (report_collect(des, ctx.model, &rd, &d) < 0) {
-        design_free(des);
-        return cmd_fail(&d);
-    }
-    progress("sizing and checks", &t0);
-    clock_gettime(CLOCK_MONOTONIC, &t0);
-    if (ctx.circulation >= 0)
-        rd.circulation = ctx.circulation;
-    if (report_simulate(&rd, &d) < 0 || report_compare(&rd, &d) < 0) {
+    if (out_begin(&out, dir, &d) < 0)
+        goto fail_job;
+    if (write_all(&out, &j, o.units, &d) < 0 || out_finish(&out, &d) < 0) {
         rc = cmd_fail(&d);
-        goto done;
+        out_cancel(&out);
+        job_free(&j);
+        return rc;
     }
-    progress("simulation", &t0);
-    if (out_begin(&out, dir, &d) < 0) {
-        rc = cmd_fail(&d);
-        goto done;
-    }
-
-    /* The tables, written by the commands that own them. */
-    clock_gettime(CLOCK_MONOTONIC, &t0);
-    {
-        const char *size_args[] = {argv[first],
-                                   "--model",
-                                   model,
-                                   "--format",
-                                   "csv",
-                                   "-o",
-                                   out_path(&out, "size.csv", p, sizeof p),
-                                   NULL};
-        if ((rc = run_command("size", size_args)) != EXIT_OK)
-            goto fail;
-    }
-    {
-        const char *drag_args[] = {argv[first],
-                                   "--model",
-                                   model,
-                                   "--format",
-                                   "csv",
-                                   "-o",
-                                   out_path(&out, "drag.csv", p, sizeof p),
-                                   NULL};
-        if ((rc = run_command("drag", drag_args)) != EXIT_OK)
-            goto fail;
-    }
-    {
-        const char *check_args[] = {
-            argv[first], "--model", model, "-o", out_path(&out, "check.txt", p, sizeof p), NULL};
-        check_rc = run_command("check", check_args);
-        if (check_rc != EXIT_OK && check_rc != EXIT_CHECK_FAILED) {
-            rc = check_rc;
-            goto fail;
-        }
-    }
-    if (des->sim != NULL) {
-        const char *sim_args[] = {
-            argv[first], "--format", "csv", "-o", out_path(&out, "hkl.csv", p, sizeof p), NULL};
-        if ((rc = run_command("simulate", sim_args)) != EXIT_OK)
-            goto fail;
-    }
-
-    /* The two documents. */
-    clock_gettime(CLOCK_MONOTONIC, &t0);
-    if (report_write(out_path(&out, "report.pdf", p, sizeof p), &rd, &d) < 0)
-        goto fail_diag;
-    report_layout(&rd, &li);
-    if (layout_write(out_path(&out, "layout.pdf", p, sizeof p), &li, &d) < 0)
-        goto fail_diag;
-    progress("drawing", &t0);
-    if (out_finish(&out, &d) < 0)
-        goto fail_diag;
-    summary(&rd, &out);
-    rc = check_rc;
-    goto done;
-
-fail_diag:
+    summary(&j, &out);
+    rc = j.check->npass > 0 ? EXIT_OK : EXIT_CHECK_FAILED;
+    job_free(&j);
+    return rc;
+fail_job:
     rc = cmd_fail(&d);
-fail:
-    out_cancel(&out);
-done:
-    report_data_free(&rd);
-    design_free(des);
+    job_free(&j);
     return rc;
 }
 

@@ -16,6 +16,7 @@
 #include "cmd.h"
 #include "design.h"
 #include "drag.h"
+#include "job.h"
 #include "units.h"
 
 #define RAD2DEG (180.0 / 3.14159265358979323846)
@@ -239,6 +240,22 @@ static int print_summary(FILE *fp, const struct design *des, const struct result
     if (rc == 0 && a->stations)
         rc = print_stations(fp, r, n, f, u);
     return rc;
+}
+
+int drag_write(FILE *fp, const struct design *des, const struct job_drag *jd, enum out_format f,
+               enum unit_system u)
+{
+    struct drag_args a = {jd->model, DRAG_OUT, NULL, 0, 0, 0, 0, 0};
+    struct result r[SCALE_MAX_PIPES];
+    int i, n = des->ncandidates < SCALE_MAX_PIPES ? des->ncandidates : SCALE_MAX_PIPES;
+
+    memset(r, 0, sizeof r);
+    for (i = 0; i < n; i++) {
+        r[i].name = des->candidates[i].name;
+        r[i].model = jd->model;
+        r[i].sum = jd->sum[i];
+    }
+    return print_summary(fp, des, r, n, &a, f, u);
 }
 
 /* Relative difference of x from the reference, in percent. */

@@ -16,9 +16,10 @@
 #include <string.h>
 
 #include "chain.h"
-#include "chainbuild.h"
 #include "cmd.h"
+#include "design.h"
 #include "fit.h"
+#include "job.h"
 #include "meascfg.h"
 #include "riglog.h"
 #include "units.h"
@@ -329,7 +330,7 @@ static int run(int argc, char **argv)
     };
     struct fit_cmd fc = {0, NULL, 0.0, 1, NULL};
     struct cmd_opts o;
-    struct cmd_sim cs = {0};
+    struct job j = {0};
     struct meas_config *meas;
     struct chain *c = NULL;
     struct riglog **logs = NULL;
@@ -347,10 +348,10 @@ static int run(int argc, char **argv)
         return status;
     path = argv[first];
     diag_clear(&d);
-    if (cmd_sim_load(path, 1, &cs, &d) < 0)
+    if (job_load(&j, path, NULL, &d) < 0)
         goto fail;
-    meas = cs.meas;
-    if (chainbuild_from_design(cs.des, cs.sim, 0, NAN, &c, &d) < 0)
+    meas = j.des->meas;
+    if (job_chain(&j, 0, NAN, &c, &d) < 0)
         goto fail;
     if (chain_validate(c, &d) < 0) {
         snprintf(d.file, sizeof d.file, "%s", path);
@@ -426,7 +427,7 @@ done:
         riglog_free(logs[i]);
     free(logs);
     chain_free(c);
-    cmd_sim_free(&cs);
+    job_free(&j);
     return rc;
 }
 

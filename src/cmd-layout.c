@@ -10,20 +10,20 @@
 #include <string.h>
 
 #include "cmd.h"
-#include "design.h"
 #include "drag.h"
+#include "job.h"
 #include "layout.h"
 #include "report.h"
 
 extern const struct cmd_entry cmd_layout_entry;
 
-/* Load, size and draw. */
+/* Load, size, check and draw. */
 static int run(int argc, char **argv)
 {
     struct cmd_render ctx = {&cmd_layout_entry, DRAG_SOFT_STRING, -1};
     struct cmd_opts o;
-    struct design *des;
-    struct report_data rd;
+    struct job_opts jo;
+    struct job j;
     struct layout_input li;
     struct diag d;
     int status, first;
@@ -33,19 +33,18 @@ static int run(int argc, char **argv)
     if (first < 0)
         return status;
     diag_clear(&d);
-    des = design_load(argv[first], &d);
-    if (des == NULL)
-        return cmd_fail(&d);
-    if (report_collect(des, ctx.model, &rd, &d) < 0) {
-        design_free(des);
-        return cmd_fail(&d);
+    job_opts_init(&jo);
+    jo.model = ctx.model;
+    jo.circulation = ctx.circulation;
+    jo.full_design = 1;
+    if (job_load(&j, argv[first], &jo, &d) < 0 || job_run(&j, JOB_CHECK, &d) < 0) {
+        status = cmd_fail(&d);
+    } else {
+        report_layout(&j, &li);
+        status =
+            layout_write(o.output ? o.output : "layout.pdf", &li, &d) < 0 ? cmd_fail(&d) : EXIT_OK;
     }
-    report_layout(&rd, &li);
-    if (ctx.circulation >= 0)
-        li.circulation = ctx.circulation;
-    status = layout_write(o.output ? o.output : "layout.pdf", &li, &d) < 0 ? cmd_fail(&d) : EXIT_OK;
-    report_data_free(&rd);
-    design_free(des);
+    job_free(&j);
     return status;
 }
 

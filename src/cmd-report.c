@@ -11,19 +11,19 @@
 #include <string.h>
 
 #include "cmd.h"
-#include "design.h"
 #include "drag.h"
+#include "job.h"
 #include "report.h"
 
 extern const struct cmd_entry cmd_report_entry;
 
-/* Load, collect and write. */
+/* Run the whole job and draw it. */
 static int run(int argc, char **argv)
 {
     struct cmd_render ctx = {&cmd_report_entry, DRAG_SOFT_STRING, -1};
     struct cmd_opts o;
-    struct design *des;
-    struct report_data rd;
+    struct job_opts jo;
+    struct job j;
     struct diag d;
     int status, first;
 
@@ -32,23 +32,15 @@ static int run(int argc, char **argv)
     if (first < 0)
         return status;
     diag_clear(&d);
-    des = report_load(argv[first], &d);
-    if (des == NULL)
-        return cmd_fail(&d);
-    if (report_collect(des, ctx.model, &rd, &d) < 0) {
-        design_free(des);
-        return cmd_fail(&d);
-    }
-    if (ctx.circulation >= 0)
-        rd.circulation = ctx.circulation;
-    if (report_simulate(&rd, &d) < 0 || report_compare(&rd, &d) < 0) {
-        report_data_free(&rd);
-        design_free(des);
-        return cmd_fail(&d);
-    }
-    status = report_write(o.output ? o.output : "report.pdf", &rd, &d) < 0 ? cmd_fail(&d) : EXIT_OK;
-    report_data_free(&rd);
-    design_free(des);
+    job_opts_init(&jo);
+    jo.model = ctx.model;
+    jo.circulation = ctx.circulation;
+    if (job_load(&j, argv[first], &jo, &d) < 0 || job_run(&j, JOB_ALL, &d) < 0)
+        status = cmd_fail(&d);
+    else
+        status =
+            report_write(o.output ? o.output : "report.pdf", &j, &d) < 0 ? cmd_fail(&d) : EXIT_OK;
+    job_free(&j);
     return status;
 }
 

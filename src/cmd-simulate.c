@@ -14,9 +14,9 @@
 #include <unistd.h>
 
 #include "chain.h"
-#include "chainbuild.h"
 #include "cmd.h"
 #include "compare.h"
+#include "job.h"
 #include "units.h"
 
 /* Runs shorter than this (s of wall time) never show a progress bar. */
@@ -175,6 +175,20 @@ static void write_json(FILE *fp, const struct chain_result *r)
     json_obj_end(&j); /* ends the line at depth 0 */
 }
 
+int simulate_write(FILE *fp, const struct chain_result *r, int blocks, enum out_format f,
+                   enum unit_system u)
+{
+    if (f == OUT_JSON) {
+        write_json(fp, r);
+        return 0;
+    }
+    if (f == OUT_CSV) {
+        write_csv(fp, r, blocks, u);
+        return 0;
+    }
+    return write_table(fp, r, blocks, u);
+}
+
 /* 1 when argv names --format explicitly (simulate prints CSV by default). */
 static int format_given(int argc, char **argv)
 {
@@ -253,7 +267,7 @@ static int run(int argc, char **argv)
     };
     struct sim_opts so = {0, 0, NAN, -1, NULL};
     struct cmd_opts o;
-    struct cmd_sim cs = {0};
+    struct job j = {0};
     struct chain *c = NULL;
     struct chain_ws *w = NULL;
     struct chain_result *r = NULL;
@@ -269,11 +283,11 @@ static int run(int argc, char **argv)
         return status;
     fmt = format_given(argc, argv) ? o.format : OUT_CSV;
     diag_clear(&d);
-    if (cmd_sim_load(argv[first], 0, &cs, &d) < 0) {
+    if (job_load(&j, argv[first], NULL, &d) < 0) {
         rc = cmd_fail(&d);
         goto done;
     }
-    if (chainbuild_from_design(cs.des, cs.sim, so.field, so.joint, &c, &d) < 0) {
+    if (job_chain(&j, so.field, so.joint, &c, &d) < 0) {
         if (d.file[0] == '\0')
             snprintf(d.file, sizeof d.file, "%s", argv[first]);
         rc = cmd_fail(&d);
@@ -313,19 +327,13 @@ static int run(int argc, char **argv)
         rc = cmd_fail(&d);
         goto done;
     }
-    status = 0;
-    if (fmt == OUT_JSON)
-        write_json(out.fp, r);
-    else if (fmt == OUT_CSV)
-        write_csv(out.fp, r, c->store_blocks, o.units);
-    else
-        status = write_table(out.fp, r, c->store_blocks, o.units);
+    status = simulate_write(out.fp, r, c->store_blocks, fmt, o.units);
     rc = cmd_out_finish(&out, status, NULL, "out of memory", &d);
 done:
     chain_result_free(r);
     chain_ws_free(w);
     chain_free(c);
-    cmd_sim_free(&cs);
+    job_free(&j);
     return rc;
 }
 

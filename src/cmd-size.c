@@ -14,6 +14,7 @@
 #include "cmd.h"
 #include "design.h"
 #include "drag.h"
+#include "job.h"
 #include "out.h"
 #include "scale.h"
 #include "units.h"
@@ -184,20 +185,18 @@ static void num(struct table *t, double si, enum unit_kind k, enum unit_system u
 }
 
 /* The tables: field and lab per candidate, equivalent lengths, chain layouts. */
-static int write_tables(FILE *fp, const struct scale_result *r, const struct design *des,
-                        enum drag_model m, const struct cmd_opts *o)
+static int write_tables(FILE *fp, const struct scale_result *r, const char *name, enum drag_model m,
+                        enum out_format f, enum unit_system u)
 {
-    enum unit_system u = o->units;
     struct table *t;
     size_t i, k;
     char a[64], b[64], c[64], dd[64];
     int rc = 0;
 
-    if (o->format == OUT_TABLE) {
+    if (f == OUT_TABLE) {
         fprintf(fp, "%s%smodel %s: factor %.4g = section %s / lab bent pipe %s\n",
-                des->name && des->name[0] ? des->name : "", des->name && des->name[0] ? ", " : "",
-                drag_model_name(m), r->factor,
-                units_format(a, sizeof a, r->section_length, UNIT_LENGTH, u, 1),
+                name && name[0] ? name : "", name && name[0] ? ", " : "", drag_model_name(m),
+                r->factor, units_format(a, sizeof a, r->section_length, UNIT_LENGTH, u, 1),
                 units_format(b, sizeof b, r->lab_length, UNIT_LENGTH, u, 2));
         fprintf(fp, "lab trip %s at %s; tightest lab radius %s at lab MD %s\n\n",
                 units_format(a, sizeof a, r->trip_distance, UNIT_LENGTH, u, 4),
@@ -236,10 +235,10 @@ static int write_tables(FILE *fp, const struct scale_result *r, const struct des
         num(t, cd->lab.stiffness, UNIT_STIFFNESS, u);
         num(t, cd->lab.weight, UNIT_MASS, u);
     }
-    rc |= table_print(t, fp, o->format);
+    rc |= table_print(t, fp, f);
     table_free(t);
 
-    if (o->format == OUT_TABLE)
+    if (f == OUT_TABLE)
         fputs("\nequivalent lengths (chain pipe weighing as much as the lab weight)\n", fp);
     else
         fputc('\n', fp);
@@ -254,10 +253,10 @@ static int write_tables(FILE *fp, const struct scale_result *r, const struct des
         for (k = 0; k < r->nchain; k++)
             num(t, r->cand[i].lab.chain_lengths[k], UNIT_LENGTH, u);
     }
-    rc |= table_print(t, fp, o->format);
+    rc |= table_print(t, fp, f);
     table_free(t);
 
-    if (o->format == OUT_TABLE)
+    if (f == OUT_TABLE)
         fputs("\nchain layouts: (a) weight, (b) inside after the trip, (c) blocks pass the bend\n",
               fp);
     else
@@ -293,51 +292,47 @@ static int write_tables(FILE *fp, const struct scale_result *r, const struct des
             table_str(t, ch->inside_after_trip ? "yes" : "no");
             table_str(t, ch->passes_bend ? "yes" : "no");
         }
-    rc |= table_print(t, fp, o->format);
+    rc |= table_print(t, fp, f);
     table_free(t);
     return rc;
+}
+
+int size_write(FILE *fp, const struct scale_result *r, const char *name, enum drag_model m,
+               enum out_format f, enum unit_system u)
+{
+    if (f != OUT_JSON)
+        return write_tables(fp, r, name, m, f, u);
+    write_json(fp, r, m);
+    return 0;
 }
 
 /* Load the design, size it, write the result. */
 static int run(int argc, char **argv)
 {
-    enum drag_model model = DRAG_SOFT_STRING;
     static const struct option opts[] = {
         {"model", required_argument, NULL, OPT_MODEL},
         {NULL, 0, NULL, 0},
     };
+    struct job_opts jo;
     struct cmd_opts o;
-    struct design *des;
-    struct scale_result *r;
+    struct job j;
     struct out out;
     struct diag d;
     int status, first, rc;
 
     diag_clear(&d);
-    first = cmd_parse(&cmd_size_entry, argc, argv, opts, size_opt, &model, &o, &status);
+    job_opts_init(&jo);
+    jo.full_design = 1;
+    first = cmd_parse(&cmd_size_entry, argc, argv, opts, size_opt, &jo.model, &o, &status);
     if (first < 0)
         return status;
-    des = design_load(argv[first], &d);
-    if (des == NULL)
-        return cmd_fail(&d);
-    r = scale_design(des, model, &d);
-    if (r == NULL) {
-        design_free(des);
+    if (job_load(&j, argv[first], &jo, &d) < 0 || job_run(&j, JOB_SIZE, &d) < 0 ||
+        out_open(&out, o.output, &d) != 0) {
+        job_free(&j);
         return cmd_fail(&d);
     }
-    if (out_open(&out, o.output, &d) != 0) {
-        scale_result_free(r);
-        design_free(des);
-        return cmd_fail(&d);
-    }
-    if (o.format == OUT_JSON) {
-        write_json(out.fp, r, model);
-        rc = 0;
-    } else {
-        rc = write_tables(out.fp, r, des, model, &o);
-    }
-    scale_result_free(r);
-    design_free(des);
+    rc = size_write(out.fp, j.size, j.des->name, jo.model, o.format, o.units);
+    job_free(&j);
     return cmd_out_finish(&out, rc, "", "cannot write the results", &d);
 }
 

@@ -7,11 +7,7 @@
 #include <string.h>
 
 #include "chain.h"
-#include "design.h"
-#include "meascfg.h"
-#include "simcfg.h"
 #include "survey.h"
-#include "yamldoc.h"
 
 extern const struct cmd_entry cmd_survey_entry, cmd_flatten_entry, cmd_catalog_entry,
     cmd_drag_entry, cmd_size_entry, cmd_check_entry, cmd_simulate_entry, cmd_fit_entry,
@@ -320,74 +316,4 @@ int cmd_parse(const struct cmd_entry *e, int argc, char **argv, const struct opt
         return -1;
     }
     return optind;
-}
-
-/* Context of the top-level keys of a simulation-only file (measurements read when meas is set). */
-struct sim_only {
-    struct cmd_sim *s;
-    int meas;
-};
-
-static int h_sim(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
-{
-    return simcfg_parse(y, v, &((struct sim_only *)ctx)->s->own_sim, d);
-}
-
-static int h_meas(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
-{
-    struct sim_only *o = ctx;
-
-    return o->meas ? meascfg_parse(y, v, &o->s->own_meas, d) : 0;
-}
-
-static const struct yamldoc_key sim_only_keys[] = {
-    {"name", YAML_SCALAR_NODE, NULL, 0},
-    {"description", YAML_SCALAR_NODE, NULL, 0},
-    {"simulation", YAML_MAPPING_NODE, h_sim, YAMLDOC_REQUIRED},
-    {"measurements", YAML_MAPPING_NODE, h_meas, 0},
-    {NULL, 0, NULL, 0},
-};
-
-int cmd_sim_load(const char *path, int meas, struct cmd_sim *s, struct diag *d)
-{
-    struct sim_only o = {s, meas};
-    struct yamldoc y;
-    yaml_node_t *root;
-    int rc;
-
-    memset(s, 0, sizeof *s);
-    memset(&y, 0, sizeof y);
-    if (yamldoc_load_file(&y, path, d) < 0) {
-        yamldoc_free(&y);
-        return -1;
-    }
-    root = yamldoc_root(&y);
-    if (yamldoc_expect(&y, root, YAML_MAPPING_NODE, "a design", d) < 0) {
-        yamldoc_free(&y);
-        return -1;
-    }
-    if (yamldoc_map_get(&y, root, "survey") == NULL) {
-        rc = yamldoc_walk_map(&y, root, "the design", sim_only_keys, &o, d);
-        yamldoc_free(&y);
-        s->sim = s->own_sim;
-        s->meas = s->own_meas;
-        return rc;
-    }
-    yamldoc_free(&y);
-    if ((s->des = design_load(path, d)) == NULL)
-        return -1;
-    s->sim = s->des->sim;
-    s->meas = s->des->meas;
-    if (s->sim == NULL)
-        return diag_set(d, EXIT_BAD_INPUT, path, 0, 0,
-                        "the design has no simulation block (see bendrig-design(5))");
-    return 0;
-}
-
-void cmd_sim_free(struct cmd_sim *s)
-{
-    simcfg_free(s->own_sim);
-    meascfg_free(s->own_meas);
-    design_free(s->des);
-    memset(s, 0, sizeof *s);
 }

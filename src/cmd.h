@@ -9,9 +9,11 @@
 #include "out.h"
 #include "units.h"
 
+struct chain_result;
+struct check_result;
 struct design;
-struct meas_config;
-struct sim_config;
+struct job_drag;
+struct scale_result;
 struct survey;
 struct survey_opts;
 
@@ -128,25 +130,23 @@ struct survey *cmd_survey_load_opts(const char *path, const struct survey_opts *
     "  --trajectory ID       WITSML: the trajectory's uid or name (when there are several)\n"
 int cmd_survey_opt(const struct cmd_entry *e, int key, const char *arg, struct survey_opts *so);
 
-/* The DESIGN argument of simulate and fit: a full design or a simulation-only file. */
-struct cmd_sim {
-    struct design *des;           /* the full design (it has `survey:`), else NULL */
-    struct sim_config *sim;       /* the simulation block */
-    struct meas_config *meas;     /* the measurements block, NULL if none (or not read) */
-    struct sim_config *own_sim;   /* the blocks of a simulation-only file, */
-    struct meas_config *own_meas; /* freed by cmd_sim_free() */
-};
-
 /*
- * Load path into s: a full design (it has `survey:`) through design_load,
- * else a file with only `simulation:` (and `measurements:`, parsed when
- * meas is set, else skipped).  Returns 0, or -1 with d set (also when a
- * full design has no simulation block); call cmd_sim_free(s) in either case.
+ * The writers: each command's output over a result, so `bendrig design`
+ * writes the same tables from its one job.  Each returns 0, or nonzero
+ * when writing failed.
  */
-int cmd_sim_load(const char *path, int meas, struct cmd_sim *s, struct diag *d);
-
-/* Free what cmd_sim_load() loaded into s. */
-void cmd_sim_free(struct cmd_sim *s);
+/* The sizing (cmd-size.c); name: the design's name for the table heading. */
+int size_write(FILE *fp, const struct scale_result *r, const char *name, enum drag_model m,
+               enum out_format f, enum unit_system u);
+/* The checks, similarity and bill of materials (cmd-check.c); units are c's. */
+int check_write(FILE *fp, const struct scale_result *r, const struct check_result *c,
+                enum drag_model m, enum out_format f);
+/* The per-candidate drag summary of one model, pulling out (cmd-drag.c). */
+int drag_write(FILE *fp, const struct design *des, const struct job_drag *jd, enum out_format f,
+               enum unit_system u);
+/* The simulated hookload (cmd-simulate.c); blocks: add each block's x and v. */
+int simulate_write(FILE *fp, const struct chain_result *r, int blocks, enum out_format f,
+                   enum unit_system u);
 
 /* Option keys for command-specific long options start here. */
 #define CMD_OPT_BASE 256

@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "meascfg.h"
 #include "scale.h"
 #include "simcfg.h"
 #include "survey.h"
@@ -1005,6 +1006,66 @@ struct design *design_parse(const char *name, const char *buf, size_t len, struc
     struct yamldoc y;
     struct design *des = design_from(&y, name, yamldoc_load_buffer(&y, name, buf, len, d) == 0, d);
 
+    yamldoc_free(&y);
+    return des;
+}
+
+/* Top-level keys of a simulation-only file (no `survey:`): name, simulation, measurements. */
+static int h_only_name(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    struct design *des = ctx;
+
+    free(des->name);
+    des->name = NULL;
+    return yamldoc_strdup(y, v, "name", &des->name, d);
+}
+
+static int h_only_sim(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return simcfg_parse(y, v, &((struct design *)ctx)->sim, d);
+}
+
+static int h_only_meas(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return meascfg_parse(y, v, &((struct design *)ctx)->meas, d);
+}
+
+static const struct yamldoc_key sim_only_keys[] = {
+    {"name", YAML_SCALAR_NODE, h_only_name, 0},
+    {"description", YAML_SCALAR_NODE, NULL, 0},
+    {"simulation", YAML_MAPPING_NODE, h_only_sim, YAMLDOC_REQUIRED},
+    {"measurements", YAML_MAPPING_NODE, h_only_meas, 0},
+    {NULL, 0, NULL, 0},
+};
+
+struct design *design_from_doc(struct yamldoc *y, const char *path, struct diag *d)
+{
+    yaml_node_t *root = yamldoc_root(y);
+    struct design *des;
+
+    if (yamldoc_expect(y, root, YAML_MAPPING_NODE, "a design", d) < 0 ||
+        yamldoc_map_get(y, root, "survey") != NULL)
+        return design_from(y, path, 1, d); /* a full design (or says why it is not one) */
+    des = calloc(1, sizeof *des);
+    if (des == NULL) {
+        diag_set(d, EXIT_SYSTEM, path, 0, 0, "out of memory");
+        return NULL;
+    }
+    snprintf(des->path, sizeof des->path, "%s", path);
+    if (yamldoc_walk_map(y, root, "the design", sim_only_keys, des, d) < 0) {
+        design_free(des);
+        return NULL;
+    }
+    return des;
+}
+
+struct design *design_load_any(const char *path, struct diag *d)
+{
+    struct yamldoc y;
+    struct design *des = NULL;
+
+    if (yamldoc_load_file(&y, path, d) == 0)
+        des = design_from_doc(&y, path, d);
     yamldoc_free(&y);
     return des;
 }

@@ -143,6 +143,23 @@ struct design *design_load(const char *path, struct diag *d);
  */
 struct design *design_parse(const char *name, const char *buf, size_t len, struct diag *d);
 
+/*
+ * The one loader of a DESIGN argument: a full design (it has `survey:`, as
+ * design_load()), or a file with only `simulation:` and `measurements:`
+ * blocks, which gives a design whose survey, traj and catalog are NULL
+ * (only path, name, sim and meas set).  Reads path once.  Returns a new
+ * design (free with design_free) or NULL with d set.
+ */
+struct design *design_load_any(const char *path, struct diag *d);
+
+struct yamldoc;
+/*
+ * As design_load_any() from a document already read into y (path names it
+ * in messages and is the base of relative paths); y stays the caller's.
+ * The hook for overrides applied to the document before loading.
+ */
+struct design *design_from_doc(struct yamldoc *y, const char *path, struct diag *d);
+
 /* Free a design; NULL is a no-op. */
 void design_free(struct design *des);
 

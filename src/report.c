@@ -1,4 +1,4 @@
-/* The design report: collecting the model results, then drawing them page by page. */
+/* The design report: drawing the job's results (job.h) page by page. */
 #include "config.h"
 
 #include "report.h"
@@ -10,17 +10,15 @@
 #include <string.h>
 
 #include "chain.h"
-#include "chainbuild.h"
 #include "design.h"
 #include "fit.h"
+#include "job.h"
 #include "meascfg.h"
 #include "page.h"
 #include "plot.h"
 #include "riglog.h"
-#include "simcfg.h"
 #include "survey.h"
 #include "trajectory.h"
-#include "yamldoc.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -43,7 +41,7 @@
 
 static const char *base_name(const char *p);
 
-static const enum drag_model models[REPORT_NMODELS] = {DRAG_CHORD, DRAG_SOFT_STRING, DRAG_DISCRETE};
+static const enum drag_model models[JOB_NMODELS] = {DRAG_CHORD, DRAG_SOFT_STRING, DRAG_DISCRETE};
 
 /* Copy src into dst of size n, truncated and terminated. */
 static void trunc_copy(char *dst, size_t n, const char *src)
@@ -58,30 +56,8 @@ static void trunc_copy(char *dst, size_t n, const char *src)
     dst[len] = '\0';
 }
 
-/* Free what rd owns; safe on a zeroed struct. */
-void report_data_free(struct report_data *rd)
-{
-    int m;
-
-    scale_result_free(rd->size);
-    check_result_free(rd->check);
-    profile_free(rd->prof);
-    for (m = 0; m < REPORT_NMODELS; m++)
-        free(rd->drag[m].st);
-    chain_result_free(rd->sim);
-    chain_free(rd->sim_chain);
-    for (size_t i = 0; i < rd->nmeas; i++) {
-        riglog_free(rd->meas[i].log);
-        chain_result_free(rd->meas[i].run);
-        chain_result_free(rd->meas[i].run_fit);
-    }
-    free(rd->meas);
-    fit_result_free(rd->fit);
-    memset(rd, 0, sizeof *rd);
-}
-
 /* The chain layout of pair (c, j), or NULL when out of range. */
-static const struct scale_chain *pair_chain(const struct report_data *rd, long c, long j)
+static const struct scale_chain *pair_chain(const struct job *rd, long c, long j)
 {
     if (rd->size == NULL || c < 0 || j < 0 || (size_t)c >= rd->size->ncand ||
         (size_t)j >= rd->size->nchain)
@@ -89,291 +65,7 @@ static const struct scale_chain *pair_chain(const struct report_data *rd, long c
     return &rd->size->cand[c].chain[j];
 }
 
-/* Choose the pair the report recommends: the checks' best, else the one with fewest fails. */
-static void choose_pair(struct report_data *rd)
-{
-    const struct check_result *ck = rd->check;
-    size_t i, best = 0;
-
-    rd->cand = rd->chain = 0;
-    rd->recommended = 0;
-    if (ck == NULL || ck->npair == 0)
-        return;
-    if (ck->best >= 0) {
-        best = (size_t)ck->best;
-        rd->recommended = 1;
-    } else {
-        for (i = 1; i < ck->npair; i++)
-            if (ck->pair[i].fails < ck->pair[best].fails ||
-                (ck->pair[i].fails == ck->pair[best].fails &&
-                 ck->pair[i].warns < ck->pair[best].warns))
-                best = i;
-    }
-    rd->cand = (long)ck->pair[best].cand;
-    rd->chain = (long)ck->pair[best].chain;
-}
-
-int report_collect(const struct design *des, int model, struct report_data *rd, struct diag *d)
-{
-    int m;
-    size_t c;
-    time_t t = page_date();
-    struct tm tm;
-
-    memset(rd, 0, sizeof *rd);
-    rd->des = des;
-    rd->model = model;
-    rd->circulation = des->circulation;
-    gmtime_r(&t, &tm);
-    strftime(rd->date, sizeof rd->date, "%Y-%m-%d", &tm);
-    if (des->survey == NULL) {
-        /* A simulation-only file (report_load): nothing to size. */
-        snprintf(rd->source, sizeof rd->source, "no survey: simulation and measurements only");
-        return 0;
-    }
-    {
-        const char *b = strrchr(des->survey_path, '/');
-        char file[128];
-        trunc_copy(file, sizeof file, b ? b + 1 : des->survey_path);
-        snprintf(rd->source, sizeof rd->source, "survey %s, section MD %.1f to %.1f m", file,
-                 des->section_from, des->section_to);
-    }
-    rd->size = scale_design(des, model, d);
-    if (rd->size == NULL)
-        goto fail;
-    rd->check = check_run(rd->size, d);
-    if (rd->check == NULL)
-        goto fail;
-    choose_pair(rd);
-    rd->prof = profile_flatten(des->traj, des->survey, des->section_from, des->section_to,
-                               FLATTEN_UNROLL, d);
-    if (rd->prof == NULL)
-        goto fail;
-    profile_scale(rd->prof, rd->size->factor);
-
-    /* Every drag model for every candidate; stations kept for the recommended pipe. */
-    for (m = 0; m < REPORT_NMODELS; m++) {
-        struct report_drag *rdg = &rd->drag[m];
-        rdg->model = models[m];
-        rdg->ok = 1;
-        for (c = 0; c < (size_t)des->ncandidates && c < SCALE_MAX_PIPES; c++) {
-            struct diag dd;
-            struct drag_path *path = drag_path_design(des, &des->candidates[c], models[m], 0, &dd);
-            struct drag_station *st;
-            if (path == NULL) {
-                rdg->ok = 0;
-                trunc_copy(rdg->why, sizeof rdg->why, dd.msg);
-                break;
-            }
-            st = calloc(path->n, sizeof *st);
-            if (st == NULL) {
-                drag_path_free(path);
-                diag_set(d, EXIT_SYSTEM, "report", 0, 0, "out of memory");
-                goto fail;
-            }
-            if (drag_run(models[m], DRAG_OUT, path, st, &dd) != 0) {
-                rdg->ok = 0;
-                trunc_copy(rdg->why, sizeof rdg->why, dd.msg);
-                free(st);
-                drag_path_free(path);
-                break;
-            }
-            drag_summarize(path, st, des->section_from, des->section_to, &rdg->sum[c]);
-            if ((long)c == rd->cand) {
-                rdg->st = st;
-                rdg->n = path->n;
-            } else {
-                free(st);
-            }
-            drag_path_free(path);
-        }
-    }
-    return 0;
-fail:
-    report_data_free(rd);
-    return -1;
-}
-
-int report_simulate(struct report_data *rd, struct diag *d)
-{
-    const struct sim_config *sim = rd->des->sim;
-    struct chain *c = NULL;
-    struct chain_ws *w = NULL;
-    struct chain_result *r = NULL;
-
-    if (sim == NULL)
-        return 0;
-    if (sim->source != SIM_CHAIN_LIST && rd->des->survey == NULL)
-        return diag_set(d, EXIT_BAD_INPUT, rd->des->path, 0, 0,
-                        "simulation.chain: lab and field need a design with a survey");
-    if (sim->source != SIM_CHAIN_LIST) {
-        if (chainbuild_from_design(rd->des, sim, 0, NAN, &c, d) < 0)
-            return -1;
-    } else if ((c = simcfg_chain(sim, sim->blocks, sim->nblocks, d)) == NULL) {
-        return -1;
-    }
-    c->store_blocks = 1;
-    if (chain_validate(c, d) < 0)
-        goto fail;
-    w = chain_ws_alloc(c->n);
-    r = chain_result_alloc(c);
-    if (w == NULL || r == NULL) {
-        diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
-        goto fail;
-    }
-    if (chain_run(c, w, r, d) < 0)
-        goto fail;
-    chain_ws_free(w);
-    rd->sim_chain = c;
-    rd->sim = r;
-    return 0;
-fail:
-    chain_result_free(r);
-    chain_ws_free(w);
-    chain_free(c);
-    return -1;
-}
-
-/* Top-level keys of a file without `survey:` (name, simulation, measurements). */
-static int h_name(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
-{
-    struct design *des = ctx;
-
-    free(des->name);
-    return yamldoc_strdup(y, v, "name", &des->name, d);
-}
-
-static int h_sim(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
-{
-    return simcfg_parse(y, v, &((struct design *)ctx)->sim, d);
-}
-
-static int h_meas(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
-{
-    return meascfg_parse(y, v, &((struct design *)ctx)->meas, d);
-}
-
-static const struct yamldoc_key sim_only_keys[] = {
-    {"name", YAML_SCALAR_NODE, h_name, 0},
-    {"description", YAML_SCALAR_NODE, NULL, 0},
-    {"simulation", YAML_MAPPING_NODE, h_sim, YAMLDOC_REQUIRED},
-    {"measurements", YAML_MAPPING_NODE, h_meas, 0},
-    {NULL, 0, NULL, 0},
-};
-
-struct design *report_load(const char *path, struct diag *d)
-{
-    struct yamldoc y;
-    yaml_node_t *root;
-    struct design *des;
-
-    memset(&y, 0, sizeof y);
-    if (yamldoc_load_file(&y, path, d) < 0) {
-        yamldoc_free(&y);
-        return NULL;
-    }
-    root = yamldoc_root(&y);
-    if (yamldoc_expect(&y, root, YAML_MAPPING_NODE, "a design", d) < 0 ||
-        yamldoc_map_get(&y, root, "survey") != NULL) {
-        /* a full design (or not a mapping: design_load says so the same way) */
-        yamldoc_free(&y);
-        return design_load(path, d);
-    }
-    des = calloc(1, sizeof *des);
-    if (des == NULL) {
-        yamldoc_free(&y);
-        diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
-        return NULL;
-    }
-    trunc_copy(des->path, sizeof des->path, path);
-    if (yamldoc_walk_map(&y, root, "the design", sim_only_keys, des, d) < 0) {
-        yamldoc_free(&y);
-        design_free(des);
-        return NULL;
-    }
-    yamldoc_free(&y);
-    return des;
-}
-
-/* Compare one log with the chain c (and its fitted copy cf, may be NULL) into m. */
-static int compare_log(const struct chain *c, const struct chain *cf, double sheave, double wrap,
-                       struct report_meas *m, struct diag *d)
-{
-    const struct riglog *log = m->log;
-
-    if (fit_compare_run(c, log, m->cmp, &m->run, d) < 0)
-        return -1;
-    if (cf == NULL)
-        return 0;
-    if (fit_compare_run(cf, log, m->cmp_fit, &m->run_fit, d) < 0)
-        return -1;
-    /* The fitted sheave multiplies the top load (Euler-Eytelwein capstan, see fit.h). */
-    if (sheave > 0 && log->top != NULL && log->ntop > 0 &&
-        fit_compare(log, m->run_fit, 0, exp(sheave * wrap), &m->cmp_fit[0], d) < 0)
-        return -1;
-    return 0;
-}
-
-int report_compare(struct report_data *rd, struct diag *d)
-{
-    const struct meas_config *mc = rd->des->meas;
-    struct chain *cf = NULL;
-    size_t i;
-
-    if (mc == NULL || mc->nlogs == 0 || rd->sim_chain == NULL)
-        return 0;
-    rd->meas = calloc(mc->nlogs, sizeof *rd->meas);
-    if (rd->meas == NULL)
-        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
-    rd->nmeas = mc->nlogs;
-    for (i = 0; i < mc->nlogs; i++) {
-        struct report_meas *m = &rd->meas[i];
-        m->log = riglog_read(mc->logs[i].path, d);
-        if (m->log == NULL) {
-            /* a file that cannot be read at all: point at the design's log entry */
-            if (d->line == 0) {
-                char msg[sizeof d->msg];
-                trunc_copy(msg, sizeof msg, d->msg);
-                diag_set(d, EXIT_BAD_INPUT, rd->des->path, mc->logs[i].line, mc->logs[i].col,
-                         "cannot read log '%s': %s", mc->logs[i].path, msg);
-            }
-            return -1;
-        }
-        trunc_copy(m->file, sizeof m->file, base_name(mc->logs[i].path));
-    }
-    if (mc->fit_given) {
-        struct diag df;
-        struct riglog **logs = malloc(rd->nmeas * sizeof *logs);
-        if (logs == NULL)
-            return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
-        for (i = 0; i < rd->nmeas; i++)
-            logs[i] = rd->meas[i].log;
-        diag_clear(&df);
-        /* A fit that cannot run is told in the report, not an error of the report. */
-        if (fit_run(rd->sim_chain, (const struct riglog *const *)logs, rd->nmeas, &mc->fit,
-                    &rd->fit, &df) < 0) {
-            rd->fit = NULL;
-            trunc_copy(rd->fit_why, sizeof rd->fit_why, df.msg);
-        }
-        free(logs);
-        if (rd->fit != NULL) {
-            cf = chain_copy(rd->sim_chain);
-            if (cf == NULL)
-                return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
-            fit_apply(rd->fit, cf, &rd->fit_sheave);
-        }
-    }
-    for (i = 0; i < rd->nmeas; i++)
-        if (compare_log(rd->sim_chain, cf, rd->fit_sheave, mc->fit.sheave_wrap, &rd->meas[i], d) <
-            0) {
-            chain_free(cf);
-            return -1;
-        }
-    chain_free(cf);
-    return 0;
-}
-
-void report_layout(const struct report_data *rd, struct layout_input *li)
+void report_layout(const struct job *rd, struct layout_input *li)
 {
     const struct scale_result *r = rd->size;
     const struct scale_chain *ch = pair_chain(rd, rd->cand, rd->chain);
@@ -511,7 +203,7 @@ static void section(struct page_doc *doc, const char *title)
 /* ---- pages ---- */
 
 /* 1. Summary: design, survey, section, factor, the recommended pair and every verdict. */
-static void page_summary(struct page_doc *doc, const struct report_data *rd)
+static void page_summary(struct page_doc *doc, const struct job *rd)
 {
     const struct design *des = rd->des;
     const struct scale_result *r = rd->size;
@@ -607,7 +299,7 @@ static void page_summary(struct page_doc *doc, const struct report_data *rd)
 }
 
 /* 2. Field trajectory: TVD vs horizontal displacement, inclination and DLS vs MD. */
-static void page_trajectory(struct page_doc *doc, const struct report_data *rd)
+static void page_trajectory(struct page_doc *doc, const struct job *rd)
 {
     const struct traj *tr = rd->des->traj;
     size_t n = tr->n, i, a = 0, b = 0;
@@ -666,7 +358,7 @@ done:
 }
 
 /* The chain's blocks as one series with NaN gaps: lab (horiz, tvd) of each block's ends. */
-static size_t chain_series(const struct report_data *rd, const struct scale_chain *ch, double shift,
+static size_t chain_series(const struct job *rd, const struct scale_chain *ch, double shift,
                            double *x, double *y)
 {
     const struct profile *pr = rd->prof;
@@ -694,7 +386,7 @@ static size_t chain_series(const struct report_data *rd, const struct scale_chai
 }
 
 /* 3. Lab profile to scale with the chain before and after the trip. */
-static void page_lab(struct page_doc *doc, const struct report_data *rd)
+static void page_lab(struct page_doc *doc, const struct job *rd)
 {
     const struct scale_result *r = rd->size;
     const struct scale_chain *ch = pair_chain(rd, rd->cand, rd->chain);
@@ -787,7 +479,7 @@ static void page_lab(struct page_doc *doc, const struct report_data *rd)
 }
 
 /* 4. Sizing tables: every Appendix D number per candidate, and the equivalent lengths. */
-static void page_sizing(struct page_doc *doc, const struct report_data *rd)
+static void page_sizing(struct page_doc *doc, const struct job *rd)
 {
     const struct scale_result *r = rd->size;
     struct page_table *t;
@@ -886,11 +578,11 @@ static void page_sizing(struct page_doc *doc, const struct report_data *rd)
 }
 
 /* 5. Static forces: tension and normal force vs MD per model, and the Table 5 comparison. */
-static void page_forces(struct page_doc *doc, const struct report_data *rd)
+static void page_forces(struct page_doc *doc, const struct job *rd)
 {
     const struct scale_result *r = rd->size;
     struct plot pt, pn;
-    double *md[REPORT_NMODELS] = {0}, *ten[REPORT_NMODELS] = {0}, *nrm[REPORT_NMODELS] = {0};
+    double *md[JOB_NMODELS] = {0}, *ten[JOB_NMODELS] = {0}, *nrm[JOB_NMODELS] = {0};
     struct page_table *t;
     size_t i;
     int m;
@@ -905,8 +597,8 @@ static void page_forces(struct page_doc *doc, const struct report_data *rd)
           r->cand[rd->cand].pipe.name);
     plot_init(&pt, "Tension", "MD", "m", "Tension", "kN");
     plot_init(&pn, "Normal force (contact side)", "MD", "m", "Normal force", "N/m");
-    for (m = 0; m < REPORT_NMODELS; m++) {
-        const struct report_drag *g = &rd->drag[m];
+    for (m = 0; m < JOB_NMODELS; m++) {
+        const struct job_drag *g = &rd->drag[m];
         size_t k;
         if (!g->ok || g->st == NULL)
             continue;
@@ -931,9 +623,9 @@ static void page_forces(struct page_doc *doc, const struct report_data *rd)
     }
     /* The staircase x values need their own arrays. */
     {
-        double *sx[REPORT_NMODELS] = {0};
-        for (m = 0; m < REPORT_NMODELS; m++) {
-            const struct report_drag *g = &rd->drag[m];
+        double *sx[JOB_NMODELS] = {0};
+        for (m = 0; m < JOB_NMODELS; m++) {
+            const struct job_drag *g = &rd->drag[m];
             size_t k;
             if (!nrm[m] || g->n < 2)
                 continue;
@@ -953,19 +645,19 @@ static void page_forces(struct page_doc *doc, const struct report_data *rd)
         plot_add_ref(&pn, 0, "N = 0: high side below, low side above");
         page_plot(doc, &pt, PLOT_MID);
         page_plot(doc, &pn, PLOT_MID);
-        for (m = 0; m < REPORT_NMODELS; m++)
+        for (m = 0; m < JOB_NMODELS; m++)
             free(sx[m]);
     }
-    for (m = 0; m < REPORT_NMODELS; m++) {
+    for (m = 0; m < JOB_NMODELS; m++) {
         free(md[m]);
         free(ten[m]);
         free(nrm[m]);
     }
 
     page_heading(doc, 2, "Model comparison over the section (thesis Table 5 style)", 80);
-    t = page_table_alloc(1 + 3 * REPORT_NMODELS);
+    t = page_table_alloc(1 + 3 * JOB_NMODELS);
     page_table_head(t, 0, "Field pipe", 0);
-    for (m = 0; m < REPORT_NMODELS; m++) {
+    for (m = 0; m < JOB_NMODELS; m++) {
         snprintf(head, sizeof head, "%s\nlower [N]", drag_model_name(models[m]));
         page_table_head(t, 1 + 3 * m, head, 2);
         snprintf(head, sizeof head, "%s\nupper [N]", drag_model_name(models[m]));
@@ -975,8 +667,8 @@ static void page_forces(struct page_doc *doc, const struct report_data *rd)
     }
     for (i = 0; i < r->ncand; i++) {
         page_table_add(t, r->cand[i].pipe.name);
-        for (m = 0; m < REPORT_NMODELS; m++) {
-            const struct report_drag *g = &rd->drag[m];
+        for (m = 0; m < JOB_NMODELS; m++) {
+            const struct job_drag *g = &rd->drag[m];
             tnum(t, g->ok ? g->sum[i].lower : NAN, 0);
             tnum(t, g->ok ? g->sum[i].upper : NAN, 0);
             tnum(t, g->ok ? g->sum[i].normal : NAN, 0);
@@ -997,14 +689,14 @@ static void page_forces(struct page_doc *doc, const struct report_data *rd)
              2);
     }
     table_out(doc, t);
-    for (m = 0; m < REPORT_NMODELS; m++)
+    for (m = 0; m < JOB_NMODELS; m++)
         if (!rd->drag[m].ok)
             textf(doc, PAGE_BODY_PT - 1, "%s: not computed: %s", drag_model_name(models[m]),
                   rd->drag[m].why);
 }
 
 /* The parts for future circulation tests (lab.circulation), as numbered in the rig drawing. */
-static void page_circulation(struct page_doc *doc, const struct report_data *rd)
+static void page_circulation(struct page_doc *doc, const struct job *rd)
 {
     struct layout_input li;
     struct layout_part with[LAYOUT_MAX_PARTS], without[LAYOUT_MAX_PARTS];
@@ -1038,7 +730,7 @@ static void page_circulation(struct page_doc *doc, const struct report_data *rd)
 }
 
 /* 6. Checks of the recommended pair, its similarity table and the bill of materials. */
-static void page_checks(struct page_doc *doc, const struct report_data *rd)
+static void page_checks(struct page_doc *doc, const struct job *rd)
 {
     const struct scale_result *r = rd->size;
     const struct check_result *ck = rd->check;
@@ -1126,7 +818,7 @@ static void page_checks(struct page_doc *doc, const struct report_data *rd)
 }
 
 /* 7. The simulated hookload, block displacements and velocities. */
-static void page_simulation(struct page_doc *doc, const struct report_data *rd)
+static void page_simulation(struct page_doc *doc, const struct job *rd)
 {
     const struct chain_result *s = rd->sim;
     struct plot p;
@@ -1198,7 +890,7 @@ static int thin_copy(const double *x, const double *y, size_t n, double f, doubl
 }
 
 /* The comparison table of one log: a row per load cell and run. */
-static void compare_table(struct page_doc *doc, const struct report_meas *m)
+static void compare_table(struct page_doc *doc, const struct job_meas *m)
 {
     static const char *const load[2] = {"top", "bottom"};
     struct page_table *t = page_table_alloc(9);
@@ -1234,7 +926,7 @@ static void compare_table(struct page_doc *doc, const struct report_meas *m)
 }
 
 /* The fitted parameters (bendrig fit) with their standard errors and bounds. */
-static void fit_table(struct page_doc *doc, const struct report_data *rd)
+static void fit_table(struct page_doc *doc, const struct job *rd)
 {
     const struct fit_result *f = rd->fit;
     struct page_table *t = page_table_alloc(6);
@@ -1274,7 +966,7 @@ static void fit_table(struct page_doc *doc, const struct report_data *rd)
 }
 
 /* Measured against simulated loads of every log (issue 8), with the fit when asked for. */
-static void page_measurements(struct page_doc *doc, const struct report_data *rd)
+static void page_measurements(struct page_doc *doc, const struct job *rd)
 {
     char buf[400];
     size_t i;
@@ -1296,7 +988,7 @@ static void page_measurements(struct page_doc *doc, const struct report_data *rd
             textf(doc, PAGE_BODY_PT, "The fit did not run: %s.", rd->fit_why);
     }
     for (i = 0; i < rd->nmeas; i++) {
-        const struct report_meas *m = &rd->meas[i];
+        const struct job_meas *m = &rd->meas[i];
         const struct riglog *log = m->log;
         double *x[6] = {0}, *y[6] = {0};
         int n[6] = {0}, w, s, k = 0;
@@ -1346,7 +1038,7 @@ static void page_measurements(struct page_doc *doc, const struct report_data *rd
 }
 
 /* 1. Summary of a simulation-only file: the chain, its simulation and the logs. */
-static void page_summary_sim(struct page_doc *doc, const struct report_data *rd)
+static void page_summary_sim(struct page_doc *doc, const struct job *rd)
 {
     const struct design *des = rd->des;
     const struct chain *c = rd->sim_chain;
@@ -1387,7 +1079,7 @@ static void page_summary_sim(struct page_doc *doc, const struct report_data *rd)
 }
 
 /* 8. Appendix: the survey with the trajectory, flattening and lab columns. */
-static void page_appendix(struct page_doc *doc, const struct report_data *rd)
+static void page_appendix(struct page_doc *doc, const struct job *rd)
 {
     const struct traj *tr = rd->des->traj;
     const struct profile *pr = rd->prof;
@@ -1452,7 +1144,7 @@ static void page_appendix(struct page_doc *doc, const struct report_data *rd)
     table_out(doc, t);
 }
 
-int report_write(const char *path, const struct report_data *rd, struct diag *d)
+int report_write(const char *path, const struct job *rd, struct diag *d)
 {
     struct page_doc doc;
     struct page_meta m = {0};

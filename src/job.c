@@ -1,0 +1,423 @@
+/* The main job as one pass: load once, compute every result once (see job.h). */
+#include "job.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "chain.h"
+#include "chainbuild.h"
+#include "design.h"
+#include "meascfg.h"
+#include "page.h"
+#include "riglog.h"
+#include "simcfg.h"
+#include "trajectory.h"
+
+static const enum drag_model models[JOB_NMODELS] = {DRAG_CHORD, DRAG_SOFT_STRING, DRAG_DISCRETE};
+
+/* The part of path after its last '/'. */
+static const char *base_name(const char *p)
+{
+    const char *b = strrchr(p, '/');
+
+    return b ? b + 1 : p;
+}
+
+void job_opts_init(struct job_opts *o)
+{
+    memset(o, 0, sizeof *o);
+    o->model = DRAG_SOFT_STRING;
+    o->units = UNITS_SI;
+    o->circulation = -1;
+    o->pair.rule = JOB_PAIR_RECOMMENDED;
+}
+
+void job_free(struct job *j)
+{
+    int m;
+
+    scale_result_free(j->size);
+    check_result_free(j->check);
+    profile_free(j->prof);
+    for (m = 0; m < JOB_NMODELS; m++)
+        free(j->drag[m].st);
+    chain_result_free(j->sim);
+    chain_free(j->sim_chain);
+    for (size_t i = 0; i < j->nmeas; i++) {
+        riglog_free(j->meas[i].log);
+        chain_result_free(j->meas[i].run);
+        chain_result_free(j->meas[i].run_fit);
+    }
+    free(j->meas);
+    fit_result_free(j->fit);
+    design_free(j->des);
+    memset(j, 0, sizeof *j);
+}
+
+int job_load(struct job *j, const char *path, const struct job_opts *o, struct diag *d)
+{
+    const struct design *des;
+    time_t t = page_date();
+    struct tm tm;
+
+    memset(j, 0, sizeof *j);
+    if (o != NULL)
+        j->opts = *o;
+    else
+        job_opts_init(&j->opts);
+    j->model = (int)j->opts.model;
+    gmtime_r(&t, &tm);
+    strftime(j->date, sizeof j->date, "%Y-%m-%d", &tm);
+    j->des = j->opts.full_design ? design_load(path, d) : design_load_any(path, d);
+    if (j->des == NULL)
+        return -1;
+    des = j->des;
+    j->circulation = j->opts.circulation >= 0 ? j->opts.circulation : des->circulation;
+    if (des->survey == NULL) {
+        snprintf(j->source, sizeof j->source, "no survey: simulation and measurements only");
+    } else {
+        char file[128];
+        snprintf(file, sizeof file, "%.*s", (int)sizeof file - 1, base_name(des->survey_path));
+        snprintf(j->source, sizeof j->source, "survey %s, section MD %.1f to %.1f m", file,
+                 des->section_from, des->section_to);
+    }
+    return 0;
+}
+
+/* The least bad pair of the checks: fewest fails, then fewest warnings. */
+static size_t least_bad(const struct check_result *ck)
+{
+    size_t i, best = 0;
+
+    for (i = 1; i < ck->npair; i++)
+        if (ck->pair[i].fails < ck->pair[best].fails ||
+            (ck->pair[i].fails == ck->pair[best].fails && ck->pair[i].warns < ck->pair[best].warns))
+            best = i;
+    return best;
+}
+
+/* The pair named by sel into *cand, *chain; 0, or -1 with d set. */
+static int named_pair(const struct job *j, const struct job_pair_sel *sel, long *cand, long *chain,
+                      struct diag *d)
+{
+    const struct scale_result *r = j->size;
+    size_t i;
+
+    *cand = *chain = -1;
+    for (i = 0; i < r->ncand; i++)
+        if (strcmp(r->cand[i].pipe.name, sel->field) == 0)
+            *cand = (long)i;
+    for (i = 0; i < r->nchain; i++)
+        if (strcmp(r->chain_pipe[i].name, sel->chain) == 0)
+            *chain = (long)i;
+    if (*cand < 0)
+        return diag_set(d, EXIT_USAGE, NULL, 0, 0, "--pair: '%s' is not a field candidate",
+                        sel->field);
+    if (*chain < 0)
+        return diag_set(d, EXIT_USAGE, NULL, 0, 0, "--pair: '%s' is not a chain pipe", sel->chain);
+    return 0;
+}
+
+/* Choose the pair of opts.pair: the checks' best, else the one with fewest fails; or by name. */
+static int choose_pair(struct job *j, struct diag *d)
+{
+    const struct check_result *ck = j->check;
+    size_t i, best;
+
+    j->cand = j->chain = 0;
+    j->recommended = 0;
+    if (j->opts.pair.rule == JOB_PAIR_NAMED) {
+        if (named_pair(j, &j->opts.pair, &j->cand, &j->chain, d) < 0)
+            return -1;
+        for (i = 0; i < ck->npair; i++)
+            if (ck->pair[i].cand == (size_t)j->cand && ck->pair[i].chain == (size_t)j->chain)
+                j->recommended = ck->pair[i].fails == 0;
+        return 0;
+    }
+    if (ck->npair == 0)
+        return 0;
+    if (ck->best >= 0) {
+        best = (size_t)ck->best;
+        j->recommended = 1;
+    } else {
+        best = least_bad(ck);
+    }
+    j->cand = (long)ck->pair[best].cand;
+    j->chain = (long)ck->pair[best].chain;
+    return 0;
+}
+
+/* Run drag model m for every candidate into jd; stations kept for the chosen one. */
+static int run_drag(struct job *j, int m, struct diag *d)
+{
+    const struct design *des = j->des;
+    struct job_drag *jd = &j->drag[m];
+    size_t c;
+
+    jd->model = models[m];
+    jd->ok = 1;
+    for (c = 0; c < (size_t)des->ncandidates && c < SCALE_MAX_PIPES; c++) {
+        struct diag dd;
+        struct drag_path *path = drag_path_design(des, &des->candidates[c], models[m], 0, &dd);
+        struct drag_station *st;
+        if (path == NULL) {
+            jd->ok = 0;
+            snprintf(jd->why, sizeof jd->why, "%.*s", (int)sizeof jd->why - 1, dd.msg);
+            return 0;
+        }
+        st = calloc(path->n, sizeof *st);
+        if (st == NULL) {
+            drag_path_free(path);
+            return diag_set(d, EXIT_SYSTEM, des->path, 0, 0, "out of memory");
+        }
+        if (drag_run(models[m], DRAG_OUT, path, st, &dd) != 0) {
+            jd->ok = 0;
+            snprintf(jd->why, sizeof jd->why, "%.*s", (int)sizeof jd->why - 1, dd.msg);
+            free(st);
+            drag_path_free(path);
+            return 0;
+        }
+        drag_summarize(path, st, des->section_from, des->section_to, &jd->sum[c]);
+        if ((long)c == j->cand) {
+            jd->st = st;
+            jd->n = path->n;
+        } else {
+            free(st);
+        }
+        drag_path_free(path);
+    }
+    return 0;
+}
+
+int job_needs_sizing_for_sim(const struct job *j)
+{
+    return j->des->sim != NULL && j->des->sim->source == SIM_CHAIN_LAB;
+}
+
+int job_chain(struct job *j, int field, double joint, struct chain **out, struct diag *d)
+{
+    struct chainbuild_pair pair;
+    const struct design *des = j->des;
+
+    *out = NULL;
+    if (des->sim == NULL)
+        return diag_set(d, EXIT_BAD_INPUT, des->path, 0, 0,
+                        "the design has no simulation block (see bendrig-design(5))");
+    if (!field && job_needs_sizing_for_sim(j) && des->survey != NULL) {
+        if (job_run(j, JOB_CHECK, d) < 0)
+            return -1;
+        if (j->opts.pair.rule == JOB_PAIR_RECOMMENDED && !j->recommended)
+            return diag_set(d, EXIT_BAD_INPUT, des->path, 0, 0,
+                            "no (field pipe, chain pipe) pair passes the checks, so there is "
+                            "no lab chain to simulate (see bendrig check)");
+    }
+    pair.size = j->size;
+    pair.cand = j->cand;
+    pair.chain = j->chain;
+    return chainbuild_from_design(des, des->sim, field, joint, &pair, out, d);
+}
+
+/* Build and run the simulation block's chain (blocks stored for the report). */
+static int run_simulation(struct job *j, struct diag *d)
+{
+    const struct sim_config *sim = j->des->sim;
+    struct chain *c = NULL;
+    struct chain_ws *w = NULL;
+    struct chain_result *r = NULL;
+
+    if (sim == NULL)
+        return 0;
+    if (sim->source != SIM_CHAIN_LIST && j->des->survey == NULL)
+        return diag_set(d, EXIT_BAD_INPUT, j->des->path, 0, 0,
+                        "simulation.chain: lab and field need a design with a survey");
+    if (job_chain(j, 0, NAN, &c, d) < 0)
+        return -1;
+    c->store_blocks = 1;
+    if (chain_validate(c, d) < 0)
+        goto fail;
+    w = chain_ws_alloc(c->n);
+    r = chain_result_alloc(c);
+    if (w == NULL || r == NULL) {
+        diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        goto fail;
+    }
+    if (chain_run(c, w, r, d) < 0)
+        goto fail;
+    chain_ws_free(w);
+    j->sim_chain = c;
+    j->sim = r;
+    return 0;
+fail:
+    chain_result_free(r);
+    chain_ws_free(w);
+    chain_free(c);
+    return -1;
+}
+
+/* Compare one log with the chain c (and its fitted copy cf, may be NULL) into m. */
+static int compare_log(const struct chain *c, const struct chain *cf, double sheave, double wrap,
+                       struct job_meas *m, struct diag *d)
+{
+    const struct riglog *log = m->log;
+
+    if (fit_compare_run(c, log, m->cmp, &m->run, d) < 0)
+        return -1;
+    if (cf == NULL)
+        return 0;
+    if (fit_compare_run(cf, log, m->cmp_fit, &m->run_fit, d) < 0)
+        return -1;
+    /* The fitted sheave multiplies the top load (Euler-Eytelwein capstan, see fit.h). */
+    if (sheave > 0 && log->top != NULL && log->ntop > 0 &&
+        fit_compare(log, m->run_fit, 0, exp(sheave * wrap), &m->cmp_fit[0], d) < 0)
+        return -1;
+    return 0;
+}
+
+/* Read every log of the measurements block into j->meas; 0, or -1 with d set. */
+static int read_logs(struct job *j, const struct meas_config *mc, struct diag *d)
+{
+    size_t i;
+
+    j->meas = calloc(mc->nlogs, sizeof *j->meas);
+    if (j->meas == NULL)
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+    j->nmeas = mc->nlogs;
+    for (i = 0; i < mc->nlogs; i++) {
+        struct job_meas *m = &j->meas[i];
+        m->log = riglog_read(mc->logs[i].path, d);
+        if (m->log == NULL) {
+            /* a file that cannot be read at all: point at the design's log entry */
+            if (d->line == 0) {
+                char msg[sizeof d->msg];
+                snprintf(msg, sizeof msg, "%.*s", (int)sizeof msg - 1, d->msg);
+                diag_set(d, EXIT_BAD_INPUT, j->des->path, mc->logs[i].line, mc->logs[i].col,
+                         "cannot read log '%s': %s", mc->logs[i].path, msg);
+            }
+            return -1;
+        }
+        snprintf(m->file, sizeof m->file, "%.*s", (int)sizeof m->file - 1,
+                 base_name(mc->logs[i].path));
+    }
+    return 0;
+}
+
+/* The calibration the design asks for; a fit that cannot run is told, not an error. */
+static int run_fit(struct job *j, const struct meas_config *mc, struct chain **cf, struct diag *d)
+{
+    struct riglog **logs = malloc(j->nmeas * sizeof *logs);
+    struct diag df;
+    size_t i;
+
+    *cf = NULL;
+    if (logs == NULL)
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+    for (i = 0; i < j->nmeas; i++)
+        logs[i] = j->meas[i].log;
+    diag_clear(&df);
+    if (fit_run(j->sim_chain, (const struct riglog *const *)logs, j->nmeas, &mc->fit, &j->fit,
+                &df) < 0) {
+        j->fit = NULL;
+        snprintf(j->fit_why, sizeof j->fit_why, "%.*s", (int)sizeof j->fit_why - 1, df.msg);
+    }
+    free(logs);
+    if (j->fit == NULL)
+        return 0;
+    *cf = chain_copy(j->sim_chain);
+    if (*cf == NULL)
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+    fit_apply(j->fit, *cf, &j->fit_sheave);
+    return 0;
+}
+
+/* The rig logs against the simulation, with the fitted chain when the design fits. */
+static int run_compare(struct job *j, struct diag *d)
+{
+    const struct meas_config *mc = j->des->meas;
+    struct chain *cf = NULL;
+    size_t i;
+    int rc = 0;
+
+    if (mc == NULL || mc->nlogs == 0 || j->sim_chain == NULL)
+        return 0;
+    if (read_logs(j, mc, d) < 0)
+        return -1;
+    if (mc->fit_given && run_fit(j, mc, &cf, d) < 0)
+        return -1;
+    for (i = 0; i < j->nmeas && rc == 0; i++)
+        rc = compare_log(j->sim_chain, cf, j->fit_sheave, mc->fit.sheave_wrap, &j->meas[i], d);
+    chain_free(cf);
+    return rc;
+}
+
+/* The steps implied by steps (each with what it needs), for design des. */
+static unsigned closure(const struct job *j, unsigned steps)
+{
+    if (steps & JOB_COMPARE)
+        steps |= JOB_SIMULATE;
+    if ((steps & JOB_SIMULATE) && job_needs_sizing_for_sim(j))
+        steps |= JOB_CHECK;
+    if (steps & JOB_DRAG)
+        steps |= JOB_CHECK;
+    if (steps & (JOB_CHECK | JOB_PROFILE))
+        steps |= JOB_SIZE;
+    if (j->des->survey == NULL) /* a simulation-only file: nothing to size */
+        steps &= ~(unsigned)(JOB_SIZE | JOB_CHECK | JOB_PROFILE | JOB_DRAG);
+    return steps & ~j->done;
+}
+
+/* The sizing steps: size, check and choose the pair, flatten the section. */
+static int run_sizing(struct job *j, unsigned todo, struct diag *d)
+{
+    const struct design *des = j->des;
+
+    if (todo & JOB_SIZE) {
+        if ((j->size = scale_design(des, j->opts.model, d)) == NULL)
+            return -1;
+        j->done |= JOB_SIZE;
+    }
+    if (todo & JOB_CHECK) {
+        if ((j->check = check_run_units(j->size, j->opts.units, d)) == NULL)
+            return -1;
+        if (choose_pair(j, d) < 0)
+            return -1;
+        j->done |= JOB_CHECK;
+    }
+    if (todo & JOB_PROFILE) {
+        j->prof = profile_flatten(des->traj, des->survey, des->section_from, des->section_to,
+                                  FLATTEN_UNROLL, d);
+        if (j->prof == NULL)
+            return -1;
+        profile_scale(j->prof, j->size->factor);
+        j->done |= JOB_PROFILE;
+    }
+    return 0;
+}
+
+int job_run(struct job *j, unsigned steps, struct diag *d)
+{
+    unsigned todo = closure(j, steps);
+    int m;
+
+    if (run_sizing(j, todo, d) < 0)
+        return -1;
+    if (todo & JOB_DRAG) {
+        for (m = 0; m < JOB_NMODELS; m++)
+            if (run_drag(j, m, d) < 0)
+                return -1;
+        j->done |= JOB_DRAG;
+    }
+    if (todo & JOB_SIMULATE) {
+        if (run_simulation(j, d) < 0)
+            return -1;
+        j->done |= JOB_SIMULATE;
+    }
+    if (todo & JOB_COMPARE) {
+        if (run_compare(j, d) < 0)
+            return -1;
+        j->done |= JOB_COMPARE;
+    }
+    return 0;
+}

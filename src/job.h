@@ -1,0 +1,160 @@
+/*
+ * The main job as one pass: load a design once, compute every result the
+ * commands need once (sizing, checks, the flattened section, every drag
+ * model, the simulation, the comparison with rig logs and the fit), and keep
+ * them in one struct job.  The job owns its results; the writers (cmd-*.c)
+ * and the renderers (report.c, layout.c) only read them, so no two outputs
+ * of one run can disagree.  A command runs the pass cut short where its
+ * output needs no more (job_run's steps).
+ *
+ * Who owns what in here (add your fields in your block, do not reorder
+ * others'):
+ *  - pipeline (issue 11): the loader, the steps, struct job_opts, the blocks
+ *    marked "pipeline" below.
+ *  - similitude (issue 12): the rig model and the verification runs under
+ *    both laws (thesis, froude), and the hkl writer's input: add them in the
+ *    "similitude" block and a step bit of your own.
+ *  - orderable (issue 13): `--pair FIELD,CHAIN` fills job_opts.pair (the
+ *    selection itself is job_choose_pair) and the inverse solve ("orderable").
+ *  - issue 16: `--set KEY=VALUE` overrides go into job_opts.set and are
+ *    applied to the YAML document in job_load between reading the file and
+ *    design_from_doc().
+ */
+#ifndef BENDRIG_JOB_H
+#define BENDRIG_JOB_H
+
+#include <stddef.h>
+
+#include "check.h"
+#include "diag.h"
+#include "drag.h"
+#include "fit.h"
+#include "scale.h"
+#include "units.h"
+
+struct chain;
+struct chain_result;
+struct design;
+struct profile;
+struct riglog;
+
+/* Static drag models the job runs (chord, soft-string, discrete: enum drag_model order). */
+#define JOB_NMODELS 3
+/* Longest pipe name in a pair selection, with its NUL. */
+#define JOB_PIPE_NAME_MAX 64
+
+/* What job_run computes; each step pulls in the ones it needs. */
+enum job_step {
+    JOB_SIZE = 1 << 0,     /* sizing of every pair with opts.model (scale_design) */
+    JOB_CHECK = 1 << 1,    /* checks, and the pair (job_choose_pair); needs JOB_SIZE */
+    JOB_PROFILE = 1 << 2,  /* the section flattened (unroll), lab columns set; JOB_SIZE */
+    JOB_DRAG = 1 << 3,     /* every drag model for every candidate; JOB_CHECK */
+    JOB_SIMULATE = 1 << 4, /* the simulation block's chain and run; JOB_CHECK for chain: lab */
+    JOB_COMPARE = 1 << 5,  /* rig logs against the simulation, and the fit; JOB_SIMULATE */
+    JOB_ALL = (1 << 6) - 1
+};
+
+/* How the job chooses the (field pipe, chain pipe) pair it simulates and draws. */
+enum job_pair_rule {
+    JOB_PAIR_RECOMMENDED, /* the checks' best passing pair, else the one with fewest fails */
+    JOB_PAIR_NAMED        /* pair.field and pair.chain by name (orderable: --pair) */
+};
+
+struct job_pair_sel {
+    enum job_pair_rule rule;
+    char field[JOB_PIPE_NAME_MAX]; /* JOB_PAIR_NAMED: candidate name */
+    char chain[JOB_PIPE_NAME_MAX]; /* JOB_PAIR_NAMED: chain pipe name */
+};
+
+/* The run's settings (from the command line). */
+struct job_opts {
+    /* -- pipeline */
+    enum drag_model model;    /* drag model of the sizing (default soft-string) */
+    enum unit_system units;   /* units of the checks' texts (check_run_units) */
+    int circulation;          /* -1 = the design's lab.circulation, else 0/1 */
+    struct job_pair_sel pair; /* which pair to simulate and draw */
+    int full_design;          /* 1: the file must be a full design (design_load's messages) */
+    /* -- issue 16: --set overrides, applied to the document before loading */
+};
+
+/* Per-station forces of one drag model along the chosen field pipe's path. */
+struct job_drag {
+    enum drag_model model;
+    size_t n;
+    struct drag_station *st;                  /* n stations, owned (the chosen candidate) */
+    struct drag_summary sum[SCALE_MAX_PIPES]; /* per field candidate, over the section */
+    int ok;                                   /* 0 when the model failed (see why) */
+    char why[160];
+};
+
+/* One rig log of the design's `measurements:` block against the simulation (issue 8). */
+struct job_meas {
+    char file[256];                /* the log's file name */
+    struct riglog *log;            /* owned */
+    struct chain_result *run;      /* owned: the design's chain driven by the log's position */
+    struct fit_compare cmp[2];     /* top, bottom (n = 0 when the log lacks that load) */
+    struct chain_result *run_fit;  /* owned: the same with the fitted parameters, or NULL */
+    struct fit_compare cmp_fit[2]; /* of run_fit */
+};
+
+/* Every result of one run.  Zero it, then job_load(); free with job_free(). */
+struct job {
+    /* -- pipeline */
+    struct design *des;         /* owned (job_load) */
+    struct job_opts opts;       /* copy of the run's settings */
+    unsigned done;              /* the steps computed (enum job_step bits) */
+    int model;                  /* drag model of the sizing (enum drag_model) */
+    struct scale_result *size;  /* owned: the one sizing every output uses */
+    struct check_result *check; /* owned */
+    struct profile *prof;       /* owned: the section flattened (unroll), lab columns set */
+    struct job_drag drag[JOB_NMODELS];
+    long cand, chain;         /* the chosen pair (opts.pair) */
+    int recommended;          /* 1 when that pair passes every check */
+    struct chain *sim_chain;  /* owned; NULL when not simulated */
+    struct chain_result *sim; /* owned; NULL when not simulated */
+    int circulation;          /* 1: the rig has the circulation-test parts */
+    size_t nmeas;             /* logs compared, 0 when none */
+    struct job_meas *meas;    /* owned, nmeas entries */
+    struct fit_result *fit;   /* owned: the calibration the design asks for, or NULL */
+    double fit_sheave;        /* fitted sheave friction factor (0 when not fitted) */
+    char fit_why[256];        /* why the fit is missing when it was asked for ("" = ok) */
+    char date[32];            /* YYYY-MM-DD of the document date */
+    char source[256];         /* "survey FILE, section MD a to b m" */
+    /* -- similitude (issue 12): rig model, verification runs (thesis, froude) */
+    /* -- orderable (issue 13): inverse solve */
+};
+
+/* The default settings: soft-string, SI, the design's circulation, the recommended pair. */
+void job_opts_init(struct job_opts *o);
+
+/*
+ * Load path (a full design or a simulation-only file, design_load_any) into
+ * j, reading each file once.  Returns 0, or -1 with d set; call job_free(j)
+ * in either case.
+ */
+int job_load(struct job *j, const char *path, const struct job_opts *o, struct diag *d);
+
+/*
+ * Compute the steps (enum job_step bits, with what they need) not yet
+ * done.  A simulation-only file has nothing to size: the sizing steps are
+ * skipped.  Returns 0, or -1 with d set.
+ */
+int job_run(struct job *j, unsigned steps, struct diag *d);
+
+/*
+ * Build the chain the design's simulation block asks for (field: the field
+ * string instead; joint: its joint length, NAN = the block's).  `chain:
+ * lab` takes the job's chosen pair from its sizing (running JOB_CHECK when
+ * not done yet), so the simulated chain is the one every writer prints.
+ * Returns 0 with a new chain in *out (caller frees), or -1 with d set (also
+ * when the design has no simulation block).
+ */
+int job_chain(struct job *j, int field, double joint, struct chain **out, struct diag *d);
+
+/* 1 when the design's simulation builds its chain from the sizing (`chain: lab`). */
+int job_needs_sizing_for_sim(const struct job *j);
+
+/* Free what j owns; safe on a zeroed struct. */
+void job_free(struct job *j);
+
+#endif
