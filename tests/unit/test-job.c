@@ -63,8 +63,8 @@ static void test_chord_one_sizing(void)
                 "lab chain = the pair's blocks + counterweight")) {
         test_rel(ch->block[0].mass, c->lab.counterweight, 1e-12,
                  "simulated counterweight = size.csv's (one sizing)");
-        test_rel(ch->block[1].mass, c->chain[j.chain].block[c->chain[j.chain].nblock - 1].mass,
-                 1e-12, "simulated deepest rigid block = the sizing's");
+        test_rel(ch->block[1].mass, c->chain[j.chain].block[0].mass, 1e-12,
+                 "simulated deepest rigid block = the sizing's");
     }
     test_ok(j.sim != NULL && j.sim->n_out > 0, "simulated");
     /* the report's drag data: the sizing model's forces are the sizing's field forces */

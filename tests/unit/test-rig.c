@@ -11,9 +11,9 @@
 #include <string.h>
 
 #include "chain.h"
-#include "chainbuild.h"
 #include "check.h"
 #include "design.h"
+#include "job.h"
 #include "scale.h"
 #include "simcfg.h"
 #include "testlib.h"
@@ -29,18 +29,21 @@
 static void test_lab_order(void)
 {
     struct diag d = {0};
-    struct design *des = design_load(SRCDIR "/tests/data/sim/c47-lab.yaml", &d);
+    struct job j;
     struct chain *c = NULL;
     double F[16];
     size_t k;
 
-    if (!test_ok(des != NULL && des->sim != NULL, "C-47 lab design loads")) {
-        design_free(des);
+    /* the job sizes the design and builds the chain from its chosen pair */
+    if (!test_ok(job_load(&j, SRCDIR "/tests/data/sim/c47-lab.yaml", NULL, &d) == 0 &&
+                     j.des->sim != NULL,
+                 "C-47 lab design loads")) {
+        job_free(&j);
         return;
     }
-    if (!test_ok(chainbuild_from_design(des, des->sim, 0, NAN, &c, &d) == 0 && c->n == 5,
+    if (!test_ok(job_chain(&j, 0, NAN, &c, &d) == 0 && c->n == 5,
                  "chain: lab builds counterweight + 4 blocks")) {
-        design_free(des);
+        job_free(&j);
         return;
     }
     /* deepest first: inclination grows down the build-up, so the block above the
@@ -56,7 +59,7 @@ static void test_lab_order(void)
     chain_static_forces(c, CHAIN_INIT_STATIC, F);
     test_abs(F[c->n - 1], 2069.41, HKL_TOL, "static HKL, counterweight pulling F");
     chain_free(c);
-    design_free(des);
+    job_free(&j);
 }
 
 /* designs/c47-buildup.yaml with `lab.scaling: law` (read from the file, the key inserted). */
