@@ -18,6 +18,13 @@
 
 /* Rig geometry not given by the design (m): chosen here, named, and drawn to scale. */
 #define LAYOUT_SAMPLES 240 /* points along the bent pipe's centre line */
+/* Narrowest chain drawn (pt), and the gap between the pipe and the chain after the trip. */
+#define CHAIN_MIN_PT 2.5
+#define CHAIN_GAP_PT 2.5
+/* Detail A: least height of its box, the bore's height on paper (pt), samples per wall. */
+#define DETAIL_MIN_H 90.0
+#define DETAIL_BORE_PT 56.0
+#define DETAIL_SAMPLES 60
 /* Sheet layout (pt): margin, width of the parts column, balloon radius, type sizes. */
 #define SHEET_MARGIN 24.0
 #define SHEET_COLUMN 232.0
@@ -26,6 +33,10 @@
 #define TEXT_PT 7.0
 #define SMALL_PT 6.2
 #define TITLE_PT 10.0
+/* The design name in the title block: wrapped to at most this many lines, shrunk down to
+   TITLE_MIN_PT first (a 120-character name takes 3 lines at 8 pt). */
+#define TITLE_MAX_LINES 3
+#define TITLE_MIN_PT 6.5
 /* The page transform: metres to points. */
 struct view {
     double s;      /* pt per m on paper */
@@ -152,51 +163,70 @@ static void spring(cairo_t *cr, double ax, double ay, double bx, double by, doub
     cairo_line_to(cr, bx, by);
 }
 
-/* Draw the chain with its blocks shifted up by shift (m of lab MD); dashed outlines when ghost. */
+/* A rigid block as a closed path: a rectangle w pt wide along the page chord a-b. */
+static void chain_block_path(cairo_t *cr, double ax, double ay, double bx, double by, double w)
+{
+    double len = hypot(bx - ax, by - ay), ux, uy;
+
+    if (len <= 0)
+        return;
+    ux = (bx - ax) / len * w / 2, uy = (by - ay) / len * w / 2;
+    cairo_move_to(cr, ax - uy, ay + ux);
+    cairo_line_to(cr, bx - uy, by + ux);
+    cairo_line_to(cr, bx + uy, by - ux);
+    cairo_line_to(cr, ax + uy, ay - ux);
+    cairo_close_path(cr);
+}
+
+/* Fill and outline the current block path: red at the start, pale blue after the trip. */
+static void chain_block_paint(cairo_t *cr, int after)
+{
+    if (after)
+        cairo_set_source_rgb(cr, 0.72, 0.82, 0.98);
+    else
+        cairo_set_source_rgb(cr, 0.70, 0.12, 0.10);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, after ? 0.05 : 0.35, after ? 0.15 : 0.05, after ? 0.45 : 0.05);
+    cairo_set_line_width(cr, after ? 0.6 : 0.3);
+    cairo_stroke(cr);
+}
+
+/*
+ * Draw the chain with its blocks moved up the pipe by shift (m of lab MD).  After the
+ * trip (after = 1) the chain is drawn beside the pipe, offset off pt to the inside of
+ * the bend, so that the two states do not hide each other.
+ */
 static void draw_chain(cairo_t *cr, const struct view *v, const struct layout_geom *g,
-                       const struct layout_input *in, double shift, int ghost,
+                       const struct layout_input *in, double shift, int after, double off,
                        struct plot_placer *pl)
 {
-    static const double dash[] = {2.0, 1.5};
-    double w = fmax(in->chain_od * v->s, 1.2), prevx = 0, prevy = 0;
-    int i, first = 1;
+    double w = fmax(in->chain_od * v->s, CHAIN_MIN_PT), prevx = 0, prevy = 0;
+    int i;
 
     for (i = 0; i < in->nblock; i++) {
         struct layout_seg b;
-        double ax, ay, bx, by, len, ux, uy;
+        double ax, ay, bx, by, len, nx = 0, ny = 0;
         layout_geom_block(g, in, i, shift, &b);
         ax = PX(v, b.x0), ay = PY(v, b.z0), bx = PX(v, b.x1), by = PY(v, b.z1);
-        if (!first) {
-            cairo_set_line_width(cr, 0.35);
-            cairo_set_dash(cr, ghost ? dash : NULL, ghost ? 2 : 0, 0);
-            cairo_set_source_rgb(cr, ghost ? 0.35 : 0.1, 0.35, ghost ? 0.35 : 0.1);
-            spring(cr, prevx, prevy, ax, ay, w * 0.9);
+        len = hypot(bx - ax, by - ay);
+        if (after && len > 0) {
+            /* the chord's normal toward the inside of a build: (dz, -dx) */
+            nx = (by - ay) / len * off, ny = -(bx - ax) / len * off;
+            ax += nx, ay += ny, bx += nx, by += ny;
+        }
+        if (i > 0) {
+            cairo_set_line_width(cr, 0.5);
+            cairo_set_source_rgb(cr, 0.0, 0.42, 0.12);
+            spring(cr, prevx, prevy, ax, ay, w * 0.8);
             cairo_stroke(cr);
         }
-        first = 0;
         prevx = bx, prevy = by;
-        /* A straight rigid block: a rectangle along its chord, chain OD wide. */
-        len = hypot(bx - ax, by - ay);
         if (len <= 0)
             continue;
-        ux = (bx - ax) / len * w / 2, uy = (by - ay) / len * w / 2;
-        cairo_move_to(cr, ax - uy, ay + ux);
-        cairo_line_to(cr, bx - uy, by + ux);
-        cairo_line_to(cr, bx + uy, by - ux);
-        cairo_line_to(cr, ax + uy, ay - ux);
-        cairo_close_path(cr);
-        if (ghost) {
-            cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
-            cairo_set_line_width(cr, 0.45);
-            cairo_set_dash(cr, dash, 2, 0);
-            cairo_stroke(cr);
-        } else {
-            cairo_set_source_rgb(cr, 0.70, 0.12, 0.10);
-            cairo_fill(cr);
-            rec_box(pl, fmin(ax, bx) - w, fmin(ay, by) - w, fmax(ax, bx) + w, fmax(ay, by) + w);
-        }
+        chain_block_path(cr, ax, ay, bx, by, w);
+        chain_block_paint(cr, after);
+        rec_box(pl, fmin(ax, bx) - w, fmin(ay, by) - w, fmax(ax, bx) + w, fmax(ay, by) + w);
     }
-    cairo_set_dash(cr, NULL, 0, 0);
 }
 
 /* A scaffold frame: two legs, a top beam, and cross braces (light, behind the rig). */
@@ -333,103 +363,226 @@ static void balloon(cairo_t *cr, PangoLayout *l, struct plot_placer *pl, int n, 
     pango_layout_set_width(l, -1);
     show(cr, l, buf, cx, cy, 0.5, 0.5);
 }
-/* Draw the parts list and the title block in the right column; returns 0. */
-static void draw_column(cairo_t *cr, PangoLayout *l, const struct layout_input *in, double x,
-                        double y, double w, double h, double scale_n)
+/* Detail A: the block in the tightest part of the bend at the start of the trip, pushed out
+   against the outer wall, in the box (x, y, w, h): block length, bore, clearance, gap. */
+static void draw_detail(cairo_t *cr, PangoLayout *l, const struct layout_geom *g,
+                        const struct layout_input *in, double x, double y, double w, double h)
+{
+    struct layout_detail d;
+    struct plot_placer pl;
+    struct plot_rect box = {x, y, x + w, y + h};
+    double R, ri, ro, dout, U, sx, sy, xc, yc, ytxt, hd;
+    char buf[512];
+    int k, side;
+
+    layout_geom_detail(g, in, &d);
+    if (d.block < 0 || h < DETAIL_MIN_H || !(d.casing_id > 0) || !(d.length > 0))
+        return;
+    R = isfinite(d.radius) ? d.radius : 1e6 * d.length; /* straight: a huge radius */
+    ri = R - d.casing_id / 2, ro = R + d.casing_id / 2;
+    dout = sqrt(ro * ro - d.length * d.length / 4); /* block's outer side, from the centre */
+    set_font(l, TEXT_PT, 1);
+    pango_layout_set_width(l, (int)(w * PANGO_SCALE));
+    snprintf(buf, sizeof buf, "Detail A: block %d of %d from the top, tightest bend", d.block + 1,
+             in->nblock);
+    hd = show(cr, l, buf, x, y, 0, 0) + 2;
+    y += hd, h -= hd;
+    /* Scales: the length across the box, the bore DETAIL_BORE_PT high. */
+    U = 0.62 * d.length;
+    sx = (w - 24) / (2 * U);
+    sy = DETAIL_BORE_PT / d.casing_id;
+    set_font(l, SMALL_PT, 0);
+    snprintf(buf, sizeof buf,
+             "Block length %.3f m, OD %.1f mm; bore ID %.1f mm; bend radius %.2f m; "
+             "clearance c = ID - OD = %.1f mm.  Pushed against the outer wall, the block "
+             "leaves a gap of %.1f mm at mid-length (the wall sags %.1f mm over it)%s.  Rule "
+             "(c): blocks up to %.3f m pass.  Radial scale exaggerated x%.0f.",
+             d.length, d.chain_od * 1e3, d.casing_id * 1e3, d.radius, d.clearance * 1e3,
+             d.gap * 1e3, d.sag * 1e3, d.gap < 0 ? ": the block does NOT pass" : "", d.max_length,
+             sy / sx);
+    markup_size(l, buf, &hd, &hd);
+    ytxt = y + h - hd - 2;
+    show(cr, l, buf, x, ytxt, 0, 0);
+    xc = x + w / 2 - 6, yc = y + (ytxt - y) * 0.45;
+    plot_placer_init(&pl, box);
+    /* The bore between the two walls (circles about the bend's centre), light, and its walls. */
+    for (k = 0; k <= 2 * DETAIL_SAMPLES + 1; k++) {
+        int out = k > DETAIL_SAMPLES;
+        double u = -U + 2 * U * (out ? 2 * DETAIL_SAMPLES + 1 - k : k) / DETAIL_SAMPLES;
+        double rho = out ? ro : ri, v = sqrt(rho * rho - u * u);
+        if (k == 0)
+            cairo_move_to(cr, xc + u * sx, yc + (v - R) * sy);
+        else
+            cairo_line_to(cr, xc + u * sx, yc + (v - R) * sy);
+    }
+    cairo_close_path(cr);
+    cairo_set_source_rgb(cr, 0.93, 0.95, 0.97);
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0.25, 0.28, 0.32);
+    cairo_set_line_width(cr, 1.2);
+    for (side = 0; side < 2; side++) {
+        double rho = side ? ro : ri;
+        for (k = 0; k <= DETAIL_SAMPLES; k++) {
+            double u = -U + 2 * U * k / DETAIL_SAMPLES, v = sqrt(rho * rho - u * u);
+            if (k == 0)
+                cairo_move_to(cr, xc + u * sx, yc + (v - R) * sy);
+            else
+                cairo_line_to(cr, xc + u * sx, yc + (v - R) * sy);
+        }
+        stroke_rec(cr, &pl);
+    }
+    /* The block, straight, its outer corners on the outer wall. */
+    {
+        double bx0 = xc - d.length / 2 * sx, bx1 = xc + d.length / 2 * sx;
+        double by0 = yc + (dout - d.chain_od - R) * sy, by1 = yc + (dout - R) * sy;
+        double yi = yc + (ri - R) * sy, yo = yc + (ro - R) * sy;
+        cairo_rectangle(cr, bx0, by0, bx1 - bx0, by1 - by0);
+        chain_block_paint(cr, 0);
+        rec_box(&pl, bx0, by0, bx1, by1);
+        /* block length below the bore */
+        snprintf(buf, sizeof buf, "L %.3f m", d.length);
+        dimension(cr, l, bx0, yo + 9, bx1, yo + 9, buf, 0, &pl);
+        /* the bore at the right end, the gap at mid-length */
+        {
+            double ur = U * 0.97, yir = yc + (sqrt(ri * ri - ur * ur) - R) * sy;
+            double yor = yc + (sqrt(ro * ro - ur * ur) - R) * sy;
+            snprintf(buf, sizeof buf, "ID %.1f", d.casing_id * 1e3);
+            dimension(cr, l, xc + ur * sx + 8, yir, xc + ur * sx + 8, yor, buf, 1, &pl);
+        }
+        set_font(l, SMALL_PT, 0);
+        pango_layout_set_width(l, -1);
+        cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+        cairo_set_line_width(cr, 0.4);
+        cairo_move_to(cr, xc, yi);
+        cairo_line_to(cr, xc + 18, yi - 8);
+        cairo_stroke(cr);
+        snprintf(buf, sizeof buf, "gap %.1f mm", d.gap * 1e3);
+        show(cr, l, buf, xc + 19, yi - 8, 0, 0.5);
+    }
+    plot_placer_free(&pl);
+}
+
+/* The parts list from y down the column (x, w); not-fitted parts in grey.  Returns the
+   y below it. */
+static double draw_parts_list(cairo_t *cr, PangoLayout *l, const struct layout_input *in, double x,
+                              double y, double w)
 {
     struct layout_part parts[LAYOUT_MAX_PARTS];
     int np = layout_parts(in, parts, LAYOUT_MAX_PARTS), i;
-    double yy = y, th, tb_h = 92, numw = 16, namew = 84;
-    char buf[512], *e1, *e2;
+    double numw = 16, namew = 84;
+    char buf[16], *e1, *e2;
 
     set_font(l, TEXT_PT + 1, 1);
     pango_layout_set_width(l, -1);
-    yy += show(cr, l, "Parts list", x, yy, 0, 0) + 3;
+    y += show(cr, l, "Parts list", x, y, 0, 0) + 3;
     cairo_set_line_width(cr, 0.5);
-    cairo_move_to(cr, x, yy);
-    cairo_line_to(cr, x + w, yy);
+    cairo_move_to(cr, x, y);
+    cairo_line_to(cr, x + w, y);
     cairo_stroke(cr);
-    yy += 2;
+    y += 2;
     for (i = 0; i < np; i++) {
-        double h1, h2, hh;
+        double h1, h2, grey = parts[i].fitted ? 0 : 0.5;
         snprintf(buf, sizeof buf, "%d", parts[i].number);
+        cairo_set_source_rgb(cr, grey, grey, grey);
         set_font(l, SMALL_PT, 1);
         pango_layout_set_width(l, -1);
-        show(cr, l, buf, x + numw - 4, yy, 1, 0);
+        show(cr, l, buf, x + numw - 4, y, 1, 0);
         e1 = g_markup_escape_text(parts[i].name, -1);
         e2 = g_markup_escape_text(parts[i].size, -1);
         set_font(l, SMALL_PT, 0);
         pango_layout_set_width(l, (int)(namew * PANGO_SCALE));
         pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
-        h1 = show(cr, l, e1, x + numw, yy, 0, 0);
+        h1 = show(cr, l, e1, x + numw, y, 0, 0);
         pango_layout_set_width(l, (int)((w - numw - namew - 4) * PANGO_SCALE));
-        cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-        h2 = show(cr, l, e2, x + numw + namew + 4, yy, 0, 0);
+        cairo_set_source_rgb(cr, fmax(grey, 0.2), fmax(grey, 0.2), fmax(grey, 0.2));
+        h2 = show(cr, l, e2, x + numw + namew + 4, y, 0, 0);
         cairo_set_source_rgb(cr, 0, 0, 0);
         g_free(e1);
         g_free(e2);
-        hh = fmax(h1, h2);
-        yy += hh + 1.5;
+        y += fmax(h1, h2) + 1.5;
     }
     pango_layout_set_width(l, -1);
+    return y;
+}
 
-    /* Legend of line styles. */
-    yy += 6;
+/* The legend of the two chain states from y; returns the y below it. */
+static double draw_legend(cairo_t *cr, PangoLayout *l, const struct layout_input *in, double x,
+                          double y)
+{
+    char buf[96];
+
     set_font(l, SMALL_PT, 0);
-    {
-        static const double dash[] = {2.0, 1.5};
-        cairo_set_source_rgb(cr, 0.70, 0.12, 0.10);
-        cairo_rectangle(cr, x, yy + 2, 14, 3);
-        cairo_fill(cr);
-        cairo_set_source_rgb(cr, 0, 0, 0);
-        yy += show(cr, l, "chain at the start of the trip", x + 20, yy, 0, 0) + 2;
-        cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
-        cairo_set_line_width(cr, 0.45);
-        cairo_set_dash(cr, dash, 2, 0);
-        cairo_rectangle(cr, x, yy + 2, 14, 3);
-        cairo_stroke(cr);
-        cairo_set_dash(cr, NULL, 0, 0);
-        cairo_set_source_rgb(cr, 0, 0, 0);
-        snprintf(buf, sizeof buf, "chain after the trip (%.3f m)", in->trip);
-        yy += show(cr, l, buf, x + 20, yy, 0, 0) + 2;
-    }
+    pango_layout_set_width(l, -1);
+    chain_block_path(cr, x, y + 3.5, x + 14, y + 3.5, 3);
+    chain_block_paint(cr, 0);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    y += show(cr, l, "chain at the start of the trip, in the pipe", x + 20, y, 0, 0) + 2;
+    chain_block_path(cr, x, y + 3.5, x + 14, y + 3.5, 3);
+    chain_block_paint(cr, 1);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    snprintf(buf, sizeof buf, "chain after the trip (%.3f m up), drawn beside the pipe", in->trip);
+    y += show(cr, l, buf, x + 20, y, 0, 0) + 2;
+    return y;
+}
 
-    /* Title block at the bottom of the column. */
-    {
-        double ty = y + h - tb_h;
-        char date[64];
-        cairo_set_line_width(cr, 0.8);
-        cairo_rectangle(cr, x, ty, w, tb_h);
-        cairo_stroke(cr);
-        cairo_move_to(cr, x, ty + 30);
-        cairo_line_to(cr, x + w, ty + 30);
-        cairo_set_line_width(cr, 0.4);
-        cairo_stroke(cr);
-        set_font(l, TITLE_PT, 1);
+/* The title block at the bottom of the column (x, bottom, w): the whole design name, wrapped
+   and shrunk to TITLE_MAX_LINES lines.  Returns the block's top. */
+static double draw_title_block(cairo_t *cr, PangoLayout *l, const struct layout_input *in, double x,
+                               double bottom, double w, double scale_n)
+{
+    char buf[512], *name = g_markup_escape_text(in->name ? in->name : "", -1), *src = NULL;
+    double pt = TITLE_PT, nw, nh, sh = 0, ty, rule, tb_h;
+
+    pango_layout_set_ellipsize(l, PANGO_ELLIPSIZE_NONE);
+    pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
+    /* Wrap the name at the block's width; shrink the type until it takes few enough lines. */
+    for (;;) {
+        set_font(l, pt, 1);
         pango_layout_set_width(l, (int)((w - 8) * PANGO_SCALE));
-        pango_layout_set_ellipsize(l, PANGO_ELLIPSIZE_END);
-        e1 = g_markup_escape_text(in->name ? in->name : "", -1);
-        th = show(cr, l, e1, x + 4, ty + 3, 0, 0);
-        g_free(e1);
-        (void)th;
-        set_font(l, SMALL_PT, 0);
-        show(cr, l, "Lab bent-pipe hookload rig: side elevation", x + 4, ty + 17, 0, 0);
-        snprintf(date, sizeof date, "%s", in->date ? in->date : "");
-        snprintf(buf, sizeof buf,
-                 "Scale 1:%.0f on A4 (all lengths to scale)\nLength factor field/lab %.1f\n"
-                 "Date %s\nDrawn by bendrig",
-                 scale_n, in->factor, date);
-        set_font(l, TEXT_PT, 0);
-        show(cr, l, buf, x + 4, ty + 34, 0, 0);
-        if (in->source) {
-            e1 = g_markup_escape_text(in->source, -1);
-            set_font(l, SMALL_PT - 0.5, 0);
-            show(cr, l, e1, x + 4, ty + tb_h - 3, 0, 1);
-            g_free(e1);
-        }
-        pango_layout_set_ellipsize(l, PANGO_ELLIPSIZE_NONE);
-        pango_layout_set_width(l, -1);
+        markup_size(l, name, &nw, &nh);
+        if (pango_layout_get_line_count(l) <= TITLE_MAX_LINES || pt <= TITLE_MIN_PT)
+            break;
+        pt = fmax(TITLE_MIN_PT, pt - 0.5);
     }
+    if (in->source) {
+        src = g_markup_escape_text(in->source, -1);
+        set_font(l, SMALL_PT - 0.5, 0);
+        markup_size(l, src, &nw, &sh);
+    }
+    rule = 3 + nh + 2 + SMALL_PT * 1.3 + 3;
+    tb_h = rule + 4 + TEXT_PT * 1.25 * 4 + 4 + sh + 3;
+    ty = bottom - tb_h;
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_rectangle(cr, x, ty, w, tb_h);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 0.8);
+    cairo_stroke(cr);
+    cairo_move_to(cr, x, ty + rule);
+    cairo_line_to(cr, x + w, ty + rule);
+    cairo_set_line_width(cr, 0.4);
+    cairo_stroke(cr);
+    set_font(l, pt, 1);
+    pango_layout_set_width(l, (int)((w - 8) * PANGO_SCALE));
+    show(cr, l, name, x + 4, ty + 3, 0, 0);
+    set_font(l, SMALL_PT, 0);
+    pango_layout_set_width(l, -1);
+    show(cr, l, "Lab bent-pipe hookload rig: side elevation", x + 4, ty + 3 + nh + 2, 0, 0);
+    snprintf(buf, sizeof buf,
+             "Scale 1:%.0f on A4 (all lengths to scale)\nLength factor field/lab %.1f\n"
+             "Date %s\nDrawn by bendrig",
+             scale_n, in->factor, in->date ? in->date : "");
+    set_font(l, TEXT_PT, 0);
+    show(cr, l, buf, x + 4, ty + rule + 4, 0, 0);
+    if (src) {
+        set_font(l, SMALL_PT - 0.5, 0);
+        pango_layout_set_width(l, (int)((w - 8) * PANGO_SCALE));
+        show(cr, l, src, x + 4, bottom - 3, 0, 1);
+    }
+    pango_layout_set_width(l, -1);
+    g_free(name);
+    g_free(src);
+    return ty;
 }
 
 /* One sheet being drawn: cairo, pango, the page transform and the call-out placer. */
@@ -741,9 +894,11 @@ static void draw_elevation(struct sheet *sh, double x, double y, double w, doubl
     draw_winch_and_mass(sh);
     if (sh->in->circulation)
         draw_circulation(sh);
-    /* The chain (4): after the trip dashed, at the start solid. */
-    draw_chain(sh->cr, &sh->v, g, sh->in, sh->in->trip, 1, &sh->pl);
-    draw_chain(sh->cr, &sh->v, g, sh->in, 0, 0, &sh->pl);
+    /* The chain (4): at the start in the pipe, after the trip beside it. */
+    draw_chain(sh->cr, &sh->v, g, sh->in, 0, 0, 0, &sh->pl);
+    draw_chain(sh->cr, &sh->v, g, sh->in, sh->in->trip, 1,
+               sh->odw / 2 + fmax(sh->in->chain_od * sh->v.s, CHAIN_MIN_PT) / 2 + CHAIN_GAP_PT,
+               &sh->pl);
     draw_dimensions(sh);
     draw_scale_bar(sh, x + 4, y + h - 8);
     draw_callouts(sh);
@@ -771,9 +926,12 @@ int layout_draw(struct _cairo *cr_, const struct layout_input *in, double x, dou
     dh = y + h - ytop;
     scale_n = layout_geom_scale(&g, dw, dh);
     draw_elevation(&sh, x, ytop, dw, dh, scale_n);
-    /* The parts column. */
+    /* The parts column: parts list, legend, title block at the bottom. */
     cairo_set_source_rgb(sh.cr, 0, 0, 0);
-    draw_column(sh.cr, sh.l, in, x + w - SHEET_COLUMN, y, SHEET_COLUMN, h, scale_n);
+    ytop = draw_parts_list(sh.cr, sh.l, in, x + w - SHEET_COLUMN, y, SHEET_COLUMN);
+    ytop = draw_legend(sh.cr, sh.l, in, x + w - SHEET_COLUMN, ytop + 6);
+    dh = draw_title_block(sh.cr, sh.l, in, x + w - SHEET_COLUMN, y + h, SHEET_COLUMN, scale_n);
+    draw_detail(sh.cr, sh.l, &g, in, x + w - SHEET_COLUMN, ytop + 10, SHEET_COLUMN, dh - ytop - 18);
     g_object_unref(sh.l);
     cairo_restore(sh.cr);
     layout_geom_free(&g);

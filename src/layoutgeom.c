@@ -15,6 +15,8 @@ static const double scales[] = {20, 25, 50, 75, 100, 125, 150, 200, 250, 300, 40
 /* An inclination change below this (rad) is a straight step. */
 #define GEOM_STRAIGHT 1e-9
 
+static void transition(const struct layout_input *in, double ince, double *rt, double *lt);
+
 /* Displacement along a 2D arc with inclination linear from i1 to i2 over len (exact). */
 static void arc_step(double i1, double i2, double len, double *dx, double *dz)
 {
@@ -143,11 +145,7 @@ int layout_geom_build(struct layout_geom *g, const struct layout_input *in)
     g->xe = g->x[n - 1];
     g->ze = g->z[n - 1];
     g->ince = in->inc[n - 1];
-    /* Part 2 turns the bend's end inclination to horizontal at the bend's radius. */
-    g->rt = isfinite(in->bend_radius) && in->bend_radius > 0
-                ? fmin(in->bend_radius, LAYOUT_TRANSITION_RMAX)
-                : LAYOUT_TRANSITION_R;
-    g->lt = g->ince < M_PI / 2 ? g->rt * (M_PI / 2 - g->ince) : 0;
+    transition(in, g->ince, &g->rt, &g->lt);
     inc = g->ince < M_PI / 2 ? M_PI / 2 : g->ince;
     arc_step(g->ince, inc, g->lt, &dx, &dz);
     g->xt = g->xe + dx;
@@ -177,6 +175,45 @@ void layout_geom_block(const struct layout_geom *g, const struct layout_input *i
     layout_geom_at(g, b->bottom - shift, &seg->x1, &seg->z1, &inc);
 }
 
+void layout_geom_detail(const struct layout_geom *g, const struct layout_input *in,
+                        struct layout_detail *d)
+{
+    double best = -1;
+    int k;
+
+    memset(d, 0, sizeof *d);
+    d->block = -1;
+    for (k = 0; k < in->nblock; k++) {
+        int up = in->nblock > 1 && in->block[0].top > in->block[1].top;
+        const struct layout_block *b = &in->block[up ? in->nblock - 1 - k : k];
+        double len = fabs(b->bottom - b->top), x, z, i0, i1, turn;
+        layout_geom_at(g, fmin(b->top, b->bottom), &x, &z, &i0);
+        layout_geom_at(g, fmax(b->top, b->bottom), &x, &z, &i1);
+        turn = len > 0 ? fabs(i1 - i0) / len : 0;
+        if (turn > best) {
+            best = turn;
+            d->block = k;
+            d->top = fmin(b->top, b->bottom);
+            d->length = len;
+            d->radius = turn > GEOM_STRAIGHT ? 1 / turn : INFINITY;
+        }
+    }
+    if (d->block < 0)
+        return;
+    d->casing_id = in->casing_id;
+    d->chain_od = in->chain_od;
+    d->clearance = in->casing_id - in->chain_od;
+    if (isfinite(d->radius)) {
+        double R = d->radius, c = d->clearance, h = d->length / 2, ro = R + d->casing_id / 2;
+        d->sag = h < ro ? ro - sqrt(ro * ro - h * h) : ro;
+        d->max_length = c < R ? 2 * sqrt(R * R - (R - c) * (R - c)) : 2 * R;
+    } else {
+        d->sag = 0;
+        d->max_length = INFINITY;
+    }
+    d->gap = d->clearance - d->sag;
+}
+
 double layout_geom_scale(const struct layout_geom *g, double w, double h)
 {
     size_t k;
@@ -201,58 +238,70 @@ double layout_scale(const struct layout_input *in, double w, double h)
     return n;
 }
 
+/* The transition (part 2) after a bend ending at inclination ince: its radius and length. */
+static void transition(const struct layout_input *in, double ince, double *rt, double *lt)
+{
+    /* Part 2 turns the bend's end inclination to horizontal at the bend's radius. */
+    *rt = isfinite(in->bend_radius) && in->bend_radius > 0
+              ? fmin(in->bend_radius, LAYOUT_TRANSITION_RMAX)
+              : LAYOUT_TRANSITION_R;
+    *lt = ince < M_PI / 2 ? *rt * (M_PI / 2 - ince) : 0;
+}
+
 int layout_parts(const struct layout_input *in, struct layout_part *parts, int max)
 {
-    int n = 0;
-    double r = in->bend_radius;
+    int n = 0, c = in->circulation;
+    double r = in->bend_radius, ince = in->inc[in->n - 1], rt, lt;
     char rbuf[32];
 
-#define PART(num, nm, ...)                                                                         \
+#define PART(num, fit, nm, ...)                                                                    \
     do {                                                                                           \
         if (n < max) {                                                                             \
             parts[n].number = (num);                                                               \
+            parts[n].fitted = (fit);                                                               \
             snprintf(parts[n].name, sizeof parts[n].name, "%s", nm);                               \
             snprintf(parts[n].size, sizeof parts[n].size, __VA_ARGS__);                            \
             n++;                                                                                   \
         }                                                                                          \
     } while (0)
+/* A circulation part: fitted only with in->circulation. */
+#define CIRC(num, nm, what) PART(num, c, nm, "%s", c ? what : LAYOUT_NOT_FITTED)
 
+    transition(in, ince, &rt, &lt);
     if (isfinite(r))
         snprintf(rbuf, sizeof rbuf, "R min %.2f m", r);
     else
         snprintf(rbuf, sizeof rbuf, "straight");
-    PART(LAYOUT_P_BENT, "Bent pipe", "%.2f m, OD %.1f / ID %.1f mm, %s, %.1f to %.1f deg",
+    PART(LAYOUT_P_BENT, 1, "Bent pipe", "%.2f m, OD %.1f / ID %.1f mm, %s, %.1f to %.1f deg",
          in->md[in->n - 1] - in->md[0], in->casing_od * 1e3, in->casing_id * 1e3, rbuf,
-         in->inc[0] * 180 / M_PI, in->inc[in->n - 1] * 180 / M_PI);
-    PART(LAYOUT_P_TRANSITION, "Transition pipe", "to horizontal, %.0f deg turn",
-         fmax(0, 90 - in->inc[in->n - 1] * 180 / M_PI));
-    PART(LAYOUT_P_HORIZONTAL, "Horizontal pipe", "%.1f m, same OD/ID as part 1", LAYOUT_HPIPE_LEN);
-    PART(LAYOUT_P_CHAIN, "Mass-spring chain",
+         in->inc[0] * 180 / M_PI, ince * 180 / M_PI);
+    PART(LAYOUT_P_TRANSITION, 1, "Transition pipe", "%.2f m, R %.2f m, %.0f deg turn to horizontal",
+         lt, rt, fmax(0, 90 - ince * 180 / M_PI));
+    PART(LAYOUT_P_HORIZONTAL, 1, "Horizontal pipe", "%.2f m, same OD/ID as part 1",
+         LAYOUT_HPIPE_LEN);
+    PART(LAYOUT_P_CHAIN, 1, "Mass-spring chain",
          "%d blocks %s x %.3f m, %.2f kg each; %d springs %.0f N/m", in->nblock,
          in->chain_pipe ? in->chain_pipe : "", in->block_length, in->block_mass,
          in->nblock > 0 ? in->nblock - 1 : 0, in->spring_stiffness);
-    PART(LAYOUT_P_PULLEY, "Fixed pulleys on scaffolds", "2, for parts 18 and 19");
-    PART(LAYOUT_P_GAUGE, "Velocity gauges", "2: at the winch and at the mass block");
-    PART(LAYOUT_P_LOADCELL, "Load cells", "2: upper >= %.0f N, lower >= %.0f N",
+    PART(LAYOUT_P_PULLEY, 1, "Fixed pulleys on scaffolds", "2, for parts 18 and 19");
+    PART(LAYOUT_P_GAUGE, 1, "Velocity gauges", "2: at the winch and at the mass block");
+    PART(LAYOUT_P_LOADCELL, 1, "Load cells", "2: upper >= %.0f N, lower >= %.0f N",
          in->lab_force_upper, in->lab_force_lower);
-    PART(LAYOUT_P_SURFACE_PULLEY, "Surface pulley", "1, turns the upper wireline to the winch");
-    PART(LAYOUT_P_WIRELINE, "Wirelines", "upper %.2f m, lower %.2f m", in->wire_upper,
+    PART(LAYOUT_P_SURFACE_PULLEY, 1, "Surface pulley", "1, turns the upper wireline to the winch");
+    PART(LAYOUT_P_WIRELINE, 1, "Wirelines", "upper %.2f m, lower %.2f m", in->wire_upper,
          in->wire_lower);
-    if (in->circulation)
-        PART(LAYOUT_P_FLUID, "Fluid piping", "circulation loop (future tests)");
-    PART(LAYOUT_P_MASS, "Mass block (counterweight)", "%.1f kg", in->counterweight);
-    if (in->circulation) {
-        PART(LAYOUT_P_FLOWMETER, "Flowmeter", "circulation rate");
-        PART(LAYOUT_P_SEPARATOR, "Two-phase separator", "cuttings from mud");
-        PART(LAYOUT_P_MUDTANK, "Mud tank", "after the separator");
-        PART(LAYOUT_P_CUTTINGS, "Cuttings tank", "after the separator");
-        PART(LAYOUT_P_PUMP, "Mud pump", "liquid flow");
-    }
-    PART(LAYOUT_P_WINCH, "Winch & motor", "speed-controlled, trip %.3f m", in->trip);
-    PART(LAYOUT_P_SCAFFOLD_PIPE, "Scaffold for the bent pipe", "carries parts 1 and 5");
-    PART(LAYOUT_P_SCAFFOLD_MASS, "Scaffold for the mass block", "carries the pulley of part 11");
-    if (in->circulation)
-        PART(LAYOUT_P_TEE, "Pipe T & seal", "both ends of part 1");
+    CIRC(LAYOUT_P_FLUID, "Fluid piping", "circulation loop (future tests)");
+    PART(LAYOUT_P_MASS, 1, "Mass block (counterweight)", "%.1f kg", in->counterweight);
+    CIRC(LAYOUT_P_FLOWMETER, "Flowmeter", "circulation rate");
+    CIRC(LAYOUT_P_SEPARATOR, "Two-phase separator", "cuttings from mud");
+    CIRC(LAYOUT_P_MUDTANK, "Mud tank", "after the separator");
+    CIRC(LAYOUT_P_CUTTINGS, "Cuttings tank", "after the separator");
+    CIRC(LAYOUT_P_PUMP, "Mud pump", "liquid flow");
+    PART(LAYOUT_P_WINCH, 1, "Winch & motor", "speed-controlled, trip %.3f m", in->trip);
+    PART(LAYOUT_P_SCAFFOLD_PIPE, 1, "Scaffold for the bent pipe", "carries parts 1 and 5");
+    PART(LAYOUT_P_SCAFFOLD_MASS, 1, "Scaffold for the mass block", "carries the pulley of part 11");
+    CIRC(LAYOUT_P_TEE, "Pipe T & seal", "both ends of part 1");
+#undef CIRC
 #undef PART
     return n;
 }

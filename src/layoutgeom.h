@@ -107,6 +107,29 @@ void layout_geom_at(const struct layout_geom *g, double s, double *x, double *z,
 void layout_geom_block(const struct layout_geom *g, const struct layout_input *in, int k,
                        double shift, struct layout_seg *seg);
 
+/* The detail of the block in the tightest part of the bend, at the start of the trip. */
+struct layout_detail {
+    int block;         /* its index from the top (0 = shallowest), -1 when there is no chain */
+    double top;        /* lab MD of its top end (m) */
+    double length;     /* block length (m of MD) */
+    double radius;     /* radius of the bend over the block, length / inclination change (m);
+                          INFINITY when straight */
+    double casing_id;  /* bore (m) */
+    double chain_od;   /* block OD (m) */
+    double clearance;  /* c = casing ID - block OD (m), as the sizing's rule (c) */
+    double sag;        /* the outer wall off the block's straight side over its length:
+                          Ro - sqrt(Ro^2 - (L/2)^2), Ro = R + ID/2 (m) */
+    double gap;        /* least gap, block pushed out to touch the outer wall at both ends:
+                          c - sag (m); < 0 when the block does not pass */
+    double max_length; /* the sizing's rule (c): 2 sqrt(R^2 - (R - c)^2) (m), INFINITY when
+                          straight */
+};
+
+/* Fill d for the block of in whose span turns fastest (largest |inclination change| per
+   length); d->block = -1 when in has no blocks. */
+void layout_geom_detail(const struct layout_geom *g, const struct layout_input *in,
+                        struct layout_detail *d);
+
 /* The largest standard drawing scale 1:N at which the geometry fits w x h pt. */
 double layout_geom_scale(const struct layout_geom *g, double w, double h);
 
@@ -143,14 +166,19 @@ enum layout_part_number {
 /* A call-out of the drawing: its number, name and size text (for the parts list). */
 struct layout_part {
     int number;
+    int fitted; /* 0: listed so the numbers run on, but not part of this rig */
     char name[48];
     char size[128];
 };
 
+/* The size text of a part that is not fitted. */
+#define LAYOUT_NOT_FITTED "not fitted (circulation tests only)"
+
 /*
- * The parts list of the drawing (thesis ch. 3.3 numbering); parts 10, 12-16
- * and 20 only when in->circulation.  Fills up to max entries of parts;
- * returns how many.
+ * The parts list of the drawing: all 20 parts in thesis ch. 3.3 numbering;
+ * the circulation parts 10, 12-16 and 20 are fitted (and drawn) only when
+ * in->circulation, else listed as not fitted so no number is missing.
+ * Fills up to max entries of parts; returns how many.
  */
 int layout_parts(const struct layout_input *in, struct layout_part *parts, int max);
 

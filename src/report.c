@@ -720,7 +720,7 @@ static void page_circulation(struct page_doc *doc, const struct job *rd)
     for (i = 0; i < nw; i++) {
         for (k = 0; k < no && without[k].number != with[i].number; k++)
             ;
-        if (k < no)
+        if (k < no && without[k].fitted)
             continue;
         page_table_addf(t, "%d", with[i].number);
         page_table_add(t, with[i].name);

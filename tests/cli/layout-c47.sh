@@ -13,10 +13,12 @@ for word in 'Parts list' 'Bent pipe' 'Transition pipe' 'Horizontal pipe' 'Mass-s
     'overall length' 'OD 127.0 / ID 121.4 mm'; do
     grep -qF "$word" "$TMP/layout.txt" || { echo "missing: $word"; exit 1; }
 done
-# Circulation parts only when asked for.
-if grep -qF 'Mud pump' "$TMP/layout.txt"; then exit 1; fi
+# Circulation parts only when asked for; else listed as not fitted, so the
+# part numbers run 1-20 without a gap (issue 14).
+grep -qE '16 +Mud pump +not fitted' "$TMP/layout.txt"
 "$BENDRIG" layout ../../designs/c47-buildup.yaml --circulation -o "$TMP/circ.pdf"
 pdftotext "$TMP/circ.pdf" - | grep -qF 'Mud pump'
+if pdftotext "$TMP/circ.pdf" - | grep -qF 'not fitted'; then exit 1; fi
 "$BENDRIG" layout ../../designs/c47-buildup.yaml -o "$TMP/layout.png"
 head -c 8 "$TMP/layout.png" | od -An -c | grep -q 'P   N   G'
 "$BENDRIG" layout ../../designs/c47-buildup.yaml -o "$TMP/layout.svg"

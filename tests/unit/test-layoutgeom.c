@@ -128,6 +128,75 @@ static void long_profile(void)
     free(inc);
 }
 
+/* Detail A: the block in the tightest part of a bend that builds at 5 deg/m over
+   MD 0-5 and 10 deg/m over MD 5-10; blocks of 1 m at MD 1-2, 3-4, 6-7, 8-9. */
+static void detail(void)
+{
+    static struct layout_input in;
+    struct layout_geom g;
+    struct layout_detail d;
+    double md[11], inc[11], R = 1 / (10 * DEG), ro, c, sag;
+    int k;
+
+    for (k = 0; k <= 10; k++)
+        md[k] = k, inc[k] = (k <= 5 ? 5.0 * k : 25 + 10.0 * (k - 5)) * DEG;
+    in.n = 11, in.md = md, in.inc = inc, in.bend_radius = R;
+    in.casing_id = 0.1214, in.chain_od = 0.0889;
+    in.nblock = 4;
+    in.block[0].top = 1, in.block[1].top = 3, in.block[2].top = 6, in.block[3].top = 8;
+    for (k = 0; k < 4; k++)
+        in.block[k].bottom = in.block[k].top + 1;
+    layout_geom_build(&g, &in);
+    layout_geom_detail(&g, &in, &d);
+    /* 10 deg/m from MD 5 on: the first block there is the third from the top */
+    test_ok(d.block == 2, "detail: the first block in the 10 deg/m part (third from the top)");
+    test_rel(d.top, 6, 0, "detail block's top at MD 6");
+    test_rel(d.radius, R, 1e-12, "its bend radius 1 / (10 deg/m) = 5.73 m");
+    c = 0.1214 - 0.0889;
+    test_rel(d.clearance, c, 1e-12, "clearance c = ID - OD = 32.5 mm");
+    /* outer wall radius Ro = R + ID/2; over a 1 m straight block it sags
+       Ro - sqrt(Ro^2 - 0.5^2): 5.7903 - 5.7687 = 21.6 mm, leaving c - sag */
+    ro = R + 0.1214 / 2;
+    sag = ro - sqrt(ro * ro - 0.25);
+    test_rel(d.sag, sag, 1e-12, "outer wall's sag over the block Ro - sqrt(Ro^2 - L^2/4)");
+    test_rel(d.gap, c - sag, 1e-12, "gap at mid-length c - sag");
+    test_rel(d.max_length, 2 * sqrt(R * R - (R - c) * (R - c)), 1e-12,
+             "rule (c) length 2 sqrt(R^2 - (R - c)^2)");
+    in.nblock = 0;
+    layout_geom_detail(&g, &in, &d);
+    test_ok(d.block == -1, "no chain, no detail");
+    layout_geom_free(&g);
+}
+
+/* Parts list: thesis ch. 3.3 numbers 1-20 with none missing; the circulation parts
+   10, 12-16 and 20 are listed as not fitted unless asked for. */
+static void parts(void)
+{
+    static struct layout_input in;
+    struct layout_part p[LAYOUT_MAX_PARTS];
+    double md[2] = {0, 10}, inc[2] = {0, 90 * DEG};
+    int n, k, numbered = 1, unfitted = 0;
+
+    in.n = 2, in.md = md, in.inc = inc, in.bend_radius = INFINITY;
+    n = layout_parts(&in, p, LAYOUT_MAX_PARTS);
+    for (k = 0; k < n; k++) {
+        numbered &= p[k].number == k + 1;
+        if (!p[k].fitted) {
+            unfitted++;
+            numbered &= strcmp(p[k].size, LAYOUT_NOT_FITTED) == 0;
+        }
+    }
+    test_ok(n == 20 && numbered, "parts 1 to 20, none skipped");
+    test_ok(unfitted == 7 && !p[9].fitted && !p[11].fitted && !p[15].fitted && !p[19].fitted,
+            "10, 12-16 and 20 not fitted without circulation");
+    in.circulation = 1;
+    n = layout_parts(&in, p, LAYOUT_MAX_PARTS);
+    for (k = 0, unfitted = 0; k < n; k++)
+        unfitted += !p[k].fitted;
+    test_ok(n == 20 && unfitted == 0, "all 20 fitted with circulation");
+    test_ok(layout_parts(&in, p, 5) == 5, "the parts list respects its room");
+}
+
 /* A profile of fewer than 2 stations is refused. */
 static void errors(void)
 {
@@ -145,6 +214,8 @@ int main(void)
     quarter_circle();
     build_with_transition();
     long_profile();
+    detail();
+    parts();
     errors();
     return test_done();
 }

@@ -268,7 +268,6 @@ int main(void)
        (radius 20 / pi = 6.37 m) with a 4-block chain. */
     {
         static struct layout_input in;
-        struct layout_part parts[32];
         double md[11], inc[11];
         int k;
         for (k = 0; k <= 10; k++)
@@ -283,12 +282,7 @@ int main(void)
         for (k = 0; k < 4; k++)
             in.block[k].top = 2 + 1.5 * k, in.block[k].bottom = 3 + 1.5 * k;
         in.counterweight = 146, in.trip = 0.45;
-        /* Thesis ch. 3.3 numbers parts 1-20; 10, 12-16 and 20 are the circulation parts. */
-        test_ok(layout_parts(&in, parts, 32) == 13, "13 parts without circulation");
-        test_ok(parts[0].number == 1 && parts[12].number == 19, "parts numbered 1 .. 19");
-        in.circulation = 1;
-        test_ok(layout_parts(&in, parts, 32) == 20, "all 20 parts with circulation");
-        test_ok(layout_parts(&in, parts, 5) == 5, "the parts list respects its room");
+        /* Parts numbering: tests/unit/test-layoutgeom.c. */
         /* Extents (layout.c constants): bend ends at x = z = R = 6.37 m (no transition at
            90 deg), horizontal pipe to 8.37, counterweight pulley 8.97, sheet edge +0.95 =
            9.92 m; winch 3.05 m left of the axis, edge -3.75 m: 13.67 m wide.  Height
