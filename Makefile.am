@@ -25,6 +25,13 @@ libbendrig_a_SOURCES += \
 	src/cmd-survey.c src/cmd-flatten.c
 # -- end foundation
 
+# -- lead: flattening a 3D bend honestly (issue 21)
+libbendrig_a_SOURCES += src/planar.c src/planar.h
+UNIT_TESTS_LEAD = tests/unit/test-planar
+tests_unit_test_planar_SOURCES = tests/unit/test-planar.c tests/unit/testlib.h
+tests_unit_test_planar_LDADD = $(BENDRIG_LIBS)
+# -- end lead
+
 # -- design, catalog, drag (issue 3)
 libbendrig_a_SOURCES += \
 	src/yamldoc.c src/yamldoc.h \
@@ -98,7 +105,7 @@ bendrig_SOURCES = src/main.c
 bendrig_LDADD = $(BENDRIG_LIBS)
 
 ## Unit tests: one program per module, one TAP-style line per check.
-UNIT_TESTS = tests/unit/test-out
+UNIT_TESTS = tests/unit/test-out $(UNIT_TESTS_LEAD)
 # -- unit tests: add yours on its own line in your block
 # -- foundation tests
 UNIT_TESTS += tests/unit/test-units

@@ -241,21 +241,49 @@ static void check_rating(const struct scale_result *r, const struct scale_candid
                  CHECK_RATING_MARGIN);
 }
 
-/* The section is close enough to 2D for a planar bent pipe. */
-static void check_planar(const struct scale_result *r, struct check_pair *p)
+/*
+ * The section is close enough to 2D for a planar bent pipe (issue 21): the
+ * 2D profile must carry the field string's force at the section top within
+ * max_force_gap of the 3D well's (FAIL above), and the 3D section should lie
+ * within max_lateral_offset of its length of its best vertical plane (WARN
+ * above).  Without the forces (plain 2D input) the azimuth change decides.
+ */
+static void check_planar(const struct scale_result *r, enum unit_system u, struct check_pair *p)
 {
-    double deg = 180 / SCALE_PI;
+    double deg = 180 / SCALE_PI, gap = r->force_2d / r->force_3d - 1;
+    double lat = r->lateral_offset / r->section_length;
+    char a[CHECK_QTY_MAX];
 
-    if (!isfinite(r->azimuth_change))
-        add_item(p, "planar", CHECK_PASS, NAN, CHECK_MAX_AZIMUTH_CHANGE, "rad", "deg",
-                 "azimuth not known (plain 2D input)");
+    if (!isfinite(gap) || !isfinite(lat)) {
+        if (!isfinite(r->azimuth_change))
+            add_item(p, "planar", CHECK_PASS, NAN, CHECK_MAX_AZIMUTH_CHANGE, "rad", "deg",
+                     "azimuth not known (plain 2D input)");
+        else
+            add_item(p, "planar",
+                     r->azimuth_change <= CHECK_MAX_AZIMUTH_CHANGE ? CHECK_PASS : CHECK_WARN,
+                     r->azimuth_change, CHECK_MAX_AZIMUTH_CHANGE, "rad", "deg",
+                     "azimuth changes %.1f deg across the section (%s %.0f deg)",
+                     r->azimuth_change * deg,
+                     r->azimuth_change <= CHECK_MAX_AZIMUTH_CHANGE ? "<=" : ">",
+                     CHECK_MAX_AZIMUTH_CHANGE * deg);
+        return;
+    }
+    if (fabs(gap) > r->max_force_gap)
+        add_item(p, "planar", CHECK_FAIL, fabs(gap), r->max_force_gap, "", "",
+                 "the 2D profile carries %+.2f %% of the 3D force at the section top (limit "
+                 "%.1f %%): the section turns %.1f deg of dogleg, the profile %.1f deg",
+                 100 * gap, 100 * r->max_force_gap, r->dogleg_total * deg, r->bending_2d * deg);
+    else if (lat > r->max_lateral_offset)
+        add_item(p, "planar", CHECK_WARN, lat, r->max_lateral_offset, "", "",
+                 "the section lies up to %s (%.2f %% of its length) off its best vertical "
+                 "plane (limit %.1f %%); force %+.2f %% in 2D",
+                 LEN(a, r->lateral_offset, 2), 100 * lat, 100 * r->max_lateral_offset, 100 * gap);
     else
-        add_item(
-            p, "planar", r->azimuth_change <= CHECK_MAX_AZIMUTH_CHANGE ? CHECK_PASS : CHECK_WARN,
-            r->azimuth_change, CHECK_MAX_AZIMUTH_CHANGE, "rad", "deg",
-            "azimuth changes %.1f deg across the section (%s %.0f deg)", r->azimuth_change * deg,
-            r->azimuth_change <= CHECK_MAX_AZIMUTH_CHANGE ? "<=" : ">",
-            CHECK_MAX_AZIMUTH_CHANGE * deg);
+        add_item(p, "planar", CHECK_PASS, fabs(gap), r->max_force_gap, "", "",
+                 "2D profile force %+.2f %% of 3D (limit %.1f %%), lateral offset %s "
+                 "(%.2f %% of the section, limit %.1f %%)",
+                 100 * gap, 100 * r->max_force_gap, LEN(a, r->lateral_offset, 2), 100 * lat,
+                 100 * r->max_lateral_offset);
 }
 
 /* Append one similarity row, deciding kept from the ratio. */
@@ -471,7 +499,7 @@ struct check_result *check_run_units(const struct scale_result *r, enum unit_sys
             check_counterweight(r, cd, u, p);
             check_springs(r, ch, u, p);
             check_rating(r, cd, y, u, p);
-            check_planar(r, p);
+            check_planar(r, u, p);
             similarity(r, cd, ch, y, p);
         }
     for (k = 0; k < c->npair; k++) {

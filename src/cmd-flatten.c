@@ -2,14 +2,19 @@
  * bendrig flatten: turn a section of a 3D survey into the 2D profile a lab
  * rig can build (MD, inclination, TVD, horizontal displacement, absolute and
  * relative to the section's first station), by one of three methods
- * (unroll, chord, vsec), report how far the section is from planar, and
- * optionally scale every length down to the lab (--scale / --lab-length).
+ * (unroll, chord, vsec, dogleg), report what the planar rig loses (lateral
+ * offset from the best vertical plane, bending, and with a design the force
+ * through the section), and optionally scale every length down to the lab
+ * (--scale / --lab-length).
  */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "cmd.h"
+#include "design.h"
+#include "planar.h"
 #include "survey.h"
 #include "trajectory.h"
 #include "units.h"
@@ -26,6 +31,7 @@ enum {
     OPT_METHOD,
     OPT_SCALE,
     OPT_LAB_LENGTH,
+    OPT_METHOD_GIVEN, /* not an option: marks --method as given */
 };
 
 struct flatten_args {
@@ -33,6 +39,13 @@ struct flatten_args {
     double vs_azimuth, from, to; /* rad, m, m; NaN = default */
     enum flatten_method method;
     double scale, lab_length; /* NaN = not given */
+    int method_given, vs_given;
+};
+
+/* What the flattening costs in force, when a design gives the string. */
+struct flatten_forces {
+    const char *pipe; /* the field string's (first) pipe, NULL without a design */
+    struct planar_forces f;
 };
 
 /* Handle the command's own options. */
@@ -47,7 +60,8 @@ static int on_opt(int key, const char *arg, void *ctx)
         a->md_unit = arg;
         return 0;
     case OPT_VS_AZIMUTH:
-        return cmd_quantity_arg(&cmd_flatten_entry, "--vs-azimuth", arg, UNIT_ANGLE, 0,
+        a->vs_given = 1;
+        return cmd_quantity_arg(&cmd_flatten_entry, "--azimuth", arg, UNIT_ANGLE, 0,
                                 &a->vs_azimuth);
     case OPT_FROM:
         return cmd_quantity_arg(&cmd_flatten_entry, "--from", arg, UNIT_LENGTH, 0, &a->from);
@@ -55,10 +69,11 @@ static int on_opt(int key, const char *arg, void *ctx)
         return cmd_quantity_arg(&cmd_flatten_entry, "--to", arg, UNIT_LENGTH, 0, &a->to);
     case OPT_METHOD:
         if (flatten_method_parse(arg, &a->method) != 0) {
-            cmd_usage_error(&cmd_flatten_entry, "--method must be unroll, chord or vsec, got '%s'",
-                            arg);
+            cmd_usage_error(&cmd_flatten_entry,
+                            "--method must be unroll, chord, vsec or dogleg, got '%s'", arg);
             return -1;
         }
+        a->method_given = 1;
         return 0;
     case OPT_SCALE:
         return cmd_quantity_arg(&cmd_flatten_entry, "--scale", arg, UNIT_NONE, 1, &a->scale);
@@ -69,8 +84,32 @@ static int on_opt(int key, const char *arg, void *ctx)
     return -1;
 }
 
+/* The departure object of the JSON output (lengths m, angles deg, forces N). */
+static void print_json_departure(struct json *j, const struct profile *p,
+                                 const struct flatten_forces *ff)
+{
+    json_key(j, "departure");
+    json_obj_begin(j);
+    json_kv_num(j, "lateral_max", p->lateral_max);
+    json_kv_num(j, "lateral_max_md", p->lateral_max_md);
+    json_kv_num(j, "plane_azimuth", p->plane_azimuth * RAD2DEG);
+    json_kv_num(j, "dogleg_total", p->dogleg_total * RAD2DEG);
+    json_kv_num(j, "inclination_change", (p->inc[p->n - 1] - p->inc[0]) * RAD2DEG);
+    json_kv_num(j, "inclination_travel", p->inc_travel * RAD2DEG);
+    json_kv_num(j, "end_inclination_3d", p->inc_3d[p->n - 1] * RAD2DEG);
+    json_kv_num(j, "end_inclination_2d", p->inc[p->n - 1] * RAD2DEG);
+    if (ff->pipe != NULL) {
+        json_kv_str(j, "pipe", ff->pipe);
+        json_kv_num(j, "force_lower", ff->f.lower);
+        json_kv_num(j, "force_3d", ff->f.force_3d);
+        json_kv_num(j, "force_2d", ff->f.force_2d);
+        json_kv_num(j, "force_gap", ff->f.gap);
+    }
+    json_obj_end(j);
+}
+
 /* Print the profile as JSON (lengths m, angles deg). */
-static void print_json(FILE *fp, const struct profile *p)
+static void print_json(FILE *fp, const struct profile *p, const struct flatten_forces *ff)
 {
     struct json j;
     double at, rmin = profile_min_radius(p, &at);
@@ -89,7 +128,8 @@ static void print_json(FILE *fp, const struct profile *p)
         json_kv_num(&j, "lab_md", p->lab_md[k]);
         json_kv_num(&j, "lab_tvd", p->lab_tvd[k]);
         json_kv_num(&j, "lab_horiz", p->lab_horiz[k]);
-        json_kv_num(&j, "inc", p->inc[k] * RAD2DEG);
+        json_kv_num(&j, "inc", p->inc_3d[k] * RAD2DEG);
+        json_kv_num(&j, "inc_2d", p->inc[k] * RAD2DEG);
         json_kv_num(&j, "rel_md", p->md[k] - p->md0);
         json_kv_num(&j, "rel_tvd", p->tvd[k] - p->tvd0);
         json_kv_num(&j, "rel_horiz", p->horiz[k] - p->horiz0);
@@ -100,7 +140,10 @@ static void print_json(FILE *fp, const struct profile *p)
     json_kv_num(&j, "net_azimuth_change", p->net_azimuth_change * RAD2DEG);
     json_kv_num(&j, "max_tvd_dev", p->max_tvd_dev);
     json_kv_num(&j, "max_tvd_dev_md", p->max_tvd_dev_md);
+    print_json_departure(&j, p, ff);
     json_kv_str(&j, "method", flatten_method_name(p->method));
+    if (p->method == FLATTEN_VSEC)
+        json_kv_num(&j, "vs_azimuth", p->vs_azimuth * RAD2DEG);
     json_kv_str(&j, "tvd_source",
                 p->method == FLATTEN_CHORD && p->tvd_from_file ? "file" : "minimum curvature");
     json_kv_num(&j, "from", p->md[0]);
@@ -113,13 +156,50 @@ static void print_json(FILE *fp, const struct profile *p)
     json_obj_end(&j);
 }
 
+/* The '#' lines on what the planar rig loses. */
+static void print_departure(FILE *fp, const struct profile *p, const struct flatten_forces *ff,
+                            enum unit_system u)
+{
+    const char *lu = units_name(UNIT_LENGTH, u), *fu = units_name(UNIT_FORCE, u);
+    double len = p->md[p->n - 1] - p->md0;
+
+    fprintf(fp,
+            "# departure from 2D: azimuth change %.2f deg (net %.2f deg); lateral offset %.2f "
+            "%s (%.2f %% of the section) from the best vertical plane (azimuth %.2f deg) at MD "
+            "%.2f %s\n",
+            p->azimuth_change * RAD2DEG, p->net_azimuth_change * RAD2DEG,
+            units_display(p->lateral_max, UNIT_LENGTH, u), lu, 100 * p->lateral_max / len,
+            p->plane_azimuth * RAD2DEG, units_display(p->lateral_max_md, UNIT_LENGTH, u), lu);
+    fprintf(fp,
+            "# bending: the 3D section turns through %.2f deg of dogleg, this profile through "
+            "%.2f deg (net inclination change %.2f deg)\n",
+            p->dogleg_total * RAD2DEG, p->inc_travel * RAD2DEG,
+            (p->inc[p->n - 1] - p->inc[0]) * RAD2DEG);
+    if (p->method == FLATTEN_DOGLEG || p->method == FLATTEN_VSEC)
+        fprintf(fp, "# end inclination: %.2f deg in this profile, %.2f deg in the survey\n",
+                p->inc[p->n - 1] * RAD2DEG, p->inc_3d[p->n - 1] * RAD2DEG);
+    if (p->method == FLATTEN_CHORD || p->method == FLATTEN_VSEC)
+        fprintf(fp, "# TVD of this profile differs from the 3D well's by up to %.2f %s at MD %.2f %s\n",
+                units_display(p->max_tvd_dev, UNIT_LENGTH, u), lu,
+                units_display(p->max_tvd_dev_md, UNIT_LENGTH, u), lu);
+    if (ff->pipe != NULL)
+        fprintf(fp,
+                "# force at the section top (%s, pulling out, soft-string, from %.0f %s at its "
+                "bottom): 3D %.0f %s, this profile %.0f %s (%+.2f %%)\n",
+                ff->pipe, units_display(ff->f.lower, UNIT_FORCE, u), fu,
+                units_display(ff->f.force_3d, UNIT_FORCE, u), fu,
+                units_display(ff->f.force_2d, UNIT_FORCE, u), fu, 100 * ff->f.gap);
+}
+
 /* Print the profile as an aligned table or CSV, after '#' lines describing it. */
-static int print_table(FILE *fp, const struct profile *p, const struct survey *s,
-                       const struct flatten_args *a, enum out_format f, enum unit_system u)
+static int print_table(FILE *fp, const struct profile *p, const char *file,
+                       const struct flatten_args *a, const struct flatten_forces *ff,
+                       enum out_format f, enum unit_system u)
 {
     const char *lu = units_name(UNIT_LENGTH, u);
     int scaled = isfinite(a->scale) || isfinite(a->lab_length);
-    int ncol = scaled ? 10 : 7, c = 0;
+    int own_inc = p->method == FLATTEN_VSEC || p->method == FLATTEN_DOGLEG;
+    int ncol = (scaled ? 10 : 7) + own_inc, c = 0;
     struct table *t = table_alloc(ncol);
     double at, rmin = profile_min_radius(p, &at);
     size_t k;
@@ -128,6 +208,8 @@ static int print_table(FILE *fp, const struct profile *p, const struct survey *s
         return -1;
     table_column(t, c++, "MD", lu, 2);
     table_column(t, c++, "Inc", "deg", 2);
+    if (own_inc)
+        table_column(t, c++, "Inc 2D", "deg", 2);
     table_column(t, c++, "TVD", lu, 2);
     table_column(t, c++, "Horiz", lu, 2);
     table_column(t, c++, "dMD", lu, 2);
@@ -140,7 +222,9 @@ static int print_table(FILE *fp, const struct profile *p, const struct survey *s
     }
     for (k = 0; k < p->n; k++) {
         table_num(t, units_display(p->md[k], UNIT_LENGTH, u));
-        table_num(t, p->inc[k] * RAD2DEG);
+        table_num(t, p->inc_3d[k] * RAD2DEG);
+        if (own_inc)
+            table_num(t, p->inc[k] * RAD2DEG);
         table_num(t, units_display(p->tvd[k], UNIT_LENGTH, u));
         table_num(t, units_display(p->horiz[k], UNIT_LENGTH, u));
         table_num(t, units_display(p->md[k] - p->md0, UNIT_LENGTH, u));
@@ -152,7 +236,7 @@ static int print_table(FILE *fp, const struct profile *p, const struct survey *s
             table_num(t, units_display(p->lab_horiz[k], UNIT_LENGTH, u));
         }
     }
-    fprintf(fp, "# %s: section MD %.2f to %.2f %s (%.2f %s), %zu points, method %s\n", s->file,
+    fprintf(fp, "# %s: section MD %.2f to %.2f %s (%.2f %s), %zu points, method %s\n", file,
             units_display(p->md[0], UNIT_LENGTH, u), units_display(p->md[p->n - 1], UNIT_LENGTH, u),
             lu, units_display(p->md[p->n - 1] - p->md0, UNIT_LENGTH, u), lu, p->n,
             flatten_method_name(p->method));
@@ -166,12 +250,10 @@ static int print_table(FILE *fp, const struct profile *p, const struct survey *s
                 p->from_interp && p->to_interp ? "first and last point"
                 : p->from_interp               ? "first point"
                                                : "last point");
-    fprintf(fp,
-            "# departure from 2D: azimuth change %.2f deg (net %.2f deg), largest TVD "
-            "difference %.2f %s at MD %.2f %s\n",
-            p->azimuth_change * RAD2DEG, p->net_azimuth_change * RAD2DEG,
-            units_display(p->max_tvd_dev, UNIT_LENGTH, u), lu,
-            units_display(p->max_tvd_dev_md, UNIT_LENGTH, u), lu);
+    if (p->method == FLATTEN_VSEC)
+        fprintf(fp, "# projected on azimuth %.2f deg (%s)\n", p->vs_azimuth * RAD2DEG,
+                a->vs_given ? "given" : "the section's best vertical plane");
+    print_departure(fp, p, ff, u);
     if (isfinite(rmin))
         fprintf(fp, "# tightest radius of curvature (2D): %.1f %s at MD %.2f %s\n",
                 units_display(rmin, UNIT_LENGTH, u), lu, units_display(at, UNIT_LENGTH, u), lu);
@@ -183,19 +265,83 @@ static int print_table(FILE *fp, const struct profile *p, const struct survey *s
     return c;
 }
 
+/* What flatten works on: a survey, or a design (its survey, section and string). */
+struct flatten_input {
+    struct design *des; /* NULL for a plain survey */
+    struct survey *s;   /* owned when des is NULL */
+    struct traj *t;     /* owned */
+};
+
+static void input_free(struct flatten_input *in)
+{
+    traj_free(in->t);
+    if (in->des != NULL)
+        design_free(in->des);
+    else
+        survey_free(in->s);
+}
+
+/* A path naming a design file (.yaml or .yml). */
+static int is_design(const char *path)
+{
+    size_t n = strlen(path);
+
+    return (n > 5 && strcmp(path + n - 5, ".yaml") == 0) ||
+           (n > 4 && strcmp(path + n - 4, ".yml") == 0);
+}
+
+/* Load the survey or design at path; the design's section and flattening
+   fill what the options left open.  0, or -1 with *status set. */
+static int input_load(const char *path, struct flatten_args *a, struct flatten_input *in,
+                      int *status)
+{
+    struct diag d;
+
+    memset(in, 0, sizeof *in);
+    diag_clear(&d);
+    if (is_design(path)) {
+        if (a->md_unit != NULL) {
+            *status = cmd_usage_error(&cmd_flatten_entry,
+                                      "--md-unit is for a survey file; a design names its "
+                                      "survey's unit (survey.md_unit)");
+            return -1;
+        }
+        if ((in->des = design_load(path, &d)) == NULL) {
+            *status = cmd_fail(&d);
+            return -1;
+        }
+        in->s = in->des->survey;
+        if (!isfinite(a->from))
+            a->from = in->des->section_from;
+        if (!isfinite(a->to))
+            a->to = in->des->section_to;
+        if (!a->method_given)
+            a->method = in->des->flatten;
+    } else if ((in->s = cmd_survey_load(path, a->md_unit, status)) == NULL) {
+        return -1;
+    }
+    if ((in->t = traj_compute(in->s, a->vs_azimuth, &d)) == NULL) {
+        *status = cmd_fail(&d);
+        input_free(in);
+        return -1;
+    }
+    return 0;
+}
+
 static int run(int argc, char **argv)
 {
-    struct flatten_args a = {NULL, NAN, NAN, NAN, FLATTEN_UNROLL, NAN, NAN};
+    struct flatten_args a = {NULL, NAN, NAN, NAN, FLATTEN_UNROLL, NAN, NAN, 0, 0};
+    struct flatten_forces ff = {NULL, {NAN, NAN, NAN, NAN}};
+    struct flatten_input in;
     struct cmd_opts o;
     struct diag d;
     struct out out;
-    struct survey *s;
-    struct traj *t;
     struct profile *p;
     int status, first, rc;
     const struct option extra[] = {
         {"md-unit", required_argument, NULL, OPT_MD_UNIT},
         {"vs-azimuth", required_argument, NULL, OPT_VS_AZIMUTH},
+        {"azimuth", required_argument, NULL, OPT_VS_AZIMUTH},
         {"from", required_argument, NULL, OPT_FROM},
         {"to", required_argument, NULL, OPT_TO},
         {"method", required_argument, NULL, OPT_METHOD},
@@ -212,64 +358,71 @@ static int run(int argc, char **argv)
     if (isfinite(a.from) && isfinite(a.to) && !(a.to > a.from))
         return cmd_usage_error(&cmd_flatten_entry, "--to (%g m) must be deeper than --from (%g m)",
                                a.to, a.from);
-    s = cmd_survey_load(argv[first], a.md_unit, &status);
-    if (s == NULL)
+    if (input_load(argv[first], &a, &in, &status) != 0)
         return status;
     diag_clear(&d);
-    t = traj_compute(s, a.vs_azimuth, &d);
-    p = t ? profile_flatten(t, s, a.from, a.to, a.method, &d) : NULL;
-    if (p == NULL) {
-        traj_free(t);
-        survey_free(s);
-        return cmd_fail(&d);
+    p = profile_flatten(in.t, in.s, a.from, a.to, a.method, &d);
+    if (p == NULL)
+        goto fail;
+    if (in.des != NULL) {
+        ff.pipe = in.des->string[0].pipe.name;
+        if (planar_forces(in.des, NULL, p, &ff.f, &d) != 0)
+            goto fail;
     }
     if (isfinite(a.scale))
         profile_scale(p, a.scale);
     else if (isfinite(a.lab_length))
         profile_scale(p, profile_lab_factor(p, a.lab_length));
     if (p->azimuth_change > TRAJ_AZI_WARN)
-        diag_warn(s->file, 0, 0,
-                  "the section turns %.1f deg in azimuth (more than %.0f deg); its 2D profile "
-                  "departs from the 3D well by up to %.2f m in TVD",
-                  p->azimuth_change * RAD2DEG, TRAJ_AZI_WARN * RAD2DEG, p->max_tvd_dev);
+        diag_warn(in.s->file, 0, 0,
+                  "the section turns %.1f deg in azimuth (more than %.0f deg); it lies up to "
+                  "%.2f m off the vertical plane that fits it best",
+                  p->azimuth_change * RAD2DEG, TRAJ_AZI_WARN * RAD2DEG, p->lateral_max);
     if (out_open(&out, o.output, &d) != 0)
         goto fail;
     if (o.format == OUT_JSON) {
-        print_json(out.fp, p);
+        print_json(out.fp, p, &ff);
         rc = 0;
     } else {
-        rc = print_table(out.fp, p, s, &a, o.format, o.units);
+        rc = print_table(out.fp, p, in.s->file, &a, &ff, o.format, o.units);
     }
     status = cmd_out_finish(&out, rc, o.output ? o.output : "stdout", "write error", &d);
     profile_free(p);
-    traj_free(t);
-    survey_free(s);
+    input_free(&in);
     return status;
 
 fail:
     profile_free(p);
-    traj_free(t);
-    survey_free(s);
+    input_free(&in);
     return cmd_fail(&d);
 }
 
 const struct cmd_entry cmd_flatten_entry = {
     .name = "flatten",
     .summary = "flatten a survey section into a 2D profile, optionally scaled to the lab",
-    .usage = "[--from MD] [--to MD] [--method unroll|chord|vsec] [--scale F | --lab-length L] "
-             "SURVEY",
-    .help = "options:\n"
-            "  --from MD, --to MD    section to flatten (default: the whole survey); a bare\n"
-            "                        number is metres, e.g. 740.5 or '2429 ft'\n"
+    .usage = "[--from MD] [--to MD] [--method unroll|chord|vsec|dogleg] [--scale F | --lab-length L] "
+             "SURVEY|DESIGN",
+    .help = "SURVEY is a survey file; DESIGN (a .yaml design) gives the survey, the section,\n"
+            "the flattening (section.flatten) and the field string, and adds the force the\n"
+            "flattening costs: the string's 3D soft-string pull-out at the section top\n"
+            "beside the same model over the 2D profile, from the same lower tension.\n"
+            "\n"
+            "options:\n"
+            "  --from MD, --to MD    section to flatten (default: the design's section, or the\n"
+            "                        whole survey); a bare number is metres, e.g. 740.5 or\n"
+            "                        '2429 ft'\n"
             "  --method M            unroll (default): each interval a planar arc, MD and\n"
             "                        inclination kept exactly; chord: the thesis spreadsheet,\n"
             "                        dH = sqrt(dMD^2 - dTVD^2) with the file's TVD when it has\n"
-            "                        one; vsec: projection on the vertical-section azimuth\n"
+            "                        one; vsec: projection on the vertical plane that fits the\n"
+            "                        section best (or --azimuth); dogleg: each interval a planar\n"
+            "                        arc through its 3D dogleg (keeps the total bending and so\n"
+            "                        the capstan friction, at the price of the end inclination)\n"
             "  --scale F             divide every length by F (lab = field / F)\n"
             "  --lab-length L        choose F so that the section is L long in the lab\n"
             "  --md-unit UNIT        unit of MD/TVD/N/E when the header names none\n"
-            "  --vs-azimuth ANGLE    vertical-section azimuth for vsec (default: tie-in to last\n"
-            "                        station)\n",
+            "  --azimuth ANGLE       vertical-section azimuth for vsec (default: the section's\n"
+            "                        best vertical plane); also --vs-azimuth\n",
     .min_args = 1,
     .max_args = 1,
     .run = run,

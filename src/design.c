@@ -198,9 +198,37 @@ static int h_to(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
                                   &c->des->section_to, d);
 }
 
+static int h_flatten(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    static const char *const names[] = {"unroll", "chord", "vsec", "dogleg", NULL};
+    struct ctx *c = vc;
+    int k;
+
+    if (yamldoc_enum(y, v, "section.flatten", names, &k, d) != 0)
+        return -1;
+    return flatten_method_parse(names[k], &c->des->flatten);
+}
+
+static int h_max_lateral(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+    return yamldoc_quantity_range(y, v, "section.max_lateral_offset", UNIT_NONE, 0, 1, 0,
+                                  &c->des->max_lateral_offset, d);
+}
+
+static int h_max_gap(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct ctx *c = vc;
+    return yamldoc_quantity_range(y, v, "section.max_force_gap", UNIT_NONE, 0, 1, 0,
+                                  &c->des->max_force_gap, d);
+}
+
 static const struct yamldoc_key section_keys[] = {
     {"from", YAML_SCALAR_NODE, h_from, YAMLDOC_REQUIRED},
     {"to", YAML_SCALAR_NODE, h_to, YAMLDOC_REQUIRED},
+    {"flatten", YAML_SCALAR_NODE, h_flatten, 0},
+    {"max_lateral_offset", YAML_SCALAR_NODE, h_max_lateral, 0},
+    {"max_force_gap", YAML_SCALAR_NODE, h_max_gap, 0},
     {NULL, 0, NULL, 0},
 };
 
@@ -847,6 +875,9 @@ static void set_defaults(struct design *des)
     des->gravity = DESIGN_DEFAULT_GRAVITY;
     des->trip_distance = des->trip_velocity = NAN;
     des->contact_factor = 1;
+    des->flatten = FLATTEN_UNROLL;
+    des->max_lateral_offset = DESIGN_DEFAULT_MAX_LATERAL;
+    des->max_force_gap = DESIGN_DEFAULT_MAX_FORCE_GAP;
     des->lab_length = DESIGN_DEFAULT_LAB_LENGTH;
     des->lab_casing_od = des->lab_casing_id = NAN;
     des->counterweight.rigging = RIGGING_FIXED_PULLEY;

@@ -11,6 +11,7 @@
 #include <stddef.h>
 
 #include "catalog.h"
+#include "trajectory.h"
 #include "diag.h"
 
 struct survey;
@@ -22,6 +23,12 @@ struct meas_config;
 #define DESIGN_RHO_STEEL 7850.0
 /* Defaults of optional keys (documented in man/bendrig-design.5). */
 #define DESIGN_DEFAULT_FRICTION 0.25
+/* Planar check limits (issue 21): the 3D section may lie off its best vertical
+   plane by 2 % of its length (a warning above), and the 2D profile may change
+   the force at the section top by 2 % (a failure above: the rig would not read
+   the field within the 2 % a load cell resolves). */
+#define DESIGN_DEFAULT_MAX_LATERAL 0.02
+#define DESIGN_DEFAULT_MAX_FORCE_GAP 0.02
 #define DESIGN_DEFAULT_BUOYANCY 1.0    /* no mud: Bf = 1 */
 #define DESIGN_DEFAULT_YOUNGS 206.8e9  /* Pa, steel */
 #define DESIGN_DEFAULT_GRAVITY 9.81    /* m/s^2 */
@@ -81,6 +88,12 @@ struct design {
 
     /* section: the bend to reproduce, inside the survey */
     double section_from, section_to; /* m MD */
+    enum flatten_method flatten;     /* section.flatten: how the lab profile is made (unroll) */
+    double max_lateral_offset;       /* section.max_lateral_offset: fraction of the section
+                                        length the 3D section may lie off its best vertical
+                                        plane before the planar check warns */
+    double max_force_gap;            /* section.max_force_gap: largest |2D / 3D - 1| of the
+                                        force at the section top before the planar check fails */
 
     /* below: straight sections under the section, top down.  When the key is
        absent and the survey goes deeper than section_to, below_from_survey is

@@ -387,7 +387,7 @@ static int run_sizing(struct job *j, unsigned todo, struct diag *d)
     }
     if (todo & JOB_PROFILE) {
         j->prof = profile_flatten(des->traj, des->survey, des->section_from, des->section_to,
-                                  FLATTEN_UNROLL, d);
+                                  des->flatten, d);
         if (j->prof == NULL)
             return -1;
         profile_scale(j->prof, j->size->factor);

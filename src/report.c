@@ -236,6 +236,11 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
     kv(t, "Friction, buoyancy factor", "%.3f, %.5f", r->friction, r->buoyancy_factor);
     kv(t, "Drag model for the sizing", "%s", drag_model_name((enum drag_model)rd->model));
     kv(t, "Section azimuth change", "%.1f deg", r->azimuth_change * DEG);
+    kv(t, "Flattening to 2D", "%s: bends %.1f deg (3D dogleg %.1f deg); lateral offset %.2f m",
+       flatten_method_name(rd->prof->method), r->bending_2d * DEG, r->dogleg_total * DEG,
+       r->lateral_offset);
+    kv(t, "Field force at the section top", "3D %.0f N, 2D profile %.0f N (%+.2f %%)",
+       r->force_3d, r->force_2d, 100 * (r->force_2d / r->force_3d - 1));
     kv(t, "Date", "%s", rd->date);
     table_out(doc, t);
 

@@ -6,6 +6,7 @@
 
 #include "catalog.h"
 #include "design.h"
+#include "planar.h"
 #include "scale.h"
 #include "survey.h"
 #include "trajectory.h"
@@ -85,12 +86,13 @@ struct scale_result *scale_design(const struct design *des, enum drag_model mode
     struct scale_forces *forces = NULL;
     struct scale_result *r = NULL;
     struct profile *pr = NULL;
+    struct planar_forces pf;
     double *lmd = NULL, *linc = NULL;
     size_t i, n;
     int k;
 
     memset(&in, 0, sizeof in);
-    pr = profile_flatten(des->traj, des->survey, des->section_from, des->section_to, FLATTEN_UNROLL,
+    pr = profile_flatten(des->traj, des->survey, des->section_from, des->section_to, des->flatten,
                          d);
     if (pr == NULL)
         return NULL;
@@ -172,6 +174,15 @@ struct scale_result *scale_design(const struct design *des, enum drag_model mode
         r->profile_horiz[i] = pr->lab_horiz[i];
     }
     r->azimuth_change = pr->azimuth_change;
+    if (planar_forces(des, NULL, pr, &pf, d) != 0)
+        goto fail;
+    r->lateral_offset = pr->lateral_max;
+    r->dogleg_total = pr->dogleg_total;
+    r->bending_2d = pr->inc_travel;
+    r->force_3d = pf.force_3d;
+    r->force_2d = pf.force_2d;
+    r->max_lateral_offset = des->max_lateral_offset;
+    r->max_force_gap = des->max_force_gap;
     r->inclination_change = pr->inc[n - 1] - pr->inc[0];
     r->friction = design_friction_at(des, (des->section_from + des->section_to) / 2);
     r->buoyancy_factor = des->buoyancy_factor;

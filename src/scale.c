@@ -315,6 +315,8 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
     r->sheaves = in->sheaves;
     r->cw_gravity = in->cw_gravity;
     r->azimuth_change = r->inclination_change = r->friction = NAN;
+    r->lateral_offset = r->dogleg_total = r->bending_2d = r->force_3d = r->force_2d = NAN;
+    r->max_lateral_offset = r->max_force_gap = NAN;
     r->buoyancy_factor = r->field_gravity = r->field_radius = NAN;
     r->youngs_modulus = in->youngs_modulus;
     r->max_mass = r->spring_min = r->spring_max = NAN;

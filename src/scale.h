@@ -228,6 +228,15 @@ struct scale_result {
        fills them; scale_compute() sets them NAN). */
     double azimuth_change;               /* range of azimuth across the section [rad] */
     double inclination_change;           /* last - first inclination of the section [rad] */
+    /* What the planar rig loses (issue 21; planar.h): NAN from scale_compute(). */
+    double lateral_offset;               /* 3D section's largest distance from its best
+                                            vertical plane [m] */
+    double dogleg_total, bending_2d;     /* total 3D dogleg; sum |d inc| of the profile [rad] */
+    double force_3d, force_2d;           /* field string pulling out at the section top: 3D,
+                                            and over the 2D profile from the same lower
+                                            tension [N] */
+    double max_lateral_offset;           /* section.max_lateral_offset (fraction) */
+    double max_force_gap;                /* section.max_force_gap (fraction) */
     double friction;                     /* field friction factor at the section middle */
     double buoyancy_factor;              /* field Bf */
     double field_gravity;                /* field g [m/s^2] */

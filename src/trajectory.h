@@ -37,6 +37,7 @@ struct traj {
     double *build, *turn;       /* rad/m: d(inc)/dMD, wrapped d(azi)/dMD */
     double *vsec;               /* m: horizontal displacement projected on vs_azimuth */
     double vs_azimuth;          /* rad, the one used */
+    int vs_given;               /* 1: vs_azimuth was given, not the default */
     int tie_from_file;          /* 1: station 0 placed at the file's tie-in */
     double tie_md, tie_tvd, tie_north, tie_east; /* the tie-in point used */
 };
@@ -84,27 +85,35 @@ double traj_min_radius(const struct traj *t, double from_md, double to_md, doubl
 enum flatten_method {
     FLATTEN_UNROLL, /* each interval a planar arc of the same length from inc1 to inc2 */
     FLATTEN_CHORD,  /* thesis spreadsheet: dH = sqrt(dMD^2 - dTVD^2), TVD 3D (from file if given) */
-    FLATTEN_VSEC,   /* projection onto the vertical-section azimuth */
+    FLATTEN_VSEC,   /* projection onto the section's vertical plane (or a given azimuth) */
+    FLATTEN_DOGLEG, /* each interval a planar arc through its 3D dogleg: keeps the bending */
 };
 
-/* Parse "unroll", "chord" or "vsec"; returns 0 or -1. */
+/* Parse "unroll", "chord", "vsec" or "dogleg"; returns 0 or -1. */
 int flatten_method_parse(const char *s, enum flatten_method *m);
 /* The name of m ("unroll", ...). */
 const char *flatten_method_name(enum flatten_method m);
 
 /*
- * A 2D profile of a section.  Absolute columns: md, inc, tvd, horiz (the
- * horizontal coordinate in the profile plane; it starts at the section's
- * first station's horizontal closure sqrt(N^2 + E^2) for unroll and chord,
- * and is the vertical section for vsec).  md0/tvd0/horiz0 are the first
- * station's values; relative columns are x - x0.  lab_* are the relative
- * columns divided by factor (1 until profile_scale()).
+ * A 2D profile of a section.  Absolute columns: md, inc (the profile's own
+ * inclination, the one the lab pipe is bent to), tvd, horiz (the horizontal
+ * coordinate in the profile plane; it starts at the section's first
+ * station's horizontal closure sqrt(N^2 + E^2) for unroll, chord and dogleg,
+ * and is the vertical section for vsec), inc_3d (the survey's inclination
+ * at the point: equal to inc for unroll and chord).  md0/tvd0/horiz0 are the
+ * first station's values; relative columns are x - x0.  lab_* are the
+ * relative columns divided by factor (1 until profile_scale()).
+ *
+ * What a planar rig loses (issue 21): the lateral offset of the 3D section
+ * from the vertical plane that fits it best, and the bending: the 3D
+ * section turns through dogleg_total, the profile through inc_travel.
  */
 struct profile {
     size_t n;
     enum flatten_method method;
     double *md, *inc, *tvd, *horiz;
     double *lab_md, *lab_tvd, *lab_horiz;
+    double *inc_3d;
     double md0, tvd0, horiz0;
     double factor;              /* length scale factor, field / lab */
     double azimuth_change;      /* rad: range (max - min) of the unwrapped azimuth
@@ -113,9 +122,20 @@ struct profile {
     double net_azimuth_change;  /* rad: signed, last minus first (unwrapped) */
     double max_tvd_dev;         /* m: largest |TVD(2D) - TVD(3D, computed)| */
     double max_tvd_dev_md;      /* m: where */
+    double plane_azimuth;       /* rad: the best-fitting vertical plane (least squares of
+                                   the plan positions), oriented first to last point */
+    double vs_azimuth;          /* rad: the azimuth vsec projected on (NaN for the others) */
+    double lateral_max;         /* m: largest horizontal distance of the 3D section
+                                   from that plane */
+    double lateral_max_md;      /* m: where */
+    double dogleg_total;        /* rad: sum of the 3D doglegs over the section */
+    double inc_travel;          /* rad: sum of |d inc| of the profile (its bending) */
     int tvd_from_file;          /* chord only: 1 when TVD came from the file's TVD column */
     int from_interp, to_interp; /* 1 when the end station was interpolated */
 };
+
+/* Arrays in one profile's block. */
+#define PROFILE_NARRAYS 8
 
 /*
  * Flatten the section from_md..to_md of trajectory t (NaN = first / last
