@@ -940,6 +940,12 @@ int layout_draw(struct _cairo *cr_, const struct layout_input *in, double x, dou
 
 int layout_write(const char *path, const struct layout_input *in, struct diag *d)
 {
+    return layout_write_as(path, in, page_format_of(path), d);
+}
+
+int layout_write_as(const char *path, const struct layout_input *in, enum page_format f,
+                    struct diag *d)
+{
     struct page_doc doc;
     char title[256];
     struct page_meta m = {0};
@@ -949,7 +955,7 @@ int layout_write(const char *path, const struct layout_input *in, struct diag *d
     m.subject = "Lab bent-pipe hookload rig, side elevation to scale";
     m.creator = "bendrig " PACKAGE_VERSION;
     m.date = page_date();
-    if (page_open(&doc, path, LAYOUT_PAGE_W, LAYOUT_PAGE_H, &m, d) < 0)
+    if (page_open_as(&doc, path, f, LAYOUT_PAGE_W, LAYOUT_PAGE_H, &m, d) < 0)
         return -1;
     doc.numbers = 0;
     if (layout_draw((struct _cairo *)doc.cr, in, SHEET_MARGIN, SHEET_MARGIN,

@@ -13,6 +13,7 @@
 
 #include "diag.h"
 #include "layoutgeom.h"
+#include "page.h"
 
 /* Paper of the stand-alone drawing: A4 landscape (pt). */
 #define LAYOUT_PAGE_W 841.890
@@ -33,5 +34,8 @@ int layout_draw(struct _cairo *cr, const struct layout_input *in, double x, doub
  * Returns 0, or -1 with d set (EXIT_SYSTEM).
  */
 int layout_write(const char *path, const struct layout_input *in, struct diag *d);
+/* The same in format f (whatever path's extension). */
+int layout_write_as(const char *path, const struct layout_input *in, enum page_format f,
+                    struct diag *d);
 
 #endif

@@ -122,13 +122,44 @@ static void set_metadata(cairo_surface_t *s, const struct page_meta *m)
         cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, m->creator);
 }
 
+static const char *const format_names[] = {"pdf", "svg", "png"};
+
+enum page_format page_format_of(const char *path)
+{
+    return has_ext(path, ".svg") ? PAGE_SVG : has_ext(path, ".png") ? PAGE_PNG : PAGE_PDF;
+}
+
+int page_format_parse(const char *s, enum page_format *f)
+{
+    static const enum page_format fs[] = {PAGE_PDF, PAGE_SVG, PAGE_PNG};
+    size_t i;
+
+    for (i = 0; i < sizeof fs / sizeof fs[0]; i++)
+        if (strcmp(s, format_names[i]) == 0) {
+            *f = fs[i];
+            return 0;
+        }
+    return -1;
+}
+
+const char *page_format_name(enum page_format f)
+{
+    return f == PAGE_SVG ? "svg" : f == PAGE_PNG ? "png" : "pdf";
+}
+
 int page_open(struct page_doc *doc, const char *path, double w, double h, const struct page_meta *m,
               struct diag *d)
+{
+    return page_open_as(doc, path, page_format_of(path), w, h, m, d);
+}
+
+int page_open_as(struct page_doc *doc, const char *path, enum page_format f, double w, double h,
+                 const struct page_meta *m, struct diag *d)
 {
     cairo_status_t st;
 
     memset(doc, 0, sizeof *doc);
-    doc->format = has_ext(path, ".svg") ? PAGE_SVG : has_ext(path, ".png") ? PAGE_PNG : PAGE_PDF;
+    doc->format = f;
     doc->w = w;
     doc->h = h;
     doc->ml = doc->mr = doc->mt = doc->mb = PAGE_MARGIN;

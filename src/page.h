@@ -67,6 +67,15 @@ time_t page_date(void);
  */
 int page_open(struct page_doc *doc, const char *path, double w, double h, const struct page_meta *m,
               struct diag *d);
+/* The same with the format given (whatever path's extension). */
+int page_open_as(struct page_doc *doc, const char *path, enum page_format f, double w, double h,
+                 const struct page_meta *m, struct diag *d);
+/* The format path's extension asks for (.svg, .png, else PDF). */
+enum page_format page_format_of(const char *path);
+/* Parse "pdf", "svg" or "png" into *f; 0, or -1 for anything else. */
+int page_format_parse(const char *s, enum page_format *f);
+/* "pdf", "svg" or "png". */
+const char *page_format_name(enum page_format f);
 /* Finish the last page, finish the surface, check it and rename into place.  0, or -1
    with d set (EXIT_SYSTEM) and no file when drawing failed or doc->error is set. */
 int page_close(struct page_doc *doc, struct diag *d);
