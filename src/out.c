@@ -2,36 +2,136 @@
 #include "out.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+/* Most symbolic links followed when resolving an output path (as the kernel's 40). */
+#define OUT_MAX_LINKS 40
+
+/* dir part of path (up to and including the last '/') joined with rel into buf; 0 or -1 (too long). */
+static int join_dir(const char *path, const char *rel, char *buf, size_t n)
+{
+    const char *slash = strrchr(path, '/');
+    size_t dl = slash ? (size_t)(slash - path + 1) : 0;
+
+    if (rel[0] == '/')
+        dl = 0;
+    if (dl + strlen(rel) + 1 > n)
+        return -1;
+    memmove(buf + dl, rel, strlen(rel) + 1);
+    memmove(buf, path, dl);
+    return 0;
+}
+
+/*
+ * Where writing path lands.  Follows symbolic links to dest (so the link's
+ * target is what gets replaced; the target may not exist yet) and stats it:
+ * *st is valid when *exists.  *inplace is set for what must be written in
+ * place (a device, FIFO or socket, and the /proc/self/fd links behind
+ * /dev/stdout).  A directory or a read-only file is refused.  0, or -1 with
+ * d set (EXIT_SYSTEM).
+ */
+static int out_resolve(const char *path, char *dest, size_t n, struct stat *st, int *exists,
+                       int *inplace, struct diag *d)
+{
+    char link[4096], next[4096];
+    int hops = 0;
+
+    *exists = *inplace = 0;
+    if (snprintf(dest, n, "%s", path) >= (int)n)
+        return diag_set(d, EXIT_SYSTEM, path, 0, 0, "output path is too long");
+    for (;;) {
+        ssize_t len;
+
+        if (strncmp(dest, "/proc/", 6) == 0 || strncmp(dest, "/dev/fd/", 8) == 0)
+            break; /* a descriptor link: what it names is not a path to rename over */
+        if (lstat(dest, st) != 0) {
+            if (errno == ENOENT)
+                return 0;
+            return diag_set(d, EXIT_SYSTEM, path, 0, 0, "cannot write: %s", strerror(errno));
+        }
+        if (!S_ISLNK(st->st_mode))
+            break;
+        if (++hops > OUT_MAX_LINKS)
+            return diag_set(d, EXIT_SYSTEM, path, 0, 0, "cannot write: %s", strerror(ELOOP));
+        len = readlink(dest, link, sizeof link - 1);
+        if (len < 0)
+            return diag_set(d, EXIT_SYSTEM, path, 0, 0, "cannot write: %s", strerror(errno));
+        link[len] = '\0';
+        if (join_dir(dest, link, next, sizeof next) != 0 || strlen(next) >= n)
+            return diag_set(d, EXIT_SYSTEM, path, 0, 0, "output path is too long");
+        strcpy(dest, next);
+    }
+    if (stat(dest, st) != 0) {
+        if (errno == ENOENT)
+            return 0;
+        return diag_set(d, EXIT_SYSTEM, path, 0, 0, "cannot write: %s", strerror(errno));
+    }
+    *exists = 1;
+    if (S_ISDIR(st->st_mode))
+        return diag_set(d, EXIT_SYSTEM, path, 0, 0, "cannot write: %s", strerror(EISDIR));
+    if (!S_ISREG(st->st_mode) || strncmp(dest, "/proc/", 6) == 0 ||
+        strncmp(dest, "/dev/fd/", 8) == 0) {
+        *inplace = 1;
+        return 0;
+    }
+    /* Root passes access(W_OK) on anything: a file with no write bit is read-only to us too. */
+    if (access(dest, W_OK) != 0 || (st->st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0)
+        return diag_set(d, EXIT_SYSTEM, path, 0, 0,
+                        "cannot write: the file is read-only (not replaced)");
+    return 0;
+}
+
+/* Give the new file fd the mode and, where allowed, the owner of the file it replaces. */
+static void keep_mode(int fd, const struct stat *st, int exists)
+{
+    if (!exists) {
+        /* mkstemp makes the file 0600; give it the mode a plain fopen would (0666 & ~umask). */
+        mode_t mask = umask(0);
+        umask(mask);
+        fchmod(fd, 0666 & ~mask);
+        return;
+    }
+    if (fchown(fd, st->st_uid, st->st_gid) != 0 && fchown(fd, (uid_t)-1, st->st_gid) != 0) {
+        /* not allowed to give it away: it stays ours, as a new file would */
+    }
+    fchmod(fd, st->st_mode & 07777);
+}
+
 int out_open(struct out *o, const char *path, struct diag *d)
 {
-    int fd;
+    struct stat st;
+    int fd, exists;
 
     memset(o, 0, sizeof *o);
     if (path == NULL || strcmp(path, "-") == 0) {
         o->fp = stdout;
         return 0;
     }
-    if (snprintf(o->path, sizeof o->path, "%s", path) >= (int)sizeof o->path ||
-        snprintf(o->tmp, sizeof o->tmp, "%s.tmpXXXXXX", path) >= (int)sizeof o->tmp)
+    if (snprintf(o->path, sizeof o->path, "%s", path) >= (int)sizeof o->path)
         return diag_set(d, EXIT_SYSTEM, path, 0, 0, "output path is too long");
-    fd = mkstemp(o->tmp);
-    if (fd < 0) {
-        int e = errno;
-        o->tmp[0] = '\0';
-        return diag_set(d, EXIT_SYSTEM, path, 0, 0, "cannot write: %s", strerror(e));
+    if (out_resolve(path, o->dest, sizeof o->dest, &st, &exists, &o->inplace, d) != 0)
+        return -1;
+    if (o->inplace) {
+        /* A device, FIFO or socket: written where it is, never renamed over. */
+        fd = open(o->dest, O_WRONLY | O_APPEND | O_NOCTTY);
+    } else {
+        if (snprintf(o->tmp, sizeof o->tmp, "%s.tmpXXXXXX", o->dest) >= (int)sizeof o->tmp) {
+            o->tmp[0] = '\0';
+            return diag_set(d, EXIT_SYSTEM, path, 0, 0, "output path is too long");
+        }
+        fd = mkstemp(o->tmp);
+        if (fd < 0)
+            o->tmp[0] = '\0';
+        else
+            keep_mode(fd, &st, exists);
     }
-    {
-        /* mkstemp makes the file 0600; give it the mode a plain fopen would (0666 & ~umask). */
-        mode_t mask = umask(0);
-        umask(mask);
-        fchmod(fd, 0666 & ~mask);
-    }
+    if (fd < 0)
+        return diag_set(d, EXIT_SYSTEM, path, 0, 0, "cannot write: %s", strerror(errno));
     o->fp = fdopen(fd, "w");
     if (o->fp == NULL) {
         int e = errno;
@@ -44,7 +144,7 @@ int out_open(struct out *o, const char *path, struct diag *d)
 
 int out_commit(struct out *o, struct diag *d)
 {
-    int bad;
+    int bad, e = 0;
 
     if (o->fp == NULL)
         return 0;
@@ -55,15 +155,21 @@ int out_commit(struct out *o, struct diag *d)
         return 0;
     }
     bad = fflush(o->fp) != 0 || ferror(o->fp);
-    bad |= fclose(o->fp) != 0;
+    if (bad)
+        e = errno;
+    if (fclose(o->fp) != 0 && !bad) {
+        bad = 1;
+        e = errno;
+    }
     o->fp = NULL;
     if (bad) {
-        int e = errno;
         out_abort(o);
         return diag_set(d, EXIT_SYSTEM, o->path, 0, 0, "write error: %s", strerror(e));
     }
-    if (rename(o->tmp, o->path) != 0) {
-        int e = errno;
+    if (o->inplace)
+        return 0;
+    if (rename(o->tmp, o->dest) != 0) {
+        e = errno;
         out_abort(o);
         return diag_set(d, EXIT_SYSTEM, o->path, 0, 0, "cannot write: %s", strerror(e));
     }

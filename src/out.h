@@ -10,13 +10,19 @@ enum out_format { OUT_TABLE, OUT_CSV, OUT_JSON };
 enum unit_system { UNITS_SI, UNITS_FIELD };
 
 /*
- * An output destination.  With a path, text goes to a temporary file beside
- * it that out_commit() renames into place; out_abort() removes it, so a
- * failed run never leaves or replaces a file.  Without a path, stdout.
+ * An output destination.  With a path to a regular file (or a new one),
+ * text goes to a temporary file beside it that out_commit() renames into
+ * place; out_abort() removes it, so a failed run never leaves or replaces a
+ * file.  A symbolic link is followed and its target replaced; the new file
+ * keeps the old one's mode (and owner where allowed); a read-only file or a
+ * directory is refused.  A device, FIFO or socket is written in place.
+ * Without a path, stdout.
  */
 struct out {
     FILE *fp;
-    char path[4096];
+    int inplace;     /* writing straight into a device, FIFO or socket */
+    char path[4096]; /* as named (for messages) */
+    char dest[4096]; /* what is replaced: path with symbolic links followed */
     char tmp[4096];
 };
 
