@@ -319,3 +319,7 @@ bench-survey: tests/bench/bench-survey$(EXEEXT) bendrig$(EXEEXT)
 
 # -- similitude
 EXTRA_DIST += tests/unit/c47-lab-static.py
+
+# -- robust (issue 17)
+libbendrig_a_SOURCES += src/infile.c src/infile.h
+# -- end robust

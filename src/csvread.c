@@ -1,5 +1,6 @@
 /* Delimited text tables with comments, a header row and located cells. */
 #include "csvread.h"
+#include "infile.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -231,52 +232,13 @@ fail:
 
 struct csv *csv_read(const char *path, struct diag *d)
 {
-    FILE *fp = fopen(path, "rb");
-    char *buf = NULL;
-    size_t len = 0, cap = 0, got;
+    char *buf;
+    size_t len;
     struct csv *c;
 
-    if (fp == NULL) {
-        diag_set(d, EXIT_BAD_INPUT, path, 0, 0, "cannot open: %s", strerror(errno));
+    if (infile_read(path, CSV_MAX_BYTES, &buf, &len, d) != 0)
         return NULL;
-    }
-    for (;;) {
-        if (len == cap) {
-            size_t ncap = cap ? 2 * cap : 65536;
-            char *p;
-            if (ncap > CSV_MAX_BYTES + 1)
-                ncap = CSV_MAX_BYTES + 1;
-            if (ncap == cap) {
-                diag_set(d, EXIT_BAD_INPUT, path, 0, 0, "file is larger than %u bytes",
-                         CSV_MAX_BYTES);
-                free(buf);
-                fclose(fp);
-                return NULL;
-            }
-            p = realloc(buf, ncap);
-            if (p == NULL) {
-                free(buf);
-                fclose(fp);
-                diag_set(d, EXIT_SYSTEM, path, 0, 0, "out of memory");
-                return NULL;
-            }
-            buf = p;
-            cap = ncap;
-        }
-        got = fread(buf + len, 1, cap - len, fp);
-        len += got;
-        if (got == 0)
-            break;
-    }
-    if (ferror(fp)) {
-        int e = errno;
-        free(buf);
-        fclose(fp);
-        diag_set(d, EXIT_BAD_INPUT, path, 0, 0, "cannot read: %s", strerror(e));
-        return NULL;
-    }
-    fclose(fp);
-    c = csv_parse(buf ? buf : "", len, path, d);
+    c = csv_parse(buf, len, path, d);
     free(buf);
     return c;
 }

@@ -1,5 +1,6 @@
 /* Loaded YAML documents with located errors and a table-driven mapping walker. */
 #include "yamldoc.h"
+#include "infile.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -246,7 +247,9 @@ int yamldoc_load_buffer(struct yamldoc *y, const char *name, const char *buf, si
     int ok;
 
     memset(y, 0, sizeof *y);
-    snprintf(y->file, sizeof y->file, "%s", name ? name : "<input>");
+    y->file = strdup(name ? name : "<input>");
+    if (y->file == NULL)
+        return diag_set(d, EXIT_SYSTEM, name, 0, 0, "out of memory");
     if (len > (size_t)YAMLDOC_MAX_BYTES)
         return diag_set(d, EXIT_BAD_INPUT, y->file, 0, 0, "file larger than %ld bytes",
                         YAMLDOC_MAX_BYTES);
@@ -293,46 +296,14 @@ int yamldoc_load_buffer(struct yamldoc *y, const char *name, const char *buf, si
 
 int yamldoc_load_file(struct yamldoc *y, const char *path, struct diag *d)
 {
-    FILE *fp;
-    char *buf = NULL;
-    size_t len = 0, cap = 0, got;
+    char *buf;
+    size_t len;
     int rc;
 
     memset(y, 0, sizeof *y);
-    snprintf(y->file, sizeof y->file, "%s", path);
-    fp = fopen(path, "rb");
-    if (fp == NULL)
-        return diag_set(d, EXIT_BAD_INPUT, path, 0, 0, "cannot open: %s", strerror(errno));
-    for (;;) {
-        if (len == cap) {
-            char *nb;
-            if (cap >= (size_t)YAMLDOC_MAX_BYTES) {
-                free(buf);
-                fclose(fp);
-                return diag_set(d, EXIT_BAD_INPUT, path, 0, 0, "file larger than %ld bytes",
-                                YAMLDOC_MAX_BYTES);
-            }
-            cap = cap ? cap * 2 : 8192;
-            nb = realloc(buf, cap + 1);
-            if (nb == NULL) {
-                free(buf);
-                fclose(fp);
-                return diag_set(d, EXIT_SYSTEM, path, 0, 0, "out of memory");
-            }
-            buf = nb;
-        }
-        got = fread(buf + len, 1, cap - len, fp);
-        len += got;
-        if (got == 0)
-            break;
-    }
-    if (ferror(fp)) {
-        free(buf);
-        fclose(fp);
-        return diag_set(d, EXIT_BAD_INPUT, path, 0, 0, "cannot read: %s", strerror(errno));
-    }
-    fclose(fp);
-    rc = yamldoc_load_buffer(y, path, buf ? buf : "", len, d);
+    if (infile_read(path, (size_t)YAMLDOC_MAX_BYTES, &buf, &len, d) != 0)
+        return -1;
+    rc = yamldoc_load_buffer(y, path, buf, len, d);
     free(buf);
     return rc;
 }
@@ -344,7 +315,9 @@ void yamldoc_free(struct yamldoc *y)
     if (y->loaded)
         yaml_document_delete(&y->doc);
     free(y->text);
+    free(y->file);
     y->text = NULL;
+    y->file = NULL;
     y->loaded = 0;
 }
 
