@@ -218,7 +218,12 @@ static struct catalog *catalog_from_doc(struct yamldoc *y, struct diag *d)
         diag_set(d, EXIT_SYSTEM, y->file, 0, 0, "out of memory");
         return NULL;
     }
-    snprintf(c->path, sizeof c->path, "%s", y->file);
+    if (snprintf(c->path, sizeof c->path, "%s", y->file) >= (int)sizeof c->path) {
+        diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "catalog path is longer than %zu bytes",
+                 sizeof c->path - 1);
+        catalog_free(c);
+        return NULL;
+    }
     ctx.c = c;
     if (yamldoc_walk_map(y, yamldoc_root(y), "the catalog", top_keys, &ctx, d) < 0) {
         catalog_free(c);
@@ -310,17 +315,24 @@ int catalog_resolve(const char *name, const char *relative_to, char *buf, size_t
         name = CATALOG_DEFAULT;
     if (is_path(name)) {
         const char *slash = relative_to ? strrchr(relative_to, '/') : NULL;
+        int len;
         if (name[0] == '/' || slash == NULL)
-            snprintf(buf, size, "%s", name);
+            len = snprintf(buf, size, "%s", name);
         else
-            snprintf(buf, size, "%.*s/%s", (int)(slash - relative_to), relative_to, name);
+            len = snprintf(buf, size, "%.*s/%s", (int)(slash - relative_to), relative_to, name);
+        if (len < 0 || (size_t)len >= size)
+            return diag_set(d, EXIT_BAD_INPUT, relative_to, 0, 0,
+                            "catalog path '%s' is longer than %zu bytes once resolved", name,
+                            size - 1);
         return 0;
     }
     if (getenv("BENDRIG_DATADIR") != NULL && getenv("BENDRIG_DATADIR")[0] != '\0')
         dirs[n++] = getenv("BENDRIG_DATADIR");
     dirs[n++] = catalog_datadir();
     for (i = 0; i < n; i++) {
-        snprintf(buf, size, "%s/catalogs/%s.yaml", dirs[i], name);
+        int len = snprintf(buf, size, "%s/catalogs/%s.yaml", dirs[i], name);
+        if (len < 0 || (size_t)len >= size)
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "catalog name '%s' is too long", name);
         if (access(buf, R_OK) == 0)
             return 0;
         if (used < sizeof tried - 1)

@@ -30,7 +30,7 @@ struct csv_row {
 };
 
 struct csv {
-    char name[512]; /* file name used in messages */
+    char name[4096]; /* file name used in messages */
     char *text;     /* the whole input (owned) */
     size_t len;
     char delim;        /* ',', '\t' or ';' */

@@ -1015,7 +1015,12 @@ static struct design *design_from(struct yamldoc *y, const char *path, int loade
         diag_set(d, EXIT_SYSTEM, path, 0, 0, "out of memory");
         return NULL;
     }
-    snprintf(des->path, sizeof des->path, "%s", path);
+    if (snprintf(des->path, sizeof des->path, "%s", path) >= (int)sizeof des->path) {
+        diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "design path is longer than %zu bytes",
+                 sizeof des->path - 1);
+        design_free(des);
+        return NULL;
+    }
     if (parse_doc(y, des, d) < 0) {
         design_free(des);
         return NULL;

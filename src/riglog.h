@@ -42,7 +42,7 @@ struct riglog_warning {
 };
 
 struct riglog {
-    char file[512];        /* name used in messages */
+    char file[4096];       /* name used in messages */
     size_t n;              /* samples */
     double *t;             /* s, strictly increasing */
     double *pos;           /* m, upward block travel */

@@ -62,7 +62,7 @@ enum survey_azi_ref { SURVEY_AZI_UNSTATED, SURVEY_AZI_TRUE, SURVEY_AZI_GRID };
  * rad (0..2pi).  Owned by the survey; free with survey_free().
  */
 struct survey {
-    char file[512]; /* source file name ("" when generated) */
+    char file[4096]; /* source file name ("" when generated) */
     size_t n;       /* stations, >= 2 */
     double *md, *inc, *azi;
     int *line; /* source line of each station (0 when generated) */

@@ -38,7 +38,7 @@
 struct yamldoc {
     yaml_document_t doc;
     int loaded;       /* doc is valid and must be deleted */
-    char file[512];   /* name used in messages */
+    char *file;       /* the path or name as given (owned; relative paths resolve against it) */
     char *text;       /* copy of the source, NUL-terminated */
     size_t len;       /* bytes in text */
     int depth;        /* current nesting while walking */
