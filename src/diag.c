@@ -29,16 +29,34 @@ int diag_set(struct diag *d, int status, const char *file, int line, int col, co
 
 void diag_source(struct diag *d, const char *text, size_t len, int caret)
 {
-    size_t i, n = 0;
+    size_t i, n = 0, from = 0, to;
 
     if (d == NULL || text == NULL)
         return;
+    for (to = 0; to < len && text[to] != '\r' && text[to] != '\n'; to++)
+        ;
+    /* A long line is quoted as a window around the caret, marked with "...". */
+    if (to > DIAG_SOURCE_WIDTH) {
+        if (caret > DIAG_SOURCE_WIDTH / 2)
+            from = (size_t)caret - 1 - DIAG_SOURCE_WIDTH / 2;
+        if (from > to - DIAG_SOURCE_WIDTH)
+            from = to - DIAG_SOURCE_WIDTH;
+        if (from > 0) {
+            memcpy(d->source, "...", 3);
+            n = 3;
+            caret -= (int)from - 3;
+        }
+        if (to > from + DIAG_SOURCE_WIDTH)
+            to = from + DIAG_SOURCE_WIDTH;
+    }
     /* Printable copy: tabs become spaces so the caret lines up. */
-    for (i = 0; i < len && n + 1 < sizeof d->source; i++) {
+    for (i = from; i < to; i++) {
         unsigned char c = (unsigned char)text[i];
-        if (c == '\r' || c == '\n')
-            break;
         d->source[n++] = (c == '\t' || c < 0x20) ? ' ' : (char)c;
+    }
+    if (to < len && text[to] != '\r' && text[to] != '\n') {
+        memcpy(d->source + n, "...", 3);
+        n += 3;
     }
     d->source[n] = '\0';
     d->caret = caret;

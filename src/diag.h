@@ -19,13 +19,16 @@ enum exit_status {
  * For delimited files col is the field number; caret is the 1-based
  * character position in source to mark (0 = no caret).
  */
+/* Widest part of a source line quoted in a diagnostic, in bytes. */
+#define DIAG_SOURCE_WIDTH 160
+
 struct diag {
     int status;
-    char file[512];
+    char file[4096];
     int line, col;
     int caret;
-    char msg[1024];
-    char source[512];
+    char msg[5120]; /* room for a message quoting a whole path */
+    char source[DIAG_SOURCE_WIDTH + 8]; /* the quoted window, "..." at a cut end */
 };
 
 /* Clear d to "no error". */
@@ -35,7 +38,8 @@ void diag_clear(struct diag *d);
 int diag_set(struct diag *d, int status, const char *file, int line, int col, const char *fmt, ...)
     __attribute__((format(printf, 6, 7)));
 
-/* Attach the offending source line (len bytes of text, newline excluded). */
+/* Attach the offending source line (len bytes of text; stops at a newline); a
+   line wider than DIAG_SOURCE_WIDTH is cut to a window around the caret. */
 void diag_source(struct diag *d, const char *text, size_t len, int caret);
 
 /* Print "bendrig: FILE:LINE:COL: error: MSG", then the source line if any. */
