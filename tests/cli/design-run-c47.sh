@@ -5,7 +5,9 @@ set -e
 rc=0
 "$BENDRIG" design ../../designs/c47-buildup.yaml -o "$TMP/out" >"$TMP/stdout" 2>"$TMP/stderr" || rc=$?
 test "$rc" = 0
-test ! -s "$TMP/stderr"
+# Nothing on stderr but the progress notes a slow step prints on a loaded
+# machine ("bendrig: design: drawing took 1.0 s").
+test -z "$(grep -v '^bendrig: design: .* took [0-9.]* s$' "$TMP/stderr")"
 for f in report.pdf layout.pdf size.csv drag.csv check.txt; do
     test -s "$TMP/out/$f" || { echo "missing $f"; exit 1; }
 done
