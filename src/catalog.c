@@ -10,6 +10,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "angle.h"
 #include "units.h"
 #include "yamldoc.h"
 
@@ -19,8 +20,6 @@
 
 /* Density of steel for plain-end mass when no weight is given (kg/m^3). */
 #define CATALOG_RHO_STEEL 7850.0
-/* pi (CATALOG_PI is not in strict C11). */
-#define CATALOG_PI 3.14159265358979323846
 /* Largest outside diameter accepted, m: above any conductor (42 in = 1.07 m), so
    a typo such as "1e100 m" is an error instead of an infinite second moment. */
 #define CATALOG_MAX_OD 2.0
@@ -39,9 +38,9 @@ void pipe_derive(struct pipe *p)
 {
     /* Annulus of a thick-walled tube: A = pi/4 (D^2 - d^2), I = pi/64 (D^4 - d^4). */
     if (isnan(p->area))
-        p->area = CATALOG_PI / 4 * (p->od * p->od - p->id * p->id);
+        p->area = ANGLE_PI / 4 * (p->od * p->od - p->id * p->id);
     if (isnan(p->inertia))
-        p->inertia = CATALOG_PI / 64 * (pow(p->od, 4) - pow(p->id, 4));
+        p->inertia = ANGLE_PI / 64 * (pow(p->od, 4) - pow(p->id, 4));
     if (isnan(p->mass))
         p->mass = !isnan(p->nominal_weight) ? p->nominal_weight : CATALOG_RHO_STEEL * p->area;
 }

@@ -35,6 +35,8 @@
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
+#include "angle.h"
+
 /* Output times closer than this fraction of the interval to the end coincide with it. */
 #define CHAIN_TIME_EPS 1e-9
 /* Most integrator steps in one run before giving up. */
@@ -45,8 +47,6 @@
 #define CHAIN_MAX_WEDGE 0.999
 /* Progress callback granularity (fraction of the run). */
 #define CHAIN_PROGRESS_STEP 0.01
-/* pi (M_PI is not in strict C11). */
-#define CHAIN_PI 3.14159265358979323846
 
 struct chain_ws {
     size_t n;
@@ -319,11 +319,11 @@ int chain_validate(const struct chain *c, struct diag *d)
         if (!(b->mass > 0) || !isfinite(b->mass))
             return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                             "block %zu: mass must be positive, got '%g'", k + 1, b->mass);
-        if (!(b->incl >= 0 && b->incl <= CHAIN_PI))
+        if (!(b->incl >= 0 && b->incl <= ANGLE_PI))
             return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                             "block %zu: inclination must be between 0 and pi rad, got '%g'", k + 1,
                             b->incl);
-        if (!(fabs(b->dincl) < CHAIN_PI))
+        if (!(fabs(b->dincl) < ANGLE_PI))
             return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                             "block %zu: inclination change must be below pi rad, got '%g'", k + 1,
                             b->dincl);

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "angle.h"
 #include "units.h"
 
 const char *check_status_name(enum check_status s)
@@ -250,7 +251,7 @@ static void check_rating(const struct scale_result *r, const struct scale_candid
  */
 static void check_planar(const struct scale_result *r, enum unit_system u, struct check_pair *p)
 {
-    double deg = 180 / SCALE_PI, gap = r->force_2d / r->force_3d - 1;
+    double deg = 180 / ANGLE_PI, gap = r->force_2d / r->force_3d - 1;
     double lat = r->lateral_offset / r->section_length;
     char a[CHECK_QTY_MAX];
 
@@ -389,7 +390,7 @@ static void bill(const struct scale_result *r, const struct check_pair *p, enum 
     const struct scale_candidate *cd = &r->cand[p->cand];
     const struct scale_chain *ch = &cd->chain[p->chain];
     const struct scale_pipe *y = &r->chain_pipe[p->chain];
-    double deg = 180 / SCALE_PI;
+    double deg = 180 / ANGLE_PI;
     double inc0 = r->profile_n ? r->profile_inc[0] : 0;
     double inc1 = r->profile_n ? r->profile_inc[r->profile_n - 1] : 0;
     int field = u == UNITS_FIELD;

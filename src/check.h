@@ -12,6 +12,7 @@
 
 #include <stddef.h>
 
+#include "angle.h"
 #include "diag.h"
 #include "out.h" /* enum unit_system */
 #include "scale.h"
@@ -21,7 +22,7 @@
 /* A lab force above rating / this margin warns (below the rating itself). */
 #define CHECK_RATING_MARGIN 1.5
 /* The section counts as 2D when its azimuth range is at most this [rad] (10 deg). */
-#define CHECK_MAX_AZIMUTH_CHANGE (10.0 * SCALE_PI / 180.0)
+#define CHECK_MAX_AZIMUTH_CHANGE (10.0 * ANGLE_PI / 180.0)
 /* Most checks per pair, similarity rows, bill-of-materials lines. */
 #define CHECK_MAX_ITEMS 12
 #define CHECK_MAX_SIM 16

@@ -12,6 +12,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "angle.h"
 #include "chain.h"
 #include "cmd.h"
 
@@ -25,7 +26,6 @@
 #define BENCH_MAX_INCL 60.0      /* deg, tangent inclination */
 #define BENCH_DAMPING 1000.0     /* N*s/m per joint */
 #define BENCH_FIELD_END 60.0     /* s simulated */
-#define BENCH_DEG (3.14159265358979323846 / 180.0)
 
 extern const struct cmd_entry cmd_bench_entry;
 
@@ -94,7 +94,7 @@ static double field_incl(double md, double td)
 
     if (md <= kop)
         return 0;
-    return fmin((md - kop) * BENCH_BUILD, BENCH_MAX_INCL) * BENCH_DEG;
+    return fmin((md - kop) * BENCH_BUILD, BENCH_MAX_INCL) * ANGLE_RAD_PER_DEG;
 }
 
 /* A field string of n joints: vertical, 3 deg/30 m build to 60 deg, tangent to the bit. */

@@ -13,13 +13,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "angle.h"
 #include "cmd.h"
 #include "design.h"
 #include "drag.h"
 #include "job.h"
 #include "units.h"
 
-#define RAD2DEG (180.0 / 3.14159265358979323846)
 /* Most segments --segments accepts. */
 #define DRAG_MAX_SEGMENTS 1000000
 
@@ -138,7 +138,7 @@ static void json_result(struct json *j, const struct result *r, int stations)
             const struct drag_station *s = &r->st[i];
             json_obj_begin(j);
             json_kv_num(j, "md", s->md);
-            json_kv_num(j, "inc", s->inc * RAD2DEG);
+            json_kv_num(j, "inc", s->inc * ANGLE_DEG_PER_RAD);
             json_kv_num(j, "tension", s->tension);
             json_kv_num(j, "normal", s->normal);
             json_kv_num(j, "normal_rate", s->normal_rate);
@@ -177,7 +177,7 @@ static int print_stations(FILE *fp, const struct result *r, int n, enum out_form
             if (csv)
                 table_str(t, r[k].name);
             table_num(t, units_display(s->md, UNIT_LENGTH, u));
-            table_num(t, s->inc * RAD2DEG);
+            table_num(t, s->inc * ANGLE_DEG_PER_RAD);
             table_num(t, units_display(s->tension, UNIT_FORCE, u));
             table_num(t, units_display(s->normal, UNIT_FORCE, u));
             table_num(t, units_display(s->normal_rate, UNIT_FORCE_PER_LENGTH, u));

@@ -12,14 +12,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "angle.h"
 #include "cmd.h"
 #include "design.h"
 #include "planar.h"
 #include "survey.h"
 #include "trajectory.h"
 #include "units.h"
-
-#define RAD2DEG (180.0 / 3.14159265358979323846)
 
 extern const struct cmd_entry cmd_flatten_entry;
 
@@ -92,12 +91,12 @@ static void print_json_departure(struct json *j, const struct profile *p,
     json_obj_begin(j);
     json_kv_num(j, "lateral_max", p->lateral_max);
     json_kv_num(j, "lateral_max_md", p->lateral_max_md);
-    json_kv_num(j, "plane_azimuth", p->plane_azimuth * RAD2DEG);
-    json_kv_num(j, "dogleg_total", p->dogleg_total * RAD2DEG);
-    json_kv_num(j, "inclination_change", (p->inc[p->n - 1] - p->inc[0]) * RAD2DEG);
-    json_kv_num(j, "inclination_travel", p->inc_travel * RAD2DEG);
-    json_kv_num(j, "end_inclination_3d", p->inc_3d[p->n - 1] * RAD2DEG);
-    json_kv_num(j, "end_inclination_2d", p->inc[p->n - 1] * RAD2DEG);
+    json_kv_num(j, "plane_azimuth", p->plane_azimuth * ANGLE_DEG_PER_RAD);
+    json_kv_num(j, "dogleg_total", p->dogleg_total * ANGLE_DEG_PER_RAD);
+    json_kv_num(j, "inclination_change", (p->inc[p->n - 1] - p->inc[0]) * ANGLE_DEG_PER_RAD);
+    json_kv_num(j, "inclination_travel", p->inc_travel * ANGLE_DEG_PER_RAD);
+    json_kv_num(j, "end_inclination_3d", p->inc_3d[p->n - 1] * ANGLE_DEG_PER_RAD);
+    json_kv_num(j, "end_inclination_2d", p->inc[p->n - 1] * ANGLE_DEG_PER_RAD);
     if (ff->pipe != NULL) {
         json_kv_str(j, "pipe", ff->pipe);
         json_kv_num(j, "force_lower", ff->f.lower);
@@ -128,22 +127,22 @@ static void print_json(FILE *fp, const struct profile *p, const struct flatten_f
         json_kv_num(&j, "lab_md", p->lab_md[k]);
         json_kv_num(&j, "lab_tvd", p->lab_tvd[k]);
         json_kv_num(&j, "lab_horiz", p->lab_horiz[k]);
-        json_kv_num(&j, "inc", p->inc_3d[k] * RAD2DEG);
-        json_kv_num(&j, "inc_2d", p->inc[k] * RAD2DEG);
+        json_kv_num(&j, "inc", p->inc_3d[k] * ANGLE_DEG_PER_RAD);
+        json_kv_num(&j, "inc_2d", p->inc[k] * ANGLE_DEG_PER_RAD);
         json_kv_num(&j, "rel_md", p->md[k] - p->md0);
         json_kv_num(&j, "rel_tvd", p->tvd[k] - p->tvd0);
         json_kv_num(&j, "rel_horiz", p->horiz[k] - p->horiz0);
         json_obj_end(&j);
     }
     json_arr_end(&j);
-    json_kv_num(&j, "azimuth_change", p->azimuth_change * RAD2DEG);
-    json_kv_num(&j, "net_azimuth_change", p->net_azimuth_change * RAD2DEG);
+    json_kv_num(&j, "azimuth_change", p->azimuth_change * ANGLE_DEG_PER_RAD);
+    json_kv_num(&j, "net_azimuth_change", p->net_azimuth_change * ANGLE_DEG_PER_RAD);
     json_kv_num(&j, "max_tvd_dev", p->max_tvd_dev);
     json_kv_num(&j, "max_tvd_dev_md", p->max_tvd_dev_md);
     print_json_departure(&j, p, ff);
     json_kv_str(&j, "method", flatten_method_name(p->method));
     if (p->method == FLATTEN_VSEC)
-        json_kv_num(&j, "vs_azimuth", p->vs_azimuth * RAD2DEG);
+        json_kv_num(&j, "vs_azimuth", p->vs_azimuth * ANGLE_DEG_PER_RAD);
     json_kv_str(&j, "tvd_source",
                 p->method == FLATTEN_CHORD && p->tvd_from_file ? "file" : "minimum curvature");
     json_kv_num(&j, "from", p->md[0]);
@@ -167,17 +166,17 @@ static void print_departure(FILE *fp, const struct profile *p, const struct flat
             "# departure from 2D: azimuth change %.2f deg (net %.2f deg); lateral offset %.2f "
             "%s (%.2f %% of the section) from the best vertical plane (azimuth %.2f deg) at MD "
             "%.2f %s\n",
-            p->azimuth_change * RAD2DEG, p->net_azimuth_change * RAD2DEG,
+            p->azimuth_change * ANGLE_DEG_PER_RAD, p->net_azimuth_change * ANGLE_DEG_PER_RAD,
             units_display(p->lateral_max, UNIT_LENGTH, u), lu, 100 * p->lateral_max / len,
-            p->plane_azimuth * RAD2DEG, units_display(p->lateral_max_md, UNIT_LENGTH, u), lu);
+            p->plane_azimuth * ANGLE_DEG_PER_RAD, units_display(p->lateral_max_md, UNIT_LENGTH, u), lu);
     fprintf(fp,
             "# bending: the 3D section turns through %.2f deg of dogleg, this profile through "
             "%.2f deg (net inclination change %.2f deg)\n",
-            p->dogleg_total * RAD2DEG, p->inc_travel * RAD2DEG,
-            (p->inc[p->n - 1] - p->inc[0]) * RAD2DEG);
+            p->dogleg_total * ANGLE_DEG_PER_RAD, p->inc_travel * ANGLE_DEG_PER_RAD,
+            (p->inc[p->n - 1] - p->inc[0]) * ANGLE_DEG_PER_RAD);
     if (p->method == FLATTEN_DOGLEG || p->method == FLATTEN_VSEC)
         fprintf(fp, "# end inclination: %.2f deg in this profile, %.2f deg in the survey\n",
-                p->inc[p->n - 1] * RAD2DEG, p->inc_3d[p->n - 1] * RAD2DEG);
+                p->inc[p->n - 1] * ANGLE_DEG_PER_RAD, p->inc_3d[p->n - 1] * ANGLE_DEG_PER_RAD);
     if (p->method == FLATTEN_CHORD || p->method == FLATTEN_VSEC)
         fprintf(fp, "# TVD of this profile differs from the 3D well's by up to %.2f %s at MD %.2f %s\n",
                 units_display(p->max_tvd_dev, UNIT_LENGTH, u), lu,
@@ -222,9 +221,9 @@ static int print_table(FILE *fp, const struct profile *p, const char *file,
     }
     for (k = 0; k < p->n; k++) {
         table_num(t, units_display(p->md[k], UNIT_LENGTH, u));
-        table_num(t, p->inc_3d[k] * RAD2DEG);
+        table_num(t, p->inc_3d[k] * ANGLE_DEG_PER_RAD);
         if (own_inc)
-            table_num(t, p->inc[k] * RAD2DEG);
+            table_num(t, p->inc[k] * ANGLE_DEG_PER_RAD);
         table_num(t, units_display(p->tvd[k], UNIT_LENGTH, u));
         table_num(t, units_display(p->horiz[k], UNIT_LENGTH, u));
         table_num(t, units_display(p->md[k] - p->md0, UNIT_LENGTH, u));
@@ -251,7 +250,7 @@ static int print_table(FILE *fp, const struct profile *p, const char *file,
                 : p->from_interp               ? "first point"
                                                : "last point");
     if (p->method == FLATTEN_VSEC)
-        fprintf(fp, "# projected on azimuth %.2f deg (%s)\n", p->vs_azimuth * RAD2DEG,
+        fprintf(fp, "# projected on azimuth %.2f deg (%s)\n", p->vs_azimuth * ANGLE_DEG_PER_RAD,
                 a->vs_given ? "given" : "the section's best vertical plane");
     print_departure(fp, p, ff, u);
     if (isfinite(rmin))
@@ -377,7 +376,7 @@ static int run(int argc, char **argv)
         diag_warn(in.s->file, 0, 0,
                   "the section turns %.1f deg in azimuth (more than %.0f deg); it lies up to "
                   "%.2f m off the vertical plane that fits it best",
-                  p->azimuth_change * RAD2DEG, TRAJ_AZI_WARN * RAD2DEG, p->lateral_max);
+                  p->azimuth_change * ANGLE_DEG_PER_RAD, TRAJ_AZI_WARN * ANGLE_DEG_PER_RAD, p->lateral_max);
     if (out_open(&out, o.output, &d) != 0)
         goto fail;
     if (o.format == OUT_JSON) {

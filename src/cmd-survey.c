@@ -8,12 +8,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "angle.h"
 #include "cmd.h"
 #include "survey.h"
 #include "trajectory.h"
 #include "units.h"
-
-#define RAD2DEG (180.0 / 3.14159265358979323846)
 
 extern const struct cmd_entry cmd_survey_entry;
 
@@ -102,7 +101,7 @@ static int run(int argc, char **argv)
     }
     if (o.format == OUT_JSON) {
         struct json j;
-        const double per30 = 30.0 * RAD2DEG; /* rad/m -> deg/30 m */
+        const double per30 = 30.0 * ANGLE_DEG_PER_RAD; /* rad/m -> deg/30 m */
         json_init(&j, out.fp);
         json_obj_begin(&j);
         json_key(&j, "stations");
@@ -110,14 +109,14 @@ static int run(int argc, char **argv)
         for (i = 0; i < t->n; i++) {
             json_obj_begin(&j);
             json_kv_num(&j, "md", t->md[i]);
-            json_kv_num(&j, "inc", t->inc[i] * RAD2DEG);
-            json_kv_num(&j, "azi", t->azi[i] * RAD2DEG);
+            json_kv_num(&j, "inc", t->inc[i] * ANGLE_DEG_PER_RAD);
+            json_kv_num(&j, "azi", t->azi[i] * ANGLE_DEG_PER_RAD);
             json_kv_num(&j, "tvd", t->tvd[i]);
             json_kv_num(&j, "north", t->north[i]);
             json_kv_num(&j, "east", t->east[i]);
             json_kv_num(&j, "dls", t->dls[i] * per30);
             json_kv_num(&j, "vsec", t->vsec[i]);
-            json_kv_num(&j, "dogleg", t->dogleg[i] * RAD2DEG);
+            json_kv_num(&j, "dogleg", t->dogleg[i] * ANGLE_DEG_PER_RAD);
             json_kv_num(&j, "build", t->build[i] * per30);
             json_kv_num(&j, "turn", t->turn[i] * per30);
             json_kv_int(&j, "line", s->line[i]);
@@ -132,7 +131,7 @@ static int run(int argc, char **argv)
         json_kv_num(&j, "north", t->tie_north);
         json_kv_num(&j, "east", t->tie_east);
         json_obj_end(&j);
-        json_kv_num(&j, "vs_azimuth", t->vs_azimuth * RAD2DEG);
+        json_kv_num(&j, "vs_azimuth", t->vs_azimuth * ANGLE_DEG_PER_RAD);
         json_kv_str(&j, "md_unit", s->md_unit);
         json_kv_str(&j, "file", s->file);
         json_kv_str(&j, "dls_unit", "deg/30m");
@@ -161,12 +160,12 @@ static int run(int argc, char **argv)
         table_column(tb, 10, "VSec", lu, 2);
         for (i = 0; i < t->n; i++) {
             table_num(tb, units_display(t->md[i], UNIT_LENGTH, u));
-            table_num(tb, t->inc[i] * RAD2DEG);
-            table_num(tb, t->azi[i] * RAD2DEG);
+            table_num(tb, t->inc[i] * ANGLE_DEG_PER_RAD);
+            table_num(tb, t->azi[i] * ANGLE_DEG_PER_RAD);
             table_num(tb, units_display(t->tvd[i], UNIT_LENGTH, u));
             table_num(tb, units_display(t->north[i], UNIT_LENGTH, u));
             table_num(tb, units_display(t->east[i], UNIT_LENGTH, u));
-            table_num(tb, t->dogleg[i] * RAD2DEG);
+            table_num(tb, t->dogleg[i] * ANGLE_DEG_PER_RAD);
             table_num(tb, units_display(t->dls[i], UNIT_CURVATURE, u));
             table_num(tb, units_display(t->build[i], UNIT_CURVATURE, u));
             table_num(tb, units_display(t->turn[i], UNIT_CURVATURE, u));
@@ -181,7 +180,8 @@ static int run(int argc, char **argv)
             survey_notes(s, notes, sizeof notes);
             fputs(notes, out.fp);
         }
-        fprintf(out.fp, "# vertical section azimuth: %.2f deg%s\n", t->vs_azimuth * RAD2DEG,
+        fprintf(out.fp, "# vertical section azimuth: %.2f deg%s\n",
+                t->vs_azimuth * ANGLE_DEG_PER_RAD,
                 isfinite(a.vs_azimuth) ? "" : " (tie-in to last station)");
         rc = table_print(tb, out.fp, o.format);
         table_free(tb);

@@ -30,40 +30,13 @@ const struct cmd_entry *cmd_find(const char *name)
     return NULL;
 }
 
-/* Levenshtein distance between a and b, both short. */
-static int edit_distance(const char *a, const char *b)
-{
-    int la = (int)strlen(a), lb = (int)strlen(b), i, j;
-    int row[64], prev, tmp;
-
-    if (la > 63 || lb > 63)
-        return 99;
-    for (j = 0; j <= lb; j++)
-        row[j] = j;
-    for (i = 1; i <= la; i++) {
-        prev = row[0];
-        row[0] = i;
-        for (j = 1; j <= lb; j++) {
-            int best = prev + (a[i - 1] != b[j - 1]);
-            if (row[j] + 1 < best)
-                best = row[j] + 1;
-            if (row[j - 1] + 1 < best)
-                best = row[j - 1] + 1;
-            tmp = row[j];
-            row[j] = best;
-            prev = tmp;
-        }
-    }
-    return row[lb];
-}
-
 const char *cmd_nearest(const char *name)
 {
     const char *best = NULL;
     int i, bestd = 3;
 
     for (i = 0; cmd_table[i] != NULL; i++) {
-        int d = edit_distance(name, cmd_table[i]->name);
+        int d = yamldoc_edit_distance(name, cmd_table[i]->name);
         if (strncmp(name, cmd_table[i]->name, strlen(name)) == 0 && strlen(name) >= 2)
             d = 1;
         if (d < bestd) {

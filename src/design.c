@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "angle.h"
 #include "meascfg.h"
 #include "scale.h"
 #include "simcfg.h"
@@ -17,10 +18,8 @@
 #include "units.h"
 #include "yamldoc.h"
 
-/* pi (M_PI is not in strict C11). */
-#define DESIGN_PI 3.14159265358979323846
 /* Largest contact-surface factor, thesis eq. (11): 4/pi. */
-#define DESIGN_MAX_CS (4 / DESIGN_PI)
+#define DESIGN_MAX_CS (4 / ANGLE_PI)
 /* Most supporting lines of a block-and-tackle counterweight. */
 #define DESIGN_MAX_PARTS 16
 /* Most rigid blocks in a lab chain: as many as a sizing lays out (and simulates). */
@@ -262,7 +261,7 @@ static int h_below_length(struct yamldoc *y, yaml_node_t *v, void *vc, struct di
 static int h_below_inc(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 {
     struct below_ctx *b = vc;
-    return yamldoc_quantity_range(y, v, "below.inclination", UNIT_ANGLE, 0, DESIGN_PI, 0,
+    return yamldoc_quantity_range(y, v, "below.inclination", UNIT_ANGLE, 0, ANGLE_PI, 0,
                                   &b->b->inclination, d);
 }
 
@@ -270,14 +269,14 @@ static int h_below_end(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag 
 {
     struct below_ctx *b = vc;
     b->have_end = 1;
-    return yamldoc_quantity_range(y, v, "below.end_inclination", UNIT_ANGLE, 0, DESIGN_PI, 0,
+    return yamldoc_quantity_range(y, v, "below.end_inclination", UNIT_ANGLE, 0, ANGLE_PI, 0,
                                   &b->b->end_inclination, d);
 }
 
 static int h_below_azi(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 {
     struct below_ctx *b = vc;
-    return yamldoc_quantity_range(y, v, "below.azimuth", UNIT_ANGLE, 0, 2 * DESIGN_PI, 0,
+    return yamldoc_quantity_range(y, v, "below.azimuth", UNIT_ANGLE, 0, 2 * ANGLE_PI, 0,
                                   &b->b->azimuth, d);
 }
 

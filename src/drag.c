@@ -5,12 +5,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "angle.h"
 #include "catalog.h"
 #include "design.h"
 #include "trajectory.h"
 
-/* pi (M_PI is not in strict C11). */
-#define DRAG_PI 3.14159265358979323846
 /* Doglegs below this (rad) count as straight when locating a kink's plane. */
 #define DRAG_TINY_ANGLE 1e-12
 
@@ -62,7 +61,7 @@ double drag_stiff_force(double dtheta, double ei, double length)
 double drag_contact_factor(double gamma)
 {
     /* thesis eq. (12): Cs = (2/pi) gamma (4/pi - 1) + 1 (gamma = pi/2 gives eq. 11, 4/pi) */
-    return 2 / DRAG_PI * gamma * (4 / DRAG_PI - 1) + 1;
+    return 2 / ANGLE_PI * gamma * (4 / ANGLE_PI - 1) + 1;
 }
 
 /* Friction sign: +1 pulling out, -1 running in, 0 static. */
@@ -98,17 +97,6 @@ static int check_path(const struct drag_path *p, struct diag *d)
     if (!isfinite(p->t_bottom))
         return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "drag: bottom tension must be finite");
     return 0;
-}
-
-/* Dogleg angle between two directions (rad), minimum-curvature cosine law. */
-static double dogleg(double i1, double a1, double i2, double a2)
-{
-    double c = cos(i2 - i1) - sin(i1) * sin(i2) * (1 - cos(a2 - a1));
-    if (c > 1)
-        c = 1;
-    if (c < -1)
-        c = -1;
-    return acos(c);
 }
 
 /*
@@ -310,8 +298,8 @@ int drag_soft_string(enum drag_op op, const struct drag_path *p, struct drag_sta
                T_bot exp(mu beta) in tension and exp(-mu beta) in compression; the
                normal force is the integral of T dbeta, on the inside of the bend
                in tension and the outside in compression. */
-            double beta = p->azi ? dogleg(p->inc[i], p->azi[i], p->inc[k], p->azi[k])
-                                 : fabs(dth);
+            double beta =
+                p->azi ? traj_dogleg(p->inc[i], p->azi[i], p->inc[k], p->azi[k]) : fabs(dth);
             double me = T >= 0 ? mu : -mu;
             double Ttop = T * exp(me * beta) + mu * P;
             double nint = fabs(me) > 0 ? T * (exp(me * beta) - 1) / me : T * beta;

@@ -39,6 +39,7 @@
 
 #include <stddef.h>
 
+#include "angle.h"
 #include "chain.h"
 #include "diag.h"
 #include "riglog.h"
@@ -49,7 +50,7 @@
 #define FIT_DEFAULT_GTOL 1e-12                         /* scaled gradient that ends the fit */
 #define FIT_DEFAULT_FD_STEP 1e-5                       /* forward-difference step in q */
 #define FIT_DEFAULT_MU_MAX 1.0                         /* upper bound of friction factors */
-#define FIT_DEFAULT_SHEAVE_WRAP 3.14159265358979323846 /* rad: wireline turns 180 deg */
+#define FIT_DEFAULT_SHEAVE_WRAP ANGLE_PI               /* rad: wireline turns 180 deg */
 #define FIT_STEADY_FRACTION 0.25 /* automatic steady window: the last quarter of the log */
 
 /* The kinds of parameters a fit can estimate. */

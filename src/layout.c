@@ -9,12 +9,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "angle.h"
 #include "page.h"
 #include "plot.h"
-
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 /* Rig geometry not given by the design (m): chosen here, named, and drawn to scale. */
 #define LAYOUT_SAMPLES 240 /* points along the bent pipe's centre line */
@@ -316,7 +313,7 @@ static void dimension(cairo_t *cr, PangoLayout *l, double x0, double y0, double 
         double cx = x0 - 2 - h, cy = (y0 + y1) / 2;
         cairo_save(cr);
         cairo_translate(cr, cx, cy + w / 2);
-        cairo_rotate(cr, -M_PI / 2);
+        cairo_rotate(cr, -ANGLE_PI / 2);
         show(cr, l, text, 0, 0, 0, 0);
         cairo_restore(cr);
         rec_box(pl, cx, cy - w / 2, cx + h, cy + w / 2);
@@ -348,11 +345,11 @@ static void balloon(cairo_t *cr, PangoLayout *l, struct plot_placer *pl, int n, 
         cairo_move_to(cr, cx + dx / d * BALLOON_R, cy + dy / d * BALLOON_R);
         cairo_line_to(cr, ax, ay);
         stroke_rec(cr, pl);
-        cairo_arc(cr, ax, ay, 0.9, 0, 2 * M_PI);
+        cairo_arc(cr, ax, ay, 0.9, 0, 2 * ANGLE_PI);
         cairo_fill(cr);
     }
     cairo_new_sub_path(cr);
-    cairo_arc(cr, cx, cy, BALLOON_R, 0, 2 * M_PI);
+    cairo_arc(cr, cx, cy, BALLOON_R, 0, 2 * ANGLE_PI);
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_fill_preserve(cr);
     cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
@@ -667,14 +664,14 @@ static void draw_wirelines(struct sheet *sh)
     trace(cr, v, g, 0, g->chain_top);
     cairo_move_to(cr, PX(v, 0), PY(v, 0));
     cairo_line_to(cr, PX(v, 0), PY(v, g->up_z));
-    cairo_arc_negative(cr, PX(v, g->up_x), PY(v, g->up_z), LAYOUT_PULLEY_R * v->s, 0, M_PI);
+    cairo_arc_negative(cr, PX(v, g->up_x), PY(v, g->up_z), LAYOUT_PULLEY_R * v->s, 0, ANGLE_PI);
     cairo_line_to(cr, PX(v, g->fl_x + LAYOUT_PULLEY_R), PY(v, g->fl_z));
-    cairo_arc(cr, PX(v, g->fl_x), PY(v, g->fl_z), LAYOUT_PULLEY_R * v->s, 0, M_PI / 2);
+    cairo_arc(cr, PX(v, g->fl_x), PY(v, g->fl_z), LAYOUT_PULLEY_R * v->s, 0, ANGLE_PI / 2);
     cairo_line_to(cr, PX(v, g->winch_x), PY(v, g->fl_z + LAYOUT_PULLEY_R));
     stroke_rec(cr, &sh->pl);
     trace(cr, v, g, g->chain_bot, g->path_end);
     cairo_line_to(cr, PX(v, g->cw_x), PY(v, g->zt));
-    cairo_arc(cr, PX(v, g->cw_x), PY(v, g->cw_z), LAYOUT_PULLEY_R * v->s, -M_PI / 2, 0);
+    cairo_arc(cr, PX(v, g->cw_x), PY(v, g->cw_z), LAYOUT_PULLEY_R * v->s, -ANGLE_PI / 2, 0);
     cairo_line_to(cr, PX(v, g->cw_x + LAYOUT_PULLEY_R), PY(v, g->cw_top));
     stroke_rec(cr, &sh->pl);
 }
@@ -691,11 +688,11 @@ static void draw_pulleys(struct sheet *sh)
 
     for (i = 0; i < 3; i++) {
         cairo_new_sub_path(cr);
-        cairo_arc(cr, PX(v, cxs[i]), PY(v, czs[i]), r, 0, 2 * M_PI);
+        cairo_arc(cr, PX(v, cxs[i]), PY(v, czs[i]), r, 0, 2 * ANGLE_PI);
         cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
         cairo_set_line_width(cr, 0.8);
         cairo_stroke(cr);
-        cairo_arc(cr, PX(v, cxs[i]), PY(v, czs[i]), 1.0, 0, 2 * M_PI);
+        cairo_arc(cr, PX(v, cxs[i]), PY(v, czs[i]), 1.0, 0, 2 * ANGLE_PI);
         cairo_fill(cr);
         rec_box(&sh->pl, PX(v, cxs[i]) - r, PY(v, czs[i]) - r, PX(v, cxs[i]) + r,
                 PY(v, czs[i]) + r);
@@ -720,7 +717,7 @@ static void draw_winch_and_mass(struct sheet *sh)
     cairo_set_line_width(cr, 0.6);
     cairo_stroke(cr);
     cairo_new_sub_path(cr);
-    cairo_arc(cr, wx, wy, r, 0, 2 * M_PI);
+    cairo_arc(cr, wx, wy, r, 0, 2 * ANGLE_PI);
     cairo_stroke(cr);
     rec_box(&sh->pl, wx - r * 1.6, PY(v, g->zfloor) - r * 2.4, wx + r * 1.6, PY(v, g->zfloor));
     instrument(cr, lcx, wy, 0.22 * v->s, 0.12 * v->s, 0.95, 0.8, 0.2, &sh->pl);

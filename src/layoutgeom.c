@@ -6,9 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
+#include "angle.h"
 
 /* Standard drawing scales, 1:N, tried from the largest picture down. */
 static const double scales[] = {20, 25, 50, 75, 100, 125, 150, 200, 250, 300, 400, 500, 1000};
@@ -71,13 +69,13 @@ void layout_geom_at(const struct layout_geom *g, double s, double *x, double *z,
     }
     s -= g->length;
     if (s <= g->lt) {
-        double ib = g->ince + (g->lt > 0 ? s / g->lt : 0) * (M_PI / 2 - g->ince);
+        double ib = g->ince + (g->lt > 0 ? s / g->lt : 0) * (ANGLE_PI / 2 - g->ince);
         arc_step(g->ince, ib, s, &dx, &dz);
         *x = g->xe + dx, *z = g->ze + dz, *inc = ib;
         return;
     }
     s -= g->lt;
-    *x = g->xt + s, *z = g->zt, *inc = M_PI / 2;
+    *x = g->xt + s, *z = g->zt, *inc = ANGLE_PI / 2;
 }
 
 /* The chain's ends at the start of the trip (path distance of the top and the bottom). */
@@ -146,7 +144,7 @@ int layout_geom_build(struct layout_geom *g, const struct layout_input *in)
     g->ze = g->z[n - 1];
     g->ince = in->inc[n - 1];
     transition(in, g->ince, &g->rt, &g->lt);
-    inc = g->ince < M_PI / 2 ? M_PI / 2 : g->ince;
+    inc = g->ince < ANGLE_PI / 2 ? ANGLE_PI / 2 : g->ince;
     arc_step(g->ince, inc, g->lt, &dx, &dz);
     g->xt = g->xe + dx;
     g->zt = g->ze + dz;
@@ -245,7 +243,7 @@ static void transition(const struct layout_input *in, double ince, double *rt, d
     *rt = isfinite(in->bend_radius) && in->bend_radius > 0
               ? fmin(in->bend_radius, LAYOUT_TRANSITION_RMAX)
               : LAYOUT_TRANSITION_R;
-    *lt = ince < M_PI / 2 ? *rt * (M_PI / 2 - ince) : 0;
+    *lt = ince < ANGLE_PI / 2 ? *rt * (ANGLE_PI / 2 - ince) : 0;
 }
 
 int layout_parts(const struct layout_input *in, struct layout_part *parts, int max)
@@ -274,9 +272,9 @@ int layout_parts(const struct layout_input *in, struct layout_part *parts, int m
         snprintf(rbuf, sizeof rbuf, "straight");
     PART(LAYOUT_P_BENT, 1, "Bent pipe", "%.2f m, OD %.1f / ID %.1f mm, %s, %.1f to %.1f deg",
          in->md[in->n - 1] - in->md[0], in->casing_od * 1e3, in->casing_id * 1e3, rbuf,
-         in->inc[0] * 180 / M_PI, ince * 180 / M_PI);
+         in->inc[0] * 180 / ANGLE_PI, ince * 180 / ANGLE_PI);
     PART(LAYOUT_P_TRANSITION, 1, "Transition pipe", "%.2f m, R %.2f m, %.0f deg turn to horizontal",
-         lt, rt, fmax(0, 90 - ince * 180 / M_PI));
+         lt, rt, fmax(0, 90 - ince * 180 / ANGLE_PI));
     PART(LAYOUT_P_HORIZONTAL, 1, "Horizontal pipe", "%.2f m, same OD/ID as part 1",
          LAYOUT_HPIPE_LEN);
     PART(LAYOUT_P_CHAIN, 1, "Mass-spring chain",

@@ -5,11 +5,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "angle.h"
 #include "plot.h"
-
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 /* Type sizes (pt) and the font family every chart uses. */
 #define PLOT_FONT "DejaVu Sans"
@@ -207,7 +204,7 @@ static void draw_series(cairo_t *cr, const struct plot_series *s, int i, const s
             if (!isfinite(s->x[k]) || !isfinite(s->y[k]))
                 continue;
             cairo_new_sub_path(cr);
-            cairo_arc(cr, fx(f, s->x[k]), fy(f, s->y[k]), PLOT_MARKER_R, 0, 2 * M_PI);
+            cairo_arc(cr, fx(f, s->x[k]), fy(f, s->y[k]), PLOT_MARKER_R, 0, 2 * ANGLE_PI);
         }
         cairo_fill(cr);
     }
@@ -262,7 +259,8 @@ static void draw_legend(cairo_t *cr, PangoLayout *l, const struct plot *p, doubl
             cairo_stroke(cr);
         }
         if (s->style != PLOT_LINE) {
-            cairo_arc(cr, x + PLOT_PAD + PLOT_LEGEND_SWATCH / 2, sy, PLOT_MARKER_R, 0, 2 * M_PI);
+            cairo_arc(cr, x + PLOT_PAD + PLOT_LEGEND_SWATCH / 2, sy, PLOT_MARKER_R, 0,
+                      2 * ANGLE_PI);
             cairo_fill(cr);
         }
         cairo_set_source_rgb(cr, 0, 0, 0);
@@ -404,7 +402,7 @@ int plot_draw(cairo_t *cr, struct plot *p, double x, double y, double w, double 
     axis_title(&p->y, buf, sizeof buf);
     cairo_save(cr);
     cairo_translate(cr, x, (f.y0 + f.y1) / 2);
-    cairo_rotate(cr, -M_PI / 2);
+    cairo_rotate(cr, -ANGLE_PI / 2);
     text_at(cr, l, buf, 0, 0, 0.5, 0);
     cairo_restore(cr);
     if (p->title[0]) {
@@ -466,7 +464,7 @@ int plot_draw(cairo_t *cr, struct plot *p, double x, double y, double w, double 
             cairo_line_to(cr, nx, ny);
             cairo_stroke(cr);
         }
-        cairo_arc(cr, ax, ay, 1.0, 0, 2 * M_PI);
+        cairo_arc(cr, ax, ay, 1.0, 0, 2 * ANGLE_PI);
         cairo_fill(cr);
         cairo_set_source_rgb(cr, 0, 0, 0);
         cairo_move_to(cr, r.x0, r.y0);

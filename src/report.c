@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "angle.h"
 #include "chain.h"
 #include "design.h"
 #include "fit.h"
@@ -20,11 +21,6 @@
 #include "survey.h"
 #include "trajectory.h"
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
-
-#define DEG (180.0 / M_PI)
 /* DLS is printed per 30 m (thesis survey tables). */
 #define DLS_LENGTH 30.0
 /* Heights of plots on a page (pt) and how much content a heading keeps with it. */
@@ -224,8 +220,8 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
        des->survey->n, des->survey->md[0], des->survey->md[des->survey->n - 1]);
     kv(t, "Section (the bend)", "MD %.1f to %.1f m, %.1f m long, inclination %.1f to %.1f deg",
        des->section_from, des->section_to, r->section_length,
-       r->profile_n ? r->profile_inc[0] * DEG : NAN,
-       r->profile_n ? r->profile_inc[r->profile_n - 1] * DEG : NAN);
+       r->profile_n ? r->profile_inc[0] * ANGLE_DEG_PER_RAD : NAN,
+       r->profile_n ? r->profile_inc[r->profile_n - 1] * ANGLE_DEG_PER_RAD : NAN);
     kv(t, "Lab bent pipe", "%.2f m, casing OD %.1f mm / ID %.1f mm", r->lab_length,
        r->casing_od * 1e3, r->casing_id * 1e3);
     kv(t, "Scale factor (field / lab length)", "%.1f", r->factor);
@@ -235,9 +231,9 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
        r->field_trip_velocity, r->trip_distance, r->trip_velocity);
     kv(t, "Friction, buoyancy factor", "%.3f, %.5f", r->friction, r->buoyancy_factor);
     kv(t, "Drag model for the sizing", "%s", drag_model_name((enum drag_model)rd->model));
-    kv(t, "Section azimuth change", "%.1f deg", r->azimuth_change * DEG);
+    kv(t, "Section azimuth change", "%.1f deg", r->azimuth_change * ANGLE_DEG_PER_RAD);
     kv(t, "Flattening to 2D", "%s: bends %.1f deg (3D dogleg %.1f deg); lateral offset %.2f m",
-       flatten_method_name(rd->prof->method), r->bending_2d * DEG, r->dogleg_total * DEG,
+       flatten_method_name(rd->prof->method), r->bending_2d * ANGLE_DEG_PER_RAD, r->dogleg_total * ANGLE_DEG_PER_RAD,
        r->lateral_offset);
     kv(t, "Field force at the section top", "3D %.0f N, 2D profile %.0f N (%+.2f %%)",
        r->force_3d, r->force_2d, 100 * (r->force_2d / r->force_3d - 1));
@@ -318,8 +314,8 @@ static void page_trajectory(struct page_doc *doc, const struct job *rd)
         goto done;
     for (i = 0; i < n; i++) {
         hz[i] = hypot(tr->north[i], tr->east[i]);
-        incd[i] = tr->inc[i] * DEG;
-        dls[i] = tr->dls[i] * DEG * DLS_LENGTH;
+        incd[i] = tr->inc[i] * ANGLE_DEG_PER_RAD;
+        dls[i] = tr->dls[i] * ANGLE_DEG_PER_RAD * DLS_LENGTH;
         if (tr->md[i] <= rd->des->section_from)
             a = i;
         if (tr->md[i] <= rd->des->section_to)
@@ -444,9 +440,9 @@ static void page_lab(struct page_doc *doc, const struct job *rd)
             p.s[s].width = 1.5;
             p.s[s].color = 2;
         }
-        snprintf(buf, sizeof buf, "top, %.1f deg", pr->inc[0] * DEG);
+        snprintf(buf, sizeof buf, "top, %.1f deg", pr->inc[0] * ANGLE_DEG_PER_RAD);
         plot_add_note(&p, pr->lab_horiz[0], pr->lab_tvd[0], buf);
-        snprintf(buf, sizeof buf, "bottom, %.1f deg", pr->inc[pr->n - 1] * DEG);
+        snprintf(buf, sizeof buf, "bottom, %.1f deg", pr->inc[pr->n - 1] * ANGLE_DEG_PER_RAD);
         plot_add_note(&p, pr->lab_horiz[pr->n - 1], pr->lab_tvd[pr->n - 1], buf);
         page_plot(doc, &p, PLOT_TALL + 40);
     }
@@ -472,8 +468,8 @@ static void page_lab(struct page_doc *doc, const struct job *rd)
         tnum(t, ch->block[i].bottom, 3);
         tnum(t, ch->block[i].length, 3);
         tnum(t, ch->block[i].mass, 2);
-        tnum(t, ch->block[i].inclination * DEG, 2);
-        tnum(t, ch->block[i].inclination_change * DEG, 2);
+        tnum(t, ch->block[i].inclination * ANGLE_DEG_PER_RAD, 2);
+        tnum(t, ch->block[i].inclination_change * ANGLE_DEG_PER_RAD, 2);
     }
     table_out(doc, t);
     textf(doc, PAGE_BODY_PT - 1,
@@ -1114,7 +1110,7 @@ static void page_appendix(struct page_doc *doc, const struct job *rd)
         /* Profile rows (interpolated ends included) in MD order with the stations. */
         while (pr && j < pr->n && pr->md[j] < tr->md[i] - 1e-6) {
             tnum(t, pr->md[j], 1);
-            tnum(t, pr->inc[j] * DEG, 2);
+            tnum(t, pr->inc[j] * ANGLE_DEG_PER_RAD, 2);
             page_table_add(t, "");
             page_table_add(t, "");
             page_table_add(t, "");
@@ -1128,12 +1124,12 @@ static void page_appendix(struct page_doc *doc, const struct job *rd)
             j++;
         }
         tnum(t, tr->md[i], 1);
-        tnum(t, tr->inc[i] * DEG, 2);
-        tnum(t, tr->azi[i] * DEG, 2);
+        tnum(t, tr->inc[i] * ANGLE_DEG_PER_RAD, 2);
+        tnum(t, tr->azi[i] * ANGLE_DEG_PER_RAD, 2);
         tnum(t, tr->tvd[i], 2);
         tnum(t, tr->north[i], 2);
         tnum(t, tr->east[i], 2);
-        tnum(t, tr->dls[i] * DEG * DLS_LENGTH, 2);
+        tnum(t, tr->dls[i] * ANGLE_DEG_PER_RAD * DLS_LENGTH, 2);
         if (pr && j < pr->n && fabs(pr->md[j] - tr->md[i]) <= 1e-6) {
             tnum(t, pr->tvd[j], 2);
             tnum(t, pr->horiz[j], 2);

@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "angle.h"
+
 const char *const scale_law_names[] = {"thesis", "froude", NULL};
 
 void scale_law_factors(enum scale_law law, double f, struct scale_law_factors *out)
@@ -62,12 +64,12 @@ double scale_max_block_length(double r, double c)
 
 double scale_tube_area(double od, double id)
 {
-    return SCALE_PI / 4 * (od * od - id * id);
+    return ANGLE_PI / 4 * (od * od - id * id);
 }
 
 double scale_tube_inertia(double od, double id)
 {
-    return SCALE_PI / 64 * (pow(od, 4) - pow(id, 4));
+    return ANGLE_PI / 64 * (pow(od, 4) - pow(id, 4));
 }
 
 double scale_min_radius(size_t n, const double *md, const double *inc, double *at)

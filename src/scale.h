@@ -27,9 +27,6 @@
 #include "diag.h"
 #include "drag.h"
 
-/* pi (M_PI is not in strict C11). */
-#define SCALE_PI 3.14159265358979323846
-
 /* Longest pipe name kept in scale structs, with its NUL. */
 #define SCALE_NAME_MAX 64
 /* Most candidate or chain pipes scale_compute() accepts. */

@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "angle.h"
 #include "csvread.h"
 #include "units.h"
 
@@ -49,7 +50,7 @@ static int h_mass(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 
 static int h_incl(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 {
-    return yamldoc_quantity_range(y, v, "inclination", UNIT_ANGLE, 0, 3.14159265358979323846, 0,
+    return yamldoc_quantity_range(y, v, "inclination", UNIT_ANGLE, 0, ANGLE_PI, 0,
                                   &((struct ctx *)c)->blk->incl, d);
 }
 

@@ -9,10 +9,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "angle.h"
 #include "csvread.h"
 #include "units.h"
-
-#define PI 3.14159265358979323846
 
 /* Whether cell is a number that strtod reads whole but that is NaN, infinite or overflows. */
 static int looks_non_finite(const char *cell)
@@ -348,7 +347,7 @@ static int column_factor(const struct csv *c, int col, const char *unit, enum un
     if (unit[0] == '\0') {
         if (fallback != NULL)
             return units_factor(kind, fallback, factor) == 0 ? 0 : -1;
-        *factor = kind == UNIT_ANGLE ? PI / 180.0 : 1.0;
+        *factor = kind == UNIT_ANGLE ? ANGLE_PI / 180.0 : 1.0;
         return 0;
     }
     if (units_factor(kind, unit, factor) != 0)
@@ -521,7 +520,7 @@ static struct survey *survey_from_csv(const struct csv *c, const struct survey_o
                 prev_row = r;
             }
         }
-        if (ok[C_INC] && !(v[C_INC] >= 0 && v[C_INC] <= PI)) {
+        if (ok[C_INC] && !(v[C_INC] >= 0 && v[C_INC] <= ANGLE_PI)) {
             csv_error(c, r, col[C_INC], &tmp, EXIT_BAD_INPUT,
                       "inclination must be between 0 and %s, got '%s'%s",
                       f[C_INC] == 1.0 ? "3.14159 rad" : "180 deg", csv_cell(c, r, col[C_INC]),
@@ -530,7 +529,7 @@ static struct survey *survey_from_csv(const struct csv *c, const struct survey_o
             if (errs_add(&e, &tmp))
                 goto fail;
         }
-        if (ok[C_AZI] && !(v[C_AZI] >= 0 && v[C_AZI] <= 2 * PI)) {
+        if (ok[C_AZI] && !(v[C_AZI] >= 0 && v[C_AZI] <= 2 * ANGLE_PI)) {
             csv_error(c, r, col[C_AZI], &tmp, EXIT_BAD_INPUT,
                       "azimuth must be between 0 and %s, got '%s'%s",
                       f[C_AZI] == 1.0 ? "6.28319 rad" : "360 deg", csv_cell(c, r, col[C_AZI]),
@@ -626,15 +625,15 @@ struct survey *survey_from_arrays(size_t n, const double *md, const double *inc,
             return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                             "station %zu: measured depth must increase, got %g m", i + 1, md[i]),
                    NULL;
-        if (!(inc[i] >= 0 && inc[i] <= PI))
+        if (!(inc[i] >= 0 && inc[i] <= ANGLE_PI))
             return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                             "station %zu: inclination must be between 0 and 180 deg, got %g deg",
-                            i + 1, inc[i] * 180 / PI),
+                            i + 1, inc[i] * 180 / ANGLE_PI),
                    NULL;
-        if (!(azi[i] >= 0 && azi[i] <= 2 * PI))
+        if (!(azi[i] >= 0 && azi[i] <= 2 * ANGLE_PI))
             return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                             "station %zu: azimuth must be between 0 and 360 deg, got %g deg", i + 1,
-                            azi[i] * 180 / PI),
+                            azi[i] * 180 / ANGLE_PI),
                    NULL;
     }
     s = survey_new(n, 0, 0, 0);

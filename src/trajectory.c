@@ -5,7 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
+#include "angle.h"
+
 /* Two MDs closer than this (m) are the same point when cutting a section. */
 #define TRAJ_MD_EPS 1e-9
 /* Inclination changes below this (rad) use the series of sin(x)/x when unrolling. */
@@ -13,12 +14,12 @@
 
 double traj_wrap_azi(double a2, double a1)
 {
-    double d = fmod(a2 - a1, 2 * PI);
+    double d = fmod(a2 - a1, 2 * ANGLE_PI);
 
-    if (d > PI)
-        d -= 2 * PI;
-    else if (d <= -PI)
-        d += 2 * PI;
+    if (d > ANGLE_PI)
+        d -= 2 * ANGLE_PI;
+    else if (d <= -ANGLE_PI)
+        d += 2 * ANGLE_PI;
     return d;
 }
 
@@ -28,7 +29,7 @@ double traj_wrap_azi(double a2, double a1)
  * (Bourgoyne et al., Applied Drilling Engineering, eq. 8.25), which keeps
  * its accuracy for tiny doglegs.
  */
-static double dogleg(double i1, double a1, double i2, double a2)
+double traj_dogleg(double i1, double a1, double i2, double a2)
 {
     double si = sin(0.5 * (i2 - i1)), sa = sin(0.5 * (a2 - a1));
     double h = si * si + sin(i1) * sin(i2) * sa * sa;
@@ -143,7 +144,7 @@ struct traj *traj_compute(const struct survey *s, double vs_azimuth, struct diag
     }
     for (i = 1; i < n; i++) {
         double dmd = t->md[i] - t->md[i - 1];
-        double b = dogleg(t->inc[i - 1], t->azi[i - 1], t->inc[i], t->azi[i]);
+        double b = traj_dogleg(t->inc[i - 1], t->azi[i - 1], t->inc[i], t->azi[i]);
         double dt, dn, de;
 
         mc_step(dmd, t->inc[i - 1], t->azi[i - 1], t->inc[i], t->azi[i], b, &dt, &dn, &de);
@@ -160,7 +161,7 @@ struct traj *traj_compute(const struct survey *s, double vs_azimuth, struct diag
         double dn = t->north[n - 1] - t->tie_north, de = t->east[n - 1] - t->tie_east;
         vs_azimuth = (dn == 0 && de == 0) ? 0 : atan2(de, dn);
         if (vs_azimuth < 0)
-            vs_azimuth += 2 * PI;
+            vs_azimuth += 2 * ANGLE_PI;
     }
     t->vs_azimuth = vs_azimuth;
     /* Vertical section: horizontal position projected on the VS azimuth. */
@@ -216,7 +217,7 @@ int traj_at(const struct traj *t, double md, struct traj_point *out)
        interpolation of the two unit tangents of the minimum-curvature arc). */
     u1[0] = sin(i1) * cos(a1), u1[1] = sin(i1) * sin(a1), u1[2] = cos(i1);
     u2[0] = sin(i2) * cos(a2), u2[1] = sin(i2) * sin(a2), u2[2] = cos(i2);
-    if (b < TRAJ_SMALL_DOGLEG || b > PI - TRAJ_SMALL_DOGLEG) {
+    if (b < TRAJ_SMALL_DOGLEG || b > ANGLE_PI - TRAJ_SMALL_DOGLEG) {
         w1 = 1 - f;
         w2 = f;
     } else {
@@ -232,7 +233,7 @@ int traj_at(const struct traj *t, double md, struct traj_point *out)
     if (h > 1e-12 * (fabs(v[2]) + h)) {
         out->azi = atan2(v[1], v[0]);
         if (out->azi < 0)
-            out->azi += 2 * PI;
+            out->azi += 2 * ANGLE_PI;
     } else {
         out->azi = f < 0.5 ? a1 : a2; /* vertical: the azimuth is undefined */
     }

@@ -11,6 +11,7 @@
 
 #include <stddef.h>
 
+#include "angle.h"
 #include "diag.h"
 #include "survey.h"
 
@@ -18,9 +19,9 @@
 #define TRAJ_SMALL_DOGLEG 1e-4
 /* Azimuth changes are not counted over intervals with an end inclined less
    than this (rad, 1 deg): near vertical the azimuth is meaningless. */
-#define TRAJ_AZI_MIN_INC (1.0 * 3.14159265358979323846 / 180.0)
+#define TRAJ_AZI_MIN_INC (1.0 * ANGLE_PI / 180.0)
 /* flatten warns (stderr) when the section turns more than this (rad, 10 deg). */
-#define TRAJ_AZI_WARN (10.0 * 3.14159265358979323846 / 180.0)
+#define TRAJ_AZI_WARN (10.0 * ANGLE_PI / 180.0)
 
 /*
  * The computed trajectory, one entry per survey station.  Interval values
@@ -72,6 +73,10 @@ size_t traj_interval(const struct traj *t, double md);
 
 /* The azimuth difference a2 - a1 wrapped to (-pi, pi] (359 -> 1 deg is +2 deg). */
 double traj_wrap_azi(double a2, double a1);
+
+/* Dogleg angle (rad) between directions (i1, a1) and (i2, a2), haversine form
+   (accurate for tiny doglegs); the one dogleg of the program. */
+double traj_dogleg(double i1, double a1, double i2, double a2);
 
 /*
  * The tightest radius of curvature (m) of the 3D trajectory between from_md

@@ -10,7 +10,7 @@
 #include <string.h>
 #include <strings.h>
 
-#define PI 3.14159265358979323846
+#include "angle.h"
 
 /* Exact definitions (NIST SP 811): international foot, pound, pound-force, US gallon. */
 #define FT 0.3048
@@ -35,7 +35,7 @@ static const struct unit_def unit_defs[] = {
     {UNIT_LENGTH, "ft", FT},
     {UNIT_LENGTH, "in", INCH},
     {UNIT_ANGLE, "rad", 1.0},
-    {UNIT_ANGLE, "deg", PI / 180.0},
+    {UNIT_ANGLE, "deg", ANGLE_PI / 180.0},
     {UNIT_MASS, "kg", 1.0},
     {UNIT_MASS, "g", 1e-3},
     {UNIT_MASS, "t", 1e3},
@@ -100,9 +100,9 @@ static const struct unit_def unit_defs[] = {
     {UNIT_FORCE_PER_LENGTH, "lbf/ft", LBF / FT},
     {UNIT_CURVATURE, "rad/m", 1.0},
     {UNIT_CURVATURE, "1/m", 1.0},
-    {UNIT_CURVATURE, "deg/m", PI / 180.0},
-    {UNIT_CURVATURE, "deg/30m", PI / 180.0 / 30.0},
-    {UNIT_CURVATURE, "deg/100ft", PI / 180.0 / (100.0 * FT)},
+    {UNIT_CURVATURE, "deg/m", ANGLE_PI / 180.0},
+    {UNIT_CURVATURE, "deg/30m", ANGLE_PI / 180.0 / 30.0},
+    {UNIT_CURVATURE, "deg/100ft", ANGLE_PI / 180.0 / (100.0 * FT)},
     {UNIT_SECOND_MOMENT, "m4", 1.0},
     {UNIT_SECOND_MOMENT, "m^4", 1.0},
     {UNIT_SECOND_MOMENT, "cm4", 1e-8},
@@ -366,7 +366,7 @@ int units_parse_in(const char *text, enum unit_kind kind, const char *default_un
                 return fail(err, errlen, errcol, 1, "unknown %s unit '%s' (accepted: %s)",
                             kind_names[kind], default_unit, units_accepted(kind));
         } else if (kind == UNIT_ANGLE) {
-            factor = PI / 180.0; /* a bare angle is degrees */
+            factor = ANGLE_PI / 180.0; /* a bare angle is degrees */
         }
     } else if (kind == UNIT_NONE) {
         return fail(err, errlen, errcol, (int)(q - text) + 1,

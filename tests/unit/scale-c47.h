@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "angle.h"
 #include "scale.h"
 
 #define IN 0.0254
@@ -77,7 +78,7 @@ static void c47_input(struct scale_input *in)
     }
     for (i = 0; i < C47_N; i++) {
         lab_md[i] = (c47_md[i] - 740.5) / 66.8; /* NOTES.md: Lab MD = (MD - 740.5)/66.8 */
-        lab_inc[i] = c47_inc[i] * SCALE_PI / 180;
+        lab_inc[i] = c47_inc[i] * ANGLE_PI / 180;
     }
     in->section_length = 1408.5 - 740.5;
     in->lab_length = 10;

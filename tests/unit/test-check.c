@@ -20,8 +20,8 @@ static struct scale_result *c47_result(struct scale_input *in)
     r->buoyancy_factor = 0.88506; /* NOTES.md "Static forces": fitted Bf */
     r->field_gravity = 9.81;
     r->friction = 0.25;
-    r->azimuth_change = 7.0 * SCALE_PI / 180; /* survey: 142.0 .. 135.0 deg */
-    r->inclination_change = (60.9 - 12.9) * SCALE_PI / 180;
+    r->azimuth_change = 7.0 * ANGLE_PI / 180; /* survey: 142.0 .. 135.0 deg */
+    r->inclination_change = (60.9 - 12.9) * ANGLE_PI / 180;
     r->field_radius = r->lab_radius * r->factor;
     r->max_mass = 500; /* designs/c47-buildup.yaml lab.counterweight.max_mass */
     return r;
@@ -245,13 +245,13 @@ static void test_limits(void)
     r->wireline_rating = NAN;
 
     /* a 20 deg azimuth swing warns on every pair, but pairs still pass */
-    r->azimuth_change = 20 * SCALE_PI / 180;
+    r->azimuth_change = 20 * ANGLE_PI / 180;
     c = check_run(r, &d);
     test_ok(item(&c->pair[1], "planar")->status == CHECK_WARN && c->pair[1].warns == 1 &&
                 c->npass > 0 && c->best >= 0,
             "20 deg azimuth change warns, pairs still pass");
     check_result_free(c);
-    r->azimuth_change = 7 * SCALE_PI / 180;
+    r->azimuth_change = 7 * ANGLE_PI / 180;
 
     /* low side: a positive lab normal fails */
     r->cand[0].lab.f.normal = 100;

@@ -3,6 +3,7 @@
 
 #include <stdlib.h>
 
+#include "angle.h"
 #include "design.h"
 #include "drag.h"
 #include "testlib.h"
@@ -105,8 +106,8 @@ static void test_kernels(void)
     test_abs(scale_max_block_length(5, -0.1), 0, 0, "negative clearance: no block passes");
     test_rel(scale_max_block_length(1, 2), 2, 1e-12, "clearance beyond radius: diameter");
     /* tube 2 in x 1 in: A = pi/4 (4 - 1) in^2, I = pi/64 (16 - 1) in^4 */
-    test_rel(scale_tube_area(2, 1), SCALE_PI * 3 / 4, 1e-12, "tube area");
-    test_rel(scale_tube_inertia(2, 1), SCALE_PI * 15 / 64, 1e-12, "tube second moment");
+    test_rel(scale_tube_area(2, 1), ANGLE_PI * 3 / 4, 1e-12, "tube area");
+    test_rel(scale_tube_inertia(2, 1), ANGLE_PI * 15 / 64, 1e-12, "tube second moment");
     test_rel(scale_stiffness(2e11, 1e-3, 100), 2e6, 1e-12, "K = E A / L");
     test_rel(scale_equivalent_length(10, 7, 14), 5, 1e-12, "equal-weight length");
     /* profile: 0.5 rad over 1 m (R = 2 m) then straight */
@@ -136,7 +137,7 @@ static void test_chain(void)
         return;
     /* tightest interval of the survey: 1189.0 -> 1215.4 m, 42.0 -> 45.3 deg:
        R = 26.4 m / 3.3 deg = 458.4 m in the field, / 66.8 in the lab */
-    rmin = 26.4 / (3.3 * SCALE_PI / 180) / 66.8;
+    rmin = 26.4 / (3.3 * ANGLE_PI / 180) / 66.8;
     test_rel(r->lab_radius, rmin, 1e-3, "tightest lab radius 6.86 m");
     test_rel(r->radius_md, ((1189.0 + 1215.4) / 2 - 740.5) / 66.8, 1e-9,
              "tightest radius at MD 1202.2 m");
@@ -200,7 +201,7 @@ static void test_chain(void)
         sum += c->block[k].inclination_change;
     test_ok(c->block[0].inclination > c->block[c->nblock - 1].inclination,
             "deep blocks are more inclined");
-    test_ok(sum > 0 && sum < 48 * SCALE_PI / 180, "blocks' inclination changes add up to a build");
+    test_ok(sum > 0 && sum < 48 * ANGLE_PI / 180, "blocks' inclination changes add up to a build");
     scale_result_free(r);
 
     /* a design that sets 3 blocks for 2-7/8 (the thesis's 2.36 m) fails (c) */
@@ -324,9 +325,9 @@ static void test_design_glue(void)
     test_rel(r->buoyancy_factor, 0.88506, 1e-12, "Bf carried");
     test_rel(r->friction, 0.25, 1e-12, "friction at mid-section carried");
     /* survey azimuth 142.0 -> 135.0 deg; inclination 12.9 -> 60.9 deg */
-    test_abs(r->azimuth_change * 180 / SCALE_PI, 7.0, 1e-9, "azimuth change 7 deg");
-    test_abs(r->inclination_change * 180 / SCALE_PI, 48.0, 1e-9, "inclination change 48 deg");
-    test_rel(r->lab_radius, 26.4 / (3.3 * SCALE_PI / 180) / 66.8, 1e-3,
+    test_abs(r->azimuth_change * 180 / ANGLE_PI, 7.0, 1e-9, "azimuth change 7 deg");
+    test_abs(r->inclination_change * 180 / ANGLE_PI, 48.0, 1e-9, "inclination change 48 deg");
+    test_rel(r->lab_radius, 26.4 / (3.3 * ANGLE_PI / 180) / 66.8, 1e-3,
              "tightest lab radius from the flattened profile");
     test_rel(r->field_radius, r->lab_radius * 66.8, 1e-12, "field radius = lab * factor");
     test_abs(r->profile_md[r->profile_n - 1], 10, 1e-9, "lab profile ends at 10 m");

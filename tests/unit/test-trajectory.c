@@ -96,6 +96,28 @@ static struct survey *thesis_survey(void)
     return s;
 }
 
+/*
+ * traj_dogleg, the one dogleg of the program, against closed forms: with
+ * equal azimuths the dogleg is |i2 - i1|; horizontal, it is |a2 - a1|; for
+ * i1 = i2 = 60 deg and a 90 deg turn cos b = 1 - sin^2(60 deg) = 1/4, so
+ * b = acos(1/4) = 1.318116071652818 (python math.acos); for a tiny turn da
+ * at 60 deg, b = sin(60 deg) da to O(da^3).  The cosine-law form drag.c used
+ * to have returns 0 for the first and last (cos(1e-9) rounds to 1).
+ */
+static void test_dogleg(void)
+{
+    test_rel(traj_dogleg(0.3, 1.0, 0.3 + 1e-9, 1.0), 1e-9, 1e-6, "dogleg: tiny build, 1e-9 rad");
+    test_rel(traj_dogleg(PI / 2, 0.2, PI / 2, 0.2 + 3e-8), 3e-8, 1e-6,
+             "dogleg: tiny turn when horizontal, 3e-8 rad");
+    test_rel(traj_dogleg(60 * DEG, 0, 60 * DEG, 90 * DEG), 1.318116071652818, 1e-14,
+             "dogleg: 90 deg turn at 60 deg is acos(1/4)");
+    test_rel(traj_dogleg(0, 2.0, 30 * DEG, 0.5), 30 * DEG, 1e-14,
+             "dogleg: from vertical is the inclination, whatever the azimuths");
+    test_rel(traj_dogleg(60 * DEG, 1.0, 60 * DEG, 1.0 + 1e-8), 0.8660254037844386e-8, 1e-6,
+             "dogleg: tiny turn at 60 deg is sin(60 deg) da");
+    test_abs(traj_dogleg(0.7, 2.5, 0.7, 2.5), 0, 0, "dogleg: none between equal directions");
+}
+
 int main(void)
 {
     struct diag d;
@@ -444,5 +466,6 @@ int main(void)
     }
     traj_free(NULL);
     profile_free(NULL);
+    test_dogleg();
     return test_done();
 }
