@@ -16,6 +16,10 @@ libbendrig_a_SOURCES = \
 	src/out.c src/out.h \
 	src/cmd.c src/cmd.h
 
+# -- tables: shared helpers (issue 11)
+libbendrig_a_SOURCES += src/angle.h
+# -- end tables helpers
+
 # -- foundation: units, csv, survey, trajectory (issue 2)
 libbendrig_a_SOURCES += \
 	src/units.c src/units.h \
