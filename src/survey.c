@@ -429,8 +429,8 @@ static double grid_to_true(double a, const struct survey *s)
 {
     if (!s->grid_corrected)
         return a;
-    a = fmod(a + s->grid_convergence, 2 * PI);
-    return a < 0 ? a + 2 * PI : a;
+    a = fmod(a + s->grid_convergence, 2 * ANGLE_PI);
+    return a < 0 ? a + 2 * ANGLE_PI : a;
 }
 
 /* Build a survey from a split table. */
@@ -657,7 +657,7 @@ size_t survey_notes(const struct survey *s, char *buf, size_t n)
         len += (size_t)snprintf(buf + len, n - len,
                                 "# azimuth: column '%s' taken as grid azimuth; true azimuth = "
                                 "grid + convergence %.4f deg\n",
-                                s->azi_column, s->grid_convergence * 180 / PI);
+                                s->azi_column, s->grid_convergence * 180 / ANGLE_PI);
     else if (s->azi_ref == SURVEY_AZI_GRID && len < n)
         len += (size_t)snprintf(buf + len, n - len,
                                 "# azimuth: column '%s' is grid azimuth, used as given (no grid "
