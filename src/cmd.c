@@ -8,6 +8,7 @@
 
 #include "chain.h"
 #include "survey.h"
+#include "yamldoc.h"
 
 extern const struct cmd_entry cmd_survey_entry, cmd_flatten_entry, cmd_catalog_entry,
     cmd_drag_entry, cmd_size_entry, cmd_check_entry, cmd_simulate_entry, cmd_fit_entry,
