@@ -168,7 +168,8 @@ static void print_departure(FILE *fp, const struct profile *p, const struct flat
             "%.2f %s\n",
             p->azimuth_change * ANGLE_DEG_PER_RAD, p->net_azimuth_change * ANGLE_DEG_PER_RAD,
             units_display(p->lateral_max, UNIT_LENGTH, u), lu, 100 * p->lateral_max / len,
-            p->plane_azimuth * ANGLE_DEG_PER_RAD, units_display(p->lateral_max_md, UNIT_LENGTH, u), lu);
+            p->plane_azimuth * ANGLE_DEG_PER_RAD, units_display(p->lateral_max_md, UNIT_LENGTH, u),
+            lu);
     fprintf(fp,
             "# bending: the 3D section turns through %.2f deg of dogleg, this profile through "
             "%.2f deg (net inclination change %.2f deg)\n",
@@ -376,7 +377,8 @@ static int run(int argc, char **argv)
         diag_warn(in.s->file, 0, 0,
                   "the section turns %.1f deg in azimuth (more than %.0f deg); it lies up to "
                   "%.2f m off the vertical plane that fits it best",
-                  p->azimuth_change * ANGLE_DEG_PER_RAD, TRAJ_AZI_WARN * ANGLE_DEG_PER_RAD, p->lateral_max);
+                  p->azimuth_change * ANGLE_DEG_PER_RAD, TRAJ_AZI_WARN * ANGLE_DEG_PER_RAD,
+                  p->lateral_max);
     if (out_open(&out, o.output, &d) != 0)
         goto fail;
     if (o.format == OUT_JSON) {

@@ -233,8 +233,8 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
     kv(t, "Drag model for the sizing", "%s", drag_model_name((enum drag_model)rd->model));
     kv(t, "Section azimuth change", "%.1f deg", r->azimuth_change * ANGLE_DEG_PER_RAD);
     kv(t, "Flattening to 2D", "%s: bends %.1f deg (3D dogleg %.1f deg); lateral offset %.2f m",
-       flatten_method_name(rd->prof->method), r->bending_2d * ANGLE_DEG_PER_RAD, r->dogleg_total * ANGLE_DEG_PER_RAD,
-       r->lateral_offset);
+       flatten_method_name(rd->prof->method), r->bending_2d * ANGLE_DEG_PER_RAD,
+       r->dogleg_total * ANGLE_DEG_PER_RAD, r->lateral_offset);
     kv(t, "Field force at the section top", "3D %.0f N, 2D profile %.0f N (%+.2f %%)",
        r->force_3d, r->force_2d, 100 * (r->force_2d / r->force_3d - 1));
     kv(t, "Date", "%s", rd->date);

@@ -445,8 +445,8 @@ static void fit_plane(const struct traj *t, const struct traj_point *pts, size_t
             else /* no horizontal extent: the direction of the well, else north */
                 az = pts[0].inc > TRAJ_AZI_MIN_INC ? pts[0].azi : 0;
             if (cn * cos(az) + ce * sin(az) < 0)
-                az += PI;
-            az = fmod(az + 4 * PI, 2 * PI);
+                az += ANGLE_PI;
+            az = fmod(az + 4 * ANGLE_PI, 2 * ANGLE_PI);
         }
     }
     p->plane_azimuth = az;
@@ -475,7 +475,7 @@ static void profile_inclinations(const struct traj_point *pts, size_t np, enum f
             double di = pts[k].inc - pts[k - 1].inc;
             double sign = di > TRAJ_MD_EPS ? 1 : di < -TRAJ_MD_EPS ? -1 : net < 0 ? -1 : 1;
             p->inc[k] = p->inc[k - 1] +
-                        sign * dogleg(pts[k - 1].inc, pts[k - 1].azi, pts[k].inc, pts[k].azi);
+                        sign * traj_dogleg(pts[k - 1].inc, pts[k - 1].azi, pts[k].inc, pts[k].azi);
         }
     }
 }
@@ -544,7 +544,7 @@ static void profile_departure(const struct traj_point *pts, struct profile *p)
         }
         if (k == 0)
             continue;
-        p->dogleg_total += dogleg(pts[k - 1].inc, pts[k - 1].azi, pts[k].inc, pts[k].azi);
+        p->dogleg_total += traj_dogleg(pts[k - 1].inc, pts[k - 1].azi, pts[k].inc, pts[k].azi);
         p->inc_travel += fabs(p->inc[k] - p->inc[k - 1]);
         if (fmin(pts[k].inc, pts[k - 1].inc) >= TRAJ_AZI_MIN_INC) {
             azu += traj_wrap_azi(pts[k].azi, prev_azi);
