@@ -103,6 +103,12 @@ libbendrig_a_SOURCES += src/layoutgeom.c src/layoutgeom.h
 # -- pipeline: the main job as one pass (issue 11)
 libbendrig_a_SOURCES += src/job.c src/job.h
 # -- end pipeline
+# -- formats: survey formats and exchange files (issue 15)
+libbendrig_a_SOURCES += \
+	src/witsml.c src/witsml.h
+AM_CFLAGS += $(EXPAT_CFLAGS)
+BENDRIG_LIBS += $(EXPAT_LIBS)
+# -- end formats
 
 bin_PROGRAMS = bendrig
 bendrig_SOURCES = src/main.c
@@ -172,6 +178,11 @@ UNIT_TESTS += tests/unit/test-job
 tests_unit_test_job_SOURCES = tests/unit/test-job.c tests/unit/testlib.h
 tests_unit_test_job_LDADD = $(BENDRIG_LIBS)
 # -- end pipeline tests
+# -- formats tests (issue 15)
+UNIT_TESTS += tests/unit/test-witsml
+tests_unit_test_witsml_SOURCES = tests/unit/test-witsml.c tests/unit/testlib.h
+tests_unit_test_witsml_LDADD = $(BENDRIG_LIBS)
+# -- end formats tests
 check_PROGRAMS = $(UNIT_TESTS)
 tests_unit_test_out_SOURCES = tests/unit/test-out.c tests/unit/testlib.h
 tests_unit_test_out_LDADD = $(BENDRIG_LIBS)
@@ -260,7 +271,7 @@ catalogsdir = $(pkgdatadir)/catalogs
 ## FUZZ_SMOKE_SECONDS on a scratch copy of its seed corpus; `make fuzz-long`
 ## the same for FUZZ_LONG_SECONDS.  Crash inputs land in tests/fuzz/ of the
 ## build tree (crash-*, leak-*, timeout-*).
-FUZZ_NAMES = survey design catalog units
+FUZZ_NAMES = survey design catalog units witsml
 FUZZ_SMOKE_SECONDS = 30
 FUZZ_LONG_SECONDS = 600
 FUZZ_FLAGS = -timeout=5 -rss_limit_mb=2048 -print_final_stats=1
@@ -281,6 +292,11 @@ tests_fuzz_fuzz_catalog_LDFLAGS = $(FUZZ_LINK)
 tests_fuzz_fuzz_units_SOURCES = tests/fuzz/fuzz-units.c
 tests_fuzz_fuzz_units_LDADD = $(BENDRIG_LIBS)
 tests_fuzz_fuzz_units_LDFLAGS = $(FUZZ_LINK)
+# -- formats: WITSML fuzz target (issue 15)
+noinst_PROGRAMS += tests/fuzz/fuzz-witsml
+tests_fuzz_fuzz_witsml_SOURCES = tests/fuzz/fuzz-witsml.c
+tests_fuzz_fuzz_witsml_LDADD = $(BENDRIG_LIBS)
+tests_fuzz_fuzz_witsml_LDFLAGS = $(FUZZ_LINK)
 fuzz-smoke: $(noinst_PROGRAMS)
 	@$(MAKE) $(AM_MAKEFLAGS) fuzz-run FUZZ_SECONDS=$(FUZZ_SMOKE_SECONDS)
 fuzz-long: $(noinst_PROGRAMS)

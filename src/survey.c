@@ -12,6 +12,7 @@
 #include "angle.h"
 #include "csvread.h"
 #include "units.h"
+#include "witsml.h"
 
 /* Whether cell is a number that strtod reads whole but that is NaN, infinite or overflows. */
 static int looks_non_finite(const char *cell)
@@ -433,6 +434,19 @@ static double grid_to_true(double a, const struct survey *s)
     return a < 0 ? a + 2 * ANGLE_PI : a;
 }
 
+/* Tie-in: the TVD (and N/E, when present) of the first station. */
+static void set_tie(struct survey *s)
+{
+    if (s->tvd_file != NULL && isfinite(s->tvd_file[0])) {
+        s->has_tie = 1;
+        s->tie_tvd = s->tvd_file[0];
+        s->tie_has_north = s->north_file != NULL && isfinite(s->north_file[0]);
+        s->tie_has_east = s->east_file != NULL && isfinite(s->east_file[0]);
+        s->tie_north = s->tie_has_north ? s->north_file[0] : 0.0;
+        s->tie_east = s->tie_has_east ? s->east_file[0] : 0.0;
+    }
+}
+
 /* Build a survey from a split table. */
 static struct survey *survey_from_csv(const struct csv *c, const struct survey_opts *opt,
                                       struct diag *d)
@@ -569,15 +583,7 @@ static struct survey *survey_from_csv(const struct csv *c, const struct survey_o
         survey_free(s);
         return NULL;
     }
-    /* Tie-in: the TVD (and N/E, when present) of the first row. */
-    if (s->tvd_file != NULL && isfinite(s->tvd_file[0])) {
-        s->has_tie = 1;
-        s->tie_tvd = s->tvd_file[0];
-        s->tie_has_north = s->north_file != NULL && isfinite(s->north_file[0]);
-        s->tie_has_east = s->east_file != NULL && isfinite(s->east_file[0]);
-        s->tie_north = s->tie_has_north ? s->north_file[0] : 0.0;
-        s->tie_east = s->tie_has_east ? s->east_file[0] : 0.0;
-    }
+    set_tie(s);
     return s;
 
 fail:
@@ -585,12 +591,35 @@ fail:
     return NULL;
 }
 
+/* Whether buf starts (after a byte order mark and blanks) with '<': XML. */
+static int looks_xml(const char *buf, size_t len)
+{
+    size_t i = 0;
+
+    if (len >= 3 && memcmp(buf, "\xEF\xBB\xBF", 3) == 0)
+        i = 3;
+    while (i < len && (buf[i] == ' ' || buf[i] == '\t' || buf[i] == '\r' || buf[i] == '\n'))
+        i++;
+    return i < len && buf[i] == '<';
+}
+
+/* Whether path ends in ext (".xml"), ignoring case. */
+static int has_ext(const char *path, const char *ext)
+{
+    size_t n = strlen(path), e = strlen(ext);
+
+    return n > e && same_text(path + n - e, ext);
+}
+
 struct survey *survey_parse(const char *buf, size_t len, const char *name,
                             const struct survey_opts *opt, struct diag *d)
 {
-    struct csv *c = csv_parse(buf, len, name, d);
+    struct csv *c;
     struct survey *s;
 
+    if (looks_xml(buf, len))
+        return witsml_parse(buf, len, name, opt, d);
+    c = csv_parse(buf, len, name, d);
     if (c == NULL)
         return NULL;
     s = survey_from_csv(c, opt, d);
@@ -600,9 +629,12 @@ struct survey *survey_parse(const char *buf, size_t len, const char *name,
 
 struct survey *survey_read(const char *path, const struct survey_opts *opt, struct diag *d)
 {
-    struct csv *c = csv_read(path, d);
+    struct csv *c;
     struct survey *s;
 
+    if (has_ext(path, ".xml"))
+        return witsml_read(path, opt, d);
+    c = csv_read(path, d);
     if (c == NULL)
         return NULL;
     s = survey_from_csv(c, opt, d);
@@ -646,6 +678,56 @@ struct survey *survey_from_arrays(size_t n, const double *md, const double *inc,
     return s;
 }
 
+/* Copy n values of src into a new array of s (NULL when src is NULL); -1 when out of memory. */
+static int copy_column(double **dst, const double *src, size_t n)
+{
+    *dst = NULL;
+    if (src == NULL)
+        return 0;
+    *dst = malloc(n * sizeof **dst);
+    if (*dst == NULL)
+        return -1;
+    memcpy(*dst, src, n * sizeof **dst);
+    return 0;
+}
+
+struct survey *survey_from_stations(const struct survey_stations *st,
+                                    const struct survey_opts *opt, struct diag *d)
+{
+    struct survey *s;
+    size_t i;
+
+    if (opt && opt->has_grid_convergence && st->azi_ref == SURVEY_AZI_TRUE)
+        return diag_set(d, EXIT_BAD_INPUT, st->file, 0, 0,
+                        "a grid convergence was given, but the azimuths are true azimuths (%s)",
+                        st->azi_what ? st->azi_what : "true north"),
+               NULL;
+    s = survey_from_arrays(st->n, st->md, st->inc, st->azi, d);
+    if (s == NULL) {
+        snprintf(d->file, sizeof d->file, "%s", st->file);
+        return NULL;
+    }
+    snprintf(s->file, sizeof s->file, "%s", st->file);
+    snprintf(s->azi_column, sizeof s->azi_column, "%.63s", st->azi_what ? st->azi_what : "");
+    s->azi_ref = st->azi_ref;
+    if (opt && opt->has_grid_convergence) {
+        s->grid_corrected = 1;
+        s->grid_convergence = opt->grid_convergence;
+    }
+    for (i = 0; i < s->n; i++) {
+        s->azi[i] = grid_to_true(s->azi[i], s);
+        s->line[i] = st->line ? st->line[i] : 0;
+    }
+    if (copy_column(&s->tvd_file, st->tvd, s->n) != 0 ||
+        copy_column(&s->north_file, st->north, s->n) != 0 ||
+        copy_column(&s->east_file, st->east, s->n) != 0) {
+        survey_free(s);
+        return diag_set(d, EXIT_SYSTEM, st->file, 0, 0, "out of memory"), NULL;
+    }
+    set_tie(s);
+    return s;
+}
+
 size_t survey_notes(const struct survey *s, char *buf, size_t n)
 {
     size_t len = 0;
@@ -655,12 +737,12 @@ size_t survey_notes(const struct survey *s, char *buf, size_t n)
     buf[0] = '\0';
     if (s->grid_corrected)
         len += (size_t)snprintf(buf + len, n - len,
-                                "# azimuth: column '%s' taken as grid azimuth; true azimuth = "
+                                "# azimuth: '%s' taken as grid azimuth; true azimuth = "
                                 "grid + convergence %.4f deg\n",
                                 s->azi_column, s->grid_convergence * 180 / ANGLE_PI);
     else if (s->azi_ref == SURVEY_AZI_GRID && len < n)
         len += (size_t)snprintf(buf + len, n - len,
-                                "# azimuth: column '%s' is grid azimuth, used as given (no grid "
+                                "# azimuth: '%s' is grid azimuth, used as given (no grid "
                                 "convergence; give --grid-convergence or survey.grid_convergence)\n",
                                 s->azi_column);
     if (s->tvd_subsea && len < n)

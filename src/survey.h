@@ -113,6 +113,29 @@ struct survey *survey_parse(const char *buf, size_t len, const char *name,
 struct survey *survey_from_arrays(size_t n, const double *md, const double *inc, const double *azi,
                                   struct diag *d);
 
+/*
+ * Stations read by another reader (WITSML, .dev), in SI: md m, inc and azi
+ * rad; tvd, north, east m (each NULL when the format has none, NaN where a
+ * station has none); line the source line of each station (may be NULL).
+ * The arrays stay the caller's.
+ */
+struct survey_stations {
+    const char *file;
+    size_t n;
+    const double *md, *inc, *azi, *tvd, *north, *east;
+    const int *line;
+    enum survey_azi_ref azi_ref;
+    const char *azi_what; /* what the azimuths are called in the file, e.g. "aziRef grid north" */
+};
+
+/*
+ * A survey from another reader's stations, validated like survey_from_arrays,
+ * with the grid convergence of opt applied and the tie-in taken from the
+ * first station's TVD (and North/East).  Returns NULL with d set.
+ */
+struct survey *survey_from_stations(const struct survey_stations *st,
+                                    const struct survey_opts *opt, struct diag *d);
+
 /* Free a survey; survey_free(NULL) is a no-op. */
 void survey_free(struct survey *s);
 

@@ -1,0 +1,1 @@
+survey witsml/bad-number.xml

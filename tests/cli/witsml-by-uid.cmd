@@ -1,0 +1,1 @@
+survey --trajectory c47-ft witsml/c47-buildup.xml

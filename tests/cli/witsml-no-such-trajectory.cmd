@@ -1,0 +1,1 @@
+survey --trajectory nope witsml/c47-buildup.xml

@@ -1,0 +1,1 @@
+survey witsml/not-well-formed.xml

@@ -1,0 +1,1 @@
+survey witsml/c47-buildup.xml

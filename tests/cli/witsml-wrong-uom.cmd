@@ -1,0 +1,1 @@
+survey witsml/wrong-uom.xml
