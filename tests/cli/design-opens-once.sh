@@ -9,7 +9,9 @@ if ! command -v strace >/dev/null 2>&1 || ! strace -o /dev/null true 2>/dev/null
 fi
 for design in ../../designs/c47-buildup.yaml sim/c47-lab.yaml; do
     rm -rf "$TMP/D" "$TMP/trace"
-    strace -f -e trace=openat -o "$TMP/trace" "$BENDRIG" design "$design" -o "$TMP/D" >/dev/null
+    # LeakSanitizer cannot run under ptrace: an ASan build traces without it.
+    ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+        strace -f -e trace=openat -o "$TMP/trace" "$BENDRIG" design "$design" -o "$TMP/D" >/dev/null
     for f in "$design" c47-buildup-survey.csv catalogs/drillpipe.yaml; do
         n=$(grep -v ENOENT "$TMP/trace" | grep -c "\"[^\"]*$(basename "$f")\"" || true)
         if [ "$n" -ne 1 ]; then
