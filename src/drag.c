@@ -8,6 +8,7 @@
 #include "angle.h"
 #include "catalog.h"
 #include "design.h"
+#include "survey.h"
 #include "trajectory.h"
 
 /* Doglegs below this (rad) count as straight when locating a kink's plane. */
@@ -84,6 +85,11 @@ static int check_path(const struct drag_path *p, struct diag *d)
     if (p == NULL || p->n < 2 || p->md == NULL || p->inc == NULL || p->w == NULL ||
         p->mu == NULL)
         return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "drag: a path needs at least 2 stations");
+    for (i = 0; i < p->n; i++)
+        if (!(fabs(p->md[i]) <= SURVEY_MAX_MD))
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                            "drag: measured depth of station %zu must be within %.0f m, got %g m",
+                            i, SURVEY_MAX_MD, p->md[i]);
     for (i = 0; i + 1 < p->n; i++) {
         if (!(p->md[i + 1] >= p->md[i]))
             return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
@@ -177,22 +183,81 @@ int drag_chord(enum drag_op op, const struct drag_path *p, struct drag_station *
 /* One soft-string interval: geometry and loads, s measured up from its bottom. */
 struct ss_iv {
     double inc_bot, dinc; /* inclination at the bottom; change bottom -> top */
-    double kth, kaz;      /* d(inc)/dMD and d(azi)/dMD (downward), rad/m */
+    double kth;           /* d(inc)/dMD (downward), rad/m, of a 2D interval */
     double len, w, mu;    /* m, N/m, signed friction sg * Cs * mu */
     double prate;         /* N/m: stiff force spread over the interval */
     int plane;            /* 1 when the interval has no azimuth change (2D) */
+    /* 3D: the minimum-curvature arc from direction top to bot (unit vectors,
+       north-east-down), dogleg beta; the tangent moves on their great circle. */
+    double top[3], bot[3], beta;
 };
 
-/* In-plane (n_p) and out-of-plane (n_b) normal force per length at s, tension T. */
-static void ss_normal(const struct ss_iv *iv, double s, double T, double *np, double *nb)
+/* Unit tangent (north, east, down) of inclination inc and azimuth azi. */
+static void direction(double inc, double azi, double t[3])
 {
-    double a = iv->inc_bot + iv->dinc * (s / iv->len);
+    t[0] = sin(inc) * cos(azi);
+    t[1] = sin(inc) * sin(azi);
+    t[2] = cos(inc);
+}
 
-    /* Johancsik et al. 1984 (thesis eq. 24) per unit length, with the
-       tension-curvature term opposing the weight in a build:
-       n_p = w sin a - T da/dMD, n_b = T sin a dazi/dMD */
-    *np = iv->w * sin(a) - T * iv->kth;
-    *nb = T * sin(a) * iv->kaz;
+/*
+ * Tangent t and its derivative dt = dt/dMD at s on a 3D interval's arc:
+ * t(phi) = (sin(beta - phi) top + sin(phi) bot) / sin(beta), phi = beta (L - s) / L
+ * (the minimum-curvature arc; Sawaryn & Thorogood 2005, eq. 4).
+ */
+static void ss_arc(const struct ss_iv *iv, double s, double t[3], double dt[3])
+{
+    double u = (iv->len - s) / iv->len, phi = iv->beta * u, sb = sin(iv->beta), n = 0;
+    int j;
+
+    if (iv->beta <= DRAG_TINY_ANGLE) {
+        /* Straight to within rounding: the chord direction, no curvature. */
+        for (j = 0; j < 3; j++) {
+            t[j] = (1 - u) * iv->top[j] + u * iv->bot[j];
+            dt[j] = 0;
+            n += t[j] * t[j];
+        }
+        for (j = 0; j < 3; j++)
+            t[j] /= sqrt(n);
+        return;
+    }
+    for (j = 0; j < 3; j++) {
+        t[j] = (sin(iv->beta - phi) * iv->top[j] + sin(phi) * iv->bot[j]) / sb;
+        dt[j] = iv->beta / iv->len * (-cos(iv->beta - phi) * iv->top[j] + cos(phi) * iv->bot[j]) / sb;
+    }
+}
+
+/*
+ * In-plane (n_p, + on the low side) and out-of-plane (n_b) normal force per
+ * length at s under tension T, and cos of the inclination there.
+ */
+static void ss_normal(const struct ss_iv *iv, double s, double T, double *np, double *nb,
+                      double *cosa)
+{
+    double t[3], dt[3], f[3], h, ff;
+    int j;
+
+    if (iv->plane) {
+        double a = iv->inc_bot + iv->dinc * (s / iv->len);
+        /* Johancsik et al. 1984 (thesis eq. 24) per unit length, with the
+           tension-curvature term opposing the weight in a build:
+           n_p = w sin a - T da/dMD */
+        *np = iv->w * sin(a) - T * iv->kth;
+        *nb = 0;
+        *cosa = cos(a);
+        return;
+    }
+    /* Johancsik et al. 1984 vector form: the wall carries F = w (z - (z.t) t) + T dt/dMD
+       (weight across the pipe plus the tension pulled round the arc), z = down. */
+    ss_arc(iv, s, t, dt);
+    for (j = 0; j < 3; j++)
+        f[j] = iv->w * ((j == 2) - t[2] * t[j]) + T * dt[j];
+    ff = f[0] * f[0] + f[1] * f[1] + f[2] * f[2];
+    h = sqrt(t[0] * t[0] + t[1] * t[1]);
+    /* n_p = -F . e_a, e_a = d t / d inc (towards the high side); vertical: low side. */
+    *np = h > 0 ? -(f[0] * t[2] * t[0] / h + f[1] * t[2] * t[1] / h - f[2] * h) : sqrt(ff);
+    *nb = sqrt(fmax(ff - *np * *np, 0));
+    *cosa = t[2];
 }
 
 /*
@@ -203,12 +268,12 @@ static void ss_normal(const struct ss_iv *iv, double s, double T, double *np, do
 static void ss_rhs(const struct ss_iv *iv, double s, const double y[2], int branch,
                    double dy[2])
 {
-    double a = iv->inc_bot + iv->dinc * (s / iv->len), np, nb, mag;
+    double np, nb, mag, cosa;
 
-    ss_normal(iv, s, y[0], &np, &nb);
+    ss_normal(iv, s, y[0], &np, &nb, &cosa);
     mag = iv->plane ? branch * np : sqrt(np * np + nb * nb);
     /* soft-string ODE: dT/ds = w cos a +/- mu |N| (Johancsik; Aadnoy) */
-    dy[0] = iv->w * cos(a) + iv->mu * (mag + iv->prate);
+    dy[0] = iv->w * cosa + iv->mu * (mag + iv->prate);
     dy[1] = (iv->plane ? branch : (np < 0 ? -1 : 1)) * (mag + iv->prate);
 }
 
@@ -235,9 +300,9 @@ static void ss_rk4(const struct ss_iv *iv, double s, double h, int branch, doubl
 /* The contact side (+1 low, -1 high) of the in-plane normal force at s. */
 static int ss_side(const struct ss_iv *iv, double s, double T)
 {
-    double np, nb;
+    double np, nb, cosa;
 
-    ss_normal(iv, s, T, &np, &nb);
+    ss_normal(iv, s, T, &np, &nb, &cosa);
     return np < 0 ? -1 : 1;
 }
 
@@ -311,17 +376,23 @@ int drag_soft_string(enum drag_op op, const struct drag_path *p, struct drag_sta
         {
             struct ss_iv iv;
             double y[2] = {T, 0}, s = 0, h;
-            int nstep = (int)ceil(L / DRAG_MAX_STEP), j, branch;
+            /* L <= 2 SURVEY_MAX_MD (check_path), so the count fits without overflow. */
+            size_t nstep = (size_t)ceil(L / DRAG_MAX_STEP), j;
+            int branch;
 
             iv.inc_bot = p->inc[k];
             iv.dinc = -dth;
             iv.kth = dth / L;
-            iv.kaz = daz / L;
             iv.len = L;
             iv.w = p->w[i];
             iv.mu = mu;
             iv.prate = P / L;
             iv.plane = fabs(daz) <= DRAG_TINY_ANGLE;
+            if (!iv.plane) {
+                direction(p->inc[i], p->azi[i], iv.top);
+                direction(p->inc[k], p->azi[k], iv.bot);
+                iv.beta = traj_dogleg(p->inc[i], p->azi[i], p->inc[k], p->azi[k]);
+            }
             branch = ss_side(&iv, 0, T);
             h = L / nstep;
             for (j = 0; j < nstep; j++, s += h)

@@ -520,6 +520,12 @@ static struct survey *survey_from_csv(const struct csv *c, const struct survey_o
                 bad = 1;
                 if (errs_add(&e, &tmp))
                     goto fail;
+            } else if (v[C_MD] > SURVEY_MAX_MD) {
+                csv_error(c, r, col[C_MD], &tmp, EXIT_BAD_INPUT,
+                          "measured depth must be at most %.0f m, got '%s'", SURVEY_MAX_MD, mdtext);
+                bad = 1;
+                if (errs_add(&e, &tmp))
+                    goto fail;
             } else if (have_prev && !(v[C_MD] > prev_md)) {
                 csv_error(c, r, col[C_MD], &tmp, EXIT_BAD_INPUT,
                           "measured depth must increase, got '%s' after '%s' (line %d)", mdtext,

@@ -25,6 +25,9 @@
 
 /* Most errors survey_read() collects in a survey_errlist. */
 #define SURVEY_MAX_ERRORS 32
+/* Deepest measured depth accepted (m): beyond any well (the deepest, Kola
+   SG-3, reached 12262 m; the longest extended-reach wells about 15 km). */
+#define SURVEY_MAX_MD 50000.0
 
 /* Every row-level error of one read, in file order (see survey_opts). */
 struct survey_errlist {

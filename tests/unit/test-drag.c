@@ -412,11 +412,66 @@ static void test_misc(void)
     test_str(drag_op_name(DRAG_IN), "in", "op name");
 }
 
+/*
+ * 3D soft-string along the minimum-curvature arc (issue 17 item 10): stations
+ * 90 m apart turning 140 deg in azimuth at 1-6 deg inclination, w 100 N/m,
+ * T_bottom 10000 N, mu 0.3.  Expected values from tests/unit/drag-arc.py (an
+ * independent RK4 at 20000 steps per interval on the slerp tangent):
+ * out 39444.623446 N, in 34664.656386 N; frictionless = T_bottom + w dTVD =
+ * 36955.603656646 N (closed form).  Inclination and azimuth linear in MD (the
+ * old interpolation) gave +4.44 % out and -4.07 % in on this path.
+ */
+static void test_arc3d(void)
+{
+    static const double m[] = {0, 90, 180, 270}, a[] = {1, 6, 1, 6}, z[] = {0, 140, 280, 60};
+    static double azi[4];
+    struct drag_path p;
+    struct diag d;
+    int i;
+
+    for (i = 0; i < 4; i++) {
+        md[i] = m[i];
+        inc[i] = a[i] * DEG;
+        azi[i] = z[i] * DEG;
+    }
+    p = make_path(4, 100, 0.3, 10000);
+    p.azi = azi;
+    test_ok(drag_soft_string(DRAG_STATIC, &p, st, &d) == 0, "3D arc: static runs");
+    test_rel(st[0].tension, 36955.603656646, 1e-9, "3D arc frictionless = T_b + w dTVD to 1e-9");
+    drag_soft_string(DRAG_OUT, &p, st, &d);
+    test_rel(st[0].tension, 39444.623446, 1e-6, "3D arc pulling out: 39444.62 N (drag-arc.py)");
+    drag_soft_string(DRAG_IN, &p, st, &d);
+    test_rel(st[0].tension, 34664.656386, 1e-6, "3D arc running in: 34664.66 N (drag-arc.py)");
+}
+
+/* Depths beyond SURVEY_MAX_MD are refused, not integrated (issue 17 item 3). */
+static void test_depth_bound(void)
+{
+    struct drag_path p;
+    struct diag d;
+
+    md[0] = 0;
+    md[1] = 1e12;
+    inc[0] = inc[1] = 60 * DEG;
+    p = make_path(2, 100, 0.3, 0);
+    test_ok(drag_soft_string(DRAG_OUT, &p, st, &d) != 0 && d.status == EXIT_BAD_INPUT,
+            "an MD of 1e12 m is refused (EXIT_BAD_INPUT)");
+    test_ok(strstr(d.msg, "within 50000 m") != NULL, "the message names the 50000 m limit");
+    md[1] = 50000;
+    test_ok(drag_soft_string(DRAG_OUT, &p, st, &d) == 0, "an MD of 50000 m runs");
+    /* Straight 60 deg interval: T = (w/k)(e^{kL} - 1), k... closed form with
+       T_b = 0: dT/ds = w (cos a + mu sin a), so T_top = w L (cos a + mu sin a). */
+    test_rel(st[0].tension, 100 * 50000 * (cos(60 * DEG) + 0.3 * sin(60 * DEG)), 1e-9,
+             "50 km straight: w L (cos a + mu sin a)");
+}
+
 int main(void)
 {
     test_chord();
     test_soft_string();
     test_discrete();
     test_misc();
+    test_arc3d();
+    test_depth_bound();
     return test_done();
 }

@@ -52,13 +52,13 @@ static void c47(void)
        about 430 m of horizontal run, so metres, not tens of metres. */
     test_ok(un->lateral_max > 0.5 && un->lateral_max < 20, "C-47 lateral offset of a few m");
 
-    /* Forces, 2-3/8 DP 4.85 string, pulling out.  3D: 151666 N (drag
+    /* Forces, 2-3/8 DP 4.85 string, pulling out.  3D: 151665.2 N (drag
        --compare); planar with the same inclinations: 149536 N (drag --plane,
        and an independent RK4 in tests/cli/readme-numbers.sh); both from the
        same 95551 N at the section bottom. */
     if (test_ok(planar_forces(des, NULL, un, &fu, &d) == 0, "forces over the unrolled profile")) {
         test_abs(fu.lower, 95551, 0.5, "lower 95551 N");
-        test_abs(fu.force_3d, 151666, 0.5, "3D soft-string 151666 N");
+        test_abs(fu.force_3d, 151665.2, 0.5, "3D soft-string 151665.2 N (minimum-curvature arc)");
         test_abs(fu.force_2d, 149536, 0.5, "unrolled profile 149536 N");
         test_abs(fu.gap * 100, -1.40, 0.01, "unroll: the planar rig reads 1.40 % less");
     }
