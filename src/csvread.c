@@ -58,11 +58,12 @@ static char detect_delim(const char *s, size_t len)
 }
 
 /*
- * Split line [s, s+len) of the writable copy w (same offsets as the text)
- * into cells written in place; returns 0, 1 on an unterminated quote (with
+ * Split line [s, s+len) of the writable copy w (same offsets as the text
+ * orig) into cells written in place; returns 0, 1 on an unterminated quote (with
  * *badcol set), -1 when out of memory.
  */
-static int split_line(char *w, size_t s, size_t len, char delim, struct cellbuf *b, int *badcol)
+static int split_line(char *w, const char *orig, size_t s, size_t len, char delim,
+                      struct cellbuf *b, int *badcol)
 {
     size_t i = s, end = s + len;
 
@@ -95,8 +96,18 @@ static int split_line(char *w, size_t s, size_t len, char delim, struct cellbuf 
                 w[out++] = w[i++];
             }
             lastnon = out;
-            while (i < end && w[i] != delim)
-                i++; /* text after the closing quote is ignored */
+            while (i < end && (w[i] == ' ' || (w[i] == '\t' && delim != '\t')))
+                i++;
+            if (i < end && w[i] != delim) {
+                /* Text after the closing quote: the cell is its source text, quotes and
+                   all, so a reader rejects it as it would the unquoted form. */
+                while (i < end && w[i] != delim)
+                    i++;
+                for (lastnon = i; lastnon > start && (orig[lastnon - 1] == ' ' ||
+                                                      orig[lastnon - 1] == '\t');)
+                    lastnon--;
+                memcpy(&w[start], &orig[start], lastnon - start);
+            }
         } else {
             while (i < end && w[i] != delim) {
                 if (w[i] != ' ' && w[i] != '\t')
@@ -186,7 +197,7 @@ struct csv *csv_parse(const char *buf, size_t len, const char *name, struct diag
         row->src = s;
         row->srclen = ll;
         k = cb.n;
-        rc = split_line(w, s, ll, c->delim, &cb, &bad);
+        rc = split_line(w, c->text, s, ll, c->delim, &cb, &bad);
         if (rc < 0)
             goto nomem;
         if (rc > 0) {

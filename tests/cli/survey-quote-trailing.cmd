@@ -1,0 +1,1 @@
+survey robust/survey-quote-trailing.csv
