@@ -89,14 +89,19 @@ static int cmp_double(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
-/* Median time step and gap warnings (steps above RIGLOG_GAP_FACTOR medians).  0 or -1. */
-static int find_gaps(struct riglog *log)
+/*
+ * Median time step and gap warnings (steps above RIGLOG_GAP_FACTOR medians);
+ * a step above RIGLOG_MAX_GAP_FACTOR medians is an error.  0, or -1 with d set.
+ */
+static int find_gaps(struct riglog *log, const struct csv *csv, int time_col, struct diag *d)
 {
-    size_t i, m = log->n - 1;
-    double *dt = malloc(m * sizeof *dt);
+    size_t i, m = log->n > 1 ? log->n - 1 : 1;
+    double *dt = log->n > 1 ? malloc(m * sizeof *dt) : NULL;
 
+    if (log->n < 2)
+        return 0;
     if (dt == NULL)
-        return -1;
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
     for (i = 0; i < m; i++)
         dt[i] = log->t[i + 1] - log->t[i];
     qsort(dt, m, sizeof *dt, cmp_double);
@@ -104,6 +109,12 @@ static int find_gaps(struct riglog *log)
     free(dt);
     for (i = 1; i < log->n; i++) {
         double step = log->t[i] - log->t[i - 1];
+        if (step > RIGLOG_MAX_GAP_FACTOR * log->dt_median)
+            return csv_error(csv, i, time_col, d, EXIT_BAD_INPUT,
+                             "gap of %g s after %g s (line %d) is more than %g median steps: "
+                             "the log holds separate runs; give each run its own log file",
+                             step, log->t0 + log->t[i - 1], log->line[i - 1],
+                             RIGLOG_MAX_GAP_FACTOR);
         if (step > RIGLOG_GAP_FACTOR * log->dt_median) {
             struct riglog_warning *w;
             if (log->nwarn == RIGLOG_MAX_WARNINGS) {
@@ -116,7 +127,7 @@ static int find_gaps(struct riglog *log)
             snprintf(w->msg, sizeof w->msg,
                      "gap of %g s in the time column after %g s (line %d), %.3g times the "
                      "median step",
-                     step, log->t[i - 1], log->line[i - 1], step / log->dt_median);
+                     step, log->t0 + log->t[i - 1], log->line[i - 1], step / log->dt_median);
         }
     }
     return 0;
@@ -209,10 +220,12 @@ static struct riglog *from_csv(const struct csv *csv, struct diag *d)
                   "every load cell of the log is blank");
         goto fail;
     }
-    if (find_gaps(log) < 0) {
-        diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+    /* Times from the first sample: an epoch-stamped log simulates as one from 0. */
+    log->t0 = log->t[0];
+    for (i = 0; i < log->n; i++)
+        log->t[i] -= log->t0;
+    if (find_gaps(log, csv, time_col, d) < 0)
         goto fail;
-    }
     return log;
 fail:
     riglog_free(log);

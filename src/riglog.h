@@ -17,7 +17,10 @@
  * A log needs time, a position or a velocity, and at least one load.  Time
  * may be non-uniform but must increase: a repeated time or a step back is an
  * error at its cell; a step longer than RIGLOG_GAP_FACTOR times the median
- * step is a gap, reported as a warning with its line.  A blank load cell is
+ * step is a gap, reported as a warning with its line, and one longer than
+ * RIGLOG_MAX_GAP_FACTOR medians is an error (separate runs in one file).
+ * Times are kept relative to the first sample (t0), so a log stamped in
+ * Unix-epoch seconds simulates exactly as the same log starting at 0.  A blank load cell is
  * "not measured" (NAN) and is left out of fits.  Everything is SI inside.
  * Nothing here prints: warnings are kept in the struct for the command.
  */
@@ -30,6 +33,8 @@
 
 /* A time step longer than this many median steps is reported as a gap. */
 #define RIGLOG_GAP_FACTOR 5.0
+/* A step longer than this many median steps is refused: the log holds separate runs. */
+#define RIGLOG_MAX_GAP_FACTOR 1000.0
 /* Most warnings kept per log (later ones are counted only). */
 #define RIGLOG_MAX_WARNINGS 32
 /* Fewest samples a log must have. */
@@ -44,7 +49,8 @@ struct riglog_warning {
 struct riglog {
     char file[4096];       /* name used in messages */
     size_t n;              /* samples */
-    double *t;             /* s, strictly increasing */
+    double t0;             /* s, the first sample's time as read */
+    double *t;             /* s since the first sample (t[0] = 0), strictly increasing */
     double *pos;           /* m, upward block travel */
     double *top;           /* N, NAN where blank; NULL when the log has no top load */
     double *bottom;        /* N, NAN where blank; NULL when the log has no bottom load */
