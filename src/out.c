@@ -1,6 +1,7 @@
 /* Result writers: atomic output files, aligned tables, CSV and JSON. */
 #include "out.h"
 
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
@@ -551,4 +552,209 @@ int out_units_parse(const char *s, enum unit_system *u)
     else
         return -1;
     return 0;
+}
+
+/* ---- output sets ---- */
+
+/* s->stage/name, or s->dir/name (dir = 1), into a new string; NULL when out of memory. */
+static char *set_join(const struct out_set *s, const char *name, int dir, const char *suffix)
+{
+    const char *base = dir ? s->dir : s->stage;
+    size_t n = strlen(base) + strlen(name) + strlen(suffix) + 2;
+    char *p = malloc(n);
+
+    if (p != NULL)
+        snprintf(p, n, "%s/%s%s", base, name, suffix);
+    return p;
+}
+
+int out_set_begin(struct out_set *s, const char *dir, struct diag *d)
+{
+    struct stat sb;
+    size_t n = strlen(dir) + sizeof "/.bendrig-XXXXXX";
+
+    memset(s, 0, sizeof *s);
+    s->dir = malloc(strlen(dir) + 1);
+    s->stage = malloc(n);
+    if (s->dir == NULL || s->stage == NULL) {
+        out_set_cancel(s);
+        return diag_set(d, EXIT_SYSTEM, dir, 0, 0, "out of memory");
+    }
+    strcpy(s->dir, dir);
+    snprintf(s->stage, n, "%s/.bendrig-XXXXXX", dir);
+    if (stat(dir, &sb) == 0) {
+        if (!S_ISDIR(sb.st_mode)) {
+            out_set_cancel(s);
+            return diag_set(d, EXIT_SYSTEM, dir, 0, 0, "cannot write the results: not a directory");
+        }
+    } else if (mkdir(dir, 0777) != 0) {
+        int e = errno;
+        out_set_cancel(s);
+        return diag_set(d, EXIT_SYSTEM, dir, 0, 0, "cannot create the output directory: %s",
+                        strerror(e));
+    } else {
+        s->made_dir = 1;
+    }
+    if (mkdtemp(s->stage) == NULL) {
+        int e = errno;
+        free(s->stage);
+        s->stage = NULL;
+        out_set_cancel(s);
+        return diag_set(d, EXIT_SYSTEM, dir, 0, 0, "cannot write into the output directory: %s",
+                        strerror(e));
+    }
+    return 0;
+}
+
+const char *out_set_path(struct out_set *s, const char *name)
+{
+    char **nn, **np;
+
+    if (s->stage == NULL)
+        return NULL;
+    nn = realloc(s->name, (s->n + 1) * sizeof *nn);
+    if (nn == NULL)
+        return NULL;
+    s->name = nn;
+    np = realloc(s->staged, (s->n + 1) * sizeof *np);
+    if (np == NULL)
+        return NULL;
+    s->staged = np;
+    s->name[s->n] = malloc(strlen(name) + 1);
+    s->staged[s->n] = set_join(s, name, 0, "");
+    if (s->name[s->n] == NULL || s->staged[s->n] == NULL) {
+        free(s->name[s->n]);
+        free(s->staged[s->n]);
+        return NULL;
+    }
+    strcpy(s->name[s->n], name);
+    return s->staged[s->n++];
+}
+
+/* One staged file's move: where it goes and what it replaces. */
+struct set_move {
+    char dest[4096];
+    char *backup; /* hard link to the replaced file, NULL when none */
+    struct stat st;
+    int exists, moved;
+};
+
+/* Put back what moves[0..n) replaced; the files they brought are removed. */
+static void set_rollback(struct set_move *m, size_t n)
+{
+    size_t i;
+
+    for (i = 0; i < n; i++) {
+        if (!m[i].moved)
+            continue;
+        if (m[i].backup != NULL)
+            rename(m[i].backup, m[i].dest);
+        else if (!m[i].exists)
+            unlink(m[i].dest);
+    }
+}
+
+/* Check every target (all before any move); 0, or -1 with d set. */
+static int set_check(struct out_set *s, struct set_move *m, struct diag *d)
+{
+    size_t i;
+
+    for (i = 0; i < s->n; i++) {
+        char *to = set_join(s, s->name[i], 1, "");
+        int inplace, rc;
+
+        if (to == NULL)
+            return diag_set(d, EXIT_SYSTEM, s->dir, 0, 0, "out of memory");
+        rc = out_resolve(to, m[i].dest, sizeof m[i].dest, &m[i].st, &m[i].exists, &inplace, d);
+        if (rc == 0 && inplace)
+            rc = diag_set(d, EXIT_SYSTEM, to, 0, 0, "cannot write: not a regular file");
+        free(to);
+        if (rc != 0)
+            return -1;
+    }
+    return 0;
+}
+
+int out_set_commit(struct out_set *s, struct diag *d)
+{
+    struct set_move *m = s->n ? calloc(s->n, sizeof *m) : NULL;
+    size_t i;
+    int rc = 0;
+
+    if (s->n > 0 && m == NULL)
+        return diag_set(d, EXIT_SYSTEM, s->dir, 0, 0, "out of memory");
+    if (set_check(s, m, d) != 0) {
+        free(m);
+        return -1;
+    }
+    for (i = 0; i < s->n && rc == 0; i++) {
+        if (access(s->staged[i], F_OK) != 0)
+            continue; /* a step that wrote nothing */
+        if (m[i].exists) {
+            int fd = open(s->staged[i], O_RDONLY);
+            if (fd >= 0) {
+                keep_mode(fd, &m[i].st, 1);
+                close(fd);
+            }
+            /* A hard link keeps the old file reachable until every move is done. */
+            m[i].backup = set_join(s, s->name[i], 0, ".old");
+            if (m[i].backup != NULL && link(m[i].dest, m[i].backup) != 0) {
+                free(m[i].backup);
+                m[i].backup = NULL;
+            }
+        }
+        if (rename(s->staged[i], m[i].dest) != 0) {
+            rc = diag_set(d, EXIT_SYSTEM, m[i].dest, 0, 0, "cannot write: %s", strerror(errno));
+            break;
+        }
+        m[i].moved = 1;
+    }
+    if (rc != 0)
+        set_rollback(m, i);
+    for (i = 0; i < s->n; i++) {
+        if (m[i].backup != NULL)
+            unlink(m[i].backup);
+        free(m[i].backup);
+    }
+    free(m);
+    if (rc != 0)
+        return -1;
+    s->made_dir = 0; /* it now holds the results */
+    rmdir(s->stage);
+    free(s->stage);
+    s->stage = NULL;
+    return 0;
+}
+
+void out_set_cancel(struct out_set *s)
+{
+    size_t i;
+
+    if (s->stage != NULL) {
+        DIR *dp = opendir(s->stage);
+        struct dirent *e;
+        while (dp != NULL && (e = readdir(dp)) != NULL) {
+            char *p;
+            if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
+                continue;
+            p = set_join(s, e->d_name, 0, "");
+            if (p != NULL)
+                unlink(p);
+            free(p);
+        }
+        if (dp != NULL)
+            closedir(dp);
+        rmdir(s->stage);
+    }
+    if (s->made_dir && s->dir != NULL)
+        rmdir(s->dir);
+    for (i = 0; i < s->n; i++) {
+        free(s->name[i]);
+        free(s->staged[i]);
+    }
+    free(s->name);
+    free(s->staged);
+    free(s->stage);
+    free(s->dir);
+    memset(s, 0, sizeof *s);
 }

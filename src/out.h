@@ -33,6 +33,32 @@ int out_commit(struct out *o, struct diag *d);
 /* Discard everything written; safe to call after out_commit or twice. */
 void out_abort(struct out *o);
 
+/*
+ * A set of output files that appear together or not at all (design -o DIR).
+ * Each file is written to a staging directory inside dir (out_set_path);
+ * out_set_commit() first checks that every target in dir is replaceable
+ * (by out_open's rules; no device or FIFO), then moves them all in, putting
+ * back what it replaced if a move fails; out_set_cancel() removes the
+ * staging directory (and dir when this set made it).  On failure dir is
+ * left as it was.
+ */
+struct out_set {
+    char *dir;      /* the directory the files go to (owned) */
+    char *stage;    /* the staging directory inside it (owned) */
+    int made_dir;   /* 1 when out_set_begin created dir */
+    size_t n;       /* files named so far */
+    char **name;    /* their names in dir (owned) */
+    char **staged;  /* their staged paths (owned) */
+};
+/* Create dir if needed and a staging directory in it; 0, or -1 with d set (EXIT_SYSTEM). */
+int out_set_begin(struct out_set *s, const char *dir, struct diag *d);
+/* The staged path to write name to (owned by s); NULL when out of memory. */
+const char *out_set_path(struct out_set *s, const char *name);
+/* Move every staged file into dir, all or none; 0, or -1 with d set.  s->name stays valid. */
+int out_set_commit(struct out_set *s, struct diag *d);
+/* Discard what is still staged and free s; call it after out_set_commit too; safe twice. */
+void out_set_cancel(struct out_set *s);
+
 /* A tiny streaming JSON writer: keys stable, numbers in SI, NaN/inf as null. */
 struct json {
     FILE *fp;

@@ -1,5 +1,6 @@
 /* Unit tests for the out module: atomic files, JSON and tables. */
 #include <stdlib.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "out.h"
@@ -17,6 +18,91 @@ static long slurp(const char *path, char *buf, size_t n)
     buf[len] = '\0';
     fclose(fp);
     return (long)len;
+}
+
+/* Write text to path with out_open/out_commit; 0 or -1. */
+static int put(const char *path, const char *text)
+{
+    struct out o;
+    struct diag d;
+
+    if (out_open(&o, path, &d) != 0)
+        return -1;
+    fputs(text, o.fp);
+    return out_commit(&o, &d);
+}
+
+/* Entries in dir besides . and .. (the staging directory included). */
+static int count_entries(const char *dir)
+{
+    char cmd[512];
+    FILE *p;
+    int n = -1;
+
+    snprintf(cmd, sizeof cmd, "ls -A '%s' | wc -l", dir);
+    p = popen(cmd, "r");
+    if (p != NULL) {
+        if (fscanf(p, "%d", &n) != 1)
+            n = -1;
+        pclose(p);
+    }
+    return n;
+}
+
+/* Output sets: all files or none (issue 17 item 4). */
+static void test_out_set(const char *tmp)
+{
+    char dir[512], p[600], buf[256];
+    struct out_set s;
+    struct diag d;
+
+    snprintf(dir, sizeof dir, "%s/set", tmp);
+    test_ok(out_set_begin(&s, dir, &d) == 0, "out_set_begin makes the directory");
+    put(out_set_path(&s, "a.csv"), "new a\n");
+    put(out_set_path(&s, "b.csv"), "new b\n");
+    test_ok(out_set_commit(&s, &d) == 0, "out_set_commit moves both");
+    out_set_cancel(&s);
+    snprintf(p, sizeof p, "%s/a.csv", dir);
+    test_ok(slurp(p, buf, sizeof buf) > 0 && strcmp(buf, "new a\n") == 0, "a.csv is in place");
+    test_ok(count_entries(dir) == 2, "no staging directory left");
+
+    /* A target that is a directory: nothing moves, a.csv keeps its old text. */
+    snprintf(p, sizeof p, "%s/c.pdf", dir);
+    mkdir(p, 0777);
+    out_set_begin(&s, dir, &d);
+    put(out_set_path(&s, "a.csv"), "newer a\n");
+    put(out_set_path(&s, "b.csv"), "newer b\n");
+    put(out_set_path(&s, "c.pdf"), "pdf\n");
+    test_ok(out_set_commit(&s, &d) != 0 && d.status == EXIT_SYSTEM,
+            "a directory in the way fails the set (EXIT_SYSTEM)");
+    out_set_cancel(&s);
+    snprintf(p, sizeof p, "%s/a.csv", dir);
+    test_ok(slurp(p, buf, sizeof buf) > 0 && strcmp(buf, "new a\n") == 0, "a.csv untouched");
+    test_ok(count_entries(dir) == 3, "nothing added or left behind");
+
+    /* A read-only target, last in the list: the same. */
+    snprintf(p, sizeof p, "%s/c.pdf", dir);
+    rmdir(p);
+    put(p, "old pdf\n");
+    chmod(p, 0444);
+    out_set_begin(&s, dir, &d);
+    put(out_set_path(&s, "a.csv"), "newer a\n");
+    put(out_set_path(&s, "c.pdf"), "pdf\n");
+    test_ok(out_set_commit(&s, &d) != 0, "a read-only target fails the set");
+    out_set_cancel(&s);
+    snprintf(p, sizeof p, "%s/a.csv", dir);
+    test_ok(slurp(p, buf, sizeof buf) > 0 && strcmp(buf, "new a\n") == 0, "a.csv still untouched");
+
+    /* Failure in a set that made its directory removes the directory. */
+    snprintf(p, sizeof p, "%s/fresh", tmp);
+    out_set_begin(&s, p, &d);
+    put(out_set_path(&s, "a.csv"), "x\n");
+    out_set_cancel(&s);
+    test_ok(access(p, F_OK) != 0, "a cancelled set removes the directory it made");
+
+    snprintf(p, sizeof p, "rm -rf '%s'", dir);
+    if (system(p) != 0)
+        test_ok(0, "clean up");
 }
 
 int main(void)
@@ -88,6 +174,7 @@ int main(void)
     test_str(buf, "md [m],pipe\n740.5,\"2-3/8, DP\"\n0.0,x\n", "csv text");
 
     unlink(path);
+    test_out_set(dir);
     rmdir(dir);
     return test_done();
 }
