@@ -36,7 +36,7 @@ SAN_CFLAGS=""
 AS_IF([test "x$enable_asan" = xyes],
   [SAN_CFLAGS="$SAN_CFLAGS -fsanitize=address -fno-omit-frame-pointer"])
 AS_IF([test "x$enable_ubsan" = xyes],
-  [SAN_CFLAGS="$SAN_CFLAGS -fsanitize=undefined -fno-sanitize-recover=undefined"])
+  [SAN_CFLAGS="$SAN_CFLAGS -fsanitize=undefined,float-cast-overflow -fno-sanitize-recover=undefined,float-cast-overflow"])
 AS_IF([test "x$enable_fuzzing" = xyes],
   [SAN_CFLAGS="$SAN_CFLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"])
 AC_SUBST([SAN_CFLAGS])

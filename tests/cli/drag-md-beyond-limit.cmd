@@ -1,0 +1,1 @@
+drag robust/design-md-1e12.yaml
