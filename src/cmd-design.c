@@ -4,8 +4,8 @@
  * ./DESIGNNAME-out/): report.pdf, layout.pdf, size.csv, drag.csv,
  * check.txt, and hkl.csv when the design has a simulation block.  Every
  * file is first written into a private staging directory inside DIR and
- * moved into place only when all of them are done, so a failure leaves no
- * partial files.  Prints a short summary; the exit status is that of
+ * moved into place only when all of them are done and every target is known
+ * to be replaceable (out_set), so a failure leaves DIR as it was.  Prints a short summary; the exit status is that of
  * `bendrig check` (1 when no pipe pair passes).
  */
 #include <dirent.h>
@@ -27,19 +27,8 @@
 
 /* A step taking longer than this (s) gets a progress line on stderr. */
 #define DESIGN_PROGRESS_AFTER 1.0
-/* Most output files of one run. */
-#define DESIGN_MAX_FILES 8
 
 extern const struct cmd_entry cmd_design_entry;
-
-/* The files of one run: staged in stage/, moved to dir/ at the end. */
-struct design_out {
-    char dir[2048];
-    char stage[2100];
-    int made_dir; /* 1 when this run created dir */
-    int nfile;
-    char file[DESIGN_MAX_FILES][32];
-};
 
 /* Seconds since t0 on the monotonic clock. */
 static double since(const struct timespec *t0)
@@ -77,87 +66,14 @@ static void default_dir(const char *path, char *buf, size_t n)
     memcpy(buf + len, "-out", 5);
 }
 
-/* Create dir (if needed) and a staging directory inside it; 0, or -1 with d set. */
-static int out_begin(struct design_out *o, const char *dir, struct diag *d)
+/* The staged path of name in o; NULL with d set when out of memory. */
+static const char *staged(struct out_set *o, const char *name, struct diag *d)
 {
-    struct stat sb;
+    const char *p = out_set_path(o, name);
 
-    memset(o, 0, sizeof *o);
-    if (strlen(dir) >= sizeof o->dir - 32)
-        return diag_set(d, EXIT_SYSTEM, dir, 0, 0, "output directory path is too long");
-    strcpy(o->dir, dir);
-    if (stat(dir, &sb) == 0) {
-        if (!S_ISDIR(sb.st_mode))
-            return diag_set(d, EXIT_SYSTEM, dir, 0, 0, "cannot write the results: not a directory");
-    } else if (mkdir(dir, 0777) != 0) {
-        return diag_set(d, EXIT_SYSTEM, dir, 0, 0, "cannot create the output directory: %s",
-                        strerror(errno));
-    } else {
-        o->made_dir = 1;
-    }
-    snprintf(o->stage, sizeof o->stage, "%s/.bendrig-XXXXXX", dir);
-    if (mkdtemp(o->stage) == NULL) {
-        int e = errno;
-        if (o->made_dir)
-            rmdir(dir);
-        o->stage[0] = '\0';
-        return diag_set(d, EXIT_SYSTEM, dir, 0, 0, "cannot write into the output directory: %s",
-                        strerror(e));
-    }
-    return 0;
-}
-
-/* The staged path of file name into buf; records the name for out_finish. */
-static const char *out_path(struct design_out *o, const char *name, char *buf, size_t n)
-{
-    if (o->nfile < DESIGN_MAX_FILES)
-        snprintf(o->file[o->nfile++], sizeof o->file[0], "%s", name);
-    snprintf(buf, n, "%s/%s", o->stage, name);
-    return buf;
-}
-
-/* Remove the staging directory and whatever is in it (and dir when this run made it). */
-static void out_cancel(struct design_out *o)
-{
-    DIR *dp;
-    struct dirent *e;
-    char p[2400];
-
-    if (o->stage[0] == '\0')
-        return;
-    dp = opendir(o->stage);
-    if (dp != NULL) {
-        while ((e = readdir(dp)) != NULL) {
-            if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
-                continue;
-            snprintf(p, sizeof p, "%s/%s", o->stage, e->d_name);
-            unlink(p);
-        }
-        closedir(dp);
-    }
-    rmdir(o->stage);
-    o->stage[0] = '\0';
-    if (o->made_dir)
-        rmdir(o->dir);
-}
-
-/* Move every staged file into dir; 0, or -1 with d set. */
-static int out_finish(struct design_out *o, struct diag *d)
-{
-    char from[2400], to[2400];
-    int i;
-
-    for (i = 0; i < o->nfile; i++) {
-        snprintf(from, sizeof from, "%s/%s", o->stage, o->file[i]);
-        snprintf(to, sizeof to, "%s/%s", o->dir, o->file[i]);
-        if (access(from, F_OK) != 0)
-            continue; /* a step that wrote nothing */
-        if (rename(from, to) != 0)
-            return diag_set(d, EXIT_SYSTEM, to, 0, 0, "cannot write: %s", strerror(errno));
-    }
-    rmdir(o->stage);
-    o->stage[0] = '\0';
-    return 0;
+    if (p == NULL)
+        diag_set(d, EXIT_SYSTEM, o->dir, 0, 0, "out of memory");
+    return p;
 }
 
 /* One table file of the run: its name and the writer over the job's results. */
@@ -201,13 +117,13 @@ static const struct design_table tables[] = {
 };
 
 /* Write table t of j into the staging directory; 0, or -1 with d set. */
-static int write_table(struct design_out *o, const struct design_table *t, const struct job *j,
+static int write_table(struct out_set *o, const struct design_table *t, const struct job *j,
                        enum unit_system u, struct diag *d)
 {
-    char p[2400];
+    const char *p = staged(o, t->name, d);
     struct out out;
 
-    if (out_open(&out, out_path(o, t->name, p, sizeof p), d) != 0)
+    if (p == NULL || out_open(&out, p, d) != 0)
         return -1;
     if (t->write(out.fp, j, u) != 0) {
         out_abort(&out);
@@ -217,11 +133,11 @@ static int write_table(struct design_out *o, const struct design_table *t, const
 }
 
 /* Every file of the run into the staging directory; 0, or -1 with d set. */
-static int write_all(struct design_out *o, const struct job *j, enum unit_system u, struct diag *d)
+static int write_all(struct out_set *o, const struct job *j, enum unit_system u, struct diag *d)
 {
     struct layout_input li;
     struct timespec t0;
-    char p[2400];
+    const char *p;
     const struct job_drag *jd = &j->drag[j->opts.model];
     size_t i;
 
@@ -231,22 +147,22 @@ static int write_all(struct design_out *o, const struct job *j, enum unit_system
         if ((tables[i].write != w_hkl || j->sim != NULL) && write_table(o, &tables[i], j, u, d) < 0)
             return -1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
-    if (report_write(out_path(o, "report.pdf", p, sizeof p), j, d) < 0)
+    if ((p = staged(o, "report.pdf", d)) == NULL || report_write(p, j, d) < 0)
         return -1;
     report_layout(j, &li);
-    if (layout_write(out_path(o, "layout.pdf", p, sizeof p), &li, d) < 0)
+    if ((p = staged(o, "layout.pdf", d)) == NULL || layout_write(p, &li, d) < 0)
         return -1;
     progress("drawing", &t0);
     return 0;
 }
 
 /* Print the short summary of the run. */
-static void summary(const struct job *rd, const struct design_out *o)
+static void summary(const struct job *rd, const struct out_set *o)
 {
     const struct scale_result *r = rd->size;
     const struct scale_candidate *c = &r->cand[rd->cand];
     const struct scale_chain *ch = &c->chain[rd->chain];
-    int i;
+    size_t i;
 
     printf("design:      %s\n", rd->des->name && rd->des->name[0] ? rd->des->name : rd->des->path);
     printf("section:     MD %.1f to %.1f m (%.1f m), factor %.1f to a %.2f m bent pipe\n",
@@ -259,8 +175,8 @@ static void summary(const struct job *rd, const struct design_out *o)
            c->lab.counterweight, c->lab.stiffness, c->lab.f.upper, c->lab.f.lower);
     printf("trip:        %.4f m at %.5f m/s\n", r->trip_distance, r->trip_velocity);
     printf("checks:      %d of %zu pairs pass\n", rd->check->npass, rd->check->npair);
-    for (i = 0; i < o->nfile; i++)
-        printf("%s %s/%s\n", i == 0 ? "wrote:      " : "            ", o->dir, o->file[i]);
+    for (i = 0; i < o->n; i++)
+        printf("%s %s/%s\n", i == 0 ? "wrote:      " : "            ", o->dir, o->name[i]);
 }
 
 /* Load once, run the whole job, write every file from its results, move them into place. */
@@ -270,7 +186,7 @@ static int run(int argc, char **argv)
     struct cmd_opts o;
     struct job_opts jo;
     struct job j;
-    struct design_out out;
+    struct out_set out;
     struct diag d;
     struct timespec t0;
     char dir[2048];
@@ -298,15 +214,17 @@ static int run(int argc, char **argv)
         snprintf(dir, sizeof dir, "%s", o.output);
     else
         default_dir(argv[first], dir, sizeof dir);
-    if (out_begin(&out, dir, &d) < 0)
+    if (out_set_begin(&out, dir, &d) < 0)
         goto fail_job;
-    if (write_all(&out, &j, o.units, &d) < 0 || out_finish(&out, &d) < 0) {
+    /* All or nothing: every file is staged, then moved in only when each target can be replaced. */
+    if (write_all(&out, &j, o.units, &d) < 0 || out_set_commit(&out, &d) < 0) {
         rc = cmd_fail(&d);
-        out_cancel(&out);
+        out_set_cancel(&out);
         job_free(&j);
         return rc;
     }
     summary(&j, &out);
+    out_set_cancel(&out);
     rc = j.check->npass > 0 ? EXIT_OK : EXIT_CHECK_FAILED;
     job_free(&j);
     return rc;
