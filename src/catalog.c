@@ -134,19 +134,19 @@ static int h_grade(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
 }
 
 static const struct yamldoc_key entry_keys[] = {
-    {"kind", YAML_SCALAR_NODE, h_kind, YAMLDOC_REQUIRED},
-    {"od", YAML_SCALAR_NODE, h_od, YAMLDOC_REQUIRED},
-    {"id", YAML_SCALAR_NODE, h_id, YAMLDOC_REQUIRED},
-    {"nominal_weight", YAML_SCALAR_NODE, h_nominal, 0},
-    {"mass", YAML_SCALAR_NODE, h_mass, 0},
-    {"area", YAML_SCALAR_NODE, h_area, 0},
-    {"second_moment", YAML_SCALAR_NODE, h_inertia, 0},
-    {"youngs_modulus", YAML_SCALAR_NODE, h_youngs, 0},
-    {"yield_strength", YAML_SCALAR_NODE, h_yield, 0},
-    {"tool_joint_od", YAML_SCALAR_NODE, h_tj, 0},
-    {"grade", YAML_SCALAR_NODE, h_grade, 0},
-    {"note", YAML_SCALAR_NODE, NULL, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_KEY("kind", YAML_SCALAR_NODE, h_kind, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("od", YAML_SCALAR_NODE, h_od, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("id", YAML_SCALAR_NODE, h_id, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("nominal_weight", YAML_SCALAR_NODE, h_nominal, 0),
+    YAMLDOC_KEY("mass", YAML_SCALAR_NODE, h_mass, 0),
+    YAMLDOC_KEY("area", YAML_SCALAR_NODE, h_area, 0),
+    YAMLDOC_KEY("second_moment", YAML_SCALAR_NODE, h_inertia, 0),
+    YAMLDOC_KEY("youngs_modulus", YAML_SCALAR_NODE, h_youngs, 0),
+    YAMLDOC_KEY("yield_strength", YAML_SCALAR_NODE, h_yield, 0),
+    YAMLDOC_KEY("tool_joint_od", YAML_SCALAR_NODE, h_tj, 0),
+    YAMLDOC_KEY("grade", YAML_SCALAR_NODE, h_grade, 0),
+    YAMLDOC_KEY("note", YAML_SCALAR_NODE, NULL, 0),
+    YAMLDOC_END,
 };
 
 /* Parsing state of the whole catalog. */
@@ -202,9 +202,9 @@ static int h_pipes(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
 }
 
 static const struct yamldoc_key top_keys[] = {
-    {"pipes", YAML_MAPPING_NODE, h_pipes, YAMLDOC_REQUIRED},
-    {"description", YAML_SCALAR_NODE, NULL, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_KEY("pipes", YAML_MAPPING_NODE, h_pipes, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("description", YAML_SCALAR_NODE, NULL, 0),
+    YAMLDOC_END,
 };
 
 /* Parse a loaded document into a catalog. */

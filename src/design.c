@@ -138,12 +138,12 @@ static int h_survey_grid_convergence(struct yamldoc *y, yaml_node_t *v, void *vc
 }
 
 static const struct yamldoc_key survey_keys[] = {
-    {"file", YAML_SCALAR_NODE, h_survey_file, YAMLDOC_REQUIRED},
-    {"md_unit", YAML_SCALAR_NODE, h_survey_md_unit, 0},
-    {"columns", YAML_SCALAR_NODE, h_survey_columns, 0},
-    {"grid_convergence", YAML_SCALAR_NODE, h_survey_grid_convergence, 0},
-    {"trajectory", YAML_SCALAR_NODE, h_survey_trajectory, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_KEY("file", YAML_SCALAR_NODE, h_survey_file, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("md_unit", YAML_SCALAR_NODE, h_survey_md_unit, 0),
+    YAMLDOC_KEY("columns", YAML_SCALAR_NODE, h_survey_columns, 0),
+    YAMLDOC_KEY("grid_convergence", YAML_SCALAR_NODE, h_survey_grid_convergence, 0),
+    YAMLDOC_KEY("trajectory", YAML_SCALAR_NODE, h_survey_trajectory, 0),
+    YAMLDOC_END,
 };
 
 static int h_survey(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
@@ -208,34 +208,22 @@ static int h_flatten(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d
     return flatten_method_parse(names[k], &c->des->flatten);
 }
 
-static int h_max_lateral(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    struct ctx *c = vc;
-    return yamldoc_quantity_range(y, v, "section.max_lateral_offset", UNIT_NONE, 0, 1, 0,
-                                  &c->des->max_lateral_offset, d);
-}
-
-static int h_max_gap(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    struct ctx *c = vc;
-    return yamldoc_quantity_range(y, v, "section.max_force_gap", UNIT_NONE, 0, 1, 0,
-                                  &c->des->max_force_gap, d);
-}
-
 static const struct yamldoc_key section_keys[] = {
-    {"from", YAML_SCALAR_NODE, h_from, YAMLDOC_REQUIRED},
-    {"to", YAML_SCALAR_NODE, h_to, YAMLDOC_REQUIRED},
-    {"flatten", YAML_SCALAR_NODE, h_flatten, 0},
-    {"max_lateral_offset", YAML_SCALAR_NODE, h_max_lateral, 0},
-    {"max_force_gap", YAML_SCALAR_NODE, h_max_gap, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_KEY("from", YAML_SCALAR_NODE, h_from, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("to", YAML_SCALAR_NODE, h_to, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("flatten", YAML_SCALAR_NODE, h_flatten, 0),
+    YAMLDOC_QTY("max_lateral_offset", "section.max_lateral_offset", UNIT_NONE, 0, 1, 0,
+                struct design, max_lateral_offset),
+    YAMLDOC_QTY("max_force_gap", "section.max_force_gap", UNIT_NONE, 0, 1, 0, struct design,
+                max_force_gap),
+    YAMLDOC_END,
 };
 
 static int h_section(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 {
     struct ctx *c = vc;
 
-    if (yamldoc_walk_map(y, v, "section", section_keys, vc, d) < 0)
+    if (yamldoc_walk_obj(y, v, "section", section_keys, vc, ((struct ctx *)vc)->des, d) < 0)
         return -1;
     if (!(c->des->section_to > c->des->section_from))
         return yamldoc_error(y, c->to_node, d,
@@ -251,20 +239,6 @@ struct below_ctx {
     int have_end;
 };
 
-static int h_below_length(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    struct below_ctx *b = vc;
-    return yamldoc_quantity_range(y, v, "below.length", UNIT_LENGTH, 0, HUGE_VAL, 1, &b->b->length,
-                                  d);
-}
-
-static int h_below_inc(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    struct below_ctx *b = vc;
-    return yamldoc_quantity_range(y, v, "below.inclination", UNIT_ANGLE, 0, ANGLE_PI, 0,
-                                  &b->b->inclination, d);
-}
-
 static int h_below_end(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 {
     struct below_ctx *b = vc;
@@ -273,19 +247,15 @@ static int h_below_end(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag 
                                   &b->b->end_inclination, d);
 }
 
-static int h_below_azi(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    struct below_ctx *b = vc;
-    return yamldoc_quantity_range(y, v, "below.azimuth", UNIT_ANGLE, 0, 2 * ANGLE_PI, 0,
-                                  &b->b->azimuth, d);
-}
-
 static const struct yamldoc_key below_keys[] = {
-    {"length", YAML_SCALAR_NODE, h_below_length, YAMLDOC_REQUIRED},
-    {"inclination", YAML_SCALAR_NODE, h_below_inc, YAMLDOC_REQUIRED},
-    {"end_inclination", YAML_SCALAR_NODE, h_below_end, 0},
-    {"azimuth", YAML_SCALAR_NODE, h_below_azi, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_QTY("length", "below.length", UNIT_LENGTH, 0, HUGE_VAL,
+                YAMLDOC_REQUIRED | YAMLDOC_OPEN_LO, struct design_below, length),
+    YAMLDOC_QTY("inclination", "below.inclination", UNIT_ANGLE, 0, ANGLE_PI, YAMLDOC_REQUIRED,
+                struct design_below, inclination),
+    YAMLDOC_KEY("end_inclination", YAML_SCALAR_NODE, h_below_end, 0),
+    YAMLDOC_QTY("azimuth", "below.azimuth", UNIT_ANGLE, 0, 2 * ANGLE_PI, 0, struct design_below,
+                azimuth),
+    YAMLDOC_END,
 };
 
 static int below_item(struct yamldoc *y, yaml_node_t *item, int i, void *vc, struct diag *d)
@@ -297,7 +267,7 @@ static int below_item(struct yamldoc *y, yaml_node_t *item, int i, void *vc, str
     b.have_end = 0;
     b.b->azimuth = NAN;
     b.b->line = item ? (int)item->start_mark.line + 1 : 0;
-    if (yamldoc_walk_map(y, item, "below", below_keys, &b, d) < 0)
+    if (yamldoc_walk_obj(y, item, "below", below_keys, &b, b.b, d) < 0)
         return -1;
     if (!b.have_end)
         b.b->end_inclination = b.b->inclination;
@@ -355,10 +325,10 @@ static int h_part_stiff(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag
 }
 
 static const struct yamldoc_key part_keys[] = {
-    {"pipe", YAML_SCALAR_NODE, h_part_pipe, YAMLDOC_REQUIRED},
-    {"length", YAML_SCALAR_NODE, h_part_length, 0},
-    {"stiff", YAML_SCALAR_NODE, h_part_stiff, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_KEY("pipe", YAML_SCALAR_NODE, h_part_pipe, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("length", YAML_SCALAR_NODE, h_part_length, 0),
+    YAMLDOC_KEY("stiff", YAML_SCALAR_NODE, h_part_stiff, 0),
+    YAMLDOC_END,
 };
 
 static int string_item(struct yamldoc *y, yaml_node_t *item, int i, void *vc, struct diag *d)
@@ -470,17 +440,12 @@ static int h_fr_open(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d
     return friction_value(y, v, "friction.open", &((struct ctx *)vc)->des->friction_open, d);
 }
 
-static int h_fr_shoe(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "friction.shoe", UNIT_LENGTH, 0, HUGE_VAL, 0,
-                                  &((struct ctx *)vc)->des->casing_shoe, d);
-}
-
 static const struct yamldoc_key friction_keys[] = {
-    {"cased", YAML_SCALAR_NODE, h_fr_cased, YAMLDOC_REQUIRED},
-    {"open", YAML_SCALAR_NODE, h_fr_open, YAMLDOC_REQUIRED},
-    {"shoe", YAML_SCALAR_NODE, h_fr_shoe, YAMLDOC_REQUIRED},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_KEY("cased", YAML_SCALAR_NODE, h_fr_cased, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("open", YAML_SCALAR_NODE, h_fr_open, YAMLDOC_REQUIRED),
+    YAMLDOC_QTY("shoe", "friction.shoe", UNIT_LENGTH, 0, HUGE_VAL, YAMLDOC_REQUIRED, struct design,
+                casing_shoe),
+    YAMLDOC_END,
 };
 
 static int h_friction(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
@@ -497,7 +462,7 @@ static int h_friction(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *
     if (v->type != YAML_MAPPING_NODE)
         return yamldoc_error(y, v, d, "friction must be a number or {cased, open, shoe}, got a %s",
                              yamldoc_type_name(v->type));
-    return yamldoc_walk_map(y, v, "friction", friction_keys, vc, d);
+    return yamldoc_walk_obj(y, v, "friction", friction_keys, vc, ((struct ctx *)vc)->des, d);
 }
 
 static int h_bf(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
@@ -524,59 +489,34 @@ static int h_mud(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
     return 0;
 }
 
-static int h_youngs(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "youngs_modulus", UNIT_PRESSURE, 0, HUGE_VAL, 1,
-                                  &((struct ctx *)vc)->des->youngs_modulus, d);
-}
-
-static int h_gravity(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "gravity", UNIT_ACCEL, 0, HUGE_VAL, 1,
-                                  &((struct ctx *)vc)->des->gravity, d);
-}
-
-static int h_cs(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "contact_factor", UNIT_NONE, 1, DESIGN_MAX_CS, 0,
-                                  &((struct ctx *)vc)->des->contact_factor, d);
-}
-
-static int h_trip_distance(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "trip.distance", UNIT_LENGTH, 0, HUGE_VAL, 1,
-                                  &((struct ctx *)vc)->des->trip_distance, d);
-}
-
-static int h_trip_velocity(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "trip.velocity", UNIT_VELOCITY, 0, HUGE_VAL, 1,
-                                  &((struct ctx *)vc)->des->trip_velocity, d);
-}
-
 static const struct yamldoc_key trip_keys[] = {
-    {"distance", YAML_SCALAR_NODE, h_trip_distance, 0},
-    {"velocity", YAML_SCALAR_NODE, h_trip_velocity, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_QTY("distance", "trip.distance", UNIT_LENGTH, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
+                struct design, trip_distance),
+    YAMLDOC_QTY("velocity", "trip.velocity", UNIT_VELOCITY, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
+                struct design, trip_velocity),
+    YAMLDOC_END,
 };
 
 static int h_trip(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 {
-    return yamldoc_walk_map(y, v, "trip", trip_keys, vc, d);
+    return yamldoc_walk_obj(y, v, "trip", trip_keys, vc, ((struct ctx *)vc)->des, d);
 }
 
 /* Pipe ids are resolved after the scalars (youngs_modulus may follow them). */
 static const struct yamldoc_key field_scalar_keys[] = {
-    {"string", YAML_NO_NODE, NULL, 0},
-    {"candidates", YAML_SEQUENCE_NODE, NULL, 0},
-    {"friction", YAML_NO_NODE, h_friction, 0},
-    {"buoyancy_factor", YAML_SCALAR_NODE, h_bf, 0},
-    {"mud_density", YAML_SCALAR_NODE, h_mud, 0},
-    {"youngs_modulus", YAML_SCALAR_NODE, h_youngs, 0},
-    {"gravity", YAML_SCALAR_NODE, h_gravity, 0},
-    {"trip", YAML_MAPPING_NODE, h_trip, 0},
-    {"contact_factor", YAML_SCALAR_NODE, h_cs, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_KEY("string", YAML_NO_NODE, NULL, 0),
+    YAMLDOC_KEY("candidates", YAML_SEQUENCE_NODE, NULL, 0),
+    YAMLDOC_KEY("friction", YAML_NO_NODE, h_friction, 0),
+    YAMLDOC_KEY("buoyancy_factor", YAML_SCALAR_NODE, h_bf, 0),
+    YAMLDOC_KEY("mud_density", YAML_SCALAR_NODE, h_mud, 0),
+    YAMLDOC_QTY("youngs_modulus", "youngs_modulus", UNIT_PRESSURE, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
+                struct design, youngs_modulus),
+    YAMLDOC_QTY("gravity", "gravity", UNIT_ACCEL, 0, HUGE_VAL, YAMLDOC_OPEN_LO, struct design,
+                gravity),
+    YAMLDOC_KEY("trip", YAML_MAPPING_NODE, h_trip, 0),
+    YAMLDOC_QTY("contact_factor", "contact_factor", UNIT_NONE, 1, DESIGN_MAX_CS, 0, struct design,
+                contact_factor),
+    YAMLDOC_END,
 };
 
 static int h_field(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
@@ -584,7 +524,7 @@ static int h_field(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
     struct ctx *c = vc;
     yaml_node_t *n;
 
-    if (yamldoc_walk_map(y, v, "field", field_scalar_keys, vc, d) < 0)
+    if (yamldoc_walk_obj(y, v, "field", field_scalar_keys, vc, ((struct ctx *)vc)->des, d) < 0)
         return -1;
     if (c->bf_node != NULL && c->mud_node != NULL)
         return yamldoc_error(y, c->mud_node, d,
@@ -600,35 +540,19 @@ static int h_field(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 
 /* ---- lab ---- */
 
-static int h_lab_length(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "lab.bent_pipe_length", UNIT_LENGTH, 0, HUGE_VAL, 1,
-                                  &((struct ctx *)vc)->des->lab_length, d);
-}
-
-static int h_casing_od(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "casing.od", UNIT_LENGTH, 0, HUGE_VAL, 1,
-                                  &((struct ctx *)vc)->des->lab_casing_od, d);
-}
-
-static int h_casing_id(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "casing.id", UNIT_LENGTH, 0, HUGE_VAL, 1,
-                                  &((struct ctx *)vc)->des->lab_casing_id, d);
-}
-
 static const struct yamldoc_key casing_keys[] = {
-    {"od", YAML_SCALAR_NODE, h_casing_od, 0},
-    {"id", YAML_SCALAR_NODE, h_casing_id, YAMLDOC_REQUIRED},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_QTY("od", "casing.od", UNIT_LENGTH, 0, HUGE_VAL, YAMLDOC_OPEN_LO, struct design,
+                lab_casing_od),
+    YAMLDOC_QTY("id", "casing.id", UNIT_LENGTH, 0, HUGE_VAL, YAMLDOC_REQUIRED | YAMLDOC_OPEN_LO,
+                struct design, lab_casing_id),
+    YAMLDOC_END,
 };
 
 static int h_casing(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 {
     struct design *des = ((struct ctx *)vc)->des;
 
-    if (yamldoc_walk_map(y, v, "lab.casing", casing_keys, vc, d) < 0)
+    if (yamldoc_walk_obj(y, v, "lab.casing", casing_keys, vc, ((struct ctx *)vc)->des, d) < 0)
         return -1;
     if (!isnan(des->lab_casing_od) && !(des->lab_casing_id < des->lab_casing_od))
         return yamldoc_error(y, yamldoc_map_get(y, v, "id"), d,
@@ -674,18 +598,6 @@ static int h_cw_parts(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *
     return 0;
 }
 
-static int h_cw_eff(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "sheave_efficiency", UNIT_NONE, 0, 1, 1,
-                                  &((struct ctx *)vc)->des->counterweight.sheave_efficiency, d);
-}
-
-static int h_cw_max(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "counterweight.max_mass", UNIT_MASS, 0, HUGE_VAL, 1,
-                                  &((struct ctx *)vc)->des->counterweight.max_mass, d);
-}
-
 static int h_cw_gravity(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 {
     ((struct ctx *)vc)->have_cw_gravity = 1;
@@ -694,19 +606,21 @@ static int h_cw_gravity(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag
 }
 
 static const struct yamldoc_key cw_keys[] = {
-    {"rigging", YAML_SCALAR_NODE, h_cw_rigging, 0},
-    {"parts", YAML_SCALAR_NODE, h_cw_parts, 0},
-    {"sheave_efficiency", YAML_SCALAR_NODE, h_cw_eff, 0},
-    {"max_mass", YAML_SCALAR_NODE, h_cw_max, 0},
-    {"gravity", YAML_SCALAR_NODE, h_cw_gravity, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_KEY("rigging", YAML_SCALAR_NODE, h_cw_rigging, 0),
+    YAMLDOC_KEY("parts", YAML_SCALAR_NODE, h_cw_parts, 0),
+    YAMLDOC_QTY("sheave_efficiency", "sheave_efficiency", UNIT_NONE, 0, 1, YAMLDOC_OPEN_LO,
+                struct design, counterweight.sheave_efficiency),
+    YAMLDOC_QTY("max_mass", "counterweight.max_mass", UNIT_MASS, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
+                struct design, counterweight.max_mass),
+    YAMLDOC_KEY("gravity", YAML_SCALAR_NODE, h_cw_gravity, 0),
+    YAMLDOC_END,
 };
 
 static int h_counterweight(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 {
     struct design_counterweight *cw = &((struct ctx *)vc)->des->counterweight;
 
-    if (yamldoc_walk_map(y, v, "lab.counterweight", cw_keys, vc, d) < 0)
+    if (yamldoc_walk_obj(y, v, "lab.counterweight", cw_keys, vc, ((struct ctx *)vc)->des, d) < 0)
         return -1;
     if (yamldoc_map_get(y, v, "parts") != NULL && cw->rigging != RIGGING_TACKLE)
         return yamldoc_error(y, yamldoc_map_get(y, v, "parts"), d,
@@ -714,36 +628,21 @@ static int h_counterweight(struct yamldoc *y, yaml_node_t *v, void *vc, struct d
     return 0;
 }
 
-static int h_spring_min(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "springs.min", UNIT_STIFFNESS, 0, HUGE_VAL, 1,
-                                  &((struct ctx *)vc)->des->spring_min, d);
-}
-
-static int h_spring_max(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "springs.max", UNIT_STIFFNESS, 0, HUGE_VAL, 1,
-                                  &((struct ctx *)vc)->des->spring_max, d);
-}
-
-static int h_spring_length(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "springs.length", UNIT_LENGTH, 0, HUGE_VAL, 1,
-                                  &((struct ctx *)vc)->des->spring_length, d);
-}
-
 static const struct yamldoc_key spring_keys[] = {
-    {"length", YAML_SCALAR_NODE, h_spring_length, 0},
-    {"min", YAML_SCALAR_NODE, h_spring_min, 0},
-    {"max", YAML_SCALAR_NODE, h_spring_max, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_QTY("length", "springs.length", UNIT_LENGTH, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
+                struct design, spring_length),
+    YAMLDOC_QTY("min", "springs.min", UNIT_STIFFNESS, 0, HUGE_VAL, YAMLDOC_OPEN_LO, struct design,
+                spring_min),
+    YAMLDOC_QTY("max", "springs.max", UNIT_STIFFNESS, 0, HUGE_VAL, YAMLDOC_OPEN_LO, struct design,
+                spring_max),
+    YAMLDOC_END,
 };
 
 static int h_springs(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 {
     struct design *des = ((struct ctx *)vc)->des;
 
-    if (yamldoc_walk_map(y, v, "lab.springs", spring_keys, vc, d) < 0)
+    if (yamldoc_walk_obj(y, v, "lab.springs", spring_keys, vc, ((struct ctx *)vc)->des, d) < 0)
         return -1;
     /* either bound alone is a one-sided range; both must be ordered */
     if (!isnan(des->spring_min) && !isnan(des->spring_max) && !(des->spring_min <= des->spring_max))
@@ -762,38 +661,15 @@ static int h_blocks(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
     return 0;
 }
 
-static int h_min_clearance(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "lab.min_clearance", UNIT_LENGTH, 0, HUGE_VAL, 1,
-                                  &((struct ctx *)vc)->des->min_clearance, d);
-}
-
-static int h_wire_allowance(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "lab.wireline_allowance", UNIT_LENGTH, 0, HUGE_VAL, 1,
-                                  &((struct ctx *)vc)->des->wireline_allowance, d);
-}
-
-static int h_wire_rating(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "wireline.rating", UNIT_FORCE, 0, HUGE_VAL, 1,
-                                  &((struct ctx *)vc)->des->wireline_rating, d);
-}
-
 static const struct yamldoc_key wire_keys[] = {
-    {"rating", YAML_SCALAR_NODE, h_wire_rating, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_QTY("rating", "wireline.rating", UNIT_FORCE, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
+                struct design, wireline_rating),
+    YAMLDOC_END,
 };
 
 static int h_wireline(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 {
-    return yamldoc_walk_map(y, v, "lab.wireline", wire_keys, vc, d);
-}
-
-static int h_chain_rating(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "lab.chain_rating", UNIT_FORCE, 0, HUGE_VAL, 1,
-                                  &((struct ctx *)vc)->des->pipe_rating, d);
+    return yamldoc_walk_obj(y, v, "lab.wireline", wire_keys, vc, ((struct ctx *)vc)->des, d);
 }
 
 /* lab.circulation: draw the parts for future circulation tests (issue 6). */
@@ -809,24 +685,28 @@ static int h_scaling(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d
 }
 
 static const struct yamldoc_key lab_keys[] = {
-    {"bent_pipe_length", YAML_SCALAR_NODE, h_lab_length, 0},
-    {"casing", YAML_MAPPING_NODE, h_casing, 0},
-    {"chain_pipes", YAML_SEQUENCE_NODE, h_chain_pipes, 0},
-    {"counterweight", YAML_MAPPING_NODE, h_counterweight, 0},
-    {"springs", YAML_MAPPING_NODE, h_springs, 0},
-    {"blocks", YAML_SCALAR_NODE, h_blocks, 0},
-    {"wireline", YAML_MAPPING_NODE, h_wireline, 0},
-    {"chain_rating", YAML_SCALAR_NODE, h_chain_rating, 0},
-    {"min_clearance", YAML_SCALAR_NODE, h_min_clearance, 0},
-    {"wireline_allowance", YAML_SCALAR_NODE, h_wire_allowance, 0},
-    {"circulation", YAML_SCALAR_NODE, h_circulation, 0},
-    {"scaling", YAML_SCALAR_NODE, h_scaling, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_QTY("bent_pipe_length", "lab.bent_pipe_length", UNIT_LENGTH, 0, HUGE_VAL,
+                YAMLDOC_OPEN_LO, struct design, lab_length),
+    YAMLDOC_KEY("casing", YAML_MAPPING_NODE, h_casing, 0),
+    YAMLDOC_KEY("chain_pipes", YAML_SEQUENCE_NODE, h_chain_pipes, 0),
+    YAMLDOC_KEY("counterweight", YAML_MAPPING_NODE, h_counterweight, 0),
+    YAMLDOC_KEY("springs", YAML_MAPPING_NODE, h_springs, 0),
+    YAMLDOC_KEY("blocks", YAML_SCALAR_NODE, h_blocks, 0),
+    YAMLDOC_KEY("wireline", YAML_MAPPING_NODE, h_wireline, 0),
+    YAMLDOC_QTY("chain_rating", "lab.chain_rating", UNIT_FORCE, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
+                struct design, pipe_rating),
+    YAMLDOC_QTY("min_clearance", "lab.min_clearance", UNIT_LENGTH, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
+                struct design, min_clearance),
+    YAMLDOC_QTY("wireline_allowance", "lab.wireline_allowance", UNIT_LENGTH, 0, HUGE_VAL,
+                YAMLDOC_OPEN_LO, struct design, wireline_allowance),
+    YAMLDOC_KEY("circulation", YAML_SCALAR_NODE, h_circulation, 0),
+    YAMLDOC_KEY("scaling", YAML_SCALAR_NODE, h_scaling, 0),
+    YAMLDOC_END,
 };
 
 static int h_lab(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 {
-    return yamldoc_walk_map(y, v, "lab", lab_keys, vc, d);
+    return yamldoc_walk_obj(y, v, "lab", lab_keys, vc, ((struct ctx *)vc)->des, d);
 }
 
 /* ---- top level ---- */
@@ -850,17 +730,17 @@ static int h_measurements(struct yamldoc *y, yaml_node_t *v, void *vc, struct di
 
 /* `catalog` is read first (see parse_doc); the walk only checks its type. */
 static const struct yamldoc_key top_keys[] = {
-    {"name", YAML_SCALAR_NODE, h_name, 0},
-    {"description", YAML_SCALAR_NODE, NULL, 0},
-    {"catalog", YAML_SCALAR_NODE, NULL, 0},
-    {"survey", YAML_NO_NODE, h_survey, YAMLDOC_REQUIRED},
-    {"section", YAML_MAPPING_NODE, h_section, YAMLDOC_REQUIRED},
-    {"below", YAML_SEQUENCE_NODE, h_below, 0},
-    {"field", YAML_MAPPING_NODE, h_field, YAMLDOC_REQUIRED},
-    {"lab", YAML_MAPPING_NODE, h_lab, 0},
-    {"simulation", YAML_MAPPING_NODE, h_simulation, 0},
-    {"measurements", YAML_MAPPING_NODE, h_measurements, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_KEY("name", YAML_SCALAR_NODE, h_name, 0),
+    YAMLDOC_KEY("description", YAML_SCALAR_NODE, NULL, 0),
+    YAMLDOC_KEY("catalog", YAML_SCALAR_NODE, NULL, 0),
+    YAMLDOC_KEY("survey", YAML_NO_NODE, h_survey, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("section", YAML_MAPPING_NODE, h_section, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("below", YAML_SEQUENCE_NODE, h_below, 0),
+    YAMLDOC_KEY("field", YAML_MAPPING_NODE, h_field, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("lab", YAML_MAPPING_NODE, h_lab, 0),
+    YAMLDOC_KEY("simulation", YAML_MAPPING_NODE, h_simulation, 0),
+    YAMLDOC_KEY("measurements", YAML_MAPPING_NODE, h_measurements, 0),
+    YAMLDOC_END,
 };
 
 /* Set every optional value to its documented default. */
@@ -1066,11 +946,11 @@ static int h_only_meas(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag
 }
 
 static const struct yamldoc_key sim_only_keys[] = {
-    {"name", YAML_SCALAR_NODE, h_only_name, 0},
-    {"description", YAML_SCALAR_NODE, NULL, 0},
-    {"simulation", YAML_MAPPING_NODE, h_only_sim, YAMLDOC_REQUIRED},
-    {"measurements", YAML_MAPPING_NODE, h_only_meas, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_KEY("name", YAML_SCALAR_NODE, h_only_name, 0),
+    YAMLDOC_KEY("description", YAML_SCALAR_NODE, NULL, 0),
+    YAMLDOC_KEY("simulation", YAML_MAPPING_NODE, h_only_sim, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("measurements", YAML_MAPPING_NODE, h_only_meas, 0),
+    YAMLDOC_END,
 };
 
 struct design *design_from_doc(struct yamldoc *y, const char *path, struct diag *d)

@@ -92,10 +92,10 @@ static int h_max(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 }
 
 static const struct yamldoc_key bound_keys[] = {
-    {"initial", YAML_SCALAR_NODE, h_initial, 0},
-    {"min", YAML_SCALAR_NODE, h_min, 0},
-    {"max", YAML_SCALAR_NODE, h_max, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_KEY("initial", YAML_SCALAR_NODE, h_initial, 0),
+    YAMLDOC_KEY("min", YAML_SCALAR_NODE, h_min, 0),
+    YAMLDOC_KEY("max", YAML_SCALAR_NODE, h_max, 0),
+    YAMLDOC_END,
 };
 
 /* A parameter given as a mapping {initial, min, max}, or (optional ones) true/false. */
@@ -151,12 +151,6 @@ static int h_sheave(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
     return read_bound(y, v, c, FIT_SHEAVE, UNIT_NONE, 1, d);
 }
 
-static int h_wrap(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "sheave_wrap", UNIT_ANGLE, 0, 2 * FIT_DEFAULT_SHEAVE_WRAP,
-                                  0, &((struct mctx *)c)->m->fit.sheave_wrap, d);
-}
-
 static int h_iter(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 {
     long n;
@@ -167,62 +161,43 @@ static int h_iter(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
     return 0;
 }
 
-static int h_xtol(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "step_tolerance", UNIT_NONE, 0, 1, 1,
-                                  &((struct mctx *)c)->m->fit.xtol, d);
-}
-
-static int h_fd(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "difference_step", UNIT_NONE, 0, 1, 1,
-                                  &((struct mctx *)c)->m->fit.fd_step, d);
-}
-
 static const struct yamldoc_key fit_keys[] = {
-    {"friction", YAML_MAPPING_NODE, h_friction, 0},
-    {"damping", YAML_MAPPING_NODE, h_damping, 0},
-    {"block_friction", YAML_NO_NODE, h_block_friction, 0},
-    {"stochastic_amplitude", YAML_NO_NODE, h_stochastic, 0},
-    {"sheave_friction", YAML_NO_NODE, h_sheave, 0},
-    {"sheave_wrap", YAML_SCALAR_NODE, h_wrap, 0},
-    {"max_iterations", YAML_SCALAR_NODE, h_iter, 0},
-    {"step_tolerance", YAML_SCALAR_NODE, h_xtol, 0},
-    {"difference_step", YAML_SCALAR_NODE, h_fd, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_KEY("friction", YAML_MAPPING_NODE, h_friction, 0),
+    YAMLDOC_KEY("damping", YAML_MAPPING_NODE, h_damping, 0),
+    YAMLDOC_KEY("block_friction", YAML_NO_NODE, h_block_friction, 0),
+    YAMLDOC_KEY("stochastic_amplitude", YAML_NO_NODE, h_stochastic, 0),
+    YAMLDOC_KEY("sheave_friction", YAML_NO_NODE, h_sheave, 0),
+    YAMLDOC_QTY("sheave_wrap", "sheave_wrap", UNIT_ANGLE, 0, 2 * FIT_DEFAULT_SHEAVE_WRAP, 0,
+                struct meas_config, fit.sheave_wrap),
+    YAMLDOC_KEY("max_iterations", YAML_SCALAR_NODE, h_iter, 0),
+    YAMLDOC_QTY("step_tolerance", "step_tolerance", UNIT_NONE, 0, 1, YAMLDOC_OPEN_LO,
+                struct meas_config, fit.xtol),
+    YAMLDOC_QTY("difference_step", "difference_step", UNIT_NONE, 0, 1, YAMLDOC_OPEN_LO,
+                struct meas_config, fit.fd_step),
+    YAMLDOC_END,
 };
 
 static int h_fit(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 {
     ((struct mctx *)c)->m->fit_given = 1;
-    return yamldoc_walk_map(y, v, "fit", fit_keys, c, d);
+    return yamldoc_walk_obj(y, v, "fit", fit_keys, c, ((struct mctx *)c)->m, d);
 }
 
 /* ---- steady window ---- */
 
-static int h_from(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "from", UNIT_TIME, -HUGE_VAL, HUGE_VAL, 0,
-                                  &((struct mctx *)c)->m->steady_from, d);
-}
-
-static int h_to(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "to", UNIT_TIME, -HUGE_VAL, HUGE_VAL, 0,
-                                  &((struct mctx *)c)->m->steady_to, d);
-}
-
 static const struct yamldoc_key steady_keys[] = {
-    {"from", YAML_SCALAR_NODE, h_from, YAMLDOC_REQUIRED},
-    {"to", YAML_SCALAR_NODE, h_to, YAMLDOC_REQUIRED},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_QTY("from", "from", UNIT_TIME, -HUGE_VAL, HUGE_VAL, YAMLDOC_REQUIRED,
+                struct meas_config, steady_from),
+    YAMLDOC_QTY("to", "to", UNIT_TIME, -HUGE_VAL, HUGE_VAL, YAMLDOC_REQUIRED, struct meas_config,
+                steady_to),
+    YAMLDOC_END,
 };
 
 static int h_steady(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 {
     struct meas_config *m = ((struct mctx *)c)->m;
 
-    if (yamldoc_walk_map(y, v, "steady", steady_keys, c, d) < 0)
+    if (yamldoc_walk_obj(y, v, "steady", steady_keys, c, ((struct mctx *)c)->m, d) < 0)
         return -1;
     if (!(m->steady_to > m->steady_from))
         return yamldoc_error(y, v, d, "steady: to must be after from, got %g s and %g s",
@@ -231,11 +206,11 @@ static int h_steady(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 }
 
 static const struct yamldoc_key meas_keys[] = {
-    {"logs", YAML_NO_NODE, h_logs, YAMLDOC_REQUIRED},
-    {"loads", YAML_SCALAR_NODE, h_loads, 0},
-    {"fit", YAML_MAPPING_NODE, h_fit, 0},
-    {"steady", YAML_MAPPING_NODE, h_steady, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_KEY("logs", YAML_NO_NODE, h_logs, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("loads", YAML_SCALAR_NODE, h_loads, 0),
+    YAMLDOC_KEY("fit", YAML_MAPPING_NODE, h_fit, 0),
+    YAMLDOC_KEY("steady", YAML_MAPPING_NODE, h_steady, 0),
+    YAMLDOC_END,
 };
 
 int meascfg_parse(struct yamldoc *doc, yaml_node_t *node, struct meas_config **out, struct diag *d)

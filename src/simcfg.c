@@ -42,42 +42,6 @@ int simcfg_relative_path(const char *base, const char *rel, char *buf, size_t si
 
 /* ---- chain items ---- */
 
-static int h_mass(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "mass", UNIT_MASS, 0, HUGE_VAL, 1,
-                                  &((struct ctx *)c)->blk->mass, d);
-}
-
-static int h_incl(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "inclination", UNIT_ANGLE, 0, ANGLE_PI, 0,
-                                  &((struct ctx *)c)->blk->incl, d);
-}
-
-static int h_dincl(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "inclination_change", UNIT_ANGLE, -3.14, 3.14, 0,
-                                  &((struct ctx *)c)->blk->dincl, d);
-}
-
-static int h_spring(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "spring", UNIT_STIFFNESS, 0, HUGE_VAL, 1,
-                                  &((struct ctx *)c)->blk->spring, d);
-}
-
-static int h_bdamping(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "damping", UNIT_DAMPING, 0, HUGE_VAL, 0,
-                                  &((struct ctx *)c)->blk->damping, d);
-}
-
-static int h_bfriction(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "friction", UNIT_NONE, 0, SIMCFG_MAX_MU, 0,
-                                  &((struct ctx *)c)->blk->mu, d);
-}
-
 static int h_ignore_length(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 {
     double len;
@@ -86,14 +50,18 @@ static int h_ignore_length(struct yamldoc *y, yaml_node_t *v, void *c, struct di
 }
 
 static const struct yamldoc_key item_keys[] = {
-    {"mass", YAML_SCALAR_NODE, h_mass, YAMLDOC_REQUIRED},
-    {"inclination", YAML_SCALAR_NODE, h_incl, YAMLDOC_REQUIRED},
-    {"inclination_change", YAML_SCALAR_NODE, h_dincl, 0},
-    {"spring", YAML_SCALAR_NODE, h_spring, YAMLDOC_REQUIRED},
-    {"damping", YAML_SCALAR_NODE, h_bdamping, 0},
-    {"friction", YAML_SCALAR_NODE, h_bfriction, 0},
-    {"length", YAML_SCALAR_NODE, h_ignore_length, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_QTY("mass", "mass", UNIT_MASS, 0, HUGE_VAL, YAMLDOC_REQUIRED | YAMLDOC_OPEN_LO,
+                struct chain_block, mass),
+    YAMLDOC_QTY("inclination", "inclination", UNIT_ANGLE, 0, ANGLE_PI, YAMLDOC_REQUIRED,
+                struct chain_block, incl),
+    YAMLDOC_QTY("inclination_change", "inclination_change", UNIT_ANGLE, -3.14, 3.14, 0,
+                struct chain_block, dincl),
+    YAMLDOC_QTY("spring", "spring", UNIT_STIFFNESS, 0, HUGE_VAL, YAMLDOC_REQUIRED | YAMLDOC_OPEN_LO,
+                struct chain_block, spring),
+    YAMLDOC_QTY("damping", "damping", UNIT_DAMPING, 0, HUGE_VAL, 0, struct chain_block, damping),
+    YAMLDOC_QTY("friction", "friction", UNIT_NONE, 0, SIMCFG_MAX_MU, 0, struct chain_block, mu),
+    YAMLDOC_KEY("length", YAML_SCALAR_NODE, h_ignore_length, 0),
+    YAMLDOC_END,
 };
 
 static int chain_item(struct yamldoc *y, yaml_node_t *item, int i, void *c, struct diag *d)
@@ -103,7 +71,7 @@ static int chain_item(struct yamldoc *y, yaml_node_t *item, int i, void *c, stru
     x->blk = &x->s->blocks[i];
     x->blk->damping = NAN;
     x->blk->mu = NAN;
-    return yamldoc_walk_map(y, item, "chain item", item_keys, c, d);
+    return yamldoc_walk_obj(y, item, "chain item", item_keys, c, x->blk, d);
 }
 
 static int h_chain(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
@@ -187,46 +155,6 @@ static int h_mu(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
     return yamldoc_quantity_range(y, v, "mu", UNIT_NONE, 0, SIMCFG_MAX_MU, 0, &FR(c)->mu, d);
 }
 
-static int h_mu_break(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "mu_break", UNIT_NONE, 0, SIMCFG_MAX_MU, 0,
-                                  &FR(c)->mu_break, d);
-}
-
-static int h_decay(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "decay (s/m)", UNIT_NONE, 0, HUGE_VAL, 0, &FR(c)->cv, d);
-}
-
-static int h_viscous(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "viscous", UNIT_DAMPING, 0, HUGE_VAL, 0, &FR(c)->viscous,
-                                  d);
-}
-
-static int h_k_tanh(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "k_tanh (s/m)", UNIT_NONE, 0, HUGE_VAL, 1, &FR(c)->k_tanh,
-                                  d);
-}
-
-static int h_k_sat(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "k_sat (s/m)", UNIT_NONE, 0, HUGE_VAL, 1, &FR(c)->k_sat, d);
-}
-
-static int h_amplitude(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "amplitude", UNIT_NONE, 0, SIMCFG_MAX_MU, 0,
-                                  &FR(c)->stoch_amplitude, d);
-}
-
-static int h_frequency(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "frequency", UNIT_FREQUENCY, 0, HUGE_VAL, 1,
-                                  &FR(c)->stoch_frequency, d);
-}
-
 static int h_seed(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 {
     long seed;
@@ -238,27 +166,32 @@ static int h_seed(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 }
 
 static const struct yamldoc_key stoch_keys[] = {
-    {"amplitude", YAML_SCALAR_NODE, h_amplitude, YAMLDOC_REQUIRED},
-    {"frequency", YAML_SCALAR_NODE, h_frequency, 0},
-    {"seed", YAML_SCALAR_NODE, h_seed, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_QTY("amplitude", "amplitude", UNIT_NONE, 0, SIMCFG_MAX_MU, YAMLDOC_REQUIRED,
+                struct chain_friction, stoch_amplitude),
+    YAMLDOC_QTY("frequency", "frequency", UNIT_FREQUENCY, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
+                struct chain_friction, stoch_frequency),
+    YAMLDOC_KEY("seed", YAML_SCALAR_NODE, h_seed, 0),
+    YAMLDOC_END,
 };
 
 static int h_stochastic(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 {
-    return yamldoc_walk_map(y, v, "stochastic", stoch_keys, c, d);
+    return yamldoc_walk_obj(y, v, "stochastic", stoch_keys, c, FR(c), d);
 }
 
 static const struct yamldoc_key friction_keys[] = {
-    {"law", YAML_SCALAR_NODE, h_law, 0},
-    {"mu", YAML_SCALAR_NODE, h_mu, 0},
-    {"mu_break", YAML_SCALAR_NODE, h_mu_break, 0},
-    {"decay", YAML_SCALAR_NODE, h_decay, 0},
-    {"viscous", YAML_SCALAR_NODE, h_viscous, 0},
-    {"k_tanh", YAML_SCALAR_NODE, h_k_tanh, 0},
-    {"k_sat", YAML_SCALAR_NODE, h_k_sat, 0},
-    {"stochastic", YAML_MAPPING_NODE, h_stochastic, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_KEY("law", YAML_SCALAR_NODE, h_law, 0),
+    YAMLDOC_KEY("mu", YAML_SCALAR_NODE, h_mu, 0),
+    YAMLDOC_QTY("mu_break", "mu_break", UNIT_NONE, 0, SIMCFG_MAX_MU, 0, struct chain_friction,
+                mu_break),
+    YAMLDOC_QTY("decay", "decay (s/m)", UNIT_NONE, 0, HUGE_VAL, 0, struct chain_friction, cv),
+    YAMLDOC_QTY("viscous", "viscous", UNIT_DAMPING, 0, HUGE_VAL, 0, struct chain_friction, viscous),
+    YAMLDOC_QTY("k_tanh", "k_tanh (s/m)", UNIT_NONE, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
+                struct chain_friction, k_tanh),
+    YAMLDOC_QTY("k_sat", "k_sat (s/m)", UNIT_NONE, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
+                struct chain_friction, k_sat),
+    YAMLDOC_KEY("stochastic", YAML_MAPPING_NODE, h_stochastic, 0),
+    YAMLDOC_END,
 };
 
 static int h_friction(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
@@ -268,7 +201,7 @@ static int h_friction(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d
     if (v->type != YAML_MAPPING_NODE)
         return yamldoc_error(y, v, d, "friction must be a number or a mapping, got a %s",
                              yamldoc_type_name(v->type));
-    if (yamldoc_walk_map(y, v, "friction", friction_keys, c, d) < 0)
+    if (yamldoc_walk_obj(y, v, "friction", friction_keys, c, FR(c), d) < 0)
         return -1;
     if (FR(c)->law == CHAIN_LAW_STRIBECK && isnan(FR(c)->mu_break))
         return yamldoc_error(y, v, d, "stribeck friction needs mu_break (eq. 7 F_break)");
@@ -291,18 +224,6 @@ static int h_accel_until(struct yamldoc *y, yaml_node_t *v, void *c, struct diag
     ((struct ctx *)c)->seen_accel = 1;
     return yamldoc_quantity_range(y, v, "accelerate_until", UNIT_TIME, 0, HUGE_VAL, 0,
                                   &PROF(c)->accelerate_until, d);
-}
-
-static int h_acceleration(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "acceleration", UNIT_ACCEL, -HUGE_VAL, HUGE_VAL, 0,
-                                  &PROF(c)->acceleration, d);
-}
-
-static int h_v0(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "initial_velocity", UNIT_VELOCITY, -HUGE_VAL, HUGE_VAL, 0,
-                                  &PROF(c)->v0, d);
 }
 
 static int h_end(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
@@ -328,13 +249,15 @@ static int h_file(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 }
 
 static const struct yamldoc_key block_keys[] = {
-    {"still_until", YAML_SCALAR_NODE, h_still, 0},
-    {"accelerate_until", YAML_SCALAR_NODE, h_accel_until, 0},
-    {"acceleration", YAML_SCALAR_NODE, h_acceleration, 0},
-    {"initial_velocity", YAML_SCALAR_NODE, h_v0, 0},
-    {"end", YAML_SCALAR_NODE, h_end, 0},
-    {"file", YAML_SCALAR_NODE, h_file, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_KEY("still_until", YAML_SCALAR_NODE, h_still, 0),
+    YAMLDOC_KEY("accelerate_until", YAML_SCALAR_NODE, h_accel_until, 0),
+    YAMLDOC_QTY("acceleration", "acceleration", UNIT_ACCEL, -HUGE_VAL, HUGE_VAL, 0,
+                struct chain_profile, acceleration),
+    YAMLDOC_QTY("initial_velocity", "initial_velocity", UNIT_VELOCITY, -HUGE_VAL, HUGE_VAL, 0,
+                struct chain_profile, v0),
+    YAMLDOC_KEY("end", YAML_SCALAR_NODE, h_end, 0),
+    YAMLDOC_KEY("file", YAML_SCALAR_NODE, h_file, 0),
+    YAMLDOC_END,
 };
 
 static int h_block(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
@@ -343,7 +266,7 @@ static int h_block(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
     struct chain_profile *p = PROF(c);
 
     x->block_node = v;
-    if (yamldoc_walk_map(y, v, "block", block_keys, c, d) < 0)
+    if (yamldoc_walk_obj(y, v, "block", block_keys, c, PROF(c), d) < 0)
         return -1;
     if (!x->seen_accel)
         p->accelerate_until = p->still_until;
@@ -387,39 +310,17 @@ static int h_motion(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
     return 0;
 }
 
-static int h_output(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "output_interval", UNIT_TIME, 0, HUGE_VAL, 1,
-                                  &((struct ctx *)c)->s->run.output_interval, d);
-}
-
-static int h_hold(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "hold_interval", UNIT_TIME, 0, HUGE_VAL, 1,
-                                  &((struct ctx *)c)->s->run.hold_interval, d);
-}
-
-static int h_rel(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "relative", UNIT_NONE, 0, 0.1, 1,
-                                  &((struct ctx *)c)->s->run.rel_tol, d);
-}
-
-static int h_abs(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "absolute", UNIT_LENGTH, 0, 1, 1,
-                                  &((struct ctx *)c)->s->run.abs_tol, d);
-}
-
 static const struct yamldoc_key tol_keys[] = {
-    {"relative", YAML_SCALAR_NODE, h_rel, 0},
-    {"absolute", YAML_SCALAR_NODE, h_abs, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_QTY("relative", "relative", UNIT_NONE, 0, 0.1, YAMLDOC_OPEN_LO, struct sim_config,
+                run.rel_tol),
+    YAMLDOC_QTY("absolute", "absolute", UNIT_LENGTH, 0, 1, YAMLDOC_OPEN_LO, struct sim_config,
+                run.abs_tol),
+    YAMLDOC_END,
 };
 
 static int h_tolerance(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 {
-    return yamldoc_walk_map(y, v, "tolerance", tol_keys, c, d);
+    return yamldoc_walk_obj(y, v, "tolerance", tol_keys, c, ((struct ctx *)c)->s, d);
 }
 
 static int h_stepper(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
@@ -444,27 +345,24 @@ static int h_initial(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
     return 0;
 }
 
-static int h_joint(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    return yamldoc_quantity_range(y, v, "joint_length", UNIT_LENGTH, 0, HUGE_VAL, 1,
-                                  &((struct ctx *)c)->s->joint_length, d);
-}
-
 static const struct yamldoc_key sim_keys[] = {
-    {"chain", YAML_NO_NODE, h_chain, YAMLDOC_REQUIRED},
-    {"damping", YAML_NO_NODE, h_damping, 0},
-    {"friction", YAML_NO_NODE, h_friction, 0},
-    {"buoyancy_factor", YAML_SCALAR_NODE, h_buoyancy, 0},
-    {"gravity", YAML_SCALAR_NODE, h_gravity, 0},
-    {"block", YAML_MAPPING_NODE, h_block, YAMLDOC_REQUIRED},
-    {"block_motion", YAML_SCALAR_NODE, h_motion, 0},
-    {"output_interval", YAML_SCALAR_NODE, h_output, 0},
-    {"hold_interval", YAML_SCALAR_NODE, h_hold, 0},
-    {"tolerance", YAML_MAPPING_NODE, h_tolerance, 0},
-    {"stepper", YAML_SCALAR_NODE, h_stepper, 0},
-    {"initial_state", YAML_SCALAR_NODE, h_initial, 0},
-    {"joint_length", YAML_SCALAR_NODE, h_joint, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_KEY("chain", YAML_NO_NODE, h_chain, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("damping", YAML_NO_NODE, h_damping, 0),
+    YAMLDOC_KEY("friction", YAML_NO_NODE, h_friction, 0),
+    YAMLDOC_KEY("buoyancy_factor", YAML_SCALAR_NODE, h_buoyancy, 0),
+    YAMLDOC_KEY("gravity", YAML_SCALAR_NODE, h_gravity, 0),
+    YAMLDOC_KEY("block", YAML_MAPPING_NODE, h_block, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("block_motion", YAML_SCALAR_NODE, h_motion, 0),
+    YAMLDOC_QTY("output_interval", "output_interval", UNIT_TIME, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
+                struct sim_config, run.output_interval),
+    YAMLDOC_QTY("hold_interval", "hold_interval", UNIT_TIME, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
+                struct sim_config, run.hold_interval),
+    YAMLDOC_KEY("tolerance", YAML_MAPPING_NODE, h_tolerance, 0),
+    YAMLDOC_KEY("stepper", YAML_SCALAR_NODE, h_stepper, 0),
+    YAMLDOC_KEY("initial_state", YAML_SCALAR_NODE, h_initial, 0),
+    YAMLDOC_QTY("joint_length", "joint_length", UNIT_LENGTH, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
+                struct sim_config, joint_length),
+    YAMLDOC_END,
 };
 
 /* Defaults of every optional key (man/bendrig-design.5). */
@@ -496,7 +394,7 @@ int simcfg_parse(struct yamldoc *doc, yaml_node_t *node, struct sim_config **out
     s->line = (int)node->start_mark.line + 1;
     memset(&x, 0, sizeof x);
     x.s = s;
-    if (yamldoc_walk_map(doc, node, "simulation", sim_keys, &x, d) < 0)
+    if (yamldoc_walk_obj(doc, node, "simulation", sim_keys, &x, x.s, d) < 0)
         goto fail;
     if (s->ndamping > 0 && s->source == SIM_CHAIN_LIST && s->ndamping != s->nblocks) {
         yamldoc_error(doc, yamldoc_map_get(doc, node, "damping"), d,

@@ -2,6 +2,7 @@
 #include "yamldoc.h"
 #include "infile.h"
 
+#include <assert.h>
 #include <ctype.h>
 #include <errno.h>
 #include <limits.h>
@@ -369,6 +370,12 @@ const char *yamldoc_text(const yaml_node_t *node)
 int yamldoc_walk_map(struct yamldoc *y, yaml_node_t *map, const char *what,
                      const struct yamldoc_key *table, void *ctx, struct diag *d)
 {
+    return yamldoc_walk_obj(y, map, what, table, ctx, NULL, d);
+}
+
+int yamldoc_walk_obj(struct yamldoc *y, yaml_node_t *map, const char *what,
+                     const struct yamldoc_key *table, void *ctx, void *obj, struct diag *d)
+{
     yaml_node_pair_t *pr, *q;
     const struct yamldoc_key *k;
     int rc = 0;
@@ -430,7 +437,9 @@ int yamldoc_walk_map(struct yamldoc *y, yaml_node_t *map, const char *what,
                                val ? yamldoc_type_name(val->type) : "nothing");
             break;
         }
-        if (k->handler != NULL)
+        if (k->flags & YAMLDOC_QUANTITY)
+            rc = yamldoc_key_quantity(y, val, k, obj, d);
+        else if (k->handler != NULL)
             rc = k->handler(y, val, ctx, d);
     }
     if (rc == 0) {
@@ -608,28 +617,54 @@ int yamldoc_quantity(struct yamldoc *y, const yaml_node_t *node, const char *wha
     return error_at(y, node->start_mark.line, col, d, msg);
 }
 
-int yamldoc_quantity_range(struct yamldoc *y, const yaml_node_t *node, const char *what,
-                           enum unit_kind kind, double lo, double hi, int open_lo, double *out,
-                           struct diag *d)
+/*
+ * The range check of a quantity: lo and hi closed unless flags has
+ * YAMLDOC_OPEN_LO / YAMLDOC_OPEN_HI; hint (may be NULL) ends the message.
+ */
+static int quantity_bounded(struct yamldoc *y, const yaml_node_t *node, const char *what,
+                            enum unit_kind kind, double lo, double hi, unsigned flags,
+                            const char *hint, double *out, struct diag *d)
 {
+    int open_lo = (flags & YAMLDOC_OPEN_LO) != 0, open_hi = (flags & YAMLDOC_OPEN_HI) != 0;
+    const char *t, *sep = hint ? "; " : "", *h = hint ? hint : "", *u;
     double v;
-    const char *t;
 
     if (yamldoc_quantity(y, node, what, kind, &v, d) < 0)
         return -1;
     t = yamldoc_text(node);
+    if (open_hi && v >= hi) {
+        u = units_name(kind, UNITS_SI);
+        return yamldoc_error(y, node, d, "%s must be below %g%s%s, got '%s'%s%s", what, hi,
+                             *u ? " " : "", u, t, sep, h);
+    }
     if ((open_lo ? v <= lo : v < lo) || v > hi) {
-        if (isinf(hi) && lo == 0)
-            return yamldoc_error(y, node, d, "%s must be %s, got '%s'", what,
-                                 open_lo ? "positive" : "zero or positive", t);
-        if (isinf(hi))
-            return yamldoc_error(y, node, d, "%s must be %s %g, got '%s'", what,
-                                 open_lo ? "greater than" : "at least", lo, t);
-        return yamldoc_error(y, node, d, "%s must be between %g and %g, got '%s'", what, lo, hi,
-                             t);
+        if ((isinf(hi) || open_hi) && lo == 0)
+            return yamldoc_error(y, node, d, "%s must be %s, got '%s'%s%s", what,
+                                 open_lo ? "positive" : "zero or positive", t, sep, h);
+        if (isinf(hi) || open_hi)
+            return yamldoc_error(y, node, d, "%s must be %s %g, got '%s'%s%s", what,
+                                 open_lo ? "greater than" : "at least", lo, t, sep, h);
+        return yamldoc_error(y, node, d, "%s must be between %g and %g, got '%s'%s%s", what, lo, hi,
+                             t, sep, h);
     }
     *out = v;
     return 0;
+}
+
+int yamldoc_quantity_range(struct yamldoc *y, const yaml_node_t *node, const char *what,
+                           enum unit_kind kind, double lo, double hi, int open_lo, double *out,
+                           struct diag *d)
+{
+    return quantity_bounded(y, node, what, kind, lo, hi, open_lo ? YAMLDOC_OPEN_LO : 0, NULL, out,
+                            d);
+}
+
+int yamldoc_key_quantity(struct yamldoc *y, const yaml_node_t *node, const struct yamldoc_key *k,
+                         void *obj, struct diag *d)
+{
+    assert(obj != NULL); /* a quantity key in a table walked by yamldoc_walk_map */
+    return quantity_bounded(y, node, k->name, k->kind, k->lo, k->hi, k->flags, k->hint,
+                            (double *)((char *)obj + k->offset), d);
 }
 
 int yamldoc_enum(struct yamldoc *y, const yaml_node_t *node, const char *what,

@@ -83,18 +83,60 @@ typedef int (*yamldoc_handler)(struct yamldoc *y, yaml_node_t *value, void *ctx,
 
 /* Flags of a key. */
 #define YAMLDOC_REQUIRED 1u
+#define YAMLDOC_QUANTITY 2u /* a data key: a quantity stored at an offset (YAMLDOC_QTY) */
+#define YAMLDOC_OPEN_LO 4u  /* quantity key: the lower bound itself is out of range */
+#define YAMLDOC_OPEN_HI 8u  /* quantity key: the upper bound itself is out of range */
 
 /*
  * One accepted key of a mapping.  type is the node type the value must have,
  * or YAML_NO_NODE to accept any (the handler checks, e.g. "a number or a
- * mapping").  Tables are `static const` and end with {NULL}.
+ * mapping").  Tables are `static const`, built with YAMLDOC_KEY / YAMLDOC_QTY,
+ * and end with YAMLDOC_END.
+ *
+ * A key may instead carry data, as netplan's tables do: with
+ * YAMLDOC_QUANTITY (build it with YAMLDOC_QTY) and no handler, its value is a
+ * quantity of unit kind `kind`, between lo and hi (closed bounds unless
+ * YAMLDOC_OPEN_LO / YAMLDOC_OPEN_HI; either may be -HUGE_VAL / HUGE_VAL),
+ * stored in SI in the double `offset` bytes into the object the walk fills
+ * (yamldoc_walk_obj).  name is the key as messages call it ("section.from");
+ * hint, when not NULL, ends an out-of-range message ("...; HINT").
  */
 struct yamldoc_key {
     const char *key;
     yaml_node_type_t type;
     yamldoc_handler handler;
     unsigned flags;
+    enum unit_kind kind;
+    double lo, hi;
+    size_t offset;
+    const char *name;
+    const char *hint;
 };
+
+/* A key served by a handler (designated, so the data members stay zero). */
+#define YAMLDOC_KEY(key_, type_, handler_, flags_)                                                 \
+    {                                                                                              \
+        .key = (key_), .type = (type_), .handler = (handler_), .flags = (flags_)                   \
+    }
+/* The end of a table. */
+#define YAMLDOC_END                                                                                \
+    {                                                                                              \
+        .key = NULL                                                                                \
+    }
+/* A quantity key of struct `type`, stored in its double `member`. */
+#define YAMLDOC_QTY(key_, name_, kind_, lo_, hi_, flags_, type_, member_)                          \
+    {                                                                                              \
+        .key = (key_), .type = YAML_SCALAR_NODE, .flags = YAMLDOC_QUANTITY | (flags_),             \
+        .kind = (kind_), .lo = (lo_), .hi = (hi_), .offset = offsetof(type_, member_),             \
+        .name = (name_)                                                                            \
+    }
+/* As YAMLDOC_QTY, with a hint for an out-of-range value. */
+#define YAMLDOC_QTY_HINT(key_, name_, kind_, lo_, hi_, flags_, type_, member_, hint_)              \
+    {                                                                                              \
+        .key = (key_), .type = YAML_SCALAR_NODE, .flags = YAMLDOC_QUANTITY | (flags_),             \
+        .kind = (kind_), .lo = (lo_), .hi = (hi_), .offset = offsetof(type_, member_),             \
+        .name = (name_), .hint = (hint_)                                                           \
+    }
 
 /*
  * Walk map (must be a mapping; what names it in messages, e.g. "field"):
@@ -102,10 +144,19 @@ struct yamldoc_key {
  * Errors: a non-scalar key, a duplicate key, an unknown key (the message
  * names the nearest valid key: "unknown key 'fricton' in field (did you mean
  * 'friction'?)"), a value of the wrong type, a missing required key (located
- * at the mapping).  Bounded by YAMLDOC_MAX_DEPTH.
+ * at the mapping).  Bounded by YAMLDOC_MAX_DEPTH.  The table may not hold
+ * quantity keys (there is no object to fill: use yamldoc_walk_obj).
  */
 int yamldoc_walk_map(struct yamldoc *y, yaml_node_t *map, const char *what,
                      const struct yamldoc_key *table, void *ctx, struct diag *d);
+
+/* As yamldoc_walk_map(); quantity keys fill obj (an object of the type their offsets name). */
+int yamldoc_walk_obj(struct yamldoc *y, yaml_node_t *map, const char *what,
+                     const struct yamldoc_key *table, void *ctx, void *obj, struct diag *d);
+
+/* The generic handler of a quantity key k: parse node and store it into obj. */
+int yamldoc_key_quantity(struct yamldoc *y, const yaml_node_t *node, const struct yamldoc_key *k,
+                         void *obj, struct diag *d);
 
 /* Called for item i (0-based) of a sequence. */
 typedef int (*yamldoc_item_fn)(struct yamldoc *y, yaml_node_t *item, int i, void *ctx,

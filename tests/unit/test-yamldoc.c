@@ -65,15 +65,15 @@ static int h_list(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
 }
 
 static const struct yamldoc_key keys[] = {
-    {"length", YAML_SCALAR_NODE, h_length, YAMLDOC_REQUIRED},
-    {"friction", YAML_SCALAR_NODE, h_mu, 0},
-    {"count", YAML_SCALAR_NODE, h_count, 0},
-    {"flag", YAML_SCALAR_NODE, h_flag, 0},
-    {"rigging", YAML_SCALAR_NODE, h_kind, 0},
-    {"name", YAML_SCALAR_NODE, h_name, 0},
-    {"list", YAML_SEQUENCE_NODE, h_list, 0},
-    {"sub", YAML_MAPPING_NODE, NULL, 0},
-    {NULL, 0, NULL, 0},
+    YAMLDOC_KEY("length", YAML_SCALAR_NODE, h_length, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("friction", YAML_SCALAR_NODE, h_mu, 0),
+    YAMLDOC_KEY("count", YAML_SCALAR_NODE, h_count, 0),
+    YAMLDOC_KEY("flag", YAML_SCALAR_NODE, h_flag, 0),
+    YAMLDOC_KEY("rigging", YAML_SCALAR_NODE, h_kind, 0),
+    YAMLDOC_KEY("name", YAML_SCALAR_NODE, h_name, 0),
+    YAMLDOC_KEY("list", YAML_SEQUENCE_NODE, h_list, 0),
+    YAMLDOC_KEY("sub", YAML_MAPPING_NODE, NULL, 0),
+    YAMLDOC_END,
 };
 
 /* Load text and walk it with keys; returns the walker's result (or -2 when loading fails). */
@@ -240,10 +240,68 @@ static void test_load(void)
     test_ok(yamldoc_edit_distance("fricton", "friction") == 1, "edit distance");
 }
 
+/* A table of data keys: one generic handler stores each quantity at its offset. */
+struct lab {
+    double length, mass, clearance;
+};
+
+static const struct yamldoc_key lab_keys[] = {
+    YAMLDOC_QTY("length", "lab.length", UNIT_LENGTH, 0, 12,
+                YAMLDOC_REQUIRED | YAMLDOC_OPEN_LO | YAMLDOC_OPEN_HI, struct lab, length),
+    YAMLDOC_QTY_HINT("mass", "lab.mass", UNIT_MASS, 0, HUGE_VAL, YAMLDOC_OPEN_LO, struct lab, mass,
+                     "weigh the block"),
+    YAMLDOC_QTY("clearance", "lab.clearance", UNIT_LENGTH, 0.01, 1, 0, struct lab, clearance),
+    YAMLDOC_END,
+};
+
+/* Walk text with lab_keys into *l. */
+static int walk_lab(const char *text, struct lab *l, struct diag *d)
+{
+    struct yamldoc y;
+    int rc = -2;
+
+    l->length = l->mass = l->clearance = -1;
+    diag_clear(d);
+    if (yamldoc_load_buffer(&y, "lab.yaml", text, strlen(text), d) == 0)
+        rc = yamldoc_walk_obj(&y, yamldoc_root(&y), "lab", lab_keys, NULL, l, d);
+    yamldoc_free(&y);
+    return rc;
+}
+
+static void test_data_keys(void)
+{
+    struct lab l;
+    struct diag d;
+
+    test_ok(walk_lab("length: 30 ft\nmass: 2 lb\nclearance: 5 cm\n", &l, &d) == 0,
+            "data keys: a valid mapping walks");
+    /* 30 ft = 9.144 m; 2 lb = 0.90718474 kg (NIST SP 811); 5 cm = 0.05 m */
+    test_rel(l.length, 9.144, 1e-15, "data key: length stored at its offset, in m");
+    test_rel(l.mass, 0.90718474, 1e-15, "data key: mass stored at its offset, in kg");
+    test_rel(l.clearance, 0.05, 1e-15, "data key: clearance stored at its offset");
+    test_ok(walk_lab("length: 12 m\n", &l, &d) < 0 &&
+                err_is(&d, 1, 9, "lab.length must be below 12 m, got '12 m'"),
+            "open upper bound: the bound itself is out, message names it with its unit");
+    test_ok(walk_lab("length: 0\n", &l, &d) < 0 &&
+                err_is(&d, 1, 9, "lab.length must be positive, got '0'"),
+            "open lower bound keeps the 'must be positive' message");
+    test_ok(walk_lab("length: 3\nmass: -1 kg\n", &l, &d) < 0 &&
+                err_is(&d, 2, 7, "lab.mass must be positive, got '-1 kg'; weigh the block"),
+            "a hint ends the out-of-range message");
+    test_ok(walk_lab("length: 3\nclearance: 2 m\n", &l, &d) < 0 &&
+                err_is(&d, 2, 12, "lab.clearance must be between 0.01 and 1, got '2 m'"),
+            "closed bounds: the 'between' message as yamldoc_quantity_range has it");
+    test_ok(walk_lab("clearance: 1 m\n", &l, &d) < 0 && err_is(&d, 1, 1, "missing key 'length'"),
+            "a required data key");
+    test_ok(walk_lab("lenght: 3\n", &l, &d) < 0 && err_is(&d, 1, 1, "did you mean 'length'"),
+            "unknown keys are suggested from data keys too");
+}
+
 int main(void)
 {
     test_good();
     test_errors();
     test_load();
+    test_data_keys();
     return test_done();
 }
