@@ -133,6 +133,21 @@ static double cpu_now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* The defaults of the command's options. */
+static void bench_init(void *ctx)
+{
+    static const struct bench_opts def = {-1, 5000, 20};
+
+    *(struct bench_opts *)ctx = def;
+}
+
+static const struct option bench_longopts[] = {
+    {"stepper", required_argument, NULL, OPT_STEPPER},
+    {"max-blocks", required_argument, NULL, OPT_MAX_BLOCKS},
+    {"repeat", required_argument, NULL, OPT_REPEAT},
+    {NULL, 0, NULL, 0},
+};
+
 /* Run c repeat times; add a table row.  Returns 0 or -1 with d set. */
 static int bench_one(struct table *t, const char *name, struct chain *c, long repeat,
                      struct diag *d)
@@ -168,25 +183,17 @@ done:
     return rc;
 }
 
-static int run(int argc, char **argv)
+static int run(const struct cmd_call *call)
 {
-    static const struct option longopts[] = {
-        {"stepper", required_argument, NULL, OPT_STEPPER},
-        {"max-blocks", required_argument, NULL, OPT_MAX_BLOCKS},
-        {"repeat", required_argument, NULL, OPT_REPEAT},
-        {NULL, 0, NULL, 0},
-    };
     static const size_t sizes[] = {10, 100, 1000, 5000};
-    struct bench_opts bo = {-1, 5000, 20};
-    struct cmd_opts o;
+    const struct bench_opts bo = *(const struct bench_opts *)call->ctx;
+    const struct cmd_opts o = call->opts;
     struct table *t;
     struct out out;
     struct diag d;
-    int status, rc = EXIT_OK;
+    int rc = EXIT_OK;
     size_t i;
 
-    if (cmd_parse(&cmd_bench_entry, argc, argv, longopts, opt_fn, &bo, &o, &status) < 0)
-        return status;
     diag_clear(&d);
     t = table_alloc(9);
     if (t == NULL) {
@@ -257,5 +264,11 @@ const struct cmd_entry cmd_bench_entry = {
             "  --repeat N        runs of the thesis case to average (default 20)\n",
     .min_args = 0,
     .max_args = 0,
+    .longopts = bench_longopts,
+    .opt = opt_fn,
+    .ctx_size = sizeof(struct bench_opts),
+    .ctx_init = bench_init,
+    .common = CMD_FORMAT | CMD_OUTPUT,
+    .format = OUT_TABLE,
     .run = run,
 };

@@ -82,20 +82,17 @@ static int print_table(FILE *fp, const struct catalog *c, enum out_format f, enu
     return rc;
 }
 
-static int run(int argc, char **argv)
+static int run(const struct cmd_call *call)
 {
-    struct cmd_opts o;
+    const struct cmd_opts o = call->opts;
     struct diag d;
     struct out out;
     struct catalog *c;
     char path[4096];
-    int status, first, rc;
+    int rc;
 
-    first = cmd_parse(&cmd_catalog_entry, argc, argv, NULL, NULL, NULL, &o, &status);
-    if (first < 0)
-        return status;
     diag_clear(&d);
-    if (catalog_resolve(first < argc ? argv[first] : CATALOG_DEFAULT, NULL, path, sizeof path,
+    if (catalog_resolve(call->nargs > 0 ? call->args[0] : CATALOG_DEFAULT, NULL, path, sizeof path,
                         &d) < 0)
         return cmd_fail(&d);
     c = catalog_load(path, &d);
@@ -126,5 +123,7 @@ const struct cmd_entry cmd_catalog_entry = {
             "with --units field), weights in kg/m (ppf); JSON is SI.\n",
     .min_args = 0,
     .max_args = 1,
+    .common = CMD_COMMON_ALL,
+    .format = OUT_TABLE,
     .run = run,
 };

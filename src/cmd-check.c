@@ -258,34 +258,34 @@ int check_write(FILE *fp, const struct scale_result *r, const struct check_resul
     return 0;
 }
 
-/* Load, size, check, write; exit 1 when no pair passes. */
-static int run(int argc, char **argv)
+/* The default of --model. */
+static void check_init(void *ctx)
 {
-    static const struct option opts[] = {
-        {"model", required_argument, NULL, OPT_MODEL},
-        {NULL, 0, NULL, 0},
-    };
+    *(enum drag_model *)ctx = DRAG_SOFT_STRING;
+}
+
+/* Load, size, check, write; exit 1 when no pair passes. */
+static int run(const struct cmd_call *call)
+{
+    const struct cmd_opts *o = &call->opts;
     struct job_opts jo;
-    struct cmd_opts o;
     struct job j;
     struct out out;
     struct diag d;
-    int status, first, rc, npass;
+    int status, rc, npass;
 
     diag_clear(&d);
     job_opts_init(&jo);
     jo.full_design = 1;
-    first = cmd_parse(&cmd_check_entry, argc, argv, opts, check_opt, &jo.model, &o, &status);
-    if (first < 0)
-        return status;
+    jo.model = *(const enum drag_model *)call->ctx;
     /* JSON stays SI, as for bendrig size; tables follow --units */
-    jo.units = o.format == OUT_JSON ? UNITS_SI : o.units;
-    if (job_load(&j, argv[first], &jo, &d) < 0 || job_run(&j, JOB_CHECK, &d) < 0 ||
-        out_open(&out, o.output, &d) != 0) {
+    jo.units = o->format == OUT_JSON ? UNITS_SI : o->units;
+    if (job_load(&j, call->args[0], &jo, &d) < 0 || job_run(&j, JOB_CHECK, &d) < 0 ||
+        out_open(&out, o->output, &d) != 0) {
         job_free(&j);
         return cmd_fail(&d);
     }
-    rc = check_write(out.fp, j.size, j.check, jo.model, o.format);
+    rc = check_write(out.fp, j.size, j.check, jo.model, o->format);
     npass = j.check->npass;
     job_free(&j);
     status = cmd_out_finish(&out, rc, "", "cannot write the results", &d);
@@ -293,6 +293,11 @@ static int run(int argc, char **argv)
         return status;
     return npass > 0 ? EXIT_OK : EXIT_CHECK_FAILED;
 }
+
+static const struct option check_longopts[] = {
+    {"model", required_argument, NULL, OPT_MODEL},
+    {NULL, 0, NULL, 0},
+};
 
 const struct cmd_entry cmd_check_entry = {
     .name = "check",
@@ -306,5 +311,11 @@ const struct cmd_entry cmd_check_entry = {
             "exit status 0 when at least one pair passes, 1 when none does\n",
     .min_args = 1,
     .max_args = 1,
+    .longopts = check_longopts,
+    .opt = check_opt,
+    .ctx_size = sizeof(enum drag_model),
+    .ctx_init = check_init,
+    .common = CMD_COMMON_ALL,
+    .format = OUT_TABLE,
     .run = run,
 };

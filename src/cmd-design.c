@@ -18,12 +18,14 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "check.h"
 #include "cmd.h"
 #include "design.h"
 #include "drag.h"
 #include "job.h"
 #include "layout.h"
 #include "report.h"
+#include "units.h"
 
 /* A step taking longer than this (s) gets a progress line on stderr. */
 #define DESIGN_PROGRESS_AFTER 1.0
@@ -96,11 +98,20 @@ static int w_drag(FILE *fp, const struct job *j, enum unit_system u)
     return drag_write(fp, j->des, jd, OUT_CSV, u);
 }
 
-/* check.txt: the checks of the one sizing (in the job's units). */
+/* check.txt: the checks of the one sizing; in field units their texts are redone from it. */
 static int w_check(FILE *fp, const struct job *j, enum unit_system u)
 {
-    (void)u;
-    return check_write(fp, j->size, j->check, j->opts.model, OUT_TABLE);
+    struct check_result *c;
+    struct diag d;
+    int rc;
+
+    if (u == j->opts.units)
+        return check_write(fp, j->size, j->check, j->opts.model, OUT_TABLE);
+    if ((c = check_run_units(j->size, u, &d)) == NULL)
+        return -1;
+    rc = check_write(fp, j->size, c, j->opts.model, OUT_TABLE);
+    check_result_free(c);
+    return rc;
 }
 
 /* hkl.csv: the simulated hookload, when the design has a simulation block. */
@@ -156,53 +167,77 @@ static int write_all(struct out_set *o, const struct job *j, enum unit_system u,
     return 0;
 }
 
-/* Print the short summary of the run. */
-static void summary(const struct job *rd, const struct out_set *o)
+/* v (SI, of kind k) in units u with prec decimals, then a space and the unit, into buf. */
+static const char *qty(char *buf, size_t n, double v, enum unit_kind k, enum unit_system u,
+                       int prec)
+{
+    snprintf(buf, n, "%.*f %s", prec, units_display(v, k, u), units_name(k, u));
+    return buf;
+}
+
+/* Print the short summary of the run (in units u). */
+static void summary(const struct job *rd, const struct out_set *o, enum unit_system u)
 {
     const struct scale_result *r = rd->size;
     const struct scale_candidate *c = &r->cand[rd->cand];
     const struct scale_chain *ch = &c->chain[rd->chain];
+    char a[64], b[64], e[64], f[64];
     size_t i;
 
     printf("design:      %s\n", rd->des->name && rd->des->name[0] ? rd->des->name : rd->des->path);
-    printf("section:     MD %.1f to %.1f m (%.1f m), factor %.1f to a %.2f m bent pipe\n",
-           rd->des->section_from, rd->des->section_to, r->section_length, r->factor, r->lab_length);
+    printf("section:     MD %.1f to %.1f %s (%s), factor %.1f to a %s bent pipe\n",
+           units_display(rd->des->section_from, UNIT_LENGTH, u),
+           units_display(rd->des->section_to, UNIT_LENGTH, u), units_name(UNIT_LENGTH, u),
+           qty(a, sizeof a, r->section_length, UNIT_LENGTH, u, 1), r->factor,
+           qty(b, sizeof b, r->lab_length, UNIT_LENGTH, u, 2));
     printf("recommended: %s field pipe, %s chain%s\n", c->pipe.name, r->chain_pipe[rd->chain].name,
            rd->recommended ? "" : " (FAILS a check)");
-    printf("lab:         %d blocks of %.3f m (%.2f kg), %d springs of %.0f N/m,\n", ch->blocks,
-           ch->block_length, ch->block_mass, ch->springs, ch->spring_stiffness);
-    printf("             counterweight %.1f kg, lab stiffness %.0f N/m, forces %.0f / %.0f N\n",
-           c->lab.counterweight, c->lab.stiffness, c->lab.f.upper, c->lab.f.lower);
-    printf("trip:        %.4f m at %.5f m/s\n", r->trip_distance, r->trip_velocity);
+    printf("lab:         %d blocks of %s (%s), %d springs of %s,\n", ch->blocks,
+           qty(a, sizeof a, ch->block_length, UNIT_LENGTH, u, 3),
+           qty(b, sizeof b, ch->block_mass, UNIT_MASS, u, 2), ch->springs,
+           qty(e, sizeof e, ch->spring_stiffness, UNIT_STIFFNESS, u, 0));
+    printf("             counterweight %s, lab stiffness %s, forces %.0f / %s\n",
+           qty(a, sizeof a, c->lab.counterweight, UNIT_MASS, u, 1),
+           qty(b, sizeof b, c->lab.stiffness, UNIT_STIFFNESS, u, 0),
+           units_display(c->lab.f.upper, UNIT_FORCE, u),
+           qty(f, sizeof f, c->lab.f.lower, UNIT_FORCE, u, 0));
+    printf("trip:        %s at %s\n", qty(a, sizeof a, r->trip_distance, UNIT_LENGTH, u, 4),
+           qty(b, sizeof b, r->trip_velocity, UNIT_VELOCITY, u, 5));
     printf("checks:      %d of %zu pairs pass\n", rd->check->npass, rd->check->npair);
     for (i = 0; i < o->n; i++)
         printf("%s %s/%s\n", i == 0 ? "wrote:      " : "            ", o->dir, o->name[i]);
 }
 
-/* Load once, run the whole job, write every file from its results, move them into place. */
-static int run(int argc, char **argv)
+/* The defaults of --model and --[no-]circulation. */
+static void render_init(void *ctx)
 {
-    struct cmd_render ctx = {&cmd_design_entry, DRAG_SOFT_STRING, -1};
-    struct cmd_opts o;
+    struct cmd_render *r = ctx;
+
+    r->entry = &cmd_design_entry;
+    r->model = DRAG_SOFT_STRING;
+    r->circulation = -1;
+}
+
+/* Load once, run the whole job, write every file from its results, move them into place. */
+static int run(const struct cmd_call *c)
+{
+    const struct cmd_render *r = c->ctx;
+    const struct cmd_opts *o = &c->opts;
     struct job_opts jo;
     struct job j;
     struct out_set out;
     struct diag d;
     struct timespec t0;
     char dir[2048];
-    int status, first, rc;
+    int rc;
 
-    first = cmd_parse(&cmd_design_entry, argc, argv, cmd_render_longopts, cmd_render_opt, &ctx, &o,
-                      &status);
-    if (first < 0)
-        return status;
     diag_clear(&d);
     job_opts_init(&jo);
-    jo.model = ctx.model;
-    jo.circulation = ctx.circulation;
+    jo.model = r->model;
+    jo.circulation = r->circulation;
     jo.full_design = 1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
-    if (job_load(&j, argv[first], &jo, &d) < 0 ||
+    if (job_load(&j, c->args[0], &jo, &d) < 0 ||
         job_run(&j, JOB_SIZE | JOB_CHECK | JOB_PROFILE | JOB_DRAG, &d) < 0)
         goto fail_job;
     progress("sizing and checks", &t0);
@@ -210,20 +245,20 @@ static int run(int argc, char **argv)
     if (job_run(&j, JOB_ALL, &d) < 0)
         goto fail_job;
     progress("simulation", &t0);
-    if (o.output != NULL)
-        snprintf(dir, sizeof dir, "%s", o.output);
+    if (o->output != NULL)
+        snprintf(dir, sizeof dir, "%s", o->output);
     else
-        default_dir(argv[first], dir, sizeof dir);
+        default_dir(c->args[0], dir, sizeof dir);
     if (out_set_begin(&out, dir, &d) < 0)
         goto fail_job;
     /* All or nothing: every file is staged, then moved in only when each target can be replaced. */
-    if (write_all(&out, &j, o.units, &d) < 0 || out_set_commit(&out, &d) < 0) {
+    if (write_all(&out, &j, o->units, &d) < 0 || out_set_commit(&out, &d) < 0) {
         rc = cmd_fail(&d);
         out_set_cancel(&out);
         job_free(&j);
         return rc;
     }
-    summary(&j, &out);
+    summary(&j, &out, o->units);
     out_set_cancel(&out);
     rc = j.check->npass > 0 ? EXIT_OK : EXIT_CHECK_FAILED;
     job_free(&j);
@@ -248,5 +283,11 @@ const struct cmd_entry cmd_design_entry = {
             "design has a simulation block, hkl.csv.  Exit status as `bendrig check`.\n",
     .min_args = 1,
     .max_args = 1,
+    .longopts = cmd_render_longopts,
+    .opt = cmd_render_opt,
+    .ctx_size = sizeof(struct cmd_render),
+    .ctx_init = render_init,
+    .common = CMD_OUTPUT | CMD_UNITS, /* the files have fixed formats: --format is refused */
+    .format = OUT_TABLE,
     .run = run,
 };

@@ -337,6 +337,26 @@ static void json_compare(FILE *fp, const struct result (*r)[3], int n, const str
     json_obj_end(&j);
 }
 
+/* The defaults of the command's options. */
+static void drag_init(void *ctx)
+{
+    static const struct drag_args def = {DRAG_SOFT_STRING, DRAG_OUT, NULL, 0, 0, 0, 0, 0};
+
+    *(struct drag_args *)ctx = def;
+}
+
+static const struct option drag_longopts[] = {
+    {"model", required_argument, NULL, OPT_MODEL},
+    {"op", required_argument, NULL, OPT_OP},
+    {"pipe", required_argument, NULL, OPT_PIPE},
+    {"compare", no_argument, NULL, OPT_COMPARE},
+    {"segments", required_argument, NULL, OPT_SEGMENTS},
+    {"string", no_argument, NULL, OPT_STRING},
+    {"stations", no_argument, NULL, OPT_STATIONS},
+    {"plane", no_argument, NULL, OPT_PLANE},
+    {NULL, 0, NULL, 0},
+};
+
 /* The pipes to compute: --string, --pipe ID, or the candidates. */
 static int choose_pipes(const struct design *des, const struct drag_args *a,
                         const struct pipe **list, int *n, struct diag *d)
@@ -374,35 +394,21 @@ static int choose_pipes(const struct design *des, const struct drag_args *a,
                     a->pipe, des->catalog_name);
 }
 
-static int run(int argc, char **argv)
+static int run(const struct cmd_call *call)
 {
-    struct drag_args a = {DRAG_SOFT_STRING, DRAG_OUT, NULL, 0, 0, 0, 0, 0};
-    const struct option extra[] = {
-        {"model", required_argument, NULL, OPT_MODEL},
-        {"op", required_argument, NULL, OPT_OP},
-        {"pipe", required_argument, NULL, OPT_PIPE},
-        {"compare", no_argument, NULL, OPT_COMPARE},
-        {"segments", required_argument, NULL, OPT_SEGMENTS},
-        {"string", no_argument, NULL, OPT_STRING},
-        {"stations", no_argument, NULL, OPT_STATIONS},
-        {"plane", no_argument, NULL, OPT_PLANE},
-        {NULL, 0, NULL, 0},
-    };
-    struct cmd_opts o;
+    struct drag_args a = *(const struct drag_args *)call->ctx;
+    const struct cmd_opts o = call->opts;
     struct diag d;
     struct out out;
     struct design *des;
     const struct pipe *list[DESIGN_MAX_LIST];
     struct result (*res)[3] = NULL;
-    int status, first, n = 0, i, m, rc = -1, finished = 0;
+    int n = 0, i, m, rc = -1, finished = 0;
 
-    first = cmd_parse(&cmd_drag_entry, argc, argv, extra, on_opt, &a, &o, &status);
-    if (first < 0)
-        return status;
     if (a.string && a.pipe != NULL)
         return cmd_usage_error(&cmd_drag_entry, "give --pipe or --string, not both");
     diag_clear(&d);
-    des = design_load(argv[first], &d);
+    des = design_load(call->args[0], &d);
     if (des == NULL)
         return cmd_fail(&d);
     if (choose_pipes(des, &a, list, &n, &d) < 0)
@@ -478,5 +484,11 @@ const struct cmd_entry cmd_drag_entry = {
             "                 --format csv, only the stations, with a Pipe column)\n",
     .min_args = 1,
     .max_args = 1,
+    .longopts = drag_longopts,
+    .opt = on_opt,
+    .ctx_size = sizeof(struct drag_args),
+    .ctx_init = drag_init,
+    .common = CMD_COMMON_ALL,
+    .format = OUT_TABLE,
     .run = run,
 };

@@ -296,6 +296,23 @@ static int print_table(FILE *fp, const char *design, size_t nlogs, const struct 
     return 0;
 }
 
+/* The defaults of the command's options. */
+static void fit_init(void *ctx)
+{
+    static const struct fit_cmd def = {0, NULL, 0.0, 1, NULL};
+
+    *(struct fit_cmd *)ctx = def;
+}
+
+static const struct option fit_longopts[] = {
+    {"static", no_argument, NULL, OPT_STATIC},
+    {"synthesize", required_argument, NULL, OPT_SYNTH},
+    {"noise", required_argument, NULL, OPT_NOISE},
+    {"seed", required_argument, NULL, OPT_SEED},
+    {"log", required_argument, NULL, OPT_LOG},
+    {NULL, 0, NULL, 0},
+};
+
 /* CSV output: the parameter table, then rms rows as parameters with an empty error. */
 static int print_csv(FILE *fp, const struct fit_result *r, const struct fit_static *s,
                      int static_ok, enum unit_system u)
@@ -318,18 +335,10 @@ static int print_csv(FILE *fp, const struct fit_result *r, const struct fit_stat
     return 0;
 }
 
-static int run(int argc, char **argv)
+static int run(const struct cmd_call *call)
 {
-    static const struct option longopts[] = {
-        {"static", no_argument, NULL, OPT_STATIC},
-        {"synthesize", required_argument, NULL, OPT_SYNTH},
-        {"noise", required_argument, NULL, OPT_NOISE},
-        {"seed", required_argument, NULL, OPT_SEED},
-        {"log", required_argument, NULL, OPT_LOG},
-        {NULL, 0, NULL, 0},
-    };
-    struct fit_cmd fc = {0, NULL, 0.0, 1, NULL};
-    struct cmd_opts o;
+    struct fit_cmd fc = *(const struct fit_cmd *)call->ctx;
+    const struct cmd_opts o = call->opts;
     struct job j = {0};
     struct meas_config *meas;
     struct chain *c = NULL;
@@ -340,13 +349,10 @@ static int run(int argc, char **argv)
     struct out out;
     struct diag d;
     size_t nlogs = 0, i;
-    int status, first, rc = EXIT_OK, static_ok = 0;
+    int status, rc = EXIT_OK, static_ok = 0;
     const char *path;
 
-    first = cmd_parse(&cmd_fit_entry, argc, argv, longopts, opt_fn, &fc, &o, &status);
-    if (first < 0)
-        return status;
-    path = argv[first];
+    path = call->args[0];
     diag_clear(&d);
     if (job_load(&j, path, NULL, &d) < 0)
         goto fail;
@@ -447,5 +453,11 @@ const struct cmd_entry cmd_fit_entry = {
             "  --seed N          seed of the noise generator (default 1)\n",
     .min_args = 1,
     .max_args = 1,
+    .longopts = fit_longopts,
+    .opt = opt_fn,
+    .ctx_size = sizeof(struct fit_cmd),
+    .ctx_init = fit_init,
+    .common = CMD_COMMON_ALL,
+    .format = OUT_TABLE,
     .run = run,
 };

@@ -328,37 +328,44 @@ static int input_load(const char *path, struct flatten_args *a, struct flatten_i
     return 0;
 }
 
-static int run(int argc, char **argv)
+/* The defaults of the command's options. */
+static void flatten_init(void *ctx)
 {
-    struct flatten_args a = {NULL, NAN, NAN, NAN, FLATTEN_UNROLL, NAN, NAN, 0, 0};
+    static const struct flatten_args def = {NULL, NAN, NAN, NAN, FLATTEN_UNROLL, NAN, NAN, 0, 0};
+
+    *(struct flatten_args *)ctx = def;
+}
+
+static const struct option flatten_longopts[] = {
+    {"md-unit", required_argument, NULL, OPT_MD_UNIT},
+    {"vs-azimuth", required_argument, NULL, OPT_VS_AZIMUTH},
+    {"azimuth", required_argument, NULL, OPT_VS_AZIMUTH},
+    {"from", required_argument, NULL, OPT_FROM},
+    {"to", required_argument, NULL, OPT_TO},
+    {"method", required_argument, NULL, OPT_METHOD},
+    {"scale", required_argument, NULL, OPT_SCALE},
+    {"lab-length", required_argument, NULL, OPT_LAB_LENGTH},
+    {NULL, 0, NULL, 0},
+};
+
+/* Load, flatten and print. */
+static int run(const struct cmd_call *call)
+{
+    struct flatten_args a = *(const struct flatten_args *)call->ctx;
     struct flatten_forces ff = {NULL, {NAN, NAN, NAN, NAN}};
     struct flatten_input in;
-    struct cmd_opts o;
+    const struct cmd_opts o = call->opts;
     struct diag d;
     struct out out;
     struct profile *p;
-    int status, first, rc;
-    const struct option extra[] = {
-        {"md-unit", required_argument, NULL, OPT_MD_UNIT},
-        {"vs-azimuth", required_argument, NULL, OPT_VS_AZIMUTH},
-        {"azimuth", required_argument, NULL, OPT_VS_AZIMUTH},
-        {"from", required_argument, NULL, OPT_FROM},
-        {"to", required_argument, NULL, OPT_TO},
-        {"method", required_argument, NULL, OPT_METHOD},
-        {"scale", required_argument, NULL, OPT_SCALE},
-        {"lab-length", required_argument, NULL, OPT_LAB_LENGTH},
-        {NULL, 0, NULL, 0},
-    };
+    int status, rc;
 
-    first = cmd_parse(&cmd_flatten_entry, argc, argv, extra, on_opt, &a, &o, &status);
-    if (first < 0)
-        return status;
     if (isfinite(a.scale) && isfinite(a.lab_length))
         return cmd_usage_error(&cmd_flatten_entry, "give --scale or --lab-length, not both");
     if (isfinite(a.from) && isfinite(a.to) && !(a.to > a.from))
         return cmd_usage_error(&cmd_flatten_entry, "--to (%g m) must be deeper than --from (%g m)",
                                a.to, a.from);
-    if (input_load(argv[first], &a, &in, &status) != 0)
+    if (input_load(call->args[0], &a, &in, &status) != 0)
         return status;
     diag_clear(&d);
     p = profile_flatten(in.t, in.s, a.from, a.to, a.method, &d);
@@ -426,5 +433,11 @@ const struct cmd_entry cmd_flatten_entry = {
             "                        best vertical plane); also --vs-azimuth\n",
     .min_args = 1,
     .max_args = 1,
+    .longopts = flatten_longopts,
+    .opt = on_opt,
+    .ctx_size = sizeof(struct flatten_args),
+    .ctx_init = flatten_init,
+    .common = CMD_COMMON_ALL,
+    .format = OUT_TABLE,
     .run = run,
 };

@@ -17,79 +17,74 @@
 
 extern const struct cmd_entry cmd_layout_entry;
 
-/*
- * Take --format F / --format=F (pdf, svg or png: the drawing's formats, not the
- * tables' ones that cmd_parse knows) out of argv; *f and *given are set when
- * given.  Returns the new argc, or -1 after a usage error.  (Until the command
- * table declares each command's formats; then this goes.)
- */
-static int take_format(int argc, char **argv, enum page_format *f, int *given)
-{
-    int i, n = 1;
+enum { OPT_DRAWING_FORMAT = CMD_OPT_BASE };
 
-    for (i = 1; i < argc; i++) {
-        const char *v = NULL;
-        if (strcmp(argv[i], "--") == 0) {
-            while (i < argc)
-                argv[n++] = argv[i++];
-            break;
-        }
-        if (strcmp(argv[i], "--format") == 0) {
-            if (i + 1 >= argc) {
-                cmd_usage_error(&cmd_layout_entry, "option '--format' needs an argument");
-                return -1;
-            }
-            v = argv[++i];
-        } else if (strncmp(argv[i], "--format=", 9) == 0)
-            v = argv[i] + 9;
-        if (v == NULL) {
-            argv[n++] = argv[i];
-            continue;
-        }
-        if (page_format_parse(v, f) != 0) {
-            cmd_usage_error(&cmd_layout_entry, "--format must be pdf, svg or png, got '%s'", v);
-            return -1;
-        }
-        *given = 1;
-    }
-    argv[n] = NULL;
-    return n;
+/* layout's options: those of the drawing commands and --format pdf|svg|png. */
+struct layout_args {
+    struct cmd_render r; /* first: cmd_render_opt takes the struct as its own */
+    enum page_format f;  /* --format, else by the output's extension, else pdf */
+    int fgiven;
+};
+
+/* The defaults of layout's options. */
+static void layout_init(void *ctx)
+{
+    struct layout_args *a = ctx;
+
+    a->r.entry = &cmd_layout_entry;
+    a->r.model = DRAG_SOFT_STRING;
+    a->r.circulation = -1;
+    a->f = PAGE_PDF;
+    a->fgiven = 0;
 }
 
-/* Load, size, check and draw. */
-static int run(int argc, char **argv)
+/* Handle --format (the drawing's formats, not the tables' ones) and the render options. */
+static int layout_opt(int key, const char *arg, void *ctx)
 {
-    struct cmd_render ctx = {&cmd_layout_entry, DRAG_SOFT_STRING, -1};
-    struct cmd_opts o;
+    struct layout_args *a = ctx;
+
+    if (key != OPT_DRAWING_FORMAT)
+        return cmd_render_opt(key, arg, &a->r);
+    if (page_format_parse(arg, &a->f) != 0) {
+        cmd_usage_error(&cmd_layout_entry, "--format must be pdf, svg or png, got '%s'", arg);
+        return -1;
+    }
+    a->fgiven = 1;
+    return 0;
+}
+
+static const struct option layout_longopts[] = {
+    CMD_RENDER_LONGOPTS,
+    {"format", required_argument, NULL, OPT_DRAWING_FORMAT},
+    {NULL, 0, NULL, 0},
+};
+
+/* Load, size, check and draw. */
+static int run(const struct cmd_call *c)
+{
+    const struct layout_args *a = c->ctx;
+    const char *output = c->opts.output;
+    enum page_format f = a->f;
     struct job_opts jo;
     struct job j;
     struct layout_input li;
     struct diag d;
-    enum page_format f = PAGE_PDF;
     char def[16];
-    int status, first, fgiven = 0;
+    int status;
 
-    argc = take_format(argc, argv, &f, &fgiven);
-    if (argc < 0)
-        return EXIT_USAGE;
-    first = cmd_parse(&cmd_layout_entry, argc, argv, cmd_render_longopts, cmd_render_opt, &ctx, &o,
-                      &status);
-    if (first < 0)
-        return status;
     diag_clear(&d);
     job_opts_init(&jo);
-    jo.model = ctx.model;
-    jo.circulation = ctx.circulation;
+    jo.model = a->r.model;
+    jo.circulation = a->r.circulation;
     jo.full_design = 1;
-    if (job_load(&j, argv[first], &jo, &d) < 0 || job_run(&j, JOB_CHECK, &d) < 0) {
+    if (job_load(&j, c->args[0], &jo, &d) < 0 || job_run(&j, JOB_CHECK, &d) < 0) {
         status = cmd_fail(&d);
     } else {
         report_layout(&j, &li);
-        if (!fgiven && o.output)
-            f = page_format_of(o.output);
+        if (!a->fgiven && output)
+            f = page_format_of(output);
         snprintf(def, sizeof def, "layout.%s", page_format_name(f));
-        status =
-            layout_write_as(o.output ? o.output : def, &li, f, &d) < 0 ? cmd_fail(&d) : EXIT_OK;
+        status = layout_write_as(output ? output : def, &li, f, &d) < 0 ? cmd_fail(&d) : EXIT_OK;
     }
     job_free(&j);
     return status;
@@ -108,5 +103,11 @@ const struct cmd_entry cmd_layout_entry = {
             "  --no-circulation    leave them out even when the design asks for them\n",
     .min_args = 1,
     .max_args = 1,
+    .longopts = layout_longopts,
+    .opt = layout_opt,
+    .ctx_size = sizeof(struct layout_args),
+    .ctx_init = layout_init,
+    .common = CMD_OUTPUT, /* its own --format takes the drawing's formats */
+    .format = OUT_TABLE,
     .run = run,
 };

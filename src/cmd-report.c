@@ -17,29 +17,35 @@
 
 extern const struct cmd_entry cmd_report_entry;
 
-/* Run the whole job and draw it. */
-static int run(int argc, char **argv)
+/* The defaults of --model and --[no-]circulation. */
+static void render_init(void *ctx)
 {
-    struct cmd_render ctx = {&cmd_report_entry, DRAG_SOFT_STRING, -1};
-    struct cmd_opts o;
+    struct cmd_render *r = ctx;
+
+    r->entry = &cmd_report_entry;
+    r->model = DRAG_SOFT_STRING;
+    r->circulation = -1;
+}
+
+/* Run the whole job and draw it. */
+static int run(const struct cmd_call *c)
+{
+    const struct cmd_render *r = c->ctx;
     struct job_opts jo;
     struct job j;
     struct diag d;
-    int status, first;
+    int status;
 
-    first = cmd_parse(&cmd_report_entry, argc, argv, cmd_render_longopts, cmd_render_opt, &ctx, &o,
-                      &status);
-    if (first < 0)
-        return status;
     diag_clear(&d);
     job_opts_init(&jo);
-    jo.model = ctx.model;
-    jo.circulation = ctx.circulation;
-    if (job_load(&j, argv[first], &jo, &d) < 0 || job_run(&j, JOB_ALL, &d) < 0)
+    jo.model = r->model;
+    jo.circulation = r->circulation;
+    if (job_load(&j, c->args[0], &jo, &d) < 0 || job_run(&j, JOB_ALL, &d) < 0)
         status = cmd_fail(&d);
     else
-        status =
-            report_write(o.output ? o.output : "report.pdf", &j, &d) < 0 ? cmd_fail(&d) : EXIT_OK;
+        status = report_write(c->opts.output ? c->opts.output : "report.pdf", &j, &d) < 0
+                     ? cmd_fail(&d)
+                     : EXIT_OK;
     job_free(&j);
     return status;
 }
@@ -57,5 +63,11 @@ const struct cmd_entry cmd_report_entry = {
             "Set SOURCE_DATE_EPOCH for a reproducible document date.\n",
     .min_args = 1,
     .max_args = 1,
+    .longopts = cmd_render_longopts,
+    .opt = cmd_render_opt,
+    .ctx_size = sizeof(struct cmd_render),
+    .ctx_init = render_init,
+    .common = CMD_OUTPUT,
+    .format = OUT_TABLE,
     .run = run,
 };

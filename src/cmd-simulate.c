@@ -189,84 +189,29 @@ int simulate_write(FILE *fp, const struct chain_result *r, int blocks, enum out_
     return write_table(fp, r, blocks, u);
 }
 
-/* 1 when argv names --format explicitly (simulate prints CSV by default). */
-static int format_given(int argc, char **argv)
+/* The defaults of simulate's options. */
+static void sim_init(void *ctx)
 {
-    int i;
+    static const struct sim_opts def = {0, 0, NAN, -1, NULL};
 
-    for (i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--") == 0)
-            break;
-        if (strncmp(argv[i], "--format", 8) == 0 && (argv[i][8] == '\0' || argv[i][8] == '='))
-            return 1;
-    }
-    return 0;
+    *(struct sim_opts *)ctx = def;
 }
 
-/* 1 when option word a takes the next word as its argument. */
-static int takes_arg(const char *a)
+static const struct option sim_longopts[] = {
+    {"blocks", no_argument, NULL, OPT_BLOCKS},
+    {"field", no_argument, NULL, OPT_FIELD},
+    {"joint", required_argument, NULL, OPT_JOINT},
+    {"stepper", required_argument, NULL, OPT_STEPPER},
+    {"compare", required_argument, NULL, OPT_COMPARE},
+    {NULL, 0, NULL, 0},
+};
+
+/* Build the design's chain, run it, write the hookload. */
+static int run(const struct cmd_call *call)
 {
-    static const char *const with[] = {"-o",      "--output",  "--format",  "--units",
-                                       "--joint", "--stepper", "--compare", NULL};
-    int i;
-
-    for (i = 0; with[i] != NULL; i++)
-        if (strcmp(a, with[i]) == 0)
-            return 1;
-    return 0;
-}
-
-/*
- * Move options written after DESIGN in front of it, so that the issue's
- * `bendrig simulate DESIGN -o hkl.csv --blocks` parses (cmd_parse stops at
- * the first positional word).  Permutes argv[1..argc-1] in place.
- */
-static void options_first(int argc, char **argv)
-{
-    char **tmp = malloc((size_t)argc * sizeof *tmp);
-    int i, n = 1, npos = 0, dashdash = 0;
-    char **pos;
-
-    if (tmp == NULL)
-        return;
-    pos = malloc((size_t)argc * sizeof *pos);
-    if (pos == NULL) {
-        free(tmp);
-        return;
-    }
-    tmp[0] = argv[0];
-    for (i = 1; i < argc; i++) {
-        if (dashdash || argv[i][0] != '-' || argv[i][1] == '\0') {
-            pos[npos++] = argv[i];
-        } else if (strcmp(argv[i], "--") == 0) {
-            dashdash = 1;
-        } else {
-            tmp[n++] = argv[i];
-            if (takes_arg(argv[i]) && i + 1 < argc)
-                tmp[n++] = argv[++i];
-        }
-    }
-    if (dashdash)
-        tmp[n++] = "--";
-    for (i = 0; i < npos; i++)
-        tmp[n++] = pos[i];
-    memcpy(argv, tmp, (size_t)n * sizeof *argv);
-    free(pos);
-    free(tmp);
-}
-
-static int run(int argc, char **argv)
-{
-    static const struct option longopts[] = {
-        {"blocks", no_argument, NULL, OPT_BLOCKS},
-        {"field", no_argument, NULL, OPT_FIELD},
-        {"joint", required_argument, NULL, OPT_JOINT},
-        {"stepper", required_argument, NULL, OPT_STEPPER},
-        {"compare", required_argument, NULL, OPT_COMPARE},
-        {NULL, 0, NULL, 0},
-    };
-    struct sim_opts so = {0, 0, NAN, -1, NULL};
-    struct cmd_opts o;
+    const struct sim_opts so = *(const struct sim_opts *)call->ctx;
+    struct cmd_opts o = call->opts;
+    const enum out_format fmt = o.format;
     struct job j = {0};
     struct chain *c = NULL;
     struct chain_ws *w = NULL;
@@ -274,22 +219,16 @@ static int run(int argc, char **argv)
     struct progress prog;
     struct out out;
     struct diag d;
-    int status, first, rc = EXIT_OK;
-    enum out_format fmt;
+    int status, rc = EXIT_OK;
 
-    options_first(argc, argv);
-    first = cmd_parse(&cmd_simulate_entry, argc, argv, longopts, opt_fn, &so, &o, &status);
-    if (first < 0)
-        return status;
-    fmt = format_given(argc, argv) ? o.format : OUT_CSV;
     diag_clear(&d);
-    if (job_load(&j, argv[first], NULL, &d) < 0) {
+    if (job_load(&j, call->args[0], NULL, &d) < 0) {
         rc = cmd_fail(&d);
         goto done;
     }
     if (job_chain(&j, so.field, so.joint, &c, &d) < 0) {
         if (d.file[0] == '\0')
-            snprintf(d.file, sizeof d.file, "%s", argv[first]);
+            snprintf(d.file, sizeof d.file, "%s", call->args[0]);
         rc = cmd_fail(&d);
         goto done;
     }
@@ -297,11 +236,14 @@ static int run(int argc, char **argv)
         c->stepper = (enum chain_stepper)so.stepper;
     c->store_blocks = so.blocks && fmt != OUT_JSON;
     if (chain_validate(c, &d) < 0) {
-        snprintf(d.file, sizeof d.file, "%s", argv[first]);
+        snprintf(d.file, sizeof d.file, "%s", call->args[0]);
         rc = cmd_fail(&d);
         goto done;
     }
     if (so.compare != NULL) {
+        /* the comparison prints a table unless --format says otherwise */
+        if (!(call->given & CMD_FORMAT))
+            o.format = OUT_TABLE;
         rc = compare_command(c, so.compare, &o);
         goto done;
     }
@@ -352,5 +294,11 @@ const struct cmd_entry cmd_simulate_entry = {
             "  --compare LOG     run with the rig log's block position and compare loads\n",
     .min_args = 1,
     .max_args = 1,
+    .longopts = sim_longopts,
+    .opt = opt_fn,
+    .ctx_size = sizeof(struct sim_opts),
+    .ctx_init = sim_init,
+    .common = CMD_COMMON_ALL,
+    .format = OUT_CSV,
     .run = run,
 };

@@ -306,35 +306,40 @@ int size_write(FILE *fp, const struct scale_result *r, const char *name, enum dr
     return 0;
 }
 
-/* Load the design, size it, write the result. */
-static int run(int argc, char **argv)
+/* The default of --model. */
+static void size_init(void *ctx)
 {
-    static const struct option opts[] = {
-        {"model", required_argument, NULL, OPT_MODEL},
-        {NULL, 0, NULL, 0},
-    };
+    *(enum drag_model *)ctx = DRAG_SOFT_STRING;
+}
+
+/* Load the design, size it, write the result. */
+static int run(const struct cmd_call *c)
+{
+    const struct cmd_opts *o = &c->opts;
     struct job_opts jo;
-    struct cmd_opts o;
     struct job j;
     struct out out;
     struct diag d;
-    int status, first, rc;
+    int rc;
 
     diag_clear(&d);
     job_opts_init(&jo);
     jo.full_design = 1;
-    first = cmd_parse(&cmd_size_entry, argc, argv, opts, size_opt, &jo.model, &o, &status);
-    if (first < 0)
-        return status;
-    if (job_load(&j, argv[first], &jo, &d) < 0 || job_run(&j, JOB_SIZE, &d) < 0 ||
-        out_open(&out, o.output, &d) != 0) {
+    jo.model = *(const enum drag_model *)c->ctx;
+    if (job_load(&j, c->args[0], &jo, &d) < 0 || job_run(&j, JOB_SIZE, &d) < 0 ||
+        out_open(&out, o->output, &d) != 0) {
         job_free(&j);
         return cmd_fail(&d);
     }
-    rc = size_write(out.fp, j.size, j.des->name, jo.model, o.format, o.units);
+    rc = size_write(out.fp, j.size, j.des->name, jo.model, o->format, o->units);
     job_free(&j);
     return cmd_out_finish(&out, rc, "", "cannot write the results", &d);
 }
+
+static const struct option size_longopts[] = {
+    {"model", required_argument, NULL, OPT_MODEL},
+    {NULL, 0, NULL, 0},
+};
 
 const struct cmd_entry cmd_size_entry = {
     .name = "size",
@@ -346,5 +351,11 @@ const struct cmd_entry cmd_size_entry = {
             "                                      spreadsheet)\n",
     .min_args = 1,
     .max_args = 1,
+    .longopts = size_longopts,
+    .opt = size_opt,
+    .ctx_size = sizeof(enum drag_model),
+    .ctx_init = size_init,
+    .common = CMD_COMMON_ALL,
+    .format = OUT_TABLE,
     .run = run,
 };

@@ -43,6 +43,21 @@ static int on_opt(int key, const char *arg, void *ctx)
     return -1;
 }
 
+/* The defaults of the command's options. */
+static void survey_init(void *ctx)
+{
+    static const struct survey_args def = {{0}, NAN};
+
+    *(struct survey_args *)ctx = def;
+}
+
+static const struct option survey_longopts[] = {
+    {"md-unit", required_argument, NULL, OPT_MD_UNIT},
+    {"vs-azimuth", required_argument, NULL, OPT_VS_AZIMUTH},
+    CMD_SURVEY_LONGOPTS,
+    {NULL, 0, NULL, 0},
+};
+
 /* One line saying where the trajectory starts. */
 static void describe_tie(FILE *fp, const struct traj *t, const struct survey *s, enum unit_system u)
 {
@@ -65,27 +80,18 @@ static void describe_tie(FILE *fp, const struct traj *t, const struct survey *s,
                     "0, inclination 0)\n");
 }
 
-static int run(int argc, char **argv)
+static int run(const struct cmd_call *call)
 {
-    struct survey_args a = {{0}, NAN};
-    struct cmd_opts o;
+    struct survey_args a = *(const struct survey_args *)call->ctx;
+    const struct cmd_opts o = call->opts;
     struct diag d;
     struct out out;
     struct survey *s;
     struct traj *t;
-    int status, first, rc;
+    int status, rc;
     size_t i;
-    const struct option extra[] = {
-        {"md-unit", required_argument, NULL, OPT_MD_UNIT},
-        {"vs-azimuth", required_argument, NULL, OPT_VS_AZIMUTH},
-        CMD_SURVEY_LONGOPTS,
-        {NULL, 0, NULL, 0},
-    };
 
-    first = cmd_parse(&cmd_survey_entry, argc, argv, extra, on_opt, &a, &o, &status);
-    if (first < 0)
-        return status;
-    s = cmd_survey_load_opts(argv[first], &a.so, &status);
+    s = cmd_survey_load_opts(call->args[0], &a.so, &status);
     if (s == NULL)
         return status;
     diag_clear(&d);
@@ -208,8 +214,15 @@ const struct cmd_entry cmd_survey_entry = {
     .help = "options:\n"
             "  --md-unit UNIT        unit of MD/TVD/N/E when the header names none (m, ft, ...)\n"
             "  --vs-azimuth ANGLE    vertical-section azimuth (default: tie-in to last station;\n"
-            "                        bare number = degrees, e.g. 131.2 or '2.29 rad')\n" CMD_SURVEY_HELP,
+            "                        bare number = degrees, e.g. 131.2 or '2.29 "
+            "rad')\n" CMD_SURVEY_HELP,
     .min_args = 1,
     .max_args = 1,
+    .longopts = survey_longopts,
+    .opt = on_opt,
+    .ctx_size = sizeof(struct survey_args),
+    .ctx_init = survey_init,
+    .common = CMD_COMMON_ALL,
+    .format = OUT_TABLE,
     .run = run,
 };

@@ -15,9 +15,18 @@ extern const struct cmd_entry cmd_survey_entry, cmd_flatten_entry, cmd_catalog_e
     cmd_layout_entry, cmd_report_entry, cmd_design_entry, cmd_bench_entry;
 
 const struct cmd_entry *const cmd_table[] = {
-    &cmd_design_entry, &cmd_survey_entry, &cmd_flatten_entry, &cmd_catalog_entry,
-    &cmd_drag_entry,   &cmd_size_entry,   &cmd_check_entry,   &cmd_simulate_entry,
-    &cmd_fit_entry,    &cmd_layout_entry, &cmd_report_entry,  &cmd_bench_entry,
+    &cmd_design_entry,
+    &cmd_survey_entry,
+    &cmd_flatten_entry,
+    &cmd_catalog_entry,
+    &cmd_drag_entry,
+    &cmd_size_entry,
+    &cmd_check_entry,
+    &cmd_simulate_entry,
+    &cmd_fit_entry,
+    &cmd_layout_entry,
+    &cmd_report_entry,
+    &cmd_bench_entry,
     NULL,
 };
 
@@ -50,15 +59,20 @@ const char *cmd_nearest(const char *name)
 
 void cmd_help(const struct cmd_entry *e, FILE *fp)
 {
+    static const char *const fmt_name[] = {"table", "csv", "json"};
+
     fprintf(fp, "usage: bendrig %s %s\n\n%s\n", e->name, e->usage, e->summary);
     if (e->help != NULL && e->help[0] != '\0')
         fprintf(fp, "\n%s", e->help);
-    fputs("\ncommon options:\n"
-          "  --format table|csv|json  how to print results (default table)\n"
-          "  --units si|field         units of printed tables (default si)\n"
-          "  -o FILE                  write results to FILE (atomically)\n"
-          "  -h, --help               show this help\n",
-          fp);
+    fputs("\ncommon options:\n", fp);
+    if (e->common & CMD_FORMAT)
+        fprintf(fp, "  --format table|csv|json  how to print results (default %s)\n",
+                fmt_name[e->format]);
+    if (e->common & CMD_UNITS)
+        fputs("  --units si|field         units of printed tables (default si)\n", fp);
+    if (e->common & CMD_OUTPUT)
+        fputs("  -o FILE                  write results to FILE (atomically)\n", fp);
+    fputs("  -h, --help               show this help\n", fp);
 }
 
 int cmd_usage_error(const struct cmd_entry *e, const char *fmt, ...)
@@ -116,12 +130,8 @@ int cmd_model_arg(const struct cmd_entry *e, const char *arg, enum drag_model *m
     return 0;
 }
 
-enum { OPT_RENDER_MODEL = CMD_OPT_BASE + 100, OPT_RENDER_CIRC, OPT_RENDER_NO_CIRC };
-
 const struct option cmd_render_longopts[] = {
-    {"model", required_argument, NULL, OPT_RENDER_MODEL},
-    {"circulation", no_argument, NULL, OPT_RENDER_CIRC},
-    {"no-circulation", no_argument, NULL, OPT_RENDER_NO_CIRC},
+    CMD_RENDER_LONGOPTS,
     {NULL, 0, NULL, 0},
 };
 
@@ -129,11 +139,11 @@ int cmd_render_opt(int key, const char *arg, void *ctx)
 {
     struct cmd_render *c = ctx;
 
-    if (key == OPT_RENDER_MODEL)
+    if (key == CMD_RENDER_OPT)
         return cmd_model_arg(c->entry, arg, &c->model);
-    if (key == OPT_RENDER_CIRC)
+    if (key == CMD_RENDER_OPT + 1)
         c->circulation = 1;
-    if (key == OPT_RENDER_NO_CIRC)
+    if (key == CMD_RENDER_OPT + 2)
         c->circulation = 0;
     return 0;
 }
@@ -185,8 +195,7 @@ int cmd_survey_opt(const struct cmd_entry *e, int key, const char *arg, struct s
         return 0;
     case 1:
         so->has_grid_convergence = 1;
-        return cmd_quantity_arg(e, "--grid-convergence", arg, UNIT_ANGLE, 0,
-                                &so->grid_convergence);
+        return cmd_quantity_arg(e, "--grid-convergence", arg, UNIT_ANGLE, 0, &so->grid_convergence);
     case 2:
         so->trajectory = arg;
         return 0;
@@ -222,8 +231,86 @@ struct survey *cmd_survey_load_opts(const char *path, const struct survey_opts *
 
 enum { OPT_FORMAT = 1, OPT_UNITS };
 
-int cmd_parse(const struct cmd_entry *e, int argc, char **argv, const struct option *extra,
-              cmd_opt_fn fn, void *ctx, struct cmd_opts *opts, int *status)
+/* The common option of getopt key c as written on the command line, or NULL. */
+static const char *common_name(int c, unsigned *bit)
+{
+    switch (c) {
+    case OPT_FORMAT:
+        *bit = CMD_FORMAT;
+        return "--format";
+    case OPT_UNITS:
+        *bit = CMD_UNITS;
+        return "--units";
+    case 'o':
+        *bit = CMD_OUTPUT;
+        return "-o";
+    }
+    return NULL;
+}
+
+/* Handle one common option c (e honours it); 0, or -1 with *status set. */
+static int common_opt(const struct cmd_entry *e, int c, const char *arg, struct cmd_opts *opts,
+                      int *status)
+{
+    switch (c) {
+    case 'o':
+        opts->output = arg;
+        return 0;
+    case OPT_FORMAT:
+        if (out_format_parse(arg, &opts->format) == 0)
+            return 0;
+        *status = cmd_usage_error(e, "--format must be table, csv or json, got '%s'", arg);
+        return -1;
+    case OPT_UNITS:
+        if (out_units_parse(arg, &opts->units) == 0)
+            return 0;
+        *status = cmd_usage_error(e, "--units must be si or field, got '%s'", arg);
+        return -1;
+    }
+    return -1;
+}
+
+/* 1 when e's own options include --word (word ends at '='). */
+static int has_option(const struct cmd_entry *e, const char *word)
+{
+    size_t n = strcspn(word, "=");
+    int k;
+
+    for (k = 0; e->longopts != NULL && e->longopts[k].name != NULL; k++)
+        if (strlen(e->longopts[k].name) == n && strncmp(e->longopts[k].name, word, n) == 0)
+            return 1;
+    return 0;
+}
+
+/* The first command whose own options include --word when e's do not, or NULL. */
+static const struct cmd_entry *owner_of(const struct cmd_entry *e, const char *word)
+{
+    int i;
+
+    if (has_option(e, word))
+        return NULL;
+    for (i = 0; cmd_table[i] != NULL; i++)
+        if (has_option(cmd_table[i], word))
+            return cmd_table[i];
+    return NULL;
+}
+
+/* Say why the option word w (unknown to e, or missing its argument) is refused. */
+static int bad_option(const struct cmd_entry *e, int c, const char *w)
+{
+    const struct cmd_entry *other;
+
+    if (optopt != 0 && optopt < CMD_OPT_BASE && optopt != '?')
+        return cmd_usage_error(e, "option -%c %s", optopt,
+                               c == ':' ? "needs an argument" : "is unknown");
+    if (strncmp(w, "--", 2) == 0 && (other = owner_of(e, w + 2)) != NULL)
+        return cmd_usage_error(e, "%s does not take %.*s (an option of %s)", e->name,
+                               (int)strcspn(w, "="), w, other->name);
+    return cmd_usage_error(e, "option '%s' is unknown or needs an argument", w);
+}
+
+/* The getopt_long table of e: the common options, then e's own, {0}-terminated. */
+static void option_table(const struct cmd_entry *e, struct option *all, size_t max)
 {
     static const struct option common[] = {
         {"format", required_argument, NULL, OPT_FORMAT},
@@ -231,55 +318,51 @@ int cmd_parse(const struct cmd_entry *e, int argc, char **argv, const struct opt
         {"output", required_argument, NULL, 'o'},
         {"help", no_argument, NULL, 'h'},
     };
-    struct option all[64];
-    int n = 0, c, npos;
-    size_t i;
+    size_t n = 0, i;
 
-    memset(opts, 0, sizeof *opts);
     for (i = 0; i < sizeof common / sizeof common[0]; i++)
-        all[n++] = common[i];
-    for (i = 0; extra != NULL && extra[i].name != NULL && n < 63; i++)
-        all[n++] = extra[i];
+        if (!has_option(e, common[i].name)) /* a command's own --format wins */
+            all[n++] = common[i];
+    for (i = 0; e->longopts != NULL && e->longopts[i].name != NULL && n + 1 < max; i++)
+        all[n++] = e->longopts[i];
     memset(&all[n], 0, sizeof all[n]);
+}
 
-    optind = 1;
+int cmd_parse(const struct cmd_entry *e, int argc, char **argv, void *ctx, struct cmd_call *call,
+              int *status)
+{
+    struct option all[64];
+    const char *name;
+    unsigned bit;
+    int c, npos;
+
+    memset(call, 0, sizeof *call);
+    call->entry = e;
+    call->ctx = ctx;
+    call->opts.format = e->format;
+    option_table(e, all, sizeof all / sizeof all[0]);
+    optind = 0; /* glibc: a full reset, so options may follow the arguments */
     opterr = 0;
     *status = EXIT_OK;
     while ((c = getopt_long(argc, argv, "o:h", all, NULL)) != -1) {
-        switch (c) {
-        case 'h':
+        if (c == 'h') {
             cmd_help(e, stdout);
             return -1;
-        case 'o':
-            opts->output = optarg;
-            break;
-        case OPT_FORMAT:
-            if (out_format_parse(optarg, &opts->format) != 0) {
-                *status = cmd_usage_error(e, "--format must be table, csv or json, got '%s'",
-                                          optarg);
+        }
+        if ((name = common_name(c, &bit)) != NULL) {
+            if (!(e->common & bit)) {
+                *status = cmd_usage_error(e, "%s does not take %s", e->name, name);
                 return -1;
             }
-            break;
-        case OPT_UNITS:
-            if (out_units_parse(optarg, &opts->units) != 0) {
-                *status = cmd_usage_error(e, "--units must be si or field, got '%s'", optarg);
+            if (common_opt(e, c, optarg, &call->opts, status) < 0)
                 return -1;
-            }
-            break;
-        case '?':
-        case ':':
-            if (optopt != 0 && optopt < CMD_OPT_BASE && optopt != '?')
-                *status = cmd_usage_error(e, "option -%c %s", optopt,
-                                          c == ':' ? "needs an argument" : "is unknown");
-            else
-                *status = cmd_usage_error(e, "option '%s' is unknown or needs an argument",
-                                          argv[optind - 1]);
+            call->given |= bit;
+        } else if (c == '?' || c == ':') {
+            *status = bad_option(e, c, argv[optind - 1]);
             return -1;
-        default:
-            if (fn == NULL || fn(c, optarg, ctx) != 0) {
-                *status = EXIT_USAGE;
-                return -1;
-            }
+        } else if (e->opt == NULL || e->opt(c, optarg, ctx) != 0) {
+            *status = EXIT_USAGE;
+            return -1;
         }
     }
     npos = argc - optind;
@@ -289,5 +372,25 @@ int cmd_parse(const struct cmd_entry *e, int argc, char **argv, const struct opt
                                   e->min_args == 1 ? "" : "s", npos);
         return -1;
     }
-    return optind;
+    call->nargs = npos;
+    call->args = argv + optind;
+    return 0;
+}
+
+int cmd_dispatch(const struct cmd_entry *e, int argc, char **argv)
+{
+    struct cmd_call call;
+    void *ctx = NULL;
+    int status;
+
+    if (e->ctx_size > 0 && (ctx = calloc(1, e->ctx_size)) == NULL) {
+        fputs("bendrig: out of memory\n", stderr);
+        return EXIT_SYSTEM;
+    }
+    if (e->ctx_init != NULL)
+        e->ctx_init(ctx);
+    if (cmd_parse(e, argc, argv, ctx, &call, &status) == 0)
+        status = e->run(&call);
+    free(ctx);
+    return status;
 }

@@ -27,13 +27,41 @@ struct cmd_opts {
 /* Called for each command-specific option; return 0, or -1 after printing why. */
 typedef int (*cmd_opt_fn)(int key, const char *arg, void *ctx);
 
+/* The common options a command honours (struct cmd_entry.common); --help always applies. */
+enum {
+    CMD_FORMAT = 1 << 0, /* --format table|csv|json */
+    CMD_UNITS = 1 << 1,  /* --units si|field */
+    CMD_OUTPUT = 1 << 2, /* -o FILE (or DIR) */
+    CMD_COMMON_ALL = CMD_FORMAT | CMD_UNITS | CMD_OUTPUT
+};
+
+/* One parsed command line, handed to the command's run(). */
+struct cmd_call {
+    const struct cmd_entry *entry;
+    struct cmd_opts opts; /* the common options (opts.format defaults to entry->format) */
+    unsigned given;       /* the common options on the command line (CMD_FORMAT, ...) */
+    int nargs;            /* positional arguments, within the entry's min_args..max_args */
+    char **args;          /* nargs positional arguments */
+    void *ctx;            /* the command's options: ctx_size bytes set by ctx_init and opt */
+};
+
+/*
+ * A command: its help, and the options it takes, as a template the command
+ * layer parses before run() (tmux's args_parse from the entry's template).
+ */
 struct cmd_entry {
     const char *name;
     const char *summary; /* one line for `bendrig --help` */
     const char *usage;   /* arguments after the command name */
     const char *help;    /* option lines for `bendrig help NAME` */
     int min_args, max_args;
-    int (*run)(int argc, char **argv); /* argv[0] is the command name */
+    const struct option *longopts; /* the command's own options ({0}-terminated), NULL = none */
+    cmd_opt_fn opt;                /* called for each of them with ctx */
+    size_t ctx_size;               /* size of the command's option struct (0 = none) */
+    void (*ctx_init)(void *ctx);   /* its defaults; NULL = all zero */
+    unsigned common;               /* the common options it honours (CMD_FORMAT, ...) */
+    enum out_format format;        /* default --format */
+    int (*run)(const struct cmd_call *c);
 };
 
 /* NULL-terminated table of every command, in help order. */
@@ -47,14 +75,18 @@ const char *cmd_nearest(const char *name);
 void cmd_help(const struct cmd_entry *e, FILE *fp);
 
 /*
- * Parse argv for command e: the common options (--format, --units, -o,
- * --help) plus extra (a {0}-terminated getopt_long table whose keys are
- * passed to fn).  Checks the positional count against e's table entry.
- * Returns the index of the first positional argument, or -1 with the
- * returned status in *status (EXIT_USAGE, or EXIT_OK after --help).
+ * Parse argv (argv[0] is the command name) for command e into c: the
+ * common options e honours (another common option is a usage error, exit
+ * 2), --help, and e's own options (e->longopts, passed to e->opt with ctx,
+ * which the caller set up with e->ctx_init).  Checks the positional count.
+ * Returns 0, or -1 with the status in *status (EXIT_USAGE, or EXIT_OK
+ * after --help).
  */
-int cmd_parse(const struct cmd_entry *e, int argc, char **argv, const struct option *extra,
-              cmd_opt_fn fn, void *ctx, struct cmd_opts *opts, int *status);
+int cmd_parse(const struct cmd_entry *e, int argc, char **argv, void *ctx, struct cmd_call *c,
+              int *status);
+
+/* Parse argv for e (argv[0] its name), then run it; returns the exit status. */
+int cmd_dispatch(const struct cmd_entry *e, int argc, char **argv);
 
 /* Print a usage error for e ("bendrig: MSG" then the usage line); returns EXIT_USAGE. */
 int cmd_usage_error(const struct cmd_entry *e, const char *fmt, ...)
@@ -85,13 +117,21 @@ int cmd_model_arg(const struct cmd_entry *e, const char *arg, enum drag_model *m
 /*
  * The options of the commands that draw a design (layout, report, design):
  * --model M, --circulation, --no-circulation.  Pass cmd_render_longopts and
- * cmd_render_opt to cmd_parse with a struct cmd_render as the context.
+ * cmd_render_opt as a command entry's longopts and opt, with a struct cmd_render as ctx
+ * (or CMD_RENDER_LONGOPTS in a table of its own, keys >= CMD_RENDER_OPT to cmd_render_opt).
  */
 struct cmd_render {
     const struct cmd_entry *entry; /* for usage errors */
     enum drag_model model;         /* default DRAG_SOFT_STRING */
     int circulation;               /* -1 = the design's lab.circulation, else the option */
 };
+#define CMD_RENDER_OPT (CMD_OPT_BASE + 100)
+#define CMD_RENDER_LONGOPTS                                                                        \
+    {"model", required_argument, NULL, CMD_RENDER_OPT},                                            \
+        {"circulation", no_argument, NULL, CMD_RENDER_OPT + 1},                                    \
+    {                                                                                              \
+        "no-circulation", no_argument, NULL, CMD_RENDER_OPT + 2                                    \
+    }
 extern const struct option cmd_render_longopts[];
 int cmd_render_opt(int key, const char *arg, void *ctx);
 
@@ -121,12 +161,14 @@ struct survey *cmd_survey_load_opts(const char *path, const struct survey_opts *
 #define CMD_SURVEY_LONGOPTS                                                                        \
     {"columns", required_argument, NULL, CMD_SURVEY_OPT},                                          \
         {"grid-convergence", required_argument, NULL, CMD_SURVEY_OPT + 1},                         \
-        {"trajectory", required_argument, NULL, CMD_SURVEY_OPT + 2}
+    {                                                                                              \
+        "trajectory", required_argument, NULL, CMD_SURVEY_OPT + 2                                  \
+    }
 #define CMD_SURVEY_HELP                                                                            \
-    "  --columns SPEC        name columns the reader does not know, e.g.\n"                       \
-    "                        md=DEPTH,inc=DEVI,azi=AZIM (also tvd, north, east)\n"                \
+    "  --columns SPEC        name columns the reader does not know, e.g.\n"                        \
+    "                        md=DEPTH,inc=DEVI,azi=AZIM (also tvd, north, east)\n"                 \
     "  --grid-convergence ANGLE  add to every azimuth (grid -> true; default: azimuths\n"          \
-    "                        are used as given)\n"                                                \
+    "                        are used as given)\n"                                                 \
     "  --trajectory ID       WITSML: the trajectory's uid or name (when there are several)\n"
 int cmd_survey_opt(const struct cmd_entry *e, int key, const char *arg, struct survey_opts *so);
 

@@ -61,7 +61,7 @@ static int dispatch(int argc, char **argv)
         fputs("\nRun 'bendrig --help' for the list of commands.\n", stderr);
         return EXIT_USAGE;
     }
-    return e->run(argc - 1, argv + 1);
+    return cmd_dispatch(e, argc - 1, argv + 1);
 }
 
 int main(int argc, char **argv)

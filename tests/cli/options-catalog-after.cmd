@@ -1,0 +1,1 @@
+catalog drillpipe --format csv

@@ -1,0 +1,1 @@
+design ../../designs/c47-buildup.yaml --format json -o $TMP/D

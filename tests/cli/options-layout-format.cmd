@@ -1,0 +1,1 @@
+layout ../../designs/c47-buildup.yaml --format csv -o $TMP/l.pdf

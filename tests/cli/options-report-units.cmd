@@ -1,0 +1,1 @@
+report ../../designs/c47-buildup.yaml --units field -o $TMP/r.pdf

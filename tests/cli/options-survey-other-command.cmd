@@ -1,0 +1,1 @@
+survey ../../designs/c47-buildup-survey.csv --blocks
