@@ -1,1 +1,0 @@
-layout ../../designs/c47-buildup.yaml --format csv -o $TMP/l.pdf

@@ -1,0 +1,1 @@
+layout ../../designs/c47-buildup.yaml --units field -o $TMP/l.pdf
