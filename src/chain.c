@@ -20,8 +20,15 @@
  * rel_tol 1e-6 to 1e-10), and there rk8pd's large stability region pays for
  * its 13 stages: 222k right-hand sides per 60 s against 282k for rkck and
  * 304k for rkf45; in the stepwise thesis case it needs 72k against 99k
- * (rkck) and 128k (rkf45).  So rk8pd is the default; the others can be
- * chosen (`stepper:`, --stepper) for comparison (`bendrig bench`).
+ * (rkck) and 128k (rkf45).  So rk8pd is the explicit reference.
+ *
+ * But the stable step of 9.1 m joints is about 3 ms, and a 300 s trip of a
+ * field string is nearly quasi-static: the stiff axial waves carry almost
+ * no energy.  So there is also an implicit stepper, TR-BDF2 with O(n)
+ * tridiagonal Newton solves (see "Implicit stepper" below), whose step
+ * follows the load; and `auto`, the default, takes it when rk8pd would be
+ * slow (chain_cost_estimate > CHAIN_AUTO_SECONDS): below that the explicit
+ * reference costs little and keeps its 1e-8 per-step accuracy.
  */
 #include "chain.h"
 
@@ -79,7 +86,15 @@ struct chain_ws {
     gsl_odeiv2_system sys;
     gsl_odeiv2_driver *drv;
     enum chain_stepper drv_stepper;
+    enum chain_stepper stepper; /* the run's stepper (auto resolved) */
     unsigned long evals;
+    /* implicit stepper (TR-BDF2), allocated by the first implicit run in one block imp */
+    double *imp;
+    double *m, *jl, *jd, *ju, *jv, *cp, *piv, *g, *dv; /* n each */
+    double *fn, *zg, *fg, *z1, *f1, *r, *e;            /* 2n each */
+    double rtol, atol;                                 /* the run's tolerances */
+    int fn_ok;                                         /* fn = F(t, y) of the current state */
+    unsigned long imp_rejected;
     int (*progress)(double frac, void *ctx);
     void *progress_ctx;
 };
@@ -88,8 +103,8 @@ static const char *const law_names[CHAIN_LAW_COUNT] = {
     "resisting", "coulomb", "stribeck", "viscous", "coulomb-viscous",
 };
 
-static const char *const stepper_names[CHAIN_STEPPER_COUNT] = {
-    "rkf45", "rkck", "rk8pd", "rk4", "msadams",
+const char *const chain_stepper_names[CHAIN_STEPPER_COUNT + 1] = {
+    "rkf45", "rkck", "rk8pd", "rk4", "msadams", "implicit", "auto", NULL,
 };
 
 const char *chain_law_name(enum chain_law law)
@@ -99,7 +114,7 @@ const char *chain_law_name(enum chain_law law)
 
 const char *chain_stepper_name(enum chain_stepper s)
 {
-    return (unsigned)s < CHAIN_STEPPER_COUNT ? stepper_names[s] : "?";
+    return (unsigned)s < CHAIN_STEPPER_COUNT ? chain_stepper_names[s] : "?";
 }
 
 int chain_law_parse(const char *s, enum chain_law *law)
@@ -119,7 +134,7 @@ int chain_stepper_parse(const char *s, enum chain_stepper *s_out)
     int i;
 
     for (i = 0; i < CHAIN_STEPPER_COUNT; i++)
-        if (strcmp(s, stepper_names[i]) == 0) {
+        if (strcmp(s, chain_stepper_names[i]) == 0) {
             *s_out = (enum chain_stepper)i;
             return 0;
         }
@@ -179,9 +194,9 @@ struct chain *chain_alloc(size_t n)
     c->t_end = NAN;
     c->output_interval = CHAIN_DEFAULT_OUTPUT;
     c->hold_interval = NAN;
-    c->rel_tol = CHAIN_DEFAULT_REL_TOL;
-    c->abs_tol = CHAIN_DEFAULT_ABS_TOL;
-    c->stepper = CHAIN_STEPPER_RK8PD;
+    c->rel_tol = NAN;
+    c->abs_tol = NAN;
+    c->stepper = CHAIN_STEPPER_AUTO;
     return c;
 }
 
@@ -403,7 +418,8 @@ int chain_validate(const struct chain *c, struct diag *d)
     if (!isnan(c->hold_interval) && !(c->hold_interval > 0 && isfinite(c->hold_interval)))
         return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "hold interval must be positive, got '%g'",
                         c->hold_interval);
-    if (!(c->rel_tol > 0 && c->rel_tol < 1) || !(c->abs_tol > 0) || !isfinite(c->abs_tol))
+    if ((!isnan(c->rel_tol) && !(c->rel_tol > 0 && c->rel_tol < 1)) ||
+        (!isnan(c->abs_tol) && !(c->abs_tol > 0 && isfinite(c->abs_tol))))
         return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                         "tolerances must be positive (relative below 1), got %g and %g", c->rel_tol,
                         c->abs_tol);
@@ -517,6 +533,7 @@ void chain_ws_free(struct chain_ws *w)
     free(w->F);
     free(w->y);
     free(w->xi);
+    free(w->imp);
     if (w->interp != NULL)
         gsl_interp_free(w->interp);
     if (w->acc != NULL)
@@ -659,27 +676,41 @@ static double stoch_xi(const struct chain_ws *w, size_t k, double t)
     return (1 - f) * w->xi[k * w->ns + j] + f * w->xi[k * w->ns + j + 1];
 }
 
-/* Friction force on block k (N, positive downward = resisting pull-out), thesis 4.1. */
-static inline double friction(const struct chain_ws *w, size_t k, double N, double v, double t)
+/*
+ * Friction force on block k (N, positive downward = resisting pull-out),
+ * thesis 4.1, and its partial derivatives *dN by the normal force and *dv by
+ * the velocity (for the implicit stepper's Jacobian; the explicit right-hand
+ * side inlines this and drops them).
+ */
+static inline double friction_d(const struct chain_ws *w, size_t k, double N, double v, double t,
+                                double *dN, double *dv)
 {
     const struct chain_friction *f = &w->fr;
-    double aN = fabs(N), dir, force, x;
+    double aN = fabs(N), sN = N < 0 ? -1.0 : 1.0, dir, ddir = 0, force, x, th, g = w->mu[k];
+    double dg = 0, lin = 0, e;
 
     switch (f->law) {
     case CHAIN_LAW_COULOMB:
         /* eq. (2) with sign(v) -> tanh(k v) (4.1.1); opposes the velocity */
-        dir = -tanh(f->k_tanh * v);
+        th = tanh(f->k_tanh * v);
+        dir = -th, ddir = -f->k_tanh * (1 - th * th);
         force = w->mu[k] * aN * dir;
         break;
     case CHAIN_LAW_STRIBECK:
         /* eq. (7): (Fc + (Fbreak - Fc) exp(-cv |v|)) sign(v) + f v, opposing the velocity */
-        dir = -tanh(f->k_tanh * v);
-        force = (w->mu[k] + (f->mu_break - w->mu[k]) * exp(-f->cv * fabs(v))) * aN * dir -
-                f->viscous * v;
+        th = tanh(f->k_tanh * v);
+        dir = -th, ddir = -f->k_tanh * (1 - th * th);
+        e = exp(-f->cv * fabs(v));
+        g = w->mu[k] + (f->mu_break - w->mu[k]) * e;
+        dg = -(f->mu_break - w->mu[k]) * f->cv * e * (v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0);
+        lin = -f->viscous;
+        force = g * aN * dir - f->viscous * v;
         break;
     case CHAIN_LAW_VISCOUS:
         /* eq. (5): F = k_v v */
-        dir = -tanh(f->k_tanh * v);
+        th = tanh(f->k_tanh * v);
+        dir = -th, ddir = -f->k_tanh * (1 - th * th);
+        g = 0, lin = -f->viscous;
         force = -f->viscous * v;
         break;
     case CHAIN_LAW_COULOMB_VISCOUS:
@@ -687,6 +718,7 @@ static inline double friction(const struct chain_ws *w, size_t k, double N, doub
            would always be -1; the saturation is meant) */
         x = f->k_sat * v;
         dir = -(x > 1 ? 1 : x < -1 ? -1 : x);
+        ddir = x > 1 || x < -1 ? 0 : -f->k_sat;
         force = w->mu[k] * aN * dir;
         break;
     case CHAIN_LAW_RESISTING:
@@ -697,9 +729,23 @@ static inline double friction(const struct chain_ws *w, size_t k, double N, doub
         break;
     }
     /* eq. (9): F_stoc = F_smooth + S(A, frq) */
-    if (w->ns > 0)
-        force += dir * f->stoch_amplitude * aN * stoch_xi(w, k, t);
+    if (w->ns > 0) {
+        double xi = stoch_xi(w, k, t);
+        force += dir * f->stoch_amplitude * aN * xi;
+        g += f->stoch_amplitude * xi;
+    }
+    /* force = g(v) |N| dir(v) + lin v */
+    *dN = g * sN * dir;
+    *dv = aN * (dg * dir + g * ddir) + lin;
     return force;
+}
+
+/* Friction force on block k (N), thesis 4.1 (friction_d without the derivatives). */
+static inline double friction(const struct chain_ws *w, size_t k, double N, double v, double t)
+{
+    double dN, dv;
+
+    return friction_d(w, k, N, v, t, &dN, &dv);
 }
 
 /* Accelerations from displacements u and velocities v with relative block travel b. */
@@ -836,39 +882,368 @@ static void record(struct chain_ws *w, struct chain_result *r, size_t i, double 
     }
 }
 
-/* (Re)create the GSL driver for the stepper and set tolerances and the first step. */
-static int setup_driver(const struct chain *c, struct chain_ws *w, struct diag *d)
+/* ---- Implicit stepper: TR-BDF2 ---- */
+
+/*
+ * TR-BDF2 (Bank, Coughran, Fichtner, Grosse, Rose and Smith 1985, IEEE
+ * Trans. Electron Devices 32:1992-2007; analysed, and given its embedded
+ * error estimate, by Hosea and Shampine 1996, "Analysis and implementation
+ * of TR-BDF2", Appl. Numer. Math. 20:21-37): a trapezoidal stage to
+ * t + gamma h, then a BDF2 stage to t + h, gamma = 2 - sqrt(2).  It is
+ * L-stable and second order, and one-step, so the stepwise jumps of bpos
+ * restart it for free.  Both stages solve z - d h F(t, z) = r, d = gamma/2.
+ * As a Runge-Kutta method c = (0, gamma, 1), A = [0; d d; w w d],
+ * b = (w, w, d), w = sqrt(2)/4; the third-order companion
+ * b^ = ((1 - w)/3, (3w + 1)/3, d/3) gives the local error estimate
+ * h (b - b^) . (f_n, f_gamma, f_n+1), filtered by (I - d h J)^-1 as in
+ * Hosea and Shampine (after Shampine 1980) so that stiff components do not
+ * force tiny steps.
+ *
+ * With y = (u, v) and F = (v, M^-1 f(t, u, v)) a stage gives u = r_u + d h v,
+ * and Newton's method on v alone solves
+ *     G(v) = M (v - r_v) - d h f(t, r_u + d h v, v) = 0,
+ *     G'   = M - d h df/dv - (d h)^2 df/du,
+ * df/dv diagonal (damping, friction), df/du tridiagonal (a block's springs
+ * and normal force involve only its neighbours), so each Newton iteration is
+ * one O(n) tridiagonal solve: the Thomas algorithm on a caller-owned
+ * workspace (gsl_linalg_solve_tridiag would allocate on every call), without
+ * pivoting, as G' is diagonally dominant for these chains (a zero pivot only
+ * rejects the step).  The step size is controlled on the positions and the
+ * top load, not the velocities: friction makes the velocities stiff, and the
+ * rig reads spring forces.
+ */
+#define TRBDF2_GAMMA 0.58578643762690495119 /* 2 - sqrt(2) */
+#define TRBDF2_D 0.29289321881345247560     /* gamma / 2 */
+#define TRBDF2_W 0.35355339059327376220     /* sqrt(2) / 4 */
+/* Most Newton iterations per stage before the step is retried shorter. */
+#define CHAIN_NEWTON_MAX 8
+/* Newton stops when its position update is below this fraction of the tolerance. */
+#define CHAIN_NEWTON_KAPPA 0.03
+/* Newton has failed when an update grows by more than this factor. */
+#define CHAIN_NEWTON_DIVERGE 2.0
+/* Step-size control: safety factor, largest growth and shrink per step. */
+#define CHAIN_STEP_SAFETY 0.9
+#define CHAIN_STEP_GROW 5.0
+#define CHAIN_STEP_SHRINK 0.2
+/* Smallest implicit step, relative to max(1 s, |t|). */
+#define CHAIN_STEP_MIN 1e-13
+
+/* Allocate the implicit stepper's arrays (once per workspace); 0 or -1. */
+static int imp_alloc(struct chain_ws *w)
 {
-    double wmax = 0, h0 = c->h_init;
+    double *p;
+    size_t n = w->n;
+
+    if (w->imp != NULL)
+        return 0;
+    p = w->imp = malloc(23 * n * sizeof *w->imp);
+    if (p == NULL)
+        return -1;
+    w->m = p, w->jl = p + n, w->jd = p + 2 * n, w->ju = p + 3 * n, w->jv = p + 4 * n;
+    w->cp = p + 5 * n, w->piv = p + 6 * n, w->g = p + 7 * n, w->dv = p + 8 * n;
+    p += 9 * n;
+    w->fn = p, w->zg = p + 2 * n, w->fg = p + 4 * n, w->z1 = p + 6 * n, w->f1 = p + 8 * n;
+    w->r = p + 10 * n, w->e = p + 12 * n;
+    return 0;
+}
+
+/*
+ * At the velocities in z[n..2n-1]: the positions z[0..n-1] = r_u + dh v, the
+ * Newton residual G (w->g) and the Jacobian df/du (w->jl, jd, ju: sub-,
+ * main and super-diagonal) and df/dv (w->jv) of the forces, eqs. (65)-(72).
+ */
+static void imp_system(struct chain_ws *w, double t, double b, double dh, const double *r,
+                       double *z)
+{
+    size_t k, n = w->n;
+    double *u = z, *v = z + n, *F = w->F;
+
+    for (k = 0; k < n; k++)
+        u[k] = r[k] + dh * v[k];
+    chain_spring_forces(w, u, b, F);
+    for (k = 0; k < n; k++) {
+        double Fm = k > 0 ? F[k - 1] : 0.0, Km = k > 0 ? w->K[k - 1] : 0.0, Kk = w->K[k];
+        double N = w->gs[k] - (F[k] + Fm) * w->sh[k], fN, fv;
+        double fr = friction_d(w, k, N, v[k], t, &fN, &fv);
+        double f = w->gc[k] + fr - (F[k] - Fm) * w->ch[k] - w->D[k] * v[k];
+        /* dN_k/du = -sh_k (dF_k/du + dF_k-1/du),
+           df_k/du = fN dN_k/du - ch_k (dF_k/du - dF_k-1/du) */
+        w->g[k] = w->m[k] * (v[k] - r[n + k]) - dh * f;
+        w->jl[k] = Km * (w->ch[k] - fN * w->sh[k]);
+        w->jd[k] = -fN * w->sh[k] * (Kk - Km) - w->ch[k] * (Kk + Km);
+        w->ju[k] = k + 1 < n ? Kk * (w->ch[k] + fN * w->sh[k]) : 0.0;
+        w->jv[k] = fv - w->D[k];
+    }
+    w->evals++;
+}
+
+/* Factor G' = M - dh J_v - dh^2 J_u (Thomas algorithm); 0, or -1 on a zero pivot. */
+static int imp_factor(struct chain_ws *w, double dh)
+{
+    double h2 = dh * dh, cprev = 0.0;
     size_t k;
 
-    /* shortest period: omega_k^2 ~ (K_k + K_{k-1}) / m_k */
+    for (k = 0; k < w->n; k++) {
+        double den = w->m[k] - dh * w->jv[k] - h2 * w->jd[k] + h2 * w->jl[k] * cprev;
+        if (!(fabs(den) > 0) || !isfinite(den))
+            return -1;
+        w->piv[k] = 1.0 / den;
+        cprev = w->cp[k] = -h2 * w->ju[k] * w->piv[k];
+    }
+    return 0;
+}
+
+/* Solve G' x = x in place with the factors of imp_factor. */
+static void imp_solve(const struct chain_ws *w, double dh, double *x)
+{
+    double h2 = dh * dh;
+    size_t k, n = w->n;
+
+    x[0] *= w->piv[0];
+    for (k = 1; k < n; k++)
+        x[k] = (x[k] + h2 * w->jl[k] * x[k - 1]) * w->piv[k];
+    for (k = n - 1; k-- > 0;)
+        x[k] -= w->cp[k] * x[k + 1];
+}
+
+/* Largest ratio of a position error e (m) to its tolerance at u, the top load's K e included. */
+static double imp_norm(const struct chain_ws *w, const double *e, const double *u, double b)
+{
+    size_t k, n = w->n;
+    double q = 0.0, F = w->F0[n - 1] + w->K[n - 1] * (u[n - 1] + b), qk;
+
+    for (k = 0; k < n; k++) {
+        qk = fabs(e[k]) / (w->atol + w->rtol * fabs(u[k]));
+        if (qk > q || isnan(qk))
+            q = qk;
+    }
+    qk = fabs(w->K[n - 1] * e[n - 1]) / (w->rtol * fabs(F) + w->atol * w->K[n - 1]);
+    return qk > q || isnan(qk) ? qk : q;
+}
+
+/* Solve the stage z - dh F(t, z) = r, Newton from the velocities in z; 0 or -1 (no convergence). */
+static int imp_stage(struct chain_ws *w, double t, double b, double dh, const double *r, double *z)
+{
+    size_t k, n = w->n;
+    double prev = HUGE_VAL, q;
+    int it;
+
+    for (it = 0; it < CHAIN_NEWTON_MAX; it++) {
+        imp_system(w, t, b, dh, r, z);
+        if (imp_factor(w, dh) != 0)
+            return -1;
+        for (k = 0; k < n; k++)
+            w->dv[k] = -w->g[k];
+        imp_solve(w, dh, w->dv);
+        for (k = 0; k < n; k++) {
+            z[n + k] += w->dv[k];
+            w->dv[k] *= dh; /* the position update */
+            z[k] += w->dv[k];
+        }
+        q = imp_norm(w, w->dv, z, b);
+        if (!isfinite(q) || (it > 0 && q > CHAIN_NEWTON_DIVERGE * prev))
+            return -1;
+        if (q <= CHAIN_NEWTON_KAPPA)
+            return 0;
+        prev = q;
+    }
+    return -1;
+}
+
+/* One TR-BDF2 step of h from (t, w->y) into w->z1, w->f1; *err = scaled error.  0 or -1. */
+static int imp_step(struct chain_ws *w, double t, double h, double *err)
+{
+    static const double E1 = (4 * TRBDF2_W - 1) / 3, E2 = -1.0 / 3, E3 = 2 * TRBDF2_D / 3;
+    size_t k, n = w->n;
+    double dh = TRBDF2_D * h, b1 = rhs_bpos(w, t + h), *e = w->e, *x = w->dv;
+    const double *y = w->y, *fn = w->fn;
+
+    /* stage 1, the trapezoidal rule to t + gamma h: z = y + d h (f_n + F(z)) */
+    for (k = 0; k < 2 * n; k++)
+        w->r[k] = y[k] + dh * fn[k];
+    memcpy(w->zg + n, y + n, n * sizeof *y);
+    if (imp_stage(w, t + TRBDF2_GAMMA * h, rhs_bpos(w, t + TRBDF2_GAMMA * h), dh, w->r, w->zg))
+        return -1;
+    for (k = 0; k < 2 * n; k++)
+        w->fg[k] = (w->zg[k] - w->r[k]) / dh;
+    /* stage 2, BDF2 to t + h: z = y + w h (f_n + f_gamma) + d h F(z); velocities extrapolated */
+    for (k = 0; k < 2 * n; k++)
+        w->r[k] = y[k] + TRBDF2_W * h * (fn[k] + w->fg[k]);
+    for (k = 0; k < n; k++)
+        w->z1[n + k] = y[n + k] + (w->zg[n + k] - y[n + k]) / TRBDF2_GAMMA;
+    if (imp_stage(w, t + h, b1, dh, w->r, w->z1))
+        return -1;
+    for (k = 0; k < 2 * n; k++)
+        w->f1[k] = (w->z1[k] - w->r[k]) / dh;
+    /* error estimate h (b - b^) f, then x = (I - d h J)^-1 e: with the last stage's factors,
+       G' x_v = M e_v + d h J_u e_u and x_u = e_u + d h x_v */
+    for (k = 0; k < 2 * n; k++)
+        e[k] = h * (E1 * fn[k] + E2 * w->fg[k] + E3 * w->f1[k]);
+    for (k = 0; k < n; k++)
+        x[k] = w->m[k] * e[n + k] + dh * ((k > 0 ? w->jl[k] * e[k - 1] : 0.0) + w->jd[k] * e[k] +
+                                          (k + 1 < n ? w->ju[k] * e[k + 1] : 0.0));
+    imp_solve(w, dh, x);
+    for (k = 0; k < n; k++)
+        e[k] += dh * x[k];
+    *err = imp_norm(w, e, w->z1, b1);
+    return 0;
+}
+
+/* Integrate w->y from *t to t1 exactly with TR-BDF2 steps, *h the next trial step. */
+static int imp_integrate(struct chain_ws *w, double *t, double t1, double *h, double *first,
+                         unsigned long *steps, struct diag *d)
+{
+    size_t n = w->n;
+
+    if (!w->fn_ok) {
+        rhs(*t, w->y, w->fn, w);
+        w->fn_ok = 1;
+    }
+    while (*t < t1) {
+        double hs = *h, err = HUGE_VAL, fac = CHAIN_STEP_SHRINK;
+        int clipped = *t + 1.01 * hs >= t1;
+        if (clipped)
+            hs = t1 - *t;
+        if (imp_step(w, *t, hs, &err) == 0)
+            fac = err > 0 ? CHAIN_STEP_SAFETY * pow(err, -1.0 / 3) : CHAIN_STEP_GROW;
+        fac = fac > CHAIN_STEP_GROW     ? CHAIN_STEP_GROW
+              : fac < CHAIN_STEP_SHRINK ? CHAIN_STEP_SHRINK
+                                        : fac;
+        if (!(err <= 1.0)) {
+            w->imp_rejected++;
+            *h = hs * fac;
+            if (*h < CHAIN_STEP_MIN * fmax(1.0, fabs(*t)))
+                return diag_set(d, EXIT_SYSTEM, NULL, 0, 0,
+                                "implicit integrator failed at t = %g s: step size underflow", *t);
+            continue;
+        }
+        memcpy(w->y, w->z1, 2 * n * sizeof *w->y);
+        memcpy(w->fn, w->f1, 2 * n * sizeof *w->fn);
+        *t = clipped ? t1 : *t + hs;
+        if (first != NULL && *first == 0)
+            *first = hs;
+        /* a step shortened to reach t1 does not shrink the step that was working */
+        if (!(clipped && fac >= 1 && hs * fac < *h))
+            *h = hs * fac;
+        if (++*steps > CHAIN_MAX_STEPS)
+            return diag_set(d, EXIT_SYSTEM, NULL, 0, 0,
+                            "integrator needs more than %lu steps (stopped at t = %g s)",
+                            CHAIN_MAX_STEPS, *t);
+    }
+    return 0;
+}
+
+/* Highest natural frequency estimate (rad/s): omega_k^2 ~ (K_k + K_k-1) / m_k. */
+static double omega_max(const struct chain *c)
+{
+    double wmax = 0;
+    size_t k;
+
     for (k = 0; k < c->n; k++) {
-        double K = w->K[k] + (k > 0 ? w->K[k - 1] : 0.0);
-        double om = sqrt(K * w->im[k]);
+        double K = c->block[k].spring + (k > 0 ? c->block[k - 1].spring : 0.0);
+        double om = sqrt(K / c->block[k].mass);
         if (om > wmax)
             wmax = om;
     }
-    if (h0 <= 0)
-        h0 = CHAIN_H0_FRACTION / wmax;
-    if (h0 > c->output_interval)
-        h0 = c->output_interval;
+    return wmax;
+}
+
+/*
+ * The cost model of chain_cost_estimate, fitted to `bendrig bench` on the
+ * reference machine.  Explicit: the stable step is about C / omega_max
+ * whatever the tolerance, so a run costs EVALS_PER_RAD right-hand sides per
+ * radian of the fastest mode, each CHAIN_COST_EVAL s per block.  Implicit:
+ * the step follows the load, not the joints, so a run costs a number of
+ * steps per output interval (continuous) or hold interval (stepwise: every
+ * jump of bpos restarts the step), each CHAIN_COST_STEP s per block.
+ */
+#define CHAIN_COST_EVAL 5e-9
+#define CHAIN_COST_STEP 1e-7
+#define CHAIN_COST_STEPS_OUTPUT 10.0
+#define CHAIN_COST_STEPS_HOLD 100.0
+
+double chain_cost_estimate(const struct chain *c, enum chain_stepper s)
+{
+    /* right-hand sides per radian of omega_max: measured on the bench field strings
+       (rk8pd 222k, rkck 282k, rkf45 304k per 60 s at omega_max 766 rad/s) */
+    static const double evals_per_rad[CHAIN_STEPPER_IMPLICIT] = {6.6, 6.1, 4.8, 6.6, 6.6};
+    double span = chain_t_end(c) - chain_t_start(c), n = (double)c->n, steps;
+
+    if (!(span > 0) || !isfinite(span) || c->n == 0)
+        return HUGE_VAL;
+    if (s == CHAIN_STEPPER_AUTO)
+        s = chain_stepper_resolve(c);
+    if ((unsigned)s < CHAIN_STEPPER_IMPLICIT)
+        return evals_per_rad[s] * span * omega_max(c) * n * CHAIN_COST_EVAL;
+    if (c->motion == CHAIN_MOTION_STEPWISE)
+        steps = span /
+                (isfinite(c->hold_interval) && c->hold_interval > 0 ? c->hold_interval
+                                                                    : c->output_interval) *
+                CHAIN_COST_STEPS_HOLD;
+    else
+        steps = span / c->output_interval * CHAIN_COST_STEPS_OUTPUT;
+    return steps * n * CHAIN_COST_STEP;
+}
+
+enum chain_stepper chain_stepper_resolve(const struct chain *c)
+{
+    double ex;
+
+    if (c->stepper != CHAIN_STEPPER_AUTO)
+        return c->stepper;
+    /* the explicit reference solution when it is cheap; see the file comment */
+    ex = chain_cost_estimate(c, CHAIN_STEPPER_RK8PD);
+    return ex > CHAIN_AUTO_SECONDS && chain_cost_estimate(c, CHAIN_STEPPER_IMPLICIT) < ex
+               ? CHAIN_STEPPER_IMPLICIT
+               : CHAIN_STEPPER_RK8PD;
+}
+
+/*
+ * Set up the stepper chain_run uses (w->stepper): the GSL driver, or the
+ * implicit stepper's arrays; tolerances and the first trial step *h0.
+ */
+static int setup_driver(const struct chain *c, struct chain_ws *w, double *h0, struct diag *d)
+{
+    int imp;
+    size_t k;
+
+    w->stepper = chain_stepper_resolve(c);
+    imp = w->stepper == CHAIN_STEPPER_IMPLICIT;
+    w->rtol = !isnan(c->rel_tol) ? c->rel_tol
+              : imp              ? CHAIN_IMPLICIT_REL_TOL
+                                 : CHAIN_DEFAULT_REL_TOL;
+    w->atol = !isnan(c->abs_tol) ? c->abs_tol
+              : imp              ? CHAIN_IMPLICIT_ABS_TOL
+                                 : CHAIN_DEFAULT_ABS_TOL;
+    *h0 = c->h_init > 0 ? c->h_init : CHAIN_H0_FRACTION / omega_max(c);
+    if (*h0 > c->output_interval)
+        *h0 = c->output_interval;
     w->sys.function = rhs;
     w->sys.jacobian = NULL;
     w->sys.dimension = 2 * c->n;
     w->sys.params = w;
-    if (w->drv == NULL || w->drv_stepper != c->stepper) {
+    if (imp) {
+        if (imp_alloc(w) != 0)
+            return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        for (k = 0; k < c->n; k++)
+            w->m[k] = c->block[k].mass;
+        w->fn_ok = 0;
+        w->imp_rejected = 0;
+        return 0;
+    }
+    if (w->drv == NULL || w->drv_stepper != w->stepper) {
         if (w->drv != NULL)
             gsl_odeiv2_driver_free(w->drv);
-        w->drv = gsl_odeiv2_driver_alloc_y_new(&w->sys, stepper_type(c->stepper), h0, c->abs_tol,
-                                               c->rel_tol);
-        w->drv_stepper = c->stepper;
+        w->drv =
+            gsl_odeiv2_driver_alloc_y_new(&w->sys, stepper_type(w->stepper), *h0, w->atol, w->rtol);
+        w->drv_stepper = w->stepper;
         if (w->drv == NULL)
             return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
     }
-    if (gsl_odeiv2_control_init(w->drv->c, c->abs_tol, c->rel_tol, 1.0, 0.0) != GSL_SUCCESS ||
-        gsl_odeiv2_driver_reset_hstart(w->drv, h0) != GSL_SUCCESS)
+    if (gsl_odeiv2_control_init(w->drv->c, w->atol, w->rtol, 1.0, 0.0) != GSL_SUCCESS ||
+        gsl_odeiv2_driver_reset_hstart(w->drv, *h0) != GSL_SUCCESS)
         return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "cannot set up the integrator");
+    *h0 = w->drv->h;
     return 0;
 }
 
@@ -885,6 +1260,8 @@ static int integrate(struct chain_ws *w, double *t, double t1, double *h, double
 {
     double t0 = *t;
 
+    if (w->stepper == CHAIN_STEPPER_IMPLICIT)
+        return imp_integrate(w, t, t1, h, first, steps, d);
     while (*t < t1) {
         int status =
             gsl_odeiv2_evolve_apply(w->drv->e, w->drv->c, w->drv->s, &w->sys, t, t1, h, w->y);
@@ -914,7 +1291,7 @@ int chain_run(const struct chain *c, struct chain_ws *w, struct chain_result *r,
     n_out = output_count(c);
     if (r->n_blocks != n || r->cap < n_out || (c->store_blocks && r->u == NULL))
         return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "result was allocated for a different run");
-    if (setup_driver(c, w, d) != 0)
+    if (setup_driver(c, w, &h, d) != 0)
         return -1;
     t_start = chain_t_start(c);
     t_end = chain_t_end(c);
@@ -922,7 +1299,6 @@ int chain_run(const struct chain *c, struct chain_ws *w, struct chain_result *r,
     eps = CHAIN_TIME_EPS * hold;
     memset(w->y, 0, 2 * n * sizeof *w->y);
     t = t_start;
-    h = w->drv->h;
     r->n_out = n_out;
     for (i = 0; i < n_out; i++) {
         double t1 = output_time(c, i, n_out);
@@ -937,6 +1313,7 @@ int chain_run(const struct chain *c, struct chain_ws *w, struct chain_result *r,
                 else if (tg <= t1 + eps)
                     at_grid = 1;
                 w->b_held = source_bpos(w, t_start + (double)(j - 1) * hold) - w->bpos0;
+                w->fn_ok = 0; /* the implicit stepper's F(t, y) changes with b */
             }
             if (integrate(w, &t, tb, &h, at_grid && h_jump == 0 ? &h_jump : NULL, &steps, d))
                 return -1;
@@ -976,7 +1353,8 @@ int chain_run(const struct chain *c, struct chain_ws *w, struct chain_result *r,
     for (k = 0; k < n; k++)
         r->travel[k] = -w->y[k];
     r->steps = steps;
-    r->rejected = w->drv->e->failed_steps;
+    r->rejected = w->stepper == CHAIN_STEPPER_IMPLICIT ? w->imp_rejected : w->drv->e->failed_steps;
+    r->stepper = w->stepper;
     r->evals = w->evals;
     return 0;
 }

@@ -41,8 +41,12 @@
 #define CHAIN_MAX_OUTPUT 10000000L
 
 /* Defaults (documented in man/bendrig-design.5). */
-#define CHAIN_DEFAULT_REL_TOL 1e-8      /* relative error per step */
-#define CHAIN_DEFAULT_ABS_TOL 1e-10     /* m and m/s, absolute error per step */
+#define CHAIN_DEFAULT_REL_TOL 1e-8   /* explicit steppers: relative error per step */
+#define CHAIN_DEFAULT_ABS_TOL 1e-10  /* explicit steppers: m and m/s, absolute error per step */
+#define CHAIN_IMPLICIT_REL_TOL 1e-8  /* implicit: relative error per step (positions, top load) */
+#define CHAIN_IMPLICIT_ABS_TOL 1e-10 /* implicit: m, absolute position error per step */
+/* Automatic choice: the implicit stepper when rk8pd would take longer than this (s). */
+#define CHAIN_AUTO_SECONDS 1.0
 #define CHAIN_DEFAULT_OUTPUT 0.1        /* s, output interval (the thesis's dt) */
 #define CHAIN_DEFAULT_K_TANH 10000.0    /* s/m, sign(v) ~ tanh(k v) (listing's 10000) */
 #define CHAIN_DEFAULT_K_SAT 10000.0     /* s/m, saturation slope of eq. (6) */
@@ -124,15 +128,25 @@ enum chain_init {
     CHAIN_INIT_PRINTED_BUG, /* Appendix C's static_drag_force: denominators use incl_dlt(1) */
 };
 
-/* GSL odeiv2 stepper (see chain_stepper_name; the default, rk8pd, is justified in chain.c). */
+/*
+ * The integrator: a GSL odeiv2 explicit stepper, the O(n) implicit TR-BDF2
+ * of chain.c, or auto (the default): rk8pd unless its estimated cost
+ * (chain_cost_estimate) exceeds CHAIN_AUTO_SECONDS and the implicit one is
+ * cheaper.  The names are chain_stepper_names, in this order.
+ */
 enum chain_stepper {
     CHAIN_STEPPER_RKF45,
     CHAIN_STEPPER_RKCK,
     CHAIN_STEPPER_RK8PD,
     CHAIN_STEPPER_RK4,
     CHAIN_STEPPER_MSADAMS,
+    CHAIN_STEPPER_IMPLICIT,
+    CHAIN_STEPPER_AUTO,
     CHAIN_STEPPER_COUNT
 };
+
+/* Stepper names indexed by enum chain_stepper, NULL-terminated (key tables, messages). */
+extern const char *const chain_stepper_names[CHAIN_STEPPER_COUNT + 1];
 
 /* A chain and the run to make with it.  All SI. */
 struct chain {
@@ -149,8 +163,10 @@ struct chain {
     double hold_interval;    /* s, stepwise: bpos held over each such interval; NAN = output */
     const double *out_times; /* optional ascending output times (not owned); NULL = uniform */
     size_t n_out_times;
-    double rel_tol, abs_tol; /* per-step error tolerances (displacement m, velocity m/s) */
-    double h_init;           /* s, first trial step; 0 = automatic */
+    /* per-step error tolerances (displacement m, velocity m/s; the implicit stepper: positions
+       and the top load); NAN = the stepper's default (CHAIN_DEFAULT_*, CHAIN_IMPLICIT_*) */
+    double rel_tol, abs_tol;
+    double h_init; /* s, first trial step; 0 = automatic */
     enum chain_stepper stepper;
     int store_blocks; /* keep every block's u and v at each output time */
 };
@@ -171,6 +187,7 @@ struct chain_result {
     double hkl_static, hkl_peak, t_peak, hkl_end;
     double bpos_travel;                   /* m, block travel over the run */
     unsigned long steps, evals, rejected; /* integrator statistics */
+    enum chain_stepper stepper;           /* the stepper the run used (never auto) */
 };
 
 struct chain_ws;
@@ -206,6 +223,17 @@ const char *chain_stepper_name(enum chain_stepper s);
 /* Parse a law / stepper name; returns 0 or -1. */
 int chain_law_parse(const char *s, enum chain_law *law);
 int chain_stepper_parse(const char *s, enum chain_stepper *s_out);
+
+/*
+ * Estimated CPU time (s, on the 2-core reference machine) of chain_run for c
+ * with stepper s (auto: the one chain_run would pick): the explicit step is
+ * bounded by the stiffest joint, the implicit one by the output and hold
+ * intervals.  A model fitted to `bendrig bench`, good to a factor of about 2;
+ * c need not be validated (returns HUGE_VAL for a chain with no finite span).
+ */
+double chain_cost_estimate(const struct chain *c, enum chain_stepper s);
+/* The stepper chain_run uses for c: c->stepper, or the automatic choice for auto. */
+enum chain_stepper chain_stepper_resolve(const struct chain *c);
 
 /* A workspace for chains of n blocks; NULL when out of memory.  Caller frees. */
 struct chain_ws *chain_ws_alloc(size_t n);

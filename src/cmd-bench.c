@@ -259,7 +259,7 @@ const struct cmd_entry cmd_bench_entry = {
             "joints of 5 in drillpipe pulled for 60 s; the cost column (microseconds per\n"
             "block per simulated second) stays flat when the cost grows linearly.\n\n"
             "options:\n"
-            "  --stepper NAME    rk8pd (default), rkf45, rkck, rk4, msadams\n"
+            "  --stepper NAME    auto (default), implicit, rk8pd, rkf45, rkck, rk4, msadams\n"
             "  --max-blocks N    skip field strings longer than N joints (default 5000)\n"
             "  --repeat N        runs of the thesis case to average (default 20)\n",
     .min_args = 0,

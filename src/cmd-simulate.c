@@ -290,7 +290,7 @@ const struct cmd_entry cmd_simulate_entry = {
             "  --blocks          add each block's displacement x and velocity v\n"
             "  --field           simulate the field string, one block per joint\n"
             "  --joint LENGTH    joint length of the field chain (default 9.1 m)\n"
-            "  --stepper NAME    GSL stepper: rk8pd (default), rkf45, rkck, rk4, msadams\n"
+            "  --stepper NAME    auto (default), implicit, rk8pd, rkf45, rkck, rk4, msadams\n"
             "  --compare LOG     run with the rig log's block position and compare loads\n",
     .min_args = 1,
     .max_args = 1,

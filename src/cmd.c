@@ -153,7 +153,10 @@ int cmd_stepper_arg(const struct cmd_entry *e, const char *arg, int *stepper)
     enum chain_stepper st;
 
     if (chain_stepper_parse(arg, &st) != 0) {
-        cmd_usage_error(e, "--stepper must be rk8pd, rkf45, rkck, rk4 or msadams, got '%s'", arg);
+        cmd_usage_error(e,
+                        "--stepper must be auto, implicit, rk8pd, rkf45, rkck, rk4 or msadams, "
+                        "got '%s'",
+                        arg);
         return -1;
     }
     *stepper = (int)st;

@@ -325,10 +325,9 @@ static int h_tolerance(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *
 
 static int h_stepper(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 {
-    static const char *const names[] = {"rkf45", "rkck", "rk8pd", "rk4", "msadams", NULL};
     int st;
 
-    if (yamldoc_enum(y, v, "stepper", names, &st, d) < 0)
+    if (yamldoc_enum(y, v, "stepper", chain_stepper_names, &st, d) < 0)
         return -1;
     ((struct ctx *)c)->s->run.stepper = (enum chain_stepper)st;
     return 0;

@@ -540,12 +540,156 @@ static void test_rerun(void)
     chain_free(c);
 }
 
-/* Steppers: every GSL stepper gives the converged thesis numbers. */
+/* Run c with stepper s; NULL on error (a failed check). */
+static struct chain_result *run_with(struct chain *c, enum chain_stepper s, const char *what)
+{
+    char msg[300];
+
+    c->stepper = s;
+    snprintf(msg, sizeof msg, "%s, %s", what, chain_stepper_name(s));
+    return run(c, msg);
+}
+
+/* Implicit against rk8pd (tolerance 1e-8, converged to 0.01 N: test_steppers): static,
+   peak and end HKL within tol N; 1 when all three agree. */
+static int same_hkl(const struct chain_result *imp, const struct chain_result *ref, double tol,
+                    const char *what)
+{
+    char msg[300];
+
+    snprintf(msg, sizeof msg,
+             "%s: implicit static, peak and end HKL within %g N of rk8pd (%+.4f, %+.4f, %+.4f N)",
+             what, tol, imp->hkl_static - ref->hkl_static, imp->hkl_peak - ref->hkl_peak,
+             imp->hkl_end - ref->hkl_end);
+    return test_ok(fabs(imp->hkl_static - ref->hkl_static) <= tol &&
+                       fabs(imp->hkl_peak - ref->hkl_peak) <= tol &&
+                       fabs(imp->hkl_end - ref->hkl_end) <= tol,
+                   msg);
+}
+
+/* Issue 19: the thesis chain with the implicit stepper, stepwise and continuous, within
+   0.05 N of rk8pd and of the converged stepwise values of test_stepwise. */
+static void test_implicit(void)
+{
+    enum chain_motion m;
+
+    for (m = CHAIN_MOTION_CONTINUOUS; m <= CHAIN_MOTION_STEPWISE; m++) {
+        struct chain *c = thesis_chain(m);
+        const char *what = m == CHAIN_MOTION_STEPWISE ? "thesis stepwise" : "thesis continuous";
+        struct chain_result *ref = run_with(c, CHAIN_STEPPER_RK8PD, what);
+        struct chain_result *imp = run_with(c, CHAIN_STEPPER_IMPLICIT, what);
+        if (ref != NULL && imp != NULL) {
+            same_hkl(imp, ref, 0.05, what);
+            test_ok(imp->stepper == CHAIN_STEPPER_IMPLICIT, "the run says it used implicit");
+            test_abs(imp->travel[0] * 1e3, ref->travel[0] * 1e3, 0.001,
+                     "implicit: block 1 travel within 1 um of rk8pd");
+        }
+        if (imp != NULL && m == CHAIN_MOTION_STEPWISE) {
+            test_abs(imp->hkl_peak, 5046.53, 0.05, "implicit stepwise: maximum 5046.53 N");
+            test_abs(imp->hkl_end, 5042.26, 0.05, "implicit stepwise: 5042.26 N at 30 s");
+            test_abs(imp->t_peak, 13.1, 1e-9, "implicit stepwise: maximum at 13.1 s");
+        }
+        chain_result_free(ref);
+        chain_result_free(imp);
+        chain_free(c);
+    }
+}
+
+/*
+ * Every friction law with the implicit stepper, stepwise and continuous: the same HKL as
+ * rk8pd within 0.05 N, and the stiff smoothed laws (tanh slope 10000 s/m: the friction's
+ * velocity derivative mu |N| k, about 2e6 N*s/m, is 6000 times the damping) in fewer steps
+ * than rk8pd.  Stribeck, continuous, is stick-slip: its negative slope (mu_break - mu) cv
+ * |N| exp(-cv |v|), about 6000 N*s/m at |N| ~ 850 N, beats the 350 N*s/m of damping, so the
+ * sliding is unstable and any integration error grows about e-fold per second (measured:
+ * 1e-5 N at 12 s, 3 N at 30 s at the default tolerance); there the implicit run needs
+ * relative tolerance 1e-12 to stay within 0.05 N (rk8pd's step is bounded by the tanh
+ * stiffness and far below its tolerance: its result is the same from 1e-8 to 1e-12).
+ */
+static void test_implicit_laws(void)
+{
+    enum chain_law law;
+    enum chain_motion m;
+
+    for (law = 0; law < CHAIN_LAW_COUNT; law++)
+        for (m = CHAIN_MOTION_CONTINUOUS; m <= CHAIN_MOTION_STEPWISE; m++) {
+            struct chain *c = thesis_chain(m);
+            struct chain_result *ref, *imp;
+            char what[200];
+            c->friction.law = law;
+            c->friction.mu_break = 0.35; /* stribeck */
+            c->friction.viscous = law == CHAIN_LAW_VISCOUS ? 500 : 50;
+            snprintf(what, sizeof what, "%s, %s", chain_law_name(law),
+                     m == CHAIN_MOTION_STEPWISE ? "stepwise" : "continuous");
+            ref = run_with(c, CHAIN_STEPPER_RK8PD, what);
+            imp = run_with(c, CHAIN_STEPPER_IMPLICIT, what);
+            if (ref != NULL && imp != NULL && law != CHAIN_LAW_RESISTING &&
+                law != CHAIN_LAW_VISCOUS) {
+                char msg[300];
+                snprintf(msg, sizeof msg, "%s: implicit does not crawl (%lu steps, rk8pd %lu)",
+                         what, imp->steps, ref->steps);
+                test_ok(imp->steps < ref->steps, msg);
+            }
+            if (law == CHAIN_LAW_STRIBECK && m == CHAIN_MOTION_CONTINUOUS) {
+                chain_result_free(imp);
+                c->rel_tol = 1e-12, c->abs_tol = 1e-14; /* stick-slip, see above */
+                imp = run_with(c, CHAIN_STEPPER_IMPLICIT, what);
+            }
+            if (ref != NULL && imp != NULL)
+                same_hkl(imp, ref, 0.05, what);
+            chain_result_free(ref);
+            chain_result_free(imp);
+            chain_free(c);
+        }
+}
+
+/* Issue 19, scaled down: a field string of 100 joints of 9.1 m (5 in drillpipe, 3 deg/30 m
+   build to 60 deg), pulled for 20 s: the implicit HKL within 0.1 % of rk8pd at every output
+   time, in far fewer steps (rk8pd's step is bounded by the 1100 rad/s axial mode). */
+static void test_implicit_field(void)
+{
+    struct chain *c = chain_alloc(100);
+    struct chain_result *ref, *imp;
+    double td = 100 * 9.1, K = 2.07e11 * 3.41e-3 / 9.1, worst = 0;
+    size_t k, i;
+    char what[200];
+
+    for (k = 0; k < 100; k++) {
+        double top = td - (double)(k + 1) * 9.1, bot = td - (double)k * 9.1;
+        double it = top <= 0.3 * td ? 0 : fmin((top - 0.3 * td) * 0.1, 60) * 3.14159265 / 180;
+        double ib = bot <= 0.3 * td ? 0 : fmin((bot - 0.3 * td) * 0.1, 60) * 3.14159265 / 180;
+        c->block[k] = (struct chain_block){29.02 * 9.1, 0.5 * (it + ib), ib - it, K, 1000, NAN};
+    }
+    c->friction.mu = 0.25;
+    c->buoyancy = 0.85;
+    c->bpos.profile = (struct chain_profile){1, 3, 0.05, 0, 20};
+    ref = run_with(c, CHAIN_STEPPER_RK8PD, "field string, 100 joints");
+    imp = run_with(c, CHAIN_STEPPER_IMPLICIT, "field string, 100 joints");
+    if (ref != NULL && imp != NULL) {
+        for (i = 0; i < ref->n_out; i++)
+            worst = fmax(worst, fabs(imp->hkl[i] - ref->hkl[i]) / ref->hkl[i]);
+        snprintf(what, sizeof what,
+                 "field string: implicit HKL within 0.1 %% of rk8pd at every output time "
+                 "(worst %.2g %%)",
+                 worst * 100);
+        test_ok(imp->n_out == ref->n_out && worst < 1e-3, what);
+        snprintf(what, sizeof what, "field string: implicit %lu steps, rk8pd %lu", imp->steps,
+                 ref->steps);
+        test_ok(imp->steps * 2 < ref->steps, what);
+    }
+    chain_result_free(ref);
+    chain_result_free(imp);
+    chain_free(c);
+}
+
+/* Steppers: every GSL stepper, and auto (rk8pd here), gives the converged thesis numbers. */
 static void test_steppers(void)
 {
     enum chain_stepper s;
 
     for (s = 0; s < CHAIN_STEPPER_COUNT; s++) {
+        if (s == CHAIN_STEPPER_IMPLICIT)
+            continue; /* test_implicit: its own tolerance */
         struct chain *c = thesis_chain(CHAIN_MOTION_STEPWISE);
         struct chain_result *r;
         char what[128];
@@ -553,6 +697,9 @@ static void test_steppers(void)
         r = run(c, chain_stepper_name(s));
         snprintf(what, sizeof what, "%s: stepwise maximum 5046.53 N", chain_stepper_name(s));
         test_abs(r != NULL ? r->hkl_peak : NAN, 5046.53, 0.02, what);
+        if (s == CHAIN_STEPPER_AUTO)
+            test_ok(r != NULL && r->stepper == CHAIN_STEPPER_RK8PD,
+                    "auto: the 4-block thesis chain is cheap, so rk8pd");
         chain_result_free(r);
         chain_free(c);
     }
@@ -692,6 +839,9 @@ int main(void)
     test_sampled();
     test_rerun();
     test_steppers();
+    test_implicit();
+    test_implicit_laws();
+    test_implicit_field();
     test_errors();
     test_progress();
     return test_done();

@@ -1,0 +1,1 @@
+simulate ../../designs/thesis-chain.yaml --stepper implicit --format json

@@ -1,0 +1,1 @@
+simulate sim/implicit.yaml --format json
