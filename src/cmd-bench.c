@@ -133,13 +133,8 @@ static double cpu_now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* The defaults of the command's options. */
-static void bench_init(void *ctx)
-{
-    static const struct bench_opts def = {-1, 5000, 20};
-
-    *(struct bench_opts *)ctx = def;
-}
+/* The defaults of the command's options (copied into its context before parsing). */
+static const struct bench_opts bench_default = {-1, 5000, 20};
 
 static const struct option bench_longopts[] = {
     {"stepper", required_argument, NULL, OPT_STEPPER},
@@ -267,7 +262,7 @@ const struct cmd_entry cmd_bench_entry = {
     .longopts = bench_longopts,
     .opt = opt_fn,
     .ctx_size = sizeof(struct bench_opts),
-    .ctx_init = bench_init,
+    .ctx_default = &bench_default,
     .common = CMD_FORMAT | CMD_OUTPUT,
     .format = OUT_TABLE,
     .run = run,

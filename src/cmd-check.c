@@ -258,11 +258,8 @@ int check_write(FILE *fp, const struct scale_result *r, const struct check_resul
     return 0;
 }
 
-/* The default of --model. */
-static void check_init(void *ctx)
-{
-    *(enum drag_model *)ctx = DRAG_SOFT_STRING;
-}
+/* The defaults of the command's options (copied into its context before parsing). */
+static const enum drag_model check_default = DRAG_SOFT_STRING;
 
 /* Load, size, check, write; exit 1 when no pair passes. */
 static int run(const struct cmd_call *call)
@@ -314,7 +311,7 @@ const struct cmd_entry cmd_check_entry = {
     .longopts = check_longopts,
     .opt = check_opt,
     .ctx_size = sizeof(enum drag_model),
-    .ctx_init = check_init,
+    .ctx_default = &check_default,
     .common = CMD_COMMON_ALL,
     .format = OUT_TABLE,
     .run = run,

@@ -5,8 +5,8 @@
  * check.txt, and hkl.csv when the design has a simulation block.  Every
  * file is first written into a private staging directory inside DIR and
  * moved into place only when all of them are done and every target is known
- * to be replaceable (out_set), so a failure leaves DIR as it was.  Prints a short summary; the exit status is that of
- * `bendrig check` (1 when no pipe pair passes).
+ * to be replaceable (out_set), so a failure leaves DIR as it was.  Prints a short summary; the exit
+ * status is that of `bendrig check` (1 when no pipe pair passes).
  */
 #include <dirent.h>
 #include <errno.h>
@@ -208,15 +208,8 @@ static void summary(const struct job *rd, const struct out_set *o, enum unit_sys
         printf("%s %s/%s\n", i == 0 ? "wrote:      " : "            ", o->dir, o->name[i]);
 }
 
-/* The defaults of --model and --[no-]circulation. */
-static void render_init(void *ctx)
-{
-    struct cmd_render *r = ctx;
-
-    r->entry = &cmd_design_entry;
-    r->model = DRAG_SOFT_STRING;
-    r->circulation = -1;
-}
+/* The defaults of the command's options (copied into its context before parsing). */
+static const struct cmd_render render_default = {&cmd_design_entry, DRAG_SOFT_STRING, -1};
 
 /* Load once, run the whole job, write every file from its results, move them into place. */
 static int run(const struct cmd_call *c)
@@ -286,7 +279,7 @@ const struct cmd_entry cmd_design_entry = {
     .longopts = cmd_render_longopts,
     .opt = cmd_render_opt,
     .ctx_size = sizeof(struct cmd_render),
-    .ctx_init = render_init,
+    .ctx_default = &render_default,
     .common = CMD_OUTPUT | CMD_UNITS, /* the files have fixed formats: --format is refused */
     .format = OUT_TABLE,
     .run = run,

@@ -337,13 +337,8 @@ static void json_compare(FILE *fp, const struct result (*r)[3], int n, const str
     json_obj_end(&j);
 }
 
-/* The defaults of the command's options. */
-static void drag_init(void *ctx)
-{
-    static const struct drag_args def = {DRAG_SOFT_STRING, DRAG_OUT, NULL, 0, 0, 0, 0, 0};
-
-    *(struct drag_args *)ctx = def;
-}
+/* The defaults of the command's options (copied into its context before parsing). */
+static const struct drag_args drag_default = {DRAG_SOFT_STRING, DRAG_OUT, NULL, 0, 0, 0, 0, 0};
 
 static const struct option drag_longopts[] = {
     {"model", required_argument, NULL, OPT_MODEL},
@@ -487,7 +482,7 @@ const struct cmd_entry cmd_drag_entry = {
     .longopts = drag_longopts,
     .opt = on_opt,
     .ctx_size = sizeof(struct drag_args),
-    .ctx_init = drag_init,
+    .ctx_default = &drag_default,
     .common = CMD_COMMON_ALL,
     .format = OUT_TABLE,
     .run = run,

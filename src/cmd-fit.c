@@ -296,13 +296,8 @@ static int print_table(FILE *fp, const char *design, size_t nlogs, const struct 
     return 0;
 }
 
-/* The defaults of the command's options. */
-static void fit_init(void *ctx)
-{
-    static const struct fit_cmd def = {0, NULL, 0.0, 1, NULL};
-
-    *(struct fit_cmd *)ctx = def;
-}
+/* The defaults of the command's options (copied into its context before parsing). */
+static const struct fit_cmd fit_default = {0, NULL, 0.0, 1, NULL};
 
 static const struct option fit_longopts[] = {
     {"static", no_argument, NULL, OPT_STATIC},
@@ -456,7 +451,7 @@ const struct cmd_entry cmd_fit_entry = {
     .longopts = fit_longopts,
     .opt = opt_fn,
     .ctx_size = sizeof(struct fit_cmd),
-    .ctx_init = fit_init,
+    .ctx_default = &fit_default,
     .common = CMD_COMMON_ALL,
     .format = OUT_TABLE,
     .run = run,

@@ -328,13 +328,9 @@ static int input_load(const char *path, struct flatten_args *a, struct flatten_i
     return 0;
 }
 
-/* The defaults of the command's options. */
-static void flatten_init(void *ctx)
-{
-    static const struct flatten_args def = {NULL, NAN, NAN, NAN, FLATTEN_UNROLL, NAN, NAN, 0, 0};
-
-    *(struct flatten_args *)ctx = def;
-}
+/* The defaults of the command's options (copied into its context before parsing). */
+static const struct flatten_args flatten_default = {NULL, NAN, NAN, NAN,
+                                                   FLATTEN_UNROLL, NAN, NAN, 0, 0};
 
 static const struct option flatten_longopts[] = {
     {"md-unit", required_argument, NULL, OPT_MD_UNIT},
@@ -436,7 +432,7 @@ const struct cmd_entry cmd_flatten_entry = {
     .longopts = flatten_longopts,
     .opt = on_opt,
     .ctx_size = sizeof(struct flatten_args),
-    .ctx_init = flatten_init,
+    .ctx_default = &flatten_default,
     .common = CMD_COMMON_ALL,
     .format = OUT_TABLE,
     .run = run,

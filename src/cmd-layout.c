@@ -26,17 +26,9 @@ struct layout_args {
     int fgiven;
 };
 
-/* The defaults of layout's options. */
-static void layout_init(void *ctx)
-{
-    struct layout_args *a = ctx;
-
-    a->r.entry = &cmd_layout_entry;
-    a->r.model = DRAG_SOFT_STRING;
-    a->r.circulation = -1;
-    a->f = PAGE_PDF;
-    a->fgiven = 0;
-}
+/* The defaults of the command's options (copied into its context before parsing). */
+static const struct layout_args layout_default = {
+    {&cmd_layout_entry, DRAG_SOFT_STRING, -1}, PAGE_PDF, 0};
 
 /* Handle --format (the drawing's formats, not the tables' ones) and the render options. */
 static int layout_opt(int key, const char *arg, void *ctx)
@@ -106,7 +98,7 @@ const struct cmd_entry cmd_layout_entry = {
     .longopts = layout_longopts,
     .opt = layout_opt,
     .ctx_size = sizeof(struct layout_args),
-    .ctx_init = layout_init,
+    .ctx_default = &layout_default,
     .common = CMD_OUTPUT, /* its own --format takes the drawing's formats */
     .format = OUT_TABLE,
     .run = run,

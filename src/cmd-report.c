@@ -17,15 +17,8 @@
 
 extern const struct cmd_entry cmd_report_entry;
 
-/* The defaults of --model and --[no-]circulation. */
-static void render_init(void *ctx)
-{
-    struct cmd_render *r = ctx;
-
-    r->entry = &cmd_report_entry;
-    r->model = DRAG_SOFT_STRING;
-    r->circulation = -1;
-}
+/* The defaults of the command's options (copied into its context before parsing). */
+static const struct cmd_render render_default = {&cmd_report_entry, DRAG_SOFT_STRING, -1};
 
 /* Run the whole job and draw it. */
 static int run(const struct cmd_call *c)
@@ -66,7 +59,7 @@ const struct cmd_entry cmd_report_entry = {
     .longopts = cmd_render_longopts,
     .opt = cmd_render_opt,
     .ctx_size = sizeof(struct cmd_render),
-    .ctx_init = render_init,
+    .ctx_default = &render_default,
     .common = CMD_OUTPUT,
     .format = OUT_TABLE,
     .run = run,

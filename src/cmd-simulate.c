@@ -189,13 +189,8 @@ int simulate_write(FILE *fp, const struct chain_result *r, int blocks, enum out_
     return write_table(fp, r, blocks, u);
 }
 
-/* The defaults of simulate's options. */
-static void sim_init(void *ctx)
-{
-    static const struct sim_opts def = {0, 0, NAN, -1, NULL};
-
-    *(struct sim_opts *)ctx = def;
-}
+/* The defaults of the command's options (copied into its context before parsing). */
+static const struct sim_opts sim_default = {0, 0, NAN, -1, NULL};
 
 static const struct option sim_longopts[] = {
     {"blocks", no_argument, NULL, OPT_BLOCKS},
@@ -297,7 +292,7 @@ const struct cmd_entry cmd_simulate_entry = {
     .longopts = sim_longopts,
     .opt = opt_fn,
     .ctx_size = sizeof(struct sim_opts),
-    .ctx_init = sim_init,
+    .ctx_default = &sim_default,
     .common = CMD_COMMON_ALL,
     .format = OUT_CSV,
     .run = run,

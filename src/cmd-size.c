@@ -306,11 +306,8 @@ int size_write(FILE *fp, const struct scale_result *r, const char *name, enum dr
     return 0;
 }
 
-/* The default of --model. */
-static void size_init(void *ctx)
-{
-    *(enum drag_model *)ctx = DRAG_SOFT_STRING;
-}
+/* The defaults of the command's options (copied into its context before parsing). */
+static const enum drag_model size_default = DRAG_SOFT_STRING;
 
 /* Load the design, size it, write the result. */
 static int run(const struct cmd_call *c)
@@ -354,7 +351,7 @@ const struct cmd_entry cmd_size_entry = {
     .longopts = size_longopts,
     .opt = size_opt,
     .ctx_size = sizeof(enum drag_model),
-    .ctx_init = size_init,
+    .ctx_default = &size_default,
     .common = CMD_COMMON_ALL,
     .format = OUT_TABLE,
     .run = run,

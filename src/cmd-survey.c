@@ -43,13 +43,8 @@ static int on_opt(int key, const char *arg, void *ctx)
     return -1;
 }
 
-/* The defaults of the command's options. */
-static void survey_init(void *ctx)
-{
-    static const struct survey_args def = {{0}, NAN};
-
-    *(struct survey_args *)ctx = def;
-}
+/* The defaults of the command's options (copied into its context before parsing). */
+static const struct survey_args survey_default = {{0}, NAN};
 
 static const struct option survey_longopts[] = {
     {"md-unit", required_argument, NULL, OPT_MD_UNIT},
@@ -221,7 +216,7 @@ const struct cmd_entry cmd_survey_entry = {
     .longopts = survey_longopts,
     .opt = on_opt,
     .ctx_size = sizeof(struct survey_args),
-    .ctx_init = survey_init,
+    .ctx_default = &survey_default,
     .common = CMD_COMMON_ALL,
     .format = OUT_TABLE,
     .run = run,

@@ -390,8 +390,8 @@ int cmd_dispatch(const struct cmd_entry *e, int argc, char **argv)
         fputs("bendrig: out of memory\n", stderr);
         return EXIT_SYSTEM;
     }
-    if (e->ctx_init != NULL)
-        e->ctx_init(ctx);
+    if (e->ctx_default != NULL)
+        memcpy(ctx, e->ctx_default, e->ctx_size);
     if (cmd_parse(e, argc, argv, ctx, &call, &status) == 0)
         status = e->run(&call);
     free(ctx);

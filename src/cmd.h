@@ -42,7 +42,7 @@ struct cmd_call {
     unsigned given;       /* the common options on the command line (CMD_FORMAT, ...) */
     int nargs;            /* positional arguments, within the entry's min_args..max_args */
     char **args;          /* nargs positional arguments */
-    void *ctx;            /* the command's options: ctx_size bytes set by ctx_init and opt */
+    void *ctx;            /* the command's options: ctx_default, then set by opt */
 };
 
 /*
@@ -58,7 +58,7 @@ struct cmd_entry {
     const struct option *longopts; /* the command's own options ({0}-terminated), NULL = none */
     cmd_opt_fn opt;                /* called for each of them with ctx */
     size_t ctx_size;               /* size of the command's option struct (0 = none) */
-    void (*ctx_init)(void *ctx);   /* its defaults; NULL = all zero */
+    const void *ctx_default;       /* ctx_size bytes of its defaults; NULL = all zero */
     unsigned common;               /* the common options it honours (CMD_FORMAT, ...) */
     enum out_format format;        /* default --format */
     int (*run)(const struct cmd_call *c);
@@ -78,7 +78,7 @@ void cmd_help(const struct cmd_entry *e, FILE *fp);
  * Parse argv (argv[0] is the command name) for command e into c: the
  * common options e honours (another common option is a usage error, exit
  * 2), --help, and e's own options (e->longopts, passed to e->opt with ctx,
- * which the caller set up with e->ctx_init).  Checks the positional count.
+ * which the caller set up from e->ctx_default).  Checks the positional count.
  * Returns 0, or -1 with the status in *status (EXIT_USAGE, or EXIT_OK
  * after --help).
  */
