@@ -35,5 +35,10 @@ lab:
   chain_pipes: [2-3/8 DP 4.85, 2-7/8 DP 6.85, 3-1/2 DP 9.50, 4 DP 11.85, 4-1/2 DP 13.75]
   # Appendix D hangs the counterweight over one fixed pulley and uses g = 9.8.
   counterweight: { rigging: fixed-pulley, max_mass: 500 kg, gravity: 9.8 m/s^2 }
+  # Soft-string puts 3 of the 24 survey intervals on the low side (the drop
+  # at 1024.7-1079.8 m and 1353.6-1381.2 m MD): 12.4 % of the section, above
+  # the default 10 %.  The bent pipe keeps that shape, so the lab chain rides
+  # low there too; allowed here, and `check` says WARN.
+  low_side_max: 0.15
 
 catalog: drillpipe

@@ -34,6 +34,19 @@ const char *pipe_kind_name(enum pipe_kind k)
     return kind_names[k];
 }
 
+double catalog_api_drift(double od, double id)
+{
+    double in = 0.0254, size = isnan(od) ? id : od;
+
+    /* API Spec 5CT drift mandrel: 1/8 in under the ID below 9-5/8 in casing,
+       5/32 in for 9-5/8 to 13-3/8 in, 3/16 in above */
+    if (size < 9.625 * in)
+        return id - in / 8;
+    if (size <= 13.375 * in)
+        return id - 5 * in / 32;
+    return id - 3 * in / 16;
+}
+
 void pipe_derive(struct pipe *p)
 {
     /* Annulus of a thick-walled tube: A = pi/4 (D^2 - d^2), I = pi/64 (D^4 - d^4). */
@@ -127,6 +140,11 @@ static int h_tj(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
                     &((struct entry_ctx *)ctx)->p->tool_joint_od, d);
 }
 
+static int h_drift(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return positive(y, v, "drift", UNIT_LENGTH, &((struct entry_ctx *)ctx)->p->drift, d);
+}
+
 static int h_grade(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
 {
     struct entry_ctx *e = ctx;
@@ -144,6 +162,7 @@ static const struct yamldoc_key entry_keys[] = {
     YAMLDOC_KEY("youngs_modulus", YAML_SCALAR_NODE, h_youngs, 0),
     YAMLDOC_KEY("yield_strength", YAML_SCALAR_NODE, h_yield, 0),
     YAMLDOC_KEY("tool_joint_od", YAML_SCALAR_NODE, h_tj, 0),
+    YAMLDOC_KEY("drift", YAML_SCALAR_NODE, h_drift, 0),
     YAMLDOC_KEY("grade", YAML_SCALAR_NODE, h_grade, 0),
     YAMLDOC_KEY("note", YAML_SCALAR_NODE, NULL, 0),
     YAMLDOC_END,
@@ -185,13 +204,19 @@ static int h_pipes(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
                 return yamldoc_error(y, key, d, "duplicate pipe id '%s'", p->name);
         p->od = p->id = NAN;
         p->nominal_weight = p->mass = p->area = p->inertia = NAN;
-        p->youngs_modulus = p->yield_strength = p->tool_joint_od = NAN;
+        p->youngs_modulus = p->yield_strength = p->tool_joint_od = p->drift = NAN;
         snprintf(what, sizeof what, "pipe '%s'", p->name);
         if (yamldoc_walk_map(y, val, what, entry_keys, &e, d) < 0)
             return -1;
         if (!(p->id < p->od))
             return yamldoc_error(y, yamldoc_map_get(y, val, "id"), d,
                                  "id must be smaller than od in pipe '%s'", p->name);
+        if (!(isnan(p->tool_joint_od) || p->tool_joint_od >= p->od))
+            return yamldoc_error(y, yamldoc_map_get(y, val, "tool_joint_od"), d,
+                                 "tool_joint_od must not be below od in pipe '%s'", p->name);
+        if (!(isnan(p->drift) || p->drift < p->id))
+            return yamldoc_error(y, yamldoc_map_get(y, val, "drift"), d,
+                                 "drift must be smaller than id in pipe '%s'", p->name);
         pipe_derive(p);
         if (!(isfinite(p->area) && p->area > 0 && isfinite(p->inertia) && p->inertia > 0))
             return yamldoc_error(y, val, d, "od and id of pipe '%s' give no usable cross-section",

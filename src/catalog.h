@@ -38,7 +38,10 @@ struct pipe {
     double inertia;        /* m^4, second moment pi/64 (od^4 - id^4) unless given */
     double youngs_modulus; /* Pa, NAN = the design's field.youngs_modulus */
     double yield_strength; /* Pa, minimum yield strength, NAN when not given */
-    double tool_joint_od;  /* m, NAN when not given */
+    double tool_joint_od;  /* m, tool joint or upset OD, NAN when not given (a block cut
+                              from this pipe takes it as its OD) */
+    double drift;          /* m, drift diameter of a casing or tubing, NAN when not given
+                              (catalog_api_drift() then applies) */
     char grade[16];        /* e.g. "S-135", "" when not given */
 };
 
@@ -93,6 +96,14 @@ int catalog_suggest(const struct catalog *c, const char *id, int max, char *buf,
 
 /* "drillpipe", "heavy-weight", "collar", "casing", "tubing". */
 const char *pipe_kind_name(enum pipe_kind k);
+
+/*
+ * API drift diameter of a casing of outside diameter od and inside diameter
+ * id [m] (API Spec 5CT drift mandrel): id - 1/8 in below 9-5/8 in OD,
+ * id - 5/32 in from 9-5/8 to 13-3/8 in, id - 3/16 in above.  od NAN (not
+ * given) is judged by id, which is smaller than any od it belongs to.
+ */
+double catalog_api_drift(double od, double id);
 
 /* Fill area and inertia from od and id where they are NAN. */
 void pipe_derive(struct pipe *p);

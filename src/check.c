@@ -75,7 +75,13 @@ static const char *qty(char *buf, double si, enum unit_system u, const char *si_
 #define STIFF(b, v) qty(b, v, u, "N/m", 0, "lbf/in", 1)
 #define VEL(b, v) qty(b, v, u, "m/s", 5, "ft/s", 5)
 
-/* Rule (c) fit: the chain pipe passes into the casing with clearance. */
+/* What a block's OD is: "block" or, cut with a tool joint, "tool joint". */
+static const char *block_what(const struct scale_chain *ch, const struct scale_pipe *y)
+{
+    return ch->block_od > y->od ? "tool joint" : "block";
+}
+
+/* Rule (c) fit: the chain block (tool joint included) passes the casing's drift with clearance. */
 static void check_fit(const struct scale_result *r, const struct scale_chain *ch,
                       const struct scale_pipe *y, enum unit_system u, struct check_pair *p)
 {
@@ -85,15 +91,18 @@ static void check_fit(const struct scale_result *r, const struct scale_chain *ch
         add_item(p, "fit", CHECK_FAIL, NAN, NAN, "m", "in", "no lab casing given (lab.casing)");
     else if (!(ch->clearance > 0))
         add_item(p, "fit", CHECK_FAIL, ch->clearance, r->min_clearance, "m", "in",
-                 "block OD %s does not fit casing ID %s", DIAM(a, y->od), DIAM(b, r->casing_id));
+                 "%s OD %s does not pass the casing drift %s", block_what(ch, y),
+                 DIAM(a, ch->block_od), DIAM(b, r->casing_drift));
     else if (ch->clearance < r->min_clearance)
         add_item(p, "fit", CHECK_WARN, ch->clearance, r->min_clearance, "m", "in",
-                 "clearance %s below %s (casing ID %s, block OD %s)", DIAM(a, ch->clearance),
-                 DIAM(b, r->min_clearance), DIAM(c, r->casing_id), DIAM(e, y->od));
+                 "clearance %s below %s (drift %s, %s OD %s)", DIAM(a, ch->clearance),
+                 DIAM(b, r->min_clearance), DIAM(c, r->casing_drift), block_what(ch, y),
+                 DIAM(e, ch->block_od));
     else
         add_item(p, "fit", CHECK_PASS, ch->clearance, r->min_clearance, "m", "in",
-                 "clearance %s >= %s (casing ID %s, block OD %s)", DIAM(a, ch->clearance),
-                 DIAM(b, r->min_clearance), DIAM(c, r->casing_id), DIAM(e, y->od));
+                 "clearance %s >= %s (drift %s, %s OD %s)", DIAM(a, ch->clearance),
+                 DIAM(b, r->min_clearance), DIAM(c, r->casing_drift), block_what(ch, y),
+                 DIAM(e, ch->block_od));
 }
 
 /* Rule (c): each rigid block passes the tightest bend. */
@@ -101,7 +110,7 @@ static void check_bend(const struct scale_result *r, const struct scale_chain *c
                        enum unit_system u, struct check_pair *p)
 {
     enum check_status s = ch->passes_bend ? CHECK_PASS : CHECK_FAIL;
-    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], c[CHECK_QTY_MAX], e[CHECK_QTY_MAX];
+    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], c[CHECK_QTY_MAX], e[CHECK_QTY_MAX], f[CHECK_QTY_MAX];
 
     if (!ch->fits)
         add_item(p, "bend", CHECK_FAIL, ch->block_length, 0, "m", "ft",
@@ -112,10 +121,10 @@ static void check_bend(const struct scale_result *r, const struct scale_chain *c
                  ch->blocks == 1 ? "" : "s", LEN(a, ch->block_length, 3));
     else
         add_item(p, "bend", s, ch->block_length, ch->max_block_length, "m", "ft",
-                 "%d block%s of %s %s chord %s at R %s (lab MD %s)", ch->blocks,
+                 "%d block%s of %s %s chord %s at R %s (lab MD %s) in drift %s", ch->blocks,
                  ch->blocks == 1 ? "" : "s", LEN(a, ch->block_length, 3),
-                 s == CHECK_PASS ? "<=" : ">", LEN(b, ch->max_block_length, 3),
-                 LEN(c, r->lab_radius, 3), LEN(e, r->radius_md, 3));
+                 s == CHECK_PASS ? "<=" : ">", LEN(b, ch->max_block_length, 4),
+                 LEN(c, r->lab_radius, 3), LEN(e, r->radius_md, 3), DIAM(f, r->casing_drift));
 }
 
 /* Rule (b): the chain is still inside the bent pipe after the trip. */
@@ -135,16 +144,61 @@ static void check_inside(const struct scale_result *r, const struct scale_chain 
                  LEN(c, r->lab_length, 3));
 }
 
-/* The string rides the high side of the bend (total normal force negative). */
-static void check_high_side(const struct scale_candidate *c, enum unit_system u,
-                            struct check_pair *p)
+void check_side_intervals(const struct drag_path *path, const struct drag_station *st,
+                          double from_md, double to_md, struct scale_forces *f)
 {
-    int high = c->lab.f.normal < 0;
-    char a[CHECK_QTY_MAX];
+    size_t i;
 
-    add_item(p, "high-side", high ? CHECK_PASS : CHECK_FAIL, c->lab.f.normal, 0, "N", "lbf",
-             "lab normal force %s: the string rides the %s side", FORCE(a, c->lab.f.normal),
-             high ? "high" : "low");
+    f->nintervals = f->nlow = 0;
+    f->low_length = f->worst_low = 0;
+    f->worst_md = NAN;
+    for (i = 0; i + 1 < path->n; i++) {
+        double a = fmax(path->md[i], from_md), b = fmin(path->md[i + 1], to_md);
+        if (!(b > a)) /* outside the section, or a kink */
+            continue;
+        f->nintervals++;
+        if (!(st[i].normal > 0))
+            continue;
+        f->nlow++;
+        f->low_length += b - a;
+        if (st[i].normal > f->worst_low) {
+            f->worst_low = st[i].normal;
+            f->worst_md = (path->md[i] + path->md[i + 1]) / 2;
+        }
+    }
+}
+
+/*
+ * The string rides the high side of the bend, interval by interval: WARN
+ * when some of the section length is on the low side, FAIL above the
+ * design's limit (lab.low_side_max).  Without interval data (a sizing not
+ * from a drag path) the net normal force decides.
+ */
+static void check_high_side(const struct scale_result *r, const struct scale_candidate *c,
+                            enum unit_system u, struct check_pair *p)
+{
+    const struct scale_forces *f = &c->field.f;
+    double lim = isfinite(r->low_side_max) ? r->low_side_max : CHECK_LOW_SIDE_MAX;
+    double frac = f->low_length / r->section_length, lab_low = frac * r->lab_length;
+    enum check_status s = frac > lim ? CHECK_FAIL : CHECK_WARN;
+    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX];
+
+    if (f->nintervals == 0) {
+        int high = c->lab.f.normal < 0;
+        add_item(p, "high-side", high ? CHECK_PASS : CHECK_FAIL, c->lab.f.normal, 0, "N", "lbf",
+                 "lab normal force %s: the string rides the %s side", FORCE(a, c->lab.f.normal),
+                 high ? "high" : "low");
+    } else if (f->nlow == 0) {
+        add_item(p, "high-side", CHECK_PASS, 0, lim * r->lab_length, "m", "ft",
+                 "all %d intervals ride the high side (lab normal force %s)", f->nintervals,
+                 FORCE(a, c->lab.f.normal));
+    } else {
+        add_item(p, "high-side", s, lab_low, lim * r->lab_length, "m", "ft",
+                 "%d of %d intervals on the low side, %.1f %% of the section (%s %.0f %%); "
+                 "worst %s at field MD %s",
+                 f->nlow, f->nintervals, 100 * frac, s == CHECK_FAIL ? ">" : "<=", 100 * lim,
+                 FORCE(a, f->worst_low / r->factor), LEN(b, f->worst_md, 1));
+    }
 }
 
 /* The counterweight is within the design's limit. */
@@ -496,7 +550,7 @@ struct check_result *check_run_units(const struct scale_result *r, enum unit_sys
             check_fit(r, ch, y, u, p);
             check_bend(r, ch, u, p);
             check_inside(r, ch, u, p);
-            check_high_side(cd, u, p);
+            check_high_side(r, cd, u, p);
             check_counterweight(r, cd, u, p);
             check_springs(r, ch, u, p);
             check_rating(r, cd, y, u, p);

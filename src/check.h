@@ -23,6 +23,8 @@
 #define CHECK_RATING_MARGIN 1.5
 /* The section counts as 2D when its azimuth range is at most this [rad] (10 deg). */
 #define CHECK_MAX_AZIMUTH_CHANGE (10.0 * ANGLE_PI / 180.0)
+/* Default of lab.low_side_max: most of the section length on the low side (10 %). */
+#define CHECK_LOW_SIDE_MAX 0.10
 /* Most checks per pair, similarity rows, bill-of-materials lines. */
 #define CHECK_MAX_ITEMS 12
 #define CHECK_MAX_SIM 16
@@ -110,6 +112,15 @@ struct check_result *check_run(const struct scale_result *r, struct diag *d);
  */
 struct check_result *check_run_units(const struct scale_result *r, enum unit_system u,
                                      struct diag *d);
+
+/*
+ * Fill f's per-interval fields (nintervals, nlow, low_length, worst_low,
+ * worst_md) from a drag run st over path, for the intervals inside
+ * [from_md, to_md]: an interval is on the low side when its normal force
+ * is positive (drag.h convention).
+ */
+void check_side_intervals(const struct drag_path *path, const struct drag_station *st,
+                          double from_md, double to_md, struct scale_forces *f);
 
 /* Free a result; NULL is a no-op. */
 void check_result_free(struct check_result *c);

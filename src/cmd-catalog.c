@@ -37,6 +37,7 @@ static void print_json(FILE *fp, const struct catalog *c)
         json_kv_num(&j, "youngs_modulus", p->youngs_modulus);
         json_kv_num(&j, "yield_strength", p->yield_strength);
         json_kv_num(&j, "tool_joint_od", p->tool_joint_od);
+        json_kv_num(&j, "drift", p->drift);
         json_kv_str(&j, "grade", p->grade);
         json_obj_end(&j);
     }

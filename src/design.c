@@ -540,23 +540,42 @@ static int h_field(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 
 /* ---- lab ---- */
 
+/* lab.casing.pipe is read first by h_casing(), so od, id, drift override it. */
 static const struct yamldoc_key casing_keys[] = {
+    YAMLDOC_KEY("pipe", YAML_SCALAR_NODE, NULL, 0),
     YAMLDOC_QTY("od", "casing.od", UNIT_LENGTH, 0, HUGE_VAL, YAMLDOC_OPEN_LO, struct design,
                 lab_casing_od),
-    YAMLDOC_QTY("id", "casing.id", UNIT_LENGTH, 0, HUGE_VAL, YAMLDOC_REQUIRED | YAMLDOC_OPEN_LO,
-                struct design, lab_casing_id),
+    YAMLDOC_QTY("id", "casing.id", UNIT_LENGTH, 0, HUGE_VAL, YAMLDOC_OPEN_LO, struct design,
+                lab_casing_id),
+    YAMLDOC_QTY("drift", "casing.drift", UNIT_LENGTH, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
+                struct design, lab_casing_drift),
     YAMLDOC_END,
 };
 
 static int h_casing(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 {
-    struct design *des = ((struct ctx *)vc)->des;
+    struct ctx *c = vc;
+    struct design *des = c->des;
+    yaml_node_t *pn = yamldoc_map_get(y, v, "pipe");
+    struct pipe p;
 
-    if (yamldoc_walk_obj(y, v, "lab.casing", casing_keys, vc, ((struct ctx *)vc)->des, d) < 0)
+    if (pn != NULL) {
+        if (find_pipe(c, pn, "lab.casing.pipe", &p, d) < 0)
+            return -1;
+        des->lab_casing_od = p.od;
+        des->lab_casing_id = p.id;
+        des->lab_casing_drift = p.drift;
+    }
+    if (yamldoc_walk_obj(y, v, "lab.casing", casing_keys, vc, des, d) < 0)
         return -1;
+    if (isnan(des->lab_casing_id))
+        return yamldoc_error(y, v, d, "missing key 'id' in lab.casing (or give its pipe)");
     if (!isnan(des->lab_casing_od) && !(des->lab_casing_id < des->lab_casing_od))
         return yamldoc_error(y, yamldoc_map_get(y, v, "id"), d,
                              "lab.casing.id must be smaller than its od");
+    if (!isnan(des->lab_casing_drift) && !(des->lab_casing_drift <= des->lab_casing_id))
+        return yamldoc_error(y, yamldoc_map_get(y, v, "drift"), d,
+                             "lab.casing.drift must not be above its id");
     return 0;
 }
 
@@ -701,11 +720,69 @@ static const struct yamldoc_key lab_keys[] = {
                 YAMLDOC_OPEN_LO, struct design, wireline_allowance),
     YAMLDOC_KEY("circulation", YAML_SCALAR_NODE, h_circulation, 0),
     YAMLDOC_KEY("scaling", YAML_SCALAR_NODE, h_scaling, 0),
+    YAMLDOC_QTY("low_side_max", "lab.low_side_max", UNIT_NONE, 0, 1, 0, struct design,
+                low_side_max),
     YAMLDOC_END,
 };
 
+/*
+ * Lab lengths above these are unit slips, not rigs: a bare number is
+ * metres, so "casing: { od: 5.5 }" is a 5.5 m casing (issue 13).
+ */
+static const struct lab_bound {
+    const char *map, *key, *what; /* lab.MAP.KEY (map NULL: lab.KEY) */
+    double max;                   /* m */
+    const char *thing;            /* what it would be, for the message */
+} lab_bounds[] = {
+    {NULL, "bent_pipe_length", "lab.bent_pipe_length", 100.0, "a lab bent pipe"},
+    {"casing", "od", "lab.casing.od", 1.0, "a lab casing"},
+    {"casing", "id", "lab.casing.id", 1.0, "a lab casing"},
+    {"casing", "drift", "lab.casing.drift", 1.0, "a lab casing"},
+    {"springs", "length", "lab.springs.length", 2.0, "an inter-block spring"},
+    {NULL, "min_clearance", "lab.min_clearance", 0.1, "a block clearance"},
+    {NULL, "wireline_allowance", "lab.wireline_allowance", 100.0, "a wireline allowance"},
+};
+
+/* Reject a lab length above its bound, with the value and the unit it likely meant
+   (values that do not parse are left to the key handlers). */
+static int lab_length_guard(struct yamldoc *y, yaml_node_t *lab, struct diag *d)
+{
+    size_t i;
+
+    for (i = 0; i < sizeof lab_bounds / sizeof lab_bounds[0]; i++) {
+        const struct lab_bound *b = &lab_bounds[i];
+        yaml_node_t *m = b->map ? yamldoc_map_get(y, lab, b->map) : lab, *v;
+        const char *t;
+        char *end;
+        double si;
+        int bare;
+
+        if (m == NULL || m->type != YAML_MAPPING_NODE ||
+            (v = yamldoc_map_get(y, m, b->key)) == NULL ||
+            yamldoc_quantity(y, v, b->what, UNIT_LENGTH, &si, d) < 0 || !(si > b->max))
+            continue;
+        t = yamldoc_text(v);
+        strtod(t, &end);
+        while (*end == ' ')
+            end++;
+        /* a bare number: suggest the unit that makes it a plausible size */
+        bare = *end == '\0' && units_to_si(strtod(t, NULL), "in") <= b->max;
+        if (bare)
+            return yamldoc_error(y, v, d,
+                                 "%s '%s' is %g m, more than %s can be (at most %g m); a bare "
+                                 "number is metres: write '%s in'",
+                                 b->what, t, si, b->thing, b->max, t);
+        return yamldoc_error(y, v, d, "%s '%s' is %g m, more than %s can be (at most %g m)",
+                             b->what, t, si, b->thing, b->max);
+    }
+    return 0;
+}
+
 static int h_lab(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 {
+    /* the guard first: a casing od in metres would fail id < od less clearly */
+    if (lab_length_guard(y, v, d) < 0)
+        return -1;
     return yamldoc_walk_obj(y, v, "lab", lab_keys, vc, ((struct ctx *)vc)->des, d);
 }
 
@@ -758,7 +835,8 @@ static void set_defaults(struct design *des)
     des->max_lateral_offset = DESIGN_DEFAULT_MAX_LATERAL;
     des->max_force_gap = DESIGN_DEFAULT_MAX_FORCE_GAP;
     des->lab_length = DESIGN_DEFAULT_LAB_LENGTH;
-    des->lab_casing_od = des->lab_casing_id = NAN;
+    des->lab_casing_od = des->lab_casing_id = des->lab_casing_drift = NAN;
+    des->low_side_max = DESIGN_DEFAULT_LOW_SIDE_MAX;
     des->counterweight.rigging = RIGGING_FIXED_PULLEY;
     des->counterweight.parts = 1;
     des->counterweight.sheave_efficiency = DESIGN_DEFAULT_SHEAVE_EFF;

@@ -33,6 +33,7 @@ struct meas_config;
 #define DESIGN_DEFAULT_YOUNGS 206.8e9  /* Pa, steel */
 #define DESIGN_DEFAULT_GRAVITY 9.81    /* m/s^2 */
 #define DESIGN_DEFAULT_LAB_LENGTH 10.0 /* m, lab.bent_pipe_length */
+#define DESIGN_DEFAULT_LOW_SIDE_MAX 0.10 /* lab.low_side_max: 10 % of the section */
 #define DESIGN_DEFAULT_SHEAVE_EFF 1.0  /* lossless pulley */
 /* Most entries in a list (string sections, candidates, below, chain pipes). */
 #define DESIGN_MAX_LIST 256
@@ -119,6 +120,10 @@ struct design {
     /* lab */
     double lab_length;                   /* m, bent pipe length */
     double lab_casing_od, lab_casing_id; /* m, NAN when absent */
+    double lab_casing_drift;             /* m, lab.casing.drift (or the catalog's for
+                                            lab.casing.pipe); NAN = API drift */
+    double low_side_max; /* fraction of the section length allowed on the low side,
+                            lab.low_side_max (DESIGN_DEFAULT_LOW_SIDE_MAX) */
     int nchain_pipes;
     struct pipe *chain_pipes; /* owned; default: the candidates */
     struct design_counterweight counterweight;

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "catalog.h"
+#include "check.h" /* check_side_intervals */
 #include "design.h"
 #include "planar.h"
 #include "scale.h"
@@ -23,6 +24,7 @@ static void pipe_to_scale(const struct pipe *p, struct scale_pipe *s)
     s->inertia = isfinite(p->inertia) ? p->inertia : 0;
     s->yield_strength = isfinite(p->yield_strength) ? p->yield_strength : 0;
     s->youngs_modulus = isfinite(p->youngs_modulus) ? p->youngs_modulus : 0;
+    s->tool_joint_od = isfinite(p->tool_joint_od) ? p->tool_joint_od : 0;
 }
 
 /* Static forces of pipe over the design's well and section with model m, pulling out. */
@@ -49,6 +51,7 @@ static int field_forces(const struct design *des, const struct pipe *pipe, enum 
     f->lower = sum.lower;
     f->upper = sum.upper;
     f->normal = sum.normal;
+    check_side_intervals(path, st, des->section_from, des->section_to, f);
     free(st);
     drag_path_free(path);
     return 0;
@@ -134,6 +137,7 @@ struct scale_result *scale_design(const struct design *des, enum drag_model mode
     in.sheave_efficiency = des->counterweight.sheave_efficiency;
     in.casing_od = des->lab_casing_od;
     in.casing_id = des->lab_casing_id;
+    in.casing_drift = isfinite(des->lab_casing_drift) ? des->lab_casing_drift : 0;
     in.blocks = des->blocks;
     in.spring_length = des->spring_length;
     in.min_clearance = des->min_clearance;
@@ -193,6 +197,7 @@ struct scale_result *scale_design(const struct design *des, enum drag_model mode
     r->spring_max = des->spring_max;
     r->wireline_rating = des->wireline_rating;
     r->pipe_rating = des->pipe_rating;
+    r->low_side_max = des->low_side_max;
     goto done;
 
 fail:

@@ -1,6 +1,8 @@
 /* Length-only downscaling and lab rig sizing (thesis ch. 3.2, Appendix D). */
 #include "scale.h"
 
+#include "catalog.h" /* catalog_api_drift */
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -50,16 +52,14 @@ double scale_equivalent_length(double length, double w_i, double w_j)
     return length * w_i / w_j;
 }
 
-double scale_max_block_length(double r, double c)
+double scale_max_block_length(double r, double D, double d)
 {
-    if (c <= 0)
+    if (!(D > d))
         return 0;
     if (isinf(r))
         return INFINITY;
-    if (c >= r)
-        return 2 * r;
-    /* chord of a circle of radius r whose sagitta is c */
-    return 2 * sqrt(r * r - (r - c) * (r - c));
+    /* exact chord: corners on the outer wall, face on the inner wall (scale.h) */
+    return 2 * sqrt((D - d) * (2 * r + d));
 }
 
 double scale_tube_area(double od, double id)
@@ -153,9 +153,10 @@ static void layout_chain(const struct scale_input *in, const struct scale_result
     memset(c, 0, sizeof *c);
     /* rule (a): the blocks weigh the lab chain weight */
     c->total_block_length = lab_weight / p->mass;
-    c->clearance = in->casing_id - p->od;
+    c->block_od = p->tool_joint_od > p->od ? p->tool_joint_od : p->od;
+    c->clearance = r->casing_drift - c->block_od;
     c->radius = r->lab_radius;
-    c->max_block_length = scale_max_block_length(c->radius, c->clearance);
+    c->max_block_length = scale_max_block_length(c->radius, r->casing_drift, c->block_od);
     c->fits = c->clearance > 0;
     /* rule (c): the fewest blocks each short enough to pass the tightest bend */
     if (in->blocks > 0) {
@@ -312,6 +313,9 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
     r->trip_duration = r->trip_distance / r->trip_velocity;
     r->casing_od = in->casing_od;
     r->casing_id = in->casing_id;
+    r->casing_drift = in->casing_drift > 0 ? in->casing_drift
+                                           : catalog_api_drift(in->casing_od, in->casing_id);
+    r->low_side_max = NAN;
     r->mech_advantage = in->mech_advantage;
     r->sheave_efficiency = in->sheave_efficiency;
     r->sheaves = in->sheaves;

@@ -85,6 +85,8 @@ struct scale_pipe {
     double inertia;            /* second moment of area [m^4] */
     double yield_strength;     /* [Pa]; 0 = not rated */
     double youngs_modulus;     /* [Pa]; 0 = the input's youngs_modulus */
+    double tool_joint_od;      /* [m] tool joint or upset OD; 0 = none (a block's OD is
+                                  the larger of od and this) */
 };
 
 /* The static forces of one field candidate over the section, from a drag model. */
@@ -92,6 +94,12 @@ struct scale_forces {
     double lower;  /* tension at the section's lower (deep) end [N] */
     double upper;  /* tension at the section's upper end [N] */
     double normal; /* total normal force in the section [N], negative = high side */
+    /* Per interval of the drag path inside the section (0 when not filled). */
+    int nintervals;    /* intervals inside the section */
+    int nlow;          /* of them on the low side (normal > 0) */
+    double low_length; /* section MD on the low side [m] */
+    double worst_low;  /* largest low-side normal force of one interval [N] (0 = none) */
+    double worst_md;   /* field MD of the middle of that interval [m] (NAN = none) */
 };
 
 /* Everything scale_compute() needs, in SI; the glue fills it from a design. */
@@ -114,6 +122,7 @@ struct scale_input {
 
     /* Lab bent pipe. */
     double casing_od, casing_id; /* [m] */
+    double casing_drift;         /* [m] a block must pass; 0 = API (catalog_api_drift) */
     double min_clearance;        /* least radial gap block-casing [m] (0 = default) */
     double spring_length;        /* length of one inter-block spring [m] (0 = default) */
     int blocks;                  /* rigid blocks, <= SCALE_MAX_BLOCKS; 0 = smallest passing (c) */
@@ -150,9 +159,10 @@ struct scale_block {
  */
 struct scale_chain {
     double total_block_length; /* blocks' total length = lab weight / mass per m [m], rule (a) */
-    double clearance;          /* c = casing ID - block OD [m] */
+    double block_od;           /* d = larger of the pipe OD and its tool joint OD [m] */
+    double clearance;          /* c = casing drift D - block OD d [m] */
     double radius;             /* tightest lab radius of curvature used in (c) [m] */
-    double max_block_length;   /* 2 sqrt(R^2 - (R - c)^2) [m], inf when straight */
+    double max_block_length;   /* 2 sqrt((D - d)(2 R + d)) [m], inf when straight */
     int blocks;                /* number of rigid blocks */
     int blocks_auto;           /* 1 when chosen as the smallest passing (c), at most
                                   SCALE_MAX_BLOCKS (then failing (c) when more are needed) */
@@ -214,6 +224,7 @@ struct scale_result {
     double lab_radius; /* tightest lab radius of curvature [m] (inf = straight) */
     double radius_md;  /* lab MD at the middle of the tightest interval [m] */
     double casing_od, casing_id;
+    double casing_drift;  /* the inner diameter a block must pass [m] (given or API) */
     double min_clearance; /* least radial gap block-casing the checks ask for [m] */
     double mech_advantage, sheave_efficiency, cw_gravity;
     int sheaves;
@@ -242,6 +253,8 @@ struct scale_result {
     double max_mass;                     /* lab.counterweight.max_mass [kg], NAN = no limit */
     double spring_min, spring_max;       /* available springs [N/m], NAN = not set */
     double wireline_rating, pipe_rating; /* [N], NAN = not rated */
+    double low_side_max;                 /* most section length on the low side, fraction
+                                            (lab.low_side_max; NAN = default) */
     size_t ncand, nchain;
     struct scale_pipe chain_pipe[SCALE_MAX_PIPES];
     struct scale_candidate *cand; /* ncand entries */
@@ -265,11 +278,13 @@ double scale_stiffness(double youngs_modulus, double area, double length);
 double scale_equivalent_length(double length, double w_i, double w_j);
 
 /*
- * Longest straight block that passes a bend of radius r with radial
- * clearance c: the chord with sagitta c, 2 sqrt(r^2 - (r - c)^2); inf when
- * r is inf, 0 when c <= 0, 2 r when c >= r.
+ * Longest straight block of diameter d that passes a curved tube of inner
+ * diameter D at centre-line radius r: its outer corners on the outer wall
+ * (radius r + D/2), its inner face touching the inner wall (r - D/2), so
+ * (L/2)^2 + (r - D/2 + d)^2 = (r + D/2)^2 and L = 2 sqrt((D - d)(2 r + d)).
+ * inf when r is inf, 0 when d >= D.
  */
-double scale_max_block_length(double r, double c);
+double scale_max_block_length(double r, double D, double d);
 
 /* Cross-section area and second moment of area of a tube, from od and id. */
 double scale_tube_area(double od, double id);

@@ -10,7 +10,16 @@
 #                   nominal_weight; without either, plain-end steel 7850 kg/m3)
 #   area, second_moment   derived from od and id unless given
 #   youngs_modulus  default: the design's field.youngs_modulus
-#   yield_strength, grade, tool_joint_od, note   optional
+#   yield_strength, grade, note   optional
+#   tool_joint_od   OD of the tool joint or upset; a lab block cut from the
+#                   pipe must pass the casing with it.  Given where the
+#                   entry's mass includes the tool joints (heavy-weight, the
+#                   thesis's 5 DP 19.50); the drillpipe entries weigh the
+#                   nominal body weight, so their blocks are cut from the
+#                   body and they have none.  Collars have no upset.
+#   drift           drift diameter of casing and tubing (default: API 5CT,
+#                   ID - 1/8 in below 9-5/8 in OD, 5/32 in to 13-3/8 in,
+#                   3/16 in above)
 #
 # Sources: API Spec 5DP / RP 7G nominal sizes (body od, id, nominal weight);
 # the thesis's Table 4 (the five test pipes), Table 2 and Table 3 (5 in and
@@ -38,7 +47,8 @@ pipes:
   # Thesis Table 2: 5 in pipe in well C-47 weighs 31.06 kg/m (with tool
   # joints), its cross-section 3401 mm2 matches the 19.50 ppf body.
   5 DP 19.50:     { kind: drillpipe, od: 5 in, id: 4.276 in, nominal_weight: 19.50 ppf, mass: 31.06 kg/m,
-                    note: "mass from thesis Table 2 (with tool joints)" }
+                    tool_joint_od: 6.625 in,
+                    note: "mass from thesis Table 2 (with tool joints); NC50 tool joint 6-5/8 in" }
   5 DP 25.60:     { kind: drillpipe, od: 5 in, id: 4.000 in, nominal_weight: 25.60 ppf }
   5-1/2 DP 21.90: { kind: drillpipe, od: 5.5 in, id: 4.778 in, nominal_weight: 21.90 ppf }
   5-1/2 DP 24.70: { kind: drillpipe, od: 5.5 in, id: 4.670 in, nominal_weight: 24.70 ppf }
@@ -50,10 +60,15 @@ pipes:
   6-5/8 DP 29.41: { kind: drillpipe, od: 6.625 in, id: 5.965 in, nominal_weight: 29.41 ppf, area: 4593 mm2,
                     note: "as used in the thesis (Table 2, 3)" }
 
-  # Heavy-weight drillpipe (body dimensions, approximate weight with tool joints).
-  3-1/2 HWDP 25.30: { kind: heavy-weight, od: 3.5 in, id: 2.0625 in, nominal_weight: 25.30 ppf }
-  4 HWDP 29.70:     { kind: heavy-weight, od: 4 in, id: 2.5625 in, nominal_weight: 29.70 ppf }
-  5 HWDP 49.30:     { kind: heavy-weight, od: 5 in, id: 3.0 in, nominal_weight: 49.30 ppf }
+  # Heavy-weight drillpipe (body dimensions, approximate weight with tool
+  # joints and centre upset; tool joint OD of the usual connection: NC38,
+  # NC40, NC50).
+  3-1/2 HWDP 25.30: { kind: heavy-weight, od: 3.5 in, id: 2.0625 in, nominal_weight: 25.30 ppf,
+                      tool_joint_od: 4.75 in }
+  4 HWDP 29.70:     { kind: heavy-weight, od: 4 in, id: 2.5625 in, nominal_weight: 29.70 ppf,
+                      tool_joint_od: 5.25 in }
+  5 HWDP 49.30:     { kind: heavy-weight, od: 5 in, id: 3.0 in, nominal_weight: 49.30 ppf,
+                      tool_joint_od: 6.5 in }
 
   # Drill collars: plain-end steel mass from od and id.
   4-3/4 DC:       { kind: collar, od: 4.75 in, id: 2.25 in }
@@ -62,7 +77,9 @@ pipes:
 
   # Casing and tubing.
   20 CSG 133:     { kind: casing, od: 20 in, id: 18.730 in, nominal_weight: 133 ppf, grade: N-80,
-                    yield_strength: 551.6 MPa, note: "thesis Table 3" }
-  5 CSG 18.00:    { kind: casing, od: 5 in, id: 4.276 in, nominal_weight: 18.00 ppf }
+                    yield_strength: 551.6 MPa, drift: 18.542 in, note: "thesis Table 3; API 5CT drift" }
+  5 CSG 18.00:    { kind: casing, od: 5 in, id: 4.276 in, nominal_weight: 18.00 ppf, drift: 4.151 in }
+  5-1/2 CSG 17.00: { kind: casing, od: 5.5 in, id: 4.892 in, nominal_weight: 17.00 ppf,
+                     drift: 4.767 in }
   2-3/8 TBG 4.70: { kind: tubing, od: 2.375 in, id: 1.995 in, nominal_weight: 4.70 ppf }
   2-7/8 TBG 6.50: { kind: tubing, od: 2.875 in, id: 2.441 in, nominal_weight: 6.50 ppf }

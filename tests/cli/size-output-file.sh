@@ -8,7 +8,7 @@ test -z "$(ls "$TMP" | grep -v '^size.json$' | grep -v '^stdout$' | grep -v '^\.
 "$BENDRIG" check ../../designs/c47-buildup.yaml --model chord --format json -o "$TMP/check.json"
 awk -f size/json-flat.awk "$TMP/check.json" >"$TMP/flat"
 grep -q '^best.pipe	"2-3/8 DP 4.85"$' "$TMP/flat"
-grep -q '^best.chain	"3-1/2 DP 9.50"$' "$TMP/flat"
+grep -q '^best.chain	"2-7/8 DP 6.85"$' "$TMP/flat"
 grep -q '^pairs.1.status	"PASS"$' "$TMP/flat"
 grep -q '^pairs.0.checks.2.id	"inside"$' "$TMP/flat"
 grep -q '^pairs.0.checks.2.status	"FAIL"$' "$TMP/flat"

@@ -82,26 +82,28 @@ static void test_c47(void)
             "2-7/8 chain for 2-3/8 passes every check");
     test_ok(item(p, "high-side")->value < 0, "the C-47 build rides the high side");
     test_ok(item(p, "planar")->status == CHECK_PASS, "7 deg azimuth change counts as 2D");
-    /* 4-1/2 chain in the 4.78 in casing: 0.28 in = 7.1 mm gap, > 3 mm */
+    /* 4-1/2 chain in the 4.78 in casing, whose API drift is 4.655 in:
+       0.155 in = 3.9 mm gap, > 3 mm */
     it = item(&c->pair[4], "fit");
-    test_abs(it->value, (4.78 - 4.5) * 0.0254, 1e-12, "4-1/2 clearance 7.1 mm");
-    test_ok(it->status == CHECK_PASS, "4-1/2 fits the 4.78 in casing");
+    test_abs(it->value, (4.655 - 4.5) * 0.0254, 1e-12, "4-1/2 clearance 3.9 mm to the drift");
+    test_ok(it->status == CHECK_PASS, "4-1/2 passes the 4.655 in drift");
 
     /* the best pair: no warnings anywhere, so the lightest counterweight
-       (2-3/8 string, 141 kg), then the fewest blocks: 3-1/2 and 4 in both
-       make 4 blocks (5.10 m / 1.336 m and 4.09 m / 1.042 m chords), and
-       3-1/2 has the wider gap (1.508 in vs 0.78 in) */
-    test_ok(c->best >= 0 && c->pair[c->best].cand == 0 && c->pair[c->best].chain == 2,
-            "best pair: 2-3/8 string with a 3-1/2 chain");
+       (2-3/8 string, 141 kg), then the fewest blocks: in the 4.655 in drift
+       at R 6.862 m the chords 2 sqrt((D - d)(2R + d)) are 1.580 m (2-7/8),
+       1.273 m (3-1/2), 0.959 m (4), so 7.08, 5.11 and 4.09 m of blocks all
+       make 5 blocks, and 2-7/8 has the widest gap (1.78 in) */
+    test_ok(c->best >= 0 && c->pair[c->best].cand == 0 && c->pair[c->best].chain == 1,
+            "best pair: 2-3/8 string with a 2-7/8 chain");
     ok = 1;
     for (k = 0; k < c->npair; k++)
         if (c->pair[k].fails == 0 && r->cand[c->pair[k].cand].lab.counterweight <
                                          r->cand[c->pair[c->best].cand].lab.counterweight - 1e-9)
             ok = 0;
     test_ok(ok, "no passing pair has a lighter counterweight than the best");
-    test_ok(r->cand[0].chain[2].blocks == 4 && r->cand[0].chain[3].blocks == 4 &&
+    test_ok(r->cand[0].chain[2].blocks == 5 && r->cand[0].chain[3].blocks == 5 &&
                 r->cand[0].chain[1].blocks == 5,
-            "blocks: 5 (2-7/8), 4 (3-1/2), 4 (4)");
+            "blocks: 5 (2-7/8), 5 (3-1/2), 5 (4)");
     /* the diagonal (same pipe as chain) always fails rule (b) */
     for (i = 0, ok = 1; i < 5; i++)
         if (c->pair[i * 5 + i].fails == 0)
@@ -112,9 +114,9 @@ static void test_c47(void)
     /* bill of materials of the best pair */
     test_ok(c->nbom >= 12, "bill of materials listed");
     for (i = 0, ok = 0; i < c->nbom; i++)
-        if (strcmp(c->bom[i].part, "rigid blocks (cut list)") == 0 && c->bom[i].quantity == 4)
+        if (strcmp(c->bom[i].part, "rigid blocks (cut list)") == 0 && c->bom[i].quantity == 5)
             ok = 1;
-    test_ok(ok, "cut list: 4 blocks");
+    test_ok(ok, "cut list: 5 blocks");
     for (i = 0, ok = 0; i < c->nbom; i++)
         if (strcmp(c->bom[i].part, "counterweight (mass block)") == 0 &&
             fabs(c->bom[i].quantity - r->cand[0].lab.counterweight) < 1e-12)
@@ -122,7 +124,7 @@ static void test_c47(void)
     test_ok(ok, "bill lists the 141 kg counterweight");
     for (i = 0, ok = 0; i < c->nbom; i++)
         if (strcmp(c->bom[i].part, "chain pipe") == 0 &&
-            fabs(c->bom[i].quantity - (r->cand[0].chain[2].total_block_length + 4 * 0.005)) < 1e-12)
+            fabs(c->bom[i].quantity - (r->cand[0].chain[1].total_block_length + 5 * 0.005)) < 1e-12)
             ok = 1;
     test_ok(ok, "chain pipe to buy: blocks + 5 mm per cut");
     check_result_free(c);

@@ -219,25 +219,26 @@ static void test_min_clearance(void)
     struct scale_result *a = c47_sized("", &d), *b = c47_sized("  min_clearance: 10 mm\n", &d);
     struct check_result *ca = NULL, *cb = NULL;
     const struct check_item *ia, *ib;
-    /* 4-1/2 in chain (index 4) in a 4.78 in ID casing: 0.28 in = 7.112 mm */
-    const double gap = (4.78 - 4.5) * IN;
+    /* 4-1/2 in chain (index 4) in a 4.78 in ID casing, API drift 4.655 in:
+       0.155 in = 3.937 mm */
+    const double gap = (4.655 - 4.5) * IN;
 
     if (!test_ok(a != NULL && b != NULL, "C-47 sized with 3 mm and 10 mm clearance"))
         goto out;
     test_abs(a->min_clearance, 0.003, 0, "default 3 mm reaches the result");
     test_abs(b->min_clearance, 0.010, LEN_TOL, "10 mm reaches the result");
-    test_abs(b->cand[0].chain[4].clearance, gap, LEN_TOL, "4-1/2 chain clearance 7.112 mm");
+    test_abs(b->cand[0].chain[4].clearance, gap, LEN_TOL, "4-1/2 chain clearance 3.937 mm");
     ca = check_run(a, &d);
     cb = check_run(b, &d);
     if (!test_ok(ca != NULL && cb != NULL, "checks run"))
         goto out;
-    /* pair (2-3/8 field, 4-1/2 chain): 7.1 mm >= 3 mm passes, < 10 mm warns */
+    /* pair (2-3/8 field, 4-1/2 chain): 3.9 mm >= 3 mm passes, < 10 mm warns */
     ia = item(&ca->pair[4], "fit");
     ib = item(&cb->pair[4], "fit");
     test_ok(ia != NULL && ia->status == CHECK_PASS && ia->limit == 0.003,
-            "fit PASS: 7.1 mm >= 3 mm");
+            "fit PASS: 3.9 mm >= 3 mm");
     test_ok(ib != NULL && ib->status == CHECK_WARN && fabs(ib->limit - 0.010) < LEN_TOL,
-            "fit WARN: 7.1 mm < 10 mm");
+            "fit WARN: 3.9 mm < 10 mm");
     /* 2-3/8 chain (index 0): 2.405 in = 61 mm passes both */
     ib = item(&cb->pair[0], "fit");
     test_ok(ib != NULL && ib->status == CHECK_PASS, "fit PASS: 61 mm >= 10 mm");
@@ -334,12 +335,13 @@ static void test_field_units(void)
                 si->pair[k].status != fu->pair[k].status)
                 same = 0;
     test_ok(same, "values, limits and verdicts do not depend on the unit system");
-    /* pair (2-3/8, 4-1/2 chain): 4.78 - 4.5 = 0.280 in; 3 mm / 25.4 = 0.118 in */
+    /* pair (2-3/8, 4-1/2 chain): drift 4.78 - 1/8 = 4.655 in, 4.655 - 4.5 =
+       0.155 in; 3 mm / 25.4 = 0.118 in */
     test_str(detail(fu, 4, "fit"),
-             "clearance 0.280 in >= 0.118 in (casing ID 4.780 in, block OD 4.500 in)",
+             "clearance 0.155 in >= 0.118 in (drift 4.655 in, block OD 4.500 in)",
              "fit detail in inches");
     test_str(detail(si, 4, "fit"),
-             "clearance 0.0071 m >= 0.0030 m (casing ID 0.1214 m, block OD 0.1143 m)",
+             "clearance 0.0039 m >= 0.0030 m (drift 0.1182 m, block OD 0.1143 m)",
              "fit detail in metres");
     it = item(&fu->pair[4], "fit");
     test_str(it != NULL ? it->field_unit : NULL, "in", "fit field unit: in");
@@ -536,14 +538,15 @@ static void test_guards(void)
     struct diag d;
     struct design *des;
 
-    /* R = 10 m / 1 rad = 10 m, gap 1 um: chord 2 sqrt(2 R c) = 8.9 mm, so the
+    /* R = 10 m / 1 rad = 10 m, gap 1 um: chord 2 sqrt(c (2 R + d)) = 8.9 mm, so the
        2.5 m of blocks would need 280 blocks > SCALE_MAX_BLOCKS */
     plain_input(&in, 0, 1);
     in.casing_id = one_pipe.od + 1e-6;
+    in.casing_drift = in.casing_id; /* a drift given equal to the ID */
     r = scale_compute(&in, &d);
     if (test_ok(r != NULL, "tiny clearance sizes")) {
         const struct scale_chain *ch = &r->cand[0].chain[0];
-        test_rel(ch->max_block_length, 2 * sqrt(100 - (10 - 1e-6) * (10 - 1e-6)), 1e-9,
+        test_rel(ch->max_block_length, 2 * sqrt(1e-6 * (20 + one_pipe.od)), 1e-9,
                  "chord with a 1 um gap");
         test_ok(ch->blocks == SCALE_MAX_BLOCKS && ch->nblock == ch->blocks,
                 "automatic blocks capped at SCALE_MAX_BLOCKS, every block laid out");

@@ -99,12 +99,21 @@ static void test_kernels(void)
     test_rel(scale_counterweight(980, 9.8, 2, 1, 2), 50, 1e-12, "counterweight MA 2");
     test_rel(scale_counterweight(980, 9.8, 2, 0.9, 2), 50 * 0.81, 1e-12,
              "counterweight with sheave efficiency 0.9^2");
-    /* chord of sagitta c in radius r: r 5, c 1 -> 2 sqrt(25 - 16) = 6 */
-    test_rel(scale_max_block_length(5, 1), 6, 1e-12, "block chord r 5 c 1 = 6");
-    test_ok(isinf(scale_max_block_length(INFINITY, 0.01)), "straight pipe: any block passes");
-    test_abs(scale_max_block_length(5, 0), 0, 0, "no clearance: no block passes");
-    test_abs(scale_max_block_length(5, -0.1), 0, 0, "negative clearance: no block passes");
-    test_rel(scale_max_block_length(1, 2), 2, 1e-12, "clearance beyond radius: diameter");
+    /* exact chord of a block d in a tube D at centre-line radius R (issue 13):
+       corners on the outer wall R + D/2, face on the inner wall R - D/2:
+       (L/2)^2 = (R + D/2)^2 - (R - D/2 + d)^2 = (D - d)(2R + d).
+       2-7/8 in block in a 4.78 in ID at R 6.862 m: (0.048387 m)(13.797025 m)
+       = 0.667601 m^2, L = 2 x 0.817066 = 1.6341 m (the sagitta rule
+       2 sqrt(2Rc - c^2) with c = D - d gave 1.6269 m, 0.44 % short) */
+    test_abs(scale_max_block_length(6.862, 4.78 * IN, 2.875 * IN), 1.6341, 5e-5,
+             "2-7/8 in bend limit 1.6341 m at R 6.862 m in ID 4.78 in");
+    test_rel(scale_max_block_length(6.862, 4.78 * IN, 2.875 * IN) / 1.62693, 1.0044, 1e-4,
+             "exact chord 0.44 % above the sagitta rule");
+    /* R 5, D 2, d 1: 2 sqrt(1 x 11) */
+    test_rel(scale_max_block_length(5, 2, 1), 2 * sqrt(11), 1e-12, "block chord R 5 D 2 d 1");
+    test_ok(isinf(scale_max_block_length(INFINITY, 0.1, 0.09)), "straight pipe: any block passes");
+    test_abs(scale_max_block_length(5, 0.1, 0.1), 0, 0, "no clearance: no block passes");
+    test_abs(scale_max_block_length(5, 0.1, 0.2), 0, 0, "negative clearance: no block passes");
     /* tube 2 in x 1 in: A = pi/4 (4 - 1) in^2, I = pi/64 (16 - 1) in^4 */
     test_rel(scale_tube_area(2, 1), ANGLE_PI * 3 / 4, 1e-12, "tube area");
     test_rel(scale_tube_inertia(2, 1), ANGLE_PI * 15 / 64, 1e-12, "tube second moment");
@@ -150,9 +159,11 @@ static void test_chain(void)
 
     /* 2-3/8 field string with 2-7/8 chain: 7.08 m of blocks (thesis: 7.1 m) */
     c = &r->cand[0].chain[1];
-    lmax = 2 * sqrt(2 * rmin * (4.78 - 2.875) * IN - pow((4.78 - 2.875) * IN, 2));
-    test_rel(c->clearance, (4.78 - 2.875) * IN, 1e-12, "clearance casing ID - block OD");
-    test_rel(c->max_block_length, lmax, 1e-3, "rule (c): longest block 2 sqrt(2Rc - c^2)");
+    /* API drift of the 5 in casing: ID - 1/8 in = 4.655 in (API 5CT) */
+    lmax = 2 * sqrt((4.655 - 2.875) * IN * (2 * rmin + 2.875 * IN));
+    test_rel(r->casing_drift, 4.655 * IN, 1e-12, "API drift 4.78 - 1/8 in");
+    test_rel(c->clearance, (4.655 - 2.875) * IN, 1e-12, "clearance casing drift - block OD");
+    test_rel(c->max_block_length, lmax, 1e-3, "rule (c): longest block 2 sqrt((D - d)(2R + d))");
     test_ok(c->blocks == (int)ceil(c->total_block_length / lmax), "fewest blocks passing (c)");
     test_ok(c->block_length <= c->max_block_length && c->passes_bend, "each block passes");
     test_ok(c->blocks > 1 && (c->total_block_length / (c->blocks - 1)) > c->max_block_length,

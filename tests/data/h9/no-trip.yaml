@@ -28,5 +28,6 @@ lab:
   chain_pipes: [2-3/8 DP 4.85, 2-7/8 DP 6.85, 3-1/2 DP 9.50, 4 DP 11.85, 4-1/2 DP 13.75]
   # Appendix D hangs the counterweight over one fixed pulley and uses g = 9.8.
   counterweight: { rigging: fixed-pulley, max_mass: 500 kg, gravity: 9.8 m/s^2 }
+  low_side_max: 0.15 # 12.4 % of C-47 on the low side (designs/c47-buildup.yaml)
 
 catalog: drillpipe

@@ -1,0 +1,1 @@
+check orderable/bad-bent-pipe-length.yaml

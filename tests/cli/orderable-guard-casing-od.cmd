@@ -1,0 +1,1 @@
+check orderable/bad-casing-od.yaml

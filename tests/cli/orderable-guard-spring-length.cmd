@@ -1,0 +1,1 @@
+check orderable/bad-spring-length.yaml
