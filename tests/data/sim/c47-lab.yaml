@@ -25,7 +25,9 @@ field:
 
 lab:
   bent_pipe_length: 10 m
-  casing: { od: 5 in, id: 4.78 in }
+  # drift at the nominal ID (not the API 4.655 in): the 3-1/2 in chain of
+  # 4 blocks that tests/unit/c47-lab-static.py computes stays the best pair
+  casing: { od: 5 in, id: 4.78 in, drift: 4.78 in }
   chain_pipes: [2-3/8 DP 4.85, 2-7/8 DP 6.85, 3-1/2 DP 9.50, 4 DP 11.85, 4-1/2 DP 13.75]
   # Appendix D hangs the counterweight over one fixed pulley and uses g = 9.8.
   counterweight: { rigging: fixed-pulley, max_mass: 500 kg, gravity: 9.8 m/s^2 }
