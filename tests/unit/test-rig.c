@@ -104,8 +104,9 @@ static void test_froude(void)
     /* K = E A / L kept: 220 GPa x pi/4 (2.375^2 - 1.995^2) in^2 (841.4 mm^2) / 668 m
        = 277120 N/m end to end (SIMILITUDE figure) */
     test_rel(r->cand[0].lab.stiffness, 277120, 1e-3, "froude lab stiffness 277120 N/m (0.1 %)");
-    ch = &r->cand[0].chain[2]; /* 3-1/2 DP 9.50 chain: 4 blocks, 3 springs of 3 K */
-    test_rel(ch->spring_stiffness, 3 * 277120, 1e-3, "froude springs 831360 N/m each");
+    /* 3-1/2 DP 9.50 chain: 5 blocks in the API drift 4.655 in (issue 13), 4 springs of 4 K */
+    ch = &r->cand[0].chain[2];
+    test_rel(ch->spring_stiffness, 4 * 277120, 1e-3, "froude springs 1108480 N/m each");
     test_ok(ch->rigid_links, "froude springs are near-rigid links");
     /* the wirelines stand for the string above / below: E A / L kept */
     test_rel(ch->wire_upper_stiffness, 220e9 * 841.4e-6 / 740.5, 1e-3, "froude upper wire K");
