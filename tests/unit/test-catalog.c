@@ -159,8 +159,26 @@ static void test_resolve(void)
     test_str(pipe_kind_name(PIPE_HEAVY_WEIGHT), "heavy-weight", "kind name");
 }
 
+/* API 5CT drift (ID minus the mandrel allowance) against drift diameters of API 5CT's casing
+   table, printed to 0.001 in: 5 in 18 ppf 4.276 -> 4.151 in; 9-5/8 in 47 ppf 8.681 -> 8.525 in;
+   13-3/8 in 68 ppf 12.415 -> 12.259 in; 20 in 133 ppf 18.730 -> 18.542 in. */
+static void test_drift(void)
+{
+    const double in = 0.0254;
+
+    test_abs(catalog_api_drift(5 * in, 4.276 * in) / in, 4.151, 5e-4, "API drift 5 in: ID - 1/8 in");
+    test_abs(catalog_api_drift(9.625 * in, 8.681 * in) / in, 8.525, 5e-4,
+             "API drift 9-5/8 in: ID - 5/32 in");
+    test_abs(catalog_api_drift(13.375 * in, 12.415 * in) / in, 12.259, 5e-4,
+             "API drift 13-3/8 in: ID - 5/32 in");
+    test_abs(catalog_api_drift(20 * in, 18.730 * in) / in, 18.542, 5e-4,
+             "API drift 20 in: ID - 3/16 in");
+    test_abs(catalog_api_drift(NAN, 4.78 * in) / in, 4.655, 1e-9, "no od: the id decides");
+}
+
 int main(void)
 {
+    test_drift();
     test_shipped();
     test_errors();
     test_resolve();
