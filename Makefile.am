@@ -105,7 +105,8 @@ libbendrig_a_SOURCES += src/job.c src/job.h
 # -- end pipeline
 # -- formats: survey formats and exchange files (issue 15)
 libbendrig_a_SOURCES += \
-	src/witsml.c src/witsml.h
+	src/witsml.c src/witsml.h \
+	src/devfile.c src/devfile.h
 AM_CFLAGS += $(EXPAT_CFLAGS)
 BENDRIG_LIBS += $(EXPAT_LIBS)
 # -- end formats
@@ -182,6 +183,9 @@ tests_unit_test_job_LDADD = $(BENDRIG_LIBS)
 UNIT_TESTS += tests/unit/test-witsml
 tests_unit_test_witsml_SOURCES = tests/unit/test-witsml.c tests/unit/testlib.h
 tests_unit_test_witsml_LDADD = $(BENDRIG_LIBS)
+UNIT_TESTS += tests/unit/test-devfile
+tests_unit_test_devfile_SOURCES = tests/unit/test-devfile.c tests/unit/testlib.h
+tests_unit_test_devfile_LDADD = $(BENDRIG_LIBS)
 # -- end formats tests
 check_PROGRAMS = $(UNIT_TESTS)
 tests_unit_test_out_SOURCES = tests/unit/test-out.c tests/unit/testlib.h

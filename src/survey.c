@@ -12,6 +12,7 @@
 #include "angle.h"
 #include "csvread.h"
 #include "units.h"
+#include "devfile.h"
 #include "witsml.h"
 
 /* Whether cell is a number that strtod reads whole but that is NaN, infinite or overflows. */
@@ -625,6 +626,8 @@ struct survey *survey_parse(const char *buf, size_t len, const char *name,
 
     if (looks_xml(buf, len))
         return witsml_parse(buf, len, name, opt, d);
+    if (has_ext(name, ".dev"))
+        return devfile_parse(buf, len, name, opt, d);
     c = csv_parse(buf, len, name, d);
     if (c == NULL)
         return NULL;
@@ -640,6 +643,8 @@ struct survey *survey_read(const char *path, const struct survey_opts *opt, stru
 
     if (has_ext(path, ".xml"))
         return witsml_read(path, opt, d);
+    if (has_ext(path, ".dev"))
+        return devfile_read(path, opt, d);
     c = csv_read(path, d);
     if (c == NULL)
         return NULL;

@@ -1,0 +1,1 @@
+survey dev/bad-number.dev

@@ -1,0 +1,1 @@
+survey dev/c47-buildup.dev
