@@ -345,5 +345,5 @@ bench-survey: tests/bench/bench-survey$(EXEEXT) bendrig$(EXEEXT)
 EXTRA_DIST += tests/unit/c47-lab-static.py
 
 # -- robust (issue 17)
-libbendrig_a_SOURCES += src/infile.c src/infile.h
+libbendrig_a_SOURCES += src/infile.c src/infile.h src/simcost.c src/simcost.h
 # -- end robust

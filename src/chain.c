@@ -31,6 +31,7 @@
  * reference costs little and keeps its 1e-8 per-step accuracy.
  */
 #include "chain.h"
+#include "simcost.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -1285,7 +1286,7 @@ int chain_run(const struct chain *c, struct chain_ws *w, struct chain_result *r,
     double h_jump = 0; /* stepwise: the first step taken after the last jump of bpos */
     unsigned long steps = 0;
 
-    if (chain_prepare(c, w, d) != 0)
+    if (chain_prepare(c, w, d) != 0 || simcost_check(c, c->budget, d) != 0)
         return -1;
     n = c->n;
     n_out = output_count(c);

@@ -169,6 +169,7 @@ struct chain {
     double h_init; /* s, first trial step; 0 = automatic */
     enum chain_stepper stepper;
     int store_blocks; /* keep every block's u and v at each output time */
+    double budget;    /* block-steps a run may cost (simcost.h); 0 = SIMCOST_DEFAULT_BUDGET */
 };
 
 /*

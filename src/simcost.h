@@ -1,0 +1,50 @@
+/*
+ * The cost of a chain run, estimated before integrating, so a run that could
+ * not finish in reasonable time is refused up front instead of grinding to
+ * the integrator's step limit (issue 17 item 5).
+ *
+ * An explicit stepper cannot take steps much longer than 2 / (the fastest
+ * rate in the chain): the highest spring frequency (Gershgorin bound
+ * omega^2 <= 2 max (K_{k-1} + K_k) / m_k), the damping rate D_k / m_k and the
+ * friction law's slope (coulomb/stribeck: mu Bf g k_tanh; coulomb-viscous:
+ * mu Bf g k_sat; viscous: k_v / m_k).  The estimate counts block-steps:
+ * blocks x (simulated time / that step + hold-interval restarts + output
+ * rows).  It is a lower bound on the work of an adaptive explicit stepper.
+ * For the implicit stepper (chosen, or picked by auto through
+ * chain_stepper_resolve) the stiff rates do not bound the step: only output
+ * rows and hold restarts count.
+ */
+#ifndef BENDRIG_SIMCOST_H
+#define BENDRIG_SIMCOST_H
+
+#include "diag.h"
+
+struct chain;
+
+/*
+ * Default budget in block-steps (CHAIN_MAX_STEPS-sized runs took minutes to
+ * hours).  On the reference machine (2 shared cores, GSL rk8pd) the C-47 lab
+ * chain runs about 4e6 estimated block-steps per second, so 1e9 is a few
+ * minutes at most.  `simulate --budget N` raises or lowers it per run.
+ */
+#define SIMCOST_DEFAULT_BUDGET 1e9
+
+/* What a run would cost and what sets its step. */
+struct simcost {
+    double block_steps; /* estimated work, blocks x steps */
+    double h;           /* s, the explicit step bound used */
+    const char *limit;  /* the design key that sets the cost, e.g. "simulation.hold_interval" */
+    char why[160];      /* that key's value, for the message */
+};
+
+/* Estimate the cost of running c (nothing is integrated). */
+void simcost_estimate(const struct chain *c, struct simcost *e);
+
+/*
+ * Refuse a run whose estimate exceeds budget (<= 0: SIMCOST_DEFAULT_BUDGET).
+ * Returns 0, or -1 with d set (EXIT_BAD_INPUT) naming the key to change and
+ * the override.
+ */
+int simcost_check(const struct chain *c, double budget, struct diag *d);
+
+#endif
