@@ -303,13 +303,15 @@ static int bad_option(const struct cmd_entry *e, int c, const char *w)
 {
     const struct cmd_entry *other;
 
-    if (optopt != 0 && optopt < CMD_OPT_BASE && optopt != '?')
-        return cmd_usage_error(e, "option -%c %s", optopt,
-                               c == ':' ? "needs an argument" : "is unknown");
+    /* optopt is a letter only for a short option; a long one is named as typed. */
+    if (c == ':')
+        return cmd_usage_error(e, "option '%s' needs an argument", w);
+    if (optopt > ' ' && optopt < 127 && optopt != '?')
+        return cmd_usage_error(e, "option -%c is unknown", optopt);
     if (strncmp(w, "--", 2) == 0 && (other = owner_of(e, w + 2)) != NULL)
         return cmd_usage_error(e, "%s does not take %.*s (an option of %s)", e->name,
                                (int)strcspn(w, "="), w, other->name);
-    return cmd_usage_error(e, "option '%s' is unknown or needs an argument", w);
+    return cmd_usage_error(e, "option '%s' is unknown", w);
 }
 
 /* The getopt_long table of e: the common options, then e's own, {0}-terminated. */
@@ -347,7 +349,8 @@ int cmd_parse(const struct cmd_entry *e, int argc, char **argv, void *ctx, struc
     optind = 0; /* glibc: a full reset, so options may follow the arguments */
     opterr = 0;
     *status = EXIT_OK;
-    while ((c = getopt_long(argc, argv, "o:h", all, NULL)) != -1) {
+    /* A leading ':' makes a missing argument ':' rather than '?'. */
+    while ((c = getopt_long(argc, argv, ":o:h", all, NULL)) != -1) {
         if (c == 'h') {
             cmd_help(e, stdout);
             return -1;
@@ -370,9 +373,11 @@ int cmd_parse(const struct cmd_entry *e, int argc, char **argv, void *ctx, struc
     }
     npos = argc - optind;
     if (npos < e->min_args || (e->max_args >= 0 && npos > e->max_args)) {
+        int many = e->max_args >= 0 && npos > e->max_args;
+        int want = many ? e->max_args : e->min_args;
         *status = cmd_usage_error(e, "%s: expected %s%d argument%s, got %d", e->name,
-                                  e->max_args < 0 ? "at least " : "", e->min_args,
-                                  e->min_args == 1 ? "" : "s", npos);
+                                  e->min_args == e->max_args ? "" : many ? "at most " : "at least ",
+                                  want, want == 1 ? "" : "s", npos);
         return -1;
     }
     call->nargs = npos;
