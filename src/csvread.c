@@ -363,8 +363,8 @@ int csv_number(const struct csv *c, size_t row, int col, double *v)
 
     if (s[0] == '\0')
         return 1;
-    if (strlen(s) >= sizeof buf)
-        return -1;
+    if (strlen(s) >= sizeof buf) /* too long to hold a decimal comma to convert */
+        return units_parse(s, UNIT_NONE, v, NULL, 0, NULL) == 0 ? 0 : -1;
     strcpy(buf, s);
     if (c->decimal_comma)
         for (i = 0; buf[i]; i++)

@@ -333,7 +333,7 @@ int units_parse_in(const char *text, enum unit_kind kind, const char *default_un
         return fail(err, errlen, errcol, 1, "expected a %s, got '%s'",
                     kind == UNIT_NONE ? "number" : "quantity", text);
     len = scan_number(p);
-    if (len == 0 || len >= sizeof num) {
+    if (len == 0) {
         if (strncasecmp(p, "nan", 3) == 0 || strncasecmp(p, "inf", 3) == 0 ||
             strncasecmp(p + (*p == '-' || *p == '+'), "inf", 3) == 0)
             return fail(err, errlen, errcol, (int)(p - text) + 1, "'%s' is not a finite number",
@@ -342,10 +342,21 @@ int units_parse_in(const char *text, enum unit_kind kind, const char *default_un
     }
     if ((p[len] == 'x' || p[len] == 'X') && len == 1 && p[0] == '0')
         return fail(err, errlen, errcol, (int)(p - text) + 1, "'%s' is not a decimal number", text);
-    memcpy(num, p, len);
-    num[len] = '\0';
+    /* strtod on the scanned span only (a long mantissa is fine: 70 digits is 1e69). */
     errno = 0;
-    v = strtod(num, NULL);
+    if (len < sizeof num) {
+        memcpy(num, p, len);
+        num[len] = '\0';
+        v = strtod(num, NULL);
+    } else {
+        char *big = malloc(len + 1);
+        if (big == NULL)
+            return fail(err, errlen, errcol, (int)(p - text) + 1, "out of memory");
+        memcpy(big, p, len);
+        big[len] = '\0';
+        v = strtod(big, NULL);
+        free(big);
+    }
     if (!isfinite(v) || (errno == ERANGE && fabs(v) > 1.0))
         return fail(err, errlen, errcol, (int)(p - text) + 1, "'%s' is out of range", text);
     /* The unit: the rest, with spaces removed ("deg / 30 m" = "deg/30m"). */
