@@ -52,6 +52,76 @@ static int open_regular(const char *path, struct diag *d)
     return fd;
 }
 
+/* Append code point u to out as UTF-8; returns the bytes written (1-4). */
+static size_t put_utf8(unsigned long u, char *out)
+{
+    if (u < 0x80) {
+        out[0] = (char)u;
+        return 1;
+    }
+    if (u < 0x800) {
+        out[0] = (char)(0xc0 | (u >> 6));
+        out[1] = (char)(0x80 | (u & 0x3f));
+        return 2;
+    }
+    if (u < 0x10000) {
+        out[0] = (char)(0xe0 | (u >> 12));
+        out[1] = (char)(0x80 | ((u >> 6) & 0x3f));
+        out[2] = (char)(0x80 | (u & 0x3f));
+        return 3;
+    }
+    out[0] = (char)(0xf0 | (u >> 18));
+    out[1] = (char)(0x80 | ((u >> 12) & 0x3f));
+    out[2] = (char)(0x80 | ((u >> 6) & 0x3f));
+    out[3] = (char)(0x80 | (u & 0x3f));
+    return 4;
+}
+
+/*
+ * Text that starts with a UTF-16 byte-order mark becomes UTF-8 in place of
+ * *b (spreadsheet exports are often UTF-16).  0, 1 when *b is not UTF-16, or
+ * -1 with d set (a cut or unpaired surrogate, or out of memory).
+ */
+static int from_utf16(const char *path, char **b, size_t *n, struct diag *d)
+{
+    const unsigned char *s = (const unsigned char *)*b;
+    int be;
+    size_t i, o = 0;
+    char *out;
+
+    if (*n < 2 || !((s[0] == 0xff && s[1] == 0xfe) || (s[0] == 0xfe && s[1] == 0xff)))
+        return 1;
+    be = s[0] == 0xfe;
+    if (*n % 2 != 0)
+        return diag_set(d, EXIT_BAD_INPUT, path, 0, 0, "UTF-16 text with an odd number of bytes");
+    out = malloc(*n / 2 * 3 + 1); /* each 2-byte unit is at most 3 bytes of UTF-8 */
+    if (out == NULL)
+        return diag_set(d, EXIT_SYSTEM, path, 0, 0, "out of memory");
+    for (i = 2; i < *n; i += 2) {
+        unsigned long u = be ? (unsigned long)s[i] << 8 | s[i + 1]
+                             : (unsigned long)s[i + 1] << 8 | s[i];
+        if (u >= 0xd800 && u < 0xdc00 && i + 3 < *n) {
+            unsigned long lo = be ? (unsigned long)s[i + 2] << 8 | s[i + 3]
+                                  : (unsigned long)s[i + 3] << 8 | s[i + 2];
+            if (lo >= 0xdc00 && lo < 0xe000) {
+                u = 0x10000 + ((u - 0xd800) << 10) + (lo - 0xdc00);
+                i += 2;
+            }
+        }
+        if (u >= 0xd800 && u < 0xe000) {
+            free(out);
+            return diag_set(d, EXIT_BAD_INPUT, path, 0, 0,
+                            "UTF-16 text with an unpaired surrogate at byte %zu", i);
+        }
+        o += put_utf8(u, out + o);
+    }
+    out[o] = '\0';
+    free(*b);
+    *b = out;
+    *n = o;
+    return 0;
+}
+
 int infile_read(const char *path, size_t max, char **buf, size_t *len, struct diag *d)
 {
     size_t cap = 0, n = 0;
@@ -106,6 +176,10 @@ int infile_read(const char *path, size_t max, char **buf, size_t *len, struct di
     if (b == NULL && (b = malloc(1)) == NULL)
         return diag_set(d, EXIT_SYSTEM, path, 0, 0, "out of memory");
     b[n] = '\0';
+    if (from_utf16(path, &b, &n, d) < 0) {
+        free(b);
+        return -1;
+    }
     *buf = b;
     *len = n;
     return 0;
