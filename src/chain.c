@@ -100,8 +100,8 @@ struct chain_ws {
     void *progress_ctx;
 };
 
-static const char *const law_names[CHAIN_LAW_COUNT] = {
-    "resisting", "coulomb", "stribeck", "viscous", "coulomb-viscous",
+const char *const chain_law_names[CHAIN_LAW_COUNT + 1] = {
+    "resisting", "coulomb", "stribeck", "viscous", "coulomb-viscous", NULL,
 };
 
 const char *const chain_stepper_names[CHAIN_STEPPER_COUNT + 1] = {
@@ -110,7 +110,7 @@ const char *const chain_stepper_names[CHAIN_STEPPER_COUNT + 1] = {
 
 const char *chain_law_name(enum chain_law law)
 {
-    return (unsigned)law < CHAIN_LAW_COUNT ? law_names[law] : "?";
+    return (unsigned)law < CHAIN_LAW_COUNT ? chain_law_names[law] : "?";
 }
 
 const char *chain_stepper_name(enum chain_stepper s)
@@ -123,7 +123,7 @@ int chain_law_parse(const char *s, enum chain_law *law)
     int i;
 
     for (i = 0; i < CHAIN_LAW_COUNT; i++)
-        if (strcmp(s, law_names[i]) == 0) {
+        if (strcmp(s, chain_law_names[i]) == 0) {
             *law = (enum chain_law)i;
             return 0;
         }

@@ -218,6 +218,8 @@ double chain_profile_bpos(const struct chain_profile *p, double t);
  */
 void chain_static_forces(const struct chain *c, enum chain_init init, double *F);
 
+/* The names of the friction laws, in enum order, NULL-terminated. */
+extern const char *const chain_law_names[CHAIN_LAW_COUNT + 1];
 /* Name of a friction law ("resisting", ...), or of a stepper ("rkf45", ...). */
 const char *chain_law_name(enum chain_law law);
 const char *chain_stepper_name(enum chain_stepper s);

@@ -199,13 +199,13 @@ static int h_to(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 
 static int h_flatten(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 {
-    static const char *const names[] = {"unroll", "chord", "vsec", "dogleg", NULL};
     struct ctx *c = vc;
     int k;
 
-    if (yamldoc_enum(y, v, "section.flatten", names, &k, d) != 0)
+    if (yamldoc_enum(y, v, "section.flatten", flatten_method_names, &k, d) != 0)
         return -1;
-    return flatten_method_parse(names[k], &c->des->flatten);
+    c->des->flatten = (enum flatten_method)k;
+    return 0;
 }
 
 static const struct yamldoc_key section_keys[] = {

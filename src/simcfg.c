@@ -139,11 +139,9 @@ static int h_damping(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 
 static int h_law(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 {
-    static const char *const names[] = {"resisting", "coulomb",         "stribeck",
-                                        "viscous",   "coulomb-viscous", NULL};
     int law;
 
-    if (yamldoc_enum(y, v, "friction law", names, &law, d) < 0)
+    if (yamldoc_enum(y, v, "friction law", chain_law_names, &law, d) < 0)
         return -1;
     FR(c)->law = (enum chain_law)law;
     return 0;

@@ -269,19 +269,19 @@ double traj_min_radius(const struct traj *t, double from_md, double to_md, doubl
     return best > 0 ? 1.0 / best : INFINITY;
 }
 
-static const char *const flatten_names[] = {
-    [FLATTEN_UNROLL] = "unroll",
-    [FLATTEN_CHORD] = "chord",
-    [FLATTEN_VSEC] = "vsec",
-    [FLATTEN_DOGLEG] = "dogleg",
+const char *const flatten_method_names[] = {
+    [FLATTEN_UNROLL] = "unroll", [FLATTEN_CHORD] = "chord",   [FLATTEN_VSEC] = "vsec",
+    [FLATTEN_DOGLEG] = "dogleg", [FLATTEN_DOGLEG + 1] = NULL,
 };
+/* Number of methods (the list without its NULL). */
+#define FLATTEN_NMETHODS (sizeof flatten_method_names / sizeof flatten_method_names[0] - 1)
 
 int flatten_method_parse(const char *s, enum flatten_method *m)
 {
     size_t k;
 
-    for (k = 0; k < sizeof flatten_names / sizeof flatten_names[0]; k++)
-        if (strcmp(s, flatten_names[k]) == 0) {
+    for (k = 0; k < FLATTEN_NMETHODS; k++)
+        if (strcmp(s, flatten_method_names[k]) == 0) {
             *m = (enum flatten_method)k;
             return 0;
         }
@@ -290,7 +290,7 @@ int flatten_method_parse(const char *s, enum flatten_method *m)
 
 const char *flatten_method_name(enum flatten_method m)
 {
-    return (size_t)m < sizeof flatten_names / sizeof flatten_names[0] ? flatten_names[m] : "?";
+    return (size_t)m < FLATTEN_NMETHODS ? flatten_method_names[m] : "?";
 }
 
 void profile_free(struct profile *p)

@@ -94,6 +94,8 @@ enum flatten_method {
     FLATTEN_DOGLEG, /* each interval a planar arc through its 3D dogleg: keeps the bending */
 };
 
+/* The flattening methods' names, in enum order, NULL-terminated. */
+extern const char *const flatten_method_names[];
 /* Parse "unroll", "chord", "vsec" or "dogleg"; returns 0 or -1. */
 int flatten_method_parse(const char *s, enum flatten_method *m);
 /* The name of m ("unroll", ...). */
