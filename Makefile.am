@@ -284,7 +284,7 @@ if FUZZING
 noinst_PROGRAMS = tests/fuzz/fuzz-survey tests/fuzz/fuzz-design tests/fuzz/fuzz-catalog \
 	tests/fuzz/fuzz-units
 FUZZ_LINK = $(AM_LDFLAGS) -fsanitize=fuzzer
-tests_fuzz_fuzz_survey_SOURCES = tests/fuzz/fuzz-survey.c
+tests_fuzz_fuzz_survey_SOURCES = tests/fuzz/fuzz-survey.c tests/fuzz/survey-check.h
 tests_fuzz_fuzz_survey_LDADD = $(BENDRIG_LIBS)
 tests_fuzz_fuzz_survey_LDFLAGS = $(FUZZ_LINK)
 tests_fuzz_fuzz_design_SOURCES = tests/fuzz/fuzz-design.c
@@ -298,7 +298,7 @@ tests_fuzz_fuzz_units_LDADD = $(BENDRIG_LIBS)
 tests_fuzz_fuzz_units_LDFLAGS = $(FUZZ_LINK)
 # -- formats: WITSML fuzz target (issue 15)
 noinst_PROGRAMS += tests/fuzz/fuzz-witsml
-tests_fuzz_fuzz_witsml_SOURCES = tests/fuzz/fuzz-witsml.c
+tests_fuzz_fuzz_witsml_SOURCES = tests/fuzz/fuzz-witsml.c tests/fuzz/survey-check.h
 tests_fuzz_fuzz_witsml_LDADD = $(BENDRIG_LIBS)
 tests_fuzz_fuzz_witsml_LDFLAGS = $(FUZZ_LINK)
 fuzz-smoke: $(noinst_PROGRAMS)

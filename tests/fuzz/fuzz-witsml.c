@@ -9,25 +9,9 @@
 #include <stdint.h>
 #include <stdlib.h>
 
+#include "survey-check.h"
 #include "survey.h"
 #include "witsml.h"
-
-#define PI 3.14159265358979323846
-
-/* Abort unless the survey obeys the invariants survey.h promises. */
-static void check_survey(const struct survey *s)
-{
-    size_t i;
-
-    if (s->n < 2 || (s->has_tie && !isfinite(s->tie_tvd)))
-        abort();
-    for (i = 0; i < s->n; i++) {
-        if (!isfinite(s->md[i]) || s->md[i] < 0 || (i > 0 && !(s->md[i] > s->md[i - 1])))
-            abort();
-        if (!(s->inc[i] >= 0 && s->inc[i] <= PI) || !(s->azi[i] >= 0 && s->azi[i] <= 2 * PI))
-            abort();
-    }
-}
 
 /* Parse once with o; abort on a broken result. */
 static void one(const uint8_t *data, size_t size, const struct survey_opts *o)
