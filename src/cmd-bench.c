@@ -143,16 +143,33 @@ static const struct option bench_longopts[] = {
     {NULL, 0, NULL, 0},
 };
 
-/* Run c repeat times; add a table row.  Returns 0 or -1 with d set. */
-static int bench_one(struct table *t, const char *name, struct chain *c, long repeat,
-                     struct diag *d)
+/* Largest |HKL - reference HKL| / reference HKL over the output times (%). */
+static double hkl_diff(const struct chain_result *r, const struct chain_result *ref)
+{
+    double worst = 0;
+    size_t i;
+
+    for (i = 0; i < r->n_out && i < ref->n_out; i++)
+        worst = fmax(worst, fabs(r->hkl[i] - ref->hkl[i]) / fabs(ref->hkl[i]));
+    return worst * 100;
+}
+
+/*
+ * Run c with stepper s repeat times and add a table row; the HKL is compared
+ * with *ref when it is set, else *ref keeps this run's result (the caller
+ * frees it).  Returns 0 or -1 with d set.
+ */
+static int bench_one(struct table *t, const char *name, struct chain *c, enum chain_stepper s,
+                     long repeat, struct chain_result **ref, struct diag *d)
 {
     struct chain_ws *w = chain_ws_alloc(c->n);
-    struct chain_result *r = chain_result_alloc(c);
+    struct chain_result *r;
     double t0, cpu, span = chain_t_end(c) - chain_t_start(c);
     long i;
     int rc = 0;
 
+    c->stepper = s;
+    r = chain_result_alloc(c);
     if (w == NULL || r == NULL) {
         rc = diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
         goto done;
@@ -164,14 +181,23 @@ static int bench_one(struct table *t, const char *name, struct chain *c, long re
     if (rc != 0)
         goto done;
     table_str(t, name);
-    table_str(t, chain_stepper_name(c->stepper));
+    table_str(t, chain_stepper_name(r->stepper));
     table_num(t, (double)c->n);
     table_num(t, span);
     table_num(t, (double)r->steps);
     table_num(t, (double)r->evals);
     table_num(t, cpu * 1e3);
+    table_num(t, chain_cost_estimate(c, r->stepper) * 1e3);
     table_num(t, cpu / ((double)c->n * span) * 1e6);
     table_num(t, r->hkl_peak);
+    if (*ref != NULL)
+        table_num(t, hkl_diff(r, *ref));
+    else
+        table_str(t, "");
+    if (*ref == NULL) {
+        *ref = r;
+        r = NULL;
+    }
 done:
     chain_result_free(r);
     chain_ws_free(w);
@@ -190,7 +216,7 @@ static int run(const struct cmd_call *call)
     size_t i;
 
     diag_clear(&d);
-    t = table_alloc(9);
+    t = table_alloc(11);
     if (t == NULL) {
         diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
         return cmd_fail(&d);
@@ -202,8 +228,10 @@ static int run(const struct cmd_call *call)
     table_column(t, 4, "steps", NULL, 0);
     table_column(t, 5, "rhs", NULL, 0);
     table_column(t, 6, "cpu", "ms", 2);
-    table_column(t, 7, "cost", "us/block/s", 3);
-    table_column(t, 8, "hkl_peak", "N", 1);
+    table_column(t, 7, "estimate", "ms", 1);
+    table_column(t, 8, "cost", "us/block/s", 3);
+    table_column(t, 9, "hkl_peak", "N", 1);
+    table_column(t, 10, "hkl_vs_first", "%", 6);
 
     for (i = 0; i < 2 + sizeof sizes / sizeof sizes[0] && rc == EXIT_OK; i++) {
         struct chain *c;
@@ -227,10 +255,19 @@ static int run(const struct cmd_call *call)
             rc = cmd_fail(&d);
             break;
         }
-        if (bo.stepper >= 0)
-            c->stepper = (enum chain_stepper)bo.stepper;
-        if (bench_one(t, name, c, repeat, &d) != 0)
-            rc = cmd_fail(&d);
+        {
+            /* both steppers side by side (the implicit row compares its HKL with rk8pd's),
+               or the one asked for */
+            struct chain_result *ref = NULL;
+            if (bo.stepper >= 0) {
+                if (bench_one(t, name, c, (enum chain_stepper)bo.stepper, repeat, &ref, &d))
+                    rc = cmd_fail(&d);
+            } else if (bench_one(t, name, c, CHAIN_STEPPER_RK8PD, repeat, &ref, &d) != 0 ||
+                       bench_one(t, name, c, CHAIN_STEPPER_IMPLICIT, repeat, &ref, &d) != 0) {
+                rc = cmd_fail(&d);
+            }
+            chain_result_free(ref);
+        }
         chain_free(c);
     }
     if (rc == EXIT_OK) {
@@ -254,7 +291,7 @@ const struct cmd_entry cmd_bench_entry = {
             "joints of 5 in drillpipe pulled for 60 s; the cost column (microseconds per\n"
             "block per simulated second) stays flat when the cost grows linearly.\n\n"
             "options:\n"
-            "  --stepper NAME    auto (default), implicit, rk8pd, rkf45, rkck, rk4, msadams\n"
+            "  --stepper NAME    only this stepper (default: rk8pd and implicit side by side)\n"
             "  --max-blocks N    skip field strings longer than N joints (default 5000)\n"
             "  --repeat N        runs of the thesis case to average (default 20)\n",
     .min_args = 0,

@@ -1,0 +1,42 @@
+# The C-47 worked example (designs/c47-buildup.yaml) with a field-string simulation block.
+name: Gullfaks C-47 build-up, 10 m bent pipe
+
+survey: { file: ../../designs/c47-buildup-survey.csv }
+
+section: { from: 740.5 m, to: 1408.5 m }
+
+below:
+  - { length: 1829.5 m, inclination: 63.3 deg }
+  - { length: 1099.6 m, inclination: 91.5 deg }
+
+field:
+  # A uniform 2-3/8 in string, as in thesis Table 5 / Appendix D.  A mixed
+  # string is a list, bottom first: [{pipe: .., length: ..}, ...].
+  string: 2-3/8 DP 4.85
+  # The "using X DP in experiment" blocks of Appendix D.
+  candidates: [2-3/8 DP 4.85, 2-7/8 DP 6.85, 3-1/2 DP 9.50, 4 DP 11.85, 4-1/2 DP 13.75]
+  friction: 0.25
+  # Fitted from Appendix D's forces (NOTES.md "Static forces": Bf g = 8.68247
+  # N/kg at g = 9.81, about 0.90 sg mud); the thesis does not state it.
+  buoyancy_factor: 0.88506
+  youngs_modulus: 220000 MPa
+  gravity: 9.81 m/s^2
+  trip: { distance: 30 m, velocity: 0.1 m/s }
+
+lab:
+  bent_pipe_length: 10 m
+  casing: { od: 5 in, id: 4.78 in }
+  chain_pipes: [2-3/8 DP 4.85, 2-7/8 DP 6.85, 3-1/2 DP 9.50, 4 DP 11.85, 4-1/2 DP 13.75]
+  # Appendix D hangs the counterweight over one fixed pulley and uses g = 9.8.
+  counterweight: { rigging: fixed-pulley, max_mass: 500 kg, gravity: 9.8 m/s^2 }
+
+catalog: drillpipe
+
+# The field string, one block per 9.1 m joint, tripped out at 0.1 m/s
+# (bendrig simulate sim/c47-field.yaml; --joint changes the joint length).
+simulation:
+  chain: field
+  damping: 1000 N*s/m
+  friction: { law: resisting }
+  block: { still_until: 1 s, accelerate_until: 3 s, acceleration: 0.05 m/s^2, end: 300 s }
+  output_interval: 0.5 s

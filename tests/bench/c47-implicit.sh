@@ -1,0 +1,44 @@
+#!/bin/sh
+# Benchmark of the implicit chain stepper (issue 19), not a test: prints timings.
+#
+#   tests/bench/c47-implicit.sh [BENDRIG]      (default: ./bendrig)
+#
+# The C-47 field string (tests/bench/c47-field-300s.yaml: 2-3/8 in drillpipe,
+# one block per joint, tripped out at 0.1 m/s for 300 s):
+# 1. 9.1 m joints (477 blocks) with rk8pd and with the implicit stepper: CPU
+#    time of each whole `bendrig simulate`, and the largest relative HKL
+#    difference over the 601 output times.  Targets: implicit under 0.3 s,
+#    HKL within 0.1 %.
+# 2. 3 m joints (1446 blocks), implicit: the time ratio to 9.1 m (target at
+#    most 3.5 for 3.0 times the blocks: linear cost).
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+bendrig=${1:-./bendrig}
+design="$here/c47-field-300s.yaml"
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/c47-implicit.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT INT TERM
+
+# CPU seconds (user + sys) of one run of "$@", its stdout to $tmp/last.csv.
+cpu_of() {
+    /usr/bin/time -f "%U %S" "$@" 2>"$tmp/time" >"$tmp/last.csv"
+    tail -n 1 "$tmp/time" | awk '{ printf "%.3f", $1 + $2 }'
+}
+
+# Largest |a - b| / b over the HKL column of two simulate CSVs (%).
+diff_of() {
+    paste -d, "$1" "$2" | awk -F, 'NR > 1 { d = ($3 - $6) / $6; if (d < 0) d = -d; if (d > m) m = d }
+        END { printf "%.2e", m * 100 }'
+}
+
+t_imp=$(cpu_of "$bendrig" simulate "$design" --stepper implicit)
+cp "$tmp/last.csv" "$tmp/imp.csv"
+t_ref=$(cpu_of "$bendrig" simulate "$design" --stepper rk8pd)
+cp "$tmp/last.csv" "$tmp/ref.csv"
+t_auto=$(cpu_of "$bendrig" simulate "$design")
+t_imp3=$(cpu_of "$bendrig" simulate "$design" --stepper implicit --joint 3m)
+echo "# C-47 field string, 300 s trip, process CPU time"
+echo "9.1 m joints (477 blocks), rk8pd:    $t_ref s"
+echo "9.1 m joints (477 blocks), implicit: $t_imp s (target < 0.3 s)"
+echo "9.1 m joints, auto (picks implicit): $t_auto s"
+echo "HKL implicit vs rk8pd, worst of 601 output times: $(diff_of "$tmp/imp.csv" "$tmp/ref.csv") % (target < 0.1 %)"
+echo "3 m joints (1446 blocks), implicit:  $t_imp3 s, $(echo "$t_imp3 $t_imp" | awk '{ printf "%.2f", $1 / $2 }') x the 9.1 m time (target <= 3.5 x)"
