@@ -23,6 +23,9 @@
 
 /* DLS is printed per 30 m (thesis survey tables). */
 #define DLS_LENGTH 30.0
+/* Numbers printed in fixed notation between these magnitudes, else as a x 10^n. */
+#define HUMAN_MIN 1e-3
+#define HUMAN_MAX 1e6
 /* Heights of plots on a page (pt) and how much content a heading keeps with it. */
 #define PLOT_TALL 330.0
 #define PLOT_MID 230.0
@@ -110,13 +113,56 @@ static const char *num(char *buf, size_t n, double v, int prec)
     return buf;
 }
 
-/* Print v with 4 significant digits into buf, "-" when not a number. */
+/* Superscript digits and minus, for "x 10^n" (UTF-8). */
+static const char *const superscript[] = {"\u2070", "\u00b9", "\u00b2", "\u00b3", "\u2074",
+                                          "\u2075", "\u2076", "\u2077", "\u2078", "\u2079"};
+
+/* Print v for people into buf: 4 significant digits in fixed notation between
+   HUMAN_MIN and HUMAN_MAX ("10000", "0.0325"), else "2.254 x 10^-6" with a
+   superscript exponent, never "1e+04"; "-" when not a number. */
 static const char *sig4(char *buf, size_t n, double v)
 {
+    double a = fabs(v);
+    int e, dec;
+
     if (isnan(v))
         snprintf(buf, n, "-");
+    else if (isinf(v))
+        snprintf(buf, n, v > 0 ? "inf" : "-inf");
+    else if (a == 0)
+        snprintf(buf, n, "0");
+    else if (a >= HUMAN_MIN && a < HUMAN_MAX) {
+        dec = 3 - (int)floor(log10(a));
+        snprintf(buf, n, "%.*f", dec < 0 ? 0 : dec > 4 ? 4 : dec, v);
+    } else {
+        char *p;
+        size_t len;
+        int d, k, digits[8];
+        e = (int)floor(log10(a));
+        snprintf(buf, n, "%.3f\u00d710%s", v / pow(10, e), e < 0 ? "\u207b" : "");
+        e = abs(e);
+        for (k = 0; e > 0 || k == 0; e /= 10)
+            digits[k++] = e % 10;
+        for (d = k - 1; d >= 0; d--) {
+            len = strlen(buf);
+            p = buf + len;
+            snprintf(p, n - len, "%s", superscript[digits[d]]);
+        }
+    }
+    return buf;
+}
+
+/* A quantity for people: angles in degrees, other units after sig4's number. */
+static const char *quantity(char *buf, size_t n, double v, const char *unit)
+{
+    char b[64];
+
+    if (!isfinite(v))
+        return sig4(buf, n, v);
+    if (strcmp(unit, "rad") == 0)
+        snprintf(buf, n, "%.2f deg", v * ANGLE_DEG_PER_RAD);
     else
-        snprintf(buf, n, "%.4g", v);
+        snprintf(buf, n, "%s%s%s", sig4(b, sizeof b, v), unit[0] ? " " : "", unit);
     return buf;
 }
 
@@ -198,6 +244,22 @@ static void section(struct page_doc *doc, const char *title)
 
 /* ---- pages ---- */
 
+/* What the pass count counts: pairs that pass every check, with warnings, and that fail. */
+static void pass_count(struct page_doc *doc, const struct check_result *ck)
+{
+    size_t i, fail = 0, warn = 0;
+
+    for (i = 0; i < ck->npair; i++) {
+        fail += ck->pair[i].status == CHECK_FAIL;
+        warn += ck->pair[i].status == CHECK_WARN;
+    }
+    textf(doc, PAGE_BODY_PT - 1,
+          "%d of %zu (field pipe, chain pipe) pairs pass every check (%zu of them with a "
+          "warning); %zu pair%s fail%s at least one check. Details of the recommended pair in "
+          "the checks section.",
+          ck->npass, ck->npair, warn, fail, fail == 1 ? "" : "s", fail == 1 ? "s" : "");
+}
+
 /* 1. Summary: design, survey, section, factor, the recommended pair and every verdict. */
 static void page_summary(struct page_doc *doc, const struct job *rd)
 {
@@ -235,8 +297,8 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
     kv(t, "Flattening to 2D", "%s: bends %.1f deg (3D dogleg %.1f deg); lateral offset %.2f m",
        flatten_method_name(rd->prof->method), r->bending_2d * ANGLE_DEG_PER_RAD,
        r->dogleg_total * ANGLE_DEG_PER_RAD, r->lateral_offset);
-    kv(t, "Field force at the section top", "3D %.0f N, 2D profile %.0f N (%+.2f %%)",
-       r->force_3d, r->force_2d, 100 * (r->force_2d / r->force_3d - 1));
+    kv(t, "Field force at the section top", "3D %.0f N, 2D profile %.0f N (%+.2f %%)", r->force_3d,
+       r->force_2d, 100 * (r->force_2d / r->force_3d - 1));
     kv(t, "Date", "%s", rd->date);
     table_out(doc, t);
 
@@ -294,8 +356,7 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
             page_table_add(t, buf);
         }
         table_out(doc, t);
-        textf(doc, PAGE_BODY_PT - 1, "%d of %zu pairs pass (no FAIL). Details in section 6.",
-              ck->npass, ck->npair);
+        pass_count(doc, ck);
     }
 }
 
@@ -759,17 +820,10 @@ static void page_checks(struct page_doc *doc, const struct job *rd)
     page_table_head(t, 4, "Detail", 0);
     for (k = 0; k < p->nitem; k++) {
         const struct check_item *it = &p->item[k];
-        int prec = fabs(it->value) < 10 ? 4 : 1;
         page_table_add(t, it->id);
         page_table_add(t, check_status_name(it->status));
-        if (isfinite(it->value))
-            page_table_addf(t, "%s %s", num(buf, sizeof buf, it->value, prec), it->unit);
-        else
-            page_table_add(t, "-");
-        if (isfinite(it->limit))
-            page_table_addf(t, "%s %s", num(buf, sizeof buf, it->limit, prec), it->unit);
-        else
-            page_table_add(t, "-");
+        page_table_add(t, quantity(buf, sizeof buf, it->value, it->unit));
+        page_table_add(t, quantity(buf, sizeof buf, it->limit, it->unit));
         page_table_add(t, it->detail);
     }
     table_out(doc, t);
@@ -784,10 +838,11 @@ static void page_checks(struct page_doc *doc, const struct job *rd)
     page_table_head(t, 5, "Why", 0);
     for (k = 0; k < p->nsim; k++) {
         const struct check_sim *s = &p->sim[k];
-        page_table_addf(t, "%s%s%s%s", s->quantity, s->unit[0] ? " [" : "", s->unit,
+        int deg = strcmp(s->unit, "rad") == 0;
+        page_table_addf(t, "%s%s%s%s", s->quantity, s->unit[0] ? " [" : "", deg ? "deg" : s->unit,
                         s->unit[0] ? "]" : "");
-        page_table_add(t, sig4(buf, sizeof buf, s->field));
-        page_table_add(t, sig4(buf, sizeof buf, s->lab));
+        page_table_add(t, sig4(buf, sizeof buf, deg ? s->field * ANGLE_DEG_PER_RAD : s->field));
+        page_table_add(t, sig4(buf, sizeof buf, deg ? s->lab * ANGLE_DEG_PER_RAD : s->lab));
         page_table_add(t, sig4(buf, sizeof buf, s->ratio));
         /* A ratio that is not known (an input missing) is neither kept nor distorted. */
         page_table_add(t, s->kept ? "kept" : isnan(s->ratio) ? "unknown" : "distorted");
@@ -1079,20 +1134,28 @@ static void page_summary_sim(struct page_doc *doc, const struct job *rd)
     table_out(doc, t);
 }
 
-/* 8. Appendix: the survey with the trajectory, flattening and lab columns. */
-static void page_appendix(struct page_doc *doc, const struct job *rd)
+/* Appendix: the section's stations (and its interpolated ends) with the flattening and lab
+   columns; the whole survey is in the CSV beside the report when csv. */
+static void page_appendix(struct page_doc *doc, const struct job *rd, int csv)
 {
     const struct traj *tr = rd->des->traj;
     const struct profile *pr = rd->prof;
     struct page_table *t;
-    size_t i, j = 0;
+    size_t i = 0, j, k;
 
-    section(doc, "Appendix: survey, flattening and lab columns");
+    if (pr == NULL || pr->n == 0)
+        return;
+    section(doc, "Appendix: section stations, flattening and lab columns");
     textf(doc, PAGE_BODY_PT - 1,
-          "Stations of %s with the minimum-curvature trajectory. Inside the section: the "
-          "unrolled 2D profile (horizontal) and the lab columns (relative to the section top, "
-          "divided by %.1f). Section ends between stations are interpolated.",
-          base_name(rd->des->survey_path), rd->size->factor);
+          "The %zu rows of the section (MD %.1f to %.1f m of %s, ends between stations "
+          "interpolated) with the minimum-curvature trajectory, the unrolled 2D profile "
+          "(horizontal) and the lab columns (relative to the section top, divided by %.1f).",
+          pr->n, pr->md[0], pr->md[pr->n - 1], base_name(rd->des->survey_path), rd->size->factor);
+    if (csv)
+        textf(doc, PAGE_BODY_PT - 1,
+              "All %zu stations of the survey with their trajectory are in the CSV file beside "
+              "this report (NAME-survey.csv for NAME.pdf).",
+              tr->n);
     t = page_table_alloc(12);
     page_table_head(t, 0, "MD\n[m]", 2);
     page_table_head(t, 1, "Inc\n[deg]", 2);
@@ -1106,50 +1169,75 @@ static void page_appendix(struct page_doc *doc, const struct job *rd)
     page_table_head(t, 9, "Lab MD\n[m]", 2);
     page_table_head(t, 10, "Lab TVD\n[m]", 2);
     page_table_head(t, 11, "Lab horiz.\n[m]", 2);
-    for (i = 0; i < tr->n; i++) {
-        /* Profile rows (interpolated ends included) in MD order with the stations. */
-        while (pr && j < pr->n && pr->md[j] < tr->md[i] - 1e-6) {
-            tnum(t, pr->md[j], 1);
-            tnum(t, pr->inc[j] * ANGLE_DEG_PER_RAD, 2);
-            page_table_add(t, "");
-            page_table_add(t, "");
-            page_table_add(t, "");
-            page_table_add(t, "");
-            page_table_add(t, "");
-            tnum(t, pr->tvd[j], 2);
-            tnum(t, pr->horiz[j], 2);
-            tnum(t, pr->lab_md[j], 3);
-            tnum(t, pr->lab_tvd[j], 3);
-            tnum(t, pr->lab_horiz[j], 3);
-            j++;
-        }
-        tnum(t, tr->md[i], 1);
-        tnum(t, tr->inc[i] * ANGLE_DEG_PER_RAD, 2);
-        tnum(t, tr->azi[i] * ANGLE_DEG_PER_RAD, 2);
-        tnum(t, tr->tvd[i], 2);
-        tnum(t, tr->north[i], 2);
-        tnum(t, tr->east[i], 2);
-        tnum(t, tr->dls[i] * ANGLE_DEG_PER_RAD * DLS_LENGTH, 2);
-        if (pr && j < pr->n && fabs(pr->md[j] - tr->md[i]) <= 1e-6) {
-            tnum(t, pr->tvd[j], 2);
-            tnum(t, pr->horiz[j], 2);
-            tnum(t, pr->lab_md[j], 3);
-            tnum(t, pr->lab_tvd[j], 3);
-            tnum(t, pr->lab_horiz[j], 3);
-            j++;
+    for (j = 0; j < pr->n; j++) {
+        while (i < tr->n && tr->md[i] < pr->md[j] - 1e-6)
+            i++;
+        tnum(t, pr->md[j], 1);
+        tnum(t, pr->inc[j] * ANGLE_DEG_PER_RAD, 2);
+        if (i < tr->n && fabs(tr->md[i] - pr->md[j]) <= 1e-6) {
+            tnum(t, tr->azi[i] * ANGLE_DEG_PER_RAD, 2);
+            tnum(t, tr->tvd[i], 2);
+            tnum(t, tr->north[i], 2);
+            tnum(t, tr->east[i], 2);
+            tnum(t, tr->dls[i] * ANGLE_DEG_PER_RAD * DLS_LENGTH, 2);
         } else {
-            for (int e = 0; e < 5; e++)
-                page_table_add(t, "");
+            /* an interpolated end: no survey station here */
+            for (k = 0; k < 5; k++)
+                page_table_add(t, k == 0 ? "(interp.)" : "");
         }
+        tnum(t, pr->tvd[j], 2);
+        tnum(t, pr->horiz[j], 2);
+        tnum(t, pr->lab_md[j], 3);
+        tnum(t, pr->lab_tvd[j], 3);
+        tnum(t, pr->lab_horiz[j], 3);
     }
     table_out(doc, t);
+}
+
+/* The whole survey with its trajectory, as CSV, to path (atomically).  0, or -1 with d set. */
+static int write_survey_csv(const char *path, const struct job *rd, struct diag *d)
+{
+    const struct traj *tr = rd->des->traj;
+    const struct profile *pr = rd->prof;
+    struct out o;
+    size_t i;
+
+    if (out_open(&o, path, d) < 0)
+        return -1;
+    fprintf(o.fp, "md_m,inc_deg,azi_deg,tvd_m,north_m,east_m,dls_deg_per_30m,in_section\n");
+    for (i = 0; i < tr->n; i++) {
+        int in = pr && pr->n > 0 && tr->md[i] >= pr->md[0] - 1e-6 &&
+                 tr->md[i] <= pr->md[pr->n - 1] + 1e-6;
+        fprintf(o.fp, "%.3f,%.4f,%.4f,%.3f,%.3f,%.3f,%.4f,%d\n", tr->md[i],
+                tr->inc[i] * ANGLE_DEG_PER_RAD, tr->azi[i] * ANGLE_DEG_PER_RAD, tr->tvd[i],
+                tr->north[i], tr->east[i], tr->dls[i] * ANGLE_DEG_PER_RAD * DLS_LENGTH, in);
+    }
+    return out_commit(&o, d);
+}
+
+/* The survey CSV's path beside the report at path: "DIR/report.pdf" -> "DIR/report-survey.csv".
+   Returns 0, or -1 when the report goes to stdout or the name does not fit. */
+static int survey_csv_path(const char *path, char *buf, size_t n)
+{
+    size_t len = strlen(path);
+
+    if (len == 0 || strcmp(path, "-") == 0)
+        return -1;
+    if (len > 4 && strcmp(path + len - 4, ".pdf") == 0)
+        len -= 4;
+    if (len + sizeof REPORT_SURVEY_SUFFIX > n)
+        return -1;
+    memcpy(buf, path, len);
+    memcpy(buf + len, REPORT_SURVEY_SUFFIX, sizeof REPORT_SURVEY_SUFFIX);
+    return 0;
 }
 
 int report_write(const char *path, const struct job *rd, struct diag *d)
 {
     struct page_doc doc;
     struct page_meta m = {0};
-    char title[300];
+    char title[300], csvbuf[sizeof doc.out.path];
+    const char *csv = NULL;
     size_t n;
     const char *name = rd->des->name && rd->des->name[0] ? rd->des->name : base_name(rd->des->path);
 
@@ -1162,6 +1250,14 @@ int report_write(const char *path, const struct job *rd, struct diag *d)
     m.date = page_date();
     if (page_open(&doc, path, PAGE_A4_W, PAGE_A4_H, &m, d) < 0)
         return -1;
+    /* A full design's survey goes to a CSV beside the report, not into it. */
+    if (rd->size != NULL && survey_csv_path(path, csvbuf, sizeof csvbuf) == 0) {
+        if (write_survey_csv(csvbuf, rd, d) < 0) {
+            page_abort(&doc);
+            return -1;
+        }
+        csv = csvbuf;
+    }
     trunc_copy(doc.footer, sizeof doc.footer / 2, name);
     n = strlen(doc.footer);
     snprintf(doc.footer + n, sizeof doc.footer - n, " (%s)", rd->date);
@@ -1185,13 +1281,20 @@ int report_write(const char *path, const struct job *rd, struct diag *d)
         if (rd->nmeas > 0)
             page_measurements(&doc, rd);
         page_numbering(&doc, 0);
-        page_appendix(&doc, rd);
+        page_appendix(&doc, rd, csv != NULL);
     }
     if (cairo_status(doc.cr) != CAIRO_STATUS_SUCCESS) {
         cairo_status_t st = cairo_status(doc.cr);
         page_abort(&doc);
+        if (csv)
+            remove(csv);
         return diag_set(d, EXIT_SYSTEM, path, 0, 0, "cannot draw the report: %s",
                         cairo_status_to_string(st));
     }
-    return page_close(&doc, d);
+    if (page_close(&doc, d) < 0) {
+        if (csv)
+            remove(csv);
+        return -1;
+    }
+    return 0;
 }

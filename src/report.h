@@ -20,7 +20,15 @@ struct job;
 /* Fill the rig drawing's input from rd's recommended pair (pointers into rd stay valid). */
 void report_layout(const struct job *rd, struct layout_input *li);
 
-/* Write the report PDF to path atomically; returns 0, or -1 with d set. */
+/* The full survey goes beside the report: NAME.pdf -> NAME-survey.csv. */
+#define REPORT_SURVEY_SUFFIX "-survey.csv"
+
+/*
+ * Write the report PDF to path atomically, and for a full design the whole
+ * survey with its trajectory to NAME-survey.csv beside it (the PDF's
+ * appendix lists only the section's stations).  Returns 0, or -1 with d set
+ * and neither file left.
+ */
 int report_write(const char *path, const struct job *rd, struct diag *d);
 
 #endif

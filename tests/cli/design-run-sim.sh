@@ -3,7 +3,7 @@
 # simulation section with the hookload and the block motion.
 set -e
 "$BENDRIG" design render/c47-sim.yaml -o "$TMP/out" >"$TMP/stdout"
-test "$(ls -A "$TMP/out" | wc -l)" -eq 6
+test "$(ls -A "$TMP/out" | wc -l)" -eq 7 # with report-survey.csv (issue 14)
 "$BENDRIG" simulate render/c47-sim.yaml --format csv | cmp - "$TMP/out/hkl.csv"
 grep -q "$TMP/out/hkl.csv" "$TMP/stdout"
 pdftotext -layout "$TMP/out/report.pdf" "$TMP/r.txt"

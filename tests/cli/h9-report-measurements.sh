@@ -39,7 +39,7 @@ printf 'measurements:\n  logs: [log.csv]\n' >>"$TMP/full.yaml"
 pdftotext -layout "$TMP/f.pdf" "$TMP/f.txt"
 grep -qF '7. Dynamic simulation' "$TMP/f.txt"
 grep -qF '8. Measured against simulated loads' "$TMP/f.txt"
-grep -qF 'Appendix: survey' "$TMP/f.txt"
+grep -qF 'Appendix: section stations' "$TMP/f.txt"
 # no fit asked for: no calibration, no fitted rows
 if grep -qF 'Calibration' "$TMP/f.txt"; then exit 1; fi
 if grep -qF 'fitted parameters' "$TMP/f.txt"; then exit 1; fi

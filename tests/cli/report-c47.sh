@@ -29,6 +29,6 @@ best=$("$BENDRIG" check $D --format json | sed -n 's/.*"best":{"pipe":"\([^"]*\)
 test -n "$best"
 tr '\n' ' ' <"$TMP/a.txt" | tr -s ' ' | grep -qF "$best"
 for s in '1. Summary' '2. Field trajectory' '3. Lab profile and chain' '4. Sizing' \
-    '5. Static forces' '6. Checks, similarity and bill of materials' 'Appendix: survey'; do
+    '5. Static forces' '6. Checks, similarity and bill of materials' 'Appendix: section stations'; do
     grep -qF "$s" "$TMP/a.txt" || { echo "missing section: $s"; exit 1; }
 done
