@@ -160,7 +160,9 @@ static int write_all(struct out_set *o, const struct job *j, enum unit_system u,
     clock_gettime(CLOCK_MONOTONIC, &t0);
     if ((p = staged(o, "report.pdf", d)) == NULL || report_write(p, j, d) < 0)
         return -1;
-    out_path(o, "report" REPORT_SURVEY_SUFFIX, p, sizeof p); /* report_write wrote it too */
+    /* report_write put the full survey beside report.pdf: move it in with the rest */
+    if (staged(o, "report" REPORT_SURVEY_SUFFIX, d) == NULL)
+        return -1;
     report_layout(j, &li);
     if ((p = staged(o, "layout.pdf", d)) == NULL || layout_write(p, &li, d) < 0)
         return -1;
