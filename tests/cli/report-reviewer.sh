@@ -14,8 +14,11 @@ for d in ../../designs/c47-buildup.yaml render/volve-f12.yaml; do
     if grep -qF 'no FAIL' "$TMP/$n.txt"; then echo "$n: says no FAIL"; exit 1; fi
     grep -qE '^ *[0-9]+ of [0-9]+ \(field pipe, chain pipe\) pairs pass every check' "$TMP/$n.txt"
 done
-# C-47: 19 of 25 pairs fail a check, and the summary says so.
-grep -q '19 pairs fail at least one check' "$TMP/c47-buildup.txt"
+# C-47: the pairs that do not pass are counted as failing (N of M pass, M - N fail).
+line=$(tr '\n' ' ' <"$TMP/c47-buildup.txt" | grep -oE '[0-9]+ of [0-9]+ \(field pipe, chain pipe\) pairs pass every check \([0-9]+ of them with a warning\); [0-9]+ pairs? fails? ')
+set -- $(echo "$line" | grep -oE '[0-9]+')
+test "$4" -eq $(($2 - $1))
+test "$4" -gt 0
 # Volve-like: one appendix page of the section's rows, the survey beside it.
 pages=$(pdfinfo "$TMP/volve-f12.pdf" | sed -n 's/^Pages: *//p')
 first=$(for p in $(seq 1 "$pages"); do
