@@ -451,7 +451,9 @@ static int finish(struct fit_ctx *x, gsl_multifit_nlinear_workspace *w, struct f
     res->rms_bottom = res->nbottom ? sqrt(sb / (double)res->nbottom) : NAN;
     res->dof = x->nres - x->np;
     s2 = res->dof > 0 ? res->chisq / (double)res->dof : NAN;
-    gsl_multifit_nlinear_covar(J, 0.0, cov);
+    /* A covariance GSL cannot form leaves the errors and correlations unknown (NaN). */
+    if (gsl_multifit_nlinear_covar(J, 0.0, cov) != GSL_SUCCESS)
+        gsl_matrix_set_all(cov, NAN);
     for (i = 0; i < x->np; i++) {
         struct fit_param *p = &res->param[i];
         double qi = gsl_vector_get(q, i), g = dp_dq(p, qi);

@@ -5,9 +5,9 @@
 #include <stdio.h>
 
 #include "diag.h"
+#include "units.h" /* enum unit_system */
 
 enum out_format { OUT_TABLE, OUT_CSV, OUT_JSON };
-enum unit_system { UNITS_SI, UNITS_FIELD };
 
 /*
  * An output destination.  With a path to a regular file (or a new one),

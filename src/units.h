@@ -11,7 +11,8 @@
 
 #include <stddef.h>
 
-#include "out.h" /* enum unit_system: UNITS_SI, UNITS_FIELD */
+/* The unit systems a quantity is shown in. */
+enum unit_system { UNITS_SI, UNITS_FIELD };
 
 /* What a quantity measures; each kind has its own list of accepted units. */
 enum unit_kind {
