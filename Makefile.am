@@ -342,6 +342,7 @@ bench-survey: tests/bench/bench-survey$(EXEEXT) bendrig$(EXEEXT)
 # -- end fuzzing
 
 # -- similitude
+libbendrig_a_SOURCES += src/rig.c src/rig.h
 EXTRA_DIST += tests/unit/c47-lab-static.py
 
 # -- robust (issue 17)

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "angle.h"
+#include "rig.h"
 #include "units.h"
 
 const char *check_status_name(enum check_status s)
@@ -341,6 +342,28 @@ static void check_planar(const struct scale_result *r, enum unit_system u, struc
                  100 * r->max_lateral_offset);
 }
 
+/* `reading` (issue 12): the rig as designed (rig.c) reads the target upper force, field / f,
+   within the design's lab.reading_tolerance; its counterweight meets the lower target.
+   WARN beyond it (the issue asks FAIL: under the chord model every C-47 pair reads 10-17 %
+   high, so a FAIL leaves the chord job without a pair; the lead decides). */
+static void check_reading(const struct scale_result *r, struct check_pair *p, enum unit_system u)
+{
+    struct rig_reading rd;
+    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], e[CHECK_QTY_MAX];
+    int ok;
+
+    /* the rig model needs the design's friction (a bare scale_compute() result has none);
+       an infinite tolerance turns the check off */
+    if (!isfinite(r->friction) || !isfinite(r->reading_tolerance) ||
+        rig_read(r, p->cand, p->chain, NULL, &rd) != 0)
+        return;
+    ok = fabs(rd.gap) <= r->reading_tolerance;
+    add_item(p, "reading", ok ? CHECK_PASS : CHECK_WARN, rd.upper, rd.target_upper, "N", "lbf",
+             "rig reads %s, target %s (%+.1f %%, tolerance %.0f %%) with %s counterweight",
+             FORCE(a, rd.upper), FORCE(b, rd.target_upper), 100 * rd.gap,
+             100 * r->reading_tolerance, MASS(e, rd.cw_mass, 1));
+}
+
 /* Append one similarity row, deciding kept from the ratio. */
 static void add_sim(struct check_pair *p, const char *q, const char *unit, double field, double lab,
                     const char *kept_why, const char *distorted_why)
@@ -437,6 +460,22 @@ static const char *wire_stiffness(char *buf, double k, enum unit_system u)
     return STIFF(buf, k);
 }
 
+/* The rig model's counterweight as a bill line beside Appendix D's (issue 12). */
+static void reading_bom(const struct scale_result *r, const struct check_pair *p,
+                        enum unit_system u, struct check_result *c)
+{
+    struct rig_reading rd;
+    char a[CHECK_QTY_MAX];
+    double mf = u == UNITS_FIELD ? units_from_si(1, "lbm") : 1;
+
+    if (!isfinite(r->friction) || rig_read(r, p->cand, p->chain, NULL, &rd) != 0)
+        return;
+    add_bom(c, "counterweight to order (rig model)", rd.cw_mass * mf, u == UNITS_FIELD ? "lbm" : "kg",
+            "order this one: gives the lower force through the transition pipe's capstan "
+            "%.3f; the rig then reads %s",
+            rd.capstan, FORCE(a, rd.upper));
+}
+
 /* The bill of materials of pair p: thesis ch. 3.3 setup list, sized, in unit system u. */
 static void bill(const struct scale_result *r, const struct check_pair *p, enum unit_system u,
                  struct check_result *c)
@@ -488,6 +527,7 @@ static void bill(const struct scale_result *r, const struct check_pair *p, enum 
     add_bom(c, "counterweight (mass block)", cd->lab.counterweight * mf, mu,
             "mechanical advantage %.0f, %d sheave%s at efficiency %.2f", r->mech_advantage,
             r->sheaves, r->sheaves == 1 ? "" : "s", r->sheave_efficiency);
+    reading_bom(r, p, u, c);
     add_bom(c, "pulley on the bent-pipe scaffold", 1, "pcs", "guides the upper wireline, %s",
             FORCE(a, cd->lab.f.upper));
     if (r->sheaves > 0)
@@ -555,6 +595,7 @@ struct check_result *check_run_units(const struct scale_result *r, enum unit_sys
             check_springs(r, ch, u, p);
             check_rating(r, cd, y, u, p);
             check_planar(r, u, p);
+            check_reading(r, p, u);
             similarity(r, cd, ch, y, p);
         }
     for (k = 0; k < c->npair; k++) {

@@ -722,6 +722,8 @@ static const struct yamldoc_key lab_keys[] = {
     YAMLDOC_KEY("scaling", YAML_SCALAR_NODE, h_scaling, 0),
     YAMLDOC_QTY("low_side_max", "lab.low_side_max", UNIT_NONE, 0, 1, 0, struct design,
                 low_side_max),
+    YAMLDOC_QTY("reading_tolerance", "lab.reading_tolerance", UNIT_NONE, 0, 1, YAMLDOC_OPEN_LO,
+                struct design, reading_tolerance),
     YAMLDOC_END,
 };
 
@@ -848,6 +850,7 @@ static void set_defaults(struct design *des)
     des->wireline_allowance = SCALE_DEFAULT_WIRELINE_ALLOWANCE;
     des->blocks = 0;
     des->circulation = 0;
+    des->reading_tolerance = SCALE_DEFAULT_READING_TOL;
     des->wireline_rating = des->pipe_rating = NAN;
     des->below_from_survey = 1;
 }

@@ -198,6 +198,7 @@ struct scale_result *scale_design(const struct design *des, enum drag_model mode
     r->wireline_rating = des->wireline_rating;
     r->pipe_rating = des->pipe_rating;
     r->low_side_max = des->low_side_max;
+    r->reading_tolerance = des->reading_tolerance;
     goto done;
 
 fail:

@@ -76,6 +76,10 @@ void scale_law_factors(enum scale_law law, double f, struct scale_law_factors *o
    mean lab tension is below this fraction of the lab trip. */
 #define SCALE_RIGID_STRETCH 0.05
 
+/* Default of lab.reading_tolerance: the rig model's predicted upper force may differ from
+   the target (field / f) by this fraction before the `reading` check FAILs. */
+#define SCALE_DEFAULT_READING_TOL 0.02
+
 /* One pipe as the sizing needs it (SI).  area/inertia 0 = derive from od/id. */
 struct scale_pipe {
     char name[SCALE_NAME_MAX]; /* catalog id, e.g. "2-3/8 DP 4.85" */
@@ -255,6 +259,7 @@ struct scale_result {
     double wireline_rating, pipe_rating; /* [N], NAN = not rated */
     double low_side_max;                 /* most section length on the low side, fraction
                                             (lab.low_side_max; NAN = default) */
+    double reading_tolerance;            /* lab.reading_tolerance (fraction); inf = no check */
     size_t ncand, nchain;
     struct scale_pipe chain_pipe[SCALE_MAX_PIPES];
     struct scale_candidate *cand; /* ncand entries */

@@ -5,7 +5,9 @@ set -e
 test ! -s "$TMP/stdout"
 grep -q '^{"factor":66.8,' "$TMP/size.json"
 test -z "$(ls "$TMP" | grep -v '^size.json$' | grep -v '^stdout$' | grep -v '^\.')"
-"$BENDRIG" check ../../designs/c47-buildup.yaml --model chord --format json -o "$TMP/check.json"
+# (soft-string: under the chord model the rig model reads ~10 % above the targets, so the
+# reading check warns on every pair; check-iscwsa1-chord shows that)
+"$BENDRIG" check ../../designs/c47-buildup.yaml --format json -o "$TMP/check.json"
 awk -f size/json-flat.awk "$TMP/check.json" >"$TMP/flat"
 grep -q '^best.pipe	"2-3/8 DP 4.85"$' "$TMP/flat"
 grep -q '^best.chain	"2-7/8 DP 6.85"$' "$TMP/flat"

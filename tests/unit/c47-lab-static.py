@@ -70,3 +70,26 @@ for name, m_cw in (("counterweight F/9.8 kg (Appendix D mass)", lower / 9.8),
     cw = (m_cw, 0.0, 0.0, 0.0)
     print("%s: right order %.2f N, reversed %.2f N"
           % (name, static([cw] + blk[::-1]), static([cw] + blk)))
+
+# The rig model (src/rig.c) with wires and springs in contact (mu 0.25): each
+# weightless wire or spring gains e^(mu |dtheta|) over its bend (Euler-Eytelwein),
+# the lower wire also over the transition pipe (90 deg - the lab end inclination),
+# and the counterweight is sized so that the tension at the deepest block is F.
+pos = [(top + i * (lb + 0.48 + stretch), top + i * (lb + 0.48 + stretch) + lb) for i in range(nb)]
+cap = lambda a, b: math.exp(mu * abs(inc_at(b) - inc_at(a)))
+beta = math.pi / 2 - inc[-1]
+gain = math.exp(mu * beta) * cap(pos[-1][1], L)
+T = lower                      # at the deepest block's lower end
+for i in range(nb - 1, -1, -1):  # bottom up
+    m, th, dth, mu_k = blk[i]
+    W = m * g
+    s, c = math.sin(dth / 2), math.cos(dth / 2)
+    low = (W * (math.cos(th) + mu_k * math.sin(th)) - T * (mu_k * s - c)) / (mu_k * s + c)
+    high = (W * (math.cos(th) - mu_k * math.sin(th)) + T * (mu_k * s + c)) / (-mu_k * s + c)
+    T = max(low, high)
+    if i > 0:
+        T *= cap(pos[i - 1][1], pos[i][0])   # the spring up to the next block
+T *= cap(0, pos[0][0])                      # upper wire to the top of the bent pipe
+print("rig model, mu 0.25 on wires and springs: transition capstan %.4f, counterweight "
+      "%.2f kg, reading %.2f N (target %.2f N, %+.2f %%)"
+      % (math.exp(mu * beta), lower / gain / 9.8, T, upper, 100 * (T / upper - 1)))

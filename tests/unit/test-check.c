@@ -24,6 +24,9 @@ static struct scale_result *c47_result(struct scale_input *in)
     r->inclination_change = (60.9 - 12.9) * ANGLE_PI / 180;
     r->field_radius = r->lab_radius * r->factor;
     r->max_mass = 500; /* designs/c47-buildup.yaml lab.counterweight.max_mass */
+    /* Appendix D's chord forces: the rig model reads about 10 % above them (the reading
+       check, pinned in test-rig); these tests pin the other checks */
+    r->reading_tolerance = HUGE_VAL;
     return r;
 }
 

@@ -14,6 +14,7 @@
 #include "check.h"
 #include "design.h"
 #include "job.h"
+#include "rig.h"
 #include "scale.h"
 #include "simcfg.h"
 #include "testlib.h"
@@ -143,8 +144,82 @@ static void test_law_factors(void)
             "froude factors");
 }
 
+/* The `reading` item of the (2-3/8, 3-1/2) pair of r at tolerance tol, or NULL. */
+static const struct check_item *reading_item(struct scale_result *r, double tol,
+                                             struct check_result **c)
+{
+    struct diag d = {0};
+    int i;
+
+    r->reading_tolerance = tol;
+    *c = check_run(r, &d);
+    if (*c == NULL)
+        return NULL;
+    for (i = 0; i < (*c)->pair[2].nitem; i++)
+        if (strcmp((*c)->pair[2].item[i].id, "reading") == 0)
+            return &(*c)->pair[2].item[i];
+    return NULL;
+}
+
+/* `reading` PASSes within the tolerance and WARNs beyond it (-1.72 % for the best pair). */
+static void test_reading_check(struct scale_result *r, double frictionless)
+{
+    struct check_result *c = NULL;
+    const struct check_item *it = reading_item(r, 0.02, &c);
+
+    (void)frictionless;
+    test_ok(it != NULL && it->status == CHECK_PASS, "reading PASSes at 2 % (-1.7 %)");
+    test_ok(it != NULL && it->limit == r->cand[0].lab.f.upper, "reading limit is field / f");
+    check_result_free(c);
+    it = reading_item(r, 0.01, &c);
+    test_ok(it != NULL && it->status == CHECK_WARN, "reading WARNs at 1 %");
+    check_result_free(c);
+    r->reading_tolerance = SCALE_DEFAULT_READING_TOL;
+}
+
+/* The rig model of the C-47 design (thesis law): frictionless check and the sized reading. */
+static void test_rig_model(void)
+{
+    struct diag d = {0};
+    struct design *des = design_load(SRCDIR "/designs/c47-buildup.yaml", &d);
+    struct scale_result *r = des != NULL ? scale_design(des, DRAG_SOFT_STRING, &d) : NULL;
+    struct rig_options o = {0, 1430.399671};
+    struct rig_reading rd, rd0;
+
+    if (!test_ok(r != NULL, "C-47 sizes")) {
+        design_free(des);
+        return;
+    }
+    /* frictionless wires and springs, counterweight pulling F: the chain's statics,
+       c47-lab-static.py right order 2069.41 N (reversed 2080.64 N) */
+    test_ok(rig_read(r, 0, 2, &o, &rd0) == 0, "rig reads the best pair");
+    test_abs(rd0.upper, 2069.41, HKL_TOL, "rig model, frictionless wires: 2069.41 N");
+    test_rel(rd0.lower, 1430.399671, 1e-12, "frictionless: lower force is the pull");
+    /* transition pipe: 90 deg - 60.9 deg = 0.508 rad, e^(0.25 x 0.508) = 1.135 (SIMILITUDE) */
+    test_ok(rig_read(r, 0, 2, NULL, &rd) == 0, "rig reads with the design's friction");
+    test_abs(rd.transition_angle, 0.508, 5e-4, "transition pipe bends 0.508 rad");
+    test_abs(rd.capstan, 1.135, 5e-4, "transition capstan 1.135");
+    /* sized: the rig's lower force is the target, the counterweight lighter than F / g */
+    test_rel(rd.lower, 1430.399671, 1e-9, "sized counterweight meets the lower target");
+    test_ok(rd.cw_mass < 1430.399671 / 9.8 / 1.135 + 1e-9, "rig counterweight below F / (g e^mu b)");
+    test_rel(rd.target_upper, 2270.4, 5e-5, "target upper force is field / f, 2270.4 N");
+    /* c47-lab-static.py, rig model with mu 0.25 on wires and springs: counterweight
+       125.06 kg, reading 2231.29 N (-1.72 %) */
+    test_abs(rd.cw_mass, 125.06, 0.005, "rig counterweight to order 125.06 kg");
+    test_abs(rd.upper, 2231.29, HKL_TOL, "rig reads 2231.29 N");
+    printf("# rig model C-47: counterweight %.2f kg, lower %.2f N, upper %.2f N (target %.2f N, "
+           "%+.2f %%); side force blocks %.0f N, springs %.0f N, wires %.0f N\n",
+           rd.cw_mass, rd.lower, rd.upper, rd.target_upper, 100 * rd.gap, rd.side_blocks,
+           rd.side_springs, rd.side_wires);
+    test_ok(rig_read(r, 99, 0, NULL, &rd) == -1, "rig rejects a pair out of range");
+    test_reading_check(r, rd0.upper);
+    scale_result_free(r);
+    design_free(des);
+}
+
 int main(void)
 {
+    test_rig_model();
     test_lab_order();
     test_froude();
     test_law_factors();

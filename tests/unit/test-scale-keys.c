@@ -311,7 +311,10 @@ static int same_num(double a, double b)
 static void test_field_units(void)
 {
     struct diag d;
-    struct scale_result *r = c47_sized("  springs: { min: 1000 N/m }\n", &d);
+    /* chord forces: the rig model reads ~10 % above them (reading check, test-rig);
+       a 100 % reading tolerance keeps this test on the unit systems */
+    struct scale_result *r =
+        c47_sized("  springs: { min: 1000 N/m }\n  reading_tolerance: 1\n", &d);
     struct check_result *si = NULL, *fu = NULL, *plain = NULL;
     const struct check_bom_item *b;
     const struct check_item *it;
@@ -476,6 +479,7 @@ static void test_straight_and_missing(void)
     r->friction = 0.25;
     r->buoyancy_factor = 1;
     r->field_gravity = 9.81;
+    r->reading_tolerance = HUGE_VAL; /* made-up forces: the rig model's reading is not tested here */
     c = check_run(r, &d);
     if (!test_ok(c != NULL && c->npass == 1, "straight section: the pair passes"))
         goto out;

@@ -1,0 +1,86 @@
+/* The rig model: static reading of the designed lab chain (issue 12). */
+#include "rig.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "angle.h"
+
+/* Inclination of the lab profile at lab MD x. */
+static double inc_at(const struct scale_result *r, double x)
+{
+    return scale_profile_inc(r->profile_n, r->profile_md, r->profile_inc, x);
+}
+
+/* A weightless wire or spring between lab MD a (top) and b pulled up: capstan, Euler-Eytelwein. */
+static double capstan(const struct scale_result *r, double mu, double a, double b, double T,
+                      double *side)
+{
+    double dth = fabs(inc_at(r, b) - inc_at(r, a));
+
+    /* its side force is T dtheta to first order (the belt's N = T dtheta) */
+    *side += T * dth;
+    return T * exp(mu * dth);
+}
+
+/* Tension at the top of one rigid block pulled out, from Fb below it: thesis eqs. (59)/(63). */
+static double block_up(const struct scale_block *b, double g, double mu, double Fb, double *side)
+{
+    double W = b->mass * g, th = b->inclination, s = sin(b->inclination_change / 2);
+    double c = cos(b->inclination_change / 2);
+    /* eq. (59): pipe on the low side; eq. (63): on the high side; friction resists
+       pulling out, so the larger is the drag (as chain_static_forces) */
+    double low = (W * (cos(th) + mu * sin(th)) - Fb * (mu * s - c)) / (mu * s + c);
+    double high = (W * (cos(th) - mu * sin(th)) + Fb * (mu * s + c)) / (-mu * s + c);
+    double F = low > high ? low : high;
+
+    /* eq. (55)/(56): N = W sin th - (F + Fb) sin(dth / 2) */
+    *side += fabs(W * sin(th) - (F + Fb) * s);
+    return F;
+}
+
+int rig_read(const struct scale_result *r, size_t cand, size_t chain, const struct rig_options *o,
+             struct rig_reading *out)
+{
+    const struct scale_candidate *cd;
+    const struct scale_chain *ch;
+    double mu, mu_w, g, inc_end, T, gain, ignore = 0;
+    int k;
+
+    if (cand >= r->ncand || chain >= r->nchain)
+        return -1;
+    cd = &r->cand[cand];
+    ch = &cd->chain[chain];
+    if (ch->nblock < 1)
+        return -1;
+    memset(out, 0, sizeof *out);
+    mu = isfinite(r->friction) ? r->friction : 0;
+    mu_w = o != NULL && !isnan(o->wire_mu) ? o->wire_mu : mu;
+    g = isfinite(r->field_gravity) ? r->field_gravity : r->cw_gravity;
+    out->target_lower = cd->lab.f.lower;
+    out->target_upper = cd->lab.f.upper;
+    inc_end = r->profile_n >= 2 ? r->profile_inc[r->profile_n - 1] : 0;
+    /* the transition pipe turns the lower wire from the bent pipe's end to horizontal */
+    out->transition_angle = fabs(ANGLE_PI / 2 - inc_end);
+    out->capstan = exp(mu_w * out->transition_angle);
+    /* lower wire: counterweight -> transition pipe -> bent pipe end -> deepest block */
+    gain = capstan(r, mu_w, ch->block[0].bottom, r->lab_length, out->capstan, &ignore);
+    if (o != NULL && !isnan(o->cw_tension))
+        out->cw_tension = o->cw_tension;
+    else /* size it: the rig's lower force is the target */
+        out->cw_tension = out->target_lower / gain;
+    /* over the rigging: chain side F = ma m g / eta^n (scale_counterweight) */
+    out->cw_mass = scale_counterweight(out->cw_tension, r->cw_gravity, r->mech_advantage,
+                                       r->sheave_efficiency, r->sheaves);
+    out->lower = T = capstan(r, mu_w, ch->block[0].bottom, r->lab_length,
+                             out->cw_tension * out->capstan, &out->side_wires);
+    for (k = 0; k < ch->nblock; k++) {
+        T = block_up(&ch->block[k], g, mu, T, &out->side_blocks);
+        if (k + 1 < ch->nblock) /* the spring up to the next block */
+            T = capstan(r, mu_w, ch->block[k + 1].bottom, ch->block[k].top, T, &out->side_springs);
+    }
+    /* upper wire: top block -> top of the bent pipe (pulleys to the winch ideal) */
+    out->upper = capstan(r, mu_w, 0, ch->block[ch->nblock - 1].top, T, &out->side_wires);
+    out->gap = out->upper / out->target_upper - 1;
+    return 0;
+}
