@@ -11,6 +11,7 @@ test -z "$(ls "$TMP" | grep -v '^size.json$' | grep -v '^stdout$' | grep -v '^\.
 awk -f size/json-flat.awk "$TMP/check.json" >"$TMP/flat"
 grep -q '^best.pipe	"2-3/8 DP 4.85"$' "$TMP/flat"
 grep -q '^best.chain	"2-7/8 DP 6.85"$' "$TMP/flat"
-grep -q '^pairs.1.status	"PASS"$' "$TMP/flat"
+# pair 1 passes every check but may warn on the rig model's reading (issue 12)
+grep -q '^pairs.1.status	"\(PASS\|WARN\)"$' "$TMP/flat"
 grep -q '^pairs.0.checks.2.id	"inside"$' "$TMP/flat"
 grep -q '^pairs.0.checks.2.status	"FAIL"$' "$TMP/flat"
