@@ -402,6 +402,10 @@ static void draw_detail(cairo_t *cr, PangoLayout *l, const struct layout_geom *g
     show(cr, l, buf, x, ytxt, 0, 0);
     xc = x + w / 2 - 6, yc = y + (ytxt - y) * 0.45;
     plot_placer_init(&pl, box);
+    /* A bend tight for the block drawn at this radial scale stays inside its box. */
+    cairo_save(cr);
+    cairo_rectangle(cr, x, y, w, ytxt - y - 2);
+    cairo_clip(cr);
     /* The bore between the two walls (circles about the bend's centre), light, and its walls. */
     for (k = 0; k <= 2 * DETAIL_SAMPLES + 1; k++) {
         int out = k > DETAIL_SAMPLES;
@@ -456,6 +460,7 @@ static void draw_detail(cairo_t *cr, PangoLayout *l, const struct layout_geom *g
         snprintf(buf, sizeof buf, "gap %.1f mm", d.gap * 1e3);
         show(cr, l, buf, xc + 19, yi - 8, 0, 0.5);
     }
+    cairo_restore(cr);
     plot_placer_free(&pl);
 }
 
