@@ -156,6 +156,17 @@ struct design {
  */
 struct design *design_load(const char *path, struct diag *d);
 
+/* Longest KEY=VALUE of one override, bytes. */
+#define DESIGN_OVERRIDE_MAX 1024
+
+/*
+ * Overrides (`--set KEY=VALUE`, see yamldoc_override()) that every design
+ * this process loads (design_load, design_load_any) gets after parsing and
+ * before validation, so a bad value gives the file's message, located at
+ * the option.  The strings are the caller's and must outlive the loads.
+ */
+void design_set_overrides(const char *const *sets, size_t n);
+
 /*
  * As design_load() from len bytes of buf; name is the file name used in
  * messages and as the base of relative paths.  For tests and fuzzing.

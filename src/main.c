@@ -7,6 +7,7 @@
 
 #include "config.h"
 #include "cmd.h"
+#include "design.h"
 
 /* Print the list of commands. */
 static void main_help(FILE *fp)
@@ -20,6 +21,63 @@ static void main_help(FILE *fp)
     for (i = 0; cmd_table[i] != NULL; i++)
         fprintf(fp, "  %-10s %s\n", cmd_table[i]->name, cmd_table[i]->summary);
     fputs("\nRun 'bendrig help COMMAND' for a command's options.\n", fp);
+}
+
+/* Commands that read a design file, and so take --set. */
+static const char *const design_readers[] = {"size",   "check",  "drag",  "simulate", "fit",
+                                             "layout", "report", "design", "verify",  "flatten",
+                                             "sweep",  "broomstick", NULL};
+
+/*
+ * Take every `--set KEY=VALUE` (or --set=KEY=VALUE) out of argv[1..argc)
+ * (up to a "--") and hand them to the design loader; the command then
+ * parses what is left.  Returns the new argc, or -1 after printing why.
+ */
+static int take_overrides(const char *cmd, int argc, char **argv)
+{
+    static const char *sets[256];
+    size_t n = 0, i;
+    int from, to;
+
+    for (from = to = 1; from < argc; from++) {
+        const char *v = NULL;
+
+        if (strcmp(argv[from], "--") == 0) {
+            while (from < argc)
+                argv[to++] = argv[from++];
+            break;
+        }
+        if (strcmp(argv[from], "--set") == 0) {
+            if (from + 1 >= argc) {
+                fprintf(stderr, "bendrig: option --set needs KEY=VALUE\n");
+                return -1;
+            }
+            v = argv[++from];
+        } else if (strncmp(argv[from], "--set=", 6) == 0) {
+            v = argv[from] + 6;
+        }
+        if (v == NULL) {
+            argv[to++] = argv[from];
+            continue;
+        }
+        if (n == sizeof sets / sizeof sets[0] || strlen(v) > DESIGN_OVERRIDE_MAX) {
+            fprintf(stderr, "bendrig: --set %.40s...: error: at most %zu overrides of %d bytes\n", v,
+                    sizeof sets / sizeof sets[0], DESIGN_OVERRIDE_MAX);
+            return -1;
+        }
+        sets[n++] = v;
+    }
+    argv[to] = NULL;
+    if (n > 0) {
+        for (i = 0; design_readers[i] != NULL && strcmp(design_readers[i], cmd) != 0; i++)
+            ;
+        if (design_readers[i] == NULL) {
+            fprintf(stderr, "bendrig: %s: --set applies to commands that read a design\n", cmd);
+            return -1;
+        }
+    }
+    design_set_overrides(sets, n);
+    return to;
 }
 
 /* Dispatch argv[1]; returns the exit status. */
@@ -61,7 +119,10 @@ static int dispatch(int argc, char **argv)
         fputs("\nRun 'bendrig --help' for the list of commands.\n", stderr);
         return EXIT_USAGE;
     }
-    return cmd_dispatch(e, argc - 1, argv + 1);
+    argc = take_overrides(e->name, argc - 1, argv + 1);
+    if (argc < 0)
+        return EXIT_USAGE;
+    return cmd_dispatch(e, argc, argv + 1);
 }
 
 int main(int argc, char **argv)

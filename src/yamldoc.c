@@ -40,11 +40,17 @@ static const char *line_start(const char *text, size_t len, size_t line, size_t 
 }
 
 /* Record an error at a 0-based mark, with the source line and a caret. */
+/* Nodes made by yamldoc_override() k carry the line OVERRIDE_LINE - k. */
+#define OVERRIDE_LINE ((size_t)-1)
+#define OVERRIDE_MAX 4096
+
 static int error_at(struct yamldoc *y, size_t line, size_t col, struct diag *d, const char *msg)
 {
     const char *src;
     size_t n = 0;
 
+    if (line > OVERRIDE_LINE - OVERRIDE_MAX && OVERRIDE_LINE - line < y->nover)
+        return diag_set(d, EXIT_BAD_INPUT, y->over[OVERRIDE_LINE - line], 0, 0, "%s", msg);
     diag_set(d, EXIT_BAD_INPUT, y->file, (int)line + 1, (int)col + 1, "%s", msg);
     src = line_start(y->text, y->len, line, &n);
     if (src != NULL && d != NULL)
@@ -317,6 +323,10 @@ void yamldoc_free(struct yamldoc *y)
         yaml_document_delete(&y->doc);
     free(y->text);
     free(y->file);
+    while (y->nover > 0)
+        free(y->over[--y->nover]);
+    free(y->over);
+    y->over = NULL;
     y->text = NULL;
     y->file = NULL;
     y->loaded = 0;
@@ -695,4 +705,142 @@ int yamldoc_enum(struct yamldoc *y, const yaml_node_t *node, const char *what,
     if (best != NULL && close_enough(t, bestd))
         return yamldoc_error(y, node, d, "unknown %s '%s' (did you mean '%s'?)", what, t, best);
     return yamldoc_error(y, node, d, "unknown %s '%s' (one of: %s)", what, t, list);
+}
+
+/* Mark node id as made by the override being applied (the last of y->over). */
+static int mark_override(struct yamldoc *y, int id)
+{
+    yaml_node_t *n = yaml_document_get_node(&y->doc, id);
+
+    if (n == NULL)
+        return -1;
+    n->start_mark.line = n->end_mark.line = OVERRIDE_LINE - (y->nover - 1);
+    n->start_mark.column = n->end_mark.column = 0;
+    return id;
+}
+
+/* A new scalar node holding text[0..len) (plain style), marked; 0 when out of memory. */
+static int override_scalar(struct yamldoc *y, const char *text, size_t len)
+{
+    int id = yaml_document_add_scalar(&y->doc, NULL, (yaml_char_t *)text, (int)len,
+                                      YAML_PLAIN_SCALAR_STYLE);
+    return id > 0 ? mark_override(y, id) : 0;
+}
+
+/* The node VALUE stands for: a scalar, or "[a, b]" as a sequence of scalars. */
+static int override_value(struct yamldoc *y, const char *v, struct diag *d)
+{
+    size_t len = strlen(v);
+    const char *p, *end;
+    int seq;
+
+    if (len == 0 || v[0] != '[')
+        return override_scalar(y, v, len);
+    if (v[len - 1] != ']') {
+        diag_set(d, EXIT_USAGE, y->over[y->nover - 1], 0, 0,
+                 "a list value must end with ']', got '%s'", v);
+        return 0;
+    }
+    seq = yaml_document_add_sequence(&y->doc, NULL, YAML_FLOW_SEQUENCE_STYLE);
+    if (seq <= 0 || mark_override(y, seq) < 0)
+        return 0;
+    for (p = v + 1; p < v + len - 1; p = end + 1) {
+        const char *a = p, *b;
+        int item;
+
+        end = memchr(p, ',', (size_t)(v + len - 1 - p));
+        if (end == NULL)
+            end = v + len - 1;
+        for (b = end; a < b && (*a == ' ' || *a == '\t'); a++)
+            ;
+        while (b > a && (b[-1] == ' ' || b[-1] == '\t'))
+            b--;
+        if (a == b && end == v + len - 1 && p == v + 1)
+            break; /* "[]" */
+        item = override_scalar(y, a, (size_t)(b - a));
+        if (item == 0 || !yaml_document_append_sequence_item(&y->doc, seq, item))
+            return 0;
+    }
+    return seq;
+}
+
+/* The pair of mapping map whose key is the scalar key[0..len), or NULL. */
+static yaml_node_pair_t *override_pair(struct yamldoc *y, int map, const char *key, size_t len)
+{
+    yaml_node_t *m = yaml_document_get_node(&y->doc, map);
+    yaml_node_pair_t *pr;
+
+    for (pr = m->data.mapping.pairs.start; pr < m->data.mapping.pairs.top; pr++) {
+        yaml_node_t *k = yaml_document_get_node(&y->doc, pr->key);
+        if (k != NULL && k->type == YAML_SCALAR_NODE && k->data.scalar.length == len &&
+            memcmp(k->data.scalar.value, key, len) == 0)
+            return pr;
+    }
+    return NULL;
+}
+
+int yamldoc_override(struct yamldoc *y, const char *assignment, const char *origin,
+                     struct diag *d)
+{
+    const char *eq = strchr(assignment, '='), *key = assignment, *dot;
+    char **over;
+    int map = 1, id;
+
+    if (eq == NULL || eq == assignment)
+        return diag_set(d, EXIT_USAGE, origin, 0, 0,
+                        "expected KEY=VALUE (a dotted key as in the design, e.g. "
+                        "field.friction=0.3)");
+    if (!y->loaded || y->nover >= OVERRIDE_MAX)
+        return diag_set(d, EXIT_USAGE, origin, 0, 0, "too many overrides");
+    over = realloc(y->over, (y->nover + 1) * sizeof *over);
+    if (over == NULL || (over[y->nover] = strdup(origin)) == NULL) {
+        if (over != NULL)
+            y->over = over;
+        return diag_set(d, EXIT_SYSTEM, origin, 0, 0, "out of memory");
+    }
+    y->over = over;
+    y->nover++;
+    for (;;) {
+        yaml_node_t *m = yaml_document_get_node(&y->doc, map);
+        yaml_node_pair_t *pr;
+        size_t len;
+
+        dot = memchr(key, '.', (size_t)(eq - key));
+        len = (size_t)((dot != NULL ? dot : eq) - key);
+        if (len == 0)
+            return diag_set(d, EXIT_USAGE, origin, 0, 0, "empty key in '%.*s'",
+                            (int)(eq - assignment), assignment);
+        if (m == NULL || m->type != YAML_MAPPING_NODE)
+            return diag_set(d, EXIT_BAD_INPUT, origin, 0, 0,
+                            "'%.*s' is not a mapping in the design, so it has no key '%.*s'",
+                            (int)(key - assignment - 1), assignment, (int)len, key);
+        pr = override_pair(y, map, key, len);
+        if (dot == NULL) {
+            if ((id = override_value(y, eq + 1, d)) == 0)
+                return d->status ? -1 : diag_set(d, EXIT_SYSTEM, origin, 0, 0, "out of memory");
+            pr = override_pair(y, map, key, len); /* nodes may have moved */
+            if (pr != NULL) {
+                pr->value = id;
+                return 0;
+            }
+            break;
+        }
+        if (pr != NULL) {
+            map = pr->value;
+        } else {
+            int k = override_scalar(y, key, len);
+            int v = yaml_document_add_mapping(&y->doc, NULL, YAML_BLOCK_MAPPING_STYLE);
+            if (k == 0 || v <= 0 || mark_override(y, v) < 0 ||
+                !yaml_document_append_mapping_pair(&y->doc, map, k, v))
+                return diag_set(d, EXIT_SYSTEM, origin, 0, 0, "out of memory");
+            map = v;
+        }
+        key = dot + 1;
+    }
+    {
+        int k = override_scalar(y, key, (size_t)(eq - key));
+        if (k == 0 || !yaml_document_append_mapping_pair(&y->doc, map, k, id))
+            return diag_set(d, EXIT_SYSTEM, origin, 0, 0, "out of memory");
+    }
+    return 0;
 }

@@ -42,6 +42,8 @@ struct yamldoc {
     char *text;       /* copy of the source, NUL-terminated */
     size_t len;       /* bytes in text */
     int depth;        /* current nesting while walking */
+    char **over;      /* origins ("--set KEY=VALUE") of the overrides applied (owned) */
+    size_t nover;
 };
 
 /*
@@ -214,6 +216,18 @@ int yamldoc_quantity_range(struct yamldoc *y, const yaml_node_t *node, const cha
 /* Choose one of names (NULL-terminated); *out is its index; others name the nearest. */
 int yamldoc_enum(struct yamldoc *y, const yaml_node_t *node, const char *what,
                  const char *const *names, int *out, struct diag *d);
+
+/*
+ * Apply one override "KEY=VALUE" to the loaded document: KEY is a dotted
+ * path of mapping keys from the root (field.friction), created where the
+ * document has none; VALUE replaces the node there: a scalar, or a flow
+ * list "[a, b]" of scalars.  The nodes it makes carry origin (e.g.
+ * "--set field.friction=1.4") instead of a line, so every error about them
+ * names the option.  Returns 0, or -1 with d set (a malformed override, or a
+ * KEY whose prefix is not a mapping).
+ */
+int yamldoc_override(struct yamldoc *y, const char *assignment, const char *origin,
+                     struct diag *d);
 
 /* Levenshtein distance of two short strings (at most 255 bytes each; longer: large). */
 int yamldoc_edit_distance(const char *a, const char *b);
