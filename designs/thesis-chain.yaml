@@ -2,7 +2,7 @@
 # (the 2000 kg bottom block and three 20.38 kg pieces of 2-7/8 in drillpipe)
 # joined by two wirelines and two lab springs, pulled out through the bend.
 # The block profile uses a = 0.001 m/s^2 (the text's 55.5 mm travel and
-# 0.003 m/s; the listing's 0.005 m/s^2 contradicts them, see NOTES.md).
+# 0.003 m/s; the listing's 0.005 m/s^2 contradicts them, see doc/validation.md).
 #
 #   bendrig simulate designs/thesis-chain.yaml -o hkl.csv
 #   bendrig simulate designs/thesis-chain.yaml --format json

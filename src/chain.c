@@ -476,7 +476,7 @@ void chain_static_forces(const struct chain *c, enum chain_init init, double *F)
         double high =
             (W * (cos(b->incl) - mu * sin(b->incl)) + Fb * (mu * s + co)) / (-mu * sd + cd);
         /* 5.2.1: friction always resists pulling out, so the larger branch is the drag; it is
-           the root of the balance with mu|N|, since mu|N| >= +-mu N (NOTES.md, Table 5) */
+           the root of the balance with mu|N|, since mu|N| >= +-mu N (doc/validation.md, Table 5) */
         F[k] = low > high ? low : high;
         Fb = F[k];
     }

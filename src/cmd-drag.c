@@ -18,6 +18,8 @@
 #include "design.h"
 #include "drag.h"
 #include "job.h"
+#include "planar.h"
+#include "trajectory.h"
 #include "units.h"
 
 /* Most segments --segments accepts. */
@@ -201,9 +203,33 @@ static int print_stations(FILE *fp, const struct result *r, int n, enum out_form
     return rc;
 }
 
-/* Summary table of n results of one model. */
+/* What the flattening the design's rig is built on costs (issue 21). */
+struct drag_planar {
+    struct profile *prof;
+    struct planar_forces f;
+};
+
+/* The '#' line on what the planar rig loses, from the field string's forces. */
+static void print_planar(FILE *fp, const struct design *des, const struct drag_planar *pl,
+                         enum unit_system u)
+{
+    const struct profile *p = pl->prof;
+    const char *fu = units_name(UNIT_FORCE, u), *lu = units_name(UNIT_LENGTH, u);
+
+    fprintf(fp,
+            "# planar rig (%s profile): the 3D section turns %.2f deg of dogleg, the profile "
+            "%.2f deg, and lies up to %.2f %s off its best vertical plane; %s pulling out "
+            "(soft-string) at the section top: 3D %.0f %s, 2D profile %.0f %s (%+.2f %%)\n",
+            flatten_method_name(p->method), p->dogleg_total * ANGLE_DEG_PER_RAD,
+            p->inc_travel * ANGLE_DEG_PER_RAD, units_display(p->lateral_max, UNIT_LENGTH, u), lu,
+            des->string[0].pipe.name, units_display(pl->f.force_3d, UNIT_FORCE, u), fu,
+            units_display(pl->f.force_2d, UNIT_FORCE, u), fu, 100 * pl->f.gap);
+}
+
+/* Summary table of n results of one model; pl (may be NULL) adds the planar line. */
 static int print_summary(FILE *fp, const struct design *des, const struct result *r, int n,
-                         const struct drag_args *a, enum out_format f, enum unit_system u)
+                         const struct drag_args *a, const struct drag_planar *pl,
+                         enum out_format f, enum unit_system u)
 {
     const char *fu = units_name(UNIT_FORCE, u), *lu = units_name(UNIT_LENGTH, u);
     struct table *t = table_alloc(5);
@@ -235,6 +261,8 @@ static int print_summary(FILE *fp, const struct design *des, const struct result
                 des->path, drag_model_name(a->model), drag_op_name(a->op),
                 units_display(des->section_from, UNIT_LENGTH, u),
                 units_display(des->section_to, UNIT_LENGTH, u), lu);
+    if (f == OUT_TABLE && pl != NULL)
+        print_planar(fp, des, pl, u);
     rc = table_print(t, fp, f);
     table_free(t);
     if (rc == 0 && a->stations)
@@ -255,7 +283,7 @@ int drag_write(FILE *fp, const struct design *des, const struct job_drag *jd, en
         r[i].model = jd->model;
         r[i].sum = jd->sum[i];
     }
-    return print_summary(fp, des, r, n, &a, f, u);
+    return print_summary(fp, des, r, n, &a, NULL, f, u);
 }
 
 /* Relative difference of x from the reference, in percent. */
@@ -439,12 +467,25 @@ static int run(const struct cmd_call *call)
         rc = 0;
     } else {
         struct result *one = calloc((size_t)n, sizeof *one);
+        struct drag_planar pl = {NULL, {NAN, NAN, NAN, NAN}};
+        if (o.format == OUT_TABLE) {
+            pl.prof = profile_flatten(des->traj, des->survey, des->section_from, des->section_to,
+                                      des->flatten, &d);
+            if (pl.prof == NULL || planar_forces(des, NULL, pl.prof, &pl.f, &d) != 0) {
+                profile_free(pl.prof);
+                free(one);
+                out_abort(&out);
+                goto done;
+            }
+        }
         if (one != NULL) {
             for (i = 0; i < n; i++)
                 one[i] = res[i][a.model];
-            rc = print_summary(out.fp, des, one, n, &a, o.format, o.units);
+            rc = print_summary(out.fp, des, one, n, &a, pl.prof ? &pl : NULL, o.format,
+                               o.units);
             free(one);
         }
+        profile_free(pl.prof);
     }
     rc = cmd_out_finish(&out, rc, o.output ? o.output : "stdout", "write error", &d);
     finished = 1;

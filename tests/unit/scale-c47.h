@@ -14,7 +14,7 @@
 #include "scale.h"
 
 #define IN 0.0254
-#define PPF 1.488164 /* lb/ft -> kg/m, exact enough (NOTES.md "Which mass per metre") */
+#define PPF 1.488164 /* lb/ft -> kg/m, exact enough (doc/validation.md, Sizing) */
 
 /* Thesis Table 4 / Appendix D "DP data": OD, ID [in], ppf.  The 4 in entry
    carries the API ID 3.476 in (issue 4: the thesis's 3.478 is a typo; its
@@ -77,7 +77,7 @@ static void c47_input(struct scale_input *in)
         forces[i].normal = f_normal[i];
     }
     for (i = 0; i < C47_N; i++) {
-        lab_md[i] = (c47_md[i] - 740.5) / 66.8; /* NOTES.md: Lab MD = (MD - 740.5)/66.8 */
+        lab_md[i] = (c47_md[i] - 740.5) / 66.8; /* doc/validation.md: Lab MD = (MD - 740.5)/66.8 */
         lab_inc[i] = c47_inc[i] * ANGLE_PI / 180;
     }
     in->section_length = 1408.5 - 740.5;

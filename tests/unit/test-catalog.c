@@ -67,7 +67,7 @@ static void test_shipped(void)
                  "second moment pi/64 (OD^4 - ID^4)");
         test_ok(isnan(p->youngs_modulus), "no own Young's modulus: the design's applies");
     }
-    /* The thesis's 3.478 in would give 1978 mm2, not its printed 1984 (NOTES.md / issue 4) */
+    /* The thesis's 3.478 in would give 1978 mm2, not its printed 1984 (doc/validation.md / issue 4) */
     test_ok(fabs(PI / 4 * (16 - 3.478 * 3.478) * 645.16 - 1984) > 5, "3.478 in contradicts 1984 mm2");
     for (i = 0; i < sizeof api / sizeof api[0]; i++) {
         snprintf(what, sizeof what, "API size '%s' is in the catalog", api[i]);

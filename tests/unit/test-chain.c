@@ -20,7 +20,7 @@ static const double T7_INCL[4] = {1.57, 1.32, 0.84, 0.31};
 static const double T7_DINCL[4] = {0, 0.25, 0.22, 0.31};
 
 /* The thesis chain with Table 8 (damping 300, Bf 0.79, mu 0.25, g 9.81) and the
-   chapter 6.2 block profile (t0 10 s, t1 13 s, t2 30 s; a = 0.001 m/s^2, NOTES.md). */
+   chapter 6.2 block profile (t0 10 s, t1 13 s, t2 30 s; a = 0.001 m/s^2, doc/validation.md). */
 static struct chain *thesis_chain(enum chain_motion motion)
 {
     struct chain *c = chain_alloc(4);
@@ -103,7 +103,7 @@ static void test_static(void)
     test_ok(amax < 1e-6, "thesis chain at rest with correct static forces (max |a| < 1e-6)");
 
     /* Appendix C static_drag_force divides by incl_dlt(1)'s sin/cos (= 0, 1) for every
-       section: top force 4388.77 N (issue 5, NOTES.md), and the chain is not at rest */
+       section: top force 4388.77 N (issue 5, doc/validation.md), and the chain is not at rest */
     chain_static_forces(c, CHAIN_INIT_PRINTED_BUG, F);
     test_abs(F[0], 3887.29, 0.005, "printed bug: block 1 unchanged (its own dth is used)");
     test_abs(F[3], 4388.77, 0.005, "printed bug: top force 4388.77 N (issue 5)");

@@ -17,7 +17,7 @@ static struct scale_result *c47_result(struct scale_input *in)
     r = scale_compute(in, &d);
     if (r == NULL)
         return NULL;
-    r->buoyancy_factor = 0.88506; /* NOTES.md "Static forces": fitted Bf */
+    r->buoyancy_factor = 0.88506; /* doc/validation.md, "The mud": fitted Bf */
     r->field_gravity = 9.81;
     r->friction = 0.25;
     r->azimuth_change = 7.0 * ANGLE_PI / 180; /* survey: 142.0 .. 135.0 deg */

@@ -34,7 +34,7 @@ static struct design *parse(const char *text, struct diag *d)
 
 static void test_c47(void)
 {
-    /* Appendix D / Table 5 "Classic" (N); NOTES.md "Which mass per metre": with the
+    /* Appendix D / Table 5 "Classic" (N); doc/validation.md, Sizing: with the
        catalog's exact ppf factor the chord forces differ from print by up to 3.9e-4,
        so compare at 5e-4 (test-drag.c pins Table 4's kg/m at 1e-4). */
     static const double lower[] = {92568, 130646, 181289, 226035, 262318};

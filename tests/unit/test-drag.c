@@ -9,7 +9,7 @@
 
 #define PI 3.14159265358979323846
 #define DEG (PI / 180)
-/* Buoyed weight per kg of the thesis spreadsheet: Bf g = 8.68247 N/kg (NOTES.md,
+/* Buoyed weight per kg of the thesis spreadsheet: Bf g = 8.68247 N/kg (doc/validation.md,
    "Static forces": fitted, Bf = 0.88506 at g = 9.81). */
 #define BFG 8.68247
 /* lbf and ft in SI (exact definitions). */
@@ -42,7 +42,7 @@ static struct drag_path make_path(size_t n, double wv, double muv, double t_bott
     return p;
 }
 
-/* The C-47 well as the spreadsheet saw it (NOTES.md "Static forces"): the
+/* The C-47 well as the spreadsheet saw it (doc/validation.md, "The mud"): the
    668 m bend 740.5-1408.5 m from 12.9 to 60.9 deg, then thesis Table 1's
    slant (1829.5 m at 63.3 deg) and horizontal (1099.6 m at 91.5 deg). */
 static struct drag_path c47_path(double mass)
@@ -91,14 +91,14 @@ static void test_chord(void)
         struct drag_path p = c47_path(kgm[i]);
         test_ok(drag_chord(DRAG_OUT, &p, st, &d) == 0, "chord runs");
         drag_summarize(&p, st, 740.5, 1408.5, &sum);
-        /* NOTES.md: both ends reproduce to 3.4e-6 with Table 4's kg/m */
+        /* doc/validation.md: both ends reproduce to 3.4e-6 with Table 4's kg/m */
         snprintf(what, sizeof what, "chord lower, Table 4 %.2f kg/m (Appendix D)", kgm[i]);
         test_rel(sum.lower, lower[i], 1e-4, what);
         snprintf(what, sizeof what, "chord upper, Table 4 %.2f kg/m (Appendix D)", kgm[i]);
         test_rel(sum.upper, upper[i], 1e-4, what);
         test_rel(sum.hookload, sum.upper, 1e-12, "hookload at the section top = upper");
 
-        /* NOTES.md "Which mass per metre": with the exact ppf factor the printed
+        /* doc/validation.md, Sizing: with the exact ppf factor the printed
            forces are off by up to 3.9e-4 (2-7/8), so compare at 5e-4. */
         p = c47_path(ppf[i] * ppf_kgm);
         drag_chord(DRAG_OUT, &p, st, &d);
@@ -147,27 +147,27 @@ static void test_soft_string(void)
     struct diag d;
     double wv = 7.22 * BFG;
 
-    /* NOTES.md: closed form of dT/ds = w cos a + mu (T da/ds - w sin a) over the
+    /* doc/validation.md: closed form of dT/ds = w cos a + mu (T da/ds - w sin a) over the
        Table 1 bend from T = 92567.8 N: 155964 N (checked by RK4) */
     p = table1_bend(1, 92567.8);
     test_ok(drag_soft_string(DRAG_OUT, &p, st, &d) == 0, "soft-string runs");
-    test_rel(st[0].tension, 155964, 5e-4, "soft-string Table 1 bend: 155964 N (NOTES.md)");
+    test_rel(st[0].tension, 155964, 5e-4, "soft-string Table 1 bend: 155964 N (doc/validation.md)");
     test_rel(st[0].tension, 155964, 1e-5, "soft-string Table 1 bend to 1e-5");
     test_ok(st[0].normal < 0 && st[0].side == -1, "soft-string Table 1 bend rides the high side");
     /* Eq. (32) as printed (Aadnoy & Andersen build-up), a1 = 61 (lower), a2 = 1.3
-       (upper), R = 738.5 / (59.7 deg): 169528 N (NOTES.md), the exact solution of
+       (upper), R = 738.5 / (59.7 deg): 169528 N (doc/validation.md), the exact solution of
        the drop-off case where tension and weight press the same side; it is 8.7 %
        above the correct high-side answer here. */
     {
         double a1 = 61 * DEG, a2 = 1.3 * DEG, R = 738.5 / (a1 - a2), e = exp(-0.25 * (a2 - a1));
         double eq32 = 92567.8 * e - wv * R * (sin(a2) - e * sin(a1));
-        test_rel(eq32, 169528, 1e-5, "eq. (32) as printed gives 169528 N (NOTES.md)");
+        test_rel(eq32, 169528, 1e-5, "eq. (32) as printed gives 169528 N (doc/validation.md)");
         test_ok(eq32 / st[0].tension - 1 > 0.08, "eq. (32) over-predicts the build by > 8 %");
     }
-    /* Frictionless: NOTES.md 130419 N; also --op static */
+    /* Frictionless: doc/validation.md 130419 N; also --op static */
     p = table1_bend(1, 92567.8);
     drag_soft_string(DRAG_STATIC, &p, st, &d);
-    test_rel(st[0].tension, 130419, 1e-5, "static (mu = 0) Table 1 bend: 130419 N (NOTES.md)");
+    test_rel(st[0].tension, 130419, 1e-5, "static (mu = 0) Table 1 bend: 130419 N (doc/validation.md)");
     /* Static through a constant-curvature bend: T_top - T_bot = w (TVD change) =
        w R (sin a2 - sin a1) for inclination measured from vertical */
     {
@@ -301,7 +301,7 @@ static void test_discrete(void)
     drag_discrete(DRAG_IN, &p, st, &d);
     test_rel(st[0].tension, soft, 1e-4, "discrete running in converges to soft-string");
 
-    /* NOTES.md "Table 5": the Appendix C bug.  The bend as one segment (mean
+    /* doc/validation.md "Table 5": the Appendix C bug.  The bend as one segment (mean
        inclination 0.54 rad, change 1.04 rad, 738.5 m), mu 0.30, Bf 0.799,
        g 9.81, 7.22 kg/m, entering with the classic lower force 92568 N, above a
        straight bottom segment (incl_dlt(1) = 0).  With the bug: 123531 N and
@@ -318,7 +318,7 @@ static void test_discrete(void)
     test_rel(st[0].tension, 123531, 1e-4, "Appendix C bug reproduces Table 5 discrete 123531 N");
     test_rel(st[0].normal, -85888, 1e-4, "Appendix C bug reproduces Table 5 normal -85888 N");
     drag_discrete(DRAG_OUT, &p, st, &d);
-    test_rel(st[0].tension, 171868, 1e-4, "fixed denominators: 171868 N (NOTES.md)");
+    test_rel(st[0].tension, 171868, 1e-4, "fixed denominators: 171868 N (doc/validation.md)");
     test_ok(st[0].tension / 132340 - 1 > 0.29, "fixed discrete is 30 % above the classic value");
 
     /* A bend too sharp for one segment: mu tan(dtheta/2) >= 1 */

@@ -20,7 +20,7 @@
 #define TRUE_DAMPING 800.0
 
 /*
- * The thesis's four-block chain (Tables 6-8, NOTES.md "Dynamic test case")
+ * The thesis's four-block chain (Tables 6-8, doc/validation.md "Dynamic test case")
  * with the issue 8 truth, pulled as in designs/fit-example.yaml: still to
  * 1 s, 0.2 m/s^2 to 1.5 s (0.1 m/s), to 8 s, sampled every dt.
  */

@@ -24,7 +24,7 @@ static void test_appendix_d(void)
     if (!test_ok(r != NULL, "scale_compute C-47"))
         return;
     /* Appendix D: downscale factor 66.8; trip 30 m / 66.8 = 0.4491 m,
-       0.1 m/s / 66.8 = 0.0015 m/s (NOTES.md "Downscaling") */
+       0.1 m/s / 66.8 = 0.0015 m/s (doc/validation.md, Sizing) */
     test_rel(r->factor, 66.8, 1e-12, "factor 668 m / 10 m");
     test_str(r->cand[3].pipe.name, "4 DP 11.85", "candidate names kept in order");
     test_abs(r->trip_distance, 0.4491, 5e-5, "lab trip distance 0.4491 m");
@@ -39,16 +39,16 @@ static void test_appendix_d(void)
         test_abs(c->lab.f.lower, lab_lower[i], 0.5, what);
         snprintf(what, sizeof what, "%s lab normal %g N", names[i], lab_normal[i]);
         test_abs(c->lab.f.normal, lab_normal[i], 0.5, what);
-        /* Appendix D counterweight with one fixed pulley, g = 9.8 (NOTES.md) */
+        /* Appendix D counterweight with one fixed pulley, g = 9.8 (doc/validation.md) */
         snprintf(what, sizeof what, "%s counterweight %g kg", names[i], cw[i]);
         test_abs(c->lab.counterweight, cw[i], 0.5, what);
-        /* Appendix D K = E A / L within 0.1 % (NOTES.md: printed values use
+        /* Appendix D K = E A / L within 0.1 % (doc/validation.md: printed values use
            Table 4's rounded area and L = 667.99 m) */
         snprintf(what, sizeof what, "%s K_field %g N/m", names[i], k_field[i]);
         test_rel(c->field.stiffness, k_field[i], 1e-3, what);
         snprintf(what, sizeof what, "%s K_lab %g N/m", names[i], k_lab[i]);
         test_rel(c->lab.stiffness, k_lab[i], 1e-3, what);
-        /* Appendix D weights: kg/m * 668 and / 66.8, at 2e-4 (NOTES.md: the
+        /* Appendix D weights: kg/m * 668 and / 66.8, at 2e-4 (doc/validation.md: the
            spreadsheet's 1.488 differs from the exact factor by 1e-4) */
         snprintf(what, sizeof what, "%s section weight %g kg", names[i], w_field[i]);
         test_rel(c->field.weight, w_field[i], 2e-4, what);
@@ -64,7 +64,7 @@ static void test_appendix_d(void)
             test_rel(c->lab.chain_lengths[j], 10 * dp[i][2] / dp[j][2], 1e-12, what);
         }
     }
-    /* NOTES.md: K for 2-3/8 with Table 4's 842 mm2 and L = 668 is 277305;
+    /* doc/validation.md: K for 2-3/8 with Table 4's 842 mm2 and L = 668 is 277305;
        with A from OD/ID (841.4 mm2) it is 6.8e-4 below the print */
     test_rel(r->cand[0].field.stiffness, 220e9 * 842e-6 / 668 * (841.44 / 842), 2e-4,
              "K_field 2-3/8 from the OD/ID area");
@@ -79,12 +79,12 @@ static void test_appendix_d(void)
     scale_result_free(r);
     pipes[3].id = 3.476 * IN;
 
-    /* NOTES.md: g = 9.81 gives 199 and 400 kg for 2-7/8 and 4-1/2 */
+    /* doc/validation.md: g = 9.81 gives 199 and 400 kg for 2-7/8 and 4-1/2 */
     in.cw_gravity = 9.81;
     r = scale_compute(&in, &d);
     test_ok(r != NULL && lround(r->cand[1].lab.counterweight) == 199 &&
                 lround(r->cand[4].lab.counterweight) == 400,
-            "counterweight at g 9.81: 199 and 400 kg (NOTES.md)");
+            "counterweight at g 9.81: 199 and 400 kg (doc/validation.md)");
     scale_result_free(r);
 }
 
@@ -327,7 +327,7 @@ static void test_design_glue(void)
     if (!test_ok(r != NULL, "scale_design on the C-47 design"))
         return;
     test_rel(r->factor, 66.8, 1e-12, "design: factor 66.8");
-    /* Appendix D via the chord model: 141 kg, within 5e-4 (NOTES.md) */
+    /* Appendix D via the chord model: 141 kg, within 5e-4 (doc/validation.md) */
     test_rel(r->cand[0].lab.counterweight, 92568 / 66.8 / 9.8, 5e-4,
              "design: counterweight 141 kg from the chord lower force");
     test_rel(r->cand[0].field.stiffness, 277310, 1e-3, "design: K_field 277310 N/m");

@@ -21,7 +21,7 @@
 /*
  * The thesis appendix survey table (designs/c47-buildup-survey-thesis.tsv),
  * with the three blank inclinations and the blank azimuth filled as in
- * designs/c47-buildup-survey.csv (NOTES.md "Survey").  Columns: MD, Inc,
+ * designs/c47-buildup-survey.csv (doc/validation.md "Survey").  Columns: MD, Inc,
  * Azi as input; Depth TVD, N/S, E/W, D-Leg (deg/30 m), Delta Horizon,
  * Horizontal, Lab MD, Lab TVD, Lab Hori as printed (NAN = blank in the thesis).
  */
@@ -182,7 +182,7 @@ int main(void)
         survey_free(s);
     }
 
-    /* --- the thesis survey recomputed from its first station (NOTES.md "Survey":
+    /* --- the thesis survey recomputed from its first station (doc/validation.md "Survey":
            TVD within 0.38, N 0.34, E 0.16 m; D-Leg within 0.3 deg/30 m except 1106.2) --- */
     {
         double dt = 0, dn = 0, de = 0, dl = 0, dl1106 = 0;
@@ -209,7 +209,7 @@ int main(void)
         test_ok(dn <= 0.4, "thesis N/S within 0.4 m");
         test_ok(de <= 0.4, "thesis E/W within 0.4 m");
         test_ok(dl <= 0.3, "thesis D-Leg within 0.3 deg/30 m except MD 1106.2");
-        /* NOTES.md: at 1106.2 printed 0.7, computed 1.0 deg/30 m. */
+        /* doc/validation.md: at 1106.2 printed 0.7, computed 1.0 deg/30 m. */
         test_abs(t->dls[13] * 30 / DEG, 1.0, 0.05, "D-Leg at 1106.2 is 1.0 deg/30 m, not 0.7");
         test_ok(t->tie_from_file && t->tvd[0] == 738.7, "tie-in from the first row");
 
@@ -217,7 +217,7 @@ int main(void)
         p = profile_flatten(t, s, 740.5, 1408.5, FLATTEN_CHORD, &d);
         test_ok(p != NULL && p->n == 25 && p->tvd_from_file, "chord: 25 points, TVD from file");
         profile_scale(p, profile_lab_factor(p, 10.0));
-        /* Factor: bend 668.0 m / lab 10 m = 66.8 (NOTES.md "Downscaling"). */
+        /* Factor: bend 668.0 m / lab 10 m = 66.8 (doc/validation.md, Sizing). */
         test_abs(p->factor, 66.8, 1e-12, "lab factor 66.8");
         {
             double lm = 0, lt = 0, lh = 0, dh = 0, hor = 0, slack = 1;
@@ -248,7 +248,7 @@ int main(void)
             test_ok(lt <= 0.01, "Lab TVD within 0.01 m");
             test_ok(lh <= 0.01, "Lab Hori within 0.01 m");
             test_ok(slack >= 0, "Delta Horizon within its propagated printed rounding");
-            /* Horizontal: 36.0 + the cumulative Delta Horizon (NOTES.md); the Lab Hori
+            /* Horizontal: 36.0 + the cumulative Delta Horizon (doc/validation.md); the Lab Hori
                tolerance 0.01 m times 66.8 allows 0.668 m. */
             test_ok(hor <= 0.668, "Horizontal within 0.01 m x 66.8");
         }

@@ -26,7 +26,7 @@ static const struct good goods[] = {
     {"  6.625 in ", UNIT_LENGTH, 6.625 * 0.0254}, /* blanks around */
     {"127 mm", UNIT_LENGTH, 0.127},
     {"1.5 km", UNIT_LENGTH, 1500},
-    {"29.41 ppf", UNIT_LINEAR_MASS, 29.41 * 0.45359237 / 0.3048}, /* NOTES.md: exact ppf */
+    {"29.41 ppf", UNIT_LINEAR_MASS, 29.41 * 0.45359237 / 0.3048}, /* doc/validation.md: exact ppf */
     {"1 lb/ft", UNIT_LINEAR_MASS, 0.45359237 / 0.3048},
     {"7.22 kg/m", UNIT_LINEAR_MASS, 7.22},
     {"1.2 sg", UNIT_DENSITY, 1200},
@@ -124,7 +124,7 @@ int main(void)
         test_ok(col == bads[i].col && v == 42, what);
     }
 
-    /* ppf factor: lb/ft = 0.45359237/0.3048 = 1.48816394 kg/m (NOTES.md, Downscaling). */
+    /* ppf factor: lb/ft = 0.45359237/0.3048 = 1.48816394 kg/m (doc/validation.md, Downscaling). */
     test_ok(units_factor(UNIT_LINEAR_MASS, "ppf", &f) == 0, "ppf is a linear-mass unit");
     test_abs(f, 1.48816394, 5e-9, "ppf = 1.48816394 kg/m");
     test_ok(units_factor(UNIT_LENGTH, "ppf", &f) == -1, "ppf is not a length unit");

@@ -16,7 +16,7 @@ field:
   # The "using X DP in experiment" blocks of Appendix D.
   candidates: [2-3/8 DP 4.85, 2-7/8 DP 6.85, 3-1/2 DP 9.50, 4 DP 11.85, 4-1/2 DP 13.75]
   friction: 0.25
-  # Fitted from Appendix D's forces (NOTES.md "Static forces": Bf g = 8.68247
+  # Fitted from Appendix D's forces (doc/validation.md, "The mud": Bf g = 8.68247
   # N/kg at g = 9.81, about 0.90 sg mud); the thesis does not state it.
   buoyancy_factor: 0.88506
   youngs_modulus: 220000 MPa
