@@ -18,6 +18,7 @@
 #include "chain.h"
 #include "cmd.h"
 #include "design.h"
+#include "simcfg.h"
 #include "fit.h"
 #include "job.h"
 #include "meascfg.h"
@@ -29,7 +30,7 @@
 
 extern const struct cmd_entry cmd_fit_entry;
 
-enum { OPT_STATIC = CMD_OPT_BASE, OPT_SYNTH, OPT_NOISE, OPT_SEED, OPT_LOG };
+enum { OPT_STATIC = CMD_OPT_BASE, OPT_SYNTH, OPT_NOISE, OPT_LOG };
 
 struct fit_cmd {
     int static_only;
@@ -60,13 +61,6 @@ static int opt_fn(int key, const char *arg, void *ctx)
         if (end == arg || *end != '\0' || !(o->noise >= 0) || !isfinite(o->noise)) {
             cmd_usage_error(&cmd_fit_entry, "--noise must be a non-negative fraction, got '%s'",
                             arg);
-            return -1;
-        }
-        return 0;
-    case OPT_SEED:
-        o->seed = strtoul(arg, &end, 10);
-        if (end == arg || *end != '\0' || arg[0] == '-') {
-            cmd_usage_error(&cmd_fit_entry, "--seed must be a non-negative integer, got '%s'", arg);
             return -1;
         }
         return 0;
@@ -303,7 +297,6 @@ static const struct option fit_longopts[] = {
     {"static", no_argument, NULL, OPT_STATIC},
     {"synthesize", required_argument, NULL, OPT_SYNTH},
     {"noise", required_argument, NULL, OPT_NOISE},
-    {"seed", required_argument, NULL, OPT_SEED},
     {"log", required_argument, NULL, OPT_LOG},
     {NULL, 0, NULL, 0},
 };
@@ -351,6 +344,11 @@ static int run(const struct cmd_call *call)
     diag_clear(&d);
     if (job_load(&j, path, NULL, &d) < 0)
         goto fail;
+    if (call->given & CMD_SEED) { /* --seed: the noise of --synthesize and the friction term */
+        fc.seed = call->opts.seed;
+        if (j.des->sim != NULL)
+            j.des->sim->run.friction.seed = call->opts.seed;
+    }
     meas = j.des->meas;
     if (job_chain(&j, 0, NAN, &c, &d) < 0)
         goto fail;
@@ -445,14 +443,15 @@ const struct cmd_entry cmd_fit_entry = {
             "  --log FILE        fit this log instead of the design's\n"
             "  --synthesize FILE write a log simulated from the design instead of fitting\n"
             "  --noise F         relative Gaussian noise on the synthetic loads (0.01 = 1 %)\n"
-            "  --seed N          seed of the noise generator (default 1)\n",
+            "  --seed N          seed of the noise generator (default 1) and of the\n"
+            "                    design's stochastic friction term (0 to 2147483647)\n",
     .min_args = 1,
     .max_args = 1,
     .longopts = fit_longopts,
     .opt = opt_fn,
     .ctx_size = sizeof(struct fit_cmd),
     .ctx_default = &fit_default,
-    .common = CMD_COMMON_ALL,
+    .common = CMD_COMMON_ALL | CMD_SEED,
     .format = OUT_TABLE,
     .run = run,
 };

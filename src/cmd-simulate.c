@@ -15,6 +15,8 @@
 
 #include "chain.h"
 #include "cmd.h"
+#include "design.h"
+#include "simcfg.h"
 #include "compare.h"
 #include "job.h"
 #include "units.h"
@@ -231,6 +233,8 @@ static int run(const struct cmd_call *call)
         rc = cmd_fail(&d);
         goto done;
     }
+    if ((call->given & CMD_SEED) && j.des->sim != NULL) /* instead of friction.stochastic.seed */
+        j.des->sim->run.friction.seed = call->opts.seed;
     if (job_chain(&j, so.field, so.joint, &c, &d) < 0) {
         if (d.file[0] == '\0')
             snprintf(d.file, sizeof d.file, "%s", call->args[0]);
@@ -290,7 +294,7 @@ done:
 const struct cmd_entry cmd_simulate_entry = {
     .name = "simulate",
     .summary = "simulate the hookload of the dynamic mass-spring chain",
-    .usage = "DESIGN [-o FILE] [--blocks] [--field [--joint LENGTH]]",
+    .usage = "DESIGN [-o FILE] [--blocks] [--field [--joint LENGTH]] [--seed N]",
     .help = "Runs the dynamic model of thesis 5.2.2 on the design's simulation block and\n"
             "prints CSV time, bpos, hkl (default), an aligned table (--format table) or a\n"
             "JSON summary (--format json).\n\n"
@@ -301,14 +305,16 @@ const struct cmd_entry cmd_simulate_entry = {
             "  --stepper NAME    auto (default), implicit, rk8pd, rkf45, rkck, rk4, msadams\n"
             "  --compare LOG     run with the rig log's block position and compare loads\n"
             "  --budget N        block-steps the run may cost, estimated before integrating\n"
-            "                    (default 1e9); a run over it is refused\n",
+            "                    (default 1e9); a run over it is refused\n"
+            "  --seed N          seed of the stochastic friction term (instead of the\n"
+            "                    design's friction.stochastic.seed; 0 to 2147483647)\n",
     .min_args = 1,
     .max_args = 1,
     .longopts = sim_longopts,
     .opt = opt_fn,
     .ctx_size = sizeof(struct sim_opts),
     .ctx_default = &sim_default,
-    .common = CMD_COMMON_ALL,
+    .common = CMD_COMMON_ALL | CMD_SEED,
     .format = OUT_CSV,
     .run = run,
 };

@@ -232,7 +232,7 @@ struct survey *cmd_survey_load_opts(const char *path, const struct survey_opts *
     return s;
 }
 
-enum { OPT_FORMAT = 1, OPT_UNITS };
+enum { OPT_FORMAT = 1, OPT_UNITS, OPT_SEED };
 
 /* The common option of getopt key c as written on the command line, or NULL. */
 static const char *common_name(int c, unsigned *bit)
@@ -247,6 +247,9 @@ static const char *common_name(int c, unsigned *bit)
     case 'o':
         *bit = CMD_OUTPUT;
         return "-o";
+    case OPT_SEED:
+        *bit = CMD_SEED;
+        return "--seed";
     }
     return NULL;
 }
@@ -269,8 +272,42 @@ static int common_opt(const struct cmd_entry *e, int c, const char *arg, struct 
             return 0;
         *status = cmd_usage_error(e, "--units must be si or field, got '%s'", arg);
         return -1;
+    case OPT_SEED:
+        if (cmd_seed_arg(arg, &opts->seed) == 0)
+            return 0;
+        *status = EXIT_USAGE;
+        return -1;
     }
     return -1;
+}
+
+int cmd_seed_arg(const char *arg, unsigned long *seed)
+{
+    char origin[80], assign[80];
+    yaml_node_t *node;
+    struct yamldoc y;
+    struct diag d;
+    long v = 0;
+    int rc = -1;
+
+    /* a one-key document, so the value meets the parser (and the message) of the YAML key */
+    memset(&y, 0, sizeof y);
+    diag_clear(&d);
+    snprintf(origin, sizeof origin, "--seed %.60s%s", arg, strlen(arg) > 60 ? "..." : "");
+    if (strlen(arg) > 60)
+        diag_set(&d, EXIT_USAGE, origin, 0, 0, "seed must be a whole number up to %ld", CMD_SEED_MAX);
+    else if (snprintf(assign, sizeof assign, "seed=%s", arg) > 0 &&
+             yamldoc_load_buffer(&y, "--seed", "{}", 2, &d) == 0 &&
+             yamldoc_override(&y, assign, origin, &d) == 0 &&
+             (node = yamldoc_map_get(&y, yamldoc_root(&y), "seed")) != NULL)
+        rc = yamldoc_int(&y, node, "seed", 0, CMD_SEED_MAX, &v, &d);
+    yamldoc_free(&y);
+    if (rc < 0) {
+        diag_print(&d, stderr);
+        return -1;
+    }
+    *seed = (unsigned long)v;
+    return 0;
 }
 
 /* 1 when e's own options include --word (word ends at '='). */
@@ -321,6 +358,7 @@ static void option_table(const struct cmd_entry *e, struct option *all, size_t m
         {"format", required_argument, NULL, OPT_FORMAT},
         {"units", required_argument, NULL, OPT_UNITS},
         {"output", required_argument, NULL, 'o'},
+        {"seed", required_argument, NULL, OPT_SEED},
         {"help", no_argument, NULL, 'h'},
     };
     size_t n = 0, i;

@@ -22,6 +22,7 @@ struct cmd_opts {
     enum out_format format; /* --format table|csv|json */
     enum unit_system units; /* --units si|field */
     const char *output;     /* -o FILE, NULL = stdout */
+    unsigned long seed;     /* --seed N (when given & CMD_SEED) */
 };
 
 /* Called for each command-specific option; return 0, or -1 after printing why. */
@@ -32,6 +33,7 @@ enum {
     CMD_FORMAT = 1 << 0, /* --format table|csv|json */
     CMD_UNITS = 1 << 1,  /* --units si|field */
     CMD_OUTPUT = 1 << 2, /* -o FILE (or DIR) */
+    CMD_SEED = 1 << 3,   /* --seed N: the run's random generators (not in CMD_COMMON_ALL) */
     CMD_COMMON_ALL = CMD_FORMAT | CMD_UNITS | CMD_OUTPUT
 };
 
@@ -110,6 +112,16 @@ int cmd_out_finish(struct out *o, int write_rc, const char *file, const char *ms
  */
 int cmd_quantity_arg(const struct cmd_entry *e, const char *name, const char *arg, enum unit_kind k,
                      int positive, double *v);
+
+/* Largest --seed (the range of a design's friction.stochastic.seed). */
+#define CMD_SEED_MAX 2147483647L
+
+/*
+ * Parse the value of --seed with the YAML reader's integer parser (decimal
+ * only, 0..CMD_SEED_MAX, never clamped) into *seed.  Returns 0, or -1 after
+ * printing "bendrig: --seed ARG: error: ..." (the status is EXIT_USAGE).
+ */
+int cmd_seed_arg(const char *arg, unsigned long *seed);
 
 /* Parse the value of --model into *m; 0, or -1 after printing a usage error for e. */
 int cmd_model_arg(const struct cmd_entry *e, const char *arg, enum drag_model *m);

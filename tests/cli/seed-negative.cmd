@@ -1,0 +1,1 @@
+simulate sim/stochastic.yaml --seed -1
