@@ -41,27 +41,15 @@ struct bench_opts {
 static int opt_fn(int key, const char *arg, void *ctx)
 {
     struct bench_opts *o = ctx;
-    char *end;
 
     switch (key) {
     case OPT_STEPPER:
         return cmd_stepper_arg(&cmd_bench_entry, arg, &o->stepper);
     case OPT_MAX_BLOCKS:
+        return cmd_int_arg(&cmd_bench_entry, "--max-blocks", arg, 1, CHAIN_MAX_BLOCKS,
+                           &o->max_blocks);
     case OPT_REPEAT:
-        errno = 0;
-        {
-            long v = strtol(arg, &end, 10);
-            if (*arg == '\0' || *end != '\0' || v < 1 || v > CHAIN_MAX_BLOCKS) {
-                cmd_usage_error(&cmd_bench_entry, "--%s must be a positive integer, got '%s'",
-                                key == OPT_REPEAT ? "repeat" : "max-blocks", arg);
-                return -1;
-            }
-            if (key == OPT_REPEAT)
-                o->repeat = v;
-            else
-                o->max_blocks = v;
-        }
-        return 0;
+        return cmd_int_arg(&cmd_bench_entry, "--repeat", arg, 1, CHAIN_MAX_BLOCKS, &o->repeat);
     }
     return -1;
 }

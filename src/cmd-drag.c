@@ -41,7 +41,6 @@ struct drag_args {
 static int on_opt(int key, const char *arg, void *ctx)
 {
     struct drag_args *a = ctx;
-    char *end;
     long n;
 
     switch (key) {
@@ -59,12 +58,8 @@ static int on_opt(int key, const char *arg, void *ctx)
         a->compare = 1;
         return 0;
     case OPT_SEGMENTS:
-        n = strtol(arg, &end, 10);
-        if (end == arg || *end != '\0' || n < 1 || n > DRAG_MAX_SEGMENTS) {
-            cmd_usage_error(&cmd_drag_entry, "--segments must be a whole number from 1 to %d, got '%s'",
-                            DRAG_MAX_SEGMENTS, arg);
+        if (cmd_int_arg(&cmd_drag_entry, "--segments", arg, 1, DRAG_MAX_SEGMENTS, &n) != 0)
             return -1;
-        }
         a->segments = (int)n;
         return 0;
     case OPT_STRING:

@@ -44,7 +44,6 @@ struct fit_cmd {
 static int opt_fn(int key, const char *arg, void *ctx)
 {
     struct fit_cmd *o = ctx;
-    char *end;
 
     switch (key) {
     case OPT_STATIC:
@@ -56,14 +55,8 @@ static int opt_fn(int key, const char *arg, void *ctx)
     case OPT_LOG:
         o->log = arg;
         return 0;
-    case OPT_NOISE:
-        o->noise = strtod(arg, &end);
-        if (end == arg || *end != '\0' || !(o->noise >= 0) || !isfinite(o->noise)) {
-            cmd_usage_error(&cmd_fit_entry, "--noise must be a non-negative fraction, got '%s'",
-                            arg);
-            return -1;
-        }
-        return 0;
+    case OPT_NOISE: /* a relative standard deviation: 100 % is already all noise */
+        return cmd_range_arg(&cmd_fit_entry, "--noise", arg, UNIT_NONE, 0, 1, 0, &o->noise);
     }
     return -1;
 }
@@ -442,7 +435,7 @@ const struct cmd_entry cmd_fit_entry = {
             "  --static          only the static estimate of eq. (8) from the steady load\n"
             "  --log FILE        fit this log instead of the design's\n"
             "  --synthesize FILE write a log simulated from the design instead of fitting\n"
-            "  --noise F         relative Gaussian noise on the synthetic loads (0.01 = 1 %)\n"
+            "  --noise F         relative Gaussian noise on the synthetic loads (0.01 = 1 %; 0..1)\n"
             "  --seed N          seed of the noise generator (default 1) and of the\n"
             "                    design's stochastic friction term (0 to 2147483647)\n",
     .min_args = 1,

@@ -1,6 +1,7 @@
 /* The command table and the option parsing every command shares. */
 #include "cmd.h"
 
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -105,17 +106,38 @@ int cmd_out_finish(struct out *o, int write_rc, const char *file, const char *ms
     return EXIT_OK;
 }
 
-int cmd_quantity_arg(const struct cmd_entry *e, const char *name, const char *arg, enum unit_kind k,
-                     int positive, double *v)
+int cmd_range_arg(const struct cmd_entry *e, const char *name, const char *arg, enum unit_kind k,
+                  double lo, double hi, unsigned flags, double *v)
 {
     char err[512];
+    double x;
 
-    if (units_parse(arg, k, v, err, sizeof err, NULL) != 0) {
+    if (units_parse(arg, k, &x, err, sizeof err, NULL) != 0) {
         cmd_usage_error(e, "%s: %s", name, err);
         return -1;
     }
-    if (positive && !(*v > 0)) {
-        cmd_usage_error(e, "%s must be positive, got '%s'", name, arg);
+    if (units_check_range(x, arg, k, lo, hi, flags, NULL, err, sizeof err) != 0) {
+        cmd_usage_error(e, "%s %s", name, err);
+        return -1;
+    }
+    *v = x;
+    return 0;
+}
+
+int cmd_quantity_arg(const struct cmd_entry *e, const char *name, const char *arg, enum unit_kind k,
+                     int positive, double *v)
+{
+    return cmd_range_arg(e, name, arg, k, positive ? 0 : -HUGE_VAL, HUGE_VAL,
+                         positive ? UNITS_OPEN_LO : 0, v);
+}
+
+int cmd_int_arg(const struct cmd_entry *e, const char *name, const char *arg, long min, long max,
+                long *v)
+{
+    char err[512];
+
+    if (units_parse_int(arg, min, max, v, err, sizeof err) != 0) {
+        cmd_usage_error(e, "%s %s", name, err);
         return -1;
     }
     return 0;
@@ -283,31 +305,24 @@ static int common_opt(const struct cmd_entry *e, int c, const char *arg, struct 
 
 int cmd_seed_arg(const char *arg, unsigned long *seed)
 {
-    char origin[80], assign[80];
-    yaml_node_t *node;
-    struct yamldoc y;
+    char origin[80], err[512];
     struct diag d;
-    long v = 0;
-    int rc = -1;
+    long v;
 
-    /* a one-key document, so the value meets the parser (and the message) of the YAML key */
-    memset(&y, 0, sizeof y);
+    /* the parser and the message of the design's seed key (yamldoc_int) */
     diag_clear(&d);
     snprintf(origin, sizeof origin, "--seed %.60s%s", arg, strlen(arg) > 60 ? "..." : "");
-    if (strlen(arg) > 60)
-        diag_set(&d, EXIT_USAGE, origin, 0, 0, "seed must be a whole number up to %ld", CMD_SEED_MAX);
-    else if (snprintf(assign, sizeof assign, "seed=%s", arg) > 0 &&
-             yamldoc_load_buffer(&y, "--seed", "{}", 2, &d) == 0 &&
-             yamldoc_override(&y, assign, origin, &d) == 0 &&
-             (node = yamldoc_map_get(&y, yamldoc_root(&y), "seed")) != NULL)
-        rc = yamldoc_int(&y, node, "seed", 0, CMD_SEED_MAX, &v, &d);
-    yamldoc_free(&y);
-    if (rc < 0) {
-        diag_print(&d, stderr);
-        return -1;
+    if (strlen(arg) > 60) {
+        diag_set(&d, EXIT_USAGE, origin, 0, 0, "seed must be a whole number up to %ld",
+                 CMD_SEED_MAX);
+    } else if (units_parse_int(arg, 0, CMD_SEED_MAX, &v, err, sizeof err) != 0) {
+        diag_set(&d, EXIT_USAGE, origin, 0, 0, "seed %s", err);
+    } else {
+        *seed = (unsigned long)v;
+        return 0;
     }
-    *seed = (unsigned long)v;
-    return 0;
+    diag_print(&d, stderr);
+    return -1;
 }
 
 /* 1 when e's own options include --word (word ends at '='). */

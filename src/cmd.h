@@ -106,12 +106,21 @@ int cmd_fail(const struct diag *d);
 int cmd_out_finish(struct out *o, int write_rc, const char *file, const char *msg, struct diag *d);
 
 /*
- * Parse the value of option name (e.g. "--from") as a quantity of kind k
- * into *v; positive asks for v > 0.  Returns 0, or -1 after printing a
- * usage error for e.
+ * The numeric options go through the parser of the design's values
+ * (units_parse, units_check_range, units_parse_int): no hexadecimal, no
+ * NaN or infinity, ranges checked, and a refused value is a usage error
+ * that names the option ("--noise must be between 0 and 1, got '2'").
+ * Each returns 0, or -1 after printing the usage error for e.
  */
+/* Option name's value arg as a quantity of kind k in [lo, hi] (flags UNITS_OPEN_LO/HI) into *v. */
+int cmd_range_arg(const struct cmd_entry *e, const char *name, const char *arg, enum unit_kind k,
+                  double lo, double hi, unsigned flags, double *v);
+/* As cmd_range_arg() with no bounds, or (positive) v > 0. */
 int cmd_quantity_arg(const struct cmd_entry *e, const char *name, const char *arg, enum unit_kind k,
                      int positive, double *v);
+/* Option name's value arg as a decimal whole number in [min, max] into *v. */
+int cmd_int_arg(const struct cmd_entry *e, const char *name, const char *arg, long min, long max,
+                long *v);
 
 /* Largest --seed (the range of a design's friction.stochastic.seed). */
 #define CMD_SEED_MAX 2147483647L

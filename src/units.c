@@ -403,3 +403,50 @@ int units_parse(const char *text, enum unit_kind kind, double *si, char *err, si
 {
     return units_parse_in(text, kind, NULL, si, err, errlen, errcol);
 }
+
+int units_check_range(double v, const char *text, enum unit_kind kind, double lo, double hi,
+                      unsigned flags, const char *hint, char *err, size_t errlen)
+{
+    int open_lo = (flags & UNITS_OPEN_LO) != 0, open_hi = (flags & UNITS_OPEN_HI) != 0;
+    const char *sep = hint ? "; " : "", *h = hint ? hint : "", *u;
+
+    if (open_hi && v >= hi) {
+        u = units_name(kind, UNITS_SI);
+        return fail(err, errlen, NULL, 0, "must be below %g%s%s, got '%s'%s%s", hi, *u ? " " : "",
+                    u, text, sep, h);
+    }
+    if (!(open_lo ? v <= lo : v < lo) && !(v > hi))
+        return 0;
+    if ((isinf(hi) || open_hi) && lo == 0)
+        return fail(err, errlen, NULL, 0, "must be %s, got '%s'%s%s",
+                    open_lo ? "positive" : "zero or positive", text, sep, h);
+    if (isinf(hi) || open_hi)
+        return fail(err, errlen, NULL, 0, "must be %s %g, got '%s'%s%s",
+                    open_lo ? "greater than" : "at least", lo, text, sep, h);
+    return fail(err, errlen, NULL, 0, "must be between %g and %g, got '%s'%s%s", lo, hi, text, sep,
+                h);
+}
+
+int units_parse_int(const char *text, long min, long max, long *out, char *err, size_t errlen)
+{
+    const char *p = text ? text : "";
+    char *end;
+    long v;
+
+    while (*p == ' ')
+        p++;
+    /* strtol alone would take leading tabs/newlines and, in some C libraries, "0x" */
+    if (!(isdigit((unsigned char)*p) ||
+          ((*p == '-' || *p == '+') && isdigit((unsigned char)p[1]))))
+        return fail(err, errlen, NULL, 0, "must be a whole number, got '%s'", text ? text : "");
+    errno = 0;
+    v = strtol(p, &end, 10);
+    while (*end == ' ')
+        end++;
+    if (*end != '\0')
+        return fail(err, errlen, NULL, 0, "must be a whole number, got '%s'", text);
+    if (errno == ERANGE || v < min || v > max)
+        return fail(err, errlen, NULL, 0, "must be between %ld and %ld, got '%s'", min, max, text);
+    *out = v;
+    return 0;
+}

@@ -54,6 +54,30 @@ enum unit_kind {
 int units_parse(const char *text, enum unit_kind kind, double *si, char *err, size_t errlen,
                 int *errcol);
 
+/* Bound flags of units_check_range(): the bound itself is out of range. */
+#define UNITS_OPEN_LO 4u
+#define UNITS_OPEN_HI 8u
+
+/*
+ * Check that v (parsed from text, a quantity of kind) lies in [lo, hi]
+ * (either bound may be -HUGE_VAL / HUGE_VAL; flags UNITS_OPEN_LO /
+ * UNITS_OPEN_HI make it exclusive).  Returns 0, or -1 with a predicate
+ * for the caller to put after the value's name in err: "must be between 0
+ * and 1, got '1.4'" ("must be positive, got ..." when lo is an open 0 and
+ * there is no upper bound); hint (may be NULL) ends it after "; ".
+ */
+int units_check_range(double v, const char *text, enum unit_kind kind, double lo, double hi,
+                      unsigned flags, const char *hint, char *err, size_t errlen);
+
+/*
+ * Parse text as a decimal whole number in [min, max] into *out: optional
+ * sign, digits, surrounding blanks; no hexadecimal, no fraction or
+ * exponent.  Returns 0, or -1 with a predicate in err as for
+ * units_check_range(): "must be a whole number, got '0x10'", or "must be
+ * between MIN and MAX, got '...'" (also when the number overflows a long).
+ */
+int units_parse_int(const char *text, long min, long max, long *out, char *err, size_t errlen);
+
 /*
  * As units_parse(), but a bare number is in default_unit (e.g. "ft" for a
  * column headed "MD (ft)"); default_unit NULL behaves like units_parse().

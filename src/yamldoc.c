@@ -560,23 +560,12 @@ int yamldoc_strdup(struct yamldoc *y, const yaml_node_t *node, const char *what,
 int yamldoc_int(struct yamldoc *y, const yaml_node_t *node, const char *what, long min, long max,
                 long *out, struct diag *d)
 {
-    const char *t;
-    char *end;
-    long v;
+    char err[512];
 
     if (need_scalar(y, node, what, d) < 0)
         return -1;
-    t = yamldoc_text(node);
-    errno = 0;
-    v = strtol(t, &end, 10);
-    while (*end == ' ')
-        end++;
-    if (end == t || *end != '\0' || errno == ERANGE)
-        return yamldoc_error(y, node, d, "%s must be a whole number, got '%s'", what, t);
-    if (v < min || v > max)
-        return yamldoc_error(y, node, d, "%s must be between %ld and %ld, got '%s'", what, min,
-                             max, t);
-    *out = v;
+    if (units_parse_int(yamldoc_text(node), min, max, out, err, sizeof err) < 0)
+        return yamldoc_error(y, node, d, "%s %s", what, err);
     return 0;
 }
 
@@ -635,28 +624,13 @@ static int quantity_bounded(struct yamldoc *y, const yaml_node_t *node, const ch
                             enum unit_kind kind, double lo, double hi, unsigned flags,
                             const char *hint, double *out, struct diag *d)
 {
-    int open_lo = (flags & YAMLDOC_OPEN_LO) != 0, open_hi = (flags & YAMLDOC_OPEN_HI) != 0;
-    const char *t, *sep = hint ? "; " : "", *h = hint ? hint : "", *u;
+    char err[700];
     double v;
 
     if (yamldoc_quantity(y, node, what, kind, &v, d) < 0)
         return -1;
-    t = yamldoc_text(node);
-    if (open_hi && v >= hi) {
-        u = units_name(kind, UNITS_SI);
-        return yamldoc_error(y, node, d, "%s must be below %g%s%s, got '%s'%s%s", what, hi,
-                             *u ? " " : "", u, t, sep, h);
-    }
-    if ((open_lo ? v <= lo : v < lo) || v > hi) {
-        if ((isinf(hi) || open_hi) && lo == 0)
-            return yamldoc_error(y, node, d, "%s must be %s, got '%s'%s%s", what,
-                                 open_lo ? "positive" : "zero or positive", t, sep, h);
-        if (isinf(hi) || open_hi)
-            return yamldoc_error(y, node, d, "%s must be %s %g, got '%s'%s%s", what,
-                                 open_lo ? "greater than" : "at least", lo, t, sep, h);
-        return yamldoc_error(y, node, d, "%s must be between %g and %g, got '%s'%s%s", what, lo, hi,
-                             t, sep, h);
-    }
+    if (units_check_range(v, yamldoc_text(node), kind, lo, hi, flags, hint, err, sizeof err) < 0)
+        return yamldoc_error(y, node, d, "%s %s", what, err);
     *out = v;
     return 0;
 }

@@ -86,8 +86,8 @@ typedef int (*yamldoc_handler)(struct yamldoc *y, yaml_node_t *value, void *ctx,
 /* Flags of a key. */
 #define YAMLDOC_REQUIRED 1u
 #define YAMLDOC_QUANTITY 2u /* a data key: a quantity stored at an offset (YAMLDOC_QTY) */
-#define YAMLDOC_OPEN_LO 4u  /* quantity key: the lower bound itself is out of range */
-#define YAMLDOC_OPEN_HI 8u  /* quantity key: the upper bound itself is out of range */
+#define YAMLDOC_OPEN_LO UNITS_OPEN_LO  /* quantity key: the lower bound itself is out of range */
+#define YAMLDOC_OPEN_HI UNITS_OPEN_HI  /* quantity key: the upper bound itself is out of range */
 
 /*
  * One accepted key of a mapping.  type is the node type the value must have,

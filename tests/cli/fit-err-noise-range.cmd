@@ -1,0 +1,1 @@
+fit fit/small.yaml --synthesize $TMP/x.csv --noise 1.5
