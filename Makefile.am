@@ -173,6 +173,9 @@ tests_unit_test_page_LDADD = $(BENDRIG_LIBS)
 UNIT_TESTS += tests/unit/test-layoutgeom
 tests_unit_test_layoutgeom_SOURCES = tests/unit/test-layoutgeom.c tests/unit/testlib.h
 tests_unit_test_layoutgeom_LDADD = $(BENDRIG_LIBS)
+UNIT_TESTS += tests/unit/test-report
+tests_unit_test_report_SOURCES = tests/unit/test-report.c tests/unit/testlib.h
+tests_unit_test_report_LDADD = $(BENDRIG_LIBS)
 # -- end render tests
 # -- pipeline tests
 UNIT_TESTS += tests/unit/test-job

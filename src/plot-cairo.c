@@ -23,7 +23,7 @@
 #define PLOT_LINE_W 1.0
 #define PLOT_LEGEND_SWATCH 14.0
 /* Pixels per tick wanted along each axis, to choose how many ticks. */
-#define PLOT_XTICK_SPACING 60.0
+#define PLOT_XTICK_SPACING 45.0
 #define PLOT_YTICK_SPACING 36.0
 
 /* Okabe-Ito colour-blind-safe palette, plus black. */
@@ -269,190 +269,265 @@ static void draw_legend(cairo_t *cr, PangoLayout *l, const struct plot *p, doubl
     }
 }
 
-int plot_draw(cairo_t *cr, struct plot *p, double x, double y, double w, double h)
+/* Text metrics that decide a plot's margins (pt). */
+struct metrics {
+    double title_h, xlab_h, ylab_w, th, ytw; /* title, axis titles, tick text height, y ticks */
+    double lw, lh, rowh;                     /* legend box and row; lw = 0: no legend */
+};
+
+/* Measure the title, axis titles, tick labels and legend of p. */
+static void measure(PangoLayout *l, const struct plot *p, const struct plot_ticks *yt,
+                    struct metrics *m)
 {
-    PangoLayout *l = pango_cairo_create_layout(cr);
-    struct plot_ticks xt, yt;
-    struct frame f;
-    struct plot_placer pl;
-    struct plot_rect area;
-    double tw, th, ytw, xlab_h, ylab_w, title_h = 0, lw = 0, lh = 0, rowh = 0, top;
+    double tw;
     char buf[160];
-    int i, nlegend = 0, xtarget, ytarget, legend_row = 0, best = -1, besth = 0;
-    double lx = 0, ly = 0;
+    int i, nlegend = 0;
 
-    cairo_save(cr);
-    cairo_new_path(cr);
-    xtarget = (int)fmax(3, w / PLOT_XTICK_SPACING);
-    ytarget = (int)fmax(3, h / PLOT_YTICK_SPACING);
-    plot_autorange(p, xtarget, ytarget, &xt, &yt);
-
-    /* Text metrics that decide the margins. */
+    memset(m, 0, sizeof *m);
     set_font(l, PLOT_TITLE_PT, 1);
     if (p->title[0]) {
-        text_size(l, p->title, &tw, &th);
-        title_h = th + PLOT_PAD;
+        text_size(l, p->title, &tw, &m->title_h);
+        m->title_h += PLOT_PAD;
     }
     set_font(l, PLOT_LABEL_PT, 0);
     axis_title(&p->x, buf, sizeof buf);
-    text_size(l, buf, &tw, &xlab_h);
+    text_size(l, buf, &tw, &m->xlab_h);
     axis_title(&p->y, buf, sizeof buf);
-    text_size(l, buf, &tw, &ylab_w); /* rotated: its height is the width used */
+    text_size(l, buf, &tw, &m->ylab_w); /* rotated: its height is the width used */
     set_font(l, PLOT_TICK_PT, 0);
-    text_size(l, "0", &tw, &th);
-    ytw = ticks_width(l, &yt);
+    text_size(l, "0", &tw, &m->th);
+    m->ytw = ticks_width(l, yt);
     for (i = 0; i < p->nseries; i++)
         nlegend += p->s[i].name[0] != 0;
     if (p->legend && nlegend > 0) {
         set_font(l, PLOT_LEGEND_PT, 0);
-        legend_size(l, p, &lw, &lh, &rowh);
+        legend_size(l, p, &m->lw, &m->lh, &m->rowh);
         set_font(l, PLOT_TICK_PT, 0);
     }
+}
 
-    top = y + title_h + th / 2;
+/* Record the drawn series and reference lines of p in frame f with a new placer pl. */
+static void placer_start(struct plot_placer *pl, const struct plot *p, const struct frame *f)
+{
+    struct plot_rect area = {f->x0, f->y0, f->x1, f->y1};
+    int i;
+
+    plot_placer_init(pl, area);
+    placer_series(pl, p, f);
+    for (i = 0; i < p->nrefs; i++)
+        plot_placer_seg(pl, f->x0, fy(f, p->ref[i].y), f->x1, fy(f, p->ref[i].y));
+    for (i = 0; i < p->nxrefs; i++)
+        plot_placer_seg(pl, fx(f, p->xref[i].y), f->y0, fx(f, p->xref[i].y), f->y1);
+}
+
+/* The free corner of frame f for a lw x lh legend (0..3), or -1 when every corner hits. */
+static int legend_corner(const struct plot_placer *pl, const struct frame *f, double lw, double lh,
+                         double *lx, double *ly)
+{
+    double cx[4] = {f->x1 - PLOT_PAD - lw, f->x0 + PLOT_PAD, f->x1 - PLOT_PAD - lw,
+                    f->x0 + PLOT_PAD};
+    double cy[4] = {f->y0 + PLOT_PAD, f->y0 + PLOT_PAD, f->y1 - PLOT_PAD - lh,
+                    f->y1 - PLOT_PAD - lh};
+    int i;
+
+    for (i = 0; i < 4; i++) {
+        struct plot_rect r = {cx[i], cy[i], cx[i] + lw, cy[i] + lh};
+        if (plot_placer_hits(pl, r) == 0) {
+            *lx = cx[i], *ly = cy[i];
+            return i;
+        }
+    }
+    return -1;
+}
+
+/*
+ * Lay out p in the box (x, y, w, h): the frame f (equal scales when asked),
+ * the placer pl holding what is drawn, and the legend's corner (*lx, *ly),
+ * inside the frame when a corner is free, else in a row above it.
+ */
+static void place_frame(PangoLayout *l, struct plot *p, const struct metrics *m, double x, double y,
+                        double w, double h, int xtarget, int ytarget, struct plot_ticks *xt,
+                        struct plot_ticks *yt, struct frame *f, struct plot_placer *pl, double *lx,
+                        double *ly)
+{
+    double top = y + m->title_h + m->th / 2;
+    int legend_row = 0;
+
     for (;;) {
-        f.x0 = x + ylab_w + PLOT_PAD + ytw + PLOT_PAD + PLOT_TICK_LEN;
-        f.x1 = x + w - PLOT_PAD - ticks_width(l, &xt) / 2;
-        f.y0 = top + (legend_row ? lh + PLOT_PAD : 0);
-        f.y1 = y + h - xlab_h - PLOT_PAD - th - PLOT_TICK_LEN;
+        f->x0 = x + m->ylab_w + PLOT_PAD + m->ytw + PLOT_PAD + PLOT_TICK_LEN;
+        f->x1 = x + w - PLOT_PAD - ticks_width(l, xt) / 2;
+        f->y0 = top + (legend_row ? m->lh + PLOT_PAD : 0);
+        f->y1 = y + h - m->xlab_h - PLOT_PAD - m->th - PLOT_TICK_LEN;
         if (p->equal_aspect) {
             double lo, hi;
-            equalize(p, f.x1 - f.x0, f.y1 - f.y0);
+            equalize(p, f->x1 - f->x0, f->y1 - f->y0);
             lo = p->x.min, hi = p->x.max;
-            plot_ticks(&lo, &hi, xtarget, 0, &xt);
+            plot_ticks(&lo, &hi, xtarget, 0, xt);
             lo = p->y.min, hi = p->y.max;
-            plot_ticks(&lo, &hi, ytarget, 0, &yt);
+            plot_ticks(&lo, &hi, ytarget, 0, yt);
             p->x.fixed = p->y.fixed = 0; /* a redraw starts from the data again */
         }
-        f.xmin = p->x.min, f.xmax = p->x.max, f.ymin = p->y.min, f.ymax = p->y.max;
-        f.xrev = p->x.reverse, f.yrev = p->y.reverse;
-        area.x0 = f.x0, area.y0 = f.y0, area.x1 = f.x1, area.y1 = f.y1;
-
-        plot_placer_init(&pl, area);
-        placer_series(&pl, p, &f);
-        for (i = 0; i < p->nrefs; i++)
-            plot_placer_seg(&pl, f.x0, fy(&f, p->ref[i].y), f.x1, fy(&f, p->ref[i].y));
-        if (lw == 0 || legend_row)
+        f->xmin = p->x.min, f->xmax = p->x.max, f->ymin = p->y.min, f->ymax = p->y.max;
+        f->xrev = p->x.reverse, f->yrev = p->y.reverse;
+        placer_start(pl, p, f);
+        if (m->lw == 0 || legend_row || legend_corner(pl, f, m->lw, m->lh, lx, ly) >= 0)
             break;
-        /* The legend goes into the free corner, else into a row above the plot. */
-        {
-            double cx[4] = {f.x1 - PLOT_PAD - lw, f.x0 + PLOT_PAD, f.x1 - PLOT_PAD - lw,
-                            f.x0 + PLOT_PAD};
-            double cy[4] = {f.y0 + PLOT_PAD, f.y0 + PLOT_PAD, f.y1 - PLOT_PAD - lh,
-                            f.y1 - PLOT_PAD - lh};
-            for (i = 0; i < 4; i++) {
-                struct plot_rect r = {cx[i], cy[i], cx[i] + lw, cy[i] + lh};
-                int hh = plot_placer_hits(&pl, r);
-                if (best < 0 || hh < besth)
-                    best = i, besth = hh;
-            }
-            if (besth == 0) {
-                lx = cx[best], ly = cy[best];
-                break;
-            }
-        }
-        plot_placer_free(&pl);
+        plot_placer_free(pl);
         legend_row = 1;
     }
     if (legend_row)
-        lx = f.x1 - lw, ly = top;
+        *lx = f->x1 - m->lw, *ly = top;
+}
 
-    /* Gridlines and frame. */
+/* Gridlines, frame, ticks with their labels, axis titles and the title of p. */
+static void draw_axes(cairo_t *cr, PangoLayout *l, const struct plot *p, const struct frame *f,
+                      const struct plot_ticks *xt, const struct plot_ticks *yt, double x, double y,
+                      double h)
+{
+    char buf[160];
+    int i;
+
     cairo_set_line_width(cr, 0.4);
     cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
-    for (i = 0; i < xt.n; i++) {
-        double v = fx(&f, xt.first + i * xt.step);
-        cairo_move_to(cr, v, f.y0);
-        cairo_line_to(cr, v, f.y1);
+    for (i = 0; i < xt->n; i++) {
+        double v = fx(f, xt->first + i * xt->step);
+        cairo_move_to(cr, v, f->y0);
+        cairo_line_to(cr, v, f->y1);
     }
-    for (i = 0; i < yt.n; i++) {
-        double v = fy(&f, yt.first + i * yt.step);
-        cairo_move_to(cr, f.x0, v);
-        cairo_line_to(cr, f.x1, v);
+    for (i = 0; i < yt->n; i++) {
+        double v = fy(f, yt->first + i * yt->step);
+        cairo_move_to(cr, f->x0, v);
+        cairo_line_to(cr, f->x1, v);
     }
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_set_line_width(cr, 0.7);
-    cairo_rectangle(cr, f.x0, f.y0, f.x1 - f.x0, f.y1 - f.y0);
+    cairo_rectangle(cr, f->x0, f->y0, f->x1 - f->x0, f->y1 - f->y0);
     cairo_stroke(cr);
 
-    /* Ticks and tick labels. */
     set_font(l, PLOT_TICK_PT, 0);
-    for (i = 0; i < xt.n; i++) {
-        double v = fx(&f, xt.first + i * xt.step);
-        cairo_move_to(cr, v, f.y1);
-        cairo_line_to(cr, v, f.y1 + PLOT_TICK_LEN);
+    for (i = 0; i < xt->n; i++) {
+        double v = fx(f, xt->first + i * xt->step);
+        cairo_move_to(cr, v, f->y1);
+        cairo_line_to(cr, v, f->y1 + PLOT_TICK_LEN);
         cairo_stroke(cr);
-        tick_text(&xt, i, buf, sizeof buf);
-        text_at(cr, l, buf, v, f.y1 + PLOT_TICK_LEN + 1, 0.5, 0);
+        tick_text(xt, i, buf, sizeof buf);
+        text_at(cr, l, buf, v, f->y1 + PLOT_TICK_LEN + 1, 0.5, 0);
     }
-    for (i = 0; i < yt.n; i++) {
-        double v = fy(&f, yt.first + i * yt.step);
-        cairo_move_to(cr, f.x0 - PLOT_TICK_LEN, v);
-        cairo_line_to(cr, f.x0, v);
+    for (i = 0; i < yt->n; i++) {
+        double v = fy(f, yt->first + i * yt->step);
+        cairo_move_to(cr, f->x0 - PLOT_TICK_LEN, v);
+        cairo_line_to(cr, f->x0, v);
         cairo_stroke(cr);
-        tick_text(&yt, i, buf, sizeof buf);
-        text_at(cr, l, buf, f.x0 - PLOT_TICK_LEN - 1, v, 1, 0.5);
+        tick_text(yt, i, buf, sizeof buf);
+        text_at(cr, l, buf, f->x0 - PLOT_TICK_LEN - 1, v, 1, 0.5);
     }
 
-    /* Axis titles and plot title. */
     set_font(l, PLOT_LABEL_PT, 0);
     axis_title(&p->x, buf, sizeof buf);
-    text_at(cr, l, buf, (f.x0 + f.x1) / 2, y + h, 0.5, 1);
+    text_at(cr, l, buf, (f->x0 + f->x1) / 2, y + h, 0.5, 1);
     axis_title(&p->y, buf, sizeof buf);
     cairo_save(cr);
-    cairo_translate(cr, x, (f.y0 + f.y1) / 2);
+    cairo_translate(cr, x, (f->y0 + f->y1) / 2);
     cairo_rotate(cr, -ANGLE_PI / 2);
     text_at(cr, l, buf, 0, 0, 0.5, 0);
     cairo_restore(cr);
     if (p->title[0]) {
         set_font(l, PLOT_TITLE_PT, 1);
-        text_at(cr, l, p->title, f.x0, y, 0, 0);
+        text_at(cr, l, p->title, f->x0, y, 0, 0);
     }
+}
 
-    /* Reference lines, then the series, clipped to the frame. */
+/* Reference lines, then the series, clipped to the frame. */
+static void draw_data(cairo_t *cr, const struct plot *p, const struct frame *f)
+{
+    static const double dash[] = {2.0, 2.0};
+    int i;
+
     cairo_save(cr);
-    cairo_rectangle(cr, f.x0, f.y0, f.x1 - f.x0, f.y1 - f.y0);
+    cairo_rectangle(cr, f->x0, f->y0, f->x1 - f->x0, f->y1 - f->y0);
     cairo_clip(cr);
+    cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+    cairo_set_line_width(cr, 0.6);
+    cairo_set_dash(cr, dash, 2, 0);
     for (i = 0; i < p->nrefs; i++) {
-        static const double dash[] = {2.0, 2.0};
-        cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
-        cairo_set_line_width(cr, 0.6);
-        cairo_set_dash(cr, dash, 2, 0);
-        cairo_move_to(cr, f.x0, fy(&f, p->ref[i].y));
-        cairo_line_to(cr, f.x1, fy(&f, p->ref[i].y));
-        cairo_stroke(cr);
+        cairo_move_to(cr, f->x0, fy(f, p->ref[i].y));
+        cairo_line_to(cr, f->x1, fy(f, p->ref[i].y));
     }
+    for (i = 0; i < p->nxrefs; i++) {
+        cairo_move_to(cr, fx(f, p->xref[i].y), f->y0);
+        cairo_line_to(cr, fx(f, p->xref[i].y), f->y1);
+    }
+    cairo_stroke(cr);
     for (i = 0; i < p->nseries; i++)
-        draw_series(cr, &p->s[i], i, &f);
+        draw_series(cr, &p->s[i], i, f);
     cairo_restore(cr);
+}
 
-    /* Legend, then notes and reference labels where the placer finds room. */
-    if (lw > 0) {
-        struct plot_rect r = {lx, ly, lx + lw, ly + lh};
-        set_font(l, PLOT_LEGEND_PT, 0);
-        draw_legend(cr, l, p, lx, ly, lw, lh, rowh);
-        plot_placer_box(&pl, r);
+/* Draw text s in grey g with its box's top-left corner at r. */
+static void label_at(cairo_t *cr, PangoLayout *l, const char *s, struct plot_rect r, double g)
+{
+    cairo_set_source_rgb(cr, g, g, g);
+    cairo_move_to(cr, r.x0, r.y0);
+    pango_layout_set_text(l, s, -1);
+    pango_cairo_update_layout(cr, l);
+    pango_cairo_show_layout(cr, l);
+    cairo_new_path(cr);
+}
+
+/* The label of a vertical line at page x, read upward along the line at the frame's top,
+   on the side where it hits less. */
+static void xref_label(cairo_t *cr, PangoLayout *l, const char *s, double x, const struct frame *f,
+                       struct plot_placer *pl)
+{
+    struct plot_rect r[2];
+    double tw, th;
+    int k;
+
+    text_size(l, s, &tw, &th);
+    for (k = 0; k < 2; k++) {
+        r[k].x0 = k ? x + 1 : x - 1 - th;
+        r[k].x1 = r[k].x0 + th;
+        r[k].y0 = f->y0 + PLOT_PAD;
+        r[k].y1 = r[k].y0 + tw;
     }
+    k = plot_placer_hits(pl, r[1]) < plot_placer_hits(pl, r[0]);
+    plot_placer_box(pl, r[k]);
+    cairo_save(cr);
+    cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+    cairo_translate(cr, r[k].x0, r[k].y1);
+    cairo_rotate(cr, -ANGLE_PI / 2);
+    cairo_move_to(cr, 0, 0);
+    pango_layout_set_text(l, s, -1);
+    pango_cairo_update_layout(cr, l);
+    pango_cairo_show_layout(cr, l);
+    cairo_new_path(cr);
+    cairo_restore(cr);
+}
+
+/* Labels of the reference lines and the notes, where the placer finds room. */
+static void draw_labels(cairo_t *cr, PangoLayout *l, const struct plot *p, const struct frame *f,
+                        struct plot_placer *pl)
+{
+    struct plot_rect r;
+    double tw, th;
+    int i;
+
     set_font(l, PLOT_NOTE_PT, 0);
     for (i = 0; i < p->nrefs; i++) {
-        struct plot_rect r;
         if (!p->ref[i].text[0])
             continue;
         text_size(l, p->ref[i].text, &tw, &th);
-        plot_placer_place(&pl, f.x1 - tw / 2 - 2 * PLOT_PAD, fy(&f, p->ref[i].y), tw, th, &r);
-        cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
-        cairo_move_to(cr, r.x0, r.y0);
-        pango_layout_set_text(l, p->ref[i].text, -1);
-        pango_cairo_update_layout(cr, l);
-        pango_cairo_show_layout(cr, l);
-        cairo_new_path(cr);
+        plot_placer_place(pl, f->x1 - tw / 2 - 2 * PLOT_PAD, fy(f, p->ref[i].y), tw, th, &r);
+        label_at(cr, l, p->ref[i].text, r, 0.3);
     }
+    for (i = 0; i < p->nxrefs; i++)
+        if (p->xref[i].text[0])
+            xref_label(cr, l, p->xref[i].text, fx(f, p->xref[i].y), f, pl);
     for (i = 0; i < p->nnotes; i++) {
-        struct plot_rect r;
-        double ax = fx(&f, p->note[i].x), ay = fy(&f, p->note[i].y), nx, ny;
+        double ax = fx(f, p->note[i].x), ay = fy(f, p->note[i].y), nx, ny;
         text_size(l, p->note[i].text, &tw, &th);
-        plot_placer_place(&pl, ax, ay, tw, th, &r);
+        plot_placer_place(pl, ax, ay, tw, th, &r);
         /* A leader from the anchor to the nearest point of the label box. */
         nx = fmin(fmax(ax, r.x0), r.x1);
         ny = fmin(fmax(ay, r.y0), r.y1);
@@ -466,13 +541,35 @@ int plot_draw(cairo_t *cr, struct plot *p, double x, double y, double w, double 
         }
         cairo_arc(cr, ax, ay, 1.0, 0, 2 * ANGLE_PI);
         cairo_fill(cr);
-        cairo_set_source_rgb(cr, 0, 0, 0);
-        cairo_move_to(cr, r.x0, r.y0);
-        pango_layout_set_text(l, p->note[i].text, -1);
-        pango_cairo_update_layout(cr, l);
-        pango_cairo_show_layout(cr, l);
-        cairo_new_path(cr);
+        label_at(cr, l, p->note[i].text, r, 0);
     }
+}
+
+int plot_draw(cairo_t *cr, struct plot *p, double x, double y, double w, double h)
+{
+    PangoLayout *l = pango_cairo_create_layout(cr);
+    struct plot_ticks xt, yt;
+    struct frame f;
+    struct plot_placer pl;
+    struct metrics m;
+    double lx = 0, ly = 0;
+    int xtarget = (int)fmax(3, w / PLOT_XTICK_SPACING),
+        ytarget = (int)fmax(3, h / PLOT_YTICK_SPACING);
+
+    cairo_save(cr);
+    cairo_new_path(cr);
+    plot_autorange(p, xtarget, ytarget, &xt, &yt);
+    measure(l, p, &yt, &m);
+    place_frame(l, p, &m, x, y, w, h, xtarget, ytarget, &xt, &yt, &f, &pl, &lx, &ly);
+    draw_axes(cr, l, p, &f, &xt, &yt, x, y, h);
+    draw_data(cr, p, &f);
+    if (m.lw > 0) {
+        struct plot_rect r = {lx, ly, lx + m.lw, ly + m.lh};
+        set_font(l, PLOT_LEGEND_PT, 0);
+        draw_legend(cr, l, p, lx, ly, m.lw, m.lh, m.rowh);
+        plot_placer_box(&pl, r);
+    }
+    draw_labels(cr, l, p, &f, &pl);
     plot_placer_free(&pl);
     g_object_unref(l);
     cairo_restore(cr);

@@ -13,6 +13,9 @@
 #define PLOT_REL_EPS 1e-12
 /* Slack, in steps, when deciding whether a tick lies inside the range. */
 #define PLOT_TICK_SLACK 1e-9
+/* Share of the data span added on each side of an autoranged axis, so that
+   the extreme values sit inside the frame, not on it. */
+#define PLOT_MARGIN 0.04
 /* Label placer: rings of candidate positions tried, and the gap between labels (pt). */
 #define PLOT_PLACER_RINGS 6
 #define PLOT_PLACER_GAP 2.0
@@ -65,14 +68,25 @@ int plot_add_note(struct plot *p, double x, double y, const char *text)
     return 0;
 }
 
+/* Append a reference line at v to refs (n of them); 0, or -1 when full. */
+static int add_ref(struct plot_ref *refs, int *n, double v, const char *text)
+{
+    if (*n >= PLOT_MAX_REFS)
+        return -1;
+    refs[*n].y = v;
+    copy_str(refs[*n].text, sizeof refs[0].text, text);
+    (*n)++;
+    return 0;
+}
+
 int plot_add_ref(struct plot *p, double y, const char *text)
 {
-    if (p->nrefs >= (int)(sizeof p->ref / sizeof p->ref[0]))
-        return -1;
-    p->ref[p->nrefs].y = y;
-    copy_str(p->ref[p->nrefs].text, sizeof p->ref[0].text, text);
-    p->nrefs++;
-    return 0;
+    return add_ref(p->ref, &p->nrefs, y, text);
+}
+
+int plot_add_xref(struct plot *p, double x, const char *text)
+{
+    return add_ref(p->xref, &p->nxrefs, x, text);
 }
 
 double plot_nice(double v, int round)
@@ -147,12 +161,12 @@ static int data_range(const struct plot *p, int which, double *lo, double *hi)
             *hi = fmax(*hi, v);
             any = 1;
         }
-    if (which)
-        for (i = 0; i < p->nrefs; i++) {
-            *lo = fmin(*lo, p->ref[i].y);
-            *hi = fmax(*hi, p->ref[i].y);
-            any = 1;
-        }
+    for (i = 0; i < (which ? p->nrefs : p->nxrefs); i++) {
+        double v = which ? p->ref[i].y : p->xref[i].y;
+        *lo = fmin(*lo, v);
+        *hi = fmax(*hi, v);
+        any = 1;
+    }
     if (!any) {
         *lo = 0;
         *hi = 1;
@@ -167,8 +181,14 @@ static void autorange_axis(const struct plot *p, int which, struct plot_axis *a,
     double lo, hi;
 
     if (!a->fixed) {
+        double pad;
         data_range(p, which, &lo, &hi);
-        plot_ticks(&lo, &hi, target, 1, t);
+        pad = PLOT_MARGIN * (hi - lo);
+        if (!(pad > PLOT_REL_EPS * fmax(fabs(lo), fabs(hi))))
+            pad = fabs(lo) > 0 ? fabs(lo) * PLOT_FLAT_PAD : 1;
+        lo -= pad;
+        hi += pad;
+        plot_ticks(&lo, &hi, target, 0, t);
         a->min = lo;
         a->max = hi;
     } else {

@@ -9,7 +9,8 @@
 #include <stddef.h>
 
 #define PLOT_MAX_SERIES 12
-#define PLOT_MAX_NOTES 16
+#define PLOT_MAX_NOTES 48
+#define PLOT_MAX_REFS 4
 #define PLOT_MAX_TICKS 32
 
 /* How a series is drawn. */
@@ -42,9 +43,10 @@ struct plot_note {
     char text[96];
 };
 
-/* A horizontal reference line (e.g. N = 0) with an optional label. */
+/* A reference line (horizontal at y = v, e.g. N = 0; or vertical at x = v) with an optional label.
+ */
 struct plot_ref {
-    double y;
+    double y; /* the value v on the line's axis */
     char text[64];
 };
 
@@ -56,9 +58,11 @@ struct plot {
     int nnotes;
     struct plot_note note[PLOT_MAX_NOTES];
     int nrefs;
-    struct plot_ref ref[4];
-    int equal_aspect; /* 1 = one metre is as long on both axes (to scale) */
-    int legend;       /* 1 = draw a legend of the named series */
+    struct plot_ref ref[PLOT_MAX_REFS]; /* horizontal lines */
+    int nxrefs;
+    struct plot_ref xref[PLOT_MAX_REFS]; /* vertical lines (e.g. where a section starts) */
+    int equal_aspect;                    /* 1 = one metre is as long on both axes (to scale) */
+    int legend;                          /* 1 = draw a legend of the named series */
 };
 
 /* Ticks for one axis: values first + i*step for i < n, printed with decimals digits. */
@@ -78,6 +82,8 @@ int plot_add(struct plot *p, const char *name, const double *x, const double *y,
 int plot_add_note(struct plot *p, double x, double y, const char *text);
 /* Append a horizontal reference line; returns 0, or -1 when full. */
 int plot_add_ref(struct plot *p, double y, const char *text);
+/* Append a vertical reference line at x; returns 0, or -1 when full. */
+int plot_add_xref(struct plot *p, double x, const char *text);
 
 /* The "nice" number near v (1, 2 or 5 times a power of ten): rounded, or the next above. */
 double plot_nice(double v, int round);
@@ -87,7 +93,11 @@ double plot_nice(double v, int round);
  * lo/hi are widened to the enclosing ticks.
  */
 void plot_ticks(double *lo, double *hi, int target, int expand, struct plot_ticks *t);
-/* Finish both axes: the data range of every series (unless fixed), widened to nice ticks. */
+/*
+ * Finish both axes: the data range of every series and reference line
+ * (unless fixed), with PLOT_MARGIN of the span added on each side so no
+ * value lies on the frame, and ticks inside that range.
+ */
 void plot_autorange(struct plot *p, int xtarget, int ytarget, struct plot_ticks *xt,
                     struct plot_ticks *yt);
 

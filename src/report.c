@@ -18,6 +18,7 @@
 #include "page.h"
 #include "plot.h"
 #include "riglog.h"
+#include "simcfg.h"
 #include "survey.h"
 #include "trajectory.h"
 
@@ -360,21 +361,69 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
     }
 }
 
-/* 2. Field trajectory: TVD vs horizontal displacement, inclination and DLS vs MD. */
+size_t report_section_profile(const struct job *rd, double *dep, double *tvd)
+{
+    const struct profile *pr = rd->prof;
+    size_t i;
+
+    if (pr == NULL || pr->n == 0)
+        return 0;
+    for (i = 0; i < pr->n; i++) {
+        dep[i] = pr->horiz[i] - pr->horiz[0];
+        tvd[i] = pr->tvd[i];
+    }
+    return pr->n;
+}
+
+/* The plan (east, north) of the section: its interpolated ends and the stations between; n. */
+static size_t section_plan(const struct job *rd, double *e, double *no)
+{
+    const struct traj *tr = rd->des->traj;
+    struct traj_point pt;
+    size_t i, k = 0;
+
+    if (traj_at(tr, rd->des->section_from, &pt) == 0)
+        e[k] = pt.east, no[k] = pt.north, k++;
+    for (i = 0; i < tr->n; i++)
+        if (tr->md[i] > rd->des->section_from && tr->md[i] < rd->des->section_to)
+            e[k] = tr->east[i], no[k] = tr->north[i], k++;
+    if (traj_at(tr, rd->des->section_to, &pt) == 0)
+        e[k] = pt.east, no[k] = pt.north, k++;
+    return k;
+}
+
+/* Mark the section's ends on a plot against MD with vertical lines. */
+static void mark_section(struct plot *p, const struct design *des)
+{
+    plot_add_xref(p, des->section_from, "section top");
+    plot_add_xref(p, des->section_to, "section bottom");
+}
+
+/* A plot's named series drawn thick (the section over the whole well). */
+static void add_thick(struct plot *p, const char *name, const double *x, const double *y, size_t n)
+{
+    int s = plot_add(p, name, x, y, (int)n, PLOT_LINE, PLOT_SOLID);
+
+    if (s >= 0)
+        p->s[s].width = 3;
+}
+
+/* 2. Field trajectory: the section's 2D profile, the plan view, inclination and DLS vs MD. */
 static void page_trajectory(struct page_doc *doc, const struct job *rd)
 {
     const struct traj *tr = rd->des->traj;
-    size_t n = tr->n, i, a = 0, b = 0;
-    double *hz = malloc(n * sizeof *hz), *incd = malloc(n * sizeof *incd),
-           *dls = malloc(n * sizeof *dls);
+    const struct profile *pr = rd->prof;
+    size_t n = tr->n, m = pr ? pr->n : 0, np, i, a = 0, b = 0;
+    double *incd = malloc(n * sizeof *incd), *dls = malloc(n * sizeof *dls),
+           *pe = malloc((n + 2) * sizeof *pe), *pn = malloc((n + 2) * sizeof *pn),
+           *dep = malloc((m + 1) * sizeof *dep), *tvd = malloc((m + 1) * sizeof *tvd);
     struct plot p[2];
     char buf[160];
 
     section(doc, "Field trajectory");
-    if (hz == NULL || incd == NULL || dls == NULL)
+    if (!incd || !dls || !pe || !pn || !dep || !tvd || m == 0)
         goto done;
     for (i = 0; i < n; i++) {
-        hz[i] = hypot(tr->north[i], tr->east[i]);
         incd[i] = tr->inc[i] * ANGLE_DEG_PER_RAD;
         dls[i] = tr->dls[i] * ANGLE_DEG_PER_RAD * DLS_LENGTH;
         if (tr->md[i] <= rd->des->section_from)
@@ -385,60 +434,119 @@ static void page_trajectory(struct page_doc *doc, const struct job *rd)
     if (b + 1 < n && tr->md[b] < rd->des->section_to)
         b++;
     textf(doc, PAGE_BODY_PT,
-          "Minimum-curvature trajectory of %s; the section MD %.1f to %.1f m is drawn thick. "
-          "Horizontal displacement is the closure sqrt(N^2 + E^2) from the tie-in.",
-          base_name(rd->des->survey_path), rd->des->section_from, rd->des->section_to);
-    plot_init(&p[0], "TVD vs horizontal displacement (to scale)", "Horizontal displacement", "m",
-              "TVD", "m");
+          "Minimum-curvature trajectory of %s. Left: the section MD %.1f to %.1f m as the "
+          "design flattens it (%s), TVD against the departure from the section top: the "
+          "profile the rig is built on. Right: plan view of the whole well from the tie-in, "
+          "the section drawn thick. Below, the section's ends are the dashed lines.",
+          base_name(rd->des->survey_path), rd->des->section_from, rd->des->section_to,
+          flatten_method_name(pr->method));
+    m = report_section_profile(rd, dep, tvd);
+    plot_init(&p[0], "Section profile (to scale)", "Departure from the section top", "m", "TVD",
+              "m");
     p[0].y.reverse = 1;
     p[0].equal_aspect = 1;
-    plot_add(&p[0], "survey", hz, tr->tvd, (int)n, PLOT_LINE_MARKERS, PLOT_SOLID);
-    i = (size_t)plot_add(&p[0], "section", hz + a, tr->tvd + a, (int)(b - a + 1), PLOT_LINE,
-                         PLOT_SOLID);
-    p[0].s[i].width = 3;
-    snprintf(buf, sizeof buf, "section top, MD %.1f m", rd->des->section_from);
-    plot_add_note(&p[0], hz[a], tr->tvd[a], buf);
-    snprintf(buf, sizeof buf, "section bottom, MD %.1f m", rd->des->section_to);
-    plot_add_note(&p[0], hz[b], tr->tvd[b], buf);
-    page_plot(doc, &p[0], PLOT_TALL);
+    p[0].legend = 0;
+    plot_add(&p[0], "2D profile", dep, tvd, (int)m, PLOT_LINE_MARKERS, PLOT_SOLID);
+    snprintf(buf, sizeof buf, "top, MD %.1f m, %.1f deg", pr->md[0],
+             pr->inc[0] * ANGLE_DEG_PER_RAD);
+    plot_add_note(&p[0], dep[0], tvd[0], buf);
+    snprintf(buf, sizeof buf, "bottom, MD %.1f m, %.1f deg", pr->md[m - 1],
+             pr->inc[m - 1] * ANGLE_DEG_PER_RAD);
+    plot_add_note(&p[0], dep[m - 1], tvd[m - 1], buf);
+
+    plot_init(&p[1], "Plan view (to scale)", "East", "m", "North", "m");
+    p[1].equal_aspect = 1;
+    plot_add(&p[1], "survey", tr->east, tr->north, (int)n, PLOT_LINE, PLOT_SOLID);
+    np = section_plan(rd, pe, pn);
+    add_thick(&p[1], "section", pe, pn, np);
+    plot_add_note(&p[1], tr->east[0], tr->north[0], "tie-in");
+    if (np > 0) {
+        plot_add_note(&p[1], pe[0], pn[0], "section top");
+        plot_add_note(&p[1], pe[np - 1], pn[np - 1], "section bottom");
+    }
+    page_plots(doc, p, 2, PLOT_TALL - 40);
 
     plot_init(&p[0], "Inclination", "MD", "m", "Inclination", "deg");
     plot_add(&p[0], "survey", tr->md, incd, (int)n, PLOT_LINE_MARKERS, PLOT_SOLID);
-    i = (size_t)plot_add(&p[0], "section", tr->md + a, incd + a, (int)(b - a + 1), PLOT_LINE,
-                         PLOT_SOLID);
-    p[0].s[i].width = 3;
+    add_thick(&p[0], "section", tr->md + a, incd + a, b - a + 1);
+    mark_section(&p[0], rd->des);
     plot_init(&p[1], "Dogleg severity", "MD", "m", "DLS", "deg/30 m");
     plot_add(&p[1], "survey", tr->md, dls, (int)n, PLOT_LINE_MARKERS, PLOT_SOLID);
-    i = (size_t)plot_add(&p[1], "section", tr->md + a, dls + a, (int)(b - a + 1), PLOT_LINE,
-                         PLOT_SOLID);
-    p[1].s[i].width = 3;
+    add_thick(&p[1], "section", tr->md + a, dls + a, b - a + 1);
+    mark_section(&p[1], rd->des);
     page_plots(doc, p, 2, PLOT_SHORT);
 done:
-    free(hz);
     free(incd);
     free(dls);
+    free(pe);
+    free(pn);
+    free(dep);
+    free(tvd);
 }
 
-/* The chain's blocks as one series with NaN gaps: lab (horiz, tvd) of each block's ends. */
-static size_t chain_series(const struct job *rd, const struct scale_chain *ch, double shift,
-                           double *x, double *y)
+/* Point at lab MD m on the lab profile, moved off the centre line by off (m, + = outside of
+   the bend, i.e. to the left of the direction of increasing MD). */
+static void lab_point(const struct profile *pr, double m, double off, double *x, double *y)
 {
-    const struct profile *pr = rd->prof;
+    size_t j = 0;
+    double t, dx, dy, len;
+
+    /* Interpolate the lab profile linearly in lab MD. */
+    while (j + 2 < pr->n && pr->lab_md[j + 1] < m)
+        j++;
+    t = (m - pr->lab_md[j]) / (pr->lab_md[j + 1] - pr->lab_md[j]);
+    dx = pr->lab_horiz[j + 1] - pr->lab_horiz[j];
+    dy = pr->lab_tvd[j + 1] - pr->lab_tvd[j];
+    len = hypot(dx, dy);
+    *x = pr->lab_horiz[j] + t * dx;
+    *y = pr->lab_tvd[j] + t * dy;
+    if (len > 0) {
+        *x += -dy / len * off;
+        *y += dx / len * off;
+    }
+}
+
+/* The chain's blocks as one series with NaN gaps: lab (horiz, tvd) of each block's ends,
+   pulled up by shift (m) and drawn off (m) outside the centre line. */
+static size_t chain_series(const struct job *rd, const struct scale_chain *ch, double shift,
+                           double off, double *x, double *y)
+{
     size_t k = 0;
     int i;
 
     for (i = 0; i < ch->nblock; i++) {
-        double ends[2] = {ch->block[i].top - shift, ch->block[i].bottom - shift};
-        int e;
-        for (e = 0; e < 2; e++) {
-            /* Interpolate the lab profile linearly in lab MD. */
-            size_t j = 0;
-            double t, m = ends[e];
-            while (j + 2 < pr->n && pr->lab_md[j + 1] < m)
-                j++;
-            t = (m - pr->lab_md[j]) / (pr->lab_md[j + 1] - pr->lab_md[j]);
-            x[k] = pr->lab_horiz[j] + t * (pr->lab_horiz[j + 1] - pr->lab_horiz[j]);
-            y[k] = pr->lab_tvd[j] + t * (pr->lab_tvd[j + 1] - pr->lab_tvd[j]);
+        lab_point(rd->prof, ch->block[i].top - shift, off, &x[k], &y[k]);
+        k++;
+        lab_point(rd->prof, ch->block[i].bottom - shift, off, &x[k], &y[k]);
+        k++;
+        x[k] = y[k] = NAN;
+        k++;
+    }
+    return k;
+}
+
+/* Zigzag turns of a drawn spring, and its half-width and the after-trip offset per metre of
+   bent pipe (so the drawing keeps its proportions at any lab length). */
+#define SPRING_TURNS 5
+#define SPRING_AMP 0.006
+#define TRIP_OFFSET 0.035
+
+/* The springs of the chain at the start as zigzags between facing block ends, NaN-separated,
+   amplitude amp (m); returns the point count (at most (nblock - 1) * (2 SPRING_TURNS + 2)). */
+static size_t spring_series(const struct job *rd, const struct scale_chain *ch, double amp,
+                            double *x, double *y)
+{
+    size_t k = 0;
+    int i, j;
+
+    for (i = 0; i + 1 < ch->nblock; i++) {
+        /* from the shallower block's bottom to the deeper block's top */
+        int up = ch->block[i].top < ch->block[i + 1].top;
+        double a = (up ? ch->block[i] : ch->block[i + 1]).bottom,
+               b = (up ? ch->block[i + 1] : ch->block[i]).top;
+        for (j = 0; j <= 2 * SPRING_TURNS; j++) {
+            double off = j == 0 || j == 2 * SPRING_TURNS ? 0 : (j % 2 ? amp : -amp);
+            lab_point(rd->prof, a + (b - a) * j / (2.0 * SPRING_TURNS), off, &x[k], &y[k]);
             k++;
         }
         x[k] = y[k] = NAN;
@@ -447,64 +555,62 @@ static size_t chain_series(const struct job *rd, const struct scale_chain *ch, d
     return k;
 }
 
-/* 3. Lab profile to scale with the chain before and after the trip. */
-static void page_lab(struct page_doc *doc, const struct job *rd)
+/* The lab profile plot of page 3: centre line, chain at the start with its springs and block
+   numbers, the chain after the trip beside it. */
+static void lab_plot(struct page_doc *doc, const struct job *rd, const struct scale_chain *ch)
 {
     const struct scale_result *r = rd->size;
-    const struct scale_chain *ch = pair_chain(rd, rd->cand, rd->chain);
     const struct profile *pr = rd->prof;
+    size_t nb = 3 * (size_t)ch->nblock + 1, nsp = (size_t)ch->nblock * (2 * SPRING_TURNS + 2) + 1;
+    double *x0 = malloc(nb * sizeof *x0), *y0 = malloc(nb * sizeof *y0),
+           *x1 = malloc(nb * sizeof *x1), *y1 = malloc(nb * sizeof *y1),
+           *sx = malloc(nsp * sizeof *sx), *sy = malloc(nsp * sizeof *sy);
+    double off = TRIP_OFFSET * r->lab_length;
     struct plot p;
-    struct page_table *t;
-    double *x0 = NULL, *y0 = NULL, *x1 = NULL, *y1 = NULL, *sx = NULL, *sy = NULL;
     size_t n0, n1, ns;
     int i, s;
     char buf[200];
 
-    section(doc, "Lab profile and chain");
-    if (ch == NULL || pr == NULL)
-        return;
-    x0 = malloc((3 * (size_t)ch->nblock + 1) * sizeof *x0);
-    y0 = malloc((3 * (size_t)ch->nblock + 1) * sizeof *y0);
-    x1 = malloc((3 * (size_t)ch->nblock + 1) * sizeof *x1);
-    y1 = malloc((3 * (size_t)ch->nblock + 1) * sizeof *y1);
-    sx = malloc((3 * (size_t)ch->nblock + 1) * sizeof *sx);
-    sy = malloc((3 * (size_t)ch->nblock + 1) * sizeof *sy);
     if (x0 && y0 && x1 && y1 && sx && sy) {
-        n0 = chain_series(rd, ch, 0, x0, y0);
-        n1 = chain_series(rd, ch, r->trip_distance, x1, y1);
+        n0 = chain_series(rd, ch, 0, 0, x0, y0);
+        n1 = chain_series(rd, ch, r->trip_distance, off, x1, y1);
+        ns = spring_series(rd, ch, SPRING_AMP * r->lab_length, sx, sy);
         textf(doc, PAGE_BODY_PT,
               "The bent pipe's centre line (lab scale, 1:%.1f of the field section), with the %s "
-              "chain of the recommended pair at the start of the trip and after pulling %.4f m.",
-              r->factor, r->chain_pipe[rd->chain].name, r->trip_distance);
+              "chain of the recommended pair at the start of the trip (on the centre line, blocks "
+              "numbered as in the table below, deepest = 1) and after pulling %.4f m (drawn "
+              "%.2f m outside the centre line so that both show).",
+              r->factor, r->chain_pipe[rd->chain].name, r->trip_distance, off);
         plot_init(&p, "Lab profile (to scale)", "Lab horizontal", "m", "Lab TVD", "m");
         p.y.reverse = 1;
         p.equal_aspect = 1;
-        plot_add(&p, "bent pipe centre line", pr->lab_horiz, pr->lab_tvd, (int)pr->n, PLOT_LINE,
-                 PLOT_SOLID);
-        s = plot_add(&p, "chain after the trip", x1, y1, (int)n1, PLOT_LINE, PLOT_DASHED);
-        p.s[s].width = 2.5;
-        p.s[s].color = 7;
         s = plot_add(&p, "chain at the start", x0, y0, (int)n0, PLOT_LINE, PLOT_SOLID);
         p.s[s].width = 4;
         p.s[s].color = 1;
-        /* Springs: between the facing ends of neighbouring blocks (block i's ends are
-           points 3i and 3i + 1 of the block series). */
-        for (i = 0, ns = 0; i + 1 < ch->nblock; i++) {
-            int deeper = ch->block[i].top > ch->block[i + 1].top;
-            size_t a = 3 * (size_t)i + (deeper ? 0 : 1), b = 3 * (size_t)(i + 1) + (deeper ? 1 : 0);
-            sx[ns] = x0[a], sy[ns] = y0[a], ns++;
-            sx[ns] = x0[b], sy[ns] = y0[b], ns++;
-            sx[ns] = sy[ns] = NAN, ns++;
-        }
         if (ns > 0) {
-            s = plot_add(&p, "springs", sx, sy, (int)ns, PLOT_LINE, PLOT_DOTTED);
-            p.s[s].width = 1.5;
+            s = plot_add(&p, "springs", sx, sy, (int)ns, PLOT_LINE, PLOT_SOLID);
+            p.s[s].width = 0.8;
             p.s[s].color = 2;
         }
+        snprintf(buf, sizeof buf, "chain after the trip (%.2f m off)", off);
+        s = plot_add(&p, buf, x1, y1, (int)n1, PLOT_LINE, PLOT_SOLID);
+        p.s[s].width = 2.5;
+        p.s[s].color = 7;
+        /* the centre line last, thin, so it shows through the chain */
+        s = plot_add(&p, "bent pipe centre line", pr->lab_horiz, pr->lab_tvd, (int)pr->n, PLOT_LINE,
+                     PLOT_SOLID);
+        p.s[s].width = 0.6;
+        p.s[s].color = 0;
         snprintf(buf, sizeof buf, "top, %.1f deg", pr->inc[0] * ANGLE_DEG_PER_RAD);
         plot_add_note(&p, pr->lab_horiz[0], pr->lab_tvd[0], buf);
         snprintf(buf, sizeof buf, "bottom, %.1f deg", pr->inc[pr->n - 1] * ANGLE_DEG_PER_RAD);
         plot_add_note(&p, pr->lab_horiz[pr->n - 1], pr->lab_tvd[pr->n - 1], buf);
+        for (i = 0; i < ch->nblock; i++) {
+            double bx, by;
+            lab_point(pr, (ch->block[i].top + ch->block[i].bottom) / 2, -off / 2, &bx, &by);
+            snprintf(buf, sizeof buf, "%d", i + 1);
+            plot_add_note(&p, bx, by, buf);
+        }
         page_plot(doc, &p, PLOT_TALL + 40);
     }
     free(x0);
@@ -513,8 +619,21 @@ static void page_lab(struct page_doc *doc, const struct job *rd)
     free(y1);
     free(sx);
     free(sy);
+}
 
-    page_heading(doc, 2, "Chain blocks at the start of the trip", 60);
+/* 3. Lab profile to scale with the chain before and after the trip, and the block table. */
+static void page_lab(struct page_doc *doc, const struct job *rd)
+{
+    const struct scale_chain *ch = pair_chain(rd, rd->cand, rd->chain);
+    struct page_table *t;
+    int i;
+
+    section(doc, "Lab profile and chain");
+    if (ch == NULL || rd->prof == NULL)
+        return;
+    lab_plot(doc, rd, ch);
+
+    page_heading(doc, 2, "Chain blocks at the start of the trip (deepest = 1)", 60);
     t = page_table_alloc(7);
     page_table_head(t, 0, "Block", 2);
     page_table_head(t, 1, "Top\nlab MD [m]", 2);
@@ -705,6 +824,8 @@ static void page_forces(struct page_doc *doc, const struct job *rd)
                               : PLOT_SOLID);
         }
         plot_add_ref(&pn, 0, "N = 0: high side below, low side above");
+        mark_section(&pt, rd->des);
+        mark_section(&pn, rd->des);
         page_plot(doc, &pt, PLOT_MID);
         page_plot(doc, &pn, PLOT_MID);
         for (m = 0; m < JOB_NMODELS; m++)
@@ -873,20 +994,73 @@ static void page_checks(struct page_doc *doc, const struct job *rd)
         page_circulation(doc, rd);
 }
 
+/* The simulated block b's name, numbered as page 3's table (deepest = 1); a lab chain's
+   deepest simulated block is the counterweight. */
+static void sim_block_name(const struct job *rd, size_t b, size_t nb, char *buf, size_t n)
+{
+    int lab = rd->des->sim != NULL && rd->des->sim->source == SIM_CHAIN_LAB;
+    size_t num = lab ? b : b + 1;
+
+    if (lab && b == 0)
+        snprintf(buf, n, "counterweight");
+    else
+        snprintf(buf, n, "block %zu%s", num, b + 1 == nb ? " (top)" : num == 1 ? " (deepest)" : "");
+}
+
+/* One panel of block traces: pass 0 upward travel, 1 travel behind the top block, 2 velocity. */
+static void sim_panel(struct page_doc *doc, const struct job *rd, int pass)
+{
+    static const char *const title[] = {"Block displacements (upward travel)",
+                                        "Block travel behind the top block (top - block)",
+                                        "Block velocities"};
+    const struct chain_result *s = rd->sim;
+    size_t nb = s->n_blocks, shown = nb < PLOT_MAX_SERIES ? nb : PLOT_MAX_SERIES, k, i;
+    double *blk[PLOT_MAX_SERIES] = {0};
+    struct plot p;
+    char name[48];
+
+    plot_init(&p, title[pass], "Time", "s", pass == 2 ? "Velocity" : "Displacement",
+              pass == 2 ? "mm/s" : "mm");
+    for (k = 0; k < shown; k++) {
+        /* Blocks shown evenly across the chain when there are many. */
+        size_t b = shown == nb ? k : k * (nb - 1) / (shown - 1);
+        int sr;
+        if (pass == 1 && b + 1 == nb)
+            continue; /* the top block is the reference */
+        blk[k] = malloc(s->n_out * sizeof *blk[k]);
+        if (blk[k] == NULL)
+            break;
+        for (i = 0; i < s->n_out; i++) {
+            const double *row = (pass == 2 ? s->v : s->u) + i * nb;
+            blk[k][i] = (pass == 1 ? row[b] - row[nb - 1] : -row[b]) * 1e3;
+        }
+        sim_block_name(rd, b, nb, name, sizeof name);
+        /* line styles cycle so that traces lying on each other still read */
+        sr = plot_add(&p, name, s->time, blk[k], (int)s->n_out, PLOT_LINE, (enum plot_dash)(k % 3));
+        if (sr >= 0)
+            p.s[sr].width = k % 3 == 0 ? 1.6 : 1.0;
+    }
+    page_plot(doc, &p, PLOT_SHORT);
+    for (k = 0; k < shown; k++)
+        free(blk[k]);
+}
+
 /* 7. The simulated hookload, block displacements and velocities. */
 static void page_simulation(struct page_doc *doc, const struct job *rd)
 {
     const struct chain_result *s = rd->sim;
     struct plot p;
-    double *hkl = NULL, *blk[PLOT_MAX_SERIES] = {0};
-    size_t i, nb, k, shown;
-    char name[32];
+    double *hkl = NULL;
+    size_t i;
+    int lab = rd->des->sim != NULL && rd->des->sim->source == SIM_CHAIN_LAB;
 
     section(doc, "Dynamic simulation");
     textf(doc, PAGE_BODY_PT,
           "Mass-spring chain (thesis ch. 5.2.2, eqs. 65-72) pulled by the travelling block: "
-          "static HKL %.2f N, peak %.2f N at %.2f s, %.2f N at the end; block travel %.2f mm.",
-          s->hkl_static, s->hkl_peak, s->t_peak, s->hkl_end, s->bpos_travel * 1e3);
+          "static HKL %.2f N, peak %.2f N at %.2f s, %.2f N at the end; block travel %.2f mm. "
+          "%zu simulated blocks, numbered deepest = 1 as in the block table%s.",
+          s->hkl_static, s->hkl_peak, s->t_peak, s->hkl_end, s->bpos_travel * 1e3, s->n_blocks,
+          lab ? "; the deepest simulated block is the counterweight on the lower wireline" : "");
     hkl = malloc(s->n_out * sizeof *hkl);
     if (hkl == NULL)
         return;
@@ -898,28 +1072,8 @@ static void page_simulation(struct page_doc *doc, const struct job *rd)
     free(hkl);
     if (s->u == NULL || s->v == NULL)
         return;
-    nb = s->n_blocks;
-    shown = nb < PLOT_MAX_SERIES - 1 ? nb : PLOT_MAX_SERIES - 1;
-    for (int pass = 0; pass < 2; pass++) {
-        plot_init(&p, pass ? "Block velocities" : "Block displacements (upward travel)", "Time",
-                  "s", pass ? "Velocity" : "Displacement", pass ? "mm/s" : "mm");
-        for (k = 0; k < shown; k++) {
-            /* Blocks shown evenly across the chain when there are many. */
-            size_t b = shown == nb ? k : k * (nb - 1) / (shown - 1);
-            blk[k] = malloc(s->n_out * sizeof *blk[k]);
-            if (blk[k] == NULL)
-                break;
-            for (i = 0; i < s->n_out; i++)
-                blk[k][i] = -(pass ? s->v : s->u)[i * nb + b] * 1e3;
-            snprintf(name, sizeof name, "block %zu", b + 1);
-            plot_add(&p, name, s->time, blk[k], (int)s->n_out, PLOT_LINE, PLOT_SOLID);
-        }
-        page_plot(doc, &p, PLOT_SHORT);
-        for (k = 0; k < shown; k++) {
-            free(blk[k]);
-            blk[k] = NULL;
-        }
-    }
+    for (int pass = 0; pass < 3; pass++)
+        sim_panel(doc, rd, pass);
 }
 
 /* Copy up to REPORT_MAX_POINTS of (x, y * f) into new arrays (evenly thinned); n in *np. */

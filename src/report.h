@@ -12,6 +12,8 @@
 #ifndef BENDRIG_REPORT_H
 #define BENDRIG_REPORT_H
 
+#include <stddef.h>
+
 #include "diag.h"
 #include "layout.h"
 
@@ -19,6 +21,14 @@ struct job;
 
 /* Fill the rig drawing's input from rd's recommended pair (pointers into rd stay valid). */
 void report_layout(const struct job *rd, struct layout_input *li);
+
+/*
+ * The section's 2D profile as the report draws it (the flattening the design
+ * uses): for each of rd's profile points the departure from the section top
+ * along the profile (m) into dep and the TVD (m) into tvd, each with room for
+ * rd->prof->n values.  Returns the count (0 without a profile).
+ */
+size_t report_section_profile(const struct job *rd, double *dep, double *tvd);
 
 /* The full survey goes beside the report: NAME.pdf -> NAME-survey.csv. */
 #define REPORT_SURVEY_SUFFIX "-survey.csv"

@@ -81,6 +81,23 @@ int main(void)
     test_abs(t.step, 0.2, 1e-12, "flat range 5: step 0.2");
     test_ok(t.n == 7, "flat range 5: 7 ticks 4.4..5.6");
 
+    /* Autorange keeps every value off the frame (issue 14: a DLS of 5.97 deg/30 m was
+       clipped on a 0..6 axis): 0..5.97 gets 4 % of 5.97 = 0.2388 on each side, and the
+       vertical reference lines widen x. */
+    {
+        struct plot_ticks xt, yt;
+        double dx[2] = {100, 300}, dy[2] = {0, 5.97};
+        plot_init(&p, "DLS", "MD", "m", "DLS", "deg/30 m");
+        plot_add(&p, "dls", dx, dy, 2, PLOT_LINE, PLOT_SOLID);
+        plot_add_xref(&p, 50, "section top");
+        plot_autorange(&p, 5, 5, &xt, &yt);
+        test_abs(p.y.max, 5.97 + 0.2388, 1e-9, "5.97 sits 4 % of the span below the top");
+        test_abs(p.y.min, -0.2388, 1e-9, "0 sits 4 % of the span above the bottom");
+        test_ok(yt.first + (yt.n - 1) * yt.step <= p.y.max + 1e-9 && yt.first >= p.y.min,
+                "ticks lie inside the range");
+        test_abs(p.x.min, 50 - 0.04 * 250, 1e-9, "a vertical reference line widens the x range");
+    }
+
     /* Segment-rectangle tests (closed-form cases). */
     a.x0 = 10, a.y0 = 10, a.x1 = 20, a.y1 = 20;
     test_ok(plot_seg_hits_rect(0, 15, 30, 15, a), "a segment through a box hits it");
