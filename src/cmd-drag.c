@@ -5,8 +5,10 @@
  * spreadsheet, soft-string = the correct physics, discrete = thesis eqs.
  * 59/63), or all three side by side with their differences (--compare,
  * the way thesis Table 5 does).  Prints a summary per pipe: tension at the
- * section's lower and upper ends, total normal force in the section and the
- * hookload at the section top; JSON and --stations add every station.
+ * section's lower and upper ends, total normal force in the section, and the
+ * surface hookload of the whole string (survey above the section, section,
+ * string below, plus field.block_weight) pulling out, running in and static;
+ * JSON and --stations add every station.  The job computes (JOB_DRAG_CASES).
  */
 #include <math.h>
 #include <stdio.h>
@@ -75,50 +77,8 @@ static int on_opt(int key, const char *arg, void *ctx)
     return -1;
 }
 
-/* One computed case: a pipe (or the string) through the well by one model. */
-struct result {
-    const char *name;
-    enum drag_model model;
-    struct drag_path *path;
-    struct drag_station *st;
-    struct drag_summary sum;
-};
-
-/* Run model m for pipe (NULL = the design's string); 0 or -1 with d set. */
-static int compute(const struct design *des, const struct pipe *pipe, enum drag_model m,
-                   const struct drag_args *a, struct result *r, struct diag *d)
-{
-    memset(r, 0, sizeof *r);
-    r->name = pipe ? pipe->name : "string";
-    r->model = m;
-    r->path = drag_path_design(des, pipe, m, a->segments, d);
-    if (r->path == NULL)
-        return -1;
-    if (a->plane)
-        r->path->azi = NULL;
-    r->st = calloc(r->path->n, sizeof *r->st);
-    if (r->st == NULL)
-        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
-    if (drag_run(m, a->op, r->path, r->st, d) < 0) {
-        if (d->file[0] == '\0' && strlen(des->path) < sizeof d->file)
-            memcpy(d->file, des->path, strlen(des->path) + 1);
-        return -1;
-    }
-    drag_summarize(r->path, r->st, des->section_from, des->section_to, &r->sum);
-    return 0;
-}
-
-/* Release one result. */
-static void result_free(struct result *r)
-{
-    drag_path_free(r->path);
-    free(r->st);
-    r->path = NULL;
-    r->st = NULL;
-}
-
 /* JSON object of one result (SI; inclination in degrees, as `flatten`). */
-static void json_result(struct json *j, const struct result *r, int stations)
+static void json_result(struct json *j, const struct job_drag_case *r, int stations)
 {
     size_t i;
 
@@ -127,7 +87,9 @@ static void json_result(struct json *j, const struct result *r, int stations)
     json_kv_num(j, "lower", r->sum.lower);
     json_kv_num(j, "upper", r->sum.upper);
     json_kv_num(j, "normal", r->sum.normal);
-    json_kv_num(j, "hookload", r->sum.hookload);
+    json_kv_num(j, "hookload_out", r->hkl.out);
+    json_kv_num(j, "hookload_in", r->hkl.in);
+    json_kv_num(j, "hookload_static", r->hkl.stat);
     if (stations) {
         json_key(j, "stations");
         json_arr_begin(j);
@@ -148,7 +110,7 @@ static void json_result(struct json *j, const struct result *r, int stations)
 }
 
 /* Per-station table of n results: one table per pipe, or one CSV with a Pipe column. */
-static int print_stations(FILE *fp, const struct result *r, int n, enum out_format f,
+static int print_stations(FILE *fp, const struct job_drag_case *r, int n, enum out_format f,
                           enum unit_system u)
 {
     const char *lu = units_name(UNIT_LENGTH, u), *fu = units_name(UNIT_FORCE, u);
@@ -222,12 +184,12 @@ static void print_planar(FILE *fp, const struct design *des, const struct drag_p
 }
 
 /* Summary table of n results of one model; pl (may be NULL) adds the planar line. */
-static int print_summary(FILE *fp, const struct design *des, const struct result *r, int n,
+static int print_summary(FILE *fp, const struct design *des, const struct job_drag_case *r, int n,
                          const struct drag_args *a, const struct drag_planar *pl,
                          enum out_format f, enum unit_system u)
 {
     const char *fu = units_name(UNIT_FORCE, u), *lu = units_name(UNIT_LENGTH, u);
-    struct table *t = table_alloc(5);
+    struct table *t = table_alloc(7);
     int i, rc;
 
     if (t == NULL)
@@ -241,21 +203,27 @@ static int print_summary(FILE *fp, const struct design *des, const struct result
     table_column(t, 1, "Lower", fu, 0);
     table_column(t, 2, "Upper", fu, 0);
     table_column(t, 3, "Normal", fu, 0);
-    table_column(t, 4, "Hookload", fu, 0);
+    table_column(t, 4, "HKL out", fu, 0);
+    table_column(t, 5, "HKL in", fu, 0);
+    table_column(t, 6, "HKL static", fu, 0);
     for (i = 0; i < n; i++) {
         table_str(t, r[i].name);
         table_num(t, units_display(r[i].sum.lower, UNIT_FORCE, u));
         table_num(t, units_display(r[i].sum.upper, UNIT_FORCE, u));
         table_num(t, units_display(r[i].sum.normal, UNIT_FORCE, u));
-        table_num(t, units_display(r[i].sum.hookload, UNIT_FORCE, u));
+        table_num(t, units_display(r[i].hkl.out, UNIT_FORCE, u));
+        table_num(t, units_display(r[i].hkl.in, UNIT_FORCE, u));
+        table_num(t, units_display(r[i].hkl.stat, UNIT_FORCE, u));
     }
     if (f == OUT_TABLE)
         fprintf(fp,
                 "# %s: model %s, op %s; section MD %.1f to %.1f %s; lower/upper = tension at "
-                "its ends, normal < 0 = high side\n",
+                "its ends, normal < 0 = high side; HKL = surface hookload of the whole string "
+                "pulling out, running in, static (block %.0f %s)\n",
                 des->path, drag_model_name(a->model), drag_op_name(a->op),
                 units_display(des->section_from, UNIT_LENGTH, u),
-                units_display(des->section_to, UNIT_LENGTH, u), lu);
+                units_display(des->section_to, UNIT_LENGTH, u), lu,
+                units_display(des->block_weight, UNIT_FORCE, u), fu);
     if (f == OUT_TABLE && pl != NULL)
         print_planar(fp, des, pl, u);
     rc = table_print(t, fp, f);
@@ -269,7 +237,7 @@ int drag_write(FILE *fp, const struct design *des, const struct job_drag *jd, en
                enum unit_system u)
 {
     struct drag_args a = {jd->model, DRAG_OUT, NULL, 0, 0, 0, 0, 0};
-    struct result r[SCALE_MAX_PIPES];
+    struct job_drag_case r[SCALE_MAX_PIPES];
     int i, n = des->ncandidates < SCALE_MAX_PIPES ? des->ncandidates : SCALE_MAX_PIPES;
 
     memset(r, 0, sizeof r);
@@ -277,6 +245,7 @@ int drag_write(FILE *fp, const struct design *des, const struct job_drag *jd, en
         r[i].name = des->candidates[i].name;
         r[i].model = jd->model;
         r[i].sum = jd->sum[i];
+        r[i].hkl = jd->hkl[i];
     }
     return print_summary(fp, des, r, n, &a, NULL, f, u);
 }
@@ -288,7 +257,7 @@ static double pct(double x, double ref)
 }
 
 /* --compare: every model for each pipe, with differences from the chord (Table 5 style). */
-static int print_compare(FILE *fp, const struct design *des, const struct result (*r)[3], int n,
+static int print_compare(FILE *fp, const struct design *des, const struct job_drag_case (*r)[3], int n,
                          const struct drag_args *a, enum out_format f, enum unit_system u)
 {
     static const char *const qname[] = {"upper", "lower", "normal"};
@@ -332,7 +301,7 @@ static int print_compare(FILE *fp, const struct design *des, const struct result
 }
 
 /* JSON of --compare. */
-static void json_compare(FILE *fp, const struct result (*r)[3], int n, const struct drag_args *a)
+static void json_compare(FILE *fp, const struct job_drag_case (*r)[3], int n, const struct drag_args *a)
 {
     struct json j;
     int i, m;
@@ -351,7 +320,9 @@ static void json_compare(FILE *fp, const struct result (*r)[3], int n, const str
             json_kv_num(&j, "lower", r[i][m].sum.lower);
             json_kv_num(&j, "upper", r[i][m].sum.upper);
             json_kv_num(&j, "normal", r[i][m].sum.normal);
-            json_kv_num(&j, "hookload", r[i][m].sum.hookload);
+            json_kv_num(&j, "hookload_out", r[i][m].hkl.out);
+            json_kv_num(&j, "hookload_in", r[i][m].hkl.in);
+            json_kv_num(&j, "hookload_static", r[i][m].hkl.stat);
             json_obj_end(&j);
         }
         json_obj_end(&j);
@@ -375,122 +346,84 @@ static const struct option drag_longopts[] = {
     {NULL, 0, NULL, 0},
 };
 
-/* The pipes to compute: --string, --pipe ID, or the candidates. */
-static int choose_pipes(const struct design *des, const struct drag_args *a,
-                        const struct pipe **list, int *n, struct diag *d)
+/* The job's request for the command's options. */
+static void drag_request(const struct drag_args *a, enum out_format f, struct job_drag_req *rq)
 {
-    char sugg[512];
-    int i;
+    memset(rq, 0, sizeof *rq);
+    rq->models = a->compare ? (1u << JOB_NMODELS) - 1 : 1u << a->model;
+    rq->op = a->op;
+    rq->pipe = a->pipe;
+    rq->string = a->string;
+    rq->segments = a->segments;
+    rq->plane = a->plane;
+    rq->planar = !a->compare && f == OUT_TABLE;
+}
 
-    if (a->string) {
-        list[0] = NULL;
-        *n = 1;
+/* Print the job's cases as the options ask. */
+static int print_all(FILE *fp, const struct job *j, const struct drag_args *a, enum out_format f,
+                     enum unit_system u)
+{
+    const struct job_drag_case(*res)[3] = (const struct job_drag_case(*)[3])j->dcase;
+    int n = (int)j->ndpipe, i, rc;
+
+    if (a->compare && f == OUT_JSON) {
+        json_compare(fp, res, n, a);
         return 0;
     }
-    if (a->pipe == NULL) {
-        for (i = 0; i < des->ncandidates; i++)
-            list[i] = &des->candidates[i];
-        *n = des->ncandidates;
+    if (a->compare)
+        return print_compare(fp, j->des, res, n, a, f, u);
+    if (f == OUT_JSON) {
+        struct json js;
+        json_init(&js, fp);
+        json_obj_begin(&js);
+        json_kv_str(&js, "model", drag_model_name(a->model));
+        json_kv_str(&js, "op", drag_op_name(a->op));
+        json_key(&js, "pipes");
+        json_arr_begin(&js);
+        for (i = 0; i < n; i++)
+            json_result(&js, &res[i][a->model], 1);
+        json_arr_end(&js);
+        json_obj_end(&js);
         return 0;
     }
-    for (i = 0; i < des->ncandidates; i++)
-        if (strcmp(des->candidates[i].name, a->pipe) == 0) {
-            list[0] = &des->candidates[i];
-            *n = 1;
-            return 0;
-        }
-    list[0] = catalog_find(des->catalog, a->pipe);
-    if (list[0] != NULL) {
-        *n = 1;
-        return 0;
+    {
+        struct job_drag_case *one = calloc((size_t)n, sizeof *one);
+        struct drag_planar pl = {j->dprof, j->dplanar};
+        if (one == NULL)
+            return -1;
+        for (i = 0; i < n; i++)
+            one[i] = res[i][a->model];
+        rc = print_summary(fp, j->des, one, n, a, pl.prof ? &pl : NULL, f, u);
+        free(one);
     }
-    if (catalog_suggest(des->catalog, a->pipe, 3, sugg, sizeof sugg) > 0)
-        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
-                        "--pipe: unknown pipe '%s' in catalog '%s' (did you mean %s?)", a->pipe,
-                        des->catalog_name, sugg);
-    return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "--pipe: unknown pipe '%s' in catalog '%s'",
-                    a->pipe, des->catalog_name);
+    return rc;
 }
 
 static int run(const struct cmd_call *call)
 {
-    struct drag_args a = *(const struct drag_args *)call->ctx;
+    const struct drag_args a = *(const struct drag_args *)call->ctx;
     const struct cmd_opts o = call->opts;
+    struct job_opts jo;
+    struct job j;
     struct diag d;
     struct out out;
-    struct design *des;
-    const struct pipe *list[DESIGN_MAX_LIST];
-    struct result (*res)[3] = NULL;
-    int n = 0, i, m, rc = -1, finished = 0;
+    int rc;
 
     if (a.string && a.pipe != NULL)
         return cmd_usage_error(&cmd_drag_entry, "give --pipe or --string, not both");
     diag_clear(&d);
-    des = design_load(call->args[0], &d);
-    if (des == NULL)
+    job_opts_init(&jo);
+    jo.full_design = 1;
+    drag_request(&a, o.format, &jo.drag);
+    if (job_load(&j, call->args[0], &jo, &d) < 0 || job_run(&j, JOB_DRAG_CASES, &d) < 0 ||
+        out_open(&out, o.output, &d) != 0) {
+        job_free(&j);
         return cmd_fail(&d);
-    if (choose_pipes(des, &a, list, &n, &d) < 0)
-        goto done;
-    res = n > 0 ? calloc((size_t)n, sizeof *res) : NULL;
-    if (res == NULL) {
-        diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
-        goto done;
     }
-    for (i = 0; i < n; i++)
-        for (m = 0; m < 3; m++)
-            if ((a.compare || m == (int)a.model) && compute(des, list[i], m, &a, &res[i][m], &d) < 0)
-                goto done;
-    if (out_open(&out, o.output, &d) != 0)
-        goto done;
-    if (a.compare && o.format == OUT_JSON) {
-        json_compare(out.fp, res, n, &a);
-        rc = 0;
-    } else if (a.compare) {
-        rc = print_compare(out.fp, des, res, n, &a, o.format, o.units);
-    } else if (o.format == OUT_JSON) {
-        struct json j;
-        json_init(&j, out.fp);
-        json_obj_begin(&j);
-        json_kv_str(&j, "model", drag_model_name(a.model));
-        json_kv_str(&j, "op", drag_op_name(a.op));
-        json_key(&j, "pipes");
-        json_arr_begin(&j);
-        for (i = 0; i < n; i++)
-            json_result(&j, &res[i][a.model], 1);
-        json_arr_end(&j);
-        json_obj_end(&j);
-        rc = 0;
-    } else {
-        struct result *one = calloc((size_t)n, sizeof *one);
-        struct drag_planar pl = {NULL, {NAN, NAN, NAN, NAN}};
-        if (o.format == OUT_TABLE) {
-            pl.prof = profile_flatten(des->traj, des->survey, des->section_from, des->section_to,
-                                      des->flatten, &d);
-            if (pl.prof == NULL || planar_forces(des, NULL, pl.prof, &pl.f, &d) != 0) {
-                profile_free(pl.prof);
-                free(one);
-                out_abort(&out);
-                goto done;
-            }
-        }
-        if (one != NULL) {
-            for (i = 0; i < n; i++)
-                one[i] = res[i][a.model];
-            rc = print_summary(out.fp, des, one, n, &a, pl.prof ? &pl : NULL, o.format,
-                               o.units);
-            free(one);
-        }
-        profile_free(pl.prof);
-    }
+    rc = print_all(out.fp, &j, &a, o.format, o.units);
     rc = cmd_out_finish(&out, rc, o.output ? o.output : "stdout", "write error", &d);
-    finished = 1;
-done:
-    for (i = 0; res != NULL && i < n; i++)
-        for (m = 0; m < 3; m++)
-            result_free(&res[i][m]);
-    free(res);
-    design_free(des);
-    return finished ? rc : cmd_fail(&d);
+    job_free(&j);
+    return rc;
 }
 
 const struct cmd_entry cmd_drag_entry = {

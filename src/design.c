@@ -516,6 +516,8 @@ static const struct yamldoc_key field_scalar_keys[] = {
     YAMLDOC_KEY("trip", YAML_MAPPING_NODE, h_trip, 0),
     YAMLDOC_QTY("contact_factor", "contact_factor", UNIT_NONE, 1, DESIGN_MAX_CS, 0, struct design,
                 contact_factor),
+    YAMLDOC_QTY("block_weight", "field.block_weight", UNIT_FORCE, 0, HUGE_VAL, 0, struct design,
+                block_weight),
     YAMLDOC_END,
 };
 

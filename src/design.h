@@ -116,6 +116,8 @@ struct design {
     double gravity;                       /* m/s^2 */
     double trip_distance, trip_velocity;  /* m, m/s; NAN when absent */
     double contact_factor;                /* Cs of thesis eq. (10), default 1; eq. (11) = 4/pi */
+    double block_weight;                  /* N, travelling block (and top drive) weight the
+                                             surface hookload includes, field.block_weight (0) */
 
     /* lab */
     double lab_length;                   /* m, bent pipe length */

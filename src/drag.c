@@ -513,7 +513,23 @@ void drag_summarize(const struct drag_path *p, const struct drag_station *st, do
             total += st[i].normal;
     }
     sum->normal = total;
-    sum->hookload = sum->upper;
+}
+
+int drag_hookload(enum drag_model m, const struct drag_path *path, double block,
+                  struct drag_station *st, struct drag_hookload *h, struct diag *d)
+{
+    static const enum drag_op ops[3] = {DRAG_OUT, DRAG_IN, DRAG_STATIC};
+    double *v[3] = {&h->out, &h->in, &h->stat};
+    int k;
+
+    h->block = block;
+    for (k = 0; k < 3; k++) {
+        if (drag_run(m, ops[k], path, st, d) < 0)
+            return -1;
+        /* hookload = tension at the surface + the travelling block it hangs from */
+        *v[k] = st[0].tension + block;
+    }
+    return 0;
 }
 
 /* ---- A path from a design (glue: the models above never see a design) ---- */
@@ -600,8 +616,34 @@ static int push_traj(struct path_store *s, const struct traj *t, double md)
     return push(s, md, pt.inc, pt.azi);
 }
 
-struct drag_path *drag_path_design(const struct design *des, const struct pipe *pipe,
-                                   enum drag_model m, int segments, struct diag *d)
+/*
+ * The well above the section, top down (see drag_path_surface): surface,
+ * kick-off, first station, then the survey stations above the section top.
+ */
+static int push_above(struct path_store *s, const struct traj *t, double from)
+{
+    double md0 = t->md[0], inc0 = t->inc[0], azi0 = t->azi[0], arc = 0;
+    size_t i;
+
+    if (md0 > 0) {
+        /* a build from vertical over an arc of length L through inc0 drops
+           L (1 - sin(inc0) / inc0) of TVD against MD; L matches the tie-in */
+        double lack = md0 - t->tvd[0], f = inc0 > DRAG_TINY_ANGLE ? 1 - sin(inc0) / inc0 : 0;
+        arc = f > 0 ? fmin(fmax(lack / f, 0), md0) : 0;
+        if (push(s, 0, 0, azi0) < 0)
+            return -1;
+        if (arc < md0 && push(s, md0 - arc, 0, azi0) < 0)
+            return -1;
+    }
+    for (i = 0; i < t->n && t->md[i] < from; i++)
+        if ((t->md[i] > 0 || s->p.n == 0) && push(s, t->md[i], t->inc[i], t->azi[i]) < 0)
+            return -1;
+    return 0;
+}
+
+/* The path of drag_path_design (surface = 0) or drag_path_surface (surface = 1). */
+static struct drag_path *path_build(const struct design *des, const struct pipe *pipe,
+                                    enum drag_model m, int segments, int surface, struct diag *d)
 {
     struct path_store *s = calloc(1, sizeof *s);
     const struct traj *t = des->traj;
@@ -610,6 +652,8 @@ struct drag_path *drag_path_design(const struct design *des, const struct pipe *
     int k, rc = 0;
 
     if (s == NULL)
+        goto nomem;
+    if (surface && push_above(s, t, from) < 0)
         goto nomem;
     /* The section, top down. */
     if (segments > 0) {
@@ -693,4 +737,16 @@ nomem:
     diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
     drag_path_free(s ? &s->p : NULL);
     return NULL;
+}
+
+struct drag_path *drag_path_design(const struct design *des, const struct pipe *pipe,
+                                   enum drag_model m, int segments, struct diag *d)
+{
+    return path_build(des, pipe, m, segments, 0, d);
+}
+
+struct drag_path *drag_path_surface(const struct design *des, const struct pipe *pipe,
+                                    enum drag_model m, int segments, struct diag *d)
+{
+    return path_build(des, pipe, m, segments, 1, d);
 }

@@ -75,7 +75,16 @@ struct drag_summary {
     double lower;    /* N, tension at the section's lower end (MD to) */
     double upper;    /* N, tension at the section's upper end (MD from) */
     double normal;   /* N, total signed normal force inside the section */
-    double hookload; /* N, tension at the section top (= upper: the string above is not modelled) */
+};
+
+/*
+ * The surface hookload of the whole string (the well above the section, the
+ * section, the string below): the tension at the surface station of a path
+ * from drag_path_surface() plus the travelling block's weight, for each op.
+ */
+struct drag_hookload {
+    double out, in, stat; /* N: pulling out, running in, static (mu = 0) */
+    double block;         /* N, the travelling block weight included in each */
 };
 
 /* Parse "chord", "soft-string", "discrete" / "out", "in", "static"; 0 or -1. */
@@ -134,6 +143,27 @@ double drag_contact_factor(double gamma);
  */
 struct drag_path *drag_path_design(const struct design *des, const struct pipe *pipe,
                                    enum drag_model m, int segments, struct diag *d);
+/*
+ * As drag_path_design(), from the surface down: the well above the section
+ * is the survey's stations above it, and above the first station a vertical
+ * hole to a kick-off point and a constant build to the first station's
+ * inclination, the kick-off placed so the arc reaches the first station's
+ * TVD (a J-shaped top hole; vertical to a kink when the TVD leaves no room
+ * for an arc, a build from the surface when it leaves more).  The section's
+ * ends are stations, so drag_summarize() over the section gives the same
+ * forces as on drag_path_design()'s path.
+ */
+struct drag_path *drag_path_surface(const struct design *des, const struct pipe *pipe,
+                                    enum drag_model m, int segments, struct diag *d);
+
+/*
+ * The surface hookload of model m on a path from the surface, pulling out,
+ * running in and static, plus block (N) each; st (path->n stations) is the
+ * caller's workspace and ends with the static run.  0, or -1 with d set.
+ */
+int drag_hookload(enum drag_model m, const struct drag_path *path, double block,
+                  struct drag_station *st, struct drag_hookload *h, struct diag *d);
+
 /* Free a path built by drag_path_design(); NULL is a no-op. */
 void drag_path_free(struct drag_path *p);
 

@@ -44,6 +44,10 @@ void job_free(struct job *j)
     profile_free(j->prof);
     for (m = 0; m < JOB_NMODELS; m++)
         free(j->drag[m].st);
+    for (size_t i = 0; j->dcase != NULL && i < j->ndpipe * JOB_NMODELS; i++)
+        job_drag_case_free(&j->dcase[i]);
+    free(j->dcase);
+    profile_free(j->dprof);
     chain_result_free(j->sim);
     chain_free(j->sim_chain);
     for (size_t i = 0; i < j->nmeas; i++) {
@@ -150,9 +154,56 @@ static int choose_pair(struct job *j, struct diag *d)
     return 0;
 }
 
+void job_drag_case_free(struct job_drag_case *c)
+{
+    drag_path_free(c->path);
+    free(c->st);
+    c->path = NULL;
+    c->st = NULL;
+}
+
+int job_drag_case_run(const struct design *des, const struct pipe *pipe, enum drag_model m,
+                      const struct job_drag_req *rq, struct job_drag_case *c, struct diag *d)
+{
+    struct drag_path *top = NULL;
+    struct drag_station *ws = NULL;
+    int rc = -1;
+
+    memset(c, 0, sizeof *c);
+    c->name = pipe ? pipe->name : "string";
+    c->model = m;
+    c->path = drag_path_design(des, pipe, m, rq->segments, d);
+    if (c->path == NULL)
+        return -1;
+    top = drag_path_surface(des, pipe, m, rq->segments, d);
+    if (top == NULL)
+        return -1;
+    if (rq->plane)
+        c->path->azi = top->azi = NULL;
+    c->st = calloc(c->path->n, sizeof *c->st);
+    ws = calloc(top->n, sizeof *ws);
+    if (c->st == NULL || ws == NULL) {
+        diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        goto done;
+    }
+    if (drag_run(m, rq->op, c->path, c->st, d) < 0 ||
+        drag_hookload(m, top, des->block_weight, ws, &c->hkl, d) < 0) {
+        if (d->file[0] == '\0' && strlen(des->path) < sizeof d->file)
+            memcpy(d->file, des->path, strlen(des->path) + 1);
+        goto done;
+    }
+    drag_summarize(c->path, c->st, des->section_from, des->section_to, &c->sum);
+    rc = 0;
+done:
+    free(ws);
+    drag_path_free(top);
+    return rc;
+}
+
 /* Run drag model m for every candidate into jd; stations kept for the chosen one. */
 static int run_drag(struct job *j, int m, struct diag *d)
 {
+    static const struct job_drag_req out = {0, DRAG_OUT, NULL, 0, 0, 0, 0};
     const struct design *des = j->des;
     struct job_drag *jd = &j->drag[m];
     size_t c;
@@ -161,35 +212,88 @@ static int run_drag(struct job *j, int m, struct diag *d)
     jd->ok = 1;
     for (c = 0; c < (size_t)des->ncandidates && c < SCALE_MAX_PIPES; c++) {
         struct diag dd;
-        struct drag_path *path = drag_path_design(des, &des->candidates[c], models[m], 0, &dd);
-        struct drag_station *st;
-        if (path == NULL) {
+        struct job_drag_case dc;
+        diag_clear(&dd);
+        if (job_drag_case_run(des, &des->candidates[c], models[m], &out, &dc, &dd) != 0) {
+            job_drag_case_free(&dc);
+            if (dd.status == EXIT_SYSTEM)
+                return diag_set(d, EXIT_SYSTEM, des->path, 0, 0, "%s", dd.msg);
             jd->ok = 0;
             snprintf(jd->why, sizeof jd->why, "%.*s", (int)sizeof jd->why - 1, dd.msg);
             return 0;
         }
-        st = calloc(path->n, sizeof *st);
-        if (st == NULL) {
-            drag_path_free(path);
-            return diag_set(d, EXIT_SYSTEM, des->path, 0, 0, "out of memory");
-        }
-        if (drag_run(models[m], DRAG_OUT, path, st, &dd) != 0) {
-            jd->ok = 0;
-            snprintf(jd->why, sizeof jd->why, "%.*s", (int)sizeof jd->why - 1, dd.msg);
-            free(st);
-            drag_path_free(path);
-            return 0;
-        }
-        drag_summarize(path, st, des->section_from, des->section_to, &jd->sum[c]);
+        jd->sum[c] = dc.sum;
+        jd->hkl[c] = dc.hkl;
         if ((long)c == j->cand) {
-            jd->st = st;
-            jd->n = path->n;
-        } else {
-            free(st);
+            jd->st = dc.st;
+            jd->n = dc.path->n;
+            dc.st = NULL;
         }
-        drag_path_free(path);
+        job_drag_case_free(&dc);
     }
     return 0;
+}
+
+/* The pipes of opts.drag: --string, --pipe ID, or the candidates; 0, or -1 with d set. */
+static int drag_pipes(const struct design *des, const struct job_drag_req *rq,
+                      const struct pipe **list, size_t *n, struct diag *d)
+{
+    char sugg[512];
+    int i;
+
+    *n = 1;
+    list[0] = NULL;
+    if (rq->string)
+        return 0;
+    if (rq->pipe == NULL) {
+        for (i = 0; i < des->ncandidates; i++)
+            list[i] = &des->candidates[i];
+        *n = (size_t)des->ncandidates;
+        return 0;
+    }
+    for (i = 0; i < des->ncandidates; i++)
+        if (strcmp(des->candidates[i].name, rq->pipe) == 0) {
+            list[0] = &des->candidates[i];
+            return 0;
+        }
+    if ((list[0] = catalog_find(des->catalog, rq->pipe)) != NULL)
+        return 0;
+    if (catalog_suggest(des->catalog, rq->pipe, 3, sugg, sizeof sugg) > 0)
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                        "--pipe: unknown pipe '%s' in catalog '%s' (did you mean %s?)", rq->pipe,
+                        des->catalog_name, sugg);
+    return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "--pipe: unknown pipe '%s' in catalog '%s'",
+                    rq->pipe, des->catalog_name);
+}
+
+/* The cases of opts.drag (JOB_DRAG_CASES), and the planar rig's loss when asked. */
+static int run_drag_cases(struct job *j, struct diag *d)
+{
+    const struct job_drag_req *rq = &j->opts.drag;
+    const struct design *des = j->des;
+    const struct pipe *list[DESIGN_MAX_LIST];
+    size_t i, n;
+    int m;
+
+    if (drag_pipes(des, rq, list, &n, d) < 0)
+        return -1;
+    j->dcase = calloc(n * JOB_NMODELS, sizeof *j->dcase);
+    if (j->dcase == NULL)
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+    j->ndpipe = n;
+    for (i = 0; i < n; i++)
+        for (m = 0; m < JOB_NMODELS; m++)
+            if ((rq->models & (1u << m)) &&
+                job_drag_case_run(des, list[i], models[m], rq, &j->dcase[i * JOB_NMODELS + m],
+                                  d) < 0)
+                return -1;
+    if (!rq->planar)
+        return 0;
+    j->dprof = profile_flatten(des->traj, des->survey, des->section_from, des->section_to,
+                               des->flatten, d);
+    if (j->dprof == NULL)
+        return -1;
+    return planar_forces(des, NULL, j->dprof, &j->dplanar, d);
 }
 
 int job_needs_sizing_for_sim(const struct job *j)
@@ -364,7 +468,7 @@ static unsigned closure(const struct job *j, unsigned steps)
     if (steps & (JOB_CHECK | JOB_PROFILE))
         steps |= JOB_SIZE;
     if (j->des->survey == NULL) /* a simulation-only file: nothing to size */
-        steps &= ~(unsigned)(JOB_SIZE | JOB_CHECK | JOB_PROFILE | JOB_DRAG);
+        steps &= ~(unsigned)(JOB_SIZE | JOB_CHECK | JOB_PROFILE | JOB_DRAG | JOB_DRAG_CASES);
     return steps & ~j->done;
 }
 
@@ -408,6 +512,11 @@ int job_run(struct job *j, unsigned steps, struct diag *d)
             if (run_drag(j, m, d) < 0)
                 return -1;
         j->done |= JOB_DRAG;
+    }
+    if (todo & JOB_DRAG_CASES) {
+        if (run_drag_cases(j, d) < 0)
+            return -1;
+        j->done |= JOB_DRAG_CASES;
     }
     if (todo & JOB_SIMULATE) {
         if (run_simulation(j, d) < 0)

@@ -29,6 +29,7 @@
 #include "diag.h"
 #include "drag.h"
 #include "fit.h"
+#include "planar.h"
 #include "scale.h"
 #include "units.h"
 
@@ -51,7 +52,30 @@ enum job_step {
     JOB_DRAG = 1 << 3,     /* every drag model for every candidate; JOB_CHECK */
     JOB_SIMULATE = 1 << 4, /* the simulation block's chain and run; JOB_CHECK for chain: lab */
     JOB_COMPARE = 1 << 5,  /* rig logs against the simulation, and the fit; JOB_SIMULATE */
-    JOB_ALL = (1 << 6) - 1
+    JOB_ALL = (1 << 6) - 1,
+    /* -- issue 16 (broom): outside JOB_ALL, only `drag` asks for it */
+    JOB_DRAG_CASES = 1 << 12 /* opts.drag's cases (any pipe, model, op), needs nothing else */
+};
+
+/* -- issue 16 (broom): the drag cases `bendrig drag` asks for (JOB_DRAG_CASES). */
+struct job_drag_req {
+    unsigned models;  /* bits 1 << enum drag_model; 0 = no cases */
+    enum drag_op op;  /* of the section's forces and stations */
+    const char *pipe; /* a candidate or any catalog id; NULL = the candidates */
+    int string;       /* 1: the design's field.string instead */
+    int segments;     /* > 0: the section in that many equal pieces */
+    int plane;        /* 1: ignore azimuth (a 2D well in the vertical plane) */
+    int planar;       /* 1: also what the design's planar rig loses (j->dplanar) */
+};
+
+/* One drag case: a pipe (or the field string) through the well by one model. */
+struct job_drag_case {
+    const char *name;         /* the pipe's id, or "string" */
+    enum drag_model model;
+    struct drag_path *path;   /* owned: from the bit up to the section top */
+    struct drag_station *st;  /* owned: path->n stations, of the request's op */
+    struct drag_summary sum;  /* over the section */
+    struct drag_hookload hkl; /* surface hookloads of the whole string */
 };
 
 /* How the job chooses the (field pipe, chain pipe) pair it simulates and draws. */
@@ -75,6 +99,7 @@ struct job_opts {
     struct job_pair_sel pair; /* which pair to simulate and draw */
     int full_design;          /* 1: the file must be a full design (design_load's messages) */
     /* -- issue 16: --set overrides, applied to the document before loading */
+    struct job_drag_req drag; /* JOB_DRAG_CASES (broom) */
 };
 
 /* Per-station forces of one drag model along the chosen field pipe's path. */
@@ -83,6 +108,7 @@ struct job_drag {
     size_t n;
     struct drag_station *st;                  /* n stations, owned (the chosen candidate) */
     struct drag_summary sum[SCALE_MAX_PIPES]; /* per field candidate, over the section */
+    struct drag_hookload hkl[SCALE_MAX_PIPES]; /* per field candidate, at the surface */
     int ok;                                   /* 0 when the model failed (see why) */
     char why[160];
 };
@@ -122,6 +148,12 @@ struct job {
     char source[256];         /* "survey FILE, section MD a to b m" */
     /* -- similitude (issue 12): rig model, verification runs (thesis, froude) */
     /* -- orderable (issue 13): inverse solve */
+    /* -- issue 16 (broom): JOB_DRAG_CASES */
+    size_t ndpipe;                 /* pipes of opts.drag */
+    struct job_drag_case *dcase;   /* owned: ndpipe x JOB_NMODELS, [pipe * JOB_NMODELS + model];
+                                      models not asked for have path NULL */
+    struct profile *dprof;         /* owned: opts.drag.planar's profile, or NULL */
+    struct planar_forces dplanar;  /* of opts.drag.planar (the field string, pulling out) */
 };
 
 /* The default settings: soft-string, SI, the design's circulation, the recommended pair. */
@@ -153,6 +185,18 @@ int job_chain(struct job *j, int field, double joint, struct chain **out, struct
 
 /* 1 when the design's simulation builds its chain from the sizing (`chain: lab`). */
 int job_needs_sizing_for_sim(const struct job *j);
+
+/*
+ * One drag case of model m for pipe (NULL = the design's field string), as
+ * rq asks (op, segments, plane): the section's stations and summary, and the
+ * surface hookloads.  The main job's JOB_DRAG and `bendrig drag` both run
+ * their cases through this.  0, or -1 with d set; free c with
+ * job_drag_case_free() in either case.
+ */
+int job_drag_case_run(const struct design *des, const struct pipe *pipe, enum drag_model m,
+                      const struct job_drag_req *rq, struct job_drag_case *c, struct diag *d);
+/* Free what c owns. */
+void job_drag_case_free(struct job_drag_case *c);
 
 /* Free what j owns; safe on a zeroed struct. */
 void job_free(struct job *j);

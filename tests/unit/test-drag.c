@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "design.h"
 #include "diag.h"
 #include "drag.h"
 #include "testlib.h"
@@ -96,7 +97,6 @@ static void test_chord(void)
         test_rel(sum.lower, lower[i], 1e-4, what);
         snprintf(what, sizeof what, "chord upper, Table 4 %.2f kg/m (Appendix D)", kgm[i]);
         test_rel(sum.upper, upper[i], 1e-4, what);
-        test_rel(sum.hookload, sum.upper, 1e-12, "hookload at the section top = upper");
 
         /* doc/validation.md, Sizing: with the exact ppf factor the printed
            forces are off by up to 3.9e-4 (2-7/8), so compare at 5e-4. */
@@ -465,8 +465,54 @@ static void test_depth_bound(void)
              "50 km straight: w L (cos a + mu sin a)");
 }
 
+/*
+ * Surface hookload of designs/c47-buildup.yaml (issue 16): the 2-3/8 DP 4.85
+ * string from the surface (vertical to a kick-off, a build to the first
+ * station's 12.9 deg and TVD 738.7 m), the survey, and the well below, by
+ * tests/unit/drag-surface.py, an independent RK4 on the same arcs at 0.05 m:
+ * pulling out 206727.97 N, running in 76998.67 N, static 128661.69 N =
+ * w x TVD (w = 0.88506 x 7.2176 kg/m x 9.81, TVD at the bit 2053.1232 m).
+ */
+static void test_surface(void)
+{
+    struct diag d;
+    struct design *des = design_load(SRCDIR "/designs/c47-buildup.yaml", &d);
+    struct drag_path *p = des ? drag_path_surface(des, NULL, DRAG_SOFT_STRING, 0, &d) : NULL;
+    struct drag_hookload h;
+    struct drag_summary s1, s2;
+    struct drag_path *sec = des ? drag_path_design(des, NULL, DRAG_SOFT_STRING, 0, &d) : NULL;
+    const double wb = 0.88506 * 4.85 * 1.48816394 * 9.81;
+
+    if (!test_ok(p != NULL && sec != NULL && p->n < MAXST, "c47 path from the surface")) {
+        drag_path_free(p);
+        drag_path_free(sec);
+        design_free(des);
+        return;
+    }
+    test_rel(p->md[0], 0, 0, "the path starts at the surface");
+    test_ok(drag_hookload(DRAG_SOFT_STRING, p, 0, st, &h, &d) == 0, "surface hookload runs");
+    test_rel(h.out, 206727.970371, 1e-3, "pulling out: 206728 N within 0.1 % (drag-surface.py)");
+    test_rel(h.out, 206727.970371, 1e-6, "pulling out: 206727.97 N (drag-surface.py, 1e-6)");
+    test_rel(h.in, 76998.666725, 1e-6, "running in: 76998.67 N (drag-surface.py)");
+    test_rel(h.stat, wb * 2053.123187, 1e-6, "static: w x TVD at the bit");
+    test_ok(drag_hookload(DRAG_SOFT_STRING, p, 50000, st, &h, &d) == 0 &&
+                fabs(h.stat - wb * 2053.123187 - 50000) < 1e-6 * h.stat && h.block == 50000,
+            "the travelling block adds its weight");
+    /* the section's forces are the same on the path from the surface */
+    drag_run(DRAG_SOFT_STRING, DRAG_OUT, p, st, &d);
+    drag_summarize(p, st, des->section_from, des->section_to, &s1);
+    drag_run(DRAG_SOFT_STRING, DRAG_OUT, sec, st, &d);
+    drag_summarize(sec, st, des->section_from, des->section_to, &s2);
+    test_rel(s1.upper, s2.upper, 1e-12, "section top tension: the same on both paths");
+    test_rel(s1.normal, s2.normal, 1e-12, "section normal force: the same on both paths");
+    drag_path_free(p);
+    drag_path_free(sec);
+    design_free(des);
+}
+
 int main(void)
 {
+    test_surface();
     test_chord();
     test_soft_string();
     test_discrete();
