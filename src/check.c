@@ -202,19 +202,26 @@ static void check_high_side(const struct scale_result *r, const struct scale_can
     }
 }
 
-/* The counterweight is within the design's limit. */
+/* The counterweight to order is within the design's limit: the rig model's (the lower wire's
+   capstan in the transition pipe included, issue 13 item 6) where it applies, else Appendix D's. */
 static void check_counterweight(const struct scale_result *r, const struct scale_candidate *c,
                                 enum unit_system u, struct check_pair *p)
 {
-    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX];
+    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], how[CHECK_QTY_MAX + 96] = "";
+    struct rig_parts pt;
+    double m = c->lab.counterweight;
 
+    if (rig_parts(r, p->cand, p->chain, &pt) == 0 && isfinite(pt.cw_mass)) {
+        m = pt.cw_mass;
+        snprintf(how, sizeof how, " to order (rig model: transition-pipe capstan %.3f; lower / g %s)",
+                 pt.capstan, MASS(b, c->lab.counterweight, 1));
+    }
     if (!isfinite(r->max_mass))
-        add_item(p, "counterweight", CHECK_PASS, c->lab.counterweight, NAN, "kg", "lbm",
-                 "%s (no limit set)", MASS(a, c->lab.counterweight, 1));
+        add_item(p, "counterweight", CHECK_PASS, m, NAN, "kg", "lbm", "%s%s (no limit set)",
+                 MASS(a, m, 1), how);
     else
-        add_item(p, "counterweight", c->lab.counterweight <= r->max_mass ? CHECK_PASS : CHECK_FAIL,
-                 c->lab.counterweight, r->max_mass, "kg", "lbm", "%s %s max %s",
-                 MASS(a, c->lab.counterweight, 1), c->lab.counterweight <= r->max_mass ? "<=" : ">",
+        add_item(p, "counterweight", m <= r->max_mass ? CHECK_PASS : CHECK_FAIL, m, r->max_mass,
+                 "kg", "lbm", "%s%s %s max %s", MASS(a, m, 1), how, m <= r->max_mass ? "<=" : ">",
                  MASS(b, r->max_mass, 1));
 }
 
@@ -245,15 +252,28 @@ static void check_springs(const struct scale_result *r, const struct scale_chain
                           enum unit_system u, struct check_pair *p)
 {
     double k = ch->spring_stiffness;
-    char a[CHECK_QTY_MAX], range[2 * CHECK_QTY_MAX + 8];
+    char a[CHECK_QTY_MAX], range[2 * CHECK_QTY_MAX + 8], rigid[2 * CHECK_QTY_MAX + 64] = "";
+    struct rig_parts pt;
+    enum check_status ok = CHECK_PASS;
 
     if (ch->springs == 0) {
         add_item(p, "springs", CHECK_PASS, NAN, NAN, "N/m", "lbf/in", "one block, no springs");
         return;
     }
+    /* issue 13 item 6: a spring nearly as stiff as solid pipe is a rigid link (rig.h) */
+    if (rig_parts(r, p->cand, p->chain, &pt) == 0 && pt.spring_rigid == 1)
+        snprintf(rigid, sizeof rigid, "; effectively rigid links (>= %.0f %% of the chain pipe's "
+                 "E A / L over the spring's length, %s)", 100 * RIG_RIGID_LINK_RATIO,
+                 STIFF(a, pt.spring_solid));
+    else if (pt.spring_rigid == 2)
+        snprintf(rigid, sizeof rigid, "; effectively rigid links (together they stretch %s, "
+                 "< %.0f %% of the lab trip)", LEN(a, ch->springs * ch->spring_stretch, 4),
+                 100 * SCALE_RIGID_STRETCH);
+    if (pt.spring_rigid)
+        ok = CHECK_WARN;
     if (!isfinite(r->spring_min) && !isfinite(r->spring_max)) {
-        add_item(p, "springs", CHECK_PASS, k, NAN, "N/m", "lbf/in", "%d x %s (no range set)",
-                 ch->springs, STIFF(a, k));
+        add_item(p, "springs", ok, k, NAN, "N/m", "lbf/in", "%d x %s (no range set)%s",
+                 ch->springs, STIFF(a, k), rigid);
         return;
     }
     spring_range(range, sizeof range, r, u);
@@ -263,9 +283,9 @@ static void check_springs(const struct scale_result *r, const struct scale_chain
                  isfinite(r->spring_min) && k < r->spring_min ? r->spring_min : r->spring_max,
                  "N/m", "lbf/in", "%s outside the available %s", STIFF(a, k), range);
     else
-        add_item(p, "springs", CHECK_PASS, k,
+        add_item(p, "springs", ok, k,
                  isfinite(r->spring_max) ? r->spring_max : r->spring_min, "N/m", "lbf/in",
-                 "%d x %s within %s", ch->springs, STIFF(a, k), range);
+                 "%d x %s within %s%s", ch->springs, STIFF(a, k), range, rigid);
 }
 
 /* The lab forces stay within the wireline's and the chain pipe's ratings. */
@@ -460,6 +480,28 @@ static const char *wire_stiffness(char *buf, double k, enum unit_system u)
     return STIFF(buf, k);
 }
 
+/* A wireline as bought (issue 13 item 6): the rope, its own stiffness against the target,
+   and the spring in series where the target is softer. */
+static void wire_bom(struct check_result *c, const char *part, const char *spring_part,
+                     const char *to, const struct rig_parts *pt, const struct rig_wire *w,
+                     enum unit_system u)
+{
+    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], e[CHECK_QTY_MAX], g[CHECK_QTY_MAX];
+    double lf = u == UNITS_FIELD ? units_from_si(1, "ft") : 1;
+
+    add_bom(c, part, w->length * lf, u == UNITS_FIELD ? "ft" : "m",
+            "%s; %s steel rope (fill %.2f, E %.1f GPa) of %s own stiffness; target stiffness %s, load %s", to,
+            DIAM(a, pt->rope_diameter), pt->rope_fill, pt->rope_modulus / 1e9,
+            STIFF(b, w->rope_k), wire_stiffness(e, w->target, u), FORCE(g, w->tension));
+    if (isfinite(w->spring))
+        add_bom(c, spring_part, 1, "pcs", "%s in series with the rope: 1/%s + 1/%s = 1/%s",
+                STIFF(a, w->spring), STIFF(b, w->rope_k), STIFF(e, w->spring),
+                STIFF(g, w->target));
+    else if (isnan(w->spring))
+        add_bom(c, spring_part, 0, "pcs", "none: the rope alone (%s) is softer than the target "
+                "%s; choose a thicker rope", STIFF(a, w->rope_k), STIFF(b, w->target));
+}
+
 /* The rig model's counterweight as a bill line beside Appendix D's (issue 12). */
 static void reading_bom(const struct scale_result *r, const struct check_pair *p,
                         enum unit_system u, struct check_result *c)
@@ -491,6 +533,7 @@ static void bill(const struct scale_result *r, const struct check_pair *p, enum 
     const char *lu = field ? "ft" : "m", *mu = field ? "lbm" : "kg";
     double lf = field ? units_from_si(1, "ft") : 1, mf = field ? units_from_si(1, "lbm") : 1;
     char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], e[CHECK_QTY_MAX];
+    struct rig_parts pt;
 
     if (isinf(r->lab_radius))
         snprintf(e, sizeof e, "none (straight)");
@@ -518,18 +561,18 @@ static void bill(const struct scale_result *r, const struct check_pair *p, enum 
                 STIFF(a, ch->spring_stiffness), LEN(b, ch->spring_length, 3),
                 LEN(e, ch->spring_length + ch->spring_stretch, 3),
                 ch->rigid_links ? "; near-rigid links (short steel wire or solid links)" : "");
-    add_bom(c, "upper wireline", ch->wire_upper_length * lf, lu,
-            "to the winch; target stiffness %s, load %s",
-            wire_stiffness(a, ch->wire_upper_stiffness, u), FORCE(b, cd->lab.f.upper));
-    add_bom(c, "lower wireline", ch->wire_lower_length * lf, lu,
-            "to the counterweight; target stiffness %s, load %s",
-            wire_stiffness(a, ch->wire_lower_stiffness, u), FORCE(b, cd->lab.f.lower));
+    rig_parts(r, p->cand, p->chain, &pt);
+    wire_bom(c, "upper wireline", "upper wireline spring", "to the winch", &pt, &pt.upper, u);
+    wire_bom(c, "lower wireline", "lower wireline spring", "to the counterweight", &pt, &pt.lower,
+             u);
     add_bom(c, "counterweight (mass block)", cd->lab.counterweight * mf, mu,
             "mechanical advantage %.0f, %d sheave%s at efficiency %.2f", r->mech_advantage,
             r->sheaves, r->sheaves == 1 ? "" : "s", r->sheave_efficiency);
     reading_bom(r, p, u, c);
-    add_bom(c, "pulley on the bent-pipe scaffold", 1, "pcs", "guides the upper wireline, %s",
-            FORCE(a, cd->lab.f.upper));
+    add_bom(c, "mouth sheave (bent-pipe scaffold)", 1, "pcs",
+            "turns the upper wireline from the pipe mouth to vertical: wrap %.1f deg, "
+            "load %s (wire %s)",
+            pt.sheave_wrap * deg, FORCE(a, pt.sheave_load), FORCE(b, pt.upper.tension));
     if (r->sheaves > 0)
         add_bom(c, "counterweight sheaves", r->sheaves, "pcs", "on the mass-block scaffold");
     add_bom(c, "surface pulley", 1, "pcs", "leads the upper wireline to the winch");

@@ -649,6 +649,21 @@ static int h_counterweight(struct yamldoc *y, yaml_node_t *v, void *vc, struct d
     return 0;
 }
 
+/* lab.springs.rate: {min, max}, the range of springs that can be bought (issue 13 item 6). */
+static const struct yamldoc_key spring_rate_keys[] = {
+    YAMLDOC_QTY("min", "springs.rate.min", UNIT_STIFFNESS, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
+                struct design, spring_min),
+    YAMLDOC_QTY("max", "springs.rate.max", UNIT_STIFFNESS, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
+                struct design, spring_max),
+    YAMLDOC_END,
+};
+
+static int h_spring_rate(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_walk_obj(y, v, "lab.springs.rate", spring_rate_keys, vc,
+                            ((struct ctx *)vc)->des, d);
+}
+
 static const struct yamldoc_key spring_keys[] = {
     YAMLDOC_QTY("length", "springs.length", UNIT_LENGTH, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
                 struct design, spring_length),
@@ -656,6 +671,7 @@ static const struct yamldoc_key spring_keys[] = {
                 spring_min),
     YAMLDOC_QTY("max", "springs.max", UNIT_STIFFNESS, 0, HUGE_VAL, YAMLDOC_OPEN_LO, struct design,
                 spring_max),
+    YAMLDOC_KEY("rate", YAML_MAPPING_NODE, h_spring_rate, 0),
     YAMLDOC_END,
 };
 
@@ -685,6 +701,12 @@ static int h_blocks(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 static const struct yamldoc_key wire_keys[] = {
     YAMLDOC_QTY("rating", "wireline.rating", UNIT_FORCE, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
                 struct design, wireline_rating),
+    YAMLDOC_QTY("rope_diameter", "wireline.rope_diameter", UNIT_LENGTH, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
+                struct design, rope_diameter),
+    YAMLDOC_QTY("fill", "wireline.fill", UNIT_NONE, 0, 1, YAMLDOC_OPEN_LO, struct design,
+                rope_fill),
+    YAMLDOC_QTY("modulus", "wireline.modulus", UNIT_PRESSURE, 0, 1e12, YAMLDOC_OPEN_LO,
+                struct design, rope_modulus),
     YAMLDOC_END,
 };
 
@@ -745,6 +767,7 @@ static const struct lab_bound {
     {"springs", "length", "lab.springs.length", 2.0, "an inter-block spring"},
     {NULL, "min_clearance", "lab.min_clearance", 0.1, "a block clearance"},
     {NULL, "wireline_allowance", "lab.wireline_allowance", 100.0, "a wireline allowance"},
+    {"wireline", "rope_diameter", "lab.wireline.rope_diameter", 0.1, "a wireline rope"},
 };
 
 /* Reject a lab length above its bound, with the value and the unit it likely meant
@@ -854,6 +877,7 @@ static void set_defaults(struct design *des)
     des->circulation = 0;
     des->reading_tolerance = SCALE_DEFAULT_READING_TOL;
     des->wireline_rating = des->pipe_rating = NAN;
+    des->rope_diameter = des->rope_fill = des->rope_modulus = NAN;
     des->below_from_survey = 1;
 }
 

@@ -136,6 +136,8 @@ struct design {
     double wireline_allowance; /* m, per end outside the bent pipe, lab.wireline_allowance (3) */
     int blocks;                /* number of rigid blocks, 0 = choose automatically */
     double wireline_rating;    /* N, NAN when absent */
+    double rope_diameter, rope_fill, rope_modulus; /* lab.wireline rope (m, -, Pa); NAN =
+                                                      the defaults of rig.h */
     double pipe_rating;        /* N, lab chain pipe load rating, NAN when absent */
     int circulation;           /* 1: draw the circulation-test parts, lab.circulation (0) */
     int scaling;               /* lab.scaling: enum scale_law (0 = thesis) */

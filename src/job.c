@@ -487,6 +487,7 @@ static int run_sizing(struct job *j, unsigned todo, struct diag *d)
             return -1;
         if (choose_pair(j, d) < 0)
             return -1;
+        rig_parts(j->size, (size_t)j->cand, (size_t)j->chain, &j->parts);
         j->done |= JOB_CHECK;
     }
     if (todo & JOB_PROFILE) {

@@ -30,6 +30,7 @@
 #include "drag.h"
 #include "fit.h"
 #include "planar.h"
+#include "rig.h"
 #include "scale.h"
 #include "units.h"
 
@@ -148,6 +149,8 @@ struct job {
     char source[256];         /* "survey FILE, section MD a to b m" */
     /* -- similitude (issue 12): rig model, verification runs (thesis, froude) */
     /* -- orderable (issue 13): inverse solve */
+    struct rig_parts parts; /* item 6: the chosen pair's wires, their in-series springs and the
+                               mouth sheave (wrap, load) for the writers (JOB_CHECK) */
     /* -- issue 16 (broom): JOB_DRAG_CASES */
     size_t ndpipe;                 /* pipes of opts.drag */
     struct job_drag_case *dcase;   /* owned: ndpipe x JOB_NMODELS, [pipe * JOB_NMODELS + model];

@@ -84,3 +84,81 @@ int rig_read(const struct scale_result *r, size_t cand, size_t chain, const stru
     out->gap = out->upper / out->target_upper - 1;
     return 0;
 }
+
+/* ---- Parts that can be bought (issue 13 item 6; see rig.h) ---- */
+
+double rig_rope_stiffness(double d, double fill, double modulus, double length)
+{
+    if (!(d > 0) || !(fill > 0) || !(modulus > 0) || !(length > 0))
+        return NAN;
+    /* k = E A_metal / L, A_metal = fill pi d^2 / 4 */
+    return modulus * fill * ANGLE_PI * d * d / 4 / length;
+}
+
+double rig_series_spring(double k_target, double k_rope)
+{
+    if (!isfinite(k_target))
+        return INFINITY;
+    if (!(k_target < k_rope))
+        return NAN;
+    /* springs in series: 1/k_target = 1/k_rope + 1/k_spring */
+    return 1 / (1 / k_target - 1 / k_rope);
+}
+
+double rig_sheave_load(double t1, double t2, double wrap)
+{
+    /* the legs pull along the wire away from the sheave, pi - wrap apart */
+    double s = t1 * t1 + t2 * t2 - 2 * t1 * t2 * cos(wrap);
+
+    return s > 0 ? sqrt(s) : 0;
+}
+
+/* Fill one wire from its length, target and tension with the rope of p. */
+static void wire_part(struct rig_parts *p, struct rig_wire *w, double length, double target,
+                      double tension)
+{
+    w->length = length;
+    w->target = target;
+    w->tension = tension;
+    w->rope_k = rig_rope_stiffness(p->rope_diameter, p->rope_fill, p->rope_modulus, length);
+    w->spring = rig_series_spring(target, w->rope_k);
+}
+
+int rig_parts(const struct scale_result *r, size_t cand, size_t chain, struct rig_parts *out)
+{
+    const struct scale_candidate *cd;
+    const struct scale_chain *ch;
+    const struct scale_pipe *y;
+    struct rig_reading rd;
+    double upper, lower, e;
+
+    memset(out, 0, sizeof *out);
+    if (cand >= r->ncand || chain >= r->nchain)
+        return -1;
+    cd = &r->cand[cand];
+    ch = &cd->chain[chain];
+    y = &r->chain_pipe[chain];
+    out->rope_diameter = isnan(r->rope_diameter) ? RIG_DEFAULT_ROPE_DIAMETER : r->rope_diameter;
+    out->rope_fill = isnan(r->rope_fill) ? RIG_DEFAULT_ROPE_FILL : r->rope_fill;
+    out->rope_modulus = isnan(r->rope_modulus) ? RIG_DEFAULT_ROPE_MODULUS : r->rope_modulus;
+    upper = cd->lab.f.upper, lower = cd->lab.f.lower;
+    out->cw_mass = out->capstan = NAN;
+    if (isfinite(r->friction) && rig_read(r, cand, chain, NULL, &rd) == 0) {
+        upper = rd.upper; /* what the rig as designed reads */
+        out->cw_mass = rd.cw_mass;
+        out->capstan = rd.capstan;
+    }
+    wire_part(out, &out->upper, ch->wire_upper_length, ch->wire_upper_stiffness, upper);
+    wire_part(out, &out->lower, ch->wire_lower_length, ch->wire_lower_stiffness, lower);
+    out->sheave_wrap = r->profile_n >= 1 ? fabs(r->profile_inc[0]) : 0;
+    /* an ideal sheave: the same tension on both legs */
+    out->sheave_load = rig_sheave_load(upper, upper, out->sheave_wrap);
+    e = y->youngs_modulus > 0 ? y->youngs_modulus : r->youngs_modulus;
+    out->spring_solid = ch->spring_length > 0 ? e * y->area / ch->spring_length : NAN;
+    if (ch->springs > 0 && ch->spring_stiffness >= RIG_RIGID_LINK_RATIO * out->spring_solid)
+        out->spring_rigid = 1;
+    else if (ch->springs > 0 && ch->rigid_links)
+        out->spring_rigid = 2;
+    out->ok = 1;
+    return 0;
+}

@@ -199,6 +199,9 @@ struct scale_result *scale_design(const struct design *des, enum drag_model mode
     r->pipe_rating = des->pipe_rating;
     r->low_side_max = des->low_side_max;
     r->reading_tolerance = des->reading_tolerance;
+    r->rope_diameter = des->rope_diameter;
+    r->rope_fill = des->rope_fill;
+    r->rope_modulus = des->rope_modulus;
     goto done;
 
 fail:

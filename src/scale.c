@@ -328,6 +328,7 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
     r->max_mass = r->spring_min = r->spring_max = NAN;
     r->wireline_rating = r->pipe_rating = NAN;
     r->reading_tolerance = SCALE_DEFAULT_READING_TOL;
+    r->rope_diameter = r->rope_fill = r->rope_modulus = NAN;
     r->min_clearance = or_default(in->min_clearance, SCALE_DEFAULT_MIN_CLEARANCE);
 
     if (in->profile_n >= 2) {

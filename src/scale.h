@@ -260,6 +260,8 @@ struct scale_result {
     double low_side_max;                 /* most section length on the low side, fraction
                                             (lab.low_side_max; NAN = default) */
     double reading_tolerance;            /* lab.reading_tolerance (fraction); inf = no check */
+    double rope_diameter, rope_fill, rope_modulus; /* lab.wireline rope [m, -, Pa]; NAN =
+                                                      rig.h's defaults (issue 13 item 6) */
     size_t ncand, nchain;
     struct scale_pipe chain_pipe[SCALE_MAX_PIPES];
     struct scale_candidate *cand; /* ncand entries */

@@ -217,8 +217,72 @@ static void test_rig_model(void)
     design_free(des);
 }
 
+/* Parts that can be bought (issue 13 item 6), against hand calculations. */
+static void test_parts(void)
+{
+    struct diag d = {0};
+    struct design *des = design_load(SRCDIR "/tests/data/sim/c47-lab.yaml", &d);
+    struct scale_result *r = des != NULL ? scale_design(des, DRAG_SOFT_STRING, &d) : NULL;
+    const struct scale_chain *ch;
+    struct rig_parts pt;
+    struct rig_reading rd;
+    double k, a;
+
+    /* rope k = E A_metal / L: 6 mm, fill 0.58, 88.7 GPa, 4 m: 88.7e9 x 0.58 x pi 0.006^2 / 4
+       = 1.45446e6 N, / 4 m = 363615 N/m (DNV-OS-E301: 4.04e7 x 0.006^2 kN = 1.4544e6 N) */
+    a = 0.58 * 3.14159265358979 * 0.006 * 0.006 / 4;
+    test_rel(rig_rope_stiffness(0.006, 0.58, 88.7e9, 4.0), 88.7e9 * a / 4.0, 1e-12,
+             "rope k = E fill pi d^2 / 4 / L");
+    test_rel(rig_rope_stiffness(0.006, 0.58, 88.7e9, 1.0), 1.4544e6, 1e-3,
+             "default rope EA = 4.04e7 d^2 kN (DNV-OS-E301)");
+    test_ok(isnan(rig_rope_stiffness(0, 0.58, 88.7e9, 4.0)), "no rope without a diameter");
+    /* series: 1/k = 1/k1 + 1/k2: a 5000 N/m target on a 300000 N/m rope needs
+       1 / (1/5000 - 1/300000) = 5084.746 N/m */
+    test_rel(rig_series_spring(5000, 300000), 300000.0 * 5000 / 295000, 1e-12,
+             "series spring 5084.75 N/m");
+    k = rig_series_spring(5000, 300000);
+    test_rel(1 / (1 / k + 1 / 300000.0), 5000, 1e-12, "rope + spring give the target");
+    test_ok(isnan(rig_series_spring(400000, 300000)), "a rope softer than the target: NAN");
+    test_ok(isinf(rig_series_spring(NAN, 300000)), "no target: no spring");
+    /* sheave: equal tensions 2 T cos(theta / 2), theta = pi - wrap between the legs:
+       T 1000 N, wrap 30 deg: 2000 cos(75 deg) = 517.638 N; no wrap: no load; 180 deg: 2 T */
+    test_rel(rig_sheave_load(1000, 1000, 30 * 3.14159265358979 / 180),
+             2000 * cos(75 * 3.14159265358979 / 180), 1e-12, "sheave 2 T cos(theta/2)");
+    test_abs(rig_sheave_load(1000, 1000, 0), 0, 1e-9, "straight wire: no sheave load");
+    test_rel(rig_sheave_load(1000, 1000, 3.14159265358979), 2000, 1e-12, "U-turn: 2 T");
+    /* unequal legs: |T1 + T2| with T1 = 3, T2 = 4 at 90 deg wrap = 5 */
+    test_rel(rig_sheave_load(3, 4, 3.14159265358979 / 2), 5, 1e-12, "3-4-5 sheave");
+    if (!test_ok(r != NULL, "C-47 sizes for the parts")) {
+        design_free(des);
+        return;
+    }
+    ch = &r->cand[0].chain[2];
+    test_ok(rig_parts(r, 0, 2, &pt) == 0 && pt.ok, "parts of the best pair");
+    test_ok(rig_read(r, 0, 2, NULL, &rd) == 0, "rig reading for the parts");
+    test_rel(pt.upper.rope_k, 88.7e9 * a / ch->wire_upper_length, 1e-12,
+             "upper rope k over the length to buy");
+    test_rel(1 / (1 / pt.upper.spring + 1 / pt.upper.rope_k), ch->wire_upper_stiffness, 1e-12,
+             "upper rope + spring = target");
+    test_rel(1 / (1 / pt.lower.spring + 1 / pt.lower.rope_k), ch->wire_lower_stiffness, 1e-12,
+             "lower rope + spring = target");
+    /* the mouth sheave: wrap = the top inclination 12.9 deg, load 2 T sin(6.45 deg) */
+    test_abs(pt.sheave_wrap * 180 / 3.14159265358979, 12.9, 1e-9, "sheave wrap 12.9 deg");
+    test_rel(pt.sheave_load, 2 * rd.upper * sin(6.45 * 3.14159265358979 / 180), 1e-9,
+             "sheave load 2 T sin(wrap/2) with the rig's upper tension");
+    test_rel(pt.cw_mass, rd.cw_mass, 1e-12, "counterweight to order is the rig model's");
+    test_ok(pt.cw_mass < r->cand[0].lab.counterweight, "capstan makes it lighter than F / g");
+    /* 2-7/8 DP 6.85 over 0.48 m: E A / L = 220e9 A / 0.48, thousands of times the spring */
+    test_rel(pt.spring_solid, 220e9 * r->chain_pipe[2].area / 0.48, 1e-12,
+             "solid segment E A / L_spring");
+    test_ok(!pt.spring_rigid, "C-47 springs are springs");
+    test_ok(rig_parts(r, 99, 0, &pt) == -1 && !pt.ok, "parts reject a pair out of range");
+    scale_result_free(r);
+    design_free(des);
+}
+
 int main(void)
 {
+    test_parts();
     test_rig_model();
     test_lab_order();
     test_froude();

@@ -140,7 +140,7 @@ static void test_errors(void)
         {"  springs: { min: 2000 N/m, max: 1000 N/m }\n",
          "18:34: error: springs.max must not be below springs.min"},
         {"  springs: { length: 0.5 m, stiffness: 10 N/m }\n",
-         "18:29: error: unknown key 'stiffness' in lab.springs (valid keys: length, min, max)"},
+         "18:29: error: unknown key 'stiffness' in lab.springs (valid keys: length, min, max, rate)"},
         {"  min_clearance: [3 mm]\n", "18:18: error: "},
     };
     char buf[2048], what[160]; /* diag file[512] + msg[1024] + position */

@@ -1,0 +1,1 @@
+check orderable/bad-rope-diameter.yaml

@@ -1,0 +1,1 @@
+check orderable/parts-rigid-links.yaml

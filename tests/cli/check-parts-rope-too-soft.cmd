@@ -1,0 +1,1 @@
+check orderable/parts-rope-too-soft.yaml
