@@ -570,6 +570,8 @@ static int h_casing(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
     }
     if (yamldoc_walk_obj(y, v, "lab.casing", casing_keys, vc, des, d) < 0)
         return -1;
+    if (pn != NULL && des->lab_casing_od == p.od && des->lab_casing_id == p.id)
+        des->lab_casing_pipe = p;
     if (isnan(des->lab_casing_id))
         return yamldoc_error(y, v, d, "missing key 'id' in lab.casing (or give its pipe)");
     if (!isnan(des->lab_casing_od) && !(des->lab_casing_id < des->lab_casing_od))

@@ -124,6 +124,8 @@ struct design {
     double lab_casing_od, lab_casing_id; /* m, NAN when absent */
     double lab_casing_drift;             /* m, lab.casing.drift (or the catalog's for
                                             lab.casing.pipe); NAN = API drift */
+    struct pipe lab_casing_pipe;         /* lab.casing.pipe when its od and id stand (name ""
+                                            otherwise), for the bill's nominal size and weight */
     double low_side_max; /* fraction of the section length allowed on the low side,
                             lab.low_side_max (DESIGN_DEFAULT_LOW_SIDE_MAX) */
     int nchain_pipes;

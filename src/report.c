@@ -21,6 +21,7 @@
 #include "simcfg.h"
 #include "survey.h"
 #include "trajectory.h"
+#include "units.h"
 
 /* DLS is printed per 30 m (thesis survey tables). */
 #define DLS_LENGTH 30.0
@@ -912,6 +913,82 @@ static void page_circulation(struct page_doc *doc, const struct job *rd)
     table_out(doc, t);
 }
 
+/* OD as the trade writes it in inches (0.1397 m -> "5-1/2"), or "" when it is not a
+   whole number of sixteenths. */
+static const char *inch_size(char *buf, size_t n, double od)
+{
+    double in = units_from_si(od, "in"), whole = floor(in), six = (in - whole) * 16;
+    int num = (int)lround(six), den = 16;
+
+    buf[0] = '\0';
+    if (!isfinite(in) || fabs(six - num) > 0.01)
+        return buf;
+    while (num > 0 && num % 2 == 0)
+        num /= 2, den /= 2;
+    if (num == 0)
+        snprintf(buf, n, "%.0f", whole);
+    else if (whole > 0)
+        snprintf(buf, n, "%.0f-%d/%d", whole, num, den);
+    else
+        snprintf(buf, n, "%d/%d", num, den);
+    return buf;
+}
+
+/* The casing as people order it: nominal size and weight when it came from the catalog
+   ("5-1/2 in 17.00 ppf (5-1/2 CSG 17.00), ID 4.892 in"), else OD and ID in inches. */
+static void casing_text(const struct design *des, char *buf, size_t n)
+{
+    const struct pipe *p = &des->lab_casing_pipe;
+    char sz[32], od[48];
+    double id = des->lab_casing_id;
+
+    inch_size(sz, sizeof sz, des->lab_casing_od);
+    if (p->name[0] && sz[0] && isfinite(p->nominal_weight))
+        snprintf(buf, n, "%s in %.2f ppf (%s), ID %.3f in (%.1f mm)", sz,
+                 units_from_si(p->nominal_weight, "ppf"), p->name, units_from_si(id, "in"),
+                 id * 1e3);
+    else {
+        if (!isfinite(des->lab_casing_od))
+            snprintf(od, sizeof od, "OD not given");
+        else if (sz[0])
+            snprintf(od, sizeof od, "OD %s in (%.1f mm)", sz, des->lab_casing_od * 1e3);
+        else
+            snprintf(od, sizeof od, "OD %.3f in (%.1f mm)", units_from_si(des->lab_casing_od, "in"),
+                     des->lab_casing_od * 1e3);
+        snprintf(buf, n, "%s, ID %.3f in (%.1f mm)", od, units_from_si(id, "in"), id * 1e3);
+    }
+}
+
+/* Bill rows whose pipes the report names itself: the bent pipe's casing by nominal size, the
+   transition and horizontal pipes with their lengths as the rig layout draws them. */
+static const char *bom_spec(const struct job *rd, const struct check_bom_item *b, char *buf,
+                            size_t n)
+{
+    struct layout_input li;
+    struct layout_geom g = {0};
+    char cas[160];
+    const char *rest;
+
+    casing_text(rd->des, cas, sizeof cas);
+    if (strcmp(b->part, "bent pipe (casing)") == 0) {
+        rest = strstr(b->spec, ", bent ");
+        snprintf(buf, n, "%s%s", cas, rest ? rest : "");
+        return buf;
+    }
+    if (strcmp(b->part, "transition pipe") && strcmp(b->part, "horizontal pipe (optional)"))
+        return b->spec;
+    report_layout(rd, &li);
+    if (layout_geom_build(&g, &li) != 0)
+        return b->spec;
+    if (b->part[0] == 't')
+        snprintf(buf, n, "%.2f m long, radius %.2f m (as drawn), %s; %s", g.lt, g.rt,
+                 strncmp(b->spec, "casing as above, ", 17) == 0 ? b->spec + 17 : b->spec, cas);
+    else
+        snprintf(buf, n, "%.2f m long, %s", LAYOUT_HPIPE_LEN, b->spec);
+    layout_geom_free(&g);
+    return buf;
+}
+
 /* 6. Checks of the recommended pair, its similarity table and the bill of materials. */
 static void page_checks(struct page_doc *doc, const struct job *rd)
 {
@@ -921,7 +998,7 @@ static void page_checks(struct page_doc *doc, const struct job *rd)
     struct page_table *t;
     size_t i;
     int k;
-    char buf[64];
+    char buf[64], spec[CHECK_TEXT_MAX + 160];
 
     section(doc, "Checks, similarity and bill of materials");
     if (ck == NULL)
@@ -987,7 +1064,7 @@ static void page_checks(struct page_doc *doc, const struct job *rd)
         page_table_add(t, b->part);
         tnum(t, b->quantity, b->quantity == floor(b->quantity) ? 0 : 2);
         page_table_add(t, b->unit);
-        page_table_add(t, b->spec);
+        page_table_add(t, bom_spec(rd, b, spec, sizeof spec));
     }
     table_out(doc, t);
     if (rd->circulation)
@@ -1057,10 +1134,15 @@ static void page_simulation(struct page_doc *doc, const struct job *rd)
     section(doc, "Dynamic simulation");
     textf(doc, PAGE_BODY_PT,
           "Mass-spring chain (thesis ch. 5.2.2, eqs. 65-72) pulled by the travelling block: "
-          "static HKL %.2f N, peak %.2f N at %.2f s, %.2f N at the end; block travel %.2f mm. "
-          "%zu simulated blocks, numbered deepest = 1 as in the block table%s.",
-          s->hkl_static, s->hkl_peak, s->t_peak, s->hkl_end, s->bpos_travel * 1e3, s->n_blocks,
-          lab ? "; the deepest simulated block is the counterweight on the lower wireline" : "");
+          "static HKL %.2f N, peak %.2f N at %.2f s, %.2f N at the end; block travel %.2f mm.",
+          s->hkl_static, s->hkl_peak, s->t_peak, s->hkl_end, s->bpos_travel * 1e3);
+    if (lab)
+        textf(doc, PAGE_BODY_PT,
+              "%zu simulated masses: the counterweight on the lower wireline and the %zu chain "
+              "blocks, numbered deepest = 1 as in the block table.",
+              s->n_blocks, s->n_blocks - 1);
+    else
+        textf(doc, PAGE_BODY_PT, "%zu simulated blocks, numbered deepest = 1.", s->n_blocks);
     hkl = malloc(s->n_out * sizeof *hkl);
     if (hkl == NULL)
         return;
