@@ -163,6 +163,9 @@ tests_unit_test_fit_LDADD = $(BENDRIG_LIBS)
 UNIT_TESTS += tests/unit/test-rig
 tests_unit_test_rig_SOURCES = tests/unit/test-rig.c tests/unit/testlib.h
 tests_unit_test_rig_LDADD = $(BENDRIG_LIBS)
+UNIT_TESTS += tests/unit/test-verify
+tests_unit_test_verify_SOURCES = tests/unit/test-verify.c tests/unit/testlib.h
+tests_unit_test_verify_LDADD = $(BENDRIG_LIBS)
 # -- rendering tests
 UNIT_TESTS += tests/unit/test-plot tests/unit/test-page
 tests_unit_test_plot_SOURCES = tests/unit/test-plot.c tests/unit/testlib.h
@@ -346,7 +349,8 @@ bench-survey: tests/bench/bench-survey$(EXEEXT) bendrig$(EXEEXT)
 
 # -- similitude
 libbendrig_a_SOURCES += src/rig.c src/rig.h
-EXTRA_DIST += tests/unit/c47-lab-static.py
+libbendrig_a_SOURCES += src/verify.c src/verify.h src/cmd-verify.c
+EXTRA_DIST += tests/unit/c47-lab-static.py tests/unit/c47-verify-static.py
 
 # -- robust (issue 17)
 libbendrig_a_SOURCES += src/infile.c src/infile.h src/simcost.c src/simcost.h

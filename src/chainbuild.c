@@ -134,8 +134,7 @@ static struct chain_block *field_blocks(const struct well *w, double joint, int 
     return b;
 }
 
-/* The lab chain of the sized pair lab as blocks, deepest first; *n gets the count. */
-static struct chain_block *lab_blocks(const struct chainbuild_pair *lab, size_t *n, struct diag *d)
+struct chain_block *chainbuild_lab_blocks(const struct chainbuild_pair *lab, size_t *n, struct diag *d)
 {
     const struct scale_result *r = lab->size;
     const struct scale_chain *ch = &r->cand[lab->cand].chain[lab->chain];
@@ -194,7 +193,7 @@ int chainbuild_from_design(const struct design *des, const struct sim_config *si
     if (lab && (lab_pair == NULL || lab_pair->size == NULL))
         return diag_set(d, EXIT_BAD_INPUT, des->path, 0, 0, "a lab chain needs the sizing");
     if (lab) {
-        blocks = lab_blocks(lab_pair, &n, d);
+        blocks = chainbuild_lab_blocks(lab_pair, &n, d);
     } else {
         if (isnan(joint))
             joint = sim->joint_length;

@@ -33,4 +33,13 @@ int chainbuild_from_design(const struct design *des, const struct sim_config *si
                            double joint, const struct chainbuild_pair *lab, struct chain **out,
                            struct diag *d);
 
+/*
+ * The lab chain of the sized pair lab as blocks, deepest first (the
+ * counterweight, then the rigid blocks with the springs and wires above
+ * them); *n gets the count.  Returns a new array (caller frees), or NULL
+ * with d set.
+ */
+struct chain_block *chainbuild_lab_blocks(const struct chainbuild_pair *lab, size_t *n,
+                                          struct diag *d);
+
 #endif

@@ -211,6 +211,12 @@ int drag_write(FILE *fp, const struct design *des, const struct job_drag *jd, en
 int simulate_write(FILE *fp, const struct chain_result *r, int blocks, enum out_format f,
                    enum unit_system u);
 
+struct job;
+/* The verification of the job's pair under each law it ran (cmd-verify.c): text or JSON lines. */
+int verify_write(FILE *fp, const struct job *j, int json);
+/* hkl.csv of the main job: field time and HKL, per law the lab time, HKL and HKL x f. */
+int verify_write_hkl(FILE *fp, const struct job *j);
+
 /* Option keys for command-specific long options start here. */
 #define CMD_OPT_BASE 256
 

@@ -57,6 +57,12 @@ void job_free(struct job *j)
     }
     free(j->meas);
     fit_result_free(j->fit);
+    chain_result_free(j->verify_field);
+    for (m = 0; m < SCALE_LAW_COUNT; m++) {
+        scale_result_free(j->verify_size[m]);
+        verify_result_free(&j->verify[m]);
+    }
+    verify_result_free(&j->verify_trolley);
     design_free(j->des);
     memset(j, 0, sizeof *j);
 }
@@ -456,9 +462,84 @@ static int run_compare(struct job *j, struct diag *d)
     return rc;
 }
 
+/* Field string below the section (m): the design's `below` sections, else the survey's. */
+static double length_below(const struct design *des)
+{
+    double len = 0;
+    int i;
+
+    for (i = 0; i < des->nbelow; i++)
+        len += des->below[i].length;
+    if (des->nbelow == 0 && des->below_from_survey && des->traj != NULL && des->traj->n > 0)
+        len = des->traj->md[des->traj->n - 1] - des->section_to;
+    return len > 0 ? len : 0;
+}
+
+const struct scale_result *job_size_law(const struct job *j, enum scale_law law)
+{
+    if (j->size != NULL && j->size->law == law)
+        return j->size;
+    return (unsigned)law < SCALE_LAW_COUNT ? j->verify_size[law] : NULL;
+}
+
+/* The sizing under law: the job's, or a new one made with lab.scaling set to law. */
+static int size_under(struct job *j, enum scale_law law, struct diag *d)
+{
+    int keep = j->des->scaling;
+
+    if (job_size_law(j, law) != NULL)
+        return 0;
+    j->des->scaling = (int)law;
+    j->verify_size[law] = scale_design(j->des, j->opts.model, d);
+    j->des->scaling = keep;
+    return j->verify_size[law] == NULL ? -1 : 0;
+}
+
+/* The field string and the chosen pair's rig under each law of opts.verify_laws. */
+static int run_verify(struct job *j, struct diag *d)
+{
+    const struct design *des = j->des;
+    unsigned laws = j->opts.verify_laws ? j->opts.verify_laws : (1u << SCALE_LAW_COUNT) - 1;
+    struct verify_opts vo;
+    int law;
+
+    if (j->size == NULL || j->size->ncand == 0 || j->size->nchain == 0 ||
+        !isfinite(des->trip_distance) || !isfinite(des->trip_velocity))
+        return 0; /* nothing to verify: no pair or no field trip */
+    verify_opts_init(&vo);
+    vo.length_above = des->section_from; /* the string above reaches the surface (scale.h) */
+    vo.length_below = length_below(des);
+    vo.seed = j->opts.seed;
+    vo.trolley = j->opts.verify_trolley;
+    vo.contact = !j->opts.verify_no_contact;
+    if (des->sim != NULL) { /* the simulation block's friction law and joints */
+        vo.friction = &des->sim->run.friction;
+        vo.joint = des->sim->joint_length;
+    }
+    for (law = 0; law < SCALE_LAW_COUNT; law++) {
+        if (!(laws & (1u << law)))
+            continue;
+        if (size_under(j, (enum scale_law)law, d) < 0 ||
+            verify_run(job_size_law(j, (enum scale_law)law), (size_t)j->cand, (size_t)j->chain,
+                       &vo, &j->verify_field, &j->verify[law], d) < 0)
+            return -1;
+        j->verified |= 1u << law;
+    }
+    /* what the rig would read with the field's inertia at its lower end */
+    if ((j->verified & (1u << SCALE_LAW_FROUDE)) && !vo.trolley) {
+        vo.trolley = 1;
+        if (verify_run(job_size_law(j, SCALE_LAW_FROUDE), (size_t)j->cand, (size_t)j->chain, &vo,
+                       &j->verify_field, &j->verify_trolley, d) < 0)
+            return -1;
+    }
+    return 0;
+}
+
 /* The steps implied by steps (each with what it needs), for design des. */
 static unsigned closure(const struct job *j, unsigned steps)
 {
+    if (steps & JOB_VERIFY)
+        steps |= JOB_CHECK;
     if (steps & JOB_COMPARE)
         steps |= JOB_SIMULATE;
     if ((steps & JOB_SIMULATE) && job_needs_sizing_for_sim(j))
@@ -468,7 +549,8 @@ static unsigned closure(const struct job *j, unsigned steps)
     if (steps & (JOB_CHECK | JOB_PROFILE))
         steps |= JOB_SIZE;
     if (j->des->survey == NULL) /* a simulation-only file: nothing to size */
-        steps &= ~(unsigned)(JOB_SIZE | JOB_CHECK | JOB_PROFILE | JOB_DRAG | JOB_DRAG_CASES);
+        steps &= ~(unsigned)(JOB_SIZE | JOB_CHECK | JOB_PROFILE | JOB_DRAG | JOB_DRAG_CASES |
+                              JOB_VERIFY);
     return steps & ~j->done;
 }
 
@@ -528,6 +610,15 @@ int job_run(struct job *j, unsigned steps, struct diag *d)
         if (run_compare(j, d) < 0)
             return -1;
         j->done |= JOB_COMPARE;
+    }
+    if (todo & JOB_VERIFY) {
+        /* a run that fails is told (verify_diag), not fatal to the other outputs */
+        diag_clear(&j->verify_diag);
+        if (run_verify(j, &j->verify_diag) < 0) {
+            j->verify_failed = 1;
+            j->verified = 0;
+        }
+        j->done |= JOB_VERIFY;
     }
     return 0;
 }

@@ -33,6 +33,7 @@
 #include "rig.h"
 #include "scale.h"
 #include "units.h"
+#include "verify.h"
 
 struct chain;
 struct chain_result;
@@ -53,7 +54,8 @@ enum job_step {
     JOB_DRAG = 1 << 3,     /* every drag model for every candidate; JOB_CHECK */
     JOB_SIMULATE = 1 << 4, /* the simulation block's chain and run; JOB_CHECK for chain: lab */
     JOB_COMPARE = 1 << 5,  /* rig logs against the simulation, and the fit; JOB_SIMULATE */
-    JOB_ALL = (1 << 6) - 1,
+    JOB_VERIFY = 1 << 6,   /* the field string and the rig under opts.verify_laws; JOB_CHECK */
+    JOB_ALL = (1 << 7) - 1,
     /* -- issue 16 (broom): outside JOB_ALL, only `drag` asks for it */
     JOB_DRAG_CASES = 1 << 12 /* opts.drag's cases (any pipe, model, op), needs nothing else */
 };
@@ -101,6 +103,11 @@ struct job_opts {
     int full_design;          /* 1: the file must be a full design (design_load's messages) */
     /* -- issue 16: --set overrides, applied to the document before loading */
     struct job_drag_req drag; /* JOB_DRAG_CASES (broom) */
+    /* -- similitude (issue 12): bendrig verify */
+    unsigned verify_laws;     /* 1 << enum scale_law for each law to verify; 0 = every law */
+    unsigned long seed;       /* stochastic friction seed of the verify runs (0 = the design's) */
+    int verify_trolley;       /* 1: the rig's counterweight as a trolley (verify.h) */
+    int verify_no_contact;    /* 1: the springs and wires without contact (verify.h) */
 };
 
 /* Per-station forces of one drag model along the chosen field pipe's path. */
@@ -148,6 +155,16 @@ struct job {
     char date[32];            /* YYYY-MM-DD of the document date */
     char source[256];         /* "survey FILE, section MD a to b m" */
     /* -- similitude (issue 12): rig model, verification runs (thesis, froude) */
+    struct chain_result *verify_field;               /* owned: the field run, NULL = none */
+    struct scale_result *verify_size[SCALE_LAW_COUNT]; /* owned: the sizing under each other
+                                                          law (NULL for the design's: j->size) */
+    struct verify_result verify[SCALE_LAW_COUNT];    /* per law; n = 0 when not run */
+    unsigned verified;                               /* 1 << law for each law in verify[] */
+    struct verify_result verify_trolley; /* froude with the counterweight as a trolley (what
+                                            the designed rig lacks); n = 0 when not run */
+    int verify_failed;                   /* 1: a verify run failed (why in verify_diag); the
+                                            other outputs do not depend on it */
+    struct diag verify_diag;
     /* -- orderable (issue 13): inverse solve */
     struct rig_parts parts; /* item 6: the chosen pair's wires, their in-series springs and the
                                mouth sheave (wrap, load) for the writers (JOB_CHECK) */
@@ -200,6 +217,8 @@ int job_drag_case_run(const struct design *des, const struct pipe *pipe, enum dr
                       const struct job_drag_req *rq, struct job_drag_case *c, struct diag *d);
 /* Free what c owns. */
 void job_drag_case_free(struct job_drag_case *c);
+/* The sizing under law (the job's own, or the one JOB_VERIFY made); NULL when not made. */
+const struct scale_result *job_size_law(const struct job *j, enum scale_law law);
 
 /* Free what j owns; safe on a zeroed struct. */
 void job_free(struct job *j);

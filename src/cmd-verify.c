@@ -1,0 +1,332 @@
+/*
+ * bendrig verify DESIGN [--pair FIELD,CHAIN] [--scaling thesis|froude]
+ * [--format text|json] [--seed N]: does the rig reproduce the field?  Runs
+ * the field string through the section (one block per joint, the string
+ * below lumped) over the field trip and the designed rig over the lab trip
+ * of each similarity law, scales the lab back (force x f, time x the law's
+ * time factor) and prints the fidelity: static, peak and end HKL, their
+ * errors, the ratio of the dynamic rises, the RMS difference of the curves
+ * and the deepest block's travel / trip (verify.h).  Also the hkl.csv
+ * writer of the main job.
+ */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "angle.h"
+#include "cmd.h"
+#include "design.h"
+#include "job.h"
+#include "out.h"
+#include "verify.h"
+
+extern const struct cmd_entry cmd_verify_entry;
+
+enum { OPT_PAIR = CMD_OPT_BASE, OPT_SCALING, OPT_FORMAT, OPT_SEED, OPT_TROLLEY, OPT_NO_CONTACT };
+
+struct verify_cmd_opts {
+    struct job_pair_sel pair;
+    unsigned laws; /* 0 = both */
+    int json;
+    unsigned long seed;
+    int trolley, no_contact;
+};
+
+/* Parse --pair FIELD,CHAIN into sel; 0, or -1 after a usage error for e. */
+static int pair_arg(const struct cmd_entry *e, const char *arg, struct job_pair_sel *sel)
+{
+    const char *comma = strchr(arg, ',');
+    size_t nf = comma ? (size_t)(comma - arg) : 0;
+
+    if (comma == NULL || nf == 0 || comma[1] == '\0' || strchr(comma + 1, ',') != NULL) {
+        cmd_usage_error(e, "--pair must be FIELD,CHAIN (two pipe names), got '%s'", arg);
+        return -1;
+    }
+    if (nf >= sizeof sel->field || strlen(comma + 1) >= sizeof sel->chain) {
+        cmd_usage_error(e, "--pair: a pipe name is longer than %d characters",
+                        (int)sizeof sel->field - 1);
+        return -1;
+    }
+    sel->rule = JOB_PAIR_NAMED;
+    snprintf(sel->field, sizeof sel->field, "%.*s", (int)nf, arg);
+    snprintf(sel->chain, sizeof sel->chain, "%s", comma + 1);
+    return 0;
+}
+
+/* Handle verify's own options. */
+static int opt_fn(int key, const char *arg, void *ctx)
+{
+    const struct cmd_entry *e = &cmd_verify_entry;
+    struct verify_cmd_opts *o = ctx;
+    char *end;
+    int i;
+
+    switch (key) {
+    case OPT_PAIR:
+        return pair_arg(e, arg, &o->pair);
+    case OPT_SCALING:
+        for (i = 0; scale_law_names[i] != NULL; i++)
+            if (strcmp(arg, scale_law_names[i]) == 0) {
+                o->laws = 1u << i;
+                return 0;
+            }
+        cmd_usage_error(e, "--scaling must be thesis or froude, got '%s'", arg);
+        return -1;
+    case OPT_FORMAT:
+        if (strcmp(arg, "text") == 0 || strcmp(arg, "json") == 0) {
+            o->json = arg[0] == 'j';
+            return 0;
+        }
+        cmd_usage_error(e, "--format must be text or json, got '%s'", arg);
+        return -1;
+    case OPT_TROLLEY:
+        o->trolley = 1;
+        return 0;
+    case OPT_NO_CONTACT:
+        o->no_contact = 1;
+        return 0;
+    case OPT_SEED:
+        o->seed = strtoul(arg, &end, 10);
+        if (arg[0] < '0' || arg[0] > '9' || *end != '\0' || o->seed == 0) {
+            cmd_usage_error(e, "--seed must be a positive integer, got '%s'", arg);
+            return -1;
+        }
+        return 0;
+    }
+    return -1;
+}
+
+/* One {hkl_static, hkl_peak, hkl_end} object. */
+static void json_hkl(struct json *js, const char *key, const struct verify_hkl *h)
+{
+    json_key(js, key);
+    json_obj_begin(js);
+    json_kv_num(js, "hkl_static", h->hkl_static);
+    json_kv_num(js, "hkl_peak", h->hkl_peak);
+    json_kv_num(js, "hkl_end", h->hkl_end);
+    json_obj_end(js);
+}
+
+/* One law's fidelity as one JSON object on its own line. */
+static void write_json(FILE *fp, const struct verify_result *v)
+{
+    struct json js;
+
+    json_init(&js, fp);
+    json_obj_begin(&js);
+    json_kv_str(&js, "scaling", scale_law_names[v->law]);
+    json_kv_num(&js, "factor", v->factor);
+    json_kv_num(&js, "time_factor", v->time_factor);
+    json_hkl(&js, "field", &v->field);
+    json_hkl(&js, "lab", &v->lab);
+    json_hkl(&js, "lab_scaled", &v->lab_scaled);
+    json_key(&js, "error");
+    json_obj_begin(&js);
+    json_kv_num(&js, "static", v->error.hkl_static);
+    json_kv_num(&js, "peak", v->error.peak);
+    json_kv_num(&js, "end", v->error.end);
+    json_kv_num(&js, "rms", v->error.rms);
+    json_obj_end(&js);
+    json_kv_num(&js, "rise_ratio", v->rise_ratio);
+    json_obj_end(&js); /* ends the line at depth 0 */
+}
+
+/* One row of the text table: field, lab, lab x f, error. */
+static void row(FILE *fp, const char *what, double field, double lab, double scaled, double err)
+{
+    fprintf(fp, "  %-8s %12.2f %10.2f %12.2f %+9.3f\n", what, field, lab, scaled, 100 * err);
+}
+
+static void cw_line(FILE *fp, const char *what, const struct verify_result *v);
+
+/* One law's fidelity as text. */
+static void write_text(FILE *fp, const struct verify_result *v)
+{
+    fprintf(fp, "\n%s scaling: factor %.4g, lab time x %.4g; lab trip at %.6g m/s over %.4g s, "
+                "springs %.6g N/m%s\n",
+            scale_law_names[v->law], v->factor, v->time_factor, v->lab_velocity,
+            v->lab_duration, v->lab_spring, v->rigid_links ? " (near-rigid links)" : "");
+    fprintf(fp, "  %-8s %12s %10s %12s %9s\n", "HKL", "field [N]", "lab [N]", "lab x f [N]",
+            "error [%]");
+    row(fp, "static", v->field.hkl_static, v->lab.hkl_static, v->lab_scaled.hkl_static,
+        v->error.hkl_static);
+    row(fp, "peak", v->field.hkl_peak, v->lab.hkl_peak, v->lab_scaled.hkl_peak, v->error.peak);
+    row(fp, "end", v->field.hkl_end, v->lab.hkl_end, v->lab_scaled.hkl_end, v->error.end);
+    fprintf(fp, "  rise (peak - static): field %.2f N, lab x f %.2f N, ratio %.4g (%+.1f %% from 1)\n",
+            v->rise_field, v->rise_lab, v->rise_ratio, 100 * (v->rise_ratio - 1));
+    fprintf(fp, "  RMS difference over the trip: %.2f N (%.3f %% of the field static HKL)\n",
+            v->rms_force, 100 * v->error.rms);
+    fprintf(fp, "  deepest block's travel / trip: field %.4f, lab %.4f\n", v->travel_field,
+            v->travel_lab);
+    cw_line(fp, "counterweight", v);
+}
+
+/* The counterweight block of v: hanging, or a trolley's mass and incline. */
+static void cw_line(FILE *fp, const char *what, const struct verify_result *v)
+{
+    if (v->cw_incl > 0)
+        fprintf(fp, "  %s: trolley of %.1f kg on an incline %.1f deg from the vertical\n", what,
+                v->cw_mass, v->cw_incl * ANGLE_DEG_PER_RAD);
+    else
+        fprintf(fp, "  %s: %.1f kg hanging\n", what, v->cw_mass);
+}
+
+/* The froude rig with the field's inertia at its lower end: what the designed one lacks. */
+static void write_trolley(FILE *fp, const struct verify_result *v)
+{
+    fprintf(fp, "\nfroude with the counterweight as a trolley (the string below's mass / f):\n");
+    cw_line(fp, "counterweight", v);
+    fprintf(fp, "  static %+.3f %%, peak %+.3f %%, end %+.3f %%, rise ratio %.4g, RMS %.3f %%\n",
+            100 * v->error.hkl_static, 100 * v->error.peak, 100 * v->error.end, v->rise_ratio,
+            100 * v->error.rms);
+}
+
+int verify_write(FILE *fp, const struct job *j, int json)
+{
+    const struct scale_result *r = j->size;
+    int law;
+
+    if (!json) {
+        fprintf(fp, "%s: %s field pipe, %s chain\n", j->des->name[0] ? j->des->name : j->des->path,
+                r->cand[j->cand].pipe.name, r->chain_pipe[j->chain].name);
+        for (law = 0; law < SCALE_LAW_COUNT; law++)
+            if (j->verified & (1u << law)) {
+                fprintf(fp, "field: %zu blocks (joints and the string below lumped), trip %.4g m "
+                            "at %.4g m/s\n",
+                        j->verify[law].field_blocks, r->field_trip_distance,
+                        r->field_trip_velocity);
+                break;
+            }
+    }
+    for (law = 0; law < SCALE_LAW_COUNT; law++)
+        if (j->verified & (1u << law)) {
+            if (json)
+                write_json(fp, &j->verify[law]);
+            else
+                write_text(fp, &j->verify[law]);
+        }
+    if (!json && j->verify_trolley.n > 0)
+        write_trolley(fp, &j->verify_trolley);
+    return ferror(fp) ? -1 : 0;
+}
+
+int verify_write_hkl(FILE *fp, const struct job *j)
+{
+    const struct verify_result *v = NULL;
+    int law;
+    size_t i, n = SIZE_MAX;
+
+    /* one table: the field time and HKL, then per law the lab's time, HKL and HKL x f */
+    fputs("time [s],field hkl [N]", fp);
+    for (law = 0; law < SCALE_LAW_COUNT; law++)
+        if (j->verified & (1u << law)) {
+            v = &j->verify[law];
+            n = v->n < n ? v->n : n;
+            fprintf(fp, ",%s lab time [s],%s lab hkl [N],%s lab hkl scaled [N]",
+                    scale_law_names[law], scale_law_names[law], scale_law_names[law]);
+        }
+    fputc('\n', fp);
+    if (v == NULL)
+        return ferror(fp) ? -1 : 0;
+    for (i = 0; i < n; i++) {
+        fprintf(fp, "%.6g,%.9g", v->time[i], v->hkl_field[i]);
+        for (law = 0; law < SCALE_LAW_COUNT; law++)
+            if (j->verified & (1u << law)) {
+                const struct verify_result *w = &j->verify[law];
+                fprintf(fp, ",%.6g,%.9g,%.9g", w->time[i] / w->time_factor, w->hkl_lab[i],
+                        w->hkl_scaled[i]);
+            }
+        fputc('\n', fp);
+    }
+    return ferror(fp) ? -1 : 0;
+}
+
+/* Load the design, run the verification, print it. */
+static int run(const struct cmd_call *call)
+{
+    const struct verify_cmd_opts *vo = call->ctx;
+    struct job_opts jo;
+    struct job j = {0};
+    struct out out;
+    struct diag d;
+    int rc;
+
+    diag_clear(&d);
+    job_opts_init(&jo);
+    jo.full_design = 1;
+    jo.pair = vo->pair;
+    jo.verify_laws = vo->laws;
+    jo.seed = vo->seed;
+    jo.verify_trolley = vo->trolley;
+    jo.verify_no_contact = vo->no_contact;
+    if (job_load(&j, call->args[0], &jo, &d) < 0 || job_run(&j, JOB_VERIFY, &d) < 0) {
+        rc = cmd_fail(&d);
+        goto done;
+    }
+    if (j.verify_failed) {
+        rc = cmd_fail(&j.verify_diag);
+        goto done;
+    }
+    if (j.verified == 0) {
+        diag_set(&d, EXIT_BAD_INPUT, j.des->path, 0, 0,
+                 "nothing to verify: the design needs field.trip (distance and velocity) and a "
+                 "(field pipe, chain pipe) pair");
+        rc = cmd_fail(&d);
+        goto done;
+    }
+    if (out_open(&out, call->opts.output, &d) < 0) {
+        rc = cmd_fail(&d);
+        goto done;
+    }
+    rc = cmd_out_finish(&out, verify_write(out.fp, &j, vo->json), NULL, "cannot write", &d);
+done:
+    job_free(&j);
+    return rc;
+}
+
+static const struct verify_cmd_opts verify_default = {{JOB_PAIR_RECOMMENDED, "", ""}, 0, 0, 0, 0, 0};
+
+static const struct option verify_longopts[] = {
+    {"pair", required_argument, NULL, OPT_PAIR},
+    {"scaling", required_argument, NULL, OPT_SCALING},
+    {"format", required_argument, NULL, OPT_FORMAT},
+    {"seed", required_argument, NULL, OPT_SEED},
+    {"trolley", no_argument, NULL, OPT_TROLLEY},
+    {"no-contact", no_argument, NULL, OPT_NO_CONTACT},
+    {NULL, 0, NULL, 0},
+};
+
+const struct cmd_entry cmd_verify_entry = {
+    .name = "verify",
+    .summary = "does the rig reproduce the field? field string and rig, scaled back",
+    .usage = "DESIGN [--pair FIELD,CHAIN] [--scaling thesis|froude] [--format text|json] "
+             "[--seed N] [--trolley] [--no-contact] [-o FILE]",
+    .help = "Simulates the field string through the section (one block per joint, the\n"
+            "string below lumped) over the field trip and the designed rig over the lab\n"
+            "trip of each similarity law, scales the lab back (force x f, time x the law's\n"
+            "time factor) and prints static, peak and end HKL of both, their errors, the\n"
+            "ratio of the dynamic rises (peak - static), the RMS difference over the trip\n"
+            "and the deepest block's travel / trip.\n\n"
+            "options:\n"
+            "  --pair FIELD,CHAIN  the (field pipe, chain pipe) pair (default: recommended)\n"
+            "  --scaling LAW       thesis or froude (default: both, one after the other;\n"
+            "                      JSON: one object per line)\n"
+            "  --format text|json  how to print (default text)\n"
+            "  --seed N            seed of the stochastic friction term (default: the\n"
+            "                      design's)\n"
+            "  --trolley           the counterweight as a trolley on a frictionless incline\n"
+            "                      carrying the string below's mass / f (same force)\n"
+            "  --no-contact        springs and wires without contact with the casing (the\n"
+            "                      bare chain model)\n",
+    .min_args = 1,
+    .max_args = 1,
+    .longopts = verify_longopts,
+    .opt = opt_fn,
+    .ctx_size = sizeof(struct verify_cmd_opts),
+    .ctx_default = &verify_default,
+    .common = CMD_OUTPUT,
+    .format = OUT_TABLE,
+    .run = run,
+};

@@ -1,0 +1,332 @@
+/* Does the rig reproduce the field? The field and lab runs and their comparison (see verify.h). */
+#include "verify.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "chainbuild.h"
+#include "simcfg.h"
+
+void verify_opts_init(struct verify_opts *o)
+{
+    memset(o, 0, sizeof *o);
+    o->joint = SIMCFG_DEFAULT_JOINT;
+    o->friction = NULL;
+    o->damping = 0;
+    o->seed = 0;
+    o->stepper = CHAIN_STEPPER_IMPLICIT;
+    o->contact = 1;
+}
+
+void verify_result_free(struct verify_result *r)
+{
+    free(r->time);
+    free(r->hkl_field);
+    free(r->hkl_lab);
+    free(r->hkl_scaled);
+    r->time = r->hkl_field = r->hkl_lab = r->hkl_scaled = NULL;
+    r->n = 0;
+}
+
+void verify_trip(const struct scale_result *r, int lab, struct chain_profile *p, double *t_end)
+{
+    double v = r->field_trip_velocity, D = r->field_trip_distance, ramp = VERIFY_RAMP;
+    double tf = lab ? r->law_f.time : 1, af = lab ? r->law_f.acceleration : 1, end;
+
+    /* a trip shorter than the ramp's distance is all ramp: D = v ramp / 2 */
+    if (D < 0.5 * v * ramp)
+        ramp = 2 * D / v;
+    end = VERIFY_STILL + ramp + (D - 0.5 * v * ramp) / v;
+    memset(p, 0, sizeof *p);
+    p->still_until = VERIFY_STILL / tf;
+    p->accelerate_until = (VERIFY_STILL + ramp) / tf;
+    p->acceleration = v / ramp / af;
+    p->v0 = 0;
+    p->end = end / tf;
+    *t_end = end / tf;
+}
+
+/* The run settings both chains share: friction law (mu of the sizing), stepper, output. */
+static void set_run(struct chain *c, const struct scale_result *r, const struct verify_opts *o,
+                    int lab)
+{
+    double tf = lab ? r->law_f.time : 1;
+
+    if (o->friction != NULL)
+        c->friction = *o->friction;
+    c->friction.mu = r->friction;
+    if (o->seed != 0)
+        c->friction.seed = o->seed;
+    c->stepper = o->stepper;
+    c->rel_tol = VERIFY_REL_TOL;
+    c->abs_tol = VERIFY_ABS_TOL * (lab ? 1 / r->law_f.length : 1);
+    c->output_interval = VERIFY_OUTPUT / tf;
+    c->bpos.kind = CHAIN_BPOS_PROFILE;
+    verify_trip(r, lab, &c->bpos.profile, &c->t_end);
+}
+
+/* E and A of a sized pipe (the sizing's E when the pipe has none, A from od/id when 0). */
+static void pipe_ea(const struct scale_result *r, const struct scale_pipe *p, double *E, double *A)
+{
+    *E = p->youngs_modulus > 0 ? p->youngs_modulus : r->youngs_modulus;
+    *A = p->area > 0 ? p->area : scale_tube_area(p->od, p->id);
+}
+
+/*
+ * The string below as block 0: its mass M, frictionless at the inclination
+ * where Bf M g cos(th) is the sizing's lower force (eq. 60 with mu = 0); a
+ * lower force above the buoyed weight (no such angle) hangs vertical with
+ * the mass that gives it.
+ */
+static void lumped_below(const struct scale_result *r, const struct scale_candidate *c, double len,
+                         double EA, struct chain_block *b)
+{
+    double F = c->field.f.lower, M = c->pipe.mass * len;
+    double W = r->buoyancy_factor * M * r->field_gravity;
+
+    if (F <= W) {
+        b->mass = M;
+        b->incl = acos(F / W);
+    } else {
+        b->mass = F / (r->buoyancy_factor * r->field_gravity);
+        b->incl = 0;
+    }
+    b->dincl = 0;
+    b->spring = EA / len;
+    b->mu = 0;
+}
+
+struct chain *verify_field_chain(const struct scale_result *r, size_t cand,
+                                 const struct verify_opts *o, struct diag *d)
+{
+    const struct scale_candidate *c = &r->cand[cand];
+    double joint = o->joint > 0 ? o->joint : SIMCFG_DEFAULT_JOINT, E, A, len, f = r->factor;
+    double from = 0, to = r->section_length; /* field MD below the section top */
+    int below = o->length_below > 0 && c->field.f.lower > 0;
+    size_t nj = (size_t)fmax(1.0, round(r->section_length / joint)), k, n = nj + (size_t)below;
+    struct chain *ch;
+
+    if (cand >= r->ncand)
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "no field candidate %zu", cand), NULL;
+    if (nj > CHAIN_MAX_BLOCKS)
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                        "a %g m section in %g m joints needs more than %d blocks",
+                        r->section_length, joint, CHAIN_MAX_BLOCKS),
+               NULL;
+    if ((ch = chain_alloc(n)) == NULL)
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory"), NULL;
+    pipe_ea(r, &c->pipe, &E, &A);
+    len = (to - from) / (double)nj;
+    if (below)
+        lumped_below(r, c, o->length_below, E * A, &ch->block[0]);
+    for (k = 0; k < nj; k++) {
+        struct chain_block *b = &ch->block[k + (size_t)below];
+        /* joint k from the bottom, in lab MD of the profile the rig is built on */
+        double bot = (to - (double)k * len) / f, top = (to - (double)(k + 1) * len) / f;
+        b->mass = c->pipe.mass * len;
+        b->incl = scale_profile_mean(r->profile_n, r->profile_md, r->profile_inc, top, bot);
+        b->dincl = scale_profile_inc(r->profile_n, r->profile_md, r->profile_inc, bot) -
+                   scale_profile_inc(r->profile_n, r->profile_md, r->profile_inc, top);
+        /* each joint its own stretch; the top one hangs from the string above */
+        b->spring = k + 1 < nj || !(o->length_above > 0) ? E * A / len : E * A / o->length_above;
+        b->mu = NAN;
+    }
+    for (k = 0; k < n; k++)
+        ch->block[k].damping = o->damping;
+    set_run(ch, r, o, 0);
+    ch->buoyancy = r->buoyancy_factor;
+    ch->gravity = r->field_gravity;
+    return ch;
+}
+
+/*
+ * The springs' and wires' contact: the chain model gives its massless
+ * springs no side force, but in the bent pipe they bear on the casing where
+ * they bend (the rig model, rig.h, counts them).  Each block takes the
+ * bend from the middle of the spring below it to the middle of the spring
+ * above (the deepest down to the pipe's lower end, the top one up to its
+ * upper end), so eq. (55)'s bending term sees every degree of the bend.
+ */
+static void fold_contact(const struct scale_result *r, const struct scale_chain *sc,
+                         struct chain *ch)
+{
+    size_t n = r->profile_n;
+    int i, nb = sc->nblock;
+
+    for (i = 0; i < nb && (size_t)i + 1 < ch->n; i++) {
+        const struct scale_block *sb = &sc->block[i]; /* deepest first, lab MD */
+        double lo = i == 0 ? r->lab_length : 0.5 * (sb->bottom + sc->block[i - 1].top);
+        double hi = i + 1 == nb ? 0 : 0.5 * (sb->top + sc->block[i + 1].bottom);
+        ch->block[i + 1].incl = scale_profile_mean(n, r->profile_md, r->profile_inc, hi, lo);
+        ch->block[i + 1].dincl = scale_profile_inc(n, r->profile_md, r->profile_inc, lo) -
+                                 scale_profile_inc(n, r->profile_md, r->profile_inc, hi);
+    }
+}
+
+/*
+ * The counterweight as a trolley on a frictionless incline: the string
+ * below's mass / f at the angle from the vertical where its weight pulls
+ * the designed counterweight's force (m g cos th = F), so the rig's lower
+ * end has the field's inertia (VERIFY_TROLLEY in bendrig-verify(1)).
+ */
+static void trolley(const struct scale_result *r, const struct scale_candidate *c,
+                    double length_below, double g, struct chain_block *b)
+{
+    double M = c->pipe.mass * length_below / r->factor, F = b->mass * g;
+
+    if (!(M * g >= F))
+        return; /* lighter than the force: the hanging weight is all there is */
+    b->mass = M;
+    b->incl = acos(F / (M * g));
+}
+
+struct chain *verify_lab_chain(const struct scale_result *r, size_t cand, size_t chain,
+                               const struct verify_opts *o, struct diag *d)
+{
+    struct chainbuild_pair pair = {r, (long)cand, (long)chain};
+    struct chain_block *b;
+    struct chain *ch;
+    size_t n, k;
+
+    if (cand >= r->ncand || chain >= r->nchain)
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "no pair (%zu, %zu)", cand, chain), NULL;
+    if ((b = chainbuild_lab_blocks(&pair, &n, d)) == NULL)
+        return NULL;
+    if ((ch = chain_alloc(n)) == NULL) {
+        free(b);
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory"), NULL;
+    }
+    memcpy(ch->block, b, n * sizeof *b);
+    free(b);
+    if (o->contact)
+        fold_contact(r, &r->cand[cand].chain[chain], ch);
+    if (o->trolley)
+        trolley(r, &r->cand[cand], o->length_below, r->field_gravity, &ch->block[0]);
+    /* the lab damping under the law: field / damping factor */
+    for (k = 0; k < n; k++)
+        ch->block[k].damping = o->damping / r->law_f.damping;
+    set_run(ch, r, o, 1);
+    ch->buoyancy = 1; /* the lab chain hangs dry */
+    ch->gravity = r->field_gravity;
+    return ch;
+}
+
+struct chain_result *verify_simulate(const struct chain *c, struct diag *d)
+{
+    struct chain_ws *w;
+    struct chain_result *res;
+
+    if (chain_validate(c, d) < 0)
+        return NULL;
+    w = chain_ws_alloc(c->n);
+    res = chain_result_alloc(c);
+    if (w == NULL || res == NULL) {
+        chain_ws_free(w);
+        chain_result_free(res);
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory"), NULL;
+    }
+    if (chain_run(c, w, res, d) < 0) {
+        chain_result_free(res);
+        res = NULL;
+    }
+    chain_ws_free(w);
+    return res;
+}
+
+/* Travel of the deepest block in the bend (block 1 above a lumped / counterweight block). */
+static double deepest_travel(const struct chain_result *res, double trip)
+{
+    size_t k = res->n_blocks > 1 ? 1 : 0;
+
+    return trip > 0 ? res->travel[k] / trip : NAN;
+}
+
+/* The relative error of got against want. */
+static double rel(double got, double want)
+{
+    return want != 0 ? got / want - 1 : NAN;
+}
+
+int verify_compare(const struct scale_result *r, size_t cand, size_t chain,
+                   const struct chain_result *field, const struct chain_result *lab,
+                   struct verify_result *out, struct diag *d)
+{
+    const struct scale_chain *ch = &r->cand[cand].chain[chain];
+    double f = r->factor, sum = 0;
+    size_t n = field->n_out < lab->n_out ? field->n_out : lab->n_out, i;
+
+    memset(out, 0, sizeof *out);
+    if (n == 0)
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "the runs have no common samples");
+    out->time = malloc(n * sizeof *out->time);
+    out->hkl_field = malloc(n * sizeof *out->hkl_field);
+    out->hkl_lab = malloc(n * sizeof *out->hkl_lab);
+    out->hkl_scaled = malloc(n * sizeof *out->hkl_scaled);
+    if (!out->time || !out->hkl_field || !out->hkl_lab || !out->hkl_scaled) {
+        verify_result_free(out);
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+    }
+    out->n = n;
+    out->law = r->law;
+    out->factor = f;
+    out->time_factor = r->law_f.time;
+    for (i = 0; i < n; i++) {
+        out->time[i] = field->time[i];
+        out->hkl_field[i] = field->hkl[i];
+        out->hkl_lab[i] = lab->hkl[i];
+        out->hkl_scaled[i] = lab->hkl[i] * f;
+        sum += (out->hkl_scaled[i] - field->hkl[i]) * (out->hkl_scaled[i] - field->hkl[i]);
+    }
+    out->field = (struct verify_hkl){field->hkl_static, field->hkl_peak, field->hkl_end};
+    out->lab = (struct verify_hkl){lab->hkl_static, lab->hkl_peak, lab->hkl_end};
+    out->lab_scaled = (struct verify_hkl){lab->hkl_static * f, lab->hkl_peak * f, lab->hkl_end * f};
+    out->error.hkl_static = rel(out->lab_scaled.hkl_static, out->field.hkl_static);
+    out->error.peak = rel(out->lab_scaled.hkl_peak, out->field.hkl_peak);
+    out->error.end = rel(out->lab_scaled.hkl_end, out->field.hkl_end);
+    out->rms_force = sqrt(sum / (double)n);
+    out->error.rms = out->field.hkl_static != 0 ? out->rms_force / out->field.hkl_static : NAN;
+    out->rise_field = out->field.hkl_peak - out->field.hkl_static;
+    out->rise_lab = out->lab_scaled.hkl_peak - out->lab_scaled.hkl_static;
+    out->rise_ratio = out->rise_field != 0 ? out->rise_lab / out->rise_field : NAN;
+    out->travel_field = deepest_travel(field, r->field_trip_distance);
+    out->travel_lab = deepest_travel(lab, r->trip_distance);
+    out->field_blocks = field->n_blocks;
+    out->lab_blocks = lab->n_blocks;
+    out->lab_velocity = r->trip_velocity;
+    out->lab_duration = r->trip_duration;
+    out->lab_spring = ch->spring_stiffness;
+    out->rigid_links = ch->rigid_links;
+    return 0;
+}
+
+int verify_run(const struct scale_result *r, size_t cand, size_t chain,
+               const struct verify_opts *o, struct chain_result **field_run,
+               struct verify_result *out, struct diag *d)
+{
+    struct chain *c;
+    struct chain_result *lab;
+    int rc;
+
+    if (*field_run == NULL) {
+        if ((c = verify_field_chain(r, cand, o, d)) == NULL)
+            return -1;
+        *field_run = verify_simulate(c, d);
+        chain_free(c);
+        if (*field_run == NULL)
+            return -1;
+    }
+    if ((c = verify_lab_chain(r, cand, chain, o, d)) == NULL)
+        return -1;
+    lab = verify_simulate(c, d);
+    if (lab == NULL) {
+        chain_free(c);
+        return -1;
+    }
+    rc = verify_compare(r, cand, chain, *field_run, lab, out, d);
+    out->cw_mass = c->block[0].mass;
+    out->cw_incl = c->block[0].incl;
+    chain_free(c);
+    chain_result_free(lab);
+    return rc;
+}

@@ -1,0 +1,145 @@
+/*
+ * Does the rig reproduce the field? (issue 12, `bendrig verify`)
+ *
+ * Two dynamic runs of one sized (field candidate, chain pipe) pair and
+ * their comparison:
+ *  - the field string through the section, one block per joint (equal
+ *    joints of about the joint length), on the 2D profile the rig is built
+ *    on; the string below as one lumped block that carries its mass and,
+ *    frictionless at the inclination acos(F_lower / (Bf M g)), gives the
+ *    static lower force of the sizing; the string above as the top spring
+ *    (E A / length above), as the lab's upper wire stands in for it;
+ *  - the designed lab chain (chainbuild_lab_blocks: counterweight, blocks,
+ *    springs, wires) under the sizing's similarity law, over the lab trip
+ *    of the law: the field trip's times / time factor, its velocity /
+ *    velocity factor, its acceleration / acceleration factor; the springs'
+ *    and wires' contact with the casing (which the chain model's massless
+ *    springs lack, and the rig model counts) is given to the blocks: each
+ *    block takes the bend to the middle of the springs beside it, the end
+ *    blocks to the ends of the bent pipe;
+ * then the lab is scaled back (force x f, time x time factor) and compared
+ * sample by sample at the field's output times.
+ *
+ * The trip: still for VERIFY_STILL s, a constant acceleration to the trip
+ * velocity over VERIFY_RAMP s, then the velocity to the trip distance (field
+ * times; the lab's are these / the law's time factor).
+ *
+ * Pure: numbers in, numbers out; nothing here prints or touches files.
+ */
+#ifndef BENDRIG_VERIFY_H
+#define BENDRIG_VERIFY_H
+
+#include <stddef.h>
+
+#include "chain.h"
+#include "diag.h"
+#include "scale.h"
+
+/* Field seconds the travelling block stands still before the trip. */
+#define VERIFY_STILL 2.0
+/* Field seconds of the constant acceleration to the trip velocity. */
+#define VERIFY_RAMP 3.0
+/* Field output interval (s); the lab's is this / the law's time factor. */
+#define VERIFY_OUTPUT 0.1
+
+/* Per-step error tolerances of the runs (relative; m at field scale, the lab's / f): the
+   fidelity figures are percentages, so 1e-6 of the HKL is plenty (chain.h defaults 1e-8). */
+#define VERIFY_REL_TOL 1e-6
+#define VERIFY_ABS_TOL 1e-8
+
+/* What the runs need beyond the sizing. */
+struct verify_opts {
+    double joint;        /* m, field joint length (SIMCFG_DEFAULT_JOINT when <= 0 or NAN) */
+    double length_above; /* m, field string above the section (the top spring) */
+    double length_below; /* m, field string below the section (the lumped block) */
+    const struct chain_friction *friction; /* law and parameters; NULL = resisting, mu of
+                                              the sizing (r->friction) */
+    double damping;          /* N*s/m per field block; the lab's is this / damping factor */
+    unsigned long seed;      /* stochastic friction seed; 0 = the friction's own */
+    enum chain_stepper stepper; /* CHAIN_STEPPER_IMPLICIT unless told */
+    int contact; /* 1 (default): the springs' and wires' bend counted at the blocks */
+    int trolley; /* 1: the counterweight as a trolley with the string below's mass / f */
+};
+
+/* Defaults: 9.1 m joints, resisting friction, no damping, the friction's seed, implicit,
+   contact, the designed (hanging) counterweight. */
+void verify_opts_init(struct verify_opts *o);
+
+/* The trip (block motion) of the field run, or of the lab run under r's law when lab. */
+void verify_trip(const struct scale_result *r, int lab, struct chain_profile *p, double *t_end);
+
+/* Static, peak and end of one HKL curve (N). */
+struct verify_hkl {
+    double hkl_static, hkl_peak, hkl_end;
+};
+
+/* One law's comparison of the lab with the field. */
+struct verify_result {
+    enum scale_law law;
+    double factor;      /* f: forces x f back to the field */
+    double time_factor; /* lab times x this back to the field */
+    struct verify_hkl field, lab, lab_scaled;
+    struct {
+        double hkl_static, peak, end; /* lab_scaled / field - 1 */
+        double rms;                   /* RMS(lab_scaled - field) over the trip / field static */
+    } error;
+    double rms_force;              /* N, RMS(lab_scaled - field) over the trip */
+    double rise_field, rise_lab;   /* peak - static, field and lab scaled back (N) */
+    double rise_ratio;             /* rise_lab / rise_field */
+    double travel_field, travel_lab; /* deepest block's travel / trip, field and lab */
+    size_t field_blocks, lab_blocks; /* blocks of each chain (with the lumped / counterweight) */
+    double lab_velocity, lab_duration; /* lab trip velocity (m/s) and duration (s) */
+    double lab_spring;             /* N/m, each inter-block spring of the lab chain */
+    int rigid_links;               /* the sizing calls the springs near-rigid links */
+    double cw_mass, cw_incl;       /* the lab counterweight block: kg, rad from the vertical
+                                      (0 hanging; a trolley's incline) */
+    /* the curves at the field's output times: n samples, owned (verify_result_free) */
+    size_t n;
+    double *time;       /* field time (s) */
+    double *hkl_field;  /* N */
+    double *hkl_lab;    /* N, the lab load cell at time / time_factor */
+    double *hkl_scaled; /* N, hkl_lab x f */
+};
+
+/* Free what r owns (not r); safe on a zeroed struct. */
+void verify_result_free(struct verify_result *r);
+
+/*
+ * The field string of candidate cand of sizing r through the section, as a
+ * chain (caller frees), with its trip set.  Returns NULL with d set.
+ */
+struct chain *verify_field_chain(const struct scale_result *r, size_t cand,
+                                 const struct verify_opts *o, struct diag *d);
+
+/*
+ * The designed lab chain of (cand, chain) of sizing r (r's law decides its
+ * springs and trip), with its trip set.  Returns NULL with d set.
+ */
+struct chain *verify_lab_chain(const struct scale_result *r, size_t cand, size_t chain,
+                               const struct verify_opts *o, struct diag *d);
+
+/*
+ * Run chain c (validated here) into a new result (caller frees).  Returns
+ * NULL with d set.
+ */
+struct chain_result *verify_simulate(const struct chain *c, struct diag *d);
+
+/*
+ * Compare the field run with the lab run of sizing r (its law and factor)
+ * into out (zeroed first; free with verify_result_free).  Returns 0, or -1
+ * with d set (out of memory, runs of no common samples).
+ */
+int verify_compare(const struct scale_result *r, size_t cand, size_t chain,
+                   const struct chain_result *field, const struct chain_result *lab,
+                   struct verify_result *out, struct diag *d);
+
+/*
+ * Everything for one law: build both chains, run them (the field run once
+ * when *field_run is non-NULL on entry, else run and handed back: caller
+ * frees), compare.  Returns 0, or -1 with d set.
+ */
+int verify_run(const struct scale_result *r, size_t cand, size_t chain,
+               const struct verify_opts *o, struct chain_result **field_run,
+               struct verify_result *out, struct diag *d);
+
+#endif

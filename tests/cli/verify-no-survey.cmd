@@ -1,0 +1,1 @@
+verify ../../designs/thesis-chain.yaml
