@@ -31,7 +31,7 @@ struct verify_cmd_opts {
     unsigned laws; /* 0 = both */
     int json;
     unsigned long seed;
-    int trolley, no_contact;
+    int seed_given, trolley, no_contact;
 };
 
 /* Parse --pair FIELD,CHAIN into sel; 0, or -1 after a usage error for e. */
@@ -60,7 +60,6 @@ static int opt_fn(int key, const char *arg, void *ctx)
 {
     const struct cmd_entry *e = &cmd_verify_entry;
     struct verify_cmd_opts *o = ctx;
-    char *end;
     int i;
 
     switch (key) {
@@ -88,12 +87,8 @@ static int opt_fn(int key, const char *arg, void *ctx)
         o->no_contact = 1;
         return 0;
     case OPT_SEED:
-        o->seed = strtoul(arg, &end, 10);
-        if (arg[0] < '0' || arg[0] > '9' || *end != '\0' || o->seed == 0) {
-            cmd_usage_error(e, "--seed must be a positive integer, got '%s'", arg);
-            return -1;
-        }
-        return 0;
+        o->seed_given = 1;
+        return cmd_seed_arg(arg, &o->seed);
     }
     return -1;
 }
@@ -259,6 +254,7 @@ static int run(const struct cmd_call *call)
     jo.pair = vo->pair;
     jo.verify_laws = vo->laws;
     jo.seed = vo->seed;
+    jo.seed_given = vo->seed_given;
     jo.verify_trolley = vo->trolley;
     jo.verify_no_contact = vo->no_contact;
     if (job_load(&j, call->args[0], &jo, &d) < 0 || job_run(&j, JOB_VERIFY, &d) < 0) {
@@ -286,7 +282,7 @@ done:
     return rc;
 }
 
-static const struct verify_cmd_opts verify_default = {{JOB_PAIR_RECOMMENDED, "", ""}, 0, 0, 0, 0, 0};
+static const struct verify_cmd_opts verify_default = {{JOB_PAIR_RECOMMENDED, "", ""}, 0, 0, 0, 0, 0, 0};
 
 static const struct option verify_longopts[] = {
     {"pair", required_argument, NULL, OPT_PAIR},

@@ -510,6 +510,7 @@ static int run_verify(struct job *j, struct diag *d)
     vo.length_above = des->section_from; /* the string above reaches the surface (scale.h) */
     vo.length_below = length_below(des);
     vo.seed = j->opts.seed;
+    vo.seed_given = j->opts.seed_given;
     vo.trolley = j->opts.verify_trolley;
     vo.contact = !j->opts.verify_no_contact;
     if (des->sim != NULL) { /* the simulation block's friction law and joints */

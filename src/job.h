@@ -105,7 +105,8 @@ struct job_opts {
     struct job_drag_req drag; /* JOB_DRAG_CASES (broom) */
     /* -- similitude (issue 12): bendrig verify */
     unsigned verify_laws;     /* 1 << enum scale_law for each law to verify; 0 = every law */
-    unsigned long seed;       /* stochastic friction seed of the verify runs (0 = the design's) */
+    unsigned long seed;       /* stochastic friction seed of the verify runs, when seed_given */
+    int seed_given;           /* 0: the design's seed */
     int verify_trolley;       /* 1: the rig's counterweight as a trolley (verify.h) */
     int verify_no_contact;    /* 1: the springs and wires without contact (verify.h) */
 };

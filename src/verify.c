@@ -14,7 +14,6 @@ void verify_opts_init(struct verify_opts *o)
     o->joint = SIMCFG_DEFAULT_JOINT;
     o->friction = NULL;
     o->damping = 0;
-    o->seed = 0;
     o->stepper = CHAIN_STEPPER_IMPLICIT;
     o->contact = 1;
 }
@@ -56,7 +55,7 @@ static void set_run(struct chain *c, const struct scale_result *r, const struct 
     if (o->friction != NULL)
         c->friction = *o->friction;
     c->friction.mu = r->friction;
-    if (o->seed != 0)
+    if (o->seed_given)
         c->friction.seed = o->seed;
     c->stepper = o->stepper;
     c->rel_tol = VERIFY_REL_TOL;

@@ -55,7 +55,8 @@ struct verify_opts {
     const struct chain_friction *friction; /* law and parameters; NULL = resisting, mu of
                                               the sizing (r->friction) */
     double damping;          /* N*s/m per field block; the lab's is this / damping factor */
-    unsigned long seed;      /* stochastic friction seed; 0 = the friction's own */
+    unsigned long seed;      /* stochastic friction seed, when seed_given */
+    int seed_given;          /* 0: the friction's own seed */
     enum chain_stepper stepper; /* CHAIN_STEPPER_IMPLICIT unless told */
     int contact; /* 1 (default): the springs' and wires' bend counted at the blocks */
     int trolley; /* 1: the counterweight as a trolley with the string below's mass / f */

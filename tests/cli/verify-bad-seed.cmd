@@ -1,1 +1,1 @@
-verify sim/c47-lab.yaml --seed 0
+verify sim/c47-lab.yaml --seed -1
