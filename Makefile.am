@@ -110,6 +110,16 @@ libbendrig_a_SOURCES += \
 AM_CFLAGS += $(EXPAT_CFLAGS)
 BENDRIG_LIBS += $(EXPAT_LIBS)
 # -- end formats
+# -- studies: sweeps, Monte Carlo (issue 16)
+libbendrig_a_SOURCES += \
+	src/sweep.c src/sweep.h \
+	src/mc.c src/mc.h \
+	src/cmd-sweep.c
+## 1000 cases of size + check: `make bench-sweep` (use a non-sanitizer build).
+bench-sweep: bendrig$(EXEEXT)
+	BENDRIG=./bendrig$(EXEEXT) srcdir=$(srcdir) $(SHELL) $(srcdir)/tests/bench/sweep.sh
+.PHONY: bench-sweep
+# -- end studies
 
 bin_PROGRAMS = bendrig
 bendrig_SOURCES = src/main.c

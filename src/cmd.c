@@ -14,6 +14,7 @@
 extern const struct cmd_entry cmd_survey_entry, cmd_flatten_entry, cmd_catalog_entry,
     cmd_drag_entry, cmd_size_entry, cmd_check_entry, cmd_simulate_entry, cmd_fit_entry,
     cmd_layout_entry, cmd_report_entry, cmd_design_entry, cmd_bench_entry, cmd_verify_entry;
+extern const struct cmd_entry cmd_sweep_entry;
 
 const struct cmd_entry *const cmd_table[] = {
     &cmd_design_entry,
@@ -29,6 +30,7 @@ const struct cmd_entry *const cmd_table[] = {
     &cmd_layout_entry,
     &cmd_report_entry,
     &cmd_bench_entry,
+    &cmd_sweep_entry,
     NULL,
 };
 
@@ -391,6 +393,7 @@ int cmd_parse(const struct cmd_entry *e, int argc, char **argv, void *ctx, struc
               int *status)
 {
     struct option all[64];
+    char shortopts[32];
     const char *name;
     unsigned bit;
     int c, npos;
@@ -404,7 +407,8 @@ int cmd_parse(const struct cmd_entry *e, int argc, char **argv, void *ctx, struc
     opterr = 0;
     *status = EXIT_OK;
     /* A leading ':' makes a missing argument ':' rather than '?'. */
-    while ((c = getopt_long(argc, argv, ":o:h", all, NULL)) != -1) {
+    snprintf(shortopts, sizeof shortopts, ":o:h%s", e->shortopts != NULL ? e->shortopts : "");
+    while ((c = getopt_long(argc, argv, shortopts, all, NULL)) != -1) {
         if (c == 'h') {
             cmd_help(e, stdout);
             return -1;

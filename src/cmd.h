@@ -58,6 +58,7 @@ struct cmd_entry {
     const char *help;    /* option lines for `bendrig help NAME` */
     int min_args, max_args;
     const struct option *longopts; /* the command's own options ({0}-terminated), NULL = none */
+    const char *shortopts;         /* its short options for getopt ("j:"), NULL = none */
     cmd_opt_fn opt;                /* called for each of them with ctx */
     size_t ctx_size;               /* size of the command's option struct (0 = none) */
     const void *ctx_default;       /* ctx_size bytes of its defaults; NULL = all zero */

@@ -1029,11 +1029,16 @@ void design_set_overrides(const char *const *sets, size_t n)
 /* Load path and apply the process's overrides to it; 0 or -1 with d set. */
 static int load_with_overrides(struct yamldoc *y, const char *path, struct diag *d)
 {
+    if (yamldoc_load_file(y, path, d) != 0)
+        return -1;
+    return design_apply_overrides(y, d);
+}
+
+int design_apply_overrides(struct yamldoc *y, struct diag *d)
+{
     char origin[64 + DESIGN_OVERRIDE_MAX];
     size_t i;
 
-    if (yamldoc_load_file(y, path, d) != 0)
-        return -1;
     for (i = 0; i < noverrides; i++) {
         snprintf(origin, sizeof origin, "--set %s", overrides[i]);
         if (yamldoc_override(y, overrides[i], origin, d) != 0)

@@ -196,6 +196,13 @@ struct yamldoc;
  */
 struct design *design_from_doc(struct yamldoc *y, const char *path, struct diag *d);
 
+/*
+ * Apply the process's overrides (design_set_overrides) to a document read
+ * by the caller, as design_load() does; for loaders of design_from_doc()
+ * (sweep: the document read once, a copy per case).  0, or -1 with d set.
+ */
+int design_apply_overrides(struct yamldoc *y, struct diag *d);
+
 /* Free a design; NULL is a no-op. */
 void design_free(struct design *des);
 

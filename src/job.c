@@ -67,9 +67,9 @@ void job_free(struct job *j)
     memset(j, 0, sizeof *j);
 }
 
-int job_load(struct job *j, const char *path, const struct job_opts *o, struct diag *d)
+/* Start loading j: its settings from o (NULL = the defaults) and the date. */
+static void job_begin(struct job *j, const struct job_opts *o)
 {
-    const struct design *des;
     time_t t = page_date();
     struct tm tm;
 
@@ -81,7 +81,30 @@ int job_load(struct job *j, const char *path, const struct job_opts *o, struct d
     j->model = (int)j->opts.model;
     gmtime_r(&t, &tm);
     strftime(j->date, sizeof j->date, "%Y-%m-%d", &tm);
+}
+
+static int job_loaded(struct job *j);
+
+int job_load(struct job *j, const char *path, const struct job_opts *o, struct diag *d)
+{
+    job_begin(j, o);
     j->des = j->opts.full_design ? design_load(path, d) : design_load_any(path, d);
+    return job_loaded(j);
+}
+
+int job_load_doc(struct job *j, struct yamldoc *y, const char *path, const struct job_opts *o,
+                 struct diag *d)
+{
+    job_begin(j, o);
+    j->des = design_from_doc(y, path, d);
+    return job_loaded(j);
+}
+
+/* The rest of loading once j->des is set: 0, or -1 when the load failed. */
+static int job_loaded(struct job *j)
+{
+    const struct design *des;
+
     if (j->des == NULL)
         return -1;
     des = j->des;

@@ -187,6 +187,14 @@ void job_opts_init(struct job_opts *o);
  */
 int job_load(struct job *j, const char *path, const struct job_opts *o, struct diag *d);
 
+struct yamldoc;
+/*
+ * As job_load() from a document the caller read (and edited: overrides),
+ * through design_from_doc(); y stays the caller's.  issue 16 (sweep).
+ */
+int job_load_doc(struct job *j, struct yamldoc *y, const char *path, const struct job_opts *o,
+                 struct diag *d);
+
 /*
  * Compute the steps (enum job_step bits, with what they need) not yet
  * done.  A simulation-only file has nothing to size: the sizing steps are

@@ -1,0 +1,453 @@
+/*
+ * bendrig sweep: a study of one design (issue 16).  The cases vary design
+ * keys over a grid (`--vary KEY=A:B:STEP`), the rows of a cases file
+ * (`--cases FILE`) and Monte Carlo draws (`--sample KEY=normal(M,SD)`,
+ * `--samples N`, `--seed S`); each case runs the sizing and the checks of
+ * the main job on the design with the case's overrides, on all cores by
+ * default (-j N).  Prints one JSON object per case, in case order (JSON
+ * lines), a CSV or aligned table, or with --summary the mean, SD and 5/50/95
+ * % quantiles of every numeric output.  Exit 0 when every case ran: a check
+ * that FAILs in a case is data (its "pass" and "checks"), not an error.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cmd.h"
+#include "job.h"
+#include "mc.h"
+#include "sweep.h"
+#include "yamldoc.h"
+
+/* Failing cases whose messages are printed before the count. */
+#define SWEEP_ERRORS_SHOWN 5
+/* Most worker processes. */
+#define SWEEP_MAX_JOBS 256
+
+extern const struct cmd_entry cmd_sweep_entry;
+
+enum { OPT_VARY = CMD_OPT_BASE, OPT_CASES, OPT_SAMPLE, OPT_SAMPLES, OPT_SUMMARY, OPT_VERIFY,
+       OPT_MODEL, OPT_JOBS = 'j' };
+
+struct sweep_cmd {
+    struct sweep *s;      /* the study being built (allocated by run) */
+    struct mc_dist *dist; /* SWEEP_MAX_KEYS distributions for --sample */
+    size_t ndist;
+    const char *vary[SWEEP_MAX_KEYS], *sample[SWEEP_MAX_KEYS], *cases;
+    size_t nvary, nsample;
+    long samples; /* --samples N (0 = not given) */
+    long jobs;    /* -j N (0 = all cores) */
+    int summary;
+    enum drag_model model;
+};
+
+/* A whole number in [lo, hi] for option name; 0, or -1 after a usage error. */
+static int count_arg(const char *name, const char *arg, long lo, long hi, long *v)
+{
+    char *end;
+
+    *v = strtol(arg, &end, 10);
+    if (end == arg || *end != '\0' || *v < lo || *v > hi)
+        return cmd_usage_error(&cmd_sweep_entry, "%s must be a whole number from %ld to %ld, got '%s'",
+                               name, lo, hi, arg),
+               -1;
+    return 0;
+}
+
+/* Keep repeatable option arg in list (n entries so far); 0, or -1 after a usage error. */
+static int keep(const char *name, const char **list, size_t *n, const char *arg)
+{
+    if (*n == SWEEP_MAX_KEYS)
+        return cmd_usage_error(&cmd_sweep_entry, "at most %d %s options", SWEEP_MAX_KEYS, name), -1;
+    list[(*n)++] = arg;
+    return 0;
+}
+
+/* Handle sweep's own options (the study is built in run(), once all are read). */
+static int opt_fn(int key, const char *arg, void *ctx)
+{
+    struct sweep_cmd *o = ctx;
+
+    switch (key) {
+    case OPT_VARY:
+        return keep("--vary", o->vary, &o->nvary, arg);
+    case OPT_SAMPLE:
+        return keep("--sample", o->sample, &o->nsample, arg);
+    case OPT_CASES:
+        if (o->cases != NULL)
+            return cmd_usage_error(&cmd_sweep_entry, "--cases may be given once"), -1;
+        o->cases = arg;
+        return 0;
+    case OPT_SAMPLES:
+        return count_arg("--samples", arg, 1, SWEEP_MAX_CASES, &o->samples);
+    case OPT_JOBS:
+        return count_arg("-j", arg, 1, SWEEP_MAX_JOBS, &o->jobs);
+    case OPT_SUMMARY:
+        o->summary = 1;
+        return 0;
+    case OPT_MODEL:
+        return cmd_model_arg(&cmd_sweep_entry, arg, &o->model);
+    case OPT_VERIFY:
+        cmd_usage_error(&cmd_sweep_entry, "--verify needs the verify command, which this build "
+                                          "does not have yet");
+        return -1;
+    }
+    return -1;
+}
+
+/* Build the study of o into s; 0, or -1 with d set. */
+static int build(struct sweep_cmd *o, struct sweep *s, unsigned long seed, struct diag *d)
+{
+    size_t i;
+
+    if (o->cases != NULL && sweep_add_cases(s, o->cases, d) < 0)
+        return -1;
+    for (i = 0; i < o->nvary; i++)
+        if (sweep_add_vary(s, o->vary[i], d) < 0)
+            return -1;
+    for (i = 0; i < o->nsample; i++) {
+        char key[SWEEP_KEY_MAX], spec[SWEEP_KEY_MAX + 256];
+
+        snprintf(spec, sizeof spec, "--sample %.300s", o->sample[i]);
+        if (mc_parse(o->sample[i], key, sizeof key, &o->dist[i], d) < 0 ||
+            sweep_add_sample(s, key, spec, &o->dist[i], d) < 0)
+            return -1;
+    }
+    if (o->samples > 0 && o->nsample == 0)
+        return diag_set(d, EXIT_USAGE, NULL, 0, 0, "--samples needs a --sample KEY=DISTRIBUTION");
+    return sweep_expand(s, o->nsample > 0 ? (size_t)(o->samples > 0 ? o->samples : 100) : 1, seed,
+                        d);
+}
+
+/* Write value k of case i as JSON: a number when it is one, else its text. */
+static void json_value(struct json *j, const struct sweep *s, size_t i, size_t k)
+{
+    const char *v = s->value[i * s->nkeys + k];
+    char *end;
+
+    strtod(v, &end);
+    if (end != v && *end == '\0' && s->num[i * s->nkeys + k] == s->num[i * s->nkeys + k])
+        json_num(j, s->num[i * s->nkeys + k]);
+    else
+        json_str(j, v);
+}
+
+/* One JSON line per case. */
+static int write_json(FILE *fp, const struct sweep *s, const struct sweep_result *res)
+{
+    struct json j;
+    size_t i, k;
+    int c;
+
+    for (i = 0; i < s->ncases; i++) {
+        const struct sweep_result *r = &res[i];
+
+        json_init(&j, fp);
+        json_obj_begin(&j);
+        json_kv_int(&j, "case", (long)i + 1);
+        json_key(&j, "set");
+        json_obj_begin(&j);
+        for (k = 0; k < s->nkeys; k++) {
+            json_key(&j, s->keys[k].key);
+            json_value(&j, s, i, k);
+        }
+        json_obj_end(&j);
+        json_kv_int(&j, "pairs", r->npairs);
+        json_kv_int(&j, "pass", r->npass);
+        json_kv_bool(&j, "recommended", r->recommended);
+        json_kv_str(&j, "pipe", r->pipe);
+        json_kv_str(&j, "chain", r->chain);
+        json_kv_num(&j, "factor", r->factor);
+        json_kv_num(&j, "counterweight", r->counterweight);
+        json_key(&j, "lab");
+        json_obj_begin(&j);
+        json_kv_num(&j, "lower", r->lower);
+        json_kv_num(&j, "upper", r->upper);
+        json_kv_num(&j, "normal", r->normal);
+        json_obj_end(&j);
+        json_key(&j, "checks");
+        json_obj_begin(&j);
+        for (c = 0; c < r->nchecks; c++)
+            json_kv_str(&j, r->check[c].id, check_status_name(r->check[c].status));
+        json_obj_end(&j);
+        json_obj_end(&j); /* a top-level object ends its line */
+    }
+    return ferror(fp) ? -1 : 0;
+}
+
+/* Format v with 10 significant digits into buf. */
+static const char *num(char *buf, size_t n, double v)
+{
+    snprintf(buf, n, "%.10g", v);
+    return buf;
+}
+
+/* The cases as a CSV or aligned table; the checks are the first case's. */
+static int write_table(FILE *fp, const struct sweep *s, const struct sweep_result *res,
+                       enum out_format f)
+{
+    static const char *const cols[] = {"pass", "recommended", "pipe", "chain", "factor",
+                                       "counterweight", "lab lower", "lab upper", "lab normal"};
+    static const char *const units[] = {NULL, NULL, NULL, NULL, NULL, "kg", "N", "N", "N"};
+    const int nfix = (int)(sizeof cols / sizeof cols[0]), nck = res[0].nchecks;
+    struct table *t = table_alloc(1 + (int)s->nkeys + nfix + nck);
+    char buf[64];
+    size_t i, k;
+    int c, rc;
+
+    if (t == NULL)
+        return -1;
+    table_column(t, 0, "case", NULL, 0);
+    for (k = 0; k < s->nkeys; k++)
+        table_column(t, 1 + (int)k, s->keys[k].key, NULL, 0);
+    for (c = 0; c < nfix; c++)
+        table_column(t, 1 + (int)s->nkeys + c, cols[c], units[c], 0);
+    for (c = 0; c < nck; c++)
+        table_column(t, 1 + (int)s->nkeys + nfix + c, res[0].check[c].id, NULL, 0);
+    for (i = 0; i < s->ncases; i++) {
+        const struct sweep_result *r = &res[i];
+
+        snprintf(buf, sizeof buf, "%zu", i + 1);
+        table_str(t, buf);
+        for (k = 0; k < s->nkeys; k++)
+            table_str(t, s->value[i * s->nkeys + k]);
+        snprintf(buf, sizeof buf, "%d/%d", r->npass, r->npairs);
+        table_str(t, buf);
+        table_str(t, r->recommended ? "yes" : "no");
+        table_str(t, r->pipe);
+        table_str(t, r->chain);
+        table_str(t, num(buf, sizeof buf, r->factor));
+        table_str(t, num(buf, sizeof buf, r->counterweight));
+        table_str(t, num(buf, sizeof buf, r->lower));
+        table_str(t, num(buf, sizeof buf, r->upper));
+        table_str(t, num(buf, sizeof buf, r->normal));
+        for (c = 0; c < nck; c++) {
+            int m;
+            for (m = 0; m < r->nchecks && strcmp(r->check[m].id, res[0].check[c].id) != 0; m++)
+                ;
+            table_str(t, m < r->nchecks ? check_status_name(r->check[m].status) : "");
+        }
+    }
+    rc = table_print(t, fp, f);
+    table_free(t);
+    return rc;
+}
+
+/* Output k of result r (k < SWEEP_NOUT) for the summary. */
+#define SWEEP_NOUT 6
+static double output(const struct sweep_result *r, int k, const char **name)
+{
+    static const char *const names[SWEEP_NOUT] = {"pass", "factor", "counterweight",
+                                                  "lab.lower", "lab.upper", "lab.normal"};
+    const double v[SWEEP_NOUT] = {r->npass, r->factor, r->counterweight,
+                                  r->lower, r->upper,  r->normal};
+
+    *name = names[k];
+    return v[k];
+}
+
+/* Print summary row s of key name (JSON line or table row). */
+static void summary_row(struct json *j, struct table *t, FILE *fp, const char *name,
+                        const struct mc_summary *m)
+{
+    const double v[] = {m->mean, m->sd, m->min, m->q05, m->q50, m->q95, m->max};
+    static const char *const keys[] = {"mean", "sd", "min", "q05", "q50", "q95", "max"};
+    char buf[64];
+    size_t i;
+
+    if (t == NULL) {
+        json_init(j, fp);
+        json_obj_begin(j);
+        json_kv_str(j, "key", name);
+        json_kv_int(j, "n", (long)m->n);
+        for (i = 0; i < sizeof v / sizeof v[0]; i++)
+            json_kv_num(j, keys[i], v[i]);
+        json_obj_end(j);
+        return;
+    }
+    table_str(t, name);
+    snprintf(buf, sizeof buf, "%zu", m->n);
+    table_str(t, buf);
+    for (i = 0; i < sizeof v / sizeof v[0]; i++)
+        table_str(t, num(buf, sizeof buf, v[i]));
+}
+
+/* The summary: every numeric key of the study, then the outputs. */
+static int write_summary(FILE *fp, const struct sweep *s, const struct sweep_result *res,
+                         enum out_format f)
+{
+    static const char *const cols[] = {"key", "n", "mean", "sd", "min", "q05", "q50", "q95", "max"};
+    double *x = malloc((s->ncases > 0 ? s->ncases : 1) * sizeof *x);
+    struct table *t = f == OUT_JSON ? NULL : table_alloc(9);
+    struct mc_summary m;
+    struct json j;
+    const char *name = "";
+    size_t i, k;
+    int c, rc = 0;
+
+    if (x == NULL || (f != OUT_JSON && t == NULL)) {
+        free(x);
+        return -1;
+    }
+    for (c = 0; t != NULL && c < 9; c++)
+        table_column(t, c, cols[c], NULL, 0);
+    for (k = 0; k < s->nkeys; k++) {
+        for (i = 0; i < s->ncases; i++)
+            x[i] = s->num[i * s->nkeys + k];
+        mc_summarize(x, s->ncases, &m);
+        if (m.n > 0)
+            summary_row(&j, t, fp, s->keys[k].key, &m);
+    }
+    for (c = 0; c < SWEEP_NOUT; c++) {
+        for (i = 0; i < s->ncases; i++)
+            x[i] = output(&res[i], c, &name);
+        mc_summarize(x, s->ncases, &m);
+        summary_row(&j, t, fp, name, &m);
+    }
+    if (t != NULL)
+        rc = table_print(t, fp, f);
+    table_free(t);
+    free(x);
+    return rc != 0 || ferror(fp) ? -1 : 0;
+}
+
+/* Print the failures of res (some, then the count); returns the first one's status. */
+static int report_failures(const struct sweep *s, const struct sweep_result *res)
+{
+    size_t i, nbad = 0;
+    int status = EXIT_OK;
+
+    for (i = 0; i < s->ncases; i++) {
+        if (res[i].status == EXIT_OK)
+            continue;
+        if (nbad++ < SWEEP_ERRORS_SHOWN)
+            fputs(res[i].error, stderr);
+        if (status == EXIT_OK)
+            status = res[i].status;
+    }
+    if (nbad > 0)
+        fprintf(stderr, "bendrig: sweep: %zu of %zu cases did not run; nothing written\n", nbad,
+                s->ncases);
+    return status;
+}
+
+/* Run the study on the loaded document base and write it; the exit status. */
+static int run_study(const struct cmd_call *call, struct sweep_cmd *o, struct yamldoc *base,
+                     struct diag *d)
+{
+    const char *path = call->args[0];
+    struct sweep_run_opts ro = {.model = o->model, .jobs = (int)o->jobs};
+    struct sweep_result *res;
+    struct out out;
+    int rc, status;
+
+    if (ro.jobs == 0) {
+        long n = sysconf(_SC_NPROCESSORS_ONLN);
+        ro.jobs = n > 0 ? (int)(n < SWEEP_MAX_JOBS ? n : SWEEP_MAX_JOBS) : 1;
+    }
+    res = calloc(o->s->ncases, sizeof *res);
+    if (res == NULL)
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory"), cmd_fail(d);
+    if (sweep_run(o->s, base, path, &ro, res, d) < 0) {
+        free(res);
+        return cmd_fail(d);
+    }
+    status = report_failures(o->s, res);
+    if (status == EXIT_OK && out_open(&out, call->opts.output, d) != 0)
+        status = cmd_fail(d);
+    if (status == EXIT_OK) {
+        if (o->summary)
+            rc = write_summary(out.fp, o->s, res, call->opts.format);
+        else if (call->opts.format == OUT_JSON)
+            rc = write_json(out.fp, o->s, res);
+        else
+            rc = write_table(out.fp, o->s, res, call->opts.format);
+        status = cmd_out_finish(&out, rc, NULL, "cannot write the results", d);
+    }
+    free(res);
+    return status;
+}
+
+static int run(const struct cmd_call *call)
+{
+    struct sweep_cmd *o = call->ctx;
+    const char *path = call->args[0];
+    struct yamldoc base;
+    struct diag d;
+    int status;
+
+    diag_clear(&d);
+    memset(&base, 0, sizeof base);
+    o->s = malloc(sizeof *o->s);
+    o->dist = calloc(SWEEP_MAX_KEYS, sizeof *o->dist);
+    if (o->s == NULL || o->dist == NULL) {
+        free(o->s);
+        free(o->dist);
+        diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        return cmd_fail(&d);
+    }
+    sweep_init(o->s);
+    if (build(o, o->s, (call->given & CMD_SEED) ? call->opts.seed : 1, &d) < 0)
+        status = d.status == EXIT_USAGE ? cmd_usage_error(&cmd_sweep_entry, "%s%s%s", d.file,
+                                                          d.file[0] ? ": error: " : "", d.msg)
+                                        : cmd_fail(&d);
+    else if (yamldoc_load_file(&base, path, &d) < 0)
+        status = cmd_fail(&d);
+    else if (yamldoc_root(&base)->type != YAML_MAPPING_NODE ||
+             yamldoc_map_get(&base, yamldoc_root(&base), "survey") == NULL)
+        status = cmd_fail((diag_set(&d, EXIT_BAD_INPUT, path, 0, 0,
+                                    "sweep needs a full design (one with survey:)"),
+                           &d));
+    else
+        status = run_study(call, o, &base, &d);
+    yamldoc_free(&base);
+    sweep_free(o->s);
+    free(o->s);
+    free(o->dist);
+    return status;
+}
+
+static const struct option sweep_longopts[] = {
+    {"vary", required_argument, NULL, OPT_VARY},
+    {"cases", required_argument, NULL, OPT_CASES},
+    {"sample", required_argument, NULL, OPT_SAMPLE},
+    {"samples", required_argument, NULL, OPT_SAMPLES},
+    {"summary", no_argument, NULL, OPT_SUMMARY},
+    {"verify", no_argument, NULL, OPT_VERIFY},
+    {"model", required_argument, NULL, OPT_MODEL},
+    {"jobs", required_argument, NULL, OPT_JOBS},
+    {NULL, 0, NULL, 0},
+};
+
+static const struct sweep_cmd sweep_default = {.model = DRAG_SOFT_STRING};
+
+const struct cmd_entry cmd_sweep_entry = {
+    .name = "sweep",
+    .summary = "size and check a design over a grid, a cases file or Monte Carlo draws",
+    .usage = "DESIGN [--vary KEY=A:B:STEP]... [--cases FILE] [--sample KEY=DIST]... "
+             "[--samples N] [--seed N] [-j N] [--summary]",
+    .help = "Runs size + check for every case and prints one JSON object per case, in case\n"
+            "order (--format csv|table: a table).  Exit 0 when every case ran (a FAIL is data:\n"
+            "\"pass\" and \"checks\"), 3 when a case's values are invalid (nothing written).\n\n"
+            "options:\n"
+            "  --vary KEY=A:B:STEP  values A, A+STEP, ... B (a unit may follow STEP:\n"
+            "                    '8:12:1 m'), or KEY=V1,V2,... ; several --vary: every combination\n"
+            "  --cases FILE      one case per row, one column per key ('key [unit]' headers)\n"
+            "  --sample KEY=DIST normal(MEAN,SD) or uniform(A,B), a unit may follow\n"
+            "  --samples N       draws per case (default 100 when sampling)\n"
+            "  --seed N          seed of the draws (GSL mt19937; default 1)\n"
+            "  -j, --jobs N      worker processes (default: every core)\n"
+            "  --summary         mean, sd, min, 5/50/95 % quantiles, max of every number\n"
+            "  --model M         drag model of the sizing (default soft-string)\n",
+    .min_args = 1,
+    .max_args = 1,
+    .longopts = sweep_longopts,
+    .shortopts = "j:",
+    .opt = opt_fn,
+    .ctx_size = sizeof(struct sweep_cmd),
+    .ctx_default = &sweep_default,
+    .common = CMD_FORMAT | CMD_OUTPUT | CMD_SEED,
+    .format = OUT_JSON,
+    .run = run,
+};

@@ -1,0 +1,1 @@
+sweep ../../designs/c47-buildup.yaml --sample 'field.friction=normal(0.2)'

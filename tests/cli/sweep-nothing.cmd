@@ -1,0 +1,1 @@
+sweep ../../designs/c47-buildup.yaml

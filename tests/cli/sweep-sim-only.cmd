@@ -1,0 +1,1 @@
+sweep sim/stochastic.yaml --vary simulation.damping=100,200
