@@ -75,18 +75,28 @@ static int h_kind(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
     return 0;
 }
 
-/* A positive quantity into *out. */
+/*
+ * Upper bounds of an entry's values: what a pipe of od CATALOG_MAX_OD can
+ * be (solid steel 24661 kg/m, pi/4 od^2, pi/64 od^4), and moduli above any
+ * steel's; beyond them a value is a typo whose forces would overflow.
+ */
+#define CATALOG_MAX_LINEAR_MASS 25000.0 /* kg/m */
+#define CATALOG_MAX_AREA 3.2            /* m^2 */
+#define CATALOG_MAX_SECOND_MOMENT 0.8   /* m^4 */
+#define CATALOG_MAX_MODULUS 1e12        /* Pa */
+
+/* A positive quantity, at most max, into *out. */
 static int positive(struct yamldoc *y, yaml_node_t *v, const char *what, enum unit_kind kind,
-                    double *out, struct diag *d)
+                    double max, double *out, struct diag *d)
 {
-    return yamldoc_quantity_range(y, v, what, kind, 0, HUGE_VAL, 1, out, d);
+    return yamldoc_quantity_range(y, v, what, kind, 0, max, 1, out, d);
 }
 
 static int h_od(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
 {
     double *od = &((struct entry_ctx *)ctx)->p->od;
 
-    if (positive(y, v, "od", UNIT_LENGTH, od, d) < 0)
+    if (positive(y, v, "od", UNIT_LENGTH, HUGE_VAL, od, d) < 0)
         return -1;
     if (*od > CATALOG_MAX_OD)
         return yamldoc_error(y, v, d, "od must be at most %g m, got '%s'", CATALOG_MAX_OD,
@@ -102,47 +112,50 @@ static int h_id(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
 
 static int h_nominal(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
 {
-    return positive(y, v, "nominal_weight", UNIT_LINEAR_MASS,
+    return positive(y, v, "nominal_weight", UNIT_LINEAR_MASS, CATALOG_MAX_LINEAR_MASS,
                     &((struct entry_ctx *)ctx)->p->nominal_weight, d);
 }
 
 static int h_mass(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
 {
-    return positive(y, v, "mass", UNIT_LINEAR_MASS, &((struct entry_ctx *)ctx)->p->mass, d);
+    return positive(y, v, "mass", UNIT_LINEAR_MASS, CATALOG_MAX_LINEAR_MASS,
+                    &((struct entry_ctx *)ctx)->p->mass, d);
 }
 
 static int h_area(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
 {
-    return positive(y, v, "area", UNIT_AREA, &((struct entry_ctx *)ctx)->p->area, d);
+    return positive(y, v, "area", UNIT_AREA, CATALOG_MAX_AREA, &((struct entry_ctx *)ctx)->p->area,
+                    d);
 }
 
 static int h_inertia(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
 {
-    return positive(y, v, "second_moment", UNIT_SECOND_MOMENT,
+    return positive(y, v, "second_moment", UNIT_SECOND_MOMENT, CATALOG_MAX_SECOND_MOMENT,
                     &((struct entry_ctx *)ctx)->p->inertia, d);
 }
 
 static int h_youngs(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
 {
-    return positive(y, v, "youngs_modulus", UNIT_PRESSURE,
+    return positive(y, v, "youngs_modulus", UNIT_PRESSURE, CATALOG_MAX_MODULUS,
                     &((struct entry_ctx *)ctx)->p->youngs_modulus, d);
 }
 
 static int h_yield(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
 {
-    return positive(y, v, "yield_strength", UNIT_PRESSURE,
+    return positive(y, v, "yield_strength", UNIT_PRESSURE, CATALOG_MAX_MODULUS,
                     &((struct entry_ctx *)ctx)->p->yield_strength, d);
 }
 
 static int h_tj(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
 {
-    return positive(y, v, "tool_joint_od", UNIT_LENGTH,
+    return positive(y, v, "tool_joint_od", UNIT_LENGTH, CATALOG_MAX_OD,
                     &((struct entry_ctx *)ctx)->p->tool_joint_od, d);
 }
 
 static int h_drift(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
 {
-    return positive(y, v, "drift", UNIT_LENGTH, &((struct entry_ctx *)ctx)->p->drift, d);
+    return positive(y, v, "drift", UNIT_LENGTH, CATALOG_MAX_OD,
+                    &((struct entry_ctx *)ctx)->p->drift, d);
 }
 
 static int h_grade(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)

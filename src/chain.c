@@ -1114,7 +1114,7 @@ static int imp_integrate(struct chain_ws *w, double *t, double t1, double *h, do
             w->imp_rejected++;
             *h = hs * fac;
             if (*h < CHAIN_STEP_MIN * fmax(1.0, fabs(*t)))
-                return diag_set(d, EXIT_SYSTEM, NULL, 0, 0,
+                return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                                 "implicit integrator failed at t = %g s: step size underflow", *t);
             continue;
         }
@@ -1127,7 +1127,7 @@ static int imp_integrate(struct chain_ws *w, double *t, double t1, double *h, do
         if (!(clipped && fac >= 1 && hs * fac < *h))
             *h = hs * fac;
         if (++*steps > CHAIN_MAX_STEPS)
-            return diag_set(d, EXIT_SYSTEM, NULL, 0, 0,
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                             "integrator needs more than %lu steps (stopped at t = %g s)",
                             CHAIN_MAX_STEPS, *t);
     }
@@ -1243,7 +1243,7 @@ static int setup_driver(const struct chain *c, struct chain_ws *w, double *h0, s
     }
     if (gsl_odeiv2_control_init(w->drv->c, w->atol, w->rtol, 1.0, 0.0) != GSL_SUCCESS ||
         gsl_odeiv2_driver_reset_hstart(w->drv, *h0) != GSL_SUCCESS)
-        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "cannot set up the integrator");
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "cannot set up the integrator");
     *h0 = w->drv->h;
     return 0;
 }
@@ -1269,10 +1269,10 @@ static int integrate(struct chain_ws *w, double *t, double t1, double *h, double
         if (*t > t0 && first != NULL && *first == 0)
             *first = *t - t0;
         if (status != GSL_SUCCESS)
-            return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "integrator failed at t = %g s: %s", *t,
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "integrator failed at t = %g s: %s", *t,
                             gsl_strerror(status));
         if (++*steps > CHAIN_MAX_STEPS)
-            return diag_set(d, EXIT_SYSTEM, NULL, 0, 0,
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                             "integrator needs more than %lu steps (stopped at t = %g s)",
                             CHAIN_MAX_STEPS, *t);
     }

@@ -38,6 +38,7 @@ struct flatten_args {
     double vs_azimuth, from, to; /* rad, m, m; NaN = default */
     enum flatten_method method;
     double scale, lab_length; /* NaN = not given */
+    const char *scale_arg;    /* the --scale or --lab-length value as given */
     int method_given, vs_given;
 };
 
@@ -75,12 +76,42 @@ static int on_opt(int key, const char *arg, void *ctx)
         a->method_given = 1;
         return 0;
     case OPT_SCALE:
-        return cmd_quantity_arg(&cmd_flatten_entry, "--scale", arg, UNIT_NONE, 1, &a->scale);
+        a->scale_arg = arg;
+        return cmd_range_arg(&cmd_flatten_entry, "--scale", arg, UNIT_NONE, DESIGN_MIN_SCALE,
+                             DESIGN_MAX_SCALE, 0, &a->scale);
     case OPT_LAB_LENGTH:
-        return cmd_quantity_arg(&cmd_flatten_entry, "--lab-length", arg, UNIT_LENGTH, 1,
-                                &a->lab_length);
+        a->scale_arg = arg;
+        return cmd_range_arg(&cmd_flatten_entry, "--lab-length", arg, UNIT_LENGTH,
+                             DESIGN_MIN_LAB_LENGTH, DESIGN_MAX_LAB_LENGTH, 0, &a->lab_length);
     }
     return -1;
+}
+
+/*
+ * Scale p by --scale or --lab-length, when the factor and the lab length
+ * both lie in their ranges (DESIGN_MIN_SCALE.., DESIGN_MIN_LAB_LENGTH..);
+ * 0, or EXIT_USAGE after saying which one does not.
+ */
+static int scale_profile(struct profile *p, const struct flatten_args *a)
+{
+    const char *opt = isfinite(a->scale) ? "--scale" : "--lab-length";
+    double section = p->md[p->n - 1] - p->md0;
+    double f = isfinite(a->scale) ? a->scale : profile_lab_factor(p, a->lab_length);
+    double lab = section / f;
+
+    if (!(f >= DESIGN_MIN_SCALE && f <= DESIGN_MAX_SCALE))
+        return cmd_usage_error(&cmd_flatten_entry,
+                               "%s '%s' makes the scale factor %g for a section of %g m; it must "
+                               "be between %g and %g",
+                               opt, a->scale_arg, f, section, DESIGN_MIN_SCALE, DESIGN_MAX_SCALE);
+    if (!(lab >= DESIGN_MIN_LAB_LENGTH && lab <= DESIGN_MAX_LAB_LENGTH))
+        return cmd_usage_error(&cmd_flatten_entry,
+                               "%s '%s' makes a lab bent pipe of %g m for a section of %g m; it "
+                               "must be between %g and %g m",
+                               opt, a->scale_arg, lab, section, DESIGN_MIN_LAB_LENGTH,
+                               DESIGN_MAX_LAB_LENGTH);
+    profile_scale(p, f);
+    return 0;
 }
 
 /* The departure object of the JSON output (lengths m, angles deg, forces N). */
@@ -329,8 +360,9 @@ static int input_load(const char *path, struct flatten_args *a, struct flatten_i
 }
 
 /* The defaults of the command's options (copied into its context before parsing). */
-static const struct flatten_args flatten_default = {NULL, NAN, NAN, NAN,
-                                                   FLATTEN_UNROLL, NAN, NAN, 0, 0};
+static const struct flatten_args flatten_default = {
+    .vs_azimuth = NAN, .from = NAN, .to = NAN, .method = FLATTEN_UNROLL, .scale = NAN,
+    .lab_length = NAN};
 
 static const struct option flatten_longopts[] = {
     {"md-unit", required_argument, NULL, OPT_MD_UNIT},
@@ -372,10 +404,11 @@ static int run(const struct cmd_call *call)
         if (planar_forces(in.des, NULL, p, &ff.f, &d) != 0)
             goto fail;
     }
-    if (isfinite(a.scale))
-        profile_scale(p, a.scale);
-    else if (isfinite(a.lab_length))
-        profile_scale(p, profile_lab_factor(p, a.lab_length));
+    if ((isfinite(a.scale) || isfinite(a.lab_length)) && (status = scale_profile(p, &a)) != 0) {
+        profile_free(p);
+        input_free(&in);
+        return status;
+    }
     if (p->azimuth_change > TRAJ_AZI_WARN)
         diag_warn(in.s->file, 0, 0,
                   "the section turns %.1f deg in azimuth (more than %.0f deg); it lies up to "

@@ -8,6 +8,7 @@
  */
 #include <stdio.h>
 #include <string.h>
+#include <strings.h>
 
 #include "cmd.h"
 #include "drag.h"
@@ -52,6 +53,17 @@ static const struct option layout_longopts[] = {
 };
 
 /* Load, size, check and draw. */
+/* 0 when output's name (without --format) says pdf, svg or png, or has no extension. */
+static int output_format_known(const char *output)
+{
+    const char *base = strrchr(output, '/'), *dot;
+
+    dot = strrchr(base ? base + 1 : output, '.');
+    if (dot == NULL || page_format_of(output) != PAGE_PDF || strcasecmp(dot, ".pdf") == 0)
+        return 0;
+    return -1;
+}
+
 static int run(const struct cmd_call *c)
 {
     const struct layout_args *a = c->ctx;
@@ -64,6 +76,11 @@ static int run(const struct cmd_call *c)
     char def[16];
     int status;
 
+    if (!a->fgiven && output != NULL && output_format_known(output) != 0)
+        return cmd_usage_error(&cmd_layout_entry,
+                               "-o '%s': the drawing is pdf, svg or png; name the file so, or "
+                               "give --format",
+                               output);
     diag_clear(&d);
     job_opts_init(&jo);
     jo.model = a->r.model;

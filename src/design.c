@@ -730,8 +730,8 @@ static int h_scaling(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d
 }
 
 static const struct yamldoc_key lab_keys[] = {
-    YAMLDOC_QTY("bent_pipe_length", "lab.bent_pipe_length", UNIT_LENGTH, 0, HUGE_VAL,
-                YAMLDOC_OPEN_LO, struct design, lab_length),
+    YAMLDOC_QTY("bent_pipe_length", "lab.bent_pipe_length", UNIT_LENGTH, DESIGN_MIN_LAB_LENGTH,
+                HUGE_VAL, 0, struct design, lab_length),
     YAMLDOC_KEY("casing", YAML_MAPPING_NODE, h_casing, 0),
     YAMLDOC_KEY("chain_pipes", YAML_SEQUENCE_NODE, h_chain_pipes, 0),
     YAMLDOC_KEY("counterweight", YAML_MAPPING_NODE, h_counterweight, 0),
@@ -762,7 +762,7 @@ static const struct lab_bound {
     double max;                   /* m */
     const char *thing;            /* what it would be, for the message */
 } lab_bounds[] = {
-    {NULL, "bent_pipe_length", "lab.bent_pipe_length", 100.0, "a lab bent pipe"},
+    {NULL, "bent_pipe_length", "lab.bent_pipe_length", DESIGN_MAX_LAB_LENGTH, "a lab bent pipe"},
     {"casing", "od", "lab.casing.od", 1.0, "a lab casing"},
     {"casing", "id", "lab.casing.id", 1.0, "a lab casing"},
     {"casing", "drift", "lab.casing.drift", 1.0, "a lab casing"},

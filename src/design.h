@@ -33,6 +33,11 @@ struct meas_config;
 #define DESIGN_DEFAULT_YOUNGS 206.8e9  /* Pa, steel */
 #define DESIGN_DEFAULT_GRAVITY 9.81    /* m/s^2 */
 #define DESIGN_DEFAULT_LAB_LENGTH 10.0 /* m, lab.bent_pipe_length */
+/* What a lab bent pipe and a length scale factor (field / lab) can be (bendrig-design(5)). */
+#define DESIGN_MIN_LAB_LENGTH 0.5 /* m */
+#define DESIGN_MAX_LAB_LENGTH 100.0
+#define DESIGN_MIN_SCALE 1.0
+#define DESIGN_MAX_SCALE 1e5
 #define DESIGN_DEFAULT_LOW_SIDE_MAX 0.10 /* lab.low_side_max: 10 % of the section */
 #define DESIGN_DEFAULT_SHEAVE_EFF 1.0  /* lossless pulley */
 /* Most entries in a list (string sections, candidates, below, chain pipes). */

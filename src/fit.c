@@ -576,7 +576,7 @@ int fit_run(const struct chain *c, const struct riglog *const *logs, size_t nlog
     if (x.failed)
         goto done;
     if (status != GSL_SUCCESS && status != GSL_EMAXITER && status != GSL_ENOPROG) {
-        diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "the fit failed: %s", gsl_strerror(status));
+        diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "the fit failed: %s", gsl_strerror(status));
         goto done;
     }
     res->stop = stop_reason(status, info, &res->converged);
@@ -751,7 +751,7 @@ int fit_static(const struct chain *c, const struct riglog *log, double from, dou
     }
     gsl_root_fsolver_free(rs);
     if (isnan(mu))
-        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "eq. (8): the root search failed");
+        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "eq. (8): the root search failed");
     fit_static_load(c, mu, out->velocity, &out->normal);
     /* eq. (8): mu_B = |HKL - W_V - F_D| / sum |N| (the root satisfies it exactly) */
     out->mu = fabs(out->hkl - out->weight - out->drag) / out->normal;

@@ -50,7 +50,7 @@ static int h_ignore_length(struct yamldoc *y, yaml_node_t *v, void *c, struct di
 }
 
 static const struct yamldoc_key item_keys[] = {
-    YAMLDOC_QTY("mass", "mass", UNIT_MASS, 0, HUGE_VAL, YAMLDOC_REQUIRED | YAMLDOC_OPEN_LO,
+    YAMLDOC_QTY("mass", "mass", UNIT_MASS, SIMCFG_MIN_MASS, SIMCFG_MAX_MASS, YAMLDOC_REQUIRED,
                 struct chain_block, mass),
     YAMLDOC_QTY("inclination", "inclination", UNIT_ANGLE, 0, ANGLE_PI, YAMLDOC_REQUIRED,
                 struct chain_block, incl),
@@ -249,10 +249,10 @@ static int h_file(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 static const struct yamldoc_key block_keys[] = {
     YAMLDOC_KEY("still_until", YAML_SCALAR_NODE, h_still, 0),
     YAMLDOC_KEY("accelerate_until", YAML_SCALAR_NODE, h_accel_until, 0),
-    YAMLDOC_QTY("acceleration", "acceleration", UNIT_ACCEL, -HUGE_VAL, HUGE_VAL, 0,
-                struct chain_profile, acceleration),
-    YAMLDOC_QTY("initial_velocity", "initial_velocity", UNIT_VELOCITY, -HUGE_VAL, HUGE_VAL, 0,
-                struct chain_profile, v0),
+    YAMLDOC_QTY("acceleration", "acceleration", UNIT_ACCEL, -SIMCFG_MAX_ACCEL, SIMCFG_MAX_ACCEL,
+                0, struct chain_profile, acceleration),
+    YAMLDOC_QTY("initial_velocity", "initial_velocity", UNIT_VELOCITY, -SIMCFG_MAX_VELOCITY,
+                SIMCFG_MAX_VELOCITY, 0, struct chain_profile, v0),
     YAMLDOC_KEY("end", YAML_SCALAR_NODE, h_end, 0),
     YAMLDOC_KEY("file", YAML_SCALAR_NODE, h_file, 0),
     YAMLDOC_END,

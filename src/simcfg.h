@@ -41,6 +41,16 @@ void meascfg_free(struct meas_config *m);
 
 /* Joint length of a field-string chain when neither the design nor --joint gives one (m). */
 #define SIMCFG_DEFAULT_JOINT 9.1
+/*
+ * What a chain block and a travelling block can be (bendrig-design(5)):
+ * a block of 1 g to 1000 t, the block accelerating at most 100 m/s^2
+ * (about 10 g) and starting at most 10 m/s either way.  Beyond them the
+ * input is a unit slip, and the integrator would fail or run for ever.
+ */
+#define SIMCFG_MIN_MASS 1e-3
+#define SIMCFG_MAX_MASS 1e6
+#define SIMCFG_MAX_ACCEL 100.0
+#define SIMCFG_MAX_VELOCITY 10.0
 
 /* Where a simulation's chain comes from (`simulation: chain:`). */
 enum sim_chain_source {

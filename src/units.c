@@ -408,23 +408,23 @@ int units_check_range(double v, const char *text, enum unit_kind kind, double lo
                       unsigned flags, const char *hint, char *err, size_t errlen)
 {
     int open_lo = (flags & UNITS_OPEN_LO) != 0, open_hi = (flags & UNITS_OPEN_HI) != 0;
-    const char *sep = hint ? "; " : "", *h = hint ? hint : "", *u;
+    const char *sep = hint ? "; " : "", *h = hint ? hint : "";
 
-    if (open_hi && v >= hi) {
-        u = units_name(kind, UNITS_SI);
-        return fail(err, errlen, NULL, 0, "must be below %g%s%s, got '%s'%s%s", hi, *u ? " " : "",
-                    u, text, sep, h);
-    }
+    const char *u = units_name(kind, UNITS_SI), *us = *u ? " " : "";
+
+    if (open_hi && v >= hi)
+        return fail(err, errlen, NULL, 0, "must be below %g%s%s, got '%s'%s%s", hi, us, u, text,
+                    sep, h);
     if (!(open_lo ? v <= lo : v < lo) && !(v > hi))
         return 0;
     if ((isinf(hi) || open_hi) && lo == 0)
         return fail(err, errlen, NULL, 0, "must be %s, got '%s'%s%s",
                     open_lo ? "positive" : "zero or positive", text, sep, h);
     if (isinf(hi) || open_hi)
-        return fail(err, errlen, NULL, 0, "must be %s %g, got '%s'%s%s",
-                    open_lo ? "greater than" : "at least", lo, text, sep, h);
-    return fail(err, errlen, NULL, 0, "must be between %g and %g, got '%s'%s%s", lo, hi, text, sep,
-                h);
+        return fail(err, errlen, NULL, 0, "must be %s %g%s%s, got '%s'%s%s",
+                    open_lo ? "greater than" : "at least", lo, us, u, text, sep, h);
+    return fail(err, errlen, NULL, 0, "must be between %g and %g%s%s, got '%s'%s%s", lo, hi, us, u,
+                text, sep, h);
 }
 
 int units_parse_int(const char *text, long min, long max, long *out, char *err, size_t errlen)

@@ -1,0 +1,1 @@
+catalog bad/catalog-mass-1e300.yaml

@@ -1,0 +1,1 @@
+flatten ../../designs/c47-buildup-survey.csv --scale 1e4

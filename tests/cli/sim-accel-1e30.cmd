@@ -1,0 +1,1 @@
+simulate sim/accel-1e30.yaml

@@ -1,0 +1,1 @@
+simulate sim/block-mass-tiny.yaml
