@@ -289,8 +289,8 @@ static void test_data_keys(void)
                 err_is(&d, 2, 7, "lab.mass must be positive, got '-1 kg'; weigh the block"),
             "a hint ends the out-of-range message");
     test_ok(walk_lab("length: 3\nclearance: 2 m\n", &l, &d) < 0 &&
-                err_is(&d, 2, 12, "lab.clearance must be between 0.01 and 1, got '2 m'"),
-            "closed bounds: the 'between' message as yamldoc_quantity_range has it");
+                err_is(&d, 2, 12, "lab.clearance must be between 0.01 and 1 m, got '2 m'"),
+            "closed bounds: the 'between' message with the SI unit");
     test_ok(walk_lab("clearance: 1 m\n", &l, &d) < 0 && err_is(&d, 1, 1, "missing key 'length'"),
             "a required data key");
     test_ok(walk_lab("lenght: 3\n", &l, &d) < 0 && err_is(&d, 1, 1, "did you mean 'length'"),
