@@ -254,7 +254,8 @@ static int run(const struct cmd_call *call)
         /* the comparison prints a table unless --format says otherwise */
         if (!(call->given & CMD_FORMAT))
             o.format = OUT_TABLE;
-        rc = compare_command(c, so.compare, &o);
+        rc = compare_run(c, so.compare, o.output, o.format, o.units, &d) < 0 ? cmd_fail(&d)
+                                                                               : EXIT_OK;
         goto done;
     }
     w = chain_ws_alloc(c->n);

@@ -85,30 +85,37 @@ static void write_json(FILE *fp, const char *log, const struct fit_compare cmp[2
     fputc('\n', fp);
 }
 
-int compare_command(const struct chain *c, const char *log_path, const struct cmd_opts *o)
+int compare_write(FILE *fp, const char *log, const struct fit_compare cmp[2], enum out_format f,
+                  enum unit_system u)
+{
+    if (f != OUT_JSON)
+        return write_table(fp, cmp, f, u);
+    write_json(fp, log, cmp);
+    return ferror(fp) ? -1 : 0;
+}
+
+int compare_run(const struct chain *c, const char *log_path, const char *output, enum out_format f,
+                enum unit_system u, struct diag *d)
 {
     struct fit_compare cmp[2];
     struct riglog *log;
     struct out out;
-    struct diag d;
     size_t i;
-    int rc = 0;
+    int rc = -1;
 
-    diag_clear(&d);
-    log = riglog_read(log_path, &d);
+    log = riglog_read(log_path, d);
     if (log == NULL)
-        return cmd_fail(&d);
+        return -1;
     for (i = 0; i < log->nwarn; i++)
         diag_warn(log->file, log->warn[i].line, log->warn[i].col, "%s", log->warn[i].msg);
-    if (fit_compare_run(c, log, cmp, NULL, &d) < 0 || out_open(&out, o->output, &d) < 0) {
-        riglog_free(log);
-        return cmd_fail(&d);
+    if (fit_compare_run(c, log, cmp, NULL, d) == 0 && out_open(&out, output, d) == 0) {
+        if (compare_write(out.fp, log->file, cmp, f, u) != 0) {
+            out_abort(&out);
+            diag_set(d, EXIT_SYSTEM, output ? output : "stdout", 0, 0, "write error");
+        } else {
+            rc = out_commit(&out, d);
+        }
     }
-    if (o->format == OUT_JSON)
-        write_json(out.fp, log->file, cmp);
-    else
-        rc = write_table(out.fp, cmp, o->format, o->units);
-    rc = cmd_out_finish(&out, rc, NULL, "out of memory", &d);
     riglog_free(log);
     return rc;
 }

@@ -2,19 +2,27 @@
  * `bendrig simulate DESIGN --compare LOG` (issue 8): simulate the chain
  * driven by the log's measured block position and print how the simulated
  * loads compare with the measured ones (RMS, bias, largest error, peaks),
- * as a table, CSV or JSON.  The command layer's side of fit_compare_run().
+ * as a table, CSV or JSON: the writer over fit_compare_run().
  */
 #ifndef BENDRIG_COMPARE_H
 #define BENDRIG_COMPARE_H
 
 #include "chain.h"
-#include "cmd.h"
+#include "diag.h"
+#include "fit.h"
+#include "out.h"
+#include "units.h"
+
+/* Write the comparison of both load cells (cmp[1].n == 0: no bottom cell); 0, or -1 on error. */
+int compare_write(FILE *fp, const char *log, const struct fit_compare cmp[2], enum out_format f,
+                  enum unit_system u);
 
 /*
  * Read log_path, run c against it (fit_compare_run) and write the
- * comparison to o->output in o->format / o->units; prints warnings (gaps)
- * and errors itself.  Returns the exit status.
+ * comparison to output (NULL: stdout) in format f and units u; prints the
+ * log's warnings (gaps).  Returns 0, or -1 with d set.
  */
-int compare_command(const struct chain *c, const char *log_path, const struct cmd_opts *o);
+int compare_run(const struct chain *c, const char *log_path, const char *output, enum out_format f,
+                enum unit_system u, struct diag *d);
 
 #endif
