@@ -365,3 +365,8 @@ EXTRA_DIST += tests/unit/c47-lab-static.py tests/unit/c47-verify-static.py
 # -- robust (issue 17)
 libbendrig_a_SOURCES += src/infile.c src/infile.h src/simcost.c src/simcost.h
 # -- end robust
+
+# -- studies: shipped examples (issue 16)
+dist_doc_DATA += doc/batch.md
+EXTRA_DIST += tests/batch
+# -- end studies examples

@@ -9,6 +9,7 @@
  * % quantiles of every numeric output.  Exit 0 when every case ran: a check
  * that FAILs in a case is data (its "pass" and "checks"), not an error.
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -28,7 +29,7 @@
 extern const struct cmd_entry cmd_sweep_entry;
 
 enum { OPT_VARY = CMD_OPT_BASE, OPT_CASES, OPT_SAMPLE, OPT_SAMPLES, OPT_SUMMARY, OPT_VERIFY,
-       OPT_MODEL, OPT_JOBS = 'j' };
+       OPT_MODEL, OPT_ROWS, OPT_JOBS = 'j' };
 
 struct sweep_cmd {
     struct sweep *s;      /* the study being built (allocated by run) */
@@ -38,21 +39,30 @@ struct sweep_cmd {
     size_t nvary, nsample;
     long samples; /* --samples N (0 = not given) */
     long jobs;    /* -j N (0 = all cores) */
+    long rows_lo, rows_hi; /* --rows A:B (0 = every row) */
     int summary;
+    int verify; /* --verify */
     enum drag_model model;
 };
 
 /* A whole number in [lo, hi] for option name; 0, or -1 after a usage error. */
 static int count_arg(const char *name, const char *arg, long lo, long hi, long *v)
 {
-    char *end;
+    return cmd_int_arg(&cmd_sweep_entry, name, arg, lo, hi, v);
+}
 
-    *v = strtol(arg, &end, 10);
-    if (end == arg || *end != '\0' || *v < lo || *v > hi)
-        return cmd_usage_error(&cmd_sweep_entry, "%s must be a whole number from %ld to %ld, got '%s'",
-                               name, lo, hi, arg),
-               -1;
-    return 0;
+/* --rows A or A:B into o; 0, or -1 after a usage error. */
+static int rows_arg(const char *arg, long *lo, long *hi)
+{
+    char a[32];
+    const char *colon = strchr(arg, ':');
+    size_t n = colon != NULL ? (size_t)(colon - arg) : strlen(arg);
+
+    snprintf(a, sizeof a, "%.*s", (int)(n < sizeof a ? n : sizeof a - 1), arg);
+    if (count_arg("--rows", a, 1, SWEEP_MAX_CASES, lo) < 0)
+        return -1;
+    *hi = *lo;
+    return colon != NULL ? count_arg("--rows", colon + 1, *lo, SWEEP_MAX_CASES, hi) : 0;
 }
 
 /* Keep repeatable option arg in list (n entries so far); 0, or -1 after a usage error. */
@@ -86,12 +96,13 @@ static int opt_fn(int key, const char *arg, void *ctx)
     case OPT_SUMMARY:
         o->summary = 1;
         return 0;
+    case OPT_ROWS:
+        return rows_arg(arg, &o->rows_lo, &o->rows_hi);
     case OPT_MODEL:
         return cmd_model_arg(&cmd_sweep_entry, arg, &o->model);
     case OPT_VERIFY:
-        cmd_usage_error(&cmd_sweep_entry, "--verify needs the verify command, which this build "
-                                          "does not have yet");
-        return -1;
+        o->verify = 1;
+        return 0;
     }
     return -1;
 }
@@ -116,8 +127,10 @@ static int build(struct sweep_cmd *o, struct sweep *s, unsigned long seed, struc
     }
     if (o->samples > 0 && o->nsample == 0)
         return diag_set(d, EXIT_USAGE, NULL, 0, 0, "--samples needs a --sample KEY=DISTRIBUTION");
-    return sweep_expand(s, o->nsample > 0 ? (size_t)(o->samples > 0 ? o->samples : 100) : 1, seed,
-                        d);
+    if (sweep_expand(s, o->nsample > 0 ? (size_t)(o->samples > 0 ? o->samples : 100) : 1, seed,
+                     d) < 0)
+        return -1;
+    return o->rows_lo > 0 ? sweep_select_rows(s, o->rows_lo, o->rows_hi, d) : 0;
 }
 
 /* Write value k of case i as JSON: a number when it is one, else its text. */
@@ -133,6 +146,27 @@ static void json_value(struct json *j, const struct sweep *s, size_t i, size_t k
         json_str(j, v);
 }
 
+/* The "fidelity" of r: per law, the relative errors of the lab scaled back (verify). */
+static void json_fidelity(struct json *j, const struct sweep_result *r)
+{
+    int l;
+
+    json_key(j, "fidelity");
+    json_obj_begin(j);
+    for (l = 0; l < r->nlaws; l++) {
+        json_key(j, scale_law_names[r->fidelity[l].law]);
+        json_obj_begin(j);
+        json_kv_num(j, "static", r->fidelity[l].hkl_static);
+        json_kv_num(j, "peak", r->fidelity[l].peak);
+        json_kv_num(j, "rms", r->fidelity[l].rms);
+        json_kv_num(j, "rise_ratio", r->fidelity[l].rise_ratio);
+        json_obj_end(j);
+    }
+    if (r->verify_error[0] != '\0')
+        json_kv_str(j, "error", r->verify_error);
+    json_obj_end(j);
+}
+
 /* One JSON line per case. */
 static int write_json(FILE *fp, const struct sweep *s, const struct sweep_result *res)
 {
@@ -140,8 +174,8 @@ static int write_json(FILE *fp, const struct sweep *s, const struct sweep_result
     size_t i, k;
     int c;
 
-    for (i = 0; i < s->ncases; i++) {
-        const struct sweep_result *r = &res[i];
+    for (i = s->first; i < s->first + s->nrun; i++) {
+        const struct sweep_result *r = &res[i - s->first];
 
         json_init(&j, fp);
         json_obj_begin(&j);
@@ -171,6 +205,8 @@ static int write_json(FILE *fp, const struct sweep *s, const struct sweep_result
         for (c = 0; c < r->nchecks; c++)
             json_kv_str(&j, r->check[c].id, check_status_name(r->check[c].status));
         json_obj_end(&j);
+        if (r->nlaws > 0 || r->verify_error[0] != '\0')
+            json_fidelity(&j, r);
         json_obj_end(&j); /* a top-level object ends its line */
     }
     return ferror(fp) ? -1 : 0;
@@ -205,8 +241,8 @@ static int write_table(FILE *fp, const struct sweep *s, const struct sweep_resul
         table_column(t, 1 + (int)s->nkeys + c, cols[c], units[c], 0);
     for (c = 0; c < nck; c++)
         table_column(t, 1 + (int)s->nkeys + nfix + c, res[0].check[c].id, NULL, 0);
-    for (i = 0; i < s->ncases; i++) {
-        const struct sweep_result *r = &res[i];
+    for (i = s->first; i < s->first + s->nrun; i++) {
+        const struct sweep_result *r = &res[i - s->first];
 
         snprintf(buf, sizeof buf, "%zu", i + 1);
         table_str(t, buf);
@@ -234,17 +270,29 @@ static int write_table(FILE *fp, const struct sweep *s, const struct sweep_resul
     return rc;
 }
 
-/* Output k of result r (k < SWEEP_NOUT) for the summary. */
-#define SWEEP_NOUT 6
+/* Outputs of the summary: the sizing's, then the fidelity per law (verify). */
+#define SWEEP_NOUT 12
+/* Output k of result r (k < SWEEP_NOUT) for the summary, NAN when r lacks it. */
 static double output(const struct sweep_result *r, int k, const char **name)
 {
-    static const char *const names[SWEEP_NOUT] = {"pass", "factor", "counterweight",
-                                                  "lab.lower", "lab.upper", "lab.normal"};
-    const double v[SWEEP_NOUT] = {r->npass, r->factor, r->counterweight,
-                                  r->lower, r->upper,  r->normal};
+    static const char *const names[SWEEP_NOUT] = {
+        "pass",         "factor",          "counterweight",        "lab.lower",
+        "lab.upper",    "lab.normal",      "fidelity.thesis.static", "fidelity.thesis.peak",
+        "fidelity.thesis.rms", "fidelity.froude.static", "fidelity.froude.peak",
+        "fidelity.froude.rms"};
+    const double v[6] = {r->npass, r->factor, r->counterweight, r->lower, r->upper, r->normal};
+    int l;
 
     *name = names[k];
-    return v[k];
+    if (k < 6)
+        return v[k];
+    for (l = 0; l < r->nlaws; l++)
+        if (r->fidelity[l].law == (k - 6) / 3) {
+            const double e[3] = {r->fidelity[l].hkl_static, r->fidelity[l].peak,
+                                 r->fidelity[l].rms};
+            return e[(k - 6) % 3];
+        }
+    return NAN;
 }
 
 /* Print summary row s of key name (JSON line or table row). */
@@ -278,7 +326,7 @@ static int write_summary(FILE *fp, const struct sweep *s, const struct sweep_res
                          enum out_format f)
 {
     static const char *const cols[] = {"key", "n", "mean", "sd", "min", "q05", "q50", "q95", "max"};
-    double *x = malloc((s->ncases > 0 ? s->ncases : 1) * sizeof *x);
+    double *x = malloc((s->nrun > 0 ? s->nrun : 1) * sizeof *x);
     struct table *t = f == OUT_JSON ? NULL : table_alloc(9);
     struct mc_summary m;
     struct json j;
@@ -293,17 +341,18 @@ static int write_summary(FILE *fp, const struct sweep *s, const struct sweep_res
     for (c = 0; t != NULL && c < 9; c++)
         table_column(t, c, cols[c], NULL, 0);
     for (k = 0; k < s->nkeys; k++) {
-        for (i = 0; i < s->ncases; i++)
-            x[i] = s->num[i * s->nkeys + k];
-        mc_summarize(x, s->ncases, &m);
+        for (i = 0; i < s->nrun; i++)
+            x[i] = s->num[(s->first + i) * s->nkeys + k];
+        mc_summarize(x, s->nrun, &m);
         if (m.n > 0)
             summary_row(&j, t, fp, s->keys[k].key, &m);
     }
     for (c = 0; c < SWEEP_NOUT; c++) {
-        for (i = 0; i < s->ncases; i++)
+        for (i = 0; i < s->nrun; i++)
             x[i] = output(&res[i], c, &name);
-        mc_summarize(x, s->ncases, &m);
-        summary_row(&j, t, fp, name, &m);
+        mc_summarize(x, s->nrun, &m);
+        if (m.n > 0 || c < 6) /* the fidelity rows only when verified */
+            summary_row(&j, t, fp, name, &m);
     }
     if (t != NULL)
         rc = table_print(t, fp, f);
@@ -318,7 +367,7 @@ static int report_failures(const struct sweep *s, const struct sweep_result *res
     size_t i, nbad = 0;
     int status = EXIT_OK;
 
-    for (i = 0; i < s->ncases; i++) {
+    for (i = 0; i < s->nrun; i++) {
         if (res[i].status == EXIT_OK)
             continue;
         if (nbad++ < SWEEP_ERRORS_SHOWN)
@@ -328,7 +377,7 @@ static int report_failures(const struct sweep *s, const struct sweep_result *res
     }
     if (nbad > 0)
         fprintf(stderr, "bendrig: sweep: %zu of %zu cases did not run; nothing written\n", nbad,
-                s->ncases);
+                s->nrun);
     return status;
 }
 
@@ -337,7 +386,7 @@ static int run_study(const struct cmd_call *call, struct sweep_cmd *o, struct ya
                      struct diag *d)
 {
     const char *path = call->args[0];
-    struct sweep_run_opts ro = {.model = o->model, .jobs = (int)o->jobs};
+    struct sweep_run_opts ro = {.model = o->model, .jobs = (int)o->jobs, .verify = o->verify};
     struct sweep_result *res;
     struct out out;
     int rc, status;
@@ -346,7 +395,7 @@ static int run_study(const struct cmd_call *call, struct sweep_cmd *o, struct ya
         long n = sysconf(_SC_NPROCESSORS_ONLN);
         ro.jobs = n > 0 ? (int)(n < SWEEP_MAX_JOBS ? n : SWEEP_MAX_JOBS) : 1;
     }
-    res = calloc(o->s->ncases, sizeof *res);
+    res = calloc(o->s->nrun > 0 ? o->s->nrun : 1, sizeof *res);
     if (res == NULL)
         return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory"), cmd_fail(d);
     if (sweep_run(o->s, base, path, &ro, res, d) < 0) {
@@ -417,6 +466,7 @@ static const struct option sweep_longopts[] = {
     {"verify", no_argument, NULL, OPT_VERIFY},
     {"model", required_argument, NULL, OPT_MODEL},
     {"jobs", required_argument, NULL, OPT_JOBS},
+    {"rows", required_argument, NULL, OPT_ROWS},
     {NULL, 0, NULL, 0},
 };
 
@@ -426,7 +476,7 @@ const struct cmd_entry cmd_sweep_entry = {
     .name = "sweep",
     .summary = "size and check a design over a grid, a cases file or Monte Carlo draws",
     .usage = "DESIGN [--vary KEY=A:B:STEP]... [--cases FILE] [--sample KEY=DIST]... "
-             "[--samples N] [--seed N] [-j N] [--summary]",
+             "[--rows A:B] [--samples N] [--seed N] [-j N] [--summary] [--verify]",
     .help = "Runs size + check for every case and prints one JSON object per case, in case\n"
             "order (--format csv|table: a table).  Exit 0 when every case ran (a FAIL is data:\n"
             "\"pass\" and \"checks\"), 3 when a case's values are invalid (nothing written).\n\n"
@@ -434,12 +484,16 @@ const struct cmd_entry cmd_sweep_entry = {
             "  --vary KEY=A:B:STEP  values A, A+STEP, ... B (a unit may follow STEP:\n"
             "                    '8:12:1 m'), or KEY=V1,V2,... ; several --vary: every combination\n"
             "  --cases FILE      one case per row, one column per key ('key [unit]' headers)\n"
+            "  --rows A[:B]      only the cases of rows A..B of the cases file (a batch\n"
+            "                    engine's share; case numbers stay the whole study's)\n"
             "  --sample KEY=DIST normal(MEAN,SD) or uniform(A,B), a unit may follow\n"
             "  --samples N       draws per case (default 100 when sampling)\n"
             "  --seed N          seed of the draws (GSL mt19937; default 1)\n"
             "  -j, --jobs N      worker processes (default: every core)\n"
             "  --summary         mean, sd, min, 5/50/95 % quantiles, max of every number\n"
-            "  --model M         drag model of the sizing (default soft-string)\n",
+            "  --model M         drag model of the sizing (default soft-string)\n"
+            "  --verify          also verify the recommended pair (as bendrig verify, every\n"
+            "                    law): \"fidelity\" per law (static, peak, rms errors)\n",
     .min_args = 1,
     .max_args = 1,
     .longopts = sweep_longopts,

@@ -324,6 +324,8 @@ int sweep_expand(struct sweep *s, size_t samples, unsigned long seed, struct dia
         return diag_set(d, EXIT_USAGE, NULL, 0, 0, "the study has %.0f cases of %zu keys; at most %ld cases and %ld values",
                         n, s->nkeys, SWEEP_MAX_CASES, SWEEP_MAX_VALUES);
     s->ncases = (size_t)n;
+    s->first = 0;
+    s->nrun = s->ncases;
     s->value = calloc(s->ncases * s->nkeys, sizeof *s->value);
     s->num = calloc(s->ncases * s->nkeys, sizeof *s->num);
     rng = gsl_rng_alloc(gsl_rng_mt19937);
@@ -334,6 +336,20 @@ int sweep_expand(struct sweep *s, size_t samples, unsigned long seed, struct dia
     gsl_rng_set(rng, seed);
     fill_cases(s, grid, rng);
     gsl_rng_free(rng);
+    return 0;
+}
+
+int sweep_select_rows(struct sweep *s, long lo, long hi, struct diag *d)
+{
+    size_t per_row = s->ncases / s->nrows;
+
+    if (s->cases_file[0] == '\0')
+        return diag_set(d, EXIT_USAGE, NULL, 0, 0, "--rows needs --cases FILE");
+    if (lo < 1 || hi < lo || (size_t)hi > s->nrows)
+        return diag_set(d, EXIT_USAGE, NULL, 0, 0, "--rows %ld:%ld is outside the %zu rows of %s",
+                        lo, hi, s->nrows, s->cases_file);
+    s->first = (size_t)(lo - 1) * per_row;
+    s->nrun = (size_t)(hi - lo + 1) * per_row;
     return 0;
 }
 
@@ -376,6 +392,20 @@ static void take_results(const struct job *j, struct sweep_result *r)
         r->check[k].status = p->item[k].status;
     }
     r->nchecks = p != NULL ? p->nitem : 0;
+    if (j->verify_failed)
+        snprintf(r->verify_error, sizeof r->verify_error, "%.250s", j->verify_diag.msg);
+    for (k = 0; k < SCALE_LAW_COUNT && r->nlaws < 2; k++) {
+        const struct verify_result *v = &j->verify[k];
+
+        if (!(j->verified & (1u << k)))
+            continue;
+        r->fidelity[r->nlaws].law = k;
+        r->fidelity[r->nlaws].hkl_static = v->error.hkl_static;
+        r->fidelity[r->nlaws].peak = v->error.peak;
+        r->fidelity[r->nlaws].rms = v->error.rms;
+        r->fidelity[r->nlaws].rise_ratio = v->rise_ratio;
+        r->nlaws++;
+    }
 }
 
 /* Record d, as printed, as r's failure. */
@@ -418,7 +448,7 @@ void sweep_run_case(const struct sweep *s, size_t i, const struct yamldoc *base,
     if (rc == 0)
         rc = job_load_doc(&j, &y, path, &jo, &d);
     if (rc == 0)
-        rc = job_run(&j, JOB_CHECK, &d);
+        rc = job_run(&j, JOB_CHECK | (o->verify ? JOB_VERIFY : 0), &d);
     if (rc == 0)
         take_results(&j, r);
     else
@@ -472,8 +502,8 @@ static void worker(const struct sweep *s, size_t w, size_t nw, const struct yaml
 
     if (r == NULL)
         _exit(EXIT_SYSTEM);
-    for (i = w; i < s->ncases; i += nw) {
-        sweep_run_case(s, i, base, path, o, r);
+    for (i = w; i < s->nrun; i += nw) {
+        sweep_run_case(s, s->first + i, base, path, o, r);
         if (write_all(fd, &i, sizeof i) < 0 || write_all(fd, r, sizeof *r) < 0)
             _exit(EXIT_SYSTEM);
     }
@@ -531,9 +561,9 @@ static int collect(struct pollfd *fds, size_t nw, const struct sweep *s, struct 
             if (fds[w].fd < 0 || !(fds[w].revents & (POLLIN | POLLHUP | POLLERR)))
                 continue;
             rc = read_all(fds[w].fd, &i, sizeof i);
-            if (rc > 0 && i < s->ncases)
+            if (rc > 0 && i < s->nrun)
                 rc = read_all(fds[w].fd, &res[i], sizeof res[i]);
-            if (rc > 0 && i < s->ncases) {
+            if (rc > 0 && i < s->nrun) {
                 got[i] = 1;
                 continue;
             }
@@ -554,16 +584,16 @@ int sweep_run(const struct sweep *s, const struct yamldoc *base, const char *pat
     char *got;
     int rc, st, bad = 0;
 
-    if (nw > s->ncases)
-        nw = s->ncases;
+    if (nw > s->nrun)
+        nw = s->nrun;
     if (nw <= 1) {
-        for (i = 0; i < s->ncases; i++)
-            sweep_run_case(s, i, base, path, o, &res[i]);
+        for (i = 0; i < s->nrun; i++)
+            sweep_run_case(s, s->first + i, base, path, o, &res[i]);
         return 0;
     }
     fds = calloc(nw, sizeof *fds);
     pid = calloc(nw, sizeof *pid);
-    got = calloc(s->ncases, 1);
+    got = calloc(s->nrun > 0 ? s->nrun : 1, 1);
     for (w = 0; fds != NULL && w < nw; w++)
         fds[w].fd = -1;
     rc = fds == NULL || pid == NULL || got == NULL
@@ -578,10 +608,10 @@ int sweep_run(const struct sweep *s, const struct yamldoc *base, const char *pat
                                           WEXITSTATUS(st) != 0))
             bad = 1;
     }
-    for (i = 0; rc == 0 && i < s->ncases; i++)
+    for (i = 0; rc == 0 && i < s->nrun; i++)
         if (!got[i])
             rc = diag_set(d, EXIT_SYSTEM, NULL, 0, 0,
-                          "case %zu did not run: its worker %s", i + 1,
+                          "case %zu did not run: its worker %s", s->first + i + 1,
                           bad ? "failed" : "stopped early");
     free(fds);
     free(pid);

@@ -60,6 +60,7 @@ struct sweep {
     size_t samples;        /* draws per case (1 when nothing is sampled) */
     unsigned long seed;    /* of the draws */
     size_t ncases;
+    size_t first, nrun; /* the cases to run: first .. first + nrun - 1 (sweep_select_rows) */
     char (*value)[SWEEP_VALUE_MAX]; /* owned: ncases x nkeys value texts (with unit) */
     double *num;                    /* owned: the same as numbers (NAN when not one) */
 };
@@ -97,6 +98,13 @@ int sweep_add_cases(struct sweep *s, const char *path, struct diag *d);
  */
 int sweep_expand(struct sweep *s, size_t samples, unsigned long seed, struct diag *d);
 
+/*
+ * Run only the cases of rows lo..hi (1-based) of the cases file (a batch
+ * engine's share; the case numbers and draws stay those of the whole study).
+ * 0, or -1 with d set (EXIT_USAGE: no cases file, rows outside it).
+ */
+int sweep_select_rows(struct sweep *s, long lo, long hi, struct diag *d);
+
 /* Where value k of case i comes from, for messages ("--vary field.friction=0.3"). */
 void sweep_origin(const struct sweep *s, size_t i, size_t k, char *buf, size_t size);
 
@@ -115,18 +123,29 @@ struct sweep_result {
         char id[24];
         enum check_status status;
     } check[CHECK_MAX_ITEMS]; /* the chosen pair's verdicts */
+    /* with sweep_run_opts.verify: the fidelity of the chosen pair per similarity law
+       (verify.h: lab scaled back / field - 1), n = 0 when not verified */
+    int nlaws;
+    struct {
+        int law;                   /* enum scale_law */
+        double hkl_static, peak, rms; /* relative errors */
+        double rise_ratio;         /* lab rise / field rise */
+    } fidelity[2];
+    char verify_error[256]; /* why the verification failed ("" = it ran or was not asked) */
 };
 
 /* How the cases run. */
 struct sweep_run_opts {
     enum drag_model model; /* of the sizing */
     int jobs;              /* worker processes (1 = in this process) */
+    int verify;            /* 1: also verify the chosen pair (JOB_VERIFY, every law) */
 };
 
 /*
- * Run every case of s on the design document base (read once; path names it
- * in messages and is the base of its relative paths) into res[0..ncases)
- * (caller's array), in case order whatever the number of workers.  A case
+ * Run the cases s->first .. of s on the design document base (read once;
+ * path names it in messages and is the base of its relative paths) into
+ * res[0..s->nrun) (caller's array; res[n] is case s->first + n), in case
+ * order whatever the number of workers.  A case
  * that fails records its status and message in its result.  Returns 0 when
  * every case ran or failed on its own, or -1 with d set when the pool
  * failed (EXIT_SYSTEM: fork, pipe, a worker that died).

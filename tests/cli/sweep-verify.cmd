@@ -1,1 +1,0 @@
-sweep ../../designs/c47-buildup.yaml --vary field.friction=0.1,0.2 --verify
