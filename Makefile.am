@@ -55,6 +55,8 @@ libbendrig_a_SOURCES += \
 	src/scale.c src/scale.h src/scale-design.c src/check.c src/check.h \
 	src/cmd-size.c src/cmd-check.c
 designs_DATA += designs/iscwsa1-buildup.yaml designs/iscwsa1-survey.csv
+# issue 13: a public survey whose only passing chain `size --solve` found
+designs_DATA += designs/volve-f12-buildup.yaml designs/volve-f12-survey.csv
 # -- end sizing
 
 # -- dynamic chain and fit (issues 5, 8)

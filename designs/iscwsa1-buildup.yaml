@@ -27,6 +27,10 @@ field:
 lab:
   bent_pipe_length: 10 m
   casing: { od: 5.5 in, id: 4.892 in }          # API 5-1/2 in 17 ppf casing
-  chain_pipes: [2-7/8 DP 6.85, 3-1/2 DP 9.50, 4 DP 11.85]
+  # The 3-1/2 in string is the field pipe: its chain must weigh 141 kg and
+  # fit 9.68 m with its springs, which no chain of the first three does
+  # (11.9-18.2 m loaded).  `bendrig size --solve` on this file lists the two
+  # heavier drillpipes added at the end as the nearest that meet it.
+  chain_pipes: [2-7/8 DP 6.85, 3-1/2 DP 9.50, 4 DP 11.85, 4 DP 15.70, 3-1/2 DP 15.50]
   counterweight: { rigging: fixed-pulley, max_mass: 600 kg, gravity: 9.81 m/s^2 }
 catalog: drillpipe

@@ -645,6 +645,9 @@ struct check_result *check_run_units(const struct scale_result *r, enum unit_sys
         if (c->pair[k].fails > 0)
             continue;
         c->npass++;
+        /* the field pipe is the string in the well; other candidates only compare (issue 13) */
+        if (r->field_cand >= 0 && c->pair[k].cand != (size_t)r->field_cand)
+            continue;
         if (c->best < 0 || better(r, &c->pair[k], &c->pair[c->best]))
             c->best = (long)k;
     }

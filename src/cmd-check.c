@@ -277,13 +277,14 @@ static int run(const struct cmd_call *call)
     jo.model = *(const enum drag_model *)call->ctx;
     /* JSON stays SI, as for bendrig size; tables follow --units */
     jo.units = o->format == OUT_JSON ? UNITS_SI : o->units;
+    cmd_pair_apply(call, &jo);
     if (job_load(&j, call->args[0], &jo, &d) < 0 || job_run(&j, JOB_CHECK, &d) < 0 ||
         out_open(&out, o->output, &d) != 0) {
         job_free(&j);
         return cmd_fail(&d);
     }
     rc = check_write(out.fp, j.size, j.check, jo.model, o->format);
-    npass = j.check->npass;
+    npass = j.recommended; /* the chosen pair (--pair, else the best with the field string) */
     job_free(&j);
     status = cmd_out_finish(&out, rc, "", "cannot write the results", &d);
     if (status != EXIT_OK)
@@ -305,14 +306,15 @@ const struct cmd_entry cmd_check_entry = {
             "                                      (default soft-string)\n"
             "--units field prints lengths in ft (diameters and gaps in in), masses lbm,\n"
             "forces lbf, stiffness lbf/in; JSON is always SI\n"
-            "exit status 0 when at least one pair passes, 1 when none does\n",
+            "exit status 0 when a pair with the field string (field.string) passes, or\n"
+            "with --pair when that pair does; 1 otherwise\n",
     .min_args = 1,
     .max_args = 1,
     .longopts = check_longopts,
     .opt = check_opt,
     .ctx_size = sizeof(enum drag_model),
     .ctx_default = &check_default,
-    .common = CMD_COMMON_ALL,
+    .common = CMD_COMMON_ALL | CMD_PAIR,
     .format = OUT_TABLE,
     .run = run,
 };

@@ -193,8 +193,17 @@ static void summary(const struct job *rd, const struct out_set *o, enum unit_sys
            units_display(rd->des->section_to, UNIT_LENGTH, u), units_name(UNIT_LENGTH, u),
            qty(a, sizeof a, r->section_length, UNIT_LENGTH, u, 1), r->factor,
            qty(b, sizeof b, r->lab_length, UNIT_LENGTH, u, 2));
-    printf("recommended: %s field pipe, %s chain%s\n", c->pipe.name, r->chain_pipe[rd->chain].name,
-           rd->recommended ? "" : " (FAILS a check)");
+    if (rd->recommended)
+        printf("%s %s field pipe, %s chain\n",
+               rd->opts.pair.rule == JOB_PAIR_NAMED ? "pair:       " : "recommended:", c->pipe.name,
+               r->chain_pipe[rd->chain].name);
+    else
+        printf("%s %s field pipe, %s chain: FAIL (%s)\n",
+               rd->opts.pair.rule == JOB_PAIR_NAMED ? "pair:       " : "closest:    ", c->pipe.name,
+               r->chain_pipe[rd->chain].name,
+               rd->opts.pair.rule == JOB_PAIR_NAMED
+                   ? "it fails a check"
+                   : "no pair with the field pipe passes every check; this one fails least");
     printf("lab:         %d blocks of %s (%s), %d springs of %s,\n", ch->blocks,
            qty(a, sizeof a, ch->block_length, UNIT_LENGTH, u, 3),
            qty(b, sizeof b, ch->block_mass, UNIT_MASS, u, 2), ch->springs,
@@ -207,6 +216,8 @@ static void summary(const struct job *rd, const struct out_set *o, enum unit_sys
     printf("trip:        %s at %s\n", qty(a, sizeof a, r->trip_distance, UNIT_LENGTH, u, 4),
            qty(b, sizeof b, r->trip_velocity, UNIT_VELOCITY, u, 5));
     printf("checks:      %d of %zu pairs pass\n", rd->check->npass, rd->check->npair);
+    if (rd->sim_why[0] != '\0')
+        printf("simulation:  %s\n", rd->sim_why);
     for (i = 0; i < o->n; i++)
         printf("%s %s/%s\n", i == 0 ? "wrote:      " : "            ", o->dir, o->name[i]);
 }
@@ -232,6 +243,7 @@ static int run(const struct cmd_call *c)
     jo.model = r->model;
     jo.circulation = r->circulation;
     jo.full_design = 1;
+    cmd_pair_apply(c, &jo);
     clock_gettime(CLOCK_MONOTONIC, &t0);
     if (job_load(&j, c->args[0], &jo, &d) < 0 ||
         job_run(&j, JOB_SIZE | JOB_CHECK | JOB_PROFILE | JOB_DRAG, &d) < 0)
@@ -256,7 +268,7 @@ static int run(const struct cmd_call *c)
     }
     summary(&j, &out, o->units);
     out_set_cancel(&out);
-    rc = j.check->npass > 0 ? EXIT_OK : EXIT_CHECK_FAILED;
+    rc = j.recommended ? EXIT_OK : EXIT_CHECK_FAILED;
     job_free(&j);
     return rc;
 fail_job:
@@ -283,7 +295,7 @@ const struct cmd_entry cmd_design_entry = {
     .opt = cmd_render_opt,
     .ctx_size = sizeof(struct cmd_render),
     .ctx_default = &render_default,
-    .common = CMD_OUTPUT | CMD_UNITS, /* the files have fixed formats: --format is refused */
+    .common = CMD_OUTPUT | CMD_UNITS | CMD_PAIR, /* the files have fixed formats: --format is refused */
     .format = OUT_TABLE,
     .run = run,
 };

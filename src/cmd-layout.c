@@ -86,6 +86,7 @@ static int run(const struct cmd_call *c)
     jo.model = a->r.model;
     jo.circulation = a->r.circulation;
     jo.full_design = 1;
+    cmd_pair_apply(c, &jo);
     if (job_load(&j, c->args[0], &jo, &d) < 0 || job_run(&j, JOB_CHECK, &d) < 0) {
         status = cmd_fail(&d);
     } else {
@@ -116,7 +117,7 @@ const struct cmd_entry cmd_layout_entry = {
     .opt = layout_opt,
     .ctx_size = sizeof(struct layout_args),
     .ctx_default = &layout_default,
-    .common = CMD_OUTPUT, /* its own --format takes the drawing's formats */
+    .common = CMD_OUTPUT | CMD_PAIR, /* its own --format takes the drawing's formats */
     .format = OUT_TABLE,
     .run = run,
 };

@@ -220,6 +220,7 @@ static int run(const struct cmd_call *call)
     struct cmd_opts o = call->opts;
     const enum out_format fmt = o.format;
     struct job j = {0};
+    struct job_opts jo;
     struct chain *c = NULL;
     struct chain_ws *w = NULL;
     struct chain_result *r = NULL;
@@ -229,7 +230,9 @@ static int run(const struct cmd_call *call)
     int status, rc = EXIT_OK;
 
     diag_clear(&d);
-    if (job_load(&j, call->args[0], NULL, &d) < 0) {
+    job_opts_init(&jo);
+    cmd_pair_apply(call, &jo);
+    if (job_load(&j, call->args[0], &jo, &d) < 0) {
         rc = cmd_fail(&d);
         goto done;
     }
@@ -315,7 +318,7 @@ const struct cmd_entry cmd_simulate_entry = {
     .opt = opt_fn,
     .ctx_size = sizeof(struct sim_opts),
     .ctx_default = &sim_default,
-    .common = CMD_COMMON_ALL | CMD_SEED,
+    .common = CMD_COMMON_ALL | CMD_SEED | CMD_PAIR,
     .format = OUT_CSV,
     .run = run,
 };

@@ -4,7 +4,9 @@
  * prints the field side (forces from the drag model, section weight,
  * K = E A / L), the lab side (forces / factor, counterweight, K_lab, chain
  * weight, the equivalent length of every chain pipe) and the chain layout
- * with every chain pipe (rigid blocks, springs, end wirelines).
+ * with every chain pipe (rigid blocks, springs, end wirelines).  With
+ * --solve, the inverse (issue 13 item 2): the chain pipe the field string
+ * needs, and the catalog pipes that meet it, nearest first.
  */
 #include <math.h>
 #include <stdio.h>
@@ -21,12 +23,22 @@
 
 extern const struct cmd_entry cmd_size_entry;
 
-enum { OPT_MODEL = CMD_OPT_BASE };
+enum { OPT_MODEL = CMD_OPT_BASE, OPT_SOLVE };
 
-/* Handle --model (ctx: the enum drag_model). */
+/* The command's options. */
+struct size_args {
+    enum drag_model model;
+    int solve; /* --solve: the inverse sizing instead of the tables */
+};
+
+/* Handle --model and --solve (ctx: struct size_args). */
 static int size_opt(int key, const char *arg, void *ctx)
 {
-    return key == OPT_MODEL ? cmd_model_arg(&cmd_size_entry, arg, ctx) : 0;
+    struct size_args *a = ctx;
+
+    if (key == OPT_SOLVE)
+        a->solve = 1;
+    return key == OPT_MODEL ? cmd_model_arg(&cmd_size_entry, arg, &a->model) : 0;
 }
 
 /* Write a chain layout as a JSON object. */
@@ -306,13 +318,168 @@ int size_write(FILE *fp, const struct scale_result *r, const char *name, enum dr
     return 0;
 }
 
+/* A diameter [m] as the tables show it: mm, or in with --units field. */
+static double diam(double m, enum unit_system u)
+{
+    return u == UNITS_FIELD ? m / 0.0254 : m * 1e3;
+}
+
+/* The solve's headline, as "# " comment lines of a table (issue 13 item 2). */
+static void solve_head(FILE *fp, const struct scale_result *r, const struct scale_solve *s,
+                       const char *name, enum drag_model m, enum unit_system u)
+{
+    const char *du = u == UNITS_FIELD ? "in" : "mm";
+    char a[64], b[64], c[64], e[64], g[64], h[64];
+    size_t i, k;
+
+    fprintf(fp, "%s%schain for the field pipe %s (model %s)\n", name && name[0] ? name : "",
+            name && name[0] ? ": " : "", r->cand[s->cand].pipe.name, drag_model_name(m));
+    fprintf(fp, "lab chain weight %s over the bent pipe %s less the trip %s (%s left for the "
+            "blocks, springs of %s each and their stretch %s; springs add length, not mass)\n",
+            units_format(a, sizeof a, s->lab_weight, UNIT_MASS, u, 2),
+            units_format(b, sizeof b, r->lab_length, UNIT_LENGTH, u, 2),
+            units_format(c, sizeof c, r->trip_distance, UNIT_LENGTH, u, 4),
+            units_format(e, sizeof e, s->avail, UNIT_LENGTH, u, 3),
+            units_format(g, sizeof g, s->spring_length, UNIT_LENGTH, u, 3),
+            units_format(h, sizeof h, s->stretch, UNIT_LENGTH, u, 3));
+    fprintf(fp, "required: block OD (tool joint included) at most %.3f %s = drift %.3f %s less "
+            "the clearance %.3f %s; at that OD at least %s (%d blocks), a slimmer block needs "
+            "less (column 'required')\n",
+            diam(s->od_max, u), du, diam(r->casing_drift, u), du, diam(r->min_clearance, u), du,
+            units_format(a, sizeof a, s->mass_req, UNIT_LINEAR_MASS, u, 2), s->blocks_req);
+    if (s->nmeet_candidates > 0)
+        fprintf(fp, "chain candidates (lab.chain_pipes): %zu meet%s it\n", s->nmeet_candidates,
+                s->nmeet_candidates == 1 ? "s" : "");
+    else if (s->heaviest >= 0)
+        fprintf(fp, "chain candidates (lab.chain_pipes): none meets it; the heaviest, %s, has %s\n",
+                s->pipe[s->heaviest].pipe.name,
+                units_format(a, sizeof a, s->pipe[s->heaviest].pipe.mass, UNIT_LINEAR_MASS, u, 2));
+    if (s->nmeet == 0) {
+        fputs("no catalog pipe meets it: a wider lab casing, a longer bent pipe or shorter "
+              "springs would help\n",
+              fp);
+        return;
+    }
+    fputs("catalog kinds that meet it:", fp);
+    for (i = 0; i < s->n && s->pipe[i].meets; i++) {
+        for (k = 0; k < i && strcmp(s->pipe[k].kind, s->pipe[i].kind) != 0; k++)
+            ;
+        if (k == i) /* first (nearest) of its kind */
+            fprintf(fp, "%s %s (%s)", i == 0 ? "" : ",", s->pipe[i].kind, s->pipe[i].pipe.name);
+    }
+    fputs("\n\n", fp);
+}
+
+/* The solve as JSON (SI). */
+static void solve_json(FILE *fp, const struct scale_result *r, const struct scale_solve *s)
+{
+    struct json j;
+    size_t i;
+
+    json_init(&j, fp);
+    json_obj_begin(&j);
+    json_kv_str(&j, "field_pipe", r->cand[s->cand].pipe.name);
+    json_kv_num(&j, "lab_weight", s->lab_weight);
+    json_kv_num(&j, "available_length", s->avail);
+    json_kv_num(&j, "spring_length", s->spring_length);
+    json_kv_num(&j, "stretch", s->stretch);
+    json_kv_num(&j, "mass_required", s->mass_req);
+    json_kv_num(&j, "od_max", s->od_max);
+    json_kv_int(&j, "blocks", s->blocks_req);
+    json_kv_int(&j, "meet", (long)s->nmeet);
+    json_kv_int(&j, "meet_candidates", (long)s->nmeet_candidates);
+    json_key(&j, "heaviest_candidate");
+    if (s->heaviest < 0)
+        json_null(&j);
+    else
+        json_str(&j, s->pipe[s->heaviest].pipe.name);
+    json_key(&j, "pipes");
+    json_arr_begin(&j);
+    for (i = 0; i < s->n; i++) {
+        const struct scale_solve_pipe *p = &s->pipe[i];
+        json_obj_begin(&j);
+        json_kv_str(&j, "pipe", p->pipe.name);
+        json_kv_str(&j, "kind", p->kind);
+        json_kv_bool(&j, "candidate", p->candidate);
+        json_kv_num(&j, "od", p->pipe.od);
+        json_kv_num(&j, "block_od", p->block_od);
+        json_kv_num(&j, "mass", p->pipe.mass);
+        json_kv_num(&j, "mass_required", p->mass_req);
+        json_kv_bool(&j, "meets", p->meets);
+        json_kv_int(&j, "blocks", p->blocks);
+        json_kv_num(&j, "slack", p->slack);
+        json_obj_end(&j);
+    }
+    json_arr_end(&j);
+    json_obj_end(&j);
+    fputc('\n', fp);
+}
+
+/* The pipes of the solve: a table of those that meet it, or every pipe in CSV. */
+static int solve_table(FILE *fp, const struct scale_solve *s, enum out_format f,
+                       enum unit_system u)
+{
+    struct table *t = table_alloc(f == OUT_CSV ? 10 : 9);
+    const char *du = u == UNITS_FIELD ? "in" : "mm";
+    size_t i;
+    int rc;
+
+    if (t == NULL)
+        return -1;
+    col(t, 0, "pipe", UNIT_NONE, u, 0);
+    col(t, 1, "kind", UNIT_NONE, u, 0);
+    col(t, 2, "candidate", UNIT_NONE, u, 0);
+    table_column(t, 3, "OD", du, 3);
+    table_column(t, 4, "block OD", du, 3);
+    col(t, 5, "mass", UNIT_LINEAR_MASS, u, 2);
+    col(t, 6, "required", UNIT_LINEAR_MASS, u, 2);
+    col(t, 7, "blocks", UNIT_NONE, u, 0);
+    col(t, 8, "slack", UNIT_LENGTH, u, 3);
+    if (f == OUT_CSV)
+        col(t, 9, "meets", UNIT_NONE, u, 0);
+    for (i = 0; i < s->n && (f == OUT_CSV || s->pipe[i].meets); i++) {
+        const struct scale_solve_pipe *p = &s->pipe[i];
+        table_str(t, p->pipe.name);
+        table_str(t, p->kind);
+        table_str(t, p->candidate ? "yes" : "no");
+        table_num(t, diam(p->pipe.od, u));
+        table_num(t, diam(p->block_od, u));
+        num(t, p->pipe.mass, UNIT_LINEAR_MASS, u);
+        num(t, p->mass_req, UNIT_LINEAR_MASS, u);
+        table_num(t, p->blocks);
+        num(t, p->slack, UNIT_LENGTH, u);
+        if (f == OUT_CSV)
+            table_str(t, p->meets ? "yes" : "no");
+    }
+    rc = table_print(t, fp, f);
+    table_free(t);
+    return rc;
+}
+
+int size_solve_write(FILE *fp, const struct scale_result *r, const struct scale_solve *s,
+                     const char *name, enum drag_model m, enum out_format f, enum unit_system u)
+{
+    if (f == OUT_JSON) {
+        solve_json(fp, r, s);
+        return 0;
+    }
+    if (f == OUT_TABLE) {
+        solve_head(fp, r, s, name, m, u);
+        if (s->nmeet == 0)
+            return ferror(fp) ? -1 : 0;
+    }
+    return solve_table(fp, s, f, u);
+}
+
 /* The defaults of the command's options (copied into its context before parsing). */
-static const enum drag_model size_default = DRAG_SOFT_STRING;
+static const struct size_args size_default = {DRAG_SOFT_STRING, 0};
 
 /* Load the design, size it, write the result. */
 static int run(const struct cmd_call *c)
 {
     const struct cmd_opts *o = &c->opts;
+    const struct size_args *a = c->ctx;
+    struct scale_solve s = {0};
     struct job_opts jo;
     struct job j;
     struct out out;
@@ -322,19 +489,26 @@ static int run(const struct cmd_call *c)
     diag_clear(&d);
     job_opts_init(&jo);
     jo.full_design = 1;
-    jo.model = *(const enum drag_model *)c->ctx;
+    jo.model = a->model;
     if (job_load(&j, c->args[0], &jo, &d) < 0 || job_run(&j, JOB_SIZE, &d) < 0 ||
+        (a->solve && scale_solve_design(j.des, j.size, job_field_cand(&j), &s, &d) < 0) ||
         out_open(&out, o->output, &d) != 0) {
+        scale_solve_free(&s);
         job_free(&j);
         return cmd_fail(&d);
     }
-    rc = size_write(out.fp, j.size, j.des->name, jo.model, o->format, o->units);
+    if (a->solve)
+        rc = size_solve_write(out.fp, j.size, &s, j.des->name, jo.model, o->format, o->units);
+    else
+        rc = size_write(out.fp, j.size, j.des->name, jo.model, o->format, o->units);
+    scale_solve_free(&s);
     job_free(&j);
     return cmd_out_finish(&out, rc, "", "cannot write the results", &d);
 }
 
 static const struct option size_longopts[] = {
     {"model", required_argument, NULL, OPT_MODEL},
+    {"solve", no_argument, NULL, OPT_SOLVE},
     {NULL, 0, NULL, 0},
 };
 
@@ -345,12 +519,15 @@ const struct cmd_entry cmd_size_entry = {
     .help = "options:\n"
             "  --model chord|soft-string|discrete  drag model for the field forces\n"
             "                                      (default soft-string; chord = the thesis\n"
-            "                                      spreadsheet)\n",
+            "                                      spreadsheet)\n"
+            "  --solve              the inverse: the chain pipe the field pipe (field.string)\n"
+            "                       needs (least kg/m, largest block OD) and every catalog\n"
+            "                       pipe that meets it, nearest first\n",
     .min_args = 1,
     .max_args = 1,
     .longopts = size_longopts,
     .opt = size_opt,
-    .ctx_size = sizeof(enum drag_model),
+    .ctx_size = sizeof(struct size_args),
     .ctx_default = &size_default,
     .common = CMD_COMMON_ALL,
     .format = OUT_TABLE,

@@ -24,36 +24,15 @@
 
 extern const struct cmd_entry cmd_verify_entry;
 
-enum { OPT_PAIR = CMD_OPT_BASE, OPT_SCALING, OPT_FORMAT, OPT_SEED, OPT_TROLLEY, OPT_NO_CONTACT };
+enum { OPT_SCALING = CMD_OPT_BASE, OPT_FORMAT, OPT_SEED, OPT_TROLLEY, OPT_NO_CONTACT };
 
+/* verify's own options; --pair is the common one (cmd.c, CMD_PAIR). */
 struct verify_cmd_opts {
-    struct job_pair_sel pair;
     unsigned laws; /* 0 = both */
     int json;
     unsigned long seed;
     int seed_given, trolley, no_contact;
 };
-
-/* Parse --pair FIELD,CHAIN into sel; 0, or -1 after a usage error for e. */
-static int pair_arg(const struct cmd_entry *e, const char *arg, struct job_pair_sel *sel)
-{
-    const char *comma = strchr(arg, ',');
-    size_t nf = comma ? (size_t)(comma - arg) : 0;
-
-    if (comma == NULL || nf == 0 || comma[1] == '\0' || strchr(comma + 1, ',') != NULL) {
-        cmd_usage_error(e, "--pair must be FIELD,CHAIN (two pipe names), got '%s'", arg);
-        return -1;
-    }
-    if (nf >= sizeof sel->field || strlen(comma + 1) >= sizeof sel->chain) {
-        cmd_usage_error(e, "--pair: a pipe name is longer than %d characters",
-                        (int)sizeof sel->field - 1);
-        return -1;
-    }
-    sel->rule = JOB_PAIR_NAMED;
-    snprintf(sel->field, sizeof sel->field, "%.*s", (int)nf, arg);
-    snprintf(sel->chain, sizeof sel->chain, "%s", comma + 1);
-    return 0;
-}
 
 /* Handle verify's own options. */
 static int opt_fn(int key, const char *arg, void *ctx)
@@ -63,8 +42,6 @@ static int opt_fn(int key, const char *arg, void *ctx)
     int i;
 
     switch (key) {
-    case OPT_PAIR:
-        return pair_arg(e, arg, &o->pair);
     case OPT_SCALING:
         for (i = 0; scale_law_names[i] != NULL; i++)
             if (strcmp(arg, scale_law_names[i]) == 0) {
@@ -251,7 +228,7 @@ static int run(const struct cmd_call *call)
     diag_clear(&d);
     job_opts_init(&jo);
     jo.full_design = 1;
-    jo.pair = vo->pair;
+    cmd_pair_apply(call, &jo);
     jo.verify_laws = vo->laws;
     jo.seed = vo->seed;
     jo.seed_given = vo->seed_given;
@@ -282,10 +259,9 @@ done:
     return rc;
 }
 
-static const struct verify_cmd_opts verify_default = {{JOB_PAIR_RECOMMENDED, "", ""}, 0, 0, 0, 0, 0, 0};
+static const struct verify_cmd_opts verify_default = {0, 0, 0, 0, 0, 0};
 
 static const struct option verify_longopts[] = {
-    {"pair", required_argument, NULL, OPT_PAIR},
     {"scaling", required_argument, NULL, OPT_SCALING},
     {"format", required_argument, NULL, OPT_FORMAT},
     {"seed", required_argument, NULL, OPT_SEED},
@@ -306,7 +282,6 @@ const struct cmd_entry cmd_verify_entry = {
             "ratio of the dynamic rises (peak - static), the RMS difference over the trip\n"
             "and the deepest block's travel / trip.\n\n"
             "options:\n"
-            "  --pair FIELD,CHAIN  the (field pipe, chain pipe) pair (default: recommended)\n"
             "  --scaling LAW       thesis or froude (default: both, one after the other;\n"
             "                      JSON: one object per line)\n"
             "  --format text|json  how to print (default text)\n"
@@ -322,7 +297,7 @@ const struct cmd_entry cmd_verify_entry = {
     .opt = opt_fn,
     .ctx_size = sizeof(struct verify_cmd_opts),
     .ctx_default = &verify_default,
-    .common = CMD_OUTPUT,
+    .common = CMD_OUTPUT | CMD_PAIR,
     .format = OUT_TABLE,
     .run = run,
 };

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "chain.h"
+#include "job.h"
 #include "survey.h"
 #include "yamldoc.h"
 
@@ -76,6 +77,10 @@ void cmd_help(const struct cmd_entry *e, FILE *fp)
         fputs("  --units si|field         units of printed tables (default si)\n", fp);
     if (e->common & CMD_OUTPUT)
         fputs("  -o FILE                  write results to FILE (atomically)\n", fp);
+    if (e->common & CMD_PAIR)
+        fputs("  --pair FIELD,CHAIN       this (field pipe, chain pipe) pair instead of the\n"
+              "                           recommended one, e.g. \"2-3/8 DP 4.85,3-1/2 DP 9.50\"\n",
+              fp);
     fputs("  -h, --help               show this help\n", fp);
 }
 
@@ -89,6 +94,12 @@ int cmd_usage_error(const struct cmd_entry *e, const char *fmt, ...)
     va_end(ap);
     fprintf(stderr, "\nusage: bendrig %s %s\n", e->name, e->usage);
     return EXIT_USAGE;
+}
+
+void cmd_pair_apply(const struct cmd_call *c, struct job_opts *jo)
+{
+    if (c->opts.pair != NULL)
+        job_pair_parse(c->opts.pair, &jo->pair, NULL, 0);
 }
 
 int cmd_fail(const struct diag *d)
@@ -257,7 +268,7 @@ struct survey *cmd_survey_load_opts(const char *path, const struct survey_opts *
     return s;
 }
 
-enum { OPT_FORMAT = 1, OPT_UNITS, OPT_SEED };
+enum { OPT_FORMAT = 1, OPT_UNITS, OPT_SEED, OPT_PAIR };
 
 /* The common option of getopt key c as written on the command line, or NULL. */
 static const char *common_name(int c, unsigned *bit)
@@ -275,6 +286,9 @@ static const char *common_name(int c, unsigned *bit)
     case OPT_SEED:
         *bit = CMD_SEED;
         return "--seed";
+    case OPT_PAIR:
+        *bit = CMD_PAIR;
+        return "--pair";
     }
     return NULL;
 }
@@ -302,6 +316,16 @@ static int common_opt(const struct cmd_entry *e, int c, const char *arg, struct 
             return 0;
         *status = EXIT_USAGE;
         return -1;
+    case OPT_PAIR: {
+        struct job_pair_sel sel;
+        char why[128];
+        if (job_pair_parse(arg, &sel, why, sizeof why) == 0) {
+            opts->pair = arg;
+            return 0;
+        }
+        *status = cmd_usage_error(e, "--pair %s, got '%s'", why, arg);
+        return -1;
+    }
     }
     return -1;
 }
@@ -377,6 +401,7 @@ static void option_table(const struct cmd_entry *e, struct option *all, size_t m
         {"units", required_argument, NULL, OPT_UNITS},
         {"output", required_argument, NULL, 'o'},
         {"seed", required_argument, NULL, OPT_SEED},
+        {"pair", required_argument, NULL, OPT_PAIR},
         {"help", no_argument, NULL, 'h'},
     };
     size_t n = 0, i;

@@ -23,6 +23,7 @@ struct cmd_opts {
     enum unit_system units; /* --units si|field */
     const char *output;     /* -o FILE, NULL = stdout */
     unsigned long seed;     /* --seed N (when given & CMD_SEED) */
+    const char *pair;       /* --pair FIELD,CHAIN as given, NULL = the recommended pair */
 };
 
 /* Called for each command-specific option; return 0, or -1 after printing why. */
@@ -34,7 +35,8 @@ enum {
     CMD_UNITS = 1 << 1,  /* --units si|field */
     CMD_OUTPUT = 1 << 2, /* -o FILE (or DIR) */
     CMD_SEED = 1 << 3,   /* --seed N: the run's random generators (not in CMD_COMMON_ALL) */
-    CMD_COMMON_ALL = CMD_FORMAT | CMD_UNITS | CMD_OUTPUT
+    CMD_COMMON_ALL = CMD_FORMAT | CMD_UNITS | CMD_OUTPUT,
+    CMD_PAIR = 1 << 4 /* --pair FIELD,CHAIN (the commands that choose a pair; not in _ALL) */
 };
 
 /* One parsed command line, handed to the command's run(). */
@@ -94,6 +96,13 @@ int cmd_dispatch(const struct cmd_entry *e, int argc, char **argv);
 /* Print a usage error for e ("bendrig: MSG" then the usage line); returns EXIT_USAGE. */
 int cmd_usage_error(const struct cmd_entry *e, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
+
+/*
+ * Put the call's --pair FIELD,CHAIN (checked by cmd_parse) into jo->pair;
+ * nothing when it was not given.
+ */
+struct job_opts;
+void cmd_pair_apply(const struct cmd_call *c, struct job_opts *jo);
 
 /* Print d and return its status (EXIT_BAD_INPUT when unset). */
 int cmd_fail(const struct diag *d);
@@ -202,6 +211,10 @@ int cmd_survey_opt(const struct cmd_entry *e, int key, const char *arg, struct s
 /* The sizing (cmd-size.c); name: the design's name for the table heading. */
 int size_write(FILE *fp, const struct scale_result *r, const char *name, enum drag_model m,
                enum out_format f, enum unit_system u);
+/* The inverse sizing s of r (cmd-size.c, size --solve): headline and pipes. */
+struct scale_solve;
+int size_solve_write(FILE *fp, const struct scale_result *r, const struct scale_solve *s,
+                     const char *name, enum drag_model m, enum out_format f, enum unit_system u);
 /* The checks, similarity and bill of materials (cmd-check.c); units are c's. */
 int check_write(FILE *fp, const struct scale_result *r, const struct check_result *c,
                 enum drag_model m, enum out_format f);

@@ -2,6 +2,7 @@
 #include "job.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -26,6 +27,40 @@ static const char *base_name(const char *p)
     return b ? b + 1 : p;
 }
 
+/* Copy the n bytes at p, blanks at both ends dropped, into buf (size JOB_PIPE_NAME_MAX); 0/-1. */
+static int trimmed(const char *p, size_t n, char *buf)
+{
+    while (n > 0 && (*p == ' ' || *p == '\t'))
+        p++, n--;
+    while (n > 0 && (p[n - 1] == ' ' || p[n - 1] == '\t'))
+        n--;
+    if (n == 0 || n >= JOB_PIPE_NAME_MAX)
+        return -1;
+    memcpy(buf, p, n);
+    buf[n] = '\0';
+    return 0;
+}
+
+int job_pair_parse(const char *arg, struct job_pair_sel *sel, char *why, size_t n)
+{
+    const char *comma = strchr(arg, ',');
+
+    memset(sel, 0, sizeof *sel);
+    sel->rule = JOB_PAIR_NAMED;
+    if (comma == NULL || strchr(comma + 1, ',') != NULL) {
+        if (why != NULL)
+            snprintf(why, n, "needs FIELD,CHAIN (two pipe names and one comma)");
+        return -1;
+    }
+    if (trimmed(arg, (size_t)(comma - arg), sel->field) < 0 ||
+        trimmed(comma + 1, strlen(comma + 1), sel->chain) < 0) {
+        if (why != NULL)
+            snprintf(why, n, "needs two pipe names of 1 to %d characters", JOB_PIPE_NAME_MAX - 1);
+        return -1;
+    }
+    return 0;
+}
+
 void job_opts_init(struct job_opts *o)
 {
     memset(o, 0, sizeof *o);
@@ -33,6 +68,69 @@ void job_opts_init(struct job_opts *o)
     o->units = UNITS_SI;
     o->circulation = -1;
     o->pair.rule = JOB_PAIR_RECOMMENDED;
+}
+
+long job_field_cand(const struct job *j)
+{
+    return j->size != NULL && j->size->field_cand >= 0 ? j->size->field_cand : 0;
+}
+
+/* Append printf text to buf of size n at *at (stops at the end). */
+static void add_text(char *buf, size_t n, size_t *at, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+static void add_text(char *buf, size_t n, size_t *at, const char *fmt, ...)
+{
+    va_list ap;
+    int k;
+
+    if (*at >= n)
+        return;
+    va_start(ap, fmt);
+    k = vsnprintf(buf + *at, n - *at, fmt, ap);
+    va_end(ap);
+    *at = k < 0 ? n : *at + (size_t)k < n ? *at + (size_t)k : n;
+}
+
+/* Most catalog pipes job_solve_text() names. */
+#define JOB_SOLVE_NAMED 4
+
+int job_solve_text(const struct job *j, char *buf, size_t n)
+{
+    struct scale_solve s;
+    struct diag d;
+    size_t at = 0, i;
+
+    buf[0] = '\0';
+    if (j->size == NULL || j->check == NULL || j->check->best >= 0 || j->des->catalog == NULL)
+        return 0;
+    if (scale_solve_design(j->des, j->size, (size_t)job_field_cand(j), &s, &d) < 0)
+        return -1;
+    add_text(buf, n, &at,
+             "Which chain would pass (bendrig size --solve): with the %s field pipe the blocks "
+             "must weigh %.2f kg and fit %.3f m with their springs; a block of the largest OD, "
+             "%.1f mm (the drift less the clearance), needs at least %.2f kg/m in %d blocks, a "
+             "slimmer one less. ",
+             j->size->cand[s.cand].pipe.name, s.lab_weight, s.avail, s.od_max * 1e3, s.mass_req,
+             s.blocks_req);
+    if (s.nmeet_candidates > 0)
+        add_text(buf, n, &at,
+                 "%zu chain candidate%s meet%s the weight, fit and bend rules, so what fails is "
+                 "another check. ",
+                 s.nmeet_candidates, s.nmeet_candidates == 1 ? "" : "s",
+                 s.nmeet_candidates == 1 ? "s" : "");
+    else if (s.heaviest >= 0)
+        add_text(buf, n, &at, "No chain candidate does: the heaviest, %s, has %.2f kg/m. ",
+                 s.pipe[s.heaviest].pipe.name, s.pipe[s.heaviest].pipe.mass);
+    if (s.nmeet == 0)
+        add_text(buf, n, &at, "No catalog pipe meets it: a wider lab casing, a longer bent pipe "
+                              "or shorter springs would help.");
+    for (i = 0; i < s.nmeet && i < JOB_SOLVE_NAMED; i++)
+        add_text(buf, n, &at, "%s%s (%s, %.2f kg/m, needs %.2f kg/m)%s",
+                 i == 0 ? "Catalog pipes that meet it, nearest first: " : "", s.pipe[i].pipe.name,
+                 s.pipe[i].kind, s.pipe[i].pipe.mass, s.pipe[i].mass_req,
+                 i + 1 == s.nmeet || i + 1 == JOB_SOLVE_NAMED ? "." : ", ");
+    scale_solve_free(&s);
+    return (int)strlen(buf);
 }
 
 void job_free(struct job *j)
@@ -120,16 +218,36 @@ static int job_loaded(struct job *j)
     return 0;
 }
 
-/* The least bad pair of the checks: fewest fails, then fewest warnings. */
-static size_t least_bad(const struct check_result *ck)
+/* The least bad pair with the field string (r->field_cand, -1 = any): fewest fails, then warnings. */
+static size_t least_bad(const struct scale_result *r, const struct check_result *ck)
 {
-    size_t i, best = 0;
+    size_t i, best = ck->npair;
 
-    for (i = 1; i < ck->npair; i++)
-        if (ck->pair[i].fails < ck->pair[best].fails ||
-            (ck->pair[i].fails == ck->pair[best].fails && ck->pair[i].warns < ck->pair[best].warns))
+    for (i = 0; i < ck->npair; i++) {
+        const struct check_pair *p = &ck->pair[i], *b = &ck->pair[best];
+        if (r->field_cand >= 0 && p->cand != (size_t)r->field_cand)
+            continue;
+        if (best == ck->npair || p->fails < b->fails ||
+            (p->fails == b->fails && p->warns < b->warns))
             best = i;
-    return best;
+    }
+    return best == ck->npair ? 0 : best;
+}
+
+/* "'A', 'B' and 'C'": the names of the n pipes at p (stride bytes apart) into buf. */
+static const char *name_list(const char *first, size_t stride, size_t n, char *buf, size_t size)
+{
+    size_t i, at = 0;
+
+    buf[0] = '\0';
+    for (i = 0; i < n && at < size; i++) {
+        const char *sep = i == 0 ? "" : i + 1 == n ? " and " : ", ";
+        int k = snprintf(buf + at, size - at, "%s'%s'", sep, first + i * stride);
+        if (k < 0)
+            break;
+        at += (size_t)k;
+    }
+    return buf;
 }
 
 /* The pair named by sel into *cand, *chain; 0, or -1 with d set. */
@@ -137,6 +255,7 @@ static int named_pair(const struct job *j, const struct job_pair_sel *sel, long 
                       struct diag *d)
 {
     const struct scale_result *r = j->size;
+    char list[1024];
     size_t i;
 
     *cand = *chain = -1;
@@ -147,10 +266,16 @@ static int named_pair(const struct job *j, const struct job_pair_sel *sel, long 
         if (strcmp(r->chain_pipe[i].name, sel->chain) == 0)
             *chain = (long)i;
     if (*cand < 0)
-        return diag_set(d, EXIT_USAGE, NULL, 0, 0, "--pair: '%s' is not a field candidate",
-                        sel->field);
+        return diag_set(d, EXIT_USAGE, NULL, 0, 0,
+                        "--pair: '%s' is not a field candidate; field.candidates: %s",
+                        sel->field,
+                        name_list(r->cand[0].pipe.name, sizeof r->cand[0], r->ncand, list,
+                                  sizeof list));
     if (*chain < 0)
-        return diag_set(d, EXIT_USAGE, NULL, 0, 0, "--pair: '%s' is not a chain pipe", sel->chain);
+        return diag_set(d, EXIT_USAGE, NULL, 0, 0,
+                        "--pair: '%s' is not a chain pipe; lab.chain_pipes: %s", sel->chain,
+                        name_list(r->chain_pipe[0].name, sizeof r->chain_pipe[0], r->nchain, list,
+                                  sizeof list));
     return 0;
 }
 
@@ -176,7 +301,7 @@ static int choose_pair(struct job *j, struct diag *d)
         best = (size_t)ck->best;
         j->recommended = 1;
     } else {
-        best = least_bad(ck);
+        best = least_bad(j->size, ck);
     }
     j->cand = (long)ck->pair[best].cand;
     j->chain = (long)ck->pair[best].chain;
@@ -366,6 +491,16 @@ static int run_simulation(struct job *j, struct diag *d)
     if (sim->source != SIM_CHAIN_LIST && j->des->survey == NULL)
         return diag_set(d, EXIT_BAD_INPUT, j->des->path, 0, 0,
                         "simulation.chain: lab and field need a design with a survey");
+    if (job_needs_sizing_for_sim(j) && j->opts.pair.rule == JOB_PAIR_RECOMMENDED) {
+        if (job_run(j, JOB_CHECK, d) < 0)
+            return -1;
+        if (!j->recommended) { /* the outputs still say what fails (issue 13 item 7) */
+            snprintf(j->sim_why, sizeof j->sim_why,
+                     "not simulated: no pair with the field pipe passes the checks, so there is "
+                     "no lab chain to simulate");
+            return 0;
+        }
+    }
     if (job_chain(j, 0, NAN, &c, d) < 0)
         return -1;
     c->store_blocks = 1;

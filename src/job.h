@@ -175,7 +175,16 @@ struct job {
                                       models not asked for have path NULL */
     struct profile *dprof;         /* owned: opts.drag.planar's profile, or NULL */
     struct planar_forces dplanar;  /* of opts.drag.planar (the field string, pulling out) */
+    char sim_why[160]; /* why the design's simulation block was not run ("" = it ran or
+                          there is none): `chain: lab` and no passing pair */
 };
+
+/*
+ * Parse "FIELD,CHAIN" (--pair; blanks around each name are dropped) into
+ * sel as JOB_PAIR_NAMED.  Returns 0, or -1 with why (may be NULL) saying
+ * what is wrong ("needs FIELD,CHAIN", "names a pipe longer than ...").
+ */
+int job_pair_parse(const char *arg, struct job_pair_sel *sel, char *why, size_t n);
 
 /* The default settings: soft-string, SI, the design's circulation, the recommended pair. */
 void job_opts_init(struct job_opts *o);
@@ -228,6 +237,19 @@ int job_drag_case_run(const struct design *des, const struct pipe *pipe, enum dr
 void job_drag_case_free(struct job_drag_case *c);
 /* The sizing under law (the job's own, or the one JOB_VERIFY made); NULL when not made. */
 const struct scale_result *job_size_law(const struct job *j, enum scale_law law);
+
+/* The sizing's index of the field string's pipe (field.string), 0 when it is no candidate. */
+long job_field_cand(const struct job *j);
+
+/*
+ * When no pair with the field pipe passes (after JOB_CHECK): the inverse
+ * sizing (scale_solve_design, `bendrig size --solve`) in one paragraph for
+ * the report -- the least kg/m and largest block OD of a chain pipe, the
+ * heaviest chain candidate's kg/m, and the nearest catalog pipes that meet
+ * it with their kinds -- into buf.  Returns its length, 0 (buf "") when a
+ * pair passes or nothing is sized, -1 when out of memory.
+ */
+int job_solve_text(const struct job *j, char *buf, size_t n);
 
 /* Free what j owns; safe on a zeroed struct. */
 void job_free(struct job *j);

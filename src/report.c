@@ -271,7 +271,7 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
     const struct scale_candidate *cd = &r->cand[rd->cand];
     const struct scale_chain *ch = pair_chain(rd, rd->cand, rd->chain);
     struct page_table *t;
-    char buf[512];
+    char buf[512], solve[1024];
     size_t i;
     int k;
 
@@ -310,7 +310,10 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
                  "%s field pipe with a %s chain%s: %d blocks of %.3f m (%.2f kg each), %d "
                  "springs of %.0f N/m, counterweight %.1f kg, lab stiffness %.0f N/m.",
                  cd->pipe.name, r->chain_pipe[rd->chain].name,
-                 rd->recommended ? "" : " (NO pair passes every check; this one fails least)",
+                 rd->recommended                              ? ""
+                 : rd->opts.pair.rule == JOB_PAIR_NAMED ? " (FAIL: this pair, chosen with --pair, fails a check)"
+                                                        : " (FAIL: NO pair passes every check with the field "
+                                                          "pipe; this one fails least)",
                  ch->blocks, ch->block_length, ch->block_mass, ch->springs, ch->spring_stiffness,
                  cd->lab.counterweight, cd->lab.stiffness);
         page_text(doc, buf, PAGE_BODY_PT);
@@ -359,6 +362,8 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
         }
         table_out(doc, t);
         pass_count(doc, ck);
+        if (job_solve_text(rd, solve, sizeof solve) > 0) /* no pair passes: issue 13 item 2 */
+            page_text(doc, solve, PAGE_BODY_PT - 1);
     }
 }
 

@@ -82,6 +82,18 @@ static void rigging_numbers(const struct design_counterweight *cw, double *ma, i
     }
 }
 
+/* The candidate index of the string in the well (its top part, as the default candidate), or -1. */
+static long field_candidate(const struct design *des)
+{
+    const char *name = des->string[des->nstring - 1].pipe.name;
+    int i;
+
+    for (i = 0; i < des->ncandidates; i++)
+        if (strcmp(des->candidates[i].name, name) == 0)
+            return i;
+    return -1;
+}
+
 struct scale_result *scale_design(const struct design *des, enum drag_model model, struct diag *d)
 {
     struct scale_input in;
@@ -202,6 +214,7 @@ struct scale_result *scale_design(const struct design *des, enum drag_model mode
     r->rope_diameter = des->rope_diameter;
     r->rope_fill = des->rope_fill;
     r->rope_modulus = des->rope_modulus;
+    r->field_cand = field_candidate(des);
     goto done;
 
 fail:
@@ -215,4 +228,36 @@ done:
     free(chain);
     profile_free(pr);
     return r;
+}
+
+int scale_solve_design(const struct design *des, const struct scale_result *r, size_t cand,
+                       struct scale_solve *out, struct diag *d)
+{
+    size_t n = 0, max = (size_t)des->nchain_pipes + (des->catalog ? (size_t)des->catalog->n : 0);
+    struct scale_solve_pipe *p = calloc(max ? max : 1, sizeof *p);
+    int i, k, rc;
+
+    memset(out, 0, sizeof *out);
+    if (p == NULL)
+        return diag_set(d, EXIT_SYSTEM, "", 0, 0, "out of memory");
+    for (i = 0; i < des->nchain_pipes; i++) {
+        pipe_to_scale(&des->chain_pipes[i], &p[n].pipe);
+        p[n].kind = pipe_kind_name(des->chain_pipes[i].kind);
+        p[n++].candidate = 1;
+    }
+    for (i = 0; des->catalog != NULL && i < des->catalog->n; i++) {
+        const struct pipe *c = &des->catalog->pipes[i];
+        int dup = 0;
+        if (c->kind == PIPE_CASING || !(c->mass > 0))
+            continue;
+        for (k = 0; k < des->nchain_pipes; k++)
+            dup |= strcmp(des->chain_pipes[k].name, c->name) == 0;
+        if (dup)
+            continue;
+        pipe_to_scale(c, &p[n].pipe);
+        p[n++].kind = pipe_kind_name(c->kind);
+    }
+    rc = scale_solve(r, cand, p, n, out, d);
+    free(p);
+    return rc;
 }

@@ -233,21 +233,21 @@ static void layout_chain(const struct scale_input *in, const struct scale_result
     }
 }
 
-struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
+/* Refuse an input scale_compute() cannot size; 0, or -1 with d set (EXIT_BAD_INPUT). */
+static int check_input(const struct scale_input *in, struct diag *d)
 {
-    struct scale_result *r;
     size_t i, j;
 
     if (!(in->section_length > 0) || !(in->lab_length > 0)) {
         diag_set(d, EXIT_BAD_INPUT, "", 0, 0,
                  "section length and lab bent-pipe length must be positive, got '%g' and '%g'",
                  in->section_length, in->lab_length);
-        return NULL;
+        return -1;
     }
     if (in->ncand > SCALE_MAX_PIPES || in->nchain > SCALE_MAX_PIPES) {
         diag_set(d, EXIT_BAD_INPUT, "", 0, 0, "at most %d candidate and chain pipes, got '%zu'",
                  SCALE_MAX_PIPES, in->ncand > in->nchain ? in->ncand : in->nchain);
-        return NULL;
+        return -1;
     }
     if (!(in->cw_gravity > 0) || !(in->mech_advantage > 0) || !(in->sheave_efficiency > 0) ||
         in->sheave_efficiency > 1 || in->sheaves < 0) {
@@ -255,17 +255,17 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
                  "counterweight rigging needs gravity > 0, mechanical advantage > 0 and "
                  "sheave efficiency in (0, 1], got '%g', '%g', '%g'",
                  in->cw_gravity, in->mech_advantage, in->sheave_efficiency);
-        return NULL;
+        return -1;
     }
     if ((unsigned)in->law >= SCALE_LAW_COUNT) {
         diag_set(d, EXIT_BAD_INPUT, "", 0, 0, "unknown similarity law '%d'", (int)in->law);
-        return NULL;
+        return -1;
     }
     if (in->blocks < 0 || in->blocks > SCALE_MAX_BLOCKS) {
         diag_set(d, EXIT_BAD_INPUT, "", 0, 0,
                  "number of rigid blocks must be 0 (automatic) to %d, got '%d'", SCALE_MAX_BLOCKS,
                  in->blocks);
-        return NULL;
+        return -1;
     }
     /* 0 / NaN (and < 0 for the allowance) take the defaults; infinities do not */
     if (isinf(in->spring_length) || isinf(in->min_clearance) || isinf(in->wireline_allowance)) {
@@ -273,27 +273,36 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
                  "spring length, minimum clearance and wireline allowance must be finite, got "
                  "'%g', '%g', '%g'",
                  in->spring_length, in->min_clearance, in->wireline_allowance);
-        return NULL;
+        return -1;
     }
     for (i = 0; i < in->ncand; i++) {
         if (!(in->cand[i].mass > 0)) {
             diag_set(d, EXIT_BAD_INPUT, "", 0, 0, "pipe '%s' has no linear mass", in->cand[i].name);
-            return NULL;
+            return -1;
         }
         /* K = E A / L needs E: the pipe's own or the input's */
         if (!(in->cand[i].youngs_modulus > 0) && !(in->youngs_modulus > 0)) {
             diag_set(d, EXIT_BAD_INPUT, "", 0, 0, "pipe '%s' has no Young's modulus",
                      in->cand[i].name);
-            return NULL;
+            return -1;
         }
     }
     for (j = 0; j < in->nchain; j++)
         if (!(in->chain[j].mass > 0)) {
             diag_set(d, EXIT_BAD_INPUT, "", 0, 0, "pipe '%s' has no linear mass",
                      in->chain[j].name);
-            return NULL;
+            return -1;
         }
+    return 0;
+}
 
+struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
+{
+    struct scale_result *r;
+    size_t i, j;
+
+    if (check_input(in, d) < 0)
+        return NULL;
     r = calloc(1, sizeof *r);
     if (r == NULL)
         goto nomem;
@@ -329,6 +338,7 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
     r->wireline_rating = r->pipe_rating = NAN;
     r->reading_tolerance = SCALE_DEFAULT_READING_TOL;
     r->rope_diameter = r->rope_fill = r->rope_modulus = NAN;
+    r->field_cand = -1;
     r->min_clearance = or_default(in->min_clearance, SCALE_DEFAULT_MIN_CLEARANCE);
 
     if (in->profile_n >= 2) {
@@ -460,4 +470,123 @@ void scale_result_free(struct scale_result *r)
     free(r->profile_horiz);
     free(r->cand);
     free(r);
+}
+
+double scale_max_chain_blocks(double lmax, double avail, double spring_length, double stretch,
+                              int n, int *blocks)
+{
+    double best = 0;
+    int k, from = n > 0 ? n : 1, to = n > 0 ? n : SCALE_MAX_BLOCKS, at = 0;
+
+    if (!(lmax > 0) || !(avail > 0)) {
+        if (blocks != NULL)
+            *blocks = 0;
+        return 0;
+    }
+    for (k = from; k <= to; k++) {
+        /* one block has no spring, so nothing stretches */
+        double room = avail - (k > 1 ? (k - 1) * spring_length + stretch : 0);
+        double len = isinf(lmax) ? room : fmin(k * lmax, room);
+        if (len > best) {
+            best = len;
+            at = k;
+        }
+        if (isinf(lmax))
+            break;
+    }
+    if (blocks != NULL)
+        *blocks = at;
+    return best;
+}
+
+/* Judge one pipe p against the solve s for the sizing r (fills p's verdict). */
+static void solve_pipe(const struct scale_result *r, const struct scale_solve *s,
+                       struct scale_solve_pipe *p)
+{
+    const struct scale_pipe *y = &p->pipe;
+    double lb;
+    int n;
+
+    p->block_od = y->tool_joint_od > y->od ? y->tool_joint_od : y->od;
+    p->max_block = scale_max_block_length(r->lab_radius, r->casing_drift, p->block_od);
+    lb = scale_max_chain_blocks(p->max_block, s->avail, s->spring_length, s->stretch,
+                                s->blocks_fixed, &n);
+    p->mass_req = lb > 0 ? s->lab_weight / lb : INFINITY;
+    p->meets = p->block_od <= s->od_max && y->mass >= p->mass_req;
+    p->blocks = 0;
+    p->slack = NAN;
+    if (p->meets && y->mass > 0) {
+        /* the layout scale_compute() would make: fewest blocks that pass (rule c) */
+        double total = s->lab_weight / y->mass;
+        n = s->blocks_fixed > 0 ? s->blocks_fixed
+                                : isinf(p->max_block) ? 1 : (int)ceil(total / p->max_block - 1e-12);
+        if (n < 1)
+            n = 1;
+        p->blocks = n;
+        p->slack = s->avail - total - (n > 1 ? (n - 1) * s->spring_length + s->stretch : 0);
+    }
+}
+
+/* qsort order: those that meet it, nearest mass above the need first; then heaviest first. */
+static int solve_order(const void *a, const void *b)
+{
+    const struct scale_solve_pipe *x = a, *y = b;
+    double kx, ky;
+
+    if (x->meets != y->meets)
+        return y->meets - x->meets;
+    kx = x->meets ? x->pipe.mass - x->mass_req : -x->pipe.mass;
+    ky = y->meets ? y->pipe.mass - y->mass_req : -y->pipe.mass;
+    return (kx > ky) - (kx < ky);
+}
+
+int scale_solve(const struct scale_result *r, size_t cand, const struct scale_solve_pipe *pipes,
+                size_t n, struct scale_solve *out, struct diag *d)
+{
+    const struct scale_candidate *c = &r->cand[cand];
+    double lmax, t_mean = (c->lab.f.lower + c->lab.f.upper) / 2;
+    size_t i;
+
+    memset(out, 0, sizeof *out);
+    out->cand = cand;
+    out->heaviest = -1;
+    out->lab_weight = c->lab.weight;
+    out->avail = r->lab_length - r->trip_distance;
+    /* every layout of this candidate shares the spring length and the fixed count */
+    out->spring_length = r->nchain > 0 ? c->chain[0].spring_length : SCALE_DEFAULT_SPRING_LENGTH;
+    out->blocks_fixed = r->nchain > 0 && !c->chain[0].blocks_auto ? c->chain[0].blocks : 0;
+    /* n - 1 springs of (n - 1) K_lab each in series: K_lab end to end, so they stretch
+       t_mean / K_lab together whatever n is (layout_chain) */
+    out->stretch = t_mean > 0 && c->lab.stiffness > 0 ? t_mean / c->lab.stiffness : 0;
+    out->od_max = r->casing_drift - r->min_clearance;
+    lmax = scale_max_block_length(r->lab_radius, r->casing_drift, out->od_max);
+    out->mass_req = out->lab_weight / scale_max_chain_blocks(lmax, out->avail, out->spring_length,
+                                                             out->stretch, out->blocks_fixed,
+                                                             &out->blocks_req);
+    if (!isfinite(out->mass_req) || out->mass_req <= 0)
+        out->mass_req = INFINITY;
+    out->pipe = calloc(n ? n : 1, sizeof *out->pipe);
+    if (out->pipe == NULL)
+        return diag_set(d, EXIT_SYSTEM, "", 0, 0, "out of memory");
+    out->n = n;
+    for (i = 0; i < n; i++) {
+        out->pipe[i] = pipes[i];
+        solve_pipe(r, out, &out->pipe[i]);
+    }
+    qsort(out->pipe, n, sizeof *out->pipe, solve_order);
+    for (i = 0; i < n; i++) {
+        const struct scale_solve_pipe *p = &out->pipe[i];
+        out->nmeet += p->meets;
+        out->nmeet_candidates += p->meets && p->candidate;
+        if (p->candidate &&
+            (out->heaviest < 0 || p->pipe.mass > out->pipe[out->heaviest].pipe.mass))
+            out->heaviest = (long)i;
+    }
+    return 0;
+}
+
+void scale_solve_free(struct scale_solve *s)
+{
+    free(s->pipe);
+    memset(s, 0, sizeof *s);
 }

@@ -265,6 +265,9 @@ struct scale_result {
     size_t ncand, nchain;
     struct scale_pipe chain_pipe[SCALE_MAX_PIPES];
     struct scale_candidate *cand; /* ncand entries */
+    long field_cand; /* cand[] index of the string in the well (field.string, issue 13): the
+                        only field pipe a pair is recommended with; -1 = any (scale_compute()
+                        sets -1, scale_design() the string's top part when it is a candidate) */
 };
 
 /* Downscaling factor: field section MD length / lab bent-pipe length (thesis ch. 3.2 step 3). */
@@ -353,5 +356,72 @@ struct design;
  * (free with scale_result_free) or NULL with d set.
  */
 struct scale_result *scale_design(const struct design *des, enum drag_model model, struct diag *d);
+
+/* ---- The inverse sizing (issue 13 item 2): which chain pipe would work. */
+
+/*
+ * Most total block length [m] a chain of n blocks (n = 0: any n from 1 to
+ * SCALE_MAX_BLOCKS) can have when each block is at most lmax long, each of
+ * the n - 1 springs adds spring_length (and no mass), the springs together
+ * stretch by stretch under load (n > 1), and blocks, springs and stretch
+ * must fit in avail (lab length - lab trip, rule b):
+ * max over n of min(n lmax, avail - (n - 1) spring_length - stretch).
+ * *blocks (may be NULL) gets the n that reaches it; 0 and 0 when none fits.
+ */
+double scale_max_chain_blocks(double lmax, double avail, double spring_length, double stretch,
+                              int n, int *blocks);
+
+/* One pipe the solve judges, and its verdict. */
+struct scale_solve_pipe {
+    struct scale_pipe pipe;
+    const char *kind;     /* catalog kind ("drillpipe", "heavy-weight", ...; static) */
+    int candidate;        /* 1: one of the chain pipes (lab.chain_pipes) */
+    double block_od;      /* larger of OD and tool-joint OD [m] */
+    double max_block;     /* longest block through the tightest bend at that OD [m] */
+    double mass_req;      /* least linear mass at that OD [kg/m] (inf: none fits) */
+    int blocks;           /* blocks of its chain (rule c; 0 when it does not meet it) */
+    double slack;         /* lab length - loaded chain - trip [m] (rule b) */
+    int meets;            /* OD <= od_max and mass >= mass_req */
+};
+
+/* What a chain must be for field candidate cand (scale_solve). */
+struct scale_solve {
+    size_t cand;          /* the field candidate solved for */
+    double lab_weight;    /* the chain's mass, field weight / factor [kg] (rule a) */
+    double avail;         /* lab length - lab trip [m] */
+    double spring_length; /* each spring [m] */
+    double stretch;       /* the springs' total stretch under the mean lab tension [m] */
+    int blocks_fixed;     /* lab.blocks when the design fixes it, else 0 */
+    double od_max;        /* largest block OD: casing drift - min clearance [m] */
+    double mass_req;      /* least linear mass of a chain pipe of OD od_max [kg/m] */
+    int blocks_req;       /* its blocks */
+    size_t n;             /* pipes judged: those that meet it first (nearest mass first),
+                             then the rest (heaviest first) */
+    struct scale_solve_pipe *pipe; /* owned, n entries */
+    size_t nmeet, nmeet_candidates;
+    long heaviest;        /* pipe[] index of the heaviest chain candidate, -1 = none */
+};
+
+/*
+ * The inverse sizing for field candidate cand of r: the least dry linear
+ * mass [kg/m] a chain pipe needs (its blocks weigh the lab chain weight,
+ * rule a; the blocks pass the tightest bend, rule c; blocks, springs and
+ * their stretch fit in the bent pipe after the trip, rule b) and the
+ * largest block OD (drift - min clearance), then each of the n pipes
+ * judged (copied; caller keeps pipes).  Returns 0, or -1 with d set
+ * (EXIT_SYSTEM); free with scale_solve_free().
+ */
+int scale_solve(const struct scale_result *r, size_t cand, const struct scale_solve_pipe *pipes,
+                size_t n, struct scale_solve *out, struct diag *d);
+
+/* Free what s owns; safe on a zeroed struct. */
+void scale_solve_free(struct scale_solve *s);
+
+/*
+ * The glue of the solve: the design's chain pipes (candidate = 1) and every
+ * catalog entry that is not casing, judged for field candidate cand of r.
+ */
+int scale_solve_design(const struct design *des, const struct scale_result *r, size_t cand,
+                       struct scale_solve *out, struct diag *d);
 
 #endif

@@ -375,8 +375,80 @@ static void test_design_glue(void)
     scale_result_free(r);
 }
 
+/*
+ * The inverse sizing (issue 13 item 2).  By hand: blocks at most 2 m, 9 m
+ * for blocks and springs, springs 0.5 m, stretch 0.4 m (n > 1):
+ * n = 1: min(2, 9) = 2; 2: min(4, 8.1) = 4; 3: min(6, 7.6) = 6;
+ * 4: min(8, 7.1) = 7.1; 5: min(10, 6.6) = 6.6 -> 7.1 m with 4 blocks.
+ *
+ * C-47 under the chord model (Appendix D numbers, not this code's): field
+ * forces 92537 / 132296 N, K 277310 N/m, factor 66.8, trip 30 m, field pipe
+ * 4.85 ppf = 7.21759 kg/m.  Lab chain 72.1759 kg; 10 - 30 / 66.8 = 9.550898 m
+ * for the chain; springs stretch (92537 + 132296) / 2 / 277310 = 0.405382 m
+ * (K_lab and forces both / 66.8).  The 2-7/8 in blocks pass the bend at up
+ * to 1.5796 m (drift 4.655 in): n = 5 gives min(7.898, 9.550898 - 4 x 0.48
+ * - 0.405382 = 7.225516) = 7.225516 m (n = 4: 6.318, n = 6: 6.7455), so the
+ * chain pipe needs 72.1759 / 7.225516 = 9.98902 kg/m: 2-7/8 DP 6.85
+ * (10.194 kg/m) meets it with 5 blocks, 2-3/8 DP 4.85 does not, and a
+ * 4.75 in block does not pass the drift less 3 mm (4.537 in).
+ */
+static void test_solve(void)
+{
+    struct scale_solve_pipe p[3];
+    struct scale_solve s;
+    struct scale_result *r;
+    struct diag d;
+    int n;
+
+    test_rel(scale_max_chain_blocks(2, 9, 0.5, 0.4, 0, &n), 7.1, 1e-12, "solve: 7.1 m of blocks");
+    test_ok(n == 4, "solve: with 4 blocks");
+    test_rel(scale_max_chain_blocks(2, 9, 0.5, 0.4, 2, &n), 4, 1e-12, "solve: 2 blocks fixed: 4 m");
+    test_rel(scale_max_chain_blocks(INFINITY, 9, 0.5, 0.4, 0, &n), 9, 1e-12,
+             "solve: straight: one block fills the room");
+    test_ok(scale_max_chain_blocks(0, 9, 0.5, 0.4, 0, &n) == 0 && n == 0,
+            "solve: no block passes: 0");
+
+    r = c47_design("rigging: fixed-pulley, max_mass: 500 kg, gravity: 9.8 m/s^2", DRAG_CHORD, &d);
+    if (!test_ok(r != NULL, "solve: C-47 sizing"))
+        return;
+    memset(p, 0, sizeof p);
+    snprintf(p[0].pipe.name, sizeof p[0].pipe.name, "2-3/8 DP 4.85");
+    p[0].pipe.od = 2.375 * 0.0254;
+    p[0].pipe.mass = 4.85 * 1.48816394;
+    snprintf(p[1].pipe.name, sizeof p[1].pipe.name, "4-3/4 DC");
+    p[1].pipe.od = 4.75 * 0.0254;
+    p[1].pipe.mass = 69.61;
+    snprintf(p[2].pipe.name, sizeof p[2].pipe.name, "2-7/8 DP 6.85");
+    p[2].pipe.od = 2.875 * 0.0254;
+    p[2].pipe.mass = 6.85 * 1.48816394;
+    p[0].kind = p[1].kind = p[2].kind = "drillpipe";
+    p[2].candidate = 1;
+    if (!test_ok(scale_solve(r, 0, p, 3, &s, &d) == 0, "solve: runs")) {
+        scale_result_free(r);
+        return;
+    }
+    test_rel(s.lab_weight, 72.1759, 1e-5, "solve: lab chain 72.1759 kg");
+    test_rel(s.stretch, 0.405382, 1e-3, "solve: springs stretch 0.4054 m");
+    test_ok(s.n == 3 && strcmp(s.pipe[0].pipe.name, "2-7/8 DP 6.85") == 0 && s.pipe[0].meets,
+            "solve: 2-7/8 DP 6.85 meets it, listed first");
+    test_rel(s.pipe[0].mass_req, 9.98902, 2e-3, "solve: 2-7/8 in needs 9.989 kg/m");
+    test_ok(s.pipe[0].blocks == 5, "solve: in 5 blocks");
+    test_ok(s.nmeet == 1 && s.nmeet_candidates == 1, "solve: only it");
+    test_ok(!s.pipe[1].meets && !s.pipe[2].meets, "solve: 4.85 ppf too light, 4.75 in too wide");
+    test_rel(s.od_max, (4.78 - 0.125) * 0.0254 - 0.003, 1e-9, "solve: OD <= API drift - 3 mm");
+    test_ok(s.heaviest >= 0 && strcmp(s.pipe[s.heaviest].pipe.name, "2-7/8 DP 6.85") == 0,
+            "solve: the heaviest chain candidate");
+    /* the layout scale_compute() made with that pipe agrees: 5 blocks, inside */
+    test_ok(r->cand[0].chain[0].blocks == 5 && r->cand[0].chain[0].inside_after_trip,
+            "solve: the sizing's 2-7/8 in chain: 5 blocks, inside after the trip");
+    test_rel(s.pipe[0].slack, r->cand[0].chain[0].slack, 1e-6, "solve: same slack as the sizing");
+    scale_solve_free(&s);
+    scale_result_free(r);
+}
+
 int main(void)
 {
+    test_solve();
     test_appendix_d();
     test_kernels();
     test_chain();

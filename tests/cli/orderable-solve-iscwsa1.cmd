@@ -1,0 +1,1 @@
+size ../../designs/iscwsa1-buildup.yaml --solve
