@@ -1,6 +1,6 @@
 # --pair FIELD,CHAIN (issue 13 item 1) picks the pair for check, simulate,
-# layout, report and design alike; C-47 keeps its own string, 2-3/8 DP 4.85,
-# as the recommended field pipe.  (There is no verify command yet.)
+# verify, layout, report and design alike; C-47 keeps its own string,
+# 2-3/8 DP 4.85, as the recommended field pipe.  (verify: verify-pair-*.)
 set -e
 P="2-3/8 DP 4.85,3-1/2 DP 9.50"
 D=../../designs/c47-buildup.yaml
@@ -27,6 +27,8 @@ if pdftotext "$TMP/l.pdf" - | grep -q '2-7/8 DP 6.85'; then exit 1; fi
 "$BENDRIG" simulate sim/c47-lab.yaml --pair "2-3/8 DP 4.85,3-1/2 DP 9.50" --format json >"$TMP/s2.json"
 cmp -s "$TMP/s0.json" "$TMP/s2.json" # the recommended pair there is this one
 if cmp -s "$TMP/s1.json" "$TMP/s2.json"; then exit 1; fi
+# verify takes the common option too (one parser: cmd.c)
+"$BENDRIG" help verify | grep -q -- '--pair FIELD,CHAIN  *this (field pipe, chain pipe) pair instead'
 # a failing pair is drawn and run, and the exit status says it fails
 rc=0
 "$BENDRIG" check "$D" --pair "2-3/8 DP 4.85,2-3/8 DP 4.85" >/dev/null || rc=$?

@@ -29,6 +29,8 @@ field:
 lab:
   bent_pipe_length: 10 m
   casing: { pipe: 5-1/2 CSG 17.00 }
-  chain_pipes: [2-7/8 DP 6.85, 3-1/2 DP 9.50, 4 DP 11.85]
+  # as designs/iscwsa1-buildup.yaml: the two chains `size --solve` found for
+  # the 3-1/2 in field string (issue 13), so a pair passes and p6 has a bill
+  chain_pipes: [2-7/8 DP 6.85, 3-1/2 DP 9.50, 4 DP 11.85, 4 DP 15.70, 3-1/2 DP 15.50]
   counterweight: { rigging: fixed-pulley, max_mass: 600 kg, gravity: 9.81 m/s^2 }
 catalog: drillpipe
