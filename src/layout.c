@@ -179,12 +179,12 @@ static void chain_block_path(cairo_t *cr, double ax, double ay, double bx, doubl
 static void chain_block_paint(cairo_t *cr, int after)
 {
     if (after)
-        cairo_set_source_rgb(cr, 0.72, 0.82, 0.98);
+        cairo_set_source_rgb(cr, 0.45, 0.62, 0.92);
     else
         cairo_set_source_rgb(cr, 0.70, 0.12, 0.10);
     cairo_fill_preserve(cr);
     cairo_set_source_rgb(cr, after ? 0.05 : 0.35, after ? 0.15 : 0.05, after ? 0.45 : 0.05);
-    cairo_set_line_width(cr, after ? 0.6 : 0.3);
+    cairo_set_line_width(cr, after ? 0.8 : 0.3);
     cairo_stroke(cr);
 }
 
@@ -380,7 +380,7 @@ static void draw_detail(cairo_t *cr, PangoLayout *l, const struct layout_geom *g
     dout = sqrt(ro * ro - d.length * d.length / 4); /* block's outer side, from the centre */
     set_font(l, TEXT_PT, 1);
     pango_layout_set_width(l, (int)(w * PANGO_SCALE));
-    snprintf(buf, sizeof buf, "Detail A: block %d of %d from the top, tightest bend", d.block + 1,
+    snprintf(buf, sizeof buf, "Detail A: block %d of %d (deepest = 1), tightest bend", d.number,
              in->nblock);
     hd = show(cr, l, buf, x, y, 0, 0) + 2;
     y += hd, h -= hd;
@@ -390,13 +390,14 @@ static void draw_detail(cairo_t *cr, PangoLayout *l, const struct layout_geom *g
     sy = DETAIL_BORE_PT / d.casing_id;
     set_font(l, SMALL_PT, 0);
     snprintf(buf, sizeof buf,
-             "Block length %.3f m, OD %.1f mm; bore ID %.1f mm; bend radius %.2f m; "
-             "clearance c = ID - OD = %.1f mm.  Pushed against the outer wall, the block "
-             "leaves a gap of %.1f mm at mid-length (the wall sags %.1f mm over it)%s.  Rule "
-             "(c): blocks up to %.3f m pass.  Radial scale exaggerated x%.0f.",
+             "Block length %.3f m, OD %.1f mm; bore (casing drift) %.1f mm; bend radius over "
+             "the block %.2f m; clearance c = drift - OD = %.1f mm.  Pushed against the outer "
+             "wall, the block leaves a gap of %.1f mm at mid-length (the wall sags %.1f mm over "
+             "it)%s.  Rule (c) at the tightest lab radius %.3f m, 2 sqrt((D - d)(2R + d)): "
+             "blocks up to %.3f m pass.  Radial scale exaggerated x%.0f.",
              d.length, d.chain_od * 1e3, d.casing_id * 1e3, d.radius, d.clearance * 1e3,
-             d.gap * 1e3, d.sag * 1e3, d.gap < 0 ? ": the block does NOT pass" : "", d.max_length,
-             sy / sx);
+             d.gap * 1e3, d.sag * 1e3, d.gap < 0 ? ": the block does NOT pass" : "",
+             in->bend_radius, d.max_length, sy / sx);
     markup_size(l, buf, &hd, &hd);
     ytxt = y + h - hd - 2;
     show(cr, l, buf, x, ytxt, 0, 0);
@@ -447,7 +448,7 @@ static void draw_detail(cairo_t *cr, PangoLayout *l, const struct layout_geom *g
         {
             double ur = U * 0.97, yir = yc + (sqrt(ri * ri - ur * ur) - R) * sy;
             double yor = yc + (sqrt(ro * ro - ur * ur) - R) * sy;
-            snprintf(buf, sizeof buf, "ID %.1f", d.casing_id * 1e3);
+            snprintf(buf, sizeof buf, "drift %.1f", d.casing_id * 1e3);
             dimension(cr, l, xc + ur * sx + 8, yir, xc + ur * sx + 8, yor, buf, 1, &pl);
         }
         set_font(l, SMALL_PT, 0);
@@ -533,7 +534,7 @@ static double draw_title_block(cairo_t *cr, PangoLayout *l, const struct layout_
                                double bottom, double w, double scale_n)
 {
     char buf[512], *name = g_markup_escape_text(in->name ? in->name : "", -1), *src = NULL;
-    double pt = TITLE_PT, nw, nh, sh = 0, ty, rule, tb_h;
+    double pt = TITLE_PT, nw, nh, sh = 0, fh = 0, ty, rule, tb_h;
 
     pango_layout_set_ellipsize(l, PANGO_ELLIPSIZE_NONE);
     pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
@@ -551,7 +552,15 @@ static double draw_title_block(cairo_t *cr, PangoLayout *l, const struct layout_
         set_font(l, SMALL_PT - 0.5, 0);
         markup_size(l, src, &nw, &sh);
     }
-    rule = 3 + nh + 2 + SMALL_PT * 1.3 + 3;
+    if (in->fail[0]) {
+        snprintf(buf, sizeof buf,
+                 "<span foreground='#cc0d0d'><b>FAIL</b>: %s; not for building</span>", in->fail);
+        set_font(l, TEXT_PT, 0);
+        pango_layout_set_width(l, (int)((w - 8) * PANGO_SCALE));
+        markup_size(l, buf, &nw, &fh);
+        fh += 2;
+    }
+    rule = 3 + nh + 2 + fh + SMALL_PT * 1.3 + 3;
     tb_h = rule + 4 + TEXT_PT * 1.25 * 4 + 4 + sh + 3;
     ty = bottom - tb_h;
     cairo_set_source_rgb(cr, 1, 1, 1);
@@ -567,9 +576,15 @@ static double draw_title_block(cairo_t *cr, PangoLayout *l, const struct layout_
     set_font(l, pt, 1);
     pango_layout_set_width(l, (int)((w - 8) * PANGO_SCALE));
     show(cr, l, name, x + 4, ty + 3, 0, 0);
+    if (in->fail[0]) {
+        snprintf(buf, sizeof buf,
+                 "<span foreground='#cc0d0d'><b>FAIL</b>: %s; not for building</span>", in->fail);
+        set_font(l, TEXT_PT, 0);
+        show(cr, l, buf, x + 4, ty + 3 + nh + 2, 0, 0);
+    }
     set_font(l, SMALL_PT, 0);
     pango_layout_set_width(l, -1);
-    show(cr, l, "Lab bent-pipe hookload rig: side elevation", x + 4, ty + 3 + nh + 2, 0, 0);
+    show(cr, l, "Lab bent-pipe hookload rig: side elevation", x + 4, ty + 3 + nh + 2 + fh, 0, 0);
     snprintf(buf, sizeof buf,
              "Scale 1:%.0f on A4 (all lengths to scale)\nLength factor field/lab %.1f\n"
              "Date %s\nDrawn by bendrig",
@@ -674,7 +689,11 @@ static void draw_wirelines(struct sheet *sh)
     cairo_arc(cr, PX(v, g->fl_x), PY(v, g->fl_z), LAYOUT_PULLEY_R * v->s, 0, ANGLE_PI / 2);
     cairo_line_to(cr, PX(v, g->winch_x), PY(v, g->fl_z + LAYOUT_PULLEY_R));
     stroke_rec(cr, &sh->pl);
-    trace(cr, v, g, g->chain_bot, g->path_end);
+    /* a chain past the horizontal pipe's end leaves no lower wire inside it */
+    if (g->chain_bot < g->path_end)
+        trace(cr, v, g, g->chain_bot, g->path_end);
+    else
+        cairo_move_to(cr, PX(v, g->xh), PY(v, g->zt));
     cairo_line_to(cr, PX(v, g->cw_x), PY(v, g->zt));
     cairo_arc(cr, PX(v, g->cw_x), PY(v, g->cw_z), LAYOUT_PULLEY_R * v->s, -ANGLE_PI / 2, 0);
     cairo_line_to(cr, PX(v, g->cw_x + LAYOUT_PULLEY_R), PY(v, g->cw_top));
@@ -834,17 +853,20 @@ static void callouts_pipes(struct sheet *sh)
     const struct layout_input *in = sh->in;
     double ax, az, inc, odw = sh->odw;
 
-    layout_geom_at(
-        g, g->chain_top > 0.3 * g->length ? 0.5 * g->chain_top : 0.5 * (g->chain_bot + g->length),
-        &ax, &az, &inc);
+    /* where the chain is not: above it, else below it, else (a chain filling the pipe) mid-way */
+    layout_geom_at(g,
+                   g->chain_top > 0.3 * g->length ? 0.5 * g->chain_top
+                   : g->chain_bot < g->length     ? 0.5 * (g->chain_bot + g->length)
+                                                  : 0.5 * g->length,
+                   &ax, &az, &inc);
     callout(sh, LAYOUT_P_BENT, ax, az, odw / 2 * cos(inc), -odw / 2 * sin(inc));
     layout_geom_at(g, g->length + g->lt / 2, &ax, &az, &inc);
     callout(sh, LAYOUT_P_TRANSITION, ax, az, 0, odw / 2);
     layout_geom_at(g, g->length + g->lt + LAYOUT_HPIPE_LEN * 0.6, &ax, &az, &inc);
     callout(sh, LAYOUT_P_HORIZONTAL, ax, az, 0, odw / 2);
     if (in->nblock > 0) {
-        const struct layout_block *mid = &in->block[in->nblock / 2];
-        layout_geom_at(g, (mid->top + mid->bottom) / 2, &ax, &az, &inc);
+        /* mid-way along the part of the chain inside the bent pipe */
+        layout_geom_at(g, (g->chain_top + fmin(g->chain_bot, g->length)) / 2, &ax, &az, &inc);
         callout(sh, LAYOUT_P_CHAIN, ax, az, 0, 0);
     }
 }
@@ -878,6 +900,39 @@ static void draw_callouts(struct sheet *sh)
 }
 
 /* The elevation into the box (x, y, w, h) at drawing scale 1:scale_n. */
+/* Red, for what fails. */
+#define FAIL_RGB 0.80, 0.05, 0.05
+
+/* On a failing design, a red note by the bent pipe's end: what fails, and how far the chain
+   runs past the pipe when it does not fit. */
+static void draw_fail_mark(struct sheet *sh)
+{
+    const struct layout_geom *g = sh->g;
+    struct plot_rect r;
+    double tw, th, over = g->chain_bot - g->length, ax = PX(&sh->v, g->xe), ay = PY(&sh->v, g->ze);
+    char buf[LAYOUT_FAIL_MAX + 200];
+    int n;
+
+    if (!sh->in->fail[0])
+        return;
+    n = snprintf(buf, sizeof buf, "<b>FAIL</b> (%s)", sh->in->fail);
+    if (over > 0 && n > 0 && (size_t)n < sizeof buf)
+        snprintf(buf + n, sizeof buf - (size_t)n,
+                 "\nthe chain at the start runs %.2f m past the bent pipe's end%s", over,
+                 g->chain_bot > g->path_end ? ";\ndrawn to the sheet's edge" : "");
+    set_font(sh->l, TEXT_PT, 0);
+    pango_layout_set_width(sh->l, -1);
+    markup_size(sh->l, buf, &tw, &th);
+    plot_placer_place(&sh->pl, ax, ay + 3 * BALLOON_R, tw, th, &r);
+    cairo_set_source_rgb(sh->cr, 1, 1, 1);
+    cairo_rectangle(sh->cr, r.x0 - 2, r.y0 - 2, tw + 4, th + 4);
+    cairo_fill_preserve(sh->cr);
+    cairo_set_source_rgb(sh->cr, FAIL_RGB);
+    cairo_set_line_width(sh->cr, 0.8);
+    cairo_stroke(sh->cr);
+    show(sh->cr, sh->l, buf, r.x0, r.y0, 0, 0);
+}
+
 static void draw_elevation(struct sheet *sh, double x, double y, double w, double h, double scale_n)
 {
     const struct layout_geom *g = sh->g;
@@ -896,12 +951,18 @@ static void draw_elevation(struct sheet *sh, double x, double y, double w, doubl
     draw_winch_and_mass(sh);
     if (sh->in->circulation)
         draw_circulation(sh);
-    /* The chain (4): at the start in the pipe, after the trip beside it. */
+    /* The chain (4): at the start in the pipe, after the trip beside it; a chain too long
+       for the rig is cut at the drawing's edge (and marked FAIL below). */
+    cairo_save(sh->cr);
+    cairo_rectangle(sh->cr, x, y, w, h);
+    cairo_clip(sh->cr);
     draw_chain(sh->cr, &sh->v, g, sh->in, 0, 0, 0, &sh->pl);
     draw_chain(sh->cr, &sh->v, g, sh->in, sh->in->trip, 1,
                sh->odw / 2 + fmax(sh->in->chain_od * sh->v.s, CHAIN_MIN_PT) / 2 + CHAIN_GAP_PT,
                &sh->pl);
+    cairo_restore(sh->cr);
     draw_dimensions(sh);
+    draw_fail_mark(sh);
     draw_scale_bar(sh, x + 4, y + h - 8);
     draw_callouts(sh);
     plot_placer_free(&sh->pl);
@@ -923,7 +984,13 @@ int layout_draw(struct _cairo *cr_, const struct layout_input *in, double x, dou
     cairo_save(sh.cr);
     /* Heading, then the drawing box left of the parts column. */
     set_font(sh.l, TITLE_PT + 1, 1);
-    ytop = y + show(sh.cr, sh.l, "Rig layout, side elevation", x, y, 0, 0) + 4;
+    ytop = y +
+           show(sh.cr, sh.l,
+                in->fail[0] ? "Rig layout, side elevation: <span foreground='#cc0d0d'>FAIL, "
+                              "the drawn pair does not pass its checks</span>"
+                            : "Rig layout, side elevation",
+                x, y, 0, 0) +
+           4;
     dw = w - SHEET_COLUMN - SHEET_GAP;
     dh = y + h - ytop;
     scale_n = layout_geom_scale(&g, dw, dh);

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "angle.h"
+#include "scale.h"
 
 /* Standard drawing scales, 1:N, tried from the largest picture down. */
 static const double scales[] = {20, 25, 50, 75, 100, 125, 150, 200, 250, 300, 400, 500, 1000};
@@ -185,6 +186,8 @@ void layout_geom_detail(const struct layout_geom *g, const struct layout_input *
         int up = in->nblock > 1 && in->block[0].top > in->block[1].top;
         const struct layout_block *b = &in->block[up ? in->nblock - 1 - k : k];
         double len = fabs(b->bottom - b->top), x, z, i0, i1, turn;
+        if (fmax(b->top, b->bottom) > g->length && d->block >= 0)
+            continue; /* past the bent pipe (a chain too long for it): not the bend */
         layout_geom_at(g, fmin(b->top, b->bottom), &x, &z, &i0);
         layout_geom_at(g, fmax(b->top, b->bottom), &x, &z, &i1);
         turn = len > 0 ? fabs(i1 - i0) / len : 0;
@@ -198,16 +201,16 @@ void layout_geom_detail(const struct layout_geom *g, const struct layout_input *
     }
     if (d->block < 0)
         return;
-    d->casing_id = in->casing_id;
-    d->chain_od = in->chain_od;
-    d->clearance = in->casing_id - in->chain_od;
+    d->number = in->nblock - d->block;
+    d->casing_id = in->casing_drift > 0 ? in->casing_drift : in->casing_id;
+    d->chain_od = in->block_od > 0 ? in->block_od : in->chain_od;
+    d->clearance = d->casing_id - d->chain_od;
+    d->max_length = scale_max_block_length(in->bend_radius, d->casing_id, d->chain_od);
     if (isfinite(d->radius)) {
-        double R = d->radius, c = d->clearance, h = d->length / 2, ro = R + d->casing_id / 2;
+        double R = d->radius, h = d->length / 2, ro = R + d->casing_id / 2;
         d->sag = h < ro ? ro - sqrt(ro * ro - h * h) : ro;
-        d->max_length = c < R ? 2 * sqrt(R * R - (R - c) * (R - c)) : 2 * R;
     } else {
         d->sag = 0;
-        d->max_length = INFINITY;
     }
     d->gap = d->clearance - d->sag;
 }

@@ -29,6 +29,9 @@
 #define LAYOUT_CW_PULLEY_DX 0.6     /* counterweight pulley right of the horizontal pipe */
 #define LAYOUT_RHO_STEEL 7850.0     /* kg/m^3, to size the counterweight block */
 
+/* Room for the failing checks' names on the sheet. */
+#define LAYOUT_FAIL_MAX 160
+
 /* One rigid block of the chain at the start of the trip: lab MD of its ends (m). */
 struct layout_block {
     double top, bottom;
@@ -45,10 +48,12 @@ struct layout_input {
     const double *md, *inc;
     double bend_radius;          /* tightest lab radius of curvature (m), INFINITY = straight */
     double casing_od, casing_id; /* bent pipe (m) */
+    double casing_drift;         /* the bore a block must pass (m); 0 = casing_id */
 
     /* Mass-spring chain. */
     const char *chain_pipe; /* its catalog id */
     double chain_od;        /* m */
+    double block_od; /* a block's OD for the bend rule: body or tool joint (m); 0 = chain_od */
     int nblock;
     struct layout_block block[LAYOUT_MAX_BLOCKS]; /* deepest first or top first: either */
     double block_length, block_mass;              /* each (m, kg) */
@@ -59,6 +64,8 @@ struct layout_input {
     double counterweight;                    /* kg */
     double lab_force_upper, lab_force_lower; /* N, for the load cell ranges */
     int circulation;                         /* 1 = draw the circulation parts (10, 12-16, 20) */
+    char fail[LAYOUT_FAIL_MAX]; /* "" when the drawn pair passes its checks, else what fails
+                                   (e.g. "inside, high-side"): the sheet says FAIL */
 };
 
 /* The rig in metres: x to the right, z downward from the bent pipe's top (0, 0). */
@@ -110,18 +117,20 @@ void layout_geom_block(const struct layout_geom *g, const struct layout_input *i
 /* The detail of the block in the tightest part of the bend, at the start of the trip. */
 struct layout_detail {
     int block;         /* its index from the top (0 = shallowest), -1 when there is no chain */
+    int number;        /* its number as the report's block table has it (deepest = 1) */
     double top;        /* lab MD of its top end (m) */
     double length;     /* block length (m of MD) */
     double radius;     /* radius of the bend over the block, length / inclination change (m);
                           INFINITY when straight */
-    double casing_id;  /* bore (m) */
-    double chain_od;   /* block OD (m) */
-    double clearance;  /* c = casing ID - block OD (m), as the sizing's rule (c) */
+    double casing_id;  /* bore the block must pass (m): the casing's drift, as the sizing */
+    double chain_od;   /* block OD (m): body or tool joint, as the sizing */
+    double clearance;  /* c = drift - block OD (m), as the sizing's rule (c) */
     double sag;        /* the outer wall off the block's straight side over its length:
                           Ro - sqrt(Ro^2 - (L/2)^2), Ro = R + ID/2 (m) */
     double gap;        /* least gap, block pushed out to touch the outer wall at both ends:
                           c - sag (m); < 0 when the block does not pass */
-    double max_length; /* the sizing's rule (c): 2 sqrt(R^2 - (R - c)^2) (m), INFINITY when
+    double max_length; /* the sizing's rule (c) at the tightest lab radius (in->bend_radius):
+                          2 sqrt((D - d)(2 R + d)) (scale_max_block_length), INFINITY when
                           straight */
 };
 

@@ -66,6 +66,26 @@ static const struct scale_chain *pair_chain(const struct job *rd, long c, long j
     return &rd->size->cand[c].chain[j];
 }
 
+/* The checks of the drawn pair with status st, "inside, high-side", or "" when none. */
+static void pair_checks(const struct job *rd, enum check_status st, char *buf, size_t n)
+{
+    const struct check_result *ck = rd->check;
+    size_t i, len = 0;
+    int k;
+
+    buf[0] = '\0';
+    for (i = 0; ck != NULL && i < ck->npair; i++) {
+        const struct check_pair *p = &ck->pair[i];
+        if ((long)p->cand != rd->cand || (long)p->chain != rd->chain)
+            continue;
+        for (k = 0; k < p->nitem && len + 1 < n; k++)
+            if (p->item[k].status == st)
+                len += (size_t)snprintf(buf + len, n - len, "%s%s", len ? ", " : "", p->item[k].id);
+    }
+    if (len >= n)
+        buf[n - 1] = '\0';
+}
+
 void report_layout(const struct job *rd, struct layout_input *li)
 {
     const struct scale_result *r = rd->size;
@@ -84,8 +104,11 @@ void report_layout(const struct job *rd, struct layout_input *li)
     li->bend_radius = r->lab_radius;
     li->casing_od = r->casing_od;
     li->casing_id = r->casing_id;
+    li->casing_drift = r->casing_drift;
     li->chain_pipe = r->chain_pipe[rd->chain].name;
     li->chain_od = r->chain_pipe[rd->chain].od;
+    li->block_od = ch->block_od;
+    pair_checks(rd, CHECK_FAIL, li->fail, sizeof li->fail);
     li->nblock = ch->nblock < LAYOUT_MAX_BLOCKS ? ch->nblock : LAYOUT_MAX_BLOCKS;
     for (i = 0; i < li->nblock; i++) {
         li->block[i].top = ch->block[i].top;
@@ -262,6 +285,48 @@ static void pass_count(struct page_doc *doc, const struct check_result *ck)
           ck->npass, ck->npair, warn, fail, fail == 1 ? "" : "s", fail == 1 ? "s" : "");
 }
 
+/* Copy s into buf escaped for pango markup (&, <, >). */
+static const char *markup_escape(char *buf, size_t n, const char *s)
+{
+    size_t k = 0;
+
+    for (; *s && k + 6 < n; s++) {
+        const char *e = *s == '&' ? "&amp;" : *s == '<' ? "&lt;" : *s == '>' ? "&gt;" : NULL;
+        if (e)
+            k += (size_t)snprintf(buf + k, n - k, "%s", e);
+        else
+            buf[k++] = *s;
+    }
+    buf[k] = '\0';
+    return buf;
+}
+
+/* The design's verdict first on page 1: PASS, or FAIL in red with what the drawn pair fails. */
+static void verdict(struct page_doc *doc, const struct job *rd)
+{
+    const struct scale_result *r = rd->size;
+    char fails[LAYOUT_FAIL_MAX], warns[LAYOUT_FAIL_MAX], a[160], b[160], buf[800];
+
+    pair_checks(rd, CHECK_FAIL, fails, sizeof fails);
+    pair_checks(rd, CHECK_WARN, warns, sizeof warns);
+    markup_escape(a, sizeof a, r->cand[rd->cand].pipe.name);
+    markup_escape(b, sizeof b, r->chain_pipe[rd->chain].name);
+    if (rd->recommended && !fails[0])
+        snprintf(buf, sizeof buf,
+                 "<b>PASS</b>: the recommended pair, %s field pipe with a %s chain, passes every "
+                 "check%s%s%s.",
+                 a, b, warns[0] ? " (with a warning: " : "", warns, warns[0] ? ")" : "");
+    else
+        snprintf(buf, sizeof buf,
+                 "<b><span foreground='#cc0d0d'>FAIL</span></b>: %s. The pages below and the rig "
+                 "sheet show the pair that fails least, %s field pipe with a %s chain, which "
+                 "fails: %s. Do not build it.",
+                 rd->recommended ? "the chosen pair does not pass every check"
+                                 : "no (field pipe, chain pipe) pair passes every check",
+                 a, b, fails[0] ? fails : "-");
+    page_markup(doc, buf, PAGE_BODY_PT + 1);
+}
+
 /* 1. Summary: design, survey, section, factor, the recommended pair and every verdict. */
 static void page_summary(struct page_doc *doc, const struct job *rd)
 {
@@ -277,6 +342,10 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
 
     page_markup(doc, "<span size='small'>bendrig design report</span>", PAGE_BODY_PT);
     page_heading(doc, 1, "Summary", KEEP);
+    if (ch != NULL)
+        verdict(doc, rd);
+    if (ch != NULL)
+        verdict(doc, rd);
     t = kv_table();
     kv(t, "Design", "%s", des->name && des->name[0] ? des->name : base_name(des->path));
     kv(t, "Design file", "%s", base_name(des->path));

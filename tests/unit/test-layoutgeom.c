@@ -160,8 +160,16 @@ static void detail(void)
     sag = ro - sqrt(ro * ro - 0.25);
     test_rel(d.sag, sag, 1e-12, "outer wall's sag over the block Ro - sqrt(Ro^2 - L^2/4)");
     test_rel(d.gap, c - sag, 1e-12, "gap at mid-length c - sag");
-    test_rel(d.max_length, 2 * sqrt(R * R - (R - c) * (R - c)), 1e-12,
-             "rule (c) length 2 sqrt(R^2 - (R - c)^2)");
+    test_rel(d.max_length, 2 * sqrt(c * (2 * R + 0.0889)), 1e-12,
+             "rule (c) length 2 sqrt((D - d)(2 R + d)) at the tightest radius");
+    test_ok(d.number == 2, "numbered as the block table, deepest = 1: block 2 of 4");
+    /* issue 13: a 2-7/8 in block in C-47's API drift 4.655 in (5 in x 4.78 in casing) at
+       the tightest lab radius 6.862 m: 2 sqrt((D - d)(2 R + d)) = 1.5796 m; the detail
+       takes the sizing's drift and block OD, not the nominal ID */
+    in.bend_radius = 6.862, in.casing_drift = 4.655 * 0.0254, in.block_od = 2.875 * 0.0254;
+    layout_geom_detail(&g, &in, &d);
+    test_rel(d.max_length, 1.5796, 1e-4, "rule (c) in the drift: 1.5796 m (issue 13)");
+    test_rel(d.clearance, (4.655 - 2.875) * 0.0254, 1e-12, "clearance = drift - block OD");
     in.nblock = 0;
     layout_geom_detail(&g, &in, &d);
     test_ok(d.block == -1, "no chain, no detail");
