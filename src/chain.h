@@ -170,6 +170,12 @@ struct chain {
     enum chain_stepper stepper;
     int store_blocks; /* keep every block's u and v at each output time */
     double budget;    /* block-steps a run may cost (simcost.h); 0 = SIMCOST_DEFAULT_BUDGET */
+    /* Where the run comes from, so a refusal names the key at file:line:col (simcost.h):
+       the design file (not owned; NULL = unknown), the chain's source (0 the field string,
+       1 block k is item k of its simulation.chain list, 2 the sized lab chain), and whether
+       the joint length came from --joint. */
+    const char *origin;
+    int origin_list, origin_joint;
 };
 
 /*

@@ -178,11 +178,15 @@ int chainbuild_from_design(const struct design *des, const struct sim_config *si
     struct chain_block *blocks;
     struct well w;
     size_t n;
-    int lab;
+    int lab, joint_option = 0;
 
     *out = NULL;
     if (!field && sim->source == SIM_CHAIN_LIST) {
         *out = simcfg_chain(sim, sim->blocks, sim->nblocks, d);
+        if (*out != NULL && des != NULL) {
+            (*out)->origin = des->path;
+            (*out)->origin_list = 1;
+        }
         return *out == NULL ? -1 : 0;
     }
     if (des == NULL || des->survey == NULL)
@@ -195,6 +199,7 @@ int chainbuild_from_design(const struct design *des, const struct sim_config *si
     if (lab) {
         blocks = chainbuild_lab_blocks(lab_pair, &n, d);
     } else {
+        joint_option = !isnan(joint);
         if (isnan(joint))
             joint = sim->joint_length;
         if (!(joint > 0))
@@ -210,6 +215,9 @@ int chainbuild_from_design(const struct design *des, const struct sim_config *si
     free(blocks);
     if (*out == NULL)
         return -1;
+    (*out)->origin = des->path;
+    (*out)->origin_list = lab ? 2 : 0;
+    (*out)->origin_joint = joint_option;
     /* the lab chain hangs dry (Bf 1) unless the block says otherwise */
     if (!lab && !sim->buoyancy_given)
         (*out)->buoyancy = des->buoyancy_factor;

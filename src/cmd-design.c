@@ -244,6 +244,7 @@ static int run(const struct cmd_call *c)
     jo.circulation = r->circulation;
     jo.full_design = 1;
     cmd_pair_apply(c, &jo);
+    jo.budget = o->budget;
     clock_gettime(CLOCK_MONOTONIC, &t0);
     if (job_load(&j, c->args[0], &jo, &d) < 0 ||
         job_run(&j, JOB_SIZE | JOB_CHECK | JOB_PROFILE | JOB_DRAG, &d) < 0)
@@ -295,7 +296,7 @@ const struct cmd_entry cmd_design_entry = {
     .opt = cmd_render_opt,
     .ctx_size = sizeof(struct cmd_render),
     .ctx_default = &render_default,
-    .common = CMD_OUTPUT | CMD_UNITS | CMD_PAIR, /* the files have fixed formats: --format is refused */
+    .common = CMD_OUTPUT | CMD_UNITS | CMD_PAIR | CMD_BUDGET, /* the files have fixed formats: --format is refused */
     .format = OUT_TABLE,
     .run = run,
 };

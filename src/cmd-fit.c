@@ -345,6 +345,7 @@ static int run(const struct cmd_call *call)
     meas = j.des->meas;
     if (job_chain(&j, 0, NAN, &c, &d) < 0)
         goto fail;
+    c->budget = call->opts.budget; /* every run of the fit (chain_copy keeps it) */
     if (chain_validate(c, &d) < 0) {
         snprintf(d.file, sizeof d.file, "%s", path);
         goto fail;
@@ -444,7 +445,7 @@ const struct cmd_entry cmd_fit_entry = {
     .opt = opt_fn,
     .ctx_size = sizeof(struct fit_cmd),
     .ctx_default = &fit_default,
-    .common = CMD_COMMON_ALL | CMD_SEED,
+    .common = CMD_COMMON_ALL | CMD_SEED | CMD_BUDGET,
     .format = OUT_TABLE,
     .run = run,
 };

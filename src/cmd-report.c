@@ -34,6 +34,7 @@ static int run(const struct cmd_call *c)
     jo.model = r->model;
     jo.circulation = r->circulation;
     cmd_pair_apply(c, &jo);
+    jo.budget = c->opts.budget;
     if (job_load(&j, c->args[0], &jo, &d) < 0 || job_run(&j, JOB_ALL, &d) < 0)
         status = cmd_fail(&d);
     else
@@ -61,7 +62,7 @@ const struct cmd_entry cmd_report_entry = {
     .opt = cmd_render_opt,
     .ctx_size = sizeof(struct cmd_render),
     .ctx_default = &render_default,
-    .common = CMD_OUTPUT | CMD_PAIR,
+    .common = CMD_OUTPUT | CMD_PAIR | CMD_BUDGET,
     .format = OUT_TABLE,
     .run = run,
 };

@@ -28,7 +28,7 @@
 
 extern const struct cmd_entry cmd_simulate_entry;
 
-enum { OPT_BLOCKS = CMD_OPT_BASE, OPT_FIELD, OPT_JOINT, OPT_STEPPER, OPT_COMPARE, OPT_BUDGET };
+enum { OPT_BLOCKS = CMD_OPT_BASE, OPT_FIELD, OPT_JOINT, OPT_STEPPER, OPT_COMPARE };
 
 struct sim_opts {
     int blocks;
@@ -36,7 +36,6 @@ struct sim_opts {
     double joint;        /* m, NAN = the design's */
     int stepper;         /* -1 = the design's */
     const char *compare; /* --compare LOG (issue 8, compare.c) */
-    double budget;       /* --budget: block-steps allowed (simcost.h), 0 = default */
 };
 
 /* Handle simulate's own options. */
@@ -65,14 +64,6 @@ static int opt_fn(int key, const char *arg, void *ctx)
         return 0;
     case OPT_STEPPER:
         return cmd_stepper_arg(&cmd_simulate_entry, arg, &o->stepper);
-    case OPT_BUDGET:
-        if (units_parse(arg, UNIT_NONE, &o->budget, err, sizeof err, NULL) != 0 ||
-            !(o->budget > 0) || !isfinite(o->budget)) {
-            cmd_usage_error(&cmd_simulate_entry, "--budget must be a positive number, got '%s'",
-                            arg);
-            return -1;
-        }
-        return 0;
     }
     return -1;
 }
@@ -201,7 +192,7 @@ int simulate_write(FILE *fp, const struct chain_result *r, int blocks, enum out_
 }
 
 /* The defaults of the command's options (copied into its context before parsing). */
-static const struct sim_opts sim_default = {0, 0, NAN, -1, NULL, 0};
+static const struct sim_opts sim_default = {0, 0, NAN, -1, NULL};
 
 static const struct option sim_longopts[] = {
     {"blocks", no_argument, NULL, OPT_BLOCKS},
@@ -209,7 +200,6 @@ static const struct option sim_longopts[] = {
     {"joint", required_argument, NULL, OPT_JOINT},
     {"stepper", required_argument, NULL, OPT_STEPPER},
     {"compare", required_argument, NULL, OPT_COMPARE},
-    {"budget", required_argument, NULL, OPT_BUDGET},
     {NULL, 0, NULL, 0},
 };
 
@@ -247,7 +237,7 @@ static int run(const struct cmd_call *call)
     if (so.stepper >= 0)
         c->stepper = (enum chain_stepper)so.stepper;
     c->store_blocks = so.blocks && fmt != OUT_JSON;
-    c->budget = so.budget;
+    c->budget = call->opts.budget;
     if (chain_validate(c, &d) < 0) {
         snprintf(d.file, sizeof d.file, "%s", call->args[0]);
         rc = cmd_fail(&d);
@@ -308,8 +298,6 @@ const struct cmd_entry cmd_simulate_entry = {
             "  --joint LENGTH    joint length of the field chain (default 9.1 m)\n"
             "  --stepper NAME    auto (default), implicit, rk8pd, rkf45, rkck, rk4, msadams\n"
             "  --compare LOG     run with the rig log's block position and compare loads\n"
-            "  --budget N        block-steps the run may cost, estimated before integrating\n"
-            "                    (default 1e9); a run over it is refused\n"
             "  --seed N          seed of the stochastic friction term (instead of the\n"
             "                    design's friction.stochastic.seed; 0 to 2147483647)\n",
     .min_args = 1,
@@ -318,7 +306,7 @@ const struct cmd_entry cmd_simulate_entry = {
     .opt = opt_fn,
     .ctx_size = sizeof(struct sim_opts),
     .ctx_default = &sim_default,
-    .common = CMD_COMMON_ALL | CMD_SEED | CMD_PAIR,
+    .common = CMD_COMMON_ALL | CMD_SEED | CMD_PAIR | CMD_BUDGET,
     .format = OUT_CSV,
     .run = run,
 };

@@ -80,6 +80,9 @@ void cmd_help(const struct cmd_entry *e, FILE *fp)
     if (e->common & CMD_PAIR)
         fputs("  --pair FIELD,CHAIN       this (field pipe, chain pipe) pair instead of the\n"
               "                           recommended one, e.g. \"2-3/8 DP 4.85,3-1/2 DP 9.50\"\n",
+    if (e->common & CMD_BUDGET)
+        fputs("  --budget N, --max-steps N  block-steps a simulation may cost, estimated before\n"
+              "                           integrating (default 1e9; see bendrig(1) BUDGET)\n",
               fp);
     fputs("  -h, --help               show this help\n", fp);
 }
@@ -268,7 +271,7 @@ struct survey *cmd_survey_load_opts(const char *path, const struct survey_opts *
     return s;
 }
 
-enum { OPT_FORMAT = 1, OPT_UNITS, OPT_SEED, OPT_PAIR };
+enum { OPT_FORMAT = 1, OPT_UNITS, OPT_SEED, OPT_PAIR, OPT_BUDGET, OPT_MAX_STEPS };
 
 /* The common option of getopt key c as written on the command line, or NULL. */
 static const char *common_name(int c, unsigned *bit)
@@ -289,6 +292,10 @@ static const char *common_name(int c, unsigned *bit)
     case OPT_PAIR:
         *bit = CMD_PAIR;
         return "--pair";
+    case OPT_BUDGET:
+    case OPT_MAX_STEPS:
+        *bit = CMD_BUDGET;
+        return c == OPT_BUDGET ? "--budget" : "--max-steps";
     }
     return NULL;
 }
@@ -326,6 +333,13 @@ static int common_opt(const struct cmd_entry *e, int c, const char *arg, struct 
         *status = cmd_usage_error(e, "--pair %s, got '%s'", why, arg);
         return -1;
     }
+    case OPT_BUDGET:
+    case OPT_MAX_STEPS: /* block-steps (simcost.h): a count, so no unit */
+        if (cmd_range_arg(e, c == OPT_BUDGET ? "--budget" : "--max-steps", arg, UNIT_NONE, 0,
+                          HUGE_VAL, UNITS_OPEN_LO | UNITS_OPEN_HI, &opts->budget) == 0)
+            return 0;
+        *status = EXIT_USAGE;
+        return -1;
     }
     return -1;
 }
@@ -402,6 +416,8 @@ static void option_table(const struct cmd_entry *e, struct option *all, size_t m
         {"output", required_argument, NULL, 'o'},
         {"seed", required_argument, NULL, OPT_SEED},
         {"pair", required_argument, NULL, OPT_PAIR},
+        {"budget", required_argument, NULL, OPT_BUDGET},
+        {"max-steps", required_argument, NULL, OPT_MAX_STEPS},
         {"help", no_argument, NULL, 'h'},
     };
     size_t n = 0, i;

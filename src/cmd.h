@@ -24,6 +24,8 @@ struct cmd_opts {
     const char *output;     /* -o FILE, NULL = stdout */
     unsigned long seed;     /* --seed N (when given & CMD_SEED) */
     const char *pair;       /* --pair FIELD,CHAIN as given, NULL = the recommended pair */
+    double budget;          /* --budget N / --max-steps N: block-steps a simulation may cost
+                               (simcost.h); 0 = SIMCOST_DEFAULT_BUDGET */
 };
 
 /* Called for each command-specific option; return 0, or -1 after printing why. */
@@ -35,6 +37,7 @@ enum {
     CMD_UNITS = 1 << 1,  /* --units si|field */
     CMD_OUTPUT = 1 << 2, /* -o FILE (or DIR) */
     CMD_SEED = 1 << 3,   /* --seed N: the run's random generators (not in CMD_COMMON_ALL) */
+    CMD_BUDGET = 1 << 5, /* --budget N, --max-steps N: every command that simulates */
     CMD_COMMON_ALL = CMD_FORMAT | CMD_UNITS | CMD_OUTPUT,
     CMD_PAIR = 1 << 4 /* --pair FIELD,CHAIN (the commands that choose a pair; not in _ALL) */
 };

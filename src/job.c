@@ -475,7 +475,10 @@ int job_chain(struct job *j, int field, double joint, struct chain **out, struct
     pair.size = j->size;
     pair.cand = j->cand;
     pair.chain = j->chain;
-    return chainbuild_from_design(des, des->sim, field, joint, &pair, out, d);
+    if (chainbuild_from_design(des, des->sim, field, joint, &pair, out, d) < 0)
+        return -1;
+    (*out)->budget = j->opts.budget;
+    return 0;
 }
 
 /* Build and run the simulation block's chain (blocks stored for the report). */

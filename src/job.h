@@ -101,6 +101,7 @@ struct job_opts {
     int circulation;          /* -1 = the design's lab.circulation, else 0/1 */
     struct job_pair_sel pair; /* which pair to simulate and draw */
     int full_design;          /* 1: the file must be a full design (design_load's messages) */
+    double budget;            /* block-steps a simulation may cost (--budget), 0 = default */
     /* -- issue 16: --set overrides, applied to the document before loading */
     struct job_drag_req drag; /* JOB_DRAG_CASES (broom) */
     /* -- similitude (issue 12): bendrig verify */

@@ -34,6 +34,8 @@ struct simcost {
     double block_steps; /* estimated work, blocks x steps */
     double h;           /* s, the explicit step bound used */
     const char *limit;  /* the design key that sets the cost, e.g. "simulation.hold_interval" */
+    long item;          /* for a per-block key: the block that sets it, else -1 */
+    int stiff;          /* 1: an explicit stepper's stability bound sets it (not the implicit's) */
     char why[160];      /* that key's value, for the message */
 };
 
@@ -43,7 +45,12 @@ void simcost_estimate(const struct chain *c, struct simcost *e);
 /*
  * Refuse a run whose estimate exceeds budget (<= 0: SIMCOST_DEFAULT_BUDGET).
  * Returns 0, or -1 with d set (EXIT_BAD_INPUT) naming the key to change and
- * the override.
+ * the override (--budget or --max-steps).  When c->origin names the design
+ * file, the message is located at that key (file:line:col and the source
+ * line): simulation.chain item k's spring or damping for a listed chain,
+ * simulation.joint_length for a field string (or the option --joint), the
+ * measurements' logs for a run driven by a log, else the key itself or the
+ * nearest enclosing one that the file has.
  */
 int simcost_check(const struct chain *c, double budget, struct diag *d);
 

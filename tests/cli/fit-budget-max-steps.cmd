@@ -1,0 +1,1 @@
+fit fit/small.yaml --max-steps 100

@@ -1,0 +1,1 @@
+simulate budget/hold-interval.yaml

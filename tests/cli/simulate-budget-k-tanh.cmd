@@ -1,0 +1,1 @@
+simulate budget/k-tanh.yaml --stepper rk8pd

@@ -1,0 +1,1 @@
+simulate budget/spring.yaml --stepper rk8pd
