@@ -234,6 +234,7 @@ static int run(const struct cmd_call *call)
     jo.seed_given = vo->seed_given;
     jo.verify_trolley = vo->trolley;
     jo.verify_no_contact = vo->no_contact;
+    jo.budget = call->opts.budget;
     if (job_load(&j, call->args[0], &jo, &d) < 0 || job_run(&j, JOB_VERIFY, &d) < 0) {
         rc = cmd_fail(&d);
         goto done;
@@ -297,7 +298,7 @@ const struct cmd_entry cmd_verify_entry = {
     .opt = opt_fn,
     .ctx_size = sizeof(struct verify_cmd_opts),
     .ctx_default = &verify_default,
-    .common = CMD_OUTPUT | CMD_PAIR,
+    .common = CMD_OUTPUT | CMD_PAIR | CMD_BUDGET,
     .format = OUT_TABLE,
     .run = run,
 };

@@ -80,6 +80,7 @@ void cmd_help(const struct cmd_entry *e, FILE *fp)
     if (e->common & CMD_PAIR)
         fputs("  --pair FIELD,CHAIN       this (field pipe, chain pipe) pair instead of the\n"
               "                           recommended one, e.g. \"2-3/8 DP 4.85,3-1/2 DP 9.50\"\n",
+              fp);
     if (e->common & CMD_BUDGET)
         fputs("  --budget N, --max-steps N  block-steps a simulation may cost, estimated before\n"
               "                           integrating (default 1e9; see bendrig(1) BUDGET)\n",

@@ -673,6 +673,7 @@ static int run_verify(struct job *j, struct diag *d)
     vo.seed = j->opts.seed;
     vo.seed_given = j->opts.seed_given;
     vo.trolley = j->opts.verify_trolley;
+    vo.budget = j->opts.budget;
     vo.contact = !j->opts.verify_no_contact;
     if (des->sim != NULL) { /* the simulation block's friction law and joints */
         vo.friction = &des->sim->run.friction;

@@ -58,6 +58,7 @@ static void set_run(struct chain *c, const struct scale_result *r, const struct 
     if (o->seed_given)
         c->friction.seed = o->seed;
     c->stepper = o->stepper;
+    c->budget = o->budget;
     c->rel_tol = VERIFY_REL_TOL;
     c->abs_tol = VERIFY_ABS_TOL * (lab ? 1 / r->law_f.length : 1);
     c->output_interval = VERIFY_OUTPUT / tf;

@@ -60,6 +60,7 @@ struct verify_opts {
     enum chain_stepper stepper; /* CHAIN_STEPPER_IMPLICIT unless told */
     int contact; /* 1 (default): the springs' and wires' bend counted at the blocks */
     int trolley; /* 1: the counterweight as a trolley with the string below's mass / f */
+    double budget; /* block-steps each run may cost (--budget, simcost.h); 0 = default */
 };
 
 /* Defaults: 9.1 m joints, resisting friction, no damping, the friction's seed, implicit,

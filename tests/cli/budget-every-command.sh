@@ -23,11 +23,15 @@ awk 'BEGIN { print "time [s],bpos [m],hkl [N],bottom [N]";
     >"$TMP/small-log.csv"
 refuse "$TMP/hourly.yaml:17:9" fit "$TMP/hourly.yaml"
 grep -q "over the 10000 samples of the block position (3.59964e+07 s)" "$TMP/err" || fail "hourly: $(cat "$TMP/err")"
-# --budget and --max-steps on simulate, fit and design
+# --budget and --max-steps on simulate, fit, design and verify
 refuse "fit/small.yaml:15:20" simulate fit/small.yaml --budget 100
 refuse "fit/small.yaml:15:20" simulate fit/small.yaml --max-steps 100
 refuse "fit/small.yaml:17:9" fit fit/small.yaml --budget 100
 refuse "sim/c47-lab.yaml:41:10" design sim/c47-lab.yaml -o "$TMP/D" --max-steps 10
+# verify's runs are its own (not the design's simulation block): refused, not located
+"$BENDRIG" verify ../../designs/c47-buildup.yaml --budget 100 >"$TMP/out" 2>"$TMP/err"
+[ $? = 3 ] && grep -q "over the budget of 1e+02" "$TMP/err" && [ ! -s "$TMP/out" ] ||
+    fail "verify --budget 100: $(cat "$TMP/err")"
 [ -e "$TMP/D" ] && fail "design wrote $TMP/D when its simulation was refused"
 # and the ordinary runs fit in the default budget
 "$BENDRIG" simulate fit/small.yaml --budget 1e4 >/dev/null || fail "--budget 1e4 refused a 1.2e3 run"
