@@ -700,7 +700,19 @@ static void draw_wirelines(struct sheet *sh)
     stroke_rec(cr, &sh->pl);
 }
 
-/* Pulleys (parts 5 and 8). */
+/* The mouth sheave's centre (m) when the sheet lists it (its load is known): 1, else 0. */
+static int mouth_sheave(const struct sheet *sh, double *x, double *z)
+{
+    double i0 = sh->in->inc[0];
+
+    if (!(isfinite(sh->in->sheave_load) && sh->in->sheave_load > 0))
+        return 0;
+    *x = LAYOUT_PULLEY_R * cos(i0);
+    *z = -LAYOUT_PULLEY_R * sin(i0);
+    return 1;
+}
+
+/* Pulleys (parts 5 and 8) and the mouth sheave (21). */
 static void draw_pulleys(struct sheet *sh)
 {
     cairo_t *cr = sh->cr;
@@ -720,6 +732,17 @@ static void draw_pulleys(struct sheet *sh)
         cairo_fill(cr);
         rec_box(&sh->pl, PX(v, cxs[i]) - r, PY(v, czs[i]) - r, PX(v, cxs[i]) + r,
                 PY(v, czs[i]) + r);
+    }
+    /* The mouth sheave (21), on the inside of the upper wire's turn from the pipe's top
+       inclination to vertical: its centre a radius off the mouth, square to the pipe. */
+    if (mouth_sheave(sh, &cxs[0], &czs[0])) {
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, PX(v, cxs[0]), PY(v, czs[0]), r, 0, 2 * ANGLE_PI);
+        cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+        cairo_set_line_width(cr, 0.8);
+        cairo_stroke(cr);
+        rec_box(&sh->pl, PX(v, cxs[0]) - r, PY(v, czs[0]) - r, PX(v, cxs[0]) + r,
+                PY(v, czs[0]) + r);
     }
 }
 
@@ -881,6 +904,11 @@ static void draw_callouts(struct sheet *sh)
     callout(sh, LAYOUT_P_PULLEY, g->up_x, g->up_z - LAYOUT_PULLEY_R, 0, 0);
     callout(sh, LAYOUT_P_PULLEY, g->cw_x, g->cw_z - LAYOUT_PULLEY_R, 0, 0);
     callout(sh, LAYOUT_P_SURFACE_PULLEY, g->fl_x, g->fl_z - LAYOUT_PULLEY_R, 0, 0);
+    {
+        double mx0, mz0;
+        if (mouth_sheave(sh, &mx0, &mz0))
+            callout(sh, LAYOUT_P_MOUTH_SHEAVE, mx0 + LAYOUT_PULLEY_R, mz0, 0, 0);
+    }
     callout(sh, LAYOUT_P_GAUGE, g->winch_x + 0.8, wy, 0, -0.07 * s);
     callout(sh, LAYOUT_P_LOADCELL, g->winch_x + 1.5, wy, 0, -0.06 * s);
     callout(sh, LAYOUT_P_GAUGE, mx, g->cw_top - 0.25, 0.07 * s, 0);

@@ -276,8 +276,10 @@ int layout_parts(const struct layout_input *in, struct layout_part *parts, int m
     PART(LAYOUT_P_BENT, 1, "Bent pipe", "%.2f m, OD %.1f / ID %.1f mm, %s, %.1f to %.1f deg",
          in->md[in->n - 1] - in->md[0], in->casing_od * 1e3, in->casing_id * 1e3, rbuf,
          in->inc[0] * 180 / ANGLE_PI, ince * 180 / ANGLE_PI);
-    PART(LAYOUT_P_TRANSITION, 1, "Transition pipe", "%.2f m, R %.2f m, %.0f deg turn to horizontal",
-         lt, rt, fmax(0, 90 - ince * 180 / ANGLE_PI));
+    PART(LAYOUT_P_TRANSITION, 1, "Transition pipe",
+         "%.2f m, R %.2f m%s, %.0f deg turn to horizontal", lt, rt,
+         rt < r ? " (the drawing's largest; only the lower wire runs in it)" : "",
+         fmax(0, 90 - ince * 180 / ANGLE_PI));
     PART(LAYOUT_P_HORIZONTAL, 1, "Horizontal pipe", "%.2f m, same OD/ID as part 1",
          LAYOUT_HPIPE_LEN);
     PART(LAYOUT_P_CHAIN, 1, "Mass-spring chain",
@@ -302,6 +304,10 @@ int layout_parts(const struct layout_input *in, struct layout_part *parts, int m
     PART(LAYOUT_P_SCAFFOLD_PIPE, 1, "Scaffold for the bent pipe", "carries parts 1 and 5");
     PART(LAYOUT_P_SCAFFOLD_MASS, 1, "Scaffold for the mass block", "carries the pulley of part 11");
     CIRC(LAYOUT_P_TEE, "Pipe T & seal", "both ends of part 1");
+    if (isfinite(in->sheave_load) && in->sheave_load > 0)
+        PART(LAYOUT_P_MOUTH_SHEAVE, 1, "Mouth sheave",
+             "at the top of part 1: turns the upper wire %.1f deg to vertical, load >= %.0f N",
+             in->sheave_wrap * 180 / ANGLE_PI, in->sheave_load);
 #undef CIRC
 #undef PART
     return n;

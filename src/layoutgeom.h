@@ -64,6 +64,8 @@ struct layout_input {
     double counterweight;                    /* kg */
     double lab_force_upper, lab_force_lower; /* N, for the load cell ranges */
     int circulation;                         /* 1 = draw the circulation parts (10, 12-16, 20) */
+    double sheave_wrap, sheave_load;         /* mouth sheave (part 21): wrap (rad) and load (N), NAN
+                                                when not known (then not drawn) */
     char fail[LAYOUT_FAIL_MAX]; /* "" when the drawn pair passes its checks, else what fails
                                    (e.g. "inside, high-side"): the sheet says FAIL */
 };
@@ -166,10 +168,11 @@ enum layout_part_number {
     LAYOUT_P_WINCH,
     LAYOUT_P_SCAFFOLD_PIPE,
     LAYOUT_P_SCAFFOLD_MASS,
-    LAYOUT_P_TEE
+    LAYOUT_P_TEE,
+    LAYOUT_P_MOUTH_SHEAVE /* not in the thesis: turns the upper wire to vertical (issue 13) */
 };
 
-/* Room for every part of the parts list (thesis ch. 3.3 numbers 20). */
+/* Room for every part of the parts list (thesis ch. 3.3 numbers 20, and the mouth sheave). */
 #define LAYOUT_MAX_PARTS 24
 
 /* A call-out of the drawing: its number, name and size text (for the parts list). */
@@ -184,7 +187,8 @@ struct layout_part {
 #define LAYOUT_NOT_FITTED "not fitted (circulation tests only)"
 
 /*
- * The parts list of the drawing: all 20 parts in thesis ch. 3.3 numbering;
+ * The parts list of the drawing: all 20 parts in thesis ch. 3.3 numbering,
+ * then the mouth sheave (21) when its load is known;
  * the circulation parts 10, 12-16 and 20 are fitted (and drawn) only when
  * in->circulation, else listed as not fitted so no number is missing.
  * Fills up to max entries of parts; returns how many.

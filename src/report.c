@@ -109,6 +109,8 @@ void report_layout(const struct job *rd, struct layout_input *li)
     li->chain_od = r->chain_pipe[rd->chain].od;
     li->block_od = ch->block_od;
     pair_checks(rd, CHECK_FAIL, li->fail, sizeof li->fail);
+    li->sheave_wrap = rd->parts.ok ? rd->parts.sheave_wrap : NAN;
+    li->sheave_load = rd->parts.ok ? rd->parts.sheave_load : NAN;
     li->nblock = ch->nblock < LAYOUT_MAX_BLOCKS ? ch->nblock : LAYOUT_MAX_BLOCKS;
     for (i = 0; i < li->nblock; i++) {
         li->block[i].top = ch->block[i].top;
@@ -379,10 +381,11 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
                  "%s field pipe with a %s chain%s: %d blocks of %.3f m (%.2f kg each), %d "
                  "springs of %.0f N/m, counterweight %.1f kg, lab stiffness %.0f N/m.",
                  cd->pipe.name, r->chain_pipe[rd->chain].name,
-                 rd->recommended                              ? ""
-                 : rd->opts.pair.rule == JOB_PAIR_NAMED ? " (FAIL: this pair, chosen with --pair, fails a check)"
-                                                        : " (FAIL: NO pair passes every check with the field "
-                                                          "pipe; this one fails least)",
+                 rd->recommended ? ""
+                 : rd->opts.pair.rule == JOB_PAIR_NAMED
+                     ? " (FAIL: this pair, chosen with --pair, fails a check)"
+                     : " (FAIL: NO pair passes every check with the field "
+                       "pipe; this one fails least)",
                  ch->blocks, ch->block_length, ch->block_mass, ch->springs, ch->spring_stiffness,
                  cd->lab.counterweight, cd->lab.stiffness);
         page_text(doc, buf, PAGE_BODY_PT);

@@ -203,6 +203,17 @@ static void parts(void)
         unfitted += !p[k].fitted;
     test_ok(n == 20 && unfitted == 0, "all 20 fitted with circulation");
     test_ok(layout_parts(&in, p, 5) == 5, "the parts list respects its room");
+    /* the mouth sheave (issue 13 item 6) follows as 21 when its load is known */
+    in.sheave_wrap = 12.9 * DEG, in.sheave_load = 505;
+    n = layout_parts(&in, p, LAYOUT_MAX_PARTS);
+    test_ok(n == 21 && p[20].number == 21 && strstr(p[20].size, "12.9 deg") &&
+                strstr(p[20].size, ">= 505 N"),
+            "part 21: the mouth sheave with its wrap and load");
+    /* a bend of R 17.15 m: the transition is drawn at LAYOUT_TRANSITION_RMAX and says so */
+    in.bend_radius = 17.15;
+    layout_parts(&in, p, LAYOUT_MAX_PARTS);
+    test_ok(strstr(p[1].size, "R 12.00 m (the drawing's largest") != NULL,
+            "a transition capped below the bend's radius says so");
 }
 
 /* A profile of fewer than 2 stations is refused. */
