@@ -1,12 +1,15 @@
 ## bendrig: one non-recursive Makefile.
 ACLOCAL_AMFLAGS = -I m4
 
-AM_CPPFLAGS = -I$(top_srcdir)/src -DPKGDATADIR='"$(pkgdatadir)"'
+AM_CPPFLAGS = -I$(top_srcdir)/src -DPKGDATADIR='"$(pkgdatadir)"' \
+	-DPKGLIBEXECDIR='"$(pkglibexecdir)"'
 AM_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra $(SAN_CFLAGS) \
 	$(YAML_CFLAGS) $(CAIRO_CFLAGS) $(PANGO_CFLAGS) $(GSL_CFLAGS)
 AM_LDFLAGS = $(SAN_CFLAGS)
 dist_man_MANS = man/bendrig.1
-BENDRIG_LIBS = libbendrig.a $(YAML_LIBS) $(PANGO_LIBS) $(CAIRO_LIBS) $(GSL_LIBS) -lm
+## librender.a (cairo, pango) and the core both ways round: each calls the other.
+BENDRIG_LIBS = libbendrig.a librender.a libbendrig.a $(YAML_LIBS) $(PANGO_LIBS) $(CAIRO_LIBS) \
+	$(GSL_LIBS) -lm
 
 ## The core library: everything but main.c.  Each block below belongs to one
 ## module group; edit only your own block.
@@ -77,11 +80,13 @@ designs_DATA += designs/fit-example.yaml designs/fit-example-log.csv
 
 # -- rendering and the main job (issue 6)
 libbendrig_a_SOURCES += \
-	src/plot.c src/plot.h src/plot-cairo.c \
-	src/page.c src/page.h \
-	src/layout.c src/layout.h \
-	src/report.c src/report.h \
+	src/plot.c src/plot.h \
+	src/page.h \
+	src/layout.h \
+	src/report.h \
 	src/cmd-layout.c src/cmd-report.c src/cmd-design.c
+## The drawing itself (cairo, pango) is librender.a: see "renderer split".
+librender_a_SOURCES = src/plot-cairo.c src/page.c src/layout.c src/report.c
 dist_noinst_DATA = doc/report-page1.png doc/layout.png
 
 # The README's pictures: page 1 of the C-47 report and the rig layout as PNG
@@ -123,9 +128,27 @@ bench-sweep: bendrig$(EXEEXT)
 .PHONY: bench-sweep
 # -- end studies
 
+# -- renderer split (issue 16)
+## bendrig links no cairo or pango: a command that does not draw (--version,
+## survey, a sweep of 10^4 cases) maps only libyaml, GSL and expat.  The
+## commands that draw (cmd_entry.draws: layout, report, design) are run by
+## the helper bendrig-render, the same main() with librender.a linked, that
+## bendrig execs with the same arguments (src/render-exec.c: $BENDRIG_RENDER,
+## the build tree's, or $(pkglibexecdir)).  A helper program rather than a
+## dlopen()ed module: no position-independent core, no exported symbols from
+## the executable, no libtool; unit tests, fuzzers and sanitizer builds link
+## as before; the helper runs on its own (bendrig-render layout X.yaml).
+noinst_LIBRARIES += librender.a
+libbendrig_a_SOURCES += src/page-info.c src/render-exec.c
+librender_a_SOURCES += src/render-linked.c
+BENDRIG_CORE_LIBS = libbendrig.a $(YAML_LIBS) $(GSL_LIBS) $(EXPAT_LIBS) -lm
 bin_PROGRAMS = bendrig
-bendrig_SOURCES = src/main.c
-bendrig_LDADD = $(BENDRIG_LIBS)
+bendrig_SOURCES = src/main.c src/render-stub.c
+bendrig_LDADD = $(BENDRIG_CORE_LIBS)
+pkglibexec_PROGRAMS = bendrig-render
+bendrig_render_SOURCES = src/main.c
+bendrig_render_LDADD = $(BENDRIG_LIBS)
+# -- end renderer split
 
 ## Unit tests: one program per module, one TAP-style line per check.
 UNIT_TESTS = tests/unit/test-out $(UNIT_TESTS_LEAD)
@@ -222,7 +245,7 @@ LOG_DRIVER = $(SHELL) $(top_srcdir)/tests/check-driver
 LOG_COMPILER = $(SHELL) $(top_srcdir)/tests/run-tests
 AM_TESTS_ENVIRONMENT = BENDRIG='$(abs_top_builddir)/bendrig'; srcdir='$(abs_top_srcdir)'; \
 	builddir='$(abs_top_builddir)'; export BENDRIG srcdir builddir;
-$(CLI_SHARDS): bendrig$(EXEEXT)
+$(CLI_SHARDS): bendrig$(EXEEXT) bendrig-render$(EXEEXT)
 	@:
 .IGNORE: check-TESTS
 check-local: check-TESTS

@@ -303,7 +303,7 @@ void catalog_free(struct catalog *c)
 /* Whether name is a path rather than a shipped catalog name. */
 /* True when this process runs from the build tree: its executable sits in
    BUILDDIR itself (the program) or below BUILDDIR/tests (tests, fuzzers). */
-static int running_from_build_tree(void)
+int catalog_in_build_tree(void)
 {
 #ifdef BUILDDIR
     char exe[PATH_MAX];
@@ -327,7 +327,7 @@ static int running_from_build_tree(void)
 const char *catalog_datadir(void)
 {
 #ifdef SRCDIR
-    if (running_from_build_tree())
+    if (catalog_in_build_tree())
         return SRCDIR "/templates";
 #endif
     return PKGDATADIR;

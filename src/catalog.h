@@ -74,6 +74,10 @@ void catalog_free(struct catalog *c);
  */
 const char *catalog_datadir(void);
 
+/* 1 when this process runs from the build tree (its executable in BUILDDIR, or below
+   BUILDDIR/tests): the source tree's data and the build tree's helpers are used. */
+int catalog_in_build_tree(void);
+
 /*
  * Resolve a design's `catalog:` value to a file.  A value containing '/' or
  * ending in .yaml/.yml is a path, relative to the directory of relative_to

@@ -298,5 +298,6 @@ const struct cmd_entry cmd_design_entry = {
     .ctx_default = &render_default,
     .common = CMD_OUTPUT | CMD_UNITS | CMD_PAIR | CMD_BUDGET, /* the files have fixed formats: --format is refused */
     .format = OUT_TABLE,
+    .draws = 1,
     .run = run,
 };

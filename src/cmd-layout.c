@@ -119,5 +119,6 @@ const struct cmd_entry cmd_layout_entry = {
     .ctx_default = &layout_default,
     .common = CMD_OUTPUT | CMD_PAIR, /* its own --format takes the drawing's formats */
     .format = OUT_TABLE,
+    .draws = 1,
     .run = run,
 };

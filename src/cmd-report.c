@@ -64,5 +64,6 @@ const struct cmd_entry cmd_report_entry = {
     .ctx_default = &render_default,
     .common = CMD_OUTPUT | CMD_PAIR | CMD_BUDGET,
     .format = OUT_TABLE,
+    .draws = 1,
     .run = run,
 };

@@ -68,6 +68,7 @@ struct cmd_entry {
     size_t ctx_size;               /* size of the command's option struct (0 = none) */
     const void *ctx_default;       /* ctx_size bytes of its defaults; NULL = all zero */
     unsigned common;               /* the common options it honours (CMD_FORMAT, ...) */
+    int draws;                     /* 1: it renders (cairo): bendrig runs it in bendrig-render */
     enum out_format format;        /* default --format */
     int (*run)(const struct cmd_call *c);
 };
@@ -92,6 +93,21 @@ void cmd_help(const struct cmd_entry *e, FILE *fp);
  */
 int cmd_parse(const struct cmd_entry *e, int argc, char **argv, void *ctx, struct cmd_call *c,
               int *status);
+
+/*
+ * The renderer split (issue 16): bendrig links no cairo or pango, and runs
+ * the commands that draw (cmd_entry.draws) in the helper program
+ * bendrig-render, the same commands with the renderer linked.
+ * cmd_renderer_linked is 1 in the helper, 0 in bendrig.
+ */
+extern const int cmd_renderer_linked;
+/*
+ * Replace this process by the helper with the same arguments (argv as main
+ * got it): $BENDRIG_RENDER when set, else the build tree's bendrig-render
+ * when running from the build tree, else PKGLIBEXECDIR/bendrig-render.
+ * Returns only when that fails, with EXIT_SYSTEM after printing why.
+ */
+int cmd_run_renderer(char **argv);
 
 /* Parse argv for e (argv[0] its name), then run it; returns the exit status. */
 int cmd_dispatch(const struct cmd_entry *e, int argc, char **argv);

@@ -119,6 +119,8 @@ static int dispatch(int argc, char **argv)
         fputs("\nRun 'bendrig --help' for the list of commands.\n", stderr);
         return EXIT_USAGE;
     }
+    if (e->draws && !cmd_renderer_linked) /* the renderer lives in bendrig-render */
+        return cmd_run_renderer(argv);
     argc = take_overrides(e->name, argc - 1, argv + 1);
     if (argc < 0)
         return EXIT_USAGE;

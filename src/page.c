@@ -41,21 +41,6 @@ struct page_table {
     int lost; /* a cell or header was lost to out-of-memory */
 };
 
-time_t page_date(void)
-{
-    const char *s = getenv("SOURCE_DATE_EPOCH");
-    char *end;
-    long long v;
-
-    if (s != NULL && *s != '\0') {
-        errno = 0;
-        v = strtoll(s, &end, 10);
-        if (errno == 0 && *end == '\0' && v >= 0)
-            return (time_t)v;
-    }
-    return time(NULL);
-}
-
 /* cairo's stream writer: append to the output file, remember failures. */
 static cairo_status_t write_fn(void *closure, const unsigned char *data, unsigned int len)
 {
@@ -66,23 +51,6 @@ static cairo_status_t write_fn(void *closure, const unsigned char *data, unsigne
         return CAIRO_STATUS_WRITE_ERROR;
     }
     return CAIRO_STATUS_SUCCESS;
-}
-
-/* Does path end in ext (case-insensitive)? */
-static int has_ext(const char *path, const char *ext)
-{
-    size_t n = strlen(path), e = strlen(ext), i;
-
-    if (n < e)
-        return 0;
-    for (i = 0; i < e; i++) {
-        char a = path[n - e + i], b = ext[i];
-        if (a >= 'A' && a <= 'Z')
-            a = (char)(a - 'A' + 'a');
-        if (a != b)
-            return 0;
-    }
-    return 1;
 }
 
 /* Set the layout's font to PAGE_FONT at size pt (absolute: 1 pt = 1 user unit). */
@@ -120,31 +88,6 @@ static void set_metadata(cairo_surface_t *s, const struct page_meta *m)
         cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_KEYWORDS, m->keywords);
     if (m->creator)
         cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, m->creator);
-}
-
-static const char *const format_names[] = {"pdf", "svg", "png"};
-
-enum page_format page_format_of(const char *path)
-{
-    return has_ext(path, ".svg") ? PAGE_SVG : has_ext(path, ".png") ? PAGE_PNG : PAGE_PDF;
-}
-
-int page_format_parse(const char *s, enum page_format *f)
-{
-    static const enum page_format fs[] = {PAGE_PDF, PAGE_SVG, PAGE_PNG};
-    size_t i;
-
-    for (i = 0; i < sizeof fs / sizeof fs[0]; i++)
-        if (strcmp(s, format_names[i]) == 0) {
-            *f = fs[i];
-            return 0;
-        }
-    return -1;
-}
-
-const char *page_format_name(enum page_format f)
-{
-    return f == PAGE_SVG ? "svg" : f == PAGE_PNG ? "png" : "pdf";
 }
 
 int page_open(struct page_doc *doc, const char *path, double w, double h, const struct page_meta *m,

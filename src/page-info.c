@@ -1,0 +1,68 @@
+/*
+ * The parts of the pager that need no cairo (page.h): the document date and
+ * the output formats by name.  In the core library, so the commands that do
+ * not draw (and the bendrig program, which runs the drawing commands in the
+ * bendrig-render helper) link no rendering library.
+ */
+#include "page.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+
+time_t page_date(void)
+{
+    const char *s = getenv("SOURCE_DATE_EPOCH");
+    char *end;
+    long long v;
+
+    if (s != NULL && *s != '\0') {
+        errno = 0;
+        v = strtoll(s, &end, 10);
+        if (errno == 0 && *end == '\0' && v >= 0)
+            return (time_t)v;
+    }
+    return time(NULL);
+}
+
+/* Does path end in ext (case-insensitive)? */
+static int has_ext(const char *path, const char *ext)
+{
+    size_t n = strlen(path), e = strlen(ext), i;
+
+    if (n < e)
+        return 0;
+    for (i = 0; i < e; i++) {
+        char a = path[n - e + i], b = ext[i];
+        if (a >= 'A' && a <= 'Z')
+            a = (char)(a - 'A' + 'a');
+        if (a != b)
+            return 0;
+    }
+    return 1;
+}
+
+static const char *const format_names[] = {"pdf", "svg", "png"};
+
+enum page_format page_format_of(const char *path)
+{
+    return has_ext(path, ".svg") ? PAGE_SVG : has_ext(path, ".png") ? PAGE_PNG : PAGE_PDF;
+}
+
+int page_format_parse(const char *s, enum page_format *f)
+{
+    static const enum page_format fs[] = {PAGE_PDF, PAGE_SVG, PAGE_PNG};
+    size_t i;
+
+    for (i = 0; i < sizeof fs / sizeof fs[0]; i++)
+        if (strcmp(s, format_names[i]) == 0) {
+            *f = fs[i];
+            return 0;
+        }
+    return -1;
+}
+
+const char *page_format_name(enum page_format f)
+{
+    return f == PAGE_SVG ? "svg" : f == PAGE_PNG ? "png" : "pdf";
+}
