@@ -385,6 +385,7 @@ bench-survey: tests/bench/bench-survey$(EXEEXT) bendrig$(EXEEXT)
 # -- similitude
 libbendrig_a_SOURCES += src/rig.c src/rig.h
 libbendrig_a_SOURCES += src/verify.c src/verify.h src/cmd-verify.c
+libbendrig_a_SOURCES += src/report-verify.c src/report-verify.h
 EXTRA_DIST += tests/unit/c47-lab-static.py tests/unit/c47-verify-static.py
 
 # -- robust (issue 17)

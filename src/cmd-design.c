@@ -2,7 +2,9 @@
  * bendrig design DESIGN [-o DIR] [--model M] [--[no-]circulation]: the main job.
  * Runs everything for one design and writes into DIR (default
  * ./DESIGNNAME-out/): report.pdf, layout.pdf, size.csv, drag.csv,
- * check.txt, and hkl.csv when the design has a simulation block.  Every
+ * check.txt, hkl.csv (the field string and the rig under both laws, when
+ * the design has a field trip) and simulate.csv when the design has a
+ * simulation block.  Every
  * file is first written into a private staging directory inside DIR and
  * moved into place only when all of them are done and every target is known
  * to be replaceable (out_set), so a failure leaves DIR as it was.  Prints a short summary; the exit
@@ -114,16 +116,23 @@ static int w_check(FILE *fp, const struct job *j, enum unit_system u)
     return rc;
 }
 
-/* hkl.csv: the simulated hookload, when the design has a simulation block. */
-static int w_hkl(FILE *fp, const struct job *j, enum unit_system u)
+/* simulate.csv: the simulated hookload, when the design has a simulation block. */
+static int w_sim(FILE *fp, const struct job *j, enum unit_system u)
 {
     return simulate_write(fp, j->sim, 0, OUT_CSV, u);
+}
+
+/* hkl.csv: the field string and the rig scaled back under each law (verify, issue 12). */
+static int w_hkl(FILE *fp, const struct job *j, enum unit_system u)
+{
+    return verify_write_hkl(fp, j, u);
 }
 
 static const struct design_table tables[] = {
     {"size.csv", w_size},
     {"drag.csv", w_drag},
     {"check.txt", w_check},
+    {"simulate.csv", w_sim},
     {"hkl.csv", w_hkl},
 };
 
@@ -155,7 +164,8 @@ static int write_all(struct out_set *o, const struct job *j, enum unit_system u,
     if (!jd->ok)
         return diag_set(d, EXIT_BAD_INPUT, j->des->path, 0, 0, "%s", jd->why);
     for (i = 0; i < sizeof tables / sizeof tables[0]; i++)
-        if ((tables[i].write != w_hkl || j->sim != NULL) && write_table(o, &tables[i], j, u, d) < 0)
+        if ((tables[i].write != w_sim || j->sim != NULL) &&
+            (tables[i].write != w_hkl || j->verified) && write_table(o, &tables[i], j, u, d) < 0)
             return -1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
     if ((p = staged(o, "report.pdf", d)) == NULL || report_write(p, j, d) < 0)
@@ -288,8 +298,9 @@ const struct cmd_entry cmd_design_entry = {
             "  --circulation       draw the parts for future circulation tests in the\n"
             "                      layout and the report (default: lab.circulation)\n"
             "  --no-circulation    leave them out even when the design asks for them\n"
-            "Writes report.pdf, layout.pdf, size.csv, drag.csv, check.txt and, when the\n"
-            "design has a simulation block, hkl.csv.  Exit status as `bendrig check`.\n",
+            "Writes report.pdf, layout.pdf, size.csv, drag.csv, check.txt, hkl.csv (the\n"
+            "field string and the rig under both laws, as bendrig verify) and, when the\n"
+            "design has a simulation block, simulate.csv.  Exit status as `bendrig check`.\n",
     .min_args = 1,
     .max_args = 1,
     .longopts = cmd_render_longopts,

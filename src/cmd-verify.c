@@ -10,7 +10,6 @@
  * writer of the main job.
  */
 #include <math.h>
-#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,6 +19,7 @@
 #include "design.h"
 #include "job.h"
 #include "out.h"
+#include "units.h"
 #include "verify.h"
 
 extern const struct cmd_entry cmd_verify_entry;
@@ -184,33 +184,25 @@ int verify_write(FILE *fp, const struct job *j, int json)
     return ferror(fp) ? -1 : 0;
 }
 
-int verify_write_hkl(FILE *fp, const struct job *j)
+int verify_write_hkl(FILE *fp, const struct job *j, enum unit_system u)
 {
-    const struct verify_result *v = NULL;
+    const char *fu = units_name(UNIT_FORCE, u);
     int law;
-    size_t i, n = SIZE_MAX;
+    size_t i;
 
-    /* one table: the field time and HKL, then per law the lab's time, HKL and HKL x f */
-    fputs("time [s],field hkl [N]", fp);
-    for (law = 0; law < SCALE_LAW_COUNT; law++)
-        if (j->verified & (1u << law)) {
-            v = &j->verify[law];
-            n = v->n < n ? v->n : n;
-            fprintf(fp, ",%s lab time [s],%s lab hkl [N],%s lab hkl scaled [N]",
-                    scale_law_names[law], scale_law_names[law], scale_law_names[law]);
-        }
-    fputc('\n', fp);
-    if (v == NULL)
-        return ferror(fp) ? -1 : 0;
-    for (i = 0; i < n; i++) {
-        fprintf(fp, "%.6g,%.9g", v->time[i], v->hkl_field[i]);
-        for (law = 0; law < SCALE_LAW_COUNT; law++)
-            if (j->verified & (1u << law)) {
-                const struct verify_result *w = &j->verify[law];
-                fprintf(fp, ",%.6g,%.9g,%.9g", w->time[i] / w->time_factor, w->hkl_lab[i],
-                        w->hkl_scaled[i]);
-            }
-        fputc('\n', fp);
+    /* tidy: one row per law and field output time */
+    fprintf(fp, "scaling,field time [s],field hkl [%s],lab time [s],lab hkl [%s],"
+                "lab hkl scaled [%s]\n",
+            fu, fu, fu);
+    for (law = 0; law < SCALE_LAW_COUNT; law++) {
+        const struct verify_result *v = &j->verify[law];
+        if (!(j->verified & (1u << law)))
+            continue;
+        for (i = 0; i < v->n; i++)
+            fprintf(fp, "%s,%.6g,%.9g,%.6g,%.9g,%.9g\n", scale_law_names[law], v->time[i],
+                    units_display(v->hkl_field[i], UNIT_FORCE, u), v->time[i] / v->time_factor,
+                    units_display(v->hkl_lab[i], UNIT_FORCE, u),
+                    units_display(v->hkl_scaled[i], UNIT_FORCE, u));
     }
     return ferror(fp) ? -1 : 0;
 }

@@ -247,8 +247,9 @@ int simulate_write(FILE *fp, const struct chain_result *r, int blocks, enum out_
 struct job;
 /* The verification of the job's pair under each law it ran (cmd-verify.c): text or JSON lines. */
 int verify_write(FILE *fp, const struct job *j, int json);
-/* hkl.csv of the main job: field time and HKL, per law the lab time, HKL and HKL x f. */
-int verify_write_hkl(FILE *fp, const struct job *j);
+/* hkl.csv of the main job, tidy: per law and field time the field HKL, the lab's time and HKL
+   and the lab HKL x f (forces in units u). */
+int verify_write_hkl(FILE *fp, const struct job *j, enum unit_system u);
 
 /* Option keys for command-specific long options start here. */
 #define CMD_OPT_BASE 256

@@ -17,6 +17,7 @@
 #include "meascfg.h"
 #include "page.h"
 #include "plot.h"
+#include "report-verify.h"
 #include "riglog.h"
 #include "simcfg.h"
 #include "survey.h"
@@ -1593,6 +1594,10 @@ int report_write(const char *path, const struct job *rd, struct diag *d)
             page_simulation(&doc, rd);
         if (rd->nmeas > 0)
             page_measurements(&doc, rd);
+        if (rd->verified) { /* issue 12: report-verify.c */
+            section(&doc, "Does the rig reproduce the field?");
+            report_verify(&doc, rd);
+        }
         page_numbering(&doc, 0);
         page_appendix(&doc, rd, csv != NULL);
     }

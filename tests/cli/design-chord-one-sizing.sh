@@ -16,10 +16,10 @@ if command -v pdftotext >/dev/null 2>&1; then
     pdftotext -layout "$TMP/D/report.pdf" "$TMP/r.txt"
     grep -q '12446 N/m, counterweight 141.4 kg, lab stiffness 4149 N/m' "$TMP/r.txt"
     grep -q 'counterweight (mass block) *141.35 kg' "$TMP/r.txt"
-    # the report's simulation is the one in hkl.csv
-    s=$(sed -n 2p "$TMP/D/hkl.csv" | cut -d, -f3)
+    # the report's simulation is the one in simulate.csv
+    s=$(sed -n 2p "$TMP/D/simulate.csv" | cut -d, -f3)
     grep -q "static HKL $(printf '%.2f' "$s") N" "$TMP/r.txt"
 fi
 # the simulated chain follows the sizing model: soft-string gives another chain
 "$BENDRIG" design sim/c47-lab.yaml -o "$TMP/S" >/dev/null
-! cmp -s "$TMP/D/hkl.csv" "$TMP/S/hkl.csv"
+! cmp -s "$TMP/D/simulate.csv" "$TMP/S/simulate.csv"

@@ -8,11 +8,16 @@ test "$rc" = 0
 # Nothing on stderr but the progress notes a slow step prints on a loaded
 # machine ("bendrig: design: drawing took 1.0 s").
 test -z "$(grep -v '^bendrig: design: .* took [0-9.]* s$' "$TMP/stderr")"
-for f in report.pdf report-survey.csv layout.pdf size.csv drag.csv check.txt; do
+for f in report.pdf report-survey.csv layout.pdf size.csv drag.csv check.txt hkl.csv; do
     test -s "$TMP/out/$f" || { echo "missing $f"; exit 1; }
 done
-test ! -e "$TMP/out/hkl.csv" # no simulation block in this design
-test "$(ls -A "$TMP/out" | wc -l)" -eq 6
+test ! -e "$TMP/out/simulate.csv" # no simulation block in this design
+# hkl.csv: bendrig verify's runs, tidy (issue 12)
+test "$(head -1 "$TMP/out/hkl.csv")" = \
+    "scaling,field time [s],field hkl [N],lab time [s],lab hkl [N],lab hkl scaled [N]"
+test "$(grep -c '^thesis,' "$TMP/out/hkl.csv")" = "$(grep -c '^froude,' "$TMP/out/hkl.csv")"
+grep -q '^froude,0,149495.756,0,2255.67' "$TMP/out/hkl.csv"
+test "$(ls -A "$TMP/out" | wc -l)" -eq 7
 pdfinfo "$TMP/out/report.pdf" >/dev/null
 pdfinfo "$TMP/out/layout.pdf" >/dev/null
 grep -q '^recommended: .* field pipe, .* chain$' "$TMP/stdout"
@@ -23,4 +28,4 @@ grep -q "$TMP/out/report.pdf" "$TMP/stdout"
 "$BENDRIG" check ../../designs/c47-buildup.yaml | cmp - "$TMP/out/check.txt"
 # Running again over an existing directory replaces the files.
 "$BENDRIG" design ../../designs/c47-buildup.yaml -o "$TMP/out" >/dev/null
-test "$(ls -A "$TMP/out" | wc -l)" -eq 6
+test "$(ls -A "$TMP/out" | wc -l)" -eq 7

@@ -1,0 +1,225 @@
+/* The report's "Does the rig reproduce the field?" section (see report-verify.h). */
+#include "report-verify.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "angle.h"
+#include "job.h"
+#include "page.h"
+#include "plot.h"
+#include "rig.h"
+#include "scale.h"
+#include "verify.h"
+
+/* Height of the overlay plots (pt). */
+#define RV_PLOT_H 200.0
+/* Field seconds the start-of-trip plot shows after the ramp. */
+#define RV_START_SPAN 25.0
+
+/* Paragraph from printf-style plain text. */
+static void para(struct page_doc *doc, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+static void para(struct page_doc *doc, const char *fmt, ...)
+{
+    char buf[2048];
+    va_list ap;
+
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    page_text(doc, buf, PAGE_BODY_PT);
+}
+
+/* The law whose rig is closest to the field: least |static| + |peak| + |rise ratio - 1|. */
+static int best_law(const struct job *rd)
+{
+    double best = HUGE_VAL;
+    int law, pick = -1;
+
+    for (law = 0; law < SCALE_LAW_COUNT; law++) {
+        const struct verify_result *v = &rd->verify[law];
+        double s;
+        if (!(rd->verified & (1u << law)))
+            continue;
+        s = fabs(v->error.hkl_static) + fabs(v->error.peak) + fabs(v->rise_ratio - 1);
+        if (isfinite(s) && s < best) {
+            best = s;
+            pick = law;
+        }
+    }
+    return pick;
+}
+
+/* The overlay: field HKL and each law's lab HKL x f against field time, up to t_max (s). */
+static void overlay(struct plot *p, const struct job *rd, const char *title, double t_max)
+{
+    const struct verify_result *v0 = NULL;
+    static const enum plot_dash dash[SCALE_LAW_COUNT] = {PLOT_DASHED, PLOT_DOTTED};
+    char name[80];
+    int law, n = 0;
+
+    for (law = 0; law < SCALE_LAW_COUNT && v0 == NULL; law++)
+        if (rd->verified & (1u << law))
+            v0 = &rd->verify[law];
+    while ((size_t)n < v0->n && v0->time[n] <= t_max)
+        n++;
+    plot_init(p, title, "Field time", "s", "HKL", "N");
+    p->legend = 1;
+    plot_add(p, "field string", v0->time, v0->hkl_field, n, PLOT_LINE, PLOT_SOLID);
+    for (law = 0; law < SCALE_LAW_COUNT; law++)
+        if (rd->verified & (1u << law)) {
+            snprintf(name, sizeof name, "rig x f, %s", scale_law_names[law]);
+            plot_add(p, name, rd->verify[law].time, rd->verify[law].hkl_scaled, n, PLOT_LINE,
+                     dash[law]);
+        }
+    if (rd->verify_trolley.n > 0)
+        plot_add(p, "rig x f, froude, trolley counterweight", rd->verify_trolley.time,
+                 rd->verify_trolley.hkl_scaled, n, PLOT_LINE, PLOT_SOLID);
+}
+
+/* One row of the fidelity table: the field's value, then each run's. */
+static void row(struct page_table *t, const char *what, const char *fmt, double field,
+                const double *lab, int nlab)
+{
+    int i;
+
+    page_table_add(t, what);
+    if (isnan(field))
+        page_table_add(t, "");
+    else
+        page_table_addf(t, fmt, field);
+    for (i = 0; i < nlab; i++)
+        page_table_addf(t, fmt, lab[i]);
+}
+
+/* The fidelity table: field, each law's rig scaled back, the froude trolley. */
+static void fidelity_table(struct page_doc *doc, const struct job *rd)
+{
+    const struct verify_result *v[SCALE_LAW_COUNT + 1];
+    struct page_table *t;
+    double x[SCALE_LAW_COUNT + 1] = {0};
+    char head[80];
+    int law, n = 0, i;
+
+    for (law = 0; law < SCALE_LAW_COUNT; law++)
+        if (rd->verified & (1u << law))
+            v[n++] = &rd->verify[law];
+    if (rd->verify_trolley.n > 0)
+        v[n++] = &rd->verify_trolley;
+    if ((t = page_table_alloc(n + 2)) == NULL)
+        return;
+    page_table_head(t, 0, "Quantity", 0);
+    page_table_head(t, 1, "Field", 2);
+    for (i = 0; i < n; i++) {
+        snprintf(head, sizeof head, "Rig x f,\n%s%s", scale_law_names[v[i]->law],
+                 v[i] == &rd->verify_trolley ? ", trolley" : "");
+        page_table_head(t, i + 2, head, 2);
+    }
+#define ROW(what, fmt, field, expr)                                                                \
+    do {                                                                                           \
+        for (i = 0; i < n; i++)                                                                    \
+            x[i] = (expr);                                                                         \
+        row(t, what, fmt, field, x, n);                                                            \
+    } while (0)
+    ROW("static HKL [N]", "%.0f", v[0]->field.hkl_static, v[i]->lab_scaled.hkl_static);
+    ROW("  error [%]", "%+.2f", NAN, 100 * v[i]->error.hkl_static);
+    ROW("peak HKL [N]", "%.0f", v[0]->field.hkl_peak, v[i]->lab_scaled.hkl_peak);
+    ROW("  error [%]", "%+.2f", NAN, 100 * v[i]->error.peak);
+    ROW("end HKL [N]", "%.0f", v[0]->field.hkl_end, v[i]->lab_scaled.hkl_end);
+    ROW("  error [%]", "%+.2f", NAN, 100 * v[i]->error.end);
+    ROW("dynamic rise, peak - static [N]", "%.1f", v[0]->rise_field, v[i]->rise_lab);
+    ROW("rise ratio, rig / field", "%.4g", 1.0, v[i]->rise_ratio);
+    ROW("RMS difference over the trip [N]", "%.0f", NAN, v[i]->rms_force);
+    ROW("  of the field static HKL [%]", "%.2f", NAN, 100 * v[i]->error.rms);
+    ROW("deepest block travel / trip", "%.4f", v[0]->travel_field, v[i]->travel_lab);
+    ROW("trip velocity [m/s]", "%.5f", rd->size->field_trip_velocity, v[i]->lab_velocity);
+    ROW("inter-block springs [N/m]", "%.4g", NAN, v[i]->lab_spring);
+    ROW("counterweight [kg]", "%.1f", NAN, v[i]->cw_mass);
+#undef ROW
+    page_table_draw(doc, t);
+    page_table_free(t);
+}
+
+/* What the runs are, and the rig model's reading of the same pair. */
+static void what_was_run(struct page_doc *doc, const struct job *rd, const struct verify_result *v)
+{
+    const struct scale_result *r = rd->size;
+    struct rig_reading rr;
+
+    para(doc,
+         "The field string (%s) through the section, one block per joint and the string below "
+         "as one block carrying its mass (%zu blocks), pulled %.4g m at %.4g m/s; the designed "
+         "rig (%s chain) under each similarity law over the law's lab trip; the lab hookload "
+         "scaled back to the field (force x %.4g, time x the law's time factor). The springs' "
+         "and wires' contact with the casing is counted at the blocks (bendrig verify; "
+         "bendrig(1)).",
+         r->cand[rd->cand].pipe.name, v->field_blocks, r->field_trip_distance,
+         r->field_trip_velocity, r->chain_pipe[rd->chain].name, v->factor);
+    if (rig_read(r, (size_t)rd->cand, (size_t)rd->chain, NULL, &rr) == 0)
+        para(doc,
+             "Static reading of the rig model: predicted upper force %.1f N against the target "
+             "%.1f N (field / f), %+.2f %%, with the counterweight to order %.1f kg.",
+             rr.upper, rr.target_upper, 100 * rr.gap, rr.cw_mass);
+}
+
+/* Which law reproduces the field, what it costs, and what the designed rig lacks. */
+static void verdict(struct page_doc *doc, const struct job *rd)
+{
+    const struct verify_result *th = &rd->verify[SCALE_LAW_THESIS];
+    const struct verify_result *fr = &rd->verify[SCALE_LAW_FROUDE];
+    const struct verify_result *tr = &rd->verify_trolley;
+    int best = best_law(rd);
+
+    if (rd->verified & (1u << SCALE_LAW_THESIS))
+        para(doc,
+             "Under the thesis's scaling the rig reproduces the static hookload (%+.2f %%) but "
+             "not the dynamics: its rise ratio is %.4g, %.1f %% away from 1 (inertial / static "
+             "force is 1/f of the field's).",
+             100 * th->error.hkl_static, th->rise_ratio, 100 * fabs(th->rise_ratio - 1));
+    if (best < 0 || !(rd->verified & (1u << SCALE_LAW_FROUDE)) ||
+        !(rd->verified & (1u << SCALE_LAW_THESIS)))
+        return;
+    para(doc,
+         "%s scaling reproduces the field best (static %+.2f %%, peak %+.2f %%, rise ratio "
+         "%.4g); froude costs a trip %.3g times faster (%.5f m/s over %.3g s instead of %.5f "
+         "m/s over %.3g s) and inter-block springs %.3g times stiffer (%.4g N/m instead of "
+         "%.4g N/m%s).",
+         best == SCALE_LAW_FROUDE ? "Froude" : "The thesis's",
+         100 * rd->verify[best].error.hkl_static, 100 * rd->verify[best].error.peak,
+         rd->verify[best].rise_ratio, fr->lab_velocity / th->lab_velocity, fr->lab_velocity,
+         fr->lab_duration, th->lab_velocity, th->lab_duration, fr->lab_spring / th->lab_spring,
+         fr->lab_spring, th->lab_spring, fr->rigid_links ? ": near-rigid links" : "");
+    if (tr->n > 0 && fabs(fr->rise_ratio - 1) > 0.3)
+        para(doc,
+             "The designed rig's froude rise ratio %.4g is limited by the counterweight's "
+             "inertia: %.1f kg hanging, where the string below scales to %.1f kg. As a trolley "
+             "of %.1f kg on a frictionless incline %.1f deg from the vertical (same force) the "
+             "rig reaches a rise ratio of %.4g, static %+.2f %% and peak %+.2f %%.",
+             fr->rise_ratio, fr->cw_mass, tr->cw_mass, tr->cw_mass,
+             tr->cw_incl * ANGLE_DEG_PER_RAD, tr->rise_ratio, 100 * tr->error.hkl_static,
+             100 * tr->error.peak);
+}
+
+void report_verify(struct page_doc *doc, const struct job *rd)
+{
+    const struct verify_result *v = NULL;
+    struct plot p[2];
+    int law;
+
+    for (law = 0; law < SCALE_LAW_COUNT && v == NULL; law++)
+        if (rd->verified & (1u << law))
+            v = &rd->verify[law];
+    if (v == NULL || v->n == 0)
+        return;
+    what_was_run(doc, rd, v);
+    overlay(&p[0], rd, "Hookload over the trip", v->time[v->n - 1]);
+    overlay(&p[1], rd, "Start of the trip", VERIFY_STILL + VERIFY_RAMP + RV_START_SPAN);
+    page_plot(doc, &p[0], RV_PLOT_H);
+    page_plot(doc, &p[1], RV_PLOT_H);
+    page_heading(doc, 2, "Fidelity: the rig scaled back against the field", 120);
+    fidelity_table(doc, rd);
+    verdict(doc, rd);
+}
