@@ -1,13 +1,13 @@
 # No pair passes and the design simulates `chain: lab` (issue 13 item 7): the
 # main job still writes the sizing, the checks, the report and the layout,
-# says why there is no hkl.csv, says FAIL on page 1 and exits 1 (it exited 3
+# says why there is no simulate.csv, says FAIL on page 1 and exits 1 (it exited 3
 # and wrote nothing).  `bendrig simulate` alone still refuses.
 set -e
 rc=0
 "$BENDRIG" design orderable/no-pass-sim.yaml -o "$TMP/out" >"$TMP/stdout" 2>"$TMP/stderr" || rc=$?
 test "$rc" = 1
 for f in size.csv drag.csv check.txt report.pdf layout.pdf; do test -s "$TMP/out/$f"; done
-test ! -e "$TMP/out/hkl.csv"
+test ! -e "$TMP/out/simulate.csv" # hkl.csv is the verification (issue 12), written anyway
 grep -q '^closest: *2-3/8 DP 4.85 field pipe, 2-7/8 DP 6.85 chain: FAIL' "$TMP/stdout"
 grep -q '^simulation:  not simulated: no pair with the field pipe passes the checks' "$TMP/stdout"
 grep -q "$TMP/out/layout.pdf" "$TMP/stdout"
