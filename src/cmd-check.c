@@ -243,6 +243,10 @@ static int write_tables(FILE *fp, const struct scale_result *r, const struct che
             fprintf(fp, "\n%d of %zu pairs pass; best: %s with a %s chain\n", c->npass, c->npair,
                     r->cand[c->pair[c->best].cand].pipe.name,
                     r->chain_pipe[c->pair[c->best].chain].name);
+        else if (c->npass > 0 && r->field_cand >= 0) /* only other field candidates pass */
+            fprintf(fp, "\nno pair with the field pipe %s passes (%d of %zu pairs pass with other "
+                        "field candidates; bendrig size --solve says which chain would)\n",
+                    r->cand[r->field_cand].pipe.name, c->npass, c->npair);
         else
             fprintf(fp, "\nno pair passes (%zu checked)\n", c->npair);
     }
