@@ -475,27 +475,28 @@ static void label_at(cairo_t *cr, PangoLayout *l, const char *s, struct plot_rec
     cairo_new_path(cr);
 }
 
-/* The label of a vertical line at page x, read upward along the line at the frame's top,
-   on the side where it hits less. */
+/* The label of a vertical line at page x, read upward along the line: beside it at the
+   frame's top or bottom, on the side where it hits least. */
 static void xref_label(cairo_t *cr, PangoLayout *l, const char *s, double x, const struct frame *f,
                        struct plot_placer *pl)
 {
-    struct plot_rect r[2];
+    struct plot_rect r[4];
     double tw, th;
-    int k;
+    int k, best = 0, bh = -1;
 
     text_size(l, s, &tw, &th);
-    for (k = 0; k < 2; k++) {
-        r[k].x0 = k ? x + 1 : x - 1 - th;
+    for (k = 0; k < 4; k++) {
+        r[k].x0 = k % 2 ? x + 1 : x - 1 - th;
         r[k].x1 = r[k].x0 + th;
-        r[k].y0 = f->y0 + PLOT_PAD;
+        r[k].y0 = k < 2 ? f->y0 + PLOT_PAD : f->y1 - PLOT_PAD - tw;
         r[k].y1 = r[k].y0 + tw;
+        if (bh < 0 || plot_placer_hits(pl, r[k]) < bh)
+            bh = plot_placer_hits(pl, r[k]), best = k;
     }
-    k = plot_placer_hits(pl, r[1]) < plot_placer_hits(pl, r[0]);
-    plot_placer_box(pl, r[k]);
+    plot_placer_box(pl, r[best]);
     cairo_save(cr);
     cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
-    cairo_translate(cr, r[k].x0, r[k].y1);
+    cairo_translate(cr, r[best].x0, r[best].y1);
     cairo_rotate(cr, -ANGLE_PI / 2);
     cairo_move_to(cr, 0, 0);
     pango_layout_set_text(l, s, -1);

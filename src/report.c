@@ -660,6 +660,16 @@ static void lab_plot(struct page_doc *doc, const struct job *rd, const struct sc
               "numbered as in the table below, deepest = 1) and after pulling %.4f m (drawn "
               "%.2f m outside the centre line so that both show).",
               r->factor, r->chain_pipe[rd->chain].name, r->trip_distance, off);
+        {
+            double bot = 0;
+            for (i = 0; i < ch->nblock; i++)
+                bot = fmax(bot, fmax(ch->block[i].top, ch->block[i].bottom));
+            if (bot > pr->lab_md[pr->n - 1])
+                textf(doc, PAGE_BODY_PT,
+                      "FAIL: the chain does not fit; it runs %.2f m past the bent pipe's end "
+                      "(drawn on straight beyond it).",
+                      bot - pr->lab_md[pr->n - 1]);
+        }
         plot_init(&p, "Lab profile (to scale)", "Lab horizontal", "m", "Lab TVD", "m");
         p.y.reverse = 1;
         p.equal_aspect = 1;
@@ -1076,7 +1086,7 @@ static void page_checks(struct page_doc *doc, const struct job *rd)
     struct page_table *t;
     size_t i;
     int k;
-    char buf[64], spec[CHECK_TEXT_MAX + 160];
+    char buf[64], spec[CHECK_TEXT_MAX + 400];
 
     section(doc, "Checks, similarity and bill of materials");
     if (ck == NULL)
