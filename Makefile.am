@@ -386,6 +386,10 @@ bench-survey: tests/bench/bench-survey$(EXEEXT) bendrig$(EXEEXT)
 libbendrig_a_SOURCES += src/rig.c src/rig.h
 libbendrig_a_SOURCES += src/verify.c src/verify.h src/cmd-verify.c
 libbendrig_a_SOURCES += src/report-verify.c src/report-verify.h
+## verify (both laws) under 1 s and the main job under 2 s: `make bench-verify`.
+bench-verify: bendrig$(EXEEXT)
+	BENDRIG=./bendrig$(EXEEXT) srcdir=$(srcdir) $(SHELL) $(srcdir)/tests/bench/verify.sh
+.PHONY: bench-verify
 EXTRA_DIST += tests/unit/c47-lab-static.py tests/unit/c47-verify-static.py
 
 # -- robust (issue 17)

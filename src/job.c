@@ -455,6 +455,23 @@ int job_needs_sizing_for_sim(const struct job *j)
     return j->des->sim != NULL && j->des->sim->source == SIM_CHAIN_LAB;
 }
 
+/*
+ * A simulation block without `block:` runs the design's trip (issue 12): the
+ * field trip for a field chain, the lab trip under the design's law for the
+ * rig, with the ramp of bendrig verify (verify_trip).  0, or -1 with d set.
+ */
+static int default_trip(struct job *j, struct chain *c, int field, struct diag *d)
+{
+    if (!isfinite(j->des->trip_distance) || !isfinite(j->des->trip_velocity))
+        return diag_set(d, EXIT_BAD_INPUT, j->des->path, j->des->sim->line, 1,
+                        "simulation: no block motion (block:) and no field.trip to take it from");
+    if (job_run(j, JOB_SIZE, d) < 0)
+        return -1;
+    c->bpos.kind = CHAIN_BPOS_PROFILE;
+    verify_trip(j->size, !field, &c->bpos.profile, &c->t_end);
+    return 0;
+}
+
 int job_chain(struct job *j, int field, double joint, struct chain **out, struct diag *d)
 {
     struct chainbuild_pair pair;
@@ -478,7 +495,13 @@ int job_chain(struct job *j, int field, double joint, struct chain **out, struct
     if (chainbuild_from_design(des, des->sim, field, joint, &pair, out, d) < 0)
         return -1;
     (*out)->budget = j->opts.budget;
-    return 0;
+    if (des->sim->block_given || des->sim->source == SIM_CHAIN_LIST)
+        return 0;
+    if (default_trip(j, *out, field || des->sim->source == SIM_CHAIN_FIELD, d) == 0)
+        return 0;
+    chain_free(*out);
+    *out = NULL;
+    return -1;
 }
 
 /* Build and run the simulation block's chain (blocks stored for the report). */

@@ -264,6 +264,7 @@ static int h_block(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
     struct chain_profile *p = PROF(c);
 
     x->block_node = v;
+    x->s->block_given = 1;
     if (yamldoc_walk_obj(y, v, "block", block_keys, c, PROF(c), d) < 0)
         return -1;
     if (!x->seen_accel)
@@ -343,12 +344,12 @@ static int h_initial(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 }
 
 static const struct yamldoc_key sim_keys[] = {
-    YAMLDOC_KEY("chain", YAML_NO_NODE, h_chain, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("chain", YAML_NO_NODE, h_chain, 0), /* default lab: the designed rig */
     YAMLDOC_KEY("damping", YAML_NO_NODE, h_damping, 0),
     YAMLDOC_KEY("friction", YAML_NO_NODE, h_friction, 0),
     YAMLDOC_KEY("buoyancy_factor", YAML_SCALAR_NODE, h_buoyancy, 0),
     YAMLDOC_KEY("gravity", YAML_SCALAR_NODE, h_gravity, 0),
-    YAMLDOC_KEY("block", YAML_MAPPING_NODE, h_block, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("block", YAML_MAPPING_NODE, h_block, 0), /* default: the design's trip */
     YAMLDOC_KEY("block_motion", YAML_SCALAR_NODE, h_motion, 0),
     YAMLDOC_QTY("output_interval", "output_interval", UNIT_TIME, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
                 struct sim_config, run.output_interval),
@@ -375,6 +376,7 @@ static void set_defaults(struct sim_config *s)
     s->run.n = 0;
     s->run.block = NULL;
     s->run.t_end = NAN;
+    s->source = SIM_CHAIN_LAB; /* issue 12: no `chain:` simulates the designed rig */
     s->damping_all = NAN;
     s->joint_length = SIMCFG_DEFAULT_JOINT;
 }
@@ -393,6 +395,10 @@ int simcfg_parse(struct yamldoc *doc, yaml_node_t *node, struct sim_config **out
     x.s = s;
     if (yamldoc_walk_obj(doc, node, "simulation", sim_keys, &x, x.s, d) < 0)
         goto fail;
+    if (!s->block_given && s->source == SIM_CHAIN_LIST) {
+        yamldoc_error(doc, node, d, "missing key 'block' in simulation");
+        goto fail;
+    }
     if (s->ndamping > 0 && s->source == SIM_CHAIN_LIST && s->ndamping != s->nblocks) {
         yamldoc_error(doc, yamldoc_map_get(doc, node, "damping"), d,
                       "damping list has %zu values for %zu blocks", s->ndamping, s->nblocks);

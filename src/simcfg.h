@@ -70,6 +70,8 @@ struct sim_config {
     int buoyancy_given;         /* buoyancy_factor given (else the design's, or 1) */
     int gravity_given;          /* gravity given (else the design's, or 9.81) */
     int mu_given;               /* friction mu given (else the design's, per depth) */
+    int block_given;            /* `block:` given; else (lab and field chains) the job sets
+                                   the design's trip under its law (verify_trip) */
     /* Every other setting: friction, buoyancy, gravity, block position (samples owned
        here), motion, output, tolerances, stepper.  run.n is 0 and run.block NULL. */
     struct chain run;
