@@ -4,12 +4,11 @@
 # merge refuses the incomplete set, --resume-failed reruns row 7 alone, and
 # the merged rows equal one `bendrig sweep --cases` of the whole file.  Rows
 # whose checks FAIL (pass 0 at high friction) are jobs that exited 0.
+# The rows: tests/batch/example-cases.csv.
 set -eu
 D=$srcdir/designs/c47-buildup.yaml
 B=$srcdir/tests/batch
-awk 'BEGIN { print "field.friction,lab.bent_pipe_length [m]"
-             for (i = 0; i < 20; i++) printf "%.3f,%d\n", 0.15 + 0.015 * i, 8 + i % 5 }' \
-    >"$TMP/cases.csv"
+cp "$B/example-cases.csv" "$TMP/cases.csv"
 cat >"$TMP/flaky" <<EOS
 #!/bin/sh
 prev=

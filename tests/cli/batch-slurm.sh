@@ -6,9 +6,7 @@
 set -eu
 D=$srcdir/designs/c47-buildup.yaml
 B=$srcdir/tests/batch
-awk 'BEGIN { print "field.friction,lab.bent_pipe_length [m]"
-             for (i = 0; i < 20; i++) printf "%.3f,%d\n", 0.15 + 0.015 * i, 8 + i % 5 }' \
-    >"$TMP/cases.csv"
+cp "$B/example-cases.csv" "$TMP/cases.csv"
 export DESIGN="$D" CASES="$TMP/cases.csv" OUT="$TMP/out"
 i=1
 while [ $i -le 20 ]; do
