@@ -278,8 +278,7 @@ int layout_parts(const struct layout_input *in, struct layout_part *parts, int m
          in->inc[0] * 180 / ANGLE_PI, ince * 180 / ANGLE_PI);
     PART(LAYOUT_P_TRANSITION, 1, "Transition pipe",
          "%.2f m, R %.2f m%s, %.0f deg turn to horizontal", lt, rt,
-         rt < r ? " (the drawing's largest; only the lower wire runs in it)" : "",
-         fmax(0, 90 - ince * 180 / ANGLE_PI));
+         rt < r ? " (capped: wire only)" : "", fmax(0, 90 - ince * 180 / ANGLE_PI));
     PART(LAYOUT_P_HORIZONTAL, 1, "Horizontal pipe", "%.2f m, same OD/ID as part 1",
          LAYOUT_HPIPE_LEN);
     PART(LAYOUT_P_CHAIN, 1, "Mass-spring chain",

@@ -133,6 +133,7 @@ int page_open_as(struct page_doc *doc, const char *path, enum page_format f, dou
         cairo_scale(doc->cr, PAGE_PNG_SCALE, PAGE_PNG_SCALE);
         cairo_set_source_rgb(doc->cr, 1, 1, 1);
         cairo_paint(doc->cr);
+        cairo_set_source_rgb(doc->cr, 0, 0, 0); /* drawing starts in black, as on PDF */
     }
     doc->layout = pango_cairo_create_layout(doc->cr);
     doc->y = doc->mt;

@@ -212,7 +212,7 @@ static void parts(void)
     /* a bend of R 17.15 m: the transition is drawn at LAYOUT_TRANSITION_RMAX and says so */
     in.bend_radius = 17.15;
     layout_parts(&in, p, LAYOUT_MAX_PARTS);
-    test_ok(strstr(p[1].size, "R 12.00 m (the drawing's largest") != NULL,
+    test_ok(strstr(p[1].size, "R 12.00 m (capped: wire only") != NULL,
             "a transition capped below the bend's radius says so");
 }
 
