@@ -91,11 +91,16 @@ struct chain_ws {
     unsigned long evals;
     /* implicit stepper (TR-BDF2), allocated by the first implicit run in one block imp */
     double *imp;
-    double *m, *jl, *jd, *ju, *jv, *cp, *piv, *g, *dv; /* n each */
+    double *m, *jl, *jd, *ju, *jv, *cp, *piv, *g, *dv, *nk; /* n each (nk: N_k of force_jac) */
     double *fn, *zg, *fg, *z1, *f1, *r, *e;            /* 2n each */
     double rtol, atol;                                 /* the run's tolerances */
     int fn_ok;                                         /* fn = F(t, y) of the current state */
     unsigned long imp_rejected;
+    /* dense output (continuous implicit runs): the outputs recorded by Hermite
+       interpolation inside the steps instead of clipping steps to them */
+    struct chain_result *dense_r;
+    size_t dense_i, dense_n;
+    double next_progress;
     int (*progress)(double frac, void *ctx);
     void *progress_ctx;
 };
@@ -937,44 +942,72 @@ static int imp_alloc(struct chain_ws *w)
 
     if (w->imp != NULL)
         return 0;
-    p = w->imp = malloc(23 * n * sizeof *w->imp);
+    p = w->imp = malloc(24 * n * sizeof *w->imp);
     if (p == NULL)
         return -1;
     w->m = p, w->jl = p + n, w->jd = p + 2 * n, w->ju = p + 3 * n, w->jv = p + 4 * n;
     w->cp = p + 5 * n, w->piv = p + 6 * n, w->g = p + 7 * n, w->dv = p + 8 * n;
-    p += 9 * n;
+    w->nk = p + 9 * n;
+    p += 10 * n;
     w->fn = p, w->zg = p + 2 * n, w->fg = p + 4 * n, w->z1 = p + 6 * n, w->f1 = p + 8 * n;
     w->r = p + 10 * n, w->e = p + 12 * n;
     return 0;
 }
 
 /*
+ * The forces f_k = m_k a_k of eqs. (65)-(72) at (u, v) with block travel b
+ * into f, and their Jacobian: df/du tridiagonal (jl, jd, ju: sub-, main and
+ * super-diagonal) and df/dv diagonal (jv).
+ */
+static void force_jac(struct chain_ws *w, double t, double b, const double *u, const double *v,
+                      double *f, double *jl, double *jd, double *ju, double *jv)
+{
+    size_t k, n = w->n;
+    double *F = w->F;
+    int fast = w->fr.law == CHAIN_LAW_RESISTING && w->ns == 0; /* as friction_d, inlined */
+
+    chain_spring_forces(w, u, b, F);
+    for (k = 0; k < n; k++) {
+        double Fm = k > 0 ? F[k - 1] : 0.0, Km = k > 0 ? w->K[k - 1] : 0.0, Kk = w->K[k];
+        double N = w->gs[k] - (F[k] + Fm) * w->sh[k], fN, fv = 0, fr;
+        if (fast) /* Appendix C active branch: +mu |N| */
+            fr = w->mu[k] * fabs(N), fN = N < 0 ? -w->mu[k] : w->mu[k];
+        else
+            fr = friction_d(w, k, N, v[k], t, &fN, &fv);
+        if (w->nk != NULL)
+            w->nk[k] = N;
+        f[k] = w->gc[k] + fr - (F[k] - Fm) * w->ch[k] - w->D[k] * v[k];
+        /* dN_k/du = -sh_k (dF_k/du + dF_k-1/du),
+           df_k/du = fN dN_k/du - ch_k (dF_k/du - dF_k-1/du) */
+        jl[k] = Km * (w->ch[k] - fN * w->sh[k]);
+        jd[k] = -fN * w->sh[k] * (Kk - Km) - w->ch[k] * (Kk + Km);
+        ju[k] = k + 1 < n ? Kk * (w->ch[k] + fN * w->sh[k]) : 0.0;
+        jv[k] = fv - w->D[k];
+    }
+}
+
+void chain_jacobian(struct chain_ws *w, double t, const double *u, const double *v, double *f,
+                    double *jl, double *jd, double *ju, double *jv)
+{
+    force_jac(w, t, rhs_bpos(w, t), u, v, f, jl, jd, ju, jv);
+}
+
+/*
  * At the velocities in z[n..2n-1]: the positions z[0..n-1] = r_u + dh v, the
- * Newton residual G (w->g) and the Jacobian df/du (w->jl, jd, ju: sub-,
- * main and super-diagonal) and df/dv (w->jv) of the forces, eqs. (65)-(72).
+ * Newton residual G (w->g) and the Jacobian df/du (w->jl, jd, ju) and df/dv
+ * (w->jv) of the forces (force_jac).
  */
 static void imp_system(struct chain_ws *w, double t, double b, double dh, const double *r,
                        double *z)
 {
     size_t k, n = w->n;
-    double *u = z, *v = z + n, *F = w->F;
+    double *u = z, *v = z + n;
 
     for (k = 0; k < n; k++)
         u[k] = r[k] + dh * v[k];
-    chain_spring_forces(w, u, b, F);
-    for (k = 0; k < n; k++) {
-        double Fm = k > 0 ? F[k - 1] : 0.0, Km = k > 0 ? w->K[k - 1] : 0.0, Kk = w->K[k];
-        double N = w->gs[k] - (F[k] + Fm) * w->sh[k], fN, fv;
-        double fr = friction_d(w, k, N, v[k], t, &fN, &fv);
-        double f = w->gc[k] + fr - (F[k] - Fm) * w->ch[k] - w->D[k] * v[k];
-        /* dN_k/du = -sh_k (dF_k/du + dF_k-1/du),
-           df_k/du = fN dN_k/du - ch_k (dF_k/du - dF_k-1/du) */
-        w->g[k] = w->m[k] * (v[k] - r[n + k]) - dh * f;
-        w->jl[k] = Km * (w->ch[k] - fN * w->sh[k]);
-        w->jd[k] = -fN * w->sh[k] * (Kk - Km) - w->ch[k] * (Kk + Km);
-        w->ju[k] = k + 1 < n ? Kk * (w->ch[k] + fN * w->sh[k]) : 0.0;
-        w->jv[k] = fv - w->D[k];
-    }
+    force_jac(w, t, b, u, v, w->g, w->jl, w->jd, w->ju, w->jv);
+    for (k = 0; k < n; k++)
+        w->g[k] = w->m[k] * (v[k] - r[n + k]) - dh * w->g[k];
     w->evals++;
 }
 
@@ -1022,6 +1055,32 @@ static double imp_norm(const struct chain_ws *w, const double *e, const double *
     return qk > q || isnan(qk) ? qk : q;
 }
 
+/*
+ * Whether the forces are linear in (u, v) between the state force_jac last
+ * linearised at and the positions u: the resisting law (mu |N|, piecewise
+ * linear) with no normal force changing sign, or the viscous law; then one
+ * Newton step with the exact Jacobian solves the stage (its residual is zero
+ * to rounding) and the iteration that would confirm it is skipped.
+ */
+static int imp_linear(struct chain_ws *w, const double *u, double b)
+{
+    size_t k, n = w->n;
+    double *F = w->F;
+
+    if (w->ns > 0 || (w->fr.law != CHAIN_LAW_RESISTING && w->fr.law != CHAIN_LAW_VISCOUS))
+        return 0;
+    if (w->fr.law == CHAIN_LAW_VISCOUS)
+        return 1;
+    chain_spring_forces(w, u, b, F);
+    for (k = 0; k < n; k++) {
+        double N = w->gs[k] - (F[k] + (k > 0 ? F[k - 1] : 0.0)) * w->sh[k];
+        /* the same side of the kink of |N| at both ends (N is linear along the step) */
+        if ((N > 0) != (w->nk[k] > 0) || (N < 0) != (w->nk[k] < 0))
+            return 0;
+    }
+    return 1;
+}
+
 /* Solve the stage z - dh F(t, z) = r, Newton from the velocities in z; 0 or -1 (no convergence). */
 static int imp_stage(struct chain_ws *w, double t, double b, double dh, const double *r, double *z)
 {
@@ -1044,7 +1103,7 @@ static int imp_stage(struct chain_ws *w, double t, double b, double dh, const do
         q = imp_norm(w, w->dv, z, b);
         if (!isfinite(q) || (it > 0 && q > CHAIN_NEWTON_DIVERGE * prev))
             return -1;
-        if (q <= CHAIN_NEWTON_KAPPA)
+        if (q <= CHAIN_NEWTON_KAPPA || imp_linear(w, z, b))
             return 0;
         prev = q;
     }
@@ -1090,7 +1149,54 @@ static int imp_step(struct chain_ws *w, double t, double h, double *err)
     return 0;
 }
 
-/* Integrate w->y from *t to t1 exactly with TR-BDF2 steps, *h the next trial step. */
+/* Record output i at time t from state y and report progress; 0, or -1 with d set (stopped). */
+static int record_out(struct chain_ws *w, struct chain_result *r, size_t i, double t,
+                      const double *y, struct diag *d)
+{
+    double frac;
+
+    record(w, r, i, t, y);
+    if (w->progress == NULL)
+        return 0;
+    frac = (t - chain_t_start(w->c)) / (chain_t_end(w->c) - chain_t_start(w->c));
+    if (frac >= w->next_progress || i + 1 == r->n_out) {
+        if (w->progress(frac, w->progress_ctx) != 0)
+            return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "simulation interrupted");
+        w->next_progress = frac + CHAIN_PROGRESS_STEP;
+    }
+    return 0;
+}
+
+/*
+ * Dense output over the accepted step from (t, w->y, w->fn) to (t + hs, w->z1,
+ * w->f1): every output time in (t, t + hs] recorded from the cubic Hermite
+ * interpolant of y with its derivatives F at both ends (third order in hs,
+ * above the method's second; Hosea and Shampine 1996, sec. 4).  0 or -1.
+ */
+static int imp_dense(struct chain_ws *w, double t, double hs, struct diag *d)
+{
+    size_t k, n2 = 2 * w->n;
+    double *yq = w->zg; /* free after the step */
+
+    while (w->dense_i < w->dense_n) {
+        double tq = output_time(w->c, w->dense_i, w->dense_n);
+        double s = (tq - t) / hs, s2, s3;
+        if (s > 1 + CHAIN_TIME_EPS)
+            break;
+        s = s > 1 ? 1 : s < 0 ? 0 : s;
+        s2 = s * s, s3 = s2 * s;
+        for (k = 0; k < n2; k++)
+            yq[k] = (2 * s3 - 3 * s2 + 1) * w->y[k] + (s3 - 2 * s2 + s) * hs * w->fn[k] +
+                    (3 * s2 - 2 * s3) * w->z1[k] + (s3 - s2) * hs * w->f1[k];
+        if (record_out(w, w->dense_r, w->dense_i, tq, yq, d) != 0)
+            return -1;
+        w->dense_i++;
+    }
+    return 0;
+}
+
+/* Integrate w->y from *t to t1 exactly with TR-BDF2 steps, *h the next trial step
+   (with w->dense_r set, recording the outputs inside each step: imp_dense). */
 static int imp_integrate(struct chain_ws *w, double *t, double t1, double *h, double *first,
                          unsigned long *steps, struct diag *d)
 {
@@ -1118,6 +1224,8 @@ static int imp_integrate(struct chain_ws *w, double *t, double t1, double *h, do
                                 "implicit integrator failed at t = %g s: step size underflow", *t);
             continue;
         }
+        if (w->dense_r != NULL && imp_dense(w, *t, hs, d) != 0)
+            return -1;
         memcpy(w->y, w->z1, 2 * n * sizeof *w->y);
         memcpy(w->fn, w->f1, 2 * n * sizeof *w->fn);
         *t = clipped ? t1 : *t + hs;
@@ -1279,10 +1387,46 @@ static int integrate(struct chain_ws *w, double *t, double t1, double *h, double
     return 0;
 }
 
+/*
+ * A continuous implicit run of a generated profile with dense output: the
+ * steps follow the load, stopping only where the profile's acceleration
+ * jumps (still_until, accelerate_until) and at the end, and every output is
+ * interpolated inside its step (imp_dense) instead of cutting the steps to
+ * the output grid (issue 19: most of the steps of a quasi-static trip).
+ */
+static int run_dense(const struct chain *c, struct chain_ws *w, struct chain_result *r, double *h,
+                     unsigned long *steps, struct diag *d)
+{
+    const struct chain_profile *p = &c->bpos.profile;
+    double t = chain_t_start(c), t_end = chain_t_end(c), stops[3];
+    size_t s, ns = 0;
+
+    if (p->still_until > t && p->still_until < t_end)
+        stops[ns++] = p->still_until;
+    if (p->accelerate_until > t && p->accelerate_until < t_end &&
+        (ns == 0 || p->accelerate_until > stops[0]))
+        stops[ns++] = p->accelerate_until;
+    stops[ns++] = t_end;
+    w->dense_r = r;
+    w->dense_i = 0;
+    w->dense_n = r->n_out;
+    if (record_out(w, r, w->dense_i++, output_time(c, 0, r->n_out), w->y, d) != 0) /* the start */
+        return w->dense_r = NULL, -1;
+    for (s = 0; s < ns; s++)
+        if (imp_integrate(w, &t, stops[s], h, NULL, steps, d) != 0)
+            return w->dense_r = NULL, -1;
+    w->dense_r = NULL;
+    /* an output time rounded past t_end: the end state */
+    while (w->dense_i < w->dense_n)
+        if (record_out(w, r, w->dense_i++, t_end, w->y, d) != 0)
+            return -1;
+    return 0;
+}
+
 int chain_run(const struct chain *c, struct chain_ws *w, struct chain_result *r, struct diag *d)
 {
-    size_t i, k, n, n_out, j = 1;
-    double t, t_start, t_end, next_progress = CHAIN_PROGRESS_STEP, h, hold, eps;
+    size_t i = 0, k, n, n_out, j = 1;
+    double t, t_start, h, hold, eps;
     double h_jump = 0; /* stepwise: the first step taken after the last jump of bpos */
     unsigned long steps = 0;
 
@@ -1295,13 +1439,19 @@ int chain_run(const struct chain *c, struct chain_ws *w, struct chain_result *r,
     if (setup_driver(c, w, &h, d) != 0)
         return -1;
     t_start = chain_t_start(c);
-    t_end = chain_t_end(c);
     hold = hold_interval(c);
     eps = CHAIN_TIME_EPS * hold;
     memset(w->y, 0, 2 * n * sizeof *w->y);
     t = t_start;
     r->n_out = n_out;
-    for (i = 0; i < n_out; i++) {
+    w->next_progress = CHAIN_PROGRESS_STEP;
+    if (w->stepper == CHAIN_STEPPER_IMPLICIT && c->motion == CHAIN_MOTION_CONTINUOUS &&
+        c->bpos.kind == CHAIN_BPOS_PROFILE && c->out_times == NULL) {
+        if (run_dense(c, w, r, &h, &steps, d) != 0)
+            return -1;
+        i = n_out; /* every output recorded */
+    }
+    for (i = i == n_out ? n_out : 0; i < n_out; i++) {
         double t1 = output_time(c, i, n_out);
         while (t < t1) {
             double tb = t1;
@@ -1328,15 +1478,8 @@ int chain_run(const struct chain *c, struct chain_ws *w, struct chain_result *r,
                 h_jump = 0;
             }
         }
-        record(w, r, i, t1, w->y);
-        if (w->progress != NULL) {
-            double frac = (t1 - t_start) / (t_end - t_start);
-            if (frac >= next_progress || i + 1 == n_out) {
-                if (w->progress(frac, w->progress_ctx) != 0)
-                    return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "simulation interrupted");
-                next_progress = frac + CHAIN_PROGRESS_STEP;
-            }
-        }
+        if (record_out(w, r, i, t1, w->y, d) != 0)
+            return -1;
     }
 
     /* summary */

@@ -264,6 +264,14 @@ void chain_result_free(struct chain_result *r);
 int chain_prepare(const struct chain *c, struct chain_ws *w, struct diag *d);
 /* Accelerations a[0..n-1] (m/s^2) at time t for displacements u and velocities v. */
 void chain_accel(struct chain_ws *w, double t, const double *u, const double *v, double *a);
+/*
+ * The implicit stepper's Jacobian at time t, displacements u and velocities v
+ * (w prepared): the forces f[k] = m_k a_k (N) and their derivatives, by u
+ * tridiagonal (jl[k] = df_k/du_{k-1}, jd[k] = df_k/du_k, ju[k] = df_k/du_{k+1}),
+ * by v diagonal (jv[k] = df_k/dv_k).  Each array has n entries.
+ */
+void chain_jacobian(struct chain_ws *w, double t, const double *u, const double *v, double *f,
+                    double *jl, double *jd, double *ju, double *jv);
 /* Spring forces F[0..n-1] (N) for displacements u at block travel b (m, relative). */
 void chain_spring_forces(const struct chain_ws *w, const double *u, double b, double *F);
 /*

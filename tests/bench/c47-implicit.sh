@@ -10,7 +10,10 @@
 #    difference over the 601 output times.  Targets: implicit under 0.3 s,
 #    HKL within 0.1 %.
 # 2. 3 m joints (1446 blocks), implicit: the time ratio to 9.1 m (target at
-#    most 3.5 for 3.0 times the blocks: linear cost).
+#    most 3.5 for 3.0 times the blocks: linear cost); 27 m stands (162
+#    blocks) with both steppers for scale.
+# The 1000-block, 60 s figure (target 0.2 s) is `bendrig bench`'s "field 1000
+# joints" row (chain_run alone).
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 bendrig=${1:-./bendrig}
@@ -36,7 +39,11 @@ t_ref=$(cpu_of "$bendrig" simulate "$design" --stepper rk8pd)
 cp "$tmp/last.csv" "$tmp/ref.csv"
 t_auto=$(cpu_of "$bendrig" simulate "$design")
 t_imp3=$(cpu_of "$bendrig" simulate "$design" --stepper implicit --joint 3m)
+t_imp27=$(cpu_of "$bendrig" simulate "$design" --stepper implicit --joint 27m)
+t_ref27=$(cpu_of "$bendrig" simulate "$design" --stepper rk8pd --joint 27m)
 echo "# C-47 field string, 300 s trip, process CPU time"
+echo "27 m stands (162 blocks), rk8pd:     $t_ref27 s"
+echo "27 m stands (162 blocks), implicit:  $t_imp27 s"
 echo "9.1 m joints (477 blocks), rk8pd:    $t_ref s"
 echo "9.1 m joints (477 blocks), implicit: $t_imp s (target < 0.3 s)"
 echo "9.1 m joints, auto (picks implicit): $t_auto s"

@@ -643,6 +643,76 @@ static void test_implicit_laws(void)
         }
 }
 
+/*
+ * Issue 19: the implicit stepper's analytic banded Jacobian (chain_jacobian)
+ * against central differences of the forces m_k a_k (chain_accel), for every
+ * friction law, on the thesis chain at a state away from the laws' kinks
+ * (|N| > 0, |k_sat v| != 1): df_k/du_j and df_k/dv_k agree to 1e-9 of the
+ * largest entry (the friction terms are 1e3-1e4 of it, so a wrong or missing
+ * friction or normal-force derivative fails), and every entry outside the
+ * band is zero.
+ */
+static void test_jacobian_fd(void)
+{
+    static const double u0[4] = {-0.012, -0.010, -0.007, -0.003};
+    static const double v0[4] = {-0.031, -0.052, -0.047, -0.061};
+    enum chain_law law;
+
+    for (law = 0; law < CHAIN_LAW_COUNT; law++) {
+        struct chain *c = thesis_chain(CHAIN_MOTION_CONTINUOUS);
+        struct chain_ws *w = chain_ws_alloc(4);
+        struct diag d = {0};
+        double u[4], v[4], f[4], jl[4], jd[4], ju[4], jv[4], ap[4], am[4], fd, an, scale = 0;
+        double worst = 0, outside = 0;
+        size_t j, k;
+        char what[160];
+
+        c->friction.law = law;
+        c->friction.k_tanh = 100;  /* smooth enough for a difference step of 1e-7 m */
+        c->friction.k_sat = 10;    /* k_sat v within (-1, 1): the slope branch */
+        c->friction.mu_break = 0.35, c->friction.cv = 20, c->friction.viscous = 50;
+        for (k = 0; k < 4; k++)
+            c->block[k].damping = 100 * (double)(k + 1);
+        if (!test_ok(w != NULL && chain_prepare(c, w, &d) == 0, "jacobian: chain prepared")) {
+            chain_ws_free(w);
+            chain_free(c);
+            continue;
+        }
+        chain_jacobian(w, 2.0, u0, v0, f, jl, jd, ju, jv);
+        for (k = 0; k < 4; k++)
+            scale = fmax(scale, fmax(fmax(fabs(jl[k]), fabs(jd[k])), fmax(fabs(ju[k]), fabs(jv[k]))));
+        for (j = 0; j < 8; j++) { /* columns: u_0..u_3, then v_0..v_3 */
+            double h = 1e-7; /* m and m/s */
+            memcpy(u, u0, sizeof u), memcpy(v, v0, sizeof v);
+            (j < 4 ? u : v)[j % 4] += h;
+            chain_accel(w, 2.0, u, v, ap);
+            memcpy(u, u0, sizeof u), memcpy(v, v0, sizeof v);
+            (j < 4 ? u : v)[j % 4] -= h;
+            chain_accel(w, 2.0, u, v, am);
+            for (k = 0; k < 4; k++) {
+                size_t i = j % 4;
+                fd = c->block[k].mass * (ap[k] - am[k]) / (2 * h);
+                if (j < 4)
+                    an = i + 1 == k ? jl[k] : i == k ? jd[k] : i == k + 1 ? ju[k] : NAN;
+                else
+                    an = i == k ? jv[k] : NAN;
+                if (isnan(an))
+                    outside = fmax(outside, fabs(fd));
+                else
+                    worst = fmax(worst, fabs(fd - an));
+            }
+        }
+        snprintf(what, sizeof what, "jacobian %s: analytic vs central differences, worst %.2g of %.3g",
+                 chain_law_name(law), worst, scale);
+        test_ok(worst <= 1e-9 * scale, what);
+        snprintf(what, sizeof what, "jacobian %s: banded (outside the band %.2g)",
+                 chain_law_name(law), outside);
+        test_ok(outside <= 1e-9 * scale, what);
+        chain_ws_free(w);
+        chain_free(c);
+    }
+}
+
 /* Issue 19, scaled down: a field string of 100 joints of 9.1 m (5 in drillpipe, 3 deg/30 m
    build to 60 deg), pulled for 20 s: the implicit HKL within 0.1 % of rk8pd at every output
    time, in far fewer steps (rk8pd's step is bounded by the 1100 rad/s axial mode). */
@@ -826,6 +896,7 @@ static void test_progress(void)
 
 int main(void)
 {
+    test_jacobian_fd();
     gsl_set_error_handler_off();
     test_static();
     test_stepwise();
