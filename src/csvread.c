@@ -127,6 +127,23 @@ static int split_line(char *w, const char *orig, size_t s, size_t len, char deli
     return 0;
 }
 
+/*
+ * "little-endian" or "big-endian" when buf looks like UTF-16 without a
+ * byte-order mark (its first characters ASCII, every other byte NUL), else
+ * NULL.
+ */
+static const char *utf16_order(const char *buf, size_t len)
+{
+    size_t i, n = len < 64 ? len & ~(size_t)1 : 64;
+    int le = n >= 2, be = n >= 2;
+
+    for (i = 0; i < n; i += 2) {
+        le = le && buf[i] != '\0' && buf[i + 1] == '\0';
+        be = be && buf[i] == '\0' && buf[i + 1] != '\0';
+    }
+    return le ? "little-endian" : be ? "big-endian" : NULL;
+}
+
 struct csv *csv_parse(const char *buf, size_t len, const char *name, struct diag *d)
 {
     struct csv *c = calloc(1, sizeof *c);
@@ -150,7 +167,13 @@ struct csv *csv_parse(const char *buf, size_t len, const char *name, struct diag
         const char *nul = memchr(buf, '\0', len), *q;
         for (q = buf, line = 1; (q = memchr(q, '\n', (size_t)(nul - q))) != NULL; q++)
             line++;
-        diag_set(d, EXIT_BAD_INPUT, c->name, line, 0, "not a text file (contains NUL bytes)");
+        if (utf16_order(buf, len) != NULL)
+            diag_set(d, EXIT_BAD_INPUT, c->name, 0, 0,
+                     "UTF-16 (%s) text without a byte-order mark: save it as UTF-8, or as "
+                     "UTF-16 with one",
+                     utf16_order(buf, len));
+        else
+            diag_set(d, EXIT_BAD_INPUT, c->name, line, 0, "not a text file (contains NUL bytes)");
         goto fail;
     }
     memcpy(w, buf, len);
