@@ -215,6 +215,17 @@ UNIT_TESTS += tests/unit/test-report
 tests_unit_test_report_SOURCES = tests/unit/test-report.c tests/unit/testlib.h
 tests_unit_test_report_LDADD = $(BENDRIG_LIBS)
 # -- end render tests
+# -- reader tests (issue 11)
+UNIT_TESTS += tests/unit/test-csvread tests/unit/test-simcfg tests/unit/test-meascfg \
+	tests/unit/test-chainbuild
+tests_unit_test_csvread_SOURCES = tests/unit/test-csvread.c tests/unit/testlib.h
+tests_unit_test_csvread_LDADD = $(BENDRIG_LIBS)
+tests_unit_test_simcfg_SOURCES = tests/unit/test-simcfg.c tests/unit/testlib.h
+tests_unit_test_simcfg_LDADD = $(BENDRIG_LIBS)
+tests_unit_test_meascfg_SOURCES = tests/unit/test-meascfg.c tests/unit/testlib.h
+tests_unit_test_meascfg_LDADD = $(BENDRIG_LIBS)
+tests_unit_test_chainbuild_SOURCES = tests/unit/test-chainbuild.c tests/unit/testlib.h
+tests_unit_test_chainbuild_LDADD = $(BENDRIG_LIBS)
 # -- pipeline tests
 UNIT_TESTS += tests/unit/test-job
 tests_unit_test_job_SOURCES = tests/unit/test-job.c tests/unit/testlib.h

@@ -409,11 +409,12 @@ int units_check_range(double v, const char *text, enum unit_kind kind, double lo
 {
     int open_lo = (flags & UNITS_OPEN_LO) != 0, open_hi = (flags & UNITS_OPEN_HI) != 0;
     const char *sep = hint ? "; " : "", *h = hint ? hint : "";
-
     const char *u = units_name(kind, UNITS_SI), *us = *u ? " " : "";
+    /* the bounds as the SI display shows them (angles in degrees) */
+    double dlo = units_display(lo, kind, UNITS_SI), dhi = units_display(hi, kind, UNITS_SI);
 
     if (open_hi && v >= hi)
-        return fail(err, errlen, NULL, 0, "must be below %g%s%s, got '%s'%s%s", hi, us, u, text,
+        return fail(err, errlen, NULL, 0, "must be below %g%s%s, got '%s'%s%s", dhi, us, u, text,
                     sep, h);
     if (!(open_lo ? v <= lo : v < lo) && !(v > hi))
         return 0;
@@ -422,8 +423,8 @@ int units_check_range(double v, const char *text, enum unit_kind kind, double lo
                     open_lo ? "positive" : "zero or positive", text, sep, h);
     if (isinf(hi) || open_hi)
         return fail(err, errlen, NULL, 0, "must be %s %g%s%s, got '%s'%s%s",
-                    open_lo ? "greater than" : "at least", lo, us, u, text, sep, h);
-    return fail(err, errlen, NULL, 0, "must be between %g and %g%s%s, got '%s'%s%s", lo, hi, us, u,
+                    open_lo ? "greater than" : "at least", dlo, us, u, text, sep, h);
+    return fail(err, errlen, NULL, 0, "must be between %g and %g%s%s, got '%s'%s%s", dlo, dhi, us, u,
                 text, sep, h);
 }
 
