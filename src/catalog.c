@@ -47,7 +47,8 @@ double catalog_api_drift(double od, double id)
     return id - 3 * in / 16;
 }
 
-void pipe_derive(struct pipe *p)
+/* Fill area and inertia from od and id where they are NAN. */
+static void pipe_derive(struct pipe *p)
 {
     /* Annulus of a thick-walled tube: A = pi/4 (D^2 - d^2), I = pi/64 (D^4 - d^4). */
     if (isnan(p->area))
@@ -324,7 +325,14 @@ int catalog_in_build_tree(void)
 #endif
 }
 
-const char *catalog_datadir(void)
+/*
+ * The folder of the shipped data: the source tree's templates/ when this
+ * process is the build tree's program, a unit test or a fuzzer (so a build
+ * tree tests its own data), else the installed PKGDATADIR.  An installed
+ * program never reads the build tree, even while the tree exists.  Static
+ * storage; not NULL.
+ */
+static const char *catalog_datadir(void)
 {
 #ifdef SRCDIR
     if (catalog_in_build_tree())

@@ -65,15 +65,6 @@ struct catalog *catalog_load_buffer(const char *name, const char *buf, size_t le
 /* Free a catalog; NULL is a no-op. */
 void catalog_free(struct catalog *c);
 
-/*
- * The folder of the shipped data: the source tree's templates/ when this
- * process is the build tree's program, a unit test or a fuzzer (so a build
- * tree tests its own data), else the installed PKGDATADIR.  An installed
- * program never reads the build tree, even while the tree exists.  Static
- * storage; not NULL.
- */
-const char *catalog_datadir(void);
-
 /* 1 when this process runs from the build tree (its executable in BUILDDIR, or below
    BUILDDIR/tests): the source tree's data and the build tree's helpers are used. */
 int catalog_in_build_tree(void);
@@ -108,8 +99,5 @@ const char *pipe_kind_name(enum pipe_kind k);
  * given) is judged by id, which is smaller than any od it belongs to.
  */
 double catalog_api_drift(double od, double id);
-
-/* Fill area and inertia from od and id where they are NAN. */
-void pipe_derive(struct pipe *p);
 
 #endif

@@ -456,8 +456,9 @@ static int solve_table(FILE *fp, const struct scale_solve *s, enum out_format f,
     return rc;
 }
 
-int size_solve_write(FILE *fp, const struct scale_result *r, const struct scale_solve *s,
-                     const char *name, enum drag_model m, enum out_format f, enum unit_system u)
+static int size_solve_write(FILE *fp, const struct scale_result *r, const struct scale_solve *s,
+                            const char *name, enum drag_model m, enum out_format f,
+                            enum unit_system u)
 {
     if (f == OUT_JSON) {
         solve_json(fp, r, s);

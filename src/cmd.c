@@ -431,8 +431,16 @@ static void option_table(const struct cmd_entry *e, struct option *all, size_t m
     memset(&all[n], 0, sizeof all[n]);
 }
 
-int cmd_parse(const struct cmd_entry *e, int argc, char **argv, void *ctx, struct cmd_call *call,
-              int *status)
+/*
+ * Parse argv (argv[0] is the command name) for command e into c: the
+ * common options e honours (another common option is a usage error, exit
+ * 2), --help, and e's own options (e->longopts, passed to e->opt with ctx,
+ * which the caller set up from e->ctx_default).  Checks the positional count.
+ * Returns 0, or -1 with the status in *status (EXIT_USAGE, or EXIT_OK
+ * after --help).
+ */
+static int cmd_parse(const struct cmd_entry *e, int argc, char **argv, void *ctx,
+                     struct cmd_call *call, int *status)
 {
     struct option all[64];
     char shortopts[32];

@@ -84,17 +84,6 @@ const char *cmd_nearest(const char *name);
 void cmd_help(const struct cmd_entry *e, FILE *fp);
 
 /*
- * Parse argv (argv[0] is the command name) for command e into c: the
- * common options e honours (another common option is a usage error, exit
- * 2), --help, and e's own options (e->longopts, passed to e->opt with ctx,
- * which the caller set up from e->ctx_default).  Checks the positional count.
- * Returns 0, or -1 with the status in *status (EXIT_USAGE, or EXIT_OK
- * after --help).
- */
-int cmd_parse(const struct cmd_entry *e, int argc, char **argv, void *ctx, struct cmd_call *c,
-              int *status);
-
-/*
  * The renderer split (issue 16): bendrig links no cairo or pango, and runs
  * the commands that draw (cmd_entry.draws) in the helper program
  * bendrig-render, the same commands with the renderer linked.
@@ -232,8 +221,6 @@ int size_write(FILE *fp, const struct scale_result *r, const char *name, enum dr
                enum out_format f, enum unit_system u);
 /* The inverse sizing s of r (cmd-size.c, size --solve): headline and pipes. */
 struct scale_solve;
-int size_solve_write(FILE *fp, const struct scale_result *r, const struct scale_solve *s,
-                     const char *name, enum drag_model m, enum out_format f, enum unit_system u);
 /* The checks, similarity and bill of materials (cmd-check.c); units are c's. */
 int check_write(FILE *fp, const struct scale_result *r, const struct check_result *c,
                 enum drag_model m, enum out_format f);

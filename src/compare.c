@@ -85,8 +85,9 @@ static void write_json(FILE *fp, const char *log, const struct fit_compare cmp[2
     fputc('\n', fp);
 }
 
-int compare_write(FILE *fp, const char *log, const struct fit_compare cmp[2], enum out_format f,
-                  enum unit_system u)
+/* Write the comparison of both load cells (cmp[1].n == 0: no bottom cell); 0, or -1 on error. */
+static int compare_write(FILE *fp, const char *log, const struct fit_compare cmp[2],
+                         enum out_format f, enum unit_system u)
 {
     if (f != OUT_JSON)
         return write_table(fp, cmp, f, u);

@@ -13,10 +13,6 @@
 #include "out.h"
 #include "units.h"
 
-/* Write the comparison of both load cells (cmp[1].n == 0: no bottom cell); 0, or -1 on error. */
-int compare_write(FILE *fp, const char *log, const struct fit_compare cmp[2], enum out_format f,
-                  enum unit_system u);
-
 /*
  * Read log_path, run c against it (fit_compare_run) and write the
  * comparison to output (NULL: stdout) in format f and units u; prints the

@@ -212,7 +212,8 @@ static int make_param(struct fit_param *p, enum fit_kind kind, size_t block,
 
 /* ---- one simulation per log ---- */
 
-struct chain *fit_chain_for_log(const struct chain *c, const struct riglog *log, struct diag *d)
+static struct chain *fit_chain_for_log(const struct chain *c, const struct riglog *log,
+                                       struct diag *d)
 {
     struct chain *k = chain_copy(c);
 

@@ -110,13 +110,6 @@ void fit_options_default(struct fit_options *o);
 const char *fit_kind_name(enum fit_kind k);
 
 /*
- * A copy of c driven by log's measured block position, with an output at
- * every log time (out_times point into log, which must outlive the copy).
- * Returns NULL with d set.  Caller frees with chain_free.
- */
-struct chain *fit_chain_for_log(const struct chain *c, const struct riglog *log, struct diag *d);
-
-/*
  * Fit c's parameters to the nlogs logs.  c is the template (blocks, law,
  * motion, tolerances); it is not changed.  Returns 0 with a new result in
  * *out (caller frees with fit_result_free), or -1 with d set (EXIT_BAD_INPUT

@@ -996,8 +996,8 @@ static void draw_elevation(struct sheet *sh, double x, double y, double w, doubl
     plot_placer_free(&sh->pl);
 }
 
-int layout_draw(struct _cairo *cr_, const struct layout_input *in, double x, double y, double w,
-                double h)
+static int layout_draw(struct _cairo *cr_, const struct layout_input *in, double x, double y,
+                       double w, double h)
 {
     struct sheet sh = {0};
     struct layout_geom g;

@@ -26,8 +26,6 @@
  * callers need not include cairo.
  */
 struct _cairo;
-int layout_draw(struct _cairo *cr, const struct layout_input *in, double x, double y, double w,
-                double h);
 
 /*
  * Write the drawing to path (.pdf, .svg or .png by extension) atomically.

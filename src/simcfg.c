@@ -15,6 +15,8 @@
 #include "csvread.h"
 #include "units.h"
 
+static int simcfg_read_bpos(const char *path, struct chain *c, struct diag *d);
+
 /* Largest friction factor accepted (a steel-on-rock factor is below 1). */
 #define SIMCFG_MAX_MU 2.0
 /* Largest buoyancy factor accepted (1 = no mud; a light fluid cannot lift steel). */
@@ -495,7 +497,12 @@ static int read_column(const struct csv *csv, int col, const char *unit, enum un
     return 0;
 }
 
-int simcfg_read_bpos(const char *path, struct chain *c, struct diag *d)
+/*
+ * Read a measured block position (columns time and position, units in the
+ * header, e.g. "time [s],bpos [mm]") from path into c (chain_set_samples).
+ * Returns 0 or -1 with d set, located at the offending cell.
+ */
+static int simcfg_read_bpos(const char *path, struct chain *c, struct diag *d)
 {
     static const char *const tnames[] = {"time", "t", NULL};
     static const char *const pnames[] = {"bpos", "position", "block position", "block_position",

@@ -88,13 +88,6 @@ struct chain *simcfg_chain(const struct sim_config *s, const struct chain_block 
                            size_t n, struct diag *d);
 
 /*
- * Read a measured block position (columns time and position, units in the
- * header, e.g. "time [s],bpos [mm]") from path into c (chain_set_samples).
- * Returns 0 or -1 with d set, located at the offending cell.
- */
-int simcfg_read_bpos(const char *path, struct chain *c, struct diag *d);
-
-/*
  * A file name rel given in the design at base, resolved relative to the
  * design's directory into buf (an absolute rel, or a base without a
  * directory, is kept as it is).  Returns 0, or -1 when it does not fit.

@@ -55,7 +55,8 @@ static double fastest_rate(const struct chain *c, struct simcost *e)
     return rate;
 }
 
-void simcost_estimate(const struct chain *c, struct simcost *e)
+/* Estimate the cost of running c (nothing is integrated). */
+static void simcost_estimate(const struct chain *c, struct simcost *e)
 {
     double span = chain_t_end(c) - chain_t_start(c), rate, steps, hold, out;
 

@@ -39,9 +39,6 @@ struct simcost {
     char why[160];      /* that key's value, for the message */
 };
 
-/* Estimate the cost of running c (nothing is integrated). */
-void simcost_estimate(const struct chain *c, struct simcost *e);
-
 /*
  * Refuse a run whose estimate exceeds budget (<= 0: SIMCOST_DEFAULT_BUDGET).
  * Returns 0, or -1 with d set (EXIT_BAD_INPUT) naming the key to change and

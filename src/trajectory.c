@@ -170,7 +170,8 @@ struct traj *traj_compute(const struct survey *s, double vs_azimuth, struct diag
     return t;
 }
 
-size_t traj_interval(const struct traj *t, double md)
+/* Index i of the interval [md[i], md[i+1]] holding md (clamped to 0..n-2). */
+static size_t traj_interval(const struct traj *t, double md)
 {
     size_t lo = 0, hi = t->n - 1;
 

@@ -68,9 +68,6 @@ void traj_free(struct traj *t);
  */
 int traj_at(const struct traj *t, double md, struct traj_point *out);
 
-/* Index i of the interval [md[i], md[i+1]] holding md (clamped to 0..n-2). */
-size_t traj_interval(const struct traj *t, double md);
-
 /* The azimuth difference a2 - a1 wrapped to (-pi, pi] (359 -> 1 deg is +2 deg). */
 double traj_wrap_azi(double a2, double a1);
 

@@ -13,6 +13,9 @@
 #include <string.h>
 #include <strings.h>
 
+static int yamldoc_key_quantity(struct yamldoc *y, const yaml_node_t *node,
+                                const struct yamldoc_key *k, void *obj, struct diag *d);
+
 /* Longest key or enum name considered for "did you mean" (edit distance). */
 #define YAMLDOC_SUGGEST_LEN 255
 
@@ -508,19 +511,6 @@ yaml_node_t *yamldoc_map_get(struct yamldoc *y, const yaml_node_t *map, const ch
     return NULL;
 }
 
-yaml_node_t *yamldoc_map_key_of(struct yamldoc *y, const yaml_node_t *map,
-                                const yaml_node_t *value)
-{
-    yaml_node_pair_t *pr;
-
-    if (map == NULL || map->type != YAML_MAPPING_NODE)
-        return NULL;
-    for (pr = map->data.mapping.pairs.start; pr < map->data.mapping.pairs.top; pr++)
-        if (node_at(y, pr->value) == value)
-            return node_at(y, pr->key);
-    return NULL;
-}
-
 /* Check node is a scalar for what. */
 static int need_scalar(struct yamldoc *y, const yaml_node_t *node, const char *what,
                        struct diag *d)
@@ -643,8 +633,9 @@ int yamldoc_quantity_range(struct yamldoc *y, const yaml_node_t *node, const cha
                             d);
 }
 
-int yamldoc_key_quantity(struct yamldoc *y, const yaml_node_t *node, const struct yamldoc_key *k,
-                         void *obj, struct diag *d)
+/* The generic handler of a quantity key k: parse node and store it into obj. */
+static int yamldoc_key_quantity(struct yamldoc *y, const yaml_node_t *node,
+                                const struct yamldoc_key *k, void *obj, struct diag *d)
 {
     assert(obj != NULL); /* a quantity key in a table walked by yamldoc_walk_map */
     return quantity_bounded(y, node, k->name, k->kind, k->lo, k->hi, k->flags, k->hint,

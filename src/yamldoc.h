@@ -156,10 +156,6 @@ int yamldoc_walk_map(struct yamldoc *y, yaml_node_t *map, const char *what,
 int yamldoc_walk_obj(struct yamldoc *y, yaml_node_t *map, const char *what,
                      const struct yamldoc_key *table, void *ctx, void *obj, struct diag *d);
 
-/* The generic handler of a quantity key k: parse node and store it into obj. */
-int yamldoc_key_quantity(struct yamldoc *y, const yaml_node_t *node, const struct yamldoc_key *k,
-                         void *obj, struct diag *d);
-
 /* Called for item i (0-based) of a sequence. */
 typedef int (*yamldoc_item_fn)(struct yamldoc *y, yaml_node_t *item, int i, void *ctx,
                                struct diag *d);
@@ -177,9 +173,6 @@ int yamldoc_seq_len(const yaml_node_t *seq);
 yaml_node_t *yamldoc_seq_item(struct yamldoc *y, const yaml_node_t *seq, int i);
 /* The value of key in a mapping, or NULL (no error). */
 yaml_node_t *yamldoc_map_get(struct yamldoc *y, const yaml_node_t *map, const char *key);
-/* The key node whose value is value in map, or NULL (for "at the key" messages). */
-yaml_node_t *yamldoc_map_key_of(struct yamldoc *y, const yaml_node_t *map,
-                                const yaml_node_t *value);
 
 /* ---- Scalars (each checks the node is a scalar; what names it in messages) ---- */
 
