@@ -197,21 +197,12 @@ static int h_to(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
                                   &c->des->section_to, d);
 }
 
-static int h_flatten(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    struct ctx *c = vc;
-    int k;
-
-    if (yamldoc_enum(y, v, "section.flatten", flatten_method_names, &k, d) != 0)
-        return -1;
-    c->des->flatten = (enum flatten_method)k;
-    return 0;
-}
+_Static_assert(sizeof(enum flatten_method) == sizeof(int), "an enum key stores an int");
 
 static const struct yamldoc_key section_keys[] = {
     YAMLDOC_KEY("from", YAML_SCALAR_NODE, h_from, YAMLDOC_REQUIRED),
     YAMLDOC_KEY("to", YAML_SCALAR_NODE, h_to, YAMLDOC_REQUIRED),
-    YAMLDOC_KEY("flatten", YAML_SCALAR_NODE, h_flatten, 0),
+    YAMLDOC_ENUM_KEY("flatten", "section.flatten", flatten_method_names, struct design, flatten),
     YAMLDOC_QTY("max_lateral_offset", "section.max_lateral_offset", UNIT_NONE, 0, 1, 0,
                 struct design, max_lateral_offset),
     YAMLDOC_QTY("max_force_gap", "section.max_force_gap", UNIT_NONE, 0, 1, 0, struct design,
@@ -611,16 +602,6 @@ static int h_cw_rigging(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag
     return 0;
 }
 
-static int h_cw_parts(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    long n;
-
-    if (yamldoc_int(y, v, "counterweight.parts", 1, DESIGN_MAX_PARTS, &n, d) < 0)
-        return -1;
-    ((struct ctx *)vc)->des->counterweight.parts = (int)n;
-    return 0;
-}
-
 static int h_cw_gravity(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 {
     ((struct ctx *)vc)->have_cw_gravity = 1;
@@ -630,7 +611,8 @@ static int h_cw_gravity(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag
 
 static const struct yamldoc_key cw_keys[] = {
     YAMLDOC_KEY("rigging", YAML_SCALAR_NODE, h_cw_rigging, 0),
-    YAMLDOC_KEY("parts", YAML_SCALAR_NODE, h_cw_parts, 0),
+    YAMLDOC_INT_KEY("parts", "counterweight.parts", 1, DESIGN_MAX_PARTS, struct design,
+                    counterweight.parts),
     YAMLDOC_QTY("sheave_efficiency", "sheave_efficiency", UNIT_NONE, 0, 1, YAMLDOC_OPEN_LO,
                 struct design, counterweight.sheave_efficiency),
     YAMLDOC_QTY("max_mass", "counterweight.max_mass", UNIT_MASS, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
@@ -690,16 +672,6 @@ static int h_springs(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d
     return 0;
 }
 
-static int h_blocks(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    long n;
-
-    if (yamldoc_int(y, v, "lab.blocks", 1, DESIGN_MAX_BLOCKS, &n, d) < 0)
-        return -1;
-    ((struct ctx *)vc)->des->blocks = (int)n;
-    return 0;
-}
-
 static const struct yamldoc_key wire_keys[] = {
     YAMLDOC_QTY("rating", "wireline.rating", UNIT_FORCE, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
                 struct design, wireline_rating),
@@ -723,12 +695,6 @@ static int h_circulation(struct yamldoc *y, yaml_node_t *v, void *vc, struct dia
     return yamldoc_bool(y, v, "lab.circulation", &((struct ctx *)vc)->des->circulation, d);
 }
 
-/* lab.scaling: the similarity law of the dynamics, thesis (default) or froude (issue 12). */
-static int h_scaling(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
-{
-    return yamldoc_enum(y, v, "lab.scaling", scale_law_names, &((struct ctx *)vc)->des->scaling, d);
-}
-
 static const struct yamldoc_key lab_keys[] = {
     YAMLDOC_QTY("bent_pipe_length", "lab.bent_pipe_length", UNIT_LENGTH, DESIGN_MIN_LAB_LENGTH,
                 HUGE_VAL, 0, struct design, lab_length),
@@ -736,7 +702,7 @@ static const struct yamldoc_key lab_keys[] = {
     YAMLDOC_KEY("chain_pipes", YAML_SEQUENCE_NODE, h_chain_pipes, 0),
     YAMLDOC_KEY("counterweight", YAML_MAPPING_NODE, h_counterweight, 0),
     YAMLDOC_KEY("springs", YAML_MAPPING_NODE, h_springs, 0),
-    YAMLDOC_KEY("blocks", YAML_SCALAR_NODE, h_blocks, 0),
+    YAMLDOC_INT_KEY("blocks", "lab.blocks", 1, DESIGN_MAX_BLOCKS, struct design, blocks),
     YAMLDOC_KEY("wireline", YAML_MAPPING_NODE, h_wireline, 0),
     YAMLDOC_QTY("chain_rating", "lab.chain_rating", UNIT_FORCE, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
                 struct design, pipe_rating),
@@ -745,7 +711,7 @@ static const struct yamldoc_key lab_keys[] = {
     YAMLDOC_QTY("wireline_allowance", "lab.wireline_allowance", UNIT_LENGTH, 0, HUGE_VAL,
                 YAMLDOC_OPEN_LO, struct design, wireline_allowance),
     YAMLDOC_KEY("circulation", YAML_SCALAR_NODE, h_circulation, 0),
-    YAMLDOC_KEY("scaling", YAML_SCALAR_NODE, h_scaling, 0),
+    YAMLDOC_ENUM_KEY("scaling", "lab.scaling", scale_law_names, struct design, scaling),
     YAMLDOC_QTY("low_side_max", "lab.low_side_max", UNIT_NONE, 0, 1, 0, struct design,
                 low_side_max),
     YAMLDOC_QTY("reading_tolerance", "lab.reading_tolerance", UNIT_NONE, 0, 1, YAMLDOC_OPEN_LO,

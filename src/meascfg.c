@@ -151,16 +151,6 @@ static int h_sheave(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
     return read_bound(y, v, c, FIT_SHEAVE, UNIT_NONE, 1, d);
 }
 
-static int h_iter(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    long n;
-
-    if (yamldoc_int(y, v, "max_iterations", 1, MEASCFG_MAX_ITER, &n, d) < 0)
-        return -1;
-    ((struct mctx *)c)->m->fit.max_iter = (int)n;
-    return 0;
-}
-
 static const struct yamldoc_key fit_keys[] = {
     YAMLDOC_KEY("friction", YAML_MAPPING_NODE, h_friction, 0),
     YAMLDOC_KEY("damping", YAML_MAPPING_NODE, h_damping, 0),
@@ -169,7 +159,8 @@ static const struct yamldoc_key fit_keys[] = {
     YAMLDOC_KEY("sheave_friction", YAML_NO_NODE, h_sheave, 0),
     YAMLDOC_QTY("sheave_wrap", "sheave_wrap", UNIT_ANGLE, 0, 2 * FIT_DEFAULT_SHEAVE_WRAP, 0,
                 struct meas_config, fit.sheave_wrap),
-    YAMLDOC_KEY("max_iterations", YAML_SCALAR_NODE, h_iter, 0),
+    YAMLDOC_INT_KEY("max_iterations", "max_iterations", 1, MEASCFG_MAX_ITER, struct meas_config,
+                    fit.max_iter),
     YAMLDOC_QTY("step_tolerance", "step_tolerance", UNIT_NONE, 0, 1, YAMLDOC_OPEN_LO,
                 struct meas_config, fit.xtol),
     YAMLDOC_QTY("difference_step", "difference_step", UNIT_NONE, 0, 1, YAMLDOC_OPEN_LO,

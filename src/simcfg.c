@@ -300,17 +300,6 @@ static int h_gravity(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
                                   &((struct ctx *)c)->s->run.gravity, d);
 }
 
-static int h_motion(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    static const char *const names[] = {"continuous", "stepwise", NULL};
-    int m;
-
-    if (yamldoc_enum(y, v, "block_motion", names, &m, d) < 0)
-        return -1;
-    ((struct ctx *)c)->s->run.motion = (enum chain_motion)m;
-    return 0;
-}
-
 static const struct yamldoc_key tol_keys[] = {
     YAMLDOC_QTY("relative", "relative", UNIT_NONE, 0, 0.1, YAMLDOC_OPEN_LO, struct sim_config,
                 run.rel_tol),
@@ -324,26 +313,12 @@ static int h_tolerance(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *
     return yamldoc_walk_obj(y, v, "tolerance", tol_keys, c, ((struct ctx *)c)->s, d);
 }
 
-static int h_stepper(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    int st;
-
-    if (yamldoc_enum(y, v, "stepper", chain_stepper_names, &st, d) < 0)
-        return -1;
-    ((struct ctx *)c)->s->run.stepper = (enum chain_stepper)st;
-    return 0;
-}
-
-static int h_initial(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
-{
-    static const char *const names[] = {"static", "printed-bug", NULL};
-    int i;
-
-    if (yamldoc_enum(y, v, "initial_state", names, &i, d) < 0)
-        return -1;
-    ((struct ctx *)c)->s->run.init = (enum chain_init)i;
-    return 0;
-}
+/* enum chain_motion and enum chain_init, in enum order (enum keys store an int). */
+static const char *const motion_names[] = {"continuous", "stepwise", NULL};
+static const char *const init_names[] = {"static", "printed-bug", NULL};
+_Static_assert(sizeof(enum chain_motion) == sizeof(int) && sizeof(enum chain_init) == sizeof(int) &&
+                   sizeof(enum chain_stepper) == sizeof(int),
+               "enum keys store an int");
 
 static const struct yamldoc_key sim_keys[] = {
     YAMLDOC_KEY("chain", YAML_NO_NODE, h_chain, 0), /* default lab: the designed rig */
@@ -352,14 +327,14 @@ static const struct yamldoc_key sim_keys[] = {
     YAMLDOC_KEY("buoyancy_factor", YAML_SCALAR_NODE, h_buoyancy, 0),
     YAMLDOC_KEY("gravity", YAML_SCALAR_NODE, h_gravity, 0),
     YAMLDOC_KEY("block", YAML_MAPPING_NODE, h_block, 0), /* default: the design's trip */
-    YAMLDOC_KEY("block_motion", YAML_SCALAR_NODE, h_motion, 0),
+    YAMLDOC_ENUM_KEY("block_motion", "block_motion", motion_names, struct sim_config, run.motion),
     YAMLDOC_QTY("output_interval", "output_interval", UNIT_TIME, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
                 struct sim_config, run.output_interval),
     YAMLDOC_QTY("hold_interval", "hold_interval", UNIT_TIME, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
                 struct sim_config, run.hold_interval),
     YAMLDOC_KEY("tolerance", YAML_MAPPING_NODE, h_tolerance, 0),
-    YAMLDOC_KEY("stepper", YAML_SCALAR_NODE, h_stepper, 0),
-    YAMLDOC_KEY("initial_state", YAML_SCALAR_NODE, h_initial, 0),
+    YAMLDOC_ENUM_KEY("stepper", "stepper", chain_stepper_names, struct sim_config, run.stepper),
+    YAMLDOC_ENUM_KEY("initial_state", "initial_state", init_names, struct sim_config, run.init),
     YAMLDOC_QTY("joint_length", "joint_length", UNIT_LENGTH, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
                 struct sim_config, joint_length),
     YAMLDOC_END,

@@ -13,8 +13,8 @@
 #include <string.h>
 #include <strings.h>
 
-static int yamldoc_key_quantity(struct yamldoc *y, const yaml_node_t *node,
-                                const struct yamldoc_key *k, void *obj, struct diag *d);
+static int yamldoc_key_data(struct yamldoc *y, const yaml_node_t *node, const struct yamldoc_key *k,
+                            void *obj, struct diag *d);
 
 /* Longest key or enum name considered for "did you mean" (edit distance). */
 #define YAMLDOC_SUGGEST_LEN 255
@@ -450,8 +450,8 @@ int yamldoc_walk_obj(struct yamldoc *y, yaml_node_t *map, const char *what,
                                val ? yamldoc_type_name(val->type) : "nothing");
             break;
         }
-        if (k->flags & YAMLDOC_QUANTITY)
-            rc = yamldoc_key_quantity(y, val, k, obj, d);
+        if (k->flags & (YAMLDOC_QUANTITY | YAMLDOC_ENUM | YAMLDOC_INTEGER))
+            rc = yamldoc_key_data(y, val, k, obj, d);
         else if (k->handler != NULL)
             rc = k->handler(y, val, ctx, d);
     }
@@ -633,13 +633,29 @@ int yamldoc_quantity_range(struct yamldoc *y, const yaml_node_t *node, const cha
                             d);
 }
 
-/* The generic handler of a quantity key k: parse node and store it into obj. */
-static int yamldoc_key_quantity(struct yamldoc *y, const yaml_node_t *node,
-                                const struct yamldoc_key *k, void *obj, struct diag *d)
+/* The generic handler of a data key k (quantity, enum, whole number): parse node into obj. */
+static int yamldoc_key_data(struct yamldoc *y, const yaml_node_t *node, const struct yamldoc_key *k,
+                            void *obj, struct diag *d)
 {
-    assert(obj != NULL); /* a quantity key in a table walked by yamldoc_walk_map */
+    void *field = (char *)obj + k->offset;
+    long n;
+    int i;
+
+    assert(obj != NULL); /* a data key in a table walked by yamldoc_walk_map */
+    if (k->flags & YAMLDOC_ENUM) {
+        if (yamldoc_enum(y, node, k->name, k->names, &i, d) < 0)
+            return -1;
+        *(int *)field = i;
+        return 0;
+    }
+    if (k->flags & YAMLDOC_INTEGER) {
+        if (yamldoc_int(y, node, k->name, (long)k->lo, (long)k->hi, &n, d) < 0)
+            return -1;
+        *(int *)field = (int)n;
+        return 0;
+    }
     return quantity_bounded(y, node, k->name, k->kind, k->lo, k->hi, k->flags, k->hint,
-                            (double *)((char *)obj + k->offset), d);
+                            (double *)field, d);
 }
 
 int yamldoc_enum(struct yamldoc *y, const yaml_node_t *node, const char *what,

@@ -88,6 +88,8 @@ typedef int (*yamldoc_handler)(struct yamldoc *y, yaml_node_t *value, void *ctx,
 #define YAMLDOC_QUANTITY 2u /* a data key: a quantity stored at an offset (YAMLDOC_QTY) */
 #define YAMLDOC_OPEN_LO UNITS_OPEN_LO  /* quantity key: the lower bound itself is out of range */
 #define YAMLDOC_OPEN_HI UNITS_OPEN_HI  /* quantity key: the upper bound itself is out of range */
+#define YAMLDOC_ENUM 16u    /* a data key: one of names, its index in an int (YAMLDOC_ENUM_KEY) */
+#define YAMLDOC_INTEGER 32u /* a data key: a whole number in [lo, hi] in an int (YAMLDOC_INT_KEY) */
 
 /*
  * One accepted key of a mapping.  type is the node type the value must have,
@@ -113,6 +115,7 @@ struct yamldoc_key {
     size_t offset;
     const char *name;
     const char *hint;
+    const char *const *names; /* YAMLDOC_ENUM: the accepted names, NULL-terminated */
 };
 
 /* A key served by a handler (designated, so the data members stay zero). */
@@ -138,6 +141,20 @@ struct yamldoc_key {
         .key = (key_), .type = YAML_SCALAR_NODE, .flags = YAMLDOC_QUANTITY | (flags_),             \
         .kind = (kind_), .lo = (lo_), .hi = (hi_), .offset = offsetof(type_, member_),             \
         .name = (name_), .hint = (hint_)                                                           \
+    }
+
+/* An enum key of struct `type`: one of names (NULL-terminated), its index in the int (or enum)
+   `member`; messages call it name ("unknown block_motion 'x' (one of: ...)"). */
+#define YAMLDOC_ENUM_KEY(key_, name_, names_, type_, member_)                                      \
+    {                                                                                              \
+        .key = (key_), .type = YAML_SCALAR_NODE, .flags = YAMLDOC_ENUM, .names = (names_),        \
+        .offset = offsetof(type_, member_), .name = (name_)                                        \
+    }
+/* A whole-number key of struct `type`, min..max, stored in its int `member`. */
+#define YAMLDOC_INT_KEY(key_, name_, min_, max_, type_, member_)                                   \
+    {                                                                                              \
+        .key = (key_), .type = YAML_SCALAR_NODE, .flags = YAMLDOC_INTEGER, .lo = (min_),           \
+        .hi = (max_), .offset = offsetof(type_, member_), .name = (name_)                          \
     }
 
 /*
