@@ -76,11 +76,35 @@ static int chain_item(struct yamldoc *y, yaml_node_t *item, int i, void *c, stru
     return yamldoc_walk_obj(y, item, "chain item", item_keys, c, x->blk, d);
 }
 
+/*
+ * The zeroed array for the items of the sequence v, 1 to CHAIN_MAX_BLOCKS
+ * of size bytes each, their count in *n; NULL with d set otherwise ("NEEDS
+ * between 1 and N ITEMS, got M", or out of memory).  Caller frees.
+ */
+static void *alloc_items(struct yamldoc *y, yaml_node_t *v, const char *needs, const char *items,
+                         size_t size, size_t *n, struct diag *d)
+{
+    int k = yamldoc_seq_len(v);
+    void *a;
+
+    if (k < 1 || k > CHAIN_MAX_BLOCKS) {
+        yamldoc_error(y, v, d, "%s between 1 and %d %s, got %d", needs, CHAIN_MAX_BLOCKS, items,
+                      k);
+        return NULL;
+    }
+    if ((a = calloc((size_t)k, size)) == NULL) {
+        diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        return NULL;
+    }
+    *n = (size_t)k;
+    return a;
+}
+
 static int h_chain(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 {
     static const char *const sources[] = {"list", "lab", "field", NULL};
     struct sim_config *s = ((struct ctx *)c)->s;
-    int n, src;
+    int src;
 
     if (v->type == YAML_SCALAR_NODE) {
         if (yamldoc_enum(y, v, "chain", sources, &src, d) < 0)
@@ -93,14 +117,9 @@ static int h_chain(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
     if (v->type != YAML_SEQUENCE_NODE)
         return yamldoc_error(y, v, d, "chain must be lab, field or a list of blocks, got a %s",
                              yamldoc_type_name(v->type));
-    n = yamldoc_seq_len(v);
-    if (n < 1 || n > CHAIN_MAX_BLOCKS)
-        return yamldoc_error(y, v, d, "chain needs between 1 and %d blocks, got %d",
-                             CHAIN_MAX_BLOCKS, n);
-    s->blocks = calloc((size_t)n, sizeof *s->blocks);
+    s->blocks = alloc_items(y, v, "chain needs", "blocks", sizeof *s->blocks, &s->nblocks, d);
     if (s->blocks == NULL)
-        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
-    s->nblocks = (size_t)n;
+        return -1;
     s->source = SIM_CHAIN_LIST;
     return yamldoc_walk_seq(y, v, "chain", chain_item, c, d);
 }
@@ -116,7 +135,6 @@ static int damping_item(struct yamldoc *y, yaml_node_t *item, int i, void *c, st
 static int h_damping(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 {
     struct sim_config *s = ((struct ctx *)c)->s;
-    int n;
 
     if (v->type == YAML_SCALAR_NODE)
         return yamldoc_quantity_range(y, v, "damping", UNIT_DAMPING, 0, HUGE_VAL, 0,
@@ -124,14 +142,10 @@ static int h_damping(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
     if (v->type != YAML_SEQUENCE_NODE)
         return yamldoc_error(y, v, d, "damping must be a number or a list, got a %s",
                              yamldoc_type_name(v->type));
-    n = yamldoc_seq_len(v);
-    if (n < 1 || n > CHAIN_MAX_BLOCKS)
-        return yamldoc_error(y, v, d, "damping list needs between 1 and %d values, got %d",
-                             CHAIN_MAX_BLOCKS, n);
-    s->damping = calloc((size_t)n, sizeof *s->damping);
+    s->damping = alloc_items(y, v, "damping list needs", "values", sizeof *s->damping,
+                             &s->ndamping, d);
     if (s->damping == NULL)
-        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
-    s->ndamping = (size_t)n;
+        return -1;
     return yamldoc_walk_seq(y, v, "damping", damping_item, c, d);
 }
 

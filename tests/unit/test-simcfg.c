@@ -160,6 +160,10 @@ int main(void)
             "an unknown stepper");
     refused(CHAIN2 "  block: { end: 5 s }\n  friction: { law: coulomb, mu: 2.5 }\n", 6, 33,
             "mu must be between", "friction mu 2.5 (above SIMCFG_MAX_MU 2)");
+    refused("simulation:\n  chain: []\n  block: { end: 5 s }\n", 2, 10, "chain needs between 1 and ",
+            "an empty chain list");
+    refused(CHAIN2 "  damping: []\n  block: { end: 5 s }\n", 5, 12,
+            "damping list needs between 1 and ", "an empty damping list");
     simcfg_free(NULL);
     test_ok(1, "simcfg_free(NULL) is a no-op");
     return test_done();
