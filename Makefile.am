@@ -220,9 +220,10 @@ UNIT_TESTS += tests/unit/test-csvread tests/unit/test-simcfg tests/unit/test-mea
 	tests/unit/test-chainbuild
 tests_unit_test_csvread_SOURCES = tests/unit/test-csvread.c tests/unit/testlib.h
 tests_unit_test_csvread_LDADD = $(BENDRIG_LIBS)
-tests_unit_test_simcfg_SOURCES = tests/unit/test-simcfg.c tests/unit/testlib.h
+tests_unit_test_simcfg_SOURCES = tests/unit/test-simcfg.c tests/unit/testlib.h tests/unit/blocktest.h
 tests_unit_test_simcfg_LDADD = $(BENDRIG_LIBS)
-tests_unit_test_meascfg_SOURCES = tests/unit/test-meascfg.c tests/unit/testlib.h
+tests_unit_test_meascfg_SOURCES = tests/unit/test-meascfg.c tests/unit/testlib.h \
+	tests/unit/blocktest.h
 tests_unit_test_meascfg_LDADD = $(BENDRIG_LIBS)
 tests_unit_test_chainbuild_SOURCES = tests/unit/test-chainbuild.c tests/unit/testlib.h
 tests_unit_test_chainbuild_LDADD = $(BENDRIG_LIBS)

@@ -18,8 +18,8 @@ static void refused(const char *text, int line, int col, const char *want, const
     struct diag d;
     struct csv *c = parse(text, &d);
 
-    test_ok(c == NULL && d.line == line && d.col == col && strncmp(d.msg, want, strlen(want)) == 0 &&
-                d.status == EXIT_BAD_INPUT,
+    test_ok(c == NULL && d.line == line && d.col == col &&
+                strncmp(d.msg, want, strlen(want)) == 0 && d.status == EXIT_BAD_INPUT,
             what);
     if (c != NULL || d.line != line || d.col != col)
         printf("#   got %s:%d:%d: %s\n", d.file, d.line, d.col, d.msg);

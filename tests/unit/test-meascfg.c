@@ -7,26 +7,23 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "blocktest.h"
 #include "meascfg.h"
 #include "testlib.h"
 
 #define PI 3.14159265358979323846
 
-/* Parse the measurements block of text (design dir/t.yaml) into *m. */
+/* The block parser for block_parse(). */
+static int parse_fn(struct yamldoc *y, yaml_node_t *node, void *out, struct diag *d)
+{
+    return meascfg_parse(y, node, out, d);
+}
+
+/* Parse the measurements block of text into *m (NULL on error, the message in *d). */
 static int parse(const char *text, struct meas_config **m, struct diag *d)
 {
-    struct yamldoc y;
-    yaml_node_t *n;
-    int rc = -1;
-
-    memset(&y, 0, sizeof y);
-    diag_clear(d);
     *m = NULL;
-    if (yamldoc_load_buffer(&y, "dir/t.yaml", text, strlen(text), d) == 0 &&
-        (n = yamldoc_map_get(&y, yamldoc_root(&y), "measurements")) != NULL)
-        rc = meascfg_parse(&y, n, m, d);
-    yamldoc_free(&y);
-    return rc;
+    return block_parse(text, "measurements", parse_fn, m, d);
 }
 
 /* text is refused at line:col with a message starting with want. */
@@ -35,12 +32,8 @@ static void refused(const char *text, int line, int col, const char *want, const
     struct meas_config *m;
     struct diag d;
     int rc = parse(text, &m, &d);
-    int ok = rc < 0 && m == NULL && d.line == line && d.col == col &&
-             strncmp(d.msg, want, strlen(want)) == 0 && d.status == EXIT_BAD_INPUT;
 
-    test_ok(ok, what);
-    if (!ok)
-        printf("#   got %d:%d: %s\n", d.line, d.col, d.msg);
+    block_refused(rc, m == NULL, &d, line, col, want, what);
     meascfg_free(m);
 }
 

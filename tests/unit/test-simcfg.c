@@ -7,26 +7,23 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "blocktest.h"
 #include "simcfg.h"
 #include "testlib.h"
 
 #define PI 3.14159265358979323846
 
+/* The block parser for block_parse(). */
+static int parse_fn(struct yamldoc *y, yaml_node_t *node, void *out, struct diag *d)
+{
+    return simcfg_parse(y, node, out, d);
+}
+
 /* Parse the simulation block of text into *s (NULL on error, the message in *d). */
 static int parse(const char *text, struct sim_config **s, struct diag *d)
 {
-    struct yamldoc y;
-    yaml_node_t *n;
-    int rc = -1;
-
-    memset(&y, 0, sizeof y);
-    diag_clear(d);
     *s = NULL;
-    if (yamldoc_load_buffer(&y, "dir/t.yaml", text, strlen(text), d) == 0 &&
-        (n = yamldoc_map_get(&y, yamldoc_root(&y), "simulation")) != NULL)
-        rc = simcfg_parse(&y, n, s, d);
-    yamldoc_free(&y);
-    return rc;
+    return block_parse(text, "simulation", parse_fn, s, d);
 }
 
 /* text is refused at line:col with a message starting with want. */
@@ -36,11 +33,7 @@ static void refused(const char *text, int line, int col, const char *want, const
     struct diag d;
     int rc = parse(text, &s, &d);
 
-    test_ok(rc < 0 && s == NULL && d.line == line && d.col == col &&
-                strncmp(d.msg, want, strlen(want)) == 0 && d.status == EXIT_BAD_INPUT,
-            what);
-    if (!(rc < 0 && d.line == line && d.col == col && strncmp(d.msg, want, strlen(want)) == 0))
-        printf("#   got %d:%d: %s\n", d.line, d.col, d.msg);
+    block_refused(rc, s == NULL, &d, line, col, want, what);
     simcfg_free(s);
 }
 
@@ -48,7 +41,8 @@ static void refused(const char *text, int line, int col, const char *want, const
     "simulation:\n"                                                                                \
     "  chain:\n"                                                                                   \
     "    - { mass: 2000 kg, inclination: 90, inclination_change: 0, spring: 277310 N/m }\n"        \
-    "    - { mass: 45 lbm, inclination: 1.32 rad, inclination_change: 0.25 rad, spring: 4151 N/m, "  \
+    "    - { mass: 45 lbm, inclination: 1.32 rad, inclination_change: 0.25 rad, spring: 4151 "     \
+    "N/m, "                                                                                        \
     "friction: 0.3 }\n"
 
 int main(void)
@@ -59,10 +53,11 @@ int main(void)
     struct diag d;
     char buf[64];
 
-    test_ok(parse(CHAIN2 "  damping: [300 N*s/m, 10 lbf*s/in]\n  friction: 0.25\n"
-                         "  buoyancy_factor: 0.79\n  gravity: 9.81 m/s^2\n"
-                         "  block: { still_until: 10 s, accelerate_until: 13 s, acceleration: 1 mm/s^2,"
-                         " end: 0.5 min }\n  output_interval: 100 ms\n",
+    test_ok(parse(CHAIN2
+                  "  damping: [300 N*s/m, 10 lbf*s/in]\n  friction: 0.25\n"
+                  "  buoyancy_factor: 0.79\n  gravity: 9.81 m/s^2\n"
+                  "  block: { still_until: 10 s, accelerate_until: 13 s, acceleration: 1 mm/s^2,"
+                  " end: 0.5 min }\n  output_interval: 100 ms\n",
                   &s, &d) == 0 &&
                 s != NULL,
             "the thesis-style block parses");
@@ -77,7 +72,8 @@ int main(void)
     test_rel(s->blocks[0].incl, PI / 2, 1e-12, "a bare inclination 90 is degrees: pi/2");
     test_abs(s->blocks[1].dincl, 0.25, 1e-15, "inclination_change 0.25 rad");
     test_abs(s->blocks[0].spring, 277310, 0, "spring 277310 N/m");
-    test_ok(isnan(s->blocks[0].mu) && s->blocks[1].mu == 0.3, "per-block friction only where given");
+    test_ok(isnan(s->blocks[0].mu) && s->blocks[1].mu == 0.3,
+            "per-block friction only where given");
     test_ok(isnan(s->blocks[0].damping), "damping NAN in the item (the list fills it)");
     test_ok(s->ndamping == 2 && s->damping[0] == 300, "damping list [300, ...]");
     /* 10 lbf*s/in = 10 x 4.4482216152605 N / 0.0254 m = 1751.268352 N*s/m */
@@ -107,7 +103,8 @@ int main(void)
     simcfg_free(s);
 
     /* Defaults: damping 0 when absent, accelerate_until = still_until. */
-    test_ok(parse(CHAIN2 "  block: { still_until: 2 s, end: 5 s }\n", &s, &d) == 0, "minimal block");
+    test_ok(parse(CHAIN2 "  block: { still_until: 2 s, end: 5 s }\n", &s, &d) == 0,
+            "minimal block");
     if (s != NULL) {
         test_ok(isnan(s->damping_all) && s->ndamping == 0 && !s->mu_given && !s->gravity_given,
                 "no damping, friction or gravity given");
@@ -160,8 +157,8 @@ int main(void)
             "an unknown stepper");
     refused(CHAIN2 "  block: { end: 5 s }\n  friction: { law: coulomb, mu: 2.5 }\n", 6, 33,
             "mu must be between", "friction mu 2.5 (above SIMCFG_MAX_MU 2)");
-    refused("simulation:\n  chain: []\n  block: { end: 5 s }\n", 2, 10, "chain needs between 1 and ",
-            "an empty chain list");
+    refused("simulation:\n  chain: []\n  block: { end: 5 s }\n", 2, 10,
+            "chain needs between 1 and ", "an empty chain list");
     refused(CHAIN2 "  damping: []\n  block: { end: 5 s }\n", 5, 12,
             "damping list needs between 1 and ", "an empty damping list");
     simcfg_free(NULL);
