@@ -874,6 +874,20 @@ static void fill_youngs(struct design *des)
             des->chain_pipes[i].youngs_modulus = des->youngs_modulus;
 }
 
+/* The length scale factor (section MD / lab bent pipe) must lie in its documented range. */
+static int check_factor(struct ctx *c, struct diag *d)
+{
+    const struct design *des = c->des;
+    double len = des->section_to - des->section_from, f = len / des->lab_length;
+
+    if (f >= DESIGN_MIN_SCALE && f <= DESIGN_MAX_SCALE)
+        return 0;
+    return yamldoc_error(c->y, c->to_node, d,
+                         "a section of %g m on a %g m lab bent pipe is a scale factor of %g; it "
+                         "must be between %g and %g",
+                         len, des->lab_length, f, DESIGN_MIN_SCALE, DESIGN_MAX_SCALE);
+}
+
 /* Check the section against the survey, once both are read. */
 static int check_section(struct ctx *c, struct diag *d)
 {
@@ -901,7 +915,7 @@ static int check_section(struct ctx *c, struct diag *d)
                              yamldoc_text(c->to_node), top, bottom);
     if (des->below_from_survey && !(bottom > des->section_to + slack))
         des->below_from_survey = 0; /* the bit is at the section bottom */
-    return 0;
+    return check_factor(c, d);
 }
 
 /* Parse a loaded document into des. */

@@ -1,0 +1,1 @@
+size robust/design.yaml --set 'section.to=305 m'
