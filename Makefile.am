@@ -106,6 +106,9 @@ readme-images: bendrig
 libbendrig_a_SOURCES += src/layoutgeom.c src/layoutgeom.h
 # -- end render
 # -- end rendering
+# -- dxf (issue 15, the DXF item)
+libbendrig_a_SOURCES += src/dxf.c src/dxf.h
+# -- end dxf
 
 # -- pipeline: the main job as one pass (issue 11)
 libbendrig_a_SOURCES += src/job.c src/job.h

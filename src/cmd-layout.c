@@ -12,6 +12,7 @@
 
 #include "cmd.h"
 #include "drag.h"
+#include "dxf.h"
 #include "job.h"
 #include "layout.h"
 #include "report.h"
@@ -25,11 +26,12 @@ struct layout_args {
     struct cmd_render r; /* first: cmd_render_opt takes the struct as its own */
     enum page_format f;  /* --format, else by the output's extension, else pdf */
     int fgiven;
+    int dxf; /* --format dxf: the geometry as DXF R12 (dxf.h) */
 };
 
 /* The defaults of the command's options (copied into its context before parsing). */
 static const struct layout_args layout_default = {
-    {&cmd_layout_entry, DRAG_SOFT_STRING, -1}, PAGE_PDF, 0};
+    {&cmd_layout_entry, DRAG_SOFT_STRING, -1}, PAGE_PDF, 0, 0};
 
 /* Handle --format (the drawing's formats, not the tables' ones) and the render options. */
 static int layout_opt(int key, const char *arg, void *ctx)
@@ -38,6 +40,11 @@ static int layout_opt(int key, const char *arg, void *ctx)
 
     if (key != OPT_DRAWING_FORMAT)
         return cmd_render_opt(key, arg, &a->r);
+    a->dxf = strcasecmp(arg, "dxf") == 0;
+    if (a->dxf) {
+        a->fgiven = 1;
+        return 0;
+    }
     if (page_format_parse(arg, &a->f) != 0) {
         cmd_usage_error(&cmd_layout_entry, "--format must be pdf, svg or png, got '%s'", arg);
         return -1;
@@ -59,9 +66,18 @@ static int output_format_known(const char *output)
     const char *base = strrchr(output, '/'), *dot;
 
     dot = strrchr(base ? base + 1 : output, '.');
-    if (dot == NULL || page_format_of(output) != PAGE_PDF || strcasecmp(dot, ".pdf") == 0)
+    if (dot == NULL || page_format_of(output) != PAGE_PDF || strcasecmp(dot, ".pdf") == 0 ||
+        strcasecmp(dot, ".dxf") == 0)
         return 0;
     return -1;
+}
+
+/* 1 when the output is DXF: --format dxf, or no --format and a .dxf name. */
+static int dxf_output(const struct layout_args *a, const char *output)
+{
+    const char *dot = output ? strrchr(output, '.') : NULL;
+
+    return a->dxf || (!a->fgiven && dot != NULL && strcasecmp(dot, ".dxf") == 0);
 }
 
 static int run(const struct cmd_call *c)
@@ -91,6 +107,12 @@ static int run(const struct cmd_call *c)
         status = cmd_fail(&d);
     } else {
         report_layout(&j, &li);
+        if (dxf_output(a, output)) {
+            status = dxf_write(output ? output : "layout.dxf", &li, &d) < 0 ? cmd_fail(&d)
+                                                                           : EXIT_OK;
+            job_free(&j);
+            return status;
+        }
         if (!a->fgiven && output)
             f = page_format_of(output);
         snprintf(def, sizeof def, "layout.%s", page_format_name(f));
@@ -104,8 +126,9 @@ const struct cmd_entry cmd_layout_entry = {
     .name = "layout",
     .summary = "draw the lab rig to scale (side elevation, parts list)",
     .usage = "DESIGN",
-    .help = "  -o FILE             output file (default layout.pdf, .svg or .png)\n"
-            "  --format F          pdf, svg or png (default: by FILE's extension, else pdf)\n"
+    .help = "  -o FILE             output file (default layout.pdf, .svg, .png or .dxf)\n"
+            "  --format F          pdf, svg, png or dxf (R12, mm at 1:1; default: by FILE's\n"
+            "                      extension, else pdf)\n"
             "  --model M           drag model for the sizing: chord, soft-string (default),\n"
             "                      discrete\n"
             "  --circulation       also draw the parts for future circulation tests\n"

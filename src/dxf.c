@@ -1,0 +1,365 @@
+/* The rig sheet's geometry as DXF R12 ASCII, mm at 1:1, one layer per part group. */
+#include "config.h"
+
+#include "dxf.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "angle.h"
+#include "out.h"
+
+/* Points of a sampled wall or wire along the pipe path (per polyline). */
+#define DXF_SAMPLES 240
+/* Text heights (mm) of the title, the parts list and the dimensions. */
+#define DXF_TITLE_MM 80.0
+#define DXF_TEXT_MM 50.0
+/* An inclination change below this (rad) is a straight step: a LINE, not an ARC. */
+#define DXF_STRAIGHT 1e-9
+
+/* The layers, their ACI colours, and what each holds (the man page lists the same). */
+enum dxf_layer {
+    L_BENT_PIPE,     /* part 1: centre line (LINE/ARC per profile interval), OD and ID walls */
+    L_CASING,        /* parts 2, 3: transition and horizontal pipe, centre line and walls */
+    L_CHAIN_BLOCKS,  /* part 4: each rigid block as a closed rectangle, true length x OD */
+    L_SPRINGS,       /* part 4: the springs between blocks (LINE) */
+    L_WIRES,         /* part 9: both wirelines (POLYLINE, LINE, ARC over the sheaves) */
+    L_SHEAVES,       /* parts 5, 8, 21: pulleys and the mouth sheave (CIRCLE) */
+    L_COUNTERWEIGHT, /* part 11: the mass block (closed square) */
+    L_WINCH,         /* part 17: winch frame and drum */
+    L_FLOOR,         /* the floor line */
+    L_DIMENSIONS,    /* overall length and height: LINE and TEXT */
+    L_TEXT,          /* title and parts list */
+    L_COUNT
+};
+
+static const struct {
+    const char *name;
+    int color;
+} layers[L_COUNT] = {
+    {"BENT_PIPE", 5}, {"CASING", 4},  {"CHAIN_BLOCKS", 3}, {"SPRINGS", 3},
+    {"WIRES", 1},     {"SHEAVES", 8}, {"COUNTERWEIGHT", 6}, {"WINCH", 8},
+    {"FLOOR", 8},     {"DIMENSIONS", 2}, {"TEXT", 7},
+};
+
+/* A group code and its value line. */
+static void pair_s(FILE *fp, int code, const char *v)
+{
+    fprintf(fp, "%3d\n%s\n", code, v);
+}
+
+static void pair_i(FILE *fp, int code, int v)
+{
+    fprintf(fp, "%3d\n%6d\n", code, v);
+}
+
+static void pair_f(FILE *fp, int code, double v)
+{
+    fprintf(fp, "%3d\n%.6f\n", code, v);
+}
+
+/* An entity's head: its type and layer. */
+static void entity(FILE *fp, const char *type, enum dxf_layer l)
+{
+    pair_s(fp, 0, type);
+    pair_s(fp, 8, layers[l].name);
+}
+
+/* A point (codes 10+k, 20+k, 30+k) of rig position (x, z) in m: mm, y up. */
+static void point(FILE *fp, int k, double x, double z)
+{
+    pair_f(fp, 10 + k, x * DXF_MM_PER_M);
+    pair_f(fp, 20 + k, -z * DXF_MM_PER_M);
+    pair_f(fp, 30 + k, 0.0);
+}
+
+static void line(FILE *fp, enum dxf_layer l, double x0, double z0, double x1, double z1)
+{
+    entity(fp, "LINE", l);
+    point(fp, 0, x0, z0);
+    point(fp, 1, x1, z1);
+}
+
+/* An ARC of centre (x, z) and radius r (m), counter-clockwise from a0 to a1 (deg, y up). */
+static void arc(FILE *fp, enum dxf_layer l, double x, double z, double r, double a0, double a1)
+{
+    entity(fp, "ARC", l);
+    point(fp, 0, x, z);
+    pair_f(fp, 40, r * DXF_MM_PER_M);
+    pair_f(fp, 50, a0);
+    pair_f(fp, 51, a1);
+}
+
+static void circle(FILE *fp, enum dxf_layer l, double x, double z, double r)
+{
+    entity(fp, "CIRCLE", l);
+    point(fp, 0, x, z);
+    pair_f(fp, 40, r * DXF_MM_PER_M);
+}
+
+static void text(FILE *fp, enum dxf_layer l, double x, double z, double h_mm, const char *s)
+{
+    entity(fp, "TEXT", l);
+    point(fp, 0, x, z);
+    pair_f(fp, 40, h_mm);
+    pair_s(fp, 1, s);
+}
+
+/* A 2D POLYLINE through n points (m), closed when asked: POLYLINE, VERTEX..., SEQEND. */
+static void polyline(FILE *fp, enum dxf_layer l, size_t n, const double *x, const double *z,
+                     int closed)
+{
+    size_t i;
+
+    entity(fp, "POLYLINE", l);
+    pair_i(fp, 66, 1); /* vertices follow */
+    point(fp, 0, 0, 0);
+    pair_i(fp, 70, closed ? 1 : 0);
+    for (i = 0; i < n; i++) {
+        entity(fp, "VERTEX", l);
+        point(fp, 0, x[i], z[i]);
+    }
+    entity(fp, "SEQEND", l);
+}
+
+/*
+ * The path from (x, z) with inclination linear from i0 to i1 over len (m): a
+ * circular arc of radius len / |i1 - i0| (an ARC), or a LINE when straight.
+ * Direction (sin i, -cos i) in DXF's y-up frame is at angle i - 90 deg; a
+ * build (i rising) turns counter-clockwise about a centre on its left.
+ */
+static void path_span(FILE *fp, enum dxf_layer l, double x, double z, double i0, double i1,
+                      double len)
+{
+    double di = i1 - i0, r, cx, cz;
+
+    if (len <= 0)
+        return;
+    if (fabs(di) < DXF_STRAIGHT) {
+        double im = 0.5 * (i0 + i1);
+        line(fp, l, x, z, x + len * sin(im), z + len * cos(im));
+        return;
+    }
+    r = len / fabs(di);
+    if (di > 0) {
+        /* centre on the left of the direction: (cos i, sin i) in y-up */
+        cx = x + r * cos(i0), cz = z - r * sin(i0);
+        arc(fp, l, cx, cz, r, i0 * ANGLE_DEG_PER_RAD + 180.0,
+            i1 * ANGLE_DEG_PER_RAD + 180.0);
+    } else {
+        cx = x - r * cos(i0), cz = z + r * sin(i0);
+        arc(fp, l, cx, cz, r, i1 * ANGLE_DEG_PER_RAD, i0 * ANGLE_DEG_PER_RAD);
+    }
+}
+
+/* A wall (or the wire) along path distance s0..s1, off the centre line by off (m) along the
+   normal (cos i, -sin i): a sampled POLYLINE. */
+static int path_offset(FILE *fp, enum dxf_layer l, const struct layout_geom *g, double s0,
+                       double s1, double off)
+{
+    double x[DXF_SAMPLES + 1], z[DXF_SAMPLES + 1], inc;
+    size_t i;
+
+    if (!(s1 > s0))
+        return 0;
+    for (i = 0; i <= DXF_SAMPLES; i++) {
+        double s = s0 + (s1 - s0) * (double)i / DXF_SAMPLES;
+        layout_geom_at(g, s, &x[i], &z[i], &inc);
+        x[i] += off * cos(inc), z[i] -= off * sin(inc);
+    }
+    polyline(fp, l, DXF_SAMPLES + 1, x, z, 0);
+    return 0;
+}
+
+/* Pipes 1-3: centre lines as LINE/ARC (exact), OD and ID walls as sampled POLYLINEs. */
+static void pipes(FILE *fp, const struct layout_geom *g, const struct layout_input *in)
+{
+    double r[2] = {in->casing_od / 2, in->casing_id / 2};
+    size_t i;
+    int k;
+
+    for (i = 0; i + 1 < g->n; i++)
+        path_span(fp, L_BENT_PIPE, g->x[i], g->z[i], g->inc[i], g->inc[i + 1],
+                  g->md[i + 1] - g->md[i]);
+    path_span(fp, L_CASING, g->xe, g->ze, g->ince, fmax(g->ince, ANGLE_PI / 2), g->lt);
+    line(fp, L_CASING, g->xt, g->zt, g->xh, g->zt);
+    for (k = 0; k < 4; k++) {
+        double off = (k & 1 ? -1 : 1) * r[k / 2];
+        if (r[k / 2] <= 0)
+            continue;
+        path_offset(fp, L_BENT_PIPE, g, 0, g->length, off);
+        path_offset(fp, L_CASING, g, g->length, g->path_end, off);
+    }
+}
+
+/* The chain (part 4): each block a closed rectangle of its true length and OD along its chord,
+   centred on the chord's midpoint; a spring LINE between consecutive blocks' chord ends. */
+static void chain(FILE *fp, const struct layout_geom *g, const struct layout_input *in)
+{
+    double w = (in->block_od > 0 ? in->block_od : in->chain_od) / 2, px = 0, pz = 0;
+    int k;
+
+    for (k = 0; k < in->nblock; k++) {
+        struct layout_seg b;
+        double dx, dz, c, len, mx, mz, ux, uz, x[4], z[4];
+        int up = in->nblock > 1 && in->block[0].top > in->block[1].top;
+        const struct layout_block *bl = &in->block[up ? in->nblock - 1 - k : k];
+        layout_geom_block(g, in, k, 0, &b);
+        dx = b.x1 - b.x0, dz = b.z1 - b.z0, c = hypot(dx, dz);
+        if (k > 0 && hypot(b.x0 - px, b.z0 - pz) > 0)
+            line(fp, L_SPRINGS, px, pz, b.x0, b.z0);
+        px = b.x1, pz = b.z1;
+        len = fabs(bl->bottom - bl->top);
+        if (c <= 0 || len <= 0)
+            continue;
+        ux = dx / c, uz = dz / c;
+        mx = 0.5 * (b.x0 + b.x1), mz = 0.5 * (b.z0 + b.z1);
+        x[0] = mx - ux * len / 2 + uz * w, z[0] = mz - uz * len / 2 - ux * w;
+        x[1] = mx + ux * len / 2 + uz * w, z[1] = mz + uz * len / 2 - ux * w;
+        x[2] = mx + ux * len / 2 - uz * w, z[2] = mz + uz * len / 2 + ux * w;
+        x[3] = mx - ux * len / 2 - uz * w, z[3] = mz - uz * len / 2 + ux * w;
+        polyline(fp, L_CHAIN_BLOCKS, 4, x, z, 1);
+    }
+}
+
+/* Wirelines (part 9) as layout.c draws them, sheaves (5, 8, 21), winch (17), mass (11). */
+static void rigging(FILE *fp, const struct layout_geom *g, const struct layout_input *in)
+{
+    const double R = LAYOUT_PULLEY_R, rw = 0.25;
+    double mx = g->cw_x + R, s = g->cw_side;
+    double bx[4] = {g->winch_x - 1.6 * rw, g->winch_x + 1.6 * rw, g->winch_x + 1.6 * rw,
+                    g->winch_x - 1.6 * rw};
+    double bz[4] = {g->zfloor, g->zfloor, g->zfloor - 2.4 * rw, g->zfloor - 2.4 * rw};
+    double cx[4] = {mx - s / 2, mx + s / 2, mx + s / 2, mx - s / 2};
+    double cz[4] = {g->cw_top, g->cw_top, g->cw_top + s, g->cw_top + s};
+
+    /* upper: inside the pipe to the chain top, up to the scaffold pulley, over it, down to
+       the surface pulley, under it, to the winch */
+    path_offset(fp, L_WIRES, g, 0, g->chain_top, 0);
+    line(fp, L_WIRES, 0, 0, 0, g->up_z);
+    arc(fp, L_WIRES, g->up_x, g->up_z, R, 0, 180);
+    line(fp, L_WIRES, g->up_x - R, g->up_z, g->fl_x + R, g->fl_z);
+    arc(fp, L_WIRES, g->fl_x, g->fl_z, R, 270, 360);
+    line(fp, L_WIRES, g->fl_x, g->fl_z + R, g->winch_x, g->fl_z + R);
+    /* lower: from the chain bottom out of the horizontal pipe over its pulley to the mass */
+    path_offset(fp, L_WIRES, g, g->chain_bot, g->path_end, 0);
+    line(fp, L_WIRES, g->xh, g->zt, g->cw_x, g->zt);
+    arc(fp, L_WIRES, g->cw_x, g->cw_z, R, 0, 90);
+    line(fp, L_WIRES, g->cw_x + R, g->cw_z, g->cw_x + R, g->cw_top);
+    circle(fp, L_SHEAVES, g->up_x, g->up_z, R);
+    circle(fp, L_SHEAVES, g->fl_x, g->fl_z, R);
+    circle(fp, L_SHEAVES, g->cw_x, g->cw_z, R);
+    if (isfinite(in->sheave_load) && in->sheave_load > 0)
+        circle(fp, L_SHEAVES, R * cos(in->inc[0]), -R * sin(in->inc[0]), R);
+    polyline(fp, L_WINCH, 4, bx, bz, 1);
+    circle(fp, L_WINCH, g->winch_x, g->fl_z + R, rw);
+    polyline(fp, L_COUNTERWEIGHT, 4, cx, cz, 1);
+    line(fp, L_FLOOR, g->xmin + 0.2, g->zfloor, g->xmax - 0.2, g->zfloor);
+}
+
+/* Dimension lines (overall length, height) with their values, the title and parts list. */
+static void annotate(FILE *fp, const struct layout_geom *g, const struct layout_input *in)
+{
+    struct layout_part parts[LAYOUT_MAX_PARTS];
+    double x0 = g->winch_x - 0.4, x1 = g->cw_x + LAYOUT_PULLEY_R + 0.45, zd = g->zfloor + 0.55;
+    double z0 = g->up_z - LAYOUT_PULLEY_R, xv = g->xmin + 0.15, tx = g->xmax + 0.4;
+    double tz = g->zmin + 0.1;
+    char buf[256];
+    int i, n = layout_parts(in, parts, LAYOUT_MAX_PARTS);
+
+    line(fp, L_DIMENSIONS, x0, zd, x1, zd);
+    line(fp, L_DIMENSIONS, x0, g->zfloor, x0, zd + 0.05);
+    line(fp, L_DIMENSIONS, x1, g->zfloor, x1, zd + 0.05);
+    snprintf(buf, sizeof buf, "overall length %.1f mm", (x1 - x0) * DXF_MM_PER_M);
+    text(fp, L_DIMENSIONS, 0.5 * (x0 + x1) - 0.6, zd - 0.05, DXF_TEXT_MM, buf);
+    line(fp, L_DIMENSIONS, xv, z0, xv, g->zfloor);
+    line(fp, L_DIMENSIONS, xv - 0.05, z0, g->up_x - 0.1, z0);
+    snprintf(buf, sizeof buf, "height %.1f mm", (g->zfloor - z0) * DXF_MM_PER_M);
+    text(fp, L_DIMENSIONS, xv + 0.05, 0.5 * (z0 + g->zfloor), DXF_TEXT_MM, buf);
+    snprintf(buf, sizeof buf, "Rig layout: %s (mm, 1:1)", in->name ? in->name : "");
+    text(fp, L_TEXT, tx, tz, DXF_TITLE_MM, buf);
+    snprintf(buf, sizeof buf, "bent pipe centre line %.1f mm, %d blocks of %.1f mm",
+             g->length * DXF_MM_PER_M, in->nblock, in->block_length * DXF_MM_PER_M);
+    text(fp, L_TEXT, tx, tz += 0.12, DXF_TEXT_MM, buf);
+    for (i = 0; i < n; i++) {
+        snprintf(buf, sizeof buf, "%d  %s: %s", parts[i].number, parts[i].name, parts[i].size);
+        text(fp, L_TEXT, tx, tz += 0.08, DXF_TEXT_MM, buf);
+    }
+}
+
+/* HEADER (R12, mm, extents) and TABLES (LTYPE CONTINUOUS, the layers). */
+static void head(FILE *fp, const struct layout_geom *g)
+{
+    int i;
+
+    pair_s(fp, 0, "SECTION");
+    pair_s(fp, 2, "HEADER");
+    pair_s(fp, 9, "$ACADVER");
+    pair_s(fp, 1, "AC1009");
+    pair_s(fp, 9, "$INSUNITS");
+    pair_i(fp, 70, 4); /* millimetres */
+    pair_s(fp, 9, "$EXTMIN");
+    point(fp, 0, g->xmin, g->zmax);
+    pair_s(fp, 9, "$EXTMAX");
+    point(fp, 0, g->xmax + 3.0, g->zmin);
+    pair_s(fp, 0, "ENDSEC");
+    pair_s(fp, 0, "SECTION");
+    pair_s(fp, 2, "TABLES");
+    pair_s(fp, 0, "TABLE");
+    pair_s(fp, 2, "LTYPE");
+    pair_i(fp, 70, 1);
+    pair_s(fp, 0, "LTYPE");
+    pair_s(fp, 2, "CONTINUOUS");
+    pair_i(fp, 70, 0);
+    pair_s(fp, 3, "Solid line");
+    pair_i(fp, 72, 65);
+    pair_i(fp, 73, 0);
+    pair_f(fp, 40, 0.0);
+    pair_s(fp, 0, "ENDTAB");
+    pair_s(fp, 0, "TABLE");
+    pair_s(fp, 2, "LAYER");
+    pair_i(fp, 70, L_COUNT);
+    for (i = 0; i < L_COUNT; i++) {
+        pair_s(fp, 0, "LAYER");
+        pair_s(fp, 2, layers[i].name);
+        pair_i(fp, 70, 0);
+        pair_i(fp, 62, layers[i].color);
+        pair_s(fp, 6, "CONTINUOUS");
+    }
+    pair_s(fp, 0, "ENDTAB");
+    pair_s(fp, 0, "ENDSEC");
+}
+
+int dxf_print(FILE *fp, const struct layout_input *in)
+{
+    struct layout_geom g;
+
+    if (layout_geom_build(&g, in) < 0)
+        return -1;
+    head(fp, &g);
+    pair_s(fp, 0, "SECTION");
+    pair_s(fp, 2, "ENTITIES");
+    pipes(fp, &g, in);
+    chain(fp, &g, in);
+    rigging(fp, &g, in);
+    annotate(fp, &g, in);
+    pair_s(fp, 0, "ENDSEC");
+    pair_s(fp, 0, "EOF");
+    layout_geom_free(&g);
+    return 0;
+}
+
+int dxf_write(const char *path, const struct layout_input *in, struct diag *d)
+{
+    struct out o;
+
+    if (out_open(&o, path, d) < 0)
+        return -1;
+    if (dxf_print(o.fp, in) < 0) {
+        out_abort(&o);
+        return diag_set(d, EXIT_SYSTEM, path, 0, 0,
+                        "cannot write the DXF: the profile has fewer than 2 stations or memory "
+                        "ran out");
+    }
+    return out_commit(&o, d);
+}
