@@ -119,27 +119,27 @@ static double param_disp(enum fit_kind k, double v, enum unit_system u)
     return k == FIT_DAMPING && isfinite(v) ? units_display(v, UNIT_DAMPING, u) : v;
 }
 
+/* The fixed columns of the parameter table; a correlation column per parameter follows. */
+#define PARAM_NCOLS 7
+static const char *const param_columns[PARAM_NCOLS] = {"parameter", "unit", "estimate",
+                                                       "std_error", "initial", "min", "max"};
+
 /* The parameter table (table and CSV). */
 static int print_params(FILE *fp, const struct fit_result *r, enum out_format f, enum unit_system u)
 {
-    struct table *t = table_alloc((int)(7 + r->np));
+    struct table *t = table_alloc((int)(PARAM_NCOLS + r->np));
     char buf[64];
     size_t i, j;
     int rc;
 
     if (t == NULL)
         return -1;
-    table_column(t, 0, "parameter", NULL, 0);
-    table_column(t, 1, "unit", NULL, 0);
-    table_column(t, 2, "estimate", NULL, 0);
-    table_column(t, 3, "std_error", NULL, 0);
-    table_column(t, 4, "initial", NULL, 0);
-    table_column(t, 5, "min", NULL, 0);
-    table_column(t, 6, "max", NULL, 0);
+    for (j = 0; j < PARAM_NCOLS; j++)
+        table_column(t, (int)j, param_columns[j], NULL, 0);
     for (j = 0; j < r->np; j++) {
         char name[48];
         snprintf(name, sizeof name, "corr_%s", r->param[j].name);
-        table_column(t, (int)(7 + j), name, NULL, 3);
+        table_column(t, (int)(PARAM_NCOLS + j), name, NULL, 3);
     }
     for (i = 0; i < r->np; i++) {
         const struct fit_param *p = &r->param[i];
