@@ -523,6 +523,7 @@ static void cell_size(struct page_doc *doc, const char *s, double pt, int bold, 
     pango_layout_set_width(doc->layout, wrap > 0 ? (int)(wrap * PANGO_SCALE) : -1);
     pango_layout_set_wrap(doc->layout, PANGO_WRAP_WORD_CHAR);
     pango_layout_set_alignment(doc->layout, PANGO_ALIGN_LEFT);
+    pango_layout_set_attributes(doc->layout, NULL); /* set_text keeps markup's attributes */
     pango_layout_set_text(doc->layout, s, -1);
     pango_layout_get_extents(doc->layout, NULL, &log);
     *w = (double)log.width / PANGO_SCALE;

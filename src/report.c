@@ -347,8 +347,6 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
     page_heading(doc, 1, "Summary", KEEP);
     if (ch != NULL)
         verdict(doc, rd);
-    if (ch != NULL)
-        verdict(doc, rd);
     t = kv_table();
     kv(t, "Design", "%s", des->name && des->name[0] ? des->name : base_name(des->path));
     kv(t, "Design file", "%s", base_name(des->path));

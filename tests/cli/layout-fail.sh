@@ -16,12 +16,12 @@ grep -qE 'the chain at the start runs [0-9.]+ m past the bent pipe' "$TMP/v.txt"
 tr '\n' ' ' <"$TMP/v.txt" | tr -s ' ' | grep -qF 'blocks up to 3.264 m pass'
 "$BENDRIG" report render/volve-f12.yaml -o "$TMP/v-report.pdf"
 pdftotext -layout -f 1 -l 1 "$TMP/v-report.pdf" - | tr '\n' ' ' | tr -s ' ' >"$TMP/p1"
-grep -qF 'FAIL: no (field pipe, chain pipe) pair passes every check' "$TMP/p1"
+test "$(grep -oF 'FAIL: no (field pipe, chain pipe) pair passes every check' "$TMP/p1" | wc -l)" -eq 1
 grep -qF 'which fails: inside, high-side' "$TMP/p1"
 "$BENDRIG" layout ../../designs/c47-buildup.yaml -o "$TMP/c.pdf"
 if pdftotext "$TMP/c.pdf" - | grep -qF FAIL; then echo "C-47 sheet says FAIL"; exit 1; fi
 pdftotext -layout "$TMP/c.pdf" - | tr '\n' ' ' | tr -s ' ' | grep -qF 'blocks up to 1.580 m pass'
 "$BENDRIG" report ../../designs/c47-buildup.yaml -o "$TMP/c-report.pdf"
-pdftotext -f 1 -l 1 "$TMP/c-report.pdf" - | tr '\n' ' ' | grep -qF 'PASS: the recommended pair'
+test "$(pdftotext -f 1 -l 1 "$TMP/c-report.pdf" - | tr '\n' ' ' | grep -oF 'PASS: the recommended pair' | wc -l)" -eq 1
 # the mouth sheave (issue 13 item 6) is drawn and listed as part 21 with its wrap and load
 pdftotext -layout "$TMP/c.pdf" - | tr '\n' ' ' | tr -s ' ' | grep -qE '21 Mouth sheave at the top of part 1: turns the upper wire 12.9 deg to vertical, load >= [0-9]+ N'
