@@ -283,8 +283,8 @@ static void pass_count(struct page_doc *doc, const struct check_result *ck)
     }
     textf(doc, PAGE_BODY_PT - 1,
           "%d of %zu (field pipe, chain pipe) pairs pass every check (%zu of them with a "
-          "warning); %zu pair%s fail%s at least one check. Details of the recommended pair in "
-          "the checks section.",
+          "warning); %zu pair%s fail%s at least one check (table below; the recommended pair's "
+          "checks in the checks section).",
           ck->npass, ck->npair, warn, fail, fail == 1 ? "" : "s", fail == 1 ? "s" : "");
 }
 
@@ -347,6 +347,8 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
     page_heading(doc, 1, "Summary", KEEP);
     if (ch != NULL)
         verdict(doc, rd);
+    if (ck != NULL && ck->npair > 0)
+        pass_count(doc, ck);
     t = kv_table();
     kv(t, "Design", "%s", des->name && des->name[0] ? des->name : base_name(des->path));
     kv(t, "Design file", "%s", base_name(des->path));
@@ -432,7 +434,6 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
             page_table_add(t, buf);
         }
         table_out(doc, t);
-        pass_count(doc, ck);
         if (job_solve_text(rd, solve, sizeof solve) > 0) /* no pair passes: issue 13 item 2 */
             page_text(doc, solve, PAGE_BODY_PT - 1);
     }
