@@ -21,10 +21,13 @@ design="$here/c47-field-300s.yaml"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/c47-implicit.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT INT TERM
 
-# CPU seconds (user + sys) of one run of "$@", its stdout to $tmp/last.csv.
+# CPU seconds (user + sys) of one run of "$@", the mean of RUNS runs (default 5:
+# /usr/bin/time counts in 10 ms), its stdout to $tmp/last.csv.
+runs=${RUNS:-5}
 cpu_of() {
-    /usr/bin/time -f "%U %S" "$@" 2>"$tmp/time" >"$tmp/last.csv"
-    tail -n 1 "$tmp/time" | awk '{ printf "%.3f", $1 + $2 }'
+    /usr/bin/time -f "%U %S" sh -c 'i=0; while [ $i -lt '"$runs"' ]; do "$@" >"'"$tmp"'/last.csv"; i=$((i+1)); done' \
+        sh "$@" 2>"$tmp/time"
+    tail -n 1 "$tmp/time" | awk -v n="$runs" '{ printf "%.3f", ($1 + $2) / n }'
 }
 
 # Largest |a - b| / b over the HKL column of two simulate CSVs (%).
