@@ -53,6 +53,13 @@ designs_DATA = designs/c47-buildup.yaml designs/c47-buildup-survey.csv
 dist_man5_MANS = man/bendrig-design.5
 # -- end design
 
+# -- broomstick, buckling and tensile limits (issue 16, part B)
+libbendrig_a_SOURCES += \
+	src/buckling.c src/buckling.h src/broomstick.c src/broomstick.h \
+	src/broomlog.c src/broomlog.h src/report-broom.h \
+	src/cmd-broomstick.c
+# -- end broomstick
+
 # -- sizing and checks (issue 4)
 libbendrig_a_SOURCES += \
 	src/scale.c src/scale.h src/scale-design.c src/check.c src/check.h \
@@ -415,3 +422,11 @@ libbendrig_a_SOURCES += src/infile.c src/infile.h src/simcost.c src/simcost.h
 dist_doc_DATA += doc/batch.md
 EXTRA_DIST += tests/batch
 # -- end studies examples
+# -- broomstick tests (issue 16, part B)
+## The broomstick's drawing (cairo) is in the renderer (see "renderer split").
+librender_a_SOURCES += src/report-broom.c
+UNIT_TESTS += tests/unit/test-broomstick
+tests_unit_test_broomstick_SOURCES = tests/unit/test-broomstick.c tests/unit/testlib.h
+tests_unit_test_broomstick_LDADD = $(BENDRIG_LIBS)
+EXTRA_DIST += tests/unit/drag-surface.py
+# -- end broomstick tests

@@ -28,6 +28,9 @@ field:
   youngs_modulus: 220000 MPa
   gravity: 9.81 m/s^2
   trip: { distance: 30 m, velocity: 0.1 m/s }
+  # Thesis Table 3: the section is cased with 20 in N-80 133 ppf casing, ID
+  # 18.73 in; the buckling loads use its clearance round the pipe body.
+  hole_diameter: 18.73 in
 
 lab:
   bent_pipe_length: 10 m

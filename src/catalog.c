@@ -165,6 +165,22 @@ static int h_grade(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
     return yamldoc_string(y, v, "grade", e->p->grade, sizeof e->p->grade, d);
 }
 
+/* API Spec 5DP drill-pipe grades and their minimum yield strengths (ksi). */
+static const struct {
+    const char *name;
+    double ksi;
+} api_grades[] = {{"E-75", 75}, {"X-95", 95}, {"G-105", 105}, {"S-135", 135}};
+
+double catalog_grade_yield(const char *grade)
+{
+    size_t i;
+
+    for (i = 0; i < sizeof api_grades / sizeof api_grades[0]; i++)
+        if (strcmp(grade, api_grades[i].name) == 0)
+            return api_grades[i].ksi * CATALOG_KSI;
+    return NAN;
+}
+
 static const struct yamldoc_key entry_keys[] = {
     YAMLDOC_KEY("kind", YAML_SCALAR_NODE, h_kind, YAMLDOC_REQUIRED),
     YAMLDOC_KEY("od", YAML_SCALAR_NODE, h_od, YAMLDOC_REQUIRED),
@@ -232,6 +248,9 @@ static int h_pipes(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
             return yamldoc_error(y, yamldoc_map_get(y, val, "drift"), d,
                                  "drift must be smaller than id in pipe '%s'", p->name);
         pipe_derive(p);
+        /* a drill-pipe grade gives the yield strength, unless the entry gives its own */
+        if (isnan(p->yield_strength) && p->kind == PIPE_DRILLPIPE)
+            p->yield_strength = catalog_grade_yield(p->grade);
         if (!(isfinite(p->area) && p->area > 0 && isfinite(p->inertia) && p->inertia > 0))
             return yamldoc_error(y, val, d, "od and id of pipe '%s' give no usable cross-section",
                                  p->name);

@@ -100,4 +100,14 @@ const char *pipe_kind_name(enum pipe_kind k);
  */
 double catalog_api_drift(double od, double id);
 
+/* One ksi in Pa (1000 lbf / in^2). */
+#define CATALOG_KSI 6894757.29316836
+/*
+ * Minimum yield strength (Pa) of an API Spec 5DP drill-pipe grade: E-75,
+ * X-95, G-105, S-135 (75, 95, 105, 135 ksi); NAN for any other name.  A
+ * drillpipe entry with one of these grades and no yield_strength takes it;
+ * its body tensile limit is yield x area.
+ */
+double catalog_grade_yield(const char *grade);
+
 #endif

@@ -318,6 +318,46 @@ static void check_rating(const struct scale_result *r, const struct scale_candid
 }
 
 /*
+ * The field string's own limits (issue 16): FAIL when the pull-out tension
+ * passes the body tensile limit (negative overpull margin: the trip the rig
+ * reproduces would part the string); WARN when the string is buckled
+ * (sinusoidal or helical) inside the section running in, a trip the rig,
+ * which is only pulled out, does not reproduce.  Buckling outside the
+ * section is told.
+ */
+static void check_string(const struct scale_candidate *c, enum unit_system u,
+                         struct check_pair *p)
+{
+    const struct buckling_limits *l = &c->field.f.lim;
+    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], how[160] = "";
+    enum check_status s = CHECK_PASS;
+
+    if (!l->have_hole)
+        snprintf(how, sizeof how, "buckling not checked (no field.hole_diameter)");
+    else if (l->hel_len_sec > 0 || l->sin_len_sec > 0)
+        snprintf(how, sizeof how, "%s buckled running in over %s of the section",
+                 l->hel_len_sec > 0 ? "helically" : "sinusoidally",
+                 LEN(a, l->hel_len_sec > 0 ? l->hel_len_sec : l->sin_len_sec, 1));
+    else if (l->sin_len > 0)
+        snprintf(how, sizeof how, "section not buckled (%s of string buckled outside)",
+                 LEN(a, l->sin_len, 1));
+    else
+        snprintf(how, sizeof how, "not buckled running in");
+    if (l->have_hole && (l->hel_len_sec > 0 || l->sin_len_sec > 0))
+        s = CHECK_WARN;
+    if (isnan(l->overpull)) {
+        add_item(p, "string", s, NAN, NAN, "N", "lbf", "%s; overpull not checked (no grade)",
+                 how);
+        return;
+    }
+    if (l->overpull < 0)
+        s = CHECK_FAIL;
+    add_item(p, "string", s, l->tensile - l->overpull, l->tensile, "N", "lbf",
+             "%s; overpull margin %s of %s tensile", how, FORCE(a, l->overpull),
+             FORCE(b, l->tensile));
+}
+
+/*
  * The section is close enough to 2D for a planar bent pipe (issue 21): the
  * 2D profile must carry the field string's force at the section top within
  * max_force_gap of the 3D well's (FAIL above), and the 3D section should lie
@@ -637,6 +677,7 @@ struct check_result *check_run_units(const struct scale_result *r, enum unit_sys
             check_counterweight(r, cd, u, p);
             check_springs(r, ch, u, p);
             check_rating(r, cd, y, u, p);
+            check_string(cd, u, p);
             check_planar(r, u, p);
             check_reading(r, p, u);
             similarity(r, cd, ch, y, p);

@@ -26,7 +26,7 @@
 /* Default of lab.low_side_max: most of the section length on the low side (10 %). */
 #define CHECK_LOW_SIDE_MAX 0.10
 /* Most checks per pair, similarity rows, bill-of-materials lines. */
-#define CHECK_MAX_ITEMS 12
+#define CHECK_MAX_ITEMS 16
 #define CHECK_MAX_SIM 16
 #define CHECK_MAX_BOM 24
 /* Longest detail text of a check or specification text of a part. */

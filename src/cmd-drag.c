@@ -77,6 +77,27 @@ static int on_opt(int key, const char *arg, void *ctx)
     return -1;
 }
 
+/* "none", "sinusoidal" or "helical" running in; "" when the hole is not given. */
+static const char *buckled(const struct buckling_limits *l)
+{
+    if (!l->have_hole)
+        return "";
+    return l->hel_len > 0 ? "helical" : l->sin_len > 0 ? "sinusoidal" : "none";
+}
+
+/* The limits' keys of a result's JSON object. */
+static void json_limits(struct json *j, const struct buckling_limits *l)
+{
+    json_kv_str(j, "buckling", buckled(l));
+    json_kv_num(j, "compression_max", l->comp_max);
+    json_kv_num(j, "sinusoidal_length", l->sin_len);
+    json_kv_num(j, "helical_length", l->hel_len);
+    json_kv_num(j, "sinusoidal_length_section", l->sin_len_sec);
+    json_kv_num(j, "helical_length_section", l->hel_len_sec);
+    json_kv_num(j, "tensile", l->tensile);
+    json_kv_num(j, "overpull", l->overpull);
+}
+
 /* JSON object of one result (SI; inclination in degrees, as `flatten`). */
 static void json_result(struct json *j, const struct job_drag_case *r, int stations)
 {
@@ -90,6 +111,7 @@ static void json_result(struct json *j, const struct job_drag_case *r, int stati
     json_kv_num(j, "hookload_out", r->hkl.out);
     json_kv_num(j, "hookload_in", r->hkl.in);
     json_kv_num(j, "hookload_static", r->hkl.stat);
+    json_limits(j, &r->lim);
     if (stations) {
         json_key(j, "stations");
         json_arr_begin(j);
@@ -189,7 +211,7 @@ static int print_summary(FILE *fp, const struct design *des, const struct job_dr
                          enum out_format f, enum unit_system u)
 {
     const char *fu = units_name(UNIT_FORCE, u), *lu = units_name(UNIT_LENGTH, u);
-    struct table *t = table_alloc(7);
+    struct table *t = table_alloc(9);
     int i, rc;
 
     if (t == NULL)
@@ -206,6 +228,8 @@ static int print_summary(FILE *fp, const struct design *des, const struct job_dr
     table_column(t, 4, "HKL out", fu, 0);
     table_column(t, 5, "HKL in", fu, 0);
     table_column(t, 6, "HKL static", fu, 0);
+    table_column(t, 7, "Buckling in", NULL, 0);
+    table_column(t, 8, "Overpull", fu, 0);
     for (i = 0; i < n; i++) {
         table_str(t, r[i].name);
         table_num(t, units_display(r[i].sum.lower, UNIT_FORCE, u));
@@ -214,12 +238,16 @@ static int print_summary(FILE *fp, const struct design *des, const struct job_dr
         table_num(t, units_display(r[i].hkl.out, UNIT_FORCE, u));
         table_num(t, units_display(r[i].hkl.in, UNIT_FORCE, u));
         table_num(t, units_display(r[i].hkl.stat, UNIT_FORCE, u));
+        table_str(t, buckled(&r[i].lim));
+        table_num(t, units_display(r[i].lim.overpull, UNIT_FORCE, u));
     }
     if (f == OUT_TABLE)
         fprintf(fp,
                 "# %s: model %s, op %s; section MD %.1f to %.1f %s; lower/upper = tension at "
                 "its ends, normal < 0 = high side; HKL = surface hookload of the whole string "
-                "pulling out, running in, static (block %.0f %s)\n",
+                "pulling out, running in, static (block %.0f %s); buckling in = the worst "
+                "running in (Dawson-Paslay sinusoidal, Chen-Lin-Cheatham helical), overpull = "
+                "body tensile limit less the pull-out tension\n",
                 des->path, drag_model_name(a->model), drag_op_name(a->op),
                 units_display(des->section_from, UNIT_LENGTH, u),
                 units_display(des->section_to, UNIT_LENGTH, u), lu,
@@ -246,6 +274,7 @@ int drag_write(FILE *fp, const struct design *des, const struct job_drag *jd, en
         r[i].model = jd->model;
         r[i].sum = jd->sum[i];
         r[i].hkl = jd->hkl[i];
+        r[i].lim = jd->lim[i];
     }
     return print_summary(fp, des, r, n, &a, NULL, f, u);
 }

@@ -509,6 +509,8 @@ static const struct yamldoc_key field_scalar_keys[] = {
                 contact_factor),
     YAMLDOC_QTY("block_weight", "field.block_weight", UNIT_FORCE, 0, HUGE_VAL, 0, struct design,
                 block_weight),
+    YAMLDOC_QTY("hole_diameter", "field.hole_diameter", UNIT_LENGTH, 0, HUGE_VAL,
+                YAMLDOC_OPEN_LO, struct design, hole_diameter),
     YAMLDOC_END,
 };
 
@@ -826,6 +828,7 @@ static void set_defaults(struct design *des)
     des->gravity = DESIGN_DEFAULT_GRAVITY;
     des->trip_distance = des->trip_velocity = NAN;
     des->contact_factor = 1;
+    des->hole_diameter = NAN;
     des->flatten = FLATTEN_UNROLL;
     des->max_lateral_offset = DESIGN_DEFAULT_MAX_LATERAL;
     des->max_force_gap = DESIGN_DEFAULT_MAX_FORCE_GAP;

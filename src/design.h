@@ -123,6 +123,8 @@ struct design {
     double contact_factor;                /* Cs of thesis eq. (10), default 1; eq. (11) = 4/pi */
     double block_weight;                  /* N, travelling block (and top drive) weight the
                                              surface hookload includes, field.block_weight (0) */
+    double hole_diameter;                 /* m, the hole (casing ID where cased) the string runs
+                                             in, field.hole_diameter; NAN = not given */
 
     /* lab */
     double lab_length;                   /* m, bent pipe length */

@@ -373,6 +373,15 @@ int drag_soft_string(enum drag_op op, const struct drag_path *p, struct drag_sta
             store_normal(p, i, add_stiff(n, P), st);
             continue;
         }
+        if (fabs(daz) <= DRAG_TINY_ANGLE && dth == 0 && !(P > 0)) {
+            /* A straight interval: N = w sin a on the low side whatever T, so
+               dT/ds = w (cos a + mu sin a) integrates exactly (what RK4 gives, in
+               one step instead of L / DRAG_MAX_STEP). */
+            double a = p->inc[k];
+            st[i].tension = T + p->w[i] * L * (cos(a) + mu * fabs(sin(a)));
+            store_normal(p, i, p->w[i] * fabs(sin(a)) * L, st);
+            continue;
+        }
         {
             struct ss_iv iv;
             double y[2] = {T, 0}, s = 0, h;
@@ -641,9 +650,26 @@ static int push_above(struct path_store *s, const struct traj *t, double from)
     return 0;
 }
 
-/* The path of drag_path_design (surface = 0) or drag_path_surface (surface = 1). */
+/* Cut the path at the bit's MD bit (< its last station): the string ends there. */
+static int cut_at(struct path_store *s, double bit)
+{
+    size_t i;
+
+    if (split_at(s, bit) < 0)
+        return -1;
+    for (i = 0; i < s->p.n && s->md[i] < bit; i++)
+        ;
+    s->p.n = i < s->p.n ? i + 1 : s->p.n;
+    return 0;
+}
+
+/*
+ * The path of drag_path_design (surface = 0), drag_path_surface (surface =
+ * 1) or drag_path_trip (surface = 1, the bit at bit; NAN = at the bottom).
+ */
 static struct drag_path *path_build(const struct design *des, const struct pipe *pipe,
-                                    enum drag_model m, int segments, int surface, struct diag *d)
+                                    enum drag_model m, int segments, int surface, double bit,
+                                    struct diag *d)
 {
     struct path_store *s = calloc(1, sizeof *s);
     const struct traj *t = des->traj;
@@ -695,6 +721,8 @@ static struct drag_path *path_build(const struct design *des, const struct pipe 
         for (i = 0; i < t->n; i++)
             if (t->md[i] > to && push(s, t->md[i], t->inc[i], t->azi[i]) < 0)
                 goto nomem;
+    if (isfinite(bit) && bit < s->md[s->p.n - 1] && cut_at(s, bit) < 0)
+        goto nomem;
     /* Stations where the string changes pipe, and at the casing shoe. */
     md_bit = s->md[s->p.n - 1];
     if (pipe == NULL) {
@@ -742,11 +770,41 @@ nomem:
 struct drag_path *drag_path_design(const struct design *des, const struct pipe *pipe,
                                    enum drag_model m, int segments, struct diag *d)
 {
-    return path_build(des, pipe, m, segments, 0, d);
+    return path_build(des, pipe, m, segments, 0, NAN, d);
 }
 
 struct drag_path *drag_path_surface(const struct design *des, const struct pipe *pipe,
                                     enum drag_model m, int segments, struct diag *d)
 {
-    return path_build(des, pipe, m, segments, 1, d);
+    return path_build(des, pipe, m, segments, 1, NAN, d);
+}
+
+double drag_path_tvd(const struct drag_path *p)
+{
+    double tvd = 0;
+    size_t i;
+
+    for (i = 0; i + 1 < p->n; i++) {
+        double L = p->md[i + 1] - p->md[i];
+        double b = p->azi ? traj_dogleg(p->inc[i], p->azi[i], p->inc[i + 1], p->azi[i + 1])
+                          : fabs(p->inc[i + 1] - p->inc[i]);
+        /* minimum curvature: dTVD = L/2 (cos i1 + cos i2) RF, RF = 2/b tan(b/2) */
+        double rf = b > DRAG_TINY_ANGLE ? 2 / b * tan(b / 2) : 1;
+        tvd += L / 2 * (cos(p->inc[i]) + cos(p->inc[i + 1])) * rf;
+    }
+    return tvd;
+}
+
+const struct pipe *drag_path_pipe(const struct design *des, const struct pipe *pipe,
+                                  const struct drag_path *p, size_t i)
+{
+    double mid = (p->md[i] + p->md[i + 1]) / 2;
+
+    return pipe ? pipe : &design_string_at(des, p->md[p->n - 1] - mid)->pipe;
+}
+
+struct drag_path *drag_path_trip(const struct design *des, const struct pipe *pipe,
+                                 enum drag_model m, double bit, struct diag *d)
+{
+    return path_build(des, pipe, m, 0, 1, bit, d);
 }

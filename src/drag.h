@@ -157,6 +157,22 @@ struct drag_path *drag_path_surface(const struct design *des, const struct pipe 
                                     enum drag_model m, int segments, struct diag *d);
 
 /*
+ * As drag_path_surface() for the soft-string and discrete models with the
+ * bit at MD bit (the string moved up the hole while tripping): stations
+ * below bit are dropped and one is put at bit, the string's pieces counted
+ * from there.  bit beyond the well's bottom is the bottom.
+ */
+struct drag_path *drag_path_trip(const struct design *des, const struct pipe *pipe,
+                                 enum drag_model m, double bit, struct diag *d);
+
+/* Vertical depth of a path's last station below its first (minimum curvature, m). */
+double drag_path_tvd(const struct drag_path *p);
+
+/* The pipe of interval i of a path built for pipe (NULL = the design's string). */
+const struct pipe *drag_path_pipe(const struct design *des, const struct pipe *pipe,
+                                  const struct drag_path *p, size_t i);
+
+/*
  * The surface hookload of model m on a path from the surface, pulling out,
  * running in and static, plus block (N) each; st (path->n stations) is the
  * caller's workspace and ends with the static run.  0, or -1 with d set.

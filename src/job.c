@@ -8,6 +8,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "broomstick.h"
 #include "chain.h"
 #include "chainbuild.h"
 #include "design.h"
@@ -146,6 +147,7 @@ void job_free(struct job *j)
         job_drag_case_free(&j->dcase[i]);
     free(j->dcase);
     profile_free(j->dprof);
+    broom_result_free(j->broom);
     chain_result_free(j->sim);
     chain_free(j->sim_chain);
     for (size_t i = 0; i < j->nmeas; i++) {
@@ -341,7 +343,8 @@ int job_drag_case_run(const struct design *des, const struct pipe *pipe, enum dr
         goto done;
     }
     if (drag_run(m, rq->op, c->path, c->st, d) < 0 ||
-        drag_hookload(m, top, des->block_weight, ws, &c->hkl, d) < 0) {
+        drag_hookload(m, top, des->block_weight, ws, &c->hkl, d) < 0 ||
+        broomstick_limits(des, pipe, m, top, &c->lim, d) < 0) {
         if (d->file[0] == '\0' && strlen(des->path) < sizeof d->file)
             memcpy(d->file, des->path, strlen(des->path) + 1);
         goto done;
@@ -378,6 +381,7 @@ static int run_drag(struct job *j, int m, struct diag *d)
         }
         jd->sum[c] = dc.sum;
         jd->hkl[c] = dc.hkl;
+        jd->lim[c] = dc.lim;
         if ((long)c == j->cand) {
             jd->st = dc.st;
             jd->n = dc.path->n;
@@ -721,6 +725,20 @@ static int run_verify(struct job *j, struct diag *d)
     return 0;
 }
 
+/* The field string's broomstick with the default friction factors (JOB_BROOM). */
+static int run_broom(struct job *j, struct diag *d)
+{
+    struct broom_opts o;
+    char why[160];
+
+    memset(&o, 0, sizeof o);
+    o.joint = BROOM_REPORT_JOINT;
+    o.model = DRAG_SOFT_STRING;
+    if (broomstick_parse_frictions(BROOM_DEFAULT_FRICTIONS, &o, why, sizeof why) < 0)
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "%s", why);
+    return broomstick_run(j->des, NULL, &o, &j->broom, d);
+}
+
 /* The steps implied by steps (each with what it needs), for design des. */
 static unsigned closure(const struct job *j, unsigned steps)
 {
@@ -731,12 +749,12 @@ static unsigned closure(const struct job *j, unsigned steps)
     if ((steps & JOB_SIMULATE) && job_needs_sizing_for_sim(j))
         steps |= JOB_CHECK;
     if (steps & JOB_DRAG)
-        steps |= JOB_CHECK;
+        steps |= JOB_CHECK | JOB_BROOM;
     if (steps & (JOB_CHECK | JOB_PROFILE))
         steps |= JOB_SIZE;
     if (j->des->survey == NULL) /* a simulation-only file: nothing to size */
         steps &= ~(unsigned)(JOB_SIZE | JOB_CHECK | JOB_PROFILE | JOB_DRAG | JOB_DRAG_CASES |
-                              JOB_VERIFY);
+                              JOB_VERIFY | JOB_BROOM);
     return steps & ~j->done;
 }
 
@@ -782,6 +800,9 @@ int job_run(struct job *j, unsigned steps, struct diag *d)
                 return -1;
         j->done |= JOB_DRAG;
     }
+    if ((todo & JOB_BROOM) && run_broom(j, d) < 0)
+        return -1;
+    j->done |= todo & JOB_BROOM;
     if (todo & JOB_DRAG_CASES) {
         if (run_drag_cases(j, d) < 0)
             return -1;

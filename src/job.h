@@ -25,6 +25,7 @@
 
 #include <stddef.h>
 
+#include "buckling.h"
 #include "check.h"
 #include "diag.h"
 #include "drag.h"
@@ -35,6 +36,7 @@
 #include "units.h"
 #include "verify.h"
 
+struct broom_result;
 struct chain;
 struct chain_result;
 struct design;
@@ -57,7 +59,9 @@ enum job_step {
     JOB_VERIFY = 1 << 6,   /* the field string and the rig under opts.verify_laws; JOB_CHECK */
     JOB_ALL = (1 << 7) - 1,
     /* -- issue 16 (broom): outside JOB_ALL, only `drag` asks for it */
-    JOB_DRAG_CASES = 1 << 12 /* opts.drag's cases (any pipe, model, op), needs nothing else */
+    JOB_DRAG_CASES = 1 << 12, /* opts.drag's cases (any pipe, model, op), needs nothing else */
+    JOB_BROOM = 1 << 13       /* the field string's broomstick in stands (the report's
+                                 section); JOB_DRAG pulls it in */
 };
 
 /* -- issue 16 (broom): the drag cases `bendrig drag` asks for (JOB_DRAG_CASES). */
@@ -79,6 +83,7 @@ struct job_drag_case {
     struct drag_station *st;  /* owned: path->n stations, of the request's op */
     struct drag_summary sum;  /* over the section */
     struct drag_hookload hkl; /* surface hookloads of the whole string */
+    struct buckling_limits lim; /* buckling running in, overpull pulling out (design friction) */
 };
 
 /* How the job chooses the (field pipe, chain pipe) pair it simulates and draws. */
@@ -119,6 +124,7 @@ struct job_drag {
     struct drag_station *st;                  /* n stations, owned (the chosen candidate) */
     struct drag_summary sum[SCALE_MAX_PIPES]; /* per field candidate, over the section */
     struct drag_hookload hkl[SCALE_MAX_PIPES]; /* per field candidate, at the surface */
+    struct buckling_limits lim[SCALE_MAX_PIPES]; /* per field candidate, the whole string */
     int ok;                                   /* 0 when the model failed (see why) */
     char why[160];
 };
@@ -178,6 +184,7 @@ struct job {
     struct planar_forces dplanar;  /* of opts.drag.planar (the field string, pulling out) */
     char sim_why[160]; /* why the design's simulation block was not run ("" = it ran or
                           there is none): `chain: lab` and no passing pair */
+    struct broom_result *broom;    /* owned: JOB_BROOM, BROOM_DEFAULT_FRICTIONS, or NULL */
 };
 
 /*

@@ -8,6 +8,7 @@
 
 #include "cmd.h"
 #include "layout.h"
+#include "report-broom.h"
 #include "report.h"
 
 const int cmd_renderer_linked = 0;
@@ -43,5 +44,18 @@ int report_write(const char *path, const struct job *rd, struct diag *d)
 {
     (void)path;
     (void)rd;
+    return absent(d);
+}
+
+int broom_draw_file(const char *path, enum page_format f, const struct design *des,
+                    const char *pipe, const struct broom_result *r, const struct broomlog *log,
+                    struct diag *d)
+{
+    (void)path;
+    (void)f;
+    (void)des;
+    (void)pipe;
+    (void)r;
+    (void)log;
     return absent(d);
 }

@@ -2,6 +2,7 @@
 #include "config.h"
 
 #include "report.h"
+#include "report-broom.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -1607,6 +1608,7 @@ int report_write(const char *path, const struct job *rd, struct diag *d)
             section(&doc, "Does the rig reproduce the field?");
             report_verify(&doc, rd);
         }
+        report_broom(&doc, rd);
         page_numbering(&doc, 0);
         page_appendix(&doc, rd, csv != NULL);
     }

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "broomstick.h"
 #include "catalog.h"
 #include "check.h" /* check_side_intervals */
 #include "design.h"
@@ -54,7 +55,7 @@ static int field_forces(const struct design *des, const struct pipe *pipe, enum 
     check_side_intervals(path, st, des->section_from, des->section_to, f);
     free(st);
     drag_path_free(path);
-    return 0;
+    return broomstick_field_limits(des, pipe, m, &f->lim, d);
 }
 
 /* Mechanical advantage and sheave count of a counterweight rigging. */

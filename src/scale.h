@@ -24,6 +24,8 @@
 
 #include <stddef.h>
 
+#include "buckling.h"
+
 #include "diag.h"
 #include "drag.h"
 
@@ -104,6 +106,9 @@ struct scale_forces {
     double low_length; /* section MD on the low side [m] */
     double worst_low;  /* largest low-side normal force of one interval [N] (0 = none) */
     double worst_md;   /* field MD of the middle of that interval [m] (NAN = none) */
+    /* Field only: buckling running in, overpull pulling out, of the whole string
+       (broomstick_field_limits; zero in the lab's forces). */
+    struct buckling_limits lim;
 };
 
 /* Everything scale_compute() needs, in SI; the glue fills it from a design. */

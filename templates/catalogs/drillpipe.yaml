@@ -10,7 +10,13 @@
 #                   nominal_weight; without either, plain-end steel 7850 kg/m3)
 #   area, second_moment   derived from od and id unless given
 #   youngs_modulus  default: the design's field.youngs_modulus
-#   yield_strength, grade, note   optional
+#   yield_strength, grade, note   optional; a drillpipe grade of API Spec
+#                   5DP (E-75, X-95, G-105, S-135: minimum yield 75, 95,
+#                   105, 135 ksi) gives yield_strength, and the body tensile
+#                   limit yield x area that drag, broomstick and check compare
+#                   the pull-out tension with.  Every drillpipe entry here is
+#                   E-75, the lowest grade, so the margin errs low: copy the
+#                   entry with the string's own grade when it is higher.
 #   tool_joint_od   OD of the tool joint or upset; a lab block cut from the
 #                   pipe must pass the casing with it.  Given where the
 #                   entry's mass includes the tool joints (heavy-weight, the
@@ -30,34 +36,34 @@ pipes:
   # kg/m rounded from ppf * 1.488 (7.22, 10.19, 14.14, 17.63, 20.46); the
   # catalog uses the exact factor.  The 4 in 11.85 ppf ID is the API 3.476 in
   # (Table 4's 3.478 is a typo: its own 1984 mm2 area matches 3.476).
-  2-3/8 DP 4.85:  { kind: drillpipe, od: 2.375 in, id: 1.995 in, nominal_weight: 4.85 ppf }
-  2-3/8 DP 6.65:  { kind: drillpipe, od: 2.375 in, id: 1.815 in, nominal_weight: 6.65 ppf }
-  2-7/8 DP 6.85:  { kind: drillpipe, od: 2.875 in, id: 2.441 in, nominal_weight: 6.85 ppf }
-  2-7/8 DP 10.40: { kind: drillpipe, od: 2.875 in, id: 2.151 in, nominal_weight: 10.40 ppf }
-  3-1/2 DP 9.50:  { kind: drillpipe, od: 3.5 in, id: 2.992 in, nominal_weight: 9.50 ppf }
-  3-1/2 DP 13.30: { kind: drillpipe, od: 3.5 in, id: 2.764 in, nominal_weight: 13.30 ppf }
-  3-1/2 DP 15.50: { kind: drillpipe, od: 3.5 in, id: 2.602 in, nominal_weight: 15.50 ppf }
-  4 DP 11.85:     { kind: drillpipe, od: 4 in, id: 3.476 in, nominal_weight: 11.85 ppf }
-  4 DP 14.00:     { kind: drillpipe, od: 4 in, id: 3.340 in, nominal_weight: 14.00 ppf }
-  4 DP 15.70:     { kind: drillpipe, od: 4 in, id: 3.240 in, nominal_weight: 15.70 ppf }
-  4-1/2 DP 13.75: { kind: drillpipe, od: 4.5 in, id: 3.958 in, nominal_weight: 13.75 ppf }
-  4-1/2 DP 16.60: { kind: drillpipe, od: 4.5 in, id: 3.826 in, nominal_weight: 16.60 ppf }
-  4-1/2 DP 20.00: { kind: drillpipe, od: 4.5 in, id: 3.640 in, nominal_weight: 20.00 ppf }
-  5 DP 16.25:     { kind: drillpipe, od: 5 in, id: 4.408 in, nominal_weight: 16.25 ppf }
+  2-3/8 DP 4.85:  { kind: drillpipe, od: 2.375 in, id: 1.995 in, nominal_weight: 4.85 ppf, grade: E-75 }
+  2-3/8 DP 6.65:  { kind: drillpipe, od: 2.375 in, id: 1.815 in, nominal_weight: 6.65 ppf, grade: E-75 }
+  2-7/8 DP 6.85:  { kind: drillpipe, od: 2.875 in, id: 2.441 in, nominal_weight: 6.85 ppf, grade: E-75 }
+  2-7/8 DP 10.40: { kind: drillpipe, od: 2.875 in, id: 2.151 in, nominal_weight: 10.40 ppf, grade: E-75 }
+  3-1/2 DP 9.50:  { kind: drillpipe, od: 3.5 in, id: 2.992 in, nominal_weight: 9.50 ppf, grade: E-75 }
+  3-1/2 DP 13.30: { kind: drillpipe, od: 3.5 in, id: 2.764 in, nominal_weight: 13.30 ppf, grade: E-75 }
+  3-1/2 DP 15.50: { kind: drillpipe, od: 3.5 in, id: 2.602 in, nominal_weight: 15.50 ppf, grade: E-75 }
+  4 DP 11.85:     { kind: drillpipe, od: 4 in, id: 3.476 in, nominal_weight: 11.85 ppf, grade: E-75 }
+  4 DP 14.00:     { kind: drillpipe, od: 4 in, id: 3.340 in, nominal_weight: 14.00 ppf, grade: E-75 }
+  4 DP 15.70:     { kind: drillpipe, od: 4 in, id: 3.240 in, nominal_weight: 15.70 ppf, grade: E-75 }
+  4-1/2 DP 13.75: { kind: drillpipe, od: 4.5 in, id: 3.958 in, nominal_weight: 13.75 ppf, grade: E-75 }
+  4-1/2 DP 16.60: { kind: drillpipe, od: 4.5 in, id: 3.826 in, nominal_weight: 16.60 ppf, grade: E-75 }
+  4-1/2 DP 20.00: { kind: drillpipe, od: 4.5 in, id: 3.640 in, nominal_weight: 20.00 ppf, grade: E-75 }
+  5 DP 16.25:     { kind: drillpipe, od: 5 in, id: 4.408 in, nominal_weight: 16.25 ppf, grade: E-75 }
   # Thesis Table 2: 5 in pipe in well C-47 weighs 31.06 kg/m (with tool
   # joints), its cross-section 3401 mm2 matches the 19.50 ppf body.
-  5 DP 19.50:     { kind: drillpipe, od: 5 in, id: 4.276 in, nominal_weight: 19.50 ppf, mass: 31.06 kg/m,
+  5 DP 19.50:     { kind: drillpipe, grade: E-75, od: 5 in, id: 4.276 in, nominal_weight: 19.50 ppf, mass: 31.06 kg/m,
                     tool_joint_od: 6.625 in,
                     note: "mass from thesis Table 2 (with tool joints); NC50 tool joint 6-5/8 in" }
-  5 DP 25.60:     { kind: drillpipe, od: 5 in, id: 4.000 in, nominal_weight: 25.60 ppf }
-  5-1/2 DP 21.90: { kind: drillpipe, od: 5.5 in, id: 4.778 in, nominal_weight: 21.90 ppf }
-  5-1/2 DP 24.70: { kind: drillpipe, od: 5.5 in, id: 4.670 in, nominal_weight: 24.70 ppf }
-  6-5/8 DP 25.20: { kind: drillpipe, od: 6.625 in, id: 5.965 in, nominal_weight: 25.20 ppf }
-  6-5/8 DP 27.70: { kind: drillpipe, od: 6.625 in, id: 5.901 in, nominal_weight: 27.70 ppf }
+  5 DP 25.60:     { kind: drillpipe, od: 5 in, id: 4.000 in, nominal_weight: 25.60 ppf, grade: E-75 }
+  5-1/2 DP 21.90: { kind: drillpipe, od: 5.5 in, id: 4.778 in, nominal_weight: 21.90 ppf, grade: E-75 }
+  5-1/2 DP 24.70: { kind: drillpipe, od: 5.5 in, id: 4.670 in, nominal_weight: 24.70 ppf, grade: E-75 }
+  6-5/8 DP 25.20: { kind: drillpipe, od: 6.625 in, id: 5.965 in, nominal_weight: 25.20 ppf, grade: E-75 }
+  6-5/8 DP 27.70: { kind: drillpipe, od: 6.625 in, id: 5.901 in, nominal_weight: 27.70 ppf, grade: E-75 }
   # Thesis Table 3 / Appendix D: "DP 6-5/8 in, weight 29.41 ppf, ID 5.965 in"
   # (43.76 kg/m in Table 2).  Table 2's cross-section 4593 mm2 is the
   # 5.901 in ID body (27.70 ppf), not 5.965 in; kept as printed.
-  6-5/8 DP 29.41: { kind: drillpipe, od: 6.625 in, id: 5.965 in, nominal_weight: 29.41 ppf, area: 4593 mm2,
+  6-5/8 DP 29.41: { kind: drillpipe, grade: E-75, od: 6.625 in, id: 5.965 in, nominal_weight: 29.41 ppf, area: 4593 mm2,
                     note: "as used in the thesis (Table 2, 3)" }
 
   # Heavy-weight drillpipe (body dimensions, approximate weight with tool

@@ -43,7 +43,7 @@ static void test_chord_one_sizing(void)
         job_free(&j);
         return;
     }
-    test_ok(j.done == (JOB_ALL & ~0u), "every step done");
+    test_ok((j.done & JOB_ALL) == (JOB_ALL & ~0u), "every step done");
     /* the best passing pair (issue 5, tests/cli/simulate-lab.sh): 2-3/8 in string, 3-1/2 in chain
      */
     test_str(j.size->cand[j.cand].pipe.name, "2-3/8 DP 4.85", "chosen field pipe");

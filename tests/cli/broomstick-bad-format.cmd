@@ -1,0 +1,1 @@
+broomstick ../../designs/c47-buildup.yaml --format html
