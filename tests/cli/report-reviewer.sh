@@ -12,7 +12,7 @@ for d in ../../designs/c47-buildup.yaml render/volve-f12.yaml; do
     test -s "$TMP/$n.checks"
     if grep -qw rad "$TMP/$n.checks"; then echo "$n: rad in the checks table"; exit 1; fi
     if grep -qF 'no FAIL' "$TMP/$n.txt"; then echo "$n: says no FAIL"; exit 1; fi
-    grep -qE '^ *[0-9]+ of [0-9]+ \(field pipe, chain pipe\) pairs pass every check' "$TMP/$n.txt"
+    grep -qE '^[[:space:]]*[0-9]+ of [0-9]+ \(field pipe, chain pipe\) pairs pass every check' "$TMP/$n.txt"
 done
 # C-47: the pairs that do not pass are counted as failing (N of M pass, M - N fail).
 line=$(tr '\n' ' ' <"$TMP/c47-buildup.txt" | grep -oE '[0-9]+ of [0-9]+ \(field pipe, chain pipe\) pairs pass every check \([0-9]+ of them with a warning\); [0-9]+ pairs? fails? ')
