@@ -430,3 +430,7 @@ tests_unit_test_broomstick_SOURCES = tests/unit/test-broomstick.c tests/unit/tes
 tests_unit_test_broomstick_LDADD = $(BENDRIG_LIBS)
 EXTRA_DIST += tests/unit/drag-surface.py
 # -- end broomstick tests
+
+# -- dxf tests (issue 15)
+EXTRA_DIST += tests/unit/dxf-roundtrip.py
+# -- end dxf tests

@@ -46,7 +46,7 @@ static int layout_opt(int key, const char *arg, void *ctx)
         return 0;
     }
     if (page_format_parse(arg, &a->f) != 0) {
-        cmd_usage_error(&cmd_layout_entry, "--format must be pdf, svg or png, got '%s'", arg);
+        cmd_usage_error(&cmd_layout_entry, "--format must be pdf, svg, png or dxf, got '%s'", arg);
         return -1;
     }
     a->fgiven = 1;
@@ -94,7 +94,7 @@ static int run(const struct cmd_call *c)
 
     if (!a->fgiven && output != NULL && output_format_known(output) != 0)
         return cmd_usage_error(&cmd_layout_entry,
-                               "-o '%s': the drawing is pdf, svg or png; name the file so, or "
+                               "-o '%s': the drawing is pdf, svg, png or dxf; name the file so, or "
                                "give --format",
                                output);
     diag_clear(&d);
@@ -108,10 +108,9 @@ static int run(const struct cmd_call *c)
     } else {
         report_layout(&j, &li);
         if (dxf_output(a, output)) {
-            status = dxf_write(output ? output : "layout.dxf", &li, &d) < 0 ? cmd_fail(&d)
-                                                                           : EXIT_OK;
+            int rc = dxf_write(output ? output : "layout.dxf", &li, &d);
             job_free(&j);
-            return status;
+            return rc < 0 ? cmd_fail(&d) : EXIT_OK;
         }
         if (!a->fgiven && output)
             f = page_format_of(output);

@@ -37,8 +37,8 @@ static const struct {
     const char *name;
     int color;
 } layers[L_COUNT] = {
-    {"BENT_PIPE", 5}, {"CASING", 4},  {"CHAIN_BLOCKS", 3}, {"SPRINGS", 3},
-    {"WIRES", 1},     {"SHEAVES", 8}, {"COUNTERWEIGHT", 6}, {"WINCH", 8},
+    {"BENT_PIPE", 5}, {"CASING", 4},     {"CHAIN_BLOCKS", 3},  {"SPRINGS", 3},
+    {"WIRES", 1},     {"SHEAVES", 8},    {"COUNTERWEIGHT", 6}, {"WINCH", 8},
     {"FLOOR", 8},     {"DIMENSIONS", 2}, {"TEXT", 7},
 };
 
@@ -144,8 +144,7 @@ static void path_span(FILE *fp, enum dxf_layer l, double x, double z, double i0,
     if (di > 0) {
         /* centre on the left of the direction: (cos i, sin i) in y-up */
         cx = x + r * cos(i0), cz = z - r * sin(i0);
-        arc(fp, l, cx, cz, r, i0 * ANGLE_DEG_PER_RAD + 180.0,
-            i1 * ANGLE_DEG_PER_RAD + 180.0);
+        arc(fp, l, cx, cz, r, i0 * ANGLE_DEG_PER_RAD + 180.0, i1 * ANGLE_DEG_PER_RAD + 180.0);
     } else {
         cx = x - r * cos(i0), cz = z + r * sin(i0);
         arc(fp, l, cx, cz, r, i1 * ANGLE_DEG_PER_RAD, i0 * ANGLE_DEG_PER_RAD);

@@ -21,5 +21,5 @@ pdfinfo "$TMP/x.pdf" | grep -q '^Pages: *1$'
 rc=0
 "$BENDRIG" layout "$d" --format jpg -o "$TMP/x.jpg" 2>"$TMP/err" || rc=$?
 test "$rc" = 2
-grep -qF "bendrig: --format must be pdf, svg or png, got 'jpg'" "$TMP/err"
+grep -qF "bendrig: --format must be pdf, svg, png or dxf, got 'jpg'" "$TMP/err"
 test ! -e "$TMP/x.jpg"

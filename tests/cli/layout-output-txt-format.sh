@@ -4,7 +4,7 @@ set -e
 if "$BENDRIG" layout ../../designs/c47-buildup.yaml -o "$TMP/x.txt" 2>"$TMP/err"; then
     echo "layout -o x.txt succeeded"; exit 1
 fi
-grep -q "the drawing is pdf, svg or png" "$TMP/err"
+grep -q "the drawing is pdf, svg, png or dxf" "$TMP/err"
 test ! -e "$TMP/x.txt"
 "$BENDRIG" layout ../../designs/c47-buildup.yaml -o "$TMP/x.txt" --format pdf
 head -c 5 "$TMP/x.txt" | grep -q '%PDF-'
