@@ -248,21 +248,6 @@ static void print_json(FILE *fp, const char *pipe, const struct broom_args *a,
     json_obj_end(&j);
 }
 
-/* The pipe of --pipe (a candidate or any catalog id); NULL with d set when unknown. */
-static const struct pipe *find_pipe(const struct design *des, const char *id, struct diag *d)
-{
-    const struct pipe *p = catalog_find(des->catalog, id);
-    int i;
-
-    for (i = 0; i < des->ncandidates; i++)
-        if (strcmp(des->candidates[i].name, id) == 0)
-            return &des->candidates[i];
-    if (p == NULL)
-        diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "--pipe: unknown pipe '%s' in catalog '%s'", id,
-                 des->catalog_name);
-    return p;
-}
-
 /* 1 when path ends in .pdf, .svg or .png (a plot without --format). */
 static int is_drawing(const char *path)
 {
@@ -321,7 +306,7 @@ static int run(const struct cmd_call *c)
     job_opts_init(&jo);
     jo.full_design = 1;
     if (job_load(&j, c->args[0], &jo, &d) < 0 ||
-        (a->pipe != NULL && (pipe = find_pipe(j.des, a->pipe, &d)) == NULL) ||
+        (a->pipe != NULL && (pipe = job_find_pipe(j.des, a->pipe, &d)) == NULL) ||
         (a->log != NULL && (log = broomlog_read(a->log, &d)) == NULL) ||
         broomstick_run(j.des, pipe, &bo, &r, &d) < 0) {
         status = cmd_fail(&d);

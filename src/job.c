@@ -392,11 +392,31 @@ static int run_drag(struct job *j, int m, struct diag *d)
     return 0;
 }
 
+const struct pipe *job_find_pipe(const struct design *des, const char *id, struct diag *d)
+{
+    const struct pipe *p;
+    char sugg[512];
+    int i;
+
+    for (i = 0; i < des->ncandidates; i++)
+        if (strcmp(des->candidates[i].name, id) == 0)
+            return &des->candidates[i];
+    if ((p = catalog_find(des->catalog, id)) != NULL)
+        return p;
+    if (catalog_suggest(des->catalog, id, 3, sugg, sizeof sugg) > 0)
+        diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                 "--pipe: unknown pipe '%s' in catalog '%s' (did you mean %s?)", id,
+                 des->catalog_name, sugg);
+    else
+        diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "--pipe: unknown pipe '%s' in catalog '%s'", id,
+                 des->catalog_name);
+    return NULL;
+}
+
 /* The pipes of opts.drag: --string, --pipe ID, or the candidates; 0, or -1 with d set. */
 static int drag_pipes(const struct design *des, const struct job_drag_req *rq,
                       const struct pipe **list, size_t *n, struct diag *d)
 {
-    char sugg[512];
     int i;
 
     *n = 1;
@@ -409,19 +429,7 @@ static int drag_pipes(const struct design *des, const struct job_drag_req *rq,
         *n = (size_t)des->ncandidates;
         return 0;
     }
-    for (i = 0; i < des->ncandidates; i++)
-        if (strcmp(des->candidates[i].name, rq->pipe) == 0) {
-            list[0] = &des->candidates[i];
-            return 0;
-        }
-    if ((list[0] = catalog_find(des->catalog, rq->pipe)) != NULL)
-        return 0;
-    if (catalog_suggest(des->catalog, rq->pipe, 3, sugg, sizeof sugg) > 0)
-        return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
-                        "--pipe: unknown pipe '%s' in catalog '%s' (did you mean %s?)", rq->pipe,
-                        des->catalog_name, sugg);
-    return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "--pipe: unknown pipe '%s' in catalog '%s'",
-                    rq->pipe, des->catalog_name);
+    return (list[0] = job_find_pipe(des, rq->pipe, d)) == NULL ? -1 : 0;
 }
 
 /* The cases of opts.drag (JOB_DRAG_CASES), and the planar rig's loss when asked. */

@@ -243,6 +243,8 @@ int job_drag_case_run(const struct design *des, const struct pipe *pipe, enum dr
                       const struct job_drag_req *rq, struct job_drag_case *c, struct diag *d);
 /* Free what c owns. */
 void job_drag_case_free(struct job_drag_case *c);
+/* The pipe of --pipe ID: a candidate, else any catalog entry; NULL with d set (suggestions). */
+const struct pipe *job_find_pipe(const struct design *des, const char *id, struct diag *d);
 /* The sizing under law (the job's own, or the one JOB_VERIFY made); NULL when not made. */
 const struct scale_result *job_size_law(const struct job *j, enum scale_law law);
 
