@@ -19,6 +19,9 @@ libbendrig_a_SOURCES = \
 	src/out.c src/out.h \
 	src/cmd.c src/cmd.h
 
+# -- formats (issue 15): provenance of JSON results, SHA-256
+libbendrig_a_SOURCES += src/sha256.c src/sha256.h src/prov.c src/prov.h
+
 # -- tables: shared helpers (issue 11)
 libbendrig_a_SOURCES += src/angle.h
 # -- end tables helpers
@@ -434,3 +437,5 @@ EXTRA_DIST += tests/unit/drag-surface.py
 # -- dxf tests (issue 15)
 EXTRA_DIST += tests/unit/dxf-roundtrip.py
 # -- end dxf tests
+# -- formats (issue 15): test helpers
+EXTRA_DIST += tests/numcmp.awk tests/tidy-csv.py

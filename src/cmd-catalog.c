@@ -8,6 +8,7 @@
 
 #include "catalog.h"
 #include "cmd.h"
+#include "prov.h"
 #include "units.h"
 
 extern const struct cmd_entry cmd_catalog_entry;
@@ -99,6 +100,7 @@ static int run(const struct cmd_call *call)
     c = catalog_load(path, &d);
     if (c == NULL)
         return cmd_fail(&d);
+    prov_catalog(call->nargs > 0 ? call->args[0] : CATALOG_DEFAULT, path);
     if (out_open(&out, o.output, &d) != 0) {
         catalog_free(c);
         return cmd_fail(&d);

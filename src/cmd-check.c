@@ -17,17 +17,44 @@
 #include "drag.h"
 #include "job.h"
 #include "out.h"
+#include "prov.h"
 #include "scale.h"
 #include "units.h"
 
 extern const struct cmd_entry cmd_check_entry;
 
-enum { OPT_MODEL = CMD_OPT_BASE };
+enum { OPT_MODEL = CMD_OPT_BASE, OPT_TABLE };
 
-/* Handle --model (ctx: the enum drag_model). */
+/* check's CSV tables, one per file (--table), and the command's options. */
+static const char *const check_table_names[] = {"checks", "similarity", "bill", NULL};
+struct check_args {
+    enum drag_model model;
+    int table; /* index in check_table_names */
+};
+
+/* Handle --model and --table (ctx: struct check_args). */
 static int check_opt(int key, const char *arg, void *ctx)
 {
-    return key == OPT_MODEL ? cmd_model_arg(&cmd_check_entry, arg, ctx) : 0;
+    struct check_args *a = ctx;
+
+    if (key == OPT_MODEL)
+        return cmd_model_arg(&cmd_check_entry, arg, &a->model);
+    if (key != OPT_TABLE)
+        return 0;
+    if ((a->table = out_name_index(check_table_names, arg)) >= 0)
+        return 0;
+    cmd_usage_error(&cmd_check_entry, "--table must be checks, similarity or bill, got '%s'",
+                    arg);
+    return -1;
+}
+
+/* Print t when it is the table asked for (only < 0: every table); free it. */
+static int emit(struct table *t, FILE *fp, enum out_format f, int only, int which)
+{
+    int rc = only < 0 || only == which ? table_print(t, fp, f) : 0;
+
+    table_free(t);
+    return rc;
 }
 
 /* The pair whose similarity table is shown: the best, else the first. */
@@ -133,19 +160,30 @@ static const char *g4(char *buf, size_t n, double v)
     return g4u(buf, n, v, "");
 }
 
+/* A number cell: in full for CSV (empty when NaN), 4 significant digits for people. */
+static void cell_g4(struct table *t, int csv, double v)
+{
+    char a[64];
+
+    if (csv)
+        table_num(t, v);
+    else
+        table_str(t, g4(a, sizeof a, v));
+}
+
 /* The checks, similarity and bill tables (aligned or CSV), in c's unit system. */
 static int write_tables(FILE *fp, const struct scale_result *r, const struct check_result *c,
-                        enum drag_model m, enum out_format f)
+                        enum drag_model m, enum out_format f, int only)
 {
     const struct check_pair *sp = shown_pair(c);
     struct table *t;
     char a[64];
     size_t k;
-    int i, rc = 0;
+    int i, rc = 0, csv = f == OUT_CSV;
 
     if (f == OUT_TABLE)
         fprintf(fp, "checks (model %s, factor %.4g)\n", drag_model_name(m), r->factor);
-    t = table_alloc(7);
+    t = table_alloc(csv ? 8 : 7);
     if (t == NULL)
         return -1;
     table_column(t, 0, "field pipe", "", 0);
@@ -154,38 +192,41 @@ static int write_tables(FILE *fp, const struct scale_result *r, const struct che
     table_column(t, 3, "status", "", 0);
     table_column(t, 4, "value", "", 0);
     table_column(t, 5, "limit", "", 0);
-    table_column(t, 6, "numbers", "", 0);
+    /* CSV: value and limit are plain numbers, their unit a column of its own */
+    if (csv)
+        table_column(t, 6, "unit", "", 0);
+    table_column(t, csv ? 7 : 6, "numbers", "", 0);
     for (k = 0; k < c->npair; k++) {
         const struct check_pair *p = &c->pair[k];
         for (i = 0; i < p->nitem; i++) {
             const struct check_item *it = &p->item[i];
-            char v[64], l[64];
+            int fu = c->units == UNITS_FIELD;
+            const char *unit = fu ? it->field_unit : it->unit;
+            double v = fu ? units_from_si(it->value, it->field_unit) : it->value;
+            double l = fu ? units_from_si(it->limit, it->field_unit) : it->limit;
+            char vs[64], ls[64];
             table_str(t, r->cand[p->cand].pipe.name);
             table_str(t, r->chain_pipe[p->chain].name);
             table_str(t, it->id);
             table_str(t, check_status_name(it->status));
-            if (c->units == UNITS_FIELD) {
-                g4u(v, sizeof v, units_from_si(it->value, it->field_unit), it->field_unit);
-                g4u(l, sizeof l, units_from_si(it->limit, it->field_unit), it->field_unit);
+            if (csv) {
+                table_num(t, v);
+                table_num(t, l);
+                table_str(t, unit);
             } else {
-                g4u(v, sizeof v, it->value, it->unit);
-                g4u(l, sizeof l, it->limit, it->unit);
+                table_str(t, g4u(vs, sizeof vs, v, unit));
+                table_str(t, g4u(ls, sizeof ls, l, unit));
             }
-            table_str(t, v);
-            table_str(t, l);
             table_str(t, it->detail);
         }
     }
-    rc |= table_print(t, fp, f);
-    table_free(t);
+    rc |= emit(t, fp, f, only, 0);
 
     if (sp != NULL) {
         if (f == OUT_TABLE)
             fprintf(fp, "\nsimilarity of %s with a %s chain (derived; kept when within %g %%)\n",
                     r->cand[sp->cand].pipe.name, r->chain_pipe[sp->chain].name,
                     CHECK_SIMILAR_TOL * 100);
-        else
-            fputc('\n', fp);
         t = table_alloc(7);
         if (t == NULL)
             return -1;
@@ -199,15 +240,14 @@ static int write_tables(FILE *fp, const struct scale_result *r, const struct che
         for (i = 0; i < sp->nsim; i++) {
             const struct check_sim *s = &sp->sim[i];
             table_str(t, s->quantity);
-            table_str(t, s->unit[0] ? s->unit : "-");
-            table_str(t, g4(a, sizeof a, s->field));
-            table_str(t, g4(a, sizeof a, s->lab));
-            table_str(t, g4(a, sizeof a, s->ratio));
+            table_str(t, s->unit[0] ? s->unit : csv ? "" : "-");
+            cell_g4(t, csv, s->field);
+            cell_g4(t, csv, s->lab);
+            cell_g4(t, csv, s->ratio);
             table_str(t, s->kept ? "kept" : isnan(s->ratio) ? "unknown" : "distorted");
             table_str(t, s->why);
         }
-        rc |= table_print(t, fp, f);
-        table_free(t);
+        rc |= emit(t, fp, f, only, 1);
     }
 
     if (c->best >= 0) {
@@ -215,8 +255,6 @@ static int write_tables(FILE *fp, const struct scale_result *r, const struct che
         if (f == OUT_TABLE)
             fprintf(fp, "\nbill of materials: %s in the field, %s chain\n",
                     r->cand[p->cand].pipe.name, r->chain_pipe[p->chain].name);
-        else
-            fputc('\n', fp);
         t = table_alloc(4);
         if (t == NULL)
             return -1;
@@ -231,12 +269,14 @@ static int write_tables(FILE *fp, const struct scale_result *r, const struct che
             else
                 snprintf(a, sizeof a, "%.3f", b->quantity);
             table_str(t, b->part);
-            table_str(t, a);
+            if (csv)
+                table_num(t, b->quantity);
+            else
+                table_str(t, a);
             table_str(t, b->unit);
             table_str(t, b->spec);
         }
-        rc |= table_print(t, fp, f);
-        table_free(t);
+        rc |= emit(t, fp, f, only, 2);
     }
     if (f == OUT_TABLE) {
         if (c->best >= 0)
@@ -257,13 +297,13 @@ int check_write(FILE *fp, const struct scale_result *r, const struct check_resul
                 enum drag_model m, enum out_format f)
 {
     if (f != OUT_JSON)
-        return write_tables(fp, r, c, m, f);
+        return write_tables(fp, r, c, m, f, f == OUT_CSV ? 0 : -1);
     write_json(fp, r, c, m);
     return 0;
 }
 
 /* The defaults of the command's options (copied into its context before parsing). */
-static const enum drag_model check_default = DRAG_SOFT_STRING;
+static const struct check_args check_default = {DRAG_SOFT_STRING, 0};
 
 /* Load, size, check, write; exit 1 when no pair passes. */
 static int run(const struct cmd_call *call)
@@ -278,7 +318,7 @@ static int run(const struct cmd_call *call)
     diag_clear(&d);
     job_opts_init(&jo);
     jo.full_design = 1;
-    jo.model = *(const enum drag_model *)call->ctx;
+    jo.model = ((const struct check_args *)call->ctx)->model;
     /* JSON stays SI, as for bendrig size; tables follow --units */
     jo.units = o->format == OUT_JSON ? UNITS_SI : o->units;
     cmd_pair_apply(call, &jo);
@@ -287,7 +327,12 @@ static int run(const struct cmd_call *call)
         job_free(&j);
         return cmd_fail(&d);
     }
-    rc = check_write(out.fp, j.size, j.check, jo.model, o->format);
+    prov_design(j.des);
+    if (o->format == OUT_CSV)
+        rc = write_tables(out.fp, j.size, j.check, jo.model, OUT_CSV,
+                          ((const struct check_args *)call->ctx)->table);
+    else
+        rc = check_write(out.fp, j.size, j.check, jo.model, o->format);
     npass = j.recommended; /* the chosen pair (--pair, else the best with the field string) */
     job_free(&j);
     status = cmd_out_finish(&out, rc, "", "cannot write the results", &d);
@@ -298,6 +343,7 @@ static int run(const struct cmd_call *call)
 
 static const struct option check_longopts[] = {
     {"model", required_argument, NULL, OPT_MODEL},
+    {"table", required_argument, NULL, OPT_TABLE},
     {NULL, 0, NULL, 0},
 };
 
@@ -308,6 +354,8 @@ const struct cmd_entry cmd_check_entry = {
     .help = "options:\n"
             "  --model chord|soft-string|discrete  drag model for the field forces\n"
             "                                      (default soft-string)\n"
+            "  --table checks|similarity|bill      with --format csv: which table (one per\n"
+            "                                      file; default checks)\n"
             "--units field prints lengths in ft (diameters and gaps in in), masses lbm,\n"
             "forces lbf, stiffness lbf/in; JSON is always SI\n"
             "exit status 0 when a pair with the field string (field.string) passes, or\n"
@@ -316,7 +364,7 @@ const struct cmd_entry cmd_check_entry = {
     .max_args = 1,
     .longopts = check_longopts,
     .opt = check_opt,
-    .ctx_size = sizeof(enum drag_model),
+    .ctx_size = sizeof(struct check_args),
     .ctx_default = &check_default,
     .common = CMD_COMMON_ALL | CMD_PAIR,
     .format = OUT_TABLE,

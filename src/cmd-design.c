@@ -92,6 +92,18 @@ static int w_size(FILE *fp, const struct job *j, enum unit_system u)
     return size_write(fp, j->size, j->des->name, j->opts.model, OUT_CSV, u);
 }
 
+/* size-equiv.csv: the equivalent lengths. */
+static int w_size_equiv(FILE *fp, const struct job *j, enum unit_system u)
+{
+    return size_write_csv(fp, j->size, SIZE_EQUIV, u);
+}
+
+/* size-chains.csv: the chain layouts. */
+static int w_size_chains(FILE *fp, const struct job *j, enum unit_system u)
+{
+    return size_write_csv(fp, j->size, SIZE_CHAINS, u);
+}
+
 /* drag.csv: the sizing model's forces per candidate. */
 static int w_drag(FILE *fp, const struct job *j, enum unit_system u)
 {
@@ -130,6 +142,8 @@ static int w_hkl(FILE *fp, const struct job *j, enum unit_system u)
 
 static const struct design_table tables[] = {
     {"size.csv", w_size},
+    {"size-equiv.csv", w_size_equiv},
+    {"size-chains.csv", w_size_chains},
     {"drag.csv", w_drag},
     {"check.txt", w_check},
     {"simulate.csv", w_sim},

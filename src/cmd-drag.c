@@ -17,6 +17,7 @@
 
 #include "angle.h"
 #include "cmd.h"
+#include "prov.h"
 #include "design.h"
 #include "drag.h"
 #include "job.h"
@@ -300,9 +301,10 @@ static int print_compare(FILE *fp, const struct design *des, const struct job_dr
     table_column(t, 1, "Force", NULL, 0);
     table_column(t, 2, "Chord", fu, 0);
     table_column(t, 3, "Soft-string", fu, 0);
-    table_column(t, 4, "vs chord", "%", 2);
+    /* CSV column names are unique: the table's repeated "vs chord" gets its model */
+    table_column(t, 4, f == OUT_CSV ? "Soft-string vs chord" : "vs chord", "%", 2);
     table_column(t, 5, "Discrete", fu, 0);
-    table_column(t, 6, "vs chord", "%", 2);
+    table_column(t, 6, f == OUT_CSV ? "Discrete vs chord" : "vs chord", "%", 2);
     for (i = 0; i < n; i++) {
         for (q = 0; q < 3; q++) {
             double v[3];
@@ -449,6 +451,7 @@ static int run(const struct cmd_call *call)
         job_free(&j);
         return cmd_fail(&d);
     }
+    prov_design(j.des);
     rc = print_all(out.fp, &j, &a, o.format, o.units);
     rc = cmd_out_finish(&out, rc, o.output ? o.output : "stdout", "write error", &d);
     job_free(&j);

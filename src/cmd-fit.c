@@ -17,6 +17,7 @@
 
 #include "chain.h"
 #include "cmd.h"
+#include "prov.h"
 #include "design.h"
 #include "simcfg.h"
 #include "fit.h"
@@ -124,11 +125,21 @@ static double param_disp(enum fit_kind k, double v, enum unit_system u)
 static const char *const param_columns[PARAM_NCOLS] = {"parameter", "unit", "estimate",
                                                        "std_error", "initial", "min", "max"};
 
+/* A parameter's number: in full for CSV, FIT_PRINT_DIGITS significant digits for people. */
+static void param_cell(struct table *t, enum out_format f, double v)
+{
+    char buf[64];
+
+    if (f == OUT_CSV)
+        table_num(t, v);
+    else
+        table_str(t, sig(buf, sizeof buf, v));
+}
+
 /* The parameter table (table and CSV). */
 static int print_params(FILE *fp, const struct fit_result *r, enum out_format f, enum unit_system u)
 {
     struct table *t = table_alloc((int)(PARAM_NCOLS + r->np));
-    char buf[64];
     size_t i, j;
     int rc;
 
@@ -145,12 +156,14 @@ static int print_params(FILE *fp, const struct fit_result *r, enum out_format f,
         const struct fit_param *p = &r->param[i];
         table_str(t, p->name);
         table_str(t, param_unit(p->kind, u));
-        table_str(t, sig(buf, sizeof buf, param_disp(p->kind, p->value, u)));
-        table_str(t,
-                  p->at_bound ? "at bound" : sig(buf, sizeof buf, param_disp(p->kind, p->se, u)));
-        table_str(t, sig(buf, sizeof buf, param_disp(p->kind, p->initial, u)));
-        table_str(t, sig(buf, sizeof buf, param_disp(p->kind, p->min, u)));
-        table_str(t, sig(buf, sizeof buf, param_disp(p->kind, p->max, u)));
+        param_cell(t, f, param_disp(p->kind, p->value, u));
+        if (p->at_bound)
+            table_str(t, "at bound");
+        else
+            param_cell(t, f, param_disp(p->kind, p->se, u));
+        param_cell(t, f, param_disp(p->kind, p->initial, u));
+        param_cell(t, f, param_disp(p->kind, p->min, u));
+        param_cell(t, f, param_disp(p->kind, p->max, u));
         for (j = 0; j < r->np; j++)
             table_num(t, r->corr[i * r->np + j]);
     }
@@ -294,6 +307,18 @@ static const struct option fit_longopts[] = {
     {NULL, 0, NULL, 0},
 };
 
+/* One rms-like CSV row: name, unit, estimate, then `empty` empty columns (one table). */
+static void csv_stat(FILE *fp, const char *name, const char *unit, double v, size_t empty)
+{
+    char buf[40];
+    size_t k;
+
+    fprintf(fp, "%s,%s,%s", name, unit, out_shortest(buf, sizeof buf, v));
+    for (k = 0; k < empty; k++)
+        fputc(',', fp);
+    fputc('\n', fp);
+}
+
 /* CSV output: the parameter table, then rms rows as parameters with an empty error. */
 static int print_csv(FILE *fp, const struct fit_result *r, const struct fit_static *s,
                      int static_ok, enum unit_system u)
@@ -305,14 +330,15 @@ static int print_csv(FILE *fp, const struct fit_result *r, const struct fit_stat
     } else {
         if (print_params(fp, r, OUT_CSV, u) < 0)
             return -1;
-        fprintf(fp, "rms,%s,%.9g\n", fu, units_display(r->rms, UNIT_FORCE, u));
+        csv_stat(fp, "rms", fu, units_display(r->rms, UNIT_FORCE, u), r->np + 4);
         if (r->ntop)
-            fprintf(fp, "rms_top,%s,%.9g\n", fu, units_display(r->rms_top, UNIT_FORCE, u));
+            csv_stat(fp, "rms_top", fu, units_display(r->rms_top, UNIT_FORCE, u), r->np + 4);
         if (r->nbottom)
-            fprintf(fp, "rms_bottom,%s,%.9g\n", fu, units_display(r->rms_bottom, UNIT_FORCE, u));
+            csv_stat(fp, "rms_bottom", fu, units_display(r->rms_bottom, UNIT_FORCE, u),
+                     r->np + 4);
     }
     if (static_ok)
-        fprintf(fp, "static_friction,,%.9g\n", s->mu);
+        csv_stat(fp, "static_friction", "", s->mu, r ? r->np + 4 : 0);
     return 0;
 }
 
@@ -337,6 +363,7 @@ static int run(const struct cmd_call *call)
     diag_clear(&d);
     if (job_load(&j, path, NULL, &d) < 0)
         goto fail;
+    prov_design(j.des);
     if (call->given & CMD_SEED) { /* --seed: the noise of --synthesize and the friction term */
         fc.seed = call->opts.seed;
         if (j.des->sim != NULL)

@@ -14,6 +14,7 @@
 
 #include "angle.h"
 #include "cmd.h"
+#include "prov.h"
 #include "design.h"
 #include "planar.h"
 #include "survey.h"
@@ -342,6 +343,7 @@ static int input_load(const char *path, struct flatten_args *a, struct flatten_i
             return -1;
         }
         in->s = in->des->survey;
+        prov_design(in->des);
         if (!isfinite(a->from))
             a->from = in->des->section_from;
         if (!isfinite(a->to))
@@ -350,6 +352,8 @@ static int input_load(const char *path, struct flatten_args *a, struct flatten_i
             a->method = in->des->flatten;
     } else if ((in->s = cmd_survey_load(path, a->md_unit, status)) == NULL) {
         return -1;
+    } else {
+        prov_survey(path);
     }
     if ((in->t = traj_compute(in->s, a->vs_azimuth, &d)) == NULL) {
         *status = cmd_fail(&d);

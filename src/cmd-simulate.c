@@ -17,6 +17,7 @@
 #include "cmd.h"
 #include "design.h"
 #include "simcfg.h"
+#include "prov.h"
 #include "compare.h"
 #include "job.h"
 #include "units.h"
@@ -113,12 +114,16 @@ static void write_csv(FILE *fp, const struct chain_result *r, int blocks, enum u
             fprintf(fp, ",x%zu [%s],v%zu [%s]", k + 1, lu, k + 1, vu);
     fputc('\n', fp);
     for (i = 0; i < r->n_out; i++) {
-        fprintf(fp, "%.6g,%.9g,%.9g", r->time[i], units_display(r->bpos[i], UNIT_LENGTH, u),
-                units_display(r->hkl[i], UNIT_FORCE, u));
+        char a[40], b[40], c[40];
+        fprintf(fp, "%s,%s,%s", out_shortest(a, sizeof a, r->time[i]),
+                out_shortest(b, sizeof b, units_display(r->bpos[i], UNIT_LENGTH, u)),
+                out_shortest(c, sizeof c, units_display(r->hkl[i], UNIT_FORCE, u)));
         if (blocks)
             for (k = 0; k < n; k++)
-                fprintf(fp, ",%.9g,%.9g", units_display(r->u[i * n + k], UNIT_LENGTH, u),
-                        units_display(r->v[i * n + k], UNIT_VELOCITY, u));
+                fprintf(fp, ",%s,%s",
+                        out_shortest(a, sizeof a, units_display(r->u[i * n + k], UNIT_LENGTH, u)),
+                        out_shortest(b, sizeof b,
+                                     units_display(r->v[i * n + k], UNIT_VELOCITY, u)));
         fputc('\n', fp);
     }
 }
@@ -228,6 +233,7 @@ static int run(const struct cmd_call *call)
     }
     if ((call->given & CMD_SEED) && j.des->sim != NULL) /* instead of friction.stochastic.seed */
         j.des->sim->run.friction.seed = call->opts.seed;
+    prov_design(j.des);
     if (job_chain(&j, so.field, so.joint, &c, &d) < 0) {
         if (d.file[0] == '\0')
             snprintf(d.file, sizeof d.file, "%s", call->args[0]);
@@ -238,6 +244,8 @@ static int run(const struct cmd_call *call)
         c->stepper = (enum chain_stepper)so.stepper;
     c->store_blocks = so.blocks && fmt != OUT_JSON;
     c->budget = call->opts.budget;
+    if (c->friction.stoch_amplitude > 0)
+        prov_seed(c->friction.seed);
     if (chain_validate(c, &d) < 0) {
         snprintf(d.file, sizeof d.file, "%s", call->args[0]);
         rc = cmd_fail(&d);

@@ -18,27 +18,39 @@
 #include "drag.h"
 #include "job.h"
 #include "out.h"
+#include "prov.h"
 #include "scale.h"
 #include "units.h"
 
 extern const struct cmd_entry cmd_size_entry;
 
-enum { OPT_MODEL = CMD_OPT_BASE, OPT_SOLVE };
+enum { OPT_MODEL = CMD_OPT_BASE, OPT_SOLVE, OPT_TABLE };
 
 /* The command's options. */
 struct size_args {
     enum drag_model model;
-    int solve; /* --solve: the inverse sizing instead of the tables */
+    int solve;             /* --solve: the inverse sizing instead of the tables */
+    enum size_table table; /* --table: which table CSV prints (one per file) */
 };
 
-/* Handle --model and --solve (ctx: struct size_args). */
+/* Handle --model, --solve and --table (ctx: struct size_args). */
 static int size_opt(int key, const char *arg, void *ctx)
 {
     struct size_args *a = ctx;
+    int i;
 
     if (key == OPT_SOLVE)
         a->solve = 1;
-    return key == OPT_MODEL ? cmd_model_arg(&cmd_size_entry, arg, &a->model) : 0;
+    if (key == OPT_MODEL)
+        return cmd_model_arg(&cmd_size_entry, arg, &a->model);
+    if (key != OPT_TABLE)
+        return 0;
+    if ((i = out_name_index(size_table_names, arg)) >= 0) {
+        a->table = (enum size_table)i;
+        return 0;
+    }
+    cmd_usage_error(&cmd_size_entry, "--table must be candidates, equiv or chains, got '%s'", arg);
+    return -1;
 }
 
 /* Write a chain layout as a JSON object. */
@@ -196,28 +208,14 @@ static void num(struct table *t, double si, enum unit_kind k, enum unit_system u
     table_num(t, k == UNIT_NONE ? si : units_display(si, k, u));
 }
 
-/* The tables: field and lab per candidate, equivalent lengths, chain layouts. */
-static int write_tables(FILE *fp, const struct scale_result *r, const char *name, enum drag_model m,
-                        enum out_format f, enum unit_system u)
+/* The first table: field and lab side per candidate. */
+static int tab_candidates(FILE *fp, const struct scale_result *r, enum out_format f,
+                          enum unit_system u)
 {
-    struct table *t;
-    size_t i, k;
-    char a[64], b[64], c[64], dd[64];
-    int rc = 0;
+    struct table *t = table_alloc(12);
+    size_t i;
+    int rc;
 
-    if (f == OUT_TABLE) {
-        fprintf(fp, "%s%smodel %s: factor %.4g = section %s / lab bent pipe %s\n",
-                name && name[0] ? name : "", name && name[0] ? ", " : "", drag_model_name(m),
-                r->factor, units_format(a, sizeof a, r->section_length, UNIT_LENGTH, u, 1),
-                units_format(b, sizeof b, r->lab_length, UNIT_LENGTH, u, 2));
-        fprintf(fp, "lab trip %s at %s; tightest lab radius %s at lab MD %s\n\n",
-                units_format(a, sizeof a, r->trip_distance, UNIT_LENGTH, u, 4),
-                units_format(b, sizeof b, r->trip_velocity, UNIT_VELOCITY, u, 5),
-                units_format(c, sizeof c, r->lab_radius, UNIT_LENGTH, u, 3),
-                units_format(dd, sizeof dd, r->radius_md, UNIT_LENGTH, u, 3));
-    }
-
-    t = table_alloc(12);
     if (t == NULL)
         return -1;
     col(t, 0, "pipe", UNIT_NONE, u, 0);
@@ -247,14 +245,18 @@ static int write_tables(FILE *fp, const struct scale_result *r, const char *name
         num(t, cd->lab.stiffness, UNIT_STIFFNESS, u);
         num(t, cd->lab.weight, UNIT_MASS, u);
     }
-    rc |= table_print(t, fp, f);
+    rc = table_print(t, fp, f);
     table_free(t);
+    return rc;
+}
 
-    if (f == OUT_TABLE)
-        fputs("\nequivalent lengths (chain pipe weighing as much as the lab weight)\n", fp);
-    else
-        fputc('\n', fp);
-    t = table_alloc((int)r->nchain + 1);
+/* The second table: the equivalent length of every chain pipe per candidate. */
+static int tab_equiv(FILE *fp, const struct scale_result *r, enum out_format f, enum unit_system u)
+{
+    struct table *t = table_alloc((int)r->nchain + 1);
+    size_t i, k;
+    int rc;
+
     if (t == NULL)
         return -1;
     col(t, 0, "field pipe", UNIT_NONE, u, 0);
@@ -265,15 +267,18 @@ static int write_tables(FILE *fp, const struct scale_result *r, const char *name
         for (k = 0; k < r->nchain; k++)
             num(t, r->cand[i].lab.chain_lengths[k], UNIT_LENGTH, u);
     }
-    rc |= table_print(t, fp, f);
+    rc = table_print(t, fp, f);
     table_free(t);
+    return rc;
+}
 
-    if (f == OUT_TABLE)
-        fputs("\nchain layouts: (a) weight, (b) inside after the trip, (c) blocks pass the bend\n",
-              fp);
-    else
-        fputc('\n', fp);
-    t = table_alloc(12);
+/* The third table: the chain layout of every (field pipe, chain pipe) pair. */
+static int tab_chains(FILE *fp, const struct scale_result *r, enum out_format f, enum unit_system u)
+{
+    struct table *t = table_alloc(12);
+    size_t i, k;
+    int rc;
+
     if (t == NULL)
         return -1;
     col(t, 0, "field pipe", UNIT_NONE, u, 0);
@@ -304,16 +309,57 @@ static int write_tables(FILE *fp, const struct scale_result *r, const char *name
             table_str(t, ch->inside_after_trip ? "yes" : "no");
             table_str(t, ch->passes_bend ? "yes" : "no");
         }
-    rc |= table_print(t, fp, f);
+    rc = table_print(t, fp, f);
     table_free(t);
     return rc;
+}
+
+/* The three tables for people, with their headings. */
+static int write_tables(FILE *fp, const struct scale_result *r, const char *name, enum drag_model m,
+                        enum unit_system u)
+{
+    char a[64], b[64], c[64], dd[64];
+    int rc = 0;
+
+    fprintf(fp, "%s%smodel %s: factor %.4g = section %s / lab bent pipe %s\n",
+            name && name[0] ? name : "", name && name[0] ? ", " : "", drag_model_name(m),
+            r->factor, units_format(a, sizeof a, r->section_length, UNIT_LENGTH, u, 1),
+            units_format(b, sizeof b, r->lab_length, UNIT_LENGTH, u, 2));
+    fprintf(fp, "lab trip %s at %s; tightest lab radius %s at lab MD %s\n\n",
+            units_format(a, sizeof a, r->trip_distance, UNIT_LENGTH, u, 4),
+            units_format(b, sizeof b, r->trip_velocity, UNIT_VELOCITY, u, 5),
+            units_format(c, sizeof c, r->lab_radius, UNIT_LENGTH, u, 3),
+            units_format(dd, sizeof dd, r->radius_md, UNIT_LENGTH, u, 3));
+    rc |= tab_candidates(fp, r, OUT_TABLE, u);
+    fputs("\nequivalent lengths (chain pipe weighing as much as the lab weight)\n", fp);
+    rc |= tab_equiv(fp, r, OUT_TABLE, u);
+    fputs("\nchain layouts: (a) weight, (b) inside after the trip, (c) blocks pass the bend\n", fp);
+    rc |= tab_chains(fp, r, OUT_TABLE, u);
+    return rc;
+}
+
+const char *const size_table_names[] = {"candidates", "equiv", "chains", NULL};
+
+int size_write_csv(FILE *fp, const struct scale_result *r, enum size_table which,
+                   enum unit_system u)
+{
+    switch (which) {
+    case SIZE_EQUIV:
+        return tab_equiv(fp, r, OUT_CSV, u);
+    case SIZE_CHAINS:
+        return tab_chains(fp, r, OUT_CSV, u);
+    default:
+        return tab_candidates(fp, r, OUT_CSV, u);
+    }
 }
 
 int size_write(FILE *fp, const struct scale_result *r, const char *name, enum drag_model m,
                enum out_format f, enum unit_system u)
 {
-    if (f != OUT_JSON)
-        return write_tables(fp, r, name, m, f, u);
+    if (f == OUT_TABLE)
+        return write_tables(fp, r, name, m, u);
+    if (f == OUT_CSV)
+        return size_write_csv(fp, r, SIZE_CANDIDATES, u);
     write_json(fp, r, m);
     return 0;
 }
@@ -473,7 +519,7 @@ static int size_solve_write(FILE *fp, const struct scale_result *r, const struct
 }
 
 /* The defaults of the command's options (copied into its context before parsing). */
-static const struct size_args size_default = {DRAG_SOFT_STRING, 0};
+static const struct size_args size_default = {DRAG_SOFT_STRING, 0, SIZE_CANDIDATES};
 
 /* Load the design, size it, write the result. */
 static int run(const struct cmd_call *c)
@@ -498,8 +544,11 @@ static int run(const struct cmd_call *c)
         job_free(&j);
         return cmd_fail(&d);
     }
+    prov_design(j.des);
     if (a->solve)
         rc = size_solve_write(out.fp, j.size, &s, j.des->name, jo.model, o->format, o->units);
+    else if (o->format == OUT_CSV)
+        rc = size_write_csv(out.fp, j.size, a->table, o->units);
     else
         rc = size_write(out.fp, j.size, j.des->name, jo.model, o->format, o->units);
     scale_solve_free(&s);
@@ -510,6 +559,7 @@ static int run(const struct cmd_call *c)
 static const struct option size_longopts[] = {
     {"model", required_argument, NULL, OPT_MODEL},
     {"solve", no_argument, NULL, OPT_SOLVE},
+    {"table", required_argument, NULL, OPT_TABLE},
     {NULL, 0, NULL, 0},
 };
 
@@ -523,7 +573,9 @@ const struct cmd_entry cmd_size_entry = {
             "                                      spreadsheet)\n"
             "  --solve              the inverse: the chain pipe the field pipe (field.string)\n"
             "                       needs (least kg/m, largest block OD) and every catalog\n"
-            "                       pipe that meets it, nearest first\n",
+            "                       pipe that meets it, nearest first\n"
+            "  --table candidates|equiv|chains     with --format csv: which table (one per\n"
+            "                                      file; default candidates)\n",
     .min_args = 1,
     .max_args = 1,
     .longopts = size_longopts,

@@ -10,6 +10,7 @@
 
 #include "angle.h"
 #include "cmd.h"
+#include "prov.h"
 #include "survey.h"
 #include "trajectory.h"
 #include "units.h"
@@ -89,6 +90,7 @@ static int run(const struct cmd_call *call)
     s = cmd_survey_load_opts(call->args[0], &a.so, &status);
     if (s == NULL)
         return status;
+    prov_survey(call->args[0]);
     diag_clear(&d);
     t = traj_compute(s, a.vs_azimuth, &d);
     if (t == NULL) {

@@ -20,6 +20,7 @@
 #include "job.h"
 #include "out.h"
 #include "units.h"
+#include "prov.h"
 #include "verify.h"
 
 extern const struct cmd_entry cmd_verify_entry;
@@ -231,6 +232,7 @@ static int run(const struct cmd_call *call)
         rc = cmd_fail(&d);
         goto done;
     }
+    prov_design(j.des);
     if (j.verify_failed) {
         rc = cmd_fail(&j.verify_diag);
         goto done;

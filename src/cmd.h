@@ -221,6 +221,13 @@ int size_write(FILE *fp, const struct scale_result *r, const char *name, enum dr
                enum out_format f, enum unit_system u);
 /* The inverse sizing s of r (cmd-size.c, size --solve): headline and pipes. */
 struct scale_solve;
+/* The sizing's CSV tables, one per file (size.csv, size-equiv.csv, size-chains.csv). */
+enum size_table { SIZE_CANDIDATES, SIZE_EQUIV, SIZE_CHAINS };
+/* Their names for `size --table` (enum size_table order, NULL-terminated). */
+extern const char *const size_table_names[];
+/* One of the sizing's tables as CSV (cmd-size.c). */
+int size_write_csv(FILE *fp, const struct scale_result *r, enum size_table which,
+                   enum unit_system u);
 /* The checks, similarity and bill of materials (cmd-check.c); units are c's. */
 int check_write(FILE *fp, const struct scale_result *r, const struct check_result *c,
                 enum drag_model m, enum out_format f);

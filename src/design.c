@@ -1009,6 +1009,12 @@ void design_set_overrides(const char *const *sets, size_t n)
     noverrides = n;
 }
 
+const char *const *design_overrides(size_t *n)
+{
+    *n = noverrides;
+    return overrides;
+}
+
 /* Load path and apply the process's overrides to it; 0 or -1 with d set. */
 static int load_with_overrides(struct yamldoc *y, const char *path, struct diag *d)
 {

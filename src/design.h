@@ -179,6 +179,8 @@ struct design *design_load(const char *path, struct diag *d);
  * the option.  The strings are the caller's and must outlive the loads.
  */
 void design_set_overrides(const char *const *sets, size_t n);
+/* The overrides set so far (n of them; for the results' provenance). */
+const char *const *design_overrides(size_t *n);
 
 /*
  * As design_load() from len bytes of buf; name is the file name used in

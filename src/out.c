@@ -1,6 +1,8 @@
 /* Result writers: atomic output files, aligned tables, CSV and JSON. */
 #include "out.h"
 
+#include "config.h"
+
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
@@ -9,6 +11,11 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include "sha256.h"
+
+/* From this magnitude on, table cells for people are in exponent form (1.300e+304). */
+#define OUT_EXP_FROM 1e15
 
 /* Most symbolic links followed when resolving an output path (as the kernel's 40). */
 #define OUT_MAX_LINKS 40
@@ -230,8 +237,87 @@ void json_obj_begin(struct json *j)
     json_open(j, '{');
 }
 
+/* ---- provenance ---- */
+
+static struct out_prov prov_now;
+static int prov_set;
+
+void out_provenance_set(const struct out_prov *p)
+{
+    prov_set = p != NULL;
+    if (p != NULL)
+        prov_now = *p;
+    else
+        memset(&prov_now, 0, sizeof prov_now);
+}
+
+void out_provenance_get(struct out_prov *p)
+{
+    *p = prov_now;
+}
+
+void out_prov_file(struct out_prov_file *f, const char *path)
+{
+    memset(f, 0, sizeof *f);
+    if (path == NULL || path[0] == '\0')
+        return;
+    snprintf(f->path, sizeof f->path, "%s", path);
+    if (strcmp(path, "-") != 0)
+        sha256_file(path, f->sha256);
+}
+
+/* "key": {"path", "sha256"}, or null when f names no file. */
+static void json_prov_file(struct json *j, const char *key, const struct out_prov_file *f)
+{
+    json_key(j, key);
+    if (f->path[0] == '\0') {
+        json_null(j);
+        return;
+    }
+    json_obj_begin(j);
+    json_kv_str(j, "path", f->path);
+    json_key(j, "sha256");
+    if (f->sha256[0])
+        json_str(j, f->sha256);
+    else
+        json_null(j);
+    json_obj_end(j);
+}
+
+/* The "provenance" object of out_provenance_set, at the end of a top-level object. */
+static void json_provenance(struct json *j)
+{
+    const struct out_prov *p = &prov_now;
+    size_t i;
+
+    json_key(j, "provenance");
+    json_obj_begin(j);
+    json_kv_str(j, "bendrig", PACKAGE_VERSION);
+    json_prov_file(j, "design", &p->design);
+    json_prov_file(j, "survey", &p->survey);
+    json_prov_file(j, "catalog", &p->catalog);
+    json_key(j, "scaling");
+    if (p->scaling[0])
+        json_str(j, p->scaling);
+    else
+        json_null(j);
+    json_key(j, "seed");
+    if (p->seeded)
+        json_int(j, (long)p->seed);
+    else
+        json_null(j);
+    json_key(j, "overrides");
+    json_arr_begin(j);
+    for (i = 0; i < p->noverrides; i++)
+        json_str(j, p->overrides[i]);
+    json_arr_end(j);
+    json_obj_end(j);
+}
+
 void json_obj_end(struct json *j)
 {
+    if (j->depth == 1 && prov_set)
+        json_provenance(j);
     json_close(j, '}');
 }
 
@@ -279,8 +365,10 @@ void json_num(struct json *j, double v)
         fputs("null", j->fp);
     else if (v == 0)
         fputs("0", j->fp);
-    else
-        fprintf(j->fp, "%.10g", v);
+    else {
+        char buf[40];
+        fputs(out_shortest(buf, sizeof buf, v), j->fp);
+    }
 }
 
 void json_int(struct json *j, long v)
@@ -350,7 +438,8 @@ struct table {
     char *text;   /* the cells' text, back to back */
     size_t len, textcap;
     size_t *off;  /* offset of each cell in text, row-major */
-    size_t ncell, cap;
+    double *val;  /* each cell's number (NaN for a text cell), for CSV's full precision */
+    size_t ncell, cap, valcap;
     int failed;   /* a cell could not be added: printing it would misalign */
 };
 
@@ -375,6 +464,7 @@ void table_free(struct table *t)
         return;
     free(t->text);
     free(t->off);
+    free(t->val);
     free(t->cols);
     free(t);
 }
@@ -412,12 +502,14 @@ static int table_cell(struct table *t, const char *s, size_t n)
     struct table_col *c = &t->cols[t->ncell % (size_t)t->ncol];
 
     if (grow((void **)&t->off, &t->cap, t->ncell + 1, sizeof *t->off) != 0 ||
+        grow((void **)&t->val, &t->valcap, t->ncell + 1, sizeof *t->val) != 0 ||
         grow((void **)&t->text, &t->textcap, t->len + n + 1, 1) != 0) {
         t->failed = 1;
         return -1;
     }
     memcpy(t->text + t->len, s, n);
     t->text[t->len + n] = '\0';
+    t->val[t->ncell] = NAN;
     t->off[t->ncell++] = t->len;
     t->len += n + 1;
     if (n > c->width)
@@ -436,17 +528,56 @@ int table_num(struct table *t, double v)
 {
     char buf[64];
     int prec = t->cols[t->ncell % (size_t)t->ncol].prec;
-    int n;
+    int n, rc;
 
     if (!isfinite(v))
         return table_cell(t, "", 0);
-    n = snprintf(buf, sizeof buf, "%.*f", prec, v);
+    if (fabs(v) >= OUT_EXP_FROM)
+        n = snprintf(buf, sizeof buf, "%.*e", prec > 3 ? prec : 3, v);
+    else
+        n = snprintf(buf, sizeof buf, "%.*f", prec, v);
     if (n < 0 || n >= (int)sizeof buf)
         n = (int)strlen(buf);
     /* "-0.00" prints as "0.00". */
     if (buf[0] == '-' && strspn(buf + 1, "0.") == (size_t)(n - 1))
-        return table_cell(t, buf + 1, (size_t)(n - 1));
-    return table_cell(t, buf, (size_t)n);
+        rc = table_cell(t, buf + 1, (size_t)(n - 1));
+    else
+        rc = table_cell(t, buf, (size_t)n);
+    if (rc == 0)
+        t->val[t->ncell - 1] = v;
+    return rc;
+}
+
+const char *out_shortest(char *buf, size_t n, double v)
+{
+    int p, e, lo, hi;
+
+    if (!isfinite(v)) {
+        snprintf(buf, n, "%s", "");
+        return buf;
+    }
+    if (v == 0) {
+        snprintf(buf, n, "0"); /* -0 too */
+        return buf;
+    }
+    /* the fewest significant digits that read back as v (bisection: more digits never hurt) */
+    lo = 1;
+    hi = 17;
+    while (lo < hi) {
+        p = (lo + hi) / 2;
+        snprintf(buf, n, "%.*e", p - 1, v);
+        if (strtod(buf, NULL) == v)
+            hi = p;
+        else
+            lo = p + 1;
+    }
+    p = lo;
+    snprintf(buf, n, "%.*e", p - 1, v);
+    e = atoi(strchr(buf, 'e') + 1);
+    /* positional form between 1e-5 and 1e15 (740.5, 0.003, 10), exponent form outside */
+    if (e >= -5 && e < 15)
+        snprintf(buf, n, "%.*f", p - 1 - e > 0 ? p - 1 - e : 0, v);
+    return buf;
 }
 
 /* Header text of column i: "name [unit]" or "name". */
@@ -504,9 +635,14 @@ int table_print(const struct table *t, FILE *fp, enum out_format f)
         fputc('\n', fp);
         for (r = 0; r < nrow; r++) {
             for (i = 0; i < t->ncol; i++) {
+                size_t c = r * (size_t)t->ncol + (size_t)i;
+                char num[40];
                 if (i)
                     fputc(',', fp);
-                csv_field(fp, t->text + t->off[r * (size_t)t->ncol + (size_t)i]);
+                if (!isnan(t->val[c]))
+                    fputs(out_shortest(num, sizeof num, t->val[c]), fp);
+                else
+                    csv_field(fp, t->text + t->off[c]);
             }
             fputc('\n', fp);
         }
@@ -528,6 +664,16 @@ int table_print(const struct table *t, FILE *fp, enum out_format f)
     }
     free(w);
     return ferror(fp) ? -1 : 0;
+}
+
+int out_name_index(const char *const *names, const char *s)
+{
+    int i;
+
+    for (i = 0; names[i] != NULL; i++)
+        if (strcmp(names[i], s) == 0)
+            return i;
+    return -1;
 }
 
 int out_format_parse(const char *s, enum out_format *f)

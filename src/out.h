@@ -77,6 +77,33 @@ void json_int(struct json *j, long v);
 void json_str(struct json *j, const char *s);
 void json_bool(struct json *j, int v);
 void json_null(struct json *j);
+/*
+ * Where a result comes from.  Once set (out_provenance_set), every JSON
+ * result written after it carries it as a "provenance" object, the last key
+ * of its top-level object: {"bendrig": version, "design": {"path",
+ * "sha256"} or null, "survey": ..., "catalog": ..., "scaling": law or null,
+ * "seed": N or null, "overrides": ["KEY=VALUE", ...]}.  An empty path is null; a sha256 that could not be
+ * computed (a design read from '-') is null.
+ */
+struct out_prov_file {
+    char path[4096];
+    char sha256[65];
+};
+struct out_prov {
+    struct out_prov_file design, survey, catalog;
+    char scaling[32]; /* "" = none */
+    int seeded;       /* 1 when seed was used */
+    unsigned long seed;
+    const char *const *overrides; /* the --set KEY=VALUE applied to the design (not copied) */
+    size_t noverrides;
+};
+/* Use p (copied) for the JSON results from now on; NULL: none. */
+void out_provenance_set(const struct out_prov *p);
+/* The provenance set so far (a zeroed struct when none); to amend and set again. */
+void out_provenance_get(struct out_prov *p);
+/* Fill f with path and its SHA-256 (empty when it cannot be read or path is "-"). */
+void out_prov_file(struct out_prov_file *f, const char *path);
+
 /* Shorthands for "key": value. */
 void json_kv_num(struct json *j, const char *key, double v);
 void json_kv_str(struct json *j, const char *key, const char *s);
@@ -86,6 +113,8 @@ void json_kv_bool(struct json *j, const char *key, int v);
 /*
  * A table built row by row, printed aligned (OUT_TABLE) or as CSV with a
  * header row (OUT_CSV).  Column headers are "name [unit]".  Cells are copied.
+ * A table_num cell prints with the column's digits in a table (exponent form
+ * from 1e15 on) and in full (out_shortest) in CSV.
  */
 struct table;
 /* New table with ncol columns; returns NULL when out of memory.  Caller frees. */
@@ -98,6 +127,16 @@ int table_num(struct table *t, double v);
 int table_str(struct table *t, const char *s);
 /* Print the table; returns 0, or -1 on a write error or when a cell could not be added. */
 int table_print(const struct table *t, FILE *fp, enum out_format f);
+
+/*
+ * v in the shortest form that reads back as the same double (%.17g at
+ * most; "" for NaN or inf, 0 for -0) into buf (n >= 32); returns buf.
+ * CSV cells and JSON numbers are written this way, so no digit is lost.
+ */
+const char *out_shortest(char *buf, size_t n, double v);
+
+/* The index of s in the NULL-terminated names (a --table choice), or -1. */
+int out_name_index(const char *const *names, const char *s);
 
 /* Parse "table", "csv" or "json"; returns 0 or -1. */
 int out_format_parse(const char *s, enum out_format *f);

@@ -8,8 +8,10 @@ set -e
 "$BENDRIG" design sim/c47-lab.yaml --model chord -o "$TMP/D" >"$TMP/summary"
 grep -q 'recommended: 2-3/8 DP 4.85 field pipe, 3-1/2 DP 9.50 chain' "$TMP/summary"
 grep -q 'counterweight 141.4 kg, lab stiffness 4149 N/m, forces 1980 / 1385 N' "$TMP/summary"
-grep -q '^2-3/8 DP 4.85,92537,132296,-66313,4821,277120,1385,1980,-993,141,4149,72.18$' \
-    "$TMP/D/size.csv"
+# size.csv has every digit: round it as the table does
+awk -F, -v OFS=, '$1 == "2-3/8 DP 4.85" { for (i = 2; i < 12; i++) $i = sprintf("%.0f", $i);
+    $12 = sprintf("%.2f", $12); print }' "$TMP/D/size.csv" |
+    grep -q '^2-3/8 DP 4.85,92537,132296,-66313,4821,277120,1385,1980,-993,141,4149,72.18$'
 grep -q '2-3/8 DP 4.85   3-1/2 DP 9.50  counterweight    PASS .*lower / g 141.4 kg' "$TMP/D/check.txt"
 grep -q '2-3/8 DP 4.85   3-1/2 DP 9.50        springs    PASS  1.245e+04 N/m' "$TMP/D/check.txt"
 if command -v pdftotext >/dev/null 2>&1; then

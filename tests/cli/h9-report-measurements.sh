@@ -27,8 +27,9 @@ for load in top bottom; do
 done
 # The fitted friction factor and damping as `bendrig fit` prints them.
 "$BENDRIG" fit $D --format csv >"$TMP/fit.csv"
-mu=$(grep '^friction,' "$TMP/fit.csv" | cut -d, -f3)
-dmp=$(grep '^damping,' "$TMP/fit.csv" | cut -d, -f3)
+# (the CSV has every digit; the report 6 significant ones)
+mu=$(printf '%.6g' "$(grep '^friction,' "$TMP/fit.csv" | cut -d, -f3)")
+dmp=$(printf '%.6g' "$(grep '^damping,' "$TMP/fit.csv" | cut -d, -f3)")
 grep -Eq "^ *friction +$mu " "$TMP/a.txt"
 grep -Eq "^ *damping \[N\*s/m\] +$dmp " "$TMP/a.txt"
 # A full design with a simulation and a log: the section follows the simulation.

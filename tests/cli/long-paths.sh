@@ -15,8 +15,8 @@ cp fit/small.yaml fit/small-log.csv "$long/"
 "$BENDRIG" fit fit/small.yaml --format json >"$TMP/short.json" 2>&1 || fail "short fit: $(cat "$TMP/short.json")"
 "$BENDRIG" fit "$long/small.yaml" --format json >"$TMP/long.json" 2>"$TMP/err" || fail "long fit: $(cat "$TMP/err")"
 # Same parameters; only the file names differ.
-sed 's#"\(file\|design\)":"[^"]*"##g' "$TMP/short.json" >"$TMP/a"
-sed 's#"\(file\|design\)":"[^"]*"##g' "$TMP/long.json" >"$TMP/b"
+sed 's#"\(file\|design\|path\)":"[^"]*"##g' "$TMP/short.json" >"$TMP/a"
+sed 's#"\(file\|design\|path\)":"[^"]*"##g' "$TMP/long.json" >"$TMP/b"
 cmp -s "$TMP/a" "$TMP/b" || fail "the long path fitted something else"
 grep -q "$long/small-log.csv" "$TMP/long.json" || fail "log file name cut: $(cat "$TMP/long.json")"
 

@@ -96,12 +96,13 @@ check() { # what, readme value, computed value, tolerance
     fi
 }
 set -- $(awk 'NR <= 5 { print $1 }' "$TMP/table")
-check "chord upper force" "${1:-}" "$chord" 0
+# (the CSV has every digit, the README whole newtons)
+check "chord upper force" "${1:-}" "$chord" 0.5
 check "capstan-only upper force (independent RK4)" "${2:-}" "$capstan" 1
-check "upper force with kinks below (drag --plane)" "${3:-}" "$soft2d" 0
+check "upper force with kinks below (drag --plane)" "${3:-}" "$soft2d" 0.5
 check "independent RK4 with kinks below vs drag --plane" "$kinks" "$soft2d" 1
-check "soft-string 3D upper force" "${4:-}" "$soft3d" 0
-check "discrete upper force" "${5:-}" "$discrete" 0
+check "soft-string 3D upper force" "${4:-}" "$soft3d" 0.5
+check "discrete upper force" "${5:-}" "$discrete" 0.5
 awk -v c="$chord" 'NR >= 2 && NR <= 5 { printf "%s %.1f\n", $2, 100 * ($1 / c - 1) }' "$TMP/table" |
     while read -r shown computed; do
         check "percentage vs spreadsheet" "$shown" "$computed" 0.05 || exit 1

@@ -17,10 +17,11 @@ grep -aq '/Outlines' "$TMP/a.pdf"
 pdftotext -layout "$TMP/a.pdf" "$TMP/a.txt"
 grep -q 'Scale factor (field / lab length) *66.8' "$TMP/a.txt"
 # Counterweight [kg] and K lab [N/m] of every candidate from `bendrig size` (columns 10, 11).
-"$BENDRIG" size $D --format csv | awk "NR > 1 && /^$/ { exit } NR > 1" >"$TMP/size.csv"
+"$BENDRIG" size $D --format csv | tail -n +2 >"$TMP/size.csv"
 test "$(wc -l <"$TMP/size.csv")" -eq 5
 while IFS=, read -r pipe f1 f2 f3 w k l1 l2 l3 cw klab lw; do
     grep -qF "$pipe" "$TMP/a.txt"
+    cw=$(printf '%.0f' "$cw") klab=$(printf '%.0f' "$klab") # the CSV has every digit
     grep -Eq "(^|[^0-9.])$cw([^0-9.]|$)" "$TMP/a.txt" || { echo "counterweight $cw of $pipe missing"; exit 1; }
     grep -Eq "(^|[^0-9.])$klab([^0-9.]|$)" "$TMP/a.txt" || { echo "stiffness $klab of $pipe missing"; exit 1; }
 done <"$TMP/size.csv"

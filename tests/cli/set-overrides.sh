@@ -13,9 +13,12 @@ same() { # description, sed script for the file, command, --set args...
     cmp -s "$D" "$TMP/edited.yaml" && { echo "$what: the sed script changed nothing"; exit 1; }
     "$BENDRIG" $cmd "$TMP/edited.yaml" --format json >"$TMP/want.json" || true
     "$BENDRIG" $cmd "$D" "$@" --format json >"$TMP/got.json" || true
-    # The outputs name the design file they read; compare the rest.
-    sed "s#$TMP/edited.yaml#DESIGN#g; s#$D#DESIGN#g" "$TMP/want.json" >"$TMP/want"
-    sed "s#$TMP/edited.yaml#DESIGN#g; s#$D#DESIGN#g" "$TMP/got.json" >"$TMP/got"
+    # The outputs name the design file they read and its provenance (the
+    # file's hash, the overrides); compare the rest.
+    sed "s#$TMP/edited.yaml#DESIGN#g; s#$D#DESIGN#g; s#,\"provenance\":.*}#}#" "$TMP/want.json" >"$TMP/want"
+    sed "s#$TMP/edited.yaml#DESIGN#g; s#$D#DESIGN#g; s#,\"provenance\":.*}#}#" "$TMP/got.json" >"$TMP/got"
+    grep -qF "\"overrides\":[\"${1#--set=}\"" "$TMP/got.json" || grep -qF "\"overrides\":[\"$2\"" "$TMP/got.json" ||
+        { echo "$what: the provenance does not list the override"; exit 1; }
     if ! cmp -s "$TMP/want" "$TMP/got" || ! test -s "$TMP/got"; then
         echo "$what: --set $* differs from the edited file"; diff "$TMP/want" "$TMP/got" | head -5; exit 1
     fi

@@ -10,9 +10,9 @@ sed "s#c47-buildup-survey.csv#$srcdir/designs/c47-buildup-survey.csv#" \
 printf 'simulation:\n  friction: { law: resisting }\n' >>"$TMP/d.yaml"
 "$BENDRIG" simulate "$TMP/d.yaml" --format json >"$TMP/th.json"
 grep -q '"travel":0.449101796' "$TMP/th.json" || fail "thesis travel: $(cat "$TMP/th.json")"
-"$BENDRIG" simulate "$TMP/d.yaml" | tail -1 | grep -q '^303.5,0.449101796,' || fail "thesis end"
+"$BENDRIG" simulate "$TMP/d.yaml" | tail -1 | grep -q '^303.5,0.449101796[0-9]*,' || fail "thesis end"
 "$BENDRIG" simulate "$TMP/d.yaml" --set lab.scaling=froude | tail -1 |
-    grep -q '^37.1339,0.449101796,' || fail "froude end"
+    grep -q '^37.1338[0-9]*,0.449101796[0-9]*,' || fail "froude end"
 # six simulated masses: the counterweight and the recommended chain's 5 blocks
 grep -q '"displacement":\[[^],]*\(,[^],]*\)\{5\}\]' "$TMP/th.json" || fail "not the rig"
 sed 's/^  friction: { law: resisting }$/  chain: field/' "$TMP/d.yaml" >"$TMP/f.yaml"

@@ -10,4 +10,5 @@ test "$n" -eq 5
 s=$(sed 's/.*"hkl_static":\([^,]*\),.*/\1/' "$TMP/lab.json")
 awk -v s="$s" 'BEGIN { exit !(s > 1430 && s < 2270) }'
 # the block travels 0.5 * 0.0005 * 3^2 + 0.0015 * 17 = 27.75 mm
-grep -q '"travel":0.02775,' "$TMP/lab.json"
+t=$(sed 's/.*"travel":\([^,]*\),.*/\1/' "$TMP/lab.json")
+awk -v t="$t" 'BEGIN { exit !(t > 0.0277499 && t < 0.0277501) }'

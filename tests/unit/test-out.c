@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include "out.h"
+#include "sha256.h"
 #include "testlib.h"
 
 /* Read a whole small file into buf; returns its length or -1. */
@@ -105,6 +106,56 @@ static void test_out_set(const char *tmp)
         test_ok(0, "clean up");
 }
 
+/* out_shortest: the fewest digits that read back (values checked by hand against Python's repr). */
+static void test_shortest(void)
+{
+    static const struct {
+        double v;
+        const char *want;
+    } cases[] = {
+        {0.1, "0.1"}, {10, "10"}, {740.5, "740.5"}, {-0.0, "0"}, {1.0 / 3, "0.3333333333333333"},
+        {1e-7, "1e-07"}, {1.3e304, "1.3e+304"}, {123456789012345678.0, "1.2345678901234568e+17"},
+        {0.00012801776731565897, "0.00012801776731565897"}, {5e-324, "5e-324"},
+        {1.7976931348623157e308, "1.7976931348623157e+308"}, {-2.5, "-2.5"}, {1e14, "100000000000000"},
+    };
+    char buf[40], what[80];
+    size_t i;
+
+    for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        snprintf(what, sizeof what, "shortest %s", cases[i].want);
+        test_str(out_shortest(buf, sizeof buf, cases[i].v), cases[i].want, what);
+    }
+    test_str(out_shortest(buf, sizeof buf, NAN), "", "shortest NaN is empty");
+}
+
+/* SHA-256 against the FIPS 180-2 appendix B examples and the empty string. */
+static void test_sha256(void)
+{
+    struct sha256 s;
+    char hex[65];
+    int i;
+
+    sha256_init(&s);
+    sha256_update(&s, "abc", 3);
+    sha256_hex(&s, hex);
+    test_str(hex, "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad", "sha256 abc");
+    sha256_init(&s);
+    sha256_hex(&s, hex);
+    test_str(hex, "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855", "sha256 empty");
+    sha256_init(&s);
+    sha256_update(&s, "abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq", 56);
+    sha256_hex(&s, hex);
+    test_str(hex, "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1",
+             "sha256 two blocks");
+    sha256_init(&s);
+    for (i = 0; i < 1000000; i++)
+        sha256_update(&s, "a", 1);
+    sha256_hex(&s, hex);
+    test_str(hex, "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0",
+             "sha256 a million a");
+    test_ok(sha256_file("/nonexistent/x", hex) == -1, "sha256 of a missing file fails");
+}
+
 int main(void)
 {
     char dir[] = "/tmp/bendrig-test-outXXXXXX", path[256], buf[4096];
@@ -171,7 +222,26 @@ int main(void)
     out_commit(&o, &d);
     table_free(t);
     slurp(path, buf, sizeof buf);
-    test_str(buf, "md [m],pipe\n740.5,\"2-3/8, DP\"\n0.0,x\n", "csv text");
+    /* CSV numbers in full (shortest round trip), not at the column's digits */
+    test_str(buf, "md [m],pipe\n740.52,\"2-3/8, DP\"\n-0.01,x\n", "csv text");
+
+    /* For people: the column's digits, no "-0", exponent form from 1e15 (issue 17 item 8:
+       1.3e304 was a 63-digit integer cut at the cell width). */
+    t = table_alloc(1);
+    table_column(t, 0, "x", NULL, 1);
+    table_num(t, -0.01);
+    table_num(t, 1.3e304);
+    table_num(t, 999999999999999.0);
+    out_open(&o, path, &d);
+    table_print(t, o.fp, OUT_TABLE);
+    out_commit(&o, &d);
+    table_free(t);
+    slurp(path, buf, sizeof buf);
+    test_str(buf, "                x\n              0.0\n       1.300e+304\n999999999999999.0\n",
+             "table text: exponent form for huge numbers");
+
+    test_shortest();
+    test_sha256();
 
     unlink(path);
     test_out_set(dir);

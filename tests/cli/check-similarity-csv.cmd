@@ -1,0 +1,1 @@
+check ../../designs/c47-buildup.yaml --format csv --table similarity

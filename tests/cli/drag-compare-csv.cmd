@@ -1,0 +1,1 @@
+drag ../../designs/c47-buildup.yaml --compare --format csv

@@ -1,0 +1,1 @@
+size ../../designs/c47-buildup.yaml --model chord --format csv --table equiv
