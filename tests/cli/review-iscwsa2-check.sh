@@ -15,5 +15,8 @@ test ! -s "$TMP/err"
 grep -q '^checks (model soft-string, factor 48.77)' "$TMP/out"
 tail -n 1 "$TMP/out" | grep -q 'pairs pass; best: 4 DP 14.00 with a 4-3/4 DC chain'
 "$BENDRIG" drag review/iscwsa2-buildup.yaml --set field.friction=0 --format csv >"$TMP/drag.csv"
-grep -q '^4 DP 14.00,329455,408869,' "$TMP/drag.csv"
-grep -q ',513493,513493,513493,' "$TMP/drag.csv" # then buckling (no hole given) and overpull
+# (the CSV has every digit: rounded to newtons here)
+awk -F, -v OFS=, '$1 == "4 DP 14.00" { for (i = 2; i <= 7; i++) $i = sprintf("%.0f", $i); print }' \
+    "$TMP/drag.csv" >"$TMP/drag-n.csv"
+grep -q '^4 DP 14.00,329455,408869,' "$TMP/drag-n.csv"
+grep -q ',513493,513493,513493,' "$TMP/drag-n.csv" # then buckling (no hole given) and overpull
