@@ -95,7 +95,10 @@ static void check_fit(const struct scale_result *r, const struct scale_chain *ch
                  "%s OD %s does not pass the casing drift %s", block_what(ch, y),
                  DIAM(a, ch->block_od), DIAM(b, r->casing_drift));
     else if (ch->clearance < r->min_clearance)
-        add_item(p, "fit", CHECK_WARN, ch->clearance, r->min_clearance, "m", "in",
+        /* below the design's least gap: a bent casing ovalizes and a block
+           that only just passes the straight drift mandrel jams (FAIL, as
+           size --solve, which asks for drift - min_clearance) */
+        add_item(p, "fit", CHECK_FAIL, ch->clearance, r->min_clearance, "m", "in",
                  "clearance %s below %s (drift %s, %s OD %s)", DIAM(a, ch->clearance),
                  DIAM(b, r->min_clearance), DIAM(c, r->casing_drift), block_what(ch, y),
                  DIAM(e, ch->block_od));

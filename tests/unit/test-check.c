@@ -284,12 +284,12 @@ static void test_limits(void)
     check_result_free(c);
     scale_result_free(r);
 
-    /* a too-narrow clearance warns */
+    /* a clearance below min_clearance fails */
     c47_input(&in);
     in.min_clearance = 0.01; /* 10 mm > the 7.1 mm of 4-1/2 */
     r = scale_compute(&in, &d);
     c = check_run(r, &d);
-    test_ok(item(&c->pair[4], "fit")->status == CHECK_WARN, "7.1 mm < 10 mm clearance warns");
+    test_ok(item(&c->pair[4], "fit")->status == CHECK_FAIL, "7.1 mm < 10 mm clearance fails");
     check_result_free(c);
     scale_result_free(r);
     check_result_free(NULL); /* must not crash */

@@ -232,18 +232,18 @@ static void test_min_clearance(void)
     cb = check_run(b, &d);
     if (!test_ok(ca != NULL && cb != NULL, "checks run"))
         goto out;
-    /* pair (2-3/8 field, 4-1/2 chain): 3.9 mm >= 3 mm passes, < 10 mm warns */
+    /* pair (2-3/8 field, 4-1/2 chain): 3.9 mm >= 3 mm passes, < 10 mm fails */
     ia = item(&ca->pair[4], "fit");
     ib = item(&cb->pair[4], "fit");
     test_ok(ia != NULL && ia->status == CHECK_PASS && ia->limit == 0.003,
             "fit PASS: 3.9 mm >= 3 mm");
-    test_ok(ib != NULL && ib->status == CHECK_WARN && fabs(ib->limit - 0.010) < LEN_TOL,
-            "fit WARN: 3.9 mm < 10 mm");
+    test_ok(ib != NULL && ib->status == CHECK_FAIL && fabs(ib->limit - 0.010) < LEN_TOL,
+            "fit FAIL: 3.9 mm < 10 mm");
     /* 2-3/8 chain (index 0): 2.405 in = 61 mm passes both */
     ib = item(&cb->pair[0], "fit");
     test_ok(ib != NULL && ib->status == CHECK_PASS, "fit PASS: 61 mm >= 10 mm");
-    /* the warning demotes the 4-1/2 chain pairs in the ranking only */
-    test_ok(cb->npass == ca->npass, "a WARN is not a FAIL: same number of passing pairs");
+    /* the 4-1/2 chain pairs no longer pass */
+    test_ok(cb->npass < ca->npass, "a gap below min_clearance fails: fewer passing pairs");
 out:
     check_result_free(ca);
     check_result_free(cb);

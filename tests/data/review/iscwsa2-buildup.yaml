@@ -12,8 +12,11 @@
 # hangs from a movable pulley (fixed-pulley orders 841 kg, above the 500 kg
 # available).  Only the 4-3/4 in collar is heavy enough (39.7 kg/m needed)
 # for its blocks and springs to fit the 10 m bent pipe after the 0.615 m
-# trip, with 0.059 m to spare, and it passes the 4.767 in drift with 0.4 mm
-# (fit WARN): 2 of 15 pairs pass, 4 DP 14.00 with a 4-3/4 DC chain.
+# trip, with 0.059 m to spare, but it passes the 4.767 in drift by only
+# 0.4 mm, below the 3 mm min_clearance: fit FAILs (a bent casing ovalizes;
+# the reviewer who wrote this would not order it), so no pair passes and
+# `size --solve` says why.  A 5-1/2 in 14 ppf casing (drift 4.887 in) would
+# give the collar 3.5 mm.
 name: ISCWSA No. 2 first build MD 2000-3600 ft, 4 in string, 10 m bent pipe
 survey: { file: iscwsa2-survey.csv }
 section: { from: 2000 ft, to: 3600 ft }
