@@ -210,7 +210,7 @@ static void check_high_side(const struct scale_result *r, const struct scale_can
 static void check_counterweight(const struct scale_result *r, const struct scale_candidate *c,
                                 enum unit_system u, struct check_pair *p)
 {
-    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], how[CHECK_QTY_MAX + 96] = "";
+    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], e[CHECK_QTY_MAX], how[CHECK_QTY_MAX + 96] = "";
     struct rig_parts pt;
     double m = c->lab.counterweight;
 
@@ -222,10 +222,20 @@ static void check_counterweight(const struct scale_result *r, const struct scale
     if (!isfinite(r->max_mass))
         add_item(p, "counterweight", CHECK_PASS, m, NAN, "kg", "lbm", "%s%s (no limit set)",
                  MASS(a, m, 1), how);
-    else
-        add_item(p, "counterweight", m <= r->max_mass ? CHECK_PASS : CHECK_FAIL, m, r->max_mass,
-                 "kg", "lbm", "%s%s %s max %s", MASS(a, m, 1), how, m <= r->max_mass ? "<=" : ">",
-                 MASS(b, r->max_mass, 1));
+    else if (m <= r->max_mass)
+        add_item(p, "counterweight", CHECK_PASS, m, r->max_mass, "kg", "lbm", "%s%s <= max %s",
+                 MASS(a, m, 1), how, MASS(b, r->max_mass, 1));
+    else {
+        /* the mass falls as 1 / (supporting lines): say which tackle would do (sheave losses
+           aside) so the user need not find lab.counterweight.rigging by trial */
+        double lines = ceil(m * r->mech_advantage / r->max_mass);
+        char hint[CHECK_QTY_MAX + 64] = "";
+        if (lines <= 16)
+            snprintf(hint, sizeof hint, "; a %.0f-part tackle (lab.counterweight.rigging) needs %s",
+                     lines, MASS(e, m * r->mech_advantage / lines, 1));
+        add_item(p, "counterweight", CHECK_FAIL, m, r->max_mass, "kg", "lbm", "%s%s > max %s%s",
+                 MASS(a, m, 1), how, MASS(b, r->max_mass, 1), hint);
+    }
 }
 
 /* The available spring range as text: "MIN..MAX UNIT", ">= MIN UNIT" or "<= MAX UNIT". */

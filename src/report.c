@@ -379,9 +379,15 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
 
     page_heading(doc, 2, "Recommended pipe pair", 60);
     if (ch != NULL) {
+        /* Appendix D's figure keeps its name; the one to order is the rig model's */
+        char cw_order[96] = "";
+        if (rd->parts.ok && isfinite(rd->parts.cw_mass))
+            snprintf(cw_order, sizeof cw_order,
+                     " (Appendix D, lower force / g; order %.1f kg, the rig model's, see the bill)",
+                     rd->parts.cw_mass);
         snprintf(buf, sizeof buf,
                  "%s field pipe with a %s chain%s: %d blocks of %.3f m (%.2f kg each), %d "
-                 "springs of %.0f N/m, counterweight %.1f kg, lab stiffness %.0f N/m.",
+                 "springs of %.0f N/m, counterweight %.1f kg%s, lab stiffness %.0f N/m.",
                  cd->pipe.name, r->chain_pipe[rd->chain].name,
                  rd->recommended ? ""
                  : rd->opts.pair.rule == JOB_PAIR_NAMED
@@ -389,7 +395,7 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
                      : " (FAIL: NO pair passes every check with the field "
                        "pipe; this one fails least)",
                  ch->blocks, ch->block_length, ch->block_mass, ch->springs, ch->spring_stiffness,
-                 cd->lab.counterweight, cd->lab.stiffness);
+                 cd->lab.counterweight, cw_order, cd->lab.stiffness);
         page_text(doc, buf, PAGE_BODY_PT);
     }
     page_text(doc, "Every candidate (lab numbers at the scale factor above):", PAGE_BODY_PT);

@@ -16,7 +16,7 @@ grep -q '2-3/8 DP 4.85   3-1/2 DP 9.50  counterweight    PASS .*lower / g 141.4 
 grep -q '2-3/8 DP 4.85   3-1/2 DP 9.50        springs    PASS  1.245e+04 N/m' "$TMP/D/check.txt"
 if command -v pdftotext >/dev/null 2>&1; then
     pdftotext -layout "$TMP/D/report.pdf" "$TMP/r.txt"
-    grep -q '12446 N/m, counterweight 141.4 kg, lab stiffness 4149 N/m' "$TMP/r.txt"
+    grep -q '12446 N/m, counterweight 141.4 kg (Appendix D, lower force / g; order' "$TMP/r.txt"
     grep -q 'counterweight (mass block) *141.35 kg' "$TMP/r.txt"
     # the report's simulation is the one in simulate.csv
     s=$(sed -n 2p "$TMP/D/simulate.csv" | cut -d, -f3)
