@@ -1050,8 +1050,6 @@ int layout_write_as(const char *path, const struct layout_input *in, enum page_f
     snprintf(title, sizeof title, "Rig layout: %s", in->name ? in->name : "");
     m.title = title;
     m.subject = "Lab bent-pipe hookload rig, side elevation to scale";
-    m.creator = "bendrig " PACKAGE_VERSION;
-    m.date = page_date();
     if (page_open_as(&doc, path, f, LAYOUT_PAGE_W, LAYOUT_PAGE_H, &m, d) < 0)
         return -1;
     doc.numbers = 0;

@@ -1,4 +1,6 @@
 /* The pager: pages, headings with PDF outline, text, tables and plots drawn with cairo/pango. */
+#include "config.h"
+
 #include "page.h"
 
 #include <cairo-pdf.h>
@@ -86,8 +88,8 @@ static void set_metadata(cairo_surface_t *s, const struct page_meta *m)
         cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_SUBJECT, m->subject);
     if (m->keywords)
         cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_KEYWORDS, m->keywords);
-    if (m->creator)
-        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, m->creator);
+    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR,
+                                   m->creator ? m->creator : "bendrig " PACKAGE_VERSION);
 }
 
 int page_open(struct page_doc *doc, const char *path, double w, double h, const struct page_meta *m,

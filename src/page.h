@@ -29,8 +29,9 @@ enum page_format { PAGE_PDF, PAGE_SVG, PAGE_PNG };
 
 /* Document metadata; any field may be NULL. */
 struct page_meta {
-    const char *title, *author, *subject, *keywords, *creator;
-    time_t date; /* creation date; see page_date() */
+    const char *title, *author, *subject, *keywords;
+    const char *creator; /* NULL: "bendrig VERSION" */
+    time_t date;         /* creation date; 0: page_date() */
 };
 
 struct page_doc {

@@ -152,8 +152,6 @@ int broom_draw_file(const char *path, enum page_format f, const struct design *d
              pipe);
     m.title = title;
     m.subject = "Hookload against bit depth while tripping";
-    m.creator = "bendrig " PACKAGE_VERSION;
-    m.date = page_date();
     if (page_open_as(&doc, path, f, PAGE_A4_H, PAGE_A4_W, &m, d) < 0)
         return -1;
     doc.numbers = 0;

@@ -1576,8 +1576,6 @@ int report_write(const char *path, const struct job *rd, struct diag *d)
     m.title = title;
     m.subject = "Lab bent-pipe hookload rig: downscaling, sizing, forces and checks";
     m.keywords = "bendrig, hookload, bent pipe, downscaling, torque and drag";
-    m.creator = "bendrig " PACKAGE_VERSION;
-    m.date = page_date();
     if (page_open(&doc, path, PAGE_A4_W, PAGE_A4_H, &m, d) < 0)
         return -1;
     /* A full design's survey goes to a CSV beside the report, not into it. */
