@@ -351,6 +351,17 @@ void page_text(struct page_doc *doc, const char *text, double pt)
     g_free(esc);
 }
 
+void page_textf(struct page_doc *doc, double pt, const char *fmt, ...)
+{
+    char buf[2048];
+    va_list ap;
+
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    page_text(doc, buf, pt);
+}
+
 int page_plot(struct page_doc *doc, struct plot *p, double h)
 {
     return page_plots(doc, p, 1, h);

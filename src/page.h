@@ -106,6 +106,9 @@ void page_numbering(struct page_doc *doc, int on);
 void page_markup(struct page_doc *doc, const char *markup, double pt);
 /* A paragraph of plain text (escaped for pango) at size pt. */
 void page_text(struct page_doc *doc, const char *text, double pt);
+/* The same from a printf-style format (the text cut at 2047 bytes). */
+void page_textf(struct page_doc *doc, double pt, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
 /* Height that markup would take at size pt and width w. */
 double page_markup_height(struct page_doc *doc, const char *markup, double pt, double w);
 /* Draw markup at (x, y) with width w (0 = no wrapping) and horizontal alignment align (0 left,

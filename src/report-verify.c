@@ -2,7 +2,6 @@
 #include "report-verify.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -19,19 +18,6 @@
 /* Field seconds the start-of-trip plot shows after the ramp. */
 #define RV_START_SPAN 25.0
 
-/* Paragraph from printf-style plain text. */
-static void para(struct page_doc *doc, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-
-static void para(struct page_doc *doc, const char *fmt, ...)
-{
-    char buf[2048];
-    va_list ap;
-
-    va_start(ap, fmt);
-    vsnprintf(buf, sizeof buf, fmt, ap);
-    va_end(ap);
-    page_text(doc, buf, PAGE_BODY_PT);
-}
 
 /* The law whose rig is closest to the field: least |static| + |peak| + |rise ratio - 1|. */
 static int best_law(const struct job *rd)
@@ -149,7 +135,7 @@ static void what_was_run(struct page_doc *doc, const struct job *rd, const struc
     const struct scale_result *r = rd->size;
     struct rig_reading rr;
 
-    para(doc,
+    page_textf(doc, PAGE_BODY_PT,
          "The field string (%s) through the section, one block per joint and the string below "
          "as one block carrying its mass (%zu blocks), pulled %.4g m at %.4g m/s; the designed "
          "rig (%s chain) under each similarity law over the law's lab trip; the lab hookload "
@@ -159,7 +145,7 @@ static void what_was_run(struct page_doc *doc, const struct job *rd, const struc
          r->cand[rd->cand].pipe.name, v->field_blocks, r->field_trip_distance,
          r->field_trip_velocity, r->chain_pipe[rd->chain].name, v->factor);
     if (rig_read(r, (size_t)rd->cand, (size_t)rd->chain, NULL, &rr) == 0)
-        para(doc,
+        page_textf(doc, PAGE_BODY_PT,
              "Static reading of the rig model: predicted upper force %.1f N against the target "
              "%.1f N (field / f), %+.2f %%, with the counterweight to order %.1f kg.",
              rr.upper, rr.target_upper, 100 * rr.gap, rr.cw_mass);
@@ -174,7 +160,7 @@ static void verdict(struct page_doc *doc, const struct job *rd)
     int best = best_law(rd);
 
     if (rd->verified & (1u << SCALE_LAW_THESIS))
-        para(doc,
+        page_textf(doc, PAGE_BODY_PT,
              "Under the thesis's scaling the rig reproduces the static hookload (%+.2f %%) but "
              "not the dynamics: its rise ratio is %.4g, %.1f %% away from 1 (inertial / static "
              "force is 1/f of the field's).",
@@ -182,7 +168,7 @@ static void verdict(struct page_doc *doc, const struct job *rd)
     if (best < 0 || !(rd->verified & (1u << SCALE_LAW_FROUDE)) ||
         !(rd->verified & (1u << SCALE_LAW_THESIS)))
         return;
-    para(doc,
+    page_textf(doc, PAGE_BODY_PT,
          "%s scaling reproduces the field best (static %+.2f %%, peak %+.2f %%, rise ratio "
          "%.4g); froude costs a trip %.3g times faster (%.5f m/s over %.3g s instead of %.5f "
          "m/s over %.3g s) and inter-block springs %.3g times stiffer (%.4g N/m instead of "
@@ -193,7 +179,7 @@ static void verdict(struct page_doc *doc, const struct job *rd)
          fr->lab_duration, th->lab_velocity, th->lab_duration, fr->lab_spring / th->lab_spring,
          fr->lab_spring, th->lab_spring, fr->rigid_links ? ": near-rigid links" : "");
     if (tr->n > 0 && fabs(fr->rise_ratio - 1) > 0.3)
-        para(doc,
+        page_textf(doc, PAGE_BODY_PT,
              "The designed rig's froude rise ratio %.4g is limited by the counterweight's "
              "inertia: %.1f kg hanging, where the string below scales to %.1f kg. As a trolley "
              "of %.1f kg on a frictionless incline %.1f deg from the vertical (same force) the "

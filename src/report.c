@@ -203,20 +203,6 @@ static void tnum(struct page_table *t, double v, int prec)
     page_table_add(t, num(buf, sizeof buf, v, prec));
 }
 
-/* Paragraph from printf-style plain text (escaped). */
-static void textf(struct page_doc *doc, double pt, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static void textf(struct page_doc *doc, double pt, const char *fmt, ...)
-{
-    char buf[2048];
-    va_list ap;
-
-    va_start(ap, fmt);
-    vsnprintf(buf, sizeof buf, fmt, ap);
-    va_end(ap);
-    page_text(doc, buf, pt);
-}
-
 /* A two-column key/value table. */
 static struct page_table *kv_table(void)
 {
@@ -282,7 +268,7 @@ static void pass_count(struct page_doc *doc, const struct check_result *ck)
         fail += ck->pair[i].status == CHECK_FAIL;
         warn += ck->pair[i].status == CHECK_WARN;
     }
-    textf(doc, PAGE_BODY_PT - 1,
+    page_textf(doc, PAGE_BODY_PT - 1,
           "%d of %zu (field pipe, chain pipe) pairs pass every check (%zu of them with a "
           "warning); %zu pair%s fail%s at least one check (table below; the recommended pair's "
           "checks in the checks section).",
@@ -518,7 +504,7 @@ static void page_trajectory(struct page_doc *doc, const struct job *rd)
     }
     if (b + 1 < n && tr->md[b] < rd->des->section_to)
         b++;
-    textf(doc, PAGE_BODY_PT,
+    page_textf(doc, PAGE_BODY_PT,
           "Minimum-curvature trajectory of %s. Left: the section MD %.1f to %.1f m as the "
           "design flattens it (%s), TVD against the departure from the section top: the "
           "profile the rig is built on. Right: plan view of the whole well from the tie-in, "
@@ -660,7 +646,7 @@ static void lab_plot(struct page_doc *doc, const struct job *rd, const struct sc
         n0 = chain_series(rd, ch, 0, 0, x0, y0);
         n1 = chain_series(rd, ch, r->trip_distance, off, x1, y1);
         ns = spring_series(rd, ch, SPRING_AMP * r->lab_length, sx, sy);
-        textf(doc, PAGE_BODY_PT,
+        page_textf(doc, PAGE_BODY_PT,
               "The bent pipe's centre line (lab scale, 1:%.1f of the field section), with the %s "
               "chain of the recommended pair at the start of the trip (on the centre line, blocks "
               "numbered as in the table below, deepest = 1) and after pulling %.4f m (drawn "
@@ -671,7 +657,7 @@ static void lab_plot(struct page_doc *doc, const struct job *rd, const struct sc
             for (i = 0; i < ch->nblock; i++)
                 bot = fmax(bot, fmax(ch->block[i].top, ch->block[i].bottom));
             if (bot > pr->lab_md[pr->n - 1])
-                textf(doc, PAGE_BODY_PT,
+                page_textf(doc, PAGE_BODY_PT,
                       "FAIL: the chain does not fit; it runs %.2f m past the bent pipe's end "
                       "(drawn on straight beyond it).",
                       bot - pr->lab_md[pr->n - 1]);
@@ -747,7 +733,7 @@ static void page_lab(struct page_doc *doc, const struct job *rd)
         tnum(t, ch->block[i].inclination_change * ANGLE_DEG_PER_RAD, 2);
     }
     table_out(doc, t);
-    textf(doc, PAGE_BODY_PT - 1,
+    page_textf(doc, PAGE_BODY_PT - 1,
           "Springs: %d of %.3f m, %.0f N/m each. Chain length %.3f m, slack after the trip %.3f "
           "m. Wirelines inside the pipe at the start: upper %.3f m, lower %.3f m.",
           ch->springs, ch->spring_length, ch->spring_stiffness, ch->chain_length, ch->slack,
@@ -763,7 +749,7 @@ static void page_sizing(struct page_doc *doc, const struct job *rd)
     char buf[96];
 
     section(doc, "Sizing (the spreadsheet's Appendix D)");
-    textf(doc, PAGE_BODY_PT,
+    page_textf(doc, PAGE_BODY_PT,
           "Field forces from the %s drag model, pulling out. Lab = field / %.1f; counterweight = "
           "lab lower force x efficiency^%d / (%.2f x %.2f m/s^2).",
           drag_model_name((enum drag_model)rd->model), r->factor, r->sheaves, r->mech_advantage,
@@ -806,7 +792,7 @@ static void page_sizing(struct page_doc *doc, const struct job *rd)
     table_out(doc, t);
 
     page_heading(doc, 2, "Equivalent chain lengths [m]", 80);
-    textf(doc, PAGE_BODY_PT - 1,
+    page_textf(doc, PAGE_BODY_PT - 1,
           "Length of each chain pipe (columns) that weighs as much as the lab chain weight of "
           "each field candidate (rows).");
     t = page_table_alloc((int)r->nchain + 1);
@@ -865,7 +851,7 @@ static void page_forces(struct page_doc *doc, const struct job *rd)
     char head[64];
 
     section(doc, "Static forces");
-    textf(doc, PAGE_BODY_PT,
+    page_textf(doc, PAGE_BODY_PT,
           "Pulling out the %s string, bit off bottom. chord = the spreadsheet (eq. 31 at the "
           "section's mean inclination, no capstan friction); soft-string = the correct physics "
           "(default); discrete = thesis eqs. (59)/(63) with correct denominators. The normal "
@@ -969,7 +955,7 @@ static void page_forces(struct page_doc *doc, const struct job *rd)
     table_out(doc, t);
     for (m = 0; m < JOB_NMODELS; m++)
         if (!rd->drag[m].ok)
-            textf(doc, PAGE_BODY_PT - 1, "%s: not computed: %s", drag_model_name(models[m]),
+            page_textf(doc, PAGE_BODY_PT - 1, "%s: not computed: %s", drag_model_name(models[m]),
                   rd->drag[m].why);
 }
 
@@ -1102,7 +1088,7 @@ static void page_checks(struct page_doc *doc, const struct job *rd)
             p = &ck->pair[i];
     if (p == NULL)
         return;
-    textf(doc, PAGE_BODY_PT, "Checks of the recommended pair: %s field pipe, %s chain.",
+    page_textf(doc, PAGE_BODY_PT, "Checks of the recommended pair: %s field pipe, %s chain.",
           r->cand[p->cand].pipe.name, r->chain_pipe[p->chain].name);
     t = page_table_alloc(5);
     page_table_head(t, 0, "Check", 0);
@@ -1226,17 +1212,17 @@ static void page_simulation(struct page_doc *doc, const struct job *rd)
     int lab = rd->des->sim != NULL && rd->des->sim->source == SIM_CHAIN_LAB;
 
     section(doc, "Dynamic simulation");
-    textf(doc, PAGE_BODY_PT,
+    page_textf(doc, PAGE_BODY_PT,
           "Mass-spring chain (thesis ch. 5.2.2, eqs. 65-72) pulled by the travelling block: "
           "static HKL %.2f N, peak %.2f N at %.2f s, %.2f N at the end; block travel %.2f mm.",
           s->hkl_static, s->hkl_peak, s->t_peak, s->hkl_end, s->bpos_travel * 1e3);
     if (lab)
-        textf(doc, PAGE_BODY_PT,
+        page_textf(doc, PAGE_BODY_PT,
               "%zu simulated masses: the counterweight on the lower wireline and the %zu chain "
               "blocks, numbered deepest = 1 as in the block table.",
               s->n_blocks, s->n_blocks - 1);
     else
-        textf(doc, PAGE_BODY_PT, "%zu simulated blocks, numbered deepest = 1.", s->n_blocks);
+        page_textf(doc, PAGE_BODY_PT, "%zu simulated blocks, numbered deepest = 1.", s->n_blocks);
     hkl = malloc(s->n_out * sizeof *hkl);
     if (hkl == NULL)
         return;
@@ -1341,13 +1327,13 @@ static void fit_table(struct page_doc *doc, const struct job *rd)
         page_table_add(t, isinf(p->max) ? "none" : sig4(buf, sizeof buf, p->max));
     }
     table_out(doc, t);
-    textf(doc, PAGE_BODY_PT - 1,
+    page_textf(doc, PAGE_BODY_PT - 1,
           "Residual RMS %.2f N (%.2f N at the initial values) over %zu top and %zu bottom load "
           "samples; %s after %zu iterations and %zu simulations (%s).",
           f->rms, f->rms_initial, f->ntop, f->nbottom, f->converged ? "converged" : "NOT converged",
           f->iterations, f->runs, f->stop ? f->stop : "");
     if (f->np >= 2)
-        textf(doc, PAGE_BODY_PT - 1, "Correlation of %s and %s: %.3f.", f->param[0].name,
+        page_textf(doc, PAGE_BODY_PT - 1, "Correlation of %s and %s: %.3f.", f->param[0].name,
               f->param[1].name, f->corr[1]);
 }
 
@@ -1358,7 +1344,7 @@ static void page_measurements(struct page_doc *doc, const struct job *rd)
     size_t i;
 
     section(doc, "Measured against simulated loads");
-    textf(doc, PAGE_BODY_PT,
+    page_textf(doc, PAGE_BODY_PT,
           "Each rig log of the design's measurements block drives the simulation with its "
           "MEASURED block position (bendrig simulate --compare); the simulated top load (top "
           "spring) and bottom load (spring 0) are compared with the load cells. Errors are "
@@ -1371,7 +1357,7 @@ static void page_measurements(struct page_doc *doc, const struct job *rd)
         if (rd->fit != NULL)
             fit_table(doc, rd);
         else
-            textf(doc, PAGE_BODY_PT, "The fit did not run: %s.", rd->fit_why);
+            page_textf(doc, PAGE_BODY_PT, "The fit did not run: %s.", rd->fit_why);
     }
     for (i = 0; i < rd->nmeas; i++) {
         const struct job_meas *m = &rd->meas[i];
@@ -1476,13 +1462,13 @@ static void page_appendix(struct page_doc *doc, const struct job *rd, int csv)
     if (pr == NULL || pr->n == 0)
         return;
     section(doc, "Appendix: section stations, flattening and lab columns");
-    textf(doc, PAGE_BODY_PT - 1,
+    page_textf(doc, PAGE_BODY_PT - 1,
           "The %zu rows of the section (MD %.1f to %.1f m of %s, ends between stations "
           "interpolated) with the minimum-curvature trajectory, the unrolled 2D profile "
           "(horizontal) and the lab columns (relative to the section top, divided by %.1f).",
           pr->n, pr->md[0], pr->md[pr->n - 1], base_name(rd->des->survey_path), rd->size->factor);
     if (csv)
-        textf(doc, PAGE_BODY_PT - 1,
+        page_textf(doc, PAGE_BODY_PT - 1,
               "All %zu stations of the survey with their trajectory are in the CSV file beside "
               "this report (NAME-survey.csv for NAME.pdf).",
               tr->n);
