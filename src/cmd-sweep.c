@@ -7,7 +7,10 @@
  * default (-j N).  Prints one JSON object per case, in case order (JSON
  * lines), a CSV or aligned table, or with --summary the mean, SD and 5/50/95
  * % quantiles of every numeric output.  Exit 0 when every case ran: a check
- * that FAILs in a case is data (its "pass" and "checks"), not an error.
+ * that FAILs in a case is data (its "pass" and "checks"), not an error; a
+ * drawn value the design refuses is data too (the case's line says why), but
+ * the exit status (3) says not every case ran.  Every line carries the
+ * provenance of the design the cases start from.
  */
 #include <math.h>
 #include <stdio.h>
@@ -16,8 +19,10 @@
 #include <unistd.h>
 
 #include "cmd.h"
+#include "design.h"
 #include "job.h"
 #include "mc.h"
+#include "prov.h"
 #include "sweep.h"
 #include "yamldoc.h"
 
@@ -187,6 +192,11 @@ static int write_json(FILE *fp, const struct sweep *s, const struct sweep_result
             json_value(&j, s, i, k);
         }
         json_obj_end(&j);
+        if (r->status != EXIT_OK) { /* a refused draw (report_failures): why, and no results */
+            json_kv_str(&j, "error", r->message);
+            json_obj_end(&j);
+            continue;
+        }
         json_kv_int(&j, "pairs", r->npairs);
         json_kv_int(&j, "pass", r->npass);
         json_kv_bool(&j, "recommended", r->recommended);
@@ -219,19 +229,35 @@ static const char *num(char *buf, size_t n, double v)
     return buf;
 }
 
-/* The cases as a CSV or aligned table; the checks are the first case's. */
+/* The first result of res[0..n) whose case ran (else the first). */
+static const struct sweep_result *first_ran(const struct sweep_result *res, size_t n)
+{
+    size_t i;
+
+    for (i = 0; i < n; i++)
+        if (res[i].status == EXIT_OK)
+            return &res[i];
+    return res;
+}
+
+/* The cases as a CSV or aligned table; the checks are the first case's that ran. */
 static int write_table(FILE *fp, const struct sweep *s, const struct sweep_result *res,
                        enum out_format f)
 {
     static const char *const cols[] = {"pass", "recommended", "pipe", "chain", "factor",
                                        "counterweight", "lab lower", "lab upper", "lab normal"};
     static const char *const units[] = {NULL, NULL, NULL, NULL, NULL, "kg", "N", "N", "N"};
-    const int nfix = (int)(sizeof cols / sizeof cols[0]), nck = res[0].nchecks;
-    struct table *t = table_alloc(1 + (int)s->nkeys + nfix + nck);
+    const struct sweep_result *r0 = first_ran(res, s->nrun);
+    const int nfix = (int)(sizeof cols / sizeof cols[0]), nck = r0->nchecks;
+    int nerr = r0 != res || res[0].status != EXIT_OK; /* an error column when a case failed */
+    struct table *t;
     char buf[64];
     size_t i, k;
     int c, rc;
 
+    for (i = 0; i < s->nrun && !nerr; i++)
+        nerr = res[i].status != EXIT_OK;
+    t = table_alloc(1 + (int)s->nkeys + nfix + nck + nerr);
     if (t == NULL)
         return -1;
     table_column(t, 0, "case", NULL, 0);
@@ -240,7 +266,9 @@ static int write_table(FILE *fp, const struct sweep *s, const struct sweep_resul
     for (c = 0; c < nfix; c++)
         table_column(t, 1 + (int)s->nkeys + c, cols[c], units[c], 0);
     for (c = 0; c < nck; c++)
-        table_column(t, 1 + (int)s->nkeys + nfix + c, res[0].check[c].id, NULL, 0);
+        table_column(t, 1 + (int)s->nkeys + nfix + c, r0->check[c].id, NULL, 0);
+    if (nerr)
+        table_column(t, 1 + (int)s->nkeys + nfix + nck, "error", NULL, 0);
     for (i = s->first; i < s->first + s->nrun; i++) {
         const struct sweep_result *r = &res[i - s->first];
 
@@ -248,6 +276,12 @@ static int write_table(FILE *fp, const struct sweep *s, const struct sweep_resul
         table_str(t, buf);
         for (k = 0; k < s->nkeys; k++)
             table_str(t, s->value[i * s->nkeys + k]);
+        if (r->status != EXIT_OK) { /* a refused draw: blank results, and why */
+            for (c = 0; c < nfix + nck; c++)
+                table_str(t, "");
+            table_str(t, r->message);
+            continue;
+        }
         snprintf(buf, sizeof buf, "%d/%d", r->npass, r->npairs);
         table_str(t, buf);
         table_str(t, r->recommended ? "yes" : "no");
@@ -260,10 +294,12 @@ static int write_table(FILE *fp, const struct sweep *s, const struct sweep_resul
         table_str(t, num(buf, sizeof buf, r->normal));
         for (c = 0; c < nck; c++) {
             int m;
-            for (m = 0; m < r->nchecks && strcmp(r->check[m].id, res[0].check[c].id) != 0; m++)
+            for (m = 0; m < r->nchecks && strcmp(r->check[m].id, r0->check[c].id) != 0; m++)
                 ;
             table_str(t, m < r->nchecks ? check_status_name(r->check[m].status) : "");
         }
+        if (nerr)
+            table_str(t, "");
     }
     rc = table_print(t, fp, f);
     table_free(t);
@@ -284,6 +320,8 @@ static double output(const struct sweep_result *r, int k, const char **name)
     int l;
 
     *name = names[k];
+    if (r->status != EXIT_OK)
+        return NAN;
     if (k < 6)
         return v[k];
     for (l = 0; l < r->nlaws; l++)
@@ -361,24 +399,55 @@ static int write_summary(FILE *fp, const struct sweep *s, const struct sweep_res
     return rc != 0 || ferror(fp) ? -1 : 0;
 }
 
-/* Print the failures of res (some, then the count); returns the first one's status. */
-static int report_failures(const struct sweep *s, const struct sweep_result *res)
+/*
+ * Print the failures of res (some, then the count); returns the first one's
+ * status, and in *write whether the results are still written: when every
+ * failure is a refused draw (its line says why), not a value of the input.
+ */
+static int report_failures(const struct sweep *s, const struct sweep_result *res, int *write)
 {
-    size_t i, nbad = 0;
+    size_t i, nbad = 0, nrefused = 0;
     int status = EXIT_OK;
 
     for (i = 0; i < s->nrun; i++) {
         if (res[i].status == EXIT_OK)
             continue;
+        nrefused += res[i].refused != 0;
         if (nbad++ < SWEEP_ERRORS_SHOWN)
             fputs(res[i].error, stderr);
         if (status == EXIT_OK)
             status = res[i].status;
     }
-    if (nbad > 0)
+    *write = nbad == nrefused;
+    if (nbad > 0 && *write)
+        fprintf(stderr, "bendrig: sweep: %zu of %zu cases did not run: the design refuses the "
+                        "value drawn for them; their lines say why\n", nbad, s->nrun);
+    else if (nbad > 0)
         fprintf(stderr, "bendrig: sweep: %zu of %zu cases did not run; nothing written\n", nbad,
                 s->nrun);
     return status;
+}
+
+/* The JSON lines' provenance: the design as the cases start from it (before their values). */
+static void provenance(const struct yamldoc *base, const char *path, const struct sweep *s)
+{
+    struct design *des = NULL;
+    struct yamldoc y;
+    struct diag d;
+
+    diag_clear(&d);
+    if (yamldoc_load_buffer(&y, path, base->text, base->len, &d) == 0 &&
+        design_apply_overrides(&y, &d) == 0)
+        des = design_from_doc(&y, path, &d);
+    yamldoc_free(&y);
+    if (des != NULL) /* else every case says why the design fails */
+        prov_design(des);
+    design_free(des);
+    for (size_t k = 0; k < s->nkeys; k++)
+        if (s->keys[k].source == SWEEP_FROM_SAMPLE) {
+            prov_seed(s->seed);
+            break;
+        }
 }
 
 /* Run the study on the loaded document base and write it; the exit status. */
@@ -389,7 +458,7 @@ static int run_study(const struct cmd_call *call, struct sweep_cmd *o, struct ya
     struct sweep_run_opts ro = {.model = o->model, .jobs = (int)o->jobs, .verify = o->verify};
     struct sweep_result *res;
     struct out out;
-    int rc, status;
+    int rc, status, write;
 
     if (ro.jobs == 0) {
         long n = sysconf(_SC_NPROCESSORS_ONLN);
@@ -402,17 +471,18 @@ static int run_study(const struct cmd_call *call, struct sweep_cmd *o, struct ya
         free(res);
         return cmd_fail(d);
     }
-    status = report_failures(o->s, res);
-    if (status == EXIT_OK && out_open(&out, call->opts.output, d) != 0)
+    status = report_failures(o->s, res, &write);
+    if (write && out_open(&out, call->opts.output, d) != 0)
         status = cmd_fail(d);
-    if (status == EXIT_OK) {
+    else if (write) {
         if (o->summary)
             rc = write_summary(out.fp, o->s, res, call->opts.format);
         else if (call->opts.format == OUT_JSON)
             rc = write_json(out.fp, o->s, res);
         else
             rc = write_table(out.fp, o->s, res, call->opts.format);
-        status = cmd_out_finish(&out, rc, NULL, "cannot write the results", d);
+        rc = cmd_out_finish(&out, rc, NULL, "cannot write the results", d);
+        status = rc != EXIT_OK ? rc : status;
     }
     free(res);
     return status;
@@ -448,8 +518,12 @@ static int run(const struct cmd_call *call)
         status = cmd_fail((diag_set(&d, EXIT_BAD_INPUT, path, 0, 0,
                                     "sweep needs a full design (one with survey:)"),
                            &d));
-    else
+    else if (sweep_check_samples(o->s, &base, path, &d) < 0)
+        status = cmd_fail(&d);
+    else {
+        provenance(&base, path, o->s);
         status = run_study(call, o, &base, &d);
+    }
     yamldoc_free(&base);
     sweep_free(o->s);
     free(o->s);
@@ -479,7 +553,8 @@ const struct cmd_entry cmd_sweep_entry = {
              "[--rows A:B] [--samples N] [--seed N] [-j N] [--summary] [--verify]",
     .help = "Runs size + check for every case and prints one JSON object per case, in case\n"
             "order (--format csv|table: a table).  Exit 0 when every case ran (a FAIL is data:\n"
-            "\"pass\" and \"checks\"), 3 when a case's values are invalid (nothing written).\n\n"
+            "\"pass\" and \"checks\"), 3 when a case's values are invalid (nothing written) or\n"
+            "only drawn values were refused (their lines carry \"error\").\n\n"
             "options:\n"
             "  --vary KEY=A:B:STEP  values A, A+STEP, ... B (a unit may follow STEP:\n"
             "                    '8:12:1 m'), or KEY=V1,V2,... ; several --vary: every combination\n"

@@ -414,6 +414,7 @@ static void take_error(const struct diag *d, struct sweep_result *r)
     FILE *fp = fmemopen(r->error, sizeof r->error - 1, "w");
 
     r->status = d->status != 0 ? d->status : EXIT_BAD_INPUT;
+    snprintf(r->message, sizeof r->message, "%.*s", (int)sizeof r->message - 1, d->msg);
     if (fp != NULL) {
         diag_print(d, fp);
         fclose(fp);
@@ -453,8 +454,44 @@ void sweep_run_case(const struct sweep *s, size_t i, const struct yamldoc *base,
         take_results(&j, r);
     else
         take_error(&d, r);
+    for (k = 0; rc != 0 && k < s->nkeys; k++) /* a drawn value the design refused */
+        if (s->keys[k].source == SWEEP_FROM_SAMPLE) {
+            sweep_origin(s, i, k, origin, sizeof origin);
+            r->refused |= strncmp(d.file, origin, sizeof d.file - 1) == 0;
+        }
     job_free(&j);
     yamldoc_free(&y);
+}
+
+int sweep_check_samples(const struct sweep *s, const struct yamldoc *base, const char *path,
+                        struct diag *d)
+{
+    char origin[SWEEP_KEY_MAX + 4600], assign[SWEEP_KEY_MAX + SWEEP_VALUE_MAX + 40];
+    struct design *des;
+    struct yamldoc y;
+    size_t k;
+    int rc;
+
+    for (k = 0; k < s->nkeys; k++) {
+        const struct sweep_key *key = &s->keys[k];
+
+        if (key->source != SWEEP_FROM_SAMPLE)
+            continue;
+        snprintf(assign, sizeof assign, "%s=%.10g%s%s", key->key, mc_mean(key->dist),
+                 key->unit[0] ? " " : "", key->unit);
+        snprintf(origin, sizeof origin, "%s (mean %.10g)", key->spec, mc_mean(key->dist));
+        rc = yamldoc_load_buffer(&y, path, base->text, base->len, d);
+        if (rc == 0)
+            rc = design_apply_overrides(&y, d);
+        if (rc == 0)
+            rc = yamldoc_override(&y, assign, origin, d);
+        des = rc == 0 ? design_from_doc(&y, path, d) : NULL;
+        design_free(des);
+        yamldoc_free(&y);
+        if (des == NULL)
+            return -1;
+    }
+    return 0;
 }
 
 /* Write or read n bytes whole; 0 or -1. */

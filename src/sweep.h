@@ -32,6 +32,8 @@ struct yamldoc;
 #define SWEEP_MAX_CASES 1000000L
 /* Longest diagnostic kept for a case that failed (printed form). */
 #define SWEEP_ERROR_MAX 1024
+/* Longest message of a case that failed, as its JSON line carries it, with the NUL. */
+#define SWEEP_MESSAGE_MAX 512
 /* Values of a --vary range A:B:STEP count up to B plus this fraction of STEP
    (0.15:0.40:0.05 ends at 0.40 despite rounding). */
 #define SWEEP_RANGE_SLACK 1e-9
@@ -105,6 +107,16 @@ int sweep_expand(struct sweep *s, size_t samples, unsigned long seed, struct dia
  */
 int sweep_select_rows(struct sweep *s, long lo, long hi, struct diag *d);
 
+/*
+ * Check that the design base (path names it) takes the mean of every sampled
+ * key's distribution, so a key the design does not have or cannot take a
+ * number for is refused before any case runs, and a refused draw is the
+ * draw's fault (sweep_result.refused).  0, or -1 with d set (EXIT_BAD_INPUT,
+ * "--sample KEY=DIST (mean M): error: ...").
+ */
+int sweep_check_samples(const struct sweep *s, const struct yamldoc *base, const char *path,
+                        struct diag *d);
+
 /* Where value k of case i comes from, for messages ("--vary field.friction=0.3"). */
 void sweep_origin(const struct sweep *s, size_t i, size_t k, char *buf, size_t size);
 
@@ -112,6 +124,9 @@ void sweep_origin(const struct sweep *s, size_t i, size_t k, char *buf, size_t s
 struct sweep_result {
     int status;                  /* EXIT_OK when the case ran, else its failure's status */
     char error[SWEEP_ERROR_MAX]; /* the diagnostic as printed, when status != EXIT_OK */
+    char message[SWEEP_MESSAGE_MAX]; /* its message alone (no origin, no source line) */
+    int refused;                 /* 1: the design refused a value drawn for the case
+                                    (--sample): the case is data, its line says why */
     int npairs, npass;           /* pairs checked, pairs without a FAIL */
     int recommended;             /* 1 when the chosen pair passes every check */
     char pipe[64], chain[64];    /* the chosen pair: field candidate, chain pipe */

@@ -23,12 +23,18 @@ rc=0
 [ "$rc" -eq 3 ]
 grep -q "blank.csv:2:.*: error: lab.bent_pipe_length of case 1 is missing" "$TMP/err"
 # the design from standard input (its files relative to the current folder),
-# and --set under every case
+# and --set under every case, give the same lines but for their provenance
+noprov() { sed 's/,"provenance":{.*}$/}/' "$@"; }
 (cd "$(dirname $D)" && "$BENDRIG" sweep - --vary field.friction=0.2,0.3 <c47-buildup.yaml) \
     >"$TMP/stdin.jsonl"
 "$BENDRIG" sweep $D --vary field.friction=0.2,0.3 >"$TMP/file2.jsonl"
-cmp "$TMP/stdin.jsonl" "$TMP/file2.jsonl"
+noprov "$TMP/stdin.jsonl" >"$TMP/stdin.np"
+noprov "$TMP/file2.jsonl" >"$TMP/file2.np"
+cmp "$TMP/stdin.np" "$TMP/file2.np"
+grep -q '"design":{"path":"-",' "$TMP/stdin.jsonl"
 "$BENDRIG" sweep $D --set 'lab.bent_pipe_length=12 m' --vary field.friction=0.2,0.3 >"$TMP/set.jsonl"
 "$BENDRIG" sweep $D --vary field.friction=0.2,0.3 --vary 'lab.bent_pipe_length=12:12:1 m' |
-    sed 's/,"lab.bent_pipe_length":"12 m"//' >"$TMP/vary12.jsonl"
-cmp "$TMP/set.jsonl" "$TMP/vary12.jsonl"
+    sed 's/,"lab.bent_pipe_length":"12 m"//' | noprov >"$TMP/vary12.jsonl"
+noprov "$TMP/set.jsonl" >"$TMP/set.np"
+cmp "$TMP/set.np" "$TMP/vary12.jsonl"
+grep -q '"overrides":\["lab.bent_pipe_length=12 m"\]' "$TMP/set.jsonl"
