@@ -282,13 +282,8 @@ const struct cmd_entry cmd_bench_entry = {
             "  --stepper NAME    only this stepper (default: rk8pd and implicit side by side)\n"
             "  --max-blocks N    skip field strings longer than N joints (default 5000)\n"
             "  --repeat N        runs of the thesis case to average (default 20)\n",
-    .min_args = 0,
-    .max_args = 0,
-    .longopts = bench_longopts,
-    .opt = opt_fn,
-    .ctx_size = sizeof(struct bench_opts),
-    .ctx_default = &bench_default,
+    .nargs = {0, 0},
+    CMD_OPTIONS(bench_longopts, opt_fn, bench_default),
     .common = CMD_FORMAT | CMD_OUTPUT,
-    .format = OUT_TABLE,
     .run = run,
 };

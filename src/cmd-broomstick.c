@@ -335,14 +335,9 @@ const struct cmd_entry cmd_broomstick_entry = {
             "                      (default: a plot when FILE ends in .pdf, .svg or .png)\n"
             "  -o FILE             output file (a plot defaults to broomstick.pdf)\n"
             "  --units U           si (default) or field, for text and csv\n",
-    .min_args = 1,
-    .max_args = 1,
-    .longopts = broom_longopts,
-    .opt = on_opt,
-    .ctx_size = sizeof(struct broom_args),
-    .ctx_default = &broom_default,
+    .nargs = {1, 1},
+    CMD_OPTIONS(broom_longopts, on_opt, broom_default),
     .common = CMD_OUTPUT | CMD_UNITS, /* its own --format takes the plot's formats too */
     .draws = 1,
-    .format = OUT_TABLE,
     .run = run,
 };

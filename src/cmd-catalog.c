@@ -124,9 +124,7 @@ const struct cmd_entry cmd_catalog_entry = {
             "directory (the source tree's templates/ for the build tree's own program;\n"
             "default: drillpipe).  Diameters print in mm (in\n"
             "with --units field), weights in kg/m (ppf); JSON is SI.\n",
-    .min_args = 0,
-    .max_args = 1,
+    .nargs = {0, 1},
     .common = CMD_COMMON_ALL,
-    .format = OUT_TABLE,
     .run = run,
 };

@@ -305,40 +305,39 @@ int check_write(FILE *fp, const struct scale_result *r, const struct check_resul
 /* The defaults of the command's options (copied into its context before parsing). */
 static const struct check_args check_default = {DRAG_SOFT_STRING, 0};
 
+/* Write the checks as the options ask (CSV: the --table asked for). */
+static int write_check(FILE *fp, const struct cmd_call *c, const struct job *j, const void *arg)
+{
+    const struct check_args *a = c->ctx;
+
+    (void)arg;
+    if (c->opts.format == OUT_CSV)
+        return write_tables(fp, j->size, j->check, a->model, OUT_CSV, a->table);
+    return check_write(fp, j->size, j->check, a->model, c->opts.format);
+}
+
 /* Load, size, check, write; exit 1 when no pair passes. */
 static int run(const struct cmd_call *call)
 {
-    const struct cmd_opts *o = &call->opts;
     struct job_opts jo;
     struct job j;
-    struct out out;
     struct diag d;
-    int status, rc, npass;
+    int status;
 
-    diag_clear(&d);
-    job_opts_init(&jo);
-    jo.full_design = 1;
+    cmd_job_opts(call, 1, &jo);
     jo.model = ((const struct check_args *)call->ctx)->model;
     /* JSON stays SI, as for bendrig size; tables follow --units */
-    jo.units = o->format == OUT_JSON ? UNITS_SI : o->units;
-    cmd_pair_apply(call, &jo);
-    if (job_load(&j, call->args[0], &jo, &d) < 0 || job_run(&j, JOB_CHECK, &d) < 0 ||
-        out_open(&out, o->output, &d) != 0) {
-        job_free(&j);
-        return cmd_fail(&d);
+    jo.units = call->opts.format == OUT_JSON ? UNITS_SI : call->opts.units;
+    status = cmd_job_load(call, &jo, JOB_CHECK, &j, &d);
+    if (status == EXIT_OK) {
+        prov_design(j.des);
+        status = cmd_write(call, &j, write_check, NULL, "", "cannot write the results", &d);
     }
-    prov_design(j.des);
-    if (o->format == OUT_CSV)
-        rc = write_tables(out.fp, j.size, j.check, jo.model, OUT_CSV,
-                          ((const struct check_args *)call->ctx)->table);
-    else
-        rc = check_write(out.fp, j.size, j.check, jo.model, o->format);
-    npass = j.recommended; /* the chosen pair (--pair, else the best with the field string) */
+    /* the chosen pair (--pair, else the best with the field string) */
+    if (status == EXIT_OK && j.recommended <= 0)
+        status = EXIT_CHECK_FAILED;
     job_free(&j);
-    status = cmd_out_finish(&out, rc, "", "cannot write the results", &d);
-    if (status != EXIT_OK)
-        return status;
-    return npass > 0 ? EXIT_OK : EXIT_CHECK_FAILED;
+    return status;
 }
 
 static const struct option check_longopts[] = {
@@ -360,13 +359,8 @@ const struct cmd_entry cmd_check_entry = {
             "forces lbf, stiffness lbf/in; JSON is always SI\n"
             "exit status 0 when a pair with the field string (field.string) passes, or\n"
             "with --pair when that pair does; 1 otherwise\n",
-    .min_args = 1,
-    .max_args = 1,
-    .longopts = check_longopts,
-    .opt = check_opt,
-    .ctx_size = sizeof(struct check_args),
-    .ctx_default = &check_default,
+    .nargs = {1, 1},
+    CMD_OPTIONS(check_longopts, check_opt, check_default),
     .common = CMD_COMMON_ALL | CMD_PAIR,
-    .format = OUT_TABLE,
     .run = run,
 };

@@ -252,7 +252,6 @@ static const struct cmd_render render_default = {&cmd_design_entry, DRAG_SOFT_ST
 /* Load once, run the whole job, write every file from its results, move them into place. */
 static int run(const struct cmd_call *c)
 {
-    const struct cmd_render *r = c->ctx;
     const struct cmd_opts *o = &c->opts;
     struct job_opts jo;
     struct job j;
@@ -262,17 +261,13 @@ static int run(const struct cmd_call *c)
     char dir[2048];
     int rc;
 
-    diag_clear(&d);
-    job_opts_init(&jo);
-    jo.model = r->model;
-    jo.circulation = r->circulation;
-    jo.full_design = 1;
-    cmd_pair_apply(c, &jo);
-    jo.budget = o->budget;
+    cmd_render_job_opts(c, 1, &jo);
     clock_gettime(CLOCK_MONOTONIC, &t0);
-    if (job_load(&j, c->args[0], &jo, &d) < 0 ||
-        job_run(&j, JOB_SIZE | JOB_CHECK | JOB_PROFILE | JOB_DRAG, &d) < 0)
-        goto fail_job;
+    rc = cmd_job_load(c, &jo, JOB_SIZE | JOB_CHECK | JOB_PROFILE | JOB_DRAG, &j, &d);
+    if (rc != EXIT_OK) {
+        job_free(&j);
+        return rc;
+    }
     progress("sizing and checks", &t0);
     clock_gettime(CLOCK_MONOTONIC, &t0);
     if (job_run(&j, JOB_ALL, &d) < 0)
@@ -315,14 +310,9 @@ const struct cmd_entry cmd_design_entry = {
             "Writes report.pdf, layout.pdf, size.csv, drag.csv, check.txt, hkl.csv (the\n"
             "field string and the rig under both laws, as bendrig verify) and, when the\n"
             "design has a simulation block, simulate.csv.  Exit status as `bendrig check`.\n",
-    .min_args = 1,
-    .max_args = 1,
-    .longopts = cmd_render_longopts,
-    .opt = cmd_render_opt,
-    .ctx_size = sizeof(struct cmd_render),
-    .ctx_default = &render_default,
+    .nargs = {1, 1},
+    CMD_OPTIONS(cmd_render_longopts, cmd_render_opt, render_default),
     .common = CMD_OUTPUT | CMD_UNITS | CMD_PAIR | CMD_BUDGET, /* the files have fixed formats: --format is refused */
-    .format = OUT_TABLE,
     .draws = 1,
     .run = run,
 };

@@ -391,12 +391,15 @@ static void drag_request(const struct drag_args *a, enum out_format f, struct jo
 }
 
 /* Print the job's cases as the options ask. */
-static int print_all(FILE *fp, const struct job *j, const struct drag_args *a, enum out_format f,
-                     enum unit_system u)
+static int print_all(FILE *fp, const struct cmd_call *c, const struct job *j, const void *arg)
 {
     const struct job_drag_case(*res)[3] = (const struct job_drag_case(*)[3])j->dcase;
+    const struct drag_args *a = c->ctx;
+    const enum out_format f = c->opts.format;
+    const enum unit_system u = c->opts.units;
     int n = (int)j->ndpipe, i, rc;
 
+    (void)arg;
     if (a->compare && f == OUT_JSON) {
         json_compare(fp, res, n, a);
         return 0;
@@ -430,32 +433,17 @@ static int print_all(FILE *fp, const struct job *j, const struct drag_args *a, e
     return rc;
 }
 
+/* Load the design, run the drag cases the options ask for, print them. */
 static int run(const struct cmd_call *call)
 {
-    const struct drag_args a = *(const struct drag_args *)call->ctx;
-    const struct cmd_opts o = call->opts;
+    const struct drag_args *a = call->ctx;
     struct job_opts jo;
-    struct job j;
-    struct diag d;
-    struct out out;
-    int rc;
 
-    if (a.string && a.pipe != NULL)
+    if (a->string && a->pipe != NULL)
         return cmd_usage_error(&cmd_drag_entry, "give --pipe or --string, not both");
-    diag_clear(&d);
-    job_opts_init(&jo);
-    jo.full_design = 1;
-    drag_request(&a, o.format, &jo.drag);
-    if (job_load(&j, call->args[0], &jo, &d) < 0 || job_run(&j, JOB_DRAG_CASES, &d) < 0 ||
-        out_open(&out, o.output, &d) != 0) {
-        job_free(&j);
-        return cmd_fail(&d);
-    }
-    prov_design(j.des);
-    rc = print_all(out.fp, &j, &a, o.format, o.units);
-    rc = cmd_out_finish(&out, rc, o.output ? o.output : "stdout", "write error", &d);
-    job_free(&j);
-    return rc;
+    cmd_job_opts(call, 1, &jo);
+    drag_request(a, call->opts.format, &jo.drag);
+    return cmd_job_run(call, &jo, JOB_DRAG_CASES, print_all);
 }
 
 const struct cmd_entry cmd_drag_entry = {
@@ -478,13 +466,8 @@ const struct cmd_entry cmd_drag_entry = {
             "  --plane        ignore azimuth: a 2D well in the vertical plane\n"
             "  --stations     also print every station (JSON always has them; with\n"
             "                 --format csv, only the stations, with a Pipe column)\n",
-    .min_args = 1,
-    .max_args = 1,
-    .longopts = drag_longopts,
-    .opt = on_opt,
-    .ctx_size = sizeof(struct drag_args),
-    .ctx_default = &drag_default,
+    .nargs = {1, 1},
+    CMD_OPTIONS(drag_longopts, on_opt, drag_default),
     .common = CMD_COMMON_ALL,
-    .format = OUT_TABLE,
     .run = run,
 };

@@ -466,13 +466,8 @@ const struct cmd_entry cmd_fit_entry = {
             "  --noise F         relative Gaussian noise on the synthetic loads (0.01 = 1 %; 0..1)\n"
             "  --seed N          seed of the noise generator (default 1) and of the\n"
             "                    design's stochastic friction term (0 to 2147483647)\n",
-    .min_args = 1,
-    .max_args = 1,
-    .longopts = fit_longopts,
-    .opt = opt_fn,
-    .ctx_size = sizeof(struct fit_cmd),
-    .ctx_default = &fit_default,
+    .nargs = {1, 1},
+    CMD_OPTIONS(fit_longopts, opt_fn, fit_default),
     .common = CMD_COMMON_ALL | CMD_SEED | CMD_BUDGET,
-    .format = OUT_TABLE,
     .run = run,
 };

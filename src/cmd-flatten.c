@@ -464,13 +464,8 @@ const struct cmd_entry cmd_flatten_entry = {
             "  --md-unit UNIT        unit of MD/TVD/N/E when the header names none\n"
             "  --azimuth ANGLE       vertical-section azimuth for vsec (default: the section's\n"
             "                        best vertical plane); also --vs-azimuth\n",
-    .min_args = 1,
-    .max_args = 1,
-    .longopts = flatten_longopts,
-    .opt = on_opt,
-    .ctx_size = sizeof(struct flatten_args),
-    .ctx_default = &flatten_default,
+    .nargs = {1, 1},
+    CMD_OPTIONS(flatten_longopts, on_opt, flatten_default),
     .common = CMD_COMMON_ALL,
-    .format = OUT_TABLE,
     .run = run,
 };

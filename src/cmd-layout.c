@@ -97,15 +97,9 @@ static int run(const struct cmd_call *c)
                                "-o '%s': the drawing is pdf, svg, png or dxf; name the file so, or "
                                "give --format",
                                output);
-    diag_clear(&d);
-    job_opts_init(&jo);
-    jo.model = a->r.model;
-    jo.circulation = a->r.circulation;
-    jo.full_design = 1;
-    cmd_pair_apply(c, &jo);
-    if (job_load(&j, c->args[0], &jo, &d) < 0 || job_run(&j, JOB_CHECK, &d) < 0) {
-        status = cmd_fail(&d);
-    } else {
+    cmd_render_job_opts(c, 1, &jo); /* struct layout_args starts with its struct cmd_render */
+    status = cmd_job_load(c, &jo, JOB_CHECK, &j, &d);
+    if (status == EXIT_OK) {
         report_layout(&j, &li);
         if (dxf_output(a, output)) {
             int rc = dxf_write(output ? output : "layout.dxf", &li, &d);
@@ -133,14 +127,9 @@ const struct cmd_entry cmd_layout_entry = {
             "  --circulation       also draw the parts for future circulation tests\n"
             "                      (default: the design's lab.circulation)\n"
             "  --no-circulation    leave them out even when the design asks for them\n",
-    .min_args = 1,
-    .max_args = 1,
-    .longopts = layout_longopts,
-    .opt = layout_opt,
-    .ctx_size = sizeof(struct layout_args),
-    .ctx_default = &layout_default,
+    .nargs = {1, 1},
+    CMD_OPTIONS(layout_longopts, layout_opt, layout_default),
     .common = CMD_OUTPUT | CMD_PAIR, /* its own --format takes the drawing's formats */
-    .format = OUT_TABLE,
     .draws = 1,
     .run = run,
 };

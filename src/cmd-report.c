@@ -23,24 +23,16 @@ static const struct cmd_render render_default = {&cmd_report_entry, DRAG_SOFT_ST
 /* Run the whole job and draw it. */
 static int run(const struct cmd_call *c)
 {
-    const struct cmd_render *r = c->ctx;
     struct job_opts jo;
     struct job j;
     struct diag d;
     int status;
 
-    diag_clear(&d);
-    job_opts_init(&jo);
-    jo.model = r->model;
-    jo.circulation = r->circulation;
-    cmd_pair_apply(c, &jo);
-    jo.budget = c->opts.budget;
-    if (job_load(&j, c->args[0], &jo, &d) < 0 || job_run(&j, JOB_ALL, &d) < 0)
+    cmd_render_job_opts(c, 0, &jo);
+    status = cmd_job_load(c, &jo, JOB_ALL, &j, &d);
+    if (status == EXIT_OK &&
+        report_write(c->opts.output ? c->opts.output : "report.pdf", &j, &d) < 0)
         status = cmd_fail(&d);
-    else
-        status = report_write(c->opts.output ? c->opts.output : "report.pdf", &j, &d) < 0
-                     ? cmd_fail(&d)
-                     : EXIT_OK;
     job_free(&j);
     return status;
 }
@@ -56,14 +48,9 @@ const struct cmd_entry cmd_report_entry = {
             "                      lab.circulation)\n"
             "  --no-circulation    leave them out even when the design asks for them\n"
             "Set SOURCE_DATE_EPOCH for a reproducible document date.\n",
-    .min_args = 1,
-    .max_args = 1,
-    .longopts = cmd_render_longopts,
-    .opt = cmd_render_opt,
-    .ctx_size = sizeof(struct cmd_render),
-    .ctx_default = &render_default,
+    .nargs = {1, 1},
+    CMD_OPTIONS(cmd_render_longopts, cmd_render_opt, render_default),
     .common = CMD_OUTPUT | CMD_PAIR | CMD_BUDGET,
-    .format = OUT_TABLE,
     .draws = 1,
     .run = run,
 };

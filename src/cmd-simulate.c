@@ -308,12 +308,8 @@ const struct cmd_entry cmd_simulate_entry = {
             "  --compare LOG     run with the rig log's block position and compare loads\n"
             "  --seed N          seed of the stochastic friction term (instead of the\n"
             "                    design's friction.stochastic.seed; 0 to 2147483647)\n",
-    .min_args = 1,
-    .max_args = 1,
-    .longopts = sim_longopts,
-    .opt = opt_fn,
-    .ctx_size = sizeof(struct sim_opts),
-    .ctx_default = &sim_default,
+    .nargs = {1, 1},
+    CMD_OPTIONS(sim_longopts, opt_fn, sim_default),
     .common = CMD_COMMON_ALL | CMD_SEED | CMD_PAIR | CMD_BUDGET,
     .format = OUT_CSV,
     .run = run,

@@ -521,39 +521,42 @@ static int size_solve_write(FILE *fp, const struct scale_result *r, const struct
 /* The defaults of the command's options (copied into its context before parsing). */
 static const struct size_args size_default = {DRAG_SOFT_STRING, 0, SIZE_CANDIDATES};
 
-/* Load the design, size it, write the result. */
+/* Write the sizing, or with --solve the solve arg, as the options ask. */
+static int write_size(FILE *fp, const struct cmd_call *c, const struct job *j, const void *arg)
+{
+    const struct size_args *a = c->ctx;
+    const struct cmd_opts *o = &c->opts;
+
+    if (a->solve)
+        return size_solve_write(fp, j->size, arg, j->des->name, a->model, o->format, o->units);
+    if (o->format == OUT_CSV)
+        return size_write_csv(fp, j->size, a->table, o->units);
+    return size_write(fp, j->size, j->des->name, a->model, o->format, o->units);
+}
+
+/* Load the design, size it (and solve), write the result. */
 static int run(const struct cmd_call *c)
 {
-    const struct cmd_opts *o = &c->opts;
     const struct size_args *a = c->ctx;
     struct scale_solve s = {0};
     struct job_opts jo;
     struct job j;
-    struct out out;
     struct diag d;
     int rc;
 
-    diag_clear(&d);
-    job_opts_init(&jo);
-    jo.full_design = 1;
+    cmd_job_opts(c, 1, &jo);
     jo.model = a->model;
-    if (job_load(&j, c->args[0], &jo, &d) < 0 || job_run(&j, JOB_SIZE, &d) < 0 ||
-        (a->solve && scale_solve_design(j.des, j.size, job_field_cand(&j), &s, &d) < 0) ||
-        out_open(&out, o->output, &d) != 0) {
-        scale_solve_free(&s);
-        job_free(&j);
-        return cmd_fail(&d);
+    rc = cmd_job_load(c, &jo, JOB_SIZE, &j, &d);
+    if (rc == EXIT_OK && a->solve &&
+        scale_solve_design(j.des, j.size, job_field_cand(&j), &s, &d) < 0)
+        rc = cmd_fail(&d);
+    if (rc == EXIT_OK) {
+        prov_design(j.des);
+        rc = cmd_write(c, &j, write_size, &s, "", "cannot write the results", &d);
     }
-    prov_design(j.des);
-    if (a->solve)
-        rc = size_solve_write(out.fp, j.size, &s, j.des->name, jo.model, o->format, o->units);
-    else if (o->format == OUT_CSV)
-        rc = size_write_csv(out.fp, j.size, a->table, o->units);
-    else
-        rc = size_write(out.fp, j.size, j.des->name, jo.model, o->format, o->units);
     scale_solve_free(&s);
     job_free(&j);
-    return cmd_out_finish(&out, rc, "", "cannot write the results", &d);
+    return rc;
 }
 
 static const struct option size_longopts[] = {
@@ -576,13 +579,8 @@ const struct cmd_entry cmd_size_entry = {
             "                       pipe that meets it, nearest first\n"
             "  --table candidates|equiv|chains     with --format csv: which table (one per\n"
             "                                      file; default candidates)\n",
-    .min_args = 1,
-    .max_args = 1,
-    .longopts = size_longopts,
-    .opt = size_opt,
-    .ctx_size = sizeof(struct size_args),
-    .ctx_default = &size_default,
+    .nargs = {1, 1},
+    CMD_OPTIONS(size_longopts, size_opt, size_default),
     .common = CMD_COMMON_ALL,
-    .format = OUT_TABLE,
     .run = run,
 };

@@ -213,13 +213,8 @@ const struct cmd_entry cmd_survey_entry = {
             "  --vs-azimuth ANGLE    vertical-section azimuth (default: tie-in to last station;\n"
             "                        bare number = degrees, e.g. 131.2 or '2.29 "
             "rad')\n" CMD_SURVEY_HELP,
-    .min_args = 1,
-    .max_args = 1,
-    .longopts = survey_longopts,
-    .opt = on_opt,
-    .ctx_size = sizeof(struct survey_args),
-    .ctx_default = &survey_default,
+    .nargs = {1, 1},
+    CMD_OPTIONS(survey_longopts, on_opt, survey_default),
     .common = CMD_COMMON_ALL,
-    .format = OUT_TABLE,
     .run = run,
 };

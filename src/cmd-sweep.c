@@ -569,13 +569,9 @@ const struct cmd_entry cmd_sweep_entry = {
             "  --model M         drag model of the sizing (default soft-string)\n"
             "  --verify          also verify the recommended pair (as bendrig verify, every\n"
             "                    law): \"fidelity\" per law (static, peak, rms errors)\n",
-    .min_args = 1,
-    .max_args = 1,
-    .longopts = sweep_longopts,
+    .nargs = {1, 1},
+    CMD_OPTIONS(sweep_longopts, opt_fn, sweep_default),
     .shortopts = "j:",
-    .opt = opt_fn,
-    .ctx_size = sizeof(struct sweep_cmd),
-    .ctx_default = &sweep_default,
     .common = CMD_FORMAT | CMD_OUTPUT | CMD_SEED,
     .format = OUT_JSON,
     .run = run,

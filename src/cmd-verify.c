@@ -208,48 +208,42 @@ int verify_write_hkl(FILE *fp, const struct job *j, enum unit_system u)
     return ferror(fp) ? -1 : 0;
 }
 
+/* The verification as the options ask: text, or JSON lines. */
+static int write_verify(FILE *fp, const struct cmd_call *c, const struct job *j, const void *arg)
+{
+    (void)arg;
+    return verify_write(fp, j, ((const struct verify_cmd_opts *)c->ctx)->json);
+}
+
 /* Load the design, run the verification, print it. */
 static int run(const struct cmd_call *call)
 {
     const struct verify_cmd_opts *vo = call->ctx;
     struct job_opts jo;
     struct job j = {0};
-    struct out out;
     struct diag d;
     int rc;
 
-    diag_clear(&d);
-    job_opts_init(&jo);
-    jo.full_design = 1;
-    cmd_pair_apply(call, &jo);
+    cmd_job_opts(call, 1, &jo);
     jo.verify_laws = vo->laws;
     jo.seed = vo->seed;
     jo.seed_given = vo->seed_given;
     jo.verify_trolley = vo->trolley;
     jo.verify_no_contact = vo->no_contact;
-    jo.budget = call->opts.budget;
-    if (job_load(&j, call->args[0], &jo, &d) < 0 || job_run(&j, JOB_VERIFY, &d) < 0) {
-        rc = cmd_fail(&d);
-        goto done;
+    rc = cmd_job_load(call, &jo, JOB_VERIFY, &j, &d);
+    if (rc == EXIT_OK) {
+        prov_design(j.des);
+        if (j.verify_failed) {
+            rc = cmd_fail(&j.verify_diag);
+        } else if (j.verified == 0) {
+            diag_set(&d, EXIT_BAD_INPUT, j.des->path, 0, 0,
+                     "nothing to verify: the design needs field.trip (distance and velocity) and "
+                     "a (field pipe, chain pipe) pair");
+            rc = cmd_fail(&d);
+        } else {
+            rc = cmd_write(call, &j, write_verify, NULL, NULL, "cannot write", &d);
+        }
     }
-    prov_design(j.des);
-    if (j.verify_failed) {
-        rc = cmd_fail(&j.verify_diag);
-        goto done;
-    }
-    if (j.verified == 0) {
-        diag_set(&d, EXIT_BAD_INPUT, j.des->path, 0, 0,
-                 "nothing to verify: the design needs field.trip (distance and velocity) and a "
-                 "(field pipe, chain pipe) pair");
-        rc = cmd_fail(&d);
-        goto done;
-    }
-    if (out_open(&out, call->opts.output, &d) < 0) {
-        rc = cmd_fail(&d);
-        goto done;
-    }
-    rc = cmd_out_finish(&out, verify_write(out.fp, &j, vo->json), NULL, "cannot write", &d);
-done:
     job_free(&j);
     return rc;
 }
@@ -286,13 +280,8 @@ const struct cmd_entry cmd_verify_entry = {
             "                      carrying the string below's mass / f (same force)\n"
             "  --no-contact        springs and wires without contact with the casing (the\n"
             "                      bare chain model)\n",
-    .min_args = 1,
-    .max_args = 1,
-    .longopts = verify_longopts,
-    .opt = opt_fn,
-    .ctx_size = sizeof(struct verify_cmd_opts),
-    .ctx_default = &verify_default,
+    .nargs = {1, 1},
+    CMD_OPTIONS(verify_longopts, opt_fn, verify_default),
     .common = CMD_OUTPUT | CMD_PAIR | CMD_BUDGET,
-    .format = OUT_TABLE,
     .run = run,
 };

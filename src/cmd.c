@@ -9,6 +9,7 @@
 
 #include "chain.h"
 #include "job.h"
+#include "prov.h"
 #include "survey.h"
 #include "yamldoc.h"
 
@@ -124,6 +125,57 @@ int cmd_out_finish(struct out *o, int write_rc, const char *file, const char *ms
     if (out_commit(o, d) != 0)
         return cmd_fail(d);
     return EXIT_OK;
+}
+
+void cmd_job_opts(const struct cmd_call *c, int full_design, struct job_opts *jo)
+{
+    job_opts_init(jo);
+    jo->full_design = full_design;
+    cmd_pair_apply(c, jo);
+    jo->budget = c->opts.budget;
+}
+
+void cmd_render_job_opts(const struct cmd_call *c, int full_design, struct job_opts *jo)
+{
+    const struct cmd_render *r = c->ctx;
+
+    cmd_job_opts(c, full_design, jo);
+    jo->model = r->model;
+    jo->circulation = r->circulation;
+}
+
+int cmd_job_load(const struct cmd_call *c, const struct job_opts *jo, unsigned steps,
+                 struct job *j, struct diag *d)
+{
+    diag_clear(d);
+    if (job_load(j, c->args[0], jo, d) < 0 || job_run(j, steps, d) < 0)
+        return cmd_fail(d);
+    return EXIT_OK;
+}
+
+int cmd_write(const struct cmd_call *c, const struct job *j, cmd_write_fn fn, const void *arg,
+              const char *file, const char *msg, struct diag *d)
+{
+    struct out out;
+
+    if (out_open(&out, c->opts.output, d) != 0)
+        return cmd_fail(d);
+    return cmd_out_finish(&out, fn(out.fp, c, j, arg), file, msg, d);
+}
+
+int cmd_job_run(const struct cmd_call *c, const struct job_opts *jo, unsigned steps,
+                cmd_write_fn fn)
+{
+    struct job j;
+    struct diag d;
+    int status = cmd_job_load(c, jo, steps, &j, &d);
+
+    if (status == EXIT_OK) {
+        prov_design(j.des);
+        status = cmd_write(c, &j, fn, NULL, "", "cannot write the results", &d);
+    }
+    job_free(&j);
+    return status;
 }
 
 int cmd_range_arg(const struct cmd_entry *e, const char *name, const char *arg, enum unit_kind k,
@@ -482,11 +534,11 @@ static int cmd_parse(const struct cmd_entry *e, int argc, char **argv, void *ctx
         }
     }
     npos = argc - optind;
-    if (npos < e->min_args || (e->max_args >= 0 && npos > e->max_args)) {
-        int many = e->max_args >= 0 && npos > e->max_args;
-        int want = many ? e->max_args : e->min_args;
+    if (npos < e->nargs.min || (e->nargs.max >= 0 && npos > e->nargs.max)) {
+        int many = e->nargs.max >= 0 && npos > e->nargs.max;
+        int want = many ? e->nargs.max : e->nargs.min;
         *status = cmd_usage_error(e, "%s: expected %s%d argument%s, got %d", e->name,
-                                  e->min_args == e->max_args ? "" : many ? "at most " : "at least ",
+                                  e->nargs.min == e->nargs.max ? "" : many ? "at most " : "at least ",
                                   want, want == 1 ? "" : "s", npos);
         return -1;
     }

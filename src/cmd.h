@@ -12,6 +12,7 @@
 struct chain_result;
 struct check_result;
 struct design;
+struct job;
 struct job_drag;
 struct scale_result;
 struct survey;
@@ -61,7 +62,9 @@ struct cmd_entry {
     const char *summary; /* one line for `bendrig --help` */
     const char *usage;   /* arguments after the command name */
     const char *help;    /* option lines for `bendrig help NAME` */
-    int min_args, max_args;
+    struct {
+        int min, max; /* positional arguments: at least min, at most max (-1 = any) */
+    } nargs;
     const struct option *longopts; /* the command's own options ({0}-terminated), NULL = none */
     const char *shortopts;         /* its short options for getopt ("j:"), NULL = none */
     cmd_opt_fn opt;                /* called for each of them with ctx */
@@ -69,9 +72,17 @@ struct cmd_entry {
     const void *ctx_default;       /* ctx_size bytes of its defaults; NULL = all zero */
     unsigned common;               /* the common options it honours (CMD_FORMAT, ...) */
     int draws;                     /* 1: it renders (cairo): bendrig runs it in bendrig-render */
-    enum out_format format;        /* default --format */
+    enum out_format format;        /* default --format (OUT_TABLE when not set) */
     int (*run)(const struct cmd_call *c);
 };
+
+/*
+ * A command's own options in its entry: their getopt table, the handler
+ * that gets each of them with the context, and that context's defaults,
+ * whose type gives its size: CMD_OPTIONS(size_longopts, size_opt, size_default).
+ */
+#define CMD_OPTIONS(table, handler, defaults)                                                      \
+    .longopts = (table), .opt = (handler), .ctx_size = sizeof(defaults), .ctx_default = &(defaults)
 
 /* NULL-terminated table of every command, in help order. */
 extern const struct cmd_entry *const cmd_table[];
@@ -122,6 +133,46 @@ int cmd_fail(const struct diag *d);
  * printed (d is scratch).
  */
 int cmd_out_finish(struct out *o, int write_rc, const char *file, const char *msg, struct diag *d);
+
+/*
+ * The command layer over the job (job.h): set up its options, load the
+ * design, run it, write the result.
+ */
+/*
+ * job_opts_init(jo), then the call's common --pair and --budget, and
+ * full_design: 1 when the command needs a full design (not a
+ * simulation-only file).
+ */
+void cmd_job_opts(const struct cmd_call *c, int full_design, struct job_opts *jo);
+/* As cmd_job_opts() for a drawing command (ctx a struct cmd_render): its --model and circulation too. */
+void cmd_render_job_opts(const struct cmd_call *c, int full_design, struct job_opts *jo);
+/*
+ * Load the call's design (c->args[0]) with jo into j and run steps;
+ * EXIT_OK, or the status after printing d.  The caller frees j with
+ * job_free() either way.
+ */
+int cmd_job_load(const struct cmd_call *c, const struct job_opts *jo, unsigned steps,
+                 struct job *j, struct diag *d);
+/*
+ * A command's output over its job (and arg, what else the command computed):
+ * write it to fp; 0, or nonzero when writing failed.
+ */
+typedef int (*cmd_write_fn)(FILE *fp, const struct cmd_call *c, const struct job *j,
+                            const void *arg);
+/*
+ * Write the call's output: open -o (stdout without), fn(fp, c, j, arg),
+ * then commit, or remove it and fail with msg at file (cmd_out_finish).
+ * Returns the status.
+ */
+int cmd_write(const struct cmd_call *c, const struct job *j, cmd_write_fn fn, const void *arg,
+              const char *file, const char *msg, struct diag *d);
+/*
+ * The run of a command that prints a result of the job: cmd_job_load(),
+ * the JSON provenance of the design, cmd_write(fn, NULL) ("cannot write
+ * the results"), job_free().  Returns the status.
+ */
+int cmd_job_run(const struct cmd_call *c, const struct job_opts *jo, unsigned steps,
+                cmd_write_fn fn);
 
 /*
  * The numeric options go through the parser of the design's values
