@@ -59,7 +59,7 @@
 struct chain_ws {
     size_t n;
     /* per-block coefficients, set by chain_prepare */
-    double *gc; /* Bf m g cos th: axial weight (N) */
+    double *gc; /* Bf m g cos th + the block's force: axial weight (N) */
     double *gs; /* Bf m g sin th: normal weight (N) */
     double *sh; /* sin(dth/2) */
     double *ch; /* cos(dth/2) */
@@ -348,6 +348,9 @@ int chain_validate(const struct chain *c, struct diag *d)
             return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                             "block %zu: inclination change must be below pi rad, got '%g'", k + 1,
                             b->dincl);
+        if (!isfinite(b->force))
+            return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+                            "block %zu: force must be finite, got '%g'", k + 1, b->force);
         if (!(b->spring > 0) || !isfinite(b->spring))
             return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
                             "block %zu: spring must be positive, got '%g'", k + 1, b->spring);
@@ -470,16 +473,18 @@ void chain_static_forces(const struct chain *c, enum chain_init init, double *F)
     for (k = 0; k < c->n; k++) {
         const struct chain_block *b = &c->block[k];
         double W = c->buoyancy * b->mass * c->gravity, mu = static_mu(c, k);
+        double P = b->force; /* the block's own force, along the path with its weight */
         double s = sin(b->dincl / 2), co = cos(b->dincl / 2);
         /* Appendix C static_drag_force divides by (ff sin(incl_dlt(1)/2) + cos(incl_dlt(1)/2))
            for every section: incl_dlt(1) is the deepest block's change, 0 in Table 7 */
         double sd = init == CHAIN_INIT_PRINTED_BUG ? sin(c->block[0].dincl / 2) : s;
         double cd = init == CHAIN_INIT_PRINTED_BUG ? cos(c->block[0].dincl / 2) : co;
         /* eq. (59) (eq. 60 for the deepest block): pipe on the low side, N > 0 */
-        double low = (W * (cos(b->incl) + mu * sin(b->incl)) - Fb * (mu * s - co)) / (mu * sd + cd);
+        double low =
+            (W * (cos(b->incl) + mu * sin(b->incl)) + P - Fb * (mu * s - co)) / (mu * sd + cd);
         /* eq. (63) (eq. 64): pipe on the high side, N < 0 */
         double high =
-            (W * (cos(b->incl) - mu * sin(b->incl)) + Fb * (mu * s + co)) / (-mu * sd + cd);
+            (W * (cos(b->incl) - mu * sin(b->incl)) + P + Fb * (mu * s + co)) / (-mu * sd + cd);
         /* 5.2.1: friction always resists pulling out, so the larger branch is the drag; it is
            the root of the balance with mu|N|, since mu|N| >= +-mu N (doc/validation.md, Table 5) */
         F[k] = low > high ? low : high;
@@ -593,7 +598,7 @@ int chain_prepare(const struct chain *c, struct chain_ws *w, struct diag *d)
     for (k = 0; k < c->n; k++) {
         const struct chain_block *b = &c->block[k];
         double W = c->buoyancy * b->mass * c->gravity;
-        w->gc[k] = W * cos(b->incl);
+        w->gc[k] = W * cos(b->incl) + b->force;
         w->gs[k] = W * sin(b->incl);
         w->sh[k] = sin(b->dincl / 2);
         w->ch[k] = cos(b->dincl / 2);

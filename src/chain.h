@@ -15,10 +15,11 @@
  *   F_k   = F0_k + K_k (u_k - u_{k+1}),  F_{n-1} = F0_{n-1} + K_{n-1} (u_{n-1} + b(t))
  *                                                               (eqs. 65-67)
  *   N_k   = Bf m_k g sin th_k - (F_k + F_{k-1}) sin(dth_k / 2)    (eq. 55/56)
- *   m_k a_k = Bf m_k g cos th_k + friction_k(N_k, v_k, t)
+ *   m_k a_k = Bf m_k g cos th_k + P_k + friction_k(N_k, v_k, t)
  *             - (F_k - F_{k-1}) cos(dth_k / 2) - D_k v_k             (eqs. 68-72)
  *
- * with F_{-1} = 0, b(t) = bpos(t) - bpos(t_start) and F0 the static spring
+ * with F_{-1} = 0, P_k a block's constant force (0 in the thesis; struct
+ * chain_block), b(t) = bpos(t) - bpos(t_start) and F0 the static spring
  * forces (eqs. 59-64 with the correct denominators), so the chain starts at
  * rest.  The HKL is the top spring force F_{n-1}.
  *
@@ -88,6 +89,11 @@ struct chain_block {
     double spring;  /* N/m, spring k: to block k+1, or the travelling block for the top one */
     double damping; /* N*s/m, D_k on the block's velocity */
     double mu;      /* friction factor of this block; NAN = chain friction.mu */
+    /* N, a constant force on the block along the path, positive downward (as the weight's
+       along-path part Bf m g cos th it adds to), with no normal component; 0 = none.  It
+       lets a block's pull differ from its weight: a counterweight over a rigging pulls its
+       rigged force with its reflected inertia as mass (chainbuild.h). */
+    double force;
 };
 
 /* Where the travelling block is. */
@@ -276,8 +282,8 @@ void chain_jacobian(struct chain_ws *w, double t, const double *u, const double 
 void chain_spring_forces(const struct chain_ws *w, const double *u, double b, double *F);
 /*
  * The quantity the frictionless, undamped model conserves with a fixed top:
- * sum m_k v_k^2 / (2 cos(dth_k/2)) + sum F_k^2 / (2 K_k) - sum Bf m_k g
- * cos(th_k) u_k / cos(dth_k/2) (J); the mechanical energy when every dth_k
+ * sum m_k v_k^2 / (2 cos(dth_k/2)) + sum F_k^2 / (2 K_k) - sum (Bf m_k g
+ * cos(th_k) + P_k) u_k / cos(dth_k/2) (J); the mechanical energy when every dth_k
  * is 0 (see chain.c).
  */
 double chain_energy(const struct chain_ws *w, const double *u, const double *v, double b);

@@ -645,7 +645,7 @@ double fit_static_load(const struct chain *c, double mu, double v, double *norma
         const struct chain_block *b = &c->block[k];
         double m = isnan(mu) ? (isnan(b->mu) ? c->friction.mu : b->mu) : mu;
         double W = c->buoyancy * b->mass * c->gravity;
-        double gc = W * cos(b->incl), gs = W * sin(b->incl);
+        double gc = W * cos(b->incl) + b->force, gs = W * sin(b->incl);
         double s = sin(b->dincl / 2), co = cos(b->dincl / 2), Dv = b->damping * v;
         /* eqs. (68)-(72) with a = 0, v_k = -v: (F - Fb) cos = gc + mu |N| + D v, and
            N = gs - (F + Fb) sin (eq. 55/56); low side N > 0 (eq. 59), high side N < 0
@@ -719,7 +719,7 @@ int fit_static(const struct chain *c, const struct riglog *log, double from, dou
     for (k = 0; k < c->n; k++) {
         const struct chain_block *b = &c->block[k];
         double co = cos(b->dincl / 2);
-        cosw += c->buoyancy * b->mass * c->gravity * cos(b->incl) / co;
+        cosw += (c->buoyancy * b->mass * c->gravity * cos(b->incl) + b->force) / co;
         drag += b->damping * out->velocity / co;
     }
     out->weight = cosw;

@@ -10,6 +10,7 @@
 
 #include <gsl/gsl_errno.h>
 
+#include "angle.h"
 #include "chain.h"
 #include "testlib.h"
 
@@ -375,6 +376,76 @@ static void test_single_block(void)
         chain_result_free(r);
         chain_free(c);
     }
+}
+
+/*
+ * A block's constant force P (chain.h): one mass m on a spring K under its weight and P,
+ * frictionless and undamped, its top pulled up at V from t = 0.  At rest the spring
+ * carries F0 = m g + P (static extension F0 / K); then with y the block's upward travel,
+ * m y'' = K (V t - y), y(0) = y'(0) = 0: y = V t - (V / w) sin(w t), w = sqrt(K / m), and
+ * HKL = F0 + K (V t - y) = F0 + V sqrt(K m) sin(w t): period 2 pi sqrt(m / K), set by the
+ * mass alone, whatever P.  Two cases: P > 0 (the block pulls more than its weight) and
+ * P < 0 (a heavy inertia pulling a small force: the counterweight over a tackle).
+ */
+static void test_block_force(void)
+{
+    const double K = 1000, V = 0.01, g = 9.81, F0 = 100;
+    const double mass[2] = {4, 40};
+    enum chain_stepper st[2] = {CHAIN_STEPPER_RK8PD, CHAIN_STEPPER_IMPLICIT};
+    int i, j;
+
+    for (i = 0; i < 2; i++)
+        for (j = 0; j < 2; j++) {
+            struct chain *c = chain_alloc(1);
+            struct chain_result *r;
+            double m = mass[i], w = sqrt(K / m), err = 0, tp, tol;
+            char what[160];
+            size_t k;
+
+            c->block[0] = (struct chain_block){m, 0, 0, K, 0, 0};
+            c->block[0].force = F0 - m * g; /* +60.76 N for 4 kg, -292.4 N for 40 kg */
+            c->friction.law = CHAIN_LAW_RESISTING;
+            c->buoyancy = 1;
+            c->gravity = g;
+            c->output_interval = 1e-3;
+            c->stepper = st[j];
+            c->bpos.profile = (struct chain_profile){0, 0, 0, V, 3};
+            snprintf(what, sizeof what, "block force, %g kg on %g N/m pulling %g N, %s", m, K, F0,
+                     chain_stepper_name(st[j]));
+            if ((r = run(c, what)) == NULL) {
+                chain_free(c);
+                continue;
+            }
+            test_rel(r->f_static[0], F0, 1e-14, "block force: static spring force m g + P");
+            test_rel(r->f_static[0] / K, F0 / K, 1e-14, "block force: static extension F0 / K");
+            for (k = 0; k < r->n_out; k++)
+                err = fmax(err, fabs(r->hkl[k] - (F0 + V * sqrt(K * m) * sin(w * r->time[k]))));
+            /* rk8pd to 1e-4 N; the implicit TR-BDF2 to 0.2 % of the amplitude V sqrt(K m) */
+            tol = j == 0 ? 1e-4 : 2e-3 * V * sqrt(K * m);
+            snprintf(what, sizeof what,
+                     "block force, %g kg, %s: HKL = F0 + V sqrt(K m) sin(sqrt(K/m) t) within %.2g "
+                     "N (%.2g N)",
+                     m, chain_stepper_name(st[j]), tol, err);
+            test_ok(err < tol, what);
+            /* the period from the upward crossings of F0 after t = 0 (linear interpolation) */
+            for (k = 1, tp = NAN; k < r->n_out; k++) {
+                double a = r->hkl[k - 1] - F0, b = r->hkl[k] - F0;
+                if (r->time[k - 1] > 0.25 * 2 * ANGLE_PI / w && a < 0 && b >= 0) {
+                    double t = r->time[k - 1] + (r->time[k] - r->time[k - 1]) * a / (a - b);
+                    if (isnan(tp))
+                        tp = t;
+                    else {
+                        test_rel(t - tp, 2 * ANGLE_PI * sqrt(m / K), 1e-3,
+                                 "block force: period 2 pi sqrt(m / K)");
+                        break;
+                    }
+                }
+            }
+            test_ok(k < r->n_out, "block force: two periods in the run");
+            test_abs(r->hkl_peak, F0 + V * sqrt(K * m), tol, "block force: peak F0 + V sqrt(K m)");
+            chain_result_free(r);
+            chain_free(c);
+        }
 }
 
 /* Friction force the model applies to a lone block at velocity v (from chain_accel). */
@@ -807,6 +878,9 @@ static void test_errors(void)
     e = chain_copy(c), e->block[3].spring = -1;
     expect_invalid(e, "block 4: spring must be positive", "negative spring rejected");
     chain_free(e);
+    e = chain_copy(c), e->block[0].force = INFINITY;
+    expect_invalid(e, "block 1: force must be finite, got 'inf'", "infinite block force rejected");
+    chain_free(e);
     e = chain_copy(c), e->block[0].damping = NAN;
     expect_invalid(e, "damping must not be negative", "NaN damping rejected");
     chain_free(e);
@@ -905,6 +979,7 @@ int main(void)
     test_continuous();
     test_energy();
     test_single_block();
+    test_block_force();
     test_laws();
     test_stochastic();
     test_sampled();
