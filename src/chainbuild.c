@@ -134,10 +134,55 @@ static struct chain_block *field_blocks(const struct well *w, double joint, int 
     return b;
 }
 
-struct chain_block *chainbuild_lab_blocks(const struct chainbuild_pair *lab, size_t *n, struct diag *d)
+void chainbuild_counterweight(const struct chainbuild_pair *lab, double g, double bf,
+                              struct chainbuild_cw *cw)
+{
+    const struct scale_result *r = lab->size;
+    double ma = r->mech_advantage > 0 ? r->mech_advantage : 1;
+    double loss = pow(r->sheave_efficiency > 0 ? r->sheave_efficiency : 1, r->sheaves);
+
+    /* the sizing's counterweight, lower force eta^n / (MA g_cw) (scale_counterweight) */
+    cw->mass = r->cand[lab->cand].lab.counterweight;
+    cw->advantage = ma;
+    /* it moves MA times as fast as the chain's lower end (F dx = m g dx_w), so its kinetic
+       energy m (MA v)^2 / 2 is that of MA^2 m at the chain's speed */
+    cw->inertia = ma * ma * cw->mass;
+    /* pulling out the chain lifts it: F = MA m g / eta^n (scale.h), hung in air (no Bf) */
+    cw->pull = ma * cw->mass * g / loss;
+    /* the block weighs Bf MA^2 m g; its force P makes up the rest of the pull */
+    cw->force = cw->pull - bf * cw->inertia * g;
+}
+
+/*
+ * The springs' and wires' contact: the chain model gives its massless
+ * springs no side force, but in the bent pipe they bear on the casing where
+ * they bend (the rig model, rig.h, counts them).  Each block takes the
+ * bend from the middle of the spring below it to the middle of the spring
+ * above (the deepest down to the pipe's lower end, the top one up to its
+ * upper end), so eq. (55)'s bending term sees every degree of the bend.
+ */
+static void fold_contact(const struct scale_result *r, const struct scale_chain *sc,
+                         struct chain_block *b)
+{
+    size_t n = r->profile_n;
+    int i, nb = sc->nblock;
+
+    for (i = 0; i < nb; i++) {
+        const struct scale_block *sb = &sc->block[i]; /* deepest first, lab MD */
+        double lo = i == 0 ? r->lab_length : 0.5 * (sb->bottom + sc->block[i - 1].top);
+        double hi = i + 1 == nb ? 0 : 0.5 * (sb->top + sc->block[i + 1].bottom);
+        b[i + 1].incl = scale_profile_mean(n, r->profile_md, r->profile_inc, hi, lo);
+        b[i + 1].dincl = scale_profile_inc(n, r->profile_md, r->profile_inc, lo) -
+                         scale_profile_inc(n, r->profile_md, r->profile_inc, hi);
+    }
+}
+
+struct chain_block *chainbuild_lab_blocks(const struct chainbuild_pair *lab, double g, double bf,
+                                          int contact, size_t *n, struct diag *d)
 {
     const struct scale_result *r = lab->size;
     const struct scale_chain *ch = &r->cand[lab->cand].chain[lab->chain];
+    struct chainbuild_cw cw;
     struct chain_block *b;
     int i, nb = ch->nblock;
 
@@ -146,10 +191,12 @@ struct chain_block *chainbuild_lab_blocks(const struct chainbuild_pair *lab, siz
         diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
         return NULL;
     }
-    /* the counterweight hangs from the lower wireline: a vertical block (inclination 0)
-       whose weight is the lab lower force (thesis ch. 3.2 step 8: m g = F for a fixed
-       pulley), frictionless over its pulley */
-    b[0].mass = r->cand[lab->cand].lab.f.lower / r->cw_gravity;
+    /* the counterweight hangs from the lower wireline over its rigging: a vertical,
+       frictionless block of the inertia the chain feels, pulling the rigged force
+       (thesis ch. 3.2 step 8, m g = F for a fixed pulley: mass F / g and no force) */
+    chainbuild_counterweight(lab, g, bf, &cw);
+    b[0].mass = cw.inertia;
+    b[0].force = cw.force;
     b[0].incl = 0;
     b[0].dincl = 0;
     b[0].spring = ch->wire_lower_stiffness;
@@ -167,6 +214,8 @@ struct chain_block *chainbuild_lab_blocks(const struct chainbuild_pair *lab, siz
         cb->damping = NAN;
         cb->mu = NAN;
     }
+    if (contact)
+        fold_contact(r, ch, b);
     *n = (size_t)nb + 1;
     return b;
 }
@@ -197,7 +246,10 @@ int chainbuild_from_design(const struct design *des, const struct sim_config *si
     if (lab && (lab_pair == NULL || lab_pair->size == NULL))
         return diag_set(d, EXIT_BAD_INPUT, des->path, 0, 0, "a lab chain needs the sizing");
     if (lab) {
-        blocks = chainbuild_lab_blocks(lab_pair, &n, d);
+        /* the bare chain (the thesis's model; verify adds the springs' and wires' contact) in
+           the gravity and buoyancy it will run in */
+        double g = sim->gravity_given ? sim->run.gravity : des->gravity;
+        blocks = chainbuild_lab_blocks(lab_pair, g, sim->run.buoyancy, 0, &n, d);
     } else {
         joint_option = !isnan(joint);
         if (isnan(joint))

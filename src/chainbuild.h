@@ -34,12 +34,41 @@ int chainbuild_from_design(const struct design *des, const struct sim_config *si
                            struct diag *d);
 
 /*
- * The lab chain of the sized pair lab as blocks, deepest first (the
- * counterweight, then the rigid blocks with the springs and wires above
- * them); *n gets the count.  Returns a new array (caller frees), or NULL
- * with d set.
+ * The lab chain's counterweight (issue 11/12): the sizing's mass m hung over
+ * a rigging of mechanical advantage MA with n sheaves of efficiency eta.
+ * Pulling out, the chain lifts it and pulls F = MA m g / eta^n (scale.h); it
+ * moves MA times as fast as the chain's lower end, so the chain feels the
+ * inertia MA^2 m (kinetic energy).  As a chain block (chain.h) it is that
+ * inertia with the force P = F - Bf MA^2 m g, so that its weight and P pull
+ * F: a fixed pulley (MA 1, eta 1) and Bf 1 give the thesis's block, m = F /
+ * g and P = 0.  Sheave losses are taken at their static value (a constant
+ * part of F); were they proportional to the rope's dynamic load too, the
+ * inertia would be MA^2 m / eta^n.
  */
-struct chain_block *chainbuild_lab_blocks(const struct chainbuild_pair *lab, size_t *n,
-                                          struct diag *d);
+struct chainbuild_cw {
+    double mass;      /* kg, hanging: the sizing's counterweight, F_lower eta^n / (MA g_cw) */
+    double advantage; /* MA */
+    double inertia;   /* kg, the chain's lower block: MA^2 mass */
+    double pull;      /* N, static pull on the lower wireline at gravity g: MA mass g / eta^n */
+    double force;     /* N, the block's constant force: pull - Bf inertia g */
+};
+
+/* The counterweight of pair lab in gravity g (m/s^2) on a chain of buoyancy factor bf. */
+void chainbuild_counterweight(const struct chainbuild_pair *lab, double g, double bf,
+                              struct chainbuild_cw *cw);
+
+/*
+ * The lab chain of the sized pair lab as blocks, deepest first (the
+ * counterweight, chainbuild_counterweight at g and bf, then the rigid
+ * blocks with the springs and wires above them); *n gets the count.
+ * contact 0: each block keeps the sizing's inclination and bend (the bare
+ * chain `simulate` runs); 1: each block takes the bend of the springs and
+ * wires beside it, to the middle of the spring above and below and the
+ * bent pipe's ends (their contact with the casing, which the chain model's
+ * massless springs lack and the rig model counts; bendrig verify).
+ * Returns a new array (caller frees), or NULL with d set.
+ */
+struct chain_block *chainbuild_lab_blocks(const struct chainbuild_pair *lab, double g, double bf,
+                                          int contact, size_t *n, struct diag *d);
 
 #endif

@@ -136,12 +136,19 @@ static void write_text(FILE *fp, const struct verify_result *v)
     cw_line(fp, "counterweight", v);
 }
 
-/* The counterweight block of v: hanging, or a trolley's mass and incline. */
+/* The counterweight block of v: hanging (over its rigging: the inertia the chain feels), or a
+   trolley's mass and incline. */
 static void cw_line(FILE *fp, const char *what, const struct verify_result *v)
 {
     if (v->cw_incl > 0)
         fprintf(fp, "  %s: trolley of %.1f kg on an incline %.1f deg from the vertical\n", what,
                 v->cw_mass, v->cw_incl * ANGLE_DEG_PER_RAD);
+    else if (v->cw_advantage != 1)
+        fprintf(fp,
+                "  %s: %.1f kg hanging over a rigging of mechanical advantage MA %g "
+                "(Appendix D: lower force x eta^n / (MA g))\n"
+                "  inertia at the chain's lower end: %.1f kg (MA^2 x the hanging mass)\n",
+                what, v->cw_mass, v->cw_advantage, v->cw_inertia);
     else
         fprintf(fp, "  %s: %.1f kg hanging\n", what, v->cw_mass);
 }

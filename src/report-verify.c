@@ -178,15 +178,25 @@ static void verdict(struct page_doc *doc, const struct job *rd)
          rd->verify[best].rise_ratio, fr->lab_velocity / th->lab_velocity, fr->lab_velocity,
          fr->lab_duration, th->lab_velocity, th->lab_duration, fr->lab_spring / th->lab_spring,
          fr->lab_spring, th->lab_spring, fr->rigid_links ? ": near-rigid links" : "");
-    if (tr->n > 0 && fabs(fr->rise_ratio - 1) > 0.3)
+    if (tr->n > 0 && fabs(fr->rise_ratio - 1) > 0.3) {
+        char hang[160];
+        /* over a movable pulley or a tackle the chain feels MA^2 x the hanging mass */
+        if (fr->cw_advantage != 1)
+            snprintf(hang, sizeof hang,
+                     "%.1f kg at the chain's lower end (%.1f kg hanging over a rigging of "
+                     "advantage %g: %g^2 x the mass)",
+                     fr->cw_inertia, fr->cw_mass, fr->cw_advantage, fr->cw_advantage);
+        else
+            snprintf(hang, sizeof hang, "%.1f kg hanging", fr->cw_mass);
         page_textf(doc, PAGE_BODY_PT,
              "The designed rig's froude rise ratio %.4g is limited by the counterweight's "
-             "inertia: %.1f kg hanging, where the string below scales to %.1f kg. As a trolley "
+             "inertia: %s, where the string below scales to %.1f kg. As a trolley "
              "of %.1f kg on a frictionless incline %.1f deg from the vertical (same force) the "
              "rig reaches a rise ratio of %.4g, static %+.2f %% and peak %+.2f %%.",
-             fr->rise_ratio, fr->cw_mass, tr->cw_mass, tr->cw_mass,
+             fr->rise_ratio, hang, tr->cw_mass, tr->cw_mass,
              tr->cw_incl * ANGLE_DEG_PER_RAD, tr->rise_ratio, 100 * tr->error.hkl_static,
              100 * tr->error.peak);
+    }
 }
 
 void report_verify(struct page_doc *doc, const struct job *rd)

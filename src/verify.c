@@ -141,30 +141,6 @@ struct chain *verify_field_chain(const struct scale_result *r, size_t cand,
 }
 
 /*
- * The springs' and wires' contact: the chain model gives its massless
- * springs no side force, but in the bent pipe they bear on the casing where
- * they bend (the rig model, rig.h, counts them).  Each block takes the
- * bend from the middle of the spring below it to the middle of the spring
- * above (the deepest down to the pipe's lower end, the top one up to its
- * upper end), so eq. (55)'s bending term sees every degree of the bend.
- */
-static void fold_contact(const struct scale_result *r, const struct scale_chain *sc,
-                         struct chain *ch)
-{
-    size_t n = r->profile_n;
-    int i, nb = sc->nblock;
-
-    for (i = 0; i < nb && (size_t)i + 1 < ch->n; i++) {
-        const struct scale_block *sb = &sc->block[i]; /* deepest first, lab MD */
-        double lo = i == 0 ? r->lab_length : 0.5 * (sb->bottom + sc->block[i - 1].top);
-        double hi = i + 1 == nb ? 0 : 0.5 * (sb->top + sc->block[i + 1].bottom);
-        ch->block[i + 1].incl = scale_profile_mean(n, r->profile_md, r->profile_inc, hi, lo);
-        ch->block[i + 1].dincl = scale_profile_inc(n, r->profile_md, r->profile_inc, lo) -
-                                 scale_profile_inc(n, r->profile_md, r->profile_inc, hi);
-    }
-}
-
-/*
  * The counterweight as a trolley on a frictionless incline: the string
  * below's mass / f at the angle from the vertical where its weight pulls
  * the designed counterweight's force (m g cos th = F), so the rig's lower
@@ -173,12 +149,14 @@ static void fold_contact(const struct scale_result *r, const struct scale_chain 
 static void trolley(const struct scale_result *r, const struct scale_candidate *c,
                     double length_below, double g, struct chain_block *b)
 {
-    double M = c->pipe.mass * length_below / r->factor, F = b->mass * g;
+    /* the designed block's pull: its weight (the lab chain is dry) and its force */
+    double M = c->pipe.mass * length_below / r->factor, F = b->mass * g + b->force;
 
     if (!(M * g >= F))
         return; /* lighter than the force: the hanging weight is all there is */
     b->mass = M;
     b->incl = acos(F / (M * g));
+    b->force = 0;
 }
 
 struct chain *verify_lab_chain(const struct scale_result *r, size_t cand, size_t chain,
@@ -191,7 +169,8 @@ struct chain *verify_lab_chain(const struct scale_result *r, size_t cand, size_t
 
     if (cand >= r->ncand || chain >= r->nchain)
         return diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0, "no pair (%zu, %zu)", cand, chain), NULL;
-    if ((b = chainbuild_lab_blocks(&pair, &n, d)) == NULL)
+    /* the lab chain hangs dry (Bf 1) in the field's g */
+    if ((b = chainbuild_lab_blocks(&pair, r->field_gravity, 1, o->contact, &n, d)) == NULL)
         return NULL;
     if ((ch = chain_alloc(n)) == NULL) {
         free(b);
@@ -199,8 +178,6 @@ struct chain *verify_lab_chain(const struct scale_result *r, size_t cand, size_t
     }
     memcpy(ch->block, b, n * sizeof *b);
     free(b);
-    if (o->contact)
-        fold_contact(r, &r->cand[cand].chain[chain], ch);
     if (o->trolley)
         trolley(r, &r->cand[cand], o->length_below, r->field_gravity, &ch->block[0]);
     /* the lab damping under the law: field / damping factor */
@@ -324,8 +301,17 @@ int verify_run(const struct scale_result *r, size_t cand, size_t chain,
         return -1;
     }
     rc = verify_compare(r, cand, chain, *field_run, lab, out, d);
-    out->cw_mass = c->block[0].mass;
+    out->cw_inertia = c->block[0].mass;
     out->cw_incl = c->block[0].incl;
+    out->cw_advantage = 1;
+    out->cw_mass = out->cw_inertia; /* a trolley hangs over no rigging */
+    if (!(out->cw_incl > 0)) {
+        struct chainbuild_pair pair = {r, (long)cand, (long)chain};
+        struct chainbuild_cw cw;
+        chainbuild_counterweight(&pair, r->field_gravity, 1, &cw);
+        out->cw_mass = cw.mass;
+        out->cw_advantage = cw.advantage;
+    }
     chain_free(c);
     chain_result_free(lab);
     return rc;

@@ -9,8 +9,9 @@
  *    frictionless at the inclination acos(F_lower / (Bf M g)), gives the
  *    static lower force of the sizing; the string above as the top spring
  *    (E A / length above), as the lab's upper wire stands in for it;
- *  - the designed lab chain (chainbuild_lab_blocks: counterweight, blocks,
- *    springs, wires) under the sizing's similarity law, over the lab trip
+ *  - the designed lab chain (chainbuild_lab_blocks: the counterweight over
+ *    its rigging, with the inertia MA^2 m it has at the chain's lower end,
+ *    blocks, springs, wires) under the sizing's similarity law, over the lab trip
  *    of the law: the field trip's times / time factor, its velocity /
  *    velocity factor, its acceleration / acceleration factor; the springs'
  *    and wires' contact with the casing (which the chain model's massless
@@ -93,8 +94,11 @@ struct verify_result {
     double lab_velocity, lab_duration; /* lab trip velocity (m/s) and duration (s) */
     double lab_spring;             /* N/m, each inter-block spring of the lab chain */
     int rigid_links;               /* the sizing calls the springs near-rigid links */
-    double cw_mass, cw_incl;       /* the lab counterweight block: kg, rad from the vertical
-                                      (0 hanging; a trolley's incline) */
+    double cw_mass, cw_incl;       /* the lab counterweight: kg hanging (the mass to order,
+                                      chainbuild_counterweight) or the trolley's; rad from
+                                      the vertical (0 hanging; a trolley's incline) */
+    double cw_advantage;           /* its rigging's mechanical advantage MA (1: a trolley) */
+    double cw_inertia;             /* kg, the chain's lower block: MA^2 cw_mass */
     /* the curves at the field's output times: n samples, owned (verify_result_free) */
     size_t n;
     double *time;       /* field time (s) */

@@ -13,6 +13,57 @@
 #include "simcfg.h"
 #include "testlib.h"
 
+/*
+ * The counterweight over a movable pulley and a 3-part tackle, by hand: m = F eta^n / (MA
+ * g_cw), the chain's block MA^2 m with the force P = MA m g / eta^n - Bf MA^2 m g.
+ *   movable pulley (MA 2, 1 sheave, eta 0.95), F 1385.3 N, g_cw = g = 9.8:
+ *     m = 1385.3 x 0.95 / 19.6 = 67.144643 kg, inertia 268.578571 kg,
+ *     pull 2 x 67.14349 x 9.8 / 0.95 = 1385.3 N, P = 1385.3 - 268.578571 x 9.8 = -1246.77 N;
+ *   tackle (MA 3, 3 sheaves, eta 0.9), g 9.81, Bf 0.8 (a chain in fluid; the weight hangs
+ *     in air): m = 1385.3 x 0.729 / 29.4 = 34.349786 kg, inertia 309.148071 kg,
+ *     pull 3 x 34.349786 x 9.81 / 0.729 = 1386.713571 N, P = 1386.713571 - 0.8 x
+ *     309.148071 x 9.81 = -1039.480493 N.
+ */
+static void rigged(struct chainbuild_pair *pair)
+{
+    struct scale_result *r = (struct scale_result *)pair->size;
+    struct scale_candidate *c = &r->cand[pair->cand];
+    struct chainbuild_cw cw;
+    struct chain_block *b;
+    struct diag d;
+    size_t n = 0;
+
+    r->mech_advantage = 2;
+    r->sheaves = 1;
+    r->sheave_efficiency = 0.95;
+    c->lab.counterweight = scale_counterweight(c->lab.f.lower, 9.8, 2, 0.95, 1);
+    test_rel(c->lab.counterweight, 67.144643, 1e-7, "movable pulley: m = F eta / (2 g) 67.145 kg");
+    diag_clear(&d);
+    b = chainbuild_lab_blocks(pair, 9.8, 1, 0, &n, &d);
+    test_ok(b != NULL && n == 4, "movable pulley: 4 chain blocks");
+    if (b != NULL) {
+        test_rel(b[0].mass, 268.578571, 1e-7, "movable pulley: the block is 4 m = 268.579 kg");
+        test_rel(b[0].force, -1246.77, 1e-9, "movable pulley: force F - 4 m g = -1246.77 N");
+        test_rel(b[0].mass * 9.8 + b[0].force, 1385.3, 1e-12,
+                 "movable pulley: the block pulls F = 1385.3 N statically (sheave loss included)");
+    }
+    free(b);
+    r->mech_advantage = 3;
+    r->sheaves = 3;
+    r->sheave_efficiency = 0.9;
+    c->lab.counterweight = scale_counterweight(c->lab.f.lower, 9.8, 3, 0.9, 3);
+    chainbuild_counterweight(pair, 9.81, 0.8, &cw);
+    test_rel(cw.mass, 34.349786, 1e-7, "3-part tackle: hanging 34.350 kg");
+    test_abs(cw.advantage, 3, 0, "3-part tackle: MA 3");
+    test_rel(cw.inertia, 309.148071, 1e-7, "3-part tackle: the chain feels 9 m = 309.148 kg");
+    test_rel(cw.pull, 1386.713571, 1e-9, "3-part tackle: pull F g / g_cw = 1386.714 N at 9.81");
+    test_rel(cw.force, -1039.480493, 1e-9, "3-part tackle: force pull - Bf 9 m g = -1039.480 N");
+    r->mech_advantage = 1;
+    r->sheaves = 1;
+    r->sheave_efficiency = 1;
+    c->lab.counterweight = 1385.3 / 9.8;
+}
+
 int main(void)
 {
     struct scale_result *r = calloc(1, sizeof *r);
@@ -31,9 +82,13 @@ int main(void)
     r->cand = cand;
     r->ncand = 2;
     r->cw_gravity = 9.8;
+    r->mech_advantage = 1; /* a fixed pulley, lossless: the thesis's rigging */
+    r->sheave_efficiency = 1;
+    r->sheaves = 1;
     /* candidate 1, chain pipe 2: 3 blocks of 1.25 m at 14.13755743 kg/m (3-1/2 DP 9.50:
        9.50 ppf x 1.48816394 kg/m per ppf) = 17.67194679 kg each */
     cand[1].lab.f.lower = 1385.3; /* N: the C-47 chord lab lower force */
+    cand[1].lab.counterweight = 1385.3 / 9.8; /* the sizing's, F / g_cw (scale_counterweight) */
     ch = &cand[1].chain[2];
     ch->blocks = ch->nblock = 3;
     ch->spring_stiffness = 2 * 4148.5; /* (blocks - 1) K_lab */
@@ -49,7 +104,7 @@ int main(void)
     pair.cand = 1;
     pair.chain = 2;
     diag_clear(&d);
-    b = chainbuild_lab_blocks(&pair, &n, &d);
+    b = chainbuild_lab_blocks(&pair, 9.8, 1, 0, &n, &d);
     test_ok(b != NULL && n == 4, "3 rigid blocks and the counterweight: 4 chain blocks");
     if (b == NULL)
         return test_done();
@@ -57,6 +112,7 @@ int main(void)
     test_rel(b[0].mass, 141.3571429, 1e-9, "counterweight block 1385.3 / 9.8 = 141.357 kg");
     test_ok(b[0].incl == 0 && b[0].dincl == 0 && b[0].mu == 0,
             "the counterweight hangs vertical and frictionless");
+    test_ok(b[0].force == 0, "over a lossless fixed pulley it pulls its weight alone (force 0)");
     test_abs(b[0].spring, 5e4, 0, "its spring is the lower wireline");
     test_rel(b[1].mass, 17.67194679, 1e-9, "block 1 (deepest sized block) 17.672 kg");
     test_ok(b[1].incl == 1.0 && b[2].incl == 0.75 && b[3].incl == 0.5,
@@ -75,6 +131,7 @@ int main(void)
         test_rel(m, 53.01584037, 1e-9, "the rigid blocks weigh 53.016 kg together");
     }
     free(b);
+    rigged(&pair);
 
     /* chainbuild_from_design: a list of blocks needs no design, a lab chain does. */
     memset(&sim, 0, sizeof sim);
