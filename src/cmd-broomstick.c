@@ -284,40 +284,42 @@ static int write_out(const struct cmd_call *c, const struct design *des, const c
     return cmd_out_finish(&out, rc, o ? o : "stdout", "write error", d);
 }
 
+/* Trip the job's field string (bo), read the log, write the result. */
+static int trip(const struct cmd_call *c, struct job *j, void *bo, struct diag *d)
+{
+    const struct broom_args *a = c->ctx;
+    struct broom_result *r = NULL;
+    struct broomlog *log = NULL;
+    const struct pipe *pipe = NULL;
+    int status;
+
+    if ((a->pipe != NULL && (pipe = job_find_pipe(j->des, a->pipe, d)) == NULL) ||
+        (a->log != NULL && (log = broomlog_read(a->log, d)) == NULL) ||
+        broomstick_run(j->des, pipe, bo, &r, d) < 0)
+        status = cmd_fail(d);
+    else
+        status = write_out(c, j->des,
+                           pipe ? pipe->name : j->des->string[j->des->nstring - 1].pipe.name, r,
+                           log, d);
+    broom_result_free(r);
+    broomlog_free(log);
+    return status;
+}
+
 static int run(const struct cmd_call *c)
 {
     const struct broom_args *a = c->ctx;
     struct broom_opts bo;
-    struct broom_result *r = NULL;
-    struct broomlog *log = NULL;
-    const struct pipe *pipe = NULL;
     struct job_opts jo;
-    struct job j;
-    struct diag d;
     char why[256];
-    int status;
 
     memset(&bo, 0, sizeof bo);
     if (broomstick_parse_frictions(a->friction, &bo, why, sizeof why) < 0)
         return cmd_usage_error(&cmd_broomstick_entry, "%s", why);
     bo.joint = a->joint;
     bo.model = a->model;
-    diag_clear(&d);
-    job_opts_init(&jo);
-    jo.full_design = 1;
-    if (job_load(&j, c->args[0], &jo, &d) < 0 ||
-        (a->pipe != NULL && (pipe = job_find_pipe(j.des, a->pipe, &d)) == NULL) ||
-        (a->log != NULL && (log = broomlog_read(a->log, &d)) == NULL) ||
-        broomstick_run(j.des, pipe, &bo, &r, &d) < 0) {
-        status = cmd_fail(&d);
-    } else {
-        status = write_out(c, j.des, pipe ? pipe->name : j.des->string[j.des->nstring - 1].pipe.name,
-                           r, log, &d);
-    }
-    broom_result_free(r);
-    broomlog_free(log);
-    job_free(&j);
-    return status;
+    cmd_job_opts(c, 1, &jo);
+    return cmd_job_do(c, &jo, 0, trip, &bo);
 }
 
 const struct cmd_entry cmd_broomstick_entry = {

@@ -316,28 +316,24 @@ static int write_check(FILE *fp, const struct cmd_call *c, const struct job *j, 
     return check_write(fp, j->size, j->check, a->model, c->opts.format);
 }
 
-/* Load, size, check, write; exit 1 when no pair passes. */
+/* Write the checks; exit 1 when the chosen pair (--pair, else the best with the field string) fails. */
+static int write_checks(const struct cmd_call *c, struct job *j, void *arg, struct diag *d)
+{
+    int status = cmd_write_result(c, j, write_check, arg, d);
+
+    return status == EXIT_OK && !j->recommended ? EXIT_CHECK_FAILED : status;
+}
+
+/* Load, size, check, write. */
 static int run(const struct cmd_call *call)
 {
     struct job_opts jo;
-    struct job j;
-    struct diag d;
-    int status;
 
     cmd_job_opts(call, 1, &jo);
     jo.model = ((const struct check_args *)call->ctx)->model;
     /* JSON stays SI, as for bendrig size; tables follow --units */
     jo.units = call->opts.format == OUT_JSON ? UNITS_SI : call->opts.units;
-    status = cmd_job_load(call, &jo, JOB_CHECK, &j, &d);
-    if (status == EXIT_OK) {
-        prov_design(j.des);
-        status = cmd_write(call, &j, write_check, NULL, "", "cannot write the results", &d);
-    }
-    /* the chosen pair (--pair, else the best with the field string) */
-    if (status == EXIT_OK && j.recommended <= 0)
-        status = EXIT_CHECK_FAILED;
-    job_free(&j);
-    return status;
+    return cmd_job_do(call, &jo, JOB_CHECK, write_checks, NULL);
 }
 
 static const struct option check_longopts[] = {

@@ -249,52 +249,47 @@ static void summary(const struct job *rd, const struct out_set *o, enum unit_sys
 /* The defaults of the command's options (copied into its context before parsing). */
 static const struct cmd_render render_default = {&cmd_design_entry, DRAG_SOFT_STRING, -1};
 
-/* Load once, run the whole job, write every file from its results, move them into place. */
-static int run(const struct cmd_call *c)
+/* After the sizing and checks: simulate, write every file from the job, move them into place. */
+static int simulate_and_write(const struct cmd_call *c, struct job *j, void *arg, struct diag *d)
 {
     const struct cmd_opts *o = &c->opts;
-    struct job_opts jo;
-    struct job j;
+    struct timespec *t0 = arg;
     struct out_set out;
-    struct diag d;
-    struct timespec t0;
     char dir[2048];
     int rc;
 
-    cmd_render_job_opts(c, 1, &jo);
-    clock_gettime(CLOCK_MONOTONIC, &t0);
-    rc = cmd_job_load(c, &jo, JOB_SIZE | JOB_CHECK | JOB_PROFILE | JOB_DRAG, &j, &d);
-    if (rc != EXIT_OK) {
-        job_free(&j);
-        return rc;
-    }
-    progress("sizing and checks", &t0);
-    clock_gettime(CLOCK_MONOTONIC, &t0);
-    if (job_run(&j, JOB_ALL, &d) < 0)
-        goto fail_job;
-    progress("simulation", &t0);
+    progress("sizing and checks", t0);
+    clock_gettime(CLOCK_MONOTONIC, t0);
+    if (job_run(j, JOB_ALL, d) < 0)
+        return cmd_fail(d);
+    progress("simulation", t0);
     if (o->output != NULL)
         snprintf(dir, sizeof dir, "%s", o->output);
     else
         default_dir(c->args[0], dir, sizeof dir);
-    if (out_set_begin(&out, dir, &d) < 0)
-        goto fail_job;
+    if (out_set_begin(&out, dir, d) < 0)
+        return cmd_fail(d);
     /* All or nothing: every file is staged, then moved in only when each target can be replaced. */
-    if (write_all(&out, &j, o->units, &d) < 0 || out_set_commit(&out, &d) < 0) {
-        rc = cmd_fail(&d);
+    if (write_all(&out, j, o->units, d) < 0 || out_set_commit(&out, d) < 0) {
+        rc = cmd_fail(d);
         out_set_cancel(&out);
-        job_free(&j);
         return rc;
     }
-    summary(&j, &out, o->units);
+    summary(j, &out, o->units);
     out_set_cancel(&out);
-    rc = j.recommended ? EXIT_OK : EXIT_CHECK_FAILED;
-    job_free(&j);
-    return rc;
-fail_job:
-    rc = cmd_fail(&d);
-    job_free(&j);
-    return rc;
+    return j->recommended ? EXIT_OK : EXIT_CHECK_FAILED;
+}
+
+/* Load once, run the whole job, write every file from its results. */
+static int run(const struct cmd_call *c)
+{
+    struct job_opts jo;
+    struct timespec t0;
+
+    cmd_render_job_opts(c, 1, &jo);
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    return cmd_job_do(c, &jo, JOB_SIZE | JOB_CHECK | JOB_PROFILE | JOB_DRAG, simulate_and_write,
+                      &t0);
 }
 
 const struct cmd_entry cmd_design_entry = {

@@ -342,11 +342,11 @@ static int print_csv(FILE *fp, const struct fit_result *r, const struct fit_stat
     return 0;
 }
 
-static int run(const struct cmd_call *call)
+/* Fit the job's chain to the rig logs (or write a synthetic log), print the estimates. */
+static int fit(const struct cmd_call *call, struct job *j, void *arg, struct diag *d)
 {
     struct fit_cmd fc = *(const struct fit_cmd *)call->ctx;
     const struct cmd_opts o = call->opts;
-    struct job j = {0};
     struct meas_config *meas;
     struct chain *c = NULL;
     struct riglog **logs = NULL;
@@ -354,53 +354,50 @@ static int run(const struct cmd_call *call)
     struct fit_options fopt;
     struct fit_static st;
     struct out out;
-    struct diag d;
     size_t nlogs = 0, i;
     int status, rc = EXIT_OK, static_ok = 0;
     const char *path;
 
+    (void)arg;
     path = call->args[0];
-    diag_clear(&d);
-    if (job_load(&j, path, NULL, &d) < 0)
-        goto fail;
-    prov_design(j.des);
+    prov_design(j->des);
     if (call->given & CMD_SEED) { /* --seed: the noise of --synthesize and the friction term */
         fc.seed = call->opts.seed;
-        if (j.des->sim != NULL)
-            j.des->sim->run.friction.seed = call->opts.seed;
+        if (j->des->sim != NULL)
+            j->des->sim->run.friction.seed = call->opts.seed;
     }
-    meas = j.des->meas;
-    if (job_chain(&j, 0, NAN, &c, &d) < 0)
+    meas = j->des->meas;
+    if (job_chain(j, 0, NAN, &c, d) < 0)
         goto fail;
     c->budget = call->opts.budget; /* every run of the fit (chain_copy keeps it) */
-    if (chain_validate(c, &d) < 0) {
-        snprintf(d.file, sizeof d.file, "%s", path);
+    if (chain_validate(c, d) < 0) {
+        snprintf(d->file, sizeof d->file, "%s", path);
         goto fail;
     }
     if (fc.synth != NULL) {
-        if (write_synth(fc.synth, c, &fc, &d) < 0)
+        if (write_synth(fc.synth, c, &fc, d) < 0)
             goto fail;
         goto done;
     }
     if (meas == NULL && fc.log == NULL) {
-        diag_set(&d, EXIT_BAD_INPUT, path, 0, 0,
+        diag_set(d, EXIT_BAD_INPUT, path, 0, 0,
                  "the design has no measurements block (see bendrig-design(5))");
         goto fail;
     }
     nlogs = fc.log != NULL ? 1 : meas->nlogs;
     logs = calloc(nlogs, sizeof *logs);
     if (logs == NULL) {
-        diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
         goto fail;
     }
     for (i = 0; i < nlogs; i++) {
-        logs[i] = riglog_read(fc.log != NULL ? fc.log : meas->logs[i].path, &d);
+        logs[i] = riglog_read(fc.log != NULL ? fc.log : meas->logs[i].path, d);
         if (logs[i] == NULL) {
             /* a file that cannot be read at all: point at the design's log entry */
-            if (d.line == 0 && fc.log == NULL) {
-                char msg[sizeof d.msg];
-                snprintf(msg, sizeof msg, "%s", d.msg);
-                diag_set(&d, EXIT_BAD_INPUT, path, meas->logs[i].line, meas->logs[i].col,
+            if (d->line == 0 && fc.log == NULL) {
+                char msg[sizeof d->msg];
+                snprintf(msg, sizeof msg, "%s", d->msg);
+                diag_set(d, EXIT_BAD_INPUT, path, meas->logs[i].line, meas->logs[i].col,
                          "cannot read log '%s': %s", meas->logs[i].path, msg);
             }
             goto fail;
@@ -418,16 +415,16 @@ static int run(const struct cmd_call *call)
         static_ok = fit_static(c, logs[0], meas != NULL ? meas->steady_from : NAN,
                                meas != NULL ? meas->steady_to : NAN, &st, &ds) == 0;
         if (!static_ok && fc.static_only) {
-            d = ds;
+            *d = ds;
             goto fail;
         }
         if (!static_ok)
             diag_warn(logs[0]->file, 0, 0, "no static estimate: %s", ds.msg);
     }
     if (!fc.static_only &&
-        fit_run(c, (const struct riglog *const *)logs, nlogs, &fopt, &res, &d) < 0)
+        fit_run(c, (const struct riglog *const *)logs, nlogs, &fopt, &res, d) < 0)
         goto fail;
-    if (out_open(&out, o.output, &d) < 0)
+    if (out_open(&out, o.output, d) < 0)
         goto fail;
     if (o.format == OUT_JSON) {
         print_json(out.fp, path, logs, nlogs, res, &st, static_ok);
@@ -437,18 +434,26 @@ static int run(const struct cmd_call *call)
     } else {
         status = print_table(out.fp, path, nlogs, res, &st, static_ok, o.units);
     }
-    rc = cmd_out_finish(&out, status, NULL, "out of memory", &d);
+    rc = cmd_out_finish(&out, status, NULL, "out of memory", d);
     goto done;
 fail:
-    rc = cmd_fail(&d);
+    rc = cmd_fail(d);
 done:
     fit_result_free(res);
     for (i = 0; logs != NULL && i < nlogs; i++)
         riglog_free(logs[i]);
     free(logs);
     chain_free(c);
-    job_free(&j);
     return rc;
+}
+
+/* Load the design, fit it. */
+static int run(const struct cmd_call *call)
+{
+    struct job_opts jo;
+
+    cmd_job_opts(call, 0, &jo);
+    return cmd_job_do(call, &jo, 0, fit, NULL);
 }
 
 const struct cmd_entry cmd_fit_entry = {

@@ -59,7 +59,6 @@ static const struct option layout_longopts[] = {
     {NULL, 0, NULL, 0},
 };
 
-/* Load, size, check and draw. */
 /* 0 when output's name (without --format) says pdf, svg or png, or has no extension. */
 static int output_format_known(const char *output)
 {
@@ -80,17 +79,35 @@ static int dxf_output(const struct layout_args *a, const char *output)
     return a->dxf || (!a->fgiven && dot != NULL && strcasecmp(dot, ".dxf") == 0);
 }
 
-static int run(const struct cmd_call *c)
+/* Draw the job's rig: DXF, or a PDF, SVG or PNG sheet. */
+static int draw(const struct cmd_call *c, struct job *j, void *arg, struct diag *d)
 {
     const struct layout_args *a = c->ctx;
     const char *output = c->opts.output;
     enum page_format f = a->f;
-    struct job_opts jo;
-    struct job j;
     struct layout_input li;
-    struct diag d;
     char def[16];
-    int status;
+    int rc;
+
+    (void)arg;
+    report_layout(j, &li);
+    if (dxf_output(a, output)) {
+        rc = dxf_write(output ? output : "layout.dxf", &li, d);
+    } else {
+        if (!a->fgiven && output)
+            f = page_format_of(output);
+        snprintf(def, sizeof def, "layout.%s", page_format_name(f));
+        rc = layout_write_as(output ? output : def, &li, f, d);
+    }
+    return rc < 0 ? cmd_fail(d) : EXIT_OK;
+}
+
+/* Load, size, check and draw. */
+static int run(const struct cmd_call *c)
+{
+    const struct layout_args *a = c->ctx;
+    const char *output = c->opts.output;
+    struct job_opts jo;
 
     if (!a->fgiven && output != NULL && output_format_known(output) != 0)
         return cmd_usage_error(&cmd_layout_entry,
@@ -98,21 +115,7 @@ static int run(const struct cmd_call *c)
                                "give --format",
                                output);
     cmd_render_job_opts(c, 1, &jo); /* struct layout_args starts with its struct cmd_render */
-    status = cmd_job_load(c, &jo, JOB_CHECK, &j, &d);
-    if (status == EXIT_OK) {
-        report_layout(&j, &li);
-        if (dxf_output(a, output)) {
-            int rc = dxf_write(output ? output : "layout.dxf", &li, &d);
-            job_free(&j);
-            return rc < 0 ? cmd_fail(&d) : EXIT_OK;
-        }
-        if (!a->fgiven && output)
-            f = page_format_of(output);
-        snprintf(def, sizeof def, "layout.%s", page_format_name(f));
-        status = layout_write_as(output ? output : def, &li, f, &d) < 0 ? cmd_fail(&d) : EXIT_OK;
-    }
-    job_free(&j);
-    return status;
+    return cmd_job_do(c, &jo, JOB_CHECK, draw, NULL);
 }
 
 const struct cmd_entry cmd_layout_entry = {

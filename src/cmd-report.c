@@ -20,21 +20,22 @@ extern const struct cmd_entry cmd_report_entry;
 /* The defaults of the command's options (copied into its context before parsing). */
 static const struct cmd_render render_default = {&cmd_report_entry, DRAG_SOFT_STRING, -1};
 
+/* Draw the report of the job (-o, else report.pdf). */
+static int draw(const struct cmd_call *c, struct job *j, void *arg, struct diag *d)
+{
+    (void)arg;
+    if (report_write(c->opts.output ? c->opts.output : "report.pdf", j, d) < 0)
+        return cmd_fail(d);
+    return EXIT_OK;
+}
+
 /* Run the whole job and draw it. */
 static int run(const struct cmd_call *c)
 {
     struct job_opts jo;
-    struct job j;
-    struct diag d;
-    int status;
 
     cmd_render_job_opts(c, 0, &jo);
-    status = cmd_job_load(c, &jo, JOB_ALL, &j, &d);
-    if (status == EXIT_OK &&
-        report_write(c->opts.output ? c->opts.output : "report.pdf", &j, &d) < 0)
-        status = cmd_fail(&d);
-    job_free(&j);
-    return status;
+    return cmd_job_do(c, &jo, JOB_ALL, draw, NULL);
 }
 
 const struct cmd_entry cmd_report_entry = {

@@ -208,36 +208,27 @@ static const struct option sim_longopts[] = {
     {NULL, 0, NULL, 0},
 };
 
-/* Build the design's chain, run it, write the hookload. */
-static int run(const struct cmd_call *call)
+/* Build the job's chain, run it, write the hookload. */
+static int simulate(const struct cmd_call *call, struct job *j, void *arg, struct diag *d)
 {
     const struct sim_opts so = *(const struct sim_opts *)call->ctx;
     struct cmd_opts o = call->opts;
     const enum out_format fmt = o.format;
-    struct job j = {0};
-    struct job_opts jo;
     struct chain *c = NULL;
     struct chain_ws *w = NULL;
     struct chain_result *r = NULL;
     struct progress prog;
     struct out out;
-    struct diag d;
     int status, rc = EXIT_OK;
 
-    diag_clear(&d);
-    job_opts_init(&jo);
-    cmd_pair_apply(call, &jo);
-    if (job_load(&j, call->args[0], &jo, &d) < 0) {
-        rc = cmd_fail(&d);
-        goto done;
-    }
-    if ((call->given & CMD_SEED) && j.des->sim != NULL) /* instead of friction.stochastic.seed */
-        j.des->sim->run.friction.seed = call->opts.seed;
-    prov_design(j.des);
-    if (job_chain(&j, so.field, so.joint, &c, &d) < 0) {
-        if (d.file[0] == '\0')
-            snprintf(d.file, sizeof d.file, "%s", call->args[0]);
-        rc = cmd_fail(&d);
+    (void)arg;
+    if ((call->given & CMD_SEED) && j->des->sim != NULL) /* instead of friction.stochastic.seed */
+        j->des->sim->run.friction.seed = call->opts.seed;
+    prov_design(j->des);
+    if (job_chain(j, so.field, so.joint, &c, d) < 0) {
+        if (d->file[0] == '\0')
+            snprintf(d->file, sizeof d->file, "%s", call->args[0]);
+        rc = cmd_fail(d);
         goto done;
     }
     if (so.stepper >= 0)
@@ -246,51 +237,59 @@ static int run(const struct cmd_call *call)
     c->budget = call->opts.budget;
     if (c->friction.stoch_amplitude > 0)
         prov_seed(c->friction.seed);
-    if (chain_validate(c, &d) < 0) {
-        snprintf(d.file, sizeof d.file, "%s", call->args[0]);
-        rc = cmd_fail(&d);
+    if (chain_validate(c, d) < 0) {
+        snprintf(d->file, sizeof d->file, "%s", call->args[0]);
+        rc = cmd_fail(d);
         goto done;
     }
     if (so.compare != NULL) {
         /* the comparison prints a table unless --format says otherwise */
         if (!(call->given & CMD_FORMAT))
             o.format = OUT_TABLE;
-        rc = compare_run(c, so.compare, o.output, o.format, o.units, &d) < 0 ? cmd_fail(&d)
+        rc = compare_run(c, so.compare, o.output, o.format, o.units, d) < 0 ? cmd_fail(d)
                                                                                : EXIT_OK;
         goto done;
     }
     w = chain_ws_alloc(c->n);
     r = chain_result_alloc(c);
     if (w == NULL || r == NULL) {
-        diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
-        rc = cmd_fail(&d);
+        diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+        rc = cmd_fail(d);
         goto done;
     }
     memset(&prog, 0, sizeof prog);
     prog.tty = isatty(STDERR_FILENO);
     clock_gettime(CLOCK_MONOTONIC, &prog.start);
     chain_ws_progress(w, progress_fn, &prog);
-    status = chain_run(c, w, r, &d);
+    status = chain_run(c, w, r, d);
     if (prog.shown)
         fputs("\r\033[K", stderr);
     if (status < 0) {
-        if (d.file[0] == '\0')
-            snprintf(d.file, sizeof d.file, "%s", call->args[0]);
-        rc = cmd_fail(&d);
+        if (d->file[0] == '\0')
+            snprintf(d->file, sizeof d->file, "%s", call->args[0]);
+        rc = cmd_fail(d);
         goto done;
     }
-    if (out_open(&out, o.output, &d) < 0) {
-        rc = cmd_fail(&d);
+    if (out_open(&out, o.output, d) < 0) {
+        rc = cmd_fail(d);
         goto done;
     }
     status = simulate_write(out.fp, r, c->store_blocks, fmt, o.units);
-    rc = cmd_out_finish(&out, status, NULL, "out of memory", &d);
+    rc = cmd_out_finish(&out, status, NULL, "out of memory", d);
 done:
     chain_result_free(r);
     chain_ws_free(w);
     chain_free(c);
-    job_free(&j);
     return rc;
+}
+
+/* Load the design (full, or only a simulation block), simulate it. */
+static int run(const struct cmd_call *call)
+{
+    struct job_opts jo;
+
+    cmd_job_opts(call, 0, &jo);
+    return cmd_job_do(call, &jo, 0, simulate, NULL);
 }
 
 const struct cmd_entry cmd_simulate_entry = {

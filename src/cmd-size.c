@@ -534,29 +534,30 @@ static int write_size(FILE *fp, const struct cmd_call *c, const struct job *j, c
     return size_write(fp, j->size, j->des->name, a->model, o->format, o->units);
 }
 
-/* Load the design, size it (and solve), write the result. */
-static int run(const struct cmd_call *c)
+/* With --solve, solve the sizing; write the result. */
+static int solve_and_write(const struct cmd_call *c, struct job *j, void *arg, struct diag *d)
 {
-    const struct size_args *a = c->ctx;
     struct scale_solve s = {0};
-    struct job_opts jo;
-    struct job j;
-    struct diag d;
     int rc;
 
-    cmd_job_opts(c, 1, &jo);
-    jo.model = a->model;
-    rc = cmd_job_load(c, &jo, JOB_SIZE, &j, &d);
-    if (rc == EXIT_OK && a->solve &&
-        scale_solve_design(j.des, j.size, job_field_cand(&j), &s, &d) < 0)
-        rc = cmd_fail(&d);
-    if (rc == EXIT_OK) {
-        prov_design(j.des);
-        rc = cmd_write(c, &j, write_size, &s, "", "cannot write the results", &d);
-    }
+    (void)arg;
+    if (((const struct size_args *)c->ctx)->solve &&
+        scale_solve_design(j->des, j->size, job_field_cand(j), &s, d) < 0)
+        rc = cmd_fail(d);
+    else
+        rc = cmd_write_result(c, j, write_size, &s, d);
     scale_solve_free(&s);
-    job_free(&j);
     return rc;
+}
+
+/* Load the design, size it, write the result. */
+static int run(const struct cmd_call *c)
+{
+    struct job_opts jo;
+
+    cmd_job_opts(c, 1, &jo);
+    jo.model = ((const struct size_args *)c->ctx)->model;
+    return cmd_job_do(c, &jo, JOB_SIZE, solve_and_write, NULL);
 }
 
 static const struct option size_longopts[] = {

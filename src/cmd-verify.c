@@ -222,14 +222,26 @@ static int write_verify(FILE *fp, const struct cmd_call *c, const struct job *j,
     return verify_write(fp, j, ((const struct verify_cmd_opts *)c->ctx)->json);
 }
 
+/* Print the verification, or say why there is none. */
+static int print_verify(const struct cmd_call *c, struct job *j, void *arg, struct diag *d)
+{
+    prov_design(j->des);
+    if (j->verify_failed)
+        return cmd_fail(&j->verify_diag);
+    if (j->verified == 0) {
+        diag_set(d, EXIT_BAD_INPUT, j->des->path, 0, 0,
+                 "nothing to verify: the design needs field.trip (distance and velocity) and a "
+                 "(field pipe, chain pipe) pair");
+        return cmd_fail(d);
+    }
+    return cmd_write(c, j, write_verify, arg, NULL, "cannot write", d);
+}
+
 /* Load the design, run the verification, print it. */
 static int run(const struct cmd_call *call)
 {
     const struct verify_cmd_opts *vo = call->ctx;
     struct job_opts jo;
-    struct job j = {0};
-    struct diag d;
-    int rc;
 
     cmd_job_opts(call, 1, &jo);
     jo.verify_laws = vo->laws;
@@ -237,22 +249,7 @@ static int run(const struct cmd_call *call)
     jo.seed_given = vo->seed_given;
     jo.verify_trolley = vo->trolley;
     jo.verify_no_contact = vo->no_contact;
-    rc = cmd_job_load(call, &jo, JOB_VERIFY, &j, &d);
-    if (rc == EXIT_OK) {
-        prov_design(j.des);
-        if (j.verify_failed) {
-            rc = cmd_fail(&j.verify_diag);
-        } else if (j.verified == 0) {
-            diag_set(&d, EXIT_BAD_INPUT, j.des->path, 0, 0,
-                     "nothing to verify: the design needs field.trip (distance and velocity) and "
-                     "a (field pipe, chain pipe) pair");
-            rc = cmd_fail(&d);
-        } else {
-            rc = cmd_write(call, &j, write_verify, NULL, NULL, "cannot write", &d);
-        }
-    }
-    job_free(&j);
-    return rc;
+    return cmd_job_do(call, &jo, JOB_VERIFY, print_verify, NULL);
 }
 
 static const struct verify_cmd_opts verify_default = {0, 0, 0, 0, 0, 0};

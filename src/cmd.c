@@ -163,19 +163,38 @@ int cmd_write(const struct cmd_call *c, const struct job *j, cmd_write_fn fn, co
     return cmd_out_finish(&out, fn(out.fp, c, j, arg), file, msg, d);
 }
 
-int cmd_job_run(const struct cmd_call *c, const struct job_opts *jo, unsigned steps,
-                cmd_write_fn fn)
+int cmd_job_do(const struct cmd_call *c, const struct job_opts *jo, unsigned steps, cmd_job_fn fn,
+               void *arg)
 {
     struct job j;
     struct diag d;
     int status = cmd_job_load(c, jo, steps, &j, &d);
 
-    if (status == EXIT_OK) {
-        prov_design(j.des);
-        status = cmd_write(c, &j, fn, NULL, "", "cannot write the results", &d);
-    }
+    if (status == EXIT_OK)
+        status = fn(c, &j, arg, &d);
     job_free(&j);
     return status;
+}
+
+int cmd_write_result(const struct cmd_call *c, const struct job *j, cmd_write_fn fn,
+                     const void *arg, struct diag *d)
+{
+    prov_design(j->des);
+    return cmd_write(c, j, fn, arg, "", "cannot write the results", d);
+}
+
+/* cmd_job_run's step after the load: arg is the command's writer. */
+static int write_result(const struct cmd_call *c, struct job *j, void *arg, struct diag *d)
+{
+    const cmd_write_fn *fn = arg;
+
+    return cmd_write_result(c, j, *fn, NULL, d);
+}
+
+int cmd_job_run(const struct cmd_call *c, const struct job_opts *jo, unsigned steps,
+                cmd_write_fn fn)
+{
+    return cmd_job_do(c, jo, steps, write_result, &fn);
 }
 
 int cmd_range_arg(const struct cmd_entry *e, const char *name, const char *arg, enum unit_kind k,

@@ -154,6 +154,14 @@ void cmd_render_job_opts(const struct cmd_call *c, int full_design, struct job_o
 int cmd_job_load(const struct cmd_call *c, const struct job_opts *jo, unsigned steps,
                  struct job *j, struct diag *d);
 /*
+ * What a command does with its loaded job (arg: the command's own data):
+ * returns EXIT_OK, or the status after printing why (d is scratch).
+ */
+typedef int (*cmd_job_fn)(const struct cmd_call *c, struct job *j, void *arg, struct diag *d);
+/* cmd_job_load(), then fn when that worked, then job_free(); returns the status. */
+int cmd_job_do(const struct cmd_call *c, const struct job_opts *jo, unsigned steps, cmd_job_fn fn,
+               void *arg);
+/*
  * A command's output over its job (and arg, what else the command computed):
  * write it to fp; 0, or nonzero when writing failed.
  */
@@ -167,10 +175,12 @@ typedef int (*cmd_write_fn)(FILE *fp, const struct cmd_call *c, const struct job
 int cmd_write(const struct cmd_call *c, const struct job *j, cmd_write_fn fn, const void *arg,
               const char *file, const char *msg, struct diag *d);
 /*
- * The run of a command that prints a result of the job: cmd_job_load(),
- * the JSON provenance of the design, cmd_write(fn, NULL) ("cannot write
- * the results"), job_free().  Returns the status.
+ * cmd_write() of a result of the job with its JSON provenance (the
+ * design's files): "cannot write the results" when fn fails.
  */
+int cmd_write_result(const struct cmd_call *c, const struct job *j, cmd_write_fn fn,
+                     const void *arg, struct diag *d);
+/* The run of a command that prints a result of the job: cmd_job_do() with cmd_write_result(fn). */
 int cmd_job_run(const struct cmd_call *c, const struct job_opts *jo, unsigned steps,
                 cmd_write_fn fn);
 
