@@ -402,6 +402,16 @@ static void draw_detail(cairo_t *cr, PangoLayout *l, const struct layout_geom *g
     ytxt = y + h - hd - 2;
     show(cr, l, buf, x, ytxt, 0, 0);
     xc = x + w / 2 - 6, yc = y + (ytxt - y) * 0.45;
+    /* The drift label, rotated beside the bore's right end, stays inside the box: lower the
+       drawing as far as the block length's dimension below the bore allows. */
+    {
+        double ur = U * 0.97, tw, th;
+        double mid = ((sqrt(ri * ri - ur * ur) + sqrt(ro * ro - ur * ur)) / 2 - R) * sy;
+        pango_layout_set_width(l, -1);
+        snprintf(buf, sizeof buf, "drift %.1f", d.casing_id * 1e3);
+        markup_size(l, buf, &tw, &th);
+        yc = fmax(yc, fmin(y + 2 + tw / 2 - mid, ytxt - 15 - (ro - R) * sy));
+    }
     plot_placer_init(&pl, box);
     /* A bend tight for the block drawn at this radial scale stays inside its box. */
     cairo_save(cr);

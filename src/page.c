@@ -98,6 +98,19 @@ int page_open(struct page_doc *doc, const char *path, double w, double h, const 
     return page_open_as(doc, path, page_format_of(path), w, h, m, d);
 }
 
+/* Text on a PNG is laid out as on a PDF: no hinting, no metrics rounded to device pixels
+   (the image surface's defaults), so lines wrap and stack alike and the rig sheet's Detail A
+   keeps the height it has on the PDF. */
+static void set_unhinted(cairo_t *cr)
+{
+    cairo_font_options_t *fo = cairo_font_options_create();
+
+    cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
+    cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
+    cairo_set_font_options(cr, fo);
+    cairo_font_options_destroy(fo);
+}
+
 int page_open_as(struct page_doc *doc, const char *path, enum page_format f, double w, double h,
                  const struct page_meta *m, struct diag *d)
 {
@@ -136,6 +149,7 @@ int page_open_as(struct page_doc *doc, const char *path, enum page_format f, dou
         cairo_set_source_rgb(doc->cr, 1, 1, 1);
         cairo_paint(doc->cr);
         cairo_set_source_rgb(doc->cr, 0, 0, 0); /* drawing starts in black, as on PDF */
+        set_unhinted(doc->cr);
     }
     doc->layout = pango_cairo_create_layout(doc->cr);
     doc->y = doc->mt;
