@@ -277,6 +277,11 @@ static void annotate(FILE *fp, const struct layout_geom *g, const struct layout_
     text(fp, L_DIMENSIONS, xv + 0.05, 0.5 * (z0 + g->zfloor), DXF_TEXT_MM, buf);
     snprintf(buf, sizeof buf, "Rig layout: %s (mm, 1:1)", in->name ? in->name : "");
     text(fp, L_TEXT, tx, tz, DXF_TITLE_MM, buf);
+    if (in->fail[0]) { /* as the PDF sheet's heading and title block say */
+        snprintf(buf, sizeof buf, "FAIL (%s): the drawn pair does not pass its checks; not for "
+                 "building", in->fail);
+        text(fp, L_TEXT, tx, tz += 0.12, DXF_TITLE_MM, buf);
+    }
     snprintf(buf, sizeof buf, "bent pipe centre line %.1f mm, %d blocks of %.1f mm",
              g->length * DXF_MM_PER_M, in->nblock, in->block_length * DXF_MM_PER_M);
     text(fp, L_TEXT, tx, tz += 0.12, DXF_TEXT_MM, buf);

@@ -293,7 +293,12 @@ int layout_parts(const struct layout_input *in, struct layout_part *parts, int m
     PART(LAYOUT_P_WIRELINE, 1, "Wirelines", "upper %.2f m, lower %.2f m", in->wire_upper,
          in->wire_lower);
     CIRC(LAYOUT_P_FLUID, "Fluid piping", "circulation loop (future tests)");
-    PART(LAYOUT_P_MASS, 1, "Mass block (counterweight)", "%.1f kg", in->counterweight);
+    if (in->counterweight_order > 0) /* the bill's figure first, as p1 names both */
+        PART(LAYOUT_P_MASS, 1, "Mass block (counterweight)",
+             "%.1f kg to order (Appendix D lower force / g: %.1f kg)", in->counterweight_order,
+             in->counterweight);
+    else
+        PART(LAYOUT_P_MASS, 1, "Mass block (counterweight)", "%.1f kg", in->counterweight);
     CIRC(LAYOUT_P_FLOWMETER, "Flowmeter", "circulation rate");
     CIRC(LAYOUT_P_SEPARATOR, "Two-phase separator", "cuttings from mud");
     CIRC(LAYOUT_P_MUDTANK, "Mud tank", "after the separator");

@@ -62,6 +62,7 @@ struct layout_input {
 
     double wire_upper, wire_lower;           /* wireline lengths to buy (m) */
     double counterweight;                    /* kg */
+    double counterweight_order; /* kg, the rig model's to order (bill); 0 or NAN: not known */
     double lab_force_upper, lab_force_lower; /* N, for the load cell ranges */
     int circulation;                         /* 1 = draw the circulation parts (10, 12-16, 20) */
     double sheave_wrap, sheave_load;         /* mouth sheave (part 21): wrap (rad) and load (N), NAN

@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "angle.h"
 #include "chain.h"
@@ -125,6 +126,7 @@ void report_layout(const struct job *rd, struct layout_input *li)
     li->wire_upper = ch->wire_upper_length;
     li->wire_lower = ch->wire_lower_length;
     li->counterweight = cd->lab.counterweight;
+    li->counterweight_order = rd->parts.ok ? rd->parts.cw_mass : NAN;
     li->lab_force_upper = cd->lab.f.upper;
     li->lab_force_lower = cd->lab.f.lower;
     li->circulation = rd->circulation;
@@ -352,7 +354,12 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
        r->radius_md, r->field_radius);
     kv(t, "Trip, field / lab", "%.1f m at %.3f m/s / %.4f m at %.5f m/s", r->field_trip_distance,
        r->field_trip_velocity, r->trip_distance, r->trip_velocity);
-    kv(t, "Friction, buoyancy factor", "%.3f, %.5f", r->friction, r->buoyancy_factor);
+    if (rd->des->friction_cased != rd->des->friction_open && isfinite(rd->des->casing_shoe))
+        kv(t, "Friction, buoyancy factor", "%.3f (section; %.3f cased above MD %.1f m, %.3f open "
+           "below), %.5f", r->friction, rd->des->friction_cased,
+           rd->des->casing_shoe, rd->des->friction_open, r->buoyancy_factor);
+    else
+        kv(t, "Friction, buoyancy factor", "%.3f, %.5f", r->friction, r->buoyancy_factor);
     kv(t, "Drag model for the sizing", "%s", drag_model_name((enum drag_model)rd->model));
     kv(t, "Section azimuth change", "%.1f deg", r->azimuth_change * ANGLE_DEG_PER_RAD);
     kv(t, "Flattening to 2D", "%s: bends %.1f deg (3D dogleg %.1f deg); lateral offset %.2f m",
@@ -1539,13 +1546,23 @@ static int survey_csv_path(const char *path, char *buf, size_t n)
 
     if (len == 0 || strcmp(path, "-") == 0)
         return -1;
-    if (len > 4 && strcmp(path + len - 4, ".pdf") == 0)
+    if (len > 4 && strcasecmp(path + len - 4, ".pdf") == 0)
         len -= 4;
     if (len + sizeof REPORT_SURVEY_SUFFIX > n)
         return -1;
     memcpy(buf, path, len);
     memcpy(buf + len, REPORT_SURVEY_SUFFIX, sizeof REPORT_SURVEY_SUFFIX);
     return 0;
+}
+
+/* 1 when path names a PDF: its last component ends in .pdf (any case) or has no dot
+   (report, /dev/stdout); a .png, .svg or .txt report would be written as something else. */
+static int pdf_name(const char *path)
+{
+    const char *base = strrchr(path, '/'), *dot;
+
+    dot = strrchr(base ? base + 1 : path, '.');
+    return dot == NULL || strcasecmp(dot, ".pdf") == 0;
 }
 
 int report_write(const char *path, const struct job *rd, struct diag *d)
@@ -1557,6 +1574,10 @@ int report_write(const char *path, const struct job *rd, struct diag *d)
     size_t n;
     const char *name = rd->des->name && rd->des->name[0] ? rd->des->name : base_name(rd->des->path);
 
+    if (!pdf_name(path))
+        return diag_set(d, EXIT_USAGE, path, 0, 0,
+                        "the report is a PDF: name the file .pdf (bendrig layout draws the rig "
+                        "sheet as svg or png)");
     trunc_copy(title, sizeof title, "Rig design report: ");
     trunc_copy(title + strlen(title), sizeof title - strlen(title), name);
     m.title = title;
