@@ -130,6 +130,11 @@ libbendrig_a_SOURCES += \
 AM_CFLAGS += $(EXPAT_CFLAGS)
 BENDRIG_LIBS += $(EXPAT_LIBS)
 # -- end formats
+# -- formats: the live spreadsheet size.xlsx (issue 15; libxlsxwriter, a core lib: it does not draw)
+libbendrig_a_SOURCES += src/xlsx.c src/xlsx.h
+AM_CFLAGS += $(XLSXWRITER_CFLAGS)
+BENDRIG_LIBS += $(XLSXWRITER_LIBS)
+# -- end xlsx
 # -- studies: sweeps, Monte Carlo (issue 16)
 libbendrig_a_SOURCES += \
 	src/sweep.c src/sweep.h \
@@ -154,7 +159,7 @@ bench-sweep: bendrig$(EXEEXT)
 noinst_LIBRARIES += librender.a
 libbendrig_a_SOURCES += src/page-info.c src/render-exec.c
 librender_a_SOURCES += src/render-linked.c
-BENDRIG_CORE_LIBS = libbendrig.a $(YAML_LIBS) $(GSL_LIBS) $(EXPAT_LIBS) -lm
+BENDRIG_CORE_LIBS = libbendrig.a $(YAML_LIBS) $(GSL_LIBS) $(EXPAT_LIBS) $(XLSXWRITER_LIBS) -lm
 bin_PROGRAMS = bendrig
 bendrig_SOURCES = src/main.c src/render-stub.c
 bendrig_LDADD = $(BENDRIG_CORE_LIBS)
@@ -437,5 +442,8 @@ EXTRA_DIST += tests/unit/drag-surface.py
 # -- dxf tests (issue 15)
 EXTRA_DIST += tests/unit/dxf-roundtrip.py
 # -- end dxf tests
+# -- xlsx tests (issue 15)
+EXTRA_DIST += tests/unit/xlsx-check.py
+# -- end xlsx tests
 # -- formats (issue 15): test helpers
 EXTRA_DIST += tests/numcmp.awk tests/tidy-csv.py

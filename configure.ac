@@ -18,6 +18,7 @@ PKG_CHECK_MODULES([CAIRO], [cairo], [], [missing="$missing libcairo2-dev"])
 PKG_CHECK_MODULES([PANGO], [pangocairo], [], [missing="$missing libpango1.0-dev"])
 PKG_CHECK_MODULES([GSL], [gsl], [], [missing="$missing libgsl-dev"])
 PKG_CHECK_MODULES([EXPAT], [expat], [], [missing="$missing libexpat1-dev"])
+PKG_CHECK_MODULES([XLSXWRITER], [xlsxwriter], [], [missing="$missing libxlsxwriter-dev"])
 if test -n "$missing"; then
   AC_MSG_ERROR([missing prerequisites; on Debian run: apt-get install$missing])
 fi

@@ -28,6 +28,7 @@
 #include "layout.h"
 #include "report.h"
 #include "units.h"
+#include "xlsx.h"
 
 /* A step taking longer than this (s) gets a progress line on stderr. */
 #define DESIGN_PROGRESS_AFTER 1.0
@@ -181,6 +182,9 @@ static int write_all(struct out_set *o, const struct job *j, enum unit_system u,
         if ((tables[i].write != w_sim || j->sim != NULL) &&
             (tables[i].write != w_hkl || j->verified) && write_table(o, &tables[i], j, u, d) < 0)
             return -1;
+    /* size.xlsx, the live spreadsheet beside size.csv (issue 15; always SI) */
+    if ((p = staged(o, "size.xlsx", d)) == NULL || xlsx_write_size(p, j, d) < 0)
+        return -1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
     if ((p = staged(o, "report.pdf", d)) == NULL || report_write(p, j, d) < 0)
         return -1;

@@ -21,19 +21,23 @@
 #include "prov.h"
 #include "scale.h"
 #include "units.h"
+#include "xlsx.h"
 
 extern const struct cmd_entry cmd_size_entry;
 
-enum { OPT_MODEL = CMD_OPT_BASE, OPT_SOLVE, OPT_TABLE };
+enum { OPT_MODEL = CMD_OPT_BASE, OPT_SOLVE, OPT_TABLE, OPT_FORMAT };
 
 /* The command's options. */
 struct size_args {
     enum drag_model model;
     int solve;             /* --solve: the inverse sizing instead of the tables */
     enum size_table table; /* --table: which table CSV prints (one per file) */
+    enum out_format format; /* --format table|csv|json (size's own: it takes xlsx too) */
+    int xlsx;               /* --format xlsx */
+    int format_given;       /* --format given (else -o FILE.xlsx means xlsx) */
 };
 
-/* Handle --model, --solve and --table (ctx: struct size_args). */
+/* Handle --model, --solve, --table and --format (ctx: struct size_args). */
 static int size_opt(int key, const char *arg, void *ctx)
 {
     struct size_args *a = ctx;
@@ -43,6 +47,14 @@ static int size_opt(int key, const char *arg, void *ctx)
         a->solve = 1;
     if (key == OPT_MODEL)
         return cmd_model_arg(&cmd_size_entry, arg, &a->model);
+    if (key == OPT_FORMAT) {
+        a->format_given = 1;
+        if ((a->xlsx = strcmp(arg, "xlsx") == 0) || out_format_parse(arg, &a->format) == 0)
+            return 0;
+        cmd_usage_error(&cmd_size_entry, "--format must be table, csv, json or xlsx, got '%s'",
+                        arg);
+        return -1;
+    }
     if (key != OPT_TABLE)
         return 0;
     if ((i = out_name_index(size_table_names, arg)) >= 0) {
@@ -519,7 +531,8 @@ static int size_solve_write(FILE *fp, const struct scale_result *r, const struct
 }
 
 /* The defaults of the command's options (copied into its context before parsing). */
-static const struct size_args size_default = {DRAG_SOFT_STRING, 0, SIZE_CANDIDATES};
+static const struct size_args size_default = {DRAG_SOFT_STRING, 0, SIZE_CANDIDATES, OUT_TABLE, 0,
+                                               0};
 
 /* Write the sizing, or with --solve the solve arg, as the options ask. */
 static int write_size(FILE *fp, const struct cmd_call *c, const struct job *j, const void *arg)
@@ -528,19 +541,20 @@ static int write_size(FILE *fp, const struct cmd_call *c, const struct job *j, c
     const struct cmd_opts *o = &c->opts;
 
     if (a->solve)
-        return size_solve_write(fp, j->size, arg, j->des->name, a->model, o->format, o->units);
-    if (o->format == OUT_CSV)
+        return size_solve_write(fp, j->size, arg, j->des->name, a->model, a->format, o->units);
+    if (a->format == OUT_CSV)
         return size_write_csv(fp, j->size, a->table, o->units);
-    return size_write(fp, j->size, j->des->name, a->model, o->format, o->units);
+    return size_write(fp, j->size, j->des->name, a->model, a->format, o->units);
 }
 
-/* With --solve, solve the sizing; write the result. */
+/* The workbook (arg: 1 for --format xlsx), or with --solve the solve, or the sizing. */
 static int solve_and_write(const struct cmd_call *c, struct job *j, void *arg, struct diag *d)
 {
     struct scale_solve s = {0};
     int rc;
 
-    (void)arg;
+    if (*(const int *)arg)
+        return xlsx_write_size(c->opts.output, j, d) < 0 ? cmd_fail(d) : EXIT_OK;
     if (((const struct size_args *)c->ctx)->solve &&
         scale_solve_design(j->des, j->size, job_field_cand(j), &s, d) < 0)
         rc = cmd_fail(d);
@@ -553,17 +567,26 @@ static int solve_and_write(const struct cmd_call *c, struct job *j, void *arg, s
 /* Load the design, size it, write the result. */
 static int run(const struct cmd_call *c)
 {
+    const struct size_args *a = c->ctx;
+    const char *out = c->opts.output, *dot = out ? strrchr(out, '.') : NULL;
+    int xlsx = a->xlsx || (!a->format_given && dot != NULL && strcmp(dot, ".xlsx") == 0);
     struct job_opts jo;
 
+    if (xlsx && (a->solve || out == NULL || strcmp(out, "-") == 0))
+        return cmd_usage_error(&cmd_size_entry, "%s",
+                               a->solve ? "--format xlsx writes the sizing, not --solve"
+                                        : "--format xlsx needs -o FILE (a workbook is a zip "
+                                          "archive, not text)");
     cmd_job_opts(c, 1, &jo);
-    jo.model = ((const struct size_args *)c->ctx)->model;
-    return cmd_job_do(c, &jo, JOB_SIZE, solve_and_write, NULL);
+    jo.model = a->model;
+    return cmd_job_do(c, &jo, JOB_SIZE, solve_and_write, &xlsx);
 }
 
 static const struct option size_longopts[] = {
     {"model", required_argument, NULL, OPT_MODEL},
     {"solve", no_argument, NULL, OPT_SOLVE},
     {"table", required_argument, NULL, OPT_TABLE},
+    {"format", required_argument, NULL, OPT_FORMAT},
     {NULL, 0, NULL, 0},
 };
 
@@ -579,9 +602,12 @@ const struct cmd_entry cmd_size_entry = {
             "                       needs (least kg/m, largest block OD) and every catalog\n"
             "                       pipe that meets it, nearest first\n"
             "  --table candidates|equiv|chains     with --format csv: which table (one per\n"
-            "                                      file; default candidates)\n",
+            "                                      file; default candidates)\n"
+            "  --format table|csv|json|xlsx        how to print results (default table); xlsx:\n"
+            "                                      the live spreadsheet, to -o FILE (also\n"
+            "                                      chosen by a .xlsx name)\n",
     .nargs = {1, 1},
     CMD_OPTIONS(size_longopts, size_opt, size_default),
-    .common = CMD_COMMON_ALL,
+    .common = CMD_UNITS | CMD_OUTPUT, /* its own --format takes xlsx too */
     .run = run,
 };

@@ -33,5 +33,5 @@ chmod 640 "$TMP/out/check.txt"
 "$BENDRIG" design "$D" -o "$TMP/out" >"$TMP/o" 2>"$TMP/e" || fail "clean run: $(cat "$TMP/e")"
 grep -q "old" "$TMP/out/size.csv" && fail "size.csv not replaced"
 [ "$(stat -c %a "$TMP/out/check.txt")" = 640 ] || fail "check.txt mode not kept"
-[ "$(ls -A "$TMP/out" | wc -l)" = 9 ] || fail "files: $(ls -A "$TMP/out")" # with report-survey.csv, hkl.csv, size-equiv.csv, size-chains.csv
+[ "$(ls -A "$TMP/out" | wc -l)" = 10 ] || fail "files: $(ls -A "$TMP/out")" # with report-survey.csv, hkl.csv, size-equiv.csv, size-chains.csv, size.xlsx
 exit 0

@@ -8,7 +8,7 @@ test "$rc" = 0
 # Nothing on stderr but the progress notes a slow step prints on a loaded
 # machine ("bendrig: design: drawing took 1.0 s").
 test -z "$(grep -v '^bendrig: design: .* took [0-9.]* s$' "$TMP/stderr")"
-for f in report.pdf report-survey.csv layout.pdf size.csv size-equiv.csv size-chains.csv drag.csv check.txt hkl.csv; do
+for f in report.pdf report-survey.csv layout.pdf size.csv size-equiv.csv size-chains.csv size.xlsx drag.csv check.txt hkl.csv; do
     test -s "$TMP/out/$f" || { echo "missing $f"; exit 1; }
 done
 test ! -e "$TMP/out/simulate.csv" # no simulation block in this design
@@ -17,7 +17,7 @@ test "$(head -1 "$TMP/out/hkl.csv")" = \
     "scaling,field time [s],field hkl [N],lab time [s],lab hkl [N],lab hkl scaled [N]"
 test "$(grep -c '^thesis,' "$TMP/out/hkl.csv")" = "$(grep -c '^froude,' "$TMP/out/hkl.csv")"
 grep -q '^froude,0,149495.756[0-9]*,0,2255.67[0-9]*,' "$TMP/out/hkl.csv"
-test "$(ls -A "$TMP/out" | wc -l)" -eq 9
+test "$(ls -A "$TMP/out" | wc -l)" -eq 10
 pdfinfo "$TMP/out/report.pdf" >/dev/null
 pdfinfo "$TMP/out/layout.pdf" >/dev/null
 grep -q '^recommended: .* field pipe, .* chain$' "$TMP/stdout"
@@ -30,4 +30,4 @@ grep -q "$TMP/out/report.pdf" "$TMP/stdout"
 "$BENDRIG" check ../../designs/c47-buildup.yaml | cmp - "$TMP/out/check.txt"
 # Running again over an existing directory replaces the files.
 "$BENDRIG" design ../../designs/c47-buildup.yaml -o "$TMP/out" >/dev/null
-test "$(ls -A "$TMP/out" | wc -l)" -eq 9
+test "$(ls -A "$TMP/out" | wc -l)" -eq 10

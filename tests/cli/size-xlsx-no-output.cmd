@@ -1,0 +1,1 @@
+size ../../designs/c47-buildup.yaml --format xlsx
