@@ -199,7 +199,7 @@ static void check_high_side(const struct scale_result *r, const struct scale_can
     } else {
         add_item(p, "high-side", s, lab_low, lim * r->lab_length, "m", "ft",
                  "%d of %d intervals on the low side, %.1f %% of the section (%s %.0f %%); "
-                 "worst %s at field MD %s",
+                 "worst %s (lab) at MD %s",
                  f->nlow, f->nintervals, 100 * frac, s == CHECK_FAIL ? ">" : "<=", 100 * lim,
                  FORCE(a, f->worst_low / r->factor), LEN(b, f->worst_md, 1));
     }

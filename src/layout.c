@@ -380,7 +380,7 @@ static void draw_detail(cairo_t *cr, PangoLayout *l, const struct layout_geom *g
     dout = sqrt(ro * ro - d.length * d.length / 4); /* block's outer side, from the centre */
     set_font(l, TEXT_PT, 1);
     pango_layout_set_width(l, (int)(w * PANGO_SCALE));
-    snprintf(buf, sizeof buf, "Detail A: block %d of %d (deepest = 1), tightest bend", d.number,
+    snprintf(buf, sizeof buf, "Detail A: block %d of %d (deepest = 1), in the tightest bend over a block", d.number,
              in->nblock);
     hd = show(cr, l, buf, x, y, 0, 0) + 2;
     y += hd, h -= hd;
