@@ -297,6 +297,11 @@ int broomstick_run(const struct design *des, const struct pipe *pipe, const stru
     memcpy(r->mu, o->mu, o->nmu * sizeof *r->mu);
     r->block = des->block_weight;
     r->design_mu = design_friction_at(des, des->section_from);
+    if (des->friction_cased != des->friction_open && isfinite(des->casing_shoe))
+        snprintf(r->design_mu_label, sizeof r->design_mu_label, "%.2f cased / %.2f open",
+                 des->friction_cased, des->friction_open);
+    else
+        snprintf(r->design_mu_label, sizeof r->design_mu_label, "%.2f", r->design_mu);
     {
         const struct pipe *top = pipe ? pipe : &des->string[des->nstring - 1].pipe;
         r->w_top = des->buoyancy_factor * top->mass * des->gravity;

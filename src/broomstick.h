@@ -55,6 +55,7 @@ struct broom_result {
     struct buckling_limits *lim; /* ndepth: running in and pulling out, design friction */
     double block;             /* N, the travelling block in every hookload */
     double design_mu;         /* the design's friction at the section top (for labels) */
+    char design_mu_label[48]; /* "0.30", or "0.20 cased / 0.30 open" when they differ */
     double w_top;             /* N/m, buoyed weight per length of the top pipe */
 };
 

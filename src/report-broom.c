@@ -86,7 +86,7 @@ static int broom_plot(struct plot *p, const char *title, const struct broom_resu
         if (s >= 0)
             p->s[s].color = (int)(k % BROOM_NCOLORS);
     }
-    snprintf(name, sizeof name, "design, mu %.2f", r->design_mu);
+    snprintf(name, sizeof name, "design, mu %s", r->design_mu_label);
     s = plot_add(p, name, x, y, curve(r, r->design_pu, r->design_so, x, y), PLOT_LINE,
                  PLOT_DASHED);
     if (s >= 0) {
@@ -187,9 +187,9 @@ void report_broom(struct page_doc *doc, const struct job *j)
     snprintf(text, sizeof text,
              "Surface hookload of %s against bit depth while tripping, one %.1f m stand at a "
              "time (bendrig broomstick for joints); the thick dashed black curve uses the "
-             "design's friction (%.2f), the others the friction factors %.2f to %.2f.",
+             "design's friction (%s), the others the friction factors %.2f to %.2f.",
              j->des->string[j->des->nstring - 1].pipe.name,
-             r->ndepth > 1 ? r->depth[1] - r->depth[0] : 0.0, r->design_mu,
+             r->ndepth > 1 ? r->depth[1] - r->depth[0] : 0.0, r->design_mu_label,
              r->nmu ? r->mu[0] : r->design_mu, r->nmu ? r->mu[r->nmu - 1] : r->design_mu);
     caption(text, sizeof text, r);
     page_text(doc, text, PAGE_BODY_PT);

@@ -9,7 +9,8 @@
 #    Appendix D's lower force / g, as page 1 does;
 #  - a DXF of a failing pair says FAIL, as the PDF sheet does; a passing one
 #    does not;
-#  - page 1 gives a cased / open friction as such, not the section's alone.
+#  - page 1 and the broomstick (p8) give a cased / open friction as such, not
+#    the section top's alone.
 set -e
 d=../../designs/c47-buildup.yaml
 for o in x.txt x.png x.svg; do
@@ -48,3 +49,7 @@ pdftotext -f 1 -l 1 -layout "$TMP/cf.pdf" - | tr -s ' ' |
     grep -qF 'Friction, buoyancy factor 0.300 (section; 0.200 cased above MD 1000.0 m, 0.300 open below), 0.88506'
 "$BENDRIG" report "$d" -o "$TMP/c-report.pdf"
 pdftotext -f 1 -l 1 -layout "$TMP/c-report.pdf" - | tr -s ' ' | grep -qF 'Friction, buoyancy factor 0.250, 0.88506'
+# the broomstick's design curve is labelled with both frictions (its curve uses both)
+pdftotext "$TMP/cf.pdf" - | tr '\n' ' ' | tr -s ' ' | grep -qF "design's friction (0.20 cased / 0.30 open)"
+pdftotext "$TMP/cf.pdf" - | grep -qF 'design, mu 0.20 cased / 0.30 open'
+pdftotext "$TMP/c-report.pdf" - | grep -qF 'design, mu 0.25'
