@@ -134,6 +134,16 @@ BENDRIG_LIBS += $(EXPAT_LIBS)
 libbendrig_a_SOURCES += src/xlsx.c src/xlsx.h
 AM_CFLAGS += $(XLSXWRITER_CFLAGS)
 BENDRIG_LIBS += $(XLSXWRITER_LIBS)
+## README's picture of sheet 'sizing' (LibreOffice headless; not part of make check):
+## `make readme-sheet`, then commit doc/size-xlsx.png.
+readme-sheet: bendrig$(EXEEXT)
+	./bendrig$(EXEEXT) size $(top_srcdir)/designs/c47-buildup.yaml -o readme-sheet.xlsx
+	soffice -env:UserInstallation=file://$(abs_builddir)/readme-lo --headless \
+	  --convert-to pdf readme-sheet.xlsx >/dev/null
+	pdftoppm -png -r 120 -f 1 -l 1 -x 72 -y 78 -W 1250 -H 660 -singlefile readme-sheet.pdf \
+	  $(top_srcdir)/doc/size-xlsx
+	rm -rf readme-sheet.xlsx readme-sheet.pdf readme-lo
+.PHONY: readme-sheet
 # -- end xlsx
 # -- studies: sweeps, Monte Carlo (issue 16)
 libbendrig_a_SOURCES += \

@@ -446,9 +446,9 @@ static void below_rows(struct xw *x, const struct xlsx_drag *g)
         gref(x, x->row, 2, cb);
         gref(x, x->row, 3, cd);
         number(x, x->row, x->gcol, L, XS_INPUT, XN_GEN);
-        number(x, x->row, x->gcol + 1, deg(p->inc[i]), XS_INPUT, XN_GEN);
-        number(x, x->row, x->gcol + 2, deg(p->inc[i + 1]), XS_INPUT, XN_GEN);
-        number(x, x->row, x->gcol + 3, deg(beta), XS_INPUT, XN_GEN);
+        number(x, x->row, x->gcol + 1, deg(p->inc[i]), XS_INPUT, XN_2);
+        number(x, x->row, x->gcol + 2, deg(p->inc[i + 1]), XS_INPUT, XN_2);
+        number(x, x->row, x->gcol + 3, deg(beta), XS_INPUT, XN_2);
         if (L > 0 && chord)
             snprintf(f, sizeof f, "=%s+@w*%s*(COS(RADIANS((%s+%s)/2))+%s*SIN(RADIANS((%s+%s)/2)))",
                      prev, cl, ct, cb, mu, ct, cb);
@@ -577,7 +577,9 @@ static void sheet_sizing(struct xw *x, const struct xlsx_drag *g)
     keep(x, worksheet_set_column(x->ws, 0, 0, XLSX_LABEL_WIDTH, NULL));
     keep(x, worksheet_set_column(x->ws, 1, 1, XLSX_UNIT_WIDTH, NULL));
     keep(x,
-         worksheet_set_column(x->ws, XLSX_COL0, (lxw_col_t)(x->gcol - 1), XLSX_PIPE_WIDTH, NULL));
+         worksheet_set_column(x->ws, XLSX_COL0, (lxw_col_t)(x->gcol - 2), XLSX_PIPE_WIDTH, NULL));
+    keep(x,
+         worksheet_set_column(x->ws, (lxw_col_t)(x->gcol - 1), (lxw_col_t)(x->gcol - 1), 2, NULL));
     keep(x, worksheet_set_column(x->ws, (lxw_col_t)x->gcol, (lxw_col_t)(x->gcol + 3),
                                  XLSX_GEOM_WIDTH, NULL));
     page_setup(x, 1);
