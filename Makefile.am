@@ -149,6 +149,7 @@ readme-sheet: bendrig$(EXEEXT)
 libbendrig_a_SOURCES += \
 	src/sweep.c src/sweep.h \
 	src/mc.c src/mc.h \
+	src/mcstudy.c src/mcstudy.h \
 	src/cmd-sweep.c
 ## 1000 cases of size + check: `make bench-sweep` (use a non-sanitizer build).
 bench-sweep: bendrig$(EXEEXT)
@@ -440,6 +441,14 @@ libbendrig_a_SOURCES += src/infile.c src/infile.h src/simcost.c src/simcost.h
 dist_doc_DATA += doc/batch.md
 EXTRA_DIST += tests/batch
 # -- end studies examples
+# -- monte carlo in the report (issue 16, mc)
+## The report's Monte Carlo section draws in the renderer (see "renderer split").
+librender_a_SOURCES += src/report-mc.c src/report-mc.h
+UNIT_TESTS += tests/unit/test-mc
+tests_unit_test_mc_SOURCES = tests/unit/test-mc.c tests/unit/testlib.h
+tests_unit_test_mc_LDADD = $(BENDRIG_LIBS)
+EXTRA_DIST += tests/unit/mc-report.py tests/unit/mcstats.py
+# -- end monte carlo in the report
 # -- broomstick tests (issue 16, part B)
 ## The broomstick's drawing (cairo) is in the renderer (see "renderer split").
 librender_a_SOURCES += src/report-broom.c

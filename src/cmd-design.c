@@ -26,6 +26,7 @@
 #include "drag.h"
 #include "job.h"
 #include "layout.h"
+#include "mcstudy.h"
 #include "report.h"
 #include "units.h"
 #include "xlsx.h"
@@ -141,6 +142,13 @@ static int w_hkl(FILE *fp, const struct job *j, enum unit_system u)
     return verify_write_hkl(fp, j, u);
 }
 
+/* mc.csv: the samples of the design's report.monte_carlo study (issue 16). */
+static int w_mc(FILE *fp, const struct job *j, enum unit_system u)
+{
+    (void)u;
+    return mcstudy_write_csv(fp, j->des->mc, j->mc);
+}
+
 static const struct design_table tables[] = {
     {"size.csv", w_size},
     {"size-equiv.csv", w_size_equiv},
@@ -149,6 +157,7 @@ static const struct design_table tables[] = {
     {"check.txt", w_check},
     {"simulate.csv", w_sim},
     {"hkl.csv", w_hkl},
+    {"mc.csv", w_mc},
 };
 
 /* Write table t of j into the staging directory; 0, or -1 with d set. */
@@ -180,7 +189,8 @@ static int write_all(struct out_set *o, const struct job *j, enum unit_system u,
         return diag_set(d, EXIT_BAD_INPUT, j->des->path, 0, 0, "%s", jd->why);
     for (i = 0; i < sizeof tables / sizeof tables[0]; i++)
         if ((tables[i].write != w_sim || j->sim != NULL) &&
-            (tables[i].write != w_hkl || j->verified) && write_table(o, &tables[i], j, u, d) < 0)
+            (tables[i].write != w_hkl || j->verified) && (tables[i].write != w_mc || j->mc) &&
+            write_table(o, &tables[i], j, u, d) < 0)
             return -1;
     /* size.xlsx, the live spreadsheet beside size.csv (issue 15; always SI) */
     if ((p = staged(o, "size.xlsx", d)) == NULL || xlsx_write_size(p, j, d) < 0)
@@ -246,6 +256,12 @@ static void summary(const struct job *rd, const struct out_set *o, enum unit_sys
     printf("checks:      %d of %zu pairs pass\n", rd->check->npass, rd->check->npair);
     if (rd->sim_why[0] != '\0')
         printf("simulation:  %s\n", rd->sim_why);
+    if (rd->mc != NULL) /* issue 16: report.monte_carlo */
+        printf("monte carlo: %zu samples, lab upper force %.0f to %s (5 to 95 %%), the pair "
+               "passes in %zu of %zu\n",
+               rd->mc->n, units_display(rd->mc->upper_sum.q05, UNIT_FORCE, u),
+               qty(a, sizeof a, rd->mc->upper_sum.q95, UNIT_FORCE, u, 0), rd->mc->npass,
+               rd->mc->nran);
     for (i = 0; i < o->n; i++)
         printf("%s %s/%s\n", i == 0 ? "wrote:      " : "            ", o->dir, o->name[i]);
 }
@@ -264,9 +280,9 @@ static int simulate_and_write(const struct cmd_call *c, struct job *j, void *arg
 
     progress("sizing and checks", t0);
     clock_gettime(CLOCK_MONOTONIC, t0);
-    if (job_run(j, JOB_ALL, d) < 0)
+    if (job_run(j, JOB_ALL | JOB_MC, d) < 0)
         return cmd_fail(d);
-    progress("simulation", t0);
+    progress(j->mc != NULL ? "simulation and Monte Carlo" : "simulation", t0);
     if (o->output != NULL)
         snprintf(dir, sizeof dir, "%s", o->output);
     else

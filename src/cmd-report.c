@@ -35,7 +35,7 @@ static int run(const struct cmd_call *c)
     struct job_opts jo;
 
     cmd_render_job_opts(c, 0, &jo);
-    return cmd_job_do(c, &jo, JOB_ALL, draw, NULL);
+    return cmd_job_do(c, &jo, JOB_ALL | JOB_MC, draw, NULL);
 }
 
 const struct cmd_entry cmd_report_entry = {

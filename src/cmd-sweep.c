@@ -28,8 +28,6 @@
 
 /* Failing cases whose messages are printed before the count. */
 #define SWEEP_ERRORS_SHOWN 5
-/* Most worker processes. */
-#define SWEEP_MAX_JOBS 256
 
 extern const struct cmd_entry cmd_sweep_entry;
 
@@ -460,10 +458,10 @@ static int run_study(const struct cmd_call *call, struct sweep_cmd *o, struct ya
     struct out out;
     int rc, status, write;
 
-    if (ro.jobs == 0) {
-        long n = sysconf(_SC_NPROCESSORS_ONLN);
-        ro.jobs = n > 0 ? (int)(n < SWEEP_MAX_JOBS ? n : SWEEP_MAX_JOBS) : 1;
-    }
+    if (ro.jobs == 0)
+        ro.jobs = sweep_default_jobs();
+    if (call->opts.pair != NULL)
+        job_pair_parse(call->opts.pair, &ro.pair, NULL, 0);
     res = calloc(o->s->nrun > 0 ? o->s->nrun : 1, sizeof *res);
     if (res == NULL)
         return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory"), cmd_fail(d);
@@ -550,7 +548,8 @@ const struct cmd_entry cmd_sweep_entry = {
     .name = "sweep",
     .summary = "size and check a design over a grid, a cases file or Monte Carlo draws",
     .usage = "DESIGN [--vary KEY=A:B:STEP]... [--cases FILE] [--sample KEY=DIST]... "
-             "[--rows A:B] [--samples N] [--seed N] [-j N] [--summary] [--verify]",
+             "[--rows A:B] [--samples N] [--seed N] [-j N] [--pair FIELD,CHAIN] [--summary] "
+             "[--verify]",
     .help = "Runs size + check for every case and prints one JSON object per case, in case\n"
             "order (--format csv|table: a table).  Exit 0 when every case ran (a FAIL is data:\n"
             "\"pass\" and \"checks\"), 3 when a case's values are invalid (nothing written) or\n"
@@ -568,11 +567,13 @@ const struct cmd_entry cmd_sweep_entry = {
             "  --summary         mean, sd, min, 5/50/95 % quantiles, max of every number\n"
             "  --model M         drag model of the sizing (default soft-string)\n"
             "  --verify          also verify the recommended pair (as bendrig verify, every\n"
-            "                    law): \"fidelity\" per law (static, peak, rms errors)\n",
+            "                    law): \"fidelity\" per law (static, peak, rms errors)\n"
+            "  --pair FIELD,CHAIN  every case sizes, checks and verifies this pair instead of\n"
+            "                    the one it recommends (the rig held, the well varied)\n",
     .nargs = {1, 1},
     CMD_OPTIONS(sweep_longopts, opt_fn, sweep_default),
     .shortopts = "j:",
-    .common = CMD_FORMAT | CMD_OUTPUT | CMD_SEED,
+    .common = CMD_FORMAT | CMD_OUTPUT | CMD_SEED | CMD_PAIR,
     .format = OUT_JSON,
     .run = run,
 };

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "angle.h"
+#include "mcstudy.h"
 #include "meascfg.h"
 #include "scale.h"
 #include "simcfg.h"
@@ -802,6 +803,22 @@ static int h_measurements(struct yamldoc *y, yaml_node_t *v, void *vc, struct di
     return meascfg_parse(y, v, &((struct ctx *)vc)->des->meas, d);
 }
 
+static int h_monte_carlo(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return mcstudy_parse(y, v, &((struct ctx *)vc)->des->mc, d);
+}
+
+/* report: what the report adds to the main job (issue 16: monte_carlo). */
+static const struct yamldoc_key report_keys[] = {
+    YAMLDOC_KEY("monte_carlo", YAML_MAPPING_NODE, h_monte_carlo, 0),
+    YAMLDOC_END,
+};
+
+static int h_report(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_walk_map(y, v, "report", report_keys, vc, d);
+}
+
 /* `catalog` is read first (see parse_doc); the walk only checks its type. */
 static const struct yamldoc_key top_keys[] = {
     YAMLDOC_KEY("name", YAML_SCALAR_NODE, h_name, 0),
@@ -814,6 +831,7 @@ static const struct yamldoc_key top_keys[] = {
     YAMLDOC_KEY("lab", YAML_MAPPING_NODE, h_lab, 0),
     YAMLDOC_KEY("simulation", YAML_MAPPING_NODE, h_simulation, 0),
     YAMLDOC_KEY("measurements", YAML_MAPPING_NODE, h_measurements, 0),
+    YAMLDOC_KEY("report", YAML_MAPPING_NODE, h_report, 0),
     YAMLDOC_END,
 };
 
@@ -1128,6 +1146,7 @@ void design_free(struct design *des)
     catalog_free(des->catalog);
     simcfg_free(des->sim);
     meascfg_free(des->meas);
+    mcstudy_config_free(des->mc);
     free(des);
 }
 

@@ -160,6 +160,8 @@ struct design {
     /* simulation / measurements blocks, NULL when absent (see simcfg.h) */
     struct sim_config *sim;
     struct meas_config *meas;
+    /* report.monte_carlo, NULL when absent (issue 16, mcstudy.h) */
+    struct mcstudy_config *mc;
 };
 
 /*

@@ -12,6 +12,7 @@
 #include "chain.h"
 #include "chainbuild.h"
 #include "design.h"
+#include "mcstudy.h"
 #include "meascfg.h"
 #include "page.h"
 #include "riglog.h"
@@ -148,6 +149,7 @@ void job_free(struct job *j)
     free(j->dcase);
     profile_free(j->dprof);
     broom_result_free(j->broom);
+    mcstudy_free(j->mc);
     chain_result_free(j->sim);
     chain_free(j->sim_chain);
     for (size_t i = 0; i < j->nmeas; i++) {
@@ -747,9 +749,33 @@ static int run_broom(struct job *j, struct diag *d)
     return broomstick_run(j->des, NULL, &o, &j->broom, d);
 }
 
+/* The design's Monte Carlo study with the chosen pair held (JOB_MC); its cost, the verification's. */
+static int run_mc(struct job *j, struct diag *d)
+{
+    struct mcstudy_opts o;
+    int law;
+
+    if (j->des->mc == NULL)
+        return 0;
+    memset(&o, 0, sizeof o);
+    o.model = j->opts.model;
+    o.budget = j->opts.budget;
+    o.pair.rule = JOB_PAIR_NAMED;
+    snprintf(o.pair.field, sizeof o.pair.field, "%s", j->size->cand[j->cand].pipe.name);
+    snprintf(o.pair.chain, sizeof o.pair.chain, "%s", j->size->chain_pipe[j->chain].name);
+    if (j->verify_field != NULL)
+        o.work = (double)j->verify_field->steps * (double)j->verify_field->n_blocks;
+    for (law = 0; law < SCALE_LAW_COUNT; law++)
+        o.work += j->verify[law].lab_work;
+    o.work += j->verify_trolley.lab_work;
+    return mcstudy_run(j->des->mc, j->des->path, &o, &j->mc, d);
+}
+
 /* The steps implied by steps (each with what it needs), for design des. */
 static unsigned closure(const struct job *j, unsigned steps)
 {
+    if (steps & JOB_MC)
+        steps |= JOB_VERIFY;
     if (steps & JOB_VERIFY)
         steps |= JOB_CHECK;
     if (steps & JOB_COMPARE)
@@ -762,7 +788,7 @@ static unsigned closure(const struct job *j, unsigned steps)
         steps |= JOB_SIZE;
     if (j->des->survey == NULL) /* a simulation-only file: nothing to size */
         steps &= ~(unsigned)(JOB_SIZE | JOB_CHECK | JOB_PROFILE | JOB_DRAG | JOB_DRAG_CASES |
-                              JOB_VERIFY | JOB_BROOM);
+                              JOB_VERIFY | JOB_BROOM | JOB_MC);
     return steps & ~j->done;
 }
 
@@ -835,5 +861,8 @@ int job_run(struct job *j, unsigned steps, struct diag *d)
         }
         j->done |= JOB_VERIFY;
     }
+    if ((todo & JOB_MC) && run_mc(j, d) < 0)
+        return -1;
+    j->done |= todo & JOB_MC;
     return 0;
 }

@@ -38,6 +38,7 @@
 
 struct broom_result;
 struct chain;
+struct mcstudy;
 struct chain_result;
 struct design;
 struct profile;
@@ -60,8 +61,11 @@ enum job_step {
     JOB_ALL = (1 << 7) - 1,
     /* -- issue 16 (broom): outside JOB_ALL, only `drag` asks for it */
     JOB_DRAG_CASES = 1 << 12, /* opts.drag's cases (any pipe, model, op), needs nothing else */
-    JOB_BROOM = 1 << 13       /* the field string's broomstick in stands (the report's
+    JOB_BROOM = 1 << 13,      /* the field string's broomstick in stands (the report's
                                  section); JOB_DRAG pulls it in */
+    /* -- issue 16 (mc): outside JOB_ALL, the report and the main job ask for it */
+    JOB_MC = 1 << 14 /* the design's report.monte_carlo study (mcstudy.h), nothing without
+                        one; JOB_VERIFY (its cost is the verification's) */
 };
 
 /* -- issue 16 (broom): the drag cases `bendrig drag` asks for (JOB_DRAG_CASES). */
@@ -185,6 +189,8 @@ struct job {
     char sim_why[160]; /* why the design's simulation block was not run ("" = it ran or
                           there is none): `chain: lab` and no passing pair */
     struct broom_result *broom;    /* owned: JOB_BROOM, BROOM_DEFAULT_FRICTIONS, or NULL */
+    /* -- issue 16 (mc): JOB_MC */
+    struct mcstudy *mc; /* owned: the report.monte_carlo study with the chosen pair, or NULL */
 };
 
 /*

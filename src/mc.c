@@ -10,6 +10,8 @@
 #include <gsl/gsl_sort.h>
 #include <gsl/gsl_statistics_double.h>
 
+#include "plot.h"
+
 /* Parse a finite number from *p (advancing it); 0 or -1. */
 static int number(const char **p, double *v)
 {
@@ -114,4 +116,47 @@ void mc_summarize(double *x, size_t n, struct mc_summary *s)
     s->q05 = gsl_stats_quantile_from_sorted_data(x, 1, k, 0.05);
     s->q50 = gsl_stats_quantile_from_sorted_data(x, 1, k, 0.50);
     s->q95 = gsl_stats_quantile_from_sorted_data(x, 1, k, 0.95);
+}
+
+void mc_hist_bins(struct mc_hist *h, double min, double max, size_t n)
+{
+    double target = floor(sqrt((double)n) + 0.5), span = max - min;
+
+    memset(h, 0, sizeof *h);
+    if (!isfinite(min) || !isfinite(max) || max < min) {
+        h->width = 1;
+        return;
+    }
+    if (target < MC_HIST_MIN_TARGET)
+        target = MC_HIST_MIN_TARGET;
+    if (target > MC_HIST_MAX_TARGET)
+        target = MC_HIST_MAX_TARGET;
+    if (!(span > 1e-12 * fmax(fabs(min), fabs(max)))) { /* one value: one bin around it */
+        h->width = plot_nice(min != 0 ? fabs(min) * 1e-3 : 1, 1);
+        h->lo = min - h->width / 2;
+        h->nbins = 1;
+        return;
+    }
+    h->width = plot_nice(span / target, 1);
+    for (;;) {
+        h->lo = floor(min / h->width) * h->width;
+        h->nbins = (size_t)floor((max - h->lo) / h->width) + 1;
+        if (h->nbins <= MC_HIST_MAX_BINS)
+            break;
+        h->width = plot_nice(h->width * 1.5, 0); /* the next nice width up */
+    }
+}
+
+void mc_hist_fill(struct mc_hist *h, const double *x, size_t n)
+{
+    size_t i;
+
+    for (i = 0; i < n; i++) {
+        double k = floor((x[i] - h->lo) / h->width);
+
+        if (!isfinite(x[i]) || k < 0 || k >= (double)h->nbins)
+            continue;
+        h->count[(size_t)k]++;
+        h->n++;
+    }
 }

@@ -50,4 +50,29 @@ struct mc_summary {
  */
 void mc_summarize(double *x, size_t n, struct mc_summary *s);
 
+/* Most bins of a histogram. */
+#define MC_HIST_MAX_BINS 40
+/* Fewest and most bins mc_hist_bins() aims for (about sqrt(n) between them). */
+#define MC_HIST_MIN_TARGET 5
+#define MC_HIST_MAX_TARGET 25
+
+/* A histogram: nbins bins of width from lo, bin k = [lo + k width, lo + (k + 1) width). */
+struct mc_hist {
+    size_t nbins;
+    double lo, width;
+    size_t count[MC_HIST_MAX_BINS];
+    size_t n; /* values counted (finite ones inside the bins) */
+};
+
+/*
+ * Choose bins for n values between min and max: about sqrt(n) of them
+ * (MC_HIST_MIN_TARGET to _MAX_TARGET), a "nice" width (1, 2 or 5 times a
+ * power of ten, plot_nice) and lo a multiple of it, so that min and max
+ * fall inside.  A zero span gets one bin around the value.  Counts zeroed.
+ */
+void mc_hist_bins(struct mc_hist *h, double min, double max, size_t n);
+
+/* Count the finite values of x[0..n) into h's bins (a value outside them is left out). */
+void mc_hist_fill(struct mc_hist *h, const double *x, size_t n);
+
 #endif

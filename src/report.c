@@ -3,6 +3,7 @@
 
 #include "report.h"
 #include "report-broom.h"
+#include "report-mc.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -1619,6 +1620,7 @@ int report_write(const char *path, const struct job *rd, struct diag *d)
             section(&doc, "Does the rig reproduce the field?");
             report_verify(&doc, rd);
         }
+        report_mc(&doc, rd); /* issue 16: report-mc.c */
         report_broom(&doc, rd);
         page_numbering(&doc, 0);
         page_appendix(&doc, rd, csv != NULL);

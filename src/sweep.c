@@ -446,6 +446,7 @@ void sweep_run_case(const struct sweep *s, size_t i, const struct yamldoc *base,
     job_opts_init(&jo);
     jo.full_design = 1;
     jo.model = o->model;
+    jo.pair = o->pair;
     if (rc == 0)
         rc = job_load_doc(&j, &y, path, &jo, &d);
     if (rc == 0)
@@ -492,6 +493,13 @@ int sweep_check_samples(const struct sweep *s, const struct yamldoc *base, const
             return -1;
     }
     return 0;
+}
+
+int sweep_default_jobs(void)
+{
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+
+    return n > 0 ? (int)(n < SWEEP_MAX_JOBS ? n : SWEEP_MAX_JOBS) : 1;
 }
 
 /* Write or read n bytes whole; 0 or -1. */

@@ -17,6 +17,7 @@
 #include "check.h"
 #include "diag.h"
 #include "drag.h"
+#include "job.h"
 
 struct mc_dist;
 struct yamldoc;
@@ -154,7 +155,13 @@ struct sweep_run_opts {
     enum drag_model model; /* of the sizing */
     int jobs;              /* worker processes (1 = in this process) */
     int verify;            /* 1: also verify the chosen pair (JOB_VERIFY, every law) */
+    struct job_pair_sel pair; /* the pair each case chooses (job.h; zeroed = the recommended) */
 };
+
+/* Most worker processes. */
+#define SWEEP_MAX_JOBS 256
+/* The default number of workers: every online core (1 to SWEEP_MAX_JOBS). */
+int sweep_default_jobs(void);
 
 /*
  * Run the cases s->first .. of s on the design document base (read once;

@@ -312,6 +312,7 @@ int verify_run(const struct scale_result *r, size_t cand, size_t chain,
         out->cw_mass = cw.mass;
         out->cw_advantage = cw.advantage;
     }
+    out->lab_work = (double)lab->steps * (double)lab->n_blocks;
     chain_free(c);
     chain_result_free(lab);
     return rc;

@@ -99,6 +99,8 @@ struct verify_result {
                                       the vertical (0 hanging; a trolley's incline) */
     double cw_advantage;           /* its rigging's mechanical advantage MA (1: a trolley) */
     double cw_inertia;             /* kg, the chain's lower block: MA^2 cw_mass */
+    double lab_work;               /* the lab run's integrator steps x blocks (issue 16: what a
+                                      Monte Carlo of verifications costs) */
     /* the curves at the field's output times: n samples, owned (verify_result_free) */
     size_t n;
     double *time;       /* field time (s) */

@@ -45,3 +45,13 @@ lab:                                             # (optional)
   # circulation: false                           # true: draw the circulation-test parts
 
 catalog: drillpipe                               # (optional) a shipped name or a path
+
+# (optional) A Monte Carlo of uncertain inputs in the report (bendrig-design(5)):
+# each sample sized, checked and verified with the design's pair held; the main
+# job also writes mc.csv.  About 60 ms of CPU a sample for C-47.
+# report:
+#   monte_carlo:
+#     samples: 200
+#     seed: 1
+#     sample:
+#       field.friction: normal(0.25, 0.03)

@@ -23,9 +23,11 @@ if cmp -s "$TMP/cases.jsonl" "$TMP/other.jsonl"; then exit 1; fi
 "$BENDRIG" sweep $D $S --seed 11 --summary >"$TMP/summary.jsonl"
 # shellcheck disable=SC2086
 "$BENDRIG" sweep $D $S --seed 11 --summary --format csv >"$TMP/summary.csv"
-python3 - "$TMP" <<'PY'
+python3 - "$TMP" "$srcdir/tests/unit" <<'PY'
 import json, math, sys
 tmp = sys.argv[1]
+sys.path.insert(0, sys.argv[2])
+from mcstats import mean, quantile, sd
 cases = [json.loads(l) for l in open(tmp + "/cases.jsonl")]
 summ = {s["key"]: s for s in map(json.loads, open(tmp + "/summary.jsonl"))}
 n = len(cases)
@@ -33,15 +35,6 @@ assert n == 400, n
 length = [float(c["set"]["lab.bent_pipe_length"].split()[0]) for c in cases]
 assert all(c["set"]["lab.bent_pipe_length"].endswith(" m") for c in cases)
 mu = [c["set"]["field.friction"] for c in cases]
-def mean(x): return sum(x) / len(x)
-def sd(x):
-    m = mean(x)
-    return math.sqrt(sum((v - m) ** 2 for v in x) / (len(x) - 1))
-def quantile(x, p):
-    x = sorted(x)
-    h = (len(x) - 1) * p
-    i = int(math.floor(h))
-    return x[i] if i + 1 >= len(x) else x[i] + (h - i) * (x[i + 1] - x[i])
 su = 4 / math.sqrt(12)
 assert abs(mean(length) - 10) < 4 * su / math.sqrt(n), mean(length)
 assert abs(mean(mu) - 0.25) < 4 * 0.02 / math.sqrt(n), mean(mu)
