@@ -124,6 +124,8 @@ static void fidelity_table(struct page_doc *doc, const struct job *rd)
     ROW("trip velocity [m/s]", "%.5f", rd->size->field_trip_velocity, v[i]->lab_velocity);
     ROW("inter-block springs [N/m]", "%.4g", NAN, v[i]->lab_spring);
     ROW("counterweight [kg]", "%.1f", NAN, v[i]->cw_mass);
+    if (v[0]->cw_advantage != 1) /* a movable pulley or a tackle: MA^2 x the hanging mass */
+        ROW("  inertia at the chain [kg]", "%.1f", NAN, v[i]->cw_inertia);
 #undef ROW
     page_table_draw(doc, t);
     page_table_free(t);
@@ -184,16 +186,18 @@ static void verdict(struct page_doc *doc, const struct job *rd)
         if (fr->cw_advantage != 1)
             snprintf(hang, sizeof hang,
                      "%.1f kg at the chain's lower end (%.1f kg hanging over a rigging of "
-                     "advantage %g: %g^2 x the mass)",
-                     fr->cw_inertia, fr->cw_mass, fr->cw_advantage, fr->cw_advantage);
+                     "mechanical advantage %g, which the chain feels %g times)",
+                     fr->cw_inertia, fr->cw_mass, fr->cw_advantage,
+                     fr->cw_advantage * fr->cw_advantage);
         else
             snprintf(hang, sizeof hang, "%.1f kg hanging", fr->cw_mass);
         page_textf(doc, PAGE_BODY_PT,
-             "The designed rig's froude rise ratio %.4g is limited by the counterweight's "
+             "The designed rig's froude rise ratio %.4g is %s by the counterweight's "
              "inertia: %s, where the string below scales to %.1f kg. As a trolley "
              "of %.1f kg on a frictionless incline %.1f deg from the vertical (same force) the "
              "rig reaches a rise ratio of %.4g, static %+.2f %% and peak %+.2f %%.",
-             fr->rise_ratio, hang, tr->cw_mass, tr->cw_mass,
+             fr->rise_ratio, fr->cw_inertia > tr->cw_mass ? "raised" : "limited", hang,
+             tr->cw_mass, tr->cw_mass,
              tr->cw_incl * ANGLE_DEG_PER_RAD, tr->rise_ratio, 100 * tr->error.hkl_static,
              100 * tr->error.peak);
     }
