@@ -23,7 +23,7 @@ libbendrig_a_SOURCES = \
 libbendrig_a_SOURCES += src/sha256.c src/sha256.h src/prov.c src/prov.h
 
 # -- tables: shared helpers (issue 11)
-libbendrig_a_SOURCES += src/angle.h
+libbendrig_a_SOURCES += src/angle.h src/names.c src/names.h
 # -- end tables helpers
 
 # -- foundation: units, csv, survey, trajectory (issue 2)

@@ -44,6 +44,7 @@
 #include <gsl/gsl_rng.h>
 
 #include "angle.h"
+#include "names.h"
 
 /* Output times closer than this fraction of the interval to the end coincide with it. */
 #define CHAIN_TIME_EPS 1e-9
@@ -125,26 +126,20 @@ const char *chain_stepper_name(enum chain_stepper s)
 
 int chain_law_parse(const char *s, enum chain_law *law)
 {
-    int i;
+    int i = names_index(chain_law_names, CHAIN_LAW_COUNT, s);
 
-    for (i = 0; i < CHAIN_LAW_COUNT; i++)
-        if (strcmp(s, chain_law_names[i]) == 0) {
-            *law = (enum chain_law)i;
-            return 0;
-        }
-    return -1;
+    if (i >= 0)
+        *law = (enum chain_law)i;
+    return i < 0 ? -1 : 0;
 }
 
 int chain_stepper_parse(const char *s, enum chain_stepper *s_out)
 {
-    int i;
+    int i = names_index(chain_stepper_names, CHAIN_STEPPER_COUNT, s);
 
-    for (i = 0; i < CHAIN_STEPPER_COUNT; i++)
-        if (strcmp(s, chain_stepper_names[i]) == 0) {
-            *s_out = (enum chain_stepper)i;
-            return 0;
-        }
-    return -1;
+    if (i >= 0)
+        *s_out = (enum chain_stepper)i;
+    return i < 0 ? -1 : 0;
 }
 
 /* The GSL step type of a stepper. */

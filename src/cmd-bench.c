@@ -142,6 +142,16 @@ static double hkl_diff(const struct chain_result *r, const struct chain_result *
     return worst * 100;
 }
 
+/* The table's columns (fixed units: a benchmark is not converted). */
+static const struct table_colspec bench_cols[] = {
+    {"case", UNIT_NONE, 0, NULL},          {"stepper", UNIT_NONE, 0, NULL},
+    {"blocks", UNIT_NONE, 0, NULL},        {"simulated", UNIT_NONE, 0, "s"},
+    {"steps", UNIT_NONE, 0, NULL},         {"rhs", UNIT_NONE, 0, NULL},
+    {"cpu", UNIT_NONE, 2, "ms"},           {"estimate", UNIT_NONE, 1, "ms"},
+    {"cost", UNIT_NONE, 3, "us/block/s"},  {"hkl_peak", UNIT_NONE, 1, "N"},
+    {"hkl_vs_first", UNIT_NONE, 6, "%"}};
+#define BENCH_NCOLS ((int)(sizeof bench_cols / sizeof bench_cols[0]))
+
 /*
  * Run c with stepper s repeat times and add a table row; the HKL is compared
  * with *ref when it is set, else *ref keeps this run's result (the caller
@@ -204,22 +214,12 @@ static int run(const struct cmd_call *call)
     size_t i;
 
     diag_clear(&d);
-    t = table_alloc(11);
+    t = table_alloc(BENCH_NCOLS);
     if (t == NULL) {
         diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
         return cmd_fail(&d);
     }
-    table_column(t, 0, "case", NULL, 0);
-    table_column(t, 1, "stepper", NULL, 0);
-    table_column(t, 2, "blocks", NULL, 0);
-    table_column(t, 3, "simulated", "s", 0);
-    table_column(t, 4, "steps", NULL, 0);
-    table_column(t, 5, "rhs", NULL, 0);
-    table_column(t, 6, "cpu", "ms", 2);
-    table_column(t, 7, "estimate", "ms", 1);
-    table_column(t, 8, "cost", "us/block/s", 3);
-    table_column(t, 9, "hkl_peak", "N", 1);
-    table_column(t, 10, "hkl_vs_first", "%", 6);
+    table_columns(t, 0, bench_cols, BENCH_NCOLS, UNITS_SI);
 
     for (i = 0; i < 2 + sizeof sizes / sizeof sizes[0] && rc == EXIT_OK; i++) {
         struct chain *c;

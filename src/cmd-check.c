@@ -16,6 +16,7 @@
 #include "design.h"
 #include "drag.h"
 #include "job.h"
+#include "names.h"
 #include "out.h"
 #include "prov.h"
 #include "scale.h"
@@ -41,7 +42,7 @@ static int check_opt(int key, const char *arg, void *ctx)
         return cmd_model_arg(&cmd_check_entry, arg, &a->model);
     if (key != OPT_TABLE)
         return 0;
-    if ((a->table = out_name_index(check_table_names, arg)) >= 0)
+    if ((a->table = names_index(check_table_names, NAMES_ALL, arg)) >= 0)
         return 0;
     cmd_usage_error(&cmd_check_entry, "--table must be checks, similarity or bill, got '%s'",
                     arg);
@@ -171,6 +172,15 @@ static void cell_g4(struct table *t, int csv, double v)
         table_str(t, g4(a, sizeof a, v));
 }
 
+/* The columns of the checks (table; CSV), similarity and bill tables: text, no units. */
+static const char *const check_cols[] = {"field pipe", "chain pipe", "check",  "status",
+                                         "value",      "limit",      "numbers"};
+static const char *const check_csv_cols[] = {"field pipe", "chain pipe", "check", "status",
+                                             "value",      "limit",      "unit",  "numbers"};
+static const char *const sim_cols[] = {"quantity", "unit", "field", "lab", "lab/field", "scaling",
+                                       "why"};
+static const char *const bill_cols[] = {"part", "quantity", "unit", "specification"};
+
 /* The checks, similarity and bill tables (aligned or CSV), in c's unit system. */
 static int write_tables(FILE *fp, const struct scale_result *r, const struct check_result *c,
                         enum drag_model m, enum out_format f, int only)
@@ -186,16 +196,8 @@ static int write_tables(FILE *fp, const struct scale_result *r, const struct che
     t = table_alloc(csv ? 8 : 7);
     if (t == NULL)
         return -1;
-    table_column(t, 0, "field pipe", "", 0);
-    table_column(t, 1, "chain pipe", "", 0);
-    table_column(t, 2, "check", "", 0);
-    table_column(t, 3, "status", "", 0);
-    table_column(t, 4, "value", "", 0);
-    table_column(t, 5, "limit", "", 0);
     /* CSV: value and limit are plain numbers, their unit a column of its own */
-    if (csv)
-        table_column(t, 6, "unit", "", 0);
-    table_column(t, csv ? 7 : 6, "numbers", "", 0);
+    table_column_names(t, 0, csv ? check_csv_cols : check_cols, csv ? 8 : 7);
     for (k = 0; k < c->npair; k++) {
         const struct check_pair *p = &c->pair[k];
         for (i = 0; i < p->nitem; i++) {
@@ -230,13 +232,7 @@ static int write_tables(FILE *fp, const struct scale_result *r, const struct che
         t = table_alloc(7);
         if (t == NULL)
             return -1;
-        table_column(t, 0, "quantity", "", 0);
-        table_column(t, 1, "unit", "", 0);
-        table_column(t, 2, "field", "", 0);
-        table_column(t, 3, "lab", "", 0);
-        table_column(t, 4, "lab/field", "", 0);
-        table_column(t, 5, "scaling", "", 0);
-        table_column(t, 6, "why", "", 0);
+        table_column_names(t, 0, sim_cols, 7);
         for (i = 0; i < sp->nsim; i++) {
             const struct check_sim *s = &sp->sim[i];
             table_str(t, s->quantity);
@@ -258,10 +254,7 @@ static int write_tables(FILE *fp, const struct scale_result *r, const struct che
         t = table_alloc(4);
         if (t == NULL)
             return -1;
-        table_column(t, 0, "part", "", 0);
-        table_column(t, 1, "quantity", "", 0);
-        table_column(t, 2, "unit", "", 0);
-        table_column(t, 3, "specification", "", 0);
+        table_column_names(t, 0, bill_cols, 4);
         for (i = 0; i < c->nbom; i++) {
             const struct check_bom_item *b = &c->bom[i];
             if (strcmp(b->unit, "pcs") == 0)

@@ -145,8 +145,7 @@ static int print_params(FILE *fp, const struct fit_result *r, enum out_format f,
 
     if (t == NULL)
         return -1;
-    for (j = 0; j < PARAM_NCOLS; j++)
-        table_column(t, (int)j, param_columns[j], NULL, 0);
+    table_column_names(t, 0, param_columns, PARAM_NCOLS);
     for (j = 0; j < r->np; j++) {
         char name[48];
         snprintf(name, sizeof name, "corr_%s", r->param[j].name);

@@ -17,6 +17,7 @@
 #include "design.h"
 #include "drag.h"
 #include "job.h"
+#include "names.h"
 #include "out.h"
 #include "prov.h"
 #include "scale.h"
@@ -57,7 +58,7 @@ static int size_opt(int key, const char *arg, void *ctx)
     }
     if (key != OPT_TABLE)
         return 0;
-    if ((i = out_name_index(size_table_names, arg)) >= 0) {
+    if ((i = names_index(size_table_names, NAMES_ALL, arg)) >= 0) {
         a->table = (enum size_table)i;
         return 0;
     }
@@ -220,42 +221,35 @@ static void num(struct table *t, double si, enum unit_kind k, enum unit_system u
     table_num(t, k == UNIT_NONE ? si : units_display(si, k, u));
 }
 
+/* The columns of the first table: the pipe, then its numbers. */
+static const struct table_colspec cand_cols[] = {
+    {"pipe", UNIT_NONE, 0, NULL}, {"field lower", UNIT_FORCE, 0, NULL},
+    {"field upper", UNIT_FORCE, 0, NULL}, {"field normal", UNIT_FORCE, 0, NULL},
+    {"weight", UNIT_MASS, 0, NULL}, {"K", UNIT_STIFFNESS, 0, NULL},
+    {"lab lower", UNIT_FORCE, 0, NULL}, {"lab upper", UNIT_FORCE, 0, NULL},
+    {"lab normal", UNIT_FORCE, 0, NULL}, {"counterweight", UNIT_MASS, 0, NULL},
+    {"K lab", UNIT_STIFFNESS, 0, NULL}, {"lab weight", UNIT_MASS, 2, NULL}};
+#define CAND_NCOLS ((int)(sizeof cand_cols / sizeof cand_cols[0]))
+
 /* The first table: field and lab side per candidate. */
 static int tab_candidates(FILE *fp, const struct scale_result *r, enum out_format f,
                           enum unit_system u)
 {
-    struct table *t = table_alloc(12);
+    struct table *t = table_alloc(CAND_NCOLS);
     size_t i;
     int rc;
 
     if (t == NULL)
         return -1;
-    col(t, 0, "pipe", UNIT_NONE, u, 0);
-    col(t, 1, "field lower", UNIT_FORCE, u, 0);
-    col(t, 2, "field upper", UNIT_FORCE, u, 0);
-    col(t, 3, "field normal", UNIT_FORCE, u, 0);
-    col(t, 4, "weight", UNIT_MASS, u, 0);
-    col(t, 5, "K", UNIT_STIFFNESS, u, 0);
-    col(t, 6, "lab lower", UNIT_FORCE, u, 0);
-    col(t, 7, "lab upper", UNIT_FORCE, u, 0);
-    col(t, 8, "lab normal", UNIT_FORCE, u, 0);
-    col(t, 9, "counterweight", UNIT_MASS, u, 0);
-    col(t, 10, "K lab", UNIT_STIFFNESS, u, 0);
-    col(t, 11, "lab weight", UNIT_MASS, u, 2);
+    table_columns(t, 0, cand_cols, CAND_NCOLS, u);
     for (i = 0; i < r->ncand; i++) {
         const struct scale_candidate *cd = &r->cand[i];
+        const double v[CAND_NCOLS - 1] = {
+            cd->field.f.lower, cd->field.f.upper,  cd->field.f.normal, cd->field.weight,
+            cd->field.stiffness, cd->lab.f.lower,  cd->lab.f.upper,    cd->lab.f.normal,
+            cd->lab.counterweight, cd->lab.stiffness, cd->lab.weight};
         table_str(t, cd->pipe.name);
-        num(t, cd->field.f.lower, UNIT_FORCE, u);
-        num(t, cd->field.f.upper, UNIT_FORCE, u);
-        num(t, cd->field.f.normal, UNIT_FORCE, u);
-        num(t, cd->field.weight, UNIT_MASS, u);
-        num(t, cd->field.stiffness, UNIT_STIFFNESS, u);
-        num(t, cd->lab.f.lower, UNIT_FORCE, u);
-        num(t, cd->lab.f.upper, UNIT_FORCE, u);
-        num(t, cd->lab.f.normal, UNIT_FORCE, u);
-        num(t, cd->lab.counterweight, UNIT_MASS, u);
-        num(t, cd->lab.stiffness, UNIT_STIFFNESS, u);
-        num(t, cd->lab.weight, UNIT_MASS, u);
+        table_nums(t, cand_cols + 1, v, CAND_NCOLS - 1, u);
     }
     rc = table_print(t, fp, f);
     table_free(t);
@@ -284,39 +278,35 @@ static int tab_equiv(FILE *fp, const struct scale_result *r, enum out_format f, 
     return rc;
 }
 
+/* The columns of the third table: the pair, its numbers (from column 2), three yes/no. */
+static const struct table_colspec chain_cols[] = {
+    {"field pipe", UNIT_NONE, 0, NULL}, {"chain pipe", UNIT_NONE, 0, NULL},
+    {"blocks", UNIT_NONE, 0, NULL},     {"block", UNIT_LENGTH, 3, NULL},
+    {"max block", UNIT_LENGTH, 3, NULL}, {"block mass", UNIT_MASS, 2, NULL},
+    {"spring", UNIT_STIFFNESS, 0, NULL}, {"chain", UNIT_LENGTH, 3, NULL},
+    {"slack", UNIT_LENGTH, 3, NULL},    {"fits", UNIT_NONE, 0, NULL},
+    {"(b) inside", UNIT_NONE, 0, NULL}, {"(c) bend", UNIT_NONE, 0, NULL}};
+#define CHAIN_NCOLS ((int)(sizeof chain_cols / sizeof chain_cols[0]))
+
 /* The third table: the chain layout of every (field pipe, chain pipe) pair. */
 static int tab_chains(FILE *fp, const struct scale_result *r, enum out_format f, enum unit_system u)
 {
-    struct table *t = table_alloc(12);
+    struct table *t = table_alloc(CHAIN_NCOLS);
     size_t i, k;
     int rc;
 
     if (t == NULL)
         return -1;
-    col(t, 0, "field pipe", UNIT_NONE, u, 0);
-    col(t, 1, "chain pipe", UNIT_NONE, u, 0);
-    col(t, 2, "blocks", UNIT_NONE, u, 0);
-    col(t, 3, "block", UNIT_LENGTH, u, 3);
-    col(t, 4, "max block", UNIT_LENGTH, u, 3);
-    col(t, 5, "block mass", UNIT_MASS, u, 2);
-    col(t, 6, "spring", UNIT_STIFFNESS, u, 0);
-    col(t, 7, "chain", UNIT_LENGTH, u, 3);
-    col(t, 8, "slack", UNIT_LENGTH, u, 3);
-    col(t, 9, "fits", UNIT_NONE, u, 0);
-    col(t, 10, "(b) inside", UNIT_NONE, u, 0);
-    col(t, 11, "(c) bend", UNIT_NONE, u, 0);
+    table_columns(t, 0, chain_cols, CHAIN_NCOLS, u);
     for (i = 0; i < r->ncand; i++)
         for (k = 0; k < r->nchain; k++) {
             const struct scale_chain *ch = &r->cand[i].chain[k];
+            const double v[] = {ch->blocks,           ch->block_length, ch->max_block_length,
+                                ch->block_mass,       ch->spring_stiffness, ch->chain_length,
+                                ch->slack};
             table_str(t, r->cand[i].pipe.name);
             table_str(t, r->chain_pipe[k].name);
-            table_num(t, ch->blocks);
-            num(t, ch->block_length, UNIT_LENGTH, u);
-            num(t, ch->max_block_length, UNIT_LENGTH, u);
-            num(t, ch->block_mass, UNIT_MASS, u);
-            num(t, ch->spring_stiffness, UNIT_STIFFNESS, u);
-            num(t, ch->chain_length, UNIT_LENGTH, u);
-            num(t, ch->slack, UNIT_LENGTH, u);
+            table_nums(t, chain_cols + 2, v, (int)(sizeof v / sizeof v[0]), u);
             table_str(t, ch->fits ? "yes" : "no");
             table_str(t, ch->inside_after_trip ? "yes" : "no");
             table_str(t, ch->passes_bend ? "yes" : "no");

@@ -54,6 +54,16 @@ static const struct option survey_longopts[] = {
     {NULL, 0, NULL, 0},
 };
 
+/* The trajectory table's columns: angles in degrees, the rest in the table's units. */
+static const struct table_colspec traj_cols[] = {
+    {"MD", UNIT_LENGTH, 2, NULL},      {"Inc", UNIT_NONE, 2, "deg"},
+    {"Azi", UNIT_NONE, 2, "deg"},      {"TVD", UNIT_LENGTH, 2, NULL},
+    {"North", UNIT_LENGTH, 2, NULL},   {"East", UNIT_LENGTH, 2, NULL},
+    {"Dogleg", UNIT_NONE, 2, "deg"},   {"DLS", UNIT_CURVATURE, 2, NULL},
+    {"Build", UNIT_CURVATURE, 2, NULL}, {"Turn", UNIT_CURVATURE, 2, NULL},
+    {"VSec", UNIT_LENGTH, 2, NULL}};
+#define TRAJ_NCOLS ((int)(sizeof traj_cols / sizeof traj_cols[0]))
+
 /* One line saying where the trajectory starts. */
 static void describe_tie(FILE *fp, const struct traj *t, const struct survey *s, enum unit_system u)
 {
@@ -141,8 +151,8 @@ static int run(const struct cmd_call *call)
         json_obj_end(&j);
     } else {
         enum unit_system u = o.units;
-        const char *lu = units_name(UNIT_LENGTH, u), *cu = units_name(UNIT_CURVATURE, u);
-        struct table *tb = table_alloc(11);
+        const char *lu = units_name(UNIT_LENGTH, u);
+        struct table *tb = table_alloc(TRAJ_NCOLS);
         if (tb == NULL) {
             out_abort(&out);
             traj_free(t);
@@ -150,29 +160,20 @@ static int run(const struct cmd_call *call)
             diag_set(&d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
             return cmd_fail(&d);
         }
-        table_column(tb, 0, "MD", lu, 2);
-        table_column(tb, 1, "Inc", "deg", 2);
-        table_column(tb, 2, "Azi", "deg", 2);
-        table_column(tb, 3, "TVD", lu, 2);
-        table_column(tb, 4, "North", lu, 2);
-        table_column(tb, 5, "East", lu, 2);
-        table_column(tb, 6, "Dogleg", "deg", 2);
-        table_column(tb, 7, "DLS", cu, 2);
-        table_column(tb, 8, "Build", cu, 2);
-        table_column(tb, 9, "Turn", cu, 2);
-        table_column(tb, 10, "VSec", lu, 2);
+        table_columns(tb, 0, traj_cols, TRAJ_NCOLS, u);
         for (i = 0; i < t->n; i++) {
-            table_num(tb, units_display(t->md[i], UNIT_LENGTH, u));
-            table_num(tb, t->inc[i] * ANGLE_DEG_PER_RAD);
-            table_num(tb, t->azi[i] * ANGLE_DEG_PER_RAD);
-            table_num(tb, units_display(t->tvd[i], UNIT_LENGTH, u));
-            table_num(tb, units_display(t->north[i], UNIT_LENGTH, u));
-            table_num(tb, units_display(t->east[i], UNIT_LENGTH, u));
-            table_num(tb, t->dogleg[i] * ANGLE_DEG_PER_RAD);
-            table_num(tb, units_display(t->dls[i], UNIT_CURVATURE, u));
-            table_num(tb, units_display(t->build[i], UNIT_CURVATURE, u));
-            table_num(tb, units_display(t->turn[i], UNIT_CURVATURE, u));
-            table_num(tb, units_display(t->vsec[i], UNIT_LENGTH, u));
+            const double v[TRAJ_NCOLS] = {t->md[i],
+                                          t->inc[i] * ANGLE_DEG_PER_RAD,
+                                          t->azi[i] * ANGLE_DEG_PER_RAD,
+                                          t->tvd[i],
+                                          t->north[i],
+                                          t->east[i],
+                                          t->dogleg[i] * ANGLE_DEG_PER_RAD,
+                                          t->dls[i],
+                                          t->build[i],
+                                          t->turn[i],
+                                          t->vsec[i]};
+            table_nums(tb, traj_cols, v, TRAJ_NCOLS, u);
         }
         fprintf(out.fp, "# %s: %zu stations, MD %.2f to %.2f %s\n", s->file, t->n,
                 units_display(t->md[0], UNIT_LENGTH, u),

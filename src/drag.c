@@ -8,6 +8,7 @@
 #include "angle.h"
 #include "catalog.h"
 #include "design.h"
+#include "names.h"
 #include "survey.h"
 #include "trajectory.h"
 
@@ -19,26 +20,20 @@ static const char *const op_names[] = {"out", "in", "static"};
 
 int drag_model_parse(const char *s, enum drag_model *m)
 {
-    int i;
+    int i = names_index(model_names, 3, s);
 
-    for (i = 0; i < 3; i++)
-        if (strcmp(s, model_names[i]) == 0) {
-            *m = (enum drag_model)i;
-            return 0;
-        }
-    return -1;
+    if (i >= 0)
+        *m = (enum drag_model)i;
+    return i < 0 ? -1 : 0;
 }
 
 int drag_op_parse(const char *s, enum drag_op *op)
 {
-    int i;
+    int i = names_index(op_names, 3, s);
 
-    for (i = 0; i < 3; i++)
-        if (strcmp(s, op_names[i]) == 0) {
-            *op = (enum drag_op)i;
-            return 0;
-        }
-    return -1;
+    if (i >= 0)
+        *op = (enum drag_op)i;
+    return i < 0 ? -1 : 0;
 }
 
 const char *drag_model_name(enum drag_model m)

@@ -478,6 +478,39 @@ void table_column(struct table *t, int i, const char *name, const char *unit, in
     t->cols[i].prec = prec;
 }
 
+void table_columns(struct table *t, int first, const struct table_colspec *cols, int n,
+                   enum unit_system u)
+{
+    int k;
+
+    for (k = 0; k < n; k++) {
+        const struct table_colspec *c = &cols[k];
+        table_column(t, first + k, c->name,
+                     c->unit != NULL || c->kind == UNIT_NONE ? c->unit : units_name(c->kind, u),
+                     c->prec);
+    }
+}
+
+void table_column_names(struct table *t, int first, const char *const *names, int n)
+{
+    int k;
+
+    for (k = 0; k < n; k++)
+        table_column(t, first + k, names[k], NULL, 0);
+}
+
+int table_nums(struct table *t, const struct table_colspec *cols, const double *v, int n,
+               enum unit_system u)
+{
+    int k, rc = 0;
+
+    for (k = 0; k < n; k++)
+        rc |= table_num(t, cols[k].kind == UNIT_NONE || cols[k].unit != NULL
+                               ? v[k]
+                               : units_display(v[k], cols[k].kind, u));
+    return rc;
+}
+
 /* Grow *p (of *cap elements of size sz) to hold at least need; 0 or -1. */
 static int grow(void **p, size_t *cap, size_t need, size_t sz)
 {
@@ -664,16 +697,6 @@ int table_print(const struct table *t, FILE *fp, enum out_format f)
     }
     free(w);
     return ferror(fp) ? -1 : 0;
-}
-
-int out_name_index(const char *const *names, const char *s)
-{
-    int i;
-
-    for (i = 0; names[i] != NULL; i++)
-        if (strcmp(names[i], s) == 0)
-            return i;
-    return -1;
 }
 
 int out_format_parse(const char *s, enum out_format *f)

@@ -122,6 +122,25 @@ struct table *table_alloc(int ncol);
 void table_free(struct table *t);
 /* Set column i's name, unit (may be NULL or "") and digits after the point. */
 void table_column(struct table *t, int i, const char *name, const char *unit, int prec);
+/*
+ * A column of a table: its name, its quantity's kind and its digits; the
+ * unit is the kind's in the table's unit system, or unit when given (for
+ * a unit outside the kinds, e.g. "ms"); UNIT_NONE and no unit: none.
+ */
+struct table_colspec {
+    const char *name;
+    enum unit_kind kind;
+    int prec;
+    const char *unit;
+};
+/* Set the n columns from first on from cols, units in u. */
+void table_columns(struct table *t, int first, const struct table_colspec *cols, int n,
+                   enum unit_system u);
+/* Name the n columns from first on from names (no units, no digits). */
+void table_column_names(struct table *t, int first, const char *const *names, int n);
+/* Append n number cells: v[k] in SI, shown in the unit of column cols[k] (as table_columns). */
+int table_nums(struct table *t, const struct table_colspec *cols, const double *v, int n,
+               enum unit_system u);
 /* Append a cell to the current row; a row ends when ncol cells are added. */
 int table_num(struct table *t, double v);
 int table_str(struct table *t, const char *s);
@@ -134,9 +153,6 @@ int table_print(const struct table *t, FILE *fp, enum out_format f);
  * CSV cells and JSON numbers are written this way, so no digit is lost.
  */
 const char *out_shortest(char *buf, size_t n, double v);
-
-/* The index of s in the NULL-terminated names (a --table choice), or -1. */
-int out_name_index(const char *const *names, const char *s);
 
 /* Parse "table", "csv" or "json"; returns 0 or -1. */
 int out_format_parse(const char *s, enum out_format *f);

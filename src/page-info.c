@@ -10,6 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "names.h"
+
 time_t page_date(void)
 {
     const char *s = getenv("SOURCE_DATE_EPOCH");
@@ -52,14 +54,11 @@ enum page_format page_format_of(const char *path)
 int page_format_parse(const char *s, enum page_format *f)
 {
     static const enum page_format fs[] = {PAGE_PDF, PAGE_SVG, PAGE_PNG};
-    size_t i;
+    int i = names_index(format_names, sizeof fs / sizeof fs[0], s);
 
-    for (i = 0; i < sizeof fs / sizeof fs[0]; i++)
-        if (strcmp(s, format_names[i]) == 0) {
-            *f = fs[i];
-            return 0;
-        }
-    return -1;
+    if (i >= 0)
+        *f = fs[i];
+    return i < 0 ? -1 : 0;
 }
 
 const char *page_format_name(enum page_format f)

@@ -55,8 +55,7 @@ static cairo_status_t write_fn(void *closure, const unsigned char *data, unsigne
     return CAIRO_STATUS_SUCCESS;
 }
 
-/* Set the layout's font to PAGE_FONT at size pt (absolute: 1 pt = 1 user unit). */
-static void set_font(PangoLayout *l, double pt, int bold, int mono)
+void page_set_font(PangoLayout *l, double pt, int bold, int mono)
 {
     PangoFontDescription *fd =
         pango_font_description_from_string(mono ? "DejaVu Sans Mono" : PAGE_FONT);
@@ -264,7 +263,7 @@ static void set_markup(struct page_doc *doc, const char *markup, double pt, doub
 {
     static const PangoAlignment al[3] = {PANGO_ALIGN_LEFT, PANGO_ALIGN_CENTER, PANGO_ALIGN_RIGHT};
 
-    set_font(doc->layout, pt, bold, 0);
+    page_set_font(doc->layout, pt, bold, 0);
     pango_layout_set_width(doc->layout, w > 0 ? (int)(w * PANGO_SCALE) : -1);
     pango_layout_set_wrap(doc->layout, PANGO_WRAP_WORD_CHAR);
     pango_layout_set_alignment(doc->layout, al[align < 0 || align > 2 ? 0 : align]);
@@ -546,7 +545,7 @@ static void cell_size(struct page_doc *doc, const char *s, double pt, int bold, 
 {
     PangoRectangle log;
 
-    set_font(doc->layout, pt, bold, 0);
+    page_set_font(doc->layout, pt, bold, 0);
     pango_layout_set_width(doc->layout, wrap > 0 ? (int)(wrap * PANGO_SCALE) : -1);
     pango_layout_set_wrap(doc->layout, PANGO_WRAP_WORD_CHAR);
     pango_layout_set_alignment(doc->layout, PANGO_ALIGN_LEFT);

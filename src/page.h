@@ -27,6 +27,9 @@
 
 enum page_format { PAGE_PDF, PAGE_SVG, PAGE_PNG };
 
+/* Set l's font to PAGE_FONT (mono: DejaVu Sans Mono) at size pt (absolute: 1 pt = 1 user unit). */
+void page_set_font(PangoLayout *l, double pt, int bold, int mono);
+
 /* Document metadata; any field may be NULL. */
 struct page_meta {
     const char *title, *author, *subject, *keywords;

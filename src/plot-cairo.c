@@ -6,10 +6,10 @@
 #include <string.h>
 
 #include "angle.h"
+#include "page.h"
 #include "plot.h"
 
 /* Type sizes (pt) and the font family every chart uses. */
-#define PLOT_FONT "DejaVu Sans"
 #define PLOT_TITLE_PT 8.5
 #define PLOT_LABEL_PT 7.5
 #define PLOT_TICK_PT 6.5
@@ -52,18 +52,6 @@ static double fy(const struct frame *f, double v)
 {
     double t = (v - f->ymin) / (f->ymax - f->ymin);
     return f->yrev ? f->y0 + t * (f->y1 - f->y0) : f->y1 - t * (f->y1 - f->y0);
-}
-
-/* Set the layout's font to PLOT_FONT at size pt (absolute, so 1 pt = 1 user unit). */
-static void set_font(PangoLayout *l, double pt, int bold)
-{
-    PangoFontDescription *fd = pango_font_description_from_string(PLOT_FONT);
-
-    pango_font_description_set_absolute_size(fd, pt * PANGO_SCALE);
-    if (bold)
-        pango_font_description_set_weight(fd, PANGO_WEIGHT_BOLD);
-    pango_layout_set_font_description(l, fd);
-    pango_font_description_free(fd);
 }
 
 /* Logical size of text s in the layout's font. */
@@ -284,25 +272,25 @@ static void measure(PangoLayout *l, const struct plot *p, const struct plot_tick
     int i, nlegend = 0;
 
     memset(m, 0, sizeof *m);
-    set_font(l, PLOT_TITLE_PT, 1);
+    page_set_font(l, PLOT_TITLE_PT, 1, 0);
     if (p->title[0]) {
         text_size(l, p->title, &tw, &m->title_h);
         m->title_h += PLOT_PAD;
     }
-    set_font(l, PLOT_LABEL_PT, 0);
+    page_set_font(l, PLOT_LABEL_PT, 0, 0);
     axis_title(&p->x, buf, sizeof buf);
     text_size(l, buf, &tw, &m->xlab_h);
     axis_title(&p->y, buf, sizeof buf);
     text_size(l, buf, &tw, &m->ylab_w); /* rotated: its height is the width used */
-    set_font(l, PLOT_TICK_PT, 0);
+    page_set_font(l, PLOT_TICK_PT, 0, 0);
     text_size(l, "0", &tw, &m->th);
     m->ytw = ticks_width(l, yt);
     for (i = 0; i < p->nseries; i++)
         nlegend += p->s[i].name[0] != 0;
     if (p->legend && nlegend > 0) {
-        set_font(l, PLOT_LEGEND_PT, 0);
+        page_set_font(l, PLOT_LEGEND_PT, 0, 0);
         legend_size(l, p, &m->lw, &m->lh, &m->rowh);
-        set_font(l, PLOT_TICK_PT, 0);
+        page_set_font(l, PLOT_TICK_PT, 0, 0);
     }
 }
 
@@ -405,7 +393,7 @@ static void draw_axes(cairo_t *cr, PangoLayout *l, const struct plot *p, const s
     cairo_rectangle(cr, f->x0, f->y0, f->x1 - f->x0, f->y1 - f->y0);
     cairo_stroke(cr);
 
-    set_font(l, PLOT_TICK_PT, 0);
+    page_set_font(l, PLOT_TICK_PT, 0, 0);
     for (i = 0; i < xt->n; i++) {
         double v = fx(f, xt->first + i * xt->step);
         cairo_move_to(cr, v, f->y1);
@@ -423,7 +411,7 @@ static void draw_axes(cairo_t *cr, PangoLayout *l, const struct plot *p, const s
         text_at(cr, l, buf, f->x0 - PLOT_TICK_LEN - 1, v, 1, 0.5);
     }
 
-    set_font(l, PLOT_LABEL_PT, 0);
+    page_set_font(l, PLOT_LABEL_PT, 0, 0);
     axis_title(&p->x, buf, sizeof buf);
     text_at(cr, l, buf, (f->x0 + f->x1) / 2, y + h, 0.5, 1);
     axis_title(&p->y, buf, sizeof buf);
@@ -433,7 +421,7 @@ static void draw_axes(cairo_t *cr, PangoLayout *l, const struct plot *p, const s
     text_at(cr, l, buf, 0, 0, 0.5, 0);
     cairo_restore(cr);
     if (p->title[0]) {
-        set_font(l, PLOT_TITLE_PT, 1);
+        page_set_font(l, PLOT_TITLE_PT, 1, 0);
         text_at(cr, l, p->title, f->x0, y, 0, 0);
     }
 }
@@ -514,7 +502,7 @@ static void draw_labels(cairo_t *cr, PangoLayout *l, const struct plot *p, const
     double tw, th;
     int i;
 
-    set_font(l, PLOT_NOTE_PT, 0);
+    page_set_font(l, PLOT_NOTE_PT, 0, 0);
     for (i = 0; i < p->nrefs; i++) {
         if (!p->ref[i].text[0])
             continue;
@@ -566,7 +554,7 @@ int plot_draw(cairo_t *cr, struct plot *p, double x, double y, double w, double 
     draw_data(cr, p, &f);
     if (m.lw > 0) {
         struct plot_rect r = {lx, ly, lx + m.lw, ly + m.lh};
-        set_font(l, PLOT_LEGEND_PT, 0);
+        page_set_font(l, PLOT_LEGEND_PT, 0, 0);
         draw_legend(cr, l, p, lx, ly, m.lw, m.lh, m.rowh);
         plot_placer_box(&pl, r);
     }

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "angle.h"
+#include "names.h"
 
 /* Two MDs closer than this (m) are the same point when cutting a section. */
 #define TRAJ_MD_EPS 1e-9
@@ -279,14 +280,11 @@ const char *const flatten_method_names[] = {
 
 int flatten_method_parse(const char *s, enum flatten_method *m)
 {
-    size_t k;
+    int k = names_index(flatten_method_names, FLATTEN_NMETHODS, s);
 
-    for (k = 0; k < FLATTEN_NMETHODS; k++)
-        if (strcmp(s, flatten_method_names[k]) == 0) {
-            *m = (enum flatten_method)k;
-            return 0;
-        }
-    return -1;
+    if (k >= 0)
+        *m = (enum flatten_method)k;
+    return k < 0 ? -1 : 0;
 }
 
 const char *flatten_method_name(enum flatten_method m)

@@ -1,0 +1,14 @@
+/* Names of enum values (names.h). */
+#include "names.h"
+
+#include <string.h>
+
+int names_index(const char *const *names, size_t n, const char *s)
+{
+    size_t i;
+
+    for (i = 0; i < n && names[i] != NULL; i++)
+        if (strcmp(names[i], s) == 0)
+            return (int)i;
+    return -1;
+}
