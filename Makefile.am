@@ -362,6 +362,13 @@ FUZZ_SMOKE_SECONDS = 30
 FUZZ_LONG_SECONDS = 600
 FUZZ_FLAGS = -timeout=5 -rss_limit_mb=2048 -print_final_stats=1
 EXTRA_DIST += tests/fuzz tests/bench
+
+## Issue 11's duplicates measure (not in check: the `duplicates` tool is not
+## a dependency; the script skips, exit 77, without it).
+EXTRA_DIST += tests/quality/duplicates-count.sh
+duplicates-count:
+	srcdir=$(srcdir) $(SHELL) $(srcdir)/tests/quality/duplicates-count.sh
+.PHONY: duplicates-count
 if FUZZING
 noinst_PROGRAMS = tests/fuzz/fuzz-survey tests/fuzz/fuzz-design tests/fuzz/fuzz-catalog \
 	tests/fuzz/fuzz-units

@@ -163,7 +163,8 @@ static void write_trolley(FILE *fp, const struct verify_result *v)
             100 * v->error.rms);
 }
 
-int verify_write(FILE *fp, const struct job *j, int json)
+/* The verification of the job's pair under each law it ran: text or JSON lines. */
+static int verify_write(FILE *fp, const struct job *j, int json)
 {
     const struct scale_result *r = j->size;
     int law;

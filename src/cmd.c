@@ -103,7 +103,8 @@ int cmd_usage_error(const struct cmd_entry *e, const char *fmt, ...)
     return EXIT_USAGE;
 }
 
-void cmd_pair_apply(const struct cmd_call *c, struct job_opts *jo)
+/* Put the call's --pair FIELD,CHAIN (checked by cmd_parse) into jo->pair, when given. */
+static void cmd_pair_apply(const struct cmd_call *c, struct job_opts *jo)
 {
     if (c->opts.pair != NULL)
         job_pair_parse(c->opts.pair, &jo->pair, NULL, 0);
@@ -144,8 +145,9 @@ void cmd_render_job_opts(const struct cmd_call *c, int full_design, struct job_o
     jo->circulation = r->circulation;
 }
 
-int cmd_job_load(const struct cmd_call *c, const struct job_opts *jo, unsigned steps,
-                 struct job *j, struct diag *d)
+/* Load the call's design with jo into j and run steps; EXIT_OK, or the status after printing d. */
+static int cmd_job_load(const struct cmd_call *c, const struct job_opts *jo, unsigned steps,
+                        struct job *j, struct diag *d)
 {
     diag_clear(d);
     if (job_load(j, c->args[0], jo, d) < 0 || job_run(j, steps, d) < 0)

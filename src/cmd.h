@@ -116,12 +116,7 @@ int cmd_dispatch(const struct cmd_entry *e, int argc, char **argv);
 int cmd_usage_error(const struct cmd_entry *e, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 
-/*
- * Put the call's --pair FIELD,CHAIN (checked by cmd_parse) into jo->pair;
- * nothing when it was not given.
- */
 struct job_opts;
-void cmd_pair_apply(const struct cmd_call *c, struct job_opts *jo);
 
 /* Print d and return its status (EXIT_BAD_INPUT when unset). */
 int cmd_fail(const struct diag *d);
@@ -147,18 +142,14 @@ void cmd_job_opts(const struct cmd_call *c, int full_design, struct job_opts *jo
 /* As cmd_job_opts() for a drawing command (ctx a struct cmd_render): its --model and circulation too. */
 void cmd_render_job_opts(const struct cmd_call *c, int full_design, struct job_opts *jo);
 /*
- * Load the call's design (c->args[0]) with jo into j and run steps;
- * EXIT_OK, or the status after printing d.  The caller frees j with
- * job_free() either way.
- */
-int cmd_job_load(const struct cmd_call *c, const struct job_opts *jo, unsigned steps,
-                 struct job *j, struct diag *d);
-/*
  * What a command does with its loaded job (arg: the command's own data):
  * returns EXIT_OK, or the status after printing why (d is scratch).
  */
 typedef int (*cmd_job_fn)(const struct cmd_call *c, struct job *j, void *arg, struct diag *d);
-/* cmd_job_load(), then fn when that worked, then job_free(); returns the status. */
+/*
+ * Load the call's design (c->args[0]) with jo and run steps, then fn when
+ * that worked, then job_free(); returns the status.
+ */
 int cmd_job_do(const struct cmd_call *c, const struct job_opts *jo, unsigned steps, cmd_job_fn fn,
                void *arg);
 /*
@@ -300,8 +291,6 @@ int simulate_write(FILE *fp, const struct chain_result *r, int blocks, enum out_
                    enum unit_system u);
 
 struct job;
-/* The verification of the job's pair under each law it ran (cmd-verify.c): text or JSON lines. */
-int verify_write(FILE *fp, const struct job *j, int json);
 /* hkl.csv of the main job, tidy: per law and field time the field HKL, the lab's time and HKL
    and the lab HKL x f (forces in units u). */
 int verify_write_hkl(FILE *fp, const struct job *j, enum unit_system u);

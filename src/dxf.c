@@ -334,7 +334,12 @@ static void head(FILE *fp, const struct layout_geom *g)
     pair_s(fp, 0, "ENDSEC");
 }
 
-int dxf_print(FILE *fp, const struct layout_input *in)
+/*
+ * Write the DXF of in to fp (header, tables, entities, EOF).  Returns 0, or
+ * -1 when the profile has fewer than 2 stations or memory runs out.  Write
+ * errors are left in fp's error flag for the caller to check.
+ */
+static int dxf_print(FILE *fp, const struct layout_input *in)
 {
     struct layout_geom g;
 

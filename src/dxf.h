@@ -17,13 +17,6 @@
 #define DXF_MM_PER_M 1000.0
 
 /*
- * Write the DXF of in to fp (header, tables, entities, EOF).  Returns 0, or
- * -1 when the profile has fewer than 2 stations or memory runs out.  Write
- * errors are left in fp's error flag for the caller to check.
- */
-int dxf_print(FILE *fp, const struct layout_input *in);
-
-/*
  * Write the DXF of in to path (NULL or "-" = stdout) atomically (out.h's
  * out_open/out_commit: no partial file).  Returns 0, or -1 with d set.
  */

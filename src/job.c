@@ -135,6 +135,8 @@ int job_solve_text(const struct job *j, char *buf, size_t n)
     return (int)strlen(buf);
 }
 
+static void job_drag_case_free(struct job_drag_case *c);
+
 void job_free(struct job *j)
 {
     int m;
@@ -312,7 +314,8 @@ static int choose_pair(struct job *j, struct diag *d)
     return 0;
 }
 
-void job_drag_case_free(struct job_drag_case *c)
+/* Free what c owns. */
+static void job_drag_case_free(struct job_drag_case *c)
 {
     drag_path_free(c->path);
     free(c->st);
@@ -320,8 +323,16 @@ void job_drag_case_free(struct job_drag_case *c)
     c->st = NULL;
 }
 
-int job_drag_case_run(const struct design *des, const struct pipe *pipe, enum drag_model m,
-                      const struct job_drag_req *rq, struct job_drag_case *c, struct diag *d)
+/*
+ * One drag case of model m for pipe (NULL = the design's field string), as
+ * rq asks (op, segments, plane): the section's stations and summary, and the
+ * surface hookloads.  The main job's JOB_DRAG and `bendrig drag` both run
+ * their cases through this.  0, or -1 with d set; free c with
+ * job_drag_case_free() in either case.
+ */
+static int job_drag_case_run(const struct design *des, const struct pipe *pipe,
+                             enum drag_model m, const struct job_drag_req *rq,
+                             struct job_drag_case *c, struct diag *d)
 {
     struct drag_path *top = NULL;
     struct drag_station *ws = NULL;
@@ -464,7 +475,8 @@ static int run_drag_cases(struct job *j, struct diag *d)
     return planar_forces(des, NULL, j->dprof, &j->dplanar, d);
 }
 
-int job_needs_sizing_for_sim(const struct job *j)
+/* 1 when the design's simulation builds its chain from the sizing (`chain: lab`). */
+static int job_needs_sizing_for_sim(const struct job *j)
 {
     return j->des->sim != NULL && j->des->sim->source == SIM_CHAIN_LAB;
 }

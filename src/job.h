@@ -235,20 +235,6 @@ int job_run(struct job *j, unsigned steps, struct diag *d);
  */
 int job_chain(struct job *j, int field, double joint, struct chain **out, struct diag *d);
 
-/* 1 when the design's simulation builds its chain from the sizing (`chain: lab`). */
-int job_needs_sizing_for_sim(const struct job *j);
-
-/*
- * One drag case of model m for pipe (NULL = the design's field string), as
- * rq asks (op, segments, plane): the section's stations and summary, and the
- * surface hookloads.  The main job's JOB_DRAG and `bendrig drag` both run
- * their cases through this.  0, or -1 with d set; free c with
- * job_drag_case_free() in either case.
- */
-int job_drag_case_run(const struct design *des, const struct pipe *pipe, enum drag_model m,
-                      const struct job_drag_req *rq, struct job_drag_case *c, struct diag *d);
-/* Free what c owns. */
-void job_drag_case_free(struct job_drag_case *c);
 /* The pipe of --pipe ID: a candidate, else any catalog entry; NULL with d set (suggestions). */
 const struct pipe *job_find_pipe(const struct design *des, const char *id, struct diag *d);
 /* The sizing under law (the job's own, or the one JOB_VERIFY made); NULL when not made. */

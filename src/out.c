@@ -284,6 +284,8 @@ static void json_prov_file(struct json *j, const char *key, const struct out_pro
     json_obj_end(j);
 }
 
+static void json_int(struct json *j, long v);
+
 /* The "provenance" object of out_provenance_set, at the end of a top-level object. */
 static void json_provenance(struct json *j)
 {
@@ -371,7 +373,8 @@ void json_num(struct json *j, double v)
     }
 }
 
-void json_int(struct json *j, long v)
+/* A whole number v as the next JSON value. */
+static void json_int(struct json *j, long v)
 {
     json_sep(j);
     fprintf(j->fp, "%ld", v);
@@ -383,7 +386,8 @@ void json_str(struct json *j, const char *s)
     json_raw_str(j->fp, s ? s : "");
 }
 
-void json_bool(struct json *j, int v)
+/* true or false as the next JSON value. */
+static void json_bool(struct json *j, int v)
 {
     json_sep(j);
     fputs(v ? "true" : "false", j->fp);

@@ -73,9 +73,7 @@ void json_arr_begin(struct json *j);
 void json_arr_end(struct json *j);
 void json_key(struct json *j, const char *key);
 void json_num(struct json *j, double v);
-void json_int(struct json *j, long v);
 void json_str(struct json *j, const char *s);
-void json_bool(struct json *j, int v);
 void json_null(struct json *j);
 /*
  * Where a result comes from.  Once set (out_provenance_set), every JSON

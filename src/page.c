@@ -157,6 +157,9 @@ int page_open_as(struct page_doc *doc, const char *path, enum page_format f, dou
     return 0;
 }
 
+static double page_markup_at(struct page_doc *doc, const char *markup, double pt, double x,
+                             double y, double w, int align);
+
 /* Draw the footer of the current page. */
 static void draw_footer(struct page_doc *doc)
 {
@@ -270,7 +273,8 @@ static void set_markup(struct page_doc *doc, const char *markup, double pt, doub
     pango_layout_set_markup(doc->layout, markup, -1);
 }
 
-double page_markup_height(struct page_doc *doc, const char *markup, double pt, double w)
+/* Height that markup would take at size pt and width w. */
+static double page_markup_height(struct page_doc *doc, const char *markup, double pt, double w)
 {
     PangoRectangle log;
 
@@ -279,8 +283,10 @@ double page_markup_height(struct page_doc *doc, const char *markup, double pt, d
     return (double)log.height / PANGO_SCALE;
 }
 
-double page_markup_at(struct page_doc *doc, const char *markup, double pt, double x, double y,
-                      double w, int align)
+/* Draw markup at (x, y) with width w (0 = no wrapping) and horizontal alignment align (0 left,
+ * 1 centre, 2 right); returns its height. */
+static double page_markup_at(struct page_doc *doc, const char *markup, double pt, double x,
+                             double y, double w, int align)
 {
     PangoRectangle log;
 
@@ -394,14 +400,6 @@ int page_plots(struct page_doc *doc, struct plot *p, int n, double h)
     return rc;
 }
 
-cairo_t *page_box(struct page_doc *doc, double h, double *x, double *y)
-{
-    page_need(doc, h);
-    *x = doc->ml;
-    *y = doc->y;
-    doc->y += h + PAGE_PARA_GAP;
-    return doc->cr;
-}
 
 /* ---- tables ---- */
 
@@ -495,11 +493,6 @@ int page_table_addf(struct page_table *t, const char *fmt, ...)
     return rc;
 }
 
-void page_table_size(struct page_table *t, double pt)
-{
-    if (t != NULL)
-        t->pt = pt;
-}
 
 int page_table_rows(const struct page_table *t)
 {

@@ -112,20 +112,12 @@ void page_text(struct page_doc *doc, const char *text, double pt);
 /* The same from a printf-style format (the text cut at 2047 bytes). */
 void page_textf(struct page_doc *doc, double pt, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
-/* Height that markup would take at size pt and width w. */
-double page_markup_height(struct page_doc *doc, const char *markup, double pt, double w);
-/* Draw markup at (x, y) with width w (0 = no wrapping) and horizontal alignment align (0 left,
- * 1 centre, 2 right); returns its height. */
-double page_markup_at(struct page_doc *doc, const char *markup, double pt, double x, double y,
-                      double w, int align);
 
 /* A plot h pt high across the text width. Returns 0, or -1 on a cairo error (and sets
    doc->error, so that page_close fails). */
 int page_plot(struct page_doc *doc, struct plot *p, double h);
 /* n plots side by side, each h pt high. */
 int page_plots(struct page_doc *doc, struct plot *p, int n, double h);
-/* Reserve an h pt high box across the text width for a custom drawing: its origin in *x, *y. */
-cairo_t *page_box(struct page_doc *doc, double h, double *x, double *y);
 
 /*
  * A table of text cells: header row (may hold '\n'), alignment per column.
@@ -144,8 +136,6 @@ void page_table_head(struct page_table *t, int i, const char *head, int align);
 int page_table_add(struct page_table *t, const char *s);
 int page_table_addf(struct page_table *t, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
-/* Body text size of the table (default 7.5 pt); shrunk automatically to fit the width. */
-void page_table_size(struct page_table *t, double pt);
 /* Number of complete rows. */
 int page_table_rows(const struct page_table *t);
 /* Draw the table at the cursor, breaking across pages with the header repeated.
