@@ -223,7 +223,8 @@ static void print_departure(FILE *fp, const struct profile *p, const struct flat
                 units_display(ff->f.force_2d, UNIT_FORCE, u), fu, 100 * ff->f.gap);
 }
 
-/* Print the profile as an aligned table or CSV, after '#' lines describing it. */
+/* Print the profile as an aligned table or CSV, after '#' lines describing it (on standard
+   error with CSV, so the CSV is one bare table). */
 static int print_table(FILE *fp, const struct profile *p, const char *file,
                        const struct flatten_args *a, const struct flatten_forces *ff,
                        enum out_format f, enum unit_system u)
@@ -235,6 +236,7 @@ static int print_table(FILE *fp, const struct profile *p, const char *file,
     struct table *t = table_alloc(ncol);
     double at, rmin = profile_min_radius(p, &at);
     size_t k;
+    FILE *np = f == OUT_CSV ? stderr : fp; /* where the '#' lines go */
 
     if (t == NULL)
         return -1;
@@ -268,29 +270,29 @@ static int print_table(FILE *fp, const struct profile *p, const char *file,
             table_num(t, units_display(p->lab_horiz[k], UNIT_LENGTH, u));
         }
     }
-    fprintf(fp, "# %s: section MD %.2f to %.2f %s (%.2f %s), %zu points, method %s\n", file,
+    fprintf(np, "# %s: section MD %.2f to %.2f %s (%.2f %s), %zu points, method %s\n", file,
             units_display(p->md[0], UNIT_LENGTH, u), units_display(p->md[p->n - 1], UNIT_LENGTH, u),
             lu, units_display(p->md[p->n - 1] - p->md0, UNIT_LENGTH, u), lu, p->n,
             flatten_method_name(p->method));
     if (p->method == FLATTEN_CHORD)
-        fprintf(fp, "# TVD: %s\n",
+        fprintf(np, "# TVD: %s\n",
                 p->tvd_from_file ? "from the file's TVD column"
                                  : "computed by minimum curvature (the file has no complete TVD "
                                    "column)");
     if (p->from_interp || p->to_interp)
-        fprintf(fp, "# interpolated along the minimum-curvature arc: %s\n",
+        fprintf(np, "# interpolated along the minimum-curvature arc: %s\n",
                 p->from_interp && p->to_interp ? "first and last point"
                 : p->from_interp               ? "first point"
                                                : "last point");
     if (p->method == FLATTEN_VSEC)
-        fprintf(fp, "# projected on azimuth %.2f deg (%s)\n", p->vs_azimuth * ANGLE_DEG_PER_RAD,
+        fprintf(np, "# projected on azimuth %.2f deg (%s)\n", p->vs_azimuth * ANGLE_DEG_PER_RAD,
                 a->vs_given ? "given" : "the section's best vertical plane");
-    print_departure(fp, p, ff, u);
+    print_departure(np, p, ff, u);
     if (isfinite(rmin))
-        fprintf(fp, "# tightest radius of curvature (2D): %.1f %s at MD %.2f %s\n",
+        fprintf(np, "# tightest radius of curvature (2D): %.1f %s at MD %.2f %s\n",
                 units_display(rmin, UNIT_LENGTH, u), lu, units_display(at, UNIT_LENGTH, u), lu);
     if (scaled)
-        fprintf(fp, "# scale factor %.4g (lab length %.3f %s)\n", p->factor,
+        fprintf(np, "# scale factor %.4g (lab length %.3f %s)\n", p->factor,
                 units_display((p->md[p->n - 1] - p->md0) / p->factor, UNIT_LENGTH, u), lu);
     c = table_print(t, fp, f);
     table_free(t);

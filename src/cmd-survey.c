@@ -175,17 +175,18 @@ static int run(const struct cmd_call *call)
                                           t->vsec[i]};
             table_nums(tb, traj_cols, v, TRAJ_NCOLS, u);
         }
-        fprintf(out.fp, "# %s: %zu stations, MD %.2f to %.2f %s\n", s->file, t->n,
+        /* the '#' lines: on standard error with CSV, so the CSV is one bare table */
+        FILE *np = o.format == OUT_CSV ? stderr : out.fp;
+        fprintf(np, "# %s: %zu stations, MD %.2f to %.2f %s\n", s->file, t->n,
                 units_display(t->md[0], UNIT_LENGTH, u),
                 units_display(t->md[t->n - 1], UNIT_LENGTH, u), lu);
-        describe_tie(out.fp, t, s, u);
+        describe_tie(np, t, s, u);
         {
             char notes[1024];
             survey_notes(s, notes, sizeof notes);
-            fputs(notes, out.fp);
+            fputs(notes, np);
         }
-        fprintf(out.fp, "# vertical section azimuth: %.2f deg%s\n",
-                t->vs_azimuth * ANGLE_DEG_PER_RAD,
+        fprintf(np, "# vertical section azimuth: %.2f deg%s\n", t->vs_azimuth * ANGLE_DEG_PER_RAD,
                 isfinite(a.vs_azimuth) ? "" : " (tie-in to last station)");
         rc = table_print(tb, out.fp, o.format);
         table_free(tb);

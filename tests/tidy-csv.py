@@ -2,8 +2,9 @@
 """Check that CSV files are tidy (issue 15): one table (no blank lines, every
 row as wide as the header), unique column names, no unit inside a number's
 cell ("0.03536 m"), numbers in full (no cell rounded to a table's digits is
-detectable, so: a number cell must read back as a float).  Lines starting
-with '#' (the survey's notes) are skipped.  Usage: tidy-csv.py FILE...;
+detectable, so: a number cell must read back as a float), and no '#'
+comment line (survey and flatten print their notes on standard error with
+--format csv).  Usage: tidy-csv.py FILE...;
 prints one line per problem, exits 1 when there is one."""
 import csv
 import re
@@ -17,6 +18,9 @@ for path in sys.argv[1:]:
     if lines and lines[-1] == "":
         lines.pop()
     body = [l for l in lines if not l.startswith("#")]
+    if len(body) != len(lines):
+        print(f"{path}: a '#' comment line (the CSV should be the bare table)")
+        bad = 1
     if not body:
         print(f"{path}: no table")
         bad = 1
