@@ -189,6 +189,12 @@ static void print_header(FILE *fp, const struct design *des, const char *pipe,
                 units_display(l->md_overpull, UNIT_LENGTH, u), lu);
 }
 
+/* The numbers of a bit depth in the JSON: the loads, then the limits after "buckling". */
+static const char *const depth_keys[] = {"md", "tvd", "static", "design_pick_up",
+                                         "design_slack_off"};
+static const char *const limit_keys[] = {"compression_max", "sinusoidal_length",
+                                         "helical_length", "overpull"};
+
 /* JSON: the options, then one object per bit depth, then the log's points. */
 static void print_json(FILE *fp, const char *pipe, const struct broom_args *a,
                        const struct broom_result *r, const struct broomlog *log)
@@ -203,21 +209,15 @@ static void print_json(FILE *fp, const char *pipe, const struct broom_args *a,
     json_kv_num(&j, "joint", a->joint);
     json_kv_num(&j, "block_weight", r->block);
     json_kv_num(&j, "design_friction", r->design_mu);
-    json_key(&j, "frictions");
-    json_arr_begin(&j);
-    for (k = 0; k < r->nmu; k++)
-        json_num(&j, r->mu[k]);
-    json_arr_end(&j);
+    json_kv_num_array(&j, "frictions", r->mu, r->nmu);
     json_key(&j, "depths");
     json_arr_begin(&j);
     for (i = 0; i < r->ndepth; i++) {
         const struct buckling_limits *l = &r->lim[i];
+        const double at[] = {r->depth[i], r->tvd[i], r->stat[i], r->design_pu[i], r->design_so[i]};
+        const double lim[] = {l->comp_max, l->sin_len, l->hel_len, l->overpull};
         json_obj_begin(&j);
-        json_kv_num(&j, "md", r->depth[i]);
-        json_kv_num(&j, "tvd", r->tvd[i]);
-        json_kv_num(&j, "static", r->stat[i]);
-        json_kv_num(&j, "design_pick_up", r->design_pu[i]);
-        json_kv_num(&j, "design_slack_off", r->design_so[i]);
+        json_kv_nums(&j, depth_keys, at, 5);
         json_key(&j, "pick_up");
         json_arr_begin(&j);
         for (k = 0; k < r->nmu; k++)
@@ -229,10 +229,7 @@ static void print_json(FILE *fp, const char *pipe, const struct broom_args *a,
             json_num(&j, r->slack_off[k * r->ndepth + i]);
         json_arr_end(&j);
         json_kv_str(&j, "buckling", buckled(l));
-        json_kv_num(&j, "compression_max", l->comp_max);
-        json_kv_num(&j, "sinusoidal_length", l->sin_len);
-        json_kv_num(&j, "helical_length", l->hel_len);
-        json_kv_num(&j, "overpull", l->overpull);
+        json_kv_nums(&j, limit_keys, lim, 4);
         json_obj_end(&j);
     }
     json_arr_end(&j);

@@ -13,6 +13,13 @@
 
 extern const struct cmd_entry cmd_catalog_entry;
 
+/* The numbers of a pipe in the JSON, in order (SI). */
+static const char *const pipe_keys[] = {"od",           "inner_diameter", "nominal_weight",
+                                        "mass",         "area",           "second_moment",
+                                        "youngs_modulus", "yield_strength", "tool_joint_od",
+                                        "drift"};
+#define PIPE_NKEYS ((int)(sizeof pipe_keys / sizeof pipe_keys[0]))
+
 /* Print the catalog as JSON (SI). */
 static void print_json(FILE *fp, const struct catalog *c)
 {
@@ -26,19 +33,13 @@ static void print_json(FILE *fp, const struct catalog *c)
     json_arr_begin(&j);
     for (i = 0; i < c->n; i++) {
         const struct pipe *p = &c->pipes[i];
+        const double v[PIPE_NKEYS] = {p->od,   p->id,      p->nominal_weight, p->mass,
+                                      p->area, p->inertia, p->youngs_modulus, p->yield_strength,
+                                      p->tool_joint_od, p->drift};
         json_obj_begin(&j);
         json_kv_str(&j, "id", p->name);
         json_kv_str(&j, "kind", pipe_kind_name(p->kind));
-        json_kv_num(&j, "od", p->od);
-        json_kv_num(&j, "inner_diameter", p->id);
-        json_kv_num(&j, "nominal_weight", p->nominal_weight);
-        json_kv_num(&j, "mass", p->mass);
-        json_kv_num(&j, "area", p->area);
-        json_kv_num(&j, "second_moment", p->inertia);
-        json_kv_num(&j, "youngs_modulus", p->youngs_modulus);
-        json_kv_num(&j, "yield_strength", p->yield_strength);
-        json_kv_num(&j, "tool_joint_od", p->tool_joint_od);
-        json_kv_num(&j, "drift", p->drift);
+        json_kv_nums(&j, pipe_keys, v, PIPE_NKEYS);
         json_kv_str(&j, "grade", p->grade);
         json_obj_end(&j);
     }

@@ -209,6 +209,10 @@ static void json_static(struct json *j, const struct fit_static *s, int ok)
     json_obj_end(j);
 }
 
+/* The numbers of a parameter and the residual RMS in the JSON, in order. */
+static const char *const param_keys[] = {"value", "std_error", "initial", "min", "max"};
+static const char *const rms_keys[] = {"rms", "rms_top", "rms_bottom", "rms_initial"};
+
 /* The whole JSON result (SI units). */
 static void print_json(FILE *fp, const char *design, struct riglog *const *logs, size_t nlogs,
                        const struct fit_result *r, const struct fit_static *s, int static_ok)
@@ -235,13 +239,10 @@ static void print_json(FILE *fp, const char *design, struct riglog *const *logs,
         json_arr_begin(&j);
         for (i = 0; i < r->np; i++) {
             const struct fit_param *p = &r->param[i];
+            const double v[] = {p->value, p->se, p->initial, p->min, p->max};
             json_obj_begin(&j);
             json_kv_str(&j, "name", p->name);
-            json_kv_num(&j, "value", p->value);
-            json_kv_num(&j, "std_error", p->se);
-            json_kv_num(&j, "initial", p->initial);
-            json_kv_num(&j, "min", p->min);
-            json_kv_num(&j, "max", p->max);
+            json_kv_nums(&j, param_keys, v, 5);
             json_kv_bool(&j, "at_bound", p->at_bound);
             json_obj_end(&j);
         }
@@ -255,10 +256,9 @@ static void print_json(FILE *fp, const char *design, struct riglog *const *logs,
             json_arr_end(&j);
         }
         json_arr_end(&j);
-        json_kv_num(&j, "rms", r->rms);
-        json_kv_num(&j, "rms_top", r->rms_top);
-        json_kv_num(&j, "rms_bottom", r->rms_bottom);
-        json_kv_num(&j, "rms_initial", r->rms_initial);
+        json_kv_nums(&j, rms_keys, (const double[]){r->rms, r->rms_top, r->rms_bottom,
+                                                    r->rms_initial},
+                     4);
         json_kv_int(&j, "residuals", (long)(r->ntop + r->nbottom));
         json_kv_int(&j, "iterations", (long)r->iterations);
         json_kv_int(&j, "simulations", (long)r->runs);

@@ -164,21 +164,14 @@ static int write_table(FILE *fp, const struct chain_result *r, int blocks, enum 
 /* Write the JSON summary (SI). */
 static void write_json(FILE *fp, const struct chain_result *r)
 {
+    static const char *const keys[] = {"hkl_static", "hkl_peak", "t_peak", "hkl_end", "travel"};
+    const double v[] = {r->hkl_static, r->hkl_peak, r->t_peak, r->hkl_end, r->bpos_travel};
     struct json j;
-    size_t k;
 
     json_init(&j, fp);
     json_obj_begin(&j);
-    json_kv_num(&j, "hkl_static", r->hkl_static);
-    json_kv_num(&j, "hkl_peak", r->hkl_peak);
-    json_kv_num(&j, "t_peak", r->t_peak);
-    json_kv_num(&j, "hkl_end", r->hkl_end);
-    json_kv_num(&j, "travel", r->bpos_travel);
-    json_key(&j, "displacement");
-    json_arr_begin(&j);
-    for (k = 0; k < r->n_blocks; k++)
-        json_num(&j, r->travel[k]);
-    json_arr_end(&j);
+    json_kv_nums(&j, keys, v, 5);
+    json_kv_num_array(&j, "displacement", r->travel, r->n_blocks);
     json_obj_end(&j); /* ends the line at depth 0 */
 }
 

@@ -123,18 +123,6 @@ static void json_chain(struct json *j, const char *pipe, const struct scale_chai
     json_obj_end(j);
 }
 
-/* Write a numeric array under key. */
-static void json_array(struct json *j, const char *key, size_t n, const double *v)
-{
-    size_t i;
-
-    json_key(j, key);
-    json_arr_begin(j);
-    for (i = 0; v != NULL && i < n; i++)
-        json_num(j, v[i]);
-    json_arr_end(j);
-}
-
 /* The whole sizing as JSON (SI units; keys of issue 4 first). */
 static void write_json(FILE *fp, const struct scale_result *r, enum drag_model m)
 {
@@ -199,10 +187,10 @@ static void write_json(FILE *fp, const struct scale_result *r, enum drag_model m
     json_obj_end(&j);
     json_key(&j, "profile");
     json_obj_begin(&j);
-    json_array(&j, "md", r->profile_n, r->profile_md);
-    json_array(&j, "inclination", r->profile_n, r->profile_inc);
-    json_array(&j, "tvd", r->profile_n, r->profile_tvd);
-    json_array(&j, "horizontal", r->profile_n, r->profile_horiz);
+    json_kv_num_array(&j, "md", r->profile_md, r->profile_n);
+    json_kv_num_array(&j, "inclination", r->profile_inc, r->profile_n);
+    json_kv_num_array(&j, "tvd", r->profile_tvd, r->profile_n);
+    json_kv_num_array(&j, "horizontal", r->profile_horiz, r->profile_n);
     json_obj_end(&j);
     json_obj_end(&j);
     fputc('\n', fp);

@@ -423,6 +423,25 @@ void json_kv_bool(struct json *j, const char *key, int v)
     json_bool(j, v);
 }
 
+void json_kv_num_array(struct json *j, const char *key, const double *v, size_t n)
+{
+    size_t i;
+
+    json_key(j, key);
+    json_arr_begin(j);
+    for (i = 0; v != NULL && i < n; i++)
+        json_num(j, v[i]);
+    json_arr_end(j);
+}
+
+void json_kv_nums(struct json *j, const char *const *keys, const double *v, int n)
+{
+    int k;
+
+    for (k = 0; k < n; k++)
+        json_kv_num(j, keys[k], v[k]);
+}
+
 /* ---- tables ---- */
 
 struct table_col {

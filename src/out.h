@@ -107,6 +107,10 @@ void json_kv_num(struct json *j, const char *key, double v);
 void json_kv_str(struct json *j, const char *key, const char *s);
 void json_kv_int(struct json *j, const char *key, long v);
 void json_kv_bool(struct json *j, const char *key, int v);
+/* "key": [v[0], ..., v[n-1]] (no v: an empty array). */
+void json_kv_num_array(struct json *j, const char *key, const double *v, size_t n);
+/* "keys[k]": v[k] for each k < n, in order (a record's numbers from a key list). */
+void json_kv_nums(struct json *j, const char *const *keys, const double *v, int n);
 
 /*
  * A table built row by row, printed aligned (OUT_TABLE) or as CSV with a
