@@ -415,6 +415,32 @@ static void check_planar(const struct scale_result *r, enum unit_system u, struc
                  100 * r->max_lateral_offset);
 }
 
+/*
+ * A dry chain in mud (lab.chain_weight dry, Bf < 1) that reads off: what the rig model reads
+ * with the chain laid out buoyed, as "; lab.chain_weight: buoyed would read X %" in buf, when
+ * that reads nearer the target; "" otherwise.
+ */
+static const char *buoyed_hint(const struct scale_result *r, const struct check_pair *p,
+                               double gap, char *buf, size_t size)
+{
+    struct scale_chain *alt;
+    struct rig_reading rd;
+    int closer = 0;
+
+    buf[0] = '\0';
+    if (r->chain_weight != SCALE_CHAIN_DRY || !(r->buoyancy_factor < 1) ||
+        (alt = malloc(sizeof *alt)) == NULL)
+        return buf;
+    if (scale_chain_layout(r, p->cand, p->chain, SCALE_CHAIN_BUOYED, alt) == 0 &&
+        rig_read_layout(r, p->cand, alt, NULL, &rd) == 0 && fabs(rd.gap) < fabs(gap))
+        closer = 1;
+    free(alt);
+    if (closer)
+        snprintf(buf, size, "; lab.chain_weight: buoyed would read %+.1f %%",
+                 100 * rd.gap);
+    return buf;
+}
+
 /* `reading` (issue 12): the rig as designed (rig.c) reads the target upper force, field / f,
    within the design's lab.reading_tolerance; its counterweight meets the lower target.
    WARN beyond it (the issue asks FAIL: under the chord model every C-47 pair reads 10-17 %
@@ -422,7 +448,7 @@ static void check_planar(const struct scale_result *r, enum unit_system u, struc
 static void check_reading(const struct scale_result *r, struct check_pair *p, enum unit_system u)
 {
     struct rig_reading rd;
-    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], e[CHECK_QTY_MAX];
+    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], e[CHECK_QTY_MAX], h[80];
     int ok;
 
     /* the rig model needs the design's friction (a bare scale_compute() result has none);
@@ -432,9 +458,10 @@ static void check_reading(const struct scale_result *r, struct check_pair *p, en
         return;
     ok = fabs(rd.gap) <= r->reading_tolerance;
     add_item(p, "reading", ok ? CHECK_PASS : CHECK_WARN, rd.upper, rd.target_upper, "N", "lbf",
-             "rig reads %s, target %s (%+.1f %%, tolerance %.0f %%) with %s counterweight",
+             "rig reads %s, target %s (%+.1f %%, tolerance %.0f %%) with %s counterweight%s",
              FORCE(a, rd.upper), FORCE(b, rd.target_upper), 100 * rd.gap,
-             100 * r->reading_tolerance, MASS(e, rd.cw_mass, 1));
+             100 * r->reading_tolerance, MASS(e, rd.cw_mass, 1),
+             ok ? "" : buoyed_hint(r, p, rd.gap, h, sizeof h));
 }
 
 /* Append one similarity row, deciding kept from the ratio. */
@@ -483,10 +510,13 @@ static void similarity(const struct scale_result *r, const struct scale_candidat
     add_sim(p, "lower / upper tension", "", c->field.f.lower / c->field.f.upper,
             c->lab.f.lower / c->lab.f.upper, "all forces divide by the factor",
             "forces are not scaled alike");
-    /* field weight is buoyed (Bf m g); the lab chain hangs dry (m g) */
+    /* field weight is buoyed (Bf m g); the lab chain hangs in air (m g): dry, Bf x too
+       heavy in mud, unless sized buoyed (lab.chain_weight) */
     add_sim(p, "upper tension / section weight in its fluid", "",
             c->field.f.upper / (bf * c->field.weight * g), c->lab.f.upper / (m_chain * gl),
-            "forces and weights divide by the factor",
+            r->chain_weight == SCALE_CHAIN_BUOYED
+                ? "the chain weighs in air the section's weight in mud / f (lab.chain_weight)"
+                : "forces and weights divide by the factor",
             "the lab chain is dry: its weight is not buoyed (Bf) as in mud");
     /* the dynamic groups depend on the similarity law (scale.c, issue 12) */
     n = scale_groups(r, c, ch, grp);

@@ -163,6 +163,28 @@ static void write_trolley(FILE *fp, const struct verify_result *v)
             100 * v->error.rms);
 }
 
+/* A pair that FAILs a check cannot be built: one line naming the checks (the review's F5). */
+static void fails_line(FILE *fp, const struct job *j)
+{
+    const struct check_pair *p;
+    const char *sep = "";
+    size_t k = (size_t)j->cand * j->size->nchain + (size_t)j->chain;
+    int i;
+
+    if (j->check == NULL || j->cand < 0 || j->chain < 0 || k >= j->check->npair)
+        return;
+    p = &j->check->pair[k];
+    if (p->fails == 0)
+        return;
+    fputs("this pair FAILs ", fp);
+    for (i = 0; i < p->nitem; i++)
+        if (p->item[i].status == CHECK_FAIL) {
+            fprintf(fp, "%s%s", sep, p->item[i].id);
+            sep = ", ";
+        }
+    fputs(": not buildable; the fidelity below is of a rig that cannot be built\n", fp);
+}
+
 /* The verification of the job's pair under each law it ran: text or JSON lines. */
 static int verify_write(FILE *fp, const struct job *j, int json)
 {
@@ -172,6 +194,7 @@ static int verify_write(FILE *fp, const struct job *j, int json)
     if (!json) {
         fprintf(fp, "%s: %s field pipe, %s chain\n", j->des->name[0] ? j->des->name : j->des->path,
                 r->cand[j->cand].pipe.name, r->chain_pipe[j->chain].name);
+        fails_line(fp, j);
         for (law = 0; law < SCALE_LAW_COUNT; law++)
             if (j->verified & (1u << law)) {
                 fprintf(fp, "field: %zu blocks (joints and the string below lumped), trip %.4g m "

@@ -715,6 +715,8 @@ static const struct yamldoc_key lab_keys[] = {
                 YAMLDOC_OPEN_LO, struct design, wireline_allowance),
     YAMLDOC_KEY("circulation", YAML_SCALAR_NODE, h_circulation, 0),
     YAMLDOC_ENUM_KEY("scaling", "lab.scaling", scale_law_names, struct design, scaling),
+    YAMLDOC_ENUM_KEY("chain_weight", "lab.chain_weight", scale_chain_weight_names, struct design,
+                     chain_weight),
     YAMLDOC_QTY("low_side_max", "lab.low_side_max", UNIT_NONE, 0, 1, 0, struct design,
                 low_side_max),
     YAMLDOC_QTY("reading_tolerance", "lab.reading_tolerance", UNIT_NONE, 0, 1, YAMLDOC_OPEN_LO,

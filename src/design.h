@@ -150,6 +150,7 @@ struct design {
     double pipe_rating;        /* N, lab chain pipe load rating, NAN when absent */
     int circulation;           /* 1: draw the circulation-test parts, lab.circulation (0) */
     int scaling;               /* lab.scaling: enum scale_law (0 = thesis) */
+    int chain_weight;          /* lab.chain_weight: enum scale_chain_weight (0 = dry) */
     double reading_tolerance;  /* lab.reading_tolerance, fraction (SCALE_DEFAULT_READING_TOL) */
 
     /* catalog: the name or path given (default "drillpipe"), the file used, the catalog */

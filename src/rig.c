@@ -42,15 +42,21 @@ static double block_up(const struct scale_block *b, double g, double mu, double 
 int rig_read(const struct scale_result *r, size_t cand, size_t chain, const struct rig_options *o,
              struct rig_reading *out)
 {
+    if (cand >= r->ncand || chain >= r->nchain)
+        return -1;
+    return rig_read_layout(r, cand, &r->cand[cand].chain[chain], o, out);
+}
+
+int rig_read_layout(const struct scale_result *r, size_t cand, const struct scale_chain *ch,
+                    const struct rig_options *o, struct rig_reading *out)
+{
     const struct scale_candidate *cd;
-    const struct scale_chain *ch;
     double mu, mu_w, g, inc_end, T, gain, ignore = 0;
     int k;
 
-    if (cand >= r->ncand || chain >= r->nchain)
+    if (cand >= r->ncand)
         return -1;
     cd = &r->cand[cand];
-    ch = &cd->chain[chain];
     if (ch->nblock < 1)
         return -1;
     memset(out, 0, sizeof *out);

@@ -50,6 +50,11 @@ struct rig_reading {
 int rig_read(const struct scale_result *r, size_t cand, size_t chain, const struct rig_options *o,
              struct rig_reading *out);
 
+/* The same for candidate cand read with the chain layout ch (scale_chain_layout: the pair
+   as another lab.chain_weight would lay it out). */
+int rig_read_layout(const struct scale_result *r, size_t cand, const struct scale_chain *ch,
+                    const struct rig_options *o, struct rig_reading *out);
+
 /*
  * Parts that can be bought (issue 13 item 6).
  *

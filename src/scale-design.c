@@ -138,6 +138,8 @@ struct scale_result *scale_design(const struct design *des, enum drag_model mode
     in.trip_distance = des->trip_distance;
     in.trip_velocity = des->trip_velocity;
     in.law = (enum scale_law)des->scaling;
+    in.chain_weight = (enum scale_chain_weight)des->chain_weight;
+    in.buoyancy_factor = des->buoyancy_factor;
     in.youngs_modulus = des->youngs_modulus;
     in.length_above = des->section_from;
     if (des->nbelow > 0)

@@ -10,6 +10,7 @@
 #include "angle.h"
 
 const char *const scale_law_names[] = {"thesis", "froude", NULL};
+const char *const scale_chain_weight_names[] = {"dry", "buoyed", NULL};
 
 void scale_law_factors(enum scale_law law, double f, struct scale_law_factors *out)
 {
@@ -257,6 +258,13 @@ static int check_input(const struct scale_input *in, struct diag *d)
                  in->cw_gravity, in->mech_advantage, in->sheave_efficiency);
         return -1;
     }
+    if ((unsigned)in->chain_weight >= SCALE_CHAIN_WEIGHT_COUNT || in->buoyancy_factor < 0 ||
+        in->buoyancy_factor > 1) {
+        diag_set(d, EXIT_BAD_INPUT, "", 0, 0,
+                 "unknown chain weight sizing '%d' or buoyancy factor '%g' outside [0, 1]",
+                 (int)in->chain_weight, in->buoyancy_factor);
+        return -1;
+    }
     if ((unsigned)in->law >= SCALE_LAW_COUNT) {
         diag_set(d, EXIT_BAD_INPUT, "", 0, 0, "unknown similarity law '%d'", (int)in->law);
         return -1;
@@ -314,6 +322,11 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
     r->section_length = in->section_length;
     r->law = in->law;
     scale_law_factors(in->law, r->factor, &r->law_f);
+    r->chain_weight = in->chain_weight;
+    r->layout_in = *in;
+    r->layout_in.profile_md = r->layout_in.profile_inc = NULL;
+    r->layout_in.cand = r->layout_in.chain = NULL;
+    r->layout_in.forces = NULL;
     /* thesis ch. 3.2 steps 9 and 10: trip distance / factor, velocity / the law's factor */
     r->field_trip_distance = in->trip_distance;
     r->field_trip_velocity = in->trip_velocity;
@@ -387,11 +400,15 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
             c->lab.f.lower, in->cw_gravity, in->mech_advantage, in->sheave_efficiency, in->sheaves);
         c->lab.stiffness = c->field.stiffness / r->law_f.stiffness;
         c->lab.weight = c->field.weight / f;
+        /* the chain's weight in air = the field pipe's in mud / f: Bf m / f */
+        c->lab.weight_buoyed = (in->buoyancy_factor > 0 ? in->buoyancy_factor : 1) * c->lab.weight;
+        c->lab.chain_mass =
+            in->chain_weight == SCALE_CHAIN_BUOYED ? c->lab.weight_buoyed : c->lab.weight;
         for (j = 0; j < in->nchain; j++) {
             /* Appendix D matrix: lab length * w_i / w_j */
             c->lab.chain_lengths[j] =
                 scale_equivalent_length(in->lab_length, c->pipe.mass, r->chain_pipe[j].mass);
-            layout_chain(in, r, &c->pipe, &r->chain_pipe[j], c->lab.weight, c->lab.stiffness,
+            layout_chain(in, r, &c->pipe, &r->chain_pipe[j], c->lab.chain_mass, c->lab.stiffness,
                          (c->lab.f.lower + c->lab.f.upper) / 2, &c->chain[j]);
         }
     }
@@ -401,6 +418,20 @@ nomem:
     scale_result_free(r);
     diag_set(d, EXIT_SYSTEM, "", 0, 0, "out of memory");
     return NULL;
+}
+
+int scale_chain_layout(const struct scale_result *r, size_t cand, size_t chain,
+                       enum scale_chain_weight w, struct scale_chain *out)
+{
+    const struct scale_candidate *c;
+
+    if (cand >= r->ncand || chain >= r->nchain)
+        return -1;
+    c = &r->cand[cand];
+    layout_chain(&r->layout_in, r, &c->pipe, &r->chain_pipe[chain],
+                 w == SCALE_CHAIN_BUOYED ? c->lab.weight_buoyed : c->lab.weight, c->lab.stiffness,
+                 (c->lab.f.lower + c->lab.f.upper) / 2, out);
+    return 0;
 }
 
 /* Append one group row. */
@@ -420,6 +451,10 @@ int scale_groups(const struct scale_result *r, const struct scale_candidate *c,
                  const struct scale_chain *ch, struct scale_group *out)
 {
     int froude = r->law == SCALE_LAW_FROUDE, n = 0;
+    /* a buoyed chain (lab.chain_weight) carries Bf x the field's mass / f */
+    const char *mass_off = r->chain_weight == SCALE_CHAIN_BUOYED
+                               ? "the buoyed chain's mass is Bf x the field's / f (lab.chain_weight)"
+                               : "the chain mass or springs are off";
     double g = r->field_gravity; /* g is not scaled: the lab hangs in the same gravity */
     double mf = c->field.weight, ml = ch->block_mass * ch->blocks;
     double kf = c->field.stiffness, kl = c->lab.stiffness;
@@ -431,13 +466,13 @@ int scale_groups(const struct scale_result *r, const struct scale_candidate *c,
     n = group(out, n, "natural frequency sqrt(K/m)", "rad/s", sqrt(kf / mf), sqrt(kl / ml),
               "K and m both divide by the factor",
               froude ? "Froude: K kept, m / f, so x sqrt(f) (oscillations per trip kept)"
-                     : "the chain mass or springs are off");
+                     : mass_off);
     n = group(out, n, "time scale: trip distance / velocity", "s", tf, tl,
               "distance and velocity both divide by the factor",
               froude ? "Froude: times / sqrt(f)" : "trip is not scaled alike");
     n = group(out, n, "oscillations per trip sqrt(K/m) t", "", sqrt(kf / mf) * tf,
               sqrt(kl / ml) * tl, "sqrt(K/m) t: frequency x time kept",
-              "the chain mass, springs or trip are off");
+              r->chain_weight == SCALE_CHAIN_BUOYED ? mass_off : "the chain mass, springs or trip are off");
     /* stretch T/K over the trip: K / f with t kept leaves T / K unscaled (thesis) */
     n = group(out, n, "elastic stretch / trip distance", "", c->field.f.upper / kf / df,
               c->lab.f.upper / kl / dl,
@@ -451,12 +486,13 @@ int scale_groups(const struct scale_result *r, const struct scale_candidate *c,
               "Froude: accelerations kept", "accelerations divide by the factor");
     n = group(out, n, "inertial / static force m a / T_upper", "", mf * af / c->field.f.upper,
               ml * al / c->lab.f.upper, "m a and T both divide by the factor",
-              "the lab chain's inertia is weaker than its weight by the factor");
+              r->chain_weight == SCALE_CHAIN_BUOYED
+                  ? mass_off
+                  : "the lab chain's inertia is weaker than its weight by the factor");
     /* zeta = c / (2 sqrt(K M)) with c_lab = c_field / law.damping */
     n = group(out, n, "damping ratio per N*s/m of field damping", "s/kg",
               1 / (2 * sqrt(kf * mf)), 1 / r->law_f.damping / (2 * sqrt(kl * ml)),
-              froude ? "c_lab = c_field / sqrt(f)" : "c_lab = c_field / f",
-              "the chain mass or springs are off");
+              froude ? "c_lab = c_field / sqrt(f)" : "c_lab = c_field / f", mass_off);
     return n;
 }
 
@@ -550,7 +586,7 @@ int scale_solve(const struct scale_result *r, size_t cand, const struct scale_so
     memset(out, 0, sizeof *out);
     out->cand = cand;
     out->heaviest = -1;
-    out->lab_weight = c->lab.weight;
+    out->lab_weight = c->lab.chain_mass;
     out->avail = r->lab_length - r->trip_distance;
     /* every layout of this candidate shares the spring length and the fixed count */
     out->spring_length = r->nchain > 0 ? c->chain[0].spring_length : SCALE_DEFAULT_SPRING_LENGTH;

@@ -71,6 +71,19 @@ struct scale_law_factors {
     double stiffness, damping;   /* f and f (thesis); 1 and sqrt f (froude) */
 };
 
+/*
+ * How the lab chain's mass is sized (design key lab.chain_weight).  dry
+ * (Appendix D): the blocks weigh the field pipe's dry weight / f, while the
+ * field forces carry the mud's buoyancy, so in mud the dry chain is Bf
+ * times too heavy for the forces it is meant to read.  buoyed: they weigh
+ * Bf x the dry weight / f, so the chain's weight in air is the field pipe's
+ * weight in its mud / f (its inertia is then Bf x the field's / f).
+ */
+enum scale_chain_weight { SCALE_CHAIN_DRY, SCALE_CHAIN_BUOYED, SCALE_CHAIN_WEIGHT_COUNT };
+
+/* Names of the sizings ("dry", "buoyed"), NULL-terminated, in enum order. */
+extern const char *const scale_chain_weight_names[];
+
 /* The factors of law at downscaling factor f (see enum scale_law). */
 void scale_law_factors(enum scale_law law, double f, struct scale_law_factors *out);
 
@@ -118,6 +131,8 @@ struct scale_input {
     double trip_distance;  /* field trip distance [m] */
     double trip_velocity;  /* field trip velocity [m/s] */
     enum scale_law law;    /* similarity law of the dynamics (0 = thesis) */
+    enum scale_chain_weight chain_weight; /* lab chain sized dry (0, Appendix D) or buoyed */
+    double buoyancy_factor; /* field Bf for a buoyed chain; 0 = 1 (dry) */
     double youngs_modulus; /* E of the field string [Pa] */
     double length_above;   /* field string above the section [m] (upper wireline target) */
     double length_below;   /* field string below the section [m] (lower wireline target) */
@@ -213,7 +228,12 @@ struct scale_candidate {
         struct scale_forces f;                 /* field / factor [N] */
         double counterweight;                  /* [kg] */
         double stiffness;                      /* K_lab = K / stiffness factor [N/m] */
-        double weight;                         /* lab chain mass = field weight / factor [kg] */
+        double weight;                         /* lab chain mass = field weight / factor [kg]
+                                                  (Appendix D, dry) */
+        double weight_buoyed;                  /* Bf x weight: the chain mass in air whose
+                                                  weight is the field pipe's in mud / f [kg] */
+        double chain_mass;                     /* what chain[] is laid out to: weight (dry)
+                                                  or weight_buoyed (lab.chain_weight) [kg] */
         double chain_lengths[SCALE_MAX_PIPES]; /* length of chain pipe j weighing as much [m] */
     } lab;
     struct scale_chain chain[SCALE_MAX_PIPES]; /* layout with each chain pipe j */
@@ -230,6 +250,9 @@ struct scale_result {
     double field_trip_distance, field_trip_velocity;
     enum scale_law law;                /* similarity law of the dynamics */
     struct scale_law_factors law_f;    /* field / lab per kind of quantity */
+    enum scale_chain_weight chain_weight; /* how chain[] is sized (lab.chain_weight) */
+    struct scale_input layout_in;      /* the input's layout settings, for
+                                          scale_chain_layout (its arrays NULL) */
     double lab_radius; /* tightest lab radius of curvature [m] (inf = straight) */
     double radius_md;  /* lab MD at the middle of the tightest interval [m] */
     double casing_od, casing_id;
@@ -327,6 +350,14 @@ struct scale_result *scale_compute(const struct scale_input *in, struct diag *d)
 
 /* Free a result; NULL is a no-op. */
 void scale_result_free(struct scale_result *r);
+
+/*
+ * The layout of chain pipe chain for candidate cand of r had the lab chain
+ * been sized w (lab.chain_weight): what scale_compute() lays out under that
+ * key, into out.  Returns 0, or -1 when the indices are out of range.
+ */
+int scale_chain_layout(const struct scale_result *r, size_t cand, size_t chain,
+                       enum scale_chain_weight w, struct scale_chain *out);
 
 /* One dynamic similarity group of a sized pair, field and lab value (SI). */
 struct scale_group {
