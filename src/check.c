@@ -416,28 +416,29 @@ static void check_planar(const struct scale_result *r, enum unit_system u, struc
 }
 
 /*
- * A dry chain in mud (lab.chain_weight dry, Bf < 1) that reads off: what the rig model reads
- * with the chain laid out buoyed, as "; lab.chain_weight: buoyed would read X %" in buf, when
- * that reads nearer the target; "" otherwise.
+ * A chain in mud (Bf < 1) that reads off: what the rig model reads with the chain laid out
+ * under the other lab.chain_weight (dry <-> buoyed), as "; lab.chain_weight: buoyed would
+ * read X %" in buf, when that reads nearer the target; "" otherwise.
  */
-static const char *buoyed_hint(const struct scale_result *r, const struct check_pair *p,
-                               double gap, char *buf, size_t size)
+static const char *other_sizing_hint(const struct scale_result *r, const struct check_pair *p,
+                                     double gap, char *buf, size_t size)
 {
+    enum scale_chain_weight w =
+        r->chain_weight == SCALE_CHAIN_DRY ? SCALE_CHAIN_BUOYED : SCALE_CHAIN_DRY;
     struct scale_chain *alt;
     struct rig_reading rd;
     int closer = 0;
 
     buf[0] = '\0';
-    if (r->chain_weight != SCALE_CHAIN_DRY || !(r->buoyancy_factor < 1) ||
-        (alt = malloc(sizeof *alt)) == NULL)
+    if (!(r->buoyancy_factor < 1) || (alt = malloc(sizeof *alt)) == NULL)
         return buf;
-    if (scale_chain_layout(r, p->cand, p->chain, SCALE_CHAIN_BUOYED, alt) == 0 &&
+    if (scale_chain_layout(r, p->cand, p->chain, w, alt) == 0 &&
         rig_read_layout(r, p->cand, alt, NULL, &rd) == 0 && fabs(rd.gap) < fabs(gap))
         closer = 1;
     free(alt);
     if (closer)
-        snprintf(buf, size, "; lab.chain_weight: buoyed would read %+.1f %%",
-                 100 * rd.gap);
+        snprintf(buf, size, "; lab.chain_weight: %s would read %+.1f %%",
+                 scale_chain_weight_names[w], 100 * rd.gap);
     return buf;
 }
 
@@ -461,7 +462,7 @@ static void check_reading(const struct scale_result *r, struct check_pair *p, en
              "rig reads %s, target %s (%+.1f %%, tolerance %.0f %%) with %s counterweight%s",
              FORCE(a, rd.upper), FORCE(b, rd.target_upper), 100 * rd.gap,
              100 * r->reading_tolerance, MASS(e, rd.cw_mass, 1),
-             ok ? "" : buoyed_hint(r, p, rd.gap, h, sizeof h));
+             ok ? "" : other_sizing_hint(r, p, rd.gap, h, sizeof h));
 }
 
 /* Append one similarity row, deciding kept from the ratio. */

@@ -159,6 +159,8 @@ static void write_json(FILE *fp, const struct scale_result *r, enum drag_model m
         json_kv_num(&j, "counterweight", c->lab.counterweight);
         json_kv_num(&j, "stiffness", c->lab.stiffness);
         json_kv_num(&j, "weight", c->lab.weight);
+        if (r->chain_weight == SCALE_CHAIN_BUOYED) /* the chains' mass (lab.chain_weight) */
+            json_kv_num(&j, "weight_buoyed", c->lab.weight_buoyed);
         json_key(&j, "chain_lengths");
         json_obj_begin(&j);
         for (k = 0; k < r->nchain; k++)
@@ -216,28 +218,30 @@ static const struct table_colspec cand_cols[] = {
     {"weight", UNIT_MASS, 0, NULL}, {"K", UNIT_STIFFNESS, 0, NULL},
     {"lab lower", UNIT_FORCE, 0, NULL}, {"lab upper", UNIT_FORCE, 0, NULL},
     {"lab normal", UNIT_FORCE, 0, NULL}, {"counterweight", UNIT_MASS, 0, NULL},
-    {"K lab", UNIT_STIFFNESS, 0, NULL}, {"lab weight", UNIT_MASS, 2, NULL}};
-#define CAND_NCOLS ((int)(sizeof cand_cols / sizeof cand_cols[0]))
+    {"K lab", UNIT_STIFFNESS, 0, NULL}, {"lab weight", UNIT_MASS, 2, NULL},
+    {"lab weight buoyed", UNIT_MASS, 2, NULL}}; /* the last under lab.chain_weight: buoyed */
+#define CAND_NCOLS ((int)(sizeof cand_cols / sizeof cand_cols[0]) - 1)
 
 /* The first table: field and lab side per candidate. */
 static int tab_candidates(FILE *fp, const struct scale_result *r, enum out_format f,
                           enum unit_system u)
 {
-    struct table *t = table_alloc(CAND_NCOLS);
+    int nc = CAND_NCOLS + (r->chain_weight == SCALE_CHAIN_BUOYED);
+    struct table *t = table_alloc(nc);
     size_t i;
     int rc;
 
     if (t == NULL)
         return -1;
-    table_columns(t, 0, cand_cols, CAND_NCOLS, u);
+    table_columns(t, 0, cand_cols, nc, u);
     for (i = 0; i < r->ncand; i++) {
         const struct scale_candidate *cd = &r->cand[i];
-        const double v[CAND_NCOLS - 1] = {
+        const double v[CAND_NCOLS] = {
             cd->field.f.lower, cd->field.f.upper,  cd->field.f.normal, cd->field.weight,
             cd->field.stiffness, cd->lab.f.lower,  cd->lab.f.upper,    cd->lab.f.normal,
-            cd->lab.counterweight, cd->lab.stiffness, cd->lab.weight};
+            cd->lab.counterweight, cd->lab.stiffness, cd->lab.weight, cd->lab.weight_buoyed};
         table_str(t, cd->pipe.name);
-        table_nums(t, cand_cols + 1, v, CAND_NCOLS - 1, u);
+        table_nums(t, cand_cols + 1, v, nc - 1, u);
     }
     rc = table_print(t, fp, f);
     table_free(t);

@@ -1,0 +1,1 @@
+check keys/bad-chain-weight.yaml
