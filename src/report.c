@@ -794,6 +794,8 @@ static void page_sizing(struct page_doc *doc, const struct job *rd)
     ROW("Counterweight", "kg", c->lab.counterweight, 1);
     ROW("Lab stiffness K/f", "N/m", c->lab.stiffness, 0);
     ROW("Lab chain weight", "kg", c->lab.weight, 2);
+    if (r->chain_weight == SCALE_CHAIN_BUOYED) /* lab.chain_weight: the chain is laid out to it */
+        ROW("Lab chain weight to order (buoyed: Bf x the above)", "kg", c->lab.weight_buoyed, 2);
     ROW("Lab trip distance", "m", r->trip_distance, 4);
     ROW("Lab trip velocity", "m/s", r->trip_velocity, 5);
 #undef ROW

@@ -446,8 +446,59 @@ static void test_solve(void)
     scale_result_free(r);
 }
 
+/*
+ * lab.chain_weight (the review's F4): buoyed lays every chain out to Bf x Appendix D's dry
+ * lab weight (C-47: 1.488164 x 4.85 ppf x 668 m / 66.8 = 72.176 kg dry; x 0.84735 = 61.158
+ * kg), keeps lab.weight, and scale_chain_layout gives each sizing's layout back.
+ */
+static void test_chain_weight(void)
+{
+    struct scale_input in;
+    struct scale_result *r, *rb;
+    struct scale_chain *alt = malloc(sizeof *alt);
+    struct diag d;
+    double bf = 0.84735, m;
+    int k;
+
+    c47_input(&in);
+    in.buoyancy_factor = bf;
+    r = scale_compute(&in, &d);
+    in.chain_weight = SCALE_CHAIN_BUOYED;
+    rb = scale_compute(&in, &d);
+    if (!test_ok(r != NULL && rb != NULL && alt != NULL, "scale_compute dry and buoyed")) {
+        scale_result_free(r);
+        scale_result_free(rb);
+        free(alt);
+        return;
+    }
+    test_rel(r->cand[0].lab.weight, 1.488164 * 4.85 * 668 / 66.8, 1e-6, "Appendix D lab weight");
+    test_rel(rb->cand[0].lab.weight, r->cand[0].lab.weight, 1e-15, "buoyed keeps lab.weight");
+    test_rel(rb->cand[0].lab.weight_buoyed, bf * r->cand[0].lab.weight, 1e-15, "Bf x weight");
+    test_rel(r->cand[0].lab.chain_mass, r->cand[0].lab.weight, 1e-15, "dry chain mass");
+    for (m = 0, k = 0; k < rb->cand[0].chain[1].nblock; k++)
+        m += rb->cand[0].chain[1].block[k].mass;
+    test_rel(m, bf * 1.488164 * 4.85 * 668 / 66.8, 1e-6, "buoyed blocks weigh Bf x dry");
+    test_ok(rb->cand[0].chain[1].chain_length < r->cand[0].chain[1].chain_length,
+            "the buoyed chain is shorter");
+    test_ok(scale_chain_layout(r, 0, 1, SCALE_CHAIN_BUOYED, alt) == 0 &&
+                alt->nblock == rb->cand[0].chain[1].nblock &&
+                alt->chain_length == rb->cand[0].chain[1].chain_length &&
+                alt->block[0].bottom == rb->cand[0].chain[1].block[0].bottom,
+            "scale_chain_layout buoyed = the buoyed sizing's layout");
+    test_ok(scale_chain_layout(rb, 0, 1, SCALE_CHAIN_DRY, alt) == 0 &&
+                alt->chain_length == r->cand[0].chain[1].chain_length,
+            "scale_chain_layout dry = the dry sizing's layout");
+    test_ok(scale_chain_layout(r, 99, 0, SCALE_CHAIN_DRY, alt) == -1, "layout out of range");
+    in.buoyancy_factor = 1.5;
+    test_ok(scale_compute(&in, &d) == NULL, "buoyancy factor above 1 refused");
+    scale_result_free(r);
+    scale_result_free(rb);
+    free(alt);
+}
+
 int main(void)
 {
+    test_chain_weight();
     test_solve();
     test_appendix_d();
     test_kernels();
