@@ -90,12 +90,6 @@ double mc_mean(const struct mc_dist *m)
     return m->kind == MC_NORMAL ? m->a : 0.5 * (m->a + m->b);
 }
 
-double mc_sd(const struct mc_dist *m)
-{
-    /* uniform on [a, b]: (b - a) / sqrt(12) */
-    return m->kind == MC_NORMAL ? m->b : (m->b - m->a) / sqrt(12.0);
-}
-
 void mc_summarize(double *x, size_t n, struct mc_summary *s)
 {
     size_t i, k = 0;

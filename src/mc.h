@@ -31,9 +31,8 @@ int mc_parse(const char *arg, char *key, size_t size, struct mc_dist *m, struct 
 /* One draw from m with r (GSL: gsl_ran_gaussian, gsl_ran_flat). */
 double mc_draw(const struct mc_dist *m, gsl_rng *r);
 
-/* The distribution's mean and standard deviation (closed form). */
+/* The distribution's mean (closed form). */
 double mc_mean(const struct mc_dist *m);
-double mc_sd(const struct mc_dist *m);
 
 /* Summary of one output over the cases. */
 struct mc_summary {

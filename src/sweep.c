@@ -353,7 +353,8 @@ int sweep_select_rows(struct sweep *s, long lo, long hi, struct diag *d)
     return 0;
 }
 
-void sweep_origin(const struct sweep *s, size_t i, size_t k, char *buf, size_t size)
+/* Where value k of case i comes from, for messages ("--vary field.friction=0.3"). */
+static void sweep_origin(const struct sweep *s, size_t i, size_t k, char *buf, size_t size)
 {
     const struct sweep_key *key = &s->keys[k];
     size_t row = i / s->samples / (s->ncases / s->samples / s->nrows);
@@ -421,8 +422,10 @@ static void take_error(const struct diag *d, struct sweep_result *r)
     }
 }
 
-void sweep_run_case(const struct sweep *s, size_t i, const struct yamldoc *base, const char *path,
-                    const struct sweep_run_opts *o, struct sweep_result *r)
+/* Run case i alone into *r (what each worker does). */
+static void sweep_run_case(const struct sweep *s, size_t i, const struct yamldoc *base,
+                           const char *path, const struct sweep_run_opts *o,
+                           struct sweep_result *r)
 {
     char origin[SWEEP_ORIGIN_MAX], assign[SWEEP_KEY_MAX + SWEEP_VALUE_MAX + 2];
     struct job_opts jo;

@@ -118,9 +118,6 @@ int sweep_select_rows(struct sweep *s, long lo, long hi, struct diag *d);
 int sweep_check_samples(const struct sweep *s, const struct yamldoc *base, const char *path,
                         struct diag *d);
 
-/* Where value k of case i comes from, for messages ("--vary field.friction=0.3"). */
-void sweep_origin(const struct sweep *s, size_t i, size_t k, char *buf, size_t size);
-
 /* What one case gave (plain data: workers send it back whole). */
 struct sweep_result {
     int status;                  /* EXIT_OK when the case ran, else its failure's status */
@@ -175,8 +172,5 @@ int sweep_default_jobs(void);
 int sweep_run(const struct sweep *s, const struct yamldoc *base, const char *path,
               const struct sweep_run_opts *o, struct sweep_result *res, struct diag *d);
 
-/* Run case i alone into *r (what each worker does). */
-void sweep_run_case(const struct sweep *s, size_t i, const struct yamldoc *base, const char *path,
-                    const struct sweep_run_opts *o, struct sweep_result *r);
 
 #endif

@@ -189,7 +189,11 @@ struct chain *verify_lab_chain(const struct scale_result *r, size_t cand, size_t
     return ch;
 }
 
-struct chain_result *verify_simulate(const struct chain *c, struct diag *d)
+/*
+ * Run chain c (validated here) into a new result (caller frees).  Returns
+ * NULL with d set.
+ */
+static struct chain_result *verify_simulate(const struct chain *c, struct diag *d)
 {
     struct chain_ws *w;
     struct chain_result *res;
@@ -225,9 +229,14 @@ static double rel(double got, double want)
     return want != 0 ? got / want - 1 : NAN;
 }
 
-int verify_compare(const struct scale_result *r, size_t cand, size_t chain,
-                   const struct chain_result *field, const struct chain_result *lab,
-                   struct verify_result *out, struct diag *d)
+/*
+ * Compare the field run with the lab run of sizing r (its law and factor)
+ * into out (zeroed first; free with verify_result_free).  Returns 0, or -1
+ * with d set (out of memory, runs of no common samples).
+ */
+static int verify_compare(const struct scale_result *r, size_t cand, size_t chain,
+                          const struct chain_result *field, const struct chain_result *lab,
+                          struct verify_result *out, struct diag *d)
 {
     const struct scale_chain *ch = &r->cand[cand].chain[chain];
     double f = r->factor, sum = 0;

@@ -126,20 +126,6 @@ struct chain *verify_field_chain(const struct scale_result *r, size_t cand,
 struct chain *verify_lab_chain(const struct scale_result *r, size_t cand, size_t chain,
                                const struct verify_opts *o, struct diag *d);
 
-/*
- * Run chain c (validated here) into a new result (caller frees).  Returns
- * NULL with d set.
- */
-struct chain_result *verify_simulate(const struct chain *c, struct diag *d);
-
-/*
- * Compare the field run with the lab run of sizing r (its law and factor)
- * into out (zeroed first; free with verify_result_free).  Returns 0, or -1
- * with d set (out of memory, runs of no common samples).
- */
-int verify_compare(const struct scale_result *r, size_t cand, size_t chain,
-                   const struct chain_result *field, const struct chain_result *lab,
-                   struct verify_result *out, struct diag *d);
 
 /*
  * Everything for one law: build both chains, run them (the field run once
