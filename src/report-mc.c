@@ -69,6 +69,11 @@ static void summary_table(struct page_doc *doc, const struct job *j, const struc
     }
     row(t, "lab upper force [N]", "%.1f", "%.1f", j->size->cand[j->cand].lab.f.upper,
         &m->upper_sum, 1);
+    page_table_add(t, "the pair passes every check [% of samples]");
+    page_table_addf(t, "%s", j->recommended ? "yes" : "no");
+    page_table_addf(t, "%.1f", 100.0 * (double)m->npass / (double)m->nran);
+    for (i = 0; i < 4; i++)
+        page_table_add(t, "");
     for (law = 0; law < SCALE_LAW_COUNT; law++) {
         int v = (j->verified >> law) & 1u;
 

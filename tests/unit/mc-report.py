@@ -76,6 +76,8 @@ npass = sum(int(r["pass"]) for r in rows)
 text = " ".join(sec.split())
 m = re.search(r"The pair passes every check in (\d+) of the (\d+) samples that ran", text)
 assert m and int(m.group(1)) == npass and int(m.group(2)) == n, (m and m.groups(), npass)
+line = next(l for l in sec.splitlines() if "the pair passes every check [% of samples]" in l)
+assert line.split()[-2:] == ["yes", "%.1f" % (100 * npass / n)], line
 assert re.search(r"\d+\. Monte Carlo of the uncertain inputs", report)
 assert "design %.0f N" % f25 in text, "the design's value marked"
 
