@@ -324,7 +324,8 @@ const struct cmd_entry cmd_design_entry = {
             "  --no-circulation    leave them out even when the design asks for them\n"
             "Writes report.pdf, layout.pdf, size.csv, drag.csv, check.txt, hkl.csv (the\n"
             "field string and the rig under both laws, as bendrig verify) and, when the\n"
-            "design has a simulation block, simulate.csv.  Exit status as `bendrig check`.\n",
+            "design has a simulation block, simulate.csv; with a report.monte_carlo block,\n"
+            "mc.csv (one row per sample).  Exit status as `bendrig check`.\n",
     .nargs = {1, 1},
     CMD_OPTIONS(cmd_render_longopts, cmd_render_opt, render_default),
     .common = CMD_OUTPUT | CMD_UNITS | CMD_PAIR | CMD_BUDGET, /* the files have fixed formats: --format is refused */
