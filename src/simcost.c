@@ -55,6 +55,21 @@ static double fastest_rate(const struct chain *c, struct simcost *e)
     return rate;
 }
 
+/* When n steps exceed *steps, they set the cost: key limits it, why says so (with v). */
+static void limit_to(struct simcost *e, double *steps, double n, const char *key,
+                     const char *why, double v) __attribute__((format(printf, 5, 0)));
+static void limit_to(struct simcost *e, double *steps, double n, const char *key,
+                     const char *why, double v)
+{
+    if (!(n > *steps))
+        return;
+    *steps = n;
+    e->limit = key;
+    e->item = -1;
+    e->stiff = 0;
+    snprintf(e->why, sizeof e->why, why, v);
+}
+
 /* Estimate the cost of running c (nothing is integrated). */
 static void simcost_estimate(const struct chain *c, struct simcost *e)
 {
@@ -79,20 +94,10 @@ static void simcost_estimate(const struct chain *c, struct simcost *e)
                                    : 0;
     hold = c->motion == CHAIN_MOTION_STEPWISE && c->hold_interval > 0 ? span / c->hold_interval
                                                                        : 0;
-    if (out > steps) {
-        steps = out;
-        e->limit = "simulation.output_interval";
-        e->item = -1;
-        e->stiff = 0;
-        snprintf(e->why, sizeof e->why, "an output every %g s", c->output_interval);
-    }
-    if (hold > steps) {
-        steps = hold;
-        e->limit = "simulation.hold_interval";
-        e->item = -1;
-        e->stiff = 0;
-        snprintf(e->why, sizeof e->why, "a restart every %g s", c->hold_interval);
-    }
+    limit_to(e, &steps, out, "simulation.output_interval", "an output every %g s",
+             c->output_interval);
+    limit_to(e, &steps, hold, "simulation.hold_interval", "a restart every %g s",
+             c->hold_interval);
     e->block_steps = steps * (double)c->n;
 }
 
