@@ -27,3 +27,13 @@ python3 "$py" compare "$TMP/rl.csv" "$TMP/l.csv" 1e-13
 "$BENDRIG" size "$d" --model chord -o "$TMP/c.xlsx"
 python3 "$py" recalc "$TMP/c.xlsx" >"$TMP/rc.csv"
 python3 "$py" compare "$TMP/rc.csv" "$TMP/c.csv" 1e-13
+# two friction factors (cased above a shoe in the slant below, open hole
+# below it): the open-hole input moves the counterweight as --set does
+s=xlsx/c47-shoe.yaml
+"$BENDRIG" size "$s" --format csv >"$TMP/s.csv"
+"$BENDRIG" size "$s" -o "$TMP/s.xlsx"
+python3 "$py" recalc "$TMP/s.xlsx" >"$TMP/rs.csv"
+python3 "$py" compare "$TMP/rs.csv" "$TMP/s.csv" 1e-13
+"$BENDRIG" size "$s" --set field.friction.open=0.4 --format csv >"$TMP/s4.csv"
+python3 "$py" recalc "$TMP/s.xlsx" friction_open=0.4 >"$TMP/rs4.csv"
+python3 "$py" compare "$TMP/rs4.csv" "$TMP/s4.csv" 1e-13

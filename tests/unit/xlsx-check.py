@@ -129,7 +129,7 @@ def cmd_cached(xlsx, size_csv, size_json):
             sys.exit("%s: not a formula cell" % what)
         if v != "%.16G" % x:
             sys.exit("%s: cached %s, want %.16G (%r)" % (what, v, x, x))
-        worst = max(worst, abs(float(v) - x) / abs(x))
+        worst = max(worst, abs(float(v) - x) / abs(x) if x != 0 else abs(float(v)))
         print("ok %s: =%s cached %s (%r)" % (what, f, v, x))
     if worst > 5e-16:
         sys.exit("cached values differ from the doubles by %g relative" % worst)
@@ -214,7 +214,7 @@ def cmd_compare(got_csv, size_csv, tol):
         g = got[w["pipe"]]
         for gk, wk in (("counterweight", "counterweight [kg]"), ("K lab", "K lab [N/m]")):
             a, b = float(g[gk]), float(w[wk])
-            rel = abs(a - b) / abs(b)
+            rel = abs(a - b) / abs(b) if b != 0 else abs(a)
             worst = max(worst, rel)
             if rel > tol:
                 sys.exit("%s %s: recalculated %r, bendrig %r (%.3g relative > %g)" %
