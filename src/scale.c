@@ -472,7 +472,8 @@ int scale_groups(const struct scale_result *r, const struct scale_candidate *c,
               froude ? "Froude: times / sqrt(f)" : "trip is not scaled alike");
     n = group(out, n, "oscillations per trip sqrt(K/m) t", "", sqrt(kf / mf) * tf,
               sqrt(kl / ml) * tl, "sqrt(K/m) t: frequency x time kept",
-              r->chain_weight == SCALE_CHAIN_BUOYED ? mass_off : "the chain mass, springs or trip are off");
+              r->chain_weight == SCALE_CHAIN_BUOYED ? mass_off
+                                                    : "the chain mass, springs or trip are off");
     /* stretch T/K over the trip: K / f with t kept leaves T / K unscaled (thesis) */
     n = group(out, n, "elastic stretch / trip distance", "", c->field.f.upper / kf / df,
               c->lab.f.upper / kl / dl,
@@ -486,7 +487,7 @@ int scale_groups(const struct scale_result *r, const struct scale_candidate *c,
               "Froude: accelerations kept", "accelerations divide by the factor");
     n = group(out, n, "inertial / static force m a / T_upper", "", mf * af / c->field.f.upper,
               ml * al / c->lab.f.upper, "m a and T both divide by the factor",
-              r->chain_weight == SCALE_CHAIN_BUOYED
+              froude && r->chain_weight == SCALE_CHAIN_BUOYED
                   ? mass_off
                   : "the lab chain's inertia is weaker than its weight by the factor");
     /* zeta = c / (2 sqrt(K M)) with c_lab = c_field / law.damping */

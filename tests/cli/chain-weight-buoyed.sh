@@ -91,6 +91,14 @@ for w in ("dry", "buoyed"):
     sim = next(x for x in p['similarity'] if x['quantity'] == "upper tension / section weight in its fluid")
     if w == "dry" and (sim['kept'] or abs(sim['ratio'] - 0.847) > 1e-3): die("dry similarity %s" % sim)
     if w == "buoyed" and (not sim['kept'] or abs(sim['ratio'] - 1) > 0.01): die("buoyed similarity %s" % sim)
+    # thesis law: K / f and m / f keep sqrt(K/m) dry; the buoyed chain's Bf m / f makes it
+    # 1 / sqrt(Bf) = 1.0863, and says why; inertial / static stays Bf / f (the factor's)
+    sims = {x['quantity']: x for x in p['similarity']}
+    nf, ia = sims["natural frequency sqrt(K/m)"], sims["inertial / static force m a / T_upper"]
+    want_nf = 1 if w == "dry" else 1 / math.sqrt(bf)
+    if abs(nf['ratio'] - want_nf) > 2e-3 or ("buoyed chain" in nf['why']) != (w == "buoyed"):
+        die("%s natural frequency %s, want ratio %.4f" % (w, nf, want_nf))
+    if "by the factor" not in ia['why']: die("%s inertial / static %s" % (w, ia))
     laws = [json.loads(l) for l in open("%s/verify-%s.json" % (tmp, w))]
     keys = ["scaling", "factor", "time_factor", "field", "lab", "lab_scaled", "error", "rise_ratio", "provenance"]
     for v, s in zip(laws, want[w][1:]):
