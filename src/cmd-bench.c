@@ -66,7 +66,7 @@ static struct chain *thesis_chain(enum chain_motion motion)
     if (c == NULL)
         return NULL;
     for (k = 0; k < 4; k++)
-        c->block[k] = (struct chain_block){mass[k], incl[k], dincl[k], spring[k], 300, NAN};
+        c->block[k] = (struct chain_block){mass[k], incl[k], dincl[k], spring[k], 300, NAN, 0};
     c->friction.mu = 0.25;
     c->buoyancy = 0.79;
     c->gravity = 9.81;
@@ -102,7 +102,8 @@ static struct chain *field_chain(size_t n)
                                            ib - it,
                                            BENCH_YOUNGS * BENCH_PIPE_AREA / BENCH_JOINT,
                                            BENCH_DAMPING,
-                                           NAN};
+                                           NAN,
+                                           0};
     }
     c->friction.mu = 0.25;
     c->buoyancy = 0.85;
