@@ -9,6 +9,7 @@
  */
 #include <stdio.h>
 #include <string.h>
+#include <strings.h>
 
 #include "cmd.h"
 #include "drag.h"
@@ -29,11 +30,28 @@ static int draw(const struct cmd_call *c, struct job *j, void *arg, struct diag 
     return EXIT_OK;
 }
 
-/* Run the whole job and draw it. */
+/* 1 when path names a PDF: its last component ends in .pdf (any case) or has no dot
+   (report, /dev/stdout); a .png, .svg or .txt report would be written as something else. */
+static int pdf_name(const char *path)
+{
+    const char *base = strrchr(path, '/'), *dot;
+
+    dot = strrchr(base ? base + 1 : path, '.');
+    return dot == NULL || strcasecmp(dot, ".pdf") == 0;
+}
+
+/* Refuse a name that is not a PDF's, then run the whole job and draw it. */
 static int run(const struct cmd_call *c)
 {
     struct job_opts jo;
+    struct diag d = {0};
 
+    if (c->opts.output != NULL && !pdf_name(c->opts.output)) {
+        diag_set(&d, EXIT_USAGE, c->opts.output, 0, 0,
+                 "the report is a PDF: name the file .pdf (bendrig layout draws the rig "
+                 "sheet as svg or png)");
+        return cmd_fail(&d);
+    }
     cmd_render_job_opts(c, 0, &jo);
     return cmd_job_do(c, &jo, JOB_ALL | JOB_MC, draw, NULL);
 }

@@ -1558,16 +1558,6 @@ static int survey_csv_path(const char *path, char *buf, size_t n)
     return 0;
 }
 
-/* 1 when path names a PDF: its last component ends in .pdf (any case) or has no dot
-   (report, /dev/stdout); a .png, .svg or .txt report would be written as something else. */
-static int pdf_name(const char *path)
-{
-    const char *base = strrchr(path, '/'), *dot;
-
-    dot = strrchr(base ? base + 1 : path, '.');
-    return dot == NULL || strcasecmp(dot, ".pdf") == 0;
-}
-
 int report_write(const char *path, const struct job *rd, struct diag *d)
 {
     struct page_doc doc;
@@ -1577,10 +1567,6 @@ int report_write(const char *path, const struct job *rd, struct diag *d)
     size_t n;
     const char *name = rd->des->name && rd->des->name[0] ? rd->des->name : base_name(rd->des->path);
 
-    if (!pdf_name(path))
-        return diag_set(d, EXIT_USAGE, path, 0, 0,
-                        "the report is a PDF: name the file .pdf (bendrig layout draws the rig "
-                        "sheet as svg or png)");
     trunc_copy(title, sizeof title, "Rig design report: ");
     trunc_copy(title + strlen(title), sizeof title - strlen(title), name);
     m.title = title;
