@@ -1,7 +1,8 @@
 ## bendrig: one non-recursive Makefile.
 ACLOCAL_AMFLAGS = -I m4
 
-AM_CPPFLAGS = -I$(top_srcdir)/src -DPKGDATADIR='"$(pkgdatadir)"' \
+AM_CPPFLAGS = -I$(top_srcdir)/src/base -I$(top_srcdir)/src/input -I$(top_srcdir)/src/model -I$(top_srcdir)/src/study -I$(top_srcdir)/src/output -I$(top_srcdir)/src/render -I$(top_srcdir)/src/cli \
+	-DPKGDATADIR='"$(pkgdatadir)"' \
 	-DPKGLIBEXECDIR='"$(pkglibexecdir)"'
 AM_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra $(SAN_CFLAGS) \
 	$(YAML_CFLAGS) $(CAIRO_CFLAGS) $(PANGO_CFLAGS) $(GSL_CFLAGS)
@@ -15,28 +16,28 @@ BENDRIG_LIBS = libbendrig.a librender.a libbendrig.a $(YAML_LIBS) $(PANGO_LIBS) 
 ## module group; edit only your own block.
 noinst_LIBRARIES = libbendrig.a
 libbendrig_a_SOURCES = \
-	src/diag.c src/diag.h \
-	src/out.c src/out.h \
-	src/cmd.c src/cmd.h
+	src/base/diag.c src/base/diag.h \
+	src/base/out.c src/base/out.h \
+	src/cli/cmd.c src/cli/cmd.h
 
 # -- formats (issue 15): provenance of JSON results, SHA-256
-libbendrig_a_SOURCES += src/sha256.c src/sha256.h src/prov.c src/prov.h
+libbendrig_a_SOURCES += src/base/sha256.c src/base/sha256.h src/study/prov.c src/study/prov.h
 
 # -- tables: shared helpers (issue 11)
-libbendrig_a_SOURCES += src/angle.h src/names.c src/names.h
+libbendrig_a_SOURCES += src/base/angle.h src/base/names.c src/base/names.h
 # -- end tables helpers
 
 # -- foundation: units, csv, survey, trajectory (issue 2)
 libbendrig_a_SOURCES += \
-	src/units.c src/units.h \
-	src/csvread.c src/csvread.h \
-	src/survey.c src/survey.h \
-	src/trajectory.c src/trajectory.h \
-	src/cmd-survey.c src/cmd-flatten.c
+	src/base/units.c src/base/units.h \
+	src/input/csvread.c src/input/csvread.h \
+	src/input/survey.c src/input/survey.h \
+	src/model/trajectory.c src/model/trajectory.h \
+	src/cli/cmd-survey.c src/cli/cmd-flatten.c
 # -- end foundation
 
 # -- lead: flattening a 3D bend honestly (issue 21)
-libbendrig_a_SOURCES += src/planar.c src/planar.h
+libbendrig_a_SOURCES += src/model/planar.c src/model/planar.h
 UNIT_TESTS_LEAD = tests/unit/test-planar
 tests_unit_test_planar_SOURCES = tests/unit/test-planar.c tests/unit/testlib.h
 tests_unit_test_planar_LDADD = $(BENDRIG_LIBS)
@@ -44,12 +45,12 @@ tests_unit_test_planar_LDADD = $(BENDRIG_LIBS)
 
 # -- design, catalog, drag (issue 3)
 libbendrig_a_SOURCES += \
-	src/yamldoc.c src/yamldoc.h \
-	src/catalog.c src/catalog.h \
-	src/design.c src/design.h \
-	src/drag.c src/drag.h \
-	src/simcfg.c src/simcfg.h \
-	src/cmd-catalog.c src/cmd-drag.c
+	src/input/yamldoc.c src/input/yamldoc.h \
+	src/input/catalog.c src/input/catalog.h \
+	src/input/design.c src/input/design.h \
+	src/model/drag.c src/model/drag.h \
+	src/input/simcfg.c src/input/simcfg.h \
+	src/cli/cmd-catalog.c src/cli/cmd-drag.c
 AM_CPPFLAGS += -DSRCDIR='"$(abs_top_srcdir)"' -DBUILDDIR='"$(abs_top_builddir)"'
 catalogs_DATA = templates/catalogs/drillpipe.yaml
 designs_DATA = designs/c47-buildup.yaml designs/c47-buildup-survey.csv
@@ -58,15 +59,15 @@ dist_man5_MANS = man/bendrig-design.5
 
 # -- broomstick, buckling and tensile limits (issue 16, part B)
 libbendrig_a_SOURCES += \
-	src/buckling.c src/buckling.h src/broomstick.c src/broomstick.h \
-	src/broomlog.c src/broomlog.h src/report-broom.h \
-	src/cmd-broomstick.c
+	src/model/buckling.c src/model/buckling.h src/model/broomstick.c src/model/broomstick.h \
+	src/input/broomlog.c src/input/broomlog.h src/render/report-broom.h \
+	src/cli/cmd-broomstick.c
 # -- end broomstick
 
 # -- sizing and checks (issue 4)
 libbendrig_a_SOURCES += \
-	src/scale.c src/scale.h src/scale-design.c src/check.c src/check.h \
-	src/cmd-size.c src/cmd-check.c
+	src/model/scale.c src/model/scale.h src/model/scale-design.c src/model/check.c src/model/check.h \
+	src/cli/cmd-size.c src/cli/cmd-check.c
 designs_DATA += designs/iscwsa1-buildup.yaml designs/iscwsa1-survey.csv
 # issue 13: a public survey whose only passing chain `size --solve` found
 designs_DATA += designs/volve-f12-buildup.yaml designs/volve-f12-survey.csv
@@ -74,29 +75,29 @@ designs_DATA += designs/volve-f12-buildup.yaml designs/volve-f12-survey.csv
 
 # -- dynamic chain and fit (issues 5, 8)
 libbendrig_a_SOURCES += \
-	src/chain.c src/chain.h src/chainbuild.c src/chainbuild.h \
-	src/cmd-simulate.c src/cmd-fit.c src/cmd-bench.c
+	src/model/chain.c src/model/chain.h src/model/chainbuild.c src/model/chainbuild.h \
+	src/cli/cmd-simulate.c src/cli/cmd-fit.c src/cli/cmd-bench.c
 designs_DATA += designs/thesis-chain.yaml
 # -- end chain
 
 # -- fit: rig logs and calibration (issue 8)
 libbendrig_a_SOURCES += \
-	src/riglog.c src/riglog.h \
-	src/fit.c src/fit.h \
-	src/meascfg.c src/meascfg.h \
-	src/compare.c src/compare.h
+	src/input/riglog.c src/input/riglog.h \
+	src/model/fit.c src/model/fit.h \
+	src/input/meascfg.c src/input/meascfg.h \
+	src/model/compare.c src/model/compare.h
 designs_DATA += designs/fit-example.yaml designs/fit-example-log.csv
 # -- end fit
 
 # -- rendering and the main job (issue 6)
 libbendrig_a_SOURCES += \
-	src/plot.c src/plot.h \
-	src/page.h \
-	src/layout.h \
-	src/report.h \
-	src/cmd-layout.c src/cmd-report.c src/cmd-design.c
+	src/base/plot.c src/base/plot.h \
+	src/render/page.h \
+	src/render/layout.h \
+	src/render/report.h \
+	src/cli/cmd-layout.c src/cli/cmd-report.c src/cli/cmd-design.c
 ## The drawing itself (cairo, pango) is librender.a: see "renderer split".
-librender_a_SOURCES = src/plot-cairo.c src/page.c src/layout.c src/report.c
+librender_a_SOURCES = src/render/plot-cairo.c src/render/page.c src/render/layout.c src/render/report.c
 dist_noinst_DATA = doc/report-page1.png doc/layout.png
 
 # The README's pictures: page 1 of the C-47 report and the rig layout as PNG
@@ -113,25 +114,25 @@ readme-images: bendrig
 	rm -f readme-report.pdf readme-layout.pdf
 .PHONY: readme-images
 # -- render (issue 14, pager and layout parts of issue 11)
-libbendrig_a_SOURCES += src/layoutgeom.c src/layoutgeom.h
+libbendrig_a_SOURCES += src/model/layoutgeom.c src/model/layoutgeom.h
 # -- end render
 # -- end rendering
 # -- dxf (issue 15, the DXF item)
-libbendrig_a_SOURCES += src/dxf.c src/dxf.h
+libbendrig_a_SOURCES += src/output/dxf.c src/output/dxf.h
 # -- end dxf
 
 # -- pipeline: the main job as one pass (issue 11)
-libbendrig_a_SOURCES += src/job.c src/job.h
+libbendrig_a_SOURCES += src/study/job.c src/study/job.h
 # -- end pipeline
 # -- formats: survey formats and exchange files (issue 15)
 libbendrig_a_SOURCES += \
-	src/witsml.c src/witsml.h \
-	src/devfile.c src/devfile.h
+	src/input/witsml.c src/input/witsml.h \
+	src/input/devfile.c src/input/devfile.h
 AM_CFLAGS += $(EXPAT_CFLAGS)
 BENDRIG_LIBS += $(EXPAT_LIBS)
 # -- end formats
 # -- formats: the live spreadsheet size.xlsx (issue 15; libxlsxwriter, a core lib: it does not draw)
-libbendrig_a_SOURCES += src/xlsx.c src/xlsx.h
+libbendrig_a_SOURCES += src/output/xlsx.c src/output/xlsx.h
 AM_CFLAGS += $(XLSXWRITER_CFLAGS)
 BENDRIG_LIBS += $(XLSXWRITER_LIBS)
 ## README's picture of sheet 'sizing' (LibreOffice headless; not part of make check):
@@ -147,10 +148,10 @@ readme-sheet: bendrig$(EXEEXT)
 # -- end xlsx
 # -- studies: sweeps, Monte Carlo (issue 16)
 libbendrig_a_SOURCES += \
-	src/sweep.c src/sweep.h \
-	src/mc.c src/mc.h \
-	src/mcstudy.c src/mcstudy.h \
-	src/cmd-sweep.c
+	src/study/sweep.c src/study/sweep.h \
+	src/study/mc.c src/study/mc.h \
+	src/study/mcstudy.c src/study/mcstudy.h \
+	src/cli/cmd-sweep.c
 ## 1000 cases of size + check: `make bench-sweep` (use a non-sanitizer build).
 bench-sweep: bendrig$(EXEEXT)
 	BENDRIG=./bendrig$(EXEEXT) srcdir=$(srcdir) $(SHELL) $(srcdir)/tests/bench/sweep.sh
@@ -162,20 +163,20 @@ bench-sweep: bendrig$(EXEEXT)
 ## survey, a sweep of 10^4 cases) maps only libyaml, GSL and expat.  The
 ## commands that draw (cmd_entry.draws: layout, report, design) are run by
 ## the helper bendrig-render, the same main() with librender.a linked, that
-## bendrig execs with the same arguments (src/render-exec.c: $BENDRIG_RENDER,
+## bendrig execs with the same arguments (src/cli/render-exec.c: $BENDRIG_RENDER,
 ## the build tree's, or $(pkglibexecdir)).  A helper program rather than a
 ## dlopen()ed module: no position-independent core, no exported symbols from
 ## the executable, no libtool; unit tests, fuzzers and sanitizer builds link
 ## as before; the helper runs on its own (bendrig-render layout X.yaml).
 noinst_LIBRARIES += librender.a
-libbendrig_a_SOURCES += src/page-info.c src/render-exec.c
-librender_a_SOURCES += src/render-linked.c
+libbendrig_a_SOURCES += src/render/page-info.c src/cli/render-exec.c
+librender_a_SOURCES += src/cli/render-linked.c
 BENDRIG_CORE_LIBS = libbendrig.a $(YAML_LIBS) $(GSL_LIBS) $(EXPAT_LIBS) $(XLSXWRITER_LIBS) -lm
 bin_PROGRAMS = bendrig
-bendrig_SOURCES = src/main.c src/render-stub.c
+bendrig_SOURCES = src/cli/main.c src/cli/render-stub.c
 bendrig_LDADD = $(BENDRIG_CORE_LIBS)
 pkglibexec_PROGRAMS = bendrig-render
-bendrig_render_SOURCES = src/main.c
+bendrig_render_SOURCES = src/cli/main.c
 bendrig_render_LDADD = $(BENDRIG_LIBS)
 # -- end renderer split
 
@@ -431,9 +432,9 @@ bench-survey: tests/bench/bench-survey$(EXEEXT) bendrig$(EXEEXT)
 # -- end fuzzing
 
 # -- similitude
-libbendrig_a_SOURCES += src/rig.c src/rig.h
-libbendrig_a_SOURCES += src/verify.c src/verify.h src/cmd-verify.c
-libbendrig_a_SOURCES += src/report-verify.c src/report-verify.h
+libbendrig_a_SOURCES += src/model/rig.c src/model/rig.h
+libbendrig_a_SOURCES += src/model/verify.c src/model/verify.h src/cli/cmd-verify.c
+libbendrig_a_SOURCES += src/render/report-verify.c src/render/report-verify.h
 ## verify (both laws) under 1 s and the main job under 2 s: `make bench-verify`.
 bench-verify: bendrig$(EXEEXT)
 	BENDRIG=./bendrig$(EXEEXT) srcdir=$(srcdir) $(SHELL) $(srcdir)/tests/bench/verify.sh
@@ -441,7 +442,7 @@ bench-verify: bendrig$(EXEEXT)
 EXTRA_DIST += tests/unit/c47-lab-static.py tests/unit/c47-verify-static.py
 
 # -- robust (issue 17)
-libbendrig_a_SOURCES += src/infile.c src/infile.h src/simcost.c src/simcost.h
+libbendrig_a_SOURCES += src/base/infile.c src/base/infile.h src/model/simcost.c src/model/simcost.h
 # -- end robust
 
 # -- studies: shipped examples (issue 16)
@@ -450,7 +451,7 @@ EXTRA_DIST += tests/batch
 # -- end studies examples
 # -- monte carlo in the report (issue 16, mc)
 ## The report's Monte Carlo section draws in the renderer (see "renderer split").
-librender_a_SOURCES += src/report-mc.c src/report-mc.h
+librender_a_SOURCES += src/render/report-mc.c src/render/report-mc.h
 UNIT_TESTS += tests/unit/test-mc
 tests_unit_test_mc_SOURCES = tests/unit/test-mc.c tests/unit/testlib.h
 tests_unit_test_mc_LDADD = $(BENDRIG_LIBS)
@@ -458,7 +459,7 @@ EXTRA_DIST += tests/unit/mc-report.py tests/unit/mcstats.py
 # -- end monte carlo in the report
 # -- broomstick tests (issue 16, part B)
 ## The broomstick's drawing (cairo) is in the renderer (see "renderer split").
-librender_a_SOURCES += src/report-broom.c
+librender_a_SOURCES += src/render/report-broom.c
 UNIT_TESTS += tests/unit/test-broomstick
 tests_unit_test_broomstick_SOURCES = tests/unit/test-broomstick.c tests/unit/testlib.h
 tests_unit_test_broomstick_LDADD = $(BENDRIG_LIBS)

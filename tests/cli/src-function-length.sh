@@ -7,14 +7,14 @@
 # limit with its length.
 set -u
 max=150
-bad=$(for f in "$srcdir"/src/*.c; do
+bad=$(for f in "$srcdir"/src/*/*.c; do
     awk -v file="${f##*/}" -v max=$max '
         /^[A-Za-z_]/ && depth == 0 { start = NR; sig = $0 }
         /^\{$/ && depth == 0 { depth = 1; next }
         /^\}/ && depth == 1 { n = NR - start + 1; if (n > max) print file ": " n " lines: " sig; depth = 0 }
     ' "$f"
 done)
-longest=$(for f in "$srcdir"/src/*.c; do
+longest=$(for f in "$srcdir"/src/*/*.c; do
     awk '/^[A-Za-z_]/ && d == 0 { s = NR } /^\{$/ && d == 0 { d = 1; next }
          /^\}/ && d == 1 { print NR - s + 1; d = 0 }' "$f"
 done | sort -n | tail -n 1)
