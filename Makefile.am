@@ -32,6 +32,8 @@ libbendrig_a_SOURCES += \
 	src/base/units.c src/base/units.h \
 	src/input/csvread.c src/input/csvread.h \
 	src/input/survey.c src/input/survey.h \
+	src/input/survey-read.c src/input/survey-read.h \
+	src/input/traj.c src/input/traj.h \
 	src/model/trajectory.c src/model/trajectory.h \
 	src/cli/cmd-survey.c src/cli/cmd-flatten.c
 # -- end foundation
@@ -50,6 +52,8 @@ libbendrig_a_SOURCES += \
 	src/input/design.c src/input/design.h \
 	src/model/drag.c src/model/drag.h \
 	src/input/simcfg.c src/input/simcfg.h \
+	src/input/chaindef.c src/input/chaindef.h \
+	src/input/mcconfig.c src/input/mcconfig.h \
 	src/cli/cmd-catalog.c src/cli/cmd-drag.c
 AM_CPPFLAGS += -DSRCDIR='"$(abs_top_srcdir)"' -DBUILDDIR='"$(abs_top_builddir)"'
 catalogs_DATA = templates/catalogs/drillpipe.yaml
@@ -85,6 +89,7 @@ libbendrig_a_SOURCES += \
 	src/input/riglog.c src/input/riglog.h \
 	src/model/fit.c src/model/fit.h \
 	src/input/meascfg.c src/input/meascfg.h \
+	src/input/fitdef.c src/input/fitdef.h \
 	src/model/compare.c src/model/compare.h
 designs_DATA += designs/fit-example.yaml designs/fit-example-log.csv
 # -- end fit
@@ -97,7 +102,7 @@ libbendrig_a_SOURCES += \
 	src/render/report.h \
 	src/cli/cmd-layout.c src/cli/cmd-report.c src/cli/cmd-design.c
 ## The drawing itself (cairo, pango) is librender.a: see "renderer split".
-librender_a_SOURCES = src/render/plot-cairo.c src/render/page.c src/render/layout.c src/render/report.c
+librender_a_SOURCES = src/render/font.c src/render/font.h src/render/plot-cairo.h src/render/plot-cairo.c src/render/page.c src/render/layout.c src/render/report.c
 dist_noinst_DATA = doc/report-page1.png doc/layout.png
 
 # The README's pictures: page 1 of the C-47 report and the rig layout as PNG
@@ -149,7 +154,7 @@ readme-sheet: bendrig$(EXEEXT)
 # -- studies: sweeps, Monte Carlo (issue 16)
 libbendrig_a_SOURCES += \
 	src/study/sweep.c src/study/sweep.h \
-	src/study/mc.c src/study/mc.h \
+	src/base/mc.c src/base/mc.h \
 	src/study/mcstudy.c src/study/mcstudy.h \
 	src/cli/cmd-sweep.c
 ## 1000 cases of size + check: `make bench-sweep` (use a non-sanitizer build).
@@ -366,7 +371,7 @@ EXTRA_DIST += tests/fuzz tests/bench
 
 ## Issue 11's duplicates measure (not in check: the `duplicates` tool is not
 ## a dependency; the script skips, exit 77, without it).
-EXTRA_DIST += tests/quality/duplicates-count.sh
+EXTRA_DIST += tests/quality/duplicates-count.sh tests/quality/layers.py
 duplicates-count:
 	srcdir=$(srcdir) $(SHELL) $(srcdir)/tests/quality/duplicates-count.sh
 .PHONY: duplicates-count

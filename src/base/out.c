@@ -950,3 +950,18 @@ void out_set_cancel(struct out_set *s)
     free(s->dir);
     memset(s, 0, sizeof *s);
 }
+
+time_t out_date(void)
+{
+    const char *s = getenv("SOURCE_DATE_EPOCH");
+    char *end;
+    long long v;
+
+    if (s != NULL && *s != '\0') {
+        errno = 0;
+        v = strtoll(s, &end, 10);
+        if (errno == 0 && *end == '\0' && v >= 0)
+            return (time_t)v;
+    }
+    return time(NULL);
+}

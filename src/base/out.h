@@ -3,6 +3,7 @@
 #define BENDRIG_OUT_H
 
 #include <stdio.h>
+#include <time.h>
 
 #include "diag.h"
 #include "units.h" /* enum unit_system */
@@ -159,5 +160,11 @@ const char *out_shortest(char *buf, size_t n, double v);
 /* Parse "table", "csv" or "json"; returns 0 or -1. */
 int out_format_parse(const char *s, enum out_format *f);
 int out_units_parse(const char *s, enum unit_system *u);
+
+/*
+ * The date of a document or result: SOURCE_DATE_EPOCH when it is set to a
+ * valid number of seconds (reproducible builds), else now.
+ */
+time_t out_date(void);
 
 #endif

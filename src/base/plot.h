@@ -1,6 +1,6 @@
 /*
  * Charts: a plot model (axes with units, nice ticks, series, notes) and a
- * greedy label placer, both free of cairo; plot_draw() in plot-cairo.c
+ * greedy label placer, both free of cairo; plot_draw() (plot-cairo.h)
  * renders a plot with cairo and pango.
  */
 #ifndef BENDRIG_PLOT_H
@@ -142,13 +142,5 @@ int plot_placer_place(struct plot_placer *pl, double ax, double ay, double w, do
 
 /* Does segment (x0,y0)-(x1,y1) touch rectangle r? */
 int plot_seg_hits_rect(double x0, double y0, double x1, double y1, struct plot_rect r);
-
-#ifdef CAIRO_H
-/*
- * Draw p into the box (x, y, w, h) of cr, in points, with pango text.
- * Returns 0, or -1 when a cairo error occurred.
- */
-int plot_draw(cairo_t *cr, struct plot *p, double x, double y, double w, double h);
-#endif
 
 #endif

@@ -15,6 +15,7 @@
 #include "angle.h"
 #include "chain.h"
 #include "cmd.h"
+#include "simcost.h"
 
 /* The synthetic field string: 5 in 19.5 ppf drillpipe in 9.1 m joints. */
 #define BENCH_JOINT 9.1          /* m */
@@ -175,7 +176,7 @@ static int bench_one(struct table *t, const char *name, struct chain *c, enum ch
     }
     t0 = cpu_now();
     for (i = 0; i < repeat && rc == 0; i++)
-        rc = chain_run(c, w, r, d);
+        rc = simcost_run(c, w, r, d);
     cpu = (cpu_now() - t0) / (double)repeat;
     if (rc != 0)
         goto done;

@@ -21,6 +21,7 @@
 #include "compare.h"
 #include "job.h"
 #include "units.h"
+#include "simcost.h"
 
 /* Runs shorter than this (s of wall time) never show a progress bar. */
 #define SIM_PROGRESS_DELAY 1.0
@@ -254,7 +255,7 @@ static int simulate(const struct cmd_call *call, struct job *j, void *arg, struc
     prog.tty = isatty(STDERR_FILENO);
     clock_gettime(CLOCK_MONOTONIC, &prog.start);
     chain_ws_progress(w, progress_fn, &prog);
-    status = chain_run(c, w, r, d);
+    status = simcost_run(c, w, r, d);
     if (prog.shown)
         fputs("\r\033[K", stderr);
     if (status < 0) {

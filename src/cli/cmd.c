@@ -9,8 +9,10 @@
 
 #include "chain.h"
 #include "job.h"
+#include "mcstudy.h"
 #include "prov.h"
 #include "survey.h"
+#include "survey-read.h"
 #include "yamldoc.h"
 
 extern const struct cmd_entry cmd_survey_entry, cmd_flatten_entry, cmd_catalog_entry,
@@ -149,8 +151,14 @@ void cmd_render_job_opts(const struct cmd_call *c, int full_design, struct job_o
 static int cmd_job_load(const struct cmd_call *c, const struct job_opts *jo, unsigned steps,
                         struct job *j, struct diag *d)
 {
+    unsigned job_steps = steps & ~CMD_STUDY;
+
     diag_clear(d);
-    if (job_load(j, c->args[0], jo, d) < 0 || job_run(j, steps, d) < 0)
+    if (steps & CMD_STUDY)
+        job_steps |= JOB_VERIFY;
+    if (job_load(j, c->args[0], jo, d) < 0 || job_run(j, job_steps, d) < 0)
+        return cmd_fail(d);
+    if ((steps & CMD_STUDY) && j->des->survey != NULL && mcstudy_for_job(j, &j->mc, d) < 0)
         return cmd_fail(d);
     return EXIT_OK;
 }
@@ -174,6 +182,8 @@ int cmd_job_do(const struct cmd_call *c, const struct job_opts *jo, unsigned ste
 
     if (status == EXIT_OK)
         status = fn(c, &j, arg, &d);
+    mcstudy_free(j.mc);
+    j.mc = NULL;
     job_free(&j);
     return status;
 }

@@ -146,9 +146,13 @@ void cmd_render_job_opts(const struct cmd_call *c, int full_design, struct job_o
  * returns EXIT_OK, or the status after printing why (d is scratch).
  */
 typedef int (*cmd_job_fn)(const struct cmd_call *c, struct job *j, void *arg, struct diag *d);
+/* A step of cmd_job_do() beside the job's (enum job_step): after the job, the
+   design's Monte Carlo study (mcstudy_for_job) into j->mc; implies JOB_VERIFY. */
+#define CMD_STUDY (1u << 30)
 /*
- * Load the call's design (c->args[0]) with jo and run steps, then fn when
- * that worked, then job_free(); returns the status.
+ * Load the call's design (c->args[0]) with jo and run steps (CMD_STUDY: the
+ * study too), then fn when that worked, then free the study and the job;
+ * returns the status.
  */
 int cmd_job_do(const struct cmd_call *c, const struct job_opts *jo, unsigned steps, cmd_job_fn fn,
                void *arg);

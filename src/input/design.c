@@ -10,14 +10,17 @@
 #include <unistd.h>
 
 #include "angle.h"
-#include "mcstudy.h"
+#include "mcconfig.h"
 #include "meascfg.h"
-#include "scale.h"
 #include "simcfg.h"
 #include "survey.h"
-#include "trajectory.h"
+#include "survey-read.h"
+#include "traj.h"
 #include "units.h"
 #include "yamldoc.h"
+
+const char *const scale_law_names[] = {"thesis", "froude", NULL};
+const char *const scale_chain_weight_names[] = {"dry", "buoyed", NULL};
 
 /* Largest contact-surface factor, thesis eq. (11): 4/pi. */
 #define DESIGN_MAX_CS (4 / ANGLE_PI)

@@ -11,7 +11,7 @@
 #include <stddef.h>
 
 #include "catalog.h"
-#include "trajectory.h"
+#include "traj.h"
 #include "diag.h"
 
 struct survey;
@@ -44,6 +44,48 @@ struct meas_config;
 #define DESIGN_MAX_LIST 256
 /* Longest path kept for a design's files. */
 #define DESIGN_PATH_MAX 4096
+
+/* Defaults and limits of the lab keys that the sizing (scale.h) reads. */
+/* Most rigid blocks in one chain layout. */
+#define SCALE_MAX_BLOCKS 256
+/* Defaults of the design keys lab.springs.length, lab.min_clearance and
+   lab.wireline_allowance (man/bendrig-design.5), and of scale_input fields
+   left at 0 (or < 0 for the allowance). */
+/* Length of one inter-block spring (thesis Table 6: 0.48 m). */
+#define SCALE_DEFAULT_SPRING_LENGTH 0.48
+/* Minimum radial clearance between chain block and lab casing [m]. */
+#define SCALE_DEFAULT_MIN_CLEARANCE 0.003
+/* Wireline allowance per end beyond the bent pipe (to pulley, winch or weight) [m]. */
+#define SCALE_DEFAULT_WIRELINE_ALLOWANCE 3.0
+/* Default of lab.reading_tolerance: the rig model's predicted upper force may differ from
+   the target (field / f) by this fraction before the `reading` check FAILs. */
+#define SCALE_DEFAULT_READING_TOL 0.02
+
+/*
+ * The similarity law of the dynamics (design key lab.scaling, issue 12;
+ * derivation in doc/similitude.md).  Both shrink lengths, forces and masses
+ * by f.  thesis (Appendix D): time kept, velocity / f, acceleration / f,
+ * stiffness / f, damping / f.  froude: time / sqrt f, velocity / sqrt f,
+ * acceleration kept, stiffness kept, damping / sqrt f, which keeps stretch /
+ * trip, v^2 / (g L), a / g and inertial / static force as well.
+ */
+enum scale_law { SCALE_LAW_THESIS, SCALE_LAW_FROUDE, SCALE_LAW_COUNT };
+
+/* Names of the laws ("thesis", "froude"), NULL-terminated, in enum order. */
+extern const char *const scale_law_names[];
+
+/*
+ * How the lab chain's mass is sized (design key lab.chain_weight).  dry
+ * (Appendix D): the blocks weigh the field pipe's dry weight / f, while the
+ * field forces carry the mud's buoyancy, so in mud the dry chain is Bf
+ * times too heavy for the forces it is meant to read.  buoyed: they weigh
+ * Bf x the dry weight / f, so the chain's weight in air is the field pipe's
+ * weight in its mud / f (its inertia is then Bf x the field's / f).
+ */
+enum scale_chain_weight { SCALE_CHAIN_DRY, SCALE_CHAIN_BUOYED, SCALE_CHAIN_WEIGHT_COUNT };
+
+/* Names of the sizings ("dry", "buoyed"), NULL-terminated, in enum order. */
+extern const char *const scale_chain_weight_names[];
 
 /* One section of the well below the studied section, top down: straight, or
    an arc of constant curvature when end_inclination is given. */

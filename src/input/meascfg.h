@@ -23,7 +23,7 @@
 
 #include <stddef.h>
 
-#include "fit.h"
+#include "fitdef.h"
 #include "simcfg.h"
 
 /* Most logs one block may name. */

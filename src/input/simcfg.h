@@ -37,7 +37,7 @@ void meascfg_free(struct meas_config *m);
 
 #include <stddef.h>
 
-#include "chain.h"
+#include "chaindef.h"
 
 /* Joint length of a field-string chain when neither the design nor --joint gives one (m). */
 #define SIMCFG_DEFAULT_JOINT 9.1

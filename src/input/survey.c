@@ -12,8 +12,6 @@
 #include "angle.h"
 #include "csvread.h"
 #include "units.h"
-#include "devfile.h"
-#include "witsml.h"
 
 /* Whether cell is a number that strtod reads whole but that is NaN, infinite or overflows. */
 static int looks_non_finite(const char *cell)
@@ -448,9 +446,8 @@ static void set_tie(struct survey *s)
     }
 }
 
-/* Build a survey from a split table. */
-static struct survey *survey_from_csv(const struct csv *c, const struct survey_opts *opt,
-                                      struct diag *d)
+struct survey *survey_from_csv(const struct csv *c, const struct survey_opts *opt,
+                               struct diag *d)
 {
     struct survey_errlist *list = opt ? opt->errors : NULL;
     struct errs e = {d, list, 0};
@@ -596,61 +593,6 @@ static struct survey *survey_from_csv(const struct csv *c, const struct survey_o
 fail:
     survey_free(s);
     return NULL;
-}
-
-/* Whether buf starts (after a byte order mark and blanks) with '<': XML. */
-static int looks_xml(const char *buf, size_t len)
-{
-    size_t i = 0;
-
-    if (len >= 3 && memcmp(buf, "\xEF\xBB\xBF", 3) == 0)
-        i = 3;
-    while (i < len && (buf[i] == ' ' || buf[i] == '\t' || buf[i] == '\r' || buf[i] == '\n'))
-        i++;
-    return i < len && buf[i] == '<';
-}
-
-/* Whether path ends in ext (".xml"), ignoring case. */
-static int has_ext(const char *path, const char *ext)
-{
-    size_t n = strlen(path), e = strlen(ext);
-
-    return n > e && same_text(path + n - e, ext);
-}
-
-struct survey *survey_parse(const char *buf, size_t len, const char *name,
-                            const struct survey_opts *opt, struct diag *d)
-{
-    struct csv *c;
-    struct survey *s;
-
-    if (looks_xml(buf, len))
-        return witsml_parse(buf, len, name, opt, d);
-    if (has_ext(name, ".dev"))
-        return devfile_parse(buf, len, name, opt, d);
-    c = csv_parse(buf, len, name, d);
-    if (c == NULL)
-        return NULL;
-    s = survey_from_csv(c, opt, d);
-    csv_free(c);
-    return s;
-}
-
-struct survey *survey_read(const char *path, const struct survey_opts *opt, struct diag *d)
-{
-    struct csv *c;
-    struct survey *s;
-
-    if (has_ext(path, ".xml"))
-        return witsml_read(path, opt, d);
-    if (has_ext(path, ".dev"))
-        return devfile_read(path, opt, d);
-    c = csv_read(path, d);
-    if (c == NULL)
-        return NULL;
-    s = survey_from_csv(c, opt, d);
-    csv_free(c);
-    return s;
 }
 
 struct survey *survey_from_arrays(size_t n, const double *md, const double *inc, const double *azi,

@@ -100,12 +100,10 @@ int survey_columns_check(const char *spec, char *msg, size_t n);
  */
 size_t survey_notes(const struct survey *s, char *buf, size_t n);
 
-/* Read a survey file.  Returns NULL with d set (EXIT_BAD_INPUT or EXIT_SYSTEM). */
-struct survey *survey_read(const char *path, const struct survey_opts *opt, struct diag *d);
-
-/* As survey_read(), from len bytes of buf; name is used in messages. */
-struct survey *survey_parse(const char *buf, size_t len, const char *name,
-                            const struct survey_opts *opt, struct diag *d);
+struct csv;
+/* A survey from a CSV/TSV table c (the header names the columns); NULL with d set. */
+struct survey *survey_from_csv(const struct csv *c, const struct survey_opts *opt,
+                               struct diag *d);
 
 /*
  * A survey from arrays in SI (md m, inc and azi rad), copied and validated

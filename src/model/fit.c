@@ -4,6 +4,7 @@
  * synthetic logs (see fit.h).
  */
 #include "fit.h"
+#include "simcost.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -41,32 +42,6 @@
 /* Relative tolerance of the eq. (8) root and its iteration limit. */
 #define FIT_ROOT_TOL 1e-12
 #define FIT_ROOT_MAX_ITER 200
-
-static const char *const kind_names[FIT_KIND_COUNT] = {
-    "friction", "damping", "block_friction", "stochastic_amplitude", "sheave_friction",
-};
-
-const char *fit_kind_name(enum fit_kind k)
-{
-    return (unsigned)k < FIT_KIND_COUNT ? kind_names[k] : "?";
-}
-
-void fit_options_default(struct fit_options *o)
-{
-    int k;
-
-    memset(o, 0, sizeof *o);
-    for (k = 0; k < FIT_KIND_COUNT; k++) {
-        o->bound[k].enabled = k == FIT_FRICTION || k == FIT_DAMPING;
-        o->bound[k].initial = o->bound[k].min = o->bound[k].max = NAN;
-    }
-    o->sheave_wrap = FIT_DEFAULT_SHEAVE_WRAP;
-    o->use_top = o->use_bottom = 1;
-    o->max_iter = FIT_DEFAULT_MAX_ITER;
-    o->xtol = FIT_DEFAULT_XTOL;
-    o->gtol = FIT_DEFAULT_GTOL;
-    o->fd_step = FIT_DEFAULT_FD_STEP;
-}
 
 /* ---- parameters and their transform ---- */
 
@@ -299,7 +274,7 @@ static int eval_f(const gsl_vector *q, void *params, gsl_vector *f)
         struct log_run *lr = &x->lr[l];
         const struct riglog *log = lr->log;
         x->runs++;
-        if (chain_run(lr->c, lr->w, lr->r, x->d) < 0) {
+        if (simcost_run(lr->c, lr->w, lr->r, x->d) < 0) {
             x->failed = 1;
             return GSL_EBADFUNC;
         }
@@ -826,7 +801,7 @@ int fit_compare_run(const struct chain *c, const struct riglog *log, struct fit_
         diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
         goto done;
     }
-    if (chain_run(k, w, r, d) < 0)
+    if (simcost_run(k, w, r, d) < 0)
         goto done;
     if (log->top != NULL && log->ntop > 0 && fit_compare(log, r, 0, 1.0, &cmp[0], d) < 0)
         goto done;
@@ -858,7 +833,7 @@ int fit_synthesize(const struct chain *c, double noise, unsigned long seed, stru
     w = chain_ws_alloc(c->n);
     if (w == NULL)
         return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
-    rc = chain_run(c, w, r, d);
+    rc = simcost_run(c, w, r, d);
     chain_ws_free(w);
     if (rc < 0 || noise == 0)
         return rc;

@@ -9,8 +9,6 @@
 
 #include "angle.h"
 
-const char *const scale_law_names[] = {"thesis", "froude", NULL};
-const char *const scale_chain_weight_names[] = {"dry", "buoyed", NULL};
 
 void scale_law_factors(enum scale_law law, double f, struct scale_law_factors *out)
 {

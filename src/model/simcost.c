@@ -206,3 +206,11 @@ int simcost_check(const struct chain *c, double budget, struct diag *d)
     locate(c, &e, d);
     return -1;
 }
+
+int simcost_run(const struct chain *c, struct chain_ws *w, struct chain_result *r,
+                struct diag *d)
+{
+    if (chain_prepare(c, w, d) != 0 || simcost_check(c, c->budget, d) != 0)
+        return -1;
+    return chain_run(c, w, r, d);
+}

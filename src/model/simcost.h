@@ -17,6 +17,7 @@
 #ifndef BENDRIG_SIMCOST_H
 #define BENDRIG_SIMCOST_H
 
+#include "chain.h"
 #include "diag.h"
 
 struct chain;
@@ -50,5 +51,13 @@ struct simcost {
  * nearest enclosing one that the file has.
  */
 int simcost_check(const struct chain *c, double budget, struct diag *d);
+
+/*
+ * chain_run() of c, refused up front (simcost_check at c->budget) when it
+ * would cost more than the budget: how every run of a chain the user
+ * described is started.  0, or -1 with d set.
+ */
+int simcost_run(const struct chain *c, struct chain_ws *w, struct chain_result *r,
+                struct diag *d);
 
 #endif

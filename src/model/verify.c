@@ -7,6 +7,7 @@
 
 #include "chainbuild.h"
 #include "simcfg.h"
+#include "simcost.h"
 
 void verify_opts_init(struct verify_opts *o)
 {
@@ -207,7 +208,7 @@ static struct chain_result *verify_simulate(const struct chain *c, struct diag *
         chain_result_free(res);
         return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory"), NULL;
     }
-    if (chain_run(c, w, res, d) < 0) {
+    if (simcost_run(c, w, res, d) < 0) {
         chain_result_free(res);
         res = NULL;
     }

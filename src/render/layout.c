@@ -264,7 +264,7 @@ static void equipment(cairo_t *cr, PangoLayout *l, const struct view *v, double 
     cairo_set_line_width(cr, 0.6);
     cairo_stroke(cr);
     rec_box(pl, PX(v, x0), PY(v, z0), PX(v, x1), PY(v, z1));
-    page_set_font(l, SMALL_PT - 0.8, 0, 0);
+    font_set(l, SMALL_PT - 0.8, 0, 0);
     pango_layout_set_width(l, -1);
     markup_size(l, name, &w, &h);
     if (w < (x1 - x0) * v->s - 2 && h < (z1 - z0) * v->s)
@@ -294,7 +294,7 @@ static void dimension(cairo_t *cr, PangoLayout *l, double x0, double y0, double 
             cairo_line_to(cr, x1 - a, y1 + a / 2), cairo_close_path(cr);
     }
     cairo_fill(cr);
-    page_set_font(l, SMALL_PT, 0, 0);
+    font_set(l, SMALL_PT, 0, 0);
     pango_layout_set_width(l, -1);
     markup_size(l, text, &w, &h);
     if (vertical) {
@@ -344,7 +344,7 @@ static void balloon(cairo_t *cr, PangoLayout *l, struct plot_placer *pl, int n, 
     cairo_set_line_width(cr, 0.6);
     cairo_stroke(cr);
     snprintf(buf, sizeof buf, "%d", n);
-    page_set_font(l, SMALL_PT, 1, 0);
+    font_set(l, SMALL_PT, 1, 0);
     pango_layout_set_width(l, -1);
     show(cr, l, buf, cx, cy, 0.5, 0.5);
 }
@@ -366,7 +366,7 @@ static void draw_detail(cairo_t *cr, PangoLayout *l, const struct layout_geom *g
     R = isfinite(d.radius) ? d.radius : 1e6 * d.length; /* straight: a huge radius */
     ri = R - d.casing_id / 2, ro = R + d.casing_id / 2;
     dout = sqrt(ro * ro - d.length * d.length / 4); /* block's outer side, from the centre */
-    page_set_font(l, TEXT_PT, 1, 0);
+    font_set(l, TEXT_PT, 1, 0);
     pango_layout_set_width(l, (int)(w * PANGO_SCALE));
     snprintf(buf, sizeof buf, "Detail A: block %d of %d (deepest = 1), in the tightest bend over a block", d.number,
              in->nblock);
@@ -376,7 +376,7 @@ static void draw_detail(cairo_t *cr, PangoLayout *l, const struct layout_geom *g
     U = 0.62 * d.length;
     sx = (w - 24) / (2 * U);
     sy = DETAIL_BORE_PT / d.casing_id;
-    page_set_font(l, SMALL_PT, 0, 0);
+    font_set(l, SMALL_PT, 0, 0);
     snprintf(buf, sizeof buf,
              "Block length %.3f m, OD %.1f mm; bore (casing drift) %.1f mm; bend radius over "
              "the block %.2f m; clearance c = drift - OD = %.1f mm.  Pushed against the outer "
@@ -449,7 +449,7 @@ static void draw_detail(cairo_t *cr, PangoLayout *l, const struct layout_geom *g
             snprintf(buf, sizeof buf, "drift %.1f", d.casing_id * 1e3);
             dimension(cr, l, xc + ur * sx + 8, yir, xc + ur * sx + 8, yor, buf, 1, &pl);
         }
-        page_set_font(l, SMALL_PT, 0, 0);
+        font_set(l, SMALL_PT, 0, 0);
         pango_layout_set_width(l, -1);
         cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
         cairo_set_line_width(cr, 0.4);
@@ -473,7 +473,7 @@ static double draw_parts_list(cairo_t *cr, PangoLayout *l, const struct layout_i
     double numw = 16, namew = 84;
     char buf[16], *e1, *e2;
 
-    page_set_font(l, TEXT_PT + 1, 1, 0);
+    font_set(l, TEXT_PT + 1, 1, 0);
     pango_layout_set_width(l, -1);
     y += show(cr, l, "Parts list", x, y, 0, 0) + 3;
     cairo_set_line_width(cr, 0.5);
@@ -485,12 +485,12 @@ static double draw_parts_list(cairo_t *cr, PangoLayout *l, const struct layout_i
         double h1, h2, grey = parts[i].fitted ? 0 : 0.5;
         snprintf(buf, sizeof buf, "%d", parts[i].number);
         cairo_set_source_rgb(cr, grey, grey, grey);
-        page_set_font(l, SMALL_PT, 1, 0);
+        font_set(l, SMALL_PT, 1, 0);
         pango_layout_set_width(l, -1);
         show(cr, l, buf, x + numw - 4, y, 1, 0);
         e1 = g_markup_escape_text(parts[i].name, -1);
         e2 = g_markup_escape_text(parts[i].size, -1);
-        page_set_font(l, SMALL_PT, 0, 0);
+        font_set(l, SMALL_PT, 0, 0);
         pango_layout_set_width(l, (int)(namew * PANGO_SCALE));
         pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
         h1 = show(cr, l, e1, x + numw, y, 0, 0);
@@ -512,7 +512,7 @@ static double draw_legend(cairo_t *cr, PangoLayout *l, const struct layout_input
 {
     char buf[96];
 
-    page_set_font(l, SMALL_PT, 0, 0);
+    font_set(l, SMALL_PT, 0, 0);
     pango_layout_set_width(l, -1);
     chain_block_path(cr, x, y + 3.5, x + 14, y + 3.5, 3);
     chain_block_paint(cr, 0);
@@ -538,7 +538,7 @@ static double draw_title_block(cairo_t *cr, PangoLayout *l, const struct layout_
     pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
     /* Wrap the name at the block's width; shrink the type until it takes few enough lines. */
     for (;;) {
-        page_set_font(l, pt, 1, 0);
+        font_set(l, pt, 1, 0);
         pango_layout_set_width(l, (int)((w - 8) * PANGO_SCALE));
         markup_size(l, name, &nw, &nh);
         if (pango_layout_get_line_count(l) <= TITLE_MAX_LINES || pt <= TITLE_MIN_PT)
@@ -547,13 +547,13 @@ static double draw_title_block(cairo_t *cr, PangoLayout *l, const struct layout_
     }
     if (in->source) {
         src = g_markup_escape_text(in->source, -1);
-        page_set_font(l, SMALL_PT - 0.5, 0, 0);
+        font_set(l, SMALL_PT - 0.5, 0, 0);
         markup_size(l, src, &nw, &sh);
     }
     if (in->fail[0]) {
         snprintf(buf, sizeof buf,
                  "<span foreground='#cc0d0d'><b>FAIL</b>: %s; not for building</span>", in->fail);
-        page_set_font(l, TEXT_PT, 0, 0);
+        font_set(l, TEXT_PT, 0, 0);
         pango_layout_set_width(l, (int)((w - 8) * PANGO_SCALE));
         markup_size(l, buf, &nw, &fh);
         fh += 2;
@@ -571,26 +571,26 @@ static double draw_title_block(cairo_t *cr, PangoLayout *l, const struct layout_
     cairo_line_to(cr, x + w, ty + rule);
     cairo_set_line_width(cr, 0.4);
     cairo_stroke(cr);
-    page_set_font(l, pt, 1, 0);
+    font_set(l, pt, 1, 0);
     pango_layout_set_width(l, (int)((w - 8) * PANGO_SCALE));
     show(cr, l, name, x + 4, ty + 3, 0, 0);
     if (in->fail[0]) {
         snprintf(buf, sizeof buf,
                  "<span foreground='#cc0d0d'><b>FAIL</b>: %s; not for building</span>", in->fail);
-        page_set_font(l, TEXT_PT, 0, 0);
+        font_set(l, TEXT_PT, 0, 0);
         show(cr, l, buf, x + 4, ty + 3 + nh + 2, 0, 0);
     }
-    page_set_font(l, SMALL_PT, 0, 0);
+    font_set(l, SMALL_PT, 0, 0);
     pango_layout_set_width(l, -1);
     show(cr, l, "Lab bent-pipe hookload rig: side elevation", x + 4, ty + 3 + nh + 2 + fh, 0, 0);
     snprintf(buf, sizeof buf,
              "Scale 1:%.0f on A4 (all lengths to scale)\nLength factor field/lab %.1f\n"
              "Date %s\nDrawn by bendrig",
              scale_n, in->factor, in->date ? in->date : "");
-    page_set_font(l, TEXT_PT, 0, 0);
+    font_set(l, TEXT_PT, 0, 0);
     show(cr, l, buf, x + 4, ty + rule + 4, 0, 0);
     if (src) {
-        page_set_font(l, SMALL_PT - 0.5, 0, 0);
+        font_set(l, SMALL_PT - 0.5, 0, 0);
         pango_layout_set_width(l, (int)((w - 8) * PANGO_SCALE));
         show(cr, l, src, x + 4, bottom - 3, 0, 1);
     }
@@ -844,7 +844,7 @@ static void draw_scale_bar(struct sheet *sh, double sx, double sy)
     int k, nseg = len < 25 ? 5 : 2;
     char buf[16];
 
-    page_set_font(sh->l, SMALL_PT, 0, 0);
+    font_set(sh->l, SMALL_PT, 0, 0);
     pango_layout_set_width(sh->l, -1);
     for (k = 0; k < nseg; k++) {
         cairo_rectangle(cr, sx + k * len, sy, len, 3);
@@ -946,7 +946,7 @@ static void draw_fail_mark(struct sheet *sh)
         snprintf(buf + n, sizeof buf - (size_t)n,
                  "\nthe chain at the start runs %.2f m past the bent pipe's end%s", over,
                  g->chain_bot > g->path_end ? ";\ndrawn to the sheet's edge" : "");
-    page_set_font(sh->l, TEXT_PT, 0, 0);
+    font_set(sh->l, TEXT_PT, 0, 0);
     pango_layout_set_width(sh->l, -1);
     markup_size(sh->l, buf, &tw, &th);
     plot_placer_place(&sh->pl, ax, ay + 3 * BALLOON_R, tw, th, &r);
@@ -1009,7 +1009,7 @@ static int layout_draw(struct _cairo *cr_, const struct layout_input *in, double
     sh.l = pango_cairo_create_layout(sh.cr);
     cairo_save(sh.cr);
     /* Heading, then the drawing box left of the parts column. */
-    page_set_font(sh.l, TITLE_PT + 1, 1, 0);
+    font_set(sh.l, TITLE_PT + 1, 1, 0);
     ytop = y +
            show(sh.cr, sh.l,
                 in->fail[0] ? "Rig layout, side elevation: <span foreground='#cc0d0d'>FAIL, "

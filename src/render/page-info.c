@@ -1,31 +1,15 @@
 /*
- * The parts of the pager that need no cairo (page.h): the document date and
- * the output formats by name.  In the core library, so the commands that do
- * not draw (and the bendrig program, which runs the drawing commands in the
- * bendrig-render helper) link no rendering library.
+ * The parts of the pager that need no cairo (page.h): the output formats by
+ * name.  In the core library, so the commands that do not draw (and the
+ * bendrig program, which runs the drawing commands in the bendrig-render
+ * helper) link no rendering library.
  */
 #include "page.h"
 
-#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "names.h"
-
-time_t page_date(void)
-{
-    const char *s = getenv("SOURCE_DATE_EPOCH");
-    char *end;
-    long long v;
-
-    if (s != NULL && *s != '\0') {
-        errno = 0;
-        v = strtoll(s, &end, 10);
-        if (errno == 0 && *end == '\0' && v >= 0)
-            return (time_t)v;
-    }
-    return time(NULL);
-}
 
 /* Does path end in ext (case-insensitive)? */
 static int has_ext(const char *path, const char *ext)

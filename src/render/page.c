@@ -2,6 +2,7 @@
 #include "config.h"
 
 #include "page.h"
+#include "plot-cairo.h"
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
@@ -55,23 +56,12 @@ static cairo_status_t write_fn(void *closure, const unsigned char *data, unsigne
     return CAIRO_STATUS_SUCCESS;
 }
 
-void page_set_font(PangoLayout *l, double pt, int bold, int mono)
-{
-    PangoFontDescription *fd =
-        pango_font_description_from_string(mono ? "DejaVu Sans Mono" : PAGE_FONT);
-    pango_font_description_set_absolute_size(fd, pt * PANGO_SCALE);
-    if (bold)
-        pango_font_description_set_weight(fd, PANGO_WEIGHT_BOLD);
-    pango_layout_set_font_description(l, fd);
-    pango_font_description_free(fd);
-}
-
 /* Write the PDF Info dictionary entries. */
 static void set_metadata(cairo_surface_t *s, const struct page_meta *m)
 {
     char date[32];
     struct tm tm;
-    time_t t = m && m->date ? m->date : page_date();
+    time_t t = m && m->date ? m->date : out_date();
 
     gmtime_r(&t, &tm);
     strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &tm);
@@ -266,7 +256,7 @@ static void set_markup(struct page_doc *doc, const char *markup, double pt, doub
 {
     static const PangoAlignment al[3] = {PANGO_ALIGN_LEFT, PANGO_ALIGN_CENTER, PANGO_ALIGN_RIGHT};
 
-    page_set_font(doc->layout, pt, bold, 0);
+    font_set(doc->layout, pt, bold, 0);
     pango_layout_set_width(doc->layout, w > 0 ? (int)(w * PANGO_SCALE) : -1);
     pango_layout_set_wrap(doc->layout, PANGO_WRAP_WORD_CHAR);
     pango_layout_set_alignment(doc->layout, al[align < 0 || align > 2 ? 0 : align]);
@@ -538,7 +528,7 @@ static void cell_size(struct page_doc *doc, const char *s, double pt, int bold, 
 {
     PangoRectangle log;
 
-    page_set_font(doc->layout, pt, bold, 0);
+    font_set(doc->layout, pt, bold, 0);
     pango_layout_set_width(doc->layout, wrap > 0 ? (int)(wrap * PANGO_SCALE) : -1);
     pango_layout_set_wrap(doc->layout, PANGO_WRAP_WORD_CHAR);
     pango_layout_set_alignment(doc->layout, PANGO_ALIGN_LEFT);

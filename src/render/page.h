@@ -14,6 +14,7 @@
 #include <time.h>
 
 #include "diag.h"
+#include "font.h"
 #include "out.h"
 #include "plot.h"
 
@@ -22,19 +23,17 @@
 #define PAGE_A4_H 841.890
 #define PAGE_MARGIN 50.0
 /* Body text size (pt) and font. */
-#define PAGE_FONT "DejaVu Sans"
+#define PAGE_FONT FONT_SANS
 #define PAGE_BODY_PT 9.0
 
 enum page_format { PAGE_PDF, PAGE_SVG, PAGE_PNG };
 
-/* Set l's font to PAGE_FONT (mono: DejaVu Sans Mono) at size pt (absolute: 1 pt = 1 user unit). */
-void page_set_font(PangoLayout *l, double pt, int bold, int mono);
 
 /* Document metadata; any field may be NULL. */
 struct page_meta {
     const char *title, *author, *subject, *keywords;
     const char *creator; /* NULL: "bendrig VERSION" */
-    time_t date;         /* creation date; 0: page_date() */
+    time_t date;         /* creation date; 0: out_date() */
 };
 
 struct page_doc {
@@ -57,12 +56,6 @@ struct page_doc {
     int numbered; /* page_heading numbers level-1 headings "1. ", "2. ", ... */
     int section;  /* the last number given */
 };
-
-/*
- * The document date: SOURCE_DATE_EPOCH when it is set to a valid number of
- * seconds (reproducible builds), else now.
- */
-time_t page_date(void);
 
 /*
  * Open path for a document of w x h pt pages (format from the extension:

@@ -6,8 +6,8 @@
 #include <string.h>
 
 #include "angle.h"
-#include "page.h"
-#include "plot.h"
+#include "font.h"
+#include "plot-cairo.h"
 
 /* Type sizes (pt) and the font family every chart uses. */
 #define PLOT_TITLE_PT 8.5
@@ -272,25 +272,25 @@ static void measure(PangoLayout *l, const struct plot *p, const struct plot_tick
     int i, nlegend = 0;
 
     memset(m, 0, sizeof *m);
-    page_set_font(l, PLOT_TITLE_PT, 1, 0);
+    font_set(l, PLOT_TITLE_PT, 1, 0);
     if (p->title[0]) {
         text_size(l, p->title, &tw, &m->title_h);
         m->title_h += PLOT_PAD;
     }
-    page_set_font(l, PLOT_LABEL_PT, 0, 0);
+    font_set(l, PLOT_LABEL_PT, 0, 0);
     axis_title(&p->x, buf, sizeof buf);
     text_size(l, buf, &tw, &m->xlab_h);
     axis_title(&p->y, buf, sizeof buf);
     text_size(l, buf, &tw, &m->ylab_w); /* rotated: its height is the width used */
-    page_set_font(l, PLOT_TICK_PT, 0, 0);
+    font_set(l, PLOT_TICK_PT, 0, 0);
     text_size(l, "0", &tw, &m->th);
     m->ytw = ticks_width(l, yt);
     for (i = 0; i < p->nseries; i++)
         nlegend += p->s[i].name[0] != 0;
     if (p->legend && nlegend > 0) {
-        page_set_font(l, PLOT_LEGEND_PT, 0, 0);
+        font_set(l, PLOT_LEGEND_PT, 0, 0);
         legend_size(l, p, &m->lw, &m->lh, &m->rowh);
-        page_set_font(l, PLOT_TICK_PT, 0, 0);
+        font_set(l, PLOT_TICK_PT, 0, 0);
     }
 }
 
@@ -393,7 +393,7 @@ static void draw_axes(cairo_t *cr, PangoLayout *l, const struct plot *p, const s
     cairo_rectangle(cr, f->x0, f->y0, f->x1 - f->x0, f->y1 - f->y0);
     cairo_stroke(cr);
 
-    page_set_font(l, PLOT_TICK_PT, 0, 0);
+    font_set(l, PLOT_TICK_PT, 0, 0);
     for (i = 0; i < xt->n; i++) {
         double v = fx(f, xt->first + i * xt->step);
         cairo_move_to(cr, v, f->y1);
@@ -411,7 +411,7 @@ static void draw_axes(cairo_t *cr, PangoLayout *l, const struct plot *p, const s
         text_at(cr, l, buf, f->x0 - PLOT_TICK_LEN - 1, v, 1, 0.5);
     }
 
-    page_set_font(l, PLOT_LABEL_PT, 0, 0);
+    font_set(l, PLOT_LABEL_PT, 0, 0);
     axis_title(&p->x, buf, sizeof buf);
     text_at(cr, l, buf, (f->x0 + f->x1) / 2, y + h, 0.5, 1);
     axis_title(&p->y, buf, sizeof buf);
@@ -421,7 +421,7 @@ static void draw_axes(cairo_t *cr, PangoLayout *l, const struct plot *p, const s
     text_at(cr, l, buf, 0, 0, 0.5, 0);
     cairo_restore(cr);
     if (p->title[0]) {
-        page_set_font(l, PLOT_TITLE_PT, 1, 0);
+        font_set(l, PLOT_TITLE_PT, 1, 0);
         text_at(cr, l, p->title, f->x0, y, 0, 0);
     }
 }
@@ -502,7 +502,7 @@ static void draw_labels(cairo_t *cr, PangoLayout *l, const struct plot *p, const
     double tw, th;
     int i;
 
-    page_set_font(l, PLOT_NOTE_PT, 0, 0);
+    font_set(l, PLOT_NOTE_PT, 0, 0);
     for (i = 0; i < p->nrefs; i++) {
         if (!p->ref[i].text[0])
             continue;
@@ -554,7 +554,7 @@ int plot_draw(cairo_t *cr, struct plot *p, double x, double y, double w, double 
     draw_data(cr, p, &f);
     if (m.lw > 0) {
         struct plot_rect r = {lx, ly, lx + m.lw, ly + m.lh};
-        page_set_font(l, PLOT_LEGEND_PT, 0, 0);
+        font_set(l, PLOT_LEGEND_PT, 0, 0);
         draw_legend(cr, l, p, lx, ly, m.lw, m.lh, m.rowh);
         plot_placer_box(&pl, r);
     }

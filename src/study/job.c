@@ -12,12 +12,11 @@
 #include "chain.h"
 #include "chainbuild.h"
 #include "design.h"
-#include "mcstudy.h"
 #include "meascfg.h"
-#include "page.h"
 #include "riglog.h"
 #include "simcfg.h"
 #include "trajectory.h"
+#include "simcost.h"
 
 static const enum drag_model models[JOB_NMODELS] = {DRAG_CHORD, DRAG_SOFT_STRING, DRAG_DISCRETE};
 
@@ -151,7 +150,6 @@ void job_free(struct job *j)
     free(j->dcase);
     profile_free(j->dprof);
     broom_result_free(j->broom);
-    mcstudy_free(j->mc);
     chain_result_free(j->sim);
     chain_free(j->sim_chain);
     for (size_t i = 0; i < j->nmeas; i++) {
@@ -174,7 +172,7 @@ void job_free(struct job *j)
 /* Start loading j: its settings from o (NULL = the defaults) and the date. */
 static void job_begin(struct job *j, const struct job_opts *o)
 {
-    time_t t = page_date();
+    time_t t = out_date();
     struct tm tm;
 
     memset(j, 0, sizeof *j);
@@ -564,7 +562,7 @@ static int run_simulation(struct job *j, struct diag *d)
         diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
         goto fail;
     }
-    if (chain_run(c, w, r, d) < 0)
+    if (simcost_run(c, w, r, d) < 0)
         goto fail;
     chain_ws_free(w);
     j->sim_chain = c;
@@ -761,33 +759,9 @@ static int run_broom(struct job *j, struct diag *d)
     return broomstick_run(j->des, NULL, &o, &j->broom, d);
 }
 
-/* The design's Monte Carlo study with the chosen pair held (JOB_MC); its cost, the verification's. */
-static int run_mc(struct job *j, struct diag *d)
-{
-    struct mcstudy_opts o;
-    int law;
-
-    if (j->des->mc == NULL)
-        return 0;
-    memset(&o, 0, sizeof o);
-    o.model = j->opts.model;
-    o.budget = j->opts.budget;
-    o.pair.rule = JOB_PAIR_NAMED;
-    snprintf(o.pair.field, sizeof o.pair.field, "%s", j->size->cand[j->cand].pipe.name);
-    snprintf(o.pair.chain, sizeof o.pair.chain, "%s", j->size->chain_pipe[j->chain].name);
-    if (j->verify_field != NULL)
-        o.work = (double)j->verify_field->steps * (double)j->verify_field->n_blocks;
-    for (law = 0; law < SCALE_LAW_COUNT; law++)
-        o.work += j->verify[law].lab_work;
-    o.work += j->verify_trolley.lab_work;
-    return mcstudy_run(j->des->mc, j->des->path, &o, &j->mc, d);
-}
-
 /* The steps implied by steps (each with what it needs), for design des. */
 static unsigned closure(const struct job *j, unsigned steps)
 {
-    if (steps & JOB_MC)
-        steps |= JOB_VERIFY;
     if (steps & JOB_VERIFY)
         steps |= JOB_CHECK;
     if (steps & JOB_COMPARE)
@@ -800,7 +774,7 @@ static unsigned closure(const struct job *j, unsigned steps)
         steps |= JOB_SIZE;
     if (j->des->survey == NULL) /* a simulation-only file: nothing to size */
         steps &= ~(unsigned)(JOB_SIZE | JOB_CHECK | JOB_PROFILE | JOB_DRAG | JOB_DRAG_CASES |
-                              JOB_VERIFY | JOB_BROOM | JOB_MC);
+                              JOB_VERIFY | JOB_BROOM);
     return steps & ~j->done;
 }
 
@@ -873,8 +847,5 @@ int job_run(struct job *j, unsigned steps, struct diag *d)
         }
         j->done |= JOB_VERIFY;
     }
-    if ((todo & JOB_MC) && run_mc(j, d) < 0)
-        return -1;
-    j->done |= todo & JOB_MC;
     return 0;
 }

@@ -61,11 +61,8 @@ enum job_step {
     JOB_ALL = (1 << 7) - 1,
     /* -- issue 16 (broom): outside JOB_ALL, only `drag` asks for it */
     JOB_DRAG_CASES = 1 << 12, /* opts.drag's cases (any pipe, model, op), needs nothing else */
-    JOB_BROOM = 1 << 13,      /* the field string's broomstick in stands (the report's
+    JOB_BROOM = 1 << 13       /* the field string's broomstick in stands (the report's
                                  section); JOB_DRAG pulls it in */
-    /* -- issue 16 (mc): outside JOB_ALL, the report and the main job ask for it */
-    JOB_MC = 1 << 14 /* the design's report.monte_carlo study (mcstudy.h), nothing without
-                        one; JOB_VERIFY (its cost is the verification's) */
 };
 
 /* -- issue 16 (broom): the drag cases `bendrig drag` asks for (JOB_DRAG_CASES). */
@@ -189,8 +186,10 @@ struct job {
     char sim_why[160]; /* why the design's simulation block was not run ("" = it ran or
                           there is none): `chain: lab` and no passing pair */
     struct broom_result *broom;    /* owned: JOB_BROOM, BROOM_DEFAULT_FRICTIONS, or NULL */
-    /* -- issue 16 (mc): JOB_MC */
-    struct mcstudy *mc; /* owned: the report.monte_carlo study with the chosen pair, or NULL */
+    /* The design's report.monte_carlo study with the chosen pair, or NULL.  The job
+       neither runs nor frees it: the command runs it after the job (mcstudy_for_job),
+       hands both to the writers and frees it (mcstudy_free). */
+    struct mcstudy *mc;
 };
 
 /*

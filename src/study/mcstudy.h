@@ -6,7 +6,7 @@
  * one the design itself chooses, run by sweep's case runner (sweep.h); the
  * study keeps per sample the lab upper force, whether every check passes
  * and the fidelity per similarity law, and their summaries and histograms.
- * The main job runs it once (JOB_MC); the report draws it (report-mc.c)
+ * The command runs it once after the job (mcstudy_for_job); the report draws it (report-mc.c)
  * and the main job writes mc.csv.
  */
 #ifndef BENDRIG_MCSTUDY_H
@@ -15,50 +15,13 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#include <yaml.h>
-
 #include "diag.h"
+#include "mcconfig.h"
 #include "drag.h"
 #include "job.h"
 #include "mc.h"
 #include "scale.h"
 #include "sweep.h"
-
-struct yamldoc;
-
-/* report.monte_carlo.samples: default and bounds. */
-#define MCSTUDY_DEFAULT_SAMPLES 200
-#define MCSTUDY_MIN_SAMPLES 2
-#define MCSTUDY_MAX_SAMPLES 10000
-/* report.monte_carlo.seed when absent (as sweep --seed). */
-#define MCSTUDY_DEFAULT_SEED 1
-/* Longest "FILE:LINE:COL" of a key, with the NUL. */
-#define MCSTUDY_WHERE_MAX 4200
-
-/* The key report.monte_carlo of a design. */
-struct mcstudy_config {
-    int samples, seed;
-    size_t nkeys;
-    char key[SWEEP_MAX_KEYS][SWEEP_KEY_MAX];   /* dotted design keys (field.friction) */
-    char text[SWEEP_MAX_KEYS][SWEEP_VALUE_MAX]; /* the distributions as written */
-    char where[SWEEP_MAX_KEYS][MCSTUDY_WHERE_MAX]; /* each distribution's place (messages) */
-    struct mc_dist dist[SWEEP_MAX_KEYS];
-    char samples_where[MCSTUDY_WHERE_MAX]; /* report.monte_carlo.samples, else the block */
-    size_t doc_len;
-    char doc[];     /* the design's source text (doc_len bytes and a NUL), every sample's base */
-};
-
-/*
- * Parse the mapping node of report.monte_carlo of y: samples, seed and
- * sample (a mapping of design keys, dotted or nested, to distributions as
- * `--sample` takes them: normal(MEAN, SD) or uniform(A, B), a unit may
- * follow) into a new *out (free with mcstudy_config_free).  0, or -1 with
- * d set (located at the key).
- */
-int mcstudy_parse(struct yamldoc *y, yaml_node_t *node, struct mcstudy_config **out,
-                  struct diag *d);
-/* Free a config; NULL is a no-op. */
-void mcstudy_config_free(struct mcstudy_config *c);
 
 /* How the study runs. */
 struct mcstudy_opts {
@@ -100,6 +63,14 @@ int mcstudy_run(const struct mcstudy_config *c, const char *path, const struct m
                 struct mcstudy **out, struct diag *d);
 /* Free a study; NULL is a no-op. */
 void mcstudy_free(struct mcstudy *m);
+
+/*
+ * Run the design's study (j->des->mc) after the job j, which has run
+ * JOB_VERIFY: every sample holds j's chosen pair, and costs what j's
+ * verification cost.  *out is NULL when the design has no study.  0, or -1
+ * with d set.
+ */
+int mcstudy_for_job(const struct job *j, struct mcstudy **out, struct diag *d);
 
 /*
  * mc.csv: one row per sample (case, the drawn keys, ran, pass, lab upper

@@ -18,15 +18,16 @@
 #include "diag.h"
 #include "drag.h"
 #include "job.h"
+#include "mcconfig.h"
 
 struct mc_dist;
 struct yamldoc;
 
 /* Most keys one study varies. */
-#define SWEEP_MAX_KEYS 16
+#define SWEEP_MAX_KEYS MCCONFIG_MAX_KEYS
 /* Longest key (dotted path) and value text, with the NUL. */
-#define SWEEP_KEY_MAX 128
-#define SWEEP_VALUE_MAX 96
+#define SWEEP_KEY_MAX MCCONFIG_KEY_MAX
+#define SWEEP_VALUE_MAX MCCONFIG_VALUE_MAX
 /* Longest description of where a value comes from (messages), with the NUL. */
 #define SWEEP_ORIGIN_MAX 4400
 /* Most cases one study runs. */

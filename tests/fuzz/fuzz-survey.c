@@ -11,6 +11,7 @@
 
 #include "survey-check.h"
 #include "survey.h"
+#include "survey-read.h"
 
 /* One fuzz input: parse it both ways. */
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)

@@ -5,6 +5,7 @@
 
 #include "devfile.h"
 #include "survey.h"
+#include "survey-read.h"
 #include "testlib.h"
 
 #define PI 3.14159265358979323846

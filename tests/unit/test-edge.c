@@ -13,6 +13,7 @@
 
 #include "drag.h"
 #include "survey.h"
+#include "survey-read.h"
 #include "testlib.h"
 #include "trajectory.h"
 

@@ -154,7 +154,7 @@ int main(void)
     /* A PDF written twice with SOURCE_DATE_EPOCH is byte-identical, and carries
        its date: 1700000000 s = 2023-11-14T22:13:20Z (date -u -d @1700000000). */
     setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
-    test_ok(page_date() == 1700000000, "page_date reads SOURCE_DATE_EPOCH");
+    test_ok(out_date() == 1700000000, "out_date reads SOURCE_DATE_EPOCH");
     snprintf(a, sizeof a, "%s/a.pdf", dir);
     snprintf(b, sizeof b, "%s/b.pdf", dir);
     np = render(a, &d, &pages);
@@ -189,7 +189,7 @@ int main(void)
     free(fa);
     free(fb);
     setenv("SOURCE_DATE_EPOCH", "not-a-number", 1);
-    test_ok(page_date() > 1700000001, "an invalid SOURCE_DATE_EPOCH falls back to now");
+    test_ok(out_date() > 1700000001, "an invalid SOURCE_DATE_EPOCH falls back to now");
     unsetenv("SOURCE_DATE_EPOCH");
 
     /* PNG and SVG by extension. */

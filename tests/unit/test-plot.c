@@ -2,7 +2,7 @@
 #include <cairo.h>
 #include <stdlib.h>
 
-#include "plot.h"
+#include "plot-cairo.h"
 #include "testlib.h"
 
 /* Count non-white pixels of an RGB24 image surface. */

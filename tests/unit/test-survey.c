@@ -5,6 +5,7 @@
 
 #include "csvread.h"
 #include "survey.h"
+#include "survey-read.h"
 #include "trajectory.h"
 #include "testlib.h"
 

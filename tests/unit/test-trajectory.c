@@ -5,6 +5,7 @@
 #include <time.h>
 
 #include "survey.h"
+#include "survey-read.h"
 #include "testlib.h"
 #include "trajectory.h"
 

@@ -6,6 +6,7 @@
 #include <time.h>
 
 #include "survey.h"
+#include "survey-read.h"
 #include "testlib.h"
 #include "witsml.h"
 

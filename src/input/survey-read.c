@@ -1,0 +1,64 @@
+/* Reading a survey file of any format bendrig reads (see survey-read.h). */
+#include "survey-read.h"
+
+#include <string.h>
+#include <strings.h>
+
+#include "csvread.h"
+#include "devfile.h"
+#include "witsml.h"
+
+/* Whether buf starts (after a byte order mark and blanks) with '<': XML. */
+static int looks_xml(const char *buf, size_t len)
+{
+    size_t i = 0;
+
+    if (len >= 3 && memcmp(buf, "\xEF\xBB\xBF", 3) == 0)
+        i = 3;
+    while (i < len && (buf[i] == ' ' || buf[i] == '\t' || buf[i] == '\r' || buf[i] == '\n'))
+        i++;
+    return i < len && buf[i] == '<';
+}
+
+/* Whether path ends in ext (".xml"), ignoring case. */
+static int has_ext(const char *path, const char *ext)
+{
+    size_t n = strlen(path), e = strlen(ext);
+
+    return n > e && strcasecmp(path + n - e, ext) == 0;
+}
+
+struct survey *survey_parse(const char *buf, size_t len, const char *name,
+                            const struct survey_opts *opt, struct diag *d)
+{
+    struct csv *c;
+    struct survey *s;
+
+    if (looks_xml(buf, len))
+        return witsml_parse(buf, len, name, opt, d);
+    if (has_ext(name, ".dev"))
+        return devfile_parse(buf, len, name, opt, d);
+    c = csv_parse(buf, len, name, d);
+    if (c == NULL)
+        return NULL;
+    s = survey_from_csv(c, opt, d);
+    csv_free(c);
+    return s;
+}
+
+struct survey *survey_read(const char *path, const struct survey_opts *opt, struct diag *d)
+{
+    struct csv *c;
+    struct survey *s;
+
+    if (has_ext(path, ".xml"))
+        return witsml_read(path, opt, d);
+    if (has_ext(path, ".dev"))
+        return devfile_read(path, opt, d);
+    c = csv_read(path, d);
+    if (c == NULL)
+        return NULL;
+    s = survey_from_csv(c, opt, d);
+    csv_free(c);
+    return s;
+}
