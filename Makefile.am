@@ -4,7 +4,7 @@ ACLOCAL_AMFLAGS = -I m4
 AM_CPPFLAGS = -I$(top_srcdir)/src/base -I$(top_srcdir)/src/input -I$(top_srcdir)/src/model -I$(top_srcdir)/src/study -I$(top_srcdir)/src/output -I$(top_srcdir)/src/render -I$(top_srcdir)/src/cli \
 	-DPKGDATADIR='"$(pkgdatadir)"' \
 	-DPKGLIBEXECDIR='"$(pkglibexecdir)"'
-AM_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra $(SAN_CFLAGS) \
+AM_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Wshadow $(SAN_CFLAGS) \
 	$(YAML_CFLAGS) $(CAIRO_CFLAGS) $(PANGO_CFLAGS) $(GSL_CFLAGS)
 AM_LDFLAGS = $(SAN_CFLAGS)
 dist_man_MANS = man/bendrig.1
@@ -276,6 +276,9 @@ tests_unit_test_devfile_SOURCES = tests/unit/test-devfile.c tests/unit/testlib.h
 tests_unit_test_devfile_LDADD = $(BENDRIG_LIBS)
 # -- end formats tests
 check_PROGRAMS = $(UNIT_TESTS)
+## The test programs without running them (CI builds them to read the warnings).
+check-programs: $(check_PROGRAMS)
+.PHONY: check-programs
 tests_unit_test_out_SOURCES = tests/unit/test-out.c tests/unit/testlib.h
 tests_unit_test_out_LDADD = $(BENDRIG_LIBS)
 
@@ -301,7 +304,7 @@ check-local: check-TESTS
 	  END { printf "%d passed, %d failed\n", p, f; exit (f > 0 || p == 0) }'
 # -- end tables
 
-EXTRA_DIST = bootstrap .clang-format .ci/run tests/run-tests tests/check-driver tests/lsan.supp \
+EXTRA_DIST = bootstrap .ci/run tests/run-tests tests/check-driver tests/lsan.supp \
 	tests/cli tests/data designs templates
 dist_doc_DATA = README.md doc/validation.md
 

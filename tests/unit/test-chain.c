@@ -58,7 +58,7 @@ static struct chain_result *run(const struct chain *c, const char *what)
 
     diag_clear(&d);
     rc = w != NULL && r != NULL ? chain_run(c, w, r, &d) : -1;
-    snprintf(msg, sizeof msg, "%s runs (%s)", what, rc == 0 ? "ok" : d.msg);
+    snprintf(msg, sizeof msg, "%s runs (%.900s)", what, rc == 0 ? "ok" : d.msg);
     test_ok(rc == 0, msg);
     chain_ws_free(w);
     if (rc != 0) {
@@ -855,7 +855,7 @@ static void expect_invalid(const struct chain *c, const char *want, const char *
 
     diag_clear(&d);
     rc = chain_validate(c, &d);
-    snprintf(msg, sizeof msg, "%s (%s)", what, d.msg);
+    snprintf(msg, sizeof msg, "%s (%.900s)", what, d.msg);
     test_ok(rc == -1 && d.status == EXIT_BAD_INPUT && strstr(d.msg, want) != NULL, msg);
 }
 

@@ -150,7 +150,7 @@ static void test_errors(void)
         struct diag d;
         struct design *des = c47(bad[i].yaml, &d);
 
-        snprintf(buf, sizeof buf, "%s:%d:%d: error: %s", d.file, d.line, d.col, d.msg);
+        snprintf(buf, sizeof buf, "%.900s:%d:%d: error: %.900s", d.file, d.line, d.col, d.msg);
         snprintf(what, sizeof what, "rejected at its key: %.*s", (int)strlen(bad[i].yaml) - 1,
                  bad[i].yaml);
         test_ok(des == NULL && d.status == EXIT_BAD_INPUT && strstr(buf, bad[i].msg) != NULL, what);

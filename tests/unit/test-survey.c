@@ -38,7 +38,7 @@ static void reject(const char *text, int line, int col, const char *msg, const c
     struct survey *s = parse(text, NULL, &d);
     char buf[1600];
 
-    snprintf(buf, sizeof buf, "%s: rejected at %d:%d with \"%s\" (got %d:%d \"%s\")", what, line,
+    snprintf(buf, sizeof buf, "%s: rejected at %d:%d with \"%s\" (got %d:%d \"%.900s\")", what, line,
              col, msg, d.line, d.col, d.msg);
     test_ok(s == NULL && d.status == EXIT_BAD_INPUT && d.line == line && d.col == col &&
                 strstr(d.msg, msg) != NULL,

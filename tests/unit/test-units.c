@@ -170,38 +170,38 @@ int main(void)
     test_str(units_accepted(UNIT_ANGLE), "rad, deg", "accepted angle units");
     /* The shared parser of whole numbers and ranges (options and design values, issue 17). */
     {
-        char err[256];
+        char msg[256];
         long n = -7;
-        test_ok(units_parse_int("42", 0, 100, &n, err, sizeof err) == 0 && n == 42, "int 42");
-        test_ok(units_parse_int(" -3 ", -5, 5, &n, err, sizeof err) == 0 && n == -3, "int -3");
-        test_ok(units_parse_int("0x10", 0, 100, &n, err, sizeof err) < 0, "int: hex refused");
-        test_str(err, "must be a whole number, got '0x10'", "int: hex message");
-        test_ok(units_parse_int("1.5", 0, 100, &n, err, sizeof err) < 0, "int: fraction refused");
-        test_ok(units_parse_int("1e3", 0, 10000, &n, err, sizeof err) < 0, "int: exponent refused");
-        test_ok(units_parse_int("", 0, 100, &n, err, sizeof err) < 0, "int: empty refused");
-        test_ok(units_parse_int("\t5", 0, 100, &n, err, sizeof err) < 0, "int: tab refused");
-        test_ok(units_parse_int("99999999999999999999", 0, 2147483647L, &n, err, sizeof err) < 0,
+        test_ok(units_parse_int("42", 0, 100, &n, msg, sizeof msg) == 0 && n == 42, "int 42");
+        test_ok(units_parse_int(" -3 ", -5, 5, &n, msg, sizeof msg) == 0 && n == -3, "int -3");
+        test_ok(units_parse_int("0x10", 0, 100, &n, msg, sizeof msg) < 0, "int: hex refused");
+        test_str(msg, "must be a whole number, got '0x10'", "int: hex message");
+        test_ok(units_parse_int("1.5", 0, 100, &n, msg, sizeof msg) < 0, "int: fraction refused");
+        test_ok(units_parse_int("1e3", 0, 10000, &n, msg, sizeof msg) < 0, "int: exponent refused");
+        test_ok(units_parse_int("", 0, 100, &n, msg, sizeof msg) < 0, "int: empty refused");
+        test_ok(units_parse_int("\t5", 0, 100, &n, msg, sizeof msg) < 0, "int: tab refused");
+        test_ok(units_parse_int("99999999999999999999", 0, 2147483647L, &n, msg, sizeof msg) < 0,
                 "int: overflow refused, not clamped");
-        test_str(err, "must be between 0 and 2147483647, got '99999999999999999999'",
+        test_str(msg, "must be between 0 and 2147483647, got '99999999999999999999'",
                  "int: overflow message");
-        test_ok(units_parse_int("101", 0, 100, &n, err, sizeof err) < 0 && n == -3,
+        test_ok(units_parse_int("101", 0, 100, &n, msg, sizeof msg) < 0 && n == -3,
                 "int: out of range leaves *out");
-        test_ok(units_check_range(0.5, "0.5", UNIT_NONE, 0, 1, 0, NULL, err, sizeof err) == 0,
+        test_ok(units_check_range(0.5, "0.5", UNIT_NONE, 0, 1, 0, NULL, msg, sizeof msg) == 0,
                 "range: 0.5 in [0, 1]");
-        test_ok(units_check_range(0, "0", UNIT_NONE, 0, 1, 0, NULL, err, sizeof err) == 0,
+        test_ok(units_check_range(0, "0", UNIT_NONE, 0, 1, 0, NULL, msg, sizeof msg) == 0,
                 "range: closed lower bound");
         test_ok(units_check_range(0, "0", UNIT_NONE, 0, HUGE_VAL, UNITS_OPEN_LO, NULL, err,
-                                  sizeof err) < 0,
+                                  sizeof msg) < 0,
                 "range: open lower bound");
-        test_str(err, "must be positive, got '0'", "range: positive message");
+        test_str(msg, "must be positive, got '0'", "range: positive message");
         test_ok(units_check_range(2, "2 m", UNIT_LENGTH, 0, 2, UNITS_OPEN_HI, "hint", err,
-                                  sizeof err) < 0,
+                                  sizeof msg) < 0,
                 "range: open upper bound");
-        test_str(err, "must be below 2 m, got '2 m'; hint", "range: below message with hint");
-        test_ok(units_check_range(1e-320, "1e-320", UNIT_NONE, 1, 1e5, 0, NULL, err, sizeof err) <
+        test_str(msg, "must be below 2 m, got '2 m'; hint", "range: below message with hint");
+        test_ok(units_check_range(1e-320, "1e-320", UNIT_NONE, 1, 1e5, 0, NULL, msg, sizeof msg) <
                     0,
                 "range: a subnormal factor refused");
-        test_str(err, "must be between 1 and 100000, got '1e-320'", "range: between message");
+        test_str(msg, "must be between 1 and 100000, got '1e-320'", "range: between message");
     }
     return test_done();
 }

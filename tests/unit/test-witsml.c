@@ -46,7 +46,7 @@ static void reject(const char *text, int line, int col, const char *msg, const c
     char buf[1400];
 
     ms = now_ms() - t0;
-    snprintf(buf, sizeof buf, "%s: rejected at %d:%d with \"%s\" (got %d:%d \"%s\")", what, line,
+    snprintf(buf, sizeof buf, "%s: rejected at %d:%d with \"%s\" (got %d:%d \"%.900s\")", what, line,
              col, msg, d.line, d.col, d.msg);
     test_ok(s == NULL && d.status == EXIT_BAD_INPUT && d.line == line && d.col == col &&
                 strstr(d.msg, msg) != NULL,
