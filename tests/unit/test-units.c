@@ -190,11 +190,11 @@ int main(void)
                 "range: 0.5 in [0, 1]");
         test_ok(units_check_range(0, "0", UNIT_NONE, 0, 1, 0, NULL, msg, sizeof msg) == 0,
                 "range: closed lower bound");
-        test_ok(units_check_range(0, "0", UNIT_NONE, 0, HUGE_VAL, UNITS_OPEN_LO, NULL, err,
+        test_ok(units_check_range(0, "0", UNIT_NONE, 0, HUGE_VAL, UNITS_OPEN_LO, NULL, msg,
                                   sizeof msg) < 0,
                 "range: open lower bound");
         test_str(msg, "must be positive, got '0'", "range: positive message");
-        test_ok(units_check_range(2, "2 m", UNIT_LENGTH, 0, 2, UNITS_OPEN_HI, "hint", err,
+        test_ok(units_check_range(2, "2 m", UNIT_LENGTH, 0, 2, UNITS_OPEN_HI, "hint", msg,
                                   sizeof msg) < 0,
                 "range: open upper bound");
         test_str(msg, "must be below 2 m, got '2 m'; hint", "range: below message with hint");
