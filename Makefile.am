@@ -180,9 +180,18 @@ bendrig_render_SOURCES = src/cli/main.c
 bendrig_render_LDADD = $(BENDRIG_LIBS)
 # -- end renderer split
 
+# -- init: the bends of a survey and a design to start from (issue 33)
+libbendrig_a_SOURCES += src/model/sections.c src/model/sections.h src/cli/cmd-init.c
+designs_DATA += designs/volve-f11a-survey.csv
+# -- end init
+
 ## Unit tests: one program per module, one TAP-style line per check.
 UNIT_TESTS = tests/unit/test-out $(UNIT_TESTS_LEAD)
 # -- unit tests: add yours on its own line in your block
+# -- init tests (issue 33)
+UNIT_TESTS += tests/unit/test-sections
+tests_unit_test_sections_SOURCES = tests/unit/test-sections.c tests/unit/testlib.h
+tests_unit_test_sections_LDADD = $(BENDRIG_LIBS)
 # -- foundation tests
 UNIT_TESTS += tests/unit/test-units
 tests_unit_test_units_SOURCES = tests/unit/test-units.c tests/unit/testlib.h
