@@ -537,21 +537,86 @@ static int write_design(FILE *fp, const struct init_design *w)
     return ferror(fp) ? -1 : 0;
 }
 
-/* The directory the design goes to, absolute (the cwd for "-"), into buf; 0, or -1 with d set. */
-static int design_dir(const char *path, char *buf, struct diag *d)
+/* The directory part of path ("." when it has none; the cwd for "-") into buf (n bytes). */
+static void dir_part(const char *path, char *buf, size_t n)
 {
-    char dir[PATH_MAX];
     const char *slash = strcmp(path, "-") == 0 ? NULL : strrchr(path, '/');
 
     if (slash == NULL)
-        snprintf(dir, sizeof dir, ".");
+        snprintf(buf, n, ".");
     else if (slash == path)
-        snprintf(dir, sizeof dir, "/");
+        snprintf(buf, n, "/");
     else
-        snprintf(dir, sizeof dir, "%.*s", (int)(slash - path), path);
-    if (realpath(dir, buf) == NULL)
+        snprintf(buf, n, "%.*s", (int)(slash - path), path);
+}
+
+/*
+ * path made absolute without following symbolic links (the cwd prepended,
+ * "." and ".." components folded) into buf; 0, or -1 when it does not fit.
+ */
+static int lexical_abs(const char *path, char *buf, size_t n)
+{
+    char tmp[PATH_MAX];
+    size_t len = 0;
+    const char *p, *e;
+
+    if (path[0] == '/')
+        snprintf(tmp, sizeof tmp, "%s", path);
+    else if (getcwd(tmp, sizeof tmp) == NULL ||
+             strlen(tmp) + strlen(path) + 2 > sizeof tmp)
+        return -1;
+    else
+        strcat(strcat(tmp, "/"), path);
+    for (p = tmp; *p != '\0'; p = *e != '\0' ? e + 1 : e) {
+        e = strchr(p, '/');
+        if (e == NULL)
+            e = p + strlen(p);
+        if (e == p || (e - p == 1 && p[0] == '.'))
+            continue;
+        if (e - p == 2 && p[0] == '.' && p[1] == '.') {
+            while (len > 0 && buf[--len] != '/')
+                ;
+            continue;
+        }
+        if (len + (size_t)(e - p) + 2 > n)
+            return -1;
+        buf[len++] = '/';
+        memcpy(buf + len, p, (size_t)(e - p));
+        len += (size_t)(e - p);
+    }
+    if (len == 0)
+        buf[len++] = '/';
+    buf[len] = '\0';
+    return 0;
+}
+
+/*
+ * The survey's path relative to the directory of the design at path, into
+ * w->survey_rel: the path as the user named the two (symbolic links kept)
+ * when it leads to the survey, else the one between their real paths.
+ * 0, or -1 with d set.
+ */
+static int survey_relative(const char *path, struct init_design *w, struct diag *d)
+{
+    char dir[PATH_MAX], real_dir[PATH_MAX], real_survey[PATH_MAX], a[PATH_MAX], b[PATH_MAX];
+    char join[2 * PATH_MAX + 2], back[PATH_MAX];
+
+    dir_part(path, dir, sizeof dir);
+    if (realpath(dir, real_dir) == NULL)
         return diag_set(d, EXIT_SYSTEM, path, 0, 0, "cannot write the design: %s: %s", dir,
                         strerror(errno));
+    if (realpath(w->survey_arg, real_survey) == NULL)
+        return diag_set(d, EXIT_SYSTEM, w->survey_arg, 0, 0, "cannot find the survey: %s",
+                        strerror(errno));
+    if (lexical_abs(dir, a, sizeof a) == 0 && lexical_abs(w->survey_arg, b, sizeof b) == 0 &&
+        relative_path(a, b, w->survey_rel, sizeof w->survey_rel) == 0) {
+        snprintf(join, sizeof join, "%s/%s", real_dir, w->survey_rel);
+        if (realpath(join, back) != NULL && strcmp(back, real_survey) == 0)
+            return 0;
+    }
+    if (relative_path(real_dir, real_survey, w->survey_rel, sizeof w->survey_rel) != 0)
+        return diag_set(d, EXIT_SYSTEM, w->survey_arg, 0, 0,
+                        "cannot name the survey relative to the design: path too long");
     return 0;
 }
 
@@ -608,7 +673,6 @@ static struct catalog *load_catalog(const char *string, const struct pipe **p, i
 /* init -o DESIGN: write the design of w to path; returns the status. */
 static int init_write(const char *path, int force, struct init_design *w, const struct survey *s)
 {
-    char dir[PATH_MAX], target[PATH_MAX];
     struct catalog *cat;
     struct stat st;
     struct diag d;
@@ -626,11 +690,7 @@ static int init_write(const char *path, int force, struct init_design *w, const 
     if (cat == NULL)
         return status;
     w->cat = cat;
-    if (design_dir(path, dir, &d) != 0 || realpath(w->survey_arg, target) == NULL ||
-        relative_path(dir, target, w->survey_rel, sizeof w->survey_rel) != 0) {
-        if (d.status == 0)
-            diag_set(&d, EXIT_SYSTEM, w->survey_arg, 0, 0,
-                     "cannot name the survey relative to the design");
+    if (survey_relative(path, w, &d) != 0) {
         catalog_free(cat);
         return cmd_fail(&d);
     }

@@ -1,0 +1,1 @@
+init init/vertical.csv --dls-min abc

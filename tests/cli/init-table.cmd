@@ -1,0 +1,1 @@
+init ../../designs/volve-f11a-survey.csv
