@@ -1,0 +1,1 @@
+init ../../designs/iscwsa1-survey.csv
