@@ -65,8 +65,11 @@ struct init_args {
 };
 
 static const struct init_args init_default = {
-    {0}, {SECTIONS_DEFAULT_DLS_MIN, SECTIONS_DEFAULT_HOLD_MAX, SECTIONS_DEFAULT_LAB_LENGTH},
-    NULL, NAN, NAN, INIT_DEFAULT_STRING, NULL, 0};
+    .o = {SECTIONS_DEFAULT_DLS_MIN, SECTIONS_DEFAULT_HOLD_MAX, SECTIONS_DEFAULT_LAB_LENGTH},
+    .from = NAN,
+    .to = NAN,
+    .string = INIT_DEFAULT_STRING,
+};
 
 /* Parse --section FROM:TO (lengths, bare = m) into a. */
 static int section_arg(struct init_args *a, const char *arg)
@@ -153,10 +156,10 @@ static const struct option init_longopts[] = {
 
 /* The table's columns: angles in degrees, lengths and DLS in the table's units. */
 static const struct table_colspec init_cols[] = {
-    {"From", UNIT_LENGTH, 1, NULL},     {"To", UNIT_LENGTH, 1, NULL},
-    {"Inc from", UNIT_NONE, 2, "deg"},  {"Inc to", UNIT_NONE, 2, "deg"},
-    {"Azi from", UNIT_NONE, 2, "deg"},  {"Azi to", UNIT_NONE, 2, "deg"},
-    {"Dogleg", UNIT_NONE, 2, "deg"},    {"DLS max", UNIT_CURVATURE, 2, NULL},
+    {"From", UNIT_LENGTH, 1, NULL},    {"To", UNIT_LENGTH, 1, NULL},
+    {"Inc from", UNIT_NONE, 2, "deg"}, {"Inc to", UNIT_NONE, 2, "deg"},
+    {"Azi from", UNIT_NONE, 2, "deg"}, {"Azi to", UNIT_NONE, 2, "deg"},
+    {"Dogleg", UNIT_NONE, 2, "deg"},   {"DLS max", UNIT_CURVATURE, 2, NULL},
     {"Factor", UNIT_NONE, 1, NULL}};
 #define INIT_NCOLS ((int)(sizeof init_cols / sizeof init_cols[0]))
 
@@ -226,12 +229,14 @@ static int write_table(FILE *fp, const struct survey *s, const struct sections *
         table_str(tb, section_kind_name(x->kind));
         table_nums(tb, init_cols, v, INIT_NCOLS, u);
     }
-    fprintf(np, "# %s: %zu bend%s, largest total dogleg first (DLS from %.2f %s, holds under "
-                "%.1f %s kept inside a bend)\n",
+    fprintf(np,
+            "# %s: %zu bend%s, largest total dogleg first (DLS from %.2f %s, holds under "
+            "%.1f %s kept inside a bend)\n",
             s->file, b->n, b->n == 1 ? "" : "s", units_display(o->dls_min, UNIT_CURVATURE, u), cu,
             units_display(o->hold_max, UNIT_LENGTH, u), lu);
-    fprintf(np, "# factor: section MD length / a %.2f %s lab bent pipe; `bendrig init %s -o "
-                "DESIGN` writes a design for the first\n",
+    fprintf(np,
+            "# factor: section MD length / a %.2f %s lab bent pipe; `bendrig init %s -o "
+            "DESIGN` writes a design for the first\n",
             units_display(o->lab_length, UNIT_LENGTH, u), lu, s->file);
     rc = table_print(tb, fp, f);
     table_free(tb);
@@ -277,8 +282,8 @@ static void yaml_scalar(FILE *fp, const char *s)
     int plain = *s != '\0' && *s != '-' && *s != ' ';
 
     for (p = s; *p != '\0' && plain; p++)
-        plain = strchr("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789 ./_-+()", *p) !=
-                NULL;
+        plain = strchr("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789 ./_-+()",
+                       *p) != NULL;
     if (plain && s[strlen(s) - 1] != ' ') {
         fputs(s, fp);
         return;
@@ -370,8 +375,8 @@ static int pick_chain(const struct catalog *c, int *idx)
 
     for (i = 0; i < c->n; i++) {
         const struct pipe *p = &c->pipes[i];
-        double block = isfinite(p->tool_joint_od) && p->tool_joint_od > p->od ? p->tool_joint_od
-                                                                                : p->od;
+        double block =
+            isfinite(p->tool_joint_od) && p->tool_joint_od > p->od ? p->tool_joint_od : p->od;
         if ((p->kind == PIPE_DRILLPIPE || p->kind == PIPE_HEAVY_WEIGHT || p->kind == PIPE_COLLAR) &&
             block + SCALE_DEFAULT_MIN_CLEARANCE <= drift)
             idx[n++] = i;
@@ -383,7 +388,7 @@ static int pick_chain(const struct catalog *c, int *idx)
 
 /* What a written design is made of. */
 struct init_design {
-    const char *survey_arg; /* SURVEY as given */
+    const char *survey_arg;    /* SURVEY as given */
     char survey_rel[PATH_MAX]; /* the survey relative to the design's directory */
     const struct init_args *a;
     const struct section *sec;  /* the bend, or NULL for --section */
@@ -456,14 +461,14 @@ static void write_field(FILE *fp, const struct init_design *w)
 {
     int idx[2 * INIT_CANDIDATES_SIDE + 1], n = pick_candidates(w->cat, w->string, idx);
 
-    fprintf(fp,
-            "field:\n"
-            "  # The field string: a catalog id (bendrig-design(5), field: string; a mixed\n"
-            "  # string is a list, bottom first).  `bendrig catalog` lists the ids.\n"
-            "  string: ");
+    fprintf(fp, "field:\n"
+                "  # The field string: a catalog id (bendrig-design(5), field: string; a mixed\n"
+                "  # string is a list, bottom first).  `bendrig catalog` lists the ids.\n"
+                "  string: ");
     yaml_scalar(fp, w->string->name);
-    fprintf(fp, "\n  # Field pipes sized and checked beside it: the catalog's pipes of its\n"
-                "  # kind (%s) and the nearest sizes (field: candidates).\n  candidates: ",
+    fprintf(fp,
+            "\n  # Field pipes sized and checked beside it: the catalog's pipes of its\n"
+            "  # kind (%s) and the nearest sizes (field: candidates).\n  candidates: ",
             pipe_kind_name(w->string->kind));
     yaml_pipes(fp, w->cat, idx, n);
     fprintf(fp,
@@ -500,10 +505,11 @@ static void write_lab(FILE *fp, const struct init_design *w)
         yaml_pipes(fp, w->cat, idx, n);
         fputc('\n', fp);
     }
-    fprintf(fp, "  # The counterweight over one fixed pulley, as in the thesis (lab: counterweight).\n"
-                "  counterweight: { rigging: fixed-pulley, max_mass: 500 kg, gravity: %g m/s^2 }\n\n"
-                "# The pipe catalog (bendrig-design(5), KEYS, Top level: catalog; CATALOG FILES).\n"
-                "catalog: %s\n",
+    fprintf(fp,
+            "  # The counterweight over one fixed pulley, as in the thesis (lab: counterweight).\n"
+            "  counterweight: { rigging: fixed-pulley, max_mass: 500 kg, gravity: %g m/s^2 }\n\n"
+            "# The pipe catalog (bendrig-design(5), KEYS, Top level: catalog; CATALOG FILES).\n"
+            "catalog: %s\n",
             DESIGN_DEFAULT_GRAVITY, CATALOG_DEFAULT);
 }
 
@@ -562,8 +568,7 @@ static int lexical_abs(const char *path, char *buf, size_t n)
 
     if (path[0] == '/')
         snprintf(tmp, sizeof tmp, "%s", path);
-    else if (getcwd(tmp, sizeof tmp) == NULL ||
-             strlen(tmp) + strlen(path) + 2 > sizeof tmp)
+    else if (getcwd(tmp, sizeof tmp) == NULL || strlen(tmp) + strlen(path) + 2 > sizeof tmp)
         return -1;
     else
         strcat(strcat(tmp, "/"), path);
@@ -788,17 +793,19 @@ const struct cmd_entry cmd_init_entry = {
     .usage = "[--dls-min RATE] [--hold-max LENGTH] [-o DESIGN [--section FROM:TO] "
              "[--string PIPE] [--lab-length LENGTH] [--force]] [--md-unit UNIT] [--columns SPEC] "
              "[--grid-convergence ANGLE] [--trajectory ID] SURVEY",
-    .help = "options:\n"
-            "  --dls-min RATE        an interval bends from this dogleg severity on\n"
-            "                        (default 1 deg/30m; a bare number is deg/30m)\n"
-            "  --hold-max LENGTH     holds shorter than this inside a bend do not end it\n"
-            "                        (default 100 m)\n"
-            "  --lab-length LENGTH   lab bent pipe for the scale factor (default 10 m)\n"
-            "  -o DESIGN             write a commented design for the first bend instead\n"
-            "  --section FROM:TO     with -o: this section instead (MD, e.g. 2140:3030)\n"
-            "  --string PIPE         with -o: the field string, a catalog id (default " INIT_DEFAULT_STRING ")\n"
-            "  --force               with -o: replace an existing DESIGN\n"
-            "  --md-unit UNIT        unit of MD when the survey's header names none\n" CMD_SURVEY_HELP,
+    .help =
+        "options:\n"
+        "  --dls-min RATE        an interval bends from this dogleg severity on\n"
+        "                        (default 1 deg/30m; a bare number is deg/30m)\n"
+        "  --hold-max LENGTH     holds shorter than this inside a bend do not end it\n"
+        "                        (default 100 m)\n"
+        "  --lab-length LENGTH   lab bent pipe for the scale factor (default 10 m)\n"
+        "  -o DESIGN             write a commented design for the first bend instead\n"
+        "  --section FROM:TO     with -o: this section instead (MD, e.g. 2140:3030)\n"
+        "  --string PIPE         with -o: the field string, a catalog id "
+        "(default " INIT_DEFAULT_STRING ")\n"
+        "  --force               with -o: replace an existing DESIGN\n"
+        "  --md-unit UNIT        unit of MD when the survey's header names none\n" CMD_SURVEY_HELP,
     .nargs = {1, 1},
     CMD_OPTIONS(init_longopts, on_opt, init_default),
     .common = CMD_COMMON_ALL,

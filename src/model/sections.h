@@ -34,7 +34,7 @@
 #define SECTIONS_DEFAULT_LAB_LENGTH DESIGN_DEFAULT_LAB_LENGTH
 /* An inclination reversal smaller than this (rad, 3 deg) inside a bend does not split it. */
 #define SECTIONS_REVERSAL_MIN (3.0 * ANGLE_PI / 180.0)
-/* A bend is a build or drop when its net inclination change is at least this share of its dogleg. */
+/* A bend is a build or drop when its net inclination change is this share of its dogleg or more. */
 #define SECTIONS_INC_SHARE 0.5
 /* Bends turning through less total dogleg than this (rad, 3 deg) are not listed. */
 #define SECTIONS_MIN_DOGLEG (3.0 * ANGLE_PI / 180.0)
@@ -47,13 +47,13 @@ const char *section_kind_name(enum section_kind k);
 /* One bend: its ends are survey stations. */
 struct section {
     enum section_kind kind;
-    size_t first, last;          /* station indices of its ends, first < last */
-    double from, to;             /* m, MD of its ends */
-    double inc_from, inc_to;     /* rad, inclination at its ends */
-    double azi_from, azi_to;     /* rad, azimuth at its ends */
-    double dogleg;               /* rad, sum of the interval doglegs between its ends */
-    double dls_max;              /* rad/m, largest dogleg severity of its intervals */
-    double factor;               /* (to - from) / lab_length: the design's scale factor */
+    size_t first, last;      /* station indices of its ends, first < last */
+    double from, to;         /* m, MD of its ends */
+    double inc_from, inc_to; /* rad, inclination at its ends */
+    double azi_from, azi_to; /* rad, azimuth at its ends */
+    double dogleg;           /* rad, sum of the interval doglegs between its ends */
+    double dls_max;          /* rad/m, largest dogleg severity of its intervals */
+    double factor;           /* (to - from) / lab_length: the design's scale factor */
 };
 
 /* How bends are told from holds; fields <= 0 take the defaults above. */
