@@ -750,6 +750,13 @@ static int run(const struct cmd_call *call)
     struct diag d;
     int status;
 
+    if (call->opts.output != NULL && (call->given & CMD_FORMAT))
+        return cmd_usage_error(&cmd_init_entry, "--format is for the list of bends on standard "
+                                                "output; -o writes a design (YAML)");
+    if (call->opts.output == NULL &&
+        (a->section != NULL || a->force || strcmp(a->string, INIT_DEFAULT_STRING) != 0))
+        return cmd_usage_error(&cmd_init_entry,
+                               "--section, --string and --force go with -o DESIGN");
     s = cmd_survey_load_opts(call->args[0], &a->so, &status);
     if (s == NULL)
         return status;

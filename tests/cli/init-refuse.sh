@@ -46,6 +46,15 @@ rc=$?
 grep -q "error: no bend" "$TMP/err" || fail "vertical: $(cat "$TMP/err")"
 [ -z "$(ls -A "$TMP/new")" ] || fail "refused runs left $(ls -A "$TMP/new")"
 
+"$BENDRIG" init "$survey" -o "$TMP/new/d.yaml" --format json 2>"$TMP/err"
+rc=$?
+[ "$rc" = 2 ] || fail "-o with --format: exit $rc, want 2"
+"$BENDRIG" init "$survey" --section 680:1560 >/dev/null 2>"$TMP/err"
+rc=$?
+[ "$rc" = 2 ] || fail "--section without -o: exit $rc, want 2"
+grep -q "go with -o DESIGN" "$TMP/err" || fail "--section without -o: $(cat "$TMP/err")"
+[ -z "$(ls -A "$TMP/new")" ] || fail "usage errors left $(ls -A "$TMP/new")"
+
 # --section, --string and --lab-length go into the design, which runs.
 "$BENDRIG" init "$survey" -o "$TMP/new/d.yaml" --section 680:1560 --string "3-1/2 DP 9.50" \
     --lab-length 8 || fail "options: exit $?"
