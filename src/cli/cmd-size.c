@@ -5,8 +5,9 @@
  * K = E A / L), the lab side (forces / factor, counterweight, K_lab, chain
  * weight, the equivalent length of every chain pipe) and the chain layout
  * with every chain pipe (rigid blocks, springs, end wirelines).  With
- * --solve, the inverse (issue 13 item 2): the chain pipe the field string
- * needs, and the catalog pipes that meet it, nearest first.
+ * --solve, the inverse: the chain pipe or bar the field string needs, the
+ * catalog entries that meet it (lightest first: the first is proposed), and
+ * why each chain candidate that does not fails.
  */
 #include <math.h>
 #include <stdio.h>
@@ -364,7 +365,42 @@ static double diam(double m, enum unit_system u)
     return u == UNITS_FIELD ? m / 0.0254 : m * 1e3;
 }
 
-/* The solve's headline, as "# " comment lines of a table (issue 13 item 2). */
+/* The chain candidates' verdicts: how many meet it, and why each other one fails. */
+static void solve_candidates(FILE *fp, const struct scale_solve *s, enum unit_system u)
+{
+    char why[160];
+    size_t i, ncand = 0;
+
+    for (i = 0; i < s->n; i++)
+        ncand += s->pipe[i].candidate != 0;
+    if (ncand == 0)
+        return;
+    if (s->nmeet_candidates == 0)
+        fputs("chain candidates (lab.chain_pipes): none meets it\n", fp);
+    else
+        fprintf(fp, "chain candidates (lab.chain_pipes): %zu of %zu meet%s it\n",
+                s->nmeet_candidates, ncand, s->nmeet_candidates == 1 ? "s" : "");
+    for (i = 0; i < s->n; i++)
+        if (s->pipe[i].candidate && !s->pipe[i].meets)
+            fprintf(fp, "  %s fails on its %s\n", s->pipe[i].pipe.name,
+                    scale_solve_reason(s, &s->pipe[i], u, why, sizeof why));
+}
+
+/* The proposal, pipe[0] of a solve that some entry meets. */
+static void solve_proposal(FILE *fp, const struct scale_solve *s, enum unit_system u)
+{
+    const struct scale_solve_pipe *p = &s->pipe[0];
+    const char *du = u == UNITS_FIELD ? "in" : "mm";
+    char a[64], b[64];
+
+    fprintf(fp, "proposed: %s (%s%s), %s at OD %.*f %s, %d block%s, slack %s\n", p->pipe.name,
+            p->kind, p->pipe.solid ? ": solid, no bore, no tool joint" : "",
+            units_format(a, sizeof a, p->pipe.mass, UNIT_LINEAR_MASS, u, 2),
+            u == UNITS_FIELD ? 3 : 2, diam(p->block_od, u), du, p->blocks,
+            p->blocks == 1 ? "" : "s", units_format(b, sizeof b, p->slack, UNIT_LENGTH, u, 3));
+}
+
+/* The solve's headline, as comment lines above its table. */
 static void solve_head(FILE *fp, const struct scale_result *r, const struct scale_solve *s,
                        const char *name, enum drag_model m, enum unit_system u)
 {
@@ -387,20 +423,15 @@ static void solve_head(FILE *fp, const struct scale_result *r, const struct scal
             "less (column 'required')\n",
             diam(s->od_max, u), du, diam(r->casing_drift, u), du, diam(r->min_clearance, u), du,
             units_format(a, sizeof a, s->mass_req, UNIT_LINEAR_MASS, u, 2), s->blocks_req);
-    if (s->nmeet_candidates > 0)
-        fprintf(fp, "chain candidates (lab.chain_pipes): %zu meet%s it\n", s->nmeet_candidates,
-                s->nmeet_candidates == 1 ? "s" : "");
-    else if (s->heaviest >= 0)
-        fprintf(fp, "chain candidates (lab.chain_pipes): none meets it; the heaviest, %s, has %s\n",
-                s->pipe[s->heaviest].pipe.name,
-                units_format(a, sizeof a, s->pipe[s->heaviest].pipe.mass, UNIT_LINEAR_MASS, u, 2));
+    solve_candidates(fp, s, u);
     if (s->nmeet == 0) {
-        fputs("no catalog pipe meets it: a wider lab casing, a longer bent pipe or shorter "
+        fputs("no catalog pipe or bar meets it: a wider lab casing, a longer bent pipe or shorter "
               "springs would help\n",
               fp);
         return;
     }
-    fputs("catalog kinds that meet it:", fp);
+    solve_proposal(fp, s, u);
+    fputs("catalog kinds that meet it (lightest of each):", fp);
     for (i = 0; i < s->n && s->pipe[i].meets; i++) {
         for (k = 0; k < i && strcmp(s->pipe[k].kind, s->pipe[i].kind) != 0; k++)
             ;
@@ -415,6 +446,8 @@ static void solve_json(FILE *fp, const struct scale_result *r, const struct scal
 {
     struct json j;
     size_t i;
+    char why[160];
+    static const char *const fails[] = {NULL, "od", "mass"};
 
     json_init(&j, fp);
     json_obj_begin(&j);
@@ -433,6 +466,11 @@ static void solve_json(FILE *fp, const struct scale_result *r, const struct scal
         json_null(&j);
     else
         json_str(&j, s->pipe[s->heaviest].pipe.name);
+    json_key(&j, "proposed");
+    if (s->nmeet == 0)
+        json_null(&j);
+    else
+        json_str(&j, s->pipe[0].pipe.name);
     json_key(&j, "pipes");
     json_arr_begin(&j);
     for (i = 0; i < s->n; i++) {
@@ -441,11 +479,18 @@ static void solve_json(FILE *fp, const struct scale_result *r, const struct scal
         json_kv_str(&j, "pipe", p->pipe.name);
         json_kv_str(&j, "kind", p->kind);
         json_kv_bool(&j, "candidate", p->candidate);
+        json_kv_bool(&j, "solid", p->pipe.solid);
         json_kv_num(&j, "od", p->pipe.od);
         json_kv_num(&j, "block_od", p->block_od);
         json_kv_num(&j, "mass", p->pipe.mass);
         json_kv_num(&j, "mass_required", p->mass_req);
         json_kv_bool(&j, "meets", p->meets);
+        json_key(&j, "fails");
+        if (fails[p->fail] == NULL)
+            json_null(&j);
+        else
+            json_str(&j, fails[p->fail]);
+        json_kv_str(&j, "reason", scale_solve_reason(s, p, UNITS_SI, why, sizeof why));
         json_kv_int(&j, "blocks", p->blocks);
         json_kv_num(&j, "slack", p->slack);
         json_obj_end(&j);
@@ -459,8 +504,9 @@ static void solve_json(FILE *fp, const struct scale_result *r, const struct scal
 static int solve_table(FILE *fp, const struct scale_solve *s, enum out_format f,
                        enum unit_system u)
 {
-    struct table *t = table_alloc(f == OUT_CSV ? 10 : 9);
+    struct table *t = table_alloc(f == OUT_CSV ? 11 : 9);
     const char *du = u == UNITS_FIELD ? "in" : "mm";
+    char why[160];
     size_t i;
     int rc;
 
@@ -475,8 +521,10 @@ static int solve_table(FILE *fp, const struct scale_solve *s, enum out_format f,
     col(t, 6, "required", UNIT_LINEAR_MASS, u, 2);
     col(t, 7, "blocks", UNIT_NONE, u, 0);
     col(t, 8, "slack", UNIT_LENGTH, u, 3);
-    if (f == OUT_CSV)
+    if (f == OUT_CSV) {
         col(t, 9, "meets", UNIT_NONE, u, 0);
+        col(t, 10, "fails on", UNIT_NONE, u, 0);
+    }
     for (i = 0; i < s->n && (f == OUT_CSV || s->pipe[i].meets); i++) {
         const struct scale_solve_pipe *p = &s->pipe[i];
         table_str(t, p->pipe.name);
@@ -488,8 +536,10 @@ static int solve_table(FILE *fp, const struct scale_solve *s, enum out_format f,
         num(t, p->mass_req, UNIT_LINEAR_MASS, u);
         table_num(t, p->blocks);
         num(t, p->slack, UNIT_LENGTH, u);
-        if (f == OUT_CSV)
+        if (f == OUT_CSV) {
             table_str(t, p->meets ? "yes" : "no");
+            table_str(t, scale_solve_reason(s, p, u, why, sizeof why));
+        }
     }
     rc = table_print(t, fp, f);
     table_free(t);

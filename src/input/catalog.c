@@ -18,18 +18,16 @@
 #define PKGDATADIR "/usr/local/share/bendrig"
 #endif
 
-/* Density of steel for plain-end mass when no weight is given (kg/m^3). */
-#define CATALOG_RHO_STEEL 7850.0
 /* Largest outside diameter accepted, m: above any conductor (42 in = 1.07 m), so
    a typo such as "1e100 m" is an error instead of an infinite second moment. */
 #define CATALOG_MAX_OD 2.0
 
 static const char *const kind_names[] = {"drillpipe", "heavy-weight", "collar", "casing",
-                                         "tubing",    NULL};
+                                         "tubing",    "bar",          NULL};
 
 const char *pipe_kind_name(enum pipe_kind k)
 {
-    if ((int)k < 0 || k > PIPE_TUBING)
+    if ((int)k < 0 || k > PIPE_BAR)
         return "?";
     return kind_names[k];
 }
@@ -47,16 +45,24 @@ double catalog_api_drift(double od, double id)
     return id - 3 * in / 16;
 }
 
-/* Fill area and inertia from od and id where they are NAN. */
+double pipe_block_od(const struct pipe *p)
+{
+    return p->tool_joint_od > p->od ? p->tool_joint_od : p->od;
+}
+
+/* Fill area, inertia and mass from od, id and density where they are NAN. */
 static void pipe_derive(struct pipe *p)
 {
-    /* Annulus of a thick-walled tube: A = pi/4 (D^2 - d^2), I = pi/64 (D^4 - d^4). */
+    if (isnan(p->density))
+        p->density = CATALOG_RHO_STEEL;
+    /* Annulus of a thick-walled tube: A = pi/4 (D^2 - d^2), I = pi/64 (D^4 - d^4);
+       a solid bar (d = 0): A = pi/4 D^2, I = pi/64 D^4. */
     if (isnan(p->area))
         p->area = ANGLE_PI / 4 * (p->od * p->od - p->id * p->id);
     if (isnan(p->inertia))
         p->inertia = ANGLE_PI / 64 * (pow(p->od, 4) - pow(p->id, 4));
     if (isnan(p->mass))
-        p->mass = !isnan(p->nominal_weight) ? p->nominal_weight : CATALOG_RHO_STEEL * p->area;
+        p->mass = !isnan(p->nominal_weight) ? p->nominal_weight : p->density * p->area;
 }
 
 /* Parsing state of one catalog entry. */
@@ -85,6 +91,7 @@ static int h_kind(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
 #define CATALOG_MAX_AREA 3.2            /* m^2 */
 #define CATALOG_MAX_SECOND_MOMENT 0.8   /* m^4 */
 #define CATALOG_MAX_MODULUS 1e12        /* Pa */
+#define CATALOG_MAX_DENSITY 25000.0     /* kg/m^3, above osmium's 22590 */
 
 /* A positive quantity, at most max, into *out. */
 static int positive(struct yamldoc *y, yaml_node_t *v, const char *what, enum unit_kind kind,
@@ -159,6 +166,12 @@ static int h_drift(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
                     &((struct entry_ctx *)ctx)->p->drift, d);
 }
 
+static int h_density(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
+{
+    return positive(y, v, "density", UNIT_DENSITY, CATALOG_MAX_DENSITY,
+                    &((struct entry_ctx *)ctx)->p->density, d);
+}
+
 static int h_grade(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
 {
     struct entry_ctx *e = ctx;
@@ -184,9 +197,10 @@ double catalog_grade_yield(const char *grade)
 static const struct yamldoc_key entry_keys[] = {
     YAMLDOC_KEY("kind", YAML_SCALAR_NODE, h_kind, YAMLDOC_REQUIRED),
     YAMLDOC_KEY("od", YAML_SCALAR_NODE, h_od, YAMLDOC_REQUIRED),
-    YAMLDOC_KEY("id", YAML_SCALAR_NODE, h_id, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("id", YAML_SCALAR_NODE, h_id, 0), /* required but for a bar: entry_check() */
     YAMLDOC_KEY("nominal_weight", YAML_SCALAR_NODE, h_nominal, 0),
     YAMLDOC_KEY("mass", YAML_SCALAR_NODE, h_mass, 0),
+    YAMLDOC_KEY("density", YAML_SCALAR_NODE, h_density, 0),
     YAMLDOC_KEY("area", YAML_SCALAR_NODE, h_area, 0),
     YAMLDOC_KEY("second_moment", YAML_SCALAR_NODE, h_inertia, 0),
     YAMLDOC_KEY("youngs_modulus", YAML_SCALAR_NODE, h_youngs, 0),
@@ -197,6 +211,38 @@ static const struct yamldoc_key entry_keys[] = {
     YAMLDOC_KEY("note", YAML_SCALAR_NODE, NULL, 0),
     YAMLDOC_END,
 };
+
+/*
+ * The rules between an entry's keys, after its walk: a bar is solid (no id
+ * but 0, no tool joint, no drift) and every other kind needs its id.
+ */
+static int entry_check(struct yamldoc *y, yaml_node_t *val, struct pipe *p, struct diag *d)
+{
+    if (p->kind == PIPE_BAR) {
+        if (isnan(p->id))
+            p->id = 0;
+        if (p->id != 0)
+            return yamldoc_error(y, yamldoc_map_get(y, val, "id"), d,
+                                 "a bar is solid: id must be 0 or left out in pipe '%s'", p->name);
+        if (!isnan(p->tool_joint_od) || !isnan(p->drift))
+            return yamldoc_error(y, yamldoc_map_get(y, val, isnan(p->drift) ? "tool_joint_od"
+                                                                             : "drift"),
+                                 d, "a bar has no %s: leave it out of pipe '%s'",
+                                 isnan(p->drift) ? "tool joint" : "bore to drift", p->name);
+    } else if (isnan(p->id)) {
+        return yamldoc_error(y, val, d, "missing key 'id' in pipe '%s'", p->name);
+    }
+    if (!(p->id < p->od))
+        return yamldoc_error(y, yamldoc_map_get(y, val, "id"), d,
+                             "id must be smaller than od in pipe '%s'", p->name);
+    if (!(isnan(p->tool_joint_od) || p->tool_joint_od >= p->od))
+        return yamldoc_error(y, yamldoc_map_get(y, val, "tool_joint_od"), d,
+                             "tool_joint_od must not be below od in pipe '%s'", p->name);
+    if (!(isnan(p->drift) || p->drift < p->id))
+        return yamldoc_error(y, yamldoc_map_get(y, val, "drift"), d,
+                             "drift must be smaller than id in pipe '%s'", p->name);
+    return 0;
+}
 
 /* Parsing state of the whole catalog. */
 struct cat_ctx {
@@ -233,20 +279,12 @@ static int h_pipes(struct yamldoc *y, yaml_node_t *v, void *ctx, struct diag *d)
             if (strcmp(c->pipes[i].name, p->name) == 0)
                 return yamldoc_error(y, key, d, "duplicate pipe id '%s'", p->name);
         p->od = p->id = NAN;
-        p->nominal_weight = p->mass = p->area = p->inertia = NAN;
+        p->nominal_weight = p->mass = p->density = p->area = p->inertia = NAN;
         p->youngs_modulus = p->yield_strength = p->tool_joint_od = p->drift = NAN;
         snprintf(what, sizeof what, "pipe '%s'", p->name);
-        if (yamldoc_walk_map(y, val, what, entry_keys, &e, d) < 0)
+        if (yamldoc_walk_map(y, val, what, entry_keys, &e, d) < 0 ||
+            entry_check(y, val, p, d) < 0)
             return -1;
-        if (!(p->id < p->od))
-            return yamldoc_error(y, yamldoc_map_get(y, val, "id"), d,
-                                 "id must be smaller than od in pipe '%s'", p->name);
-        if (!(isnan(p->tool_joint_od) || p->tool_joint_od >= p->od))
-            return yamldoc_error(y, yamldoc_map_get(y, val, "tool_joint_od"), d,
-                                 "tool_joint_od must not be below od in pipe '%s'", p->name);
-        if (!(isnan(p->drift) || p->drift < p->id))
-            return yamldoc_error(y, yamldoc_map_get(y, val, "drift"), d,
-                                 "drift must be smaller than id in pipe '%s'", p->name);
         pipe_derive(p);
         /* a drill-pipe grade gives the yield strength, unless the entry gives its own */
         if (isnan(p->yield_strength) && p->kind == PIPE_DRILLPIPE)

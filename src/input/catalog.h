@@ -1,6 +1,7 @@
 /*
  * The pipe catalog: drillpipe, heavy-weight pipe, collars, casing and
- * tubing, with the properties the models need, read from a YAML file such
+ * tubing, and solid round bar stock for lab chain blocks, with the
+ * properties the models need, read from a YAML file such
  * as templates/catalogs/drillpipe.yaml:
  *
  *     pipes:
@@ -17,6 +18,8 @@
 
 #include "diag.h"
 
+/* Density of steel (kg/m^3): the plain-end mass of an entry without a weight or density. */
+#define CATALOG_RHO_STEEL 7850.0
 /* Longest pipe id, with its NUL. */
 #define CATALOG_ID_MAX 64
 /* Most entries in one catalog. */
@@ -24,16 +27,21 @@
 /* The shipped catalog a design gets without a `catalog:` key. */
 #define CATALOG_DEFAULT "drillpipe"
 
-enum pipe_kind { PIPE_DRILLPIPE, PIPE_HEAVY_WEIGHT, PIPE_COLLAR, PIPE_CASING, PIPE_TUBING };
+/* PIPE_BAR is solid round bar stock: no bore (id 0), no tool joint, no drift; a lab
+   chain block only, never a field string or a lab casing. */
+enum pipe_kind { PIPE_DRILLPIPE, PIPE_HEAVY_WEIGHT, PIPE_COLLAR, PIPE_CASING, PIPE_TUBING, PIPE_BAR };
 
 /* One catalog entry.  Optional values that are not given are NAN. */
 struct pipe {
     char name[CATALOG_ID_MAX]; /* the catalog id, e.g. "2-3/8 DP 4.85" */
     enum pipe_kind kind;
     double od;             /* m, outside diameter of the body */
-    double id;             /* m, inside diameter of the body */
+    double id;             /* m, inside diameter of the body (0 for a bar) */
     double nominal_weight; /* kg/m, nominal weight (e.g. 4.85 ppf = 7.2176 kg/m) */
-    double mass;           /* kg/m, linear mass used for weight (default: nominal_weight) */
+    double mass;           /* kg/m, linear mass used for weight (default: nominal_weight,
+                              else density x area) */
+    double density;        /* kg/m^3, of the material: the plain-end mass without a weight
+                              (default CATALOG_RHO_STEEL) */
     double area;           /* m^2, cross-section pi/4 (od^2 - id^2) unless given */
     double inertia;        /* m^4, second moment pi/64 (od^4 - id^4) unless given */
     double youngs_modulus; /* Pa, NAN = the design's field.youngs_modulus */
@@ -89,7 +97,7 @@ const struct pipe *catalog_find(const struct catalog *c, const char *id);
  */
 int catalog_suggest(const struct catalog *c, const char *id, int max, char *buf, size_t size);
 
-/* "drillpipe", "heavy-weight", "collar", "casing", "tubing". */
+/* "drillpipe", "heavy-weight", "collar", "casing", "tubing", "bar". */
 const char *pipe_kind_name(enum pipe_kind k);
 
 /*
@@ -99,6 +107,9 @@ const char *pipe_kind_name(enum pipe_kind k);
  * given) is judged by id, which is smaller than any od it belongs to.
  */
 double catalog_api_drift(double od, double id);
+
+/* The OD a block cut from p must pass the casing with: the larger of od and tool_joint_od. */
+double pipe_block_od(const struct pipe *p);
 
 /* One ksi in Pa (1000 lbf / in^2). */
 #define CATALOG_KSI 6894757.29316836

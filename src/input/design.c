@@ -73,6 +73,11 @@ static int find_pipe(struct ctx *c, yaml_node_t *node, const char *what, struct 
                              "unknown pipe '%s' in catalog '%s' (`bendrig catalog` lists them)", id,
                              c->des->catalog_name);
     }
+    /* solid bar stock makes lab chain blocks; a string or a casing needs a bore */
+    if (p->kind == PIPE_BAR && strcmp(what, "lab.chain_pipes") != 0)
+        return yamldoc_error(c->y, node, d,
+                             "'%s' is solid bar stock, only for lab.chain_pipes: %s must be a pipe",
+                             id, what);
     *out = *p; /* youngs_modulus NAN is filled in by fill_youngs() */
     return 0;
 }

@@ -636,7 +636,8 @@ static void bill(const struct scale_result *r, const struct check_pair *p, enum 
         snprintf(b, sizeof b, "%.2f in", units_from_si(SCALE_DEFAULT_CUT_ALLOWANCE, "in"));
     else
         snprintf(b, sizeof b, "%.0f mm", SCALE_DEFAULT_CUT_ALLOWANCE * 1000);
-    add_bom(c, "chain pipe", ch->buy_length * lf, lu, "%s (OD %s), incl. %s per cut", y->name,
+    add_bom(c, y->solid ? "chain bar stock" : "chain pipe", ch->buy_length * lf, lu,
+            "%s (%sOD %s), incl. %s per cut", y->name, y->solid ? "solid round bar, " : "",
             DIAM(a, y->od), b);
     add_bom(c, "rigid blocks (cut list)", ch->blocks, "pcs", "%s each, %s each",
             LEN(a, ch->block_length, 3), MASS(b, ch->block_mass, 2));

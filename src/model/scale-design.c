@@ -26,6 +26,7 @@ static void pipe_to_scale(const struct pipe *p, struct scale_pipe *s)
     s->yield_strength = isfinite(p->yield_strength) ? p->yield_strength : 0;
     s->youngs_modulus = isfinite(p->youngs_modulus) ? p->youngs_modulus : 0;
     s->tool_joint_od = isfinite(p->tool_joint_od) ? p->tool_joint_od : 0;
+    s->solid = p->kind == PIPE_BAR;
 }
 
 /* Static forces of pipe over the design's well and section with model m, pulling out. */

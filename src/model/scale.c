@@ -4,6 +4,7 @@
 #include "catalog.h" /* catalog_api_drift */
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -549,7 +550,10 @@ static void solve_pipe(const struct scale_result *r, const struct scale_solve *s
     lb = scale_max_chain_blocks(p->max_block, s->avail, s->spring_length, s->stretch,
                                 s->blocks_fixed, &n);
     p->mass_req = lb > 0 ? s->lab_weight / lb : INFINITY;
-    p->meets = p->block_od <= s->od_max && y->mass >= p->mass_req;
+    p->fail = p->block_od > s->od_max     ? SCALE_SOLVE_OD
+              : !(y->mass >= p->mass_req) ? SCALE_SOLVE_MASS
+                                          : SCALE_SOLVE_MEETS;
+    p->meets = p->fail == SCALE_SOLVE_MEETS;
     p->blocks = 0;
     p->slack = NAN;
     if (p->meets && y->mass > 0) {
@@ -564,7 +568,8 @@ static void solve_pipe(const struct scale_result *r, const struct scale_solve *s
     }
 }
 
-/* qsort order: those that meet it, nearest mass above the need first; then heaviest first. */
+/* qsort order: those that meet it, lightest first; then the rest, heaviest first; ties by
+   the slimmer block, then by name. */
 static int solve_order(const void *a, const void *b)
 {
     const struct scale_solve_pipe *x = a, *y = b;
@@ -572,9 +577,13 @@ static int solve_order(const void *a, const void *b)
 
     if (x->meets != y->meets)
         return y->meets - x->meets;
-    kx = x->meets ? x->pipe.mass - x->mass_req : -x->pipe.mass;
-    ky = y->meets ? y->pipe.mass - y->mass_req : -y->pipe.mass;
-    return (kx > ky) - (kx < ky);
+    kx = x->meets ? x->pipe.mass : -x->pipe.mass;
+    ky = y->meets ? y->pipe.mass : -y->pipe.mass;
+    if (kx != ky)
+        return (kx > ky) - (kx < ky);
+    if (x->block_od != y->block_od)
+        return (x->block_od > y->block_od) - (x->block_od < y->block_od);
+    return strcmp(x->pipe.name, y->pipe.name);
 }
 
 int scale_solve(const struct scale_result *r, size_t cand, const struct scale_solve_pipe *pipes,
@@ -626,4 +635,29 @@ void scale_solve_free(struct scale_solve *s)
 {
     free(s->pipe);
     memset(s, 0, sizeof *s);
+}
+
+char *scale_solve_reason(const struct scale_solve *s, const struct scale_solve_pipe *p,
+                         enum unit_system u, char *buf, size_t n)
+{
+    int field = u == UNITS_FIELD;
+    const char *du = field ? "in" : "mm";
+    double k = field ? 1 / 0.0254 : 1e3;
+    int prec = field ? 3 : 2;
+    char a[64], b[64];
+
+    buf[0] = '\0';
+    if (p->fail == SCALE_SOLVE_OD)
+        snprintf(buf, n, "%s %.*f > %.*f %s", p->pipe.tool_joint_od > p->pipe.od
+                                                  ? "tool-joint OD" : "OD",
+                 prec, p->block_od * k, prec, s->od_max * k, du);
+    else if (p->fail == SCALE_SOLVE_MASS && isinf(p->mass_req))
+        snprintf(buf, n, "mass: no chain of OD %.*f %s fits", prec, p->block_od * k, du);
+    else if (p->fail == SCALE_SOLVE_MASS)
+        snprintf(buf, n, "mass %s < %s at %s %.*f %s",
+                 units_format(a, sizeof a, p->pipe.mass, UNIT_LINEAR_MASS, u, 2),
+                 units_format(b, sizeof b, p->mass_req, UNIT_LINEAR_MASS, u, 2),
+                 p->pipe.tool_joint_od > p->pipe.od ? "tool-joint OD" : "OD", prec, p->block_od * k,
+                 du);
+    return buf;
 }

@@ -28,6 +28,7 @@
 
 #include "diag.h"
 #include "drag.h"
+#include "units.h"
 
 /* Longest pipe name kept in scale structs, with its NUL. */
 #define SCALE_NAME_MAX 64
@@ -106,6 +107,7 @@ struct scale_pipe {
     double youngs_modulus;     /* [Pa]; 0 = the input's youngs_modulus */
     double tool_joint_od;      /* [m] tool joint or upset OD; 0 = none (a block's OD is
                                   the larger of od and this) */
+    int solid;                 /* 1: solid bar stock (id 0, no tool joint), not a pipe */
 };
 
 /* The static forces of one field candidate over the section, from a drag model. */
@@ -407,6 +409,13 @@ struct scale_result *scale_design(const struct design *des, enum drag_model mode
 double scale_max_chain_blocks(double lmax, double avail, double spring_length, double stretch,
                               int n, int *blocks);
 
+/* Why a pipe does not meet the solve: the first limit it misses. */
+enum scale_solve_fail {
+    SCALE_SOLVE_MEETS, /* meets both limits */
+    SCALE_SOLVE_OD,    /* its block OD is above od_max (its mass is then not judged) */
+    SCALE_SOLVE_MASS,  /* its block fits, but it weighs less than mass_req at its OD */
+};
+
 /* One pipe the solve judges, and its verdict. */
 struct scale_solve_pipe {
     struct scale_pipe pipe;
@@ -418,6 +427,7 @@ struct scale_solve_pipe {
     int blocks;           /* blocks of its chain (rule c; 0 when it does not meet it) */
     double slack;         /* lab length - loaded chain - trip [m] (rule b) */
     int meets;            /* OD <= od_max and mass >= mass_req */
+    enum scale_solve_fail fail; /* why not (SCALE_SOLVE_MEETS when it meets) */
 };
 
 /* What a chain must be for field candidate cand (scale_solve). */
@@ -431,8 +441,8 @@ struct scale_solve {
     double od_max;        /* largest block OD: casing drift - min clearance [m] */
     double mass_req;      /* least linear mass of a chain pipe of OD od_max [kg/m] */
     int blocks_req;       /* its blocks */
-    size_t n;             /* pipes judged: those that meet it first (nearest mass first),
-                             then the rest (heaviest first) */
+    size_t n;             /* pipes judged: those that meet it first (lightest first: pipe[0]
+                             is the proposal), then the rest (heaviest first) */
     struct scale_solve_pipe *pipe; /* owned, n entries */
     size_t nmeet, nmeet_candidates;
     long heaviest;        /* pipe[] index of the heaviest chain candidate, -1 = none */
@@ -452,6 +462,16 @@ int scale_solve(const struct scale_result *r, size_t cand, const struct scale_so
 
 /* Free what s owns; safe on a zeroed struct. */
 void scale_solve_free(struct scale_solve *s);
+
+/*
+ * Why p fails the solve s, as "OD 120.65 > 118.08 mm" (the tool joint's
+ * OD named when it sets the block OD) or "mass 31.06 < 65.71 kg/m at
+ * OD 114.30 mm", diameters in mm (in with UNITS_FIELD) and masses in the
+ * unit system's kg/m or ppf, into buf (size n); "" when p meets it.
+ * Returns buf.
+ */
+char *scale_solve_reason(const struct scale_solve *s, const struct scale_solve_pipe *p,
+                         enum unit_system u, char *buf, size_t n);
 
 /*
  * The glue of the solve: the design's chain pipes (candidate = 1) and every

@@ -100,7 +100,8 @@ int job_solve_text(const struct job *j, char *buf, size_t n)
 {
     struct scale_solve s;
     struct diag d;
-    size_t at = 0, i;
+    char why[160];
+    size_t at = 0, i, k;
 
     buf[0] = '\0';
     if (j->size == NULL || j->check == NULL || j->check->best >= 0 || j->des->catalog == NULL)
@@ -120,16 +121,21 @@ int job_solve_text(const struct job *j, char *buf, size_t n)
                  "another check. ",
                  s.nmeet_candidates, s.nmeet_candidates == 1 ? "" : "s",
                  s.nmeet_candidates == 1 ? "s" : "");
-    else if (s.heaviest >= 0)
-        add_text(buf, n, &at, "No chain candidate does: the heaviest, %s, has %.2f kg/m. ",
-                 s.pipe[s.heaviest].pipe.name, s.pipe[s.heaviest].pipe.mass);
+    else
+        for (i = 0, k = 0; i < s.n; i++)
+            if (s.pipe[i].candidate)
+                add_text(buf, n, &at, "%s%s fails on its %s",
+                         k++ == 0 ? "No chain candidate does: " : "; ", s.pipe[i].pipe.name,
+                         scale_solve_reason(&s, &s.pipe[i], UNITS_SI, why, sizeof why));
+    if (s.nmeet_candidates == 0 && s.heaviest >= 0)
+        add_text(buf, n, &at, ". ");
     if (s.nmeet == 0)
-        add_text(buf, n, &at, "No catalog pipe meets it: a wider lab casing, a longer bent pipe "
+        add_text(buf, n, &at, "No catalog pipe or bar meets it: a wider lab casing, a longer bent pipe "
                               "or shorter springs would help.");
     for (i = 0; i < s.nmeet && i < JOB_SOLVE_NAMED; i++)
         add_text(buf, n, &at, "%s%s (%s, %.2f kg/m, needs %.2f kg/m)%s",
-                 i == 0 ? "Catalog pipes that meet it, nearest first: " : "", s.pipe[i].pipe.name,
-                 s.pipe[i].kind, s.pipe[i].pipe.mass, s.pipe[i].mass_req,
+                 i == 0 ? "Catalog pipes and bars that meet it, lightest first: " : "",
+                 s.pipe[i].pipe.name, s.pipe[i].kind, s.pipe[i].pipe.mass, s.pipe[i].mass_req,
                  i + 1 == s.nmeet || i + 1 == JOB_SOLVE_NAMED ? "." : ", ");
     scale_solve_free(&s);
     return (int)strlen(buf);

@@ -1,13 +1,15 @@
-# bendrig pipe catalog: drillpipe, heavy-weight, collars, casing, tubing.
+# bendrig pipe catalog: drillpipe, heavy-weight, collars, casing, tubing,
+# and solid round bar stock for lab chain blocks.
 #
 # Each key under `pipes` is the id a design uses (`field.string`,
 # `field.candidates`, `lab.chain_pipes`).  Keys of an entry (see
 # bendrig-design(5)):
-#   kind            drillpipe | heavy-weight | collar | casing | tubing
-#   od, id          body outside / inside diameter
+#   kind            drillpipe | heavy-weight | collar | casing | tubing | bar
+#   od, id          body outside / inside diameter (a bar is solid: no id, or 0)
 #   nominal_weight  nominal weight per length (ppf is exactly 1.48816394 kg/m)
 #   mass            linear mass used for the string weight (default:
-#                   nominal_weight; without either, plain-end steel 7850 kg/m3)
+#                   nominal_weight; without either, plain-end: density x area)
+#   density         of the material, default steel 7850 kg/m3; the bars state it
 #   area, second_moment   derived from od and id unless given
 #   youngs_modulus  default: the design's field.youngs_modulus
 #   yield_strength, grade, note   optional; a drillpipe grade of API Spec
@@ -22,15 +24,16 @@
 #                   entry's mass includes the tool joints (heavy-weight, the
 #                   thesis's 5 DP 19.50); the drillpipe entries weigh the
 #                   nominal body weight, so their blocks are cut from the
-#                   body and they have none.  Collars have no upset.
-#   drift           drift diameter of casing and tubing (default: API 5CT,
+#                   body and they have none.  Collars have no upset, a bar has
+#                   no tool joint (it is refused on a bar).
+#   drift           drift diameter of casing and tubing (none on a bar; default: API 5CT,
 #                   ID - 1/8 in below 9-5/8 in OD, 5/32 in to 13-3/8 in,
 #                   3/16 in above)
 #
 # Sources: API Spec 5DP / RP 7G nominal sizes (body od, id, nominal weight);
 # the thesis's Table 4 (the five test pipes), Table 2 and Table 3 (5 in and
 # 6-5/8 in pipe of well C-47).
-description: API drillpipe sizes 2-3/8 to 6-5/8 in, plus the pipes of the thesis
+description: API drillpipe sizes 2-3/8 to 6-5/8 in, plus the pipes of the thesis and steel round bar 40 to 150 mm
 pipes:
   # Thesis Table 4 (and API): the five candidate pipes.  Table 4 prints
   # kg/m rounded from ppf * 1.488 (7.22, 10.19, 14.14, 17.63, 20.46); the
@@ -89,3 +92,33 @@ pipes:
                      drift: 4.767 in }
   2-3/8 TBG 4.70: { kind: tubing, od: 2.375 in, id: 1.995 in, nominal_weight: 4.70 ppf }
   2-7/8 TBG 6.50: { kind: tubing, od: 2.875 in, id: 2.441 in, nominal_weight: 6.50 ppf }
+
+  # Solid round bar stock for lab chain blocks (no bore, no tool joint): hot
+  # rolled steel round bar, EN 10060 nominal diameters, S355J2 to EN 10025-2
+  # with its minimum yield for the diameter (345 MPa to 40 mm, 335 to 63 mm,
+  # 325 to 80 mm, 315 to 100 mm, 295 to 150 mm).  The mass is the density
+  # times the section: rho pi d^2 / 4 (steel 7850 kg/m3: 100 mm is 61.65 kg/m),
+  # much more per metre than any pipe of the same OD, so a heavy field string
+  # still gets blocks that pass a slim lab casing.  Not a field string.
+  40 mm BAR:    { kind: bar, od: 40 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 345 MPa }
+  45 mm BAR:    { kind: bar, od: 45 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 335 MPa }
+  50 mm BAR:    { kind: bar, od: 50 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 335 MPa }
+  55 mm BAR:    { kind: bar, od: 55 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 335 MPa }
+  60 mm BAR:    { kind: bar, od: 60 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 335 MPa }
+  63 mm BAR:    { kind: bar, od: 63 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 335 MPa }
+  65 mm BAR:    { kind: bar, od: 65 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 325 MPa }
+  70 mm BAR:    { kind: bar, od: 70 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 325 MPa }
+  75 mm BAR:    { kind: bar, od: 75 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 325 MPa }
+  80 mm BAR:    { kind: bar, od: 80 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 325 MPa }
+  85 mm BAR:    { kind: bar, od: 85 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 315 MPa }
+  90 mm BAR:    { kind: bar, od: 90 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 315 MPa }
+  95 mm BAR:    { kind: bar, od: 95 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 315 MPa }
+  100 mm BAR:   { kind: bar, od: 100 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 315 MPa }
+  105 mm BAR:   { kind: bar, od: 105 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 295 MPa }
+  110 mm BAR:   { kind: bar, od: 110 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 295 MPa }
+  115 mm BAR:   { kind: bar, od: 115 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 295 MPa }
+  120 mm BAR:   { kind: bar, od: 120 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 295 MPa }
+  125 mm BAR:   { kind: bar, od: 125 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 295 MPa }
+  130 mm BAR:   { kind: bar, od: 130 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 295 MPa }
+  140 mm BAR:   { kind: bar, od: 140 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 295 MPa }
+  150 mm BAR:   { kind: bar, od: 150 mm, density: 7850 kg/m3, grade: S355J2, yield_strength: 295 MPa }

@@ -11,10 +11,10 @@ for p in '3-1/2 DP 15.50' '4 DP 15.70' '4-1/2 DP 20.00' '3-1/2 HWDP 25.30'; do
     grep -q "^ *5 DP 19.50 *$p *inside *FAIL" "$TMP/out/check.txt"
 done
 grep -q '^ *5 DP 19.50 *4-3/4 DC *inside *PASS' "$TMP/out/check.txt"
-"$BENDRIG" size "$D" --solve --format csv | grep -c ',yes$' | grep -qx 1
+"$BENDRIG" size "$D" --solve --format csv | awk -F, '$3 == "yes" && $10 == "yes"' | grep -c . | grep -qx 1
 # with drillpipe chain candidates only, nothing passes: the report's page 1
 # says which chain would (the solve)
 "$BENDRIG" report "$D" --set 'lab.chain_pipes=[3-1/2 DP 15.50, 4 DP 15.70, 4-1/2 DP 20.00]' -o "$TMP/r.pdf"
 pdftotext -f 1 -l 1 "$TMP/r.pdf" - | tr '\n' ' ' >"$TMP/p1.txt"
-grep -q 'No chain candidate does: the heaviest, 4-1/2 DP 20.00, has 29.76 kg/m' "$TMP/p1.txt"
-grep -q 'nearest first: 4-3/4 DC (collar, 69.61 kg/m' "$TMP/p1.txt"
+grep -q 'No chain candidate does: 4-1/2 DP 20.00 fails on its mass 29.76 kg/m < 46.05 kg/m at OD 114.30 mm; 4 DP 15.70 fails on its mass' "$TMP/p1.txt"
+grep -q 'lightest first: 80 mm BAR (bar, 39.46 kg/m' "$TMP/p1.txt"

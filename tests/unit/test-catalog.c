@@ -133,6 +133,72 @@ static void test_errors(void)
     test_ok(c == NULL && d.status == EXIT_BAD_INPUT && strstr(d.msg, "cannot open"), "missing file");
 }
 
+/*
+ * Bar stock: solid round bar, mass rho pi d^2 / 4, no bore, no tool joint.
+ * Closed form for the shipped 100 mm steel bar: 7850 kg/m3 x pi/4 x 0.1^2 m2
+ * = 7850 x 0.0078539816 = 61.6538 kg/m; 80 mm: 7850 x 0.0050265482 = 39.4584;
+ * 150 mm: 7850 x 0.0176714587 = 138.72095 kg/m (the values typed here, not
+ * computed with the catalog's formula).
+ */
+static void test_bar(void)
+{
+    static const struct {
+        const char *id;
+        double d, kgm;
+    } bars[] = {{"80 mm BAR", 0.080, 39.4584}, {"100 mm BAR", 0.100, 61.6538},
+                {"150 mm BAR", 0.150, 138.72095}};
+    struct diag d;
+    struct catalog *c = catalog_load(SHIPPED, &d);
+    const struct pipe *p;
+    size_t i;
+    int nbar = 0;
+
+    for (i = 0; c != NULL && i < (size_t)c->n; i++)
+        nbar += c->pipes[i].kind == PIPE_BAR;
+    test_ok(nbar >= 20, "the shipped catalog has bar stock in standard diameters");
+    for (i = 0; i < sizeof bars / sizeof bars[0]; i++) {
+        p = catalog_find(c, bars[i].id);
+        if (!test_ok(p != NULL && p->kind == PIPE_BAR, "shipped bar is kind bar"))
+            continue;
+        test_rel(p->od, bars[i].d, 1e-12, "bar od");
+        test_ok(p->id == 0 && isnan(p->tool_joint_od) && isnan(p->drift),
+                "bar: no bore, no tool joint, no drift");
+        test_rel(p->density, 7850, 0, "bar states steel's 7850 kg/m3");
+        test_abs(p->mass, bars[i].kgm, 5e-5, "bar kg/m = rho pi d^2 / 4");
+        test_rel(p->area, PI / 4 * bars[i].d * bars[i].d, 1e-12, "bar area pi/4 d^2");
+        test_rel(p->inertia, PI / 64 * pow(bars[i].d, 4), 1e-12, "bar second moment pi/64 d^4");
+        test_rel(pipe_block_od(p), bars[i].d, 0, "a bar's block OD is its OD");
+    }
+    test_ok(strcmp(pipe_kind_name(PIPE_BAR), "bar") == 0, "kind name 'bar'");
+    /* a block cut from HWDP passes the casing with its 4.75 in tool joint */
+    p = catalog_find(c, "3-1/2 HWDP 25.30");
+    test_rel(p ? pipe_block_od(p) : NAN, 4.75 * IN, 1e-12, "HWDP block OD is its tool joint's");
+    catalog_free(c);
+
+    /* aluminium 2700 kg/m3, 50 mm: 2700 x pi/4 x 0.0025 = 5.3014 kg/m */
+    c = parse("pipes:\n  B: { kind: bar, od: 50 mm, density: 2700 kg/m3 }\n", &d);
+    test_abs(c ? c->pipes[0].mass : NAN, 5.3014, 5e-5, "bar of its own density");
+    catalog_free(c);
+    c = parse("pipes:\n  B: { kind: bar, od: 50 mm, id: 0 mm }\n", &d);
+    test_abs(c ? c->pipes[0].mass : NAN, 15.4134, 5e-5, "bar id 0 accepted, steel by default");
+    catalog_free(c);
+    c = parse("pipes:\n  B: { kind: bar, od: 50 mm, id: 20 mm }\n", &d);
+    test_ok(c == NULL && d.line == 2 && d.col == 34 &&
+                strstr(d.msg, "a bar is solid: id must be 0 or left out in pipe 'B'"),
+            "a bar with a bore is refused at its id");
+    c = parse("pipes:\n  B: { kind: bar, od: 50 mm, tool_joint_od: 60 mm }\n", &d);
+    test_ok(c == NULL && d.line == 2 && strstr(d.msg, "a bar has no tool joint"),
+            "a bar with a tool joint is refused");
+    c = parse("pipes:\n  B: { kind: bar, od: 50 mm, drift: 10 mm }\n", &d);
+    test_ok(c == NULL && strstr(d.msg, "a bar has no bore to drift"), "a bar with a drift");
+    c = parse("pipes:\n  A: { kind: collar, od: 3 in }\n", &d);
+    test_ok(c == NULL && d.line == 2 && strstr(d.msg, "missing key 'id' in pipe 'A'"),
+            "a pipe still needs its id");
+    c = parse("pipes:\n  B: { kind: bar, od: 50 mm, density: 0 kg/m3 }\n", &d);
+    test_ok(c == NULL && strstr(d.msg, "density must be between 0 and 25000 kg/m3, got '0 kg/m3'"),
+            "density must be positive and bounded");
+}
+
 static void test_resolve(void)
 {
     char buf[4096];
@@ -181,6 +247,7 @@ int main(void)
     test_drift();
     test_shipped();
     test_errors();
+    test_bar();
     test_resolve();
     return test_done();
 }

@@ -1,0 +1,1 @@
+size ../../designs/volve-f12-buildup.yaml --set 'field.string=100 mm BAR'

@@ -1,0 +1,1 @@
+catalog bad/catalog-bar-tool-joint.yaml

@@ -1,0 +1,1 @@
+size bar/volve-slim-casing.yaml --solve --format csv --units field
