@@ -220,11 +220,66 @@ static int write_json(FILE *fp, const struct sweep *s, const struct sweep_result
     return ferror(fp) ? -1 : 0;
 }
 
-/* Format v with 10 significant digits into buf. */
-static const char *num(char *buf, size_t n, double v)
+/* Significant digits of a number in a table for people (CSV and JSON keep every digit). */
+#define SWEEP_TABLE_DIGITS 4
+
+/* Most decimals a summary row shows (below 0.001 its numbers are in exponent form). */
+#define SWEEP_TABLE_MAX_DECIMALS 6
+
+/*
+ * The decimals of a summary row for people: SWEEP_TABLE_DIGITS significant
+ * digits of its largest magnitude (1730 N: 0, 176.5 kg: 1, 0.350: 3), the
+ * same for every number of the row so they align; -1 (exponent form) when
+ * it is below 0.001 or from 1e7 on.
+ */
+static int row_decimals(const double *v, size_t n)
 {
-    snprintf(buf, n, "%.10g", v);
-    return buf;
+    double a = 0;
+    size_t i;
+    int dec;
+
+    for (i = 0; i < n; i++)
+        if (isfinite(v[i]) && fabs(v[i]) > a)
+            a = fabs(v[i]);
+    if (a == 0)
+        return 0;
+    if (a < 1e-3 || a >= 1e7)
+        return -1;
+    dec = SWEEP_TABLE_DIGITS - 1 - (int)floor(log10(a));
+    return dec < 0 ? 0 : dec > SWEEP_TABLE_MAX_DECIMALS ? SWEEP_TABLE_MAX_DECIMALS : dec;
+}
+
+/* A summary number cell: with dec decimals (-1: exponent form) in a table, every digit in
+   CSV; "" for NaN. */
+static void num_cell(struct table *t, enum out_format f, double v, int dec)
+{
+    char buf[64];
+
+    if (f != OUT_TABLE || !isfinite(v))
+        out_shortest(buf, sizeof buf, v);
+    else if (dec < 0)
+        snprintf(buf, sizeof buf, "%.*e", SWEEP_TABLE_DIGITS - 1, v);
+    else
+        snprintf(buf, sizeof buf, "%.*f", dec, v == 0 ? 0.0 : v);
+    table_str(t, buf);
+}
+
+/* Value k of case i as a cell: a drawn number for people in a table (with its unit); the
+   value as applied (given, or drawn to 10 digits) otherwise. */
+static void value_cell(struct table *t, enum out_format f, const struct sweep *s, size_t i,
+                       size_t k)
+{
+    const struct sweep_key *key = &s->keys[k];
+    double v = s->num[i * s->nkeys + k];
+    char buf[64], cell[128];
+
+    if (f != OUT_TABLE || key->source != SWEEP_FROM_SAMPLE || !isfinite(v)) {
+        table_str(t, s->value[i * s->nkeys + k]);
+        return;
+    }
+    snprintf(buf, sizeof buf, "%.*g", SWEEP_TABLE_DIGITS, v);
+    snprintf(cell, sizeof cell, "%s%s%s", buf, key->unit[0] ? " " : "", key->unit);
+    table_str(t, cell);
 }
 
 /* The first result of res[0..n) whose case ran (else the first). */
@@ -244,7 +299,9 @@ static int write_table(FILE *fp, const struct sweep *s, const struct sweep_resul
 {
     static const char *const cols[] = {"pass", "recommended", "pipe", "chain", "factor",
                                        "counterweight", "lab lower", "lab upper", "lab normal"};
-    static const char *const units[] = {NULL, NULL, NULL, NULL, NULL, "kg", "N", "N", "N"};
+    static const char *const units[] = {NULL, NULL, NULL, NULL, "-", "kg", "N", "N", "N"};
+    /* digits after the point in a table (CSV has every digit) */
+    static const int prec[] = {0, 0, 0, 0, 2, 1, 0, 0, 0};
     const struct sweep_result *r0 = first_ran(res, s->nrun);
     const int nfix = (int)(sizeof cols / sizeof cols[0]), nck = r0->nchecks;
     int nerr = r0 != res || res[0].status != EXIT_OK; /* an error column when a case failed */
@@ -262,7 +319,7 @@ static int write_table(FILE *fp, const struct sweep *s, const struct sweep_resul
     for (k = 0; k < s->nkeys; k++)
         table_column(t, 1 + (int)k, s->keys[k].key, NULL, 0);
     for (c = 0; c < nfix; c++)
-        table_column(t, 1 + (int)s->nkeys + c, cols[c], units[c], 0);
+        table_column(t, 1 + (int)s->nkeys + c, cols[c], units[c], prec[c]);
     for (c = 0; c < nck; c++)
         table_column(t, 1 + (int)s->nkeys + nfix + c, r0->check[c].id, NULL, 0);
     if (nerr)
@@ -273,7 +330,7 @@ static int write_table(FILE *fp, const struct sweep *s, const struct sweep_resul
         snprintf(buf, sizeof buf, "%zu", i + 1);
         table_str(t, buf);
         for (k = 0; k < s->nkeys; k++)
-            table_str(t, s->value[i * s->nkeys + k]);
+            value_cell(t, f, s, i, k);
         if (r->status != EXIT_OK) { /* a refused draw: blank results, and why */
             for (c = 0; c < nfix + nck; c++)
                 table_str(t, "");
@@ -285,11 +342,11 @@ static int write_table(FILE *fp, const struct sweep *s, const struct sweep_resul
         table_str(t, r->recommended ? "yes" : "no");
         table_str(t, r->pipe);
         table_str(t, r->chain);
-        table_str(t, num(buf, sizeof buf, r->factor));
-        table_str(t, num(buf, sizeof buf, r->counterweight));
-        table_str(t, num(buf, sizeof buf, r->lower));
-        table_str(t, num(buf, sizeof buf, r->upper));
-        table_str(t, num(buf, sizeof buf, r->normal));
+        table_num(t, r->factor);
+        table_num(t, r->counterweight);
+        table_num(t, r->lower);
+        table_num(t, r->upper);
+        table_num(t, r->normal);
         for (c = 0; c < nck; c++) {
             int m;
             for (m = 0; m < r->nchecks && strcmp(r->check[m].id, r0->check[c].id) != 0; m++)
@@ -306,6 +363,10 @@ static int write_table(FILE *fp, const struct sweep *s, const struct sweep_resul
 
 /* Outputs of the summary: the sizing's, then the fidelity per law (verify). */
 #define SWEEP_NOUT 12
+/* The unit of output k of the summary: passing pairs, the factor, kg, N, and the fidelity's
+   relative errors (a fraction, 0.01 = 1 %). */
+static const char *const output_units[SWEEP_NOUT] = {"pairs", "-", "kg", "N", "N", "N",
+                                                     "-",     "-", "-",  "-", "-", "-"};
 /* Output k of result r (k < SWEEP_NOUT) for the summary, NAN when r lacks it. */
 static double output(const struct sweep_result *r, int k, const char **name)
 {
@@ -331,19 +392,21 @@ static double output(const struct sweep_result *r, int k, const char **name)
     return NAN;
 }
 
-/* Print summary row s of key name (JSON line or table row). */
-static void summary_row(struct json *j, struct table *t, FILE *fp, const char *name,
-                        const struct mc_summary *m)
+/* Print summary row s of key name in unit (JSON line, or table or CSV row in format f). */
+static void summary_row(struct json *j, struct table *t, enum out_format f, FILE *fp,
+                        const char *name, const char *unit, const struct mc_summary *m)
 {
     const double v[] = {m->mean, m->sd, m->min, m->q05, m->q50, m->q95, m->max};
     static const char *const keys[] = {"mean", "sd", "min", "q05", "q50", "q95", "max"};
     char buf[64];
     size_t i;
+    int dec = row_decimals(v, sizeof v / sizeof v[0]);
 
     if (t == NULL) {
         json_init(j, fp);
         json_obj_begin(j);
         json_kv_str(j, "key", name);
+        json_kv_str(j, "unit", unit);
         json_kv_int(j, "n", (long)m->n);
         for (i = 0; i < sizeof v / sizeof v[0]; i++)
             json_kv_num(j, keys[i], v[i]);
@@ -351,19 +414,29 @@ static void summary_row(struct json *j, struct table *t, FILE *fp, const char *n
         return;
     }
     table_str(t, name);
+    table_str(t, unit);
     snprintf(buf, sizeof buf, "%zu", m->n);
     table_str(t, buf);
     for (i = 0; i < sizeof v / sizeof v[0]; i++)
-        table_str(t, num(buf, sizeof buf, v[i]));
+        num_cell(t, f, v[i], dec);
+}
+
+/* The unit of study key k in the summary: the one its values were given in, or "SI" for
+   bare numbers (a design reads a bare number in the key's SI unit; none for a ratio). */
+static const char *key_unit(const struct sweep *s, size_t k)
+{
+    return s->keys[k].unit[0] != '\0' ? s->keys[k].unit : "SI";
 }
 
 /* The summary: every numeric key of the study, then the outputs. */
 static int write_summary(FILE *fp, const struct sweep *s, const struct sweep_result *res,
                          enum out_format f)
 {
-    static const char *const cols[] = {"key", "n", "mean", "sd", "min", "q05", "q50", "q95", "max"};
+    static const char *const cols[] = {"key", "unit", "n",   "mean", "sd",
+                                       "min", "q05",  "q50", "q95",  "max"};
+    const int ncols = (int)(sizeof cols / sizeof cols[0]);
     double *x = malloc((s->nrun > 0 ? s->nrun : 1) * sizeof *x);
-    struct table *t = f == OUT_JSON ? NULL : table_alloc(9);
+    struct table *t = f == OUT_JSON ? NULL : table_alloc(ncols);
     struct mc_summary m;
     struct json j;
     const char *name = "";
@@ -374,21 +447,21 @@ static int write_summary(FILE *fp, const struct sweep *s, const struct sweep_res
         free(x);
         return -1;
     }
-    for (c = 0; t != NULL && c < 9; c++)
+    for (c = 0; t != NULL && c < ncols; c++)
         table_column(t, c, cols[c], NULL, 0);
     for (k = 0; k < s->nkeys; k++) {
         for (i = 0; i < s->nrun; i++)
             x[i] = s->num[(s->first + i) * s->nkeys + k];
         mc_summarize(x, s->nrun, &m);
         if (m.n > 0)
-            summary_row(&j, t, fp, s->keys[k].key, &m);
+            summary_row(&j, t, f, fp, s->keys[k].key, key_unit(s, k), &m);
     }
     for (c = 0; c < SWEEP_NOUT; c++) {
         for (i = 0; i < s->nrun; i++)
             x[i] = output(&res[i], c, &name);
         mc_summarize(x, s->nrun, &m);
         if (m.n > 0 || c < 6) /* the fidelity rows only when verified */
-            summary_row(&j, t, fp, name, &m);
+            summary_row(&j, t, f, fp, name, output_units[c], &m);
     }
     if (t != NULL)
         rc = table_print(t, fp, f);

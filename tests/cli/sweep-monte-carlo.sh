@@ -60,7 +60,12 @@ for k in ("pass", "counterweight", "lab.lower", "lab.upper", "lab.normal"):
 up = [c["lab"]["upper"] for c in cases]
 assert abs(summ["lab.upper"]["q95"] - quantile(up, 0.95)) <= 1e-8 * quantile(up, 0.95)
 csv = open(tmp + "/summary.csv").read().splitlines()
-assert csv[0] == "key,n,mean,sd,min,q05,q50,q95,max", csv[0]
+assert csv[0] == "key,unit,n,mean,sd,min,q05,q50,q95,max", csv[0]
+# the summary's units: the key's as drawn ("m"), bare numbers "SI", the outputs' own
+units = {s["key"]: s["unit"] for s in summ.values()}
+assert units["lab.bent_pipe_length"] == "m" and units["field.friction"] == "SI", units
+assert units["counterweight"] == "kg" and units["lab.upper"] == "N" and units["pass"] == "pairs"
+assert all(l.split(",")[1] == units[l.split(",")[0]] for l in csv[1:])
 assert len(csv) == 1 + len(summ)
 print("monte carlo: means, SDs and quantiles within their closed-form tolerances")
 PY
