@@ -17,7 +17,9 @@
 # leaves blocks so short that the springs between them need 53.69 kg/m; the
 # 4-3/4 in collar (69.61 kg/m, 6 blocks) meets it.  So the chain candidates
 # below are the three heaviest slim drillpipes and the HWDP, which FAIL
-# `inside`, and the collar the solve found, which passes.
+# `inside`, and the collar the solve found, which passes.  Solid round bar
+# meets it too, lighter: the solve proposes the 80 mm BAR (39.46 kg/m, 3
+# blocks); put it in chain_pipes to build the chain from bar stock.
 name: Volve 15/9-F-12 build section MD 2650-3030 m, 5 in string, 10 m bent pipe
 survey: { file: volve-f12-survey.csv }
 section: { from: 2650 m, to: 3030 m }
