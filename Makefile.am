@@ -89,6 +89,15 @@ libbendrig_a_SOURCES += \
 designs_DATA += designs/fit-example.yaml designs/fit-example-log.csv
 # -- end fit
 
+# -- LabVIEW rig logs, calibrated channels, filters (issue 32)
+libbendrig_a_SOURCES += \
+	src/input/chanfile.c src/input/chanfile.h \
+	src/input/lvm.c src/input/lvm.h \
+	src/input/tdms.c src/input/tdms.h \
+	src/model/filter.c src/model/filter.h \
+	src/cli/cmd-log.c
+# -- end LabVIEW logs
+
 # -- rendering and the main job (issue 6)
 libbendrig_a_SOURCES += \
 	src/base/plot.c src/base/plot.h \

@@ -390,7 +390,13 @@ static int fit(const struct cmd_call *call, struct job *j, void *arg, struct dia
         goto fail;
     }
     for (i = 0; i < nlogs; i++) {
-        logs[i] = riglog_read(fc.log != NULL ? fc.log : meas->logs[i].path, d);
+        if (fc.log != NULL) {
+            static struct riglog_spec one; /* a plain file: no mapping, no filter */
+            snprintf(one.path, sizeof one.path, "%s", fc.log);
+            logs[i] = fit_log_read(&one, d);
+        } else {
+            logs[i] = fit_log_read(&meas->logs[i].spec, d);
+        }
         if (logs[i] == NULL) {
             /* a file that cannot be read at all: point at the design's log entry */
             if (d->line == 0 && fc.log == NULL) {

@@ -17,7 +17,7 @@ extern const struct cmd_entry cmd_survey_entry, cmd_flatten_entry, cmd_catalog_e
     cmd_drag_entry, cmd_size_entry, cmd_check_entry, cmd_simulate_entry, cmd_fit_entry,
     cmd_layout_entry, cmd_report_entry, cmd_design_entry, cmd_bench_entry, cmd_verify_entry,
     cmd_broomstick_entry;
-extern const struct cmd_entry cmd_sweep_entry;
+extern const struct cmd_entry cmd_sweep_entry, cmd_log_entry;
 
 const struct cmd_entry *const cmd_table[] = {
     &cmd_design_entry,
@@ -31,6 +31,7 @@ const struct cmd_entry *const cmd_table[] = {
     &cmd_simulate_entry,
     &cmd_verify_entry,
     &cmd_fit_entry,
+    &cmd_log_entry,
     &cmd_layout_entry,
     &cmd_report_entry,
     &cmd_bench_entry,

@@ -5,35 +5,252 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "units.h"
+
 /* Largest iteration limit accepted. */
 #define MEASCFG_MAX_ITER 100000L
 
 struct mctx {
     struct meas_config *m;
-    struct fit_bound *b; /* the bound being read */
-    enum unit_kind unit; /* its unit */
+    struct fit_bound *b;       /* the bound being read */
+    enum unit_kind unit;       /* its unit (or the mapped quantity's) */
     const char *what;
+    struct riglog_spec *spec;  /* the log being read */
+    struct riglog_chan *rc;    /* its quantity being read */
 };
 
 /* ---- logs ---- */
 
-/* Append one log file named by node. */
-static int add_log(struct yamldoc *y, yaml_node_t *node, struct meas_config *m, struct diag *d)
+/* Where node is (1-based line and column). */
+static void mark(const yaml_node_t *node, int *line, int *col)
 {
-    char rel[4096];
-    struct meas_log *l;
+    *line = (int)node->start_mark.line + 1;
+    *col = (int)node->start_mark.column + 1;
+}
 
-    if (yamldoc_string(y, node, "log", rel, sizeof rel, d) < 0)
+static int h_file(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    struct riglog_spec *s = ((struct mctx *)c)->spec;
+    char rel[4096];
+
+    if (yamldoc_string(y, v, "file", rel, sizeof rel, d) < 0)
         return -1;
     if (rel[0] == '\0')
-        return yamldoc_error(y, node, d, "a log file name must not be empty");
+        return yamldoc_error(y, v, d, "a log file name must not be empty");
+    if (simcfg_relative_path(y->file, rel, s->path, sizeof s->path) < 0)
+        return yamldoc_error(y, v, d, "log path too long");
+    return 0;
+}
+
+static int h_group(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    struct riglog_spec *s = ((struct mctx *)c)->spec;
+
+    mark(v, &s->group_line, &s->group_col);
+    return yamldoc_string(y, v, "group", s->group, sizeof s->group, d);
+}
+
+static int h_time(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    struct riglog_spec *s = ((struct mctx *)c)->spec;
+
+    mark(v, &s->time_line, &s->time_col);
+    return yamldoc_string(y, v, "time", s->time, sizeof s->time, d);
+}
+
+static int h_channel(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    struct riglog_chan *rc = ((struct mctx *)c)->rc;
+
+    mark(v, &rc->line, &rc->col);
+    if (yamldoc_string(y, v, "channel", rc->channel, sizeof rc->channel, d) < 0)
+        return -1;
+    return rc->channel[0] ? 0 : yamldoc_error(y, v, d, "a channel name must not be empty");
+}
+
+static int h_unit(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    struct mctx *x = c;
+    struct riglog_chan *rc = x->rc;
+    double f;
+
+    mark(v, &rc->unit_line, &rc->unit_col);
+    if (yamldoc_string(y, v, "unit", rc->unit, sizeof rc->unit, d) < 0)
+        return -1;
+    if (units_factor(x->unit, rc->unit, &f) != 0)
+        return yamldoc_error(y, v, d, "unknown unit '%s' for %s (accepted: %s)", rc->unit, x->what,
+                             units_accepted(x->unit));
+    return 0;
+}
+
+/* Split "Q/PER" (a quantity per a channel unit) into its value (SI) and per.  0 or -1. */
+static int per_quantity(struct yamldoc *y, yaml_node_t *v, const char *what, enum unit_kind k,
+                        double *si, char *per, size_t size, struct diag *d)
+{
+    const char *text = yamldoc_text(v);
+    const char *slash = text != NULL ? strrchr(text, '/') : NULL;
+    char num[256], err[512];
+
+    per[0] = '\0';
+    if (text == NULL)
+        return yamldoc_expect(y, v, YAML_SCALAR_NODE, what, d);
+    if (slash == NULL || (size_t)(slash - text) >= sizeof num)
+        snprintf(num, sizeof num, "%s", text);
+    else {
+        snprintf(num, sizeof num, "%.*s", (int)(slash - text), text);
+        snprintf(per, size, "%s", slash + 1);
+    }
+    if (units_parse(num, k, si, err, sizeof err, NULL) != 0)
+        return yamldoc_error(y, v, d, "%s: %s", what, err);
+    if (!isfinite(*si) || *si == 0)
+        return yamldoc_error(y, v, d, "%s must not be zero, got '%s'", what, text);
+    return 0;
+}
+
+static int h_scale(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    struct mctx *x = c;
+
+    mark(v, &x->rc->scale_line, &x->rc->scale_col);
+    x->rc->scaled = 1;
+    return per_quantity(y, v, "scale", x->unit, &x->rc->scale, x->rc->per, sizeof x->rc->per, d);
+}
+
+static int h_offset(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    struct mctx *x = c;
+    return yamldoc_quantity_range(y, v, "offset", x->unit, -HUGE_VAL, HUGE_VAL, 0, &x->rc->offset,
+                                  d);
+}
+
+/* One calibration point [quantity, reading]. */
+static int cal_item(struct yamldoc *y, yaml_node_t *item, int i, void *c, struct diag *d)
+{
+    struct mctx *x = c;
+    struct riglog_chan *rc = x->rc;
+    yaml_node_t *q = yamldoc_seq_item(y, item, 0), *r = yamldoc_seq_item(y, item, 1);
+    const char *text;
+    char *end, unit[64];
+
+    if (item->type != YAML_SEQUENCE_NODE || yamldoc_seq_len(item) != 2)
+        return yamldoc_error(y, item, d, "a calibration point must be [known %s, reading], e.g. "
+                                         "[1000 N, 0.506 V]",
+                             x->what);
+    if (yamldoc_quantity(y, q, "calibration", x->unit, &rc->cal_q[i], d) < 0)
+        return -1;
+    text = yamldoc_text(r);
+    if (text == NULL)
+        return yamldoc_expect(y, r, YAML_SCALAR_NODE, "calibration reading", d);
+    rc->cal_r[i] = strtod(text, &end);
+    if (end == text || !isfinite(rc->cal_r[i]))
+        return yamldoc_error(y, r, d, "a calibration reading must be a number, got '%s'", text);
+    while (*end == ' ')
+        end++;
+    snprintf(unit, sizeof unit, "%s", end);
+    if (i > 0 && strcmp(unit, rc->cal_per) != 0)
+        return yamldoc_error(y, r, d, "calibration readings must share one unit, got '%s' and '%s'",
+                             rc->cal_per, unit);
+    snprintf(rc->cal_per, sizeof rc->cal_per, "%s", unit);
+    rc->ncal = (size_t)i + 1;
+    return 0;
+}
+
+static int h_calibration(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    struct mctx *x = c;
+    int n = yamldoc_seq_len(v);
+
+    mark(v, &x->rc->scale_line, &x->rc->scale_col);
+    if (n < 2 || n > RIGLOG_MAX_CAL)
+        return yamldoc_error(y, v, d, "a calibration table needs 2 to %d points, got %d",
+                             RIGLOG_MAX_CAL, n);
+    return yamldoc_walk_seq(y, v, "calibration", cal_item, c, d);
+}
+
+static const struct yamldoc_key chan_keys[] = {
+    YAMLDOC_KEY("channel", YAML_SCALAR_NODE, h_channel, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("unit", YAML_SCALAR_NODE, h_unit, 0),
+    YAMLDOC_KEY("scale", YAML_SCALAR_NODE, h_scale, 0),
+    YAMLDOC_KEY("offset", YAML_SCALAR_NODE, h_offset, 0),
+    YAMLDOC_KEY("calibration", YAML_SEQUENCE_NODE, h_calibration, 0),
+    YAMLDOC_END,
+};
+
+/* A mapped quantity: a channel name, or {channel, unit | scale, offset | calibration}. */
+static int read_chan(struct yamldoc *y, yaml_node_t *v, struct mctx *x, struct riglog_chan *rc,
+                     enum unit_kind k, const char *what, struct diag *d)
+{
+    x->rc = rc;
+    x->unit = k;
+    x->what = what;
+    mark(v, &rc->line, &rc->col);
+    if (v->type == YAML_SCALAR_NODE)
+        return h_channel(y, v, x, d);
+    if (v->type != YAML_MAPPING_NODE)
+        return yamldoc_error(y, v, d, "%s must be a channel name or a mapping {channel, ...}, "
+                                      "got a %s",
+                             what, yamldoc_type_name(v->type));
+    if (yamldoc_walk_map(y, v, what, chan_keys, x, d) < 0)
+        return -1;
+    if (!!rc->unit[0] + rc->scaled + (rc->ncal > 0) > 1)
+        return yamldoc_error(y, v, d, "%s: give one of unit, scale (with offset) or calibration",
+                             what);
+    if (!rc->scaled && rc->offset != 0)
+        return yamldoc_error(y, v, d, "%s: offset needs a scale", what);
+    return 0;
+}
+
+static int h_bpos(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    struct mctx *x = c;
+    return read_chan(y, v, x, &x->spec->bpos, UNIT_LENGTH, "bpos", d);
+}
+
+static int h_top(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    struct mctx *x = c;
+    return read_chan(y, v, x, &x->spec->top, UNIT_FORCE, "top", d);
+}
+
+static int h_bottom(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    struct mctx *x = c;
+    return read_chan(y, v, x, &x->spec->bottom, UNIT_FORCE, "bottom", d);
+}
+
+static const struct yamldoc_key map_keys[] = {
+    YAMLDOC_KEY("file", YAML_SCALAR_NODE, h_file, YAMLDOC_REQUIRED),
+    YAMLDOC_KEY("group", YAML_SCALAR_NODE, h_group, 0),
+    YAMLDOC_KEY("time", YAML_SCALAR_NODE, h_time, 0),
+    YAMLDOC_KEY("bpos", YAML_NO_NODE, h_bpos, 0),
+    YAMLDOC_KEY("top", YAML_NO_NODE, h_top, 0),
+    YAMLDOC_KEY("bottom", YAML_NO_NODE, h_bottom, 0),
+    YAMLDOC_END,
+};
+
+/* Append one log named by node: a file name, or a mapping of a LabVIEW log's channels. */
+static int add_log(struct yamldoc *y, yaml_node_t *node, struct mctx *x, struct diag *d)
+{
+    struct meas_config *m = x->m;
+    struct meas_log *l;
+
     if (m->nlogs == MEASCFG_MAX_LOGS)
         return yamldoc_error(y, node, d, "at most %d logs", MEASCFG_MAX_LOGS);
     l = &m->logs[m->nlogs];
-    if (simcfg_relative_path(y->file, rel, l->path, sizeof l->path) < 0)
-        return yamldoc_error(y, node, d, "log path too long");
-    l->line = (int)node->start_mark.line + 1;
-    l->col = (int)node->start_mark.column + 1;
+    memset(l, 0, sizeof *l);
+    x->spec = &l->spec;
+    mark(node, &l->line, &l->col);
+    if (node->type == YAML_MAPPING_NODE) {
+        l->spec.mapped = 1;
+        if (yamldoc_walk_map(y, node, "log", map_keys, x, d) < 0)
+            return -1;
+    } else if (h_file(y, node, x, d) < 0) {
+        return -1;
+    }
+    snprintf(l->path, sizeof l->path, "%s", l->spec.path);
+    snprintf(l->spec.design, sizeof l->spec.design, "%s", y->file);
+    l->spec.line = l->line;
+    l->spec.col = l->col;
     m->nlogs++;
     return 0;
 }
@@ -41,17 +258,16 @@ static int add_log(struct yamldoc *y, yaml_node_t *node, struct meas_config *m, 
 static int log_item(struct yamldoc *y, yaml_node_t *item, int i, void *c, struct diag *d)
 {
     (void)i;
-    return add_log(y, item, ((struct mctx *)c)->m, d);
+    return add_log(y, item, c, d);
 }
 
 static int h_logs(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
 {
-    struct meas_config *m = ((struct mctx *)c)->m;
-
-    if (v->type == YAML_SCALAR_NODE)
-        return add_log(y, v, m, d);
+    if (v->type == YAML_SCALAR_NODE || v->type == YAML_MAPPING_NODE)
+        return add_log(y, v, c, d);
     if (v->type != YAML_SEQUENCE_NODE)
-        return yamldoc_error(y, v, d, "logs must be a file name or a list of them, got a %s",
+        return yamldoc_error(y, v, d,
+                             "logs must be a file name, a mapping or a list of them, got a %s",
                              yamldoc_type_name(v->type));
     if (yamldoc_seq_len(v) == 0)
         return yamldoc_error(y, v, d, "logs must name at least one file");
@@ -196,7 +412,44 @@ static int h_steady(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
     return 0;
 }
 
+/* ---- filter ---- */
+
+static int h_despike(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    struct meas_config *m = ((struct mctx *)c)->m;
+    long n;
+
+    if (yamldoc_int(y, v, "despike", 1, RIGLOG_MAX_DESPIKE, &n, d) < 0)
+        return -1;
+    if (n % 2 == 0)
+        return yamldoc_error(y, v, d, "despike must be an odd number of samples, got %ld", n);
+    m->filter.despike = (int)n;
+    return 0;
+}
+
+static int h_lowpass(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    struct meas_config *m = ((struct mctx *)c)->m;
+    return yamldoc_quantity_range(y, v, "lowpass", UNIT_FREQUENCY, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
+                                  &m->filter.lowpass, d);
+}
+
+static const struct yamldoc_key filter_keys[] = {
+    YAMLDOC_KEY("despike", YAML_SCALAR_NODE, h_despike, 0),
+    YAMLDOC_KEY("lowpass", YAML_SCALAR_NODE, h_lowpass, 0),
+    YAMLDOC_END,
+};
+
+static int h_filter(struct yamldoc *y, yaml_node_t *v, void *c, struct diag *d)
+{
+    struct meas_config *m = ((struct mctx *)c)->m;
+
+    mark(v, &m->filter.line, &m->filter.col);
+    return yamldoc_walk_map(y, v, "filter", filter_keys, c, d);
+}
+
 static const struct yamldoc_key meas_keys[] = {
+    YAMLDOC_KEY("filter", YAML_MAPPING_NODE, h_filter, 0),
     YAMLDOC_KEY("logs", YAML_NO_NODE, h_logs, YAMLDOC_REQUIRED),
     YAMLDOC_KEY("loads", YAML_SCALAR_NODE, h_loads, 0),
     YAMLDOC_KEY("fit", YAML_MAPPING_NODE, h_fit, 0),
@@ -226,6 +479,11 @@ int meascfg_parse(struct yamldoc *doc, yaml_node_t *node, struct meas_config **o
         yamldoc_walk_map(doc, node, "measurements", meas_keys, &x, d) < 0) {
         meascfg_free(m);
         return -1;
+    }
+    {
+        size_t i;
+        for (i = 0; i < m->nlogs; i++)
+            m->logs[i].spec.filter = m->filter;
     }
     *out = m;
     return 0;

@@ -40,6 +40,66 @@
 /* Fewest samples a log must have. */
 #define RIGLOG_MIN_SAMPLES 2
 
+/* Longest running median a design may ask for, in samples (odd). */
+#define RIGLOG_MAX_DESPIKE 1001
+/* Most points of a sensor's calibration table. */
+#define RIGLOG_MAX_CAL 64
+
+/*
+ * One quantity of a LabVIEW log (block position, top or bottom load) as a
+ * design's `measurements: logs:` mapping names it: a channel, and either the
+ * unit of a channel that already is a length or a force (`unit`, default the
+ * file's own unit), or a sensor's calibration: `scale` (the quantity per
+ * channel unit, e.g. 2000 N/V) and `offset` (SI), or a table of known
+ * quantities and readings, fitted by least squares to q = scale r + offset.
+ */
+struct riglog_chan {
+    char channel[256]; /* "" = not mapped */
+    int line, col;     /* where the design names it (0 = nowhere) */
+    char unit[64];     /* "" = the file's unit */
+    int unit_line, unit_col;
+    int scaled;        /* 1 when scale (and offset) are given */
+    double scale;      /* SI quantity per unit of per */
+    char per[64];      /* the channel unit scale is per ("" = any) */
+    double offset;     /* SI */
+    int scale_line, scale_col;
+    size_t ncal;       /* calibration points (0 = none) */
+    double cal_q[RIGLOG_MAX_CAL], cal_r[RIGLOG_MAX_CAL]; /* SI quantity, reading */
+    char cal_per[64];  /* the unit of the readings ("" = the channel's) */
+};
+
+/* A filter the design asks for on the logs' loads (applied by fit.h's fit_log_read). */
+struct riglog_filter {
+    int despike;    /* running median of this many samples (0 = none) */
+    double lowpass; /* Hz, zero-phase Butterworth cut-off (0 = none) */
+    int line, col;  /* where the design asks for it */
+};
+
+/* How to read one log: a file, and for a LabVIEW file (.lvm, .tdms) its channels. */
+struct riglog_spec {
+    char path[4096];   /* resolved */
+    char design[4096]; /* the design naming it ("" = none), for located errors */
+    int line, col;     /* where the design names it */
+    int mapped;        /* 1 when given as a mapping */
+    char group[256];   /* TDMS group ("" = any) */
+    int group_line, group_col;
+    char time[256]; /* time channel ("" = the file's own timing) */
+    int time_line, time_col;
+    struct riglog_chan bpos, top, bottom;
+    struct riglog_filter filter;
+};
+
+/* A sensor calibration as applied: q = scale r + offset, with the table's residual. */
+struct riglog_cal {
+    int used;           /* 1 when the load came through a calibration */
+    char channel[256];  /* the channel */
+    char unit[64];      /* its unit */
+    double scale;       /* SI per channel unit */
+    double offset;      /* SI */
+    size_t npoints;     /* calibration table points (0 = scale and offset given) */
+    double residual;    /* SI, RMS of the table's misfit (NAN without a table) */
+};
+
 /* One located warning (a gap in the time column). */
 struct riglog_warning {
     int line, col;
@@ -58,6 +118,10 @@ struct riglog {
     int pos_from_velocity; /* 1 when pos was integrated from a velocity column */
     size_t ntop, nbottom;  /* load samples present (not blank) */
     double dt_median;      /* s, median time step */
+    const char *format;    /* "csv", "lvm" or "tdms" */
+    struct riglog_cal cal[2]; /* top, bottom */
+    struct riglog_filter filter; /* applied to top and bottom (fit.h) */
+    double *top_raw, *bottom_raw; /* N, the loads before the filter (NULL when unfiltered) */
     size_t nwarn, nwarn_dropped;
     struct riglog_warning warn[RIGLOG_MAX_WARNINGS];
 };
@@ -71,6 +135,14 @@ struct riglog *riglog_read(const char *path, struct diag *d);
 
 /* As riglog_read(), from len bytes of buf; name is used in messages. */
 struct riglog *riglog_parse(const char *buf, size_t len, const char *name, struct diag *d);
+
+/*
+ * Read the log s names: a CSV log as riglog_read(), a LabVIEW file through
+ * its mapping (or, unmapped, channels named as the CSV columns are).
+ * Errors in the mapping are located at its keys in s->design.  NULL with d
+ * set.  The filter is not applied here (fit.h: fit_log_read).
+ */
+struct riglog *riglog_read_spec(const struct riglog_spec *s, struct diag *d);
 
 /* Free a log; NULL is a no-op. */
 void riglog_free(struct riglog *log);

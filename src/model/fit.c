@@ -16,6 +16,8 @@
 #include <gsl/gsl_rng.h>
 #include <gsl/gsl_roots.h>
 
+#include "filter.h"
+
 /* The chain refuses mu tan(|dth|/2) above this (chain.c CHAIN_MAX_WEDGE); stay below it. */
 #define FIT_WEDGE_LIMIT 0.99
 /* Default first damping when the chain has none (N*s/m). */
@@ -207,6 +209,7 @@ static int make_param(struct fit_param *p, enum fit_kind kind, size_t block,
     }
     p->value = p->initial;
     p->se = NAN;
+    p->scatter = NAN;
     return 0;
 }
 
@@ -235,6 +238,83 @@ struct log_run {
     struct chain_ws *w;
     struct chain_result *r;
 };
+
+/* Low-pass the n samples of x as log's loads were, with work of filter_work_len(n). */
+static int lowpass_like(const struct riglog *log, double *x, size_t n, double *work)
+{
+    return filter_lowpass(x, n, log->filter.lowpass, 1.0 / log->dt_median, work);
+}
+
+int fit_filter_run(const struct riglog *log, struct chain_result *r, struct diag *d)
+{
+    double *work;
+    int rc;
+
+    if (!(log->filter.lowpass > 0))
+        return 0;
+    work = malloc(filter_work_len(r->n_out) * sizeof *work);
+    if (work == NULL)
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+    rc = lowpass_like(log, r->hkl, r->n_out, work) < 0 ||
+         lowpass_like(log, r->bottom, r->n_out, work) < 0;
+    free(work);
+    return rc ? diag_set(d, EXIT_BAD_INPUT, log->file, 0, 0, "cannot low-pass the simulation")
+              : 0;
+}
+
+/* The filter of s on the loads of log (see fit_log_read).  0 or -1. */
+static int filter_log(const struct riglog_spec *s, struct riglog *log, struct diag *d)
+{
+    const struct riglog_filter *f = &s->filter;
+    double *load[2] = {log->top, log->bottom}, **raw[2] = {&log->top_raw, &log->bottom_raw};
+    double *work;
+    size_t i;
+    int k, rc = 0;
+
+    log->filter = *f;
+    if (f->despike <= 1 && !(f->lowpass > 0))
+        return 0;
+    for (i = 1; i < log->n; i++)
+        if (fabs(log->t[i] - log->t[i - 1] - log->dt_median) > FIT_FILTER_JITTER * log->dt_median)
+            return diag_set(d, EXIT_BAD_INPUT, s->design, f->line, f->col,
+                            "log '%s': a filter needs evenly spaced samples, but the step at "
+                            "%g s is %g s against the median %g s",
+                            log->file, log->t[i - 1], log->t[i] - log->t[i - 1],
+                            log->dt_median);
+    if (f->lowpass > 0 && !(f->lowpass < 0.5 / log->dt_median))
+        return diag_set(d, EXIT_BAD_INPUT, s->design, f->line, f->col,
+                        "log '%s': lowpass %g Hz must be below half the sample rate (%g Hz)",
+                        log->file, f->lowpass, 0.5 / log->dt_median);
+    work = malloc(filter_work_len(log->n) * sizeof *work);
+    if (work == NULL)
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+    for (k = 0; k < 2 && rc == 0; k++) {
+        if (load[k] == NULL)
+            continue;
+        *raw[k] = malloc(log->n * sizeof **raw[k]);
+        if (*raw[k] == NULL) {
+            rc = diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+            break;
+        }
+        memcpy(*raw[k], load[k], log->n * sizeof *load[k]);
+        if ((f->despike > 1 && filter_despike(load[k], log->n, f->despike, work) < 0) ||
+            (f->lowpass > 0 && lowpass_like(log, load[k], log->n, work) < 0))
+            rc = diag_set(d, EXIT_BAD_INPUT, s->design, f->line, f->col, "invalid filter");
+    }
+    free(work);
+    return rc;
+}
+
+struct riglog *fit_log_read(const struct riglog_spec *s, struct diag *d)
+{
+    struct riglog *log = riglog_read_spec(s, d);
+
+    if (log != NULL && filter_log(s, log, d) < 0) {
+        riglog_free(log);
+        return NULL;
+    }
+    return log;
+}
 
 struct fit_ctx {
     size_t nlogs, np, nres;
@@ -299,7 +379,7 @@ static int eval_f(const gsl_vector *q, void *params, gsl_vector *f)
         struct log_run *lr = &x->lr[l];
         const struct riglog *log = lr->log;
         x->runs++;
-        if (chain_run(lr->c, lr->w, lr->r, x->d) < 0) {
+        if (chain_run(lr->c, lr->w, lr->r, x->d) < 0 || fit_filter_run(log, lr->r, x->d) < 0) {
             x->failed = 1;
             return GSL_EBADFUNC;
         }
@@ -472,6 +552,47 @@ static int finish(struct fit_ctx *x, gsl_multifit_nlinear_workspace *w, struct f
     return 0;
 }
 
+/*
+ * Run-to-run scatter: fit each log alone from the joint estimates of res and
+ * set each parameter's scatter to the sample standard deviation of those
+ * estimates (NAN when a run's fit fails).  0, or -1 when out of memory.
+ */
+static int fit_scatter(const struct chain *c, const struct riglog *const *logs, size_t nlogs,
+                       const struct fit_options *o, struct fit_result *res, struct diag *d)
+{
+    double *v = calloc(nlogs * res->np, sizeof *v);
+    struct fit_options o1 = *o;
+    size_t l, i;
+    int ok = 1;
+
+    if (v == NULL)
+        return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
+    for (i = 0; i < res->np; i++)
+        if (res->param[i].kind == FIT_FRICTION || res->param[i].kind == FIT_DAMPING ||
+            res->param[i].kind == FIT_STOCHASTIC || res->param[i].kind == FIT_SHEAVE)
+            o1.bound[res->param[i].kind].initial = res->param[i].value;
+    for (l = 0; l < nlogs && ok; l++) {
+        struct fit_result *r1 = NULL;
+        struct diag d1;
+        diag_clear(&d1);
+        ok = fit_run(c, &logs[l], 1, &o1, &r1, &d1) == 0 && r1->np == res->np;
+        for (i = 0; ok && i < res->np; i++)
+            v[l * res->np + i] = r1->param[i].value;
+        fit_result_free(r1);
+    }
+    for (i = 0; i < res->np; i++) {
+        double m = 0, s2 = 0;
+        for (l = 0; ok && l < nlogs; l++)
+            m += v[l * res->np + i] / (double)nlogs;
+        for (l = 0; ok && l < nlogs; l++)
+            s2 += (v[l * res->np + i] - m) * (v[l * res->np + i] - m);
+        res->param[i].scatter = ok ? sqrt(s2 / (double)(nlogs - 1)) : NAN;
+    }
+    res->nruns = ok ? nlogs : 0;
+    free(v);
+    return 0;
+}
+
 int fit_run(const struct chain *c, const struct riglog *const *logs, size_t nlogs,
             const struct fit_options *o, struct fit_result **out, struct diag *d)
 {
@@ -585,6 +706,8 @@ int fit_run(const struct chain *c, const struct riglog *const *logs, size_t nlog
     if (finish(&x, w, res, d) < 0)
         goto done;
     res->runs = x.runs;
+    if (nlogs > 1 && fit_scatter(c, logs, nlogs, o, res, d) < 0)
+        goto done;
     *out = res;
     res = NULL;
     rc = 0;
@@ -826,7 +949,7 @@ int fit_compare_run(const struct chain *c, const struct riglog *log, struct fit_
         diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
         goto done;
     }
-    if (chain_run(k, w, r, d) < 0)
+    if (chain_run(k, w, r, d) < 0 || fit_filter_run(log, r, d) < 0)
         goto done;
     if (log->top != NULL && log->ntop > 0 && fit_compare(log, r, 0, 1.0, &cmp[0], d) < 0)
         goto done;

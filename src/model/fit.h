@@ -86,6 +86,8 @@ struct fit_param {
     double initial, min, max;
     double value; /* estimate */
     double se;    /* standard error (NAN when the fit has no degrees of freedom) */
+    double scatter; /* run-to-run standard deviation of the estimates of each log fitted
+                       alone (NAN with one log or when a run's fit fails) */
     int at_bound; /* 1 when the estimate sits on a bound (its se is then meaningless) */
 };
 
@@ -101,7 +103,27 @@ struct fit_result {
     size_t iterations, runs;         /* trust-region iterations, simulations run */
     int converged;                   /* 1 when a convergence test was met */
     const char *stop;                /* why it stopped: "small step", "small gradient", ... */
+    size_t nruns;                    /* logs fitted alone for the scatter (0 with one log) */
 };
+
+/* A filtered log's steps may differ from the median by at most this fraction (even sampling). */
+#define FIT_FILTER_JITTER 0.01
+
+/*
+ * Read the log s names (riglog_read_spec) and filter its loads as s->filter
+ * asks (filter.h: the running median, then the low-pass at 1 / dt_median),
+ * keeping the loads as read in top_raw / bottom_raw.  A log whose steps are
+ * uneven, or a cut-off at or above half its sample rate, is refused at the
+ * design's filter key.  NULL with d set.
+ */
+struct riglog *fit_log_read(const struct riglog_spec *s, struct diag *d);
+
+/*
+ * Low-pass r's simulated loads (hkl and bottom, n_out of them) as log's
+ * loads were (log->filter.lowpass; nothing without one), so simulation and
+ * measurement are compared alike.  0 or -1 with d set.
+ */
+int fit_filter_run(const struct riglog *log, struct chain_result *r, struct diag *d);
 
 /* Set o to the defaults: friction and damping fitted, both loads, GSL tolerances. */
 void fit_options_default(struct fit_options *o);
@@ -111,7 +133,10 @@ const char *fit_kind_name(enum fit_kind k);
 
 /*
  * Fit c's parameters to the nlogs logs.  c is the template (blocks, law,
- * motion, tolerances); it is not changed.  Returns 0 with a new result in
+ * motion, tolerances); it is not changed.  A log's simulated loads are
+ * low-passed as its measured ones were before the residuals.  With several
+ * logs, each is then fitted alone too (from the joint estimates) and the
+ * standard deviation of those estimates is each parameter's scatter.  Returns 0 with a new result in
  * *out (caller frees with fit_result_free), or -1 with d set (EXIT_BAD_INPUT
  * for bad options or logs, EXIT_SYSTEM when a simulation fails).
  */
@@ -181,7 +206,8 @@ int fit_compare(const struct riglog *log, const struct chain_result *r, int whic
 
 /*
  * Simulate c driven by log's block position and compare: top (and bottom,
- * when the log has it; cmp[1].n = 0 otherwise).  *r_out (may be NULL) gets
+ * when the log has it; cmp[1].n = 0 otherwise).  The simulated loads are
+ * low-passed as the log's were (fit_filter_run), also in *r_out.  *r_out (may be NULL) gets
  * the run (caller frees with chain_result_free).  Returns 0 or -1 with d set.
  */
 int fit_compare_run(const struct chain *c, const struct riglog *log, struct fit_compare cmp[2],

@@ -607,7 +607,7 @@ static int read_logs(struct job *j, const struct meas_config *mc, struct diag *d
     j->nmeas = mc->nlogs;
     for (i = 0; i < mc->nlogs; i++) {
         struct job_meas *m = &j->meas[i];
-        m->log = riglog_read(mc->logs[i].path, d);
+        m->log = fit_log_read(&mc->logs[i].spec, d);
         if (m->log == NULL) {
             /* a file that cannot be read at all: point at the design's log entry */
             if (d->line == 0) {
