@@ -233,6 +233,10 @@ tests_unit_test_riglog_SOURCES = tests/unit/test-riglog.c tests/unit/testlib.h
 tests_unit_test_riglog_LDADD = $(BENDRIG_LIBS)
 tests_unit_test_fit_SOURCES = tests/unit/test-fit.c tests/unit/testlib.h
 tests_unit_test_fit_LDADD = $(BENDRIG_LIBS)
+# LabVIEW logs and filters (issue 32)
+UNIT_TESTS += tests/unit/test-labview
+tests_unit_test_labview_SOURCES = tests/unit/test-labview.c tests/unit/testlib.h
+tests_unit_test_labview_LDADD = $(BENDRIG_LIBS)
 # -- similitude tests
 UNIT_TESTS += tests/unit/test-rig
 tests_unit_test_rig_SOURCES = tests/unit/test-rig.c tests/unit/testlib.h

@@ -468,6 +468,18 @@ static int looks_numeric(const struct field *f)
                           f->s[i] == '+' || f->s[i] == '.');
 }
 
+/* A hint when a field that is not a number holds the other separator. */
+static const char *sep_hint(const struct lvm *p, const struct field *f)
+{
+    if (p->sep == '\t' && memchr(f->s, ',', f->len) != NULL && p->dec != ',')
+        return " (the Separator is Tab; this line looks comma-separated)";
+    if (p->sep == '\t' && memchr(f->s, ',', f->len) != NULL)
+        return " (the Separator is Tab; is this line comma-separated?)";
+    if (p->sep == ',' && memchr(f->s, '\t', f->len) != NULL)
+        return " (the Separator is Comma; this line looks tab-separated)";
+    return "";
+}
+
 /* One data row (split into n fields) of segment s, row index r.  0 or -1. */
 static int data_row(struct lvm *p, struct seg *s, const struct line *ln, int n, size_t r)
 {
@@ -486,22 +498,16 @@ static int data_row(struct lvm *p, struct seg *s, const struct line *ln, int n, 
         struct chanfile_chan *c = &p->f->ch[s->ch[k]];
         int col = ycol(p, k), xc = p->xcols == XCOL_MULTI ? col - 1 : 0;
         v = NAN; /* an empty or missing field is no sample */
-        if (col < n && number(p, &p->fld[col], &v) < 0) {
-            const char *hint = p->sep == '\t' && memchr(p->fld[col].s, ',', p->fld[col].len)
-                                   ? " (the separator is Tab; this looks comma-separated)"
-                               : p->sep == ',' && memchr(p->fld[col].s, '\t', p->fld[col].len)
-                                   ? " (the separator is Comma; this looks tab-separated)"
-                                   : "";
+        if (col < n && number(p, &p->fld[col], &v) < 0)
             return lvm_error(p, ln, col, "channel '%s' must be a number, got '%.*s'%s", c->name,
                              (int)(p->fld[col].len > 40 ? 40 : p->fld[col].len), p->fld[col].s,
-                             hint);
-        }
+                             sep_hint(p, &p->fld[col]));
         if (p->xcols != XCOL_NO && xc < n) {
             int xr = number(p, &p->fld[xc], &xv);
             if (xr < 0)
-                return lvm_error(p, ln, xc, "X value must be a number, got '%.*s'",
-                                 (int)(p->fld[xc].len > 40 ? 40 : p->fld[xc].len),
-                                 p->fld[xc].s);
+                return lvm_error(p, ln, xc, "X value must be a number, got '%.*s'%s",
+                                 (int)(p->fld[xc].len > 40 ? 40 : p->fld[xc].len), p->fld[xc].s,
+                                 sep_hint(p, &p->fld[xc]));
             if (xr == 1)
                 xv = NAN;
         } else {
