@@ -371,7 +371,7 @@ catalogsdir = $(pkgdatadir)/catalogs
 ## FUZZ_SMOKE_SECONDS on a scratch copy of its seed corpus; `make fuzz-long`
 ## the same for FUZZ_LONG_SECONDS.  Crash inputs land in tests/fuzz/ of the
 ## build tree (crash-*, leak-*, timeout-*).
-FUZZ_NAMES = survey design catalog units witsml
+FUZZ_NAMES = survey design catalog units witsml labview
 FUZZ_SMOKE_SECONDS = 30
 FUZZ_LONG_SECONDS = 600
 FUZZ_FLAGS = -timeout=5 -rss_limit_mb=2048 -print_final_stats=1
@@ -404,6 +404,11 @@ noinst_PROGRAMS += tests/fuzz/fuzz-witsml
 tests_fuzz_fuzz_witsml_SOURCES = tests/fuzz/fuzz-witsml.c tests/fuzz/survey-check.h
 tests_fuzz_fuzz_witsml_LDADD = $(BENDRIG_LIBS)
 tests_fuzz_fuzz_witsml_LDFLAGS = $(FUZZ_LINK)
+# -- LabVIEW logs: LVM and TDMS fuzz target (issue 32)
+noinst_PROGRAMS += tests/fuzz/fuzz-labview
+tests_fuzz_fuzz_labview_SOURCES = tests/fuzz/fuzz-labview.c
+tests_fuzz_fuzz_labview_LDADD = $(BENDRIG_LIBS)
+tests_fuzz_fuzz_labview_LDFLAGS = $(FUZZ_LINK)
 fuzz-smoke: $(noinst_PROGRAMS)
 	@$(MAKE) $(AM_MAKEFLAGS) fuzz-run FUZZ_SECONDS=$(FUZZ_SMOKE_SECONDS)
 fuzz-long: $(noinst_PROGRAMS)

@@ -213,6 +213,89 @@ static void json_static(struct json *j, const struct fit_static *s, int ok)
 static const char *const param_keys[] = {"value", "std_error", "initial", "min", "max"};
 static const char *const rms_keys[] = {"rms", "rms_top", "rms_bottom", "rms_initial"};
 
+/* A LabVIEW log's calibrations and a filtered log's filter (JSON, SI; nothing for plain CSV). */
+static void json_log_extras(struct json *j, const struct riglog *log)
+{
+    static const char *const load[2] = {"top", "bottom"};
+    int k;
+
+    if (strcmp(log->format, "csv") != 0)
+        json_kv_str(j, "format", log->format);
+    for (k = 0; k < 2; k++) {
+        const struct riglog_cal *c = &log->cal[k];
+        char key[32];
+        if (!c->used)
+            continue;
+        snprintf(key, sizeof key, "%s_calibration", load[k]);
+        json_key(j, key);
+        json_obj_begin(j);
+        json_kv_str(j, "channel", c->channel);
+        json_kv_str(j, "unit", c->unit);
+        json_kv_num(j, "scale", c->scale);
+        json_kv_num(j, "offset", c->offset);
+        json_kv_int(j, "points", (long)c->npoints);
+        json_kv_num(j, "residual", c->residual);
+        json_obj_end(j);
+    }
+    if (log->filter.despike > 1 || log->filter.lowpass > 0) {
+        json_key(j, "filter");
+        json_obj_begin(j);
+        json_kv_int(j, "despike", log->filter.despike);
+        json_kv_num(j, "lowpass", log->filter.lowpass);
+        json_obj_end(j);
+    }
+}
+
+/* The table lines of a LabVIEW log's calibrations and of a filter (none for plain CSV). */
+static void print_log_extras(FILE *fp, const struct riglog *log, enum unit_system u)
+{
+    static const char *const load[2] = {"top", "bottom"};
+    const char *fu = units_name(UNIT_FORCE, u);
+    int k;
+
+    for (k = 0; k < 2; k++) {
+        const struct riglog_cal *c = &log->cal[k];
+        if (!c->used)
+            continue;
+        fprintf(fp, "%s: %s load = %.6g %s/%s x '%s' %+.6g %s", log->file, load[k],
+                units_display(c->scale, UNIT_FORCE, u), fu, c->unit[0] ? c->unit : "unit",
+                c->channel, units_display(c->offset, UNIT_FORCE, u), fu);
+        if (c->npoints > 0)
+            fprintf(fp, " (calibration table of %zu points, residual %.4g %s)", c->npoints,
+                    units_display(c->residual, UNIT_FORCE, u), fu);
+        fputc('\n', fp);
+    }
+    if (log->filter.despike > 1 || log->filter.lowpass > 0) {
+        fprintf(fp, "%s: loads filtered:", log->file);
+        if (log->filter.despike > 1)
+            fprintf(fp, " running median of %d samples", log->filter.despike);
+        if (log->filter.lowpass > 0)
+            fprintf(fp, "%s zero-phase 4th-order Butterworth low-pass at %g Hz (the simulated "
+                        "loads too)",
+                    log->filter.despike > 1 ? "," : "", log->filter.lowpass);
+        fputc('\n', fp);
+    }
+}
+
+/* The run-to-run scatter lines: each log fitted alone, beside the joint fit's errors. */
+static void print_scatter(FILE *fp, const struct fit_result *r, enum unit_system u)
+{
+    size_t i;
+    char a[64], b[64];
+
+    if (r->nruns == 0)
+        return;
+    fprintf(fp, "run-to-run scatter (sd of the %zu logs fitted alone) beside the standard error:\n",
+            r->nruns);
+    for (i = 0; i < r->np; i++) {
+        const struct fit_param *p = &r->param[i];
+        const char *unit = param_unit(p->kind, u);
+        fprintf(fp, "  %s: scatter %s, std_error %s%s%s\n", p->name,
+                sig(a, sizeof a, param_disp(p->kind, p->scatter, u)),
+                sig(b, sizeof b, param_disp(p->kind, p->se, u)), unit[0] ? " " : "", unit);
+    }
+}
+
 /* The whole JSON result (SI units). */
 static void print_json(FILE *fp, const char *design, struct riglog *const *logs, size_t nlogs,
                        const struct fit_result *r, const struct fit_static *s, int static_ok)
@@ -231,6 +314,7 @@ static void print_json(FILE *fp, const char *design, struct riglog *const *logs,
         json_kv_int(&j, "samples", (long)logs[i]->n);
         json_kv_int(&j, "top", (long)logs[i]->ntop);
         json_kv_int(&j, "bottom", (long)logs[i]->nbottom);
+        json_log_extras(&j, logs[i]);
         json_obj_end(&j);
     }
     json_arr_end(&j);
@@ -244,6 +328,8 @@ static void print_json(FILE *fp, const char *design, struct riglog *const *logs,
             json_kv_str(&j, "name", p->name);
             json_kv_nums(&j, param_keys, v, 5);
             json_kv_bool(&j, "at_bound", p->at_bound);
+            if (r->nruns > 0)
+                json_kv_num(&j, "scatter", p->scatter);
             json_obj_end(&j);
         }
         json_arr_end(&j);
@@ -271,11 +357,15 @@ static void print_json(FILE *fp, const char *design, struct riglog *const *logs,
 }
 
 /* Table output: header line, parameter table, RMS, correlation, eq. (8). */
-static int print_table(FILE *fp, const char *design, size_t nlogs, const struct fit_result *r,
-                       const struct fit_static *s, int static_ok, enum unit_system u)
+static int print_table(FILE *fp, const char *design, struct riglog *const *logs, size_t nlogs,
+                       const struct fit_result *r, const struct fit_static *s, int static_ok,
+                       enum unit_system u)
 {
     const char *fu = units_name(UNIT_FORCE, u);
+    size_t i;
 
+    for (i = 0; i < nlogs; i++)
+        print_log_extras(fp, logs[i], u);
     if (r != NULL) {
         fprintf(fp, "fit of %s: %zu log%s, %zu top and %zu bottom load samples\n", design, nlogs,
                 nlogs == 1 ? "" : "s", r->ntop, r->nbottom);
@@ -289,6 +379,7 @@ static int print_table(FILE *fp, const char *design, size_t nlogs, const struct 
                 units_display(r->rms_initial, UNIT_FORCE, u), fu);
         fprintf(fp, "%s after %zu iterations and %zu simulations (%s)\n",
                 r->converged ? "converged" : "NOT converged", r->iterations, r->runs, r->stop);
+        print_scatter(fp, r, u);
     }
     if (static_ok)
         print_static_text(fp, s, u);
@@ -437,7 +528,7 @@ static int fit(const struct cmd_call *call, struct job *j, void *arg, struct dia
     } else if (o.format == OUT_CSV) {
         status = print_csv(out.fp, res, &st, static_ok, o.units);
     } else {
-        status = print_table(out.fp, path, nlogs, res, &st, static_ok, o.units);
+        status = print_table(out.fp, path, logs, nlogs, res, &st, static_ok, o.units);
     }
     rc = cmd_out_finish(&out, status, NULL, "out of memory", d);
     goto done;

@@ -1347,6 +1347,87 @@ static void fit_table(struct page_doc *doc, const struct job *rd)
               f->param[1].name, f->corr[1]);
 }
 
+/* Rig logs as recorded: each sensor's calibration, the raw and filtered loads, and the
+   run-to-run scatter of the fitted parameters beside their standard errors. */
+static void report_rig_logs(struct page_doc *doc, const struct job *rd)
+{
+    const struct fit_result *f = rd->fit;
+    size_t i, l;
+    int any = f != NULL && f->nruns > 0;
+
+    for (l = 0; l < rd->nmeas; l++)
+        any |= rd->meas[l].log->cal[0].used || rd->meas[l].log->cal[1].used ||
+               rd->meas[l].log->top_raw != NULL || rd->meas[l].log->bottom_raw != NULL;
+    if (!any)
+        return;
+    page_heading(doc, 2, "Rig logs: sensors, filter and run-to-run scatter", 80);
+    for (l = 0; l < rd->nmeas; l++) {
+        const struct riglog *log = rd->meas[l].log;
+        for (i = 0; i < 2; i++) {
+            const struct riglog_cal *c = &log->cal[i];
+            if (!c->used)
+                continue;
+            page_textf(doc, PAGE_BODY_PT - 1,
+                       "%s (%s): %s load = %.6g N/%s x '%s' %+.4g N%s", rd->meas[l].file,
+                       log->format, i ? "bottom" : "top", c->scale, c->unit[0] ? c->unit : "unit",
+                       c->channel, c->offset, c->npoints ? " (fitted to the calibration table)" : "");
+            if (c->npoints)
+                page_textf(doc, PAGE_BODY_PT - 1, "  calibration table of %zu points: residual "
+                           "RMS %.3g N.", c->npoints, c->residual);
+        }
+        if (log->top_raw != NULL) {
+            double *x[2] = {0}, *y[2] = {0};
+            int n[2] = {0}, s;
+            struct plot p;
+            plot_init(&p, "Top load as recorded and filtered", "Time", "s", "Top load", "N");
+            p.legend = 1;
+            if (thin_copy(log->t, log->top_raw, log->n, 1.0, &x[0], &y[0], &n[0]) == 0) {
+                s = plot_add(&p, "raw", x[0], y[0], n[0], PLOT_LINE, PLOT_SOLID);
+                p.s[s].color = 5;
+                p.s[s].width = 0.5;
+            }
+            if (thin_copy(log->t, log->top, log->n, 1.0, &x[1], &y[1], &n[1]) == 0) {
+                s = plot_add(&p, "filtered", x[1], y[1], n[1], PLOT_LINE, PLOT_SOLID);
+                p.s[s].color = 1;
+                p.s[s].width = 1.2;
+            }
+            page_textf(doc, PAGE_BODY_PT - 1,
+                       "%s: running median of %d samples%s; zero-phase 4th-order Butterworth "
+                       "low-pass at %g Hz (forward and back), applied to the simulated loads "
+                       "too before the residuals.",
+                       rd->meas[l].file, log->filter.despike, log->filter.despike > 1 ? "" : " (none)",
+                       log->filter.lowpass);
+            page_plot(doc, &p, PLOT_SHORT);
+            for (i = 0; i < 2; i++) {
+                free(x[i]);
+                free(y[i]);
+            }
+        }
+    }
+    if (f != NULL && f->nruns > 0) {
+        struct page_table *t = page_table_alloc(4);
+        char a[64], b[64];
+        page_table_head(t, 0, "Parameter", 0);
+        page_table_head(t, 1, "Estimate (all runs)", 2);
+        page_table_head(t, 2, "Std. error", 2);
+        page_table_head(t, 3, "Run-to-run scatter", 2);
+        for (i = 0; i < f->np; i++) {
+            const struct fit_param *q = &f->param[i];
+            page_table_add(t, q->name);
+            page_table_addf(t, "%.6g", q->value);
+            page_table_add(t, sig4(a, sizeof a, q->se));
+            page_table_add(t, sig4(b, sizeof b, q->scatter));
+        }
+        table_out(doc, t);
+        page_textf(doc, PAGE_BODY_PT - 1,
+                   "Scatter: the standard deviation of the estimates of the %zu logs each fitted "
+                   "alone. A scatter well above the standard error means the runs differ by more "
+                   "than their noise (or, after a low-pass, that the residuals are correlated "
+                   "and the standard error is too small).",
+                   f->nruns);
+    }
+}
+
 /* Measured against simulated loads of every log (issue 8), with the fit when asked for. */
 static void page_measurements(struct page_doc *doc, const struct job *rd)
 {
@@ -1417,6 +1498,7 @@ static void page_measurements(struct page_doc *doc, const struct job *rd)
             free(y[k]);
         }
     }
+    report_rig_logs(doc, rd);
 }
 
 /* 1. Summary of a simulation-only file: the chain, its simulation and the logs. */
