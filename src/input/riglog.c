@@ -491,10 +491,16 @@ static int find_mapped(const struct chanfile *f, const struct riglog_spec *s, st
         size_t g;
         for (g = 0; g < f->ngroups && strcmp(f->groups[g], s->group) != 0; g++)
             ;
-        if (g == f->ngroups)
-            return spec_error(s, s->group_line, s->group_col, d, "no group '%s' in the file (%s)",
-                              s->group, f->ngroups ? "its groups are listed by bendrig log"
-                                                   : "an LVM file has no groups");
+        if (g == f->ngroups) {
+            size_t k = 0;
+            list[0] = '\0';
+            for (g = 0; g < f->ngroups && k + 1 < sizeof list; g++)
+                k += (size_t)snprintf(list + k, sizeof list - k, "%s'%s'", g ? ", " : "",
+                                      f->groups[g]);
+            return spec_error(s, s->group_line, s->group_col, d,
+                              "no group '%s' in the file; its groups: %s", s->group,
+                              f->ngroups ? list : "none (an LVM file has no groups)");
+        }
     }
     if (s->time[0] != '\0') {
         struct riglog_chan tc;

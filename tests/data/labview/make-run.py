@@ -15,7 +15,7 @@ X_Columns One, two segments, a Comment column.  The .tdms file: group
 with new raw data indexes (incremental metadata); non-interleaved again,
 one channel listed with "same index as before" and a new property.
 
-usage: python3 make-run.py [SRCDIR]   (writes beside this script)
+usage: python3 make-run.py [SRCDIR [OUTDIR]]   (OUTDIR: default beside this script)
 """
 import math
 import os
@@ -25,6 +25,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SRC = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "..", "..", "..")
+OUT = sys.argv[2] if len(sys.argv) > 2 else HERE
 
 TOP_SCALE, TOP_OFFSET = 2000.0, 12.0  # N/V, N
 BOT_SCALE, BOT_OFFSET = 1500.0, -5.0
@@ -183,9 +184,9 @@ def write_tdms(path, t, enc, vtop, vbot):
 
 def main():
     t, enc, vtop, vbot = signals()
-    write_lvm(os.path.join(HERE, "run.lvm"), t, enc, vtop, vbot)
-    write_tdms(os.path.join(HERE, "run.tdms"), t, enc, vtop, vbot)
-    with open(os.path.join(HERE, "run-calibration.txt"), "w") as f:
+    write_lvm(os.path.join(OUT, "run.lvm"), t, enc, vtop, vbot)
+    write_tdms(os.path.join(OUT, "run.tdms"), t, enc, vtop, vbot)
+    with open(os.path.join(OUT, "run-calibration.txt"), "w") as f:
         for q, r in calibration():
             f.write("[%g N, %.7f V]\n" % (q, r))
 

@@ -1,0 +1,1 @@
+fit labview/bad/bpos-unit.yaml

@@ -1,0 +1,1 @@
+fit labview/bad/mapping-csv.yaml

@@ -1,0 +1,1 @@
+fit labview/bad/scale-unit.yaml

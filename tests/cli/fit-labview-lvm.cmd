@@ -1,0 +1,1 @@
+fit labview/run-lvm.yaml

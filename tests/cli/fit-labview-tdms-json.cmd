@@ -1,0 +1,1 @@
+fit labview/run-tdms.yaml --format json

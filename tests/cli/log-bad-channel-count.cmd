@@ -1,0 +1,1 @@
+log labview/bad/channel-count.lvm

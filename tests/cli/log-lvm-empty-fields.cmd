@@ -1,0 +1,1 @@
+log labview/public/with_empty_fields.lvm

@@ -1,0 +1,1 @@
+log labview/public/multi_time_column.lvm --format json

@@ -1,0 +1,1 @@
+log fit/small-log.csv

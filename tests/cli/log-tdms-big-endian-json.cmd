@@ -1,0 +1,1 @@
+log labview/public/big_endian.tdms --format json

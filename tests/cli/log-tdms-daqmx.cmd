@@ -1,0 +1,1 @@
+log labview/public/raw1.tdms

@@ -1,0 +1,1 @@
+log labview/public/Digital_Input.tdms

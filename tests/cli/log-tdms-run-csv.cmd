@@ -1,0 +1,1 @@
+log labview/run.tdms --format csv
