@@ -255,9 +255,24 @@ static struct riglog *from_csv_free(struct csv *csv, struct diag *d)
     return log;
 }
 
+static struct riglog *from_chanfile(const struct chanfile *f, const struct riglog_spec *s,
+                                    struct diag *d);
+
 struct riglog *riglog_read(const char *path, struct diag *d)
 {
-    return from_csv_free(csv_read(path, d), d);
+    static struct riglog_spec plain; /* a LabVIEW file's channels named as CSV columns */
+    struct chanfile *f;
+    struct riglog *log;
+    int known;
+
+    if (!chanfile_is_labview(path))
+        return from_csv_free(csv_read(path, d), d);
+    if ((f = chanfile_read(path, &known, d)) == NULL)
+        return NULL;
+    snprintf(plain.path, sizeof plain.path, "%s", path);
+    log = from_chanfile(f, &plain, d);
+    chanfile_free(f);
+    return log;
 }
 
 struct riglog *riglog_parse(const char *buf, size_t len, const char *name, struct diag *d)
@@ -630,7 +645,7 @@ struct riglog *riglog_read_spec(const struct riglog_spec *s, struct diag *d)
                                    "CSV log names its columns in its header row");
             return NULL;
         }
-        return riglog_read(s->path, d);
+        return from_csv_free(csv_read(s->path, d), d);
     }
     f = chanfile_read(s->path, &known, d);
     if (f == NULL)

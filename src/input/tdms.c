@@ -462,12 +462,14 @@ static int read_raw(struct tdms *p, uint32_t toc, size_t pos, size_t end, int in
         return end > pos ? terr(p, pos, "%zu bytes of raw data but no channel has data",
                                 end - pos)
                          : 0;
+    if (total == 0)
+        return terr(p, pos, "chunks of %llu bytes hold no values", (unsigned long long)chunk);
     nchunks = (end - pos) / chunk;
     if (!incomplete && (end - pos) % chunk != 0)
         return terr(p, pos, "%zu bytes of raw data are not a whole number of %llu-byte chunks: "
                             "the segment is truncated or its index is wrong",
                     end - pos, (unsigned long long)chunk);
-    if (total != 0 && nchunks > CHANFILE_MAX_VALUES / total)
+    if (nchunks > CHANFILE_MAX_VALUES / total)
         return terr(p, pos, "%llu chunks of %llu values is more than %lu values",
                     (unsigned long long)nchunks, (unsigned long long)total,
                     (unsigned long)CHANFILE_MAX_VALUES);

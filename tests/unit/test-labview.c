@@ -260,6 +260,21 @@ static void test_mapping(void)
     riglog_free(log);
 }
 
+/* An unmapped LabVIEW log: channels named as CSV columns, units from Y_Unit_Label. */
+static void test_plain(void)
+{
+    struct diag d;
+    struct riglog *log;
+
+    diag_clear(&d);
+    log = riglog_read(DATA "plain.lvm", &d);
+    test_ok(log != NULL && log->n == 3 && log->bottom == NULL, "plain.lvm: 3 samples, top only");
+    test_abs(log ? log->pos[2] : NAN, 0.002, 1e-15, "bpos in mm");
+    test_abs(log ? log->top[2] : NAN, 5600, 1e-9, "hkl in kN");
+    test_abs(log ? log->t[2] : NAN, 0.01, 1e-15, "time from X0 and Delta_X (X_Columns No)");
+    riglog_free(log);
+}
+
 /* Amplitude of the sin(2 pi f t) part of x[lo, hi) (least squares on sin and cos). */
 static double amplitude(const double *x, size_t lo, size_t hi, double f, double fs)
 {
@@ -318,6 +333,7 @@ int main(void)
     test_tdms_bad();
     test_lvm_bad();
     test_mapping();
+    test_plain();
     test_filter();
     return test_done();
 }
