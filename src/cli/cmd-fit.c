@@ -482,9 +482,7 @@ static int fit(const struct cmd_call *call, struct job *j, void *arg, struct dia
     }
     for (i = 0; i < nlogs; i++) {
         if (fc.log != NULL) {
-            static struct riglog_spec one; /* a plain file: no mapping, no filter */
-            snprintf(one.path, sizeof one.path, "%s", fc.log);
-            logs[i] = fit_log_read(&one, d);
+            logs[i] = riglog_read(fc.log, d); /* a plain file: no mapping, no filter */
         } else {
             logs[i] = fit_log_read(&meas->logs[i].spec, d);
         }

@@ -255,23 +255,20 @@ static struct riglog *from_csv_free(struct csv *csv, struct diag *d)
     return log;
 }
 
-static struct riglog *from_chanfile(const struct chanfile *f, const struct riglog_spec *s,
-                                    struct diag *d);
-
 struct riglog *riglog_read(const char *path, struct diag *d)
 {
-    static struct riglog_spec plain; /* a LabVIEW file's channels named as CSV columns */
-    struct chanfile *f;
+    struct riglog_spec *plain; /* a LabVIEW file's channels named as CSV columns */
     struct riglog *log;
-    int known;
 
     if (!chanfile_is_labview(path))
         return from_csv_free(csv_read(path, d), d);
-    if ((f = chanfile_read(path, &known, d)) == NULL)
+    if ((plain = calloc(1, sizeof *plain)) == NULL) {
+        diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
         return NULL;
-    snprintf(plain.path, sizeof plain.path, "%s", path);
-    log = from_chanfile(f, &plain, d);
-    chanfile_free(f);
+    }
+    snprintf(plain->path, sizeof plain->path, "%s", path);
+    log = riglog_read_spec(plain, d);
+    free(plain);
     return log;
 }
 
