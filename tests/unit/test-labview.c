@@ -258,6 +258,14 @@ static void test_mapping(void)
                 strstr(d.msg, "its channels: 'Load Cell Top', 'Encoder', 'Load Cell Bottom'"),
             "a missing channel is located at its key and lists the channels");
     riglog_free(log);
+    snprintf(s.top.channel, sizeof s.top.channel, "Load Cell Top");
+    snprintf(s.time, sizeof s.time, "Encoder"); /* not a time: in mm */
+    s.time_line = 5;
+    s.time_col = 11;
+    log = riglog_read_spec(&s, &d);
+    test_ok(log == NULL && d.line == 5 && d.col == 11 && strstr(d.msg, "not a unit of time") != NULL,
+            "a time channel in mm is refused at the time key");
+    riglog_free(log);
 }
 
 /* An unmapped LabVIEW log: channels named as CSV columns, units from Y_Unit_Label. */
