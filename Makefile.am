@@ -94,6 +94,15 @@ libbendrig_a_SOURCES += \
 designs_DATA += designs/fit-example.yaml designs/fit-example-log.csv
 # -- end fit
 
+# -- LabVIEW rig logs, calibrated channels, filters (issue 32)
+libbendrig_a_SOURCES += \
+	src/input/chanfile.c src/input/chanfile.h src/input/chanfile-read.c src/input/chanfile-read.h \
+	src/input/lvm.c src/input/lvm.h \
+	src/input/tdms.c src/input/tdms.h \
+	src/model/filter.c src/model/filter.h \
+	src/cli/cmd-log.c
+# -- end LabVIEW logs
+
 # -- rendering and the main job (issue 6)
 libbendrig_a_SOURCES += \
 	src/base/plot.c src/base/plot.h \
@@ -238,6 +247,10 @@ tests_unit_test_riglog_SOURCES = tests/unit/test-riglog.c tests/unit/testlib.h
 tests_unit_test_riglog_LDADD = $(BENDRIG_LIBS)
 tests_unit_test_fit_SOURCES = tests/unit/test-fit.c tests/unit/testlib.h
 tests_unit_test_fit_LDADD = $(BENDRIG_LIBS)
+# LabVIEW logs and filters (issue 32)
+UNIT_TESTS += tests/unit/test-labview
+tests_unit_test_labview_SOURCES = tests/unit/test-labview.c tests/unit/testlib.h
+tests_unit_test_labview_LDADD = $(BENDRIG_LIBS)
 # -- similitude tests
 UNIT_TESTS += tests/unit/test-rig
 tests_unit_test_rig_SOURCES = tests/unit/test-rig.c tests/unit/testlib.h
@@ -375,7 +388,7 @@ catalogsdir = $(pkgdatadir)/catalogs
 ## FUZZ_SMOKE_SECONDS on a scratch copy of its seed corpus; `make fuzz-long`
 ## the same for FUZZ_LONG_SECONDS.  Crash inputs land in tests/fuzz/ of the
 ## build tree (crash-*, leak-*, timeout-*).
-FUZZ_NAMES = survey design catalog units witsml
+FUZZ_NAMES = survey design catalog units witsml labview
 FUZZ_SMOKE_SECONDS = 30
 FUZZ_LONG_SECONDS = 600
 FUZZ_FLAGS = -timeout=5 -rss_limit_mb=2048 -print_final_stats=1
@@ -408,6 +421,11 @@ noinst_PROGRAMS += tests/fuzz/fuzz-witsml
 tests_fuzz_fuzz_witsml_SOURCES = tests/fuzz/fuzz-witsml.c tests/fuzz/survey-check.h
 tests_fuzz_fuzz_witsml_LDADD = $(BENDRIG_LIBS)
 tests_fuzz_fuzz_witsml_LDFLAGS = $(FUZZ_LINK)
+# -- LabVIEW logs: LVM and TDMS fuzz target (issue 32)
+noinst_PROGRAMS += tests/fuzz/fuzz-labview
+tests_fuzz_fuzz_labview_SOURCES = tests/fuzz/fuzz-labview.c
+tests_fuzz_fuzz_labview_LDADD = $(BENDRIG_LIBS)
+tests_fuzz_fuzz_labview_LDFLAGS = $(FUZZ_LINK)
 fuzz-smoke: $(noinst_PROGRAMS)
 	@$(MAKE) $(AM_MAKEFLAGS) fuzz-run FUZZ_SECONDS=$(FUZZ_SMOKE_SECONDS)
 fuzz-long: $(noinst_PROGRAMS)
