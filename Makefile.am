@@ -328,7 +328,7 @@ check-local: check-TESTS
 
 EXTRA_DIST = bootstrap .ci/run tests/run-tests tests/check-driver tests/lsan.supp \
 	tests/cli tests/data designs templates
-dist_doc_DATA = README.md doc/validation.md
+dist_doc_DATA = README.md doc/validation.md doc/hacking.md
 
 # -- release (issue 20)
 ## EXTRA_DIST names some folders whole.  The tarball keeps, in those folders,

@@ -1,5 +1,5 @@
-# No function in src/ is longer than 150 lines (issue 11), signature to
-# closing brace. The style (STYLE.md) puts a function's opening brace alone
+# No function in src/ is longer than 150 lines (doc/hacking.md), signature to
+# closing brace. The style (doc/hacking.md) puts a function's opening brace alone
 # in column 0 and its signature's first line in column 0, so a function runs
 # from the last column-0 line that starts a declaration before a lone "{"
 # to the next "}" in column 0. Struct and table definitions open with "{"
