@@ -115,6 +115,7 @@ readme-images: bendrig
 .PHONY: readme-images
 # -- render (issue 14, pager and layout parts of issue 11)
 libbendrig_a_SOURCES += src/model/layoutgeom.c src/model/layoutgeom.h
+libbendrig_a_SOURCES += src/model/assembly.c src/model/assembly.h
 # -- end render
 # -- end rendering
 # -- dxf (issue 15, the DXF item)

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "angle.h"
+#include "assembly.h"
 #include "rig.h"
 #include "units.h"
 
@@ -564,51 +565,65 @@ static const char *wire_stiffness(char *buf, double k, enum unit_system u)
     return STIFF(buf, k);
 }
 
-/* A wireline as bought (issue 13 item 6): the rope, its own stiffness against the target,
+/* A spring as bought: rate, free and loaded length, the most it may stretch to, rated load,
+   wire and coil, hooks; and whether it fits where it goes. */
+static const char *spring_spec(char *buf, size_t n, const struct assembly_spring *s,
+                               enum unit_system u)
+{
+    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], e[CHECK_QTY_MAX], f[CHECK_QTY_MAX],
+        g[CHECK_QTY_MAX], h[CHECK_QTY_MAX], k[CHECK_QTY_MAX], m[CHECK_QTY_MAX];
+    size_t at;
+    int w;
+
+    w = snprintf(buf, n, "%s, %s free, %s at %s, at most %s at rated %s (%.2f x); wire %s, "
+             "coil OD %s, %d coils, hook ends",
+             STIFF(a, s->rate), LEN(b, s->free_length, 3), LEN(e, s->loaded_length, 3),
+             FORCE(f, s->load), LEN(g, s->max_length, 3), FORCE(h, s->rated_load),
+             ASSEMBLY_SPRING_MARGIN, DIAM(k, s->wire_d), DIAM(m, s->coil_od), s->coils);
+    at = w < 0 ? 0 : strlen(buf);
+    if (s->coil_od > s->od_max && at < n)
+        w = snprintf(buf + at, n - at, "; FAIL: the coil is wider than the %s it must pass",
+                 DIAM(a, s->od_max));
+    else if (s->loaded_length > s->room && at < n && s->tackle > 0)
+        w = snprintf(buf + at, n - at, "; FAIL: needs %s, the drawing has %s: a 1:%d tackle "
+                     "would fit (wire on its fast line; spring %d x the rate, %d x the load)",
+                     LEN(a, s->loaded_length, 3), LEN(b, s->room, 3), s->tackle,
+                     s->tackle * s->tackle, s->tackle);
+    else if (s->loaded_length > s->room && at < n)
+        w = snprintf(buf + at, n - at, "; FAIL: needs %s, the drawing has %s, and no tackle "
+                     "up to 1:%d makes it fit", LEN(a, s->loaded_length, 3),
+                     LEN(b, s->room, 3), ASSEMBLY_MAX_TACKLE);
+    (void)w;
+    return buf;
+}
+
+/* A wireline as bought: the rope for its drawn route, its own stiffness against the target,
    and the spring in series where the target is softer. */
 static void wire_bom(struct check_result *c, const char *part, const char *spring_part,
-                     const char *to, const struct rig_parts *pt, const struct rig_wire *w,
-                     enum unit_system u)
+                     const char *to, const struct assembly *as, const struct rig_wire *w,
+                     const struct assembly_spring *sp, double drawn, enum unit_system u)
 {
-    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], e[CHECK_QTY_MAX], g[CHECK_QTY_MAX];
+    const struct rig_parts *pt = &as->parts;
+    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], e[CHECK_QTY_MAX], g[CHECK_QTY_MAX],
+        spec[CHECK_TEXT_MAX];
     double lf = u == UNITS_FIELD ? units_from_si(1, "ft") : 1;
 
     add_bom(c, part, w->length * lf, u == UNITS_FIELD ? "ft" : "m",
-            "%s; %s steel rope (fill %.2f, E %.1f GPa) of %s own stiffness; target stiffness %s, load %s", to,
-            DIAM(a, pt->rope_diameter), pt->rope_fill, pt->rope_modulus / 1e9,
-            STIFF(b, w->rope_k), wire_stiffness(e, w->target, u), FORCE(g, w->tension));
-    if (isfinite(w->spring))
-        add_bom(c, spring_part, 1, "pcs", "%s in series with the rope: 1/%s + 1/%s = 1/%s",
-                STIFF(a, w->spring), STIFF(b, w->rope_k), STIFF(e, w->spring),
-                STIFF(g, w->target));
+            "%s, drawn %s; %s rope (fill %.2f, E %.1f GPa), %s over it; target %s, load %s",
+            to, LEN(a, drawn, 2), DIAM(b, pt->rope_diameter), pt->rope_fill,
+            pt->rope_modulus / 1e9, STIFF(e, w->rope_k), wire_stiffness(g, w->target, u),
+            FORCE(spec, w->tension));
+    if (isfinite(w->spring) && sp->fitted)
+        add_bom(c, spring_part, 1, "pcs", "%s", spring_spec(spec, sizeof spec, sp, u));
     else if (isnan(w->spring))
         add_bom(c, spring_part, 0, "pcs", "none: the rope alone (%s) is softer than the target "
                 "%s; choose a thicker rope", STIFF(a, w->rope_k), STIFF(b, w->target));
 }
 
-/* The rig model's counterweight as a bill line beside Appendix D's (issue 12). */
-static void reading_bom(const struct scale_result *r, const struct check_pair *p,
-                        enum unit_system u, struct check_result *c)
+void check_bill(const struct scale_result *r, const struct assembly *as, enum unit_system u,
+                struct check_result *c)
 {
-    struct rig_reading rd;
-    char a[CHECK_QTY_MAX];
-    double mf = u == UNITS_FIELD ? units_from_si(1, "lbm") : 1;
-
-    if (!isfinite(r->friction) || rig_read(r, p->cand, p->chain, NULL, &rd) != 0)
-        return;
-    add_bom(c, "counterweight to order (rig model)", rd.cw_mass * mf, u == UNITS_FIELD ? "lbm" : "kg",
-            "order this one: gives the lower force through the transition pipe's capstan "
-            "%.3f; the rig then reads %s",
-            rd.capstan, FORCE(a, rd.upper));
-}
-
-/* The bill of materials of pair p: thesis ch. 3.3 setup list, sized, in unit system u. */
-static void bill(const struct scale_result *r, const struct check_pair *p, enum unit_system u,
-                 struct check_result *c)
-{
-    const struct scale_candidate *cd = &r->cand[p->cand];
-    const struct scale_chain *ch = &cd->chain[p->chain];
-    const struct scale_pipe *y = &r->chain_pipe[p->chain];
+    const struct scale_candidate *cd;
     double deg = 180 / ANGLE_PI;
     double inc0 = r->profile_n ? r->profile_inc[0] : 0;
     double inc1 = r->profile_n ? r->profile_inc[r->profile_n - 1] : 0;
@@ -616,9 +631,15 @@ static void bill(const struct scale_result *r, const struct check_pair *p, enum 
     /* bill quantities: lengths and masses in the unit system's units */
     const char *lu = field ? "ft" : "m", *mu = field ? "lbm" : "kg";
     double lf = field ? units_from_si(1, "ft") : 1, mf = field ? units_from_si(1, "lbm") : 1;
-    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], e[CHECK_QTY_MAX];
-    struct rig_parts pt;
+    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], e[CHECK_QTY_MAX], spec[CHECK_TEXT_MAX];
+    const struct rig_parts *pt = &as->parts;
 
+    c->nbom = 0;
+    c->bill_pair = -1;
+    if (!as->ok)
+        return;
+    c->bill_pair = (long)(as->cand * r->nchain + as->chain);
+    cd = &r->cand[as->cand];
     if (isinf(r->lab_radius))
         snprintf(e, sizeof e, "none (straight)");
     else
@@ -636,27 +657,33 @@ static void bill(const struct scale_result *r, const struct check_pair *p, enum 
         snprintf(b, sizeof b, "%.2f in", units_from_si(SCALE_DEFAULT_CUT_ALLOWANCE, "in"));
     else
         snprintf(b, sizeof b, "%.0f mm", SCALE_DEFAULT_CUT_ALLOWANCE * 1000);
-    add_bom(c, "chain pipe", ch->buy_length * lf, lu, "%s (OD %s), incl. %s per cut", y->name,
-            DIAM(a, y->od), b);
-    add_bom(c, "rigid blocks (cut list)", ch->blocks, "pcs", "%s each, %s each",
-            LEN(a, ch->block_length, 3), MASS(b, ch->block_mass, 2));
-    if (ch->springs > 0)
-        add_bom(c, "springs", ch->springs, "pcs", "%s, %s free, %s stretched%s",
-                STIFF(a, ch->spring_stiffness), LEN(b, ch->spring_length, 3),
-                LEN(e, ch->spring_length + ch->spring_stretch, 3),
-                ch->rigid_links ? "; near-rigid links (short steel wire or solid links)" : "");
-    rig_parts(r, p->cand, p->chain, &pt);
-    wire_bom(c, "upper wireline", "upper wireline spring", "to the winch", &pt, &pt.upper, u);
-    wire_bom(c, "lower wireline", "lower wireline spring", "to the counterweight", &pt, &pt.lower,
-             u);
-    add_bom(c, "counterweight (mass block)", cd->lab.counterweight * mf, mu,
-            "mechanical advantage %.0f, %d sheave%s at efficiency %.2f", r->mech_advantage,
-            r->sheaves, r->sheaves == 1 ? "" : "s", r->sheave_efficiency);
-    reading_bom(r, p, u, c);
+    add_bom(c, "chain pipe", as->chain_buy * lf, lu, "%s (OD %s), incl. %s per cut",
+            as->chain_pipe, DIAM(a, as->chain_od), b);
+    add_bom(c, "rigid blocks (cut list)", as->nblock, "pcs", "%s each, %s each",
+            LEN(a, as->block_length, 3), MASS(b, as->block_mass, 2));
+    if (as->nspring > 0 && as->spring.fitted)
+        add_bom(c, "springs", as->nspring, "pcs", "%s%s",
+                spring_spec(spec, sizeof spec, &as->spring, u),
+                cd->chain[as->chain].rigid_links ? "; near-rigid links" : "");
+    wire_bom(c, "upper wireline", "upper wireline spring", "to the winch", as, &pt->upper,
+             &as->upper_spring, as->wire_upper_drawn, u);
+    wire_bom(c, "lower wireline", "lower wireline spring", "to the counterweight", as,
+             &pt->lower, &as->lower_spring, as->wire_lower_drawn, u);
+    if (as->cw_rig)
+        add_bom(c, "counterweight to order", as->cw_mass * mf, mu,
+                "gives the lower force through the transition pipe's capstan %.3f (rig "
+                "model); the rig then reads %s; mechanical advantage %.0f, %d sheave%s at "
+                "efficiency %.2f", as->cw_capstan, FORCE(a, as->reading), r->mech_advantage,
+                r->sheaves, r->sheaves == 1 ? "" : "s", r->sheave_efficiency);
+    else
+        add_bom(c, "counterweight to order", as->cw_mass * mf, mu,
+                "the lower force / g (no rig model: friction not known); mechanical advantage "
+                "%.0f, %d sheave%s at efficiency %.2f", r->mech_advantage, r->sheaves,
+                r->sheaves == 1 ? "" : "s", r->sheave_efficiency);
     add_bom(c, "mouth sheave (bent-pipe scaffold)", 1, "pcs",
             "turns the upper wireline from the pipe mouth to vertical: wrap %.1f deg, "
             "load %s (wire %s)",
-            pt.sheave_wrap * deg, FORCE(a, pt.sheave_load), FORCE(b, pt.upper.tension));
+            pt->sheave_wrap * deg, FORCE(a, pt->sheave_load), FORCE(b, pt->upper.tension));
     if (r->sheaves > 0)
         add_bom(c, "counterweight sheaves", r->sheaves, "pcs", "on the mass-block scaffold");
     add_bom(c, "surface pulley", 1, "pcs", "leads the upper wireline to the winch");
@@ -736,8 +763,12 @@ struct check_result *check_run_units(const struct scale_result *r, enum unit_sys
         if (c->best < 0 || better(r, &c->pair[k], &c->pair[c->best]))
             c->best = (long)k;
     }
-    if (c->best >= 0)
-        bill(r, &c->pair[c->best], u, c);
+    c->bill_pair = -1;
+    if (c->best >= 0) {
+        struct assembly as;
+        if (assembly_build(r, c->pair[c->best].cand, c->pair[c->best].chain, &as) == 0)
+            check_bill(r, &as, u, c);
+    }
     return c;
 }
 

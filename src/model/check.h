@@ -30,7 +30,7 @@
 #define CHECK_MAX_SIM 16
 #define CHECK_MAX_BOM 24
 /* Longest detail text of a check or specification text of a part. */
-#define CHECK_TEXT_MAX 200
+#define CHECK_TEXT_MAX 400
 /* Longest quantity with its unit inside a detail text, e.g. "0.0071 m". */
 #define CHECK_QTY_MAX 48
 
@@ -86,7 +86,8 @@ struct check_result {
     struct check_pair *pair;
     int npass; /* pairs without a FAIL */
     long best; /* index of the best passing pair, -1 when none */
-    int nbom;  /* bill of materials of the best pair (0 when none) */
+    int nbom;  /* bill of materials of the best pair, or of the job's (check_bill); 0 = none */
+    long bill_pair; /* pair[] index the bill is of, -1 when none */
     struct check_bom_item bom[CHECK_MAX_BOM];
     enum unit_system units; /* of the detail and spec texts and the bill's quantities */
 };
@@ -121,6 +122,15 @@ struct check_result *check_run_units(const struct scale_result *r, enum unit_sys
  */
 void check_side_intervals(const struct drag_path *path, const struct drag_station *st,
                           double from_md, double to_md, struct scale_forces *f);
+
+struct assembly;
+/*
+ * Redo the bill of materials of c from the assembly as (assembly.h: the
+ * pair the job chose, as drawn and simulated), in unit system u; an
+ * assembly not built empties it.
+ */
+void check_bill(const struct scale_result *r, const struct assembly *as, enum unit_system u,
+                struct check_result *c);
 
 /* Free a result; NULL is a no-op. */
 void check_result_free(struct check_result *c);

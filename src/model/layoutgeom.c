@@ -215,6 +215,24 @@ void layout_geom_detail(const struct layout_geom *g, const struct layout_input *
     d->gap = d->clearance - d->sag;
 }
 
+void layout_geom_wires(const struct layout_geom *g, double *upper, double *lower)
+{
+    const double R = LAYOUT_PULLEY_R;
+
+    /* inside the pipe, up to the pulley, half round it, down, a quarter round, across */
+    *upper = g->chain_top + fabs(g->up_z) + ANGLE_PI * R + (g->fl_z - g->up_z) +
+             ANGLE_PI * R / 2 + fabs(g->fl_x - g->winch_x);
+    /* inside the pipes, across, a quarter round the pulley, down to the mass */
+    *lower = (g->path_end - g->chain_bot) + (g->cw_x - g->xh) + ANGLE_PI * R / 2 +
+             (g->cw_top - g->cw_z);
+}
+
+void layout_geom_spring_room(const struct layout_geom *g, double *upper, double *lower)
+{
+    *upper = g->fl_z - g->up_z;
+    *lower = g->cw_top - g->cw_z;
+}
+
 double layout_geom_scale(const struct layout_geom *g, double w, double h)
 {
     size_t k;

@@ -196,6 +196,20 @@ struct layout_part {
  */
 int layout_parts(const struct layout_input *in, struct layout_part *parts, int max);
 
+/*
+ * The wirelines' routes as drawn (m): the upper from the chain's top up the
+ * bent pipe to its mouth, up to the scaffold pulley, over it, down to the
+ * surface pulley, under it and across to the winch; the lower from the
+ * chain's bottom through the transition and horizontal pipes, across to the
+ * counterweight pulley, over it and down to the mass block.
+ */
+void layout_geom_wires(const struct layout_geom *g, double *upper, double *lower);
+
+/* The straight vertical legs an in-series spring hangs in (m): the upper wire's from the
+   scaffold pulley down to the surface pulley, the lower's from the counterweight pulley
+   down to the mass block. */
+void layout_geom_spring_room(const struct layout_geom *g, double *upper, double *lower);
+
 /* The drawing scale used for a box of w x h pt: the N of "1:N" (0 when in has no profile). */
 double layout_scale(const struct layout_input *in, double w, double h);
 

@@ -204,12 +204,39 @@ int job_load_doc(struct job *j, struct yamldoc *y, const char *path, const struc
     return job_loaded(j);
 }
 
+/*
+ * The string in the well is the one studied: when field.candidates leaves its pipe out, it
+ * is sized anyway, as the last candidate (j->string_added).  0, or -1 when out of memory.
+ */
+static int add_string_candidate(struct job *j)
+{
+    struct design *des = j->des;
+    const struct pipe *top;
+    struct pipe *p;
+    int i;
+
+    if (des->survey == NULL || des->nstring < 1 || des->ncandidates < 1 ||
+        des->ncandidates >= SCALE_MAX_PIPES)
+        return 0;
+    top = &des->string[des->nstring - 1].pipe;
+    for (i = 0; i < des->ncandidates; i++)
+        if (strcmp(des->candidates[i].name, top->name) == 0)
+            return 0;
+    p = realloc(des->candidates, (size_t)(des->ncandidates + 1) * sizeof *p);
+    if (p == NULL)
+        return -1;
+    p[des->ncandidates++] = *top;
+    des->candidates = p;
+    j->string_added = 1;
+    return 0;
+}
+
 /* The rest of loading once j->des is set: 0, or -1 when the load failed. */
 static int job_loaded(struct job *j)
 {
     const struct design *des;
 
-    if (j->des == NULL)
+    if (j->des == NULL || add_string_candidate(j) < 0)
         return -1;
     des = j->des;
     j->circulation = j->opts.circulation >= 0 ? j->opts.circulation : des->circulation;
@@ -224,18 +251,59 @@ static int job_loaded(struct job *j)
     return 0;
 }
 
-/* The least bad pair with the field string (r->field_cand, -1 = any): fewest fails, then warnings. */
+/* How far check item it misses its limit, as a fraction of the limit (0 when it passes). */
+static double item_miss(const struct check_item *it)
+{
+    double m;
+
+    if (it->status != CHECK_FAIL)
+        return 0;
+    if (!isfinite(it->value) || !isfinite(it->limit) || it->limit == 0)
+        return 1; /* a failure without numbers: as bad as missing by the whole limit */
+    m = fabs(it->value - it->limit) / fabs(it->limit);
+    return m > 0 ? m : 0;
+}
+
+/* The worst miss of pair p, and whether it can be built at all (its blocks pass the drift). */
+static double pair_miss(const struct check_pair *p, int *buildable)
+{
+    double worst = 0;
+    int k;
+
+    *buildable = 1;
+    for (k = 0; k < p->nitem; k++) {
+        if (strcmp(p->item[k].id, "fit") == 0 && p->item[k].status == CHECK_FAIL)
+            *buildable = 0;
+        worst = fmax(worst, item_miss(&p->item[k]));
+    }
+    return worst;
+}
+
+/*
+ * The closest pair with the field string (r->field_cand, -1 = any) when none passes: one that
+ * can be built (its blocks fit the drift), the smallest worst miss, then fewest fails and
+ * warnings; a pair that cannot be built only when none can.
+ */
 static size_t least_bad(const struct scale_result *r, const struct check_result *ck)
 {
     size_t i, best = ck->npair;
+    double bm = 0;
+    int bb = 0;
 
     for (i = 0; i < ck->npair; i++) {
-        const struct check_pair *p = &ck->pair[i], *b = &ck->pair[best];
+        const struct check_pair *p = &ck->pair[i], *b = &ck->pair[best < ck->npair ? best : 0];
+        int build;
+        double m = pair_miss(p, &build);
         if (r->field_cand >= 0 && p->cand != (size_t)r->field_cand)
             continue;
-        if (best == ck->npair || p->fails < b->fails ||
-            (p->fails == b->fails && p->warns < b->warns))
+        if (best == ck->npair || build > bb ||
+            (build == bb && (m < bm || (m == bm && (p->fails < b->fails ||
+                                                    (p->fails == b->fails &&
+                                                     p->warns < b->warns)))))) {
             best = i;
+            bm = m;
+            bb = build;
+        }
     }
     return best == ck->npair ? 0 : best;
 }
@@ -820,6 +888,10 @@ static int run_sizing(struct job *j, unsigned todo, struct diag *d)
         if (choose_pair(j, d) < 0)
             return -1;
         rig_parts(j->size, (size_t)j->cand, (size_t)j->chain, &j->parts);
+        /* the one rig every writer reads; the bill is of it */
+        if (assembly_build(j->size, (size_t)j->cand, (size_t)j->chain, &j->assembly) == 0)
+            j->parts = j->assembly.parts;
+        check_bill(j->size, &j->assembly, j->opts.units, j->check);
         j->done |= JOB_CHECK;
     }
     if (todo & JOB_PROFILE) {

@@ -25,6 +25,7 @@
 
 #include <stddef.h>
 
+#include "assembly.h"
 #include "buckling.h"
 #include "check.h"
 #include "diag.h"
@@ -180,6 +181,10 @@ struct job {
     /* -- orderable (issue 13): inverse solve */
     struct rig_parts parts; /* item 6: the chosen pair's wires, their in-series springs and the
                                mouth sheave (wrap, load) for the writers (JOB_CHECK) */
+    /* -- one rig (assembly.h): the chosen pair as built, drawn, billed and simulated */
+    struct assembly assembly; /* JOB_CHECK; ok 0 when no pair */
+    int string_added;         /* 1: field.string's pipe was not in field.candidates and is
+                                 sized as the last candidate (job_load) */
     /* -- issue 16 (broom): JOB_DRAG_CASES */
     size_t ndpipe;                 /* pipes of opts.drag */
     struct job_drag_case *dcase;   /* owned: ndpipe x JOB_NMODELS, [pipe * JOB_NMODELS + model];
