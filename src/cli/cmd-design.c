@@ -216,13 +216,39 @@ static const char *qty(char *buf, size_t n, double v, enum unit_kind k, enum uni
     return buf;
 }
 
+/* The summary's lines of the rig as built (the job's assembly), in units u. */
+static void lab_lines(const struct job *rd, enum unit_system u)
+{
+    const struct assembly *a = &rd->assembly;
+    const struct scale_candidate *c = &rd->size->cand[rd->cand];
+    char a1[64], b[64], e[96], f[64];
+
+    if (!a->ok)
+        return;
+    if (a->nspring > 0 && a->spring.fitted)
+        snprintf(e, sizeof e, "%d springs of %s", a->nspring,
+                 qty(f, sizeof f, a->spring.rate, UNIT_STIFFNESS, u, 0));
+    else
+        snprintf(e, sizeof e, "no springs");
+    printf("lab:         %d block%s of %s (%s), %s,\n", a->nblock, a->nblock == 1 ? "" : "s",
+           qty(a1, sizeof a1, a->block_length, UNIT_LENGTH, u, 3),
+           qty(b, sizeof b, a->block_mass, UNIT_MASS, u, 2), e);
+    printf("             counterweight to order %s, lab stiffness %s, forces %.0f / %s\n",
+           qty(a1, sizeof a1, a->cw_mass, UNIT_MASS, u, 1),
+           qty(b, sizeof b, c->lab.stiffness, UNIT_STIFFNESS, u, 0),
+           units_display(c->lab.f.upper, UNIT_FORCE, u),
+           qty(f, sizeof f, c->lab.f.lower, UNIT_FORCE, u, 0));
+    printf("wirelines:   upper %s, lower %s to buy\n",
+           qty(a1, sizeof a1, a->parts.upper.length, UNIT_LENGTH, u, 2),
+           qty(b, sizeof b, a->parts.lower.length, UNIT_LENGTH, u, 2));
+}
+
 /* Print the short summary of the run (in units u). */
 static void summary(const struct job *rd, const struct out_set *o, enum unit_system u)
 {
     const struct scale_result *r = rd->size;
     const struct scale_candidate *c = &r->cand[rd->cand];
-    const struct scale_chain *ch = &c->chain[rd->chain];
-    char a[64], b[64], e[64], f[64];
+    char a[64], b[64];
     size_t i;
 
     printf("design:      %s\n", rd->des->name && rd->des->name[0] ? rd->des->name : rd->des->path);
@@ -241,16 +267,9 @@ static void summary(const struct job *rd, const struct out_set *o, enum unit_sys
                r->chain_pipe[rd->chain].name,
                rd->opts.pair.rule == JOB_PAIR_NAMED
                    ? "it fails a check"
-                   : "no pair with the field pipe passes every check; this one fails least");
-    printf("lab:         %d blocks of %s (%s), %d springs of %s,\n", ch->blocks,
-           qty(a, sizeof a, ch->block_length, UNIT_LENGTH, u, 3),
-           qty(b, sizeof b, ch->block_mass, UNIT_MASS, u, 2), ch->springs,
-           qty(e, sizeof e, ch->spring_stiffness, UNIT_STIFFNESS, u, 0));
-    printf("             counterweight %s, lab stiffness %s, forces %.0f / %s\n",
-           qty(a, sizeof a, c->lab.counterweight, UNIT_MASS, u, 1),
-           qty(b, sizeof b, c->lab.stiffness, UNIT_STIFFNESS, u, 0),
-           units_display(c->lab.f.upper, UNIT_FORCE, u),
-           qty(f, sizeof f, c->lab.f.lower, UNIT_FORCE, u, 0));
+                   : "no pair with the field pipe passes every check; this one fits the drift "
+                     "and misses least");
+    lab_lines(rd, u);
     printf("trip:        %s at %s\n", qty(a, sizeof a, r->trip_distance, UNIT_LENGTH, u, 4),
            qty(b, sizeof b, r->trip_velocity, UNIT_VELOCITY, u, 5));
     printf("checks:      %d of %zu pairs pass\n", rd->check->npass, rd->check->npair);

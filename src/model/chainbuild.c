@@ -142,13 +142,13 @@ void chainbuild_counterweight(const struct chainbuild_pair *lab, double g, doubl
     double loss = pow(r->sheave_efficiency > 0 ? r->sheave_efficiency : 1, r->sheaves);
 
     /* the sizing's counterweight, lower force eta^n / (MA g_cw) (scale_counterweight) */
-    cw->mass = r->cand[lab->cand].lab.counterweight;
+    cw->mass = lab->cw_mass > 0 ? lab->cw_mass : r->cand[lab->cand].lab.counterweight;
     cw->advantage = ma;
     /* it moves MA times as fast as the chain's lower end (F dx = m g dx_w), so its kinetic
        energy m (MA v)^2 / 2 is that of MA^2 m at the chain's speed */
     cw->inertia = ma * ma * cw->mass;
     /* pulling out the chain lifts it: F = MA m g / eta^n (scale.h), hung in air (no Bf) */
-    cw->pull = ma * cw->mass * g / loss;
+    cw->pull = ma * cw->mass * g / loss * (lab->cw_capstan > 0 ? lab->cw_capstan : 1);
     /* the block weighs Bf MA^2 m g; its force P makes up the rest of the pull */
     cw->force = cw->pull - bf * cw->inertia * g;
 }
@@ -246,10 +246,10 @@ int chainbuild_from_design(const struct design *des, const struct sim_config *si
     if (lab && (lab_pair == NULL || lab_pair->size == NULL))
         return diag_set(d, EXIT_BAD_INPUT, des->path, 0, 0, "a lab chain needs the sizing");
     if (lab) {
-        /* the bare chain (the thesis's model; verify adds the springs' and wires' contact) in
-           the gravity and buoyancy it will run in */
+        /* the rig as built: the assembly's counterweight over the transition pipe, and the
+           springs' and wires' contact (as verify), in the gravity and buoyancy it runs in */
         double g = sim->gravity_given ? sim->run.gravity : des->gravity;
-        blocks = chainbuild_lab_blocks(lab_pair, g, sim->run.buoyancy, 0, &n, d);
+        blocks = chainbuild_lab_blocks(lab_pair, g, sim->run.buoyancy, 1, &n, d);
     } else {
         joint_option = !isnan(joint);
         if (isnan(joint))

@@ -18,6 +18,10 @@ struct sim_config;
 struct chainbuild_pair {
     const struct scale_result *size; /* borrowed */
     long cand, chain;                /* in range of size */
+    double cw_mass;    /* kg, the counterweight hung (the assembly's to order); 0 = the
+                          sizing's lower force / g */
+    double cw_capstan; /* e^(mu beta) the lower wire gains round the transition pipe before
+                          the bent pipe's end (assembly.h); 0 = none (1) */
 };
 
 /*
@@ -41,7 +45,10 @@ int chainbuild_from_design(const struct design *des, const struct sim_config *si
  * inertia MA^2 m (kinetic energy).  As a chain block (chain.h) it is that
  * inertia with the force P = F - Bf MA^2 m g, so that its weight and P pull
  * F: a fixed pulley (MA 1, eta 1) and Bf 1 give the thesis's block, m = F /
- * g and P = 0.  Sheave losses are taken at their static value (a constant
+ * g and P = 0.  With the assembly's counterweight (lab->cw_mass) the pull
+ * is its rigged force times the transition pipe's capstan (lab->cw_capstan),
+ * the tension the lower wire brings to the bent pipe's end (rig.h).
+ * Sheave losses are taken at their static value (a constant
  * part of F); were they proportional to the rope's dynamic load too, the
  * inertia would be MA^2 m / eta^n.
  */

@@ -162,7 +162,7 @@ static void trolley(const struct scale_result *r, const struct scale_candidate *
 struct chain *verify_lab_chain(const struct scale_result *r, size_t cand, size_t chain,
                                const struct verify_opts *o, struct diag *d)
 {
-    struct chainbuild_pair pair = {r, (long)cand, (long)chain};
+    struct chainbuild_pair pair = {r, (long)cand, (long)chain, o->cw_mass, o->cw_capstan};
     struct chain_block *b;
     struct chain *ch;
     size_t n, k;
@@ -315,7 +315,7 @@ int verify_run(const struct scale_result *r, size_t cand, size_t chain,
     out->cw_advantage = 1;
     out->cw_mass = out->cw_inertia; /* a trolley hangs over no rigging */
     if (!(out->cw_incl > 0)) {
-        struct chainbuild_pair pair = {r, (long)cand, (long)chain};
+        struct chainbuild_pair pair = {r, (long)cand, (long)chain, o->cw_mass, o->cw_capstan};
         struct chainbuild_cw cw;
         chainbuild_counterweight(&pair, r->field_gravity, 1, &cw);
         out->cw_mass = cw.mass;

@@ -62,6 +62,8 @@ struct verify_opts {
     int contact; /* 1 (default): the springs' and wires' bend counted at the blocks */
     int trolley; /* 1: the counterweight as a trolley with the string below's mass / f */
     double budget; /* block-steps each run may cost (--budget, simcost.h); 0 = default */
+    double cw_mass, cw_capstan; /* the rig's counterweight to order and its transition-pipe
+                                   capstan (assembly.h, chainbuild_pair); 0 = the sizing's */
 };
 
 /* Defaults: 9.1 m joints, resisting friction, no damping, the friction's seed, implicit,

@@ -92,45 +92,64 @@ static void pair_checks(const struct job *rd, enum check_status st, char *buf, s
 
 void report_layout(const struct job *rd, struct layout_input *li)
 {
-    const struct scale_result *r = rd->size;
-    const struct scale_chain *ch = pair_chain(rd, rd->cand, rd->chain);
-    const struct scale_candidate *cd = &r->cand[rd->cand];
-    int i;
-
     memset(li, 0, sizeof *li);
     li->name = rd->des->name;
     li->date = rd->date;
     li->source = rd->source;
-    li->factor = r->factor;
-    li->n = r->profile_n;
-    li->md = r->profile_md;
-    li->inc = r->profile_inc;
-    li->bend_radius = r->lab_radius;
-    li->casing_od = r->casing_od;
-    li->casing_id = r->casing_id;
-    li->casing_drift = r->casing_drift;
-    li->chain_pipe = r->chain_pipe[rd->chain].name;
-    li->chain_od = r->chain_pipe[rd->chain].od;
-    li->block_od = ch->block_od;
+    /* the one rig: geometry, parts and wires of the job's assembly */
+    if (rd->assembly.ok)
+        assembly_layout_input(rd->size, &rd->assembly, li);
     pair_checks(rd, CHECK_FAIL, li->fail, sizeof li->fail);
-    li->sheave_wrap = rd->parts.ok ? rd->parts.sheave_wrap : NAN;
-    li->sheave_load = rd->parts.ok ? rd->parts.sheave_load : NAN;
-    li->nblock = ch->nblock < LAYOUT_MAX_BLOCKS ? ch->nblock : LAYOUT_MAX_BLOCKS;
-    for (i = 0; i < li->nblock; i++) {
-        li->block[i].top = ch->block[i].top;
-        li->block[i].bottom = ch->block[i].bottom;
-    }
-    li->block_length = ch->block_length;
-    li->block_mass = ch->block_mass;
-    li->spring_stiffness = ch->spring_stiffness;
-    li->trip = r->trip_distance;
-    li->wire_upper = ch->wire_upper_length;
-    li->wire_lower = ch->wire_lower_length;
-    li->counterweight = cd->lab.counterweight;
-    li->counterweight_order = rd->parts.ok ? rd->parts.cw_mass : NAN;
-    li->lab_force_upper = cd->lab.f.upper;
-    li->lab_force_lower = cd->lab.f.lower;
     li->circulation = rd->circulation;
+}
+
+/* The chosen pair's rig in one paragraph (page 1): the assembly's parts, one counterweight. */
+static void pair_summary(struct page_doc *doc, const struct job *rd)
+{
+    const struct assembly *a = &rd->assembly;
+    const struct scale_candidate *cd = &rd->size->cand[rd->cand];
+    char buf[1024], springs[96];
+
+    if (!a->ok)
+        return;
+    if (a->nspring > 0 && a->spring.fitted)
+        snprintf(springs, sizeof springs, "%d springs of %.0f N/m", a->nspring, a->spring.rate);
+    else
+        snprintf(springs, sizeof springs, "no springs (one block)");
+    snprintf(buf, sizeof buf,
+             "%s field pipe with a %s chain%s: %d block%s of %.3f m (%.2f kg each), %s, "
+             "counterweight to order %.1f kg (Appendix D's lower force / g, the spreadsheet's "
+             "value: %.1f kg), wirelines upper %.2f m and lower %.2f m, lab stiffness %.0f N/m.",
+             a->field_pipe, a->chain_pipe,
+             rd->recommended ? ""
+             : rd->opts.pair.rule == JOB_PAIR_NAMED
+                 ? " (FAIL: this pair, chosen with --pair, fails a check)"
+                 : " (FAIL: NO pair passes every check with the field "
+                   "pipe; this one, which fits the drift, misses least)",
+             a->nblock, a->nblock == 1 ? "" : "s", a->block_length, a->block_mass, springs,
+             a->cw_mass, a->cw_spreadsheet, a->parts.upper.length, a->parts.lower.length,
+             cd->lab.stiffness);
+    page_text(doc, buf, PAGE_BODY_PT);
+}
+
+/* Below page 3's block table: the springs, the chain's length and the wirelines (assembly). */
+static void chain_note(struct page_doc *doc, const struct job *rd, const struct scale_chain *ch)
+{
+    const struct assembly *a = &rd->assembly;
+    char springs[128];
+
+    if (ch->springs > 0 && isfinite(ch->spring_stiffness))
+        snprintf(springs, sizeof springs, "Springs: %d of %.3f m, %.0f N/m each.", ch->springs,
+                 ch->spring_length, ch->spring_stiffness);
+    else
+        snprintf(springs, sizeof springs, "No springs: one block.");
+    page_textf(doc, PAGE_BODY_PT - 1,
+               "%s Chain length %.3f m, slack after the trip %.3f m. Wirelines inside the pipe "
+               "at the start: upper %.3f m, lower %.3f m; as drawn %.2f m and %.2f m, to buy "
+               "%.2f m and %.2f m.",
+               springs, ch->chain_length, ch->slack, ch->wire_upper_inside,
+               ch->wire_lower_inside, a->wire_upper_drawn, a->wire_lower_drawn,
+               a->parts.upper.length, a->parts.lower.length);
 }
 
 /* ---- formatting ---- */
@@ -326,7 +345,6 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
     const struct design *des = rd->des;
     const struct scale_result *r = rd->size;
     const struct check_result *ck = rd->check;
-    const struct scale_candidate *cd = &r->cand[rd->cand];
     const struct scale_chain *ch = pair_chain(rd, rd->cand, rd->chain);
     struct page_table *t;
     char buf[512], solve[1024];
@@ -372,26 +390,8 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
     table_out(doc, t);
 
     page_heading(doc, 2, "Recommended pipe pair", 60);
-    if (ch != NULL) {
-        /* Appendix D's figure keeps its name; the one to order is the rig model's */
-        char cw_order[96] = "";
-        if (rd->parts.ok && isfinite(rd->parts.cw_mass))
-            snprintf(cw_order, sizeof cw_order,
-                     " (Appendix D, lower force / g; order %.1f kg, the rig model's, see the bill)",
-                     rd->parts.cw_mass);
-        snprintf(buf, sizeof buf,
-                 "%s field pipe with a %s chain%s: %d blocks of %.3f m (%.2f kg each), %d "
-                 "springs of %.0f N/m, counterweight %.1f kg%s, lab stiffness %.0f N/m.",
-                 cd->pipe.name, r->chain_pipe[rd->chain].name,
-                 rd->recommended ? ""
-                 : rd->opts.pair.rule == JOB_PAIR_NAMED
-                     ? " (FAIL: this pair, chosen with --pair, fails a check)"
-                     : " (FAIL: NO pair passes every check with the field "
-                       "pipe; this one fails least)",
-                 ch->blocks, ch->block_length, ch->block_mass, ch->springs, ch->spring_stiffness,
-                 cd->lab.counterweight, cw_order, cd->lab.stiffness);
-        page_text(doc, buf, PAGE_BODY_PT);
-    }
+    if (ch != NULL)
+        pair_summary(doc, rd);
     page_text(doc, "Every candidate (lab numbers at the scale factor above):", PAGE_BODY_PT);
     t = page_table_alloc(8);
     page_table_head(t, 0, "Field pipe", 0);
@@ -399,7 +399,7 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
     page_table_head(t, 2, "Field upper\n[N]", 2);
     page_table_head(t, 3, "Lab lower\n[N]", 2);
     page_table_head(t, 4, "Lab upper\n[N]", 2);
-    page_table_head(t, 5, "Counterweight\n[kg]", 2);
+    page_table_head(t, 5, "Lower / g\n[kg]", 2);
     page_table_head(t, 6, "Lab stiffness\n[N/m]", 2);
     page_table_head(t, 7, "Lab weight\n[kg]", 2);
     for (i = 0; i < r->ncand; i++) {
@@ -741,11 +741,7 @@ static void page_lab(struct page_doc *doc, const struct job *rd)
         tnum(t, ch->block[i].inclination_change * ANGLE_DEG_PER_RAD, 2);
     }
     table_out(doc, t);
-    page_textf(doc, PAGE_BODY_PT - 1,
-          "Springs: %d of %.3f m, %.0f N/m each. Chain length %.3f m, slack after the trip %.3f "
-          "m. Wirelines inside the pipe at the start: upper %.3f m, lower %.3f m.",
-          ch->springs, ch->spring_length, ch->spring_stiffness, ch->chain_length, ch->slack,
-          ch->wire_upper_inside, ch->wire_lower_inside);
+    chain_note(doc, rd, ch);
 }
 
 /* 4. Sizing tables: every Appendix D number per candidate, and the equivalent lengths. */
@@ -791,7 +787,7 @@ static void page_sizing(struct page_doc *doc, const struct job *rd)
     ROW("Lab force, lower end", "N", c->lab.f.lower, 0);
     ROW("Lab force, upper end", "N", c->lab.f.upper, 0);
     ROW("Lab normal force", "N", c->lab.f.normal, 1);
-    ROW("Counterweight", "kg", c->lab.counterweight, 1);
+    ROW("Counterweight (lower force / g)", "kg", c->lab.counterweight, 1);
     ROW("Lab stiffness K/f", "N/m", c->lab.stiffness, 0);
     ROW("Lab chain weight", "kg", c->lab.weight, 2);
     if (r->chain_weight == SCALE_CHAIN_BUOYED) /* lab.chain_weight: the chain is laid out to it */

@@ -583,9 +583,14 @@ int job_chain(struct job *j, int field, double joint, struct chain **out, struct
                             "no (field pipe, chain pipe) pair passes the checks, so there is "
                             "no lab chain to simulate (see bendrig check)");
     }
+    memset(&pair, 0, sizeof pair);
     pair.size = j->size;
     pair.cand = j->cand;
     pair.chain = j->chain;
+    if (j->assembly.ok) { /* the rig as built hangs the counterweight to order */
+        pair.cw_mass = j->assembly.cw_mass;
+        pair.cw_capstan = j->assembly.cw_capstan;
+    }
     if (chainbuild_from_design(des, des->sim, field, joint, &pair, out, d) < 0)
         return -1;
     (*out)->budget = j->opts.budget;
@@ -773,6 +778,15 @@ static int size_under(struct job *j, enum scale_law law, struct diag *d)
     return j->verify_size[law] == NULL ? -1 : 0;
 }
 
+/* The rig as built hangs the assembly's counterweight, in the sizing it was built from. */
+static void assembly_cw(const struct job *j, const struct scale_result *r, struct verify_opts *vo)
+{
+    int own = r == j->size && j->assembly.ok;
+
+    vo->cw_mass = own ? j->assembly.cw_mass : 0;
+    vo->cw_capstan = own ? j->assembly.cw_capstan : 0;
+}
+
 /* The field string and the chosen pair's rig under each law of opts.verify_laws. */
 static int run_verify(struct job *j, struct diag *d)
 {
@@ -799,8 +813,10 @@ static int run_verify(struct job *j, struct diag *d)
     for (law = 0; law < SCALE_LAW_COUNT; law++) {
         if (!(laws & (1u << law)))
             continue;
-        if (size_under(j, (enum scale_law)law, d) < 0 ||
-            verify_run(job_size_law(j, (enum scale_law)law), (size_t)j->cand, (size_t)j->chain,
+        if (size_under(j, (enum scale_law)law, d) < 0)
+            return -1;
+        assembly_cw(j, job_size_law(j, (enum scale_law)law), &vo);
+        if (verify_run(job_size_law(j, (enum scale_law)law), (size_t)j->cand, (size_t)j->chain,
                        &vo, &j->verify_field, &j->verify[law], d) < 0)
             return -1;
         j->verified |= 1u << law;
@@ -808,6 +824,7 @@ static int run_verify(struct job *j, struct diag *d)
     /* what the rig would read with the field's inertia at its lower end */
     if ((j->verified & (1u << SCALE_LAW_FROUDE)) && !vo.trolley) {
         vo.trolley = 1;
+        assembly_cw(j, job_size_law(j, SCALE_LAW_FROUDE), &vo);
         if (verify_run(job_size_law(j, SCALE_LAW_FROUDE), (size_t)j->cand, (size_t)j->chain, &vo,
                        &j->verify_field, &j->verify_trolley, d) < 0)
             return -1;
