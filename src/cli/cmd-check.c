@@ -246,11 +246,12 @@ static int write_tables(FILE *fp, const struct scale_result *r, const struct che
         rc |= emit(t, fp, f, only, 1);
     }
 
-    if (c->best >= 0) {
-        const struct check_pair *p = &c->pair[c->best];
+    if (c->bill_pair >= 0 && c->nbom > 0) {
+        const struct check_pair *p = &c->pair[c->bill_pair];
         if (f == OUT_TABLE)
-            fprintf(fp, "\nbill of materials: %s in the field, %s chain\n",
-                    r->cand[p->cand].pipe.name, r->chain_pipe[p->chain].name);
+            fprintf(fp, "\nbill of materials: %s in the field, %s chain%s\n",
+                    r->cand[p->cand].pipe.name, r->chain_pipe[p->chain].name,
+                    p->fails > 0 ? " (FAIL: the pair fails a check; not for ordering)" : "");
         t = table_alloc(4);
         if (t == NULL)
             return -1;

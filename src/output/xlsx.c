@@ -683,6 +683,45 @@ static void sheet_checks(struct xw *x, const struct check_result *c)
     worksheet_freeze_panes(x->ws, 3, 0);
 }
 
+/* Sheet "bill": the bill of materials of the rig as built (the job's pair), as values. */
+static void sheet_bill(struct xw *x, const struct check_result *c)
+{
+    static const char *const head[] = {"part", "quantity", "unit", "specification"};
+    static const double width[] = {34, 12, 8, 120};
+    const struct scale_result *r = x->j->size;
+    const struct check_pair *p;
+    char s[256];
+    int k, row = 3;
+
+    if (c->bill_pair < 0 || c->nbom == 0)
+        return;
+    p = &c->pair[c->bill_pair];
+    x->ws = workbook_add_worksheet(x->wb, "bill");
+    if (x->ws == NULL) {
+        keep(x, LXW_ERROR_MEMORY_MALLOC_FAILED);
+        return;
+    }
+    page_setup(x, 0);
+    for (k = 0; k < 4; k++) {
+        keep(x, worksheet_set_column(x->ws, (lxw_col_t)k, (lxw_col_t)k, width[k], NULL));
+        text(x, 2, k, head[k], x->head);
+    }
+    snprintf(s, sizeof s, "Bill of materials: %s in the field, %s chain%s",
+             r->cand[p->cand].pipe.name, r->chain_pipe[p->chain].name,
+             p->fails > 0 ? " (FAIL: the pair fails a check; not for ordering)" : "");
+    text(x, 0, 0, s, x->title);
+    text(x, 1, 0, "The rig as bendrig drew and simulated it (values; rerun bendrig after an edit).",
+         x->note);
+    for (k = 0; k < c->nbom; k++, row++) {
+        const struct check_bom_item *b = &c->bom[k];
+        text(x, row, 0, b->part, NULL);
+        if (isfinite(b->quantity))
+            number(x, row, 1, b->quantity, XS_VALUE, strcmp(b->unit, "pcs") == 0 ? XN_0 : XN_3);
+        text(x, row, 2, b->unit, NULL);
+        text(x, row, 3, b->spec, NULL);
+    }
+}
+
 /* The three sheets into an open workbook; 0, or -1 with d set. */
 static int sheets(struct xw *x, const struct check_result *c, struct diag *d)
 {
@@ -696,6 +735,7 @@ static int sheets(struct xw *x, const struct check_result *c, struct diag *d)
         sheet_sizing(x, &g);
         sheet_equiv(x);
         sheet_checks(x, c);
+        sheet_bill(x, c);
     }
     drag_free(&g);
     return rc;
