@@ -181,9 +181,7 @@ int assembly_build(const struct scale_result *r, size_t cand, size_t chain, stru
     a->cw_mass = a->cw_rig ? a->parts.cw_mass : cd->lab.counterweight;
     a->cw_capstan = a->cw_rig ? a->parts.capstan : 1;
     a->reading = a->parts.upper.tension;
-    a->allowance = ch->wire_upper_length - ch->wire_upper_inside - r->trip_distance;
-    if (!(a->allowance >= 0))
-        a->allowance = 0;
+    a->allowance = ch->wire_allowance >= 0 ? ch->wire_allowance : 0;
     drift = r->casing_drift > 0 ? r->casing_drift : r->casing_id;
     if (ch->springs > 0)
         spring_size(ch->spring_stiffness, fmax(cd->lab.f.upper, a->reading), ch->spring_length,
@@ -196,4 +194,17 @@ int assembly_build(const struct scale_result *r, size_t cand, size_t chain, stru
     layout_geom_free(&g);
     a->ok = 1;
     return 0;
+}
+
+void assembly_size_wires(struct scale_result *r)
+{
+    struct assembly a;
+    size_t i, k;
+
+    for (i = 0; i < r->ncand; i++)
+        for (k = 0; k < r->nchain; k++)
+            if (assembly_build(r, i, k, &a) == 0) {
+                r->cand[i].chain[k].wire_upper_length = a.parts.upper.length;
+                r->cand[i].chain[k].wire_lower_length = a.parts.lower.length;
+            }
 }

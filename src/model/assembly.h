@@ -112,4 +112,11 @@ int assembly_build(const struct scale_result *r, size_t cand, size_t chain, stru
 void assembly_layout_input(const struct scale_result *r, const struct assembly *a,
                            struct layout_input *li);
 
+/*
+ * Make every pair's wirelines to buy (scale_chain.wire_upper_length,
+ * wire_lower_length) those of its assembly: the drawn route plus the
+ * allowance, so the sizing's tables name the lengths the bill orders.
+ */
+void assembly_size_wires(struct scale_result *r);
+
 #endif

@@ -206,6 +206,7 @@ static void layout_chain(const struct scale_input *in, const struct scale_result
         c->wire_lower_inside = 0;
     c->wire_upper_length = c->wire_upper_inside + r->trip_distance + allowance;
     c->wire_lower_length = c->wire_lower_inside + r->trip_distance + allowance;
+    c->wire_allowance = allowance;
     /* the wirelines stand for the string above and below the section
        (thesis ch. 3.2 "Wirelines ... representing the remaining part") */
     c->wire_upper_stiffness = in->length_above > 0

@@ -204,8 +204,10 @@ struct scale_chain {
     double start_top; /* lab MD of the chain top at the start [m] */
     double wire_upper_inside;    /* upper wireline inside the bent pipe at the start [m] */
     double wire_lower_inside;    /* lower wireline inside the bent pipe at the start [m] */
-    double wire_upper_length;    /* to buy: inside + lab trip + allowance [m] */
-    double wire_lower_length;    /* to buy: inside + lab trip + allowance [m] */
+    double wire_upper_length;    /* to buy: inside + lab trip + allowance [m]; the job makes it
+                                    the drawn route + allowance (assembly_size_wires) */
+    double wire_lower_length;    /* to buy: as wire_upper_length [m] */
+    double wire_allowance;       /* the allowance used (lab.wireline_allowance) [m] */
     double wire_upper_stiffness; /* target: E A / length_above / stiffness factor [N/m] */
     double wire_lower_stiffness; /* target: E A / length_below / stiffness factor [N/m] */
     double buy_length;           /* chain pipe to buy incl. cut allowance [m] */

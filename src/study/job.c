@@ -774,6 +774,8 @@ static int size_under(struct job *j, enum scale_law law, struct diag *d)
         return 0;
     j->des->scaling = (int)law;
     j->verify_size[law] = scale_design(j->des, j->opts.model, d);
+    if (j->verify_size[law] != NULL)
+        assembly_size_wires(j->verify_size[law]);
     j->des->scaling = keep;
     return j->verify_size[law] == NULL ? -1 : 0;
 }
@@ -897,6 +899,7 @@ static int run_sizing(struct job *j, unsigned todo, struct diag *d)
     if (todo & JOB_SIZE) {
         if ((j->size = scale_design(des, j->opts.model, d)) == NULL)
             return -1;
+        assembly_size_wires(j->size);
         j->done |= JOB_SIZE;
     }
     if (todo & JOB_CHECK) {

@@ -1,5 +1,6 @@
 /* Unit tests for check.c: verdicts, the derived similarity table, ranking, bill of materials. */
 #include "check.h"
+#include "rig.h"
 
 #include <stdlib.h>
 
@@ -120,11 +121,23 @@ static void test_c47(void)
         if (strcmp(c->bom[i].part, "rigid blocks (cut list)") == 0 && c->bom[i].quantity == 5)
             ok = 1;
     test_ok(ok, "cut list: 5 blocks");
-    for (i = 0, ok = 0; i < c->nbom; i++)
-        if (strcmp(c->bom[i].part, "counterweight (mass block)") == 0 &&
-            fabs(c->bom[i].quantity - r->cand[0].lab.counterweight) < 1e-12)
-            ok = 1;
-    test_ok(ok, "bill lists the 141 kg counterweight");
+    /* one counterweight to order: the rig model's where friction is known, else lower / g */
+    for (i = 0, ok = 0; i < c->nbom; i++) {
+        struct rig_reading rd;
+        double want = isfinite(r->friction) &&
+                              rig_read(r, c->pair[c->best].cand, c->pair[c->best].chain, NULL,
+                                       &rd) == 0
+                          ? rd.cw_mass
+                          : r->cand[0].lab.counterweight;
+        if (strcmp(c->bom[i].part, "counterweight to order") == 0 &&
+            fabs(c->bom[i].quantity - want) < 1e-12)
+            ok++;
+        if (strstr(c->bom[i].part, "counterweight") != NULL &&
+            strcmp(c->bom[i].part, "counterweight to order") != 0 &&
+            strcmp(c->bom[i].part, "counterweight sheaves") != 0)
+            ok = -100; /* a second counterweight to buy */
+    }
+    test_ok(ok == 1, "bill lists one counterweight, the one to order");
     for (i = 0, ok = 0; i < c->nbom; i++)
         if (strcmp(c->bom[i].part, "chain pipe") == 0 &&
             fabs(c->bom[i].quantity - (r->cand[0].chain[1].total_block_length + 5 * 0.005)) < 1e-12)

@@ -57,12 +57,13 @@ static void test_chord_one_sizing(void)
     test_rel(c->lab.f.upper, APPD_LAB_UPPER, 0.002, "lab upper force = Appendix D");
     test_rel(c->lab.f.lower, APPD_LAB_LOWER, 0.002, "lab lower force = Appendix D");
     /* the simulated chain is built from this sizing: its deepest block is the
-       counterweight, m = F_lower / g over one fixed pulley (ma 1, no sheave loss) */
+       counterweight to order, the assembly's (one figure with the bill), over one fixed
+       pulley (ma 1, no sheave loss) */
     ch = j.sim_chain;
     if (test_ok(ch != NULL && ch->n == (size_t)c->chain[j.chain].nblock + 1,
                 "lab chain = the pair's blocks + counterweight")) {
-        test_rel(ch->block[0].mass, c->lab.counterweight, 1e-12,
-                 "simulated counterweight = size.csv's (one sizing)");
+        test_rel(ch->block[0].mass, j.assembly.cw_mass, 1e-12,
+                 "simulated counterweight = the bill's (one assembly)");
         test_rel(ch->block[1].mass, c->chain[j.chain].block[0].mass, 1e-12,
                  "simulated deepest rigid block = the sizing's");
     }
@@ -104,8 +105,8 @@ static void test_model_follows(void)
         job_free(&b);
         return;
     }
-    test_rel(a.sim_chain->block[0].mass, a.size->cand[a.cand].lab.counterweight, 1e-12,
-             "soft-string: simulated counterweight = its sizing's");
+    test_rel(a.sim_chain->block[0].mass, a.assembly.cw_mass, 1e-12,
+             "soft-string: simulated counterweight = its assembly's");
     test_ok(fabs(a.sim_chain->block[0].mass - b.sim_chain->block[0].mass) > 1,
             "chord and soft-string chains differ (each its own sizing)");
     test_ok(a.drag[0].st == NULL && a.prof == NULL && a.nmeas == 0,

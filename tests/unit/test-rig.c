@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "chain.h"
+#include "chainbuild.h"
 #include "check.h"
 #include "design.h"
 #include "job.h"
@@ -51,6 +52,25 @@ static void test_lab_order(void)
        counterweight is the steepest (the reversed chain has it the flattest) */
     for (k = 2; k < c->n; k++)
         test_ok(c->block[k].incl < c->block[k - 1].incl, "blocks deepest first (incl falls upward)");
+    /* the rig as built (the assembly's counterweight over the transition pipe, the springs'
+       and wires' contact) reads statically what the rig model says, within 1 % */
+    chain_static_forces(c, CHAIN_INIT_STATIC, F);
+    test_rel(F[c->n - 1], j.assembly.reading, 0.01, "chain: lab reads the rig model's reading");
+    /* the bare chain (the thesis's: Appendix D counterweight, no contact) */
+    {
+        struct chainbuild_pair bare = {j.size, j.cand, j.chain, 0, 0};
+        size_t nb;
+        struct chain_block *b = chainbuild_lab_blocks(&bare, c->gravity, j.des->sim->run.buoyancy,
+                                                      0, &nb, &d);
+        if (!test_ok(b != NULL && nb == c->n, "the bare chain builds")) {
+            free(b);
+            chain_free(c);
+            job_free(&j);
+            return;
+        }
+        memcpy(c->block, b, nb * sizeof *b);
+        free(b);
+    }
     chain_static_forces(c, CHAIN_INIT_STATIC, F);
     /* c47-lab-static.py: counterweight F/9.8 kg: right order 2071.00 N, reversed 2082.23 N */
     test_abs(F[c->n - 1], 2071.00, HKL_TOL, "static HKL, Appendix D counterweight mass");

@@ -364,10 +364,10 @@ static void test_field_units(void)
         test_ok(b != NULL && strcmp(b->unit, "ft") == 0, "bent pipe bought in ft");
         if (b != NULL)
             test_rel(b->quantity, 10 / 0.3048, 1e-12, "bent pipe 10 m = 32.808 ft");
-        b = bom(fu, "counterweight (mass block)");
+        b = bom(fu, "counterweight to order");
         test_ok(b != NULL && strcmp(b->unit, "lbm") == 0, "counterweight in lbm");
         if (b != NULL)
-            test_rel(b->quantity, bom(si, "counterweight (mass block)")->quantity / 0.45359237,
+            test_rel(b->quantity, bom(si, "counterweight to order")->quantity / 0.45359237,
                      1e-12, "counterweight kg / 0.45359237");
         b = bom(fu, "chain pipe");
         test_ok(b != NULL && strstr(b->spec, "incl. 0.20 in per cut") != NULL,
@@ -508,7 +508,7 @@ static void test_straight_and_missing(void)
         goto out;
     test_ok(isnan(r->cand[0].chain[0].wire_lower_stiffness), "lower wireline target: none");
     b = bom(c, "lower wireline");
-    test_ok(b != NULL && strstr(b->spec, "target stiffness any (no string beyond the section)"),
+    test_ok(b != NULL && strstr(b->spec, "target any (no string beyond the section)"),
             "bill: no lower wireline stiffness to aim at");
     b = bom(c, "bent pipe (casing)");
     test_ok(b != NULL && strstr(b->spec, "OD not given, ID 0.1214 m") != NULL,
