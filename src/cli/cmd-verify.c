@@ -146,7 +146,7 @@ static void cw_line(FILE *fp, const char *what, const struct verify_result *v)
     else if (v->cw_advantage != 1)
         fprintf(fp,
                 "  %s: %.1f kg hanging over a rigging of mechanical advantage MA %g "
-                "(Appendix D: lower force x eta^n / (MA g))\n"
+                "(the one to order: the bill's)\n"
                 "  inertia at the chain's lower end: %.1f kg (MA^2 x the hanging mass)\n",
                 what, v->cw_mass, v->cw_advantage, v->cw_inertia);
     else

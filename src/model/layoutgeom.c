@@ -316,7 +316,8 @@ int layout_parts(const struct layout_input *in, struct layout_part *parts, int m
              "%.1f kg to order (Appendix D lower force / g: %.1f kg)", in->counterweight_order,
              in->counterweight);
     else
-        PART(LAYOUT_P_MASS, 1, "Mass block (counterweight)", "%.1f kg", in->counterweight);
+        PART(LAYOUT_P_MASS, 1, "Mass block (counterweight)", "%.1f kg to order",
+             in->counterweight);
     CIRC(LAYOUT_P_FLOWMETER, "Flowmeter", "circulation rate");
     CIRC(LAYOUT_P_SEPARATOR, "Two-phase separator", "cuttings from mud");
     CIRC(LAYOUT_P_MUDTANK, "Mud tank", "after the separator");

@@ -780,13 +780,17 @@ static int size_under(struct job *j, enum scale_law law, struct diag *d)
     return j->verify_size[law] == NULL ? -1 : 0;
 }
 
-/* The rig as built hangs the assembly's counterweight, in the sizing it was built from. */
+/* The rig as built hangs its counterweight to order: the job's assembly, or under another
+   law's sizing r the chosen pair's assembly in that sizing. */
 static void assembly_cw(const struct job *j, const struct scale_result *r, struct verify_opts *vo)
 {
-    int own = r == j->size && j->assembly.ok;
+    struct assembly other;
+    const struct assembly *a = &j->assembly;
 
-    vo->cw_mass = own ? j->assembly.cw_mass : 0;
-    vo->cw_capstan = own ? j->assembly.cw_capstan : 0;
+    if (r != j->size)
+        a = assembly_build(r, (size_t)j->cand, (size_t)j->chain, &other) == 0 ? &other : NULL;
+    vo->cw_mass = a != NULL && a->ok ? a->cw_mass : 0;
+    vo->cw_capstan = a != NULL && a->ok ? a->cw_capstan : 0;
 }
 
 /* The field string and the chosen pair's rig under each law of opts.verify_laws. */

@@ -5,8 +5,8 @@
 #    0); now each is refused (exit 2) and nothing is written, not even the
 #    survey CSV beside it; `-o X.PDF` is a PDF, and its CSV is X-survey.csv;
 #  - the rig sheet's (and the DXF's) part 11 gives the counterweight to order,
-#    the bill's (bendrig check: rig model, transition-pipe capstan), beside
-#    Appendix D's lower force / g, as page 1 does;
+#    the bill's (bendrig check: rig model, transition-pipe capstan), and no
+#    second figure (Appendix D's lower force / g is the spreadsheet's, not a part);
 #  - a DXF of a failing pair says FAIL, as the PDF sheet does; a passing one
 #    does not;
 #  - page 1 and the broomstick (p8) give a cased / open friction as such, not
@@ -24,18 +24,17 @@ done
 "$BENDRIG" report "$d" -o "$TMP/R.PDF"
 pdfinfo "$TMP/R.PDF" | grep -q '^Pages: *[0-9]'
 test -s "$TMP/R-survey.csv"
-# part 11 = the bill's "to order" figure, Appendix D's beside it (C-47's recommended pair)
+# part 11 = the bill's "to order" figure, alone (C-47's recommended pair)
 "$BENDRIG" check "$d" --format csv --table checks >"$TMP/checks.csv"
 order=$(awk -F, '$1 == "2-3/8 DP 4.85" && $2 == "2-7/8 DP 6.85" && $3 == "counterweight" {
     printf "%.1f", $5 }' "$TMP/checks.csv")
 test -n "$order"
 "$BENDRIG" layout "$d" -o "$TMP/c.pdf"
 pdftotext -layout "$TMP/c.pdf" - | tr '\n' ' ' | tr -s ' ' >"$TMP/c.txt"
-grep -qF "$order kg to order (Appendix D lower" "$TMP/c.txt"
-grep -qF "/ g: 146.0 kg)" "$TMP/c.txt"
+grep -qF "$order kg to order" "$TMP/c.txt"
+if grep -qF "146.0 kg" "$TMP/c.txt"; then echo "the sheet names a second counterweight"; exit 1; fi
 "$BENDRIG" layout "$d" --format dxf -o "$TMP/c.dxf"
-grep -qF "11  Mass block (counterweight): $order kg to order (Appendix D lower force / g: 146.0 kg)" \
-    "$TMP/c.dxf"
+grep -qF "11  Mass block (counterweight): $order kg to order" "$TMP/c.dxf"
 if grep -qF FAIL "$TMP/c.dxf"; then echo "C-47 DXF says FAIL"; exit 1; fi
 "$BENDRIG" layout render/volve-f12.yaml -o "$TMP/v.dxf"
 grep -qF 'FAIL (inside, high-side): the drawn pair does not pass its checks; not for building' \
