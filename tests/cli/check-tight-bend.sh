@@ -11,5 +11,5 @@ test ! -s "$TMP/err"
 grep -q '2-3/8 DP 4.85  2-7/8 DP 6.85           bend    FAIL' "$TMP/out"
 grep -q '3 blocks of 2.360 m > chord 1.5796 m' "$TMP/out"
 grep -q '^no pair passes (1 checked)$' "$TMP/out"
-# the bill of materials needs a passing pair
-! grep -q 'bill of materials' "$TMP/out"
+# the bill of the closest pair says it is not for ordering
+grep -q '^bill of materials: .* chain (FAIL: the pair fails a check; not for ordering)$' "$TMP/out"

@@ -10,9 +10,9 @@ head -1 "$TMP/D/drag.csv" | grep -q 'Lower \[lbf\]'
 "$BENDRIG" size "$d" --units field --format csv | cmp - "$TMP/D/size.csv"
 "$BENDRIG" drag "$d" --units field --format csv | cmp - "$TMP/D/drag.csv"
 "$BENDRIG" check "$d" --units field | cmp - "$TMP/D/check.txt"
-# 10 m / 0.3048 = 32.81 ft; the soft-string counterweight 145.97 kg x 2.20462 = 321.8 lbm
+# 10 m / 0.3048 = 32.81 ft; the counterweight to order 128.397 kg x 2.20462 = 283.1 lbm
 grep -q 'factor 66.8 to a 32.81 ft bent pipe' "$TMP/summary"
-grep -q 'counterweight 321.8 lbm' "$TMP/summary"
+grep -q 'counterweight to order 283.1 lbm' "$TMP/summary"
 # SI stays the default
 "$BENDRIG" design "$d" -o "$TMP/S" >/dev/null
 head -1 "$TMP/S/size.csv" | grep -q 'field lower \[N\]'

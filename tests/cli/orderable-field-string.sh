@@ -9,7 +9,8 @@ rc=0
 "$BENDRIG" check "$D" --model chord --set "$S" >"$TMP/check.txt" || rc=$?
 test "$rc" = 1
 tail -n 1 "$TMP/check.txt" | grep -qx 'no pair with the field pipe 3-1/2 DP 9.50 passes (4 of 9 pairs pass with other field candidates; bendrig size --solve says which chain would)'
-if grep -q '^bill of materials' "$TMP/check.txt"; then exit 1; fi
+# the bill is of the closest pair, which is not for ordering
+grep -q '^bill of materials: 3-1/2 DP 9.50 in the field, .* (FAIL: the pair fails a check; not for ordering)$' "$TMP/check.txt"
 rc=0
 "$BENDRIG" design "$D" --model chord --set "$S" -o "$TMP/out" >"$TMP/design.txt" || rc=$?
 test "$rc" = 1

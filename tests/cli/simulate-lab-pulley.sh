@@ -13,14 +13,20 @@
 # x = z 1 + s + x_h with K s = -a M 1 and x_h(0) = -s, x_h'(0) = 0, so
 #   HKL - F0 = K_top (z - x_top) = a sum(m_k / c_k) - K_top x_h,top(t),
 # x_h a sum of the modes' cos(w_j t) (Jacobi eigen-decomposition below).
-# The counterweight: m = F_lower eta / (MA g_cw) = 1430.40 x 0.95 / (2 x 9.8) =
-# 69.33 kg; the chain feels MA^2 m = 277.32 kg and is pulled by MA m g / eta =
-# F_lower x 9.81 / 9.8.  With m itself as the block's inertia the HKL would
-# miss by over 1 N: the script checks that too.
+# The counterweight is the rig's to order (bendrig check's bill, 59.40 kg; Appendix
+# D's m = F_lower eta / (MA g_cw) = 1430.40 x 0.95 / (2 x 9.8) = 69.33 kg stays
+# size's): the chain feels MA^2 m and is pulled by MA m g / eta times the
+# transition pipe's capstan e^(mu |90 deg - end inclination|), mu = 0.25 the
+# design's friction.  The springs' and wires' contact: each block takes the
+# bend from the middle of the spring below to the middle of the one above (the
+# pipe's ends for the end blocks), its inclination the profile's mean there.
+# With m itself as the block's inertia the HKL would miss by over 1 N: the
+# script checks that too.
 set -eu
 P="2-3/8 DP 4.85,3-1/2 DP 9.50"
 "$BENDRIG" size sim/c47-lab-pulley.yaml --format json >"$TMP/size.json"
 "$BENDRIG" simulate sim/c47-lab-pulley.yaml --pair "$P" >"$TMP/hkl.csv"
+"$BENDRIG" check sim/c47-lab-pulley.yaml --pair "$P" --format json >"$TMP/check.json" || true
 python3 - "$TMP" <<'PY'
 import json, math, sys
 tmp = sys.argv[1]
@@ -32,10 +38,29 @@ assert cw["mechanical_advantage"] == 2 and cw["sheaves"] == 1 and cw["sheave_eff
 g, gcw, a, t0, t1 = 9.81, 9.8, 0.01, 1.0, 21.0
 F = cand["lab"]["lower"]
 ma, eta = 2.0, 0.95
-m = F * eta / (ma * gcw)                       # hanging mass
-assert abs(m - cand["lab"]["counterweight"]) < 1e-9 * m
-pull = ma * m * g / eta                        # its static pull at the lab's g
+m_d = F * eta / (ma * gcw)                     # Appendix D's hanging mass
+assert abs(m_d - cand["lab"]["counterweight"]) < 1e-9 * m_d
+bill = {b["part"]: b for b in json.load(open(tmp + "/check.json"))["bill"]}
+m = bill["counterweight to order"]["quantity"]  # the rig's, to order
+md, inc = d["profile"]["md"], d["profile"]["inclination"]
+def inc_at(x):                                 # linear in lab MD, clamped
+    if x <= md[0]:
+        return inc[0]
+    for i in range(1, len(md)):
+        if x <= md[i]:
+            return inc[i - 1] + (inc[i] - inc[i - 1]) * (x - md[i - 1]) / (md[i] - md[i - 1])
+    return inc[-1]
+def inc_mean(a, b):                            # exact for the piecewise-linear profile
+    xs = [a] + [x for x in md if a < x < b] + [b]
+    return sum((xs[i + 1] - xs[i]) * (inc_at(xs[i]) + inc_at(xs[i + 1])) / 2
+               for i in range(len(xs) - 1)) / (b - a)
+capstan = math.exp(0.25 * abs(math.pi / 2 - inc[-1]))
+pull = ma * m * g / eta * capstan              # its static pull at the lab's g
 blocks = ch["block_list"]                      # deepest first
+for i, b in enumerate(blocks):                 # the contact: spring middles to spring middles
+    lo = d["lab_length"] if i == 0 else 0.5 * (b["bottom"] + blocks[i - 1]["top"])
+    hi = 0.0 if i + 1 == len(blocks) else 0.5 * (b["top"] + blocks[i + 1]["bottom"])
+    b["inclination"], b["inclination_change"] = inc_mean(hi, lo), inc_at(lo) - inc_at(hi)
 K = [ch["wireline"]["lower"]["stiffness"]] + [ch["spring_stiffness"]] * (len(blocks) - 1) \
     + [ch["wireline"]["upper"]["stiffness"]]   # K[k]: the spring above chain block k
 
@@ -110,5 +135,5 @@ print("with m = %.2f kg as the inertia instead: max miss %.2f N" % (m, miss))
 assert miss > 1.0, miss
 PY
 "$BENDRIG" verify sim/c47-lab-pulley.yaml --pair "$P" --scaling thesis >"$TMP/v.txt"
-grep -F "counterweight: 69.3 kg hanging over a rigging of mechanical advantage MA 2" "$TMP/v.txt"
-grep -F "inertia at the chain's lower end: 277.3 kg (MA^2 x the hanging mass)" "$TMP/v.txt"
+grep -F "counterweight: 59.4 kg hanging over a rigging of mechanical advantage MA 2" "$TMP/v.txt"
+grep -F "inertia at the chain's lower end: 237.6 kg (MA^2 x the hanging mass)" "$TMP/v.txt"
