@@ -81,8 +81,9 @@ static int spring_tackle(const struct assembly_spring *s)
 /* Rope to buy for a drawn route: at least the route, at most the route plus the allowance. */
 static double rope_to_buy(double drawn, double allowance)
 {
-    double up = ceil(drawn / ASSEMBLY_ROPE_STEP) * ASSEMBLY_ROPE_STEP;
-    double down = floor((drawn + allowance) / ASSEMBLY_ROPE_STEP) * ASSEMBLY_ROPE_STEP;
+    /* whole steps, divided (not multiplied) back, so 11.2 prints as 11.2 */
+    double up = ceil(drawn / ASSEMBLY_ROPE_STEP) / (1 / ASSEMBLY_ROPE_STEP);
+    double down = floor((drawn + allowance) / ASSEMBLY_ROPE_STEP) / (1 / ASSEMBLY_ROPE_STEP);
 
     return down > up ? down : up;
 }

@@ -16,7 +16,7 @@ test ! -e "$TMP/out/simulate.csv" # no simulation block in this design
 test "$(head -1 "$TMP/out/hkl.csv")" = \
     "scaling,field time [s],field hkl [N],lab time [s],lab hkl [N],lab hkl scaled [N]"
 test "$(grep -c '^thesis,' "$TMP/out/hkl.csv")" = "$(grep -c '^froude,' "$TMP/out/hkl.csv")"
-grep -q '^froude,0,149495.756[0-9]*,0,2255.67[0-9]*,' "$TMP/out/hkl.csv"
+grep -q '^froude,0,149495.756[0-9]*,0,2244.68[0-9]*,' "$TMP/out/hkl.csv" # the counterweight to order
 test "$(ls -A "$TMP/out" | wc -l)" -eq 10
 pdfinfo "$TMP/out/report.pdf" >/dev/null
 pdfinfo "$TMP/out/layout.pdf" >/dev/null
