@@ -69,10 +69,11 @@ void chainbuild_counterweight(const struct chainbuild_pair *lab, double g, doubl
  * counterweight, chainbuild_counterweight at g and bf, then the rigid
  * blocks with the springs and wires above them); *n gets the count.
  * contact 0: each block keeps the sizing's inclination and bend (the bare
- * chain `simulate` runs); 1: each block takes the bend of the springs and
- * wires beside it, to the middle of the spring above and below and the
+ * chain, verify --no-contact); 1: each block takes the bend of the springs
+ * and wires beside it, to the middle of the spring above and below and the
  * bent pipe's ends (their contact with the casing, which the chain model's
- * massless springs lack and the rig model counts; bendrig verify).
+ * massless springs lack and the rig model counts; `simulate` with `chain:
+ * lab` and bendrig verify).
  * Returns a new array (caller frees), or NULL with d set.
  */
 struct chain_block *chainbuild_lab_blocks(const struct chainbuild_pair *lab, double g, double bf,
