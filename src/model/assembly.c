@@ -121,6 +121,8 @@ void assembly_layout_input(const struct scale_result *r, const struct assembly *
     li->counterweight_order = NAN;
     li->lab_force_upper = cd->lab.f.upper;
     li->lab_force_lower = cd->lab.f.lower;
+    li->wire_spring_upper = a->upper_spring.fitted ? a->upper_spring.loaded_length : 0;
+    li->wire_spring_lower = a->lower_spring.fitted ? a->lower_spring.loaded_length : 0;
     li->sheave_wrap = a->parts.ok ? a->parts.sheave_wrap : NAN;
     li->sheave_load = a->parts.ok ? a->parts.sheave_load : NAN;
 }

@@ -223,7 +223,7 @@ void layout_geom_wires(const struct layout_geom *g, double *upper, double *lower
     *upper = g->chain_top + fabs(g->up_z) + ANGLE_PI * R + (g->fl_z - g->up_z) +
              ANGLE_PI * R / 2 + fabs(g->fl_x - g->winch_x);
     /* inside the pipes, across, a quarter round the pulley, down to the mass */
-    *lower = (g->path_end - g->chain_bot) + (g->cw_x - g->xh) + ANGLE_PI * R / 2 +
+    *lower = fmax(0, g->path_end - g->chain_bot) + (g->cw_x - g->xh) + ANGLE_PI * R / 2 +
              (g->cw_top - g->cw_z);
 }
 
@@ -231,6 +231,27 @@ void layout_geom_spring_room(const struct layout_geom *g, double *upper, double 
 {
     *upper = g->fl_z - g->up_z;
     *lower = g->cw_top - g->cw_z;
+}
+
+int layout_geom_wire_springs(const struct layout_geom *g, const struct layout_input *in,
+                             struct layout_seg seg[2], int fits[2])
+{
+    double room[2], len[2] = {in->wire_spring_upper, in->wire_spring_lower};
+    double x[2] = {g->up_x - LAYOUT_PULLEY_R, g->cw_x + LAYOUT_PULLEY_R}, z[2] = {g->up_z, g->cw_z};
+    int k, drawn = 0;
+
+    layout_geom_spring_room(g, &room[0], &room[1]);
+    for (k = 0; k < 2; k++) {
+        fits[k] = 1;
+        if (!(len[k] > 0))
+            continue;
+        seg[k].x0 = seg[k].x1 = x[k];
+        seg[k].z0 = z[k];
+        seg[k].z1 = z[k] + len[k];
+        fits[k] = len[k] <= room[k];
+        drawn |= 1 << k;
+    }
+    return drawn;
 }
 
 double layout_geom_scale(const struct layout_geom *g, double w, double h)

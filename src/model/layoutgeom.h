@@ -67,6 +67,8 @@ struct layout_input {
     int circulation;                         /* 1 = draw the circulation parts (10, 12-16, 20) */
     double sheave_wrap, sheave_load;         /* mouth sheave (part 21): wrap (rad) and load (N), NAN
                                                 when not known (then not drawn) */
+    double wire_spring_upper, wire_spring_lower; /* loaded lengths of the wires' in-series
+                                                    springs (m), 0 = none */
     char fail[LAYOUT_FAIL_MAX]; /* "" when the drawn pair passes its checks, else what fails
                                    (e.g. "inside, high-side"): the sheet says FAIL */
 };
@@ -209,6 +211,15 @@ void layout_geom_wires(const struct layout_geom *g, double *upper, double *lower
    scaffold pulley down to the surface pulley, the lower's from the counterweight pulley
    down to the mass block. */
 void layout_geom_spring_room(const struct layout_geom *g, double *upper, double *lower);
+
+/*
+ * The wires' in-series springs at their loaded length, hanging from their
+ * pulleys down the legs of layout_geom_spring_room: seg[0] the upper's,
+ * seg[1] the lower's; fits[k] 0 when it is longer than its leg.  Returns
+ * which are drawn (bit 0 upper, bit 1 lower; 0 when in has none).
+ */
+int layout_geom_wire_springs(const struct layout_geom *g, const struct layout_input *in,
+                             struct layout_seg seg[2], int fits[2]);
 
 /* The drawing scale used for a box of w x h pt: the N of "1:N" (0 when in has no profile). */
 double layout_scale(const struct layout_input *in, double w, double h);

@@ -256,6 +256,17 @@ static void rigging(FILE *fp, const struct layout_geom *g, const struct layout_i
     line(fp, L_FLOOR, g->xmin + 0.2, g->zfloor, g->xmax - 0.2, g->zfloor);
 }
 
+/* The wires' in-series springs (SPRINGS) at their loaded length, hanging down their legs. */
+static void wire_springs(FILE *fp, const struct layout_geom *g, const struct layout_input *in)
+{
+    struct layout_seg seg[2];
+    int fits[2], k, drawn = layout_geom_wire_springs(g, in, seg, fits);
+
+    for (k = 0; k < 2; k++)
+        if (drawn & (1 << k))
+            line(fp, L_SPRINGS, seg[k].x0, seg[k].z0, seg[k].x1, seg[k].z1);
+}
+
 /* Dimension lines (overall length, height) with their values, the title and parts list. */
 static void annotate(FILE *fp, const struct layout_geom *g, const struct layout_input *in)
 {
@@ -351,6 +362,7 @@ static int dxf_print(FILE *fp, const struct layout_input *in)
     pipes(fp, &g, in);
     chain(fp, &g, in);
     rigging(fp, &g, in);
+    wire_springs(fp, &g, in);
     annotate(fp, &g, in);
     pair_s(fp, 0, "ENDSEC");
     pair_s(fp, 0, "EOF");

@@ -698,6 +698,29 @@ static void draw_wirelines(struct sheet *sh)
     stroke_rec(cr, &sh->pl);
 }
 
+/* The wires' in-series springs at their loaded length on their legs: red when the leg is
+   too short for one (the bill says what would fit). */
+static void draw_wire_springs(struct sheet *sh)
+{
+    cairo_t *cr = sh->cr;
+    const struct view *v = &sh->v;
+    struct layout_seg seg[2];
+    int fits[2], k, drawn = layout_geom_wire_springs(sh->g, sh->in, seg, fits);
+
+    for (k = 0; k < 2; k++) {
+        if (!(drawn & (1 << k)))
+            continue;
+        if (fits[k])
+            cairo_set_source_rgb(cr, 0.1, 0.45, 0.1);
+        else
+            cairo_set_source_rgb(cr, 0.85, 0.1, 0.1);
+        cairo_set_line_width(cr, 0.8);
+        spring(cr, PX(v, seg[k].x0), PY(v, seg[k].z0), PX(v, seg[k].x1), PY(v, seg[k].z1),
+               0.04 * v->s);
+        stroke_rec(cr, &sh->pl);
+    }
+}
+
 /* The mouth sheave's centre (m) when the sheet lists it (its load is known): 1, else 0. */
 static int mouth_sheave(const struct sheet *sh, double *x, double *z)
 {
@@ -973,6 +996,7 @@ static void draw_elevation(struct sheet *sh, double x, double y, double w, doubl
     draw_floor(sh);
     draw_pipes(sh);
     draw_wirelines(sh);
+    draw_wire_springs(sh);
     draw_pulleys(sh);
     draw_winch_and_mass(sh);
     if (sh->in->circulation)
