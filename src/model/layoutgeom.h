@@ -67,6 +67,8 @@ struct layout_input {
     int circulation;                         /* 1 = draw the circulation parts (10, 12-16, 20) */
     double sheave_wrap, sheave_load;         /* mouth sheave (part 21): wrap (rad) and load (N), NAN
                                                 when not known (then not drawn) */
+    double wire_spring_upper, wire_spring_lower; /* loaded lengths of the wires' in-series
+                                                    springs (m), 0 = none */
     char fail[LAYOUT_FAIL_MAX]; /* "" when the drawn pair passes its checks, else what fails
                                    (e.g. "inside, high-side"): the sheet says FAIL */
 };
@@ -195,6 +197,29 @@ struct layout_part {
  * Fills up to max entries of parts; returns how many.
  */
 int layout_parts(const struct layout_input *in, struct layout_part *parts, int max);
+
+/*
+ * The wirelines' routes as drawn (m): the upper from the chain's top up the
+ * bent pipe to its mouth, up to the scaffold pulley, over it, down to the
+ * surface pulley, under it and across to the winch; the lower from the
+ * chain's bottom through the transition and horizontal pipes, across to the
+ * counterweight pulley, over it and down to the mass block.
+ */
+void layout_geom_wires(const struct layout_geom *g, double *upper, double *lower);
+
+/* The straight vertical legs an in-series spring hangs in (m): the upper wire's from the
+   scaffold pulley down to the surface pulley, the lower's from the counterweight pulley
+   down to the mass block. */
+void layout_geom_spring_room(const struct layout_geom *g, double *upper, double *lower);
+
+/*
+ * The wires' in-series springs at their loaded length, hanging from their
+ * pulleys down the legs of layout_geom_spring_room: seg[0] the upper's,
+ * seg[1] the lower's; fits[k] 0 when it is longer than its leg.  Returns
+ * which are drawn (bit 0 upper, bit 1 lower; 0 when in has none).
+ */
+int layout_geom_wire_springs(const struct layout_geom *g, const struct layout_input *in,
+                             struct layout_seg seg[2], int fits[2]);
 
 /* The drawing scale used for a box of w x h pt: the N of "1:N" (0 when in has no profile). */
 double layout_scale(const struct layout_input *in, double w, double h);

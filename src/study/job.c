@@ -208,12 +208,39 @@ int job_load_doc(struct job *j, struct yamldoc *y, const char *path, const struc
     return job_loaded(j);
 }
 
+/*
+ * The string in the well is the one studied: when field.candidates leaves its pipe out, it
+ * is sized anyway, as the last candidate (j->string_added).  0, or -1 when out of memory.
+ */
+static int add_string_candidate(struct job *j)
+{
+    struct design *des = j->des;
+    const struct pipe *top;
+    struct pipe *p;
+    int i;
+
+    if (des->survey == NULL || des->nstring < 1 || des->ncandidates < 1 ||
+        des->ncandidates >= SCALE_MAX_PIPES)
+        return 0;
+    top = &des->string[des->nstring - 1].pipe;
+    for (i = 0; i < des->ncandidates; i++)
+        if (strcmp(des->candidates[i].name, top->name) == 0)
+            return 0;
+    p = realloc(des->candidates, (size_t)(des->ncandidates + 1) * sizeof *p);
+    if (p == NULL)
+        return -1;
+    p[des->ncandidates++] = *top;
+    des->candidates = p;
+    j->string_added = 1;
+    return 0;
+}
+
 /* The rest of loading once j->des is set: 0, or -1 when the load failed. */
 static int job_loaded(struct job *j)
 {
     const struct design *des;
 
-    if (j->des == NULL)
+    if (j->des == NULL || add_string_candidate(j) < 0)
         return -1;
     des = j->des;
     j->circulation = j->opts.circulation >= 0 ? j->opts.circulation : des->circulation;
@@ -228,18 +255,59 @@ static int job_loaded(struct job *j)
     return 0;
 }
 
-/* The least bad pair with the field string (r->field_cand, -1 = any): fewest fails, then warnings. */
+/* How far check item it misses its limit, as a fraction of the limit (0 when it passes). */
+static double item_miss(const struct check_item *it)
+{
+    double m;
+
+    if (it->status != CHECK_FAIL)
+        return 0;
+    if (!isfinite(it->value) || !isfinite(it->limit) || it->limit == 0)
+        return 1; /* a failure without numbers: as bad as missing by the whole limit */
+    m = fabs(it->value - it->limit) / fabs(it->limit);
+    return m > 0 ? m : 0;
+}
+
+/* The worst miss of pair p, and whether it can be built at all (its blocks pass the drift). */
+static double pair_miss(const struct check_pair *p, int *buildable)
+{
+    double worst = 0;
+    int k;
+
+    *buildable = 1;
+    for (k = 0; k < p->nitem; k++) {
+        if (strcmp(p->item[k].id, "fit") == 0 && p->item[k].status == CHECK_FAIL)
+            *buildable = 0;
+        worst = fmax(worst, item_miss(&p->item[k]));
+    }
+    return worst;
+}
+
+/*
+ * The closest pair with the field string (r->field_cand, -1 = any) when none passes: one that
+ * can be built (its blocks fit the drift), the smallest worst miss, then fewest fails and
+ * warnings; a pair that cannot be built only when none can.
+ */
 static size_t least_bad(const struct scale_result *r, const struct check_result *ck)
 {
     size_t i, best = ck->npair;
+    double bm = 0;
+    int bb = 0;
 
     for (i = 0; i < ck->npair; i++) {
-        const struct check_pair *p = &ck->pair[i], *b = &ck->pair[best];
+        const struct check_pair *p = &ck->pair[i], *b = &ck->pair[best < ck->npair ? best : 0];
+        int build;
+        double m = pair_miss(p, &build);
         if (r->field_cand >= 0 && p->cand != (size_t)r->field_cand)
             continue;
-        if (best == ck->npair || p->fails < b->fails ||
-            (p->fails == b->fails && p->warns < b->warns))
+        if (best == ck->npair || build > bb ||
+            (build == bb && (m < bm || (m == bm && (p->fails < b->fails ||
+                                                    (p->fails == b->fails &&
+                                                     p->warns < b->warns)))))) {
             best = i;
+            bm = m;
+            bb = build;
+        }
     }
     return best == ck->npair ? 0 : best;
 }
@@ -519,9 +587,14 @@ int job_chain(struct job *j, int field, double joint, struct chain **out, struct
                             "no (field pipe, chain pipe) pair passes the checks, so there is "
                             "no lab chain to simulate (see bendrig check)");
     }
+    memset(&pair, 0, sizeof pair);
     pair.size = j->size;
     pair.cand = j->cand;
     pair.chain = j->chain;
+    if (j->assembly.ok) { /* the rig as built hangs the counterweight to order */
+        pair.cw_mass = j->assembly.cw_mass;
+        pair.cw_capstan = j->assembly.cw_capstan;
+    }
     if (chainbuild_from_design(des, des->sim, field, joint, &pair, out, d) < 0)
         return -1;
     (*out)->budget = j->opts.budget;
@@ -705,8 +778,23 @@ static int size_under(struct job *j, enum scale_law law, struct diag *d)
         return 0;
     j->des->scaling = (int)law;
     j->verify_size[law] = scale_design(j->des, j->opts.model, d);
+    if (j->verify_size[law] != NULL)
+        assembly_size_wires(j->verify_size[law]);
     j->des->scaling = keep;
     return j->verify_size[law] == NULL ? -1 : 0;
+}
+
+/* The rig as built hangs its counterweight to order: the job's assembly, or under another
+   law's sizing r the chosen pair's assembly in that sizing. */
+static void assembly_cw(const struct job *j, const struct scale_result *r, struct verify_opts *vo)
+{
+    struct assembly other;
+    const struct assembly *a = &j->assembly;
+
+    if (r != j->size)
+        a = assembly_build(r, (size_t)j->cand, (size_t)j->chain, &other) == 0 ? &other : NULL;
+    vo->cw_mass = a != NULL && a->ok ? a->cw_mass : 0;
+    vo->cw_capstan = a != NULL && a->ok ? a->cw_capstan : 0;
 }
 
 /* The field string and the chosen pair's rig under each law of opts.verify_laws. */
@@ -735,8 +823,10 @@ static int run_verify(struct job *j, struct diag *d)
     for (law = 0; law < SCALE_LAW_COUNT; law++) {
         if (!(laws & (1u << law)))
             continue;
-        if (size_under(j, (enum scale_law)law, d) < 0 ||
-            verify_run(job_size_law(j, (enum scale_law)law), (size_t)j->cand, (size_t)j->chain,
+        if (size_under(j, (enum scale_law)law, d) < 0)
+            return -1;
+        assembly_cw(j, job_size_law(j, (enum scale_law)law), &vo);
+        if (verify_run(job_size_law(j, (enum scale_law)law), (size_t)j->cand, (size_t)j->chain,
                        &vo, &j->verify_field, &j->verify[law], d) < 0)
             return -1;
         j->verified |= 1u << law;
@@ -744,6 +834,7 @@ static int run_verify(struct job *j, struct diag *d)
     /* what the rig would read with the field's inertia at its lower end */
     if ((j->verified & (1u << SCALE_LAW_FROUDE)) && !vo.trolley) {
         vo.trolley = 1;
+        assembly_cw(j, job_size_law(j, SCALE_LAW_FROUDE), &vo);
         if (verify_run(job_size_law(j, SCALE_LAW_FROUDE), (size_t)j->cand, (size_t)j->chain, &vo,
                        &j->verify_field, &j->verify_trolley, d) < 0)
             return -1;
@@ -792,6 +883,7 @@ static int run_sizing(struct job *j, unsigned todo, struct diag *d)
     if (todo & JOB_SIZE) {
         if ((j->size = scale_design(des, j->opts.model, d)) == NULL)
             return -1;
+        assembly_size_wires(j->size);
         j->done |= JOB_SIZE;
     }
     if (todo & JOB_CHECK) {
@@ -800,6 +892,10 @@ static int run_sizing(struct job *j, unsigned todo, struct diag *d)
         if (choose_pair(j, d) < 0)
             return -1;
         rig_parts(j->size, (size_t)j->cand, (size_t)j->chain, &j->parts);
+        /* the one rig every writer reads; the bill is of it */
+        if (assembly_build(j->size, (size_t)j->cand, (size_t)j->chain, &j->assembly) == 0)
+            j->parts = j->assembly.parts;
+        check_bill(j->size, &j->assembly, j->opts.units, j->check);
         j->done |= JOB_CHECK;
     }
     if (todo & JOB_PROFILE) {
