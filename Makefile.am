@@ -158,6 +158,15 @@ bench-sweep: bendrig$(EXEEXT)
 .PHONY: bench-sweep
 # -- end studies
 
+# -- bend schedule, the pipe as built, the bending tolerance (issue 29)
+libbendrig_a_SOURCES += src/input/asbuilt.c src/input/asbuilt.h src/model/bend.c src/model/bend.h \
+	src/render/report-bend.h src/cli/cmd-bend.c
+librender_a_SOURCES += src/render/report-bend.c
+UNIT_TESTS_BEND = tests/unit/test-bend
+tests_unit_test_bend_SOURCES = tests/unit/test-bend.c tests/unit/testlib.h
+tests_unit_test_bend_LDADD = $(BENDRIG_LIBS)
+# -- end bend schedule
+
 # -- renderer split (issue 16)
 ## bendrig links no cairo or pango: a command that does not draw (--version,
 ## survey, a sweep of 10^4 cases) maps only libyaml, GSL and expat.  The
@@ -181,7 +190,7 @@ bendrig_render_LDADD = $(BENDRIG_LIBS)
 # -- end renderer split
 
 ## Unit tests: one program per module, one TAP-style line per check.
-UNIT_TESTS = tests/unit/test-out $(UNIT_TESTS_LEAD)
+UNIT_TESTS = tests/unit/test-out $(UNIT_TESTS_LEAD) $(UNIT_TESTS_BEND)
 # -- unit tests: add yours on its own line in your block
 # -- foundation tests
 UNIT_TESTS += tests/unit/test-units

@@ -18,6 +18,7 @@ extern const struct cmd_entry cmd_survey_entry, cmd_flatten_entry, cmd_catalog_e
     cmd_layout_entry, cmd_report_entry, cmd_design_entry, cmd_bench_entry, cmd_verify_entry,
     cmd_broomstick_entry;
 extern const struct cmd_entry cmd_sweep_entry;
+extern const struct cmd_entry cmd_bend_entry;
 
 const struct cmd_entry *const cmd_table[] = {
     &cmd_design_entry,
@@ -28,6 +29,7 @@ const struct cmd_entry *const cmd_table[] = {
     &cmd_broomstick_entry,
     &cmd_size_entry,
     &cmd_check_entry,
+    &cmd_bend_entry,
     &cmd_simulate_entry,
     &cmd_verify_entry,
     &cmd_fit_entry,

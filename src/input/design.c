@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "angle.h"
+#include "asbuilt.h"
 #include "mcstudy.h"
 #include "meascfg.h"
 #include "scale.h"
@@ -698,6 +699,37 @@ static int h_circulation(struct yamldoc *y, yaml_node_t *v, void *vc, struct dia
     return yamldoc_bool(y, v, "lab.circulation", &((struct ctx *)vc)->des->circulation, d);
 }
 
+/* lab.bending: the shop's limits, per bend (bend.h; defaults in bendrig-design(5)). */
+static const struct yamldoc_key bending_keys[] = {
+    YAMLDOC_QTY("die_radius", "lab.bending.die_radius", UNIT_LENGTH, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
+                struct design, bend_die_radius),
+    YAMLDOC_QTY("roll_max_radius", "lab.bending.roll_max_radius", UNIT_LENGTH, 0, HUGE_VAL,
+                YAMLDOC_OPEN_LO, struct design, bend_roll_max),
+    YAMLDOC_QTY("min_radius", "lab.bending.min_radius", UNIT_LENGTH, 0, HUGE_VAL, 0,
+                struct design, bend_min_radius),
+    YAMLDOC_END,
+};
+
+static int h_bending(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    return yamldoc_walk_obj(y, v, "lab.bending", bending_keys, vc, ((struct ctx *)vc)->des, d);
+}
+
+/* lab.as_built: the bend schedule measured on the bent pipe (asbuilt.h), read now. */
+static int h_as_built(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
+{
+    struct design *des = ((struct ctx *)vc)->des;
+    char rel[DESIGN_PATH_MAX], path[DESIGN_PATH_MAX];
+
+    if (yamldoc_string(y, v, "lab.as_built", rel, sizeof rel, d) < 0)
+        return -1;
+    if (relative_path(des->path, rel, path, sizeof path) < 0)
+        return yamldoc_error(y, v, d, "lab.as_built: path too long");
+    asbuilt_free(des->as_built);
+    des->as_built = asbuilt_read(path, d);
+    return des->as_built == NULL ? -1 : 0;
+}
+
 static const struct yamldoc_key lab_keys[] = {
     YAMLDOC_QTY("bent_pipe_length", "lab.bent_pipe_length", UNIT_LENGTH, DESIGN_MIN_LAB_LENGTH,
                 HUGE_VAL, 0, struct design, lab_length),
@@ -721,6 +753,8 @@ static const struct yamldoc_key lab_keys[] = {
                 low_side_max),
     YAMLDOC_QTY("reading_tolerance", "lab.reading_tolerance", UNIT_NONE, 0, 1, YAMLDOC_OPEN_LO,
                 struct design, reading_tolerance),
+    YAMLDOC_KEY("bending", YAML_MAPPING_NODE, h_bending, 0),
+    YAMLDOC_KEY("as_built", YAML_SCALAR_NODE, h_as_built, 0),
     YAMLDOC_END,
 };
 
@@ -869,6 +903,7 @@ static void set_defaults(struct design *des)
     des->reading_tolerance = SCALE_DEFAULT_READING_TOL;
     des->wireline_rating = des->pipe_rating = NAN;
     des->rope_diameter = des->rope_fill = des->rope_modulus = NAN;
+    des->bend_die_radius = des->bend_roll_max = des->bend_min_radius = NAN;
     des->below_from_survey = 1;
 }
 
@@ -1149,6 +1184,7 @@ void design_free(struct design *des)
     simcfg_free(des->sim);
     meascfg_free(des->meas);
     mcstudy_config_free(des->mc);
+    asbuilt_free(des->as_built);
     free(des);
 }
 

@@ -14,6 +14,7 @@
 #include "trajectory.h"
 #include "diag.h"
 
+struct asbuilt;
 struct survey;
 struct traj;
 struct sim_config;
@@ -152,6 +153,9 @@ struct design {
     int scaling;               /* lab.scaling: enum scale_law (0 = thesis) */
     int chain_weight;          /* lab.chain_weight: enum scale_chain_weight (0 = dry) */
     double reading_tolerance;  /* lab.reading_tolerance, fraction (SCALE_DEFAULT_READING_TOL) */
+    double bend_die_radius, bend_roll_max, bend_min_radius; /* lab.bending (m); NAN = bend.h's
+                                                               defaults */
+    struct asbuilt *as_built;  /* owned: lab.as_built, the bent pipe as measured; NULL = none */
 
     /* catalog: the name or path given (default "drillpipe"), the file used, the catalog */
     char catalog_name[256];

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "bend.h"
 #include "broomstick.h"
 #include "catalog.h"
 #include "check.h" /* check_side_intervals */
@@ -218,6 +219,8 @@ struct scale_result *scale_design(const struct design *des, enum drag_model mode
     r->rope_fill = des->rope_fill;
     r->rope_modulus = des->rope_modulus;
     r->field_cand = field_candidate(des);
+    if (des->as_built != NULL && bend_apply_asbuilt(r, des->as_built, d) < 0)
+        goto fail;
     goto done;
 
 fail:

@@ -167,6 +167,8 @@ void job_free(struct job *j)
         verify_result_free(&j->verify[m]);
     }
     verify_result_free(&j->verify_trolley);
+    bend_schedule_free(&j->bend);
+    bend_schedule_free(&j->bend_built);
     design_free(j->des);
     memset(j, 0, sizeof *j);
 }
@@ -786,6 +788,8 @@ static int run_mc(struct job *j, struct diag *d)
 /* The steps implied by steps (each with what it needs), for design des. */
 static unsigned closure(const struct job *j, unsigned steps)
 {
+    if (steps & JOB_BEND)
+        steps |= JOB_CHECK | JOB_PROFILE;
     if (steps & JOB_MC)
         steps |= JOB_VERIFY;
     if (steps & JOB_VERIFY)
@@ -800,7 +804,7 @@ static unsigned closure(const struct job *j, unsigned steps)
         steps |= JOB_SIZE;
     if (j->des->survey == NULL) /* a simulation-only file: nothing to size */
         steps &= ~(unsigned)(JOB_SIZE | JOB_CHECK | JOB_PROFILE | JOB_DRAG | JOB_DRAG_CASES |
-                              JOB_VERIFY | JOB_BROOM | JOB_MC);
+                              JOB_VERIFY | JOB_BROOM | JOB_MC | JOB_BEND);
     return steps & ~j->done;
 }
 
@@ -830,6 +834,36 @@ static int run_sizing(struct job *j, unsigned todo, struct diag *d)
         profile_scale(j->prof, j->size->factor);
         j->done |= JOB_PROFILE;
     }
+    return 0;
+}
+
+/* JOB_BEND: the designed schedule, the one as built, the chosen pair's tolerance. */
+static int run_bend(struct job *j, struct diag *d)
+{
+    const struct design *des = j->des;
+    struct bend_limits *lim = &j->bend_lim;
+    const struct profile *p = j->prof;
+
+    lim->die_radius = isnan(des->bend_die_radius) ? BEND_DEFAULT_DIE_RADIUS : des->bend_die_radius;
+    lim->roll_max = isnan(des->bend_roll_max) ? BEND_DEFAULT_ROLL_MAX_RADIUS : des->bend_roll_max;
+    lim->min_radius = !isnan(des->bend_min_radius) ? des->bend_min_radius
+                      : isfinite(j->size->casing_od)
+                          ? BEND_DEFAULT_MIN_RADIUS_OD * j->size->casing_od
+                          : 0;
+    if (bend_from_profile(p->n, p->lab_md, p->inc, lim, &j->bend, d) < 0)
+        return -1;
+    if (des->as_built != NULL &&
+        bend_from_asbuilt(des->as_built, p->inc[0], lim, &j->bend_built, d) < 0)
+        return -1;
+    j->bend_tol.tolerance = NAN;
+    if (j->cand < 0 || j->chain < 0)
+        return 0;
+    if (des->as_built != NULL &&
+        rig_read(j->size, (size_t)j->cand, (size_t)j->chain, NULL, &j->bend_read_built) < 0)
+        j->bend_built.length = 0;
+    /* a pair the rig model cannot read (no blocks) has no tolerance; the rest stands */
+    if (bend_tolerance(j->size, (size_t)j->cand, (size_t)j->chain, &j->bend, &j->bend_tol, d) < 0)
+        j->bend_tol.tolerance = NAN;
     return 0;
 }
 
@@ -876,5 +910,8 @@ int job_run(struct job *j, unsigned steps, struct diag *d)
     if ((todo & JOB_MC) && run_mc(j, d) < 0)
         return -1;
     j->done |= todo & JOB_MC;
+    if ((todo & JOB_BEND) && run_bend(j, d) < 0)
+        return -1;
+    j->done |= todo & JOB_BEND;
     return 0;
 }

@@ -25,6 +25,7 @@
 
 #include <stddef.h>
 
+#include "bend.h"
 #include "buckling.h"
 #include "check.h"
 #include "diag.h"
@@ -65,7 +66,10 @@ enum job_step {
                                  section); JOB_DRAG pulls it in */
     /* -- issue 16 (mc): outside JOB_ALL, the report and the main job ask for it */
     JOB_MC = 1 << 14 /* the design's report.monte_carlo study (mcstudy.h), nothing without
-                        one; JOB_VERIFY (its cost is the verification's) */
+                        one; JOB_VERIFY (its cost is the verification's) */,
+    /* -- bend schedule (issue 29): outside JOB_ALL */
+    JOB_BEND = 1 << 15 /* the bend schedule, the pipe as built and the bending tolerance of
+                          the chosen pair (bend.h); JOB_CHECK and JOB_PROFILE */
 };
 
 /* -- issue 16 (broom): the drag cases `bendrig drag` asks for (JOB_DRAG_CASES). */
@@ -191,6 +195,13 @@ struct job {
     struct broom_result *broom;    /* owned: JOB_BROOM, BROOM_DEFAULT_FRICTIONS, or NULL */
     /* -- issue 16 (mc): JOB_MC */
     struct mcstudy *mc; /* owned: the report.monte_carlo study with the chosen pair, or NULL */
+    /* -- bend schedule (issue 29): JOB_BEND */
+    struct bend_limits bend_lim;     /* lab.bending with the defaults filled in */
+    struct bend_schedule bend;       /* owned: the designed pipe's schedule (the lab profile) */
+    struct bend_schedule bend_built; /* owned: lab.as_built's; n = 0 and length 0 without one */
+    struct bend_tolerance bend_tol;  /* of the chosen pair (tolerance NAN when no pair) */
+    struct rig_reading bend_read_built; /* the chosen pair's reading in the pipe as built (the
+                                           sizing's, j->size); valid when bend_built.length > 0 */
 };
 
 /*

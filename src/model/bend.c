@@ -1,0 +1,372 @@
+/* The bent pipe as a pipe bender makes it: schedule, as built, tolerance (see bend.h). */
+#include "bend.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "angle.h"
+
+const char *const bend_method_names[] = {"rotary draw", "roll", "incremental", "too tight", NULL};
+
+/* The method a bend of radius R needs under lim (NULL = the defaults). */
+static enum bend_method method_of(double R, const struct bend_limits *lim)
+{
+    double die = lim != NULL && lim->die_radius > 0 ? lim->die_radius : BEND_DEFAULT_DIE_RADIUS;
+    double roll = lim != NULL && lim->roll_max > 0 ? lim->roll_max : BEND_DEFAULT_ROLL_MAX_RADIUS;
+
+    if (lim != NULL && R < lim->min_radius)
+        return BEND_TOO_TIGHT;
+    return R <= die ? BEND_ROTARY_DRAW : R <= roll ? BEND_ROLL : BEND_INCREMENTAL;
+}
+
+/* a = cos(f) a + sin(f) (t x a), a rotated by f about the unit vector t (a normal to t). */
+static void rotate_about(double a[3], const double t[3], double f)
+{
+    double c = cos(f), s = sin(f);
+    double x[3] = {t[1] * a[2] - t[2] * a[1], t[2] * a[0] - t[0] * a[2], t[0] * a[1] - t[1] * a[0]};
+    int k;
+
+    for (k = 0; k < 3; k++)
+        a[k] = c * a[k] + s * x[k];
+}
+
+/*
+ * Walk s in the lab frame: each bend's tangent points, MDs and method, the
+ * tail end, length, tightest radius and planarity.  The tube's tangent t and
+ * the normal n toward the centre of the next bend's plane (before its
+ * rotation) go along: a feed moves p along t, a bend of radius R and angle
+ * a moves it by R sin a t + R (1 - cos a) n and turns t and n by a.
+ */
+static void walk(struct bend_schedule *s, const struct bend_limits *lim)
+{
+    double p[3] = {0, 0, 0}, t[3], n[3], md = 0;
+    size_t i;
+    int k;
+
+    t[0] = sin(s->inc0), t[1] = 0, t[2] = cos(s->inc0);
+    n[0] = cos(s->inc0), n[1] = 0, n[2] = -sin(s->inc0); /* the build direction */
+    s->min_radius = INFINITY;
+    s->planar = 1;
+    for (i = 0; i < s->n; i++) {
+        struct bend_item *b = &s->b[i];
+        double ca = cos(b->angle), sa = sin(b->angle), r0 = fabs(remainder(b->rotation, ANGLE_PI));
+
+        for (k = 0; k < 3; k++)
+            p[k] += b->feed * t[k];
+        md += b->feed;
+        for (k = 0; k < 3; k++)
+            b->start[k] = p[k] + 0.0; /* + 0.0: no -0 */
+        b->md_start = md;
+        rotate_about(n, t, b->rotation);
+        for (k = 0; k < 3; k++) {
+            double tk = t[k];
+            p[k] += b->radius * (sa * tk + (1 - ca) * n[k]);
+            t[k] = ca * tk + sa * n[k];
+            n[k] = -sa * tk + ca * n[k];
+        }
+        md += b->radius * b->angle;
+        for (k = 0; k < 3; k++)
+            b->end[k] = p[k] + 0.0;
+        b->md_end = md;
+        b->method = method_of(b->radius, lim);
+        b->sensitivity = NAN;
+        if (b->radius < s->min_radius)
+            s->min_radius = b->radius;
+        if (r0 > BEND_PLANAR_ROTATION_TOL)
+            s->planar = 0;
+    }
+    for (k = 0; k < 3; k++)
+        s->tail_end[k] = p[k] + s->tail * t[k] + 0.0;
+    s->length = md + s->tail;
+}
+
+int bend_from_profile(size_t n, const double *md, const double *inc, const struct bend_limits *lim,
+                      struct bend_schedule *out, struct diag *d)
+{
+    double feed = 0;
+    int sign = 1; /* +1: the last bend built inclination, -1: it dropped */
+    size_t i;
+
+    memset(out, 0, sizeof *out);
+    out->inc0 = n > 0 ? inc[0] : 0;
+    out->b = calloc(n > 1 ? n - 1 : 1, sizeof *out->b);
+    if (out->b == NULL)
+        return diag_set(d, EXIT_SYSTEM, "", 0, 0, "out of memory");
+    for (i = 0; i + 1 < n; i++) {
+        double len = md[i + 1] - md[i], di = inc[i + 1] - inc[i];
+        struct bend_item *b;
+        int s = di < 0 ? -1 : 1;
+
+        if (fabs(di) < BEND_MIN_ANGLE || !(len > 0)) {
+            feed += len > 0 ? len : 0;
+            continue;
+        }
+        /* each interval is a circular arc: inclination linear in MD, R = dMD / |d inc| */
+        b = &out->b[out->n++];
+        b->feed = feed;
+        b->rotation = s == sign ? 0 : ANGLE_PI;
+        b->angle = fabs(di);
+        b->radius = len / fabs(di);
+        sign = s;
+        feed = 0;
+    }
+    out->tail = feed;
+    walk(out, lim);
+    return 0;
+}
+
+int bend_from_asbuilt(const struct asbuilt *a, double inc0, const struct bend_limits *lim,
+                      struct bend_schedule *out, struct diag *d)
+{
+    size_t i;
+
+    memset(out, 0, sizeof *out);
+    out->inc0 = inc0;
+    out->b = calloc(a->n > 0 ? a->n : 1, sizeof *out->b);
+    if (out->b == NULL)
+        return diag_set(d, EXIT_SYSTEM, "", 0, 0, "out of memory");
+    out->n = a->n;
+    for (i = 0; i < a->n; i++) {
+        out->b[i].feed = a->row[i].feed;
+        out->b[i].rotation = a->row[i].rotation;
+        out->b[i].angle = a->row[i].angle;
+        out->b[i].radius = a->row[i].radius;
+    }
+    out->tail = a->tail;
+    walk(out, lim);
+    return 0;
+}
+
+void bend_schedule_free(struct bend_schedule *s)
+{
+    free(s->b);
+    memset(s, 0, sizeof *s);
+}
+
+void bend_profile_free(struct bend_profile *p)
+{
+    free(p->md);
+    free(p->inc);
+    free(p->x);
+    free(p->z);
+    memset(p, 0, sizeof *p);
+}
+
+/* Append station (md, inc, x, z) to p (room for it is there). */
+static void station(struct bend_profile *p, double md, double inc, const double *pt)
+{
+    p->md[p->n] = md;
+    p->inc[p->n] = inc;
+    p->x[p->n] = pt[0];
+    p->z[p->n] = pt[2];
+    p->n++;
+}
+
+int bend_profile(const struct bend_schedule *s, struct bend_profile *out, struct diag *d)
+{
+    size_t cap = 2 * s->n + 2, i;
+    double inc = s->inc0, zero[3] = {0, 0, 0};
+    int sign = 1;
+
+    memset(out, 0, sizeof *out);
+    for (i = 0; i < s->n; i++) {
+        double r0 = fabs(remainder(s->b[i].rotation, 2 * ANGLE_PI));
+        if (r0 > BEND_PLANAR_ROTATION_TOL && fabs(r0 - ANGLE_PI) > BEND_PLANAR_ROTATION_TOL)
+            return diag_set(d, EXIT_BAD_INPUT, "", 0, 0,
+                            "bend %zu turns the tube %.1f deg out of the rig's plane: a planar "
+                            "rig takes rotations of 0 or 180 deg",
+                            i + 1, s->b[i].rotation * 180 / ANGLE_PI);
+    }
+    out->md = malloc(cap * sizeof *out->md);
+    out->inc = malloc(cap * sizeof *out->inc);
+    out->x = malloc(cap * sizeof *out->x);
+    out->z = malloc(cap * sizeof *out->z);
+    if (out->md == NULL || out->inc == NULL || out->x == NULL || out->z == NULL) {
+        bend_profile_free(out);
+        return diag_set(d, EXIT_SYSTEM, "", 0, 0, "out of memory");
+    }
+    station(out, 0, inc, zero);
+    for (i = 0; i < s->n; i++) {
+        const struct bend_item *b = &s->b[i];
+        if (fabs(remainder(b->rotation, 2 * ANGLE_PI)) > BEND_PLANAR_ROTATION_TOL)
+            sign = -sign;
+        if (b->feed > 0)
+            station(out, b->md_start, inc, b->start);
+        inc += sign * b->angle;
+        station(out, b->md_end, inc, b->end);
+    }
+    if (s->tail > 0 || out->n < 2)
+        station(out, s->length, inc, s->tail_end);
+    return 0;
+}
+
+/* r's layout of pair (cand, chain) in the profile (n, md, inc), with its blocks, into ch. */
+static int layout_in(const struct scale_result *r, size_t cand, size_t chain, size_t n,
+                     const double *md, const double *inc, struct scale_result *tmp,
+                     struct scale_chain *ch)
+{
+    if (cand >= r->ncand || chain >= r->nchain)
+        return -1;
+    *tmp = *r;
+    tmp->profile_n = n;
+    tmp->profile_md = (double *)md;
+    tmp->profile_inc = (double *)inc;
+    tmp->layout_in.blocks = r->cand[cand].chain[chain].blocks;
+    return scale_chain_layout(tmp, cand, chain, r->chain_weight, ch);
+}
+
+int bend_reading(const struct scale_result *r, size_t cand, size_t chain, size_t n,
+                 const double *md, const double *inc, struct rig_reading *out)
+{
+    struct scale_result tmp;
+    static struct scale_chain ch; /* large; bend_reading is not reentrant */
+
+    if (layout_in(r, cand, chain, n, md, inc, &tmp, &ch) < 0)
+        return -1;
+    return rig_read_layout(&tmp, cand, &ch, NULL, out);
+}
+
+int bend_apply_asbuilt(struct scale_result *r, const struct asbuilt *a, struct diag *d)
+{
+    struct bend_schedule s;
+    struct bend_profile p;
+    struct scale_result tmp;
+    static struct scale_chain ch;
+    size_t c, k, i;
+
+    if (bend_from_asbuilt(a, r->profile_n > 0 ? r->profile_inc[0] : 0, NULL, &s, d) < 0)
+        return -1;
+    if (bend_profile(&s, &p, d) < 0) {
+        char msg[sizeof d->msg];
+        snprintf(msg, sizeof msg, "%s", d->msg);
+        bend_schedule_free(&s);
+        return diag_set(d, EXIT_BAD_INPUT, a->path, 0, 0, "lab.as_built: %s", msg);
+    }
+    bend_schedule_free(&s);
+    for (c = 0; c < r->ncand; c++)
+        for (k = 0; k < r->nchain; k++) {
+            struct scale_chain *old = &r->cand[c].chain[k];
+            int bauto = old->blocks_auto;
+            layout_in(r, c, k, p.n, p.md, p.inc, &tmp, &ch);
+            ch.blocks_auto = bauto;
+            ch.radius = scale_min_radius(p.n, p.md, p.inc, NULL);
+            ch.max_block_length = scale_max_block_length(ch.radius, r->casing_drift, ch.block_od);
+            ch.passes_bend = ch.fits && ch.block_length <= ch.max_block_length;
+            *old = ch;
+        }
+    free(r->profile_md);
+    free(r->profile_inc);
+    free(r->profile_tvd);
+    free(r->profile_horiz);
+    r->profile_n = p.n;
+    r->profile_md = p.md;
+    r->profile_inc = p.inc;
+    r->profile_tvd = p.z;
+    r->profile_horiz = p.x;
+    r->lab_radius = scale_min_radius(p.n, p.md, p.inc, &r->radius_md);
+    r->field_radius = r->lab_radius * r->factor;
+    r->inclination_change = p.inc[p.n - 1] - p.inc[0];
+    r->bending_2d = 0;
+    for (i = 0; i + 1 < p.n; i++)
+        r->bending_2d += fabs(p.inc[i + 1] - p.inc[i]);
+    return 0;
+}
+
+/* The reading of s with bend `only` (or every bend, only = s->n) at radius R (1 + e) and
+   angle a / (1 + e); 0 or -1 with d set. */
+static int read_scaled(const struct scale_result *r, size_t cand, size_t chain,
+                       const struct bend_schedule *s, size_t only, double e,
+                       struct rig_reading *rd, struct diag *d)
+{
+    struct bend_schedule t = *s;
+    struct bend_profile p;
+    size_t i;
+    int rc;
+
+    t.b = malloc((s->n > 0 ? s->n : 1) * sizeof *t.b);
+    if (t.b == NULL)
+        return diag_set(d, EXIT_SYSTEM, "", 0, 0, "out of memory");
+    memcpy(t.b, s->b, s->n * sizeof *t.b);
+    for (i = 0; i < s->n; i++)
+        if (only == s->n || only == i) {
+            t.b[i].radius *= 1 + e;
+            t.b[i].angle /= 1 + e;
+        }
+    walk(&t, NULL);
+    rc = bend_profile(&t, &p, d);
+    free(t.b);
+    if (rc < 0)
+        return -1;
+    rc = bend_reading(r, cand, chain, p.n, p.md, p.inc, rd);
+    bend_profile_free(&p);
+    if (rc < 0)
+        return diag_set(d, EXIT_BAD_INPUT, "", 0, 0, "the pair has no chain to read");
+    return 0;
+}
+
+/* The largest e in [0, BEND_TOL_MAX] with radii R (1 + sign e) reading within the limit;
+   *capped 1 when it still passes at BEND_TOL_MAX.  0 or -1 with d set. */
+static int search(const struct scale_result *r, size_t cand, size_t chain,
+                  const struct bend_schedule *s, int sign, double limit, double *tol, int *capped,
+                  struct diag *d)
+{
+    const double step = 0.005; /* the scan's step before the bisection */
+    struct rig_reading rd;
+    double lo = 0, hi = NAN, e;
+
+    for (e = step; e <= BEND_TOL_MAX + 1e-12; e += step) {
+        if (read_scaled(r, cand, chain, s, s->n, sign * e, &rd, d) < 0)
+            return -1;
+        if (!(fabs(rd.gap) <= limit)) {
+            hi = e;
+            break;
+        }
+        lo = e;
+    }
+    if (isnan(hi)) {
+        *tol = BEND_TOL_MAX;
+        *capped = 1;
+        return 0;
+    }
+    while (hi - lo > BEND_TOL_RESOLUTION) {
+        double mid = (lo + hi) / 2;
+        if (read_scaled(r, cand, chain, s, s->n, sign * mid, &rd, d) < 0)
+            return -1;
+        if (fabs(rd.gap) <= limit)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    *tol = lo;
+    return 0;
+}
+
+int bend_tolerance(const struct scale_result *r, size_t cand, size_t chain,
+                   struct bend_schedule *s, struct bend_tolerance *out, struct diag *d)
+{
+    struct rig_reading rd, rk;
+    int cap_l = 0, cap_s = 0;
+    size_t i;
+
+    memset(out, 0, sizeof *out);
+    out->limit = r->reading_tolerance;
+    if (read_scaled(r, cand, chain, s, s->n, 0, &rd, d) < 0)
+        return -1;
+    out->reading = rd.upper;
+    out->gap = rd.gap;
+    for (i = 0; i < s->n; i++) {
+        if (read_scaled(r, cand, chain, s, i, BEND_SENS_STEP, &rk, d) < 0)
+            return -1;
+        s->b[i].sensitivity = rd.upper > 0 ? rk.upper / rd.upper - 1 : NAN;
+    }
+    if (!(fabs(rd.gap) <= out->limit))
+        return 0; /* the design itself reads outside: no tolerance */
+    if (search(r, cand, chain, s, 1, out->limit, &out->tol_larger, &cap_l, d) < 0 ||
+        search(r, cand, chain, s, -1, out->limit, &out->tol_smaller, &cap_s, d) < 0)
+        return -1;
+    out->tolerance = out->tol_larger < out->tol_smaller ? out->tol_larger : out->tol_smaller;
+    out->capped = cap_l && cap_s;
+    return 0;
+}
