@@ -7,7 +7,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "asbuilt.h"
 #include "chain.h"
+#include "design.h"
 #include "job.h"
 #include "prov.h"
 #include "survey.h"
@@ -167,6 +169,16 @@ int cmd_write(const struct cmd_call *c, const struct job *j, cmd_write_fn fn, co
     return cmd_out_finish(&out, fn(out.fp, c, j, arg), file, msg, d);
 }
 
+/* Say on stderr that the job's rig has the bent pipe as built (lab.as_built), not as designed. */
+static void note_as_built(const struct cmd_call *c, const struct job *j)
+{
+    if (j->des != NULL && j->des->as_built != NULL && (j->done & JOB_SIZE))
+        fprintf(stderr,
+                "bendrig: note: %s: the bent pipe as built (lab.as_built %s, %zu bends), not as "
+                "designed\n",
+                c->args[0], j->des->as_built->path, j->des->as_built->n);
+}
+
 int cmd_job_do(const struct cmd_call *c, const struct job_opts *jo, unsigned steps, cmd_job_fn fn,
                void *arg)
 {
@@ -174,6 +186,8 @@ int cmd_job_do(const struct cmd_call *c, const struct job_opts *jo, unsigned ste
     struct diag d;
     int status = cmd_job_load(c, jo, steps, &j, &d);
 
+    if (status == EXIT_OK)
+        note_as_built(c, &j);
     if (status == EXIT_OK)
         status = fn(c, &j, arg, &d);
     job_free(&j);

@@ -24,7 +24,8 @@ static enum bend_method method_of(double R, const struct bend_limits *lim)
 /* a = cos(f) a + sin(f) (t x a), a rotated by f about the unit vector t (a normal to t). */
 static void rotate_about(double a[3], const double t[3], double f)
 {
-    double c = cos(f), s = sin(f);
+    /* the exact values at multiples of 90 deg: a planar rig's 180 deg stays in its plane */
+    double c = fabs(cos(f)) < 1e-15 ? 0 : cos(f), s = fabs(sin(f)) < 1e-15 ? 0 : sin(f);
     double x[3] = {t[1] * a[2] - t[2] * a[1], t[2] * a[0] - t[0] * a[2], t[0] * a[1] - t[1] * a[0]};
     int k;
 
