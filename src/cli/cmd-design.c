@@ -280,7 +280,7 @@ static int simulate_and_write(const struct cmd_call *c, struct job *j, void *arg
 
     progress("sizing and checks", t0);
     clock_gettime(CLOCK_MONOTONIC, t0);
-    if (job_run(j, JOB_ALL | JOB_MC, d) < 0)
+    if (job_run(j, JOB_ALL | JOB_MC | JOB_BEND, d) < 0)
         return cmd_fail(d);
     progress(j->mc != NULL ? "simulation and Monte Carlo" : "simulation", t0);
     if (o->output != NULL)

@@ -115,7 +115,7 @@ static int run(const struct cmd_call *c)
                                "give --format",
                                output);
     cmd_render_job_opts(c, 1, &jo); /* struct layout_args starts with its struct cmd_render */
-    return cmd_job_do(c, &jo, JOB_CHECK, draw, NULL);
+    return cmd_job_do(c, &jo, JOB_CHECK | JOB_BEND, draw, NULL);
 }
 
 const struct cmd_entry cmd_layout_entry = {

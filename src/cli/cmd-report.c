@@ -53,7 +53,7 @@ static int run(const struct cmd_call *c)
         return cmd_fail(&d);
     }
     cmd_render_job_opts(c, 0, &jo);
-    return cmd_job_do(c, &jo, JOB_ALL | JOB_MC, draw, NULL);
+    return cmd_job_do(c, &jo, JOB_ALL | JOB_MC | JOB_BEND, draw, NULL);
 }
 
 const struct cmd_entry cmd_report_entry = {

@@ -15,6 +15,8 @@
 
 #include <stddef.h>
 
+struct bend_schedule;
+
 /* Most chain blocks drawn (the sizing never makes more: SCALE_MAX_BLOCKS). */
 #define LAYOUT_MAX_BLOCKS 256
 
@@ -69,6 +71,9 @@ struct layout_input {
                                                 when not known (then not drawn) */
     char fail[LAYOUT_FAIL_MAX]; /* "" when the drawn pair passes its checks, else what fails
                                    (e.g. "inside, high-side"): the sheet says FAIL */
+    const struct bend_schedule *bend; /* the designed pipe's bend schedule (bend.h) for the
+                                         shop; NULL = not drawn */
+    double bend_tolerance;            /* its radius tolerance (fraction); NAN = not known */
 };
 
 /* The rig in metres: x to the right, z downward from the bent pipe's top (0, 0). */

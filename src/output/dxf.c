@@ -4,9 +4,12 @@
 #include "dxf.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "angle.h"
+#include "bend.h"
 #include "out.h"
 
 /* Points of a sampled wall or wire along the pipe path (per polyline). */
@@ -97,8 +100,26 @@ static void circle(FILE *fp, enum dxf_layer l, double x, double z, double r)
     pair_f(fp, 40, r * DXF_MM_PER_M);
 }
 
+/* What the entities reach (mm, y up): the geometry's box grown by every text's. */
+static struct {
+    double xmin, xmax, ymin, ymax;
+} ext;
+
+/* A text's box grows ext: DXF_CHAR_W x its height per character (a bound on R12 fonts). */
+#define DXF_CHAR_W 1.0
+static void text_extent(double x, double z, double h_mm, const char *s)
+{
+    double x0 = x * DXF_MM_PER_M, y0 = -z * DXF_MM_PER_M;
+
+    ext.xmin = fmin(ext.xmin, x0);
+    ext.xmax = fmax(ext.xmax, x0 + DXF_CHAR_W * h_mm * (double)strlen(s));
+    ext.ymin = fmin(ext.ymin, y0);
+    ext.ymax = fmax(ext.ymax, y0 + h_mm);
+}
+
 static void text(FILE *fp, enum dxf_layer l, double x, double z, double h_mm, const char *s)
 {
+    text_extent(x, z, h_mm, s);
     entity(fp, "TEXT", l);
     point(fp, 0, x, z);
     pair_f(fp, 40, h_mm);
@@ -291,6 +312,49 @@ static void annotate(FILE *fp, const struct layout_geom *g, const struct layout_
     }
 }
 
+/* The unit note and the bend schedule (bend.h) for the shop, below the parts list: one TEXT
+   per cell in mm and deg, with the radius tolerance. */
+static void bend_table(FILE *fp, const struct layout_geom *g, const struct layout_input *in)
+{
+    static const char *const headc[] = {"bend", "feed mm", "rotation deg", "angle deg",
+                                        "radius mm", "MD mm"};
+    const struct bend_schedule *s = in->bend;
+    double tx = g->xmax + 0.4, tz = -ext.ymin / DXF_MM_PER_M + 0.15, col = 0.55;
+    char buf[160];
+    size_t i;
+    int k;
+
+    text(fp, L_TEXT, tx, tz, DXF_TEXT_MM,
+         "Units: millimetres (1 drawing unit = 1 mm), drawn 1:1; angles in degrees");
+    if (s == NULL || s->n == 0)
+        return;
+    if (isfinite(in->bend_tolerance) && in->bend_tolerance > 0)
+        snprintf(buf, sizeof buf, "Bend schedule (LRA), bent pipe as designed: %zu bends; radius "
+                 "tolerance +-%.1f %% (same arc lengths)", s->n, in->bend_tolerance * 100);
+    else
+        snprintf(buf, sizeof buf, "Bend schedule (LRA), bent pipe as designed: %zu bends", s->n);
+    text(fp, L_TEXT, tx, tz += 0.12, DXF_TEXT_MM, buf);
+    tz += 0.08;
+    for (k = 0; k < 6; k++)
+        text(fp, L_TEXT, tx + k * col, tz, DXF_TEXT_MM, headc[k]);
+    for (i = 0; i < s->n; i++) {
+        const struct bend_item *b = &s->b[i];
+        const double v[] = {b->feed * DXF_MM_PER_M, b->rotation * 180 / ANGLE_PI,
+                            b->angle * 180 / ANGLE_PI, b->radius * DXF_MM_PER_M,
+                            b->md_start * DXF_MM_PER_M};
+        static const char *const fmt[] = {"%.1f", "%.1f", "%.3f", "%.0f", "%.1f"};
+        tz += 0.08;
+        snprintf(buf, sizeof buf, "%zu", i + 1);
+        text(fp, L_TEXT, tx, tz, DXF_TEXT_MM, buf);
+        for (k = 0; k < 5; k++) {
+            snprintf(buf, sizeof buf, fmt[k], v[k]);
+            text(fp, L_TEXT, tx + (k + 1) * col, tz, DXF_TEXT_MM, buf);
+        }
+    }
+    snprintf(buf, sizeof buf, "tail %.1f mm straight after the last bend", s->tail * DXF_MM_PER_M);
+    text(fp, L_TEXT, tx, tz += 0.08, DXF_TEXT_MM, buf);
+}
+
 /* HEADER (R12, mm, extents) and TABLES (LTYPE CONTINUOUS, the layers). */
 static void head(FILE *fp, const struct layout_geom *g)
 {
@@ -303,9 +367,9 @@ static void head(FILE *fp, const struct layout_geom *g)
     pair_s(fp, 9, "$INSUNITS");
     pair_i(fp, 70, 4); /* millimetres */
     pair_s(fp, 9, "$EXTMIN");
-    point(fp, 0, g->xmin, g->zmax);
+    point(fp, 0, fmin(g->xmin, ext.xmin / DXF_MM_PER_M), fmax(g->zmax, -ext.ymin / DXF_MM_PER_M));
     pair_s(fp, 9, "$EXTMAX");
-    point(fp, 0, g->xmax + 3.0, g->zmin);
+    point(fp, 0, fmax(g->xmax, ext.xmax / DXF_MM_PER_M), fmin(g->zmin, -ext.ymax / DXF_MM_PER_M));
     pair_s(fp, 0, "ENDSEC");
     pair_s(fp, 0, "SECTION");
     pair_s(fp, 2, "TABLES");
@@ -342,16 +406,34 @@ static void head(FILE *fp, const struct layout_geom *g)
 static int dxf_print(FILE *fp, const struct layout_input *in)
 {
     struct layout_geom g;
+    char *body = NULL;
+    size_t len = 0;
+    FILE *m;
 
     if (layout_geom_build(&g, in) < 0)
         return -1;
+    /* the entities first, into memory: the header's extents hold every text they draw */
+    if ((m = open_memstream(&body, &len)) == NULL) {
+        layout_geom_free(&g);
+        return -1;
+    }
+    ext.xmin = ext.ymin = HUGE_VAL;
+    ext.xmax = ext.ymax = -HUGE_VAL;
+    pipes(m, &g, in);
+    chain(m, &g, in);
+    rigging(m, &g, in);
+    annotate(m, &g, in);
+    bend_table(m, &g, in);
+    if (fclose(m) != 0) {
+        free(body);
+        layout_geom_free(&g);
+        return -1;
+    }
     head(fp, &g);
     pair_s(fp, 0, "SECTION");
     pair_s(fp, 2, "ENTITIES");
-    pipes(fp, &g, in);
-    chain(fp, &g, in);
-    rigging(fp, &g, in);
-    annotate(fp, &g, in);
+    fwrite(body, 1, len, fp);
+    free(body);
     pair_s(fp, 0, "ENDSEC");
     pair_s(fp, 0, "EOF");
     layout_geom_free(&g);

@@ -5,11 +5,13 @@
 
 #include <cairo.h>
 #include <math.h>
+#include <stdlib.h>
 #include <pango/pangocairo.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "angle.h"
+#include "bend.h"
 #include "page.h"
 #include "plot.h"
 
@@ -959,6 +961,49 @@ static void draw_fail_mark(struct sheet *sh)
     show(sh->cr, sh->l, buf, r.x0, r.y0, 0, 0);
 }
 
+/* The bend schedule (for the shop) as a small mono table, as many rows as fit the free
+   corner the placer finds in the drawing box (x, y, w, h); nothing when none is free. */
+static void draw_bend_table(struct sheet *sh, double x, double y, double w, double h)
+{
+    const struct bend_schedule *s = sh->in->bend;
+    size_t cap, at, i;
+    double tw, th, px, py;
+    struct plot_rect r;
+    char *buf;
+
+    if (s == NULL || s->n == 0 || (buf = malloc(cap = 64 * (s->n + 6))) == NULL)
+        return;
+    at = (size_t)snprintf(buf, cap, "<b>Bend schedule (LRA), as designed</b>\n");
+    if (isfinite(sh->in->bend_tolerance) && sh->in->bend_tolerance > 0)
+        at += (size_t)snprintf(buf + at, cap - at, "radius tolerance \u00b1%.1f %%\n",
+                               sh->in->bend_tolerance * 100);
+    at += (size_t)snprintf(buf + at, cap - at, " #  feed[m] rot angle[\u00b0]   R[m]");
+    for (i = 0; i < s->n && at < cap; i++)
+        at += (size_t)snprintf(buf + at, cap - at, "\n%2zu %7.3f %3.0f %8.3f %7.3f", i + 1,
+                               s->b[i].feed, s->b[i].rotation * 180 / ANGLE_PI,
+                               s->b[i].angle * 180 / ANGLE_PI, s->b[i].radius);
+    if (at < cap)
+        snprintf(buf + at, cap - at, "\ntail %.3f m (bendrig bend)", s->tail);
+    page_set_font(sh->l, SMALL_PT - 0.7, 0, 1);
+    pango_layout_set_width(sh->l, -1);
+    markup_size(sh->l, buf, &tw, &th);
+    /* the first free box from the top right, scanning down and leftwards */
+    for (py = y + 4; py + th + 4 <= y + h; py += 8)
+        for (px = x + w - tw - 4; px >= x + 4; px -= 8) {
+            r = (struct plot_rect){px - 2, py - 2, px + tw + 2, py + th + 2};
+            if (plot_placer_hits(&sh->pl, r) == 0)
+                goto found;
+        }
+    free(buf);
+    return;
+found:
+    cairo_set_source_rgb(sh->cr, 0.25, 0.25, 0.25);
+    show(sh->cr, sh->l, buf, px, py, 0, 0);
+    cairo_set_source_rgb(sh->cr, 0, 0, 0);
+    plot_placer_box(&sh->pl, r);
+    free(buf);
+}
+
 static void draw_elevation(struct sheet *sh, double x, double y, double w, double h, double scale_n)
 {
     const struct layout_geom *g = sh->g;
@@ -991,6 +1036,7 @@ static void draw_elevation(struct sheet *sh, double x, double y, double w, doubl
     draw_fail_mark(sh);
     draw_scale_bar(sh, x + 4, y + h - 8);
     draw_callouts(sh);
+    draw_bend_table(sh, x, y, w, h);
     plot_placer_free(&sh->pl);
 }
 

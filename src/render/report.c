@@ -2,6 +2,7 @@
 #include "config.h"
 
 #include "report.h"
+#include "report-bend.h"
 #include "report-broom.h"
 #include "report-mc.h"
 
@@ -131,6 +132,7 @@ void report_layout(const struct job *rd, struct layout_input *li)
     li->lab_force_upper = cd->lab.f.upper;
     li->lab_force_lower = cd->lab.f.lower;
     li->circulation = rd->circulation;
+    report_bend_layout(rd, li); /* report-bend.c */
 }
 
 /* ---- formatting ---- */
@@ -1608,6 +1610,7 @@ int report_write(const char *path, const struct job *rd, struct diag *d)
             section(&doc, "Does the rig reproduce the field?");
             report_verify(&doc, rd);
         }
+        report_bend(&doc, rd); /* report-bend.c */
         report_mc(&doc, rd); /* issue 16: report-mc.c */
         report_broom(&doc, rd);
         page_numbering(&doc, 0);
