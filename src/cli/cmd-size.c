@@ -561,7 +561,7 @@ static int run(const struct cmd_call *c)
                                           "archive, not text)");
     cmd_job_opts(c, 1, &jo);
     jo.model = a->model;
-    return cmd_job_do(c, &jo, JOB_SIZE, solve_and_write, &xlsx);
+    return cmd_job_do(c, &jo, xlsx ? JOB_SIZE | JOB_BEND : JOB_SIZE, solve_and_write, &xlsx);
 }
 
 static const struct option size_longopts[] = {

@@ -11,6 +11,7 @@
 #include <xlsxwriter.h>
 
 #include "angle.h"
+#include "bend.h"
 #include "check.h"
 #include "design.h"
 #include "drag.h"
@@ -683,6 +684,63 @@ static void sheet_checks(struct xw *x, const struct check_result *c)
     worksheet_freeze_panes(x->ws, 3, 0);
 }
 
+/* Sheet "bend schedule" (bend.h) when the job made one: values, the arc length a formula. */
+static void sheet_bend(struct xw *x)
+{
+    static const char *const head[] = {"bend",     "feed [m]", "rotation [deg]", "angle [deg]",
+                                       "radius [m]", "arc [m]", "MD [m]",      "x [m]",
+                                       "y [m]",    "z [m]",    "method",         "per 1 % R [%]"};
+    const struct bend_schedule *s = &x->j->bend;
+    const struct bend_tolerance *t = &x->j->bend_tol;
+    char buf[256];
+    size_t i;
+    int row = 3, k;
+
+    if (!(x->j->done & JOB_BEND))
+        return;
+    x->ws = workbook_add_worksheet(x->wb, "bend schedule");
+    if (x->ws == NULL) {
+        keep(x, LXW_ERROR_MEMORY_MALLOC_FAILED);
+        return;
+    }
+    page_setup(x, 1);
+    for (k = 0; k < 12; k++) {
+        keep(x, worksheet_set_column(x->ws, (lxw_col_t)k, (lxw_col_t)k, k == 10 ? 14 : 12, NULL));
+        text(x, 2, k, head[k], x->head);
+    }
+    snprintf(buf, sizeof buf, "Bend schedule (LRA) of the bent pipe as designed: %zu bends, "
+             "%.4f m, top at %.2f deg inclination", s->n, s->length, deg(s->inc0));
+    text(x, 0, 0, buf, x->title);
+    if (isfinite(t->tolerance))
+        snprintf(buf, sizeof buf, "Radius tolerance %s%.2f %% (larger %.2f %%, smaller %.2f %%; "
+                 "the same arc lengths) keeps the rig's reading within %.2f %%. Values as bendrig "
+                 "computed them; the arc is a formula.", t->capped ? "at least " : "",
+                 t->tolerance * 100, t->tol_larger * 100, t->tol_smaller * 100, t->limit * 100);
+    else
+        snprintf(buf, sizeof buf, "Values as bendrig computed them; the arc is a formula.");
+    text(x, 1, 0, buf, x->note);
+    for (i = 0; i < s->n; i++, row++) {
+        const struct bend_item *b = &s->b[i];
+        char f[64];
+        number(x, row, 0, (double)(i + 1), XS_VALUE, XN_0);
+        number(x, row, 1, b->feed, XS_VALUE, XN_4);
+        number(x, row, 2, deg(b->rotation), XS_VALUE, XN_GEN);
+        number(x, row, 3, deg(b->angle), XS_VALUE, XN_4);
+        number(x, row, 4, b->radius, XS_VALUE, XN_3);
+        snprintf(f, sizeof f, "=E%d*D%d*PI()/180", row + 1, row + 1);
+        formula(x, row, 5, f, b->radius * b->angle, XN_4);
+        number(x, row, 6, b->md_start, XS_VALUE, XN_4);
+        for (k = 0; k < 3; k++)
+            number(x, row, 7 + k, b->start[k], XS_VALUE, XN_4);
+        text(x, row, 10, bend_method_names[b->method], NULL);
+        if (isfinite(b->sensitivity))
+            number(x, row, 11, b->sensitivity * 100, XS_VALUE, XN_6);
+    }
+    text(x, row, 0, "tail", NULL);
+    number(x, row, 1, s->tail, XS_VALUE, XN_4);
+    worksheet_freeze_panes(x->ws, 3, 0);
+}
+
 /* The three sheets into an open workbook; 0, or -1 with d set. */
 static int sheets(struct xw *x, const struct check_result *c, struct diag *d)
 {
@@ -696,6 +754,7 @@ static int sheets(struct xw *x, const struct check_result *c, struct diag *d)
         sheet_sizing(x, &g);
         sheet_equiv(x);
         sheet_checks(x, c);
+        sheet_bend(x);
     }
     drag_free(&g);
     return rc;
