@@ -727,6 +727,12 @@ static int h_as_built(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *
         return yamldoc_error(y, v, d, "lab.as_built: path too long");
     asbuilt_free(des->as_built);
     des->as_built = asbuilt_read(path, d);
+    if (des->as_built == NULL && d->line == 0 && d->status == EXIT_BAD_INPUT) {
+        /* a file that cannot be read at all: say so where the design names it */
+        char msg[sizeof d->msg];
+        snprintf(msg, sizeof msg, "%s", d->msg);
+        return yamldoc_error(y, v, d, "lab.as_built '%s': %s", path, msg);
+    }
     return des->as_built == NULL ? -1 : 0;
 }
 

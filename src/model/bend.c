@@ -237,6 +237,14 @@ int bend_apply_asbuilt(struct scale_result *r, const struct asbuilt *a, struct d
     static struct scale_chain ch;
     size_t c, k, i;
 
+    for (i = 0; i < a->n; i++) {
+        double r0 = fabs(remainder(a->row[i].rotation, ANGLE_PI));
+        if (r0 > BEND_PLANAR_ROTATION_TOL)
+            return diag_set(d, EXIT_BAD_INPUT, a->path, a->row[i].line, 0,
+                            "lab.as_built: bend %zu turns the tube %.1f deg out of the rig's "
+                            "plane: a planar rig takes rotations of 0 or 180 deg",
+                            i + 1, a->row[i].rotation * 180 / ANGLE_PI);
+    }
     if (bend_from_asbuilt(a, r->profile_n > 0 ? r->profile_inc[0] : 0, NULL, &s, d) < 0)
         return -1;
     if (bend_profile(&s, &p, d) < 0) {

@@ -127,6 +127,17 @@ static void as_built(struct page_doc *doc, const struct job *j)
                j->bend_tol.reading, j->bend_tol.gap * 100);
 }
 
+void report_bend_note(struct page_doc *doc, const struct job *rd)
+{
+    if (rd->des->as_built == NULL)
+        return;
+    page_textf(doc, PAGE_BODY_PT,
+               "As built: the rig of this report (its checks, simulation and verification) has "
+               "the bent pipe as built, the schedule measured on it (lab.as_built %s, %zu "
+               "bends), not as designed; the section on the bent pipe sets the two side by side.",
+               rd->des->as_built->path, rd->des->as_built->n);
+}
+
 void report_bend(struct page_doc *doc, const struct job *rd)
 {
     if (!(rd->done & JOB_BEND))

@@ -14,6 +14,10 @@ struct page_doc;
 /* The schedule and its tolerance for the rig sheet (li's bend fields; NULL without JOB_BEND). */
 void report_bend_layout(const struct job *rd, struct layout_input *li);
 
+/* On page 1: one sentence that the rig has the bent pipe as built (lab.as_built); nothing
+   without one. */
+void report_bend_note(struct page_doc *doc, const struct job *rd);
+
 /* Draw the section (its own heading); nothing when the job has no schedule (JOB_BEND). */
 void report_bend(struct page_doc *doc, const struct job *rd);
 

@@ -341,6 +341,7 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
         verdict(doc, rd);
     if (ck != NULL && ck->npair > 0)
         pass_count(doc, ck);
+    report_bend_note(doc, rd); /* report-bend.c: the pipe as built */
     t = kv_table();
     kv(t, "Design", "%s", des->name && des->name[0] ? des->name : base_name(des->path));
     kv(t, "Design file", "%s", base_name(des->path));

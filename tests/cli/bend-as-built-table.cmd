@@ -1,0 +1,1 @@
+bend bend/as-built.yaml

@@ -1,0 +1,1 @@
+bend bend/bad-angle0.yaml

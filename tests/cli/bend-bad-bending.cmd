@@ -1,0 +1,1 @@
+bend bend/bad-bending.yaml

@@ -1,0 +1,1 @@
+bend ../../designs/c47-buildup.yaml --format csv
