@@ -103,6 +103,7 @@ static void circle(FILE *fp, enum dxf_layer l, double x, double z, double r)
 /* What the entities reach (mm, y up): the geometry's box grown by every text's. */
 static struct {
     double xmin, xmax, ymin, ymax;
+    double col_x, col_ymin; /* the text column's left edge and the lowest text in it */
 } ext;
 
 /* A text's box grows ext: DXF_CHAR_W x its height per character (a bound on R12 fonts). */
@@ -115,6 +116,8 @@ static void text_extent(double x, double z, double h_mm, const char *s)
     ext.xmax = fmax(ext.xmax, x0 + DXF_CHAR_W * h_mm * (double)strlen(s));
     ext.ymin = fmin(ext.ymin, y0);
     ext.ymax = fmax(ext.ymax, y0 + h_mm);
+    if (x0 >= ext.col_x)
+        ext.col_ymin = fmin(ext.col_ymin, y0);
 }
 
 static void text(FILE *fp, enum dxf_layer l, double x, double z, double h_mm, const char *s)
@@ -312,6 +315,53 @@ static void annotate(FILE *fp, const struct layout_geom *g, const struct layout_
     }
 }
 
+/* Balloon radius and offset from the part it points at (m), and its number's height (mm). */
+#define DXF_BALLOON_R 0.12
+#define DXF_BALLOON_OFF 0.35
+#define DXF_BALLOON_MM 110.0
+
+/* Balloon n: a CIRCLE up and right of rig point (x, z), a leader LINE to it, its number. */
+static void balloon(FILE *fp, int n, double x, double z)
+{
+    double cx = x + DXF_BALLOON_OFF, cz = z - DXF_BALLOON_OFF, k = DXF_BALLOON_R / sqrt(2);
+    char buf[16];
+
+    snprintf(buf, sizeof buf, "%d", n);
+    circle(fp, L_TEXT, cx, cz, DXF_BALLOON_R);
+    line(fp, L_TEXT, x, z, cx - k, cz + k);
+    /* the number centred in the circle (R12 TEXT: 72 = 1 centre, 73 = 2 middle) */
+    text_extent(cx - DXF_BALLOON_R, cz + DXF_BALLOON_R, DXF_BALLOON_MM, buf);
+    entity(fp, "TEXT", L_TEXT);
+    point(fp, 0, cx, cz);
+    pair_f(fp, 40, DXF_BALLOON_MM);
+    pair_s(fp, 1, buf);
+    pair_i(fp, 72, 1);
+    pair_i(fp, 73, 2);
+    point(fp, 1, cx, cz);
+}
+
+/* Balloons tying the parts list to the parts the DXF draws: the pipes, the chain, the
+   pulleys, the mass block and the winch. */
+static void balloons(FILE *fp, const struct layout_geom *g, const struct layout_input *in)
+{
+    double x, z, inc;
+
+    layout_geom_at(g, 0.25 * g->length, &x, &z, &inc);
+    balloon(fp, LAYOUT_P_BENT, x, z);
+    layout_geom_at(g, g->length + g->lt / 2, &x, &z, &inc);
+    balloon(fp, LAYOUT_P_TRANSITION, x, z);
+    layout_geom_at(g, g->length + g->lt + LAYOUT_HPIPE_LEN * 0.6, &x, &z, &inc);
+    balloon(fp, LAYOUT_P_HORIZONTAL, x, z);
+    if (in->nblock > 0) {
+        layout_geom_at(g, (g->chain_top + fmin(g->chain_bot, g->length)) / 2, &x, &z, &inc);
+        balloon(fp, LAYOUT_P_CHAIN, x, z);
+    }
+    balloon(fp, LAYOUT_P_PULLEY, g->up_x, g->up_z - LAYOUT_PULLEY_R);
+    balloon(fp, LAYOUT_P_SURFACE_PULLEY, g->fl_x, g->fl_z - LAYOUT_PULLEY_R);
+    balloon(fp, LAYOUT_P_MASS, g->cw_x + LAYOUT_PULLEY_R + g->cw_side / 2, g->cw_top);
+    balloon(fp, LAYOUT_P_WINCH, g->winch_x, g->zfloor - 0.3);
+}
+
 /* The unit note and the bend schedule (bend.h) for the shop, below the parts list: one TEXT
    per cell in mm and deg, with the radius tolerance. */
 static void bend_table(FILE *fp, const struct layout_geom *g, const struct layout_input *in)
@@ -319,7 +369,7 @@ static void bend_table(FILE *fp, const struct layout_geom *g, const struct layou
     static const char *const headc[] = {"bend", "feed mm", "rotation deg", "angle deg",
                                         "radius mm", "MD mm"};
     const struct bend_schedule *s = in->bend;
-    double tx = g->xmax + 0.4, tz = -ext.ymin / DXF_MM_PER_M + 0.15, col = 0.55;
+    double tx = g->xmax + 0.4, tz = -ext.col_ymin / DXF_MM_PER_M + 0.15, col = 0.55;
     char buf[160];
     size_t i;
     int k;
@@ -417,13 +467,15 @@ static int dxf_print(FILE *fp, const struct layout_input *in)
         layout_geom_free(&g);
         return -1;
     }
-    ext.xmin = ext.ymin = HUGE_VAL;
+    ext.xmin = ext.ymin = ext.col_ymin = HUGE_VAL;
     ext.xmax = ext.ymax = -HUGE_VAL;
+    ext.col_x = (g.xmax + 0.4) * DXF_MM_PER_M - 1; /* annotate's text column */
     pipes(m, &g, in);
     chain(m, &g, in);
     rigging(m, &g, in);
     annotate(m, &g, in);
     bend_table(m, &g, in);
+    balloons(m, &g, in);
     if (fclose(m) != 0) {
         free(body);
         layout_geom_free(&g);

@@ -2,7 +2,9 @@
 # TEXT (each taken as wide as 0.9 x its height per character, wider than
 # R12's txt and simplex glyphs), it states its unit in a note, and it carries
 # the bend schedule: one row per bend of `bend --format json` with the
-# radius in mm.  Parsed here on its own (group code / value pairs).
+# radius in mm; balloons (a CIRCLE with its number centred, 72 = 1) tie the
+# parts list to the bent pipe, transition, horizontal pipe, chain, pulleys,
+# mass block and winch (parts 1-5, 8, 11, 17).  Parsed here on its own (group code / value pairs).
 set -u
 fail() { echo "FAIL: $*"; exit 1; }
 d=../../designs/c47-buildup.yaml
@@ -39,6 +41,10 @@ for k, e in enumerate(b["bends"]):
         print("FAIL: bend %d's radius %.0f mm is not in the DXF" % (k + 1, e["radius"] * 1000)); bad += 1
 if not any(s.startswith("Bend schedule (LRA)") and "tolerance" in s for s in strs):
     print("FAIL: no bend schedule heading with the tolerance"); bad += 1
+balloons = {t["1"] for t in texts if t.get("72") == "1"}
+for n in ("1", "2", "3", "4", "5", "8", "11", "17"):
+    if n not in balloons:
+        print("FAIL: no balloon %s" % n); bad += 1
 print("%d texts inside the extents %s; %d bends" % (len(texts), hdr, len(b["bends"])))
 sys.exit(1 if bad else 0)
 PY
