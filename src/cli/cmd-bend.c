@@ -211,6 +211,11 @@ static int write_text(FILE *fp, const struct job *j, int tol)
     rc = write_table(fp, s, tol);
     if (tol && isnan(t->tolerance))
         fprintf(fp, "\nbending tolerance: none (no pair the rig model reads)\n");
+    else if (tol && !(fabs(t->gap) <= t->limit))
+        fprintf(fp, "\nbending tolerance: none: the rig as designed (%s with a %s chain) reads "
+                    "%.3f N, %+.3f %% off its target, outside the %.2f %% allowed\n",
+                j->size->cand[j->cand].pipe.name, j->size->chain_pipe[j->chain].name, t->reading,
+                t->gap * 100, t->limit * 100);
     else if (tol)
         fprintf(fp, "\nbending tolerance (%s with a %s chain): radii within %s%.2f %% (larger "
                     "%.2f %%, smaller %.2f %%) keep the reading within %.2f %% of the target "

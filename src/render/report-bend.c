@@ -38,12 +38,13 @@ static void intro(struct page_doc *doc, const struct job *j)
                "incremental bending above: %zu; tighter than the tube takes (R %.3f m): %zu. "
                "The command bendrig bend --format csv writes the schedule; measured on the pipe "
                "and given as lab.as_built, the checks and the simulation use the pipe as built.",
-               s->n, s->length, DEG(s->inc0), s->min_radius, j->bend_lim.die_radius,
+               s->n, s->length, DEG(s->inc0), isfinite(s->min_radius) ? s->min_radius : 0,
+               j->bend_lim.die_radius,
                count[BEND_ROTARY_DRAW], j->bend_lim.roll_max, count[BEND_ROLL],
                count[BEND_INCREMENTAL], j->bend_lim.min_radius, count[BEND_TOO_TIGHT]);
     if (isnan(t->tolerance))
         snprintf(tol, sizeof tol, "No bending tolerance: the rig model reads no pair.");
-    else if (t->tolerance == 0)
+    else if (!(fabs(t->gap) <= t->limit))
         snprintf(tol, sizeof tol,
                  "No bending tolerance: the rig as designed reads %+.2f %% off its target, "
                  "outside lab.reading_tolerance %.2f %%.",
@@ -122,8 +123,9 @@ static void as_built(struct page_doc *doc, const struct job *j)
                "built, %+.2f %% of its target, against %.2f N (%+.2f %%) as designed; every "
                "check, the simulation and the verification in this report use the pipe as "
                "built.",
-               j->des->as_built->path, b->n, b->length, j->bend.length, b->min_radius,
-               j->bend.min_radius, j->bend_read_built.upper, j->bend_read_built.gap * 100,
+               j->des->as_built->path, b->n, b->length, j->bend.length,
+               isfinite(b->min_radius) ? b->min_radius : 0,
+               isfinite(j->bend.min_radius) ? j->bend.min_radius : 0, j->bend_read_built.upper, j->bend_read_built.gap * 100,
                j->bend_tol.reading, j->bend_tol.gap * 100);
 }
 

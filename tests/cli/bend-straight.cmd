@@ -1,0 +1,1 @@
+bend bend/straight.yaml --tolerance
