@@ -1,1 +1,0 @@
-bend ../../designs/iscwsa1-buildup.yaml --tolerance --format json

@@ -1,0 +1,1 @@
+bend ../../designs/iscwsa1-buildup.yaml --tolerance
