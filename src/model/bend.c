@@ -38,7 +38,11 @@ static void rotate_about(double a[3], const double t[3], double f)
  * tail end, length, tightest radius and planarity.  The tube's tangent t and
  * the normal n toward the centre of the next bend's plane (before its
  * rotation) go along: a feed moves p along t, a bend of radius R and angle
- * a moves it by R sin a t + R (1 - cos a) n and turns t and n by a.
+ * a moves it by R sin a t + R (1 - cos a) n and turns t and n by a (a
+ * circular arc in the plane of t and n; in the vertical plane, with t = (sin
+ * i, 0, cos i), it is the minimum-curvature step dH = R (cos i1 - cos i2),
+ * dTVD = R (sin i2 - sin i1) of Bourgoyne et al., Applied Drilling
+ * Engineering, eq. 8.25 with no azimuth change).
  */
 static void walk(struct bend_schedule *s, const struct bend_limits *lim)
 {
@@ -104,7 +108,8 @@ int bend_from_profile(size_t n, const double *md, const double *inc, const struc
             feed += len > 0 ? len : 0;
             continue;
         }
-        /* each interval is a circular arc: inclination linear in MD, R = dMD / |d inc| */
+        /* each interval is a circular arc (minimum curvature in 2D: inclination linear in
+           MD), so R = dMD / |d inc| (the radius of curvature, 1 / DLS) */
         b = &out->b[out->n++];
         b->feed = feed;
         b->rotation = s == sign ? 0 : ANGLE_PI;
