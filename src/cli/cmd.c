@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "asbuilt.h"
+#include "bend.h"
 #include "chain.h"
 #include "design.h"
 #include "job.h"
@@ -169,14 +170,23 @@ int cmd_write(const struct cmd_call *c, const struct job *j, cmd_write_fn fn, co
     return cmd_out_finish(&out, fn(out.fp, c, j, arg), file, msg, d);
 }
 
-/* Say on stderr that the job's rig has the bent pipe as built (lab.as_built), not as designed. */
+/* Say on stderr that the job's rig has the bent pipe as built (lab.as_built), not as designed,
+   and warn when it is not as long as designed. */
 static void note_as_built(const struct cmd_call *c, const struct job *j)
 {
-    if (j->des != NULL && j->des->as_built != NULL && (j->done & JOB_SIZE))
-        fprintf(stderr,
-                "bendrig: note: %s: the bent pipe as built (lab.as_built %s, %zu bends), not as "
-                "designed\n",
-                c->args[0], j->des->as_built->path, j->des->as_built->n);
+    const struct asbuilt *a = j->des != NULL ? j->des->as_built : NULL;
+    double L;
+
+    if (a == NULL || !(j->done & JOB_SIZE))
+        return;
+    fprintf(stderr,
+            "bendrig: note: %s: the bent pipe as built (lab.as_built %s, %zu bends), not as "
+            "designed\n",
+            c->args[0], a->path, a->n);
+    L = bend_asbuilt_length(a);
+    if (fabs(L / j->des->lab_length - 1) > BEND_LENGTH_WARN)
+        diag_warn(a->path, 0, 0, "the pipe as built is %.4f m long, lab.bent_pipe_length %.4f m",
+                  L, j->des->lab_length);
 }
 
 int cmd_job_do(const struct cmd_call *c, const struct job_opts *jo, unsigned steps, cmd_job_fn fn,

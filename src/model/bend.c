@@ -145,6 +145,16 @@ int bend_from_asbuilt(const struct asbuilt *a, double inc0, const struct bend_li
     return 0;
 }
 
+double bend_asbuilt_length(const struct asbuilt *a)
+{
+    double L = a->tail;
+    size_t i;
+
+    for (i = 0; i < a->n; i++)
+        L += a->row[i].feed + a->row[i].radius * a->row[i].angle;
+    return L;
+}
+
 void bend_schedule_free(struct bend_schedule *s)
 {
     free(s->b);
@@ -227,7 +237,7 @@ int bend_reading(const struct scale_result *r, size_t cand, size_t chain, size_t
                  const double *md, const double *inc, struct rig_reading *out)
 {
     struct scale_result tmp;
-    static struct scale_chain ch; /* large; bend_reading is not reentrant */
+    struct scale_chain ch;
 
     if (layout_in(r, cand, chain, n, md, inc, &tmp, &ch) < 0)
         return -1;
@@ -239,7 +249,7 @@ int bend_apply_asbuilt(struct scale_result *r, const struct asbuilt *a, struct d
     struct bend_schedule s;
     struct bend_profile p;
     struct scale_result tmp;
-    static struct scale_chain ch;
+    struct scale_chain ch;
     size_t c, k, i;
 
     for (i = 0; i < a->n; i++) {
@@ -250,6 +260,11 @@ int bend_apply_asbuilt(struct scale_result *r, const struct asbuilt *a, struct d
                             "plane: a planar rig takes rotations of 0 or 180 deg",
                             i + 1, a->row[i].rotation * 180 / ANGLE_PI);
     }
+    if (!(fabs(bend_asbuilt_length(a) / r->lab_length - 1) <= BEND_LENGTH_REFUSE))
+        return diag_set(d, EXIT_BAD_INPUT, a->path, 0, 0,
+                        "lab.as_built: the pipe as built is %.4f m long, the designed bent pipe "
+                        "%.4f m: more than %.0f %% apart (another pipe's schedule?)",
+                        bend_asbuilt_length(a), r->lab_length, BEND_LENGTH_REFUSE * 100);
     if (bend_from_asbuilt(a, r->profile_n > 0 ? r->profile_inc[0] : 0, NULL, &s, d) < 0)
         return -1;
     if (bend_profile(&s, &p, d) < 0) {

@@ -23,6 +23,7 @@
 
 #include <stddef.h>
 
+#include "angle.h"
 #include "asbuilt.h"
 #include "diag.h"
 #include "rig.h"
@@ -35,7 +36,7 @@
 #define BEND_DEFAULT_ROLL_MAX_RADIUS 50.0 /* m: roll bending up to this, incremental above */
 #define BEND_DEFAULT_MIN_RADIUS_OD 3.0   /* the tightest radius, in casing OD, without a die */
 /* A planar rig takes rotations within this of 0 or 180 deg (rad, 0.5 deg). */
-#define BEND_PLANAR_ROTATION_TOL (0.5 * 3.14159265358979323846 / 180)
+#define BEND_PLANAR_ROTATION_TOL (0.5 * ANGLE_PI / 180)
 /* Largest radius error the tolerance search looks at (fraction), its resolution, and the
    radius error of a bend's sensitivity. */
 #define BEND_TOL_MAX 0.5
@@ -111,6 +112,16 @@ void bend_profile_free(struct bend_profile *p);
 /* Free what s owns; safe on a zeroed struct. */
 void bend_schedule_free(struct bend_schedule *s);
 
+/* The commands warn when a pipe as built is longer or shorter than designed by more than
+   this fraction (the rig model reads it as it is: the chain as designed, in the pipe as
+   built, the bent pipe's end where the schedule ends). */
+#define BEND_LENGTH_WARN 0.01
+/* ... and the sizing refuses one off by more than this (another pipe's schedule). */
+#define BEND_LENGTH_REFUSE 0.10
+
+/* The centre-line length of a schedule file (feeds, arcs R a, tail) [m]. */
+double bend_asbuilt_length(const struct asbuilt *a);
+
 /*
  * The rig model's reading of the pair (cand, chain) of r with the bent pipe
  * of profile (n, md, inc) in place of r's: the chain laid out as r lays it
@@ -122,7 +133,8 @@ int bend_reading(const struct scale_result *r, size_t cand, size_t chain, size_t
 /*
  * Put the pipe as built (schedule a) into r: its profile, TVD and
  * horizontal, its tightest radius, and every pair's chain laid out in it
- * with the blocks of the design.  Returns 0, or -1 with d set.
+ * with the blocks of the design.  Returns 0, or -1 with d set (a rotation
+ * out of the plane; a length off r's by more than BEND_LENGTH_REFUSE).
  */
 int bend_apply_asbuilt(struct scale_result *r, const struct asbuilt *a, struct diag *d);
 

@@ -5,9 +5,9 @@
 
 #include <cairo.h>
 #include <math.h>
-#include <stdlib.h>
 #include <pango/pangocairo.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "angle.h"

@@ -1,0 +1,1 @@
+bend bend/long.yaml --format csv

@@ -1,0 +1,1 @@
+check bend/bad-short.yaml
