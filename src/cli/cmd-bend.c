@@ -42,7 +42,7 @@ static int bend_opt(int key, const char *arg, void *ctx)
     return 0;
 }
 
-#define DEG(x) ((x) * 180 / ANGLE_PI)
+#define DEG(x) ((x)*180 / ANGLE_PI)
 
 /* The schedule as the CSV a bender (and lab.as_built) reads: 4 columns, the tail last. */
 static int write_csv(FILE *fp, const struct bend_schedule *s)
@@ -202,30 +202,35 @@ static int write_text(FILE *fp, const struct job *j, int tol)
     const struct bend_tolerance *t = &j->bend_tol;
     int rc;
 
-    fprintf(fp, "bend schedule (LRA) of the bent pipe as designed: %zu bends, %.4f m, "
-                "starting at %.2f deg inclination; points in the lab frame (z down)\n",
+    fprintf(fp,
+            "bend schedule (LRA) of the bent pipe as designed: %zu bends, %.4f m, "
+            "starting at %.2f deg inclination; points in the lab frame (z down)\n",
             s->n, s->length, DEG(s->inc0));
-    fprintf(fp, "methods: rotary draw up to R %.3f m, roll bending up to %.3f m, incremental "
-                "above; tightest the tube takes %.3f m\n",
+    fprintf(fp,
+            "methods: rotary draw up to R %.3f m, roll bending up to %.3f m, incremental "
+            "above; tightest the tube takes %.3f m\n",
             j->bend_lim.die_radius, j->bend_lim.roll_max, j->bend_lim.min_radius);
     rc = write_table(fp, s, tol);
     if (tol && isnan(t->tolerance))
         fprintf(fp, "\nbending tolerance: none (no pair the rig model reads)\n");
     else if (tol && !(fabs(t->gap) <= t->limit))
-        fprintf(fp, "\nbending tolerance: none: the rig as designed (%s with a %s chain) reads "
-                    "%.3f N, %+.3f %% off its target, outside the %.2f %% allowed\n",
+        fprintf(fp,
+                "\nbending tolerance: none: the rig as designed (%s with a %s chain) reads "
+                "%.3f N, %+.3f %% off its target, outside the %.2f %% allowed\n",
                 j->size->cand[j->cand].pipe.name, j->size->chain_pipe[j->chain].name, t->reading,
                 t->gap * 100, t->limit * 100);
     else if (tol)
-        fprintf(fp, "\nbending tolerance (%s with a %s chain): radii within %s%.2f %% (larger "
-                    "%.2f %%, smaller %.2f %%) keep the reading within %.2f %% of the target "
-                    "(as designed: %.3f N, %+.3f %%)\n",
+        fprintf(fp,
+                "\nbending tolerance (%s with a %s chain): radii within %s%.2f %% (larger "
+                "%.2f %%, smaller %.2f %%) keep the reading within %.2f %% of the target "
+                "(as designed: %.3f N, %+.3f %%)\n",
                 j->size->cand[j->cand].pipe.name, j->size->chain_pipe[j->chain].name,
                 t->capped ? "at least " : "", t->tolerance * 100, t->tol_larger * 100,
                 t->tol_smaller * 100, t->limit * 100, t->reading, t->gap * 100);
     if (j->bend_built.length > 0) {
-        fprintf(fp, "\nthe bent pipe as built (lab.as_built %s): %zu bends, %.4f m; reading "
-                    "%.3f N, %+.3f %% of the target\n",
+        fprintf(fp,
+                "\nthe bent pipe as built (lab.as_built %s): %zu bends, %.4f m; reading "
+                "%.3f N, %+.3f %% of the target\n",
                 j->des->as_built->path, j->bend_built.n, j->bend_built.length,
                 j->bend_read_built.upper, j->bend_read_built.gap * 100);
         rc |= write_table(fp, &j->bend_built, 0);

@@ -47,8 +47,8 @@ static int find_col(const struct csv *csv, const char *const *names, enum unit_k
 }
 
 /* Cell (row, c) in SI, within [lo, hi]; 0 or -1 with d set. */
-static int cell(const struct csv *csv, size_t row, const struct col *c, const char *what,
-                double lo, double hi, double *v, struct diag *d)
+static int cell(const struct csv *csv, size_t row, const struct col *c, const char *what, double lo,
+                double hi, double *v, struct diag *d)
 {
     int rc = csv_number(csv, row, c->index, v);
 

@@ -306,8 +306,8 @@ int bend_apply_asbuilt(struct scale_result *r, const struct asbuilt *a, struct d
 /* The reading of s with bend `only` (or every bend, only = s->n) at radius R (1 + e) and
    angle a / (1 + e); 0 or -1 with d set. */
 static int read_scaled(const struct scale_result *r, size_t cand, size_t chain,
-                       const struct bend_schedule *s, size_t only, double e,
-                       struct rig_reading *rd, struct diag *d)
+                       const struct bend_schedule *s, size_t only, double e, struct rig_reading *rd,
+                       struct diag *d)
 {
     struct bend_schedule t = *s;
     struct bend_profile p;
@@ -336,7 +336,7 @@ static int read_scaled(const struct scale_result *r, size_t cand, size_t chain,
 }
 
 /* The largest e in [0, BEND_TOL_MAX] with radii R (1 + sign e) reading within the limit;
-   *capped 1 when it still passes at BEND_TOL_MAX.  0 or -1 with d set. */
+ *capped 1 when it still passes at BEND_TOL_MAX.  0 or -1 with d set. */
 static int search(const struct scale_result *r, size_t cand, size_t chain,
                   const struct bend_schedule *s, int sign, double limit, double *tol, int *capped,
                   struct diag *d)
@@ -372,8 +372,8 @@ static int search(const struct scale_result *r, size_t cand, size_t chain,
     return 0;
 }
 
-int bend_tolerance(const struct scale_result *r, size_t cand, size_t chain,
-                   struct bend_schedule *s, struct bend_tolerance *out, struct diag *d)
+int bend_tolerance(const struct scale_result *r, size_t cand, size_t chain, struct bend_schedule *s,
+                   struct bend_tolerance *out, struct diag *d)
 {
     struct rig_reading rd, rk;
     int cap_l = 0, cap_s = 0;

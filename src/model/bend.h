@@ -32,9 +32,9 @@
 /* An interval that turns less than this (rad) is straight: part of a feed. */
 #define BEND_MIN_ANGLE 1e-9
 /* Defaults of lab.bending (man/bendrig-design.5). */
-#define BEND_DEFAULT_DIE_RADIUS 1.0      /* m: rotary draw up to this centre-line radius */
+#define BEND_DEFAULT_DIE_RADIUS 1.0       /* m: rotary draw up to this centre-line radius */
 #define BEND_DEFAULT_ROLL_MAX_RADIUS 50.0 /* m: roll bending up to this, incremental above */
-#define BEND_DEFAULT_MIN_RADIUS_OD 3.0   /* the tightest radius, in casing OD, without a die */
+#define BEND_DEFAULT_MIN_RADIUS_OD 3.0    /* the tightest radius, in casing OD, without a die */
 /* A planar rig takes rotations within this of 0 or 180 deg (rad, 0.5 deg). */
 #define BEND_PLANAR_ROTATION_TOL (0.5 * ANGLE_PI / 180)
 /* Largest radius error the tolerance search looks at (fraction), its resolution, and the
@@ -51,9 +51,9 @@ extern const char *const bend_method_names[];
 
 /* The shop's limits (lab.bending). */
 struct bend_limits {
-    double die_radius;     /* m: the largest radius of the rotary-draw dies */
-    double roll_max;       /* m: the largest radius roll bending holds */
-    double min_radius;     /* m: the tightest radius the tube takes */
+    double die_radius; /* m: the largest radius of the rotary-draw dies */
+    double roll_max;   /* m: the largest radius roll bending holds */
+    double min_radius; /* m: the tightest radius the tube takes */
 };
 
 /* One bend of a schedule, with where it is. */
@@ -140,13 +140,13 @@ int bend_apply_asbuilt(struct scale_result *r, const struct asbuilt *a, struct d
 
 /* The bending tolerance of one pair. */
 struct bend_tolerance {
-    double tolerance;    /* the largest |e| (fraction) for both signs; 0 when the design fails */
-    double tol_larger;   /* the largest e > 0 (radii larger) that passes, up to BEND_TOL_MAX */
-    double tol_smaller;  /* the largest e > 0 with radii smaller by e that passes */
-    int capped;          /* 1: still passing at BEND_TOL_MAX */
-    double reading;      /* the designed rig's reading [N] */
-    double gap;          /* its gap to the target (fraction) */
-    double limit;        /* lab.reading_tolerance */
+    double tolerance;   /* the largest |e| (fraction) for both signs; 0 when the design fails */
+    double tol_larger;  /* the largest e > 0 (radii larger) that passes, up to BEND_TOL_MAX */
+    double tol_smaller; /* the largest e > 0 with radii smaller by e that passes */
+    int capped;         /* 1: still passing at BEND_TOL_MAX */
+    double reading;     /* the designed rig's reading [N] */
+    double gap;         /* its gap to the target (fraction) */
+    double limit;       /* lab.reading_tolerance */
 };
 
 /*
@@ -157,7 +157,7 @@ struct bend_tolerance {
  * sized for the pipe, as the reading check sizes it).  Fills each bend's
  * sensitivity.  Returns 0, or -1 with d set.
  */
-int bend_tolerance(const struct scale_result *r, size_t cand, size_t chain,
-                   struct bend_schedule *s, struct bend_tolerance *out, struct diag *d);
+int bend_tolerance(const struct scale_result *r, size_t cand, size_t chain, struct bend_schedule *s,
+                   struct bend_tolerance *out, struct diag *d);
 
 #endif

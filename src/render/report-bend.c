@@ -13,7 +13,7 @@
 #include "layoutgeom.h"
 #include "page.h"
 
-#define DEG(x) ((x) * 180 / ANGLE_PI)
+#define DEG(x) ((x)*180 / ANGLE_PI)
 
 /* What the schedule needs of the shop: its bends by method, the tolerance, the sensitivity. */
 static void intro(struct page_doc *doc, const struct job *j)
@@ -39,9 +39,9 @@ static void intro(struct page_doc *doc, const struct job *j)
                "The command bendrig bend --format csv writes the schedule; measured on the pipe "
                "and given as lab.as_built, the checks and the simulation use the pipe as built.",
                s->n, s->length, DEG(s->inc0), isfinite(s->min_radius) ? s->min_radius : 0,
-               j->bend_lim.die_radius,
-               count[BEND_ROTARY_DRAW], j->bend_lim.roll_max, count[BEND_ROLL],
-               count[BEND_INCREMENTAL], j->bend_lim.min_radius, count[BEND_TOO_TIGHT]);
+               j->bend_lim.die_radius, count[BEND_ROTARY_DRAW], j->bend_lim.roll_max,
+               count[BEND_ROLL], count[BEND_INCREMENTAL], j->bend_lim.min_radius,
+               count[BEND_TOO_TIGHT]);
     if (isnan(t->tolerance))
         snprintf(tol, sizeof tol, "No bending tolerance: the rig model reads no pair.");
     else if (!(fabs(t->gap) <= t->limit))
@@ -65,9 +65,17 @@ static void intro(struct page_doc *doc, const struct job *j)
 /* The schedule table; with the pipe as built, its angle and radius beside the designed. */
 static void schedule_table(struct page_doc *doc, const struct job *j)
 {
-    static const char *const head[] = {"Bend", "Feed\n[m]", "Rotation\n[deg]", "Angle\n[deg]",
-                                       "Radius\n[m]", "MD\n[m]", "x\n[m]", "z\n[m]", "Method",
-                                       "Reading per\n1 % R [%]", "Built angle\n[deg]",
+    static const char *const head[] = {"Bend",
+                                       "Feed\n[m]",
+                                       "Rotation\n[deg]",
+                                       "Angle\n[deg]",
+                                       "Radius\n[m]",
+                                       "MD\n[m]",
+                                       "x\n[m]",
+                                       "z\n[m]",
+                                       "Method",
+                                       "Reading per\n1 % R [%]",
+                                       "Built angle\n[deg]",
                                        "Built radius\n[m]"};
     const struct bend_schedule *s = &j->bend, *b = &j->bend_built;
     int built = b->length > 0, ncol = built ? 12 : 10, k;
@@ -125,8 +133,8 @@ static void as_built(struct page_doc *doc, const struct job *j)
                "built.",
                j->des->as_built->path, b->n, b->length, j->bend.length,
                isfinite(b->min_radius) ? b->min_radius : 0,
-               isfinite(j->bend.min_radius) ? j->bend.min_radius : 0, j->bend_read_built.upper, j->bend_read_built.gap * 100,
-               j->bend_tol.reading, j->bend_tol.gap * 100);
+               isfinite(j->bend.min_radius) ? j->bend.min_radius : 0, j->bend_read_built.upper,
+               j->bend_read_built.gap * 100, j->bend_tol.reading, j->bend_tol.gap * 100);
 }
 
 void report_bend_note(struct page_doc *doc, const struct job *rd)

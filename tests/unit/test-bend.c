@@ -100,7 +100,8 @@ static void file(void)
 
     if (!test_ok(fp != NULL, "file: a scratch file"))
         return;
-    fputs("feed [mm],rotation [deg],angle [deg],radius [m]\n100,0,10,2\n0,180,5,3\n250,0,0,0\n", fp);
+    fputs("feed [mm],rotation [deg],angle [deg],radius [m]\n100,0,10,2\n0,180,5,3\n250,0,0,0\n",
+          fp);
     fclose(fp);
     a = asbuilt_read(path, &d);
     test_ok(a != NULL && a->n == 2, "file: two bends");
