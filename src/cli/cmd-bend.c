@@ -133,6 +133,7 @@ static void write_json(FILE *fp, const struct job *jb, int tol)
         json_kv_num(&j, "radius_tolerance_larger", t->tol_larger);
         json_kv_num(&j, "radius_tolerance_smaller", t->tol_smaller);
         json_kv_bool(&j, "radius_tolerance_capped", t->capped);
+        json_kv_num(&j, "radius_tolerance_fixed_counterweight", t->tolerance_fixed_cw);
         json_kv_num(&j, "reading", t->reading);
         json_kv_num(&j, "reading_gap", t->gap);
         json_kv_num(&j, "reading_tolerance", t->limit);
@@ -223,10 +224,12 @@ static int write_text(FILE *fp, const struct job *j, int tol)
         fprintf(fp,
                 "\nbending tolerance (%s with a %s chain): radii within %s%.2f %% (larger "
                 "%.2f %%, smaller %.2f %%) keep the reading within %.2f %% of the target "
-                "(as designed: %.3f N, %+.3f %%)\n",
+                "(as designed: %.3f N, %+.3f %%), the counterweight sized for the pipe as "
+                "built; with the counterweight ordered for the pipe as designed, %.2f %%\n",
                 j->size->cand[j->cand].pipe.name, j->size->chain_pipe[j->chain].name,
                 t->capped ? "at least " : "", t->tolerance * 100, t->tol_larger * 100,
-                t->tol_smaller * 100, t->limit * 100, t->reading, t->gap * 100);
+                t->tol_smaller * 100, t->limit * 100, t->reading, t->gap * 100,
+                t->tolerance_fixed_cw * 100);
     if (j->bend_built.length > 0) {
         fprintf(fp,
                 "\nthe bent pipe as built (lab.as_built %s): %zu bends, %.4f m; reading "

@@ -234,14 +234,15 @@ static int layout_in(const struct scale_result *r, size_t cand, size_t chain, si
 }
 
 int bend_reading(const struct scale_result *r, size_t cand, size_t chain, size_t n,
-                 const double *md, const double *inc, struct rig_reading *out)
+                 const double *md, const double *inc, const struct rig_options *o,
+                 struct rig_reading *out)
 {
     struct scale_result tmp;
     struct scale_chain ch;
 
     if (layout_in(r, cand, chain, n, md, inc, &tmp, &ch) < 0)
         return -1;
-    return rig_read_layout(&tmp, cand, &ch, NULL, out);
+    return rig_read_layout(&tmp, cand, &ch, o, out);
 }
 
 int bend_apply_asbuilt(struct scale_result *r, const struct asbuilt *a, struct diag *d)
@@ -303,11 +304,11 @@ int bend_apply_asbuilt(struct scale_result *r, const struct asbuilt *a, struct d
     return 0;
 }
 
-/* The reading of s with bend `only` (or every bend, only = s->n) at radius R (1 + e) and
-   angle a / (1 + e); 0 or -1 with d set. */
+/* The reading (rig options o) of s with bend `only` (or every bend, only = s->n) at radius
+   R (1 + e) and angle a / (1 + e); 0 or -1 with d set. */
 static int read_scaled(const struct scale_result *r, size_t cand, size_t chain,
-                       const struct bend_schedule *s, size_t only, double e, struct rig_reading *rd,
-                       struct diag *d)
+                       const struct bend_schedule *s, size_t only, double e,
+                       const struct rig_options *o, struct rig_reading *rd, struct diag *d)
 {
     struct bend_schedule t = *s;
     struct bend_profile p;
@@ -328,7 +329,7 @@ static int read_scaled(const struct scale_result *r, size_t cand, size_t chain,
     free(t.b);
     if (rc < 0)
         return -1;
-    rc = bend_reading(r, cand, chain, p.n, p.md, p.inc, rd);
+    rc = bend_reading(r, cand, chain, p.n, p.md, p.inc, o, rd);
     bend_profile_free(&p);
     if (rc < 0)
         return diag_set(d, EXIT_BAD_INPUT, "", 0, 0, "the pair has no chain to read");
@@ -338,15 +339,15 @@ static int read_scaled(const struct scale_result *r, size_t cand, size_t chain,
 /* The largest e in [0, BEND_TOL_MAX] with radii R (1 + sign e) reading within the limit;
  *capped 1 when it still passes at BEND_TOL_MAX.  0 or -1 with d set. */
 static int search(const struct scale_result *r, size_t cand, size_t chain,
-                  const struct bend_schedule *s, int sign, double limit, double *tol, int *capped,
-                  struct diag *d)
+                  const struct bend_schedule *s, const struct rig_options *o, int sign,
+                  double limit, double *tol, int *capped, struct diag *d)
 {
     const double step = 0.005; /* the scan's step before the bisection */
     struct rig_reading rd;
     double lo = 0, hi = NAN, e;
 
     for (e = step; e <= BEND_TOL_MAX + 1e-12; e += step) {
-        if (read_scaled(r, cand, chain, s, s->n, sign * e, &rd, d) < 0)
+        if (read_scaled(r, cand, chain, s, s->n, sign * e, o, &rd, d) < 0)
             return -1;
         if (!(fabs(rd.gap) <= limit)) {
             hi = e;
@@ -361,7 +362,7 @@ static int search(const struct scale_result *r, size_t cand, size_t chain,
     }
     while (hi - lo > BEND_TOL_RESOLUTION) {
         double mid = (lo + hi) / 2;
-        if (read_scaled(r, cand, chain, s, s->n, sign * mid, &rd, d) < 0)
+        if (read_scaled(r, cand, chain, s, s->n, sign * mid, o, &rd, d) < 0)
             return -1;
         if (fabs(rd.gap) <= limit)
             lo = mid;
@@ -376,26 +377,35 @@ int bend_tolerance(const struct scale_result *r, size_t cand, size_t chain, stru
                    struct bend_tolerance *out, struct diag *d)
 {
     struct rig_reading rd, rk;
+    struct rig_options fixed;
+    double tl, ts;
     int cap_l = 0, cap_s = 0;
     size_t i;
 
     memset(out, 0, sizeof *out);
     out->limit = r->reading_tolerance;
-    if (read_scaled(r, cand, chain, s, s->n, 0, &rd, d) < 0)
+    if (read_scaled(r, cand, chain, s, s->n, 0, NULL, &rd, d) < 0)
         return -1;
     out->reading = rd.upper;
     out->gap = rd.gap;
     for (i = 0; i < s->n; i++) {
-        if (read_scaled(r, cand, chain, s, i, BEND_SENS_STEP, &rk, d) < 0)
+        if (read_scaled(r, cand, chain, s, i, BEND_SENS_STEP, NULL, &rk, d) < 0)
             return -1;
         s->b[i].sensitivity = rd.upper > 0 ? rk.upper / rd.upper - 1 : NAN;
     }
     if (!(fabs(rd.gap) <= out->limit))
         return 0; /* the design itself reads outside: no tolerance */
-    if (search(r, cand, chain, s, 1, out->limit, &out->tol_larger, &cap_l, d) < 0 ||
-        search(r, cand, chain, s, -1, out->limit, &out->tol_smaller, &cap_s, d) < 0)
+    if (search(r, cand, chain, s, NULL, 1, out->limit, &out->tol_larger, &cap_l, d) < 0 ||
+        search(r, cand, chain, s, NULL, -1, out->limit, &out->tol_smaller, &cap_s, d) < 0)
         return -1;
-    out->tolerance = out->tol_larger < out->tol_smaller ? out->tol_larger : out->tol_smaller;
+    out->tolerance = fmin(out->tol_larger, out->tol_smaller);
     out->capped = cap_l && cap_s;
+    /* the same with the counterweight ordered for the pipe as designed, kept */
+    fixed.wire_mu = NAN;
+    fixed.cw_tension = rd.cw_tension;
+    if (search(r, cand, chain, s, &fixed, 1, out->limit, &tl, &cap_l, d) < 0 ||
+        search(r, cand, chain, s, &fixed, -1, out->limit, &ts, &cap_s, d) < 0)
+        return -1;
+    out->tolerance_fixed_cw = fmin(tl, ts);
     return 0;
 }

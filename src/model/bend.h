@@ -125,10 +125,12 @@ double bend_asbuilt_length(const struct asbuilt *a);
 /*
  * The rig model's reading of the pair (cand, chain) of r with the bent pipe
  * of profile (n, md, inc) in place of r's: the chain laid out as r lays it
- * out (the same blocks), read by rig_read_layout.  0, or -1 (no pair).
+ * out (the same blocks), read by rig_read_layout with o (NULL = its defaults:
+ * the counterweight sized for the pipe).  0, or -1 (no pair).
  */
 int bend_reading(const struct scale_result *r, size_t cand, size_t chain, size_t n,
-                 const double *md, const double *inc, struct rig_reading *out);
+                 const double *md, const double *inc, const struct rig_options *o,
+                 struct rig_reading *out);
 
 /*
  * Put the pipe as built (schedule a) into r: its profile, TVD and
@@ -144,9 +146,11 @@ struct bend_tolerance {
     double tol_larger;  /* the largest e > 0 (radii larger) that passes, up to BEND_TOL_MAX */
     double tol_smaller; /* the largest e > 0 with radii smaller by e that passes */
     int capped;         /* 1: still passing at BEND_TOL_MAX */
-    double reading;     /* the designed rig's reading [N] */
-    double gap;         /* its gap to the target (fraction) */
-    double limit;       /* lab.reading_tolerance */
+    double tolerance_fixed_cw; /* the same with the counterweight ordered for the pipe as
+                                  designed kept, not sized for the pipe as built */
+    double reading;            /* the designed rig's reading [N] */
+    double gap;                /* its gap to the target (fraction) */
+    double limit;              /* lab.reading_tolerance */
 };
 
 /*

@@ -74,6 +74,7 @@ struct layout_input {
     const struct bend_schedule *bend; /* the designed pipe's bend schedule (bend.h) for the
                                          shop; NULL = not drawn */
     double bend_tolerance;            /* its radius tolerance (fraction); NAN = not known */
+    double bend_tolerance_fixed;      /* ... with the counterweight ordered as designed */
 };
 
 /* The rig in metres: x to the right, z downward from the bent pipe's top (0, 0). */

@@ -370,7 +370,7 @@ static void bend_table(FILE *fp, const struct layout_geom *g, const struct layou
                                         "radius mm", "MD mm"};
     const struct bend_schedule *s = in->bend;
     double tx = g->xmax + 0.4, tz = -ext.col_ymin / DXF_MM_PER_M + 0.15, col = 0.55;
-    char buf[160];
+    char buf[256];
     size_t i;
     int k;
 
@@ -378,12 +378,15 @@ static void bend_table(FILE *fp, const struct layout_geom *g, const struct layou
          "Units: millimetres (1 drawing unit = 1 mm), drawn 1:1; angles in degrees");
     if (s == NULL || s->n == 0)
         return;
-    if (isfinite(in->bend_tolerance) && in->bend_tolerance > 0)
-        snprintf(buf, sizeof buf, "Bend schedule (LRA), bent pipe as designed: %zu bends; radius "
-                 "tolerance +-%.1f %% (same arc lengths)", s->n, in->bend_tolerance * 100);
-    else
-        snprintf(buf, sizeof buf, "Bend schedule (LRA), bent pipe as designed: %zu bends", s->n);
+    snprintf(buf, sizeof buf, "Bend schedule (LRA), bent pipe as designed: %zu bends", s->n);
     text(fp, L_TEXT, tx, tz += 0.12, DXF_TEXT_MM, buf);
+    if (isfinite(in->bend_tolerance) && in->bend_tolerance > 0) {
+        snprintf(buf, sizeof buf,
+                 "radius tolerance +-%.1f %% (same arc lengths); +-%.1f %% with the counterweight "
+                 "ordered before the pipe is measured",
+                 in->bend_tolerance * 100, in->bend_tolerance_fixed * 100);
+        text(fp, L_TEXT, tx, tz += 0.08, DXF_TEXT_MM, buf);
+    }
     tz += 0.08;
     for (k = 0; k < 6; k++)
         text(fp, L_TEXT, tx + k * col, tz, DXF_TEXT_MM, headc[k]);

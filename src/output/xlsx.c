@@ -713,9 +713,11 @@ static void sheet_bend(struct xw *x)
     text(x, 0, 0, buf, x->title);
     if (isfinite(t->tolerance))
         snprintf(buf, sizeof buf, "Radius tolerance %s%.2f %% (larger %.2f %%, smaller %.2f %%; "
-                 "the same arc lengths) keeps the rig's reading within %.2f %%. Values as bendrig "
-                 "computed them; the arc is a formula.", t->capped ? "at least " : "",
-                 t->tolerance * 100, t->tol_larger * 100, t->tol_smaller * 100, t->limit * 100);
+                 "the same arc lengths) keeps the rig's reading within %.2f %% (%.2f %% with the "
+                 "counterweight ordered before the pipe is measured). Values as bendrig computed "
+                 "them; the arc is a formula.", t->capped ? "at least " : "",
+                 t->tolerance * 100, t->tol_larger * 100, t->tol_smaller * 100, t->limit * 100,
+                 t->tolerance_fixed_cw * 100);
     else
         snprintf(buf, sizeof buf, "Values as bendrig computed them; the arc is a formula.");
     text(x, 1, 0, buf, x->note);

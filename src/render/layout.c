@@ -975,8 +975,10 @@ static void draw_bend_table(struct sheet *sh, double x, double y, double w, doub
         return;
     at = (size_t)snprintf(buf, cap, "<b>Bend schedule (LRA), as designed</b>\n");
     if (isfinite(sh->in->bend_tolerance) && sh->in->bend_tolerance > 0)
-        at += (size_t)snprintf(buf + at, cap - at, "radius tolerance \u00b1%.1f %%\n",
-                               sh->in->bend_tolerance * 100);
+        at += (size_t)snprintf(buf + at, cap - at,
+                               "radius tolerance \u00b1%.1f %%\n(\u00b1%.1f %% with the "
+                               "counterweight\nordered before the pipe is measured)\n",
+                               sh->in->bend_tolerance * 100, sh->in->bend_tolerance_fixed * 100);
     at += (size_t)snprintf(buf + at, cap - at, " #  feed[m] rot angle[\u00b0]   R[m]");
     for (i = 0; i < s->n && at < cap; i++)
         at += (size_t)snprintf(buf + at, cap - at, "\n%2zu %7.3f %3.0f %8.3f %7.3f", i + 1,

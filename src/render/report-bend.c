@@ -54,11 +54,13 @@ static void intro(struct page_doc *doc, const struct job *j)
                  "Bending tolerance for the shop: every radius within %s%.1f %% (larger: "
                  "%.1f %%, smaller: %.1f %%, the same arc lengths) keeps the rig model's reading "
                  "within lab.reading_tolerance %.1f %% of its target (as designed %+.2f %%; the "
-                 "counterweight sized for the pipe as built). The bend that matters most alone "
-                 "is bend %zu: %+.4f %% of the reading per 1 %% of its radius.",
+                 "counterweight sized for the pipe as built, as the reading check sizes it). "
+                 "Ordered before the pipe is measured, for the pipe as designed, the "
+                 "counterweight allows %.1f %%. The bend that matters most alone is bend %zu: "
+                 "%+.4f %% of the reading per 1 %% of its radius.",
                  t->capped ? "at least " : "", t->tolerance * 100, t->tol_larger * 100,
-                 t->tol_smaller * 100, t->limit * 100, t->gap * 100, worst + 1,
-                 s->n > 0 ? s->b[worst].sensitivity * 100 : 0);
+                 t->tol_smaller * 100, t->limit * 100, t->gap * 100, t->tolerance_fixed_cw * 100,
+                 worst + 1, s->n > 0 ? s->b[worst].sensitivity * 100 : 0);
     page_text(doc, tol, PAGE_BODY_PT);
 }
 
@@ -163,4 +165,5 @@ void report_bend_layout(const struct job *rd, struct layout_input *li)
 {
     li->bend = (rd->done & JOB_BEND) ? &rd->bend : NULL;
     li->bend_tolerance = (rd->done & JOB_BEND) ? rd->bend_tol.tolerance : NAN;
+    li->bend_tolerance_fixed = (rd->done & JOB_BEND) ? rd->bend_tol.tolerance_fixed_cw : NAN;
 }

@@ -39,8 +39,10 @@ b = json.load(open(sys.argv[2]))
 for k, e in enumerate(b["bends"]):
     if "%.0f" % (e["radius"] * 1000) not in strs:
         print("FAIL: bend %d's radius %.0f mm is not in the DXF" % (k + 1, e["radius"] * 1000)); bad += 1
-if not any(s.startswith("Bend schedule (LRA)") and "tolerance" in s for s in strs):
-    print("FAIL: no bend schedule heading with the tolerance"); bad += 1
+if not any(s.startswith("Bend schedule (LRA)") for s in strs):
+    print("FAIL: no bend schedule heading"); bad += 1
+if not any(s.startswith("radius tolerance +-") for s in strs):
+    print("FAIL: no radius tolerance"); bad += 1
 balloons = {t["1"] for t in texts if t.get("72") == "1"}
 for n in ("1", "2", "3", "4", "5", "8", "11", "17"):
     if n not in balloons:
