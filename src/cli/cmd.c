@@ -7,7 +7,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "asbuilt.h"
+#include "bend.h"
 #include "chain.h"
+#include "design.h"
 #include "job.h"
 #include "mcstudy.h"
 #include "prov.h"
@@ -19,7 +22,7 @@ extern const struct cmd_entry cmd_survey_entry, cmd_flatten_entry, cmd_catalog_e
     cmd_drag_entry, cmd_size_entry, cmd_check_entry, cmd_simulate_entry, cmd_fit_entry,
     cmd_layout_entry, cmd_report_entry, cmd_design_entry, cmd_bench_entry, cmd_verify_entry,
     cmd_broomstick_entry;
-extern const struct cmd_entry cmd_sweep_entry, cmd_init_entry, cmd_log_entry;
+extern const struct cmd_entry cmd_sweep_entry, cmd_init_entry, cmd_log_entry, cmd_bend_entry;
 
 const struct cmd_entry *const cmd_table[] = {
     &cmd_init_entry,
@@ -31,6 +34,7 @@ const struct cmd_entry *const cmd_table[] = {
     &cmd_broomstick_entry,
     &cmd_size_entry,
     &cmd_check_entry,
+    &cmd_bend_entry,
     &cmd_simulate_entry,
     &cmd_verify_entry,
     &cmd_fit_entry,
@@ -175,6 +179,25 @@ int cmd_write(const struct cmd_call *c, const struct job *j, cmd_write_fn fn, co
     return cmd_out_finish(&out, fn(out.fp, c, j, arg), file, msg, d);
 }
 
+/* Say on stderr that the job's rig has the bent pipe as built (lab.as_built), not as designed,
+   and warn when it is not as long as designed. */
+static void note_as_built(const struct cmd_call *c, const struct job *j)
+{
+    const struct asbuilt *a = j->des != NULL ? j->des->as_built : NULL;
+    double L;
+
+    if (a == NULL || !(j->done & JOB_SIZE))
+        return;
+    fprintf(stderr,
+            "bendrig: note: %s: the bent pipe as built (lab.as_built %s, %zu bends), not as "
+            "designed\n",
+            c->args[0], a->path, a->n);
+    L = bend_asbuilt_length(a);
+    if (fabs(L / j->des->lab_length - 1) > BEND_LENGTH_WARN)
+        diag_warn(a->path, 0, 0, "the pipe as built is %.4f m long, lab.bent_pipe_length %.4f m",
+                  L, j->des->lab_length);
+}
+
 int cmd_job_do(const struct cmd_call *c, const struct job_opts *jo, unsigned steps, cmd_job_fn fn,
                void *arg)
 {
@@ -182,6 +205,8 @@ int cmd_job_do(const struct cmd_call *c, const struct job_opts *jo, unsigned ste
     struct diag d;
     int status = cmd_job_load(c, jo, steps, &j, &d);
 
+    if (status == EXIT_OK)
+        note_as_built(c, &j);
     if (status == EXIT_OK)
         status = fn(c, &j, arg, &d);
     mcstudy_free(j.mc);

@@ -15,6 +15,8 @@
 
 #include <stddef.h>
 
+struct bend_schedule;
+
 /* Most chain blocks drawn (the sizing never makes more: SCALE_MAX_BLOCKS). */
 #define LAYOUT_MAX_BLOCKS 256
 
@@ -71,6 +73,10 @@ struct layout_input {
                                                     springs (m), 0 = none */
     char fail[LAYOUT_FAIL_MAX]; /* "" when the drawn pair passes its checks, else what fails
                                    (e.g. "inside, high-side"): the sheet says FAIL */
+    const struct bend_schedule *bend; /* the designed pipe's bend schedule (bend.h) for the
+                                         shop; NULL = not drawn */
+    double bend_tolerance;            /* its radius tolerance (fraction); NAN = not known */
+    double bend_tolerance_fixed;      /* ... with the counterweight ordered as designed */
 };
 
 /* The rig in metres: x to the right, z downward from the bent pipe's top (0, 0). */

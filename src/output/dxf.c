@@ -4,9 +4,12 @@
 #include "dxf.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "angle.h"
+#include "bend.h"
 #include "out.h"
 
 /* Points of a sampled wall or wire along the pipe path (per polyline). */
@@ -97,8 +100,29 @@ static void circle(FILE *fp, enum dxf_layer l, double x, double z, double r)
     pair_f(fp, 40, r * DXF_MM_PER_M);
 }
 
+/* What the entities reach (mm, y up): the geometry's box grown by every text's. */
+static struct {
+    double xmin, xmax, ymin, ymax;
+    double col_x, col_ymin; /* the text column's left edge and the lowest text in it */
+} ext;
+
+/* A text's box grows ext: DXF_CHAR_W x its height per character (a bound on R12 fonts). */
+#define DXF_CHAR_W 1.0
+static void text_extent(double x, double z, double h_mm, const char *s)
+{
+    double x0 = x * DXF_MM_PER_M, y0 = -z * DXF_MM_PER_M;
+
+    ext.xmin = fmin(ext.xmin, x0);
+    ext.xmax = fmax(ext.xmax, x0 + DXF_CHAR_W * h_mm * (double)strlen(s));
+    ext.ymin = fmin(ext.ymin, y0);
+    ext.ymax = fmax(ext.ymax, y0 + h_mm);
+    if (x0 >= ext.col_x)
+        ext.col_ymin = fmin(ext.col_ymin, y0);
+}
+
 static void text(FILE *fp, enum dxf_layer l, double x, double z, double h_mm, const char *s)
 {
+    text_extent(x, z, h_mm, s);
     entity(fp, "TEXT", l);
     point(fp, 0, x, z);
     pair_f(fp, 40, h_mm);
@@ -302,6 +326,99 @@ static void annotate(FILE *fp, const struct layout_geom *g, const struct layout_
     }
 }
 
+/* Balloon radius and offset from the part it points at (m), and its number's height (mm). */
+#define DXF_BALLOON_R 0.12
+#define DXF_BALLOON_OFF 0.35
+#define DXF_BALLOON_MM 110.0
+
+/* Balloon n: a CIRCLE up and right of rig point (x, z), a leader LINE to it, its number. */
+static void balloon(FILE *fp, int n, double x, double z)
+{
+    double cx = x + DXF_BALLOON_OFF, cz = z - DXF_BALLOON_OFF, k = DXF_BALLOON_R / sqrt(2);
+    char buf[16];
+
+    snprintf(buf, sizeof buf, "%d", n);
+    circle(fp, L_TEXT, cx, cz, DXF_BALLOON_R);
+    line(fp, L_TEXT, x, z, cx - k, cz + k);
+    /* the number centred in the circle (R12 TEXT: 72 = 1 centre, 73 = 2 middle) */
+    text_extent(cx - DXF_BALLOON_R, cz + DXF_BALLOON_R, DXF_BALLOON_MM, buf);
+    entity(fp, "TEXT", L_TEXT);
+    point(fp, 0, cx, cz);
+    pair_f(fp, 40, DXF_BALLOON_MM);
+    pair_s(fp, 1, buf);
+    pair_i(fp, 72, 1);
+    pair_i(fp, 73, 2);
+    point(fp, 1, cx, cz);
+}
+
+/* Balloons tying the parts list to the parts the DXF draws: the pipes, the chain, the
+   pulleys, the mass block and the winch. */
+static void balloons(FILE *fp, const struct layout_geom *g, const struct layout_input *in)
+{
+    double x, z, inc;
+
+    layout_geom_at(g, 0.25 * g->length, &x, &z, &inc);
+    balloon(fp, LAYOUT_P_BENT, x, z);
+    layout_geom_at(g, g->length + g->lt / 2, &x, &z, &inc);
+    balloon(fp, LAYOUT_P_TRANSITION, x, z);
+    layout_geom_at(g, g->length + g->lt + LAYOUT_HPIPE_LEN * 0.6, &x, &z, &inc);
+    balloon(fp, LAYOUT_P_HORIZONTAL, x, z);
+    if (in->nblock > 0) {
+        layout_geom_at(g, (g->chain_top + fmin(g->chain_bot, g->length)) / 2, &x, &z, &inc);
+        balloon(fp, LAYOUT_P_CHAIN, x, z);
+    }
+    balloon(fp, LAYOUT_P_PULLEY, g->up_x, g->up_z - LAYOUT_PULLEY_R);
+    balloon(fp, LAYOUT_P_SURFACE_PULLEY, g->fl_x, g->fl_z - LAYOUT_PULLEY_R);
+    balloon(fp, LAYOUT_P_MASS, g->cw_x + LAYOUT_PULLEY_R + g->cw_side / 2, g->cw_top);
+    balloon(fp, LAYOUT_P_WINCH, g->winch_x, g->zfloor - 0.3);
+}
+
+/* The unit note and the bend schedule (bend.h) for the shop, below the parts list: one TEXT
+   per cell in mm and deg, with the radius tolerance. */
+static void bend_table(FILE *fp, const struct layout_geom *g, const struct layout_input *in)
+{
+    static const char *const headc[] = {"bend", "feed mm", "rotation deg", "angle deg",
+                                        "radius mm", "MD mm"};
+    const struct bend_schedule *s = in->bend;
+    double tx = g->xmax + 0.4, tz = -ext.col_ymin / DXF_MM_PER_M + 0.15, col = 0.55;
+    char buf[256];
+    size_t i;
+    int k;
+
+    text(fp, L_TEXT, tx, tz, DXF_TEXT_MM,
+         "Units: millimetres (1 drawing unit = 1 mm), drawn 1:1; angles in degrees");
+    if (s == NULL || s->n == 0)
+        return;
+    snprintf(buf, sizeof buf, "Bend schedule (LRA), bent pipe as designed: %zu bends", s->n);
+    text(fp, L_TEXT, tx, tz += 0.12, DXF_TEXT_MM, buf);
+    if (isfinite(in->bend_tolerance) && in->bend_tolerance > 0) {
+        snprintf(buf, sizeof buf,
+                 "radius tolerance +-%.1f %% (same arc lengths); +-%.1f %% with the counterweight "
+                 "ordered before the pipe is measured",
+                 in->bend_tolerance * 100, in->bend_tolerance_fixed * 100);
+        text(fp, L_TEXT, tx, tz += 0.08, DXF_TEXT_MM, buf);
+    }
+    tz += 0.08;
+    for (k = 0; k < 6; k++)
+        text(fp, L_TEXT, tx + k * col, tz, DXF_TEXT_MM, headc[k]);
+    for (i = 0; i < s->n; i++) {
+        const struct bend_item *b = &s->b[i];
+        const double v[] = {b->feed * DXF_MM_PER_M, b->rotation * 180 / ANGLE_PI,
+                            b->angle * 180 / ANGLE_PI, b->radius * DXF_MM_PER_M,
+                            b->md_start * DXF_MM_PER_M};
+        static const char *const fmt[] = {"%.1f", "%.1f", "%.3f", "%.0f", "%.1f"};
+        tz += 0.08;
+        snprintf(buf, sizeof buf, "%zu", i + 1);
+        text(fp, L_TEXT, tx, tz, DXF_TEXT_MM, buf);
+        for (k = 0; k < 5; k++) {
+            snprintf(buf, sizeof buf, fmt[k], v[k]);
+            text(fp, L_TEXT, tx + (k + 1) * col, tz, DXF_TEXT_MM, buf);
+        }
+    }
+    snprintf(buf, sizeof buf, "tail %.1f mm straight after the last bend", s->tail * DXF_MM_PER_M);
+    text(fp, L_TEXT, tx, tz += 0.08, DXF_TEXT_MM, buf);
+}
+
 /* HEADER (R12, mm, extents) and TABLES (LTYPE CONTINUOUS, the layers). */
 static void head(FILE *fp, const struct layout_geom *g)
 {
@@ -314,9 +431,9 @@ static void head(FILE *fp, const struct layout_geom *g)
     pair_s(fp, 9, "$INSUNITS");
     pair_i(fp, 70, 4); /* millimetres */
     pair_s(fp, 9, "$EXTMIN");
-    point(fp, 0, g->xmin, g->zmax);
+    point(fp, 0, fmin(g->xmin, ext.xmin / DXF_MM_PER_M), fmax(g->zmax, -ext.ymin / DXF_MM_PER_M));
     pair_s(fp, 9, "$EXTMAX");
-    point(fp, 0, g->xmax + 3.0, g->zmin);
+    point(fp, 0, fmax(g->xmax, ext.xmax / DXF_MM_PER_M), fmin(g->zmin, -ext.ymax / DXF_MM_PER_M));
     pair_s(fp, 0, "ENDSEC");
     pair_s(fp, 0, "SECTION");
     pair_s(fp, 2, "TABLES");
@@ -353,17 +470,37 @@ static void head(FILE *fp, const struct layout_geom *g)
 static int dxf_print(FILE *fp, const struct layout_input *in)
 {
     struct layout_geom g;
+    char *body = NULL;
+    size_t len = 0;
+    FILE *m;
 
     if (layout_geom_build(&g, in) < 0)
         return -1;
+    /* the entities first, into memory: the header's extents hold every text they draw */
+    if ((m = open_memstream(&body, &len)) == NULL) {
+        layout_geom_free(&g);
+        return -1;
+    }
+    ext.xmin = ext.ymin = ext.col_ymin = HUGE_VAL;
+    ext.xmax = ext.ymax = -HUGE_VAL;
+    ext.col_x = (g.xmax + 0.4) * DXF_MM_PER_M - 1; /* annotate's text column */
+    pipes(m, &g, in);
+    chain(m, &g, in);
+    rigging(m, &g, in);
+    wire_springs(m, &g, in);
+    annotate(m, &g, in);
+    bend_table(m, &g, in);
+    balloons(m, &g, in);
+    if (fclose(m) != 0) {
+        free(body);
+        layout_geom_free(&g);
+        return -1;
+    }
     head(fp, &g);
     pair_s(fp, 0, "SECTION");
     pair_s(fp, 2, "ENTITIES");
-    pipes(fp, &g, in);
-    chain(fp, &g, in);
-    rigging(fp, &g, in);
-    wire_springs(fp, &g, in);
-    annotate(fp, &g, in);
+    fwrite(body, 1, len, fp);
+    free(body);
     pair_s(fp, 0, "ENDSEC");
     pair_s(fp, 0, "EOF");
     layout_geom_free(&g);

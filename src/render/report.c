@@ -2,6 +2,7 @@
 #include "config.h"
 
 #include "report.h"
+#include "report-bend.h"
 #include "report-broom.h"
 #include "report-mc.h"
 
@@ -101,6 +102,7 @@ void report_layout(const struct job *rd, struct layout_input *li)
         assembly_layout_input(rd->size, &rd->assembly, li);
     pair_checks(rd, CHECK_FAIL, li->fail, sizeof li->fail);
     li->circulation = rd->circulation;
+    report_bend_layout(rd, li); /* report-bend.c */
 }
 
 /* The chosen pair's rig in one paragraph (page 1): the assembly's parts, one counterweight. */
@@ -357,6 +359,7 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
         verdict(doc, rd);
     if (ck != NULL && ck->npair > 0)
         pass_count(doc, ck);
+    report_bend_note(doc, rd); /* report-bend.c: the pipe as built */
     t = kv_table();
     kv(t, "Design", "%s", des->name && des->name[0] ? des->name : base_name(des->path));
     kv(t, "Design file", "%s", base_name(des->path));
@@ -1686,6 +1689,7 @@ int report_write(const char *path, const struct job *rd, struct diag *d)
             section(&doc, "Does the rig reproduce the field?");
             report_verify(&doc, rd);
         }
+        report_bend(&doc, rd); /* report-bend.c */
         report_mc(&doc, rd); /* issue 16: report-mc.c */
         report_broom(&doc, rd);
         page_numbering(&doc, 0);

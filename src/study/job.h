@@ -26,6 +26,7 @@
 #include <stddef.h>
 
 #include "assembly.h"
+#include "bend.h"
 #include "buckling.h"
 #include "check.h"
 #include "diag.h"
@@ -62,8 +63,10 @@ enum job_step {
     JOB_ALL = (1 << 7) - 1,
     /* -- issue 16 (broom): outside JOB_ALL, only `drag` asks for it */
     JOB_DRAG_CASES = 1 << 12, /* opts.drag's cases (any pipe, model, op), needs nothing else */
-    JOB_BROOM = 1 << 13       /* the field string's broomstick in stands (the report's
+    JOB_BROOM = 1 << 13,      /* the field string's broomstick in stands (the report's
                                  section); JOB_DRAG pulls it in */
+    JOB_BEND = 1 << 15 /* the bend schedule, the pipe as built and the bending tolerance of
+                          the chosen pair (bend.h); JOB_CHECK and JOB_PROFILE */
 };
 
 /* -- issue 16 (broom): the drag cases `bendrig drag` asks for (JOB_DRAG_CASES). */
@@ -195,6 +198,12 @@ struct job {
        neither runs nor frees it: the command runs it after the job (mcstudy_for_job),
        hands both to the writers and frees it (mcstudy_free). */
     struct mcstudy *mc;
+    struct bend_limits bend_lim;     /* lab.bending with the defaults filled in */
+    struct bend_schedule bend;       /* owned: the designed pipe's schedule (the lab profile) */
+    struct bend_schedule bend_built; /* owned: lab.as_built's; n = 0 and length 0 without one */
+    struct bend_tolerance bend_tol;  /* of the chosen pair (tolerance NAN when no pair) */
+    struct rig_reading bend_read_built; /* the chosen pair's reading in the pipe as built (the
+                                           sizing's, j->size); valid when bend_built.length > 0 */
 };
 
 /*
