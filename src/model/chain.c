@@ -29,6 +29,19 @@
  * follows the load; and `auto`, the default, takes it when rk8pd would be
  * slow (chain_cost_estimate > CHAIN_AUTO_SECONDS): below that the explicit
  * reference costs little and keeps its 1e-8 per-step accuracy.
+ *
+ * TR-BDF2 is L-stable: it damps the axial waves its step does not resolve.
+ * With physical damping that kills those waves anyway, that is harmless (the
+ * damped C-47 field string of tests/bench/c47-implicit.sh: 1e-5 of the HKL
+ * at 1/40 of rk8pd's CPU).  Undamped, the waves ring for the whole trip,
+ * and TR-BDF2 removes them: on the same string undamped it is 5e-4 of the
+ * HKL off rk8pd.  A second-order scheme that kept them (the trapezoidal
+ * rule) would have to resolve modes up to 2c/L in phase over the trip, a
+ * step far below rk8pd's stable one.  So auto takes the implicit stepper
+ * only where the least damped mode (chain_decay_rate) decays by at least
+ * exp(-CHAIN_AUTO_DECAY) over the run, and rk8pd otherwise, unless rk8pd
+ * would cost more than CHAIN_AUTO_UNDAMPED_SECONDS (then the implicit run,
+ * damped numerically, is the only one that finishes).
  */
 #include "chain.h"
 #include "simcost.h"
@@ -1294,17 +1307,43 @@ double chain_cost_estimate(const struct chain *c, enum chain_stepper s)
     return steps * n * CHAIN_COST_STEP;
 }
 
+double chain_decay_rate(const struct chain *c)
+{
+    double lin = c->friction.law == CHAIN_LAW_VISCOUS || c->friction.law == CHAIN_LAW_STRIBECK
+                     ? c->friction.viscous
+                     : 0.0;
+    double rate = HUGE_VAL;
+    size_t k;
+
+    /* a chain with D_k / m_k the same on every block: every mode decays as exp(-D t / 2 m) */
+    for (k = 0; k < c->n; k++) {
+        double s = (c->block[k].damping + lin) / (2 * c->block[k].mass);
+        if (!(s >= rate))
+            rate = s;
+    }
+    return c->n > 0 && isfinite(rate) ? rate : 0.0;
+}
+
+/* Whether the implicit stepper's numerical damping is harmless for c: the least damped mode
+   decays by the tolerance CHAIN_AUTO_DECAY over the run (see the file comment). */
+static int damped_enough(const struct chain *c)
+{
+    return chain_decay_rate(c) * (chain_t_end(c) - chain_t_start(c)) >= CHAIN_AUTO_DECAY;
+}
+
 enum chain_stepper chain_stepper_resolve(const struct chain *c)
 {
     double ex;
 
     if (c->stepper != CHAIN_STEPPER_AUTO)
         return c->stepper;
-    /* the explicit reference solution when it is cheap; see the file comment */
+    /* the explicit reference solution when it is cheap, or when the chain rings undamped and
+       rk8pd is not prohibitive; see the file comment */
     ex = chain_cost_estimate(c, CHAIN_STEPPER_RK8PD);
-    return ex > CHAIN_AUTO_SECONDS && chain_cost_estimate(c, CHAIN_STEPPER_IMPLICIT) < ex
-               ? CHAIN_STEPPER_IMPLICIT
-               : CHAIN_STEPPER_RK8PD;
+    if (ex <= CHAIN_AUTO_SECONDS || (!damped_enough(c) && ex <= CHAIN_AUTO_UNDAMPED_SECONDS))
+        return CHAIN_STEPPER_RK8PD;
+    return chain_cost_estimate(c, CHAIN_STEPPER_IMPLICIT) < ex ? CHAIN_STEPPER_IMPLICIT
+                                                               : CHAIN_STEPPER_RK8PD;
 }
 
 /*

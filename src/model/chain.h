@@ -48,6 +48,11 @@
 #define CHAIN_IMPLICIT_ABS_TOL 1e-10 /* implicit: m, absolute position error per step */
 /* Automatic choice: the implicit stepper when rk8pd would take longer than this (s). */
 #define CHAIN_AUTO_SECONDS 1.0
+/* ... and the chain's least damped mode decays by exp(-this) over the run (ln 1e5: the
+   waves TR-BDF2 damps numerically are gone to 1e-5 of their amplitude), */
+#define CHAIN_AUTO_DECAY 11.5
+/* ... or rk8pd would take longer than this (s), undamped or not. */
+#define CHAIN_AUTO_UNDAMPED_SECONDS 60.0
 #define CHAIN_DEFAULT_OUTPUT 0.1        /* s, output interval (the thesis's dt) */
 #define CHAIN_DEFAULT_K_TANH 10000.0    /* s/m, sign(v) ~ tanh(k v) (listing's 10000) */
 #define CHAIN_DEFAULT_K_SAT 10000.0     /* s/m, saturation slope of eq. (6) */
@@ -137,8 +142,9 @@ enum chain_init {
 /*
  * The integrator: a GSL odeiv2 explicit stepper, the O(n) implicit TR-BDF2
  * of chain.c, or auto (the default): rk8pd unless its estimated cost
- * (chain_cost_estimate) exceeds CHAIN_AUTO_SECONDS and the implicit one is
- * cheaper.  The names are chain_stepper_names, in this order.
+ * (chain_cost_estimate) exceeds CHAIN_AUTO_SECONDS, the implicit one is
+ * cheaper and the chain is damped (CHAIN_AUTO_DECAY; undamped, rk8pd up to
+ * CHAIN_AUTO_UNDAMPED_SECONDS).  The names are chain_stepper_names, in this order.
  */
 enum chain_stepper {
     CHAIN_STEPPER_RKF45,
@@ -247,6 +253,12 @@ int chain_stepper_parse(const char *s, enum chain_stepper *s_out);
  * c need not be validated (returns HUGE_VAL for a chain with no finite span).
  */
 double chain_cost_estimate(const struct chain *c, enum chain_stepper s);
+/*
+ * The decay rate (1/s) of c's least damped mode: min over the blocks of
+ * (D_k + viscous friction) / (2 m_k), exact when D_k / m_k is the same on
+ * every block, 0 for an undamped chain.
+ */
+double chain_decay_rate(const struct chain *c);
 /* The stepper chain_run uses for c: c->stepper, or the automatic choice for auto. */
 enum chain_stepper chain_stepper_resolve(const struct chain *c);
 

@@ -12,6 +12,11 @@
 # 2. 3 m joints (1446 blocks), implicit: the time ratio to 9.1 m (target at
 #    most 3.5 for 3.0 times the blocks: linear cost); 27 m stands (162
 #    blocks) with both steppers for scale.
+# 3. The same 477-block string undamped (simulation.damping 0): rk8pd, the
+#    implicit stepper and auto (the default), CPU and the largest HKL
+#    difference from rk8pd.  Targets: auto within 1e-5 of rk8pd's HKL
+#    (relative) and no slower than rk8pd (auto takes rk8pd for an undamped
+#    chain: TR-BDF2 damps the waves that ring there).
 # The 1000-block, 60 s figure (target 0.2 s) is `bendrig bench`'s "field 1000
 # joints" row (chain_run alone).
 set -eu
@@ -44,6 +49,14 @@ t_auto=$(cpu_of "$bendrig" simulate "$design")
 t_imp3=$(cpu_of "$bendrig" simulate "$design" --stepper implicit --joint 3m)
 t_imp27=$(cpu_of "$bendrig" simulate "$design" --stepper implicit --joint 27m)
 t_ref27=$(cpu_of "$bendrig" simulate "$design" --stepper rk8pd --joint 27m)
+undamped="$tmp/undamped.yaml"
+sed -e 's|^  damping: .*|  damping: 0 N*s/m|' -e "s|\.\./\.\./designs|$here/../../designs|" "$design" >"$undamped"
+u_ref=$(cpu_of "$bendrig" simulate "$undamped" --stepper rk8pd)
+cp "$tmp/last.csv" "$tmp/uref.csv"
+u_imp=$(cpu_of "$bendrig" simulate "$undamped" --stepper implicit)
+cp "$tmp/last.csv" "$tmp/uimp.csv"
+u_auto=$(cpu_of "$bendrig" simulate "$undamped")
+cp "$tmp/last.csv" "$tmp/uauto.csv"
 echo "# C-47 field string, 300 s trip, process CPU time"
 echo "27 m stands (162 blocks), rk8pd:     $t_ref27 s"
 echo "27 m stands (162 blocks), implicit:  $t_imp27 s"
@@ -51,4 +64,8 @@ echo "9.1 m joints (477 blocks), rk8pd:    $t_ref s"
 echo "9.1 m joints (477 blocks), implicit: $t_imp s (target < 0.3 s)"
 echo "9.1 m joints, auto (picks implicit): $t_auto s"
 echo "HKL implicit vs rk8pd, worst of 601 output times: $(diff_of "$tmp/imp.csv" "$tmp/ref.csv") % (target < 0.1 %)"
+echo "# the same string undamped"
+echo "undamped, rk8pd:    $u_ref s"
+echo "undamped, implicit: $u_imp s, HKL within $(diff_of "$tmp/uimp.csv" "$tmp/uref.csv") % of rk8pd"
+echo "undamped, auto:     $u_auto s, HKL within $(diff_of "$tmp/uauto.csv" "$tmp/uref.csv") % of rk8pd (target < 1e-3 %, no slower than rk8pd)"
 echo "3 m joints (1446 blocks), implicit:  $t_imp3 s, $(echo "$t_imp3 $t_imp" | awk '{ printf "%.2f", $1 / $2 }') x the 9.1 m time (target <= 3.5 x)"

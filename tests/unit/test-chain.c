@@ -823,6 +823,40 @@ static void test_implicit_field(void)
     chain_free(c);
 }
 
+/*
+ * auto on a field string that rk8pd finds slow: the implicit stepper when it is damped, rk8pd
+ * when it is not (TR-BDF2 would damp the ringing), and the implicit one again when rk8pd
+ * would take longer than CHAIN_AUTO_UNDAMPED_SECONDS.  The decay rate is D / 2m (the closed
+ * form of a uniform chain's modes).  No run: chain_stepper_resolve only.
+ */
+static void test_auto_undamped(void)
+{
+    struct chain *c = chain_alloc(477);
+    double K = 2.2e11 * 1.2e-3 / 9.1, m = 65.6;
+    size_t k;
+
+    for (k = 0; k < 477; k++)
+        c->block[k] = (struct chain_block){m, 0.5, 0, K, 1000, NAN, 0};
+    c->bpos.profile = (struct chain_profile){1, 3, 0.05, 0, 300};
+    test_abs(chain_decay_rate(c), 1000 / (2 * m), 1e-12, "decay rate D / 2m of a uniform chain");
+    test_ok(chain_cost_estimate(c, CHAIN_STEPPER_RK8PD) > CHAIN_AUTO_SECONDS,
+            "the 477-joint string is slow for rk8pd");
+    test_ok(chain_stepper_resolve(c) == CHAIN_STEPPER_IMPLICIT, "auto: damped, implicit");
+    for (k = 0; k < 477; k++)
+        c->block[k].damping = 0;
+    test_abs(chain_decay_rate(c), 0, 0, "decay rate 0 undamped");
+    test_ok(chain_stepper_resolve(c) == CHAIN_STEPPER_RK8PD, "auto: undamped, rk8pd");
+    c->friction.law = CHAIN_LAW_VISCOUS;
+    c->friction.viscous = 1000;
+    test_ok(chain_stepper_resolve(c) == CHAIN_STEPPER_IMPLICIT,
+            "auto: viscous friction damps it, implicit");
+    c->friction.law = CHAIN_LAW_RESISTING;
+    c->bpos.profile.end = 300 * CHAIN_AUTO_UNDAMPED_SECONDS;
+    test_ok(chain_stepper_resolve(c) == CHAIN_STEPPER_IMPLICIT,
+            "auto: undamped but rk8pd prohibitive, implicit");
+    chain_free(c);
+}
+
 /* Steppers: every GSL stepper, and auto (rk8pd here), gives the converged thesis numbers. */
 static void test_steppers(void)
 {
@@ -988,6 +1022,7 @@ int main(void)
     test_implicit();
     test_implicit_laws();
     test_implicit_field();
+    test_auto_undamped();
     test_errors();
     test_progress();
     return test_done();
