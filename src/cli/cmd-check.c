@@ -326,7 +326,8 @@ static int run(const struct cmd_call *call)
     jo.model = ((const struct check_args *)call->ctx)->model;
     /* JSON stays SI, as for bendrig size; tables follow --units */
     jo.units = call->opts.format == OUT_JSON ? UNITS_SI : call->opts.units;
-    return cmd_job_do(call, &jo, JOB_CHECK, write_checks, NULL);
+    /* the verification adds the dynamic check (job.c) */
+    return cmd_job_do(call, &jo, JOB_CHECK | JOB_VERIFY, write_checks, NULL);
 }
 
 static const struct option check_longopts[] = {

@@ -698,6 +698,9 @@ static int h_circulation(struct yamldoc *y, yaml_node_t *v, void *vc, struct dia
     return yamldoc_bool(y, v, "lab.circulation", &((struct ctx *)vc)->des->circulation, d);
 }
 
+const char *const design_inertia_names[] = {"none", "trolley", "flywheel", NULL};
+const char *const design_experiment_names[] = {"static", "dynamic", NULL};
+
 static const struct yamldoc_key lab_keys[] = {
     YAMLDOC_QTY("bent_pipe_length", "lab.bent_pipe_length", UNIT_LENGTH, DESIGN_MIN_LAB_LENGTH,
                 HUGE_VAL, 0, struct design, lab_length),
@@ -721,6 +724,12 @@ static const struct yamldoc_key lab_keys[] = {
                 low_side_max),
     YAMLDOC_QTY("reading_tolerance", "lab.reading_tolerance", UNIT_NONE, 0, 1, YAMLDOC_OPEN_LO,
                 struct design, reading_tolerance),
+    YAMLDOC_ENUM_KEY("inertia", "lab.inertia", design_inertia_names, struct design, inertia),
+    YAMLDOC_ENUM_KEY("experiment", "lab.experiment", design_experiment_names, struct design,
+                     experiment),
+    YAMLDOC_QTY("rise_min", "lab.rise_min", UNIT_NONE, 0, 1, YAMLDOC_OPEN_LO, struct design,
+                rise_min),
+    YAMLDOC_QTY("rise_max", "lab.rise_max", UNIT_NONE, 1, HUGE_VAL, 0, struct design, rise_max),
     YAMLDOC_END,
 };
 
@@ -867,6 +876,10 @@ static void set_defaults(struct design *des)
     des->blocks = 0;
     des->circulation = 0;
     des->reading_tolerance = SCALE_DEFAULT_READING_TOL;
+    des->inertia = DESIGN_AUTO;
+    des->experiment = DESIGN_AUTO;
+    des->rise_min = DESIGN_DEFAULT_RISE_MIN;
+    des->rise_max = DESIGN_DEFAULT_RISE_MAX;
     des->wireline_rating = des->pipe_rating = NAN;
     des->rope_diameter = des->rope_fill = des->rope_modulus = NAN;
     des->below_from_survey = 1;

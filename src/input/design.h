@@ -39,6 +39,9 @@ struct meas_config;
 #define DESIGN_MIN_SCALE 1.0
 #define DESIGN_MAX_SCALE 1e5
 #define DESIGN_DEFAULT_LOW_SIDE_MAX 0.10 /* lab.low_side_max: 10 % of the section */
+#define DESIGN_AUTO (-1)                 /* lab.inertia, lab.experiment: absent */
+#define DESIGN_DEFAULT_RISE_MIN 0.8      /* lab.rise_min */
+#define DESIGN_DEFAULT_RISE_MAX 1.25     /* lab.rise_max */
 #define DESIGN_DEFAULT_SHEAVE_EFF 1.0  /* lossless pulley */
 /* Most entries in a list (string sections, candidates, below, chain pipes). */
 #define DESIGN_MAX_LIST 256
@@ -77,6 +80,10 @@ struct design_counterweight {
     double max_mass;          /* kg, NAN when not limited */
     double gravity;           /* m/s^2 used to turn the lower force into a mass */
 };
+
+/* lab.inertia names (the order of enum verify_inertia) and lab.experiment names. */
+extern const char *const design_inertia_names[];
+extern const char *const design_experiment_names[];
 
 struct design {
     char path[DESIGN_PATH_MAX]; /* the design file */
@@ -152,6 +159,12 @@ struct design {
     int scaling;               /* lab.scaling: enum scale_law (0 = thesis) */
     int chain_weight;          /* lab.chain_weight: enum scale_chain_weight (0 = dry) */
     double reading_tolerance;  /* lab.reading_tolerance, fraction (SCALE_DEFAULT_READING_TOL) */
+    int inertia;               /* lab.inertia: index in design_inertia_names, DESIGN_AUTO = the
+                                  law's (trolley under froude, none under thesis) */
+    int experiment;            /* lab.experiment: 0 static, 1 dynamic; DESIGN_AUTO = dynamic
+                                  under froude */
+    double rise_min, rise_max; /* lab.rise_min / rise_max: the rig's dynamic rise / the
+                                  field's must lie in [min, max] (0.8, 1.25) */
 
     /* catalog: the name or path given (default "drillpipe"), the file used, the catalog */
     char catalog_name[256];

@@ -748,3 +748,29 @@ void check_result_free(struct check_result *c)
     free(c->pair);
     free(c);
 }
+
+/* ---- The dynamic check and the inertia part's bill line (after the verification) ---- */
+
+void check_add_dynamic(struct check_pair *p, double ratio, double lo, double hi, int required,
+                       const char *law)
+{
+    int in = ratio >= lo && ratio <= hi;
+
+    if (!isfinite(ratio))
+        add_item(p, "dynamic", CHECK_WARN, NAN, lo, "", "",
+                 "dynamic rise not known (%s law): statically similar only", law);
+    else if (in)
+        add_item(p, "dynamic", CHECK_PASS, ratio, lo, "", "",
+                 "rig's dynamic rise %.3g x the field's, within %.2g-%.3g (%s law)", ratio, lo, hi,
+                 law);
+    else
+        add_item(p, "dynamic", required ? CHECK_FAIL : CHECK_WARN, ratio, lo, "", "",
+                 "%srig's dynamic rise %.3g x the field's, outside %.2g-%.3g (%s law)",
+                 required ? "" : "statically similar only: ", ratio, lo, hi, law);
+}
+
+void check_add_bom(struct check_result *c, const char *part, double q, const char *unit,
+                   const char *spec)
+{
+    add_bom(c, part, q, unit, "%s", spec);
+}

@@ -125,4 +125,16 @@ void check_side_intervals(const struct drag_path *path, const struct drag_statio
 /* Free a result; NULL is a no-op. */
 void check_result_free(struct check_result *c);
 
+/*
+ * The dynamic check of pair p (id "dynamic"), from the verification: the rig's dynamic rise
+ * (peak - static) over the field's, ratio, against [lo, hi] (lab.rise_min / rise_max).
+ * Outside it FAILs when required (the design asks for dynamic similarity), else WARNs
+ * "statically similar only".  law names the similarity law for the detail.
+ */
+void check_add_dynamic(struct check_pair *p, double ratio, double lo, double hi, int required,
+                       const char *law);
+/* Append one line (spec as given) to c's bill of materials. */
+void check_add_bom(struct check_result *c, const char *part, double q, const char *unit,
+                   const char *spec);
+
 #endif

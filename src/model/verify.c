@@ -5,8 +5,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "angle.h"
 #include "chainbuild.h"
+#include "rig.h"
 #include "simcfg.h"
+
+const char *const verify_inertia_names[] = {"none", "trolley", "flywheel", NULL};
 
 void verify_opts_init(struct verify_opts *o)
 {
@@ -14,8 +18,70 @@ void verify_opts_init(struct verify_opts *o)
     o->joint = SIMCFG_DEFAULT_JOINT;
     o->friction = NULL;
     o->damping = 0;
-    o->stepper = CHAIN_STEPPER_IMPLICIT;
+    o->stepper = CHAIN_STEPPER_AUTO;
     o->contact = 1;
+    o->inertia = VERIFY_INERTIA_AUTO;
+}
+
+enum verify_inertia verify_inertia_of(const struct verify_opts *o, enum scale_law law)
+{
+    if (o->trolley)
+        return VERIFY_INERTIA_TROLLEY;
+    if (o->inertia >= 0 && o->inertia < VERIFY_INERTIA_COUNT)
+        return (enum verify_inertia)o->inertia;
+    return law == SCALE_LAW_FROUDE ? VERIFY_INERTIA_TROLLEY : VERIFY_INERTIA_NONE;
+}
+
+/* The counterweight to order of pair (cand, chain): the rig model's (over the transition
+   pipe's capstan), else the sizing's; *capstan the capstan (1 without the rig model). */
+static double cw_to_order(const struct scale_result *r, size_t cand, size_t chain,
+                          const struct chainbuild_cw *cw, double *capstan)
+{
+    struct rig_reading rd;
+
+    *capstan = 1;
+    if (rig_read(r, cand, chain, NULL, &rd) == 0 && rd.cw_mass > 0 && isfinite(rd.cw_mass) &&
+        rd.capstan >= 1 && isfinite(rd.capstan)) {
+        *capstan = rd.capstan;
+        return rd.cw_mass;
+    }
+    return cw->mass;
+}
+
+void verify_size_part(const struct scale_result *r, size_t cand, size_t chain,
+                      enum verify_inertia kind, double length_below, struct verify_part *out)
+{
+    struct chainbuild_pair pair = {r, (long)cand, (long)chain};
+    struct chainbuild_cw cw;
+    double m_cw, g = r->field_gravity, rs = VERIFY_SHEAVE_RADIUS, rd = VERIFY_DISC_RADIUS;
+
+    memset(out, 0, sizeof *out);
+    out->kind = VERIFY_INERTIA_NONE;
+    if (cand >= r->ncand || chain >= r->nchain)
+        return;
+    chainbuild_counterweight(&pair, g, 1, &cw);
+    m_cw = cw_to_order(r, cand, chain, &cw, &out->capstan);
+    /* the capstan multiplies the wire's whole tension, the inertial part with the weight */
+    out->cw_inertia = out->capstan * cw.advantage * cw.advantage * m_cw;
+    out->target = r->cand[cand].pipe.mass * length_below / r->law_f.mass;
+    out->trip = r->trip_distance;
+    if (kind == VERIFY_INERTIA_NONE || !(out->target > out->cw_inertia))
+        return;
+    out->kind = kind;
+    out->mass = (out->target - out->cw_inertia) / out->capstan;
+    if (kind == VERIFY_INERTIA_TROLLEY) {
+        out->rail_length = out->trip * (1 + VERIFY_RAIL_MARGIN) + VERIFY_CARRIAGE_LENGTH;
+        out->friction = VERIFY_ROLLING * out->mass * g;
+        return;
+    }
+    /* a solid disc J = m R^2 / 2 on the sheave the wire wraps at the chain's speed: J / r^2 */
+    out->inertia = out->mass * rs * rs;
+    out->disc_mass = 2 * out->inertia / (rd * rd);
+    out->disc_thickness = out->disc_mass / (VERIFY_STEEL_DENSITY * ANGLE_PI * rd * rd);
+    /* the bearings carry the wire's two legs (a quarter turn: sqrt 2 T) and the disc */
+    out->friction = VERIFY_BEARING_MU *
+                    (sqrt(2.0) * cw.advantage * m_cw * g + out->disc_mass * g) *
+                    (VERIFY_BEARING_BORE / 2) / rs;
 }
 
 void verify_result_free(struct verify_result *r)
@@ -97,6 +163,14 @@ static void lumped_below(const struct scale_result *r, const struct scale_candid
     b->mu = 0;
 }
 
+/* Blocks of the field chain of r under o: the joints and the string below's lumped block. */
+static size_t field_blocks(const struct scale_result *r, const struct verify_opts *o)
+{
+    double joint = o->joint > 0 ? o->joint : SIMCFG_DEFAULT_JOINT;
+
+    return (size_t)fmax(1.0, round(r->section_length / joint)) + (o->length_below > 0);
+}
+
 struct chain *verify_field_chain(const struct scale_result *r, size_t cand,
                                  const struct verify_opts *o, struct diag *d)
 {
@@ -141,28 +215,32 @@ struct chain *verify_field_chain(const struct scale_result *r, size_t cand,
 }
 
 /*
- * The counterweight as a trolley on a frictionless incline: the string
- * below's mass / f at the angle from the vertical where its weight pulls
- * the designed counterweight's force (m g cos th = F), so the rig's lower
- * end has the field's inertia (VERIFY_TROLLEY in bendrig-verify(1)).
+ * The chain's lower block: the counterweight as ordered over its rigging
+ * and the transition pipe's capstan, with the inertia part p: inertia
+ * capstan (MA^2 m + part), pull capstan (MA m g / eta^n + the part's
+ * friction), the block's force the pull less its own weight.
  */
-static void trolley(const struct scale_result *r, const struct scale_candidate *c,
-                    double length_below, double g, struct chain_block *b)
+static void lower_block(const struct scale_result *r, size_t cand, size_t chain,
+                        const struct verify_part *p, struct chain_block *b)
 {
-    /* the designed block's pull: its weight (the lab chain is dry) and its force */
-    double M = c->pipe.mass * length_below / r->factor, F = b->mass * g + b->force;
+    struct chainbuild_pair pair = {r, (long)cand, (long)chain};
+    struct chainbuild_cw cw;
+    double capstan, m_cw, g = r->field_gravity, inertia, pull;
 
-    if (!(M * g >= F))
-        return; /* lighter than the force: the hanging weight is all there is */
-    b->mass = M;
-    b->incl = acos(F / (M * g));
-    b->force = 0;
+    chainbuild_counterweight(&pair, g, 1, &cw);
+    m_cw = cw_to_order(r, cand, chain, &cw, &capstan);
+    inertia = capstan * (cw.advantage * cw.advantage * m_cw + p->mass);
+    pull = capstan * (cw.pull / cw.mass * m_cw + p->friction);
+    b->mass = inertia;
+    b->incl = 0;
+    b->force = pull - inertia * g;
 }
 
 struct chain *verify_lab_chain(const struct scale_result *r, size_t cand, size_t chain,
                                const struct verify_opts *o, struct diag *d)
 {
     struct chainbuild_pair pair = {r, (long)cand, (long)chain};
+    struct verify_part part;
     struct chain_block *b;
     struct chain *ch;
     size_t n, k;
@@ -178,11 +256,12 @@ struct chain *verify_lab_chain(const struct scale_result *r, size_t cand, size_t
     }
     memcpy(ch->block, b, n * sizeof *b);
     free(b);
-    if (o->trolley)
-        trolley(r, &r->cand[cand], o->length_below, r->field_gravity, &ch->block[0]);
-    /* the lab damping under the law: field / damping factor */
+    verify_size_part(r, cand, chain, verify_inertia_of(o, r->law), o->length_below, &part);
+    lower_block(r, cand, chain, &part, &ch->block[0]);
+    /* the lab damping under the law: the field string's total / damping factor, shared */
     for (k = 0; k < n; k++)
-        ch->block[k].damping = o->damping / r->law_f.damping;
+        ch->block[k].damping = o->damping * (double)field_blocks(r, o) / r->law_f.damping /
+                               (double)n;
     set_run(ch, r, o, 1);
     ch->buoyancy = 1; /* the lab chain hangs dry */
     ch->gravity = r->field_gravity;
@@ -239,7 +318,7 @@ static int verify_compare(const struct scale_result *r, size_t cand, size_t chai
                           struct verify_result *out, struct diag *d)
 {
     const struct scale_chain *ch = &r->cand[cand].chain[chain];
-    double f = r->factor, sum = 0;
+    double f = r->factor, sum = 0, dsum = 0, fsum = 0;
     size_t n = field->n_out < lab->n_out ? field->n_out : lab->n_out, i;
 
     memset(out, 0, sizeof *out);
@@ -264,6 +343,13 @@ static int verify_compare(const struct scale_result *r, size_t cand, size_t chai
         out->hkl_scaled[i] = lab->hkl[i] * f;
         sum += (out->hkl_scaled[i] - field->hkl[i]) * (out->hkl_scaled[i] - field->hkl[i]);
     }
+    for (i = 0; i < n; i++) { /* the dynamic parts: each curve less its own static */
+        double df = field->hkl[i] - field->hkl_static;
+        double dl = out->hkl_scaled[i] - lab->hkl_static * f - df;
+        dsum += dl * dl;
+        fsum += df * df;
+    }
+    out->error.dynamic = fsum > 0 ? sqrt(dsum / fsum) : NAN;
     out->field = (struct verify_hkl){field->hkl_static, field->hkl_peak, field->hkl_end};
     out->lab = (struct verify_hkl){lab->hkl_static, lab->hkl_peak, lab->hkl_end};
     out->lab_scaled = (struct verify_hkl){lab->hkl_static * f, lab->hkl_peak * f, lab->hkl_end * f};
@@ -310,17 +396,19 @@ int verify_run(const struct scale_result *r, size_t cand, size_t chain,
         return -1;
     }
     rc = verify_compare(r, cand, chain, *field_run, lab, out, d);
+    verify_size_part(r, cand, chain, verify_inertia_of(o, r->law), o->length_below, &out->part);
     out->cw_inertia = c->block[0].mass;
-    out->cw_incl = c->block[0].incl;
-    out->cw_advantage = 1;
-    out->cw_mass = out->cw_inertia; /* a trolley hangs over no rigging */
-    if (!(out->cw_incl > 0)) {
+    out->cw_incl = 0;
+    {
         struct chainbuild_pair pair = {r, (long)cand, (long)chain};
         struct chainbuild_cw cw;
+        double capstan;
         chainbuild_counterweight(&pair, r->field_gravity, 1, &cw);
-        out->cw_mass = cw.mass;
+        out->cw_mass = cw_to_order(r, cand, chain, &cw, &capstan);
         out->cw_advantage = cw.advantage;
     }
+    out->damping_field = (*field_run)->n_blocks > 0 ? o->damping : 0;
+    out->damping_lab = c->block[c->n > 1 ? 1 : 0].damping;
     out->lab_work = (double)lab->steps * (double)lab->n_blocks;
     chain_free(c);
     chain_result_free(lab);

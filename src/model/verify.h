@@ -48,6 +48,63 @@
 #define VERIFY_REL_TOL 1e-6
 #define VERIFY_ABS_TOL 1e-8
 
+/*
+ * The part that gives the rig's lower end the inertia of the string below
+ * (lab.inertia).  A hanging counterweight cannot give force and inertia
+ * separately (its weight is its mass x g); these add inertia without
+ * weight, on the counterweight side of the transition pipe, where the lower
+ * wire runs level at the chain's lower-end speed:
+ *  - trolley: a carriage on level rails clamped to the lower wire, mass m,
+ *    steel wheels on steel rails with rolling resistance VERIFY_ROLLING m g;
+ *  - flywheel: a steel disc on the lower wire's first sheave (radius
+ *    VERIFY_SHEAVE_RADIUS), inertia J = m r^2, on ball bearings whose
+ *    friction torque VERIFY_BEARING_MU x load x bore / 2 is a force at the
+ *    wire.
+ * Sized so that the counterweight as ordered (its MA^2 x mass, times the
+ * transition pipe's capstan, which multiplies the wire's whole tension
+ * while it slides one way) plus the part, times the capstan, is the string
+ * below's mass / f.  Its friction is a constant force that resists pulling
+ * out, in the simulated reading.  auto (the default): trolley under froude,
+ * none under the thesis law (which keeps time, so no mass can give it the
+ * field's dynamics).
+ */
+enum verify_inertia {
+    VERIFY_INERTIA_NONE,
+    VERIFY_INERTIA_TROLLEY,
+    VERIFY_INERTIA_FLYWHEEL,
+    VERIFY_INERTIA_COUNT
+};
+#define VERIFY_INERTIA_AUTO (-1)
+/* Rolling resistance of steel wheels on steel rails (0.001-0.0024): force / weight. */
+#define VERIFY_ROLLING 0.002
+/* Rails: the lab trip times (1 + this), plus the carriage's length (m). */
+#define VERIFY_RAIL_MARGIN 0.5
+#define VERIFY_CARRIAGE_LENGTH 0.4
+/* The flywheel: on a sheave of this radius (m), a steel disc of this radius (m). */
+#define VERIFY_SHEAVE_RADIUS 0.1
+#define VERIFY_DISC_RADIUS 0.2
+#define VERIFY_STEEL_DENSITY 7850.0
+/* Ball-bearing friction factor and bore (m) of the flywheel's shaft. */
+#define VERIFY_BEARING_MU 0.0015
+#define VERIFY_BEARING_BORE 0.025
+
+/* The names of enum verify_inertia, NULL-terminated. */
+extern const char *const verify_inertia_names[];
+
+/* The sized inertia part of one pair (all SI, lab scale). */
+struct verify_part {
+    enum verify_inertia kind;  /* VERIFY_INERTIA_NONE: no part */
+    double target;             /* kg, the string below's mass / f at the chain's lower end */
+    double cw_inertia;         /* kg, the counterweight as ordered: capstan MA^2 mass */
+    double capstan;            /* the transition pipe's e^(mu beta) (1 without the rig model) */
+    double mass;               /* kg, trolley mass, or the flywheel's J / r^2 */
+    double inertia;            /* kg m^2, the flywheel's J (0 for a trolley) */
+    double disc_mass, disc_thickness; /* flywheel: the steel disc (kg, m) */
+    double rail_length;        /* m, trolley rails (lab trip x (1 + margin) + carriage) */
+    double trip;               /* m, the lab trip */
+    double friction;           /* N at the wire, the part's rolling or bearing friction */
+};
+
 /* What the runs need beyond the sizing. */
 struct verify_opts {
     double joint;        /* m, field joint length (SIMCFG_DEFAULT_JOINT when <= 0 or NAN) */
@@ -55,18 +112,31 @@ struct verify_opts {
     double length_below; /* m, field string below the section (the lumped block) */
     const struct chain_friction *friction; /* law and parameters; NULL = resisting, mu of
                                               the sizing (r->friction) */
-    double damping;          /* N*s/m per field block; the lab's is this / damping factor */
+    double damping;          /* N*s/m per field block; the lab's: the field total / the law's
+                                damping factor, shared by the lab blocks */
     unsigned long seed;      /* stochastic friction seed, when seed_given */
     int seed_given;          /* 0: the friction's own seed */
     enum chain_stepper stepper; /* CHAIN_STEPPER_IMPLICIT unless told */
     int contact; /* 1 (default): the springs' and wires' bend counted at the blocks */
-    int trolley; /* 1: the counterweight as a trolley with the string below's mass / f */
+    int trolley; /* 1: lab.inertia trolley whatever inertia says (the what-if) */
+    int inertia; /* enum verify_inertia, or VERIFY_INERTIA_AUTO */
     double budget; /* block-steps each run may cost (--budget, simcost.h); 0 = default */
 };
 
-/* Defaults: 9.1 m joints, resisting friction, no damping, the friction's seed, implicit,
-   contact, the designed (hanging) counterweight. */
+/* Defaults: 9.1 m joints, resisting friction, no damping, the friction's seed, auto,
+   contact, the inertia part of the law (auto). */
 void verify_opts_init(struct verify_opts *o);
+
+/* The inertia part o asks for under law (auto resolved). */
+enum verify_inertia verify_inertia_of(const struct verify_opts *o, enum scale_law law);
+
+/*
+ * Size the inertia part kind for pair (cand, chain) of sizing r with the string below
+ * length_below (m) long; out->kind NONE and mass 0 when there is none or the counterweight
+ * already carries the inertia.
+ */
+void verify_size_part(const struct scale_result *r, size_t cand, size_t chain,
+                      enum verify_inertia kind, double length_below, struct verify_part *out);
 
 /* The trip (block motion) of the field run, or of the lab run under r's law when lab. */
 void verify_trip(const struct scale_result *r, int lab, struct chain_profile *p, double *t_end);
@@ -85,6 +155,8 @@ struct verify_result {
     struct {
         double hkl_static, peak, end; /* lab_scaled / field - 1 */
         double rms;                   /* RMS(lab_scaled - field) over the trip / field static */
+        double dynamic; /* RMS of ((lab_scaled - its static) - (field - its static)) over the
+                           trip / RMS(field - its static): the dynamic part on its own */
     } error;
     double rms_force;              /* N, RMS(lab_scaled - field) over the trip */
     double rise_field, rise_lab;   /* peak - static, field and lab scaled back (N) */
@@ -99,6 +171,8 @@ struct verify_result {
                                       the vertical (0 hanging; a trolley's incline) */
     double cw_advantage;           /* its rigging's mechanical advantage MA (1: a trolley) */
     double cw_inertia;             /* kg, the chain's lower block: MA^2 cw_mass */
+    struct verify_part part;       /* the inertia part the lab run carried */
+    double damping_field, damping_lab; /* N*s/m per block of each run */
     double lab_work;               /* the lab run's integrator steps x blocks (issue 16: what a
                                       Monte Carlo of verifications costs) */
     /* the curves at the field's output times: n samples, owned (verify_result_free) */

@@ -705,6 +705,62 @@ static int size_under(struct job *j, enum scale_law law, struct diag *d)
     return j->verify_size[law] == NULL ? -1 : 0;
 }
 
+/* The design's damping (the simulation block's, one number per joint) and inertia part. */
+static void verify_design_opts(const struct job *j, struct verify_opts *vo)
+{
+    const struct design *des = j->des;
+
+    vo->inertia = des->inertia;
+    if (des->sim != NULL && isfinite(des->sim->damping_all) && !j->opts.verify_undamped)
+        vo->damping = des->sim->damping_all;
+}
+
+/* Whether the design asks for dynamic similarity: lab.experiment, else the froude law. */
+static int wants_dynamics(const struct design *des)
+{
+    return des->experiment >= 0 ? des->experiment == 1 : des->scaling == SCALE_LAW_FROUDE;
+}
+
+/*
+ * After the verification: the dynamic check of the chosen pair under the design's law (a
+ * FAIL unrecommends it) and the design's inertia part on the bill.
+ */
+static void verify_checks(struct job *j)
+{
+    const struct design *des = j->des;
+    const struct verify_result *v = &j->verify[j->size->law];
+    struct verify_opts vo;
+    struct verify_part part;
+    size_t k = (size_t)j->cand * j->size->nchain + (size_t)j->chain;
+    char spec[CHECK_TEXT_MAX];
+
+    if (j->check == NULL || j->cand < 0 || j->chain < 0 || k >= j->check->npair ||
+        !(j->verified & (1u << j->size->law)))
+        return;
+    check_add_dynamic(&j->check->pair[k], v->rise_ratio, des->rise_min, des->rise_max,
+                      wants_dynamics(des), scale_law_names[j->size->law]);
+    if (j->check->pair[k].fails > 0)
+        j->recommended = 0;
+    verify_opts_init(&vo);
+    vo.inertia = des->inertia;
+    verify_size_part(j->size, (size_t)j->cand, (size_t)j->chain,
+                     verify_inertia_of(&vo, j->size->law), length_below(des), &part);
+    if (part.kind == VERIFY_INERTIA_TROLLEY) {
+        snprintf(spec, sizeof spec,
+                 "carriage of %.1f kg on level rails %.2f m long (trip %.3f m + 50 %% + carriage), "
+                 "clamped to the lower wire; rolling friction %.2f N",
+                 part.mass, part.rail_length, part.trip, part.friction);
+        check_add_bom(j->check, "inertia trolley", part.mass, "kg", spec);
+    } else if (part.kind == VERIFY_INERTIA_FLYWHEEL) {
+        snprintf(spec, sizeof spec,
+                 "steel disc %.0f mm dia. x %.1f mm (J %.3f kg m^2) on the lower wire's %.0f mm "
+                 "sheave; bearing friction %.2f N at the wire",
+                 2000 * VERIFY_DISC_RADIUS, 1000 * part.disc_thickness, part.inertia,
+                 2000 * VERIFY_SHEAVE_RADIUS, part.friction);
+        check_add_bom(j->check, "inertia flywheel", part.disc_mass, "kg", spec);
+    }
+}
+
 /* The field string and the chosen pair's rig under each law of opts.verify_laws. */
 static int run_verify(struct job *j, struct diag *d)
 {
@@ -728,6 +784,7 @@ static int run_verify(struct job *j, struct diag *d)
         vo.friction = &des->sim->run.friction;
         vo.joint = des->sim->joint_length;
     }
+    verify_design_opts(j, &vo);
     for (law = 0; law < SCALE_LAW_COUNT; law++) {
         if (!(laws & (1u << law)))
             continue;
@@ -738,7 +795,8 @@ static int run_verify(struct job *j, struct diag *d)
         j->verified |= 1u << law;
     }
     /* what the rig would read with the field's inertia at its lower end */
-    if ((j->verified & (1u << SCALE_LAW_FROUDE)) && !vo.trolley) {
+    if ((j->verified & (1u << SCALE_LAW_FROUDE)) &&
+        verify_inertia_of(&vo, SCALE_LAW_FROUDE) == VERIFY_INERTIA_NONE) {
         vo.trolley = 1;
         if (verify_run(job_size_law(j, SCALE_LAW_FROUDE), (size_t)j->cand, (size_t)j->chain, &vo,
                        &j->verify_field, &j->verify_trolley, d) < 0)
@@ -871,6 +929,7 @@ int job_run(struct job *j, unsigned steps, struct diag *d)
             j->verify_failed = 1;
             j->verified = 0;
         }
+        verify_checks(j);
         j->done |= JOB_VERIFY;
     }
     if ((todo & JOB_MC) && run_mc(j, d) < 0)

@@ -119,6 +119,7 @@ struct job_opts {
     int seed_given;           /* 0: the design's seed */
     int verify_trolley;       /* 1: the rig's counterweight as a trolley (verify.h) */
     int verify_no_contact;    /* 1: the springs and wires without contact (verify.h) */
+    int verify_undamped;      /* 1: the verify runs without the design's damping */
 };
 
 /* Per-station forces of one drag model along the chosen field pipe's path. */
