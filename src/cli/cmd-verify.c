@@ -25,14 +25,14 @@
 
 extern const struct cmd_entry cmd_verify_entry;
 
-enum { OPT_SCALING = CMD_OPT_BASE, OPT_FORMAT, OPT_SEED, OPT_TROLLEY, OPT_NO_CONTACT };
+enum { OPT_SCALING = CMD_OPT_BASE, OPT_FORMAT, OPT_SEED, OPT_TROLLEY, OPT_NO_CONTACT, OPT_UNDAMPED };
 
 /* verify's own options; --pair is the common one (cmd.c, CMD_PAIR). */
 struct verify_cmd_opts {
     unsigned laws; /* 0 = both */
     int json;
     unsigned long seed;
-    int seed_given, trolley, no_contact;
+    int seed_given, trolley, no_contact, undamped;
 };
 
 /* Handle verify's own options. */
@@ -63,6 +63,9 @@ static int opt_fn(int key, const char *arg, void *ctx)
         return 0;
     case OPT_NO_CONTACT:
         o->no_contact = 1;
+        return 0;
+    case OPT_UNDAMPED:
+        o->undamped = 1;
         return 0;
     case OPT_SEED:
         o->seed_given = 1;
@@ -101,8 +104,14 @@ static void write_json(FILE *fp, const struct verify_result *v)
     json_kv_num(&js, "peak", v->error.peak);
     json_kv_num(&js, "end", v->error.end);
     json_kv_num(&js, "rms", v->error.rms);
+    json_kv_num(&js, "dynamic", v->error.dynamic);
     json_obj_end(&js);
     json_kv_num(&js, "rise_ratio", v->rise_ratio);
+    json_kv_num(&js, "damping_field", v->damping_field);
+    json_kv_num(&js, "damping_lab", v->damping_lab);
+    json_kv_str(&js, "inertia", verify_inertia_names[v->part.kind]);
+    json_kv_num(&js, "inertia_mass", v->part.mass);
+    json_kv_num(&js, "counterweight", v->cw_mass);
     json_obj_end(&js); /* ends the line at depth 0 */
 }
 
@@ -131,32 +140,41 @@ static void write_text(FILE *fp, const struct verify_result *v)
             v->rise_field, v->rise_lab, v->rise_ratio, 100 * (v->rise_ratio - 1));
     fprintf(fp, "  RMS difference over the trip: %.2f N (%.3f %% of the field static HKL)\n",
             v->rms_force, 100 * v->error.rms);
+    fprintf(fp, "  dynamic part (HKL - static): RMS difference %.3g of the field's RMS\n",
+            v->error.dynamic);
+    fprintf(fp, "  damping: field %.6g N*s/m per block, lab %.6g N*s/m per block (the field's "
+                "total / the law's damping factor)%s\n",
+            v->damping_field, v->damping_lab, v->damping_field > 0 ? "" : ": undamped");
     fprintf(fp, "  deepest block's travel / trip: field %.4f, lab %.4f\n", v->travel_field,
             v->travel_lab);
     cw_line(fp, "counterweight", v);
 }
 
-/* The counterweight block of v: hanging (over its rigging: the inertia the chain feels), or a
-   trolley's mass and incline. */
+/* The counterweight as ordered and the inertia part of v. */
 static void cw_line(FILE *fp, const char *what, const struct verify_result *v)
 {
-    if (v->cw_incl > 0)
-        fprintf(fp, "  %s: trolley of %.1f kg on an incline %.1f deg from the vertical\n", what,
-                v->cw_mass, v->cw_incl * ANGLE_DEG_PER_RAD);
-    else if (v->cw_advantage != 1)
-        fprintf(fp,
-                "  %s: %.1f kg hanging over a rigging of mechanical advantage MA %g "
-                "(Appendix D: lower force x eta^n / (MA g))\n"
-                "  inertia at the chain's lower end: %.1f kg (MA^2 x the hanging mass)\n",
-                what, v->cw_mass, v->cw_advantage, v->cw_inertia);
-    else
-        fprintf(fp, "  %s: %.1f kg hanging\n", what, v->cw_mass);
+    const struct verify_part *p = &v->part;
+
+    fprintf(fp, "  %s: %.1f kg hanging (to order) over a rigging of MA %g and the transition "
+                "pipe's capstan %.4g\n",
+            what, v->cw_mass, v->cw_advantage, p->capstan);
+    if (p->kind == VERIFY_INERTIA_TROLLEY)
+        fprintf(fp, "  inertia: trolley of %.1f kg on level rails %.2f m long (trip %.3f m), "
+                    "rolling friction %.2f N in the reading\n",
+                p->mass, p->rail_length, p->trip, p->friction);
+    else if (p->kind == VERIFY_INERTIA_FLYWHEEL)
+        fprintf(fp, "  inertia: flywheel J %.4g kg m^2 on a %.0f mm sheave (%.1f kg at the wire), "
+                "bearing friction %.2f N in the reading\n",
+                p->inertia, 2000 * VERIFY_SHEAVE_RADIUS, p->mass, p->friction);
+    fprintf(fp, "  inertia at the chain's lower end: %.1f kg (the string below / f: %.1f kg)\n",
+            v->cw_inertia, p->target);
 }
 
 /* The froude rig with the field's inertia at its lower end: what the designed one lacks. */
 static void write_trolley(FILE *fp, const struct verify_result *v)
 {
-    fprintf(fp, "\nfroude with the counterweight as a trolley (the string below's mass / f):\n");
+    fprintf(fp, "\nfroude with an inertia trolley (lab.inertia: trolley, the string below's mass / "
+                "f):\n");
     cw_line(fp, "counterweight", v);
     fprintf(fp, "  static %+.3f %%, peak %+.3f %%, end %+.3f %%, rise ratio %.4g, RMS %.3f %%\n",
             100 * v->error.hkl_static, 100 * v->error.peak, 100 * v->error.end, v->rise_ratio,
@@ -273,10 +291,11 @@ static int run(const struct cmd_call *call)
     jo.seed_given = vo->seed_given;
     jo.verify_trolley = vo->trolley;
     jo.verify_no_contact = vo->no_contact;
+    jo.verify_undamped = vo->undamped;
     return cmd_job_do(call, &jo, JOB_VERIFY, print_verify, NULL);
 }
 
-static const struct verify_cmd_opts verify_default = {0, 0, 0, 0, 0, 0};
+static const struct verify_cmd_opts verify_default = {0, 0, 0, 0, 0, 0, 0};
 
 static const struct option verify_longopts[] = {
     {"scaling", required_argument, NULL, OPT_SCALING},
@@ -284,6 +303,7 @@ static const struct option verify_longopts[] = {
     {"seed", required_argument, NULL, OPT_SEED},
     {"trolley", no_argument, NULL, OPT_TROLLEY},
     {"no-contact", no_argument, NULL, OPT_NO_CONTACT},
+    {"undamped", no_argument, NULL, OPT_UNDAMPED},
     {NULL, 0, NULL, 0},
 };
 
@@ -291,23 +311,24 @@ const struct cmd_entry cmd_verify_entry = {
     .name = "verify",
     .summary = "does the rig reproduce the field? field string and rig, scaled back",
     .usage = "DESIGN [--pair FIELD,CHAIN] [--scaling thesis|froude] [--format text|json] "
-             "[--seed N] [--trolley] [--no-contact] [-o FILE]",
+             "[--seed N] [--trolley] [--no-contact] [--undamped] [-o FILE]",
     .help = "Simulates the field string through the section (one block per joint, the\n"
             "string below lumped) over the field trip and the designed rig over the lab\n"
             "trip of each similarity law, scales the lab back (force x f, time x the law's\n"
             "time factor) and prints static, peak and end HKL of both, their errors, the\n"
-            "ratio of the dynamic rises (peak - static), the RMS difference over the trip\n"
-            "and the deepest block's travel / trip.\n\n"
+            "ratio of the dynamic rises (peak - static), the RMS difference over the trip,\n"
+            "that of the dynamic parts (HKL - static), the damping, the counterweight and\n"
+            "inertia part, and the deepest block's travel / trip.\n\n"
             "options:\n"
             "  --scaling LAW       thesis or froude (default: both, one after the other;\n"
             "                      JSON: one object per line)\n"
             "  --format text|json  how to print (default text)\n"
             "  --seed N            seed of the stochastic friction term (default: the\n"
             "                      design's)\n"
-            "  --trolley           the counterweight as a trolley on a frictionless incline\n"
-            "                      carrying the string below's mass / f (same force)\n"
+            "  --trolley           an inertia trolley under every law (lab.inertia: trolley)\n"
             "  --no-contact        springs and wires without contact with the casing (the\n"
-            "                      bare chain model)\n",
+            "                      bare chain model)\n"
+            "  --undamped          without the design's damping (simulation.damping)\n",
     .nargs = {1, 1},
     CMD_OPTIONS(verify_longopts, opt_fn, verify_default),
     .common = CMD_OUTPUT | CMD_PAIR | CMD_BUDGET,

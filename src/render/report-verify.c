@@ -11,6 +11,7 @@
 #include "plot.h"
 #include "rig.h"
 #include "scale.h"
+#include "design.h"
 #include "verify.h"
 
 /* Height of the overlay plots (pt). */
@@ -62,7 +63,7 @@ static void overlay(struct plot *p, const struct job *rd, const char *title, dou
                      dash[law]);
         }
     if (rd->verify_trolley.n > 0)
-        plot_add(p, "rig x f, froude, trolley counterweight", rd->verify_trolley.time,
+        plot_add(p, "rig x f, froude, inertia trolley", rd->verify_trolley.time,
                  rd->verify_trolley.hkl_scaled, n, PLOT_LINE, PLOT_SOLID);
 }
 
@@ -120,12 +121,14 @@ static void fidelity_table(struct page_doc *doc, const struct job *rd)
     ROW("rise ratio, rig / field", "%.4g", 1.0, v[i]->rise_ratio);
     ROW("RMS difference over the trip [N]", "%.0f", NAN, v[i]->rms_force);
     ROW("  of the field static HKL [%]", "%.2f", NAN, 100 * v[i]->error.rms);
+    ROW("dynamic part: RMS difference / field's", "%.3g", NAN, v[i]->error.dynamic);
+    ROW("damping per block [N*s/m]", "%.4g", v[0]->damping_field, v[i]->damping_lab);
     ROW("deepest block travel / trip", "%.4f", v[0]->travel_field, v[i]->travel_lab);
     ROW("trip velocity [m/s]", "%.5f", rd->size->field_trip_velocity, v[i]->lab_velocity);
     ROW("inter-block springs [N/m]", "%.4g", NAN, v[i]->lab_spring);
     ROW("counterweight [kg]", "%.1f", NAN, v[i]->cw_mass);
-    if (v[0]->cw_advantage != 1) /* a movable pulley or a tackle: MA^2 x the hanging mass */
-        ROW("  inertia at the chain [kg]", "%.1f", NAN, v[i]->cw_inertia);
+    ROW("inertia part (trolley, flywheel at the wire) [kg]", "%.1f", NAN, v[i]->part.mass);
+    ROW("  inertia at the chain [kg]", "%.1f", v[0]->part.target, v[i]->cw_inertia);
 #undef ROW
     page_table_draw(doc, t);
     page_table_free(t);
@@ -153,7 +156,26 @@ static void what_was_run(struct page_doc *doc, const struct job *rd, const struc
              rr.upper, rr.target_upper, 100 * rr.gap, rr.cw_mass);
 }
 
-/* Which law reproduces the field, what it costs, and what the designed rig lacks. */
+/* One law's fidelity against the checks' tolerances: the reading's for static and peak, the
+   dynamic check's for the rise ratio. */
+static void law_verdict(struct page_doc *doc, const struct job *rd, const struct verify_result *v,
+                        const char *name)
+{
+    double tol = rd->size->reading_tolerance, lo = rd->des->rise_min, hi = rd->des->rise_max;
+    int st = fabs(v->error.hkl_static) <= tol, pk = fabs(v->error.peak) <= tol;
+    int dyn = v->rise_ratio >= lo && v->rise_ratio <= hi;
+
+    page_textf(doc, PAGE_BODY_PT,
+         "Under %s scaling the rig %s the static hookload (%+.2f %%) and %s the peak (%+.2f %%) "
+         "within the reading tolerance of %.3g %%, and its dynamic rise is %.4g of the field's "
+         "(the dynamic check's %.3g-%.3g): %s. The dynamic parts (HKL - static) differ by "
+         "%.3g of the field's RMS.",
+         name, st ? "reproduces" : "misses", 100 * v->error.hkl_static,
+         pk ? "reproduces" : "misses", 100 * v->error.peak, 100 * tol, v->rise_ratio, lo, hi,
+         dyn ? "dynamically similar" : "statically similar only", v->error.dynamic);
+}
+
+/* Which law reproduces the field, what it costs, and the inertia part that gives the dynamics. */
 static void verdict(struct page_doc *doc, const struct job *rd)
 {
     const struct verify_result *th = &rd->verify[SCALE_LAW_THESIS];
@@ -162,11 +184,23 @@ static void verdict(struct page_doc *doc, const struct job *rd)
     int best = best_law(rd);
 
     if (rd->verified & (1u << SCALE_LAW_THESIS))
+        law_verdict(doc, rd, th, "the thesis's");
+    if (rd->verified & (1u << SCALE_LAW_FROUDE))
+        law_verdict(doc, rd, fr, "Froude");
+    if (fr->part.kind != VERIFY_INERTIA_NONE && (rd->verified & (1u << SCALE_LAW_FROUDE)))
         page_textf(doc, PAGE_BODY_PT,
-             "Under the thesis's scaling the rig reproduces the static hookload (%+.2f %%) but "
-             "not the dynamics: its rise ratio is %.4g, %.1f %% away from 1 (inertial / static "
-             "force is 1/f of the field's).",
-             100 * th->error.hkl_static, th->rise_ratio, 100 * fabs(th->rise_ratio - 1));
+             "The froude rig carries an inertia %s of %.1f kg at the lower wire (lab.inertia), "
+             "so that its lower end has the string below's %.1f kg / f: the counterweight to "
+             "order (%.1f kg over the transition pipe's capstan %.4g) gives the force and "
+             "%.1f kg of it. Its %s friction, %.2f N, is in the simulated reading.",
+             fr->part.kind == VERIFY_INERTIA_TROLLEY ? "trolley" : "flywheel", fr->part.mass,
+             fr->part.target, fr->cw_mass, fr->part.capstan, fr->part.cw_inertia,
+             fr->part.kind == VERIFY_INERTIA_TROLLEY ? "rolling" : "bearing", fr->part.friction);
+    if (tr->n > 0)
+        page_textf(doc, PAGE_BODY_PT,
+             "With an inertia trolley of %.1f kg (lab.inertia: trolley) the froude rig would "
+             "reach a rise ratio of %.4g, static %+.2f %% and peak %+.2f %%.",
+             tr->part.mass, tr->rise_ratio, 100 * tr->error.hkl_static, 100 * tr->error.peak);
     if (best < 0 || !(rd->verified & (1u << SCALE_LAW_FROUDE)) ||
         !(rd->verified & (1u << SCALE_LAW_THESIS)))
         return;
@@ -180,27 +214,6 @@ static void verdict(struct page_doc *doc, const struct job *rd)
          rd->verify[best].rise_ratio, fr->lab_velocity / th->lab_velocity, fr->lab_velocity,
          fr->lab_duration, th->lab_velocity, th->lab_duration, fr->lab_spring / th->lab_spring,
          fr->lab_spring, th->lab_spring, fr->rigid_links ? ": near-rigid links" : "");
-    if (tr->n > 0 && fabs(fr->rise_ratio - 1) > 0.3) {
-        char hang[160];
-        /* over a movable pulley or a tackle the chain feels MA^2 x the hanging mass */
-        if (fr->cw_advantage != 1)
-            snprintf(hang, sizeof hang,
-                     "%.1f kg at the chain's lower end (%.1f kg hanging over a rigging of "
-                     "mechanical advantage %g, which the chain feels %g times)",
-                     fr->cw_inertia, fr->cw_mass, fr->cw_advantage,
-                     fr->cw_advantage * fr->cw_advantage);
-        else
-            snprintf(hang, sizeof hang, "%.1f kg hanging", fr->cw_mass);
-        page_textf(doc, PAGE_BODY_PT,
-             "The designed rig's froude rise ratio %.4g is %s by the counterweight's "
-             "inertia: %s, where the string below scales to %.1f kg. As a trolley "
-             "of %.1f kg on a frictionless incline %.1f deg from the vertical (same force) the "
-             "rig reaches a rise ratio of %.4g, static %+.2f %% and peak %+.2f %%.",
-             fr->rise_ratio, fr->cw_inertia > tr->cw_mass ? "raised" : "limited", hang,
-             tr->cw_mass, tr->cw_mass,
-             tr->cw_incl * ANGLE_DEG_PER_RAD, tr->rise_ratio, 100 * tr->error.hkl_static,
-             100 * tr->error.peak);
-    }
 }
 
 void report_verify(struct page_doc *doc, const struct job *rd)

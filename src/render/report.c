@@ -320,6 +320,30 @@ static void verdict(struct page_doc *doc, const struct job *rd)
     page_markup(doc, buf, PAGE_BODY_PT + 1);
 }
 
+/* Page 1 after the verdict: the dynamic check of the drawn pair, when it does not pass. */
+static void dynamic_line(struct page_doc *doc, const struct job *rd)
+{
+    const struct check_result *ck = rd->check;
+    size_t i;
+    int k;
+
+    for (i = 0; ck != NULL && i < ck->npair; i++) {
+        const struct check_pair *p = &ck->pair[i];
+        if ((long)p->cand != rd->cand || (long)p->chain != rd->chain)
+            continue;
+        for (k = 0; k < p->nitem; k++)
+            if (strcmp(p->item[k].id, "dynamic") == 0 && p->item[k].status != CHECK_PASS)
+                page_textf(doc, PAGE_BODY_PT + 1,
+                     p->item[k].status == CHECK_WARN
+                         ? "The rig is statically similar only: its dynamic rise (peak - static) "
+                           "is %.4g of the field's, outside %.3g-%.3g (lab.rise_min, "
+                           "lab.rise_max; the dynamic check, p. 8)."
+                         : "The rig is not dynamically similar, which the design asks for: its "
+                           "dynamic rise is %.4g of the field's, outside %.3g-%.3g.",
+                     p->item[k].value, rd->des->rise_min, rd->des->rise_max);
+    }
+}
+
 /* 1. Summary: design, survey, section, factor, the recommended pair and every verdict. */
 static void page_summary(struct page_doc *doc, const struct job *rd)
 {
@@ -335,8 +359,10 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
 
     page_markup(doc, "<span size='small'>bendrig design report</span>", PAGE_BODY_PT);
     page_heading(doc, 1, "Summary", KEEP);
-    if (ch != NULL)
+    if (ch != NULL) {
         verdict(doc, rd);
+        dynamic_line(doc, rd);
+    }
     if (ck != NULL && ck->npair > 0)
         pass_count(doc, ck);
     t = kv_table();
