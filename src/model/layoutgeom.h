@@ -67,6 +67,10 @@ struct layout_input {
     int circulation;                         /* 1 = draw the circulation parts (10, 12-16, 20) */
     double sheave_wrap, sheave_load;         /* mouth sheave (part 21): wrap (rad) and load (N), NAN
                                                 when not known (then not drawn) */
+    /* the inertia part on the lower wire (lab.inertia): 0 none, 1 trolley, 2 flywheel; its mass
+       (kg; the flywheel's disc), the trolley's rail length (m) */
+    int inertia_kind;
+    double inertia_mass, rail_length;
     char fail[LAYOUT_FAIL_MAX]; /* "" when the drawn pair passes its checks, else what fails
                                    (e.g. "inside, high-side"): the sheet says FAIL */
 };

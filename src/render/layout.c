@@ -12,6 +12,7 @@
 #include "angle.h"
 #include "page.h"
 #include "plot.h"
+#include "verify.h"
 
 /* Rig geometry not given by the design (m): chosen here, named, and drawn to scale. */
 #define LAYOUT_SAMPLES 240 /* points along the bent pipe's centre line */
@@ -779,6 +780,45 @@ static void draw_winch_and_mass(struct sheet *sh)
                &sh->pl);
 }
 
+/* The inertia part on the lower wire's level run: a trolley on its rails, or a flywheel on
+   the counterweight sheave, with its mass. */
+static void draw_inertia(struct sheet *sh)
+{
+    cairo_t *cr = sh->cr;
+    const struct layout_geom *g = sh->g;
+    const struct view *v = &sh->v;
+    double x = (g->xh + g->cw_x) / 2, half = fmax(sh->in->rail_length, 0.5) / 2;
+    char buf[160];
+
+    if (sh->in->inertia_kind == 1) {
+        cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+        cairo_set_line_width(cr, 1.2);
+        cairo_move_to(cr, PX(v, x - half), PY(v, g->zt + 0.12));
+        cairo_line_to(cr, PX(v, x + half), PY(v, g->zt + 0.12));
+        cairo_stroke(cr);
+        cairo_rectangle(cr, PX(v, x - 0.2), PY(v, g->zt - 0.08), 0.4 * v->s, 0.18 * v->s);
+        cairo_set_source_rgb(cr, 0.55, 0.35, 0.2);
+        cairo_fill(cr);
+        rec_box(&sh->pl, PX(v, x - half), PY(v, g->zt - 0.08), PX(v, x + half),
+                PY(v, g->zt + 0.12));
+        snprintf(buf, sizeof buf, "inertia trolley %.0f kg, rails %.2f m", sh->in->inertia_mass,
+                 sh->in->rail_length);
+    } else if (sh->in->inertia_kind == 2) {
+        x = g->cw_x;
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, PX(v, x), PY(v, g->cw_z), VERIFY_DISC_RADIUS * v->s, 0, 2 * ANGLE_PI);
+        cairo_set_source_rgb(cr, 0.55, 0.35, 0.2);
+        cairo_set_line_width(cr, 1.2);
+        cairo_stroke(cr);
+        snprintf(buf, sizeof buf, "inertia flywheel %.0f kg", sh->in->inertia_mass);
+    } else
+        return;
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    page_set_font(sh->l, SMALL_PT - 0.8, 0, 0);
+    pango_layout_set_width(sh->l, -1);
+    show(cr, sh->l, buf, PX(v, x - half), PY(v, g->zt + 0.16), 1.0, 0.0);
+}
+
 /* Circulation parts (10, 12-16, 20), for future tests. */
 static void draw_circulation(struct sheet *sh)
 {
@@ -975,6 +1015,7 @@ static void draw_elevation(struct sheet *sh, double x, double y, double w, doubl
     draw_wirelines(sh);
     draw_pulleys(sh);
     draw_winch_and_mass(sh);
+    draw_inertia(sh);
     if (sh->in->circulation)
         draw_circulation(sh);
     /* The chain (4): at the start in the pipe, after the trip beside it; a chain too long

@@ -128,6 +128,10 @@ void report_layout(const struct job *rd, struct layout_input *li)
     li->wire_lower = ch->wire_lower_length;
     li->counterweight = cd->lab.counterweight;
     li->counterweight_order = rd->parts.ok ? rd->parts.cw_mass : NAN;
+    li->inertia_kind = (int)rd->inertia_part.kind;
+    li->inertia_mass = rd->inertia_part.kind == VERIFY_INERTIA_FLYWHEEL ? rd->inertia_part.disc_mass
+                                                                        : rd->inertia_part.mass;
+    li->rail_length = rd->inertia_part.rail_length;
     li->lab_force_upper = cd->lab.f.upper;
     li->lab_force_lower = cd->lab.f.lower;
     li->circulation = rd->circulation;

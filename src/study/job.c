@@ -721,18 +721,13 @@ static int wants_dynamics(const struct design *des)
     return des->experiment >= 0 ? des->experiment == 1 : des->scaling == SCALE_LAW_FROUDE;
 }
 
-/*
- * After the verification: the dynamic check of the chosen pair under the design's law (a
- * FAIL unrecommends it) and the design's inertia part on the bill.
- */
+/* After the verification: the dynamic check of the chosen pair under the design's law (a
+   FAIL unrecommends it). */
 static void verify_checks(struct job *j)
 {
     const struct design *des = j->des;
     const struct verify_result *v = &j->verify[j->size->law];
-    struct verify_opts vo;
-    struct verify_part part;
     size_t k = (size_t)j->cand * j->size->nchain + (size_t)j->chain;
-    char spec[CHECK_TEXT_MAX];
 
     if (j->check == NULL || j->cand < 0 || j->chain < 0 || k >= j->check->npair ||
         !(j->verified & (1u << j->size->law)))
@@ -741,23 +736,36 @@ static void verify_checks(struct job *j)
                       wants_dynamics(des), scale_law_names[j->size->law]);
     if (j->check->pair[k].fails > 0)
         j->recommended = 0;
+}
+
+/* The chosen pair's inertia part under the design's law (lab.inertia) and its bill line. */
+static void size_inertia(struct job *j)
+{
+    const struct design *des = j->des;
+    struct verify_opts vo;
+    struct verify_part *part = &j->inertia_part;
+    char spec[CHECK_TEXT_MAX];
+
+    memset(part, 0, sizeof *part);
+    if (j->check == NULL || j->cand < 0 || j->chain < 0)
+        return;
     verify_opts_init(&vo);
     vo.inertia = des->inertia;
     verify_size_part(j->size, (size_t)j->cand, (size_t)j->chain,
-                     verify_inertia_of(&vo, j->size->law), length_below(des), &part);
-    if (part.kind == VERIFY_INERTIA_TROLLEY) {
+                     verify_inertia_of(&vo, j->size->law), length_below(des), part);
+    if (part->kind == VERIFY_INERTIA_TROLLEY) {
         snprintf(spec, sizeof spec,
                  "carriage of %.1f kg on level rails %.2f m long (trip %.3f m + 50 %% + carriage), "
                  "clamped to the lower wire; rolling friction %.2f N",
-                 part.mass, part.rail_length, part.trip, part.friction);
-        check_add_bom(j->check, "inertia trolley", part.mass, "kg", spec);
-    } else if (part.kind == VERIFY_INERTIA_FLYWHEEL) {
+                 part->mass, part->rail_length, part->trip, part->friction);
+        check_add_bom(j->check, "inertia trolley", part->mass, "kg", spec);
+    } else if (part->kind == VERIFY_INERTIA_FLYWHEEL) {
         snprintf(spec, sizeof spec,
                  "steel disc %.0f mm dia. x %.1f mm (J %.3f kg m^2) on the lower wire's %.0f mm "
                  "sheave; bearing friction %.2f N at the wire",
-                 2000 * VERIFY_DISC_RADIUS, 1000 * part.disc_thickness, part.inertia,
-                 2000 * VERIFY_SHEAVE_RADIUS, part.friction);
-        check_add_bom(j->check, "inertia flywheel", part.disc_mass, "kg", spec);
+                 2000 * VERIFY_DISC_RADIUS, 1000 * part->disc_thickness, part->inertia,
+                 2000 * VERIFY_SHEAVE_RADIUS, part->friction);
+        check_add_bom(j->check, "inertia flywheel", part->disc_mass, "kg", spec);
     }
 }
 
@@ -878,6 +886,7 @@ static int run_sizing(struct job *j, unsigned todo, struct diag *d)
         if (choose_pair(j, d) < 0)
             return -1;
         rig_parts(j->size, (size_t)j->cand, (size_t)j->chain, &j->parts);
+        size_inertia(j);
         j->done |= JOB_CHECK;
     }
     if (todo & JOB_PROFILE) {

@@ -173,6 +173,8 @@ struct job {
                                                           law (NULL for the design's: j->size) */
     struct verify_result verify[SCALE_LAW_COUNT];    /* per law; n = 0 when not run */
     unsigned verified;                               /* 1 << law for each law in verify[] */
+    struct verify_part inertia_part;     /* the chosen pair's inertia part under the design's
+                                            law (lab.inertia; kind NONE: none), billed */
     struct verify_result verify_trolley; /* froude with the counterweight as a trolley (what
                                             the designed rig lacks); n = 0 when not run */
     int verify_failed;                   /* 1: a verify run failed (why in verify_diag); the

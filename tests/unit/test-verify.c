@@ -66,10 +66,13 @@ static void test_field(struct job *j, const struct verify_opts *o)
     chain_free(c);
 }
 
-/* The designed lab chain under each law, with the springs' and wires' contact. */
+/* The designed lab chain under each law, with the springs' and wires' contact: the
+   counterweight to order over the transition pipe's capstan and, under froude, the inertia
+   trolley (c47-verify-static.py, "lab as ordered"). */
 static void test_lab(struct job *j, const struct verify_opts *o)
 {
-    static const double want[SCALE_LAW_COUNT] = {2254.19, 2255.67}; /* c47-verify-static.py */
+    static const double want[SCALE_LAW_COUNT] = {2252.03, 2248.74};  /* c47-verify-static.py */
+    static const double inertia[SCALE_LAW_COUNT] = {145.7800, 316.4829}; /* ... */
     struct diag d = {0};
     int law;
 
@@ -82,10 +85,54 @@ static void test_lab(struct job *j, const struct verify_opts *o)
         if (!test_ok(c != NULL && c->n == 6, "lab chain: counterweight + 5 blocks"))
             continue;
         test_abs(static_top(c, NULL), want[law], HKL_TOL, "lab static HKL with contact (script)");
-        test_rel(c->block[0].mass, r->cand[j->cand].lab.f.lower / 9.8, 1e-12,
-                 "counterweight lower / 9.8 kg");
+        test_abs(c->block[0].mass, inertia[law], 1e-4,
+                 law == SCALE_LAW_FROUDE
+                     ? "froude: capstan (counterweight + trolley) = the string below / f (script)"
+                     : "thesis: capstan x the counterweight to order (script)");
         chain_free(c);
     }
+}
+
+/*
+ * The rise of the rig's lower end against the closed form of one mass M on a spring K whose
+ * top accelerates at a for T s from rest: the extra spring force is M a (1 - cos w t) during
+ * the ramp and 2 M a sin(w T / 2) sin(w (t - T / 2)) after it (w = sqrt(K / M)), so its peak
+ * is 2 M a sin(w T / 2) (w T < pi) or 2 M a.  M is the string below's mass / f, computed here
+ * from the catalog weight (4.85 lb/ft x 1.488164 kg/m per lb/ft over 2929.1 m / 66.8), not by
+ * the sizing: the froude lab chain's lower block (counterweight as ordered and trolley) alone
+ * on the lower wire, frictionless, run over the froude lab trip.
+ */
+static void test_rise_closed_form(struct job *j, const struct verify_opts *o)
+{
+    const struct scale_result *r = job_size_law(j, SCALE_LAW_FROUDE);
+    struct diag d = {0};
+    struct chain *lab = verify_lab_chain(r, (size_t)j->cand, (size_t)j->chain, o, &d), *c;
+    double M = 4.85 * 1.488164 * (1829.5 + 1099.6) / 66.8, K = 5000, a, T, w, want;
+    struct chain_ws *ws;
+    struct chain_result *res;
+
+    if (!test_ok(lab != NULL && (c = chain_alloc(1)) != NULL, "one-mass chain"))
+        return;
+    c->block[0] = lab->block[0];
+    c->block[0].spring = K;
+    c->block[0].mu = 0;
+    c->bpos.profile = lab->bpos.profile;
+    c->t_end = lab->t_end;
+    c->output_interval = 0.001;
+    c->stepper = CHAIN_STEPPER_RK8PD;
+    a = c->bpos.profile.acceleration;
+    T = c->bpos.profile.accelerate_until - c->bpos.profile.still_until;
+    w = sqrt(K / M);
+    want = w * T < 3.14159265358979 ? 2 * M * a * sin(w * T / 2) : 2 * M * a;
+    ws = chain_ws_alloc(1);
+    res = chain_result_alloc(c);
+    if (test_ok(ws && res && chain_run(c, ws, res, &d) == 0, "one-mass run"))
+        test_rel(res->hkl_peak - res->hkl_static, want, 2e-4,
+                 "rig's lower end: rise 2 M a sin(w T / 2), M the string below / f");
+    chain_result_free(res);
+    chain_ws_free(ws);
+    chain_free(c);
+    chain_free(lab);
 }
 
 /* The trips: field 30 m at 0.1 m/s; froude times and velocity / sqrt f, distance / f. */
@@ -123,13 +170,31 @@ static void test_fidelity(const struct job *j)
     test_rel(fr->time_factor, sqrt(66.8), 1e-12, "froude time factor sqrt f");
     test_ok(fabs(fr->error.hkl_static) < 0.02, "froude: static within 2 %");
     test_ok(fabs(fr->error.peak) < 0.02, "froude: peak within 2 %");
-    /* the hanging 146 kg counterweight has half the scaled inertia of the string below */
-    test_ok(fr->rise_ratio > 0.45 && fr->rise_ratio < 0.6, "froude designed rig: rise ratio ~0.52");
-    test_ok(tr->n > 0 && tr->rise_ratio > 0.7 && tr->rise_ratio < 1.3,
-            "froude with the trolley counterweight: rise ratio 0.7-1.3");
-    test_ok(fabs(tr->error.hkl_static) < 0.02 && fabs(tr->error.peak) < 0.02,
-            "froude with the trolley: static and peak within 2 %");
+    /* with the inertia trolley the rig's lower end carries the string below / f */
+    test_ok(fr->part.kind == VERIFY_INERTIA_TROLLEY && tr->n == 0,
+            "froude: an inertia trolley by default, no what-if run");
+    test_ok(fr->rise_ratio >= 0.8 && fr->rise_ratio <= 1.25, "froude rig: rise ratio 0.8-1.25");
+    test_ok(fr->error.dynamic < th->error.dynamic, "froude: smaller dynamic-part RMS than thesis");
     test_ok(th->rise_ratio > 0 && th->rise_ratio < 0.05, "thesis: rise ratio about 1 / f");
+}
+
+/* lab.inertia none: the hanging counterweight alone carries half the inertia (rise ~0.5). */
+static void test_hanging_only(struct job *j, struct verify_opts *o)
+{
+    struct chain_result *field = NULL;
+    struct verify_result v;
+    struct diag d = {0};
+
+    o->inertia = VERIFY_INERTIA_NONE;
+    memset(&v, 0, sizeof v);
+    if (test_ok(verify_run(job_size_law(j, SCALE_LAW_FROUDE), (size_t)j->cand, (size_t)j->chain,
+                           o, &field, &v, &d) == 0,
+                "froude without the inertia part runs"))
+        test_ok(v.rise_ratio > 0.4 && v.rise_ratio < 0.6 && v.part.kind == VERIFY_INERTIA_NONE,
+                "froude without the inertia part: rise ratio about 0.5 (145.0 of 316.5 kg)");
+    o->inertia = VERIFY_INERTIA_AUTO;
+    verify_result_free(&v);
+    chain_result_free(field);
 }
 
 int main(void)
@@ -154,6 +219,8 @@ int main(void)
     test_lab(&j, &o);
     test_trip(&j);
     test_fidelity(&j);
+    test_rise_closed_form(&j, &o);
+    test_hanging_only(&j, &o);
     job_free(&j);
     return test_done();
 }
