@@ -125,6 +125,7 @@ static int w_check(FILE *fp, const struct job *j, enum unit_system u)
         return check_write(fp, j->size, j->check, j->opts.model, OUT_TABLE);
     if ((c = check_run_units(j->size, u, &d)) == NULL)
         return -1;
+    job_check_extras(j, c);
     rc = check_write(fp, j->size, c, j->opts.model, OUT_TABLE);
     check_result_free(c);
     return rc;

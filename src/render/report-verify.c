@@ -161,18 +161,48 @@ static void what_was_run(struct page_doc *doc, const struct job *rd, const struc
 static void law_verdict(struct page_doc *doc, const struct job *rd, const struct verify_result *v,
                         const char *name)
 {
+    static const char *const says[2][2] = {
+        {"similar in neither", "dynamically similar but off the static reading"},
+        {"statically similar only", "statically and dynamically similar"}};
     double tol = rd->size->reading_tolerance, lo = rd->des->rise_min, hi = rd->des->rise_max;
     int st = fabs(v->error.hkl_static) <= tol, pk = fabs(v->error.peak) <= tol;
     int dyn = v->rise_ratio >= lo && v->rise_ratio <= hi;
 
     page_textf(doc, PAGE_BODY_PT,
-         "Under %s scaling the rig %s the static hookload (%+.2f %%) and %s the peak (%+.2f %%) "
-         "within the reading tolerance of %.3g %%, and its dynamic rise is %.4g of the field's "
-         "(the dynamic check's %.3g-%.3g): %s. The dynamic parts (HKL - static) differ by "
-         "%.3g of the field's RMS.",
-         name, st ? "reproduces" : "misses", 100 * v->error.hkl_static,
-         pk ? "reproduces" : "misses", 100 * v->error.peak, 100 * tol, v->rise_ratio, lo, hi,
-         dyn ? "dynamically similar" : "statically similar only", v->error.dynamic);
+         "Under %s scaling the rig's static hookload is %+.2f %% off the field's (%s the reading "
+         "tolerance of %.3g %%), its peak %+.2f %% (%s), and its dynamic rise is %.4g of the "
+         "field's (%s the dynamic check's %.3g-%.3g): %s. The dynamic parts (HKL - static) "
+         "differ by %.3g of the field's RMS.",
+         name, 100 * v->error.hkl_static, st ? "within" : "outside", 100 * tol,
+         100 * v->error.peak, pk ? "within" : "outside", v->rise_ratio, dyn ? "within" : "outside",
+         lo, hi, says[st][dyn], v->error.dynamic);
+}
+
+/* The froude rig's inertia at its lower end: the part that gives it, or the counterweight's
+   alone (which cannot give force and inertia separately). */
+static void inertia_text(struct page_doc *doc, const struct verify_result *fr)
+{
+    const struct verify_part *p = &fr->part;
+
+    if (p->kind != VERIFY_INERTIA_NONE)
+        page_textf(doc, PAGE_BODY_PT,
+             "The froude rig carries an inertia %s of %.1f kg at the lower wire (lab.inertia), "
+             "so that its lower end has the string below's %.1f kg / f: the counterweight to "
+             "order (%.1f kg over the transition pipe's capstan %.4g) gives the force and "
+             "%.1f kg of it. Its %s friction, %.2f N, is in the simulated reading.",
+             p->kind == VERIFY_INERTIA_TROLLEY ? "trolley" : "flywheel", p->mass, p->target,
+             fr->cw_mass, p->capstan, p->cw_inertia,
+             p->kind == VERIFY_INERTIA_TROLLEY ? "rolling" : "bearing", p->friction);
+    else
+        page_textf(doc, PAGE_BODY_PT,
+             "The froude rig's rise ratio %.4g is %s by the counterweight's inertia: %.1f kg at "
+             "the chain's lower end (%.1f kg hanging over a rigging of mechanical advantage %g "
+             "and the transition pipe's capstan %.4g, which the chain feels %.3g times), where "
+             "the string below scales to %.1f kg; a hanging mass cannot give force and inertia "
+             "separately.",
+             fr->rise_ratio, fr->cw_inertia > p->target ? "raised" : "limited", fr->cw_inertia,
+             fr->cw_mass, fr->cw_advantage, p->capstan,
+             p->capstan * fr->cw_advantage * fr->cw_advantage, p->target);
 }
 
 /* Which law reproduces the field, what it costs, and the inertia part that gives the dynamics. */
@@ -187,15 +217,8 @@ static void verdict(struct page_doc *doc, const struct job *rd)
         law_verdict(doc, rd, th, "the thesis's");
     if (rd->verified & (1u << SCALE_LAW_FROUDE))
         law_verdict(doc, rd, fr, "Froude");
-    if (fr->part.kind != VERIFY_INERTIA_NONE && (rd->verified & (1u << SCALE_LAW_FROUDE)))
-        page_textf(doc, PAGE_BODY_PT,
-             "The froude rig carries an inertia %s of %.1f kg at the lower wire (lab.inertia), "
-             "so that its lower end has the string below's %.1f kg / f: the counterweight to "
-             "order (%.1f kg over the transition pipe's capstan %.4g) gives the force and "
-             "%.1f kg of it. Its %s friction, %.2f N, is in the simulated reading.",
-             fr->part.kind == VERIFY_INERTIA_TROLLEY ? "trolley" : "flywheel", fr->part.mass,
-             fr->part.target, fr->cw_mass, fr->part.capstan, fr->part.cw_inertia,
-             fr->part.kind == VERIFY_INERTIA_TROLLEY ? "rolling" : "bearing", fr->part.friction);
+    if (rd->verified & (1u << SCALE_LAW_FROUDE))
+        inertia_text(doc, fr);
     if (tr->n > 0)
         page_textf(doc, PAGE_BODY_PT,
              "With an inertia trolley of %.1f kg (lab.inertia: trolley) the froude rig would "

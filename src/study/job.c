@@ -721,52 +721,67 @@ static int wants_dynamics(const struct design *des)
     return des->experiment >= 0 ? des->experiment == 1 : des->scaling == SCALE_LAW_FROUDE;
 }
 
-/* After the verification: the dynamic check of the chosen pair under the design's law (a
-   FAIL unrecommends it). */
-static void verify_checks(struct job *j)
+/* The dynamic check of the chosen pair under the design's law, into ck (after the
+   verification); returns 1 when it FAILs. */
+static int add_dynamic(const struct job *j, struct check_result *ck)
 {
     const struct design *des = j->des;
     const struct verify_result *v = &j->verify[j->size->law];
     size_t k = (size_t)j->cand * j->size->nchain + (size_t)j->chain;
 
-    if (j->check == NULL || j->cand < 0 || j->chain < 0 || k >= j->check->npair ||
+    if (ck == NULL || j->cand < 0 || j->chain < 0 || k >= ck->npair ||
         !(j->verified & (1u << j->size->law)))
-        return;
-    check_add_dynamic(&j->check->pair[k], v->rise_ratio, des->rise_min, des->rise_max,
+        return 0;
+    check_add_dynamic(&ck->pair[k], v->rise_ratio, des->rise_min, des->rise_max,
                       wants_dynamics(des), scale_law_names[j->size->law]);
-    if (j->check->pair[k].fails > 0)
-        j->recommended = 0;
+    return ck->pair[k].item[ck->pair[k].nitem - 1].status == CHECK_FAIL;
 }
 
-/* The chosen pair's inertia part under the design's law (lab.inertia) and its bill line. */
-static void size_inertia(struct job *j)
+/* The inertia part's line on ck's bill, in ck's units. */
+static void add_part_bom(const struct verify_part *part, struct check_result *ck)
 {
-    const struct design *des = j->des;
-    struct verify_opts vo;
-    struct verify_part *part = &j->inertia_part;
+    enum unit_system u = ck->units;
+    const char *mu = units_name(UNIT_MASS, u), *lu = units_name(UNIT_LENGTH, u);
+    const char *fu = units_name(UNIT_FORCE, u);
     char spec[CHECK_TEXT_MAX];
+    double m = units_from_si(part->mass, mu), disc = units_from_si(part->disc_mass, mu);
 
-    memset(part, 0, sizeof *part);
-    if (j->check == NULL || j->cand < 0 || j->chain < 0)
-        return;
-    verify_opts_init(&vo);
-    vo.inertia = des->inertia;
-    verify_size_part(j->size, (size_t)j->cand, (size_t)j->chain,
-                     verify_inertia_of(&vo, j->size->law), length_below(des), part);
     if (part->kind == VERIFY_INERTIA_TROLLEY) {
         snprintf(spec, sizeof spec,
-                 "carriage of %.1f kg on level rails %.2f m long (trip %.3f m + 50 %% + carriage), "
-                 "clamped to the lower wire; rolling friction %.2f N",
-                 part->mass, part->rail_length, part->trip, part->friction);
-        check_add_bom(j->check, "inertia trolley", part->mass, "kg", spec);
+                 "carriage of %.1f %s on level rails %.2f %s long (trip %.3f %s + 50 %% + "
+                 "carriage), clamped to the lower wire; rolling friction %.2f %s",
+                 m, mu, units_from_si(part->rail_length, lu), lu, units_from_si(part->trip, lu), lu,
+                 units_from_si(part->friction, fu), fu);
+        check_add_bom(ck, "inertia trolley", m, mu, spec);
     } else if (part->kind == VERIFY_INERTIA_FLYWHEEL) {
         snprintf(spec, sizeof spec,
                  "steel disc %.0f mm dia. x %.1f mm (J %.3f kg m^2) on the lower wire's %.0f mm "
-                 "sheave; bearing friction %.2f N at the wire",
+                 "sheave; bearing friction %.2f %s at the wire",
                  2000 * VERIFY_DISC_RADIUS, 1000 * part->disc_thickness, part->inertia,
-                 2000 * VERIFY_SHEAVE_RADIUS, part->friction);
-        check_add_bom(j->check, "inertia flywheel", part->disc_mass, "kg", spec);
+                 2000 * VERIFY_SHEAVE_RADIUS, units_from_si(part->friction, fu), fu);
+        check_add_bom(ck, "inertia flywheel", disc, mu, spec);
     }
+}
+
+void job_check_extras(const struct job *j, struct check_result *ck)
+{
+    add_part_bom(&j->inertia_part, ck);
+    add_dynamic(j, ck);
+}
+
+/* The chosen pair's inertia part under the design's law (lab.inertia), on the bill. */
+static void size_inertia(struct job *j)
+{
+    struct verify_opts vo;
+
+    memset(&j->inertia_part, 0, sizeof j->inertia_part);
+    if (j->check == NULL || j->cand < 0 || j->chain < 0)
+        return;
+    verify_opts_init(&vo);
+    vo.inertia = j->des->inertia;
+    verify_size_part(j->size, (size_t)j->cand, (size_t)j->chain,
+                     verify_inertia_of(&vo, j->size->law), length_below(j->des), &j->inertia_part);
+    add_part_bom(&j->inertia_part, j->check);
 }
 
 /* The field string and the chosen pair's rig under each law of opts.verify_laws. */
@@ -938,7 +953,9 @@ int job_run(struct job *j, unsigned steps, struct diag *d)
             j->verify_failed = 1;
             j->verified = 0;
         }
-        verify_checks(j);
+        /* the dynamic check: a FAIL unrecommends the pair */
+        if (add_dynamic(j, j->check))
+            j->recommended = 0;
         j->done |= JOB_VERIFY;
     }
     if ((todo & JOB_MC) && run_mc(j, d) < 0)

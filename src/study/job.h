@@ -259,4 +259,11 @@ int job_solve_text(const struct job *j, char *buf, size_t n);
 /* Free what j owns; safe on a zeroed struct. */
 void job_free(struct job *j);
 
+/*
+ * What the job adds to a check result after check_run: the chosen pair's inertia part on the
+ * bill (lab.inertia) and its dynamic check (after the verification).  The job's own check has
+ * them; a check result redone in other units (design's check.txt) gets them here.
+ */
+void job_check_extras(const struct job *j, struct check_result *ck);
+
 #endif

@@ -100,7 +100,8 @@ for w in ("dry", "buoyed"):
         die("%s natural frequency %s, want ratio %.4f" % (w, nf, want_nf))
     if "by the factor" not in ia['why']: die("%s inertial / static %s" % (w, ia))
     laws = [json.loads(l) for l in open("%s/verify-%s.json" % (tmp, w))]
-    keys = ["scaling", "factor", "time_factor", "field", "lab", "lab_scaled", "error", "rise_ratio", "provenance"]
+    keys = ["scaling", "factor", "time_factor", "field", "lab", "lab_scaled", "error", "rise_ratio",
+            "damping_field", "damping_lab", "inertia", "inertia_mass", "counterweight", "provenance"]
     for v, s in zip(laws, want[w][1:]):
         if list(v.keys()) != keys: die("%s: verify JSON keys %s" % (w, list(v.keys())))
         e = 100 * v['error']['static']

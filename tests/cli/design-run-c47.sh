@@ -16,7 +16,9 @@ test ! -e "$TMP/out/simulate.csv" # no simulation block in this design
 test "$(head -1 "$TMP/out/hkl.csv")" = \
     "scaling,field time [s],field hkl [N],lab time [s],lab hkl [N],lab hkl scaled [N]"
 test "$(grep -c '^thesis,' "$TMP/out/hkl.csv")" = "$(grep -c '^froude,' "$TMP/out/hkl.csv")"
-grep -q '^froude,0,149495.756[0-9]*,0,2255.67[0-9]*,' "$TMP/out/hkl.csv"
+# the froude rig's static with the counterweight to order and the inertia trolley
+# (tests/unit/c47-verify-static.py, "lab as ordered": 2248.74 N)
+grep -q '^froude,0,149495.756[0-9]*,0,2248.73[0-9]*,' "$TMP/out/hkl.csv"
 test "$(ls -A "$TMP/out" | wc -l)" -eq 10
 pdfinfo "$TMP/out/report.pdf" >/dev/null
 pdfinfo "$TMP/out/layout.pdf" >/dev/null

@@ -109,6 +109,9 @@ miss = max(abs(h - hkl_m(t)) for t, h in sim if t <= t1)
 print("with m = %.2f kg as the inertia instead: max miss %.2f N" % (m, miss))
 assert miss > 1.0, miss
 PY
+# verify hangs the counterweight to order (the rig model's, 59.4 kg, not Appendix D's 69.3 kg)
+# over the transition pipe's capstan 1.135, which multiplies the inertia too:
+# 1.135386 x 2^2 x 59.4 = 269.8 kg
 "$BENDRIG" verify sim/c47-lab-pulley.yaml --pair "$P" --scaling thesis >"$TMP/v.txt"
-grep -F "counterweight: 69.3 kg hanging over a rigging of mechanical advantage MA 2" "$TMP/v.txt"
-grep -F "inertia at the chain's lower end: 277.3 kg (MA^2 x the hanging mass)" "$TMP/v.txt"
+grep -F "counterweight: 59.4 kg hanging (to order) over a rigging of MA 2 and the transition pipe's capstan 1.135" "$TMP/v.txt"
+grep -F "inertia at the chain's lower end: 269.8 kg" "$TMP/v.txt"

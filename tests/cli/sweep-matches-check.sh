@@ -48,6 +48,9 @@ for mu in (0.2, 0.25, 0.3):
             assert abs(c["lab"][k] - cand[k]) <= 1e-9 * abs(cand[k]), (i, k)
         assert abs(c["counterweight"] - cand["counterweight"]) <= 1e-9 * cand["counterweight"]
         pair = [p for p in ck["pairs"] if p["pipe"] == c["pipe"] and p["chain"] == c["chain"]][0]
-        assert c["checks"] == {x["id"]: x["status"] for x in pair["checks"]}, i
+        # the dynamic check is the verification's, which sweep runs only with --verify
+        assert c["checks"] == {x["id"]: x["status"] for x in pair["checks"]
+                               if x["id"] != "dynamic"}, i
+        assert [x["status"] for x in pair["checks"] if x["id"] == "dynamic"] == ["WARN"], i
 print("9 cases match check and size")
 PY
