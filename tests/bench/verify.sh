@@ -1,8 +1,8 @@
 #!/bin/sh
 # Benchmark (issue 12): `bendrig verify designs/c47-buildup.yaml` (both laws:
-# the field string once, the rig under thesis and froude, the froude rig with
-# the trolley counterweight) and the main job `bendrig design` on the same
-# design (which runs the same verification).
+# the field string once, rk8pd since it is undamped, the rig under thesis and
+# froude, the froude rig with its inertia trolley) and the main job `bendrig
+# design` on the same design (which runs the same verification).
 #
 #   BENDRIG=./bendrig sh tests/bench/verify.sh [REPEAT] [VERIFY_S] [DESIGN_S]   (or: make bench-verify)
 #
