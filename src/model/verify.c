@@ -398,7 +398,6 @@ int verify_run(const struct scale_result *r, size_t cand, size_t chain,
     rc = verify_compare(r, cand, chain, *field_run, lab, out, d);
     verify_size_part(r, cand, chain, verify_inertia_of(o, r->law), o->length_below, &out->part);
     out->cw_inertia = c->block[0].mass;
-    out->cw_incl = 0;
     {
         struct chainbuild_pair pair = {r, (long)cand, (long)chain};
         struct chainbuild_cw cw;

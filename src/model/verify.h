@@ -1,5 +1,5 @@
 /*
- * Does the rig reproduce the field? (issue 12, `bendrig verify`)
+ * Does the rig reproduce the field? (`bendrig verify`)
  *
  * Two dynamic runs of one sized (field candidate, chain pipe) pair and
  * their comparison:
@@ -10,8 +10,9 @@
  *    static lower force of the sizing; the string above as the top spring
  *    (E A / length above), as the lab's upper wire stands in for it;
  *  - the designed lab chain (chainbuild_lab_blocks: the counterweight over
- *    its rigging, with the inertia MA^2 m it has at the chain's lower end,
- *    blocks, springs, wires) under the sizing's similarity law, over the lab trip
+ *    its rigging, blocks, springs, wires; the counterweight the one to order,
+ *    over the transition pipe's capstan, with the inertia part of
+ *    lab.inertia: see struct verify_part) under the sizing's similarity law, over the lab trip
  *    of the law: the field trip's times / time factor, its velocity /
  *    velocity factor, its acceleration / acceleration factor; the springs'
  *    and wires' contact with the casing (which the chain model's massless
@@ -166,11 +167,11 @@ struct verify_result {
     double lab_velocity, lab_duration; /* lab trip velocity (m/s) and duration (s) */
     double lab_spring;             /* N/m, each inter-block spring of the lab chain */
     int rigid_links;               /* the sizing calls the springs near-rigid links */
-    double cw_mass, cw_incl;       /* the lab counterweight: kg hanging (the mass to order,
-                                      chainbuild_counterweight) or the trolley's; rad from
-                                      the vertical (0 hanging; a trolley's incline) */
-    double cw_advantage;           /* its rigging's mechanical advantage MA (1: a trolley) */
-    double cw_inertia;             /* kg, the chain's lower block: MA^2 cw_mass */
+    double cw_mass;                /* kg, the lab counterweight hanging: the mass to order
+                                      (the rig model's, else chainbuild_counterweight's) */
+    double cw_advantage;           /* its rigging's mechanical advantage MA */
+    double cw_inertia;             /* kg, the chain's lower block: capstan (MA^2 cw_mass +
+                                      the inertia part) */
     struct verify_part part;       /* the inertia part the lab run carried */
     double damping_field, damping_lab; /* N*s/m per block of each run */
     double lab_work;               /* the lab run's integrator steps x blocks (issue 16: what a
