@@ -82,6 +82,12 @@ void chain_static_forces(const struct chain *c, enum chain_init init, double *F)
  * c need not be validated (returns HUGE_VAL for a chain with no finite span).
  */
 double chain_cost_estimate(const struct chain *c, enum chain_stepper s);
+/*
+ * The decay rate (1/s) of c's least damped mode: min over the blocks of
+ * (D_k + viscous friction) / (2 m_k), exact when D_k / m_k is the same on
+ * every block, 0 for an undamped chain.
+ */
+double chain_decay_rate(const struct chain *c);
 /* The stepper chain_run uses for c: c->stepper, or the automatic choice for auto. */
 enum chain_stepper chain_stepper_resolve(const struct chain *c);
 

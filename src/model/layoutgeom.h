@@ -71,6 +71,10 @@ struct layout_input {
                                                 when not known (then not drawn) */
     double wire_spring_upper, wire_spring_lower; /* loaded lengths of the wires' in-series
                                                     springs (m), 0 = none */
+    /* the inertia part on the lower wire (lab.inertia): 0 none, 1 trolley, 2 flywheel; its mass
+       (kg; the flywheel's disc), the trolley's rail length (m) */
+    int inertia_kind;
+    double inertia_mass, rail_length;
     char fail[LAYOUT_FAIL_MAX]; /* "" when the drawn pair passes its checks, else what fails
                                    (e.g. "inside, high-side"): the sheet says FAIL */
     const struct bend_schedule *bend; /* the designed pipe's bend schedule (bend.h) for the

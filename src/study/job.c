@@ -786,17 +786,83 @@ static int size_under(struct job *j, enum scale_law law, struct diag *d)
     return j->verify_size[law] == NULL ? -1 : 0;
 }
 
-/* The rig as built hangs its counterweight to order: the job's assembly, or under another
-   law's sizing r the chosen pair's assembly in that sizing. */
-static void assembly_cw(const struct job *j, const struct scale_result *r, struct verify_opts *vo)
+/* The design's damping (the simulation block's, one number per joint) and inertia part. */
+static void verify_design_opts(const struct job *j, struct verify_opts *vo)
 {
-    struct assembly other;
-    const struct assembly *a = &j->assembly;
+    const struct design *des = j->des;
 
-    if (r != j->size)
-        a = assembly_build(r, (size_t)j->cand, (size_t)j->chain, &other) == 0 ? &other : NULL;
-    vo->cw_mass = a != NULL && a->ok ? a->cw_mass : 0;
-    vo->cw_capstan = a != NULL && a->ok ? a->cw_capstan : 0;
+    vo->inertia = des->inertia;
+    if (des->sim != NULL && isfinite(des->sim->damping_all) && !j->opts.verify_undamped)
+        vo->damping = des->sim->damping_all;
+}
+
+/* Whether the design asks for dynamic similarity: lab.experiment, else the froude law. */
+static int wants_dynamics(const struct design *des)
+{
+    return des->experiment >= 0 ? des->experiment == 1 : des->scaling == SCALE_LAW_FROUDE;
+}
+
+/* The dynamic check of the chosen pair under the design's law, into ck (after the
+   verification); returns 1 when it FAILs. */
+static int add_dynamic(const struct job *j, struct check_result *ck)
+{
+    const struct design *des = j->des;
+    const struct verify_result *v = &j->verify[j->size->law];
+    size_t k = (size_t)j->cand * j->size->nchain + (size_t)j->chain;
+
+    if (ck == NULL || j->cand < 0 || j->chain < 0 || k >= ck->npair ||
+        !(j->verified & (1u << j->size->law)))
+        return 0;
+    check_add_dynamic(&ck->pair[k], v->rise_ratio, des->rise_min, des->rise_max,
+                      wants_dynamics(des), scale_law_names[j->size->law]);
+    return ck->pair[k].item[ck->pair[k].nitem - 1].status == CHECK_FAIL;
+}
+
+/* The inertia part's line on ck's bill, in ck's units. */
+static void add_part_bom(const struct verify_part *part, struct check_result *ck)
+{
+    enum unit_system u = ck->units;
+    const char *mu = units_name(UNIT_MASS, u), *lu = units_name(UNIT_LENGTH, u);
+    const char *fu = units_name(UNIT_FORCE, u);
+    char spec[CHECK_TEXT_MAX];
+    double m = units_from_si(part->mass, mu), disc = units_from_si(part->disc_mass, mu);
+
+    if (part->kind == VERIFY_INERTIA_TROLLEY) {
+        snprintf(spec, sizeof spec,
+                 "carriage of %.1f %s on level rails %.2f %s long (trip %.3f %s + 50 %% + "
+                 "carriage), clamped to the lower wire; rolling friction %.2f %s",
+                 m, mu, units_from_si(part->rail_length, lu), lu, units_from_si(part->trip, lu), lu,
+                 units_from_si(part->friction, fu), fu);
+        check_add_bom(ck, "inertia trolley", m, mu, spec);
+    } else if (part->kind == VERIFY_INERTIA_FLYWHEEL) {
+        snprintf(spec, sizeof spec,
+                 "steel disc %.0f mm dia. x %.1f mm (J %.3f kg m^2) on the lower wire's %.0f mm "
+                 "sheave; bearing friction %.2f %s at the wire",
+                 2000 * VERIFY_DISC_RADIUS, 1000 * part->disc_thickness, part->inertia,
+                 2000 * VERIFY_SHEAVE_RADIUS, units_from_si(part->friction, fu), fu);
+        check_add_bom(ck, "inertia flywheel", disc, mu, spec);
+    }
+}
+
+void job_check_extras(const struct job *j, struct check_result *ck)
+{
+    add_part_bom(&j->inertia_part, ck);
+    add_dynamic(j, ck);
+}
+
+/* The chosen pair's inertia part under the design's law (lab.inertia), on the bill. */
+static void size_inertia(struct job *j)
+{
+    struct verify_opts vo;
+
+    memset(&j->inertia_part, 0, sizeof j->inertia_part);
+    if (j->check == NULL || j->cand < 0 || j->chain < 0)
+        return;
+    verify_opts_init(&vo);
+    vo.inertia = j->des->inertia;
+    verify_size_part(j->size, (size_t)j->cand, (size_t)j->chain,
+                     verify_inertia_of(&vo, j->size->law), length_below(j->des), &j->inertia_part);
+    add_part_bom(&j->inertia_part, j->check);
 }
 
 /* The field string and the chosen pair's rig under each law of opts.verify_laws. */
@@ -822,21 +888,21 @@ static int run_verify(struct job *j, struct diag *d)
         vo.friction = &des->sim->run.friction;
         vo.joint = des->sim->joint_length;
     }
+    verify_design_opts(j, &vo);
     for (law = 0; law < SCALE_LAW_COUNT; law++) {
         if (!(laws & (1u << law)))
             continue;
         if (size_under(j, (enum scale_law)law, d) < 0)
             return -1;
-        assembly_cw(j, job_size_law(j, (enum scale_law)law), &vo);
         if (verify_run(job_size_law(j, (enum scale_law)law), (size_t)j->cand, (size_t)j->chain,
                        &vo, &j->verify_field, &j->verify[law], d) < 0)
             return -1;
         j->verified |= 1u << law;
     }
     /* what the rig would read with the field's inertia at its lower end */
-    if ((j->verified & (1u << SCALE_LAW_FROUDE)) && !vo.trolley) {
+    if ((j->verified & (1u << SCALE_LAW_FROUDE)) &&
+        verify_inertia_of(&vo, SCALE_LAW_FROUDE) == VERIFY_INERTIA_NONE) {
         vo.trolley = 1;
-        assembly_cw(j, job_size_law(j, SCALE_LAW_FROUDE), &vo);
         if (verify_run(job_size_law(j, SCALE_LAW_FROUDE), (size_t)j->cand, (size_t)j->chain, &vo,
                        &j->verify_field, &j->verify_trolley, d) < 0)
             return -1;
@@ -900,6 +966,7 @@ static int run_sizing(struct job *j, unsigned todo, struct diag *d)
         if (assembly_build(j->size, (size_t)j->cand, (size_t)j->chain, &j->assembly) == 0)
             j->parts = j->assembly.parts;
         check_bill(j->size, &j->assembly, j->opts.units, j->check);
+        size_inertia(j);
         j->done |= JOB_CHECK;
     }
     if (todo & JOB_PROFILE) {
@@ -981,6 +1048,9 @@ int job_run(struct job *j, unsigned steps, struct diag *d)
             j->verify_failed = 1;
             j->verified = 0;
         }
+        /* the dynamic check: a FAIL unrecommends the pair */
+        if (add_dynamic(j, j->check))
+            j->recommended = 0;
         j->done |= JOB_VERIFY;
     }
     if ((todo & JOB_BEND) && run_bend(j, d) < 0)

@@ -120,6 +120,7 @@ struct job_opts {
     int seed_given;           /* 0: the design's seed */
     int verify_trolley;       /* 1: the rig's counterweight as a trolley (verify.h) */
     int verify_no_contact;    /* 1: the springs and wires without contact (verify.h) */
+    int verify_undamped;      /* 1: the verify runs without the design's damping */
 };
 
 /* Per-station forces of one drag model along the chosen field pipe's path. */
@@ -173,6 +174,8 @@ struct job {
                                                           law (NULL for the design's: j->size) */
     struct verify_result verify[SCALE_LAW_COUNT];    /* per law; n = 0 when not run */
     unsigned verified;                               /* 1 << law for each law in verify[] */
+    struct verify_part inertia_part;     /* the chosen pair's inertia part under the design's
+                                            law (lab.inertia; kind NONE: none), billed */
     struct verify_result verify_trolley; /* froude with the counterweight as a trolley (what
                                             the designed rig lacks); n = 0 when not run */
     int verify_failed;                   /* 1: a verify run failed (why in verify_diag); the
@@ -268,5 +271,12 @@ int job_solve_text(const struct job *j, char *buf, size_t n);
 
 /* Free what j owns; safe on a zeroed struct. */
 void job_free(struct job *j);
+
+/*
+ * What the job adds to a check result after check_run: the chosen pair's inertia part on the
+ * bill (lab.inertia) and its dynamic check (after the verification).  The job's own check has
+ * them; a check result redone in other units (design's check.txt) gets them here.
+ */
+void job_check_extras(const struct job *j, struct check_result *ck);
 
 #endif
