@@ -1,5 +1,5 @@
 /*
- * Monte Carlo for studies (issue 16): the distributions a `--sample`
+ * Monte Carlo for studies: the distributions a `--sample`
  * draws from, and the summary of an output over the draws.
  */
 #ifndef BENDRIG_MC_H

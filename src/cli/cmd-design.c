@@ -138,13 +138,13 @@ static int w_sim(FILE *fp, const struct job *j, enum unit_system u)
     return simulate_write(fp, j->sim, 0, OUT_CSV, u);
 }
 
-/* hkl.csv: the field string and the rig scaled back under each law (verify, issue 12). */
+/* hkl.csv: the field string and the rig scaled back under each law (verify). */
 static int w_hkl(FILE *fp, const struct job *j, enum unit_system u)
 {
     return verify_write_hkl(fp, j, u);
 }
 
-/* mc.csv: the samples of the design's report.monte_carlo study (issue 16). */
+/* mc.csv: the samples of the design's report.monte_carlo study. */
 static int w_mc(FILE *fp, const struct job *j, enum unit_system u)
 {
     (void)u;
@@ -194,7 +194,7 @@ static int write_all(struct out_set *o, const struct job *j, enum unit_system u,
             (tables[i].write != w_hkl || j->verified) && (tables[i].write != w_mc || j->mc) &&
             write_table(o, &tables[i], j, u, d) < 0)
             return -1;
-    /* size.xlsx, the live spreadsheet beside size.csv (issue 15; always SI) */
+    /* size.xlsx, the live spreadsheet beside size.csv (always SI) */
     if ((p = staged(o, "size.xlsx", d)) == NULL || xlsx_write_size(p, j, d) < 0)
         return -1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
@@ -277,7 +277,7 @@ static void summary(const struct job *rd, const struct out_set *o, enum unit_sys
     printf("checks:      %d of %zu pairs pass\n", rd->check->npass, rd->check->npair);
     if (rd->sim_why[0] != '\0')
         printf("simulation:  %s\n", rd->sim_why);
-    if (rd->mc != NULL) /* issue 16: report.monte_carlo */
+    if (rd->mc != NULL) /* report.monte_carlo */
         printf("monte carlo: %zu samples, lab upper force %.0f to %s (5 to 95 %%), the pair "
                "passes in %zu of %zu\n",
                rd->mc->n, units_display(rd->mc->upper_sum.q05, UNIT_FORCE, u),

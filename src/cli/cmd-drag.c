@@ -183,7 +183,7 @@ static int print_stations(FILE *fp, const struct job_drag_case *r, int n, enum o
     return rc;
 }
 
-/* What the flattening the design's rig is built on costs (issue 21). */
+/* What the flattening the design's rig is built on costs. */
 struct drag_planar {
     struct profile *prof;
     struct planar_forces f;

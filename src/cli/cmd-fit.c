@@ -1,6 +1,6 @@
 /*
  * bendrig fit: calibrate the dynamic chain of a design's `simulation:` block
- * against the rig logs its `measurements:` block names (issue 8).  Each log
+ * against the rig logs its `measurements:` block names.  Each log
  * drives the simulation with its measured block position; the friction
  * factor and the damping (and, when asked, per-block friction, the
  * stochastic amplitude and the sheave friction) are fitted by nonlinear

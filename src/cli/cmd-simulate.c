@@ -37,7 +37,7 @@ struct sim_opts {
     int field;
     double joint;        /* m, NAN = the design's */
     int stepper;         /* -1 = the design's */
-    const char *compare; /* --compare LOG (issue 8, compare.c) */
+    const char *compare; /* --compare LOG (compare.c) */
 };
 
 /* Handle simulate's own options. */

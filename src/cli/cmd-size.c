@@ -124,7 +124,7 @@ static void json_chain(struct json *j, const char *pipe, const struct scale_chai
     json_obj_end(j);
 }
 
-/* The whole sizing as JSON (SI units; keys of issue 4 first). */
+/* The whole sizing as JSON (SI units; the first sizing's keys first). */
 static void write_json(FILE *fp, const struct scale_result *r, enum drag_model m)
 {
     struct json j;

@@ -1,5 +1,5 @@
 /*
- * bendrig sweep: a study of one design (issue 16).  The cases vary design
+ * bendrig sweep: a study of one design.  The cases vary design
  * keys over a grid (`--vary KEY=A:B:STEP`), the rows of a cases file
  * (`--cases FILE`) and Monte Carlo draws (`--sample KEY=normal(M,SD)`,
  * `--samples N`, `--seed S`); each case runs the sizing and the checks of

@@ -95,7 +95,7 @@ const char *cmd_nearest(const char *name);
 void cmd_help(const struct cmd_entry *e, FILE *fp);
 
 /*
- * The renderer split (issue 16): bendrig links no cairo or pango, and runs
+ * The renderer split: bendrig links no cairo or pango, and runs
  * the commands that draw (cmd_entry.draws) in the helper program
  * bendrig-render, the same commands with the renderer linked.
  * cmd_renderer_linked is 1 in the helper, 0 in bendrig.

@@ -645,7 +645,7 @@ static int h_counterweight(struct yamldoc *y, yaml_node_t *v, void *vc, struct d
     return 0;
 }
 
-/* lab.springs.rate: {min, max}, the range of springs that can be bought (issue 13 item 6). */
+/* lab.springs.rate: {min, max}, the range of springs that can be bought. */
 static const struct yamldoc_key spring_rate_keys[] = {
     YAMLDOC_QTY("min", "springs.rate.min", UNIT_STIFFNESS, 0, HUGE_VAL, YAMLDOC_OPEN_LO,
                 struct design, spring_min),
@@ -701,7 +701,7 @@ static int h_wireline(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *
     return yamldoc_walk_obj(y, v, "lab.wireline", wire_keys, vc, ((struct ctx *)vc)->des, d);
 }
 
-/* lab.circulation: draw the parts for future circulation tests (issue 6). */
+/* lab.circulation: draw the parts for future circulation tests. */
 static int h_circulation(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 {
     return yamldoc_bool(y, v, "lab.circulation", &((struct ctx *)vc)->des->circulation, d);
@@ -782,7 +782,7 @@ static const struct yamldoc_key lab_keys[] = {
 
 /*
  * Lab lengths above these are unit slips, not rigs: a bare number is
- * metres, so "casing: { od: 5.5 }" is a 5.5 m casing (issue 13).
+ * metres, so "casing: { od: 5.5 }" is a 5.5 m casing.
  */
 static const struct lab_bound {
     const char *map, *key, *what; /* lab.MAP.KEY (map NULL: lab.KEY) */
@@ -866,7 +866,7 @@ static int h_monte_carlo(struct yamldoc *y, yaml_node_t *v, void *vc, struct dia
     return mcstudy_parse(y, v, &((struct ctx *)vc)->des->mc, d);
 }
 
-/* report: what the report adds to the main job (issue 16: monte_carlo). */
+/* report: what the report adds to the main job (monte_carlo). */
 static const struct yamldoc_key report_keys[] = {
     YAMLDOC_KEY("monte_carlo", YAML_MAPPING_NODE, h_monte_carlo, 0),
     YAMLDOC_END,

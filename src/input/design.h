@@ -24,7 +24,7 @@ struct meas_config;
 #define DESIGN_RHO_STEEL 7850.0
 /* Defaults of optional keys (documented in man/bendrig-design.5). */
 #define DESIGN_DEFAULT_FRICTION 0.25
-/* Planar check limits (issue 21): the 3D section may lie off its best vertical
+/* Planar check limits: the 3D section may lie off its best vertical
    plane by 2 % of its length (a warning above), and the 2D profile may change
    the force at the section top by 2 % (a failure above: the rig would not read
    the field within the 2 % a load cell resolves). */
@@ -66,7 +66,7 @@ struct meas_config;
 #define SCALE_DEFAULT_READING_TOL 0.02
 
 /*
- * The similarity law of the dynamics (design key lab.scaling, issue 12;
+ * The similarity law of the dynamics (design key lab.scaling;
  * derivation in doc/similitude.md).  Both shrink lengths, forces and masses
  * by f.  thesis (Appendix D): time kept, velocity / f, acceleration / f,
  * stiffness / f, damping / f.  froude: time / sqrt f, velocity / sqrt f,
@@ -220,7 +220,7 @@ struct design {
     /* simulation / measurements blocks, NULL when absent (see simcfg.h) */
     struct sim_config *sim;
     struct meas_config *meas;
-    /* report.monte_carlo, NULL when absent (issue 16, mcstudy.h) */
+    /* report.monte_carlo, NULL when absent (mcstudy.h) */
     struct mcstudy_config *mc;
 };
 

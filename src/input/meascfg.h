@@ -1,5 +1,5 @@
 /*
- * The `measurements:` block of a design (issue 8): the rig logs to
+ * The `measurements:` block of a design: the rig logs to
  * calibrate against and what to fit (man/bendrig-design.5):
  *
  *     measurements:

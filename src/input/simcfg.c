@@ -2,7 +2,7 @@
  * The `simulation:` block of a design (man/bendrig-design.5, SIMULATION):
  * the chain, its friction law, the block motion and the run, read into a
  * struct sim_config; and the measured block-position file it may name.
- * The `measurements:` block (issue 8) is read by meascfg.c.
+ * The `measurements:` block is read by meascfg.c.
  */
 #include "simcfg.h"
 
@@ -367,7 +367,7 @@ static void set_defaults(struct sim_config *s)
     s->run.n = 0;
     s->run.block = NULL;
     s->run.t_end = NAN;
-    s->source = SIM_CHAIN_LAB; /* issue 12: no `chain:` simulates the designed rig */
+    s->source = SIM_CHAIN_LAB; /* no `chain:` simulates the designed rig */
     s->damping_all = NAN;
     s->joint_length = SIMCFG_DEFAULT_JOINT;
 }
@@ -543,4 +543,4 @@ done:
     return rc;
 }
 
-/* The `measurements:` parser (issue 8) is in meascfg.c. */
+/* The `measurements:` parser is in meascfg.c. */

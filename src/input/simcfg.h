@@ -2,7 +2,7 @@
  * The `simulation:` and `measurements:` blocks of a design file.  The design
  * loader (design.c) hands each block's node to these parsers and keeps the
  * results in struct design (design->sim, design->meas); the structs are
- * defined by the dynamic-chain module (simcfg.c, issue 5), so the design
+ * defined by the dynamic-chain module (simcfg.c), so the design
  * loader never looks inside them.
  */
 #ifndef BENDRIG_SIMCFG_H
@@ -33,7 +33,7 @@ int meascfg_parse(struct yamldoc *doc, yaml_node_t *node, struct meas_config **o
 /* Free a meas_config; NULL is a no-op. */
 void meascfg_free(struct meas_config *m);
 
-/* ---- The `simulation:` block (defined by the dynamic-chain module, issue 5) ---- */
+/* ---- The `simulation:` block (defined by the dynamic-chain module) ---- */
 
 #include <stddef.h>
 

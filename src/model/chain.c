@@ -1300,7 +1300,7 @@ static int integrate(struct chain_ws *w, double *t, double t1, double *h, double
  * steps follow the load, stopping only where the profile's acceleration
  * jumps (still_until, accelerate_until) and at the end, and every output is
  * interpolated inside its step (imp_dense) instead of cutting the steps to
- * the output grid (issue 19: most of the steps of a quasi-static trip).
+ * the output grid (most of the steps of a quasi-static trip).
  */
 static int run_dense(const struct chain *c, struct chain_ws *w, struct chain_result *r, double *h,
                      unsigned long *steps, struct diag *d)

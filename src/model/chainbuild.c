@@ -1,5 +1,5 @@
 /*
- * Chains built from a design (issue 5): the field string discretised one
+ * Chains built from a design: the field string discretised one
  * block per joint along the well, each joint its own spring (K = E A / L),
  * so the top spring is the top joint hanging from the travelling block.
  * The well is the design's survey (minimum curvature) down to the section's

@@ -1,6 +1,6 @@
 /*
  * Chains built from a design: the field string discretised one block per
- * joint along the survey, or the lab chain sized from the design (issue 5).
+ * joint along the survey, or the lab chain sized from the design.
  * The design supplies the geometry and the pipes; the simulation block the
  * run settings (friction law, damping, block motion).
  */
@@ -38,7 +38,7 @@ int chainbuild_from_design(const struct design *des, const struct sim_config *si
                            struct diag *d);
 
 /*
- * The lab chain's counterweight (issue 11/12): the sizing's mass m hung over
+ * The lab chain's counterweight: the sizing's mass m hung over
  * a rigging of mechanical advantage MA with n sheaves of efficiency eta.
  * Pulling out, the chain lifts it and pulls F = MA m g / eta^n (scale.h); it
  * moves MA times as fast as the chain's lower end, so the chain feels the

@@ -1,4 +1,4 @@
-/* Checks, similarity table and bill of materials of a sized rig (issue 4). */
+/* Checks, similarity table and bill of materials of a sized rig. */
 #include "check.h"
 
 #include <math.h>
@@ -207,7 +207,7 @@ static void check_high_side(const struct scale_result *r, const struct scale_can
 }
 
 /* The counterweight to order is within the design's limit: the rig model's (the lower wire's
-   capstan in the transition pipe included, issue 13 item 6) where it applies, else Appendix D's. */
+   capstan in the transition pipe included) where it applies, else Appendix D's. */
 static void check_counterweight(const struct scale_result *r, const struct scale_candidate *c,
                                 enum unit_system u, struct check_pair *p)
 {
@@ -274,7 +274,7 @@ static void check_springs(const struct scale_result *r, const struct scale_chain
         add_item(p, "springs", CHECK_PASS, NAN, NAN, "N/m", "lbf/in", "one block, no springs");
         return;
     }
-    /* issue 13 item 6: a spring nearly as stiff as solid pipe is a rigid link (rig.h) */
+    /* a spring nearly as stiff as solid pipe is a rigid link (rig.h) */
     if (rig_parts(r, p->cand, p->chain, &pt) == 0 && pt.spring_rigid == 1)
         snprintf(rigid, sizeof rigid, "; effectively rigid links (>= %.0f %% of the chain pipe's "
                  "E A / L over the spring's length, %s)", 100 * RIG_RIGID_LINK_RATIO,
@@ -332,7 +332,7 @@ static void check_rating(const struct scale_result *r, const struct scale_candid
 }
 
 /*
- * The field string's own limits (issue 16): FAIL when the pull-out tension
+ * The field string's own limits: FAIL when the pull-out tension
  * passes the body tensile limit (negative overpull margin: the trip the rig
  * reproduces would part the string); WARN when the string is buckled
  * (sinusoidal or helical) inside the section running in, a trip the rig,
@@ -372,7 +372,7 @@ static void check_string(const struct scale_candidate *c, enum unit_system u,
 }
 
 /*
- * The section is close enough to 2D for a planar bent pipe (issue 21): the
+ * The section is close enough to 2D for a planar bent pipe: the
  * 2D profile must carry the field string's force at the section top within
  * max_force_gap of the 3D well's (FAIL above), and the 3D section should lie
  * within max_lateral_offset of its length of its best vertical plane (WARN
@@ -443,10 +443,10 @@ static const char *other_sizing_hint(const struct scale_result *r, const struct 
     return buf;
 }
 
-/* `reading` (issue 12): the rig as designed (rig.c) reads the target upper force, field / f,
+/* `reading`: the rig as designed (rig.c) reads the target upper force, field / f,
    within the design's lab.reading_tolerance; its counterweight meets the lower target.
-   WARN beyond it (the issue asks FAIL: under the chord model every C-47 pair reads 10-17 %
-   high, so a FAIL leaves the chord job without a pair; the lead decides). */
+   WARN beyond it, not FAIL: under the chord model every C-47 pair reads 10-17 % high, and a
+   FAIL would leave the chord job without a pair. */
 static void check_reading(const struct scale_result *r, struct check_pair *p, enum unit_system u)
 {
     struct rig_reading rd;
@@ -520,7 +520,7 @@ static void similarity(const struct scale_result *r, const struct scale_candidat
                 ? "the chain weighs in air the section's weight in mud / f (lab.chain_weight)"
                 : "forces and weights divide by the factor",
             "the lab chain is dry: its weight is not buoyed (Bf) as in mud");
-    /* the dynamic groups depend on the similarity law (scale.c, issue 12) */
+    /* the dynamic groups depend on the similarity law (scale.c) */
     n = scale_groups(r, c, ch, grp);
     for (k = 0; k < n; k++)
         add_sim(p, grp[k].quantity, grp[k].unit, grp[k].field, grp[k].lab, grp[k].kept_why,
@@ -758,7 +758,7 @@ struct check_result *check_run_units(const struct scale_result *r, enum unit_sys
         if (c->pair[k].fails > 0)
             continue;
         c->npass++;
-        /* the field pipe is the string in the well; other candidates only compare (issue 13) */
+        /* the field pipe is the string in the well; other candidates only compare */
         if (r->field_cand >= 0 && c->pair[k].cand != (size_t)r->field_cand)
             continue;
         if (c->best < 0 || better(r, &c->pair[k], &c->pair[c->best]))

@@ -1,5 +1,5 @@
 /*
- * `bendrig simulate DESIGN --compare LOG` (issue 8): simulate the chain
+ * `bendrig simulate DESIGN --compare LOG`: simulate the chain
  * driven by the log's measured block position and print how the simulated
  * loads compare with the measured ones (RMS, bias, largest error, peaks),
  * as a table, CSV or JSON: the writer over fit_compare_run().

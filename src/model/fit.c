@@ -964,7 +964,7 @@ int fit_synthesize(const struct chain *c, double noise, unsigned long seed, stru
     if (rng == NULL)
         return diag_set(d, EXIT_SYSTEM, NULL, 0, 0, "out of memory");
     gsl_rng_set(rng, seed);
-    /* 1 % noise = relative standard deviation 0.01 of each load (issue 8) */
+    /* 1 % noise = relative standard deviation 0.01 of each load */
     for (i = 0; i < r->n_out; i++) {
         r->hkl[i] += gsl_ran_gaussian(rng, noise * fabs(r->hkl[i]));
         r->bottom[i] += gsl_ran_gaussian(rng, noise * fabs(r->bottom[i]));

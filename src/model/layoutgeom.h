@@ -182,7 +182,7 @@ enum layout_part_number {
     LAYOUT_P_SCAFFOLD_PIPE,
     LAYOUT_P_SCAFFOLD_MASS,
     LAYOUT_P_TEE,
-    LAYOUT_P_MOUTH_SHEAVE /* not in the thesis: turns the upper wire to vertical (issue 13) */
+    LAYOUT_P_MOUTH_SHEAVE /* not in the thesis: turns the upper wire to vertical */
 };
 
 /* Room for every part of the parts list (thesis ch. 3.3 numbers 20, and the mouth sheave). */

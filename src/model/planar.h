@@ -1,5 +1,5 @@
 /*
- * What a planar rig loses (issue 21): the field string's 3D soft-string
+ * What a planar rig loses: the field string's 3D soft-string
  * pull-out force through the section against the same model over the 2D
  * profile the lab pipe is bent to, from the same tension at the section's
  * lower end (the string below is the field's either way).  The geometric

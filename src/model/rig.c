@@ -1,4 +1,4 @@
-/* The rig model: static reading of the designed lab chain (issue 12). */
+/* The rig model: static reading of the designed lab chain. */
 #include "rig.h"
 
 #include <math.h>
@@ -91,7 +91,7 @@ int rig_read_layout(const struct scale_result *r, size_t cand, const struct scal
     return 0;
 }
 
-/* ---- Parts that can be bought (issue 13 item 6; see rig.h) ---- */
+/* ---- Parts that can be bought (see rig.h) ---- */
 
 double rig_rope_stiffness(double d, double fill, double modulus, double length)
 {

@@ -1,5 +1,5 @@
 /*
- * The rig model (issue 12): what the lab rig as designed reads.  A static
+ * The rig model: what the lab rig as designed reads.  A static
  * solution of the designed lab chain pulled out: the counterweight over its
  * rigging, the lower wireline round the transition pipe (a capstan) and up
  * the bent pipe to the deepest block, the rigid blocks in order (thesis
@@ -56,7 +56,7 @@ int rig_read_layout(const struct scale_result *r, size_t cand, const struct scal
                     const struct rig_options *o, struct rig_reading *out);
 
 /*
- * Parts that can be bought (issue 13 item 6).
+ * Parts that can be bought.
  *
  * Wirelines: the rope's own axial stiffness k_rope = E_rope A_metal / L,
  * A_metal = fill x pi d^2 / 4, L the rope in the load path (the length to

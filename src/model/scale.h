@@ -234,7 +234,7 @@ struct scale_result {
        fills them; scale_compute() sets them NAN). */
     double azimuth_change;               /* range of azimuth across the section [rad] */
     double inclination_change;           /* last - first inclination of the section [rad] */
-    /* What the planar rig loses (issue 21; planar.h): NAN from scale_compute(). */
+    /* What the planar rig loses (planar.h): NAN from scale_compute(). */
     double lateral_offset;               /* 3D section's largest distance from its best
                                             vertical plane [m] */
     double dogleg_total, bending_2d;     /* total 3D dogleg; sum |d inc| of the profile [rad] */
@@ -255,11 +255,11 @@ struct scale_result {
                                             (lab.low_side_max; NAN = default) */
     double reading_tolerance;            /* lab.reading_tolerance (fraction); inf = no check */
     double rope_diameter, rope_fill, rope_modulus; /* lab.wireline rope [m, -, Pa]; NAN =
-                                                      rig.h's defaults (issue 13 item 6) */
+                                                      rig.h's defaults */
     size_t ncand, nchain;
     struct scale_pipe chain_pipe[SCALE_MAX_PIPES];
     struct scale_candidate *cand; /* ncand entries */
-    long field_cand; /* cand[] index of the string in the well (field.string, issue 13): the
+    long field_cand; /* cand[] index of the string in the well (field.string): the
                         only field pipe a pair is recommended with; -1 = any (scale_compute()
                         sets -1, scale_design() the string's top part when it is a candidate) */
 };
@@ -359,7 +359,7 @@ struct design;
  */
 struct scale_result *scale_design(const struct design *des, enum drag_model model, struct diag *d);
 
-/* ---- The inverse sizing (issue 13 item 2): which chain pipe would work. */
+/* ---- The inverse sizing: which chain pipe would work. */
 
 /*
  * Most total block length [m] a chain of n blocks (n = 0: any n from 1 to

@@ -1,7 +1,7 @@
 /*
  * The cost of a chain run, estimated before integrating, so a run that could
  * not finish in reasonable time is refused up front instead of grinding to
- * the integrator's step limit (issue 17 item 5).
+ * the integrator's step limit.
  *
  * An explicit stepper cannot take steps much longer than 2 / (the fastest
  * rate in the chain): the highest spring frequency (Gershgorin bound

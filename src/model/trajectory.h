@@ -26,7 +26,7 @@
  * first station's values; relative columns are x - x0.  lab_* are the
  * relative columns divided by factor (1 until profile_scale()).
  *
- * What a planar rig loses (issue 21): the lateral offset of the 3D section
+ * What a planar rig loses: the lateral offset of the 3D section
  * from the vertical plane that fits it best, and the bending: the 3D
  * section turns through dogleg_total, the profile through inc_travel.
  */

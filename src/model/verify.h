@@ -174,7 +174,7 @@ struct verify_result {
                                       the inertia part) */
     struct verify_part part;       /* the inertia part the lab run carried */
     double damping_field, damping_lab; /* N*s/m per block of each run */
-    double lab_work;               /* the lab run's integrator steps x blocks (issue 16: what a
+    double lab_work;               /* the lab run's integrator steps x blocks (what a
                                       Monte Carlo of verifications costs) */
     /* the curves at the field's output times: n samples, owned (verify_result_free) */
     size_t n;

@@ -1,4 +1,4 @@
-/* The live spreadsheet size.xlsx (issue 15): Appendix D's sheet as formulas, via libxlsxwriter. */
+/* The live spreadsheet size.xlsx: Appendix D's sheet as formulas, via libxlsxwriter. */
 #include "xlsx.h"
 
 #include "config.h"

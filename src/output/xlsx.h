@@ -1,5 +1,5 @@
 /*
- * The live spreadsheet (issue 15): the sizing of thesis Appendix D as an
+ * The live spreadsheet: the sizing of thesis Appendix D as an
  * Excel workbook (libxlsxwriter), laid out like the thesis's sheet.
  *
  * Sheet "sizing": the inputs in cells (blue), one column per candidate

@@ -1,5 +1,5 @@
 /*
- * The report's Monte Carlo section (issue 16): the design's
+ * The report's Monte Carlo section: the design's
  * report.monte_carlo study (mcstudy.h), drawn, never computed here: what was
  * sampled and how often the held pair passes, a table of the summaries
  * (the design's value, mean, SD, 5/50/95 % quantiles) and two histograms,

@@ -1,5 +1,5 @@
 /*
- * The report's section "Does the rig reproduce the field?" (issue 12): the
+ * The report's section "Does the rig reproduce the field?": the
  * verification runs of the job (verify.h) drawn, never computed here.
  */
 #ifndef BENDRIG_REPORT_VERIFY_H

@@ -468,7 +468,7 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
             page_table_add(t, buf);
         }
         table_out(doc, t);
-        if (job_solve_text(rd, solve, sizeof solve) > 0) /* no pair passes: issue 13 item 2 */
+        if (job_solve_text(rd, solve, sizeof solve) > 0) /* no pair passes: the inverse sizing */
             page_text(doc, solve, PAGE_BODY_PT - 1);
     }
 }
@@ -1457,7 +1457,7 @@ static void report_rig_logs(struct page_doc *doc, const struct job *rd)
     }
 }
 
-/* Measured against simulated loads of every log (issue 8), with the fit when asked for. */
+/* Measured against simulated loads of every log, with the fit when asked for. */
 static void page_measurements(struct page_doc *doc, const struct job *rd)
 {
     char buf[400];
@@ -1715,12 +1715,12 @@ int report_write(const char *path, const struct job *rd, struct diag *d)
             page_simulation(&doc, rd);
         if (rd->nmeas > 0)
             page_measurements(&doc, rd);
-        if (rd->verified) { /* issue 12: report-verify.c */
+        if (rd->verified) { /* report-verify.c */
             section(&doc, "Does the rig reproduce the field?");
             report_verify(&doc, rd);
         }
         report_bend(&doc, rd); /* report-bend.c */
-        report_mc(&doc, rd); /* issue 16: report-mc.c */
+        report_mc(&doc, rd); /* report-mc.c */
         report_broom(&doc, rd);
         page_numbering(&doc, 0);
         page_appendix(&doc, rd, csv != NULL);

@@ -556,7 +556,7 @@ static int job_needs_sizing_for_sim(const struct job *j)
 }
 
 /*
- * A simulation block without `block:` runs the design's trip (issue 12): the
+ * A simulation block without `block:` runs the design's trip: the
  * field trip for a field chain, the lab trip under the design's law for the
  * rig, with the ramp of bendrig verify (verify_trip).  0, or -1 with d set.
  */
@@ -625,7 +625,7 @@ static int run_simulation(struct job *j, struct diag *d)
     if (job_needs_sizing_for_sim(j) && j->opts.pair.rule == JOB_PAIR_RECOMMENDED) {
         if (job_run(j, JOB_CHECK, d) < 0)
             return -1;
-        if (!j->recommended) { /* the outputs still say what fails (issue 13 item 7) */
+        if (!j->recommended) { /* the outputs still say what fails */
             snprintf(j->sim_why, sizeof j->sim_why,
                      "not simulated: no pair with the field pipe passes the checks, so there is "
                      "no lab chain to simulate");

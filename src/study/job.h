@@ -9,14 +9,14 @@
  *
  * Who owns what in here (add your fields in your block, do not reorder
  * others'):
- *  - pipeline (issue 11): the loader, the steps, struct job_opts, the blocks
+ *  - pipeline: the loader, the steps, struct job_opts, the blocks
  *    marked "pipeline" below.
- *  - similitude (issue 12): the rig model and the verification runs under
+ *  - similitude: the rig model and the verification runs under
  *    both laws (thesis, froude), and the hkl writer's input: add them in the
  *    "similitude" block and a step bit of your own.
- *  - orderable (issue 13): `--pair FIELD,CHAIN` fills job_opts.pair (the
+ *  - orderable: `--pair FIELD,CHAIN` fills job_opts.pair (the
  *    selection itself is job_choose_pair) and the inverse solve ("orderable").
- *  - issue 16: `--set KEY=VALUE` overrides go into job_opts.set and are
+ *  - `--set KEY=VALUE` overrides go into job_opts.set and are
  *    applied to the YAML document in job_load between reading the file and
  *    design_from_doc().
  */
@@ -61,7 +61,7 @@ enum job_step {
     JOB_COMPARE = 1 << 5,  /* rig logs against the simulation, and the fit; JOB_SIMULATE */
     JOB_VERIFY = 1 << 6,   /* the field string and the rig under opts.verify_laws; JOB_CHECK */
     JOB_ALL = (1 << 7) - 1,
-    /* -- issue 16 (broom): outside JOB_ALL, only `drag` asks for it */
+    /* -- outside JOB_ALL, only `drag` asks for it */
     JOB_DRAG_CASES = 1 << 12, /* opts.drag's cases (any pipe, model, op), needs nothing else */
     JOB_BROOM = 1 << 13,      /* the field string's broomstick in stands (the report's
                                  section); JOB_DRAG pulls it in */
@@ -69,7 +69,7 @@ enum job_step {
                           the chosen pair (bend.h); JOB_CHECK and JOB_PROFILE */
 };
 
-/* -- issue 16 (broom): the drag cases `bendrig drag` asks for (JOB_DRAG_CASES). */
+/* -- the drag cases `bendrig drag` asks for (JOB_DRAG_CASES). */
 struct job_drag_req {
     unsigned models;  /* bits 1 << enum drag_model; 0 = no cases */
     enum drag_op op;  /* of the section's forces and stations */
@@ -112,9 +112,9 @@ struct job_opts {
     struct job_pair_sel pair; /* which pair to simulate and draw */
     int full_design;          /* 1: the file must be a full design (design_load's messages) */
     double budget;            /* block-steps a simulation may cost (--budget), 0 = default */
-    /* -- issue 16: --set overrides, applied to the document before loading */
+    /* --set overrides, applied to the document before loading */
     struct job_drag_req drag; /* JOB_DRAG_CASES (broom) */
-    /* -- similitude (issue 12): bendrig verify */
+    /* -- similitude: bendrig verify */
     unsigned verify_laws;     /* 1 << enum scale_law for each law to verify; 0 = every law */
     unsigned long seed;       /* stochastic friction seed of the verify runs, when seed_given */
     int seed_given;           /* 0: the design's seed */
@@ -135,7 +135,7 @@ struct job_drag {
     char why[160];
 };
 
-/* One rig log of the design's `measurements:` block against the simulation (issue 8). */
+/* One rig log of the design's `measurements:` block against the simulation. */
 struct job_meas {
     char file[256];                /* the log's file name */
     struct riglog *log;            /* owned */
@@ -168,7 +168,7 @@ struct job {
     char fit_why[256];        /* why the fit is missing when it was asked for ("" = ok) */
     char date[32];            /* YYYY-MM-DD of the document date */
     char source[256];         /* "survey FILE, section MD a to b m" */
-    /* -- similitude (issue 12): rig model, verification runs (thesis, froude) */
+    /* -- similitude: rig model, verification runs (thesis, froude) */
     struct chain_result *verify_field;               /* owned: the field run, NULL = none */
     struct scale_result *verify_size[SCALE_LAW_COUNT]; /* owned: the sizing under each other
                                                           law (NULL for the design's: j->size) */
@@ -181,14 +181,14 @@ struct job {
     int verify_failed;                   /* 1: a verify run failed (why in verify_diag); the
                                             other outputs do not depend on it */
     struct diag verify_diag;
-    /* -- orderable (issue 13): inverse solve */
+    /* -- orderable: inverse solve */
     struct rig_parts parts; /* item 6: the chosen pair's wires, their in-series springs and the
                                mouth sheave (wrap, load) for the writers (JOB_CHECK) */
     /* -- one rig (assembly.h): the chosen pair as built, drawn, billed and simulated */
     struct assembly assembly; /* JOB_CHECK; ok 0 when no pair */
     int string_added;         /* 1: field.string's pipe was not in field.candidates and is
                                  sized as the last candidate (job_load) */
-    /* -- issue 16 (broom): JOB_DRAG_CASES */
+    /* -- the drag cases (JOB_DRAG_CASES) */
     size_t ndpipe;                 /* pipes of opts.drag */
     struct job_drag_case *dcase;   /* owned: ndpipe x JOB_NMODELS, [pipe * JOB_NMODELS + model];
                                       models not asked for have path NULL */
@@ -229,7 +229,7 @@ int job_load(struct job *j, const char *path, const struct job_opts *o, struct d
 struct yamldoc;
 /*
  * As job_load() from a document the caller read (and edited: overrides),
- * through design_from_doc(); y stays the caller's.  issue 16 (sweep).
+ * through design_from_doc(); y stays the caller's (sweep does).
  */
 int job_load_doc(struct job *j, struct yamldoc *y, const char *path, const struct job_opts *o,
                  struct diag *d);

@@ -1,5 +1,5 @@
 /*
- * The design's Monte Carlo study (issue 16): the key report.monte_carlo
+ * The design's Monte Carlo study: the key report.monte_carlo
  * asks how the designed rig moves when design inputs are uncertain (the
  * field friction, typically).  Each sample is the design with the sampled
  * keys drawn (mc.h), sized, checked and verified with the pair held at the

@@ -1,5 +1,5 @@
 /*
- * Studies (issue 16): the cases of a sweep and what each gives.  A case is
+ * Studies: the cases of a sweep and what each gives.  A case is
  * a list of design overrides KEY=VALUE; the cases come from a cases file
  * (one column per key), a grid of `--vary KEY=A:B:STEP` ranges and Monte
  * Carlo draws (mc.h), combined as a product: file rows, then the grid (first
