@@ -195,6 +195,20 @@ int units_factor(enum unit_kind kind, const char *unit, double *factor)
     return 0;
 }
 
+int units_factor_exact(enum unit_kind kind, const char *unit, double *factor)
+{
+    size_t i;
+
+    if (unit == NULL || kind <= UNIT_NONE || kind >= UNIT_KIND_COUNT)
+        return -1;
+    for (i = 0; i < NDEFS; i++)
+        if (unit_defs[i].kind == kind && strcmp(unit_defs[i].name, unit) == 0) {
+            *factor = unit_defs[i].factor;
+            return 0;
+        }
+    return -1;
+}
+
 enum unit_kind units_kind_of(const char *unit)
 {
     const struct unit_def *u = unit ? find_def(UNIT_KIND_COUNT, unit) : NULL;

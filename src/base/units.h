@@ -94,6 +94,10 @@ int units_parse_in(const char *text, enum unit_kind kind, const char *default_un
  */
 int units_factor(enum unit_kind kind, const char *unit, double *factor);
 
+/* As units_factor(), but the spelling must match exactly (WITSML uom symbols
+   are case-sensitive: "M" is refused, not read as metres). */
+int units_factor_exact(enum unit_kind kind, const char *unit, double *factor);
+
 /* The kind a unit name belongs to (first match), or UNIT_NONE when unknown. */
 enum unit_kind units_kind_of(const char *unit);
 

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "angle.h"
+#include "infile.h"
 #include "units.h"
 
 /* A chord may exceed its MD interval by this fraction (rounding in the file). */
@@ -132,7 +133,7 @@ static void normal_pair(const double c[3], double u[3], double v[3])
 }
 
 int devfile_invert(size_t n, const double *md, const double *north, const double *east,
-                   const double *tvd, double *inc, double *azi, size_t *bad)
+                   const double *tvd, double tol, double *inc, double *azi, size_t *bad)
 {
     double *c = malloc(3 * (n - 1) * sizeof *c), *h = malloc((n - 1) * sizeof *h);
     double u[3], v[3], t[3], phi;
@@ -148,7 +149,8 @@ int devfile_invert(size_t n, const double *md, const double *north, const double
         double d[3] = {north[i + 1] - north[i], east[i + 1] - east[i], tvd[i + 1] - tvd[i]};
         double len = sqrt(dot(d, d)), dmd = md[i + 1] - md[i], r = len / dmd;
         int j;
-        if (!(r <= 1 + DEVFILE_CHORD_TOL) || !(r >= 2 / ANGLE_PI) || len == 0) {
+        if (!(r <= 1 + DEVFILE_CHORD_TOL || len - dmd <= tol) || !(r >= 2 / ANGLE_PI) ||
+            len == 0) {
             free(c);
             free(h);
             *bad = i + 1;
@@ -236,17 +238,23 @@ static int same_text(const char *a, const char *b)
     return *a == *b;
 }
 
-/* Split line (modified) into at most DEVFILE_MAX_COLS blank-separated tokens. */
-static int split(char *line, char **tok, int *col, char *base)
+/* Split line (modified) into at most DEVFILE_MAX_COLS blank-separated tokens;
+   *more is set when there were more. */
+static int split(char *line, char **tok, int *col, char *base, int *more)
 {
     int n = 0;
     char *p = line;
 
-    while (*p && n < DEVFILE_MAX_COLS) {
+    *more = 0;
+    while (*p) {
         while (*p == ' ' || *p == '\t' || *p == ',')
             p++;
         if (*p == '\0')
             break;
+        if (n == DEVFILE_MAX_COLS) {
+            *more = 1;
+            break;
+        }
         tok[n] = p;
         col[n++] = (int)(p - base) + 1;
         while (*p && *p != ' ' && *p != '\t' && *p != ',')
@@ -257,32 +265,24 @@ static int split(char *line, char **tok, int *col, char *base)
     return n;
 }
 
-/* A '#' line naming X, Y, TVD (or Z) and MD sets the columns; *zup when Z is elevation. */
-static void header_columns(char *text, int col[D_COUNT], int *zup)
-{
-    char *tok[DEVFILE_MAX_COLS];
-    int tc[DEVFILE_MAX_COLS], n, k, c[D_COUNT] = {-1, -1, -1, -1}, z = 0;
+/* Column names a header may give: the four read, then others (ignored). */
+static const char *const used_names[D_COUNT] = {"x", "y", "tvd", "md"};
+static const char *const other_names[] = {"z",    "tvdmsl",  "tvdss",   "dls",   "azim", "incl",
+                                          "inc",  "azi",     "dx",      "dy",    "azim_tn",
+                                          "azim_gn", "azimuth", "inclination", "dogleg", NULL};
 
-    n = split(text, tok, tc, text);
-    for (k = 0; k < n; k++) {
-        if (same_text(tok[k], "x"))
-            c[D_X] = k;
-        else if (same_text(tok[k], "y"))
-            c[D_Y] = k;
-        else if (same_text(tok[k], "md"))
-            c[D_MD] = k;
-        else if (same_text(tok[k], "tvd") || same_text(tok[k], "tvdmsl") ||
-                 same_text(tok[k], "tvdss"))
-            c[D_TVD] = k;
-        else if (same_text(tok[k], "z") && c[D_TVD] < 0) {
-            c[D_TVD] = k;
-            z = 1;
-        }
-    }
-    if (c[D_X] >= 0 && c[D_Y] >= 0 && c[D_TVD] >= 0 && c[D_MD] >= 0) {
-        memcpy(col, c, sizeof c);
-        *zup = z;
-    }
+/* Whether token t names a .dev column. */
+static int column_name(const char *t)
+{
+    int k;
+
+    for (k = 0; k < D_COUNT; k++)
+        if (same_text(t, used_names[k]))
+            return 1;
+    for (k = 0; other_names[k] != NULL; k++)
+        if (same_text(t, other_names[k]))
+            return 1;
+    return 0;
 }
 
 /* Reader state over one buffer. */
@@ -290,71 +290,182 @@ struct devrd {
     const char *name;
     struct diag *d;
     const char *want;
-    char well[128];
-    int col[D_COUNT], zup;
-    double f; /* length unit factor */
-    struct devpts pts;
-    int done, nwells;
+    char well[128], keep_well[128];
+    int col[D_COUNT], zup, ncols; /* ncols: columns the header names (0: none, X Y TVD MD) */
+    double f;                     /* length unit factor */
+    double half;                  /* half the last digit of the coarsest number read, m */
+    struct devpts pts, keep;
+    int nwells, matched, keep_line, well_line, match_line[2];
 };
 
-/* One data row: numbers in the named columns, or -999 ending the well; 0 or -1 with d set. */
-static int data_row(struct devrd *r, char *text, char *base, int line)
+/*
+ * A line naming the columns ("# X Y TVD MD DLS", or Petrel's uncommented
+ * "MD X Y Z TVD DX DY AZIM INCL DLS"): every name known, X, Y, MD and TVD (or
+ * Z, elevation) each exactly once.  0 (columns set), or -1 with d set.
+ */
+static int header_columns(struct devrd *r, char *text, char *base, int line)
 {
-    char *tok[DEVFILE_MAX_COLS], *end;
-    int tc[DEVFILE_MAX_COLS], n, k, need = 0;
-    double v[D_COUNT];
+    char *tok[DEVFILE_MAX_COLS];
+    int tc[DEVFILE_MAX_COLS], n, k, j, c[D_COUNT] = {-1, -1, -1, -1}, z = -1, more;
 
-    n = split(text, tok, tc, base);
-    if (n > 0 && strtod(tok[0], &end) == -999 && *end == '\0')
-        return 1; /* end of well */
-    for (k = 0; k < D_COUNT; k++)
-        if (r->col[k] + 1 > need)
-            need = r->col[k] + 1;
-    if (n < need)
-        return diag_set(r->d, EXIT_BAD_INPUT, r->name, line, n > 0 ? tc[n - 1] : 1,
-                        "a point needs %d columns (X Y TVD MD), got %d", need, n);
-    for (k = 0; k < D_COUNT; k++) {
-        const char *t = tok[r->col[k]];
-        errno = 0;
-        v[k] = strtod(t, &end);
-        if (end == t || *end != '\0' || !isfinite(v[k]) || errno == ERANGE)
-            return diag_set(r->d, EXIT_BAD_INPUT, r->name, line, tc[r->col[k]],
-                            "%s must be a finite number, got '%.40s'",
-                            (const char *[]){"X", "Y", "TVD", "MD"}[k], t);
-        v[k] *= r->f;
+    n = split(text, tok, tc, base, &more);
+    if (more)
+        return diag_set(r->d, EXIT_BAD_INPUT, r->name, line, 0,
+                        "a header naming more than %d columns", DEVFILE_MAX_COLS);
+    for (k = 0; k < n; k++) {
+        int *slot = NULL;
+        if (!column_name(tok[k]))
+            return diag_set(r->d, EXIT_BAD_INPUT, r->name, line, tc[k],
+                            "unknown column '%.40s' in the header (known: X, Y, TVD or Z, MD; "
+                            "ignored: DLS, AZIM, INCL, DX, DY, ...)",
+                            tok[k]);
+        for (j = 0; j < D_COUNT; j++)
+            if (same_text(tok[k], used_names[j]) ||
+                (j == D_TVD && (same_text(tok[k], "tvdmsl") || same_text(tok[k], "tvdss"))))
+                slot = &c[j];
+        if (same_text(tok[k], "z"))
+            slot = &z;
+        if (slot != NULL && *slot >= 0)
+            return diag_set(r->d, EXIT_BAD_INPUT, r->name, line, tc[k],
+                            "column '%.40s' named twice in the header", tok[k]);
+        if (slot != NULL)
+            *slot = k;
     }
-    if (r->zup)
-        v[D_TVD] = -v[D_TVD];
+    if (c[D_TVD] < 0 && z >= 0)
+        c[D_TVD] = z;
+    for (j = 0; j < D_COUNT; j++)
+        if (c[j] < 0)
+            return diag_set(r->d, EXIT_BAD_INPUT, r->name, line, 0,
+                            "the header names no %s column (it needs X, Y, TVD or Z, and MD)",
+                            j == D_TVD ? "TVD" : (const char *[]){"X", "Y", "TVD", "MD"}[j]);
+    memcpy(r->col, c, sizeof c);
+    r->zup = c[D_TVD] == z;
+    r->ncols = n;
+    return 0;
+}
+
+/* Half the last printed digit of number text t (in the file's unit): its rounding. */
+static double half_digit(const char *t)
+{
+    const char *dot = strchr(t, '.');
+    size_t dec = 0;
+
+    if (strpbrk(t, "eE") != NULL)
+        return 0; /* an exponent: assume full precision */
+    if (dot != NULL)
+        dec = strspn(dot + 1, "0123456789");
+    return 0.5 * pow(10.0, -(double)dec);
+}
+
+/* Map coordinates beyond this (m) are not on Earth's projections. */
+#define DEVFILE_MAX_XY 1e8
+
+/* Check point v (SI) of a data row; 0, or -1 with d set at the column. */
+static int check_point(struct devrd *r, const double v[D_COUNT], char **tok, const int *tc,
+                       int line)
+{
+    const char *name[D_COUNT] = {"X", "Y", "TVD", "MD"};
+    int k;
+
+    for (k = 0; k < D_COUNT; k++) {
+        double lim = k == D_X || k == D_Y ? DEVFILE_MAX_XY : SURVEY_MAX_MD;
+        if (fabs(v[k]) > lim)
+            return diag_set(r->d, EXIT_BAD_INPUT, r->name, line, tc[r->col[k]],
+                            "%s must be at most %g m in size, got '%.40s'", name[k], lim,
+                            tok[r->col[k]]);
+    }
+    if (v[D_MD] < 0)
+        return diag_set(r->d, EXIT_BAD_INPUT, r->name, line, tc[r->col[D_MD]],
+                        "MD must not be negative, got '%.40s'", tok[r->col[D_MD]]);
     if (r->pts.n > 0 && !(v[D_MD] > r->pts.v[D_MD][r->pts.n - 1]))
         return diag_set(r->d, EXIT_BAD_INPUT, r->name, line, tc[r->col[D_MD]],
                         "MD must increase, got %s after %g (line %d)", tok[r->col[D_MD]],
                         r->pts.v[D_MD][r->pts.n - 1] / r->f, r->pts.line[r->pts.n - 1]);
+    return 0;
+}
+
+/* One data row: numbers in the named columns, or -999 ending the well; 0, 1 (end of
+   well) or -1 with d set. */
+static int data_row(struct devrd *r, char *text, char *base, int line)
+{
+    char *tok[DEVFILE_MAX_COLS];
+    int tc[DEVFILE_MAX_COLS], n, k, want = r->ncols ? r->ncols : D_COUNT, more;
+    double v[D_COUNT], x;
+
+    n = split(text, tok, tc, base, &more);
+    if (n > 0 && units_parse(tok[0], UNIT_NONE, &x, NULL, 0, NULL) == 0 && x == -999)
+        return 1; /* end of well */
+    if (n != want || more)
+        return diag_set(r->d, EXIT_BAD_INPUT, r->name, line, n > 0 ? tc[n > want ? want : n - 1] : 1,
+                        "a point needs %d columns (%s), got %s%d", want,
+                        r->ncols ? "as the header names" : "X Y TVD MD", more ? "more than " : "",
+                        n);
+    for (k = 0; k < n; k++) {
+        int role;
+        /* Decimal numbers only: strtod alone would read "0x324" as 804. */
+        if (units_parse(tok[k], UNIT_NONE, &x, NULL, 0, NULL) != 0) {
+            for (role = 0; role < D_COUNT && r->col[role] != k; role++)
+                ;
+            return diag_set(r->d, EXIT_BAD_INPUT, r->name, line, tc[k],
+                            "%s must be a finite number, got '%.40s'",
+                            role < D_COUNT ? (const char *[]){"X", "Y", "TVD", "MD"}[role]
+                                           : "a column",
+                            tok[k]);
+        }
+        for (role = 0; role < D_COUNT; role++)
+            if (r->col[role] == k) {
+                v[role] = x * r->f;
+                if (half_digit(tok[k]) * r->f > r->half)
+                    r->half = half_digit(tok[k]) * r->f;
+            }
+    }
+    if (r->zup)
+        v[D_TVD] = -v[D_TVD];
+    if (check_point(r, v, tok, tc, line) != 0)
+        return -1;
     if (devpts_push(&r->pts, v, line) != 0)
         return diag_set(r->d, EXIT_SYSTEM, r->name, 0, 0, "out of memory");
     return 0;
 }
 
-/* The well just ended (-999 or end of file): keep it when selected, else forget it. */
+/* The well just ended (-999 or end of file): keep the first one selected; count matches. */
 static void end_well(struct devrd *r)
 {
     if (r->pts.n == 0 && r->well[0] == '\0')
         return;
     r->nwells++;
-    if (r->want == NULL || strcmp(r->want, r->well) == 0)
-        r->done = 1;
-    else
-        devpts_free(&r->pts);
+    if (r->want == NULL ? r->nwells == 1 : strcmp(r->want, r->well) == 0) {
+        if (r->matched < 2)
+            r->match_line[r->matched] = r->well_line;
+        if (r->matched++ == 0) {
+            r->keep = r->pts;
+            memset(&r->pts, 0, sizeof r->pts);
+            snprintf(r->keep_well, sizeof r->keep_well, "%s", r->well);
+        }
+    }
+    devpts_free(&r->pts);
+}
+
+/* A "WELLNAME: name" (or ResInsight's "name Well A") line: the well's name, or NULL. */
+static char *well_name(char *p)
+{
+    if (strncmp(p, "WELLNAME", 8) == 0)
+        return p + 8;
+    if (strncmp(p, "name", 4) == 0 && (p[4] == ' ' || p[4] == '\t' || p[4] == ':'))
+        return p + 4;
+    return NULL;
 }
 
 /* Walk every line of buf; 0, or -1 with d set. */
 static int dev_lines(struct devrd *r, char *buf, size_t len)
 {
     size_t at = 0;
-    int line = 0, rc;
+    int line = 0, rc, more;
 
-    while (at < len && !r->done) {
-        char *s = buf + at, *e = memchr(s, '\n', len - at), *p;
+    while (at < len) {
+        char *s = buf + at, *e = memchr(s, '\n', len - at), *p, *q, *tok[DEVFILE_MAX_COLS];
         size_t l = e ? (size_t)(e - s) : len - at;
+        int tc[DEVFILE_MAX_COLS];
         at += l + 1;
         line++;
         if (memchr(s, '\0', l) != NULL)
@@ -365,46 +476,59 @@ static int dev_lines(struct devrd *r, char *buf, size_t len)
             s[l - 1] = '\0';
         for (p = s; *p == ' ' || *p == '\t'; p++)
             ;
-        if (*p == '\0')
+        if (*p == '\0' || *p == '=') /* blank, or a Petrel "=====" rule */
             continue;
-        if (*p == '#') {
-            header_columns(p + 1, r->col, &r->zup);
-            continue;
-        }
-        if (strncmp(p, "WELLNAME", 8) == 0) {
-            char *q = p + 8, *end;
+        if ((q = well_name(p)) != NULL) {
+            char *end;
             end_well(r);
-            if (r->done)
-                break;
             q += strspn(q, " \t:");
             q += *q == '\'' || *q == '"';
             end = q + strlen(q);
-            while (end > q && (end[-1] == ' ' || end[-1] == '\'' || end[-1] == '"'))
+            while (end > q && (end[-1] == ' ' || end[-1] == '\t' || end[-1] == '\'' ||
+                               end[-1] == '"'))
                 end--;
             snprintf(r->well, sizeof r->well, "%.*s", (int)(end - q), q);
+            r->well_line = line;
             continue;
         }
+        {
+            /* A header when its first word names a column; else a '#' line is a comment. */
+            char first[64];
+            snprintf(first, sizeof first, "%s", p + (*p == '#'));
+            if (split(first, tok, tc, first, &more) > 0 && column_name(tok[0])) {
+                if (header_columns(r, p + (*p == '#'), s, line) != 0)
+                    return -1;
+                continue;
+            }
+        }
+        if (*p == '#')
+            continue;
+        if (r->pts.n == 0 && r->well_line == 0)
+            r->well_line = line;
         rc = data_row(r, p, s, line);
         if (rc < 0)
             return -1;
         if (rc > 0) {
             end_well(r);
             r->well[0] = '\0';
+            r->well_line = 0;
         }
     }
-    if (!r->done)
-        end_well(r);
+    end_well(r);
     return 0;
 }
 
 /* Positions to a survey: invert, then tie in at the first point. */
 static struct survey *dev_survey(struct devrd *r, const struct survey_opts *opt)
 {
-    struct devpts *p = &r->pts;
+    struct devpts *p = &r->keep;
     struct survey_stations st;
     struct survey *s = NULL;
     double *north = malloc(p->n * sizeof *north), *east = malloc(p->n * sizeof *east);
     double *inc = malloc(p->n * sizeof *inc), *azi = malloc(p->n * sizeof *azi);
+    /* Rounding moves each coordinate by up to half its last digit: a chord by up
+       to 2 sqrt(3) of it, an MD interval by 2. */
+    double tol = (2 * sqrt(3.0) + 2) * r->half;
     size_t i, bad;
 
     if (north == NULL || east == NULL || inc == NULL || azi == NULL) {
@@ -415,15 +539,15 @@ static struct survey *dev_survey(struct devrd *r, const struct survey_opts *opt)
         north[i] = p->v[D_Y][i] - p->v[D_Y][0];
         east[i] = p->v[D_X][i] - p->v[D_X][0];
     }
-    if (devfile_invert(p->n, p->v[D_MD], north, east, p->v[D_TVD], inc, azi, &bad) != 0) {
+    if (devfile_invert(p->n, p->v[D_MD], north, east, p->v[D_TVD], tol, inc, azi, &bad) != 0) {
         if (bad == (size_t)-1)
             diag_set(r->d, EXIT_SYSTEM, r->name, 0, 0, "out of memory");
         else
             diag_set(r->d, EXIT_BAD_INPUT, r->name, p->line[bad], 0,
                      "this point is %s the previous one than minimum curvature allows "
-                     "over %g m of MD",
+                     "over %g m of MD (allowing %.2g m for the file's rounding)",
                      p->v[D_MD][bad] - p->v[D_MD][bad - 1] <= 0 ? "no further from" : "further from",
-                     p->v[D_MD][bad] - p->v[D_MD][bad - 1]);
+                     p->v[D_MD][bad] - p->v[D_MD][bad - 1], tol);
         goto done;
     }
     memset(&st, 0, sizeof st);
@@ -478,56 +602,34 @@ struct survey *devfile_parse(const char *buf, size_t len, const char *name,
     memcpy(copy, buf, len);
     copy[len] = '\0';
     if (dev_lines(&r, copy, len) == 0) {
-        if (!r.done && r.want != NULL)
+        if (r.matched == 0 && r.want != NULL)
             diag_set(d, EXIT_BAD_INPUT, name, 0, 0, "no well named '%s' in the file", r.want);
-        else if (r.pts.n < 2)
+        else if (r.matched > 1)
+            diag_set(d, EXIT_BAD_INPUT, name, r.match_line[1], 0,
+                     "%d wells named '%s' (the first at line %d); rename one", r.matched, r.want,
+                     r.match_line[0]);
+        else if (r.keep.n < 2)
             diag_set(d, EXIT_BAD_INPUT, name, 0, 0,
-                     "a survey needs at least two points, got %zu", r.pts.n);
+                     "a survey needs at least two points, got %zu", r.keep.n);
         else
             s = dev_survey(&r, opt);
     }
     devpts_free(&r.pts);
+    devpts_free(&r.keep);
     free(copy);
     return s;
 }
 
 struct survey *devfile_read(const char *path, const struct survey_opts *opt, struct diag *d)
 {
-    FILE *fp = fopen(path, "rb");
-    char *buf = NULL;
-    size_t len = 0, cap = 0, got;
+    char *buf;
+    size_t len;
     struct survey *s;
 
-    if (fp == NULL)
-        return diag_set(d, EXIT_BAD_INPUT, path, 0, 0, "cannot open: %s", strerror(errno)), NULL;
-    do {
-        if (len == cap) {
-            char *p;
-            cap = cap ? 2 * cap : 65536;
-            if (cap > DEVFILE_MAX_BYTES + 1)
-                cap = DEVFILE_MAX_BYTES + 1;
-            p = len == cap ? NULL : realloc(buf, cap);
-            if (p == NULL) {
-                free(buf);
-                fclose(fp);
-                return diag_set(d, len == cap ? EXIT_BAD_INPUT : EXIT_SYSTEM, path, 0, 0,
-                                len == cap ? "file is larger than %u bytes" : "out of memory",
-                                DEVFILE_MAX_BYTES),
-                       NULL;
-            }
-            buf = p;
-        }
-        got = fread(buf + len, 1, cap - len, fp);
-        len += got;
-    } while (got > 0);
-    if (ferror(fp)) {
-        int e = errno;
-        free(buf);
-        fclose(fp);
-        return diag_set(d, EXIT_BAD_INPUT, path, 0, 0, "cannot read: %s", strerror(e)), NULL;
-    }
-    fclose(fp);
-    s = devfile_parse(buf ? buf : "", len, path, opt, d);
+    /* infile_read opens without blocking and refuses a FIFO or a device. */
+    if (infile_read(path, DEVFILE_MAX_BYTES, &buf, &len, d) != 0)
+        return NULL;
+    s = devfile_parse(buf, len, path, opt, d);
     free(buf);
     return s;
 }

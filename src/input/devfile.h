@@ -33,11 +33,12 @@ struct survey *devfile_parse(const char *buf, size_t len, const char *name,
  * them reproduces every point: each interval's chord bisects its end
  * tangents, and the chord/MD ratio fixes its dogleg.  The first tangent's
  * roll about the first chord is the one that best fits the later intervals'
- * doglegs (with two points: the arc in the vertical plane).  Returns 0, or
- * -1 with bad set to the index of a point whose chord is longer than its MD
- * interval allows.
+ * doglegs (with two points: the arc in the vertical plane).  A chord may
+ * exceed its MD interval by tol (m, the rounding of the numbers it came
+ * from; such an interval is straight).  Returns 0, or -1 with bad set to the
+ * index of a point whose chord is longer than its MD interval allows.
  */
 int devfile_invert(size_t n, const double *md, const double *north, const double *east,
-                   const double *tvd, double *inc, double *azi, size_t *bad);
+                   const double *tvd, double tol, double *inc, double *azi, size_t *bad);
 
 #endif

@@ -9,9 +9,15 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "devfile.h"
+#include "infile.h"
 #include "units.h"
 
 #define PI 3.14159265358979323846
+
+/* A chord taken from positions may exceed its MD interval by this (m): positions
+   printed to the centimetre move a chord by up to (2 sqrt(3) + 2) * 0.005 m. */
+#define WITSML_POS_TOL 0.03
 
 /* Trajectories listed by name in the "several trajectories" message. */
 #define WITSML_LIST_MAX 8
@@ -62,7 +68,6 @@ struct wx {
     char text[WITSML_MAX_VALUE + 1];
     size_t tlen;
     int tline, tcol;
-    char chunk[65536]; /* read buffer */
 };
 
 /* Record an error at the parser's current position and stop it. */
@@ -159,7 +164,8 @@ static void start_field(struct wx *w, int f, const char **atts)
     }
     if (fields[f].kind == UNIT_ANGLE)
         u = strcmp(uom, "dega") == 0 ? "deg" : strcmp(uom, "rad") == 0 ? "rad" : NULL;
-    if (u == NULL || units_factor(fields[f].kind, u, &w->factor) != 0) {
+    /* WITSML unit symbols are case-sensitive ("M" is not "m"). */
+    if (u == NULL || units_factor_exact(fields[f].kind, u, &w->factor) != 0) {
         wx_fail(w, "wrong uom '%s' for %s (accepted: %s)", uom, fields[f].tag,
                 fields[f].kind == UNIT_ANGLE ? "dega, rad" : units_accepted(UNIT_LENGTH));
         return;
@@ -273,12 +279,11 @@ static void fail_at_value(struct wx *w, const char *msg, const char *text)
 /* End of a field element: parse its number. */
 static void end_field(struct wx *w)
 {
-    char *t = trimmed(w), *end, msg[96];
+    char *t = trimmed(w), msg[96];
     double v;
 
-    errno = 0;
-    v = strtod(t, &end);
-    if (end == t || *end != '\0' || !isfinite(v) || errno == ERANGE) {
+    /* A decimal number only: strtod alone would read "0x10" as 16. */
+    if (units_parse(t, UNIT_NONE, &v, NULL, 0, NULL) != 0) {
         snprintf(msg, sizeof msg, "%s must be a finite number", fields[w->field].tag);
         fail_at_value(w, msg, t);
         return;
@@ -303,27 +308,36 @@ static void station_fail(struct wx *w, const char *fmt, ...)
     XML_StopParser(w->p, XML_FALSE);
 }
 
-/* Check the station just closed against the previous one and keep it. */
+/* Check the station just closed against the previous one and keep it.  An azi
+   may be absent (it is optional in 1.4.1.1): on a vertical station it means
+   nothing and is 0; elsewhere wx_finish() takes the stations' positions. */
 static void end_station(struct wx *w)
 {
-    static const char *const need[] = {"md", "incl", "azi"};
+    static const char *const need[] = {"md", "incl"};
     struct stations *s = &w->cur;
     int f;
 
-    for (f = F_MD; f <= F_AZI; f++)
+    for (f = F_MD; f <= F_INCL; f++)
         if (!w->sgot[f]) {
             station_fail(w, "trajectoryStation without %s", need[f]);
             return;
         }
+    if (!w->sgot[F_AZI] && w->sv[F_INCL] == 0) {
+        w->sv[F_AZI] = 0;
+        w->sgot[F_AZI] = 1;
+    }
     if (w->sv[F_MD] < 0)
         station_fail(w, "measured depth must not be negative, got %g m", w->sv[F_MD]);
+    else if (w->sv[F_MD] > SURVEY_MAX_MD)
+        station_fail(w, "measured depth must be at most %.0f m, got %g m", SURVEY_MAX_MD,
+                     w->sv[F_MD]);
     else if (s->n > 0 && !(w->sv[F_MD] > s->v[F_MD][s->n - 1]))
         station_fail(w, "measured depth must increase, got %g m after %g m (line %d)",
                      w->sv[F_MD], s->v[F_MD][s->n - 1], s->line[s->n - 1]);
     else if (!(w->sv[F_INCL] >= 0 && w->sv[F_INCL] <= PI))
         station_fail(w, "inclination must be between 0 and 180 deg, got %g deg at MD %g m",
                      w->sv[F_INCL] * 180 / PI, w->sv[F_MD]);
-    else if (!(w->sv[F_AZI] >= 0 && w->sv[F_AZI] <= 2 * PI))
+    else if (w->sgot[F_AZI] && !(w->sv[F_AZI] >= 0 && w->sv[F_AZI] <= 2 * PI))
         station_fail(w, "azimuth must be between 0 and 360 deg, got %g deg at MD %g m",
                      w->sv[F_AZI] * 180 / PI, w->sv[F_MD]);
     if (w->failed)
@@ -403,7 +417,9 @@ static void XMLCALL on_entity(void *ud, const char *name, int is_param, const ch
 /* A parser with every handler and limit set; NULL when out of memory. */
 static XML_Parser wx_parser(struct wx *w)
 {
-    XML_Parser p = XML_ParserCreate("UTF-8");
+    /* NULL: the encoding the XML declaration names (UTF-8, UTF-16, ISO-8859-1,
+       US-ASCII), UTF-8 when it names none. */
+    XML_Parser p = XML_ParserCreate(NULL);
 
     if (p == NULL)
         return NULL;
@@ -434,11 +450,53 @@ static int wx_feed(struct wx *w, const char *buf, size_t len, int final)
     return -1;
 }
 
+/*
+ * Stations without azi (and not vertical): when every station gives tvd,
+ * dispNs and dispEw, the inclinations and azimuths are taken from those
+ * positions by inverting minimum curvature (as for a .dev file); else the
+ * file is refused, saying how many stations lack azi.  0 (nothing to do or
+ * done: *what names the source), or -1 with w->d set.
+ */
+static int azi_from_positions(struct wx *w, const char **what)
+{
+    struct stations *k = &w->keep;
+    size_t i, nmiss = 0, first = 0, bad;
+    int pos = k->has[F_TVD] && k->has[F_NS] && k->has[F_EW];
+
+    for (i = 0; i < k->n; i++) {
+        if (isnan(k->v[F_AZI][i]) && nmiss++ == 0)
+            first = i;
+        if (pos && (isnan(k->v[F_TVD][i]) || isnan(k->v[F_NS][i]) || isnan(k->v[F_EW][i])))
+            pos = 0;
+    }
+    if (nmiss == 0)
+        return 0;
+    if (!pos)
+        return diag_set(w->d, EXIT_BAD_INPUT, w->name, k->line[first], 0,
+                        "%zu of %zu trajectoryStations have no azi (the first at MD %g m, "
+                        "inclination %g deg); give azi, or tvd, dispNs and dispEw on every "
+                        "station to read the trajectory from its positions",
+                        nmiss, k->n, k->v[F_MD][first], k->v[F_INCL][first] * 180 / PI);
+    if (devfile_invert(k->n, k->v[F_MD], k->v[F_NS], k->v[F_EW], k->v[F_TVD], WITSML_POS_TOL,
+                       k->v[F_INCL], k->v[F_AZI], &bad) != 0) {
+        if (bad == (size_t)-1)
+            return diag_set(w->d, EXIT_SYSTEM, w->name, 0, 0, "out of memory");
+        return diag_set(w->d, EXIT_BAD_INPUT, w->name, k->line[bad], 0,
+                        "%zu of %zu trajectoryStations have no azi, and their positions cannot "
+                        "be read by minimum curvature: this station is further from the previous "
+                        "one than its MD interval allows (or at the same place)",
+                        nmiss, k->n);
+    }
+    *what = "positions (tvd, dispNs, dispEw)";
+    return 0;
+}
+
 /* After the last chunk: the survey of the trajectory kept. */
 static struct survey *wx_finish(struct wx *w, const struct survey_opts *opt)
 {
     struct survey_stations st;
     struct stations *k = &w->keep;
+    const char *from = NULL;
     char what[160];
 
     if (w->ntraj == 0)
@@ -460,7 +518,10 @@ static struct survey *wx_finish(struct wx *w, const struct survey_opts *opt)
                         "trajectory '%s' has %zu station%s; a survey needs at least two",
                         w->keep_name[0] ? w->keep_name : w->keep_uid, k->n, k->n == 1 ? "" : "s"),
                NULL;
-    snprintf(what, sizeof what, "aziRef %s", w->keep_aziref);
+    if (azi_from_positions(w, &from) != 0)
+        return NULL;
+    snprintf(what, sizeof what, "aziRef %s%s%s", w->keep_aziref, from ? ", from " : "",
+             from ? from : "");
     memset(&st, 0, sizeof st);
     st.file = w->name;
     st.n = k->n;
@@ -474,18 +535,25 @@ static struct survey *wx_finish(struct wx *w, const struct survey_opts *opt)
     st.azi_ref = strcmp(w->keep_aziref, "grid north") == 0   ? SURVEY_AZI_GRID
                  : strcmp(w->keep_aziref, "true north") == 0 ? SURVEY_AZI_TRUE
                                                              : SURVEY_AZI_UNSTATED;
-    st.azi_what = w->keep_aziref[0] ? what : NULL;
+    st.azi_what = w->keep_aziref[0] || from ? what : NULL;
     return survey_from_stations(&st, opt, w->d);
 }
 
-/* Common set-up and tear-down around feeding: read from fp, or from buf. */
-static struct survey *wx_run(const char *buf, size_t len, FILE *fp, const char *name,
+/* Parse the whole of buf in one call: expat fed small chunks re-scans a large token
+   (a comment, an attribute) from its start at each one, so time grows with its
+   square; one call over the buffer is linear. */
+static struct survey *wx_run(const char *buf, size_t len, const char *name,
                              const struct survey_opts *opt, struct diag *d)
 {
-    struct wx *w = calloc(1, sizeof *w);
+    struct wx *w;
     struct survey *s = NULL;
-    int rc = 0;
+    int rc;
 
+    if (len > WITSML_MAX_BYTES)
+        return diag_set(d, EXIT_BAD_INPUT, name, 0, 0, "file is larger than %u bytes",
+                        WITSML_MAX_BYTES),
+               NULL;
+    w = calloc(1, sizeof *w);
     if (w == NULL)
         return diag_set(d, EXIT_SYSTEM, name, 0, 0, "out of memory"), NULL;
     w->name = name;
@@ -496,32 +564,7 @@ static struct survey *wx_run(const char *buf, size_t len, FILE *fp, const char *
         free(w);
         return diag_set(d, EXIT_SYSTEM, name, 0, 0, "out of memory"), NULL;
     }
-    if (fp == NULL) {
-        /* In chunks, so a parser stopped early does not scan the rest. */
-        size_t at = 0, step;
-        if (len > WITSML_MAX_BYTES)
-            rc = diag_set(d, EXIT_BAD_INPUT, name, 0, 0, "file is larger than %u bytes",
-                          WITSML_MAX_BYTES);
-        do {
-            step = len - at < sizeof w->chunk ? len - at : sizeof w->chunk;
-            if (rc == 0)
-                rc = wx_feed(w, buf + at, step, at + step == len);
-            at += step;
-        } while (rc == 0 && at < len);
-    } else {
-        size_t got, total = 0;
-        do {
-            got = fread(w->chunk, 1, sizeof w->chunk, fp);
-            total += got;
-            if (ferror(fp))
-                rc = diag_set(d, EXIT_BAD_INPUT, name, 0, 0, "cannot read: %s", strerror(errno));
-            else if (total > WITSML_MAX_BYTES)
-                rc = diag_set(d, EXIT_BAD_INPUT, name, 0, 0, "file is larger than %u bytes",
-                              WITSML_MAX_BYTES);
-            else
-                rc = wx_feed(w, w->chunk, got, got == 0);
-        } while (rc == 0 && got > 0);
-    }
+    rc = wx_feed(w, buf, len, 1);
     if (rc == 0)
         s = wx_finish(w, opt);
     XML_ParserFree(w->p);
@@ -534,17 +577,19 @@ static struct survey *wx_run(const char *buf, size_t len, FILE *fp, const char *
 struct survey *witsml_parse(const char *buf, size_t len, const char *name,
                             const struct survey_opts *opt, struct diag *d)
 {
-    return wx_run(buf, len, NULL, name, opt, d);
+    return wx_run(buf, len, name, opt, d);
 }
 
 struct survey *witsml_read(const char *path, const struct survey_opts *opt, struct diag *d)
 {
-    FILE *fp = fopen(path, "rb");
+    char *buf;
+    size_t len;
     struct survey *s;
 
-    if (fp == NULL)
-        return diag_set(d, EXIT_BAD_INPUT, path, 0, 0, "cannot open: %s", strerror(errno)), NULL;
-    s = wx_run(NULL, 0, fp, path, opt, d);
-    fclose(fp);
+    /* infile_read opens without blocking and refuses a FIFO or a device. */
+    if (infile_read(path, WITSML_MAX_BYTES, &buf, &len, d) != 0)
+        return NULL;
+    s = wx_run(buf, len, path, opt, d);
+    free(buf);
     return s;
 }

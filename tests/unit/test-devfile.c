@@ -45,19 +45,19 @@ int main(void)
             e[i] = R * (1 - cos(md[i] / R)) * sin(az);
             tvd[i] = R * sin(md[i] / R);
         }
-        test_ok(devfile_invert(6, md, n, e, tvd, inc, azi, &bad) == 0, "circle inverted");
+        test_ok(devfile_invert(6, md, n, e, tvd, 0, inc, azi, &bad) == 0, "circle inverted");
         for (i = 0; i < 6; i++)
             if (fabs(inc[i] - md[i] / R) > maxe)
                 maxe = fabs(inc[i] - md[i] / R);
         test_abs(maxe, 0, 1e-9, "circle: inclination md/R at every point");
         test_abs(azi[5], az, 1e-8, "circle: azimuth 60 deg");
         /* Two points only: the vertical-plane arc, building. */
-        test_ok(devfile_invert(2, md + 1, n + 1, e + 1, tvd + 1, inc, azi, &bad) == 0 &&
+        test_ok(devfile_invert(2, md + 1, n + 1, e + 1, tvd + 1, 0, inc, azi, &bad) == 0 &&
                     fabs(inc[0] - md[1] / R) < 1e-9 && fabs(inc[1] - md[2] / R) < 1e-9,
                 "two points of the circle: the building arc");
         /* A chord longer than its MD interval. */
         tvd[3] = tvd[2] + 150;
-        test_ok(devfile_invert(6, md, n, e, tvd, inc, azi, &bad) < 0 && bad == 3,
+        test_ok(devfile_invert(6, md, n, e, tvd, 0, inc, azi, &bad) < 0 && bad == 3,
                 "chord longer than MD: point 3 rejected");
     }
 

@@ -1,5 +1,6 @@
 /* Unit tests for witsml.c: stations and units, selection, tie-in, and hostile input. */
 #define _POSIX_C_SOURCE 200809L
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -167,9 +168,49 @@ int main(void)
     }
     reject("<trajectorys><trajectory><trajectoryStation><md>1</md>", 1, 45,
            "md has no uom attribute", "missing uom");
-    reject("<trajectorys><trajectory><trajectoryStation><md uom='m'>1</md><incl uom='dega'>1"
-           "</incl></trajectoryStation></trajectory></trajectorys>",
-           1, 26, "trajectoryStation without azi", "station without azi");
+    /* azi is optional in 1.4.1.1: a vertical tie-in without one is azimuth 0; an
+       inclined station without one needs positions on every station. */
+    s = parse("<trajectorys><trajectory>"
+              "<trajectoryStation><md uom='m'>0</md><incl uom='dega'>0</incl></trajectoryStation>"
+              "<trajectoryStation><md uom='m'>100</md><incl uom='dega'>0</incl>"
+              "<azi uom='dega'>0</azi></trajectoryStation></trajectory></trajectorys>",
+              NULL, &d);
+    test_ok(s != NULL && s->n == 2 && s->azi[0] == 0, "vertical tie-in without azi read as 0");
+    survey_free(s);
+    reject("<trajectorys><trajectory>"
+           "<trajectoryStation><md uom='m'>0</md><incl uom='dega'>0</incl></trajectoryStation>\n"
+           "<trajectoryStation><md uom='m'>100</md><incl uom='dega'>1</incl></trajectoryStation>"
+           "</trajectory></trajectorys>",
+           2, 0, "1 of 2 trajectoryStations have no azi", "inclined station without azi");
+    {
+        /* A 1 deg/m-free check: a straight hole at 30 deg inclination, azimuth 120 deg,
+           given only by positions: tvd = md cos 30, N = md sin 30 cos 120, E = md sin 30 sin 120. */
+        char doc[4096];
+        size_t len = (size_t)snprintf(doc, sizeof doc, "<trajectorys><trajectory>");
+        int k;
+        for (k = 0; k < 3; k++) {
+            double md = 100.0 * k, h = md * 0.5;
+            len += (size_t)snprintf(doc + len, sizeof doc - len,
+                                    "<trajectoryStation><md uom='m'>%.9f</md>"
+                                    "<incl uom='dega'>%s</incl><tvd uom='m'>%.9f</tvd>"
+                                    "<dispNs uom='m'>%.9f</dispNs><dispEw uom='m'>%.9f</dispEw>"
+                                    "</trajectoryStation>",
+                                    md, k == 0 ? "0" : "30", md * sqrt(3) / 2, h * -0.5,
+                                    h * sqrt(3) / 2);
+        }
+        snprintf(doc + len, sizeof doc - len, "</trajectory></trajectorys>");
+        s = parse(doc, NULL, &d);
+        /* A straight interval's dogleg is the square root of its rounding: 1e-9 m in
+           100 m leaves up to 1e-3 deg. */
+        test_ok(s != NULL && s->n == 3 && fabs(s->inc[2] - 30 * DEG) < 1e-3 * DEG &&
+                    fabs(s->azi[2] - 120 * DEG) < 1e-3 * DEG,
+                "stations without azi read from their positions: 30 deg, azimuth 120 deg");
+        if (s == NULL)
+            printf("# %s:%d: %s\n", d.file, d.line, d.msg);
+        else
+            printf("# inc %.9g azi %.9g deg\n", s->inc[2] / DEG, s->azi[2] / DEG);
+        survey_free(s);
+    }
     reject("<trajectorys><trajectory><trajectoryStation><md uom='m'>1</md><incl uom='dega'>"
            "200</incl><azi uom='dega'>0</azi></trajectoryStation></trajectory></trajectorys>",
            1, 26, "inclination must be between 0 and 180 deg, got 200 deg", "incl 200 deg");
