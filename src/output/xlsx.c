@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include <xlsxwriter.h>
 
@@ -709,12 +710,17 @@ int xlsx_write_size(const char *path, const struct job *j, struct diag *d)
     lxw_doc_properties props = {0};
     struct xw x;
     struct out o;
+    struct stat st;
     lxw_error e;
     int rc;
 
     if (path == NULL || strcmp(path, "-") == 0)
         return diag_set(d, EXIT_USAGE, "", 0, 0,
                         "the workbook is a zip archive written by name: give -o FILE.xlsx");
+    /* Before any open(): opening a FIFO for writing blocks until it has a reader. */
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode))
+        return diag_set(d, EXIT_SYSTEM, path, 0, 0,
+                        "cannot write a workbook to a device or FIFO (it is written by name)");
     if (c == NULL && (c = own = check_run(j->size, d)) == NULL)
         return -1;
     if (out_open(&o, path, d) != 0) {
