@@ -313,7 +313,9 @@ int cmd_survey_opt(const struct cmd_entry *e, int key, const char *arg, struct s
         return 0;
     case 1:
         so->has_grid_convergence = 1;
-        return cmd_quantity_arg(e, "--grid-convergence", arg, UNIT_ANGLE, 0, &so->grid_convergence);
+        return cmd_range_arg(e, "--grid-convergence", arg, UNIT_ANGLE,
+                             -SURVEY_MAX_GRID_CONVERGENCE, SURVEY_MAX_GRID_CONVERGENCE, 0,
+                             &so->grid_convergence);
     case 2:
         so->trajectory = arg;
         return 0;

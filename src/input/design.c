@@ -134,8 +134,10 @@ static int h_survey_grid_convergence(struct yamldoc *y, yaml_node_t *v, void *vc
     struct ctx *c = vc;
 
     c->des->survey_has_grid_convergence = 1;
-    return yamldoc_quantity(y, v, "survey.grid_convergence", UNIT_ANGLE,
-                            &c->des->survey_grid_convergence, d);
+    /* Beyond half a turn it is no convergence (and would be wrapped silently). */
+    return yamldoc_quantity_range(y, v, "survey.grid_convergence", UNIT_ANGLE,
+                                  -SURVEY_MAX_GRID_CONVERGENCE, SURVEY_MAX_GRID_CONVERGENCE, 0,
+                                  &c->des->survey_grid_convergence, d);
 }
 
 static const struct yamldoc_key survey_keys[] = {

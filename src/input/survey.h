@@ -23,6 +23,9 @@
 
 #include "diag.h"
 
+/* Largest grid convergence accepted (rad): 180 deg. */
+#define SURVEY_MAX_GRID_CONVERGENCE 3.14159265358979323846
+
 /* Most errors survey_read() collects in a survey_errlist. */
 #define SURVEY_MAX_ERRORS 32
 /* Deepest measured depth accepted (m): beyond any well (the deepest, Kola

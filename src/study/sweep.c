@@ -17,6 +17,7 @@
 #include "design.h"
 #include "job.h"
 #include "mc.h"
+#include "units.h"
 #include "yamldoc.h"
 
 /* Most values (cases x keys) one study holds. */
@@ -83,21 +84,37 @@ static int key_values(struct sweep_key *k, size_t n, struct diag *d)
     return 0;
 }
 
+/* The decimal number at *v up to the first of stops (strtod alone would take
+   "0x10" and "inf"); *v is moved past it.  0, or -1. */
+static int range_number(const char **v, const char *stops, double *x)
+{
+    char num[64];
+    size_t n = strcspn(*v, stops);
+
+    if (n == 0 || n >= sizeof num)
+        return -1;
+    memcpy(num, *v, n);
+    num[n] = '\0';
+    if (units_parse(num, UNIT_NONE, x, NULL, 0, NULL) != 0)
+        return -1;
+    *v += n;
+    return 0;
+}
+
 /* Parse A:B:STEP[ UNIT] of spec into k's values; 0 or -1 with d set. */
 static int vary_range(struct sweep_key *k, const char *v, const char *spec, struct diag *d)
 {
     double a, b, step;
-    char *end;
+    const char *end = v;
     size_t n, i;
 
-    a = strtod(v, &end);
-    if (end == v || *end != ':')
+    if (range_number(&end, ":", &a) != 0 || *end != ':')
         goto bad;
-    b = strtod(v = end + 1, &end);
-    if (end == v || *end != ':')
+    end++;
+    if (range_number(&end, ":", &b) != 0 || *end != ':')
         goto bad;
-    step = strtod(v = end + 1, &end);
-    if (end == v)
+    end++;
+    if (range_number(&end, " ", &step) != 0)
         goto bad;
     while (*end == ' ')
         end++;
@@ -121,6 +138,32 @@ bad:
                     "expected KEY=A:B:STEP (numbers, an optional unit after STEP) or "
                     "KEY=V1,V2,..., got '%s'",
                     strchr(spec, '=') + 1);
+}
+
+/* A list that gives a unit on some values only ("30,40 ft": the 30 would be
+   metres) is refused; 0 or -1 with d set. */
+static int list_units(const struct sweep_key *k, const char *spec, struct diag *d)
+{
+    double x;
+    size_t i, bare = k->nvalues, unit = k->nvalues;
+
+    for (i = 0; i < k->nvalues; i++) {
+        const char *v = k->value[i];
+        int is_bare = units_parse(v, UNIT_NONE, &x, NULL, 0, NULL) == 0;
+        /* a number then something: a quantity with its unit (or a pipe name) */
+        int has_unit = !is_bare && strchr("+-.0123456789", v[0]) != NULL;
+        if (is_bare && bare == k->nvalues)
+            bare = i;
+        if (has_unit && unit == k->nvalues)
+            unit = i;
+    }
+    if (bare < k->nvalues && unit < k->nvalues)
+        return diag_set(d, EXIT_USAGE, spec, 0, 0,
+                        "value %zu '%s' has a unit but value %zu '%s' has none: give the unit on "
+                        "every value (e.g. '%s %s') or use a range A:B:STEP UNIT",
+                        unit + 1, k->value[unit], bare + 1, k->value[bare], k->value[bare],
+                        k->value[unit] + strspn(k->value[unit], "+-.0123456789eE "));
+    return 0;
 }
 
 /* Parse the list V1,V2,... of spec into k's values; 0 or -1 with d set. */
@@ -147,7 +190,7 @@ static int vary_list(struct sweep_key *k, const char *v, const char *spec, struc
         p += strcspn(p, ",");
         p += *p == ',';
     }
-    return 0;
+    return list_units(k, spec, d);
 }
 
 int sweep_add_vary(struct sweep *s, const char *arg, struct diag *d)
@@ -306,23 +349,22 @@ int sweep_expand(struct sweep *s, size_t samples, unsigned long seed, struct dia
 {
     size_t grid = 1, k, nsampled = 0;
     gsl_rng *rng;
-    double n;
+    double n, dgrid = 1; /* the grid's size, every key counted (no overflow) */
 
     if (s->nkeys == 0)
         return diag_set(d, EXIT_USAGE, NULL, 0, 0, "nothing to vary: give --vary, --cases or --sample");
     for (k = 0; k < s->nkeys; k++) {
         if (s->keys[k].source == SWEEP_FROM_VARY)
-            grid *= s->keys[k].nvalues;
+            dgrid *= (double)s->keys[k].nvalues;
         nsampled += s->keys[k].source == SWEEP_FROM_SAMPLE;
-        if (grid > (size_t)SWEEP_MAX_CASES)
-            break;
     }
     s->samples = nsampled > 0 ? (samples > 0 ? samples : 1) : 1;
     s->seed = seed;
-    n = (double)s->nrows * (double)grid * (double)s->samples;
+    n = (double)s->nrows * dgrid * (double)s->samples;
     if (n > (double)SWEEP_MAX_CASES || n * (double)s->nkeys > (double)SWEEP_MAX_VALUES)
         return diag_set(d, EXIT_USAGE, NULL, 0, 0, "the study has %.0f cases of %zu keys; at most %ld cases and %ld values",
                         n, s->nkeys, SWEEP_MAX_CASES, SWEEP_MAX_VALUES);
+    grid = (size_t)dgrid;
     s->ncases = (size_t)n;
     s->first = 0;
     s->nrun = s->ncases;

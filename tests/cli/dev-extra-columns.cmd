@@ -1,0 +1,1 @@
+survey dev/extra-columns.dev

@@ -1,0 +1,1 @@
+survey dev/header-tvd-twice.dev

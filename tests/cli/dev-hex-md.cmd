@@ -1,0 +1,1 @@
+survey dev/hex-md.dev

@@ -1,0 +1,1 @@
+survey dev/huge-xy.dev

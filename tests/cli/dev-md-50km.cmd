@@ -1,0 +1,1 @@
+survey dev/md-50km.dev

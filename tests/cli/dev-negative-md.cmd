@@ -1,0 +1,1 @@
+survey dev/negative-md.dev

@@ -1,0 +1,1 @@
+survey --trajectory W1 dev/two-w1.dev

@@ -1,0 +1,1 @@
+drag robust/design-witsml-md-50km.yaml

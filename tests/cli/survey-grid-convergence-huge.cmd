@@ -1,0 +1,1 @@
+survey --grid-convergence 1e300 survey/turn.csv

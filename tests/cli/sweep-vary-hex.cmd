@@ -1,0 +1,1 @@
+sweep ../../designs/c47-buildup.yaml --vary field.friction=0x0:1:0.5

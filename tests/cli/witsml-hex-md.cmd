@@ -1,0 +1,1 @@
+survey witsml/hex-md.xml

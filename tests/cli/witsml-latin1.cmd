@@ -1,0 +1,1 @@
+survey --trajectory 'Brønn 7' witsml/latin1.xml

@@ -1,0 +1,1 @@
+survey witsml/md-50km.xml

@@ -1,0 +1,1 @@
+survey witsml/no-azi.xml

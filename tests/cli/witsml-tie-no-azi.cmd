@@ -1,0 +1,1 @@
+survey witsml/tie-no-azi.xml

@@ -1,0 +1,1 @@
+survey witsml/uom-case.xml
