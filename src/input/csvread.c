@@ -127,6 +127,15 @@ static int split_line(char *w, const char *orig, size_t s, size_t len, char deli
     return 0;
 }
 
+/* Whether every cell from index k of b is empty. */
+static int all_empty(const struct cellbuf *b, size_t k)
+{
+    for (; k < b->n; k++)
+        if (b->cell[k][0] != '\0')
+            return 0;
+    return 1;
+}
+
 /*
  * "little-endian" or "big-endian" when buf looks like UTF-16 without a
  * byte-order mark (its first characters ASCII, every other byte NUL), else
@@ -186,8 +195,17 @@ struct csv *csv_parse(const char *buf, size_t len, const char *name, struct diag
         int bad = 0, rc;
         struct csv_row *row;
 
+        int lines = 1;
+        size_t q = 0;
+
         while (e < len && buf[e] != '\n')
-            e++;
+            q += buf[e++] == '"';
+        /* A quoted field may hold line ends (spreadsheet exports do): while the
+           quotes are unbalanced, the record goes on to the next line. */
+        while (q % 2 != 0 && e < len) {
+            for (e++, lines++; e < len && buf[e] != '\n'; e++)
+                q += buf[e] == '"';
+        }
         pos = e < len ? e + 1 : e;
         line++;
         ll = e - s;
@@ -229,6 +247,11 @@ struct csv *csv_parse(const char *buf, size_t len, const char *name, struct diag
             goto fail;
         }
         row->ncell = (int)(cb.n - k);
+        line += lines - 1;
+        if (all_empty(&cb, k)) {
+            cb.n = k; /* ",,,,": a blank row of a spreadsheet export */
+            continue;
+        }
         if (have_header)
             row_off[c->nrows++] = k;
         else

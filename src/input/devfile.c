@@ -14,6 +14,8 @@
 
 /* A chord may exceed its MD interval by this fraction (rounding in the file). */
 #define DEVFILE_CHORD_TOL 1e-9
+/* A point may lie this far (m) off the arcs through the others (rounding). */
+#define DEVFILE_PATH_TOL 0.05
 /* Intervals after the first used to find the first tangent's roll. */
 #define DEVFILE_FIT_INTERVALS 64
 /* Roll angles tried before refining the best one. */
@@ -167,9 +169,22 @@ int devfile_invert(size_t n, const double *md, const double *north, const double
     phi = m > 1 ? best_roll(m, c, h, u, v) : 0;
     first_tangent(phi, h[0], c, u, v, t);
     for (i = 0; i < n; i++) {
-        double a;
+        double a, ct, dmd;
         if (i > 0)
             reflect(t, &c[3 * (i - 1)]);
+        /* The tangent must meet the next chord at its half dogleg, else no arc joins
+           the points (a polyline: MD the straight distance, the path turning at them).
+           A rounding of tol in the chord leaves the half dogleg (sin h / h = r, so
+           dr = h dh / 3) uncertain by up to sqrt(6 tol / dMD). */
+        ct = i + 1 < n ? dot(t, &c[3 * i]) : 1;
+        dmd = i + 1 < n ? md[i + 1] - md[i] : 1;
+        if (i + 1 < n && fabs(acos(ct > 1 ? 1 : ct < -1 ? -1 : ct) - h[i]) >
+                             sqrt(6 * tol / dmd) + DEVFILE_PATH_TOL / dmd) {
+            free(c);
+            free(h);
+            *bad = i + 1;
+            return -2;
+        }
         inc[i] = acos(t[2] > 1 ? 1 : t[2] < -1 ? -1 : t[2]);
         a = atan2(t[1], t[0]);
         azi[i] = a < 0 ? a + 2 * ANGLE_PI : a;
@@ -530,6 +545,7 @@ static struct survey *dev_survey(struct devrd *r, const struct survey_opts *opt)
        to 2 sqrt(3) of it, an MD interval by 2. */
     double tol = (2 * sqrt(3.0) + 2) * r->half;
     size_t i, bad;
+    int rc;
 
     if (north == NULL || east == NULL || inc == NULL || azi == NULL) {
         diag_set(r->d, EXIT_SYSTEM, r->name, 0, 0, "out of memory");
@@ -539,9 +555,15 @@ static struct survey *dev_survey(struct devrd *r, const struct survey_opts *opt)
         north[i] = p->v[D_Y][i] - p->v[D_Y][0];
         east[i] = p->v[D_X][i] - p->v[D_X][0];
     }
-    if (devfile_invert(p->n, p->v[D_MD], north, east, p->v[D_TVD], tol, inc, azi, &bad) != 0) {
+    rc = devfile_invert(p->n, p->v[D_MD], north, east, p->v[D_TVD], tol, inc, azi, &bad);
+    if (rc != 0) {
         if (bad == (size_t)-1)
             diag_set(r->d, EXIT_SYSTEM, r->name, 0, 0, "out of memory");
+        else if (rc == -2)
+            diag_set(r->d, EXIT_BAD_INPUT, r->name, p->line[bad], 0,
+                     "no minimum-curvature path reaches this point from the ones before: the "
+                     "direction would have to jump at the previous point (a polyline, MD the "
+                     "straight distance between points?); a survey needs a smooth path");
         else
             diag_set(r->d, EXIT_BAD_INPUT, r->name, p->line[bad], 0,
                      "this point is %s the previous one than minimum curvature allows "

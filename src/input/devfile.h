@@ -35,8 +35,10 @@ struct survey *devfile_parse(const char *buf, size_t len, const char *name,
  * roll about the first chord is the one that best fits the later intervals'
  * doglegs (with two points: the arc in the vertical plane).  A chord may
  * exceed its MD interval by tol (m, the rounding of the numbers it came
- * from; such an interval is straight).  Returns 0, or -1 with bad set to the
- * index of a point whose chord is longer than its MD interval allows.
+ * from; such an interval is straight).  Returns 0; -1 with bad set to the
+ * index of a point whose chord is longer than its MD interval allows; or -2
+ * with bad set to a point that no arc from the previous tangent reaches
+ * within 0.05 m + tol (the points are not on a minimum-curvature path).
  */
 int devfile_invert(size_t n, const double *md, const double *north, const double *east,
                    const double *tvd, double tol, double *inc, double *azi, size_t *bad);

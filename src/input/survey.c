@@ -13,6 +13,7 @@
 #include "csvread.h"
 #include "units.h"
 #include "devfile.h"
+#include "infile.h"
 #include "witsml.h"
 
 /* Whether cell is a number that strtod reads whole but that is NaN, infinite or overflows. */
@@ -268,12 +269,15 @@ static void list_seen(const struct csv *c, char *buf, size_t n)
 static int find_override(const struct csv *c, const char *want, char *unit, size_t un, int *alt,
                          int role)
 {
-    char name[256], u[64];
+    char name[256], u[64], wname[256], wu[64];
     int col, a;
 
+    /* "DEPTH_X" names the header "DEPTH_X [ft]": both as csv_header_split reads them */
+    header_name(want, wname, sizeof wname, wu, sizeof wu);
     for (col = 0; col < c->header.ncell; col++) {
         header_name(c->header.cell[col], name, sizeof name, u, sizeof u);
-        if (!same_text(c->header.cell[col], want) && !same_text(name, want))
+        if (!same_text(c->header.cell[col], want) && !same_text(name, want) &&
+            !same_text(name, wname))
             continue;
         snprintf(unit, un, "%s", u);
         *alt = 0;
@@ -448,9 +452,71 @@ static void set_tie(struct survey *s)
     }
 }
 
+/* Cells of row r (of c; (size_t)-1 = the header) that are not empty. */
+static int filled_cells(const struct csv *c, size_t r)
+{
+    const struct csv_row *row = r == (size_t)-1 ? &c->header : &c->rows[r];
+    int i, n = 0;
+
+    for (i = 0; i < row->ncell; i++)
+        n += row->cell[i][0] != '\0';
+    return n;
+}
+
+/* Rows looked at for the header row below a preamble. */
+#define SURVEY_PREAMBLE_ROWS 32
+
+/*
+ * A spreadsheet export ("Wellpath Report") may have a preamble of title rows
+ * (at most one filled cell each) above the header and notes below the data:
+ * *view becomes c with the first row that names md, inc and azi as its
+ * header (when the first row does not) and without trailing rows of at most
+ * one filled cell.
+ */
+static void find_table(const struct csv *c, const struct survey_opts *opt, struct csv *view)
+{
+    struct diag tmp;
+    struct cols k;
+    size_t r;
+
+    *view = *c;
+    if (filled_cells(c, (size_t)-1) <= 1)
+        for (r = 0; r < c->nrows && r < SURVEY_PREAMBLE_ROWS; r++) {
+            struct csv v = *c;
+            v.header = c->rows[r];
+            v.rows = c->rows + r + 1;
+            v.nrows = c->nrows - r - 1;
+            if (find_columns(&v, opt ? opt->columns : NULL, k.col, k.unit, k.alt, &tmp) == 0) {
+                *view = v;
+                break;
+            }
+            if (filled_cells(c, r) > 1)
+                break; /* a row of data or a header: not a preamble */
+        }
+    while (view->nrows > 0 && filled_cells(view, view->nrows - 1) <= 1)
+        view->nrows--;
+}
+
 /* Build a survey from a split table. */
+static struct survey *survey_from_table(const struct csv *c, const struct survey_opts *opt,
+                                        struct diag *d);
+
 static struct survey *survey_from_csv(const struct csv *c, const struct survey_opts *opt,
                                       struct diag *d)
+{
+    struct csv *view = malloc(sizeof *view);
+    struct survey *s;
+
+    if (view == NULL)
+        return diag_set(d, EXIT_SYSTEM, c->name, 0, 0, "out of memory"), NULL;
+    find_table(c, opt, view);
+    s = survey_from_table(view, opt, d);
+    free(view);
+    return s;
+}
+
+static struct survey *survey_from_table(const struct csv *c, const struct survey_opts *opt,
+                                        struct diag *d)
 {
     struct survey_errlist *list = opt ? opt->errors : NULL;
     struct errs e = {d, list, 0};
@@ -628,6 +694,13 @@ struct survey *survey_parse(const char *buf, size_t len, const char *name,
         return witsml_parse(buf, len, name, opt, d);
     if (has_ext(name, ".dev"))
         return devfile_parse(buf, len, name, opt, d);
+    if (opt && opt->trajectory)
+        return diag_set(d, EXIT_BAD_INPUT, name, 0, 0,
+                        "a trajectory '%s' was chosen (--trajectory or survey.trajectory), but this "
+                        "is a delimited-text survey, which holds one: a WITSML or .dev file "
+                        "has trajectories to choose from",
+                        opt->trajectory),
+               NULL;
     c = csv_parse(buf, len, name, d);
     if (c == NULL)
         return NULL;
@@ -638,18 +711,19 @@ struct survey *survey_parse(const char *buf, size_t len, const char *name,
 
 struct survey *survey_read(const char *path, const struct survey_opts *opt, struct diag *d)
 {
-    struct csv *c;
+    char *buf;
+    size_t len;
     struct survey *s;
 
     if (has_ext(path, ".xml"))
         return witsml_read(path, opt, d);
     if (has_ext(path, ".dev"))
         return devfile_read(path, opt, d);
-    c = csv_read(path, d);
-    if (c == NULL)
+    /* Any other name (standard input too): WITSML when the text starts with '<'. */
+    if (infile_read(path, CSV_MAX_BYTES, &buf, &len, d) != 0)
         return NULL;
-    s = survey_from_csv(c, opt, d);
-    csv_free(c);
+    s = survey_parse(buf, len, path, opt, d);
+    free(buf);
     return s;
 }
 

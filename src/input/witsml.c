@@ -461,7 +461,7 @@ static int azi_from_positions(struct wx *w, const char **what)
 {
     struct stations *k = &w->keep;
     size_t i, nmiss = 0, first = 0, bad;
-    int pos = k->has[F_TVD] && k->has[F_NS] && k->has[F_EW];
+    int rc, pos = k->has[F_TVD] && k->has[F_NS] && k->has[F_EW];
 
     for (i = 0; i < k->n; i++) {
         if (isnan(k->v[F_AZI][i]) && nmiss++ == 0)
@@ -477,15 +477,17 @@ static int azi_from_positions(struct wx *w, const char **what)
                         "inclination %g deg); give azi, or tvd, dispNs and dispEw on every "
                         "station to read the trajectory from its positions",
                         nmiss, k->n, k->v[F_MD][first], k->v[F_INCL][first] * 180 / PI);
-    if (devfile_invert(k->n, k->v[F_MD], k->v[F_NS], k->v[F_EW], k->v[F_TVD], WITSML_POS_TOL,
-                       k->v[F_INCL], k->v[F_AZI], &bad) != 0) {
+    rc = devfile_invert(k->n, k->v[F_MD], k->v[F_NS], k->v[F_EW], k->v[F_TVD], WITSML_POS_TOL,
+                        k->v[F_INCL], k->v[F_AZI], &bad);
+    if (rc != 0) {
         if (bad == (size_t)-1)
             return diag_set(w->d, EXIT_SYSTEM, w->name, 0, 0, "out of memory");
         return diag_set(w->d, EXIT_BAD_INPUT, w->name, k->line[bad], 0,
-                        "%zu of %zu trajectoryStations have no azi, and their positions cannot "
-                        "be read by minimum curvature: this station is further from the previous "
-                        "one than its MD interval allows (or at the same place)",
-                        nmiss, k->n);
+                        "%zu of %zu trajectoryStations have no azi, and their positions are "
+                        "not on a minimum-curvature path at this station (%s)",
+                        nmiss, k->n,
+                        rc == -2 ? "no arc from the previous station reaches it"
+                                 : "further from the previous one than its MD interval allows");
     }
     *what = "positions (tvd, dispNs, dispEw)";
     return 0;

@@ -1,0 +1,1 @@
+survey real/resinsight-wellpath-a.dev

@@ -1,0 +1,1 @@
+survey dev/rounded-4dp.dev
