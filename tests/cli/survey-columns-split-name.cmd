@@ -1,0 +1,1 @@
+survey --columns md=DEPTH_X survey/depth-x-ft.csv

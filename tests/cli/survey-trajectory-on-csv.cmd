@@ -1,0 +1,1 @@
+survey --trajectory c47-m survey/turn.csv
