@@ -671,9 +671,14 @@ static int h_springs(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d
     if (yamldoc_walk_obj(y, v, "lab.springs", spring_keys, vc, ((struct ctx *)vc)->des, d) < 0)
         return -1;
     /* either bound alone is a one-sided range; both must be ordered */
-    if (!isnan(des->spring_min) && !isnan(des->spring_max) && !(des->spring_min <= des->spring_max))
-        return yamldoc_error(y, yamldoc_map_get(y, v, "max"), d,
+    if (!isnan(des->spring_min) && !isnan(des->spring_max) && !(des->spring_min <= des->spring_max)) {
+        /* located at the max given (springs.max or springs.rate.max, maybe a --set) */
+        yaml_node_t *rate = yamldoc_map_get(y, v, "rate"), *max = yamldoc_map_get(y, v, "max");
+        if (max == NULL && rate != NULL && rate->type == YAML_MAPPING_NODE)
+            max = yamldoc_map_get(y, rate, "max");
+        return yamldoc_error(y, max != NULL ? max : v, d,
                              "springs.max must not be below springs.min");
+    }
     return 0;
 }
 

@@ -708,13 +708,66 @@ static int override_scalar(struct yamldoc *y, const char *text, size_t len)
     return id > 0 ? mark_override(y, id) : 0;
 }
 
-/* The node VALUE stands for: a scalar, or "[a, b]" as a sequence of scalars. */
+/* "{a: 1, b: 2}" as a mapping of scalars (one level: no nested list or mapping). */
+static int override_mapping(struct yamldoc *y, const char *v, size_t len, struct diag *d)
+{
+    const char *p, *end;
+    int map;
+
+    if (v[len - 1] != '}' || strpbrk(v + 1, "{[") != NULL) {
+        diag_set(d, EXIT_USAGE, y->over[y->nover - 1], 0, 0,
+                 "a mapping value must be '{key: value, ...}' of plain values (one --set per "
+                 "nested key), got '%s'",
+                 v);
+        return 0;
+    }
+    map = yaml_document_add_mapping(&y->doc, NULL, YAML_FLOW_MAPPING_STYLE);
+    if (map <= 0 || mark_override(y, map) < 0)
+        return 0;
+    for (p = v + 1; p < v + len - 1; p = end + 1) {
+        const char *a = p, *b, *colon;
+        int k, val;
+
+        end = memchr(p, ',', (size_t)(v + len - 1 - p));
+        if (end == NULL)
+            end = v + len - 1;
+        for (b = end; a < b && (*a == ' ' || *a == '\t'); a++)
+            ;
+        while (b > a && (b[-1] == ' ' || b[-1] == '\t'))
+            b--;
+        if (a == b && end == v + len - 1 && p == v + 1)
+            break; /* "{}" */
+        colon = memchr(a, ':', (size_t)(b - a));
+        if (colon == NULL || colon == a) {
+            diag_set(d, EXIT_USAGE, y->over[y->nover - 1], 0, 0,
+                     "expected 'key: value' in the mapping, got '%.*s'", (int)(b - a), a);
+            return 0;
+        }
+        {
+            const char *ke = colon, *vs = colon + 1;
+            while (ke > a && (ke[-1] == ' ' || ke[-1] == '\t'))
+                ke--;
+            while (vs < b && (*vs == ' ' || *vs == '\t'))
+                vs++;
+            k = override_scalar(y, a, (size_t)(ke - a));
+            val = override_scalar(y, vs, (size_t)(b - vs));
+        }
+        if (k == 0 || val == 0 || !yaml_document_append_mapping_pair(&y->doc, map, k, val))
+            return 0;
+    }
+    return map;
+}
+
+/* The node VALUE stands for: a scalar, "[a, b]" as a sequence of scalars, or
+   "{a: 1, b: 2}" as a mapping of scalars. */
 static int override_value(struct yamldoc *y, const char *v, struct diag *d)
 {
     size_t len = strlen(v);
     const char *p, *end;
     int seq;
 
+    if (len > 0 && v[0] == '{')
+        return override_mapping(y, v, len, d);
     if (len == 0 || v[0] != '[')
         return override_scalar(y, v, len);
     if (v[len - 1] != ']') {
