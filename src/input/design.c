@@ -467,6 +467,30 @@ static int h_bf(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
                                   &c->des->buoyancy_factor, d);
 }
 
+/* A mud density outside any drilling fluid: say so, with the unit the number
+   likely meant (a bare 1.30 is 1.30 kg/m3, not 1.30 sg). */
+static int mud_implausible(struct yamldoc *y, yaml_node_t *v, double rho, struct diag *d)
+{
+    static const char *const guess[] = {"sg", "ppg", "kg/m3"};
+    const char *t = yamldoc_text(v);
+    char num[64], hint[160] = "";
+    double x, si;
+    size_t n = strspn(t, "+-.0123456789eE"), k;
+
+    snprintf(num, sizeof num, "%.*s", (int)(n < sizeof num ? n : sizeof num - 1), t);
+    if (units_parse(num, UNIT_NONE, &x, NULL, 0, NULL) == 0)
+        for (k = 0; k < sizeof guess / sizeof guess[0]; k++)
+            if (units_parse_in(num, UNIT_DENSITY, guess[k], &si, NULL, 0, NULL) == 0 &&
+                si >= DESIGN_MUD_MIN && si <= DESIGN_MUD_MAX && fabs(si - rho) > 1e-9 * rho) {
+                snprintf(hint, sizeof hint, ": meant '%s %s' (%g kg/m3)?", num, guess[k], si);
+                break;
+            }
+    return yamldoc_error(y, v, d,
+                         "mud_density '%s' is %g kg/m3, outside any drilling mud (%g to %g "
+                         "kg/m3)%s",
+                         t, rho, DESIGN_MUD_MIN, DESIGN_MUD_MAX, hint);
+}
+
 static int h_mud(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 {
     struct ctx *c = vc;
@@ -478,6 +502,8 @@ static int h_mud(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
         return yamldoc_error(y, v, d,
                              "mud_density must be below the density of steel (%g kg/m3), got '%s'",
                              DESIGN_RHO_STEEL, yamldoc_text(v));
+    if (!(c->des->mud_density >= DESIGN_MUD_MIN && c->des->mud_density <= DESIGN_MUD_MAX))
+        return mud_implausible(y, v, c->des->mud_density, d);
     /* Bf = 1 - rho_mud / rho_steel (thesis ch. 3; Bourgoyne et al.) */
     c->des->buoyancy_factor = 1 - c->des->mud_density / DESIGN_RHO_STEEL;
     return 0;
@@ -517,6 +543,28 @@ static const struct yamldoc_key field_scalar_keys[] = {
     YAMLDOC_END,
 };
 
+/* field.hole_diameter must exceed every string part's OD (tool joints included). */
+static int hole_fits(struct yamldoc *y, yaml_node_t *field, const struct design *des,
+                     struct diag *d)
+{
+    int i;
+
+    if (isnan(des->hole_diameter))
+        return 0;
+    for (i = 0; i < des->nstring; i++) {
+        const struct pipe *p = &des->string[i].pipe;
+        double od = !isnan(p->tool_joint_od) && p->tool_joint_od > p->od ? p->tool_joint_od : p->od;
+        if (!(des->hole_diameter > od))
+            return yamldoc_error(y, yamldoc_map_get(y, field, "hole_diameter"), d,
+                                 "field.hole_diameter '%s' is %g m, not larger than the %s %s "
+                                 "(%g m): the pipe cannot be in that hole",
+                                 yamldoc_text(yamldoc_map_get(y, field, "hole_diameter")),
+                                 des->hole_diameter, p->name,
+                                 od > p->od ? "tool joint" : "OD", od);
+    }
+    return 0;
+}
+
 static int h_field(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
 {
     struct ctx *c = vc;
@@ -530,6 +578,8 @@ static int h_field(struct yamldoc *y, yaml_node_t *v, void *vc, struct diag *d)
     if ((n = yamldoc_map_get(y, v, "string")) == NULL)
         return yamldoc_error(y, v, d, "missing key 'string' in field");
     if (h_string(y, n, vc, d) < 0)
+        return -1;
+    if (hole_fits(y, v, c->des, d) < 0)
         return -1;
     if ((n = yamldoc_map_get(y, v, "candidates")) != NULL && h_candidates(y, n, vc, d) < 0)
         return -1;
@@ -739,16 +789,38 @@ static const struct lab_bound {
     const char *map, *key, *what; /* lab.MAP.KEY (map NULL: lab.KEY) */
     double max;                   /* m */
     const char *thing;            /* what it would be, for the message */
+    double min;                   /* m; below it a unit slip too (0: none) */
 } lab_bounds[] = {
-    {NULL, "bent_pipe_length", "lab.bent_pipe_length", DESIGN_MAX_LAB_LENGTH, "a lab bent pipe"},
-    {"casing", "od", "lab.casing.od", 1.0, "a lab casing"},
-    {"casing", "id", "lab.casing.id", 1.0, "a lab casing"},
-    {"casing", "drift", "lab.casing.drift", 1.0, "a lab casing"},
-    {"springs", "length", "lab.springs.length", 2.0, "an inter-block spring"},
-    {NULL, "min_clearance", "lab.min_clearance", 0.1, "a block clearance"},
-    {NULL, "wireline_allowance", "lab.wireline_allowance", 100.0, "a wireline allowance"},
-    {"wireline", "rope_diameter", "lab.wireline.rope_diameter", 0.1, "a wireline rope"},
+    {NULL, "bent_pipe_length", "lab.bent_pipe_length", DESIGN_MAX_LAB_LENGTH, "a lab bent pipe", 0},
+    /* the smallest casing, 1.05 in line pipe, is 26.7 mm OD, 20.9 mm ID */
+    {"casing", "od", "lab.casing.od", 1.0, "a lab casing", 0.02},
+    {"casing", "id", "lab.casing.id", 1.0, "a lab casing", 0.015},
+    {"casing", "drift", "lab.casing.drift", 1.0, "a lab casing", 0.015},
+    {"springs", "length", "lab.springs.length", 2.0, "an inter-block spring", 0},
+    {NULL, "min_clearance", "lab.min_clearance", 0.1, "a block clearance", 0},
+    {NULL, "wireline_allowance", "lab.wireline_allowance", 100.0, "a wireline allowance", 0},
+    {"wireline", "rope_diameter", "lab.wireline.rope_diameter", 0.1, "a wireline rope", 0},
 };
+
+/* A lab length below its bound: a unit slip ("4.892 mm" meant inches). */
+static int lab_too_small(struct yamldoc *y, yaml_node_t *v, const struct lab_bound *b, double si,
+                         struct diag *d)
+{
+    const char *t = yamldoc_text(v);
+    char num[64];
+    double in;
+    size_t n = strspn(t, "+-.0123456789eE");
+
+    snprintf(num, sizeof num, "%.*s", (int)(n < sizeof num ? n : sizeof num - 1), t);
+    if (units_parse_in(num, UNIT_LENGTH, "in", &in, NULL, 0, NULL) == 0 && in >= b->min &&
+        in <= b->max && in != si)
+        return yamldoc_error(y, v, d,
+                             "%s '%s' is %g m, less than %s can be (at least %g m): meant '%s "
+                             "in'?",
+                             b->what, t, si, b->thing, b->min, num);
+    return yamldoc_error(y, v, d, "%s '%s' is %g m, less than %s can be (at least %g m)", b->what,
+                         t, si, b->thing, b->min);
+}
 
 /* Reject a lab length above its bound, with the value and the unit it likely meant
    (values that do not parse are left to the key handlers). */
@@ -766,7 +838,11 @@ static int lab_length_guard(struct yamldoc *y, yaml_node_t *lab, struct diag *d)
 
         if (m == NULL || m->type != YAML_MAPPING_NODE ||
             (v = yamldoc_map_get(y, m, b->key)) == NULL ||
-            yamldoc_quantity(y, v, b->what, UNIT_LENGTH, &si, d) < 0 || !(si > b->max))
+            yamldoc_quantity(y, v, b->what, UNIT_LENGTH, &si, d) < 0)
+            continue;
+        if (si > 0 && si < b->min)
+            return lab_too_small(y, v, b, si, d);
+        if (!(si > b->max))
             continue;
         t = yamldoc_text(v);
         strtod(t, &end);

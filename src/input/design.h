@@ -21,6 +21,10 @@ struct meas_config;
 
 /* Density of steel used for the buoyancy factor Bf = 1 - rho_mud / rho_steel (kg/m^3). */
 #define DESIGN_RHO_STEEL 7850.0
+/* Mud densities accepted (kg/m3): from aerated or oil-based muds (0.5 sg) to
+   the heaviest weighted ones (3 sg, 25 ppg); outside is a unit slip. */
+#define DESIGN_MUD_MIN 500.0
+#define DESIGN_MUD_MAX 3000.0
 /* Defaults of optional keys (documented in man/bendrig-design.5). */
 #define DESIGN_DEFAULT_FRICTION 0.25
 /* Planar check limits (issue 21): the 3D section may lie off its best vertical

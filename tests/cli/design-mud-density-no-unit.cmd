@@ -1,0 +1,1 @@
+size robust/mud-no-unit.yaml
