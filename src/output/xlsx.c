@@ -22,9 +22,11 @@
 
 /* Cell styles: an input to edit (blue on yellow), a formula, a value bendrig computed. */
 enum xlsx_style { XS_INPUT, XS_FORMULA, XS_VALUE, XS_COUNT };
-/* Number formats of the cells (the stored number is always the full double). */
+/* Number formats of the cells (the stored number is always the full double).
+   XN_GEN shows at most 7 decimals: "General" shows up to 15 digits, more
+   than the column holds. */
 enum xlsx_numfmt { XN_GEN, XN_0, XN_2, XN_3, XN_4, XN_6, XN_EXP, XN_COUNT };
-static const char *const numfmt[XN_COUNT] = {"General", "0",        "0.00",     "0.000",
+static const char *const numfmt[XN_COUNT] = {"0.0######", "0",        "0.00",     "0.000",
                                              "0.0000",  "0.000000", "0.000E+00"};
 
 /* Column widths: labels, units, one pipe, a geometry cell. */
@@ -45,6 +47,7 @@ struct xw {
     int row;          /* next row of ws */
     int key_row[128]; /* row of each per-pipe quantity, by its key letter */
     int gcol;         /* first geometry column (after the pipes) */
+    double label_w;   /* width of the label column: its longest label */
     const struct job *j;
 };
 
@@ -95,6 +98,15 @@ static void text(struct xw *x, int row, int col, const char *s, lxw_format *f)
     keep(x, worksheet_write_string(x->ws, (lxw_row_t)row, (lxw_col_t)col, s, f));
 }
 
+/* The label of a row with a unit: the label column is made as wide as the
+   longest one (a label is never cut by its unit). */
+static void row_label(struct xw *x, const char *s)
+{
+    if ((double)strlen(s) + 1 > x->label_w)
+        x->label_w = (double)strlen(s) + 1;
+    text(x, x->row, 0, s, NULL);
+}
+
 /* A number cell; a value that is not finite is written "n/a". */
 static void number(struct xw *x, int row, int col, double v, enum xlsx_style s, enum xlsx_numfmt n)
 {
@@ -125,7 +137,7 @@ static void define(struct xw *x, const char *sheet, const char *name, int row, i
 static void gin(struct xw *x, const char *name, const char *label, const char *unit, double v,
                 enum xlsx_numfmt n)
 {
-    text(x, x->row, 0, label, NULL);
+    row_label(x, label);
     text(x, x->row, 1, unit, NULL);
     number(x, x->row, XLSX_COL0, v, XS_INPUT, n);
     define(x, "sizing", name, x->row, XLSX_COL0);
@@ -136,7 +148,7 @@ static void gin(struct xw *x, const char *name, const char *label, const char *u
 static void gfo(struct xw *x, const char *name, const char *label, const char *unit, const char *f,
                 double v, enum xlsx_numfmt n)
 {
-    text(x, x->row, 0, label, NULL);
+    row_label(x, label);
     text(x, x->row, 1, unit, NULL);
     formula(x, x->row, XLSX_COL0, f, v, n);
     define(x, "sizing", name, x->row, XLSX_COL0);
@@ -176,7 +188,7 @@ static void prow(struct xw *x, int k, const char *label, const char *unit, const
 {
     size_t i;
 
-    text(x, x->row, 0, label, NULL);
+    row_label(x, label);
     text(x, x->row, 1, unit, NULL);
     for (i = 0; i < x->j->size->ncand; i++) {
         char f[1024];
@@ -370,6 +382,30 @@ static void sizing_inputs(struct xw *x, const struct xlsx_drag *g)
         prow(x, k, label, unit, tmpl, style, nf, v);                                               \
     } while (0)
 
+/* Whether pipe p has an E of its own (the design gives the others
+   field.youngs_modulus: one equal to it is taken as the design's). */
+static int own_youngs(const struct xw *x, const struct scale_pipe *p)
+{
+    return p->youngs_modulus > 0 && p->youngs_modulus != x->j->des->youngs_modulus;
+}
+
+/* Young's modulus per pipe: the pipe's own (an input), else the global input
+   "youngs" (a formula, so editing that input moves K and K lab). */
+static void youngs_row(struct xw *x)
+{
+    const struct scale_result *r = x->j->size;
+    size_t i;
+
+    row_label(x, "Young's modulus of the pipe (its own, else the input above)");
+    text(x, x->row, 1, "Pa", NULL);
+    for (i = 0; i < r->ncand; i++)
+        if (own_youngs(x, &r->cand[i].pipe))
+            number(x, x->row, XLSX_COL0 + (int)i, r->cand[i].pipe.youngs_modulus, XS_INPUT, XN_EXP);
+        else
+            formula(x, x->row, XLSX_COL0 + (int)i, "=youngs", x->j->des->youngs_modulus, XN_EXP);
+    x->key_row['e'] = x->row++;
+}
+
 /* The per-pipe header and the pipes' own numbers (OD, ID, mass, area, E, w). */
 static void pipe_inputs(struct xw *x, const struct xlsx_drag *g)
 {
@@ -386,7 +422,7 @@ static void pipe_inputs(struct xw *x, const struct xlsx_drag *g)
     for (i = 0; i < r->ncand; i++) {
         const struct scale_pipe *p = &r->cand[i].pipe;
         area_given |= fabs(p->area - scale_tube_area(p->od, p->id)) > 1e-12 * p->area;
-        own_e |= p->youngs_modulus > 0;
+        own_e |= own_youngs(x, p);
     }
     ROW('o', "outer diameter OD", "m", NULL, XS_INPUT, XN_GEN, r->cand[i].pipe.od);
     ROW('i', "inner diameter ID", "m", NULL, XS_INPUT, XN_GEN, r->cand[i].pipe.id);
@@ -398,9 +434,7 @@ static void pipe_inputs(struct xw *x, const struct xlsx_drag *g)
         ROW('a', "steel cross-section pi/4 (OD^2 - ID^2)", "m^2", "=PI()/4*(@o^2-@i^2)", XS_FORMULA,
             XN_EXP, r->cand[i].pipe.area);
     if (own_e)
-        ROW('e', "Young's modulus of the pipe", "Pa", NULL, XS_INPUT, XN_EXP,
-            r->cand[i].pipe.youngs_modulus > 0 ? r->cand[i].pipe.youngs_modulus
-                                               : x->j->des->youngs_modulus);
+        youngs_row(x);
     else
         ROW('e', "Young's modulus of the pipe (the input above)", "Pa", "=youngs", XS_FORMULA,
             XN_EXP, x->j->des->youngs_modulus);
@@ -528,23 +562,32 @@ static void force_rows(struct xw *x, const struct xlsx_drag *g)
                                        (cos(a) + (p->cs > 0 ? p->cs : 1.0) * p->mu[0] * sin(a)));
 }
 
-/* The field side's weight and stiffness and the lab side (thesis ch. 3.2 steps 4-8). */
-static void lab_rows(struct xw *x)
+/* The field side's weight and stiffness and the lab side (thesis ch. 3.2 steps 4-8).
+   A lab force whose field force is a value (bendrig's, grey) is a value too: a
+   formula on it would look as if it followed an edit. */
+static void lab_rows(struct xw *x, const struct xlsx_drag *g)
 {
     const struct scale_result *r = x->j->size;
     double v[SCALE_MAX_PIPES];
     size_t i;
+    int low = g->closed, up = g->chord_one;
 
     ROW('W', "pipe weight in the section = m x section length", "kg", "=@m*section_len", XS_FORMULA,
         XN_0, r->cand[i].field.weight);
     ROW('K', "field stiffness K = E A / section length (step 5)", "N/m", "=@e*@a/section_len",
         XS_FORMULA, XN_0, r->cand[i].field.stiffness);
-    ROW('l', "lab lower force = field / factor (step 6)", "N", "=@L/factor", XS_FORMULA, XN_0,
-        r->cand[i].lab.f.lower);
-    ROW('u', "lab upper force = field / factor", "N", "=@U/factor", XS_FORMULA, XN_0,
-        r->cand[i].lab.f.upper);
-    ROW('n', "lab normal force = field / factor (negative: high side, step 7)", "N", "=@N/factor",
-        XS_FORMULA, XN_0, r->cand[i].lab.f.normal);
+    ROW('l',
+        low ? "lab lower force = field / factor (step 6)"
+            : "lab lower force = field / factor, bendrig's (does not follow an edit)",
+        "N", low ? "=@L/factor" : NULL, low ? XS_FORMULA : XS_VALUE, XN_0, r->cand[i].lab.f.lower);
+    ROW('u',
+        up ? "lab upper force = field / factor"
+           : "lab upper force = field / factor, bendrig's (does not follow an edit)",
+        "N", up ? "=@U/factor" : NULL, up ? XS_FORMULA : XS_VALUE, XN_0, r->cand[i].lab.f.upper);
+    ROW('n',
+        up ? "lab normal force = field / factor (negative: high side, step 7)"
+           : "lab normal force = field / factor, bendrig's (does not follow an edit)",
+        "N", up ? "=@N/factor" : NULL, up ? XS_FORMULA : XS_VALUE, XN_0, r->cand[i].lab.f.normal);
     ROW('c', "counterweight = lab lower x eff^sheaves / (advantage x g) (step 8)", "kg",
         "=@l*sheave_eff^sheaves/(mech_adv*cw_gravity)", XS_FORMULA, XN_2,
         r->cand[i].lab.counterweight);
@@ -574,6 +617,7 @@ static void sheet_sizing(struct xw *x, const struct xlsx_drag *g)
         return;
     }
     x->row = 0;
+    x->label_w = XLSX_LABEL_WIDTH;
     x->gcol = XLSX_COL0 + (int)r->ncand + 1;
     keep(x, worksheet_set_column(x->ws, 0, 0, XLSX_LABEL_WIDTH, NULL));
     keep(x, worksheet_set_column(x->ws, 1, 1, XLSX_UNIT_WIDTH, NULL));
@@ -588,7 +632,8 @@ static void sheet_sizing(struct xw *x, const struct xlsx_drag *g)
     sizing_inputs(x, g);
     pipe_inputs(x, g);
     force_rows(x, g);
-    lab_rows(x);
+    lab_rows(x, g);
+    keep(x, worksheet_set_column(x->ws, 0, 0, x->label_w, NULL));
     worksheet_freeze_panes(x->ws, 0, XLSX_COL0);
 }
 
