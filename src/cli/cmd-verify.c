@@ -230,11 +230,19 @@ int verify_write_hkl(FILE *fp, const struct job *j, enum unit_system u)
         const struct verify_result *v = &j->verify[law];
         if (!(j->verified & (1u << law)))
             continue;
-        for (i = 0; i < v->n; i++)
-            fprintf(fp, "%s,%.6g,%.9g,%.6g,%.9g,%.9g\n", scale_law_names[law], v->time[i],
-                    units_display(v->hkl_field[i], UNIT_FORCE, u), v->time[i] / v->time_factor,
-                    units_display(v->hkl_lab[i], UNIT_FORCE, u),
-                    units_display(v->hkl_scaled[i], UNIT_FORCE, u));
+        for (i = 0; i < v->n; i++) {
+            /* full precision: the shortest text that reads back as the double */
+            const double c[5] = {v->time[i], units_display(v->hkl_field[i], UNIT_FORCE, u),
+                                 v->time[i] / v->time_factor,
+                                 units_display(v->hkl_lab[i], UNIT_FORCE, u),
+                                 units_display(v->hkl_scaled[i], UNIT_FORCE, u)};
+            char num[40];
+            int k;
+            fputs(scale_law_names[law], fp);
+            for (k = 0; k < 5; k++)
+                fprintf(fp, ",%s", out_shortest(num, sizeof num, c[k]));
+            fputc('\n', fp);
+        }
     }
     return ferror(fp) ? -1 : 0;
 }

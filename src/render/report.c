@@ -1530,13 +1530,19 @@ static int write_survey_csv(const char *path, const struct job *rd, struct diag 
 
     if (out_open(&o, path, d) < 0)
         return -1;
-    fprintf(o.fp, "md_m,inc_deg,azi_deg,tvd_m,north_m,east_m,dls_deg_per_30m,in_section\n");
+    /* the header style and full precision of every other CSV (bendrig survey --format csv) */
+    fprintf(o.fp, "MD [m],Inc [deg],Azi [deg],TVD [m],North [m],East [m],DLS [deg/30m],"
+                  "in section\n");
     for (i = 0; i < tr->n; i++) {
         int in = pr && pr->n > 0 && tr->md[i] >= pr->md[0] - 1e-6 &&
-                 tr->md[i] <= pr->md[pr->n - 1] + 1e-6;
-        fprintf(o.fp, "%.3f,%.4f,%.4f,%.3f,%.3f,%.3f,%.4f,%d\n", tr->md[i],
-                tr->inc[i] * ANGLE_DEG_PER_RAD, tr->azi[i] * ANGLE_DEG_PER_RAD, tr->tvd[i],
-                tr->north[i], tr->east[i], tr->dls[i] * ANGLE_DEG_PER_RAD * DLS_LENGTH, in);
+                 tr->md[i] <= pr->md[pr->n - 1] + 1e-6, k;
+        const double c[7] = {tr->md[i],    tr->inc[i] * ANGLE_DEG_PER_RAD,
+                             tr->azi[i] * ANGLE_DEG_PER_RAD, tr->tvd[i], tr->north[i],
+                             tr->east[i],  tr->dls[i] * ANGLE_DEG_PER_RAD * DLS_LENGTH};
+        char num[40];
+        for (k = 0; k < 7; k++)
+            fprintf(o.fp, "%s,", out_shortest(num, sizeof num, c[k]));
+        fprintf(o.fp, "%d\n", in);
     }
     return out_commit(&o, d);
 }

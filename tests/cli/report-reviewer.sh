@@ -27,7 +27,7 @@ done | head -n 1)
 test -n "$first"
 test $((pages - first + 1)) -le 1
 csv="$TMP/volve-f12-survey.csv"
-test "$(head -n 1 "$csv")" = "md_m,inc_deg,azi_deg,tvd_m,north_m,east_m,dls_deg_per_30m,in_section"
+test "$(head -n 1 "$csv")" = "MD [m],Inc [deg],Azi [deg],TVD [m],North [m],East [m],DLS [deg/30m],in section"
 # 126 stations (render/volve-f12-survey.csv), 14 of them inside MD 2650-3030 m (python: count of md in [2650, 3030])
 test "$(tail -n +2 "$csv" | wc -l)" -eq 126
 test "$(grep -c ',1$' "$csv")" -eq 14
