@@ -123,6 +123,13 @@ int main(void)
                 "UTF-16 without a byte-order mark is named");
         csv_free(c);
     }
+    /* A quoted field spanning lines (an Excel note), and ",,," rows, which are blank. */
+    c = parse(",,,\r\nmd,inc,azi\r\n1,2,3\r\n,,,\r\n\"a\r\nnote\",,\r\n4,5,6\r\n", &d);
+    test_ok(c != NULL && c->header.line == 2 && c->nrows == 3 && c->rows[1].line == 5 &&
+                strcmp(csv_cell(c, 1, 0), "a\r\nnote") == 0 && c->rows[2].line == 7 &&
+                strcmp(csv_cell(c, 2, 2), "6") == 0,
+            "a quoted field over two lines is one cell; ',,,' rows are skipped; lines counted");
+    csv_free(c);
     csv_free(NULL);
     test_ok(1, "csv_free(NULL) is a no-op");
     return test_done();

@@ -203,5 +203,15 @@ int main(void)
                 "range: a subnormal factor refused");
         test_str(err, "must be between 1 and 100000, got '1e-320'", "range: between message");
     }
+    /* WITSML uom symbols are case-sensitive: units_factor_exact takes "m", never "M" */
+    {
+        double f = 0;
+        test_ok(units_factor_exact(UNIT_LENGTH, "m", &f) == 0 && f == 1.0 &&
+                    units_factor_exact(UNIT_LENGTH, "ft", &f) == 0 && f == 0.3048,
+                "units_factor_exact: m and ft");
+        test_ok(units_factor_exact(UNIT_LENGTH, "M", &f) != 0 &&
+                    units_factor_exact(UNIT_LENGTH, "FT", &f) != 0,
+                "units_factor_exact: M and FT refused");
+    }
     return test_done();
 }
