@@ -178,6 +178,34 @@ static void locate(const struct chain *c, const struct simcost *e, struct diag *
     yamldoc_free(&y);
 }
 
+/* A spring no rig or string element has, for the implicit stepper: its estimate
+   counts no stiffness, but its steps shrink with it (the stepwise thesis chain
+   with 1e11 N/m springs took 9 s, with 1e12 N/m over 30 s). */
+static int spring_implausible(const struct chain *c, struct diag *d)
+{
+    struct simcost e;
+    double rate = 0;
+    size_t k;
+
+    memset(&e, 0, sizeof e);
+    for (k = 0; k < c->n; k++) {
+        const struct chain_block *b = &c->block[k];
+        double below = k > 0 ? c->block[k - 1].spring : 0;
+        if (b->mass > 0)
+            faster(&e, &rate, sqrt(2 * (below + b->spring) / b->mass), "simulation.chain spring",
+                   (long)(b->spring > below || k == 0 ? k : k - 1), "a spring of %g N/m",
+                   b->spring > below ? b->spring : below);
+    }
+    if (!(rate > SIMCOST_MAX_RATE))
+        return 0;
+    diag_set(d, EXIT_BAD_INPUT, NULL, 0, 0,
+             "%s (%s) makes the chain ring at %.2g rad/s, faster than any rig or string element "
+             "(at most %g rad/s: a 1 mm steel joint); check its value and unit",
+             e.limit, e.why, rate, SIMCOST_MAX_RATE);
+    locate(c, &e, d);
+    return -1;
+}
+
 int simcost_check(const struct chain *c, double budget, struct diag *d)
 {
     struct simcost e;
@@ -185,6 +213,9 @@ int simcost_check(const struct chain *c, double budget, struct diag *d)
 
     if (!(budget > 0))
         budget = SIMCOST_DEFAULT_BUDGET;
+    /* the explicit steppers' estimate counts the spring (and says so) */
+    if (chain_stepper_resolve(c) == CHAIN_STEPPER_IMPLICIT && spring_implausible(c, d) != 0)
+        return -1;
     simcost_estimate(c, &e);
     if (e.block_steps <= budget)
         return 0;

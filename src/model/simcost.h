@@ -29,6 +29,10 @@ struct chain;
  */
 #define SIMCOST_DEFAULT_BUDGET 1e9
 
+/* Fastest spring rate sqrt(2 (k_below + k) / m) accepted, 1/s: a steel joint of
+   1 mm (E A / L over its mass) rings below 2e7 rad/s. */
+#define SIMCOST_MAX_RATE 1e8
+
 /* What a run would cost and what sets its step. */
 struct simcost {
     double block_steps; /* estimated work, blocks x steps */

@@ -3,6 +3,7 @@
 #   FIFO with no reader are refused at once: open() with O_NONBLOCK and fstat,
 #   or a stat before any blocking open.  Each run gets 5 s (a hang is killed
 #   by timeout, exit 124).
+# - A chain spring no element has (1e20 N/m) is refused at once.
 # - A WITSML file holding a 60 MB comment, or a 60 MB attribute, is parsed in
 #   one XML_Parse call: expat 2.5 fed 64 kB chunks re-scans a large token from
 #   its start at each one (10 MB 1.1 s, 40 MB 10.7 s, quadratic), one call is
@@ -21,6 +22,16 @@ timeout 5 "$BENDRIG" size "$srcdir/designs/c47-buildup.yaml" --format xlsx -o "$
 rc=$?
 [ "$rc" = 4 ] || fail "size -o FIFO: exit $rc, want 4"
 grep -q "cannot write a workbook to a device or FIFO" "$TMP/err" || fail "$(cat "$TMP/err")"
+
+# A 1e20 N/m spring in the stepwise thesis chain: the implicit stepper (which
+# auto picks, and whose estimate counts no stiffness) ran past 40 s (1e11 N/m
+# took 9 s, 1e12 N/m over 30 s); refused at the spring instead.
+sed 's/spring: 277310 N\/m/spring: 1e20 N\/m/' "$srcdir/designs/thesis-chain.yaml" >"$TMP/stiff.yaml"
+timeout 5 "$BENDRIG" simulate "$TMP/stiff.yaml" >"$TMP/out" 2>"$TMP/err"
+rc=$?
+[ "$rc" = 3 ] || fail "simulate 1e20 N/m: exit $rc, want 3"
+grep -q "stiff.yaml:12:86: error: simulation.chain spring (a spring of 1e+20 N/m) makes the chain ring at 3.1e+09 rad/s" "$TMP/err" ||
+    fail "$(cat "$TMP/err")"
 
 # The big tokens, around the C-47 trajectory "c47-m".
 python3 - "$srcdir/tests/data/witsml/c47-buildup.xml" "$TMP" <<'EOF' || fail "python3"
