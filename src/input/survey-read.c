@@ -1,11 +1,13 @@
 /* Reading a survey file of any format bendrig reads (see survey-read.h). */
 #include "survey-read.h"
 
+#include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
 #include "csvread.h"
 #include "devfile.h"
+#include "infile.h"
 #include "witsml.h"
 
 /* Whether buf starts (after a byte order mark and blanks) with '<': XML. */
@@ -38,6 +40,13 @@ struct survey *survey_parse(const char *buf, size_t len, const char *name,
         return witsml_parse(buf, len, name, opt, d);
     if (has_ext(name, ".dev"))
         return devfile_parse(buf, len, name, opt, d);
+    if (opt && opt->trajectory)
+        return diag_set(d, EXIT_BAD_INPUT, name, 0, 0,
+                        "a trajectory '%s' was chosen (--trajectory or survey.trajectory), but this "
+                        "is a delimited-text survey, which holds one: a WITSML or .dev file "
+                        "has trajectories to choose from",
+                        opt->trajectory),
+               NULL;
     c = csv_parse(buf, len, name, d);
     if (c == NULL)
         return NULL;
@@ -48,17 +57,19 @@ struct survey *survey_parse(const char *buf, size_t len, const char *name,
 
 struct survey *survey_read(const char *path, const struct survey_opts *opt, struct diag *d)
 {
-    struct csv *c;
+    char *buf;
+    size_t len;
     struct survey *s;
 
     if (has_ext(path, ".xml"))
         return witsml_read(path, opt, d);
     if (has_ext(path, ".dev"))
         return devfile_read(path, opt, d);
-    c = csv_read(path, d);
-    if (c == NULL)
+    /* Any other name (standard input too): WITSML when the text starts with '<'. */
+    if (infile_read(path, CSV_MAX_BYTES, &buf, &len, d) != 0)
         return NULL;
-    s = survey_from_csv(c, opt, d);
-    csv_free(c);
+    s = survey_parse(buf, len, path, opt, d);
+    free(buf);
     return s;
 }
+
