@@ -8,110 +8,198 @@ AM_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Wshadow $(SAN_CFLA
 	$(YAML_CFLAGS) $(CAIRO_CFLAGS) $(PANGO_CFLAGS) $(GSL_CFLAGS)
 AM_LDFLAGS = $(SAN_CFLAGS)
 dist_man_MANS = man/bendrig.1
-## librender.a (cairo, pango) and the core both ways round: each calls the other.
-BENDRIG_LIBS = libbendrig.a librender.a libbendrig.a $(YAML_LIBS) $(PANGO_LIBS) $(CAIRO_LIBS) \
+
+## The code, by layer (doc/hacking.md): libbendrig.a is base, input, model,
+## study and output, with the pager's parts that need no cairo (page-info.c);
+## librender.a draws (cairo, pango); libcli.a is the commands.  The programs
+## link libcli.a, then librender.a (bendrig-render only), then libbendrig.a:
+## each library calls only the ones after it.
+noinst_LIBRARIES = libcli.a librender.a libbendrig.a
+libbendrig_a_SOURCES = \
+	src/base/angle.h \
+	src/base/diag.c \
+	src/base/diag.h \
+	src/base/infile.c \
+	src/base/infile.h \
+	src/base/mc.c \
+	src/base/mc.h \
+	src/base/names.c \
+	src/base/names.h \
+	src/base/out.c \
+	src/base/out.h \
+	src/base/plot.c \
+	src/base/plot.h \
+	src/base/sha256.c \
+	src/base/sha256.h \
+	src/base/units.c \
+	src/base/units.h \
+	src/input/asbuilt.c \
+	src/input/asbuilt.h \
+	src/input/broomlog.c \
+	src/input/broomlog.h \
+	src/input/catalog.c \
+	src/input/catalog.h \
+	src/input/chaindef.c \
+	src/input/chaindef.h \
+	src/input/chanfile-read.c \
+	src/input/chanfile-read.h \
+	src/input/chanfile.c \
+	src/input/chanfile.h \
+	src/input/csvread.c \
+	src/input/csvread.h \
+	src/input/design.c \
+	src/input/design.h \
+	src/input/devfile.c \
+	src/input/devfile.h \
+	src/input/fitdef.c \
+	src/input/fitdef.h \
+	src/input/lvm.c \
+	src/input/lvm.h \
+	src/input/mcconfig.c \
+	src/input/mcconfig.h \
+	src/input/meascfg.c \
+	src/input/meascfg.h \
+	src/input/riglog.c \
+	src/input/riglog.h \
+	src/input/simcfg.c \
+	src/input/simcfg.h \
+	src/input/survey-read.c \
+	src/input/survey-read.h \
+	src/input/survey.c \
+	src/input/survey.h \
+	src/input/tdms.c \
+	src/input/tdms.h \
+	src/input/traj.c \
+	src/input/traj.h \
+	src/input/witsml.c \
+	src/input/witsml.h \
+	src/input/yamldoc.c \
+	src/input/yamldoc.h \
+	src/model/assembly.c \
+	src/model/assembly.h \
+	src/model/bend.c \
+	src/model/bend.h \
+	src/model/broomstick.c \
+	src/model/broomstick.h \
+	src/model/buckling.c \
+	src/model/buckling.h \
+	src/model/chain.c \
+	src/model/chain.h \
+	src/model/chainbuild.c \
+	src/model/chainbuild.h \
+	src/model/check.c \
+	src/model/check.h \
+	src/model/compare.c \
+	src/model/compare.h \
+	src/model/drag.c \
+	src/model/drag.h \
+	src/model/filter.c \
+	src/model/filter.h \
+	src/model/fit.c \
+	src/model/fit.h \
+	src/model/layoutgeom.c \
+	src/model/layoutgeom.h \
+	src/model/planar.c \
+	src/model/planar.h \
+	src/model/rig.c \
+	src/model/rig.h \
+	src/model/scale-design.c \
+	src/model/scale.c \
+	src/model/scale.h \
+	src/model/sections.c \
+	src/model/sections.h \
+	src/model/simcost.c \
+	src/model/simcost.h \
+	src/model/trajectory.c \
+	src/model/trajectory.h \
+	src/model/verify.c \
+	src/model/verify.h \
+	src/study/job.c \
+	src/study/job.h \
+	src/study/mcstudy.c \
+	src/study/mcstudy.h \
+	src/study/prov.c \
+	src/study/prov.h \
+	src/study/sweep.c \
+	src/study/sweep.h \
+	src/output/dxf.c \
+	src/output/dxf.h \
+	src/output/xlsx.c \
+	src/output/xlsx.h \
+	src/render/page-info.c
+librender_a_SOURCES = \
+	src/render/font.c \
+	src/render/font.h \
+	src/render/layout.c \
+	src/render/layout.h \
+	src/render/page.c \
+	src/render/page.h \
+	src/render/plot-cairo.c \
+	src/render/plot-cairo.h \
+	src/render/report-bend.c \
+	src/render/report-bend.h \
+	src/render/report-broom.c \
+	src/render/report-broom.h \
+	src/render/report-mc.c \
+	src/render/report-mc.h \
+	src/render/report-verify.c \
+	src/render/report-verify.h \
+	src/render/report.c \
+	src/render/report.h
+libcli_a_SOURCES = \
+	src/cli/cmd-bench.c \
+	src/cli/cmd-bend.c \
+	src/cli/cmd-broomstick.c \
+	src/cli/cmd-catalog.c \
+	src/cli/cmd-check.c \
+	src/cli/cmd-design.c \
+	src/cli/cmd-drag.c \
+	src/cli/cmd-fit.c \
+	src/cli/cmd-flatten.c \
+	src/cli/cmd-init.c \
+	src/cli/cmd-layout.c \
+	src/cli/cmd-log.c \
+	src/cli/cmd-report.c \
+	src/cli/cmd-simulate.c \
+	src/cli/cmd-size.c \
+	src/cli/cmd-survey.c \
+	src/cli/cmd-sweep.c \
+	src/cli/cmd-verify.c \
+	src/cli/cmd.c \
+	src/cli/cmd.h \
+	src/cli/render-exec.c
+BENDRIG_LIBS = libcli.a librender.a libbendrig.a $(YAML_LIBS) $(PANGO_LIBS) $(CAIRO_LIBS) \
 	$(GSL_LIBS) -lm
 
-## The core library: everything but main.c.  Each block below belongs to one
-## module group; edit only your own block.
-noinst_LIBRARIES = libbendrig.a
-libbendrig_a_SOURCES = \
-	src/base/diag.c src/base/diag.h \
-	src/base/out.c src/base/out.h \
-	src/cli/cmd.c src/cli/cmd.h
-
-# -- formats (issue 15): provenance of JSON results, SHA-256
-libbendrig_a_SOURCES += src/base/sha256.c src/base/sha256.h src/study/prov.c src/study/prov.h
-
-# -- tables: shared helpers (issue 11)
-libbendrig_a_SOURCES += src/base/angle.h src/base/names.c src/base/names.h
-# -- end tables helpers
-
-# -- foundation: units, csv, survey, trajectory (issue 2)
-libbendrig_a_SOURCES += \
-	src/base/units.c src/base/units.h \
-	src/input/csvread.c src/input/csvread.h \
-	src/input/survey.c src/input/survey.h \
-	src/input/survey-read.c src/input/survey-read.h \
-	src/input/traj.c src/input/traj.h \
-	src/model/trajectory.c src/model/trajectory.h \
-	src/cli/cmd-survey.c src/cli/cmd-flatten.c
-# -- end foundation
-
-# -- lead: flattening a 3D bend honestly (issue 21)
-libbendrig_a_SOURCES += src/model/planar.c src/model/planar.h
+# -- the planar check's unit test
 UNIT_TESTS_LEAD = tests/unit/test-planar
 tests_unit_test_planar_SOURCES = tests/unit/test-planar.c tests/unit/testlib.h
 tests_unit_test_planar_LDADD = $(BENDRIG_LIBS)
-# -- end lead
+# -- end planar
 
-# -- design, catalog, drag (issue 3)
-libbendrig_a_SOURCES += \
-	src/input/yamldoc.c src/input/yamldoc.h \
-	src/input/catalog.c src/input/catalog.h \
-	src/input/design.c src/input/design.h \
-	src/model/drag.c src/model/drag.h \
-	src/input/simcfg.c src/input/simcfg.h \
-	src/input/chaindef.c src/input/chaindef.h \
-	src/input/mcconfig.c src/input/mcconfig.h \
-	src/cli/cmd-catalog.c src/cli/cmd-drag.c
+# -- design, catalog, drag
 AM_CPPFLAGS += -DSRCDIR='"$(abs_top_srcdir)"' -DBUILDDIR='"$(abs_top_builddir)"'
 catalogs_DATA = templates/catalogs/drillpipe.yaml
 designs_DATA = designs/c47-buildup.yaml designs/c47-buildup-survey.csv
 dist_man5_MANS = man/bendrig-design.5
 # -- end design
 
-# -- broomstick, buckling and tensile limits (issue 16, part B)
-libbendrig_a_SOURCES += \
-	src/model/buckling.c src/model/buckling.h src/model/broomstick.c src/model/broomstick.h \
-	src/input/broomlog.c src/input/broomlog.h src/render/report-broom.h \
-	src/cli/cmd-broomstick.c
-# -- end broomstick
-
-# -- sizing and checks (issue 4)
-libbendrig_a_SOURCES += \
-	src/model/scale.c src/model/scale.h src/model/scale-design.c src/model/check.c src/model/check.h \
-	src/cli/cmd-size.c src/cli/cmd-check.c
+# -- sizing and checks
 designs_DATA += designs/iscwsa1-buildup.yaml designs/iscwsa1-survey.csv
-# issue 13: a public survey whose only passing chain `size --solve` found
+# a public survey whose only passing chain `size --solve` found
 designs_DATA += designs/volve-f12-buildup.yaml designs/volve-f12-survey.csv
 # -- end sizing
 
-# -- dynamic chain and fit (issues 5, 8)
-libbendrig_a_SOURCES += \
-	src/model/chain.c src/model/chain.h src/model/chainbuild.c src/model/chainbuild.h \
-	src/cli/cmd-simulate.c src/cli/cmd-fit.c src/cli/cmd-bench.c
+# -- dynamic chain and fit
 designs_DATA += designs/thesis-chain.yaml
 # -- end chain
 
-# -- fit: rig logs and calibration (issue 8)
-libbendrig_a_SOURCES += \
-	src/input/riglog.c src/input/riglog.h \
-	src/model/fit.c src/model/fit.h \
-	src/input/meascfg.c src/input/meascfg.h \
-	src/input/fitdef.c src/input/fitdef.h \
-	src/model/compare.c src/model/compare.h
+# -- fit: rig logs and calibration
 designs_DATA += designs/fit-example.yaml designs/fit-example-log.csv
 # -- end fit
 
-# -- LabVIEW rig logs, calibrated channels, filters (issue 32)
-libbendrig_a_SOURCES += \
-	src/input/chanfile.c src/input/chanfile.h src/input/chanfile-read.c src/input/chanfile-read.h \
-	src/input/lvm.c src/input/lvm.h \
-	src/input/tdms.c src/input/tdms.h \
-	src/model/filter.c src/model/filter.h \
-	src/cli/cmd-log.c
-# -- end LabVIEW logs
-
-# -- rendering and the main job (issue 6)
-libbendrig_a_SOURCES += \
-	src/base/plot.c src/base/plot.h \
-	src/render/page.h \
-	src/render/layout.h \
-	src/render/report.h \
-	src/cli/cmd-layout.c src/cli/cmd-report.c src/cli/cmd-design.c
+# -- rendering and the main job
 ## The drawing itself (cairo, pango) is librender.a: see "renderer split".
-librender_a_SOURCES = src/render/font.c src/render/font.h src/render/plot-cairo.h src/render/plot-cairo.c src/render/page.c src/render/layout.c src/render/report.c
 dist_noinst_DATA = doc/report-page1.png doc/layout.png
 
 # The README's pictures: page 1 of the C-47 report and the rig layout as PNG
@@ -127,27 +215,13 @@ readme-images: bendrig
 	pdftoppm -png -r 80 -singlefile readme-layout.pdf $(top_srcdir)/doc/layout
 	rm -f readme-report.pdf readme-layout.pdf
 .PHONY: readme-images
-# -- render (issue 14, pager and layout parts of issue 11)
-libbendrig_a_SOURCES += src/model/layoutgeom.c src/model/layoutgeom.h
-libbendrig_a_SOURCES += src/model/assembly.c src/model/assembly.h
-# -- end render
 # -- end rendering
-# -- dxf (issue 15, the DXF item)
-libbendrig_a_SOURCES += src/output/dxf.c src/output/dxf.h
-# -- end dxf
 
-# -- pipeline: the main job as one pass (issue 11)
-libbendrig_a_SOURCES += src/study/job.c src/study/job.h
-# -- end pipeline
-# -- formats: survey formats and exchange files (issue 15)
-libbendrig_a_SOURCES += \
-	src/input/witsml.c src/input/witsml.h \
-	src/input/devfile.c src/input/devfile.h
+# -- formats: survey formats and exchange files
 AM_CFLAGS += $(EXPAT_CFLAGS)
 BENDRIG_LIBS += $(EXPAT_LIBS)
 # -- end formats
-# -- formats: the live spreadsheet size.xlsx (issue 15; libxlsxwriter, a core lib: it does not draw)
-libbendrig_a_SOURCES += src/output/xlsx.c src/output/xlsx.h
+# -- formats: the live spreadsheet size.xlsx (libxlsxwriter, a core lib: it does not draw)
 AM_CFLAGS += $(XLSXWRITER_CFLAGS)
 BENDRIG_LIBS += $(XLSXWRITER_LIBS)
 ## README's picture of sheet 'sizing' (LibreOffice headless; not part of make check):
@@ -161,28 +235,20 @@ readme-sheet: bendrig$(EXEEXT)
 	rm -rf readme-sheet.xlsx readme-sheet.pdf readme-lo
 .PHONY: readme-sheet
 # -- end xlsx
-# -- studies: sweeps, Monte Carlo (issue 16)
-libbendrig_a_SOURCES += \
-	src/study/sweep.c src/study/sweep.h \
-	src/base/mc.c src/base/mc.h \
-	src/study/mcstudy.c src/study/mcstudy.h \
-	src/cli/cmd-sweep.c
+# -- studies: sweeps, Monte Carlo
 ## 1000 cases of size + check: `make bench-sweep` (use a non-sanitizer build).
 bench-sweep: bendrig$(EXEEXT)
 	BENDRIG=./bendrig$(EXEEXT) srcdir=$(srcdir) $(SHELL) $(srcdir)/tests/bench/sweep.sh
 .PHONY: bench-sweep
 # -- end studies
 
-# -- bend schedule, the pipe as built, the bending tolerance (issue 29)
-libbendrig_a_SOURCES += src/input/asbuilt.c src/input/asbuilt.h src/model/bend.c src/model/bend.h \
-	src/render/report-bend.h src/cli/cmd-bend.c
-librender_a_SOURCES += src/render/report-bend.c
+# -- bend schedule, the pipe as built, the bending tolerance
 UNIT_TESTS_BEND = tests/unit/test-bend
 tests_unit_test_bend_SOURCES = tests/unit/test-bend.c tests/unit/testlib.h
 tests_unit_test_bend_LDADD = $(BENDRIG_LIBS)
 # -- end bend schedule
 
-# -- renderer split (issue 16)
+# -- renderer split
 ## bendrig links no cairo or pango: a command that does not draw (--version,
 ## survey, a sweep of 10^4 cases) maps only libyaml, GSL and expat.  The
 ## commands that draw (cmd_entry.draws: layout, report, design) are run by
@@ -192,27 +258,23 @@ tests_unit_test_bend_LDADD = $(BENDRIG_LIBS)
 ## dlopen()ed module: no position-independent core, no exported symbols from
 ## the executable, no libtool; unit tests, fuzzers and sanitizer builds link
 ## as before; the helper runs on its own (bendrig-render layout X.yaml).
-noinst_LIBRARIES += librender.a
-libbendrig_a_SOURCES += src/render/page-info.c src/cli/render-exec.c
-librender_a_SOURCES += src/cli/render-linked.c
-BENDRIG_CORE_LIBS = libbendrig.a $(YAML_LIBS) $(GSL_LIBS) $(EXPAT_LIBS) $(XLSXWRITER_LIBS) -lm
+BENDRIG_CORE_LIBS = libcli.a libbendrig.a $(YAML_LIBS) $(GSL_LIBS) $(EXPAT_LIBS) $(XLSXWRITER_LIBS) -lm
 bin_PROGRAMS = bendrig
 bendrig_SOURCES = src/cli/main.c src/cli/render-stub.c
 bendrig_LDADD = $(BENDRIG_CORE_LIBS)
 pkglibexec_PROGRAMS = bendrig-render
-bendrig_render_SOURCES = src/cli/main.c
+bendrig_render_SOURCES = src/cli/main.c src/cli/render-linked.c
 bendrig_render_LDADD = $(BENDRIG_LIBS)
 # -- end renderer split
 
-# -- init: the bends of a survey and a design to start from (issue 33)
-libbendrig_a_SOURCES += src/model/sections.c src/model/sections.h src/cli/cmd-init.c
+# -- init: the bends of a survey and a design to start from
 designs_DATA += designs/volve-f11a-survey.csv
 # -- end init
 
 ## Unit tests: one program per module, one TAP-style line per check.
 UNIT_TESTS = tests/unit/test-out $(UNIT_TESTS_LEAD) $(UNIT_TESTS_BEND)
-# -- unit tests: add yours on its own line in your block
-# -- init tests (issue 33)
+# -- unit tests, by module
+# -- init tests
 UNIT_TESTS += tests/unit/test-sections
 tests_unit_test_sections_SOURCES = tests/unit/test-sections.c tests/unit/testlib.h
 tests_unit_test_sections_LDADD = $(BENDRIG_LIBS)
@@ -257,7 +319,7 @@ tests_unit_test_riglog_SOURCES = tests/unit/test-riglog.c tests/unit/testlib.h
 tests_unit_test_riglog_LDADD = $(BENDRIG_LIBS)
 tests_unit_test_fit_SOURCES = tests/unit/test-fit.c tests/unit/testlib.h
 tests_unit_test_fit_LDADD = $(BENDRIG_LIBS)
-# LabVIEW logs and filters (issue 32)
+# LabVIEW logs and filters
 UNIT_TESTS += tests/unit/test-labview
 tests_unit_test_labview_SOURCES = tests/unit/test-labview.c tests/unit/testlib.h
 tests_unit_test_labview_LDADD = $(BENDRIG_LIBS)
@@ -282,7 +344,7 @@ UNIT_TESTS += tests/unit/test-report
 tests_unit_test_report_SOURCES = tests/unit/test-report.c tests/unit/testlib.h
 tests_unit_test_report_LDADD = $(BENDRIG_LIBS)
 # -- end render tests
-# -- reader tests (issue 11)
+# -- reader tests
 UNIT_TESTS += tests/unit/test-csvread tests/unit/test-simcfg tests/unit/test-meascfg \
 	tests/unit/test-chainbuild
 tests_unit_test_csvread_SOURCES = tests/unit/test-csvread.c tests/unit/testlib.h
@@ -299,7 +361,7 @@ UNIT_TESTS += tests/unit/test-job
 tests_unit_test_job_SOURCES = tests/unit/test-job.c tests/unit/testlib.h
 tests_unit_test_job_LDADD = $(BENDRIG_LIBS)
 # -- end pipeline tests
-# -- formats tests (issue 15)
+# -- formats tests
 UNIT_TESTS += tests/unit/test-witsml
 tests_unit_test_witsml_SOURCES = tests/unit/test-witsml.c tests/unit/testlib.h
 tests_unit_test_witsml_LDADD = $(BENDRIG_LIBS)
@@ -340,7 +402,7 @@ EXTRA_DIST = bootstrap .ci/run tests/run-tests tests/check-driver tests/lsan.sup
 	tests/cli tests/data designs templates
 dist_doc_DATA = README.md doc/validation.md doc/hacking.md
 
-# -- release (issue 20)
+# -- release
 ## EXTRA_DIST names some folders whole.  The tarball keeps, in those folders,
 ## only what git tracks, so a scratch design left in designs/ or a test
 ## binary built in tests/bench/ never ships; from a tree that is not a git
@@ -392,7 +454,7 @@ installcheck-local:
 designsdir = $(pkgdatadir)/designs
 catalogsdir = $(pkgdatadir)/catalogs
 
-# -- fuzzing (issue 7)
+# -- fuzzing
 ## libFuzzer targets, built by `make` in a tree configured with
 ## CC=clang ./configure --enable-fuzzing.  `make fuzz-smoke` runs each for
 ## FUZZ_SMOKE_SECONDS on a scratch copy of its seed corpus; `make fuzz-long`
@@ -404,7 +466,7 @@ FUZZ_LONG_SECONDS = 600
 FUZZ_FLAGS = -timeout=5 -rss_limit_mb=2048 -print_final_stats=1
 EXTRA_DIST += tests/fuzz tests/bench
 
-## Issue 11's duplicates measure (not in check: the `duplicates` tool is not
+## The duplicates measure (not in check: the `duplicates` tool is not
 ## a dependency; the script skips, exit 77, without it).
 EXTRA_DIST += tests/quality/duplicates-count.sh tests/quality/layers.py
 duplicates-count:
@@ -426,12 +488,12 @@ tests_fuzz_fuzz_catalog_LDFLAGS = $(FUZZ_LINK)
 tests_fuzz_fuzz_units_SOURCES = tests/fuzz/fuzz-units.c
 tests_fuzz_fuzz_units_LDADD = $(BENDRIG_LIBS)
 tests_fuzz_fuzz_units_LDFLAGS = $(FUZZ_LINK)
-# -- formats: WITSML fuzz target (issue 15)
+# -- formats: WITSML fuzz target
 noinst_PROGRAMS += tests/fuzz/fuzz-witsml
 tests_fuzz_fuzz_witsml_SOURCES = tests/fuzz/fuzz-witsml.c tests/fuzz/survey-check.h
 tests_fuzz_fuzz_witsml_LDADD = $(BENDRIG_LIBS)
 tests_fuzz_fuzz_witsml_LDFLAGS = $(FUZZ_LINK)
-# -- LabVIEW logs: LVM and TDMS fuzz target (issue 32)
+# -- LabVIEW logs: LVM and TDMS fuzz target
 noinst_PROGRAMS += tests/fuzz/fuzz-labview
 tests_fuzz_fuzz_labview_SOURCES = tests/fuzz/fuzz-labview.c
 tests_fuzz_fuzz_labview_LDADD = $(BENDRIG_LIBS)
@@ -462,7 +524,7 @@ fuzz-smoke fuzz-long:
 	@echo "fuzzing not enabled (configure with CC=clang ./configure --enable-fuzzing); skipped"
 endif
 .PHONY: fuzz-smoke fuzz-long fuzz-run
-# -- robustness tests (issue 7)
+# -- robustness tests
 UNIT_TESTS += tests/unit/test-edge
 tests_unit_test_edge_SOURCES = tests/unit/test-edge.c tests/unit/testlib.h
 tests_unit_test_edge_LDADD = $(BENDRIG_LIBS)
@@ -477,45 +539,36 @@ bench-survey: tests/bench/bench-survey$(EXEEXT) bendrig$(EXEEXT)
 # -- end fuzzing
 
 # -- similitude
-libbendrig_a_SOURCES += src/model/rig.c src/model/rig.h
-libbendrig_a_SOURCES += src/model/verify.c src/model/verify.h src/cli/cmd-verify.c
-libbendrig_a_SOURCES += src/render/report-verify.c src/render/report-verify.h
 ## verify (both laws) under 1 s and the main job under 2 s: `make bench-verify`.
 bench-verify: bendrig$(EXEEXT)
 	BENDRIG=./bendrig$(EXEEXT) srcdir=$(srcdir) $(SHELL) $(srcdir)/tests/bench/verify.sh
 .PHONY: bench-verify
 EXTRA_DIST += tests/unit/c47-lab-static.py tests/unit/c47-verify-static.py
 
-# -- robust (issue 17)
-libbendrig_a_SOURCES += src/base/infile.c src/base/infile.h src/model/simcost.c src/model/simcost.h
-# -- end robust
-
-# -- studies: shipped examples (issue 16)
+# -- studies: shipped examples
 dist_doc_DATA += doc/batch.md
 EXTRA_DIST += tests/batch
 # -- end studies examples
-# -- monte carlo in the report (issue 16, mc)
+# -- monte carlo in the report (mc)
 ## The report's Monte Carlo section draws in the renderer (see "renderer split").
-librender_a_SOURCES += src/render/report-mc.c src/render/report-mc.h
 UNIT_TESTS += tests/unit/test-mc
 tests_unit_test_mc_SOURCES = tests/unit/test-mc.c tests/unit/testlib.h
 tests_unit_test_mc_LDADD = $(BENDRIG_LIBS)
 EXTRA_DIST += tests/unit/mc-report.py tests/unit/mcstats.py
 # -- end monte carlo in the report
-# -- broomstick tests (issue 16, part B)
+# -- broomstick tests
 ## The broomstick's drawing (cairo) is in the renderer (see "renderer split").
-librender_a_SOURCES += src/render/report-broom.c
 UNIT_TESTS += tests/unit/test-broomstick
 tests_unit_test_broomstick_SOURCES = tests/unit/test-broomstick.c tests/unit/testlib.h
 tests_unit_test_broomstick_LDADD = $(BENDRIG_LIBS)
 EXTRA_DIST += tests/unit/drag-surface.py
 # -- end broomstick tests
 
-# -- dxf tests (issue 15)
+# -- dxf tests
 EXTRA_DIST += tests/unit/dxf-roundtrip.py
 # -- end dxf tests
-# -- xlsx tests (issue 15)
+# -- xlsx tests
 EXTRA_DIST += tests/unit/xlsx-check.py
 # -- end xlsx tests
-# -- formats (issue 15): test helpers
+# -- formats: test helpers
 EXTRA_DIST += tests/numcmp.awk tests/tidy-csv.py

@@ -205,12 +205,12 @@ int main(void)
     }
     /* WITSML uom symbols are case-sensitive: units_factor_exact takes "m", never "M" */
     {
-        double f = 0;
-        test_ok(units_factor_exact(UNIT_LENGTH, "m", &f) == 0 && f == 1.0 &&
-                    units_factor_exact(UNIT_LENGTH, "ft", &f) == 0 && f == 0.3048,
+        double fx = 0;
+        test_ok(units_factor_exact(UNIT_LENGTH, "m", &fx) == 0 && fx == 1.0 &&
+                    units_factor_exact(UNIT_LENGTH, "ft", &fx) == 0 && fx == 0.3048,
                 "units_factor_exact: m and ft");
-        test_ok(units_factor_exact(UNIT_LENGTH, "M", &f) != 0 &&
-                    units_factor_exact(UNIT_LENGTH, "FT", &f) != 0,
+        test_ok(units_factor_exact(UNIT_LENGTH, "M", &fx) != 0 &&
+                    units_factor_exact(UNIT_LENGTH, "FT", &fx) != 0,
                 "units_factor_exact: M and FT refused");
     }
     return test_done();

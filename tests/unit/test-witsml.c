@@ -187,11 +187,11 @@ int main(void)
         /* A 1 deg/m-free check: a straight hole at 30 deg inclination, azimuth 120 deg,
            given only by positions: tvd = md cos 30, N = md sin 30 cos 120, E = md sin 30 sin 120. */
         char doc[4096];
-        size_t len = (size_t)snprintf(doc, sizeof doc, "<trajectorys><trajectory>");
+        size_t n = (size_t)snprintf(doc, sizeof doc, "<trajectorys><trajectory>");
         int k;
         for (k = 0; k < 3; k++) {
             double md = 100.0 * k, h = md * 0.5;
-            len += (size_t)snprintf(doc + len, sizeof doc - len,
+            n += (size_t)snprintf(doc + n, sizeof doc - n,
                                     "<trajectoryStation><md uom='m'>%.9f</md>"
                                     "<incl uom='dega'>%s</incl><tvd uom='m'>%.9f</tvd>"
                                     "<dispNs uom='m'>%.9f</dispNs><dispEw uom='m'>%.9f</dispEw>"
@@ -199,7 +199,7 @@ int main(void)
                                     md, k == 0 ? "0" : "30", md * sqrt(3) / 2, h * -0.5,
                                     h * sqrt(3) / 2);
         }
-        snprintf(doc + len, sizeof doc - len, "</trajectory></trajectorys>");
+        snprintf(doc + n, sizeof doc - n, "</trajectory></trajectorys>");
         s = parse(doc, NULL, &d);
         /* A straight interval's dogleg is the square root of its rounding: 1e-9 m in
            100 m leaves up to 1e-3 deg. */
