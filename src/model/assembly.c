@@ -47,9 +47,11 @@ static void spring_size(double k, double F, double free, double od_max, double r
         C = D / d;
         d = cbrt(wahl(C) * 8 * s->rated_load * D / (ANGLE_PI * tau));
     }
-    /* k = G d^4 / (8 D^3 n) */
+    /* k = G d^4 / (8 D^3 n): whole coils, then the coil diameter that gives k with them
+       (a smaller coil than the stress allows: the stress only falls) */
     n = ASSEMBLY_SPRING_G * pow(d, 4) / (8 * pow(D, 3) * k);
     s->coils = n < 1 ? 1 : (int)ceil(n);
+    D = cbrt(ASSEMBLY_SPRING_G * pow(d, 4) / (8 * s->coils * k));
     s->wire_d = d;
     s->coil_od = D + d;
     /* close-wound body (coils + 1) d, and a hook of one coil diameter at each end */
