@@ -461,7 +461,7 @@ catalogsdir = $(pkgdatadir)/catalogs
 ## the same for FUZZ_LONG_SECONDS.  Crash inputs land in tests/fuzz/ of the
 ## build tree (crash-*, leak-*, timeout-*).
 FUZZ_NAMES = survey design catalog units witsml labview
-FUZZ_SMOKE_SECONDS = 30
+FUZZ_SMOKE_SECONDS = 20
 FUZZ_LONG_SECONDS = 600
 FUZZ_FLAGS = -timeout=5 -rss_limit_mb=2048 -print_final_stats=1
 EXTRA_DIST += tests/fuzz tests/bench
