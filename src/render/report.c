@@ -297,9 +297,9 @@ static void pass_count(struct page_doc *doc, const struct check_result *ck)
         warn += ck->pair[i].status == CHECK_WARN;
     }
     page_textf(doc, PAGE_BODY_PT - 1,
-          "%d of %zu (field pipe, chain pipe) pairs pass every check (%zu of them with a "
-          "warning); %zu pair%s fail%s at least one check (table below; the recommended pair's "
-          "checks in the checks section).",
+          "%d of %zu (field pipe, chain pipe) pairs pass (fail no check), %zu of them with a "
+          "warning (WARN in the table below); %zu pair%s fail%s at least one check (the "
+          "recommended pair's checks in the checks section).",
           ck->npass, ck->npair, warn, fail, fail == 1 ? "" : "s", fail == 1 ? "s" : "");
 }
 
@@ -319,21 +319,68 @@ static const char *markup_escape(char *buf, size_t n, const char *s)
     return buf;
 }
 
+/* The drawn pair's warnings with why, "high-side: 12.4 % of the section on the low side;
+   dynamic: statically similar only", into buf; returns how many. */
+static int pair_warnings(const struct job *rd, char *buf, size_t n)
+{
+    const struct check_result *ck = rd->check;
+    size_t i, len = 0;
+    int k, count = 0;
+
+    buf[0] = '\0';
+    for (i = 0; ck != NULL && i < ck->npair; i++) {
+        const struct check_pair *p = &ck->pair[i];
+        if ((long)p->cand != rd->cand || (long)p->chain != rd->chain)
+            continue;
+        for (k = 0; k < p->nitem && len + 1 < n; k++) {
+            const struct check_item *it = &p->item[k];
+            char why[CHECK_TEXT_MAX];
+            if (it->status != CHECK_WARN)
+                continue;
+            if (strcmp(it->id, "high-side") == 0 && isfinite(it->value) &&
+                rd->size->lab_length > 0)
+                snprintf(why, sizeof why, "%.1f %% of the section on the low side",
+                         100 * it->value / rd->size->lab_length);
+            else {
+                /* the detail up to its first clause */
+                snprintf(why, sizeof why, "%s", it->detail);
+                why[strcspn(why, ":;(")] = '\0';
+                while (strlen(why) > 0 && why[strlen(why) - 1] == ' ')
+                    why[strlen(why) - 1] = '\0';
+            }
+            len += (size_t)snprintf(buf + len, n - len, "%s%s: %s", count ? "; " : "", it->id,
+                                    why);
+            count++;
+        }
+    }
+    if (len >= n)
+        buf[n - 1] = '\0';
+    return count;
+}
+
 /* The design's verdict first on page 1: PASS, or FAIL in red with what the drawn pair fails. */
 static void verdict(struct page_doc *doc, const struct job *rd)
 {
     const struct scale_result *r = rd->size;
-    char fails[LAYOUT_FAIL_MAX], warns[LAYOUT_FAIL_MAX], a[160], b[160], buf[800];
+    char fails[LAYOUT_FAIL_MAX], warns[2 * CHECK_TEXT_MAX], w[2 * CHECK_TEXT_MAX + 64];
+    char a[160], b[160], buf[1400];
+    int nwarn;
 
     pair_checks(rd, CHECK_FAIL, fails, sizeof fails);
-    pair_checks(rd, CHECK_WARN, warns, sizeof warns);
+    nwarn = pair_warnings(rd, w, sizeof w);
+    markup_escape(warns, sizeof warns, w);
     markup_escape(a, sizeof a, r->cand[rd->cand].pipe.name);
     markup_escape(b, sizeof b, r->chain_pipe[rd->chain].name);
-    if (rd->recommended && !fails[0])
+    if (rd->recommended && !fails[0] && nwarn > 0)
+        snprintf(buf, sizeof buf,
+                 "<b>PASS with %d warning%s</b> (%s): the recommended pair, %s field pipe with a "
+                 "%s chain, fails no check.",
+                 nwarn, nwarn == 1 ? "" : "s", warns, a, b);
+    else if (rd->recommended && !fails[0])
         snprintf(buf, sizeof buf,
                  "<b>PASS</b>: the recommended pair, %s field pipe with a %s chain, passes every "
-                 "check%s%s%s.",
-                 a, b, warns[0] ? " (with a warning: " : "", warns, warns[0] ? ")" : "");
+                 "check.",
+                 a, b);
     else
         snprintf(buf, sizeof buf,
                  "<b><span foreground='#cc0d0d'>FAIL</span></b>: %s. The pages below and the rig "
@@ -362,7 +409,7 @@ static void dynamic_line(struct page_doc *doc, const struct job *rd)
                      p->item[k].status == CHECK_WARN
                          ? "The rig is statically similar only: its dynamic rise (peak - static) "
                            "is %.4g of the field's, outside %.3g-%.3g (lab.rise_min, "
-                           "lab.rise_max; the dynamic check, p. 8)."
+                           "lab.rise_max; the dynamic check, section 7)."
                          : "The rig is not dynamically similar, which the design asks for: its "
                            "dynamic rise is %.4g of the field's, outside %.3g-%.3g.",
                      p->item[k].value, rd->des->rise_min, rd->des->rise_max);
@@ -1573,7 +1620,7 @@ static void page_summary_sim(struct page_doc *doc, const struct job *rd)
 
 /* Appendix: the section's stations (and its interpolated ends) with the flattening and lab
    columns; the whole survey is in the CSV beside the report when csv. */
-static void page_appendix(struct page_doc *doc, const struct job *rd, int csv)
+static void page_appendix(struct page_doc *doc, const struct job *rd, const char *csv)
 {
     const struct traj *tr = rd->des->traj;
     const struct profile *pr = rd->prof;
@@ -1590,9 +1637,9 @@ static void page_appendix(struct page_doc *doc, const struct job *rd, int csv)
           pr->n, pr->md[0], pr->md[pr->n - 1], base_name(rd->des->survey_path), rd->size->factor);
     if (csv)
         page_textf(doc, PAGE_BODY_PT - 1,
-              "All %zu stations of the survey with their trajectory are in the CSV file beside "
-              "this report (NAME-survey.csv for NAME.pdf).",
-              tr->n);
+              "All %zu stations of the survey with their trajectory are in %s, the CSV file "
+              "beside this report.",
+              tr->n, base_name(csv));
     t = page_table_alloc(12);
     page_table_head(t, 0, "MD\n[m]", 2);
     page_table_head(t, 1, "Inc\n[deg]", 2);
@@ -1723,7 +1770,7 @@ int report_write(const char *path, const struct job *rd, struct diag *d)
         report_mc(&doc, rd); /* issue 16: report-mc.c */
         report_broom(&doc, rd);
         page_numbering(&doc, 0);
-        page_appendix(&doc, rd, csv != NULL);
+        page_appendix(&doc, rd, csv);
     }
     if (cairo_status(doc.cr) != CAIRO_STATUS_SUCCESS) {
         cairo_status_t st = cairo_status(doc.cr);

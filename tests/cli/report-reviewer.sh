@@ -12,10 +12,10 @@ for d in ../../designs/c47-buildup.yaml render/volve-f12.yaml; do
     test -s "$TMP/$n.checks"
     if grep -qw rad "$TMP/$n.checks"; then echo "$n: rad in the checks table"; exit 1; fi
     if grep -qF 'no FAIL' "$TMP/$n.txt"; then echo "$n: says no FAIL"; exit 1; fi
-    grep -qE '^[[:space:]]*[0-9]+ of [0-9]+ \(field pipe, chain pipe\) pairs pass every check' "$TMP/$n.txt"
+    grep -qE '^[[:space:]]*[0-9]+ of [0-9]+ \(field pipe, chain pipe\) pairs pass \(fail no check\)' "$TMP/$n.txt"
 done
 # C-47: the pairs that do not pass are counted as failing (N of M pass, M - N fail).
-line=$(tr '\n' ' ' <"$TMP/c47-buildup.txt" | grep -oE '[0-9]+ of [0-9]+ \(field pipe, chain pipe\) pairs pass every check \([0-9]+ of them with a warning\); [0-9]+ pairs? fails? ')
+line=$(tr '\n' ' ' <"$TMP/c47-buildup.txt" | grep -oE '[0-9]+ of [0-9]+ \(field pipe, chain pipe\) pairs pass \(fail no check\), [0-9]+ of them with a warning \(WARN in the table below\); [0-9]+ pairs? fails? ')
 set -- $(echo "$line" | grep -oE '[0-9]+')
 test "$4" -eq $(($2 - $1))
 test "$4" -gt 0
@@ -31,4 +31,6 @@ test "$(head -n 1 "$csv")" = "md_m,inc_deg,azi_deg,tvd_m,north_m,east_m,dls_deg_
 # 126 stations (render/volve-f12-survey.csv), 14 of them inside MD 2650-3030 m (python: count of md in [2650, 3030])
 test "$(tail -n +2 "$csv" | wc -l)" -eq 126
 test "$(grep -c ',1$' "$csv")" -eq 14
-grep -qF "All 126 stations of the survey with their trajectory are in the CSV file" "$TMP/volve-f12.txt"
+# the appendix names the file itself, no placeholder
+tr '\n' ' ' <"$TMP/volve-f12.txt" | grep -qF "All 126 stations of the survey with their trajectory are in volve-f12-survey.csv, the CSV file beside this report."
+if grep -q NAME "$TMP/volve-f12.txt"; then echo "placeholder NAME in the report"; exit 1; fi
