@@ -13,7 +13,7 @@ grep -q '^simulation:  not simulated: no pair with the field pipe passes the che
 grep -q "$TMP/out/layout.pdf" "$TMP/stdout"
 pdftotext -f 1 -l 1 "$TMP/out/report.pdf" - | tr '\n' ' ' >"$TMP/p1.txt"
 grep -q 'FAIL: NO pair passes every check with the field pipe' "$TMP/p1.txt"
-grep -q '0 of 1 (field pipe, chain pipe) pairs pass every check' "$TMP/p1.txt"
+grep -q '0 of 1 (field pipe, chain pipe) pairs pass (fail no check)' "$TMP/p1.txt"
 rc=0
 "$BENDRIG" simulate orderable/no-pass-sim.yaml >/dev/null 2>"$TMP/sim.err" || rc=$?
 test "$rc" = 3
