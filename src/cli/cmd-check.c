@@ -207,6 +207,8 @@ static int write_tables(FILE *fp, const struct scale_result *r, const struct che
             double v = fu ? units_from_si(it->value, it->field_unit) : it->value;
             double l = fu ? units_from_si(it->limit, it->field_unit) : it->limit;
             char vs[64], ls[64];
+            if (!csv) /* the text table: clearances in mm as the details */
+                check_item_shown(it, c->units, &v, &l, &unit);
             table_str(t, r->cand[p->cand].pipe.name);
             table_str(t, r->chain_pipe[p->chain].name);
             table_str(t, it->id);

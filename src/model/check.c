@@ -69,8 +69,32 @@ static const char *qty(char *buf, double si, enum unit_system u, const char *si_
     return buf;
 }
 
+/* A diameter, clearance or gap as a machinist reads it: "45.2 mm" (or "1.780 in"). */
+static const char *diam(char *buf, double si, enum unit_system u)
+{
+    if (u == UNITS_FIELD)
+        return qty(buf, si, u, "m", 4, "in", 3);
+    snprintf(buf, CHECK_QTY_MAX, "%.1f mm", si * 1e3);
+    return buf;
+}
+
+void check_item_shown(const struct check_item *it, enum unit_system u, double *value,
+                      double *limit, const char **unit)
+{
+    int field = u == UNITS_FIELD;
+
+    *unit = field ? it->field_unit : it->unit;
+    *value = field ? units_from_si(it->value, it->field_unit) : it->value;
+    *limit = field ? units_from_si(it->limit, it->field_unit) : it->limit;
+    if (!field && strcmp(it->id, "fit") == 0 && strcmp(it->unit, "m") == 0) {
+        *unit = "mm";
+        *value *= 1e3;
+        *limit *= 1e3;
+    }
+}
+
 /* Shorthands of qty() for the quantities the checks print. */
-#define DIAM(b, v) qty(b, v, u, "m", 4, "in", 3)      /* diameters and gaps */
+#define DIAM(b, v) diam(b, v, u) /* diameters, clearances and gaps: mm (a machinist's) */
 #define LEN(b, v, pr) qty(b, v, u, "m", pr, "ft", pr) /* lengths */
 #define FORCE(b, v) qty(b, v, u, "N", 0, "lbf", 0)
 #define MASS(b, v, pr) qty(b, v, u, "kg", pr, "lbm", pr)
@@ -313,7 +337,7 @@ static void check_rating(const struct scale_result *r, const struct scale_candid
     double wire = r->wireline_rating;
     double rating = fmin(isfinite(pipe) ? pipe : INFINITY, isfinite(wire) ? wire : INFINITY);
     const char *what = isfinite(wire) && (!isfinite(pipe) || wire <= pipe) ? "wireline" : "pipe";
-    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX];
+    char a[CHECK_QTY_MAX], b[CHECK_QTY_MAX], e[CHECK_QTY_MAX];
 
     if (isinf(rating))
         add_item(p, "rating", CHECK_PASS, f, NAN, "N", "lbf",
@@ -326,8 +350,9 @@ static void check_rating(const struct scale_result *r, const struct scale_candid
                  "largest lab force %s within a factor %.1f of the %s rating %s", FORCE(a, f),
                  CHECK_RATING_MARGIN, what, FORCE(b, rating));
     else
-        add_item(p, "rating", CHECK_PASS, f, rating, "N", "lbf",
-                 "largest lab force %s <= %s %s / %.1f", FORCE(a, f), what, FORCE(b, rating),
+        add_item(p, "rating", CHECK_PASS, f, rating / CHECK_RATING_MARGIN, "N", "lbf",
+                 "largest lab force %s <= %s (%s %s / %.1f)", FORCE(a, f),
+                 FORCE(e, rating / CHECK_RATING_MARGIN), what, FORCE(b, rating),
                  CHECK_RATING_MARGIN);
 }
 

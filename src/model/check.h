@@ -51,6 +51,11 @@ struct check_item {
                                     e.g. "5 blocks of 1.416 m <= chord 1.627 m" */
 };
 
+/* The value, limit and unit of item it as the text tables show them in unit system u:
+   the SI or field unit, except a clearance (fit) in mm, as every diameter and gap. */
+void check_item_shown(const struct check_item *it, enum unit_system u, double *value,
+                      double *limit, const char **unit);
+
 /* One similarity row: a quantity in the field and in the lab. */
 struct check_sim {
     const char *quantity; /* e.g. "natural frequency sqrt(K/m)" (static) */

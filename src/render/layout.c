@@ -399,7 +399,7 @@ static void draw_detail(cairo_t *cr, PangoLayout *l, const struct layout_geom *g
         double ur = U * 0.97, tw, th;
         double mid = ((sqrt(ri * ri - ur * ur) + sqrt(ro * ro - ur * ur)) / 2 - R) * sy;
         pango_layout_set_width(l, -1);
-        snprintf(buf, sizeof buf, "drift %.1f", d.casing_id * 1e3);
+        snprintf(buf, sizeof buf, "drift %.1f mm", d.casing_id * 1e3);
         markup_size(l, buf, &tw, &th);
         yc = fmax(yc, fmin(y + 2 + tw / 2 - mid, ytxt - 15 - (ro - R) * sy));
     }
@@ -449,7 +449,7 @@ static void draw_detail(cairo_t *cr, PangoLayout *l, const struct layout_geom *g
         {
             double ur = U * 0.97, yir = yc + (sqrt(ri * ri - ur * ur) - R) * sy;
             double yor = yc + (sqrt(ro * ro - ur * ur) - R) * sy;
-            snprintf(buf, sizeof buf, "drift %.1f", d.casing_id * 1e3);
+            snprintf(buf, sizeof buf, "drift %.1f mm", d.casing_id * 1e3);
             dimension(cr, l, xc + ur * sx + 8, yir, xc + ur * sx + 8, yor, buf, 1, &pl);
         }
         font_set(l, SMALL_PT, 0, 0);

@@ -1184,10 +1184,13 @@ static void page_checks(struct page_doc *doc, const struct job *rd)
     page_table_head(t, 4, "Detail", 0);
     for (k = 0; k < p->nitem; k++) {
         const struct check_item *it = &p->item[k];
+        double v, l;
+        const char *unit;
+        check_item_shown(it, ck->units, &v, &l, &unit);
         page_table_add(t, it->id);
         page_table_add(t, check_status_name(it->status));
-        page_table_add(t, quantity(buf, sizeof buf, it->value, it->unit));
-        page_table_add(t, quantity(buf, sizeof buf, it->limit, it->unit));
+        page_table_add(t, quantity(buf, sizeof buf, v, unit));
+        page_table_add(t, quantity(buf, sizeof buf, l, unit));
         page_table_add(t, it->detail);
     }
     table_out(doc, t);

@@ -19,6 +19,6 @@ fit = [r for r in csv.reader(open(tmp + "/check.csv")) if r[2] == "fit"][0]
 # the Volve lab casing: API 5-1/2 in 14 ppf, drift 4.887 in
 want = (4.887 - 4.75) * 0.0254
 assert abs(float(fit[4]) - want) < 1e-12, (fit, want)
-assert "tool joint OD 0.1206 m" in fit[7], fit
+assert "tool joint OD 120.6 mm" in fit[7], fit
 print("catalog block OD = the fit check's")
 PY

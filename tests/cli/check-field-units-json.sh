@@ -5,7 +5,7 @@ set -e
 "$BENDRIG" check ../../designs/c47-buildup.yaml --format json >"$TMP/si.json"
 "$BENDRIG" check ../../designs/c47-buildup.yaml --format json --units field >"$TMP/field.json"
 cmp "$TMP/si.json" "$TMP/field.json"
-grep -q '"detail":"clearance 0.0579 m >= 0.0030 m' "$TMP/si.json"
+grep -q '"detail":"clearance 57.9 mm >= 3.0 mm' "$TMP/si.json"
 "$BENDRIG" check ../../designs/c47-buildup.yaml --units field --format csv >"$TMP/field.csv"
 # API drift 4.78 - 1/8 = 4.655 in; 4.655 in - 2.375 in = 2.280 in; 3 mm = 0.118 in;
 # 10 m = 32.808 ft

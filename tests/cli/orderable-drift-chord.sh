@@ -7,8 +7,8 @@ set -e
 rc=0
 "$BENDRIG" check orderable/c47-drift-id.yaml >"$TMP/out" || rc=$?
 test "$rc" = 1
-grep -q 'chord 1.6341 m at R 6.862 m (lab MD 6.912 m) in drift 0.1214 m' "$TMP/out"
-grep -q 'clearance 0.0484 m >= 0.0030 m (drift 0.1214 m, block OD 0.0730 m)' "$TMP/out"
+grep -q 'chord 1.6341 m at R 6.862 m (lab MD 6.912 m) in drift 121.4 mm' "$TMP/out"
+grep -q 'clearance 48.4 mm >= 3.0 mm (drift 121.4 mm, block OD 73.0 mm)' "$TMP/out"
 grep -q 'high-side    FAIL .*3 of 24 intervals on the low side, 12.4 % of the section (> 10 %); worst 60 N (lab) at MD 1038.5 m' "$TMP/out"
 # the shipped example allows 15 %: the same intervals WARN
 "$BENDRIG" check ../../designs/c47-buildup.yaml >"$TMP/c47"

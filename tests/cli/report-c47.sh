@@ -4,9 +4,11 @@
 # SOURCE_DATE_EPOCH gives a byte-identical PDF.
 set -e
 D=../../designs/c47-buildup.yaml
+# (the same name in two directories: the appendix names the survey CSV beside it)
+mkdir -p "$TMP/b"
 SOURCE_DATE_EPOCH=1781308800 "$BENDRIG" report $D -o "$TMP/a.pdf"
-SOURCE_DATE_EPOCH=1781308800 "$BENDRIG" report $D -o "$TMP/b.pdf"
-cmp "$TMP/a.pdf" "$TMP/b.pdf"
+SOURCE_DATE_EPOCH=1781308800 "$BENDRIG" report $D -o "$TMP/b/a.pdf"
+cmp "$TMP/a.pdf" "$TMP/b/a.pdf"
 pdfinfo "$TMP/a.pdf" >"$TMP/info"
 pages=$(sed -n 's/^Pages: *//p' "$TMP/info")
 test "$pages" -ge 6

@@ -16,7 +16,7 @@ st=0
 test "$st" -eq 1
 test ! -s "$TMP/err"
 grep -q '^checks (model soft-string, factor 48.77)' "$TMP/out"
-grep -q '^    4 DP 14.00 *4-3/4 DC *fit *FAIL .*clearance 0.0004 m below 0.0030 m (drift 0.1211 m' "$TMP/out"
+grep -q '^    4 DP 14.00 *4-3/4 DC *fit *FAIL .*clearance 0.4 mm below 3.0 mm (drift 121.1 mm' "$TMP/out"
 tail -n 1 "$TMP/out" | grep -q 'no pair passes (15 checked)'
 "$BENDRIG" drag review/iscwsa2-buildup.yaml --set field.friction=0 --format csv >"$TMP/drag.csv"
 # (the CSV has every digit: rounded to newtons here)

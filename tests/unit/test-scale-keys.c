@@ -344,8 +344,8 @@ static void test_field_units(void)
              "clearance 0.155 in >= 0.118 in (drift 4.655 in, block OD 4.500 in)",
              "fit detail in inches");
     test_str(detail(si, 4, "fit"),
-             "clearance 0.0039 m >= 0.0030 m (drift 0.1182 m, block OD 0.1143 m)",
-             "fit detail in metres");
+             "clearance 3.9 mm >= 3.0 mm (drift 118.2 mm, block OD 114.3 mm)",
+             "fit detail in mm (SI: diameters and gaps in mm)");
     it = item(&fu->pair[4], "fit");
     test_str(it != NULL ? it->field_unit : NULL, "in", "fit field unit: in");
     it = item(&fu->pair[0], "counterweight");
@@ -511,7 +511,7 @@ static void test_straight_and_missing(void)
     test_ok(b != NULL && strstr(b->spec, "target any (no string beyond the section)"),
             "bill: no lower wireline stiffness to aim at");
     b = bom(c, "bent pipe (casing)");
-    test_ok(b != NULL && strstr(b->spec, "OD not given, ID 0.1214 m") != NULL,
+    test_ok(b != NULL && strstr(b->spec, "OD not given, ID 121.4 mm") != NULL,
             "bill: casing OD not given");
     test_ok(texts_clean(c), "no string below, no casing OD: no nan or inf in the texts");
     check_result_free(c);
