@@ -71,6 +71,25 @@ static const struct scale_chain *pair_chain(const struct job *rd, long c, long j
     return &rd->size->cand[c].chain[j];
 }
 
+/* The verdict of check id of pair (c, j), "PASS", "WARN", "FAIL", or "-" when not run: the
+   words the checks table uses, so that "fit" means the fit check on every page. */
+static const char *item_status(const struct job *rd, size_t c, size_t j, const char *id)
+{
+    const struct check_result *ck = rd->check;
+    size_t i;
+    int k;
+
+    for (i = 0; ck != NULL && i < ck->npair; i++) {
+        const struct check_pair *p = &ck->pair[i];
+        if (p->cand != c || p->chain != j)
+            continue;
+        for (k = 0; k < p->nitem; k++)
+            if (strcmp(p->item[k].id, id) == 0)
+                return check_status_name(p->item[k].status);
+    }
+    return "-";
+}
+
 /* The checks of the drawn pair with status st, "inside, high-side", or "" when none. */
 static void pair_checks(const struct job *rd, enum check_status st, char *buf, size_t n)
 {
@@ -904,7 +923,7 @@ static void page_sizing(struct page_doc *doc, const struct job *rd)
     page_table_head(t, 7, "Chain\n[m]", 2);
     page_table_head(t, 8, "Slack\n[m]", 2);
     page_table_head(t, 9, "Buy\n[m]", 2);
-    page_table_head(t, 10, "Rules\nfit/bend/inside", 1);
+    page_table_head(t, 10, "Checks\nfit/bend/inside", 1);
     for (i = 0; i < r->ncand; i++)
         for (j = 0; j < r->nchain; j++) {
             const struct scale_chain *ch = &r->cand[i].chain[j];
@@ -918,8 +937,8 @@ static void page_sizing(struct page_doc *doc, const struct job *rd)
             tnum(t, ch->chain_length, 3);
             tnum(t, ch->slack, 3);
             tnum(t, ch->buy_length, 2);
-            snprintf(buf, sizeof buf, "%s/%s/%s", ch->fits ? "yes" : "no",
-                     ch->passes_bend ? "yes" : "no", ch->inside_after_trip ? "yes" : "no");
+            snprintf(buf, sizeof buf, "%s/%s/%s", item_status(rd, i, j, "fit"),
+                     item_status(rd, i, j, "bend"), item_status(rd, i, j, "inside"));
             page_table_add(t, buf);
         }
     table_out(doc, t);
