@@ -627,8 +627,8 @@ static int run_simulation(struct job *j, struct diag *d)
             return -1;
         if (!j->recommended) { /* the outputs still say what fails (issue 13 item 7) */
             snprintf(j->sim_why, sizeof j->sim_why,
-                     "not simulated: no pair with the field pipe passes the checks, so there is "
-                     "no lab chain to simulate");
+                     "no simulate.csv: no pair with the field pipe passes the checks; "
+                     "hkl.csv and report section 7 simulate the closest pair (verify)");
             return 0;
         }
     }

@@ -9,7 +9,9 @@ test "$rc" = 1
 for f in size.csv drag.csv check.txt report.pdf layout.pdf; do test -s "$TMP/out/$f"; done
 test ! -e "$TMP/out/simulate.csv" # hkl.csv is the verification (issue 12), written anyway
 grep -q '^closest: *2-3/8 DP 4.85 field pipe, 2-7/8 DP 6.85 chain: FAIL' "$TMP/stdout"
-grep -q '^simulation:  not simulated: no pair with the field pipe passes the checks' "$TMP/stdout"
+grep -qF "simulation:  no simulate.csv: no pair with the field pipe passes the checks; hkl.csv and report section 7 simulate the closest pair (verify)" "$TMP/stdout"
+test -s "$TMP/out/hkl.csv"
+pdftotext "$TMP/out/report.pdf" - | grep -q 'Does the rig reproduce the field'
 grep -q "$TMP/out/layout.pdf" "$TMP/stdout"
 pdftotext -f 1 -l 1 "$TMP/out/report.pdf" - | tr '\n' ' ' >"$TMP/p1.txt"
 grep -q 'FAIL: NO pair passes every check with the field pipe' "$TMP/p1.txt"

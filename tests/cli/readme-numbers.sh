@@ -2,7 +2,10 @@
 # 1. Every example in README.md (an indented "$ bendrig ARGS" line and the
 #    indented lines after it) is run from a folder where designs/ is the
 #    source tree's; each line the README shows must be in the output, its
-#    words in order ("..." stands for words the README leaves out).
+#    words in order ("..." stands for words the README leaves out), and the
+#    lines in the output's order with none left out unless a line of its own
+#    ("..." or "# ...") marks the cut: the first shown line is the first line
+#    printed.
 # 2. The "Where the models come from" table: each upper force is what the
 #    commands print, the percentages follow from the forces, and the one row
 #    no command prints on its own (capstan friction in the 2D bend, no kinks
@@ -29,20 +32,30 @@ while [ "$i" -le "$count" ]; do
     (cd "$work" && eval "\"\$BENDRIG\" $args") >"$TMP/got$i" 2>"$TMP/err$i"
     if ! awk -F'\t' -v got="$TMP/got$i" -v cmd="bendrig $args" '
         BEGIN { while ((getline l < got) > 0) out[++m] = l }
-        function has(want,   w, nw, k, j, t, nt, p) {
-            nw = split(want, w, /[ \t]+/)
-            for (k = 1; k <= m; k++) {
-                nt = split(out[k], t, /[ \t]+/); p = 1
-                for (j = 1; j <= nt && p <= nw; j++) {
-                    while (p <= nw && (w[p] == "" || w[p] == "...")) p++
-                    if (p <= nw && t[j] == w[p]) p++
-                }
+        function line_has(k, nw, w,   j, t, nt, p) {
+            nt = split(out[k], t, /[ \t]+/); p = 1
+            for (j = 1; j <= nt && p <= nw; j++) {
                 while (p <= nw && (w[p] == "" || w[p] == "...")) p++
-                if (p > nw) return 1
+                if (p <= nw && t[j] == w[p]) p++
             }
+            while (p <= nw && (w[p] == "" || w[p] == "...")) p++
+            return p > nw
+        }
+        # the shown line is the output line after the previous one, or any later
+        # line after a cut ("..." or "# ..." alone on its line)
+        # 1: found where it belongs, 2: found further down (an unmarked cut), 0: not after
+        function has(want,   w, nw, k) {
+            nw = split(want, w, /[ \t]+/)
+            for (k = pos + 1; k <= m; k++)
+                if (line_has(k, nw, w)) { r = (cut || k == pos + 1) ? 1 : 2; pos = k; return r }
             return 0
         }
-        { if (!has($2)) { printf "README.md:%s: `%s` does not print: %s\n", $1, cmd, $2; bad = 1 } }
+        { x = $2; gsub(/^[ \t#]+|[ \t]+$/, "", x) }
+        x == "..." { cut = 1; next }
+        { h = has($2)
+          if (h == 2) { printf "README.md:%s: `%s` prints lines above this one that the README drops without a \"...\" line: %s\n", $1, cmd, $2; bad = 1 }
+          if (h == 0) { printf "README.md:%s: `%s` does not print (after the lines above): %s\n", $1, cmd, $2; bad = 1 }
+          cut = 0 }
         END { exit bad }' "$TMP/want$i"; then
         echo "  (it printed:)"; sed 's/^/  | /' "$TMP/got$i" | head -n 30; sed 's/^/  ! /' "$TMP/err$i" | head -n 5
         bad=1
