@@ -41,6 +41,7 @@ struct page_table {
     char **head;
     int *align;
     double pt;
+    int keep; /* shrink the type (to PAGE_TABLE_MIN_PT) rather than run onto the next page */
     int lost; /* a cell or header was lost to out-of-memory */
 };
 
@@ -484,6 +485,12 @@ int page_table_addf(struct page_table *t, const char *fmt, ...)
 }
 
 
+void page_table_keep(struct page_table *t)
+{
+    if (t != NULL)
+        t->keep = 1;
+}
+
 int page_table_rows(const struct page_table *t)
 {
     return t != NULL ? (int)(t->ncell / (size_t)t->ncol) : 0;
@@ -580,6 +587,7 @@ static int table_draw(struct page_doc *doc, struct page_table *t)
         goto done;
     /* Natural column widths.  A table too wide first wraps its widest text
        column, and only then shrinks the type. */
+again:
     for (;;) {
         total = 0;
         headh = 0;
@@ -613,6 +621,19 @@ static int table_draw(struct page_doc *doc, struct page_table *t)
             }
         }
         pt = fmax(PAGE_TABLE_MIN_PT, pt * width / total * 0.98);
+    }
+    if (t->keep && pt > PAGE_TABLE_MIN_PT) { /* smaller type when it then fits the page */
+        double hsum = headh, left = page_left(doc);
+        for (r = 0; r < nrow; r++)
+            hsum += rowh[r];
+        if (hsum > left && hsum < 1.4 * left) {
+            double k = fmin(1, (left - (nrow + 1) * PAGE_CELL_PAD) /
+                                   (hsum - (nrow + 1) * PAGE_CELL_PAD));
+            if (k > 0 && pt * k * 0.97 >= PAGE_TABLE_MIN_PT) {
+                pt *= k * 0.97;
+                goto again;
+            }
+        }
     }
     if (total > PAGE_TABLE_STRETCH * width && total < width)
         scale = width / total;

@@ -129,6 +129,9 @@ void page_table_head(struct page_table *t, int i, const char *head, int align);
 int page_table_add(struct page_table *t, const char *s);
 int page_table_addf(struct page_table *t, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
+/* Draw t in smaller type (down to the smallest table size) when that keeps it on the
+   current page, instead of running a few rows onto the next. */
+void page_table_keep(struct page_table *t);
 /* Number of complete rows. */
 int page_table_rows(const struct page_table *t);
 /* Draw the table at the cursor, breaking across pages with the header repeated.

@@ -533,6 +533,7 @@ static void page_summary(struct page_doc *doc, const struct job *rd)
                      ck->best == (long)i ? " (best)" : "");
             page_table_add(t, buf);
         }
+        page_table_keep(t); /* the verdicts on page 1, not 3 rows of them on page 2 */
         table_out(doc, t);
         if (job_solve_text(rd, solve, sizeof solve) > 0) /* no pair passes: issue 13 item 2 */
             page_text(doc, solve, PAGE_BODY_PT - 1);

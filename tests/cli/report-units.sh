@@ -58,3 +58,5 @@ grep -qE 'wire [0-9]+\.[0-9] mm, coil OD [0-9]+\.[0-9] mm' "$TMP/c47/check.txt"
 if grep -nE '\b(OD|ID|drift|wire|coil OD) 0\.[0-9]+ m\b' "$TMP/c47/check.txt"; then
     echo "check.txt: a diameter in m"; exit 1
 fi
+# C-47's 25-row verdict table stays on page 1 (it ran 3 rows onto page 2)
+test "$(pdftotext -f 1 -l 1 -layout "$TMP/c47/report.pdf" - | grep -cE '(PASS|WARN|FAIL)( \(best\))? *$')" -eq 25
