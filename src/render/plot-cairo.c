@@ -494,6 +494,29 @@ static void xref_label(cairo_t *cr, PangoLayout *l, const char *s, double x, con
     cairo_restore(cr);
 }
 
+/* Move box r into frame f when it fits: a note never runs over the axes' tick labels. */
+static void inside_frame(struct plot_rect *r, const struct frame *f)
+{
+    double dx = 0, dy = 0;
+
+    if (r->x1 - r->x0 <= f->x1 - f->x0 - 2 * PLOT_PAD) {
+        if (r->x0 < f->x0 + PLOT_PAD)
+            dx = f->x0 + PLOT_PAD - r->x0;
+        else if (r->x1 > f->x1 - PLOT_PAD)
+            dx = f->x1 - PLOT_PAD - r->x1;
+    }
+    if (r->y1 - r->y0 <= f->y1 - f->y0 - 2 * PLOT_PAD) {
+        if (r->y0 < f->y0 + PLOT_PAD)
+            dy = f->y0 + PLOT_PAD - r->y0;
+        else if (r->y1 > f->y1 - PLOT_PAD)
+            dy = f->y1 - PLOT_PAD - r->y1;
+    }
+    r->x0 += dx;
+    r->x1 += dx;
+    r->y0 += dy;
+    r->y1 += dy;
+}
+
 /* Labels of the reference lines and the notes, where the placer finds room. */
 static void draw_labels(cairo_t *cr, PangoLayout *l, const struct plot *p, const struct frame *f,
                         struct plot_placer *pl)
@@ -517,6 +540,8 @@ static void draw_labels(cairo_t *cr, PangoLayout *l, const struct plot *p, const
         double ax = fx(f, p->note[i].x), ay = fy(f, p->note[i].y), nx, ny;
         text_size(l, p->note[i].text, &tw, &th);
         plot_placer_place(pl, ax, ay, tw, th, &r);
+        inside_frame(&r, f);
+        plot_placer_box(pl, r);
         /* A leader from the anchor to the nearest point of the label box. */
         nx = fmin(fmax(ax, r.x0), r.x1);
         ny = fmin(fmax(ay, r.y0), r.y1);

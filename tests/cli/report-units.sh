@@ -60,3 +60,15 @@ if grep -nE '\b(OD|ID|drift|wire|coil OD) 0\.[0-9]+ m\b' "$TMP/c47/check.txt"; t
 fi
 # C-47's 25-row verdict table stays on page 1 (it ran 3 rows onto page 2)
 test "$(pdftotext -f 1 -l 1 -layout "$TMP/c47/report.pdf" - | grep -cE '(PASS|WARN|FAIL)( \(best\))? *$')" -eq 25
+# C-47's broomstick chart: the buckling note sits inside the frame, right of
+# the y axis's tick labels (it ran over them): its first word starts right of
+# where the widest tick label "4500" ends
+pages=$(pdfinfo "$TMP/c47/report.pdf" | sed -n 's/^Pages: *//p')
+for p in $(seq 1 "$pages"); do
+    pdftotext -f "$p" -l "$p" "$TMP/c47/report.pdf" - | grep -q 'Hookload while tripping' && break
+done
+pdftotext -f "$p" -l "$p" -bbox "$TMP/c47/report.pdf" "$TMP/broom.html"
+note=$(sed -n 's/.*xMin="\([0-9.]*\)".*>sinusoidal<.*/\1/p' "$TMP/broom.html" | tail -n 1) # the chart is below the text
+tick=$(sed -n 's/.*xMax="\([0-9.]*\)".*>4500<.*/\1/p' "$TMP/broom.html" | head -n 1)
+test -n "$note" && test -n "$tick"
+awk -v n="$note" -v t="$tick" 'BEGIN { exit !(n > t) }'
