@@ -2,6 +2,7 @@
 #include "names.h"
 
 #include <string.h>
+#include <strings.h>
 
 int names_index(const char *const *names, size_t n, const char *s)
 {
@@ -11,4 +12,11 @@ int names_index(const char *const *names, size_t n, const char *s)
         if (strcmp(names[i], s) == 0)
             return (int)i;
     return -1;
+}
+
+int names_has_ext(const char *path, const char *ext)
+{
+    size_t n = strlen(path), e = strlen(ext);
+
+    return n > e && strcasecmp(path + n - e, ext) == 0;
 }

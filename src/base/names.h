@@ -10,4 +10,7 @@
 /* The index of s among the first n names (a NULL name ends the list), or -1. */
 int names_index(const char *const *names, size_t n, const char *s);
 
+/* 1 when the file name path ends in ext (".xml"), ignoring ASCII case, with something before it. */
+int names_has_ext(const char *path, const char *ext);
+
 #endif

@@ -3,22 +3,15 @@
 
 #include <stdlib.h>
 #include <string.h>
-#include <strings.h>
 
 #include "infile.h"
 #include "lvm.h"
+#include "names.h"
 #include "tdms.h"
-
-/* 1 when path ends in ext (case-insensitive). */
-static int ends_with(const char *path, const char *ext)
-{
-    size_t n = strlen(path), m = strlen(ext);
-    return n > m && strcasecmp(path + n - m, ext) == 0;
-}
 
 int chanfile_is_labview(const char *path)
 {
-    return ends_with(path, ".lvm") || ends_with(path, ".tdms");
+    return names_has_ext(path, ".lvm") || names_has_ext(path, ".tdms");
 }
 
 struct chanfile *chanfile_read(const char *path, int *known, struct diag *d)
@@ -26,7 +19,7 @@ struct chanfile *chanfile_read(const char *path, int *known, struct diag *d)
     char *buf;
     size_t len;
     struct chanfile *f;
-    int lvm = ends_with(path, ".lvm");
+    int lvm = names_has_ext(path, ".lvm");
 
     *known = chanfile_is_labview(path);
     if (!*known)

@@ -3,11 +3,11 @@
 
 #include <stdlib.h>
 #include <string.h>
-#include <strings.h>
 
 #include "csvread.h"
 #include "devfile.h"
 #include "infile.h"
+#include "names.h"
 #include "witsml.h"
 
 /* Whether buf starts (after a byte order mark and blanks) with '<': XML. */
@@ -22,14 +22,6 @@ static int looks_xml(const char *buf, size_t len)
     return i < len && buf[i] == '<';
 }
 
-/* Whether path ends in ext (".xml"), ignoring case. */
-static int has_ext(const char *path, const char *ext)
-{
-    size_t n = strlen(path), e = strlen(ext);
-
-    return n > e && strcasecmp(path + n - e, ext) == 0;
-}
-
 struct survey *survey_parse(const char *buf, size_t len, const char *name,
                             const struct survey_opts *opt, struct diag *d)
 {
@@ -38,7 +30,7 @@ struct survey *survey_parse(const char *buf, size_t len, const char *name,
 
     if (looks_xml(buf, len))
         return witsml_parse(buf, len, name, opt, d);
-    if (has_ext(name, ".dev"))
+    if (names_has_ext(name, ".dev"))
         return devfile_parse(buf, len, name, opt, d);
     if (opt && opt->trajectory)
         return diag_set(d, EXIT_BAD_INPUT, name, 0, 0,
@@ -61,9 +53,9 @@ struct survey *survey_read(const char *path, const struct survey_opts *opt, stru
     size_t len;
     struct survey *s;
 
-    if (has_ext(path, ".xml"))
+    if (names_has_ext(path, ".xml"))
         return witsml_read(path, opt, d);
-    if (has_ext(path, ".dev"))
+    if (names_has_ext(path, ".dev"))
         return devfile_read(path, opt, d);
     /* Any other name (standard input too): WITSML when the text starts with '<'. */
     if (infile_read(path, CSV_MAX_BYTES, &buf, &len, d) != 0)
